@@ -1,0 +1,4 @@
+# One INTERFACE target carries the warning flags, so every target opts in the same way.
+add_library(nsc_warnings INTERFACE)
+target_compile_options(nsc_warnings INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow=local -Wno-unused-parameter>)

@@ -1,0 +1,70 @@
+// The language front end's public interface: a scene file in, a scene description out.
+//
+// Design note. This is all the nsc executable (and any other client) sees of `lang`: the lexer,
+// parser, AST and evaluator behind it are internal. Diagnostics go to a sink the caller owns;
+// nothing here prints on its own or exits.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "renderer/scene/description.h"
+
+namespace nsc::lang {
+
+/// \brief Caps that turn runaway scenes into errors instead of hangs or crashes.
+struct Limits {
+    std::int64_t maxLoopIterations = 10'000'000;  ///< per #while / #for loop
+    int maxMacroDepth = 200;                       ///< nested macro calls
+    int maxIncludeDepth = 64;
+    std::int64_t maxArraySize = 50'000'000;        ///< elements in one array
+    std::int64_t maxStringLength = 64 << 20;       ///< characters in one string
+    std::int64_t maxObjects = 20'000'000;
+};
+
+/// \brief What the command line can set before the scene is read.
+struct Options {
+    std::vector<std::string> includePaths;  ///< -I, searched after the including file's folder
+    bool useEnvironmentIncludePath = true;  ///< NSC_INCLUDE_PATH, after includePaths
+    std::string stdlibDir;                  ///< empty: the stdlib/ of this build
+    std::vector<std::pair<std::string, std::string>> defines;  ///< -D NAME=VALUE, in order
+    int imageWidth = 800, imageHeight = 600;
+    double clock = 0.0, clockDelta = 0.0;
+    int frameNumber = 0, initialFrame = 1, finalFrame = 1;
+    double initialClock = 0.0, finalClock = 0.0;
+    Limits limits{};
+    bool warnUnused = true;
+};
+
+/// \brief One message for the user, already formatted as
+/// `file:line:col: error: message`, the source line, a caret, and `note:` lines.
+struct Diagnostic {
+    enum class Severity { Note, Warning, Error, Debug };
+    Severity severity = Severity::Error;
+    std::string text;  ///< complete, ready to print (ends with a newline)
+};
+
+using DiagnosticSink = std::function<void(const Diagnostic&)>;
+
+struct Result {
+    std::optional<scene::Description> scene;  ///< set when there were no errors
+    int errors = 0;
+    int warnings = 0;
+    double parseSeconds = 0, evaluateSeconds = 0;
+};
+
+/// Reads, parses and evaluates a scene file.
+Result EvaluateFile(const std::string& path, const Options& options, const DiagnosticSink& sink);
+
+/// The same for text held in memory (`name` is used in messages and to resolve includes).
+Result EvaluateString(const std::string& text, const std::string& name, const Options& options,
+                      const DiagnosticSink& sink);
+
+/// Writes the evaluated scene as `nsc dump` shows it: stable order, one object per index.
+std::string DumpScene(const scene::Description& scene, bool json);
+
+}  // namespace nsc::lang

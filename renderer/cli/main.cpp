@@ -1,0 +1,85 @@
+// nsc: the command-line front end. It wires the language (lang) to the renderer and owns the
+// process: arguments, exit codes, files. Library code never exits or prints on its own.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "renderer/cli/commands.h"
+#include "renderer/cli/exit_codes.h"
+
+namespace nsc::cli {
+
+const std::vector<Command>& AllCommands() {
+    static const std::vector<Command> commands = {
+        {"render",
+         "render SCENE -o OUT [--width N] [--height N] [--threads N] [--spp N] [--quiet]\n"
+         "              [--stats FILE.json] [--aov FILE.exr] [--nurbs-method M]\n"
+         "              [--secondary-method M] [-I DIR] [-D NAME=VALUE]\n"
+         "              [--frames FIRST:LAST] [--frame N] [--clock START:END]",
+         "render a scene to an image (.png, .exr, or any format OpenImageIO writes)", RunRender},
+        {"check", "check SCENE [-I DIR] [-D NAME=VALUE]",
+         "parse and evaluate a scene; report errors (exit 65) or nothing (exit 0)", RunCheck},
+        {"dump", "dump SCENE [--json] [-I DIR] [-D NAME=VALUE]",
+         "print the evaluated scene description: camera, lights, objects by index", RunDump},
+        {"test",
+         "test DIR --golden GDIR [--update] [--fail F] [--failpercent P] [--hardfail H]\n"
+         "              [--out DIR] [--threads N]",
+         "render every scene in DIR and compare it with its golden image in GDIR", RunTest},
+    };
+    return commands;
+}
+
+int UsageFailure(const std::string& command, const std::string& message) {
+    std::fprintf(stderr, "nsc: error: %s\n", message.c_str());
+    for (const Command& c : AllCommands())
+        if (command == c.name) std::fprintf(stderr, "usage: nsc %s\n", c.usage);
+    if (command.empty()) std::fprintf(stderr, "usage: nsc COMMAND [ARGS...]; see nsc --help\n");
+    return kExitUsage;
+}
+
+namespace {
+
+void PrintHelp() {
+    std::printf(
+        "nsc %s - a POV-Ray-style scene language and exact NURBS ray tracer\n\n"
+        "usage: nsc COMMAND [ARGS...]\n\ncommands:\n",
+        NSC_VERSION);
+    for (const Command& c : AllCommands()) std::printf("  %-8s %s\n", c.name, c.summary);
+    std::printf("\n");
+    for (const Command& c : AllCommands()) std::printf("  nsc %s\n", c.usage);
+    std::printf(
+        "\nexit codes: 0 success, 1 golden test failed, 2 usage error, 65 error in the scene,\n"
+        "            70 internal error, 74 input/output error\n");
+}
+
+}  // namespace
+}  // namespace nsc::cli
+
+int main(int argc, char** argv) {
+    using namespace nsc::cli;
+    if (argc < 2) return UsageFailure("", "no command given");
+    const std::string first = argv[1];
+    if (first == "--help" || first == "-h" || first == "help") {
+        PrintHelp();
+        return kExitOk;
+    }
+    if (first == "--version") {
+        std::printf("nsc %s\n", NSC_VERSION);
+        return kExitOk;
+    }
+    Words rest(argv + 2, argv + argc);
+    for (const Command& c : AllCommands()) {
+        if (first != c.name) continue;
+        try {
+            return c.run(rest);
+        } catch (const std::bad_alloc&) {
+            std::fprintf(stderr, "nsc: error: out of memory\n");
+            return kExitInternal;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "nsc: internal error: %s\n", e.what());
+            return kExitInternal;
+        }
+    }
+    return UsageFailure("", "unknown command '" + first + "'");
+}

@@ -1,0 +1,146 @@
+// nsc render: scene file in, image file out.
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "renderer/cli/commands.h"
+#include "renderer/cli/exit_codes.h"
+#include "renderer/cli/frame_output.h"
+#include "renderer/cli/progress.h"
+#include "renderer/cli/scene_options.h"
+#include "renderer/image/atomic_file.h"
+#include "renderer/image/image_io.h"
+#include "renderer/render/render.h"
+
+namespace nsc::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct RenderRequest {
+    std::string scene, output, stats, aov;
+    render::Options options;
+    FramePlan frames;
+    bool quiet = false;
+};
+
+int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) {
+    const auto start = Clock::now();
+    // As POV-Ray: an animation (--frames) numbers every image it writes.
+    auto numbered = [&](const std::string& path) {
+        return path.empty() || !req.frames.numbered ? path
+                                                    : FramePath(path, frame, req.frames.finalFrame);
+    };
+    const std::string output = numbered(req.output);
+    const std::string aov = numbered(req.aov);
+    const std::string statsPath = numbered(req.stats);
+    // Fail on an unwritable output before spending the render on it.
+    for (const std::string& path : {output, aov, statsPath}) {
+        if (path.empty()) continue;
+        if (auto s = image::CheckOutputPath(path); !s.ok) {
+            std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
+            return kExitIo;
+        }
+    }
+    SetFrame(langOptions, req.frames, frame);
+    lang::Result evaluated;
+    std::optional<scene::Description> scene = LoadScene(req.scene, langOptions, &evaluated);
+    if (!scene) {
+        if (evaluated.errors == 0) return kExitIo;  // could not even read the file
+        return kExitSceneError;
+    }
+    RunTimings timings;
+    timings.parse = evaluated.parseSeconds;
+    timings.evaluate = evaluated.evaluateSeconds;
+
+    render::Options options = req.options;
+    options.wantAovs = !aov.empty();
+    Progress progress(Progress::WantedOnStderr(req.quiet), "rendering");
+    options.progress = [&progress](double f) { progress.Update(f); };
+    render::Stats stats;
+    render::Image frameImage;
+    try {
+        frameImage = render::Render(*scene, options, &stats);
+    } catch (const render::RenderError& e) {
+        progress.Finish();
+        std::fprintf(stderr, "nsc: error: %s\n", e.message.c_str());
+        return kExitInternal;
+    }
+    progress.Finish();
+    timings.build = stats.buildSeconds;
+    timings.render = stats.renderSeconds;
+
+    const auto writeStart = Clock::now();
+    std::vector<std::vector<float>> planes;
+    if (auto s = image::WriteImage(output, ColourView(frameImage, planes)); !s.ok) {
+        std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
+        return kExitIo;
+    }
+    if (!aov.empty()) {
+        std::vector<std::vector<float>> aovPlanes;
+        if (auto s = image::WriteImage(aov, AovView(frameImage, aovPlanes)); !s.ok) {
+            std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
+            return kExitIo;
+        }
+    }
+    timings.write = Since(writeStart);
+    timings.total = Since(start);
+    if (!req.stats.empty()) {
+        int threads = options.threads > 0 ? options.threads
+                                          : static_cast<int>(std::thread::hardware_concurrency());
+        if (auto s = WriteStatsJson(statsPath, req.scene, options, threads, stats, timings); !s.ok) {
+            std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
+            return kExitIo;
+        }
+    }
+    if (!req.quiet) std::fprintf(stderr, "nsc: wrote %s\n", output.c_str());
+    return kExitOk;
+}
+
+}  // namespace
+
+int RunRender(const Words& words) {
+    RenderRequest req;
+    lang::Options langOptions;
+    try {
+        std::vector<std::string> valued = SceneValuedOptions();
+        valued.insert(valued.end(), {"--output", "--threads", "--spp", "--stats", "--aov",
+                                     "--nurbs-method", "--secondary-method"});
+        Arguments args(words, valued, {"--quiet", "--help"}, SceneAliases());
+        if (args.Has("--help")) {
+            for (const Command& c : AllCommands())
+                if (std::string(c.name) == "render") std::printf("usage: nsc %s\n", c.usage);
+            return kExitOk;
+        }
+        if (args.Positionals().size() != 1)
+            throw UsageError{args.Positionals().empty() ? "no scene file given"
+                                                        : "more than one scene file given"};
+        req.scene = args.Positionals()[0];
+        auto out = args.Value("--output");
+        if (!out) throw UsageError{"no output file given (-o FILE)"};
+        req.output = *out;
+        req.options.width = args.Int("--width", 1, 16384).value_or(800);
+        req.options.height = args.Int("--height", 1, 16384).value_or(600);
+        req.options.threads = args.Int("--threads", 1, 1024).value_or(0);
+        req.options.samplesPerPixel = args.Int("--spp", 1, 4096).value_or(1);
+        if (auto m = args.Value("--nurbs-method")) req.options.cameraMethod = ParseMethod("--nurbs-method", *m);
+        if (auto m = args.Value("--secondary-method"))
+            req.options.secondaryMethod = ParseMethod("--secondary-method", *m);
+        req.stats = args.Value("--stats").value_or("");
+        req.aov = args.Value("--aov").value_or("");
+        if (!req.aov.empty() && image::FormatOf(req.aov) != image::Format::Exr)
+            throw UsageError{"option --aov needs a .exr file, not '" + req.aov + "'"};
+        req.quiet = args.Has("--quiet");
+        req.frames = FramePlanFrom(args);
+        langOptions = LangOptionsFrom(args, req.options.width, req.options.height);
+    } catch (const UsageError& e) {
+        return UsageFailure("render", e.message);
+    }
+    image::InstallInterruptCleanup();
+    for (int frame = req.frames.firstFrame; frame <= req.frames.lastFrame; ++frame)
+        if (int code = RenderFrame(req, langOptions, frame); code != kExitOk) return code;
+    return kExitOk;
+}
+
+}  // namespace nsc::cli

@@ -1,0 +1,45 @@
+// Options every scene-reading subcommand shares (-I, -D, size, frames, limits), and loading a
+// scene through `lang` with its diagnostics on stderr.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lang/lang.h"
+#include "renderer/cli/arguments.h"
+
+namespace nsc::cli {
+
+/// Options with values that every scene command accepts.
+std::vector<std::string> SceneValuedOptions();
+/// Aliases: -I for --include-path, -D for --define, -o for --output, -h for --help.
+std::map<std::string, std::string> SceneAliases();
+
+/// \brief Frames to render, POV-Ray's +KFI/+KFF (initial/final) and +SF/+EF (subset).
+struct FramePlan {
+    int initialFrame = 1, finalFrame = 1;  ///< the whole shot; clock runs over it
+    int firstFrame = 1, lastFrame = 1;     ///< what this run renders
+    double initialClock = 0, finalClock = 1;
+    bool animated = false;                 ///< --frames or --frame was given
+    bool numbered = false;                 ///< --frames: file names carry the frame number
+    double ClockOf(int frame) const;
+    double ClockDelta() const;
+};
+
+FramePlan FramePlanFrom(const Arguments& args);
+
+/// Language options from the command line; width and height fill image_width/image_height.
+lang::Options LangOptionsFrom(const Arguments& args, int width, int height);
+
+/// Sets the clock variables of `options` for `frame`.
+void SetFrame(lang::Options& options, const FramePlan& plan, int frame);
+
+/// Evaluates `path`; diagnostics go to stderr. Empty on errors (exit 65 follows).
+std::optional<scene::Description> LoadScene(const std::string& path, const lang::Options& options,
+                                            lang::Result* result = nullptr);
+
+/// Parses a method name (seedmap, clip, martin, mesh); throws UsageError otherwise.
+scene::NurbsMethod ParseMethod(const std::string& option, const std::string& name);
+
+}  // namespace nsc::cli

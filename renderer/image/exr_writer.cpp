@@ -1,0 +1,34 @@
+#include "renderer/image/exr_writer.h"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
+
+#include <exception>
+
+namespace nsc::image {
+
+IoStatus WriteExr(const std::string& path, const ImageView& view) {
+    try {
+        Imf::Header header(view.width, view.height);
+        header.compression() = Imf::ZIP_COMPRESSION;
+        Imf::FrameBuffer frame;
+        const size_t xStride = sizeof(float);
+        const size_t yStride = sizeof(float) * static_cast<size_t>(view.width);
+        for (const Channel& c : view.channels) {
+            header.channels().insert(c.name, Imf::Channel(Imf::FLOAT));
+            frame.insert(c.name, Imf::Slice(Imf::FLOAT,
+                                            reinterpret_cast<char*>(const_cast<float*>(c.data)),
+                                            xStride, yStride));
+        }
+        Imf::OutputFile file(path.c_str(), header);
+        file.setFrameBuffer(frame);
+        file.writePixels(view.height);
+    } catch (const std::exception& e) {
+        return IoStatus::Error("cannot write '" + path + "': " + e.what());
+    }
+    return IoStatus::Ok();
+}
+
+}  // namespace nsc::image

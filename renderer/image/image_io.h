@@ -1,0 +1,25 @@
+// Writing a rendered frame to a file, the format chosen by the extension.
+//
+// Design note. .png (8-bit sRGB, libpng) and .exr (linear float with every channel, OpenEXR)
+// are written by code linked into nsc; any other extension OpenImageIO knows goes through the
+// dlopen'd module. Every write is atomic (atomic_file.h).
+#pragma once
+
+#include <string>
+
+#include "renderer/image/image_data.h"
+
+namespace nsc::image {
+
+enum class Format { Png, Exr, Other };
+
+Format FormatOf(const std::string& path);
+
+/// Checks, before rendering, that `path` can be written (folder exists and is writable,
+/// known extension); so a render is not wasted on an output that will fail.
+IoStatus CheckOutputPath(const std::string& path);
+
+/// Writes `view` to `path` atomically.
+IoStatus WriteImage(const std::string& path, const ImageView& view);
+
+}  // namespace nsc::image

@@ -1,0 +1,148 @@
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+#include "renderer/image/atomic_file.h"
+#include "renderer/image/image_io.h"
+#include "renderer/image/oiio_loader.h"
+
+using namespace nsc::image;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        char tmpl[] = "/tmp/nsc-image-test-XXXXXX";
+        path = mkdtemp(tmpl);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::permissions(path, fs::perms::owner_all, fs::perm_options::add, ec);
+        fs::remove_all(path, ec);
+    }
+};
+
+struct Planes {
+    int w = 7, h = 5;
+    std::vector<float> r, g, b, a, z;
+    Planes() {
+        for (int i = 0; i < w * h; ++i) {
+            r.push_back(i / float(w * h));
+            g.push_back(0.5f);
+            b.push_back(1.0f - i / float(w * h));
+            a.push_back(i % 2 ? 1.0f : 0.0f);
+            z.push_back(float(i) * 0.25f);
+        }
+    }
+    ImageView View(bool withZ) const {
+        ImageView v{w, h, {{"R", r.data()}, {"G", g.data()}, {"B", b.data()}, {"A", a.data()}}};
+        if (withZ) v.channels.push_back({"Z", z.data()});
+        return v;
+    }
+};
+
+std::string ReadAll(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace
+
+TEST_CASE("sRGB encoding follows IEC 61966-2-1", "[image]") {
+    CHECK(LinearToSrgb8(0.0f) == 0);
+    CHECK(LinearToSrgb8(1.0f) == 255);
+    CHECK(LinearToSrgb8(2.0f) == 255);
+    CHECK(LinearToSrgb8(-1.0f) == 0);
+    CHECK(LinearToSrgb8(std::numeric_limits<float>::quiet_NaN()) == 0);
+    // 0.5 linear is 0.7354 encoded -> 188; 0.0031308 is the knee (12.92 * x below it).
+    CHECK(LinearToSrgb8(0.5f) == 188);
+    CHECK(LinearToSrgb8(0.002f) == 7);   // 12.92 * 0.002 * 255 = 6.59
+    CHECK(LinearToSrgb8(0.18f) == 118);  // middle grey
+}
+
+TEST_CASE("PNG and EXR are written and read back", "[image]") {
+    TempDir dir;
+    Planes p;
+    const fs::path png = dir.path / "a.png";
+    const fs::path exr = dir.path / "a.exr";
+    REQUIRE(WriteImage(png.string(), p.View(false)).ok);
+    REQUIRE(WriteImage(exr.string(), p.View(true)).ok);
+    CHECK(ReadAll(png).substr(1, 3) == "PNG");
+    CHECK(ReadAll(exr).substr(0, 4) == std::string("\x76\x2f\x31\x01", 4));
+
+    const OiioModule& oiio = LoadOiioModule();
+    INFO(oiio.error);
+    REQUIRE(oiio.Loaded());
+    std::vector<unsigned char> rgb = EncodeSrgb8(p.View(false));
+    NscCompareResult same{};
+    char err[512] = {0};
+    REQUIRE(oiio.compare(rgb.data(), p.w, p.h, png.string().c_str(), 0.004, 0.002, nullptr, 1.0,
+                         &same, err, sizeof err) == 0);
+    CHECK(same.maxError == 0.0);
+    CHECK(same.pixelsOverFail == 0);
+    CHECK_FALSE(same.sizeMismatch);
+
+    rgb[0] = static_cast<unsigned char>(rgb[0] + 40);
+    NscCompareResult changed{};
+    const fs::path diff = dir.path / "d.png";
+    REQUIRE(oiio.compare(rgb.data(), p.w, p.h, png.string().c_str(), 0.004, 0.002,
+                         diff.string().c_str(), 16.0, &changed, err, sizeof err) == 0);
+    CHECK(changed.pixelsOverFail == 1);
+    CHECK(changed.maxError == Approx(40.0 / 255.0).margin(1e-6));
+    CHECK(changed.maxX == 0);
+    CHECK(fs::exists(diff));
+
+    NscCompareResult wrongSize{};
+    REQUIRE(oiio.compare(rgb.data(), p.w - 1, p.h, png.string().c_str(), 0.004, 0.002, nullptr,
+                         1.0, &wrongSize, err, sizeof err) == 0);
+    CHECK(wrongSize.sizeMismatch);
+    CHECK(oiio.compare(rgb.data(), p.w, p.h, (dir.path / "none.png").string().c_str(), 0.004,
+                       0.002, nullptr, 1.0, &wrongSize, err, sizeof err) != 0);
+}
+
+TEST_CASE("other formats go through the OpenImageIO module", "[image]") {
+    TempDir dir;
+    Planes p;
+    const fs::path tif = dir.path / "a.tif";
+    IoStatus s = WriteImage(tif.string(), p.View(false));
+    INFO(s.message);
+    REQUIRE(s.ok);
+    CHECK(fs::file_size(tif) > 0);
+    CHECK_FALSE(WriteImage((dir.path / "a.nosuchformat").string(), p.View(false)).ok);
+    CHECK_FALSE(fs::exists(dir.path / "a.nosuchformat"));
+}
+
+TEST_CASE("writes are atomic: failures leave nothing and clobber nothing", "[image]") {
+    TempDir dir;
+    Planes p;
+    const fs::path target = dir.path / "keep.png";
+    {
+        std::ofstream(target) << "old contents";
+    }
+    // A view whose channels are missing still encodes (black); make a write fail instead by
+    // pointing into a folder that does not exist.
+    IoStatus missing = WriteImage((dir.path / "no" / "x.png").string(), p.View(false));
+    CHECK_FALSE(missing.ok);
+    CHECK(missing.message.find("does not exist") != std::string::npos);
+    CHECK(CheckOutputPath((dir.path / "noext").string()).ok == false);
+    CHECK(CheckOutputPath(dir.path.string()).ok == false);
+
+    // An unwritable format fails after the temporary was made: the old file stays.
+    IoStatus bad = WriteImage((dir.path / "keep.nosuchformat").string(), p.View(false));
+    CHECK_FALSE(bad.ok);
+    CHECK(ReadAll(target) == "old contents");
+    for (const auto& e : fs::directory_iterator(dir.path))
+        CHECK(e.path().filename().string().find("nsc-tmp") == std::string::npos);
+
+    // A successful write replaces it whole.
+    REQUIRE(WriteImage(target.string(), p.View(false)).ok);
+    CHECK(ReadAll(target).substr(1, 3) == "PNG");
+}

@@ -1,0 +1,111 @@
+// The OpenImageIO module: loaded by dlopen only where nsc needs OpenImageIO (oiio_abi.h).
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "renderer/image/oiio_abi.h"
+
+namespace {
+
+void SetError(char* err, int errLength, const std::string& message) {
+    if (!err || errLength <= 0) return;
+    std::snprintf(err, static_cast<size_t>(errLength), "%s", message.c_str());
+}
+
+bool IsFloatFormat(const std::string& path) {
+    std::string ext = path.substr(path.find_last_of('.') + 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    return ext == "hdr" || ext == "pfm" || ext == "exr";
+}
+
+}  // namespace
+
+extern "C" {
+
+__attribute__((visibility("default"))) int nsc_oiio_abi_version(void) {
+    return NSC_OIIO_ABI_VERSION;
+}
+
+__attribute__((visibility("default"))) int nsc_oiio_write(const char* path, int width,
+                                                          int height, int channels,
+                                                          const float* pixels, int linear,
+                                                          char* err, int errLength) {
+    using namespace OIIO;
+    auto out = ImageOutput::create(path);
+    if (!out) {
+        SetError(err, errLength, std::string("no image format for '") + path + "': " +
+                                     OIIO::geterror());
+        return 1;
+    }
+    const bool floatFormat = IsFloatFormat(path);
+    ImageSpec spec(width, height, channels, floatFormat ? TypeDesc::FLOAT : TypeDesc::UINT8);
+    std::vector<float> data(pixels, pixels + static_cast<size_t>(width) * height * channels);
+    if (!floatFormat && linear) {
+        // Encode colour channels (not alpha) to sRGB for 8-bit formats.
+        for (size_t i = 0; i < data.size(); ++i) {
+            if (channels == 4 && i % 4 == 3) continue;
+            float c = std::clamp(data[i], 0.0f, 1.0f);
+            data[i] = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+        }
+        spec.attribute("oiio:ColorSpace", "sRGB");
+    }
+    if (!out->open(path, spec) || !out->write_image(TypeDesc::FLOAT, data.data()) ||
+        !out->close()) {
+        SetError(err, errLength, std::string("cannot write '") + path + "': " + out->geterror());
+        return 1;
+    }
+    return 0;
+}
+
+__attribute__((visibility("default"))) int nsc_oiio_compare(
+    const unsigned char* rgb, int width, int height, const char* referencePath,
+    double failThreshold, double warnThreshold, const char* diffPath, double diffScale,
+    NscCompareResult* result, char* err, int errLength) {
+    using namespace OIIO;
+    ImageBuf reference(referencePath);
+    if (!reference.read(0, 0, true, TypeDesc::FLOAT)) {
+        SetError(err, errLength, std::string("cannot read reference '") + referencePath +
+                                     "': " + reference.geterror());
+        return 1;
+    }
+    ImageSpec spec(width, height, 3, TypeDesc::UINT8);
+    ImageBuf render(spec);
+    render.set_pixels(ROI(0, width, 0, height, 0, 1, 0, 3), TypeDesc::UINT8, rgb);
+    // Compare colour only: a reference with alpha is compared on its first three channels.
+    ImageBuf refRgb = reference.nchannels() == 3
+                          ? reference
+                          : ImageBufAlgo::channels(reference, 3, {0, 1, 2});
+    const ImageSpec& rs = refRgb.spec();
+    *result = NscCompareResult{};
+    result->referenceWidth = rs.width;
+    result->referenceHeight = rs.height;
+    result->sizeMismatch = (rs.width != width || rs.height != height) ? 1 : 0;
+    auto cmp = ImageBufAlgo::compare(render, refRgb, failThreshold, warnThreshold);
+    result->meanError = cmp.meanerror;
+    result->rmsError = cmp.rms_error;
+    result->psnr = cmp.PSNR;
+    result->maxError = cmp.maxerror;
+    result->maxX = cmp.maxx;
+    result->maxY = cmp.maxy;
+    result->pixelsOverFail = static_cast<long long>(cmp.nfail);
+    result->pixelsOverWarn = static_cast<long long>(cmp.nwarn);
+    result->pixels = static_cast<long long>(width) * height;
+    if (diffPath && diffPath[0]) {
+        ImageBuf diff = ImageBufAlgo::absdiff(render, refRgb);
+        diff = ImageBufAlgo::mul(diff, static_cast<float>(diffScale));
+        diff = ImageBufAlgo::clamp(diff, 0.0f, 1.0f);
+        if (!diff.write(diffPath, TypeDesc::UINT8)) {
+            SetError(err, errLength, std::string("cannot write '") + diffPath + "': " +
+                                         diff.geterror());
+            return 1;
+        }
+    }
+    return 0;
+}
+
+}  // extern "C"

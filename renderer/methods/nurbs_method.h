@@ -1,0 +1,88 @@
+// NURBS intersection methods behind one interface.
+//
+// Design note. A method is chosen by name (scene::NurbsMethod, `--nurbs-method`), never by a
+// magic number. Every method intersects world-space rays with NURBS instances for secondary
+// rays; a camera method (the seed map) additionally answers camera rays by pixel. All methods
+// use the one geometry kernel in renderer/nurbs/; none keeps a private evaluator.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "renderer/scene/description.h"
+
+namespace nsc::nurbs {
+class Surface;  // renderer/nurbs/surface.h
+}
+
+namespace nsc::render {
+
+/// \brief A NURBS surface placed in the world.
+struct NurbsInstance {
+    const nurbs::Surface* surface = nullptr;  ///< in object space
+    glm::dmat4 worldFromObject{1.0}, objectFromWorld{1.0};
+    int objectIndex = -1;  ///< top-level object index, as `nsc dump` reports it
+    int instanceIndex = -1;
+};
+
+/// \brief Which method produced a hit (the AOV `method` channel); fallbacks keep their own id.
+enum class MethodId : std::uint8_t { None = 0, SeedMap = 1, Clip = 2, Martin = 3, Mesh = 4,
+                                     SeedMapFallbackClip = 5 };
+
+struct NurbsHit {
+    double t = 0;            ///< world-ray parameter
+    glm::dvec2 uv{0};        ///< surface parameters
+    int iterations = 0;      ///< Newton iterations (or subdivision steps) spent
+    MethodId method = MethodId::None;
+};
+
+/// \brief Counters a method increments; merged over threads for --stats.
+using MethodCounters = std::map<std::string, std::uint64_t>;
+
+/// \brief A ray in the world: origin, direction (not necessarily unit).
+struct WorldRay {
+    glm::dvec3 origin{0}, direction{0, 0, 1};
+};
+
+class NurbsMethod {
+  public:
+    virtual ~NurbsMethod() = default;
+    virtual const char* Name() const = 0;
+    /// Preprocess the instances this method will serve (BVH, refinement, ...). Called once.
+    virtual void Build(std::span<const NurbsInstance> instances) = 0;
+    /// Nearest hit on one instance with t in (tMin, tMax). Thread-safe after Build.
+    virtual bool Intersect(const NurbsInstance& instance, const WorldRay& ray, double tMin,
+                           double tMax, NurbsHit* hit, MethodCounters& counters) const = 0;
+    /// Adds named timings of its preprocessing in seconds (e.g. "seedmap.build"), for --stats.
+    virtual void ReportTimings(std::map<std::string, double>& timings) const {}
+    /// A message for the user when the method runs degraded (e.g. no OpenGL: the seed map falls
+    /// back to clip for every camera ray); empty otherwise.
+    virtual std::string Warning() const { return {}; }
+};
+
+/// \brief A method that serves camera rays by pixel, from state built per camera.
+class CameraNurbsMethod : public NurbsMethod {
+  public:
+    /// Build the per-camera state for an image of width x height.
+    virtual void BuildForCamera(const scene::Camera& camera, int width, int height) = 0;
+    /// Nearest NURBS hit of the camera ray through image position (x, y) in pixels
+    /// (continuous coordinates, (0,0) the top-left corner of the image).
+    virtual bool IntersectCamera(double x, double y, const WorldRay& ray, double tMin, double tMax,
+                                 int* instanceIndex, NurbsHit* hit,
+                                 MethodCounters& counters) const = 0;
+};
+
+/// Creates a method by kind (Default resolves to the documented default for its role: seedmap
+/// for camera rays, clip for secondary rays). Returns null for a kind not implemented yet
+/// (martin, mesh); the caller reports that to the user. A SeedMap method asked for secondary
+/// rays is a seed map whose Intersect() is clip's: there is no seed for a secondary ray.
+std::unique_ptr<NurbsMethod> CreateNurbsMethod(scene::NurbsMethod kind, bool forCameraRays);
+
+}  // namespace nsc::render

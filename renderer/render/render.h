@@ -1,0 +1,56 @@
+// The renderer's public interface: a scene description in, pixels out.
+//
+// Design note. The executable calls Render() once per frame. Everything the renderer builds
+// (primitives, the top-level BVH, NURBS method state such as a seed map) lives inside one call
+// and is built only for what the scene uses. The image is the same for any thread count:
+// pixels are independent and every per-pixel random choice is seeded by the pixel.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "renderer/scene/description.h"
+
+namespace nsc::render {
+
+struct Options {
+    int width = 800, height = 600;
+    int threads = 0;           ///< 0: all hardware threads
+    int samplesPerPixel = 1;   ///< stratified, deterministic
+    /// Override the scene's settings when not Default.
+    scene::NurbsMethod cameraMethod = scene::NurbsMethod::Default;
+    scene::NurbsMethod secondaryMethod = scene::NurbsMethod::Default;
+    bool wantAovs = false;     ///< fill Image::aovs
+    /// Called from the rendering threads, serialised, with the fraction done in [0, 1].
+    std::function<void(double)> progress;
+};
+
+/// \brief A rendered frame: linear RGBA, row 0 at the top; optional named float channels.
+struct Image {
+    int width = 0, height = 0;
+    std::vector<float> rgba;  ///< width*height*4
+    /// AOV channels by name (Z, P.X, ..., objectid, u, v, iterations, method), width*height each.
+    std::vector<std::pair<std::string, std::vector<float>>> aovs;
+};
+
+/// \brief Counters and timings for --stats.
+struct Stats {
+    double buildSeconds = 0;   ///< primitives, BVH, method preprocessing (seed map, ...)
+    double renderSeconds = 0;
+    std::uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0, refractionRays = 0;
+    std::map<std::string, double> timings;          ///< further named phases, seconds
+    std::map<std::string, std::uint64_t> counters;  ///< e.g. "seedmap.fallbacks"
+};
+
+/// Thrown for conditions the scene description allows but the renderer cannot serve
+/// (for example an OpenGL context that cannot be created). Message is for the user.
+struct RenderError {
+    std::string message;
+};
+
+Image Render(const scene::Description& scene, const Options& options, Stats* stats = nullptr);
+
+}  // namespace nsc::render

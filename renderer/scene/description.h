@@ -1,0 +1,177 @@
+// The scene description: the one interface between the language and the renderer.
+//
+// Design note. `lang` evaluates a scene file into this plain data (no AST, no source text, no
+// renderer types); the renderer builds its own acceleration structures from it. Everything here
+// is already resolved: transforms are composed matrices, camera vectors are final (look_at,
+// angle and sky applied), textures are flattened. Values are in double precision, in POV-Ray's
+// left-handed world (x right, y up, z into the screen). The only thing this header may include
+// is the standard library and GLM, so either side can be built and tested without the other.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+namespace nsc::scene {
+
+/// \brief Where an entity came from, for messages that point back at the scene file.
+struct SourceRef {
+    std::string file;
+    int line = 0;
+    int column = 0;
+};
+
+/// \brief POV-Ray's five-component colour: red, green, blue, filter, transmit (linear values).
+struct Color {
+    double r = 0, g = 0, b = 0, filter = 0, transmit = 0;
+};
+
+struct Pigment {
+    enum class Kind { Solid, Checker };
+    Kind kind = Kind::Solid;
+    Color color1{};            ///< the solid colour, or the checker's first colour
+    Color color2{1, 1, 1};     ///< the checker's second colour
+    /// Maps world space to pattern space (the inverse of every transform applied to the
+    /// texture, including those of the object that carries it).
+    glm::dmat4 patternFromWorld{1.0};
+};
+
+/// \brief POV-Ray 3.7's finish block; defaults are POV-Ray's.
+struct Finish {
+    Color ambient{0.1, 0.1, 0.1};
+    double diffuse = 0.6;
+    double brilliance = 1.0;
+    double phong = 0.0;
+    double phongSize = 40.0;
+    double specular = 0.0;
+    double roughness = 0.05;
+    Color reflection{0, 0, 0};
+    double metallic = 0.0;
+};
+
+struct Texture {
+    Pigment pigment{};
+    Finish finish{};
+};
+
+struct Interior {
+    double ior = 1.0;
+};
+
+// ---- shapes, each in its own object space ----
+
+struct Sphere { glm::dvec3 center{0}; double radius = 1; };
+struct Box { glm::dvec3 corner1{-1}, corner2{1}; };
+struct Plane { glm::dvec3 normal{0, 1, 0}; double distance = 0; };  ///< normal·p = distance
+struct Cylinder { glm::dvec3 base{0}, cap{0, 1, 0}; double radius = 1; bool open = false; };
+struct Cone {
+    glm::dvec3 base{0}; double baseRadius = 1;
+    glm::dvec3 cap{0, 1, 0}; double capRadius = 0;
+    bool open = false;
+};
+/// Major radius in the x-z plane around the y axis, as POV-Ray's torus.
+struct Torus { double major = 1, minor = 0.25; };
+struct Triangle { glm::dvec3 p[3]; };
+struct SmoothTriangle { glm::dvec3 p[3]; glm::dvec3 n[3]; };
+struct Mesh {
+    std::vector<glm::dvec3> vertices;
+    std::vector<glm::dvec3> normals;  ///< empty, or one per vertex (smooth triangles)
+    std::vector<std::uint32_t> indices;  ///< three per triangle
+};
+
+/// \brief A tensor-product NURBS surface, validated by the evaluator.
+///
+/// Control points are stored u fastest: points[i + j*countU] is P(i, j). Each point is the
+/// Euclidean position with its weight in .w (not premultiplied; w > 0). Knot vectors have
+/// count + order entries and are non-decreasing. The rendered part of the domain is
+/// [uRange.x, uRange.y] x [vRange.x, vRange.y], inside the knots' valid interval.
+struct NurbsPatch {
+    int orderU = 4, orderV = 4;
+    int countU = 4, countV = 4;
+    std::vector<double> knotsU, knotsV;
+    std::vector<glm::dvec4> points;
+    glm::dvec2 uRange{0, 1}, vRange{0, 1};
+};
+
+struct Object;
+
+/// CSG keeps its children; each child carries its own transform (relative to the world).
+struct Csg {
+    enum class Op { Union, Merge, Intersection, Difference };
+    Op op = Op::Union;
+    std::vector<Object> children;
+};
+
+using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Triangle, SmoothTriangle,
+                           Mesh, NurbsPatch, Csg>;
+
+/// \brief One object: its geometry, where it is, what it looks like.
+struct Object {
+    Shape shape;
+    /// Object space to world space (for CSG children: already composed with the parent's).
+    glm::dmat4 worldFromObject{1.0};
+    Texture texture{};
+    Interior interior{};
+    bool noShadow = false;
+    bool inverse = false;   ///< POV-Ray's `inverse`: inside and outside swap (for CSG)
+    SourceRef source{};
+};
+
+// ---- camera, lights, settings ----
+
+/// \brief The camera with every POV-Ray modifier already applied.
+///
+/// A ray through normalized image coordinates (sx, sy) in [0,1]^2 (sx right, sy down) leaves
+/// `location` in direction `direction + (sx-0.5)*right + (0.5-sy)*up` (perspective); an
+/// orthographic camera moves the origin by `(sx-0.5)*right + (0.5-sy)*up` instead and keeps
+/// `direction`.
+struct Camera {
+    enum class Kind { Perspective, Orthographic };
+    Kind kind = Kind::Perspective;
+    glm::dvec3 location{0, 0, 0};
+    glm::dvec3 direction{0, 0, 1};
+    glm::dvec3 right{1.33, 0, 0};
+    glm::dvec3 up{0, 1, 0};
+};
+
+struct Light {
+    enum class Kind { Point, Spot };
+    Kind kind = Kind::Point;
+    glm::dvec3 position{0};
+    Color color{1, 1, 1};
+    glm::dvec3 pointAt{0, 0, 1};
+    double radius = 30, falloff = 45, tightness = 0;  ///< spotlight cone, degrees
+    bool shadowless = false;
+    double fadeDistance = 0, fadePower = 0;           ///< 0: no fading
+    SourceRef source{};
+};
+
+/// \brief Which algorithm intersects rays with NURBS surfaces (nsc's extension).
+enum class NurbsMethod { Default, SeedMap, Clip, Martin, Mesh };
+
+struct Settings {
+    double assumedGamma = 1.0;
+    bool assumedGammaSet = false;
+    int maxTraceLevel = 5;
+    Color ambientLight{1, 1, 1};
+    Color background{0, 0, 0};
+    NurbsMethod nurbsMethod = NurbsMethod::Default;      ///< camera rays
+    NurbsMethod secondaryMethod = NurbsMethod::Default;  ///< shadow, reflection, refraction rays
+};
+
+/// \brief Everything the renderer needs; produced by the evaluator.
+struct Description {
+    Camera camera{};
+    std::vector<Light> lights;
+    std::vector<Object> objects;  ///< top level, in source order: the object index is the position
+    Settings settings{};
+};
+
+}  // namespace nsc::scene

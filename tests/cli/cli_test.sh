@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Behaviour of the nsc command line: help, usage errors, scene errors, I/O errors, outputs.
+set -u
+nsc=$1; root=$2
+tmp=$(mktemp -d); trap 'chmod -R u+w "$tmp"; rm -rf "$tmp"' EXIT
+failures=0; passes=0
+check() {  # check NAME CONDITION...
+    local name=$1; shift
+    if "$@"; then passes=$((passes + 1)); else echo "FAIL: $name"; failures=$((failures + 1)); fi
+}
+expect_code() {  # expect_code WANT CMD...
+    local want=$1; shift
+    "$@" >"$tmp/out" 2>"$tmp/err"; local got=$?
+    [[ $got -eq $want ]] || { echo "  exit $got, wanted $want: $*"; sed 's/^/  | /' "$tmp/err" | head -20; return 1; }
+}
+
+# --help lists every subcommand; --version prints one.
+"$nsc" --help >"$tmp/help"; check "help exits 0" [ $? -eq 0 ]
+for cmd in render check dump test; do
+    check "help lists $cmd" grep -q "^  $cmd " "$tmp/help"
+done
+check "version" bash -c "'$nsc' --version | grep -q '^nsc [0-9]'"
+
+# Usage errors: exit 2 with the reason and the usage line.
+check "no command" expect_code 2 "$nsc"
+check "unknown command" expect_code 2 "$nsc" frobnicate
+check "unknown option" expect_code 2 "$nsc" render "$root/examples/default.nsc" -o "$tmp/a.png" --bogus
+check "usage line shown" grep -q "usage: nsc render" "$tmp/err"
+check "reason shown" grep -q "unknown option '--bogus'" "$tmp/err"
+check "no output" expect_code 2 "$nsc" render "$root/examples/default.nsc"
+check "bad width" expect_code 2 "$nsc" render "$root/examples/default.nsc" -o "$tmp/a.png" --width 0
+check "bad method" expect_code 2 "$nsc" render "$root/examples/default.nsc" -o "$tmp/a.png" --nurbs-method fast
+
+# A good render writes a PNG, and --stats JSON with the phases.
+check "render ok" expect_code 0 "$nsc" render "$root/examples/default.nsc" -o "$tmp/a.png" \
+      --width 64 --height 48 --quiet --stats "$tmp/s.json"
+check "png written" bash -c "head -c 8 '$tmp/a.png' | od -An -c | grep -q 'P   N   G'"
+for key in '"width": 64' '"height": 48' '"threads"' '"parse"' '"evaluate"' '"build"' '"render"' '"write"' '"camera"'; do
+    check "stats has $key" grep -q "$key" "$tmp/s.json"
+done
+check "no temporaries left" bash -c "! ls -a '$tmp' | grep -q nsc-tmp"
+check "check ok" expect_code 0 "$nsc" check "$root/examples/default.nsc"
+
+# A scene with an error: exit 65, file:line:col, and an existing output left alone.
+printf 'sphere { <0,0,0>, 1\n  pigment { color rgb <1,0,0> }\n  bogus_keyword 3\n}\n' >"$tmp/bad.nsc"
+cp "$tmp/a.png" "$tmp/keep.png"; cp "$tmp/a.png" "$tmp/keep.orig"
+check "scene error exits 65" expect_code 65 "$nsc" render "$tmp/bad.nsc" -o "$tmp/keep.png" --quiet
+check "located error" grep -Eq "bad.nsc:[0-9]+:[0-9]+: error:" "$tmp/err"
+check "output untouched" cmp -s "$tmp/keep.png" "$tmp/keep.orig"
+check "check exits 65" expect_code 65 "$nsc" check "$tmp/bad.nsc"
+
+# I/O errors: exit 74.
+check "missing scene" expect_code 74 "$nsc" render "$tmp/nope.nsc" -o "$tmp/b.png"
+check "missing folder" expect_code 74 "$nsc" render "$root/examples/default.nsc" -o "$tmp/no/such/b.png" --quiet
+mkdir "$tmp/ro"; chmod a-w "$tmp/ro"
+if [[ $(id -u) -ne 0 ]]; then
+    check "unwritable folder" expect_code 74 "$nsc" render "$root/examples/default.nsc" -o "$tmp/ro/b.png" --quiet
+fi
+check "output is a folder" expect_code 74 "$nsc" render "$root/examples/default.nsc" -o "$tmp/ro" --quiet
+check "unwritable device" expect_code 74 "$nsc" render "$root/examples/default.nsc" -o /proc/nsc.png --quiet
+
+# EXR output with AOVs.
+check "exr + aov" expect_code 0 "$nsc" render "$root/examples/default.nsc" -o "$tmp/c.exr" \
+      --aov "$tmp/aov.exr" --width 32 --height 24 --quiet
+check "exr magic" bash -c "head -c 4 '$tmp/c.exr' | od -An -tx1 | grep -q '76 2f 31 01'"
+check "aov needs exr" expect_code 2 "$nsc" render "$root/examples/default.nsc" -o "$tmp/c.png" --aov "$tmp/aov.png"
+
+# Animation: --frames numbers the files; --frame picks one.
+check "frames" expect_code 0 "$nsc" render "$root/examples/default.nsc" -o "$tmp/anim.png" \
+      --frames 1:3 --frame 2 --width 16 --height 12 --quiet
+check "frame file named" test -f "$tmp/anim2.png"
+
+# Progress goes nowhere when stderr is not a terminal.
+"$nsc" render "$root/examples/default.nsc" -o "$tmp/d.png" --width 32 --height 24 2>"$tmp/err"
+check "no progress when not a tty" bash -c "! grep -q '%' '$tmp/err'"
+
+echo "$passes passed, $failures failed"
+[[ $failures -eq 0 ]]

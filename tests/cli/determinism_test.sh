@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Same scene, same image: the float EXR from 1 thread and from 2 threads must be bit-identical,
+# for every example scene.
+set -u
+nsc=$1; root=$2
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+failures=0; passes=0
+for scene in "$root"/examples/*.nsc; do
+    name=$(basename "$scene" .nsc)
+    "$nsc" render "$scene" -o "$tmp/$name-1.exr" --threads 1 --width 96 --height 72 --spp 2 --quiet || { failures=$((failures+1)); continue; }
+    "$nsc" render "$scene" -o "$tmp/$name-2.exr" --threads 2 --width 96 --height 72 --spp 2 --quiet || { failures=$((failures+1)); continue; }
+    if cmp -s "$tmp/$name-1.exr" "$tmp/$name-2.exr"; then passes=$((passes+1)); else echo "FAIL: $name differs between 1 and 2 threads"; failures=$((failures+1)); fi
+done
+echo "$passes passed, $failures failed"
+[[ $failures -eq 0 && $passes -gt 0 ]]
