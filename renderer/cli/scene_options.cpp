@@ -1,6 +1,8 @@
 #include "renderer/cli/scene_options.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -125,6 +127,20 @@ void SetFrame(lang::Options& o, const FramePlan& plan, int frame) {
 
 std::optional<scene::Description> LoadScene(const std::string& path, const lang::Options& options,
                                             lang::Result* out) {
+    // An unreadable scene file is an I/O error (exit 74), not an error in the scene.
+    if (FILE* f = std::fopen(path.c_str(), "rb")) {
+        std::fclose(f);
+    } else {
+        std::fprintf(stderr, "nsc: error: cannot read scene '%s': %s\n", path.c_str(),
+                     std::strerror(errno));
+        if (out) *out = lang::Result{};
+        return std::nullopt;
+    }
+    if (std::filesystem::is_directory(path)) {
+        std::fprintf(stderr, "nsc: error: cannot read scene '%s': it is a folder\n", path.c_str());
+        if (out) *out = lang::Result{};
+        return std::nullopt;
+    }
     lang::Result r = lang::EvaluateFile(path, options, [](const lang::Diagnostic& d) {
         std::fputs(d.text.c_str(), stderr);
     });

@@ -6,7 +6,7 @@
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
 #include "renderer/cli/frame_output.h"
-#include "renderer/cli/golden_test.h"
+#include "renderer/cli/golden_cases.h"
 #include "renderer/cli/scene_options.h"
 #include "renderer/image/atomic_file.h"
 #include "renderer/image/image_io.h"

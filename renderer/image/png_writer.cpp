@@ -50,6 +50,7 @@ IoStatus WritePng8(const std::string& path, int width, int height, const unsigne
     // Speed over size: renders are written often, and level 6 costs several times level 1
     // for a few percent of file size on rendered images.
     png_set_compression_level(png, 3);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
     png_write_info(png, info);
     for (int y = 0; y < height; ++y)
         rows[y] = const_cast<png_bytep>(rgb + static_cast<size_t>(y) * width * 3);

@@ -1,4 +1,4 @@
-#include "renderer/cli/golden_test.h"
+#include "renderer/cli/golden_cases.h"
 
 #include <algorithm>
 #include <filesystem>
