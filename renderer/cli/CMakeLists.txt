@@ -2,7 +2,7 @@
 file(GLOB NSC_CLI_SOURCES CONFIGURE_DEPENDS *.cpp)
 list(FILTER NSC_CLI_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 add_executable(nsc ${NSC_CLI_SOURCES})
-target_link_libraries(nsc PRIVATE nsc_lang nsc_render nsc_image nsc_warnings)
+target_link_libraries(nsc PRIVATE nsc_lang nsc_render nsc_validate nsc_image nsc_warnings)
 target_compile_definitions(nsc PRIVATE NSC_VERSION="${PROJECT_VERSION}")
 set_target_properties(nsc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_dependencies(nsc nsc_oiio)

@@ -12,6 +12,7 @@ int RunRender(const Words& args);
 int RunCheck(const Words& args);
 int RunDump(const Words& args);
 int RunTest(const Words& args);
+int RunValidate(const Words& args);
 
 /// \brief A subcommand for the dispatcher and for `nsc --help`.
 struct Command {

@@ -26,6 +26,9 @@ const std::vector<Command>& AllCommands() {
          "test DIR --golden GDIR [--update] [--fail F] [--failpercent P] [--hardfail H]\n"
          "              [--out DIR] [--threads N]",
          "render every scene in DIR and compare it with its golden image in GDIR", RunTest},
+        {"validate", "validate SCENE [--level N] [--width N] [--height N] [-I DIR] [-D NAME=VALUE]",
+         "compare the scene's NURBS with OpenSubdiv's limit surfaces and reference meshes",
+         RunValidate},
     };
     return commands;
 }
