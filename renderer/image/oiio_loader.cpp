@@ -22,6 +22,7 @@ OiioModule Load() {
     if (const char* env = std::getenv("NSC_OIIO_MODULE"); env && *env) candidates.push_back(env);
     if (std::string dir = ExecutableFolder(); !dir.empty()) {
         candidates.push_back(dir + "/nsc_oiio.so");
+        candidates.push_back(dir + "/../nsc_oiio.so");  // test binaries sit one folder down
         candidates.push_back(dir + "/../lib/nsc/nsc_oiio.so");
     }
     candidates.push_back("nsc_oiio.so");
