@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # Installs the Debian packages nsc needs, and only the missing ones.
 #   cmake/install-deps.sh          build and run dependencies
-#   cmake/install-deps.sh --test   also what the test suite needs (POV-Ray for parity, clang)
+#   cmake/install-deps.sh --test   also what the test suite needs (POV-Ray for parity, gnuplot)
+#   cmake/install-deps.sh --fuzz   also clang and its libFuzzer runtime (tests/fuzz/run_fuzz.sh)
 set -euo pipefail
 
 packages=(cmake g++ ninja-build pkg-config make
           libglm-dev libosmesa6-dev libosd-dev libpng-dev libopenexr-dev
           libopenimageio-dev catch2)
-if [[ "${1:-}" == "--test" ]]; then
-  packages+=(povray povray-includes povray-examples gnuplot-nox)
-fi
+case "${1:-}" in
+  --test) packages+=(povray povray-includes povray-examples gnuplot-nox python3) ;;
+  --fuzz) packages+=(clang libclang-rt-14-dev) ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

@@ -2,6 +2,7 @@ include(Catch)
 
 # Sanitizer reports fail the test that triggered them.
 set(NSC_TEST_ENV "ASAN_OPTIONS=abort_on_error=1:detect_leaks=1"
+                 "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
                  "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
                  "NSC_OIIO_MODULE=${CMAKE_BINARY_DIR}/nsc_oiio.so")
 

@@ -13,6 +13,7 @@ int RunCheck(const Words& args);
 int RunDump(const Words& args);
 int RunTest(const Words& args);
 int RunValidate(const Words& args);
+int RunProbe(const Words& args);
 
 /// \brief A subcommand for the dispatcher and for `nsc --help`.
 struct Command {

@@ -29,6 +29,11 @@ const std::vector<Command>& AllCommands() {
         {"validate", "validate SCENE [--level N] [--width N] [--height N] [-I DIR] [-D NAME=VALUE]",
          "compare the scene's NURBS with OpenSubdiv's limit surfaces and reference meshes",
          RunValidate},
+        {"probe",
+         "probe SCENE --pixel X,Y [--width N] [--height N] [--nurbs-method M] [-I DIR]\n"
+         "              [-D NAME=VALUE]",
+         "what the camera ray through one pixel hits: point, normal, (u,v), method, counters",
+         RunProbe},
     };
     return commands;
 }

@@ -116,13 +116,20 @@ lang::Options LangOptionsFrom(const Arguments& args, int width, int height) {
 }
 
 void SetFrame(lang::Options& o, const FramePlan& plan, int frame) {
-    o.frameNumber = plan.animated ? frame : 0;
+    if (!plan.animated) {
+        // POV-Ray 3.7 without animation options: every animation value is 0 (checked against
+        // povray: clock_delta too, despite its documentation).
+        o.frameNumber = o.initialFrame = o.finalFrame = 0;
+        o.clock = o.clockDelta = o.initialClock = o.finalClock = 0.0;
+        return;
+    }
+    o.frameNumber = frame;
     o.initialFrame = plan.initialFrame;
     o.finalFrame = plan.finalFrame;
     o.initialClock = plan.initialClock;
     o.finalClock = plan.finalClock;
-    o.clock = plan.animated ? plan.ClockOf(frame) : 0.0;
-    o.clockDelta = plan.animated ? plan.ClockDelta() : 0.0;
+    o.clock = plan.ClockOf(frame);
+    o.clockDelta = plan.ClockDelta();
 }
 
 std::optional<scene::Description> LoadScene(const std::string& path, const lang::Options& options,

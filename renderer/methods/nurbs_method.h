@@ -65,6 +65,12 @@ class NurbsMethod {
     /// A message for the user when the method runs degraded (e.g. no OpenGL: the seed map falls
     /// back to clip for every camera ray); empty otherwise.
     virtual std::string Warning() const { return {}; }
+    /// Adds counts a method holds back for speed into `counters`. Methods that count per ray
+    /// into fixed integer fields (MethodParameters::batchCounters) add them to the map only here;
+    /// a caller that enables batching calls this on each worker thread, with that thread's
+    /// counters, at the end of every tile (and before the thread ends). Without batching it does
+    /// nothing and every Intersect adds its counts before returning.
+    virtual void FlushCounters(MethodCounters& counters) const {}
 };
 
 /// \brief A method that serves camera rays by pixel, from state built per camera.
@@ -79,10 +85,33 @@ class CameraNurbsMethod : public NurbsMethod {
                                  MethodCounters& counters) const = 0;
 };
 
+/// \brief The accuracy / density parameters of the methods, for `nsc bench` sweeps. The defaults
+/// are what CreateNurbsMethod(kind, forCameraRays) uses.
+struct MethodParameters {
+    /// martin: the flatness constant C of Martin et al.'s knot count per span,
+    /// n = C·max|A_j|·Δt^{3/2}/sqrt(mean|V_j|) (larger C: more, flatter pieces, better starts).
+    double martinFlatness = 1.0;
+    int martinMaxKnotsPerSpan = 64;  ///< cap on the knots the criterion inserts into one span
+    int martinMaxIterations = 7;     ///< MAXITER
+    /// martin: hit when |F| < this × the surface's hull-box diagonal (object space).
+    double martinTolerance = 1e-7;
+    /// mesh: segments per knot span in u and v (N×N quads per Bézier piece) ...
+    int meshSegmentsPerSpan = 8;
+    /// ... or, when > 0, as many as the chordal tolerance needs (this × the surface's hull-box
+    /// diagonal), capped at meshMaxSegmentsPerSpan.
+    double meshChordalTolerance = 0;
+    int meshMaxSegmentsPerSpan = 256;
+    /// Count into fixed per-thread fields and add them to the MethodCounters map only in
+    /// FlushCounters (the caller must then call it; see NurbsMethod::FlushCounters).
+    bool batchCounters = false;
+};
+
 /// Creates a method by kind (Default resolves to the documented default for its role: seedmap
-/// for camera rays, clip for secondary rays). Returns null for a kind not implemented yet
-/// (martin, mesh); the caller reports that to the user. A SeedMap method asked for secondary
-/// rays is a seed map whose Intersect() is clip's: there is no seed for a secondary ray.
+/// for camera rays, clip for secondary rays). Returns null for an unknown kind; the caller
+/// reports that to the user. A SeedMap method asked for secondary rays is a seed map whose
+/// Intersect() is clip's: there is no seed for a secondary ray. martin and mesh serve both.
 std::unique_ptr<NurbsMethod> CreateNurbsMethod(scene::NurbsMethod kind, bool forCameraRays);
+std::unique_ptr<NurbsMethod> CreateNurbsMethod(scene::NurbsMethod kind, bool forCameraRays,
+                                               const MethodParameters& parameters);
 
 }  // namespace nsc::render

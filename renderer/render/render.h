@@ -12,6 +12,9 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
 #include "renderer/scene/description.h"
 
 namespace nsc::render {
@@ -52,5 +55,24 @@ struct RenderError {
 };
 
 Image Render(const scene::Description& scene, const Options& options, Stats* stats = nullptr);
+
+/// \brief What one camera ray hits (`nsc probe`): every AOV field, the shaded colour, and the
+/// method counters this one ray incremented (seeds, iterations, hand-overs, fallbacks, ...).
+struct ProbeResult {
+    bool hit = false;
+    double t = 0;                 ///< ray distance (the Z AOV)
+    glm::dvec3 point{0}, geometricNormal{0}, shadingNormal{0};  ///< world space, unit normals
+    int objectIndex = -1;         ///< as `nsc dump` reports it
+    glm::dvec2 uv{0};
+    int iterations = 0;
+    int method = 0;               ///< MethodId of renderer/methods/nurbs_method.h (0: not NURBS)
+    double r = 0, g = 0, b = 0, alpha = 0;  ///< linear colour of the pixel sample
+    std::map<std::string, std::uint64_t> counters;
+};
+
+/// Traces the camera ray through image position (x, y) in pixels ((x + 0.5, y + 0.5) is the
+/// centre of pixel (x, y)) of an options.width x options.height image. Builds the same state
+/// as Render(), so the answer is the one Render() would give for that sample.
+ProbeResult Probe(const scene::Description& scene, const Options& options, double x, double y);
 
 }  // namespace nsc::render

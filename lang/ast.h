@@ -1,0 +1,127 @@
+// The abstract syntax tree the parser builds and the evaluator walks.
+//
+// Design note. POV-Ray's scene language mixes statements, object blocks and expressions
+// freely (a macro body may be an expression, a list of object modifiers or whole objects), so
+// the tree is built from two node types: Expr (values) and Item (anything that can appear in
+// a block or at top level: a directive, a keyword, a nested `keyword { ... }` block or an
+// expression). Blocks keep their items uninterpreted; the evaluator gives them meaning by
+// their keyword. Loops and macros re-run subtrees; source text is never re-read.
+// Identifiers are interned to small integers (Sym) so symbol tables hash integers.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "lang/diagnostics.h"
+
+namespace nsc::lang {
+
+using Sym = std::uint32_t;
+
+class Interner {
+  public:
+    Sym Intern(std::string_view name);
+    const std::string& Name(Sym s) const { return names_[s]; }
+
+  private:
+    struct Hash {
+        using is_transparent = void;
+        std::size_t operator()(std::string_view s) const noexcept {
+            return std::hash<std::string_view>{}(s);
+        }
+    };
+    std::unordered_map<std::string, Sym, Hash, std::equal_to<>> map_;
+    std::deque<std::string> names_;  ///< a deque: Name() references stay valid as names are added
+};
+
+struct Item;
+struct Expr;
+using ExprPtr = std::unique_ptr<Expr>;
+using ItemPtr = std::unique_ptr<Item>;
+using ItemList = std::vector<ItemPtr>;
+
+/// Built-in functions and constants, resolved by the parser.
+enum class Builtin : std::int16_t {
+    None = -1,
+    // functions
+    Abs, Sqrt, Pow, Exp, Log, Ln, Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Sinh, Cosh, Tanh,
+    Asinh, Acosh, Atanh, Radians, Degrees, Int, Floor, Ceil, Mod, Div, Min, Max, Select, Rand,
+    Seed, Vlength, Vnormalize, Vdot, Vcross, Vrotate, VaxisRotate, Str, Vstr, Concat, Chr,
+    Strlen, Substr, Strupr, Strlwr, Val, Asc, Defined, DimensionSize, Dimensions, Sqr,
+    FileExists, Bitwise_And, Bitwise_Or, Bitwise_Xor, Strcmp, Datetime,
+    // constants
+    Pi, True, False, On, Off, Yes, No, X, Y, Z, T, U, V, Clock, ClockDelta, ClockOn,
+    FrameNumber, InitialFrame, FinalFrame, InitialClock, FinalClock, ImageWidth, ImageHeight,
+    Version,
+};
+
+/// Fields only colours, blocks and arrays need, kept out of line so the common nodes
+/// (numbers, names, operators) stay small.
+struct ExprExtra {
+    /// Color: 0 = plain colour keyword, 1 rgb, 2 rgbf, 3 rgbt, 4 rgbft; args[0] (may be null)
+    /// is the base; mods are (component 0..4, value).
+    int colorKind = 0;
+    std::vector<std::pair<int, ExprPtr>> mods;
+    ItemPtr block;  ///< Block
+    ExprPtr init;   ///< ArrayDecl
+};
+
+struct Expr {
+    enum class Kind : std::uint8_t {
+        Number, String, Ident, Unary, Binary, Ternary, Vector, Call, Member, Index,
+        Color,      ///< rgb/rgbf/... or `color ...` with component modifiers
+        Block,      ///< `sphere { ... }` and the like used as a value
+        ArrayDecl,  ///< array[N]...[M] { initialiser }
+        List,       ///< a `{ a, b, ... }` initialiser
+    };
+    Kind kind = Kind::Number;
+    Builtin builtin = Builtin::None;
+    std::uint16_t depth = 1;  ///< height of this subtree (the parser caps it)
+    Sym sym = 0;             ///< Ident, Call (macro), Member (component name)
+    SourceLoc loc{};
+    double number = 0;
+    std::string text;        ///< String: value; Binary/Unary: operator; Call: name
+    std::vector<ExprPtr> args;
+    std::unique_ptr<ExprExtra> x;  ///< Color, Block, ArrayDecl only
+};
+
+struct SwitchCase {
+    bool isRange = false;
+    bool isElse = false;
+    ExprPtr a, b;
+    SourceLoc loc{};
+    ItemList body;
+};
+
+struct Item {
+    enum class Kind {
+        Expr, Keyword, Block, Declare, Undef, Include, MacroDef, While, For, If, Ifdef,
+        Switch, Break, Version, Debug, Warning, Error,
+    };
+    Kind kind = Kind::Expr;
+    SourceLoc loc{};
+    Sym sym = 0;                 ///< keyword, block keyword, declared/undef'd/macro/loop name
+    bool isLocal = false;        ///< #local
+    bool negate = false;         ///< #ifndef
+    bool semicolon = false;      ///< #declare ... ; (required for float/vector/colour)
+    ExprPtr expr;                ///< value, condition, include name, message
+    std::vector<ExprPtr> exprs;  ///< #declare indices; #for start,end,step; #if conditions
+    std::vector<Sym> params;     ///< #macro parameters
+    std::vector<ItemList> bodies;  ///< #if branches (+ else), #ifdef then/else
+    ItemList body;               ///< block content, loop and macro bodies
+    std::vector<SwitchCase> cases;
+    bool hasElse = false;
+};
+
+/// One parsed file.
+struct Program {
+    int file = -1;
+    ItemList items;
+};
+
+}  // namespace nsc::lang

@@ -1,0 +1,110 @@
+// Shared pieces of the block builders (objects, textures, camera, settings): a typed cursor
+// over an expanded block and the modifiers every builder reads the same way.
+#pragma once
+
+#include <initializer_list>
+#include <set>
+#include <string>
+
+#include "lang/evaluator.h"
+
+namespace nsc::lang {
+
+/// \brief A cursor over an expanded block, with typed reads that report located errors.
+class BlockReader {
+  public:
+    BlockReader(Evaluator& ev, std::vector<Elem>& elems, SourceLoc loc, const char* what)
+        : ev_(ev), elems_(elems), loc_(loc), what_(what) {}
+
+    bool AtEnd() const { return i_ >= elems_.size(); }
+    Elem& Peek() { return elems_[i_]; }
+    Elem& Next() { return elems_[i_++]; }
+    bool PeekKeyword(const char* kw) {
+        return !AtEnd() && Peek().isKeyword && ev_.Name(Peek().sym) == kw;
+    }
+    bool AcceptKeyword(const char* kw) {
+        if (PeekKeyword(kw)) {
+            ++i_;
+            return true;
+        }
+        return false;
+    }
+    bool PeekValue(ValueKind kind) {
+        return !AtEnd() && !Peek().isKeyword && Peek().value.kind == kind;
+    }
+    bool PeekNumeric() { return !AtEnd() && !Peek().isKeyword && Peek().value.IsNumeric(); }
+    SourceLoc HereLoc() { return AtEnd() ? loc_ : Peek().loc; }
+
+    const Value& NextValue(const std::string& field) {
+        if (AtEnd()) ev_.Fail(loc_, std::string(what_) + ": missing " + field);
+        Elem& el = Next();
+        if (el.isKeyword)
+            ev_.Fail(el.loc, std::string(what_) + ": expected " + field + ", found keyword '" +
+                                 ev_.Name(el.sym) + "'");
+        return el.value;
+    }
+    double NextFloat(const std::string& field) {
+        SourceLoc at = HereLoc();
+        const Value& v = NextValue(field);
+        if (v.kind != ValueKind::Float)
+            ev_.Fail(at, std::string(what_) + ": " + field + " must be a float, got " +
+                             KindName(v.kind));
+        if (!std::isfinite(v.v[0]))
+            ev_.Fail(at, std::string(what_) + ": " + field + " is not a finite number");
+        return v.v[0];
+    }
+    glm::dvec3 NextVec3(const std::string& field) {
+        SourceLoc at = HereLoc();
+        const Value& v = NextValue(field);
+        if (!v.IsNumeric())
+            ev_.Fail(at, std::string(what_) + ": " + field + " must be a vector, got " +
+                             KindName(v.kind));
+        glm::dvec3 r = ev_.ToVec3(v, at);
+        if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.z))
+            ev_.Fail(at, std::string(what_) + ": " + field + " is not finite");
+        return r;
+    }
+    glm::dvec2 NextVec2(const std::string& field) {
+        SourceLoc at = HereLoc();
+        const Value& v = NextValue(field);
+        if (!v.IsNumeric())
+            ev_.Fail(at, std::string(what_) + ": " + field + " must be a 2-D vector, got " +
+                             KindName(v.kind));
+        glm::dvec2 r = v.n == 1 ? glm::dvec2(v.v[0]) : glm::dvec2(v.v[0], v.v[1]);
+        return r;
+    }
+    scene::Color NextColor(const std::string& field) {
+        SourceLoc at = HereLoc();
+        return ev_.ToColor(NextValue(field), at);
+    }
+    [[noreturn]] void Unexpected() {
+        Elem& el = Peek();
+        if (el.isKeyword)
+            ev_.Fail(el.loc, std::string("unexpected keyword '") + ev_.Name(el.sym) + "' in " +
+                                 what_);
+        ev_.Fail(el.loc, std::string(KindName(el.value.kind)) + " is not expected here in " +
+                             what_);
+    }
+    const char* What() const { return what_; }
+    SourceLoc Loc() const { return loc_; }
+
+  private:
+    Evaluator& ev_;
+    std::vector<Elem>& elems_;
+    std::size_t i_ = 0;
+    SourceLoc loc_;
+    const char* what_;
+};
+
+
+/// Reads translate/rotate/scale/matrix/transform (or a transform value) if next.
+bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m);
+/// Skips a keyword POV-Ray accepts and nsc ignores (warning once), with one value after it.
+bool SkipIgnored(Evaluator& ev, BlockReader& r, std::initializer_list<const char*> words);
+void TransformTexture(scene::Texture& t, const glm::dmat4& m);
+void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture);
+void PropagateTexture(ObjNode& node);
+std::set<std::string>& WarnedOnce();
+glm::dmat4 PovRotation(glm::dvec3 degrees);
+
+}  // namespace nsc::lang

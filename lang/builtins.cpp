@@ -1,0 +1,279 @@
+// Built-in functions and constants, with POV-Ray 3.7's exact semantics where output depends
+// on them (str() formatting, the rand()/seed() generator, vrotate's rotation order).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "lang/evaluator.h"
+
+namespace nsc::lang {
+
+namespace {
+
+double Clamp(double f, double lo, double hi) { return f < lo ? lo : f > hi ? hi : f; }
+int ToInt(double f) { return std::isfinite(f) ? static_cast<int>(Clamp(f, -2e9, 2e9)) : 0; }
+
+}  // namespace
+
+/// POV-Ray's str(): printf("%[0][L][.P]f") built the way POV-Ray 3.7 builds it.
+std::string FormatPovFloat(double value, int width, int precision) {
+    width = std::max(-200, std::min(width, 200));
+    precision = std::min(precision, 100);
+    std::string fmt = "%";
+    if (width < 0) fmt += '0';
+    if (width != 0) fmt += std::to_string(width < 0 ? -width : width);
+    if (precision >= 0) {
+        fmt += '.';
+        fmt += std::to_string(precision);
+    }
+    fmt += "f";
+    int n = std::snprintf(nullptr, 0, fmt.c_str(), value);
+    std::string out(static_cast<std::size_t>(std::max(n, 0)) + 1, '\0');
+    std::snprintf(out.data(), out.size(), fmt.c_str(), value);
+    out.resize(static_cast<std::size_t>(std::max(n, 0)));
+    return out;
+}
+
+/// POV-Ray's rotate: about x, then y, then z, degrees, in its left-handed frame.
+glm::dmat4 PovRotation(glm::dvec3 degrees) {
+    glm::dvec3 r = degrees * (M_PI / 180.0);
+    glm::dmat4 m(1.0);
+    m = glm::rotate(glm::dmat4(1.0), r.x, glm::dvec3(1, 0, 0)) * m;
+    m = glm::rotate(glm::dmat4(1.0), r.y, glm::dvec3(0, 1, 0)) * m;
+    m = glm::rotate(glm::dmat4(1.0), r.z, glm::dvec3(0, 0, 1)) * m;
+    return m;
+}
+
+Value Evaluator::EvalBuiltin(const Expr& e) {
+    auto F = [&](std::size_t i) { return EvalFloat(*e.args[i]); };
+    auto V = [&](std::size_t i) { return ToVec3(Eval(*e.args[i]), e.args[i]->loc); };
+    auto S = [&](std::size_t i) { return ToStr(Eval(*e.args[i]), e.args[i]->loc); };
+    auto Domain = [&](bool ok) {
+        if (!ok) Fail(e.loc, "argument of '" + e.text + "' is outside its domain");
+    };
+    switch (e.builtin) {
+        case Builtin::Abs: return Value::Float(std::fabs(F(0)));
+        case Builtin::Sqrt: { double a = F(0); Domain(a >= 0); return Value::Float(std::sqrt(a)); }
+        case Builtin::Sqr: { double a = F(0); return Value::Float(a * a); }
+        case Builtin::Pow: { double a = F(0), b = F(1); return Value::Float(std::pow(a, b)); }
+        case Builtin::Exp: return Value::Float(std::exp(F(0)));
+        case Builtin::Log: { double a = F(0); Domain(a > 0); return Value::Float(std::log10(a)); }
+        case Builtin::Ln: { double a = F(0); Domain(a > 0); return Value::Float(std::log(a)); }
+        case Builtin::Sin: return Value::Float(std::sin(F(0)));
+        case Builtin::Cos: return Value::Float(std::cos(F(0)));
+        case Builtin::Tan: return Value::Float(std::tan(F(0)));
+        case Builtin::Asin: { double a = F(0); Domain(a >= -1 && a <= 1); return Value::Float(std::asin(a)); }
+        case Builtin::Acos: { double a = F(0); Domain(a >= -1 && a <= 1); return Value::Float(std::acos(a)); }
+        case Builtin::Atan: return Value::Float(std::atan(F(0)));
+        case Builtin::Atan2: { double a = F(0), b = F(1); return Value::Float(std::atan2(a, b)); }
+        case Builtin::Sinh: return Value::Float(std::sinh(F(0)));
+        case Builtin::Cosh: return Value::Float(std::cosh(F(0)));
+        case Builtin::Tanh: return Value::Float(std::tanh(F(0)));
+        case Builtin::Asinh: return Value::Float(std::asinh(F(0)));
+        case Builtin::Acosh: { double a = F(0); Domain(a >= 1); return Value::Float(std::acosh(a)); }
+        case Builtin::Atanh: { double a = F(0); Domain(a > -1 && a < 1); return Value::Float(std::atanh(a)); }
+        case Builtin::Radians: return Value::Float(F(0) * M_PI / 180.0);
+        case Builtin::Degrees: return Value::Float(F(0) * 180.0 / M_PI);
+        case Builtin::Int: return Value::Float(std::trunc(F(0)));
+        case Builtin::Floor: return Value::Float(std::floor(F(0)));
+        case Builtin::Ceil: return Value::Float(std::ceil(F(0)));
+        case Builtin::Mod: { double a = F(0), b = F(1); return Value::Float(std::fmod(a, b)); }
+        case Builtin::Div: { double a = F(0), b = F(1); return Value::Float(std::trunc(a / b)); }
+        case Builtin::Min:
+        case Builtin::Max: {
+            double r = F(0);
+            for (std::size_t i = 1; i < e.args.size(); ++i) {
+                double a = F(i);
+                r = e.builtin == Builtin::Min ? std::min(r, a) : std::max(r, a);
+            }
+            return Value::Float(r);
+        }
+        case Builtin::Select: {
+            double a = F(0);
+            if (e.args.size() == 3) return Eval(*e.args[a < 0 ? 1 : 2]);
+            return Eval(*e.args[a < 0 ? 1 : a == 0 ? 2 : 3]);
+        }
+        case Builtin::Seed: {
+            double s = F(0);
+            randStreams_.push_back(static_cast<std::uint32_t>(static_cast<std::int64_t>(
+                std::isfinite(s) ? Clamp(s, -9e18, 9e18) : 0)));
+            return Value::Float(static_cast<double>(randStreams_.size() - 1));
+        }
+        case Builtin::Rand: {
+            double s = F(0);
+            if (!(s >= 0) || s >= static_cast<double>(randStreams_.size()))
+                Fail(e.args[0]->loc, "rand() needs a stream made by seed()");
+            std::uint32_t& r = randStreams_[static_cast<std::size_t>(s)];
+            r = r * 1812433253u + 12345u;
+            return Value::Float(static_cast<double>(r) / 4294967295.0);
+        }
+        case Builtin::Vlength: return Value::Float(glm::length(V(0)));
+        case Builtin::Vnormalize: {
+            glm::dvec3 a = V(0);
+            double l = glm::length(a);
+            if (l == 0) {
+                Warn(e.loc, "normalizing a zero-length vector");
+                return Value::Vec3(glm::dvec3(0));
+            }
+            return Value::Vec3(a / l);
+        }
+        case Builtin::Vdot: { glm::dvec3 a = V(0), b = V(1); return Value::Float(glm::dot(a, b)); }
+        case Builtin::Vcross: { glm::dvec3 a = V(0), b = V(1); return Value::Vec3(glm::cross(a, b)); }
+        case Builtin::Vrotate: {
+            glm::dvec3 a = V(0), r = V(1);
+            return Value::Vec3(glm::dvec3(PovRotation(r) * glm::dvec4(a, 1.0)));
+        }
+        case Builtin::VaxisRotate: {
+            glm::dvec3 a = V(0), axis = V(1);
+            double deg = F(2);
+            if (glm::length(axis) == 0) Fail(e.args[1]->loc, "vaxis_rotate: zero-length axis");
+            glm::dmat4 m = glm::rotate(glm::dmat4(1.0), deg * M_PI / 180.0, glm::normalize(axis));
+            return Value::Vec3(glm::dvec3(m * glm::dvec4(a, 1.0)));
+        }
+        case Builtin::Str: {
+            double a = F(0);
+            return Value::String(FormatPovFloat(a, ToInt(F(1)), ToInt(F(2))));
+        }
+        case Builtin::Vstr: {
+            int n = ToInt(F(0));
+            Value vec = Eval(*e.args[1]);
+            if (!vec.IsNumeric()) Fail(e.args[1]->loc, "vstr() needs a vector");
+            std::string sep = S(2);
+            int w = ToInt(F(3)), p = ToInt(F(4));
+            n = std::max(2, std::min(n, 5));
+            std::string out;
+            for (int i = 0; i < n; ++i) {
+                // POV-Ray quirk: a float is not promoted here, vstr(3, 7, ...) prints 7,0,0.
+                double c = i < vec.n ? vec.v[i] : 0.0;
+                if (i) out += sep;
+                out += FormatPovFloat(c, w, p);
+            }
+            return Value::String(out);
+        }
+        case Builtin::Concat: {
+            std::string out;
+            for (std::size_t i = 0; i < e.args.size(); ++i) {
+                out += S(i);
+                CheckLength(out.size(), e.loc);
+            }
+            return Value::String(std::move(out));
+        }
+        case Builtin::Chr: {
+            int c = ToInt(F(0));
+            if (c < 0 || c > 255) Fail(e.args[0]->loc, "chr() needs a value from 0 to 255");
+            return Value::String(std::string(1, static_cast<char>(c)));
+        }
+        case Builtin::Strlen: return Value::Float(static_cast<double>(S(0).size()));
+        case Builtin::Substr: {
+            std::string s = S(0);
+            int p = ToInt(F(1)), l = ToInt(F(2));
+            if (p < 1 || l < 0 || static_cast<std::size_t>(p - 1) + static_cast<std::size_t>(l) > s.size())
+                Fail(e.loc, "substr(): position " + std::to_string(p) + " and length " +
+                                std::to_string(l) + " are outside a string of length " +
+                                std::to_string(s.size()));
+            return Value::String(s.substr(static_cast<std::size_t>(p - 1), static_cast<std::size_t>(l)));
+        }
+        case Builtin::Strupr:
+        case Builtin::Strlwr: {
+            std::string s = S(0);
+            for (char& c : s) c = static_cast<char>(e.builtin == Builtin::Strupr ? std::toupper(static_cast<unsigned char>(c)) : std::tolower(static_cast<unsigned char>(c)));
+            return Value::String(s);
+        }
+        case Builtin::Val: return Value::Float(std::atof(S(0).c_str()));
+        case Builtin::Asc: {
+            std::string s = S(0);
+            return Value::Float(s.empty() ? 0.0 : static_cast<unsigned char>(s[0]));
+        }
+        case Builtin::Defined: {
+            const Expr& arg = *e.args[0];
+            if (arg.kind != Expr::Kind::Index)
+                return Value::Float(Lookup(arg.sym) ? 1 : 0);
+            // defined(A[i]...): false for an unset element; the array itself must exist.
+            Value* base = Lookup(arg.args[0]->sym);
+            if (!base) return Value::Float(0);
+            Value cur = *base;
+            std::size_t next = 1;
+            while (next < arg.args.size()) {
+                if (cur.kind != ValueKind::Array)
+                    Fail(arg.loc, "'" + Name(arg.args[0]->sym) + "' is not an array");
+                std::shared_ptr<ArrayValue> arr = cur.Arr();
+                std::size_t nIdx = arr->dims.size();
+                if (arg.args.size() - next < nIdx)
+                    Fail(arg.loc, "array '" + Name(arg.args[0]->sym) + "' has " +
+                                      std::to_string(nIdx) + " dimension(s)");
+                std::int64_t flat = 0;
+                for (std::size_t d = 0; d < nIdx; ++d) {
+                    double f = EvalFloat(*arg.args[next + d]);
+                    if (!(f >= 0) || f >= static_cast<double>(arr->dims[d]))
+                        Fail(arg.args[next + d]->loc,
+                             "array index out of range 0.." + std::to_string(arr->dims[d] - 1));
+                    flat = flat * arr->dims[d] + static_cast<std::int64_t>(f);
+                }
+                next += nIdx;
+                cur = arr->elems[static_cast<std::size_t>(flat)];
+                if (cur.kind == ValueKind::None) return Value::Float(0);
+            }
+            return Value::Float(1);
+        }
+        case Builtin::Strcmp: {
+            int c = S(0).compare(S(1));
+            return Value::Float(c < 0 ? -1 : c > 0 ? 1 : 0);
+        }
+        case Builtin::Datetime:
+            // Time-dependent output would make scenes irreproducible; nsc refuses it.
+            Fail(e.loc, "datetime() is not supported by nsc (POV-Ray 3.7.1+ only)");
+        case Builtin::DimensionSize:
+        case Builtin::Dimensions: {
+            Value a = Eval(*e.args[0]);
+            if (a.kind != ValueKind::Array)
+                Fail(e.args[0]->loc, std::string("expected an array, got ") + KindName(a.kind));
+            const ArrayValue& arr = *a.Arr();
+            if (e.builtin == Builtin::Dimensions)
+                return Value::Float(static_cast<double>(arr.dims.size()));
+            int d = ToInt(F(1));
+            if (d < 1 || d > static_cast<int>(arr.dims.size())) return Value::Float(0);
+            return Value::Float(static_cast<double>(arr.dims[static_cast<std::size_t>(d - 1)]));
+        }
+        case Builtin::FileExists: {
+            std::error_code ec;
+            return Value::Float(std::filesystem::exists(S(0), ec) ? 1 : 0);
+        }
+        case Builtin::Bitwise_And:
+        case Builtin::Bitwise_Or:
+        case Builtin::Bitwise_Xor: {
+            long long r = static_cast<long long>(F(0));
+            for (std::size_t i = 1; i < e.args.size(); ++i) {
+                long long b = static_cast<long long>(F(i));
+                r = e.builtin == Builtin::Bitwise_And ? (r & b) : e.builtin == Builtin::Bitwise_Or ? (r | b) : (r ^ b);
+            }
+            return Value::Float(static_cast<double>(r));
+        }
+        case Builtin::Pi: return Value::Float(M_PI);
+        case Builtin::True: case Builtin::On: case Builtin::Yes: return Value::Float(1);
+        case Builtin::False: case Builtin::Off: case Builtin::No: return Value::Float(0);
+        case Builtin::X: { double c[3] = {1, 0, 0}; return Value::Vector(3, c); }
+        case Builtin::Y: { double c[3] = {0, 1, 0}; return Value::Vector(3, c); }
+        case Builtin::Z: { double c[3] = {0, 0, 1}; return Value::Vector(3, c); }
+        case Builtin::T: { double c[4] = {0, 0, 0, 1}; return Value::Vector(4, c); }
+        case Builtin::U: { double c[2] = {1, 0}; return Value::Vector(2, c); }
+        case Builtin::V: { double c[2] = {0, 1}; return Value::Vector(2, c); }
+        case Builtin::Clock: return Value::Float(options_.clock);
+        case Builtin::ClockDelta: return Value::Float(options_.clockDelta);
+        case Builtin::ClockOn: return Value::Float(options_.finalFrame > options_.initialFrame ? 1 : 0);
+        case Builtin::FrameNumber: return Value::Float(options_.frameNumber);
+        case Builtin::InitialFrame: return Value::Float(options_.initialFrame);
+        case Builtin::FinalFrame: return Value::Float(options_.finalFrame);
+        case Builtin::InitialClock: return Value::Float(options_.initialClock);
+        case Builtin::FinalClock: return Value::Float(options_.finalClock);
+        case Builtin::ImageWidth: return Value::Float(options_.imageWidth);
+        case Builtin::ImageHeight: return Value::Float(options_.imageHeight);
+        case Builtin::Version: return Value::Float(languageVersion_);
+        case Builtin::None: break;
+    }
+    Fail(e.loc, "internal error: unknown built-in");
+}
+
+}  // namespace nsc::lang

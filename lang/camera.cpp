@@ -1,0 +1,177 @@
+// The camera, resolved exactly as POV-Ray 3.7's Parse_Camera does (3.5+ syntax): the type
+// first, then modifiers in any order; afterwards, in this order, `angle` sets the direction's
+// length from right's length, `look_at` turns direction/right/up using `sky` (keeping their
+// lengths and right's handedness), orthographic cameras size right/up, and the transforms
+// apply last. Also global_settings and background.
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "lang/builders.h"
+
+namespace nsc::lang {
+
+Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
+    BlockReader r(*this, elems, loc, "camera");
+    CameraValue cam;
+    if (r.PeekValue(ValueKind::Camera))
+        cam = *std::get<std::shared_ptr<const CameraValue>>(r.Next().value.ref);
+    scene::Camera& c = cam.camera;
+    if (r.AcceptKeyword("perspective")) {
+        c.kind = scene::Camera::Kind::Perspective;
+    } else if (r.AcceptKeyword("orthographic")) {
+        c.kind = scene::Camera::Kind::Orthographic;
+    } else if (r.PeekKeyword("fisheye") || r.PeekKeyword("ultra_wide_angle") ||
+               r.PeekKeyword("panoramic") || r.PeekKeyword("omnimax") ||
+               r.PeekKeyword("spherical")) {
+        Fail(r.HereLoc(), "camera type '" + Name(r.Peek().sym) + "' is not supported by nsc");
+    }
+    bool hadUp = false, hadRight = false, hadAngle = false, hadLookAt = false;
+    double angle = 0;
+    glm::dvec3 up = c.up, right = c.right, lookAt = cam.lookAt;
+    glm::dmat4 trans(1.0);
+    while (!r.AtEnd()) {
+        glm::dmat4 m;
+        if (ReadTransform(*this, r, m)) {
+            trans = m * trans;
+            continue;
+        }
+        if (r.AcceptKeyword("location")) { c.location = r.NextVec3("the camera location"); continue; }
+        if (r.AcceptKeyword("right")) { right = r.NextVec3("the right vector"); hadRight = true; continue; }
+        if (r.AcceptKeyword("up")) { up = r.NextVec3("the up vector"); hadUp = true; continue; }
+        if (r.AcceptKeyword("direction")) { c.direction = r.NextVec3("the direction vector"); continue; }
+        if (r.AcceptKeyword("sky")) { cam.sky = r.NextVec3("the sky vector"); continue; }
+        if (r.AcceptKeyword("look_at")) { lookAt = r.NextVec3("the look_at point"); hadLookAt = true; continue; }
+        if (r.PeekKeyword("angle")) {
+            SourceLoc at = r.Next().loc;
+            if (c.kind == scene::Camera::Kind::Orthographic && !r.PeekNumeric()) {
+                angle = 0;
+            } else {
+                angle = r.NextFloat("the camera angle");
+            }
+            if (angle < 0) Fail(at, "camera: negative viewing angle");
+            hadAngle = true;
+            continue;
+        }
+        if (r.PeekKeyword("perspective") || r.PeekKeyword("orthographic"))
+            Fail(r.HereLoc(), "camera: the camera type must come first");
+        if (SkipIgnored(*this, r, {"aperture", "blur_samples", "focal_point", "confidence",
+                                   "variance"}))
+            continue;
+        r.Unexpected();
+    }
+    c.up = up;
+    c.right = right;
+    if (hadAngle) {
+        if (angle >= 180) Fail(loc, "camera: viewing angle has to be smaller than 180 degrees");
+        if (angle > 0) {
+            double dl = glm::length(c.direction);
+            if (dl == 0) Fail(loc, "camera: zero-length direction vector");
+            c.direction /= dl;
+            double rightLength = glm::length(c.right);
+            double directionLength = rightLength / std::tan(angle * M_PI / 360.0) / 2.0;
+            c.direction *= directionLength;
+        }
+        cam.angle = angle;
+    }
+    if (hadLookAt) {
+        double directionLength = glm::length(c.direction);
+        double upLength = glm::length(c.up);
+        double rightLength = glm::length(c.right);
+        double handedness = glm::dot(glm::cross(c.up, c.direction), c.right);
+        c.direction = lookAt - c.location;
+        if (glm::dot(c.direction, c.direction) < 1e-10)
+            Fail(loc, "camera: location and look_at point must be different");
+        c.direction = glm::normalize(c.direction);
+        glm::dvec3 savedRight = c.right;
+        c.right = glm::cross(cam.sky, c.direction);
+        if (std::fabs(c.right.x) < 1e-10 && std::fabs(c.right.y) < 1e-10 &&
+            std::fabs(c.right.z) < 1e-10) {
+            Warn(loc, "camera: the look_at direction and the sky vector are parallel; "
+                      "using the given right vector");
+            c.right = savedRight;
+        }
+        c.right = glm::normalize(c.right);
+        c.up = glm::cross(c.direction, c.right);
+        c.direction *= directionLength;
+        c.right *= handedness > 0 ? rightLength : -rightLength;
+        c.up *= upLength;
+        cam.lookAt = lookAt;
+    }
+    if (c.kind == scene::Camera::Kind::Orthographic && ((!hadUp && !hadRight) || hadAngle)) {
+        double k1 = glm::length(cam.lookAt - c.location);
+        double k2 = glm::length(c.direction);
+        if (k1 > 1e-10 && k2 > 1e-10) {
+            c.right *= k1 / k2;
+            c.up *= k1 / k2;
+        }
+    }
+    // Transforms apply last: points as points, the frame vectors as directions.
+    c.location = glm::dvec3(trans * glm::dvec4(c.location, 1.0));
+    c.direction = glm::dvec3(trans * glm::dvec4(c.direction, 0.0));
+    c.right = glm::dvec3(trans * glm::dvec4(c.right, 0.0));
+    c.up = glm::dvec3(trans * glm::dvec4(c.up, 0.0));
+    cam.sky = glm::dvec3(trans * glm::dvec4(cam.sky, 0.0));
+    cam.lookAt = glm::dvec3(trans * glm::dvec4(cam.lookAt, 1.0));
+    for (const glm::dvec3& vec : {c.location, c.direction, c.right, c.up})
+        if (!std::isfinite(vec.x) || !std::isfinite(vec.y) || !std::isfinite(vec.z))
+            Fail(loc, "camera: the resulting camera vectors are not finite");
+    Value v;
+    v.kind = ValueKind::Camera;
+    v.ref = std::make_shared<const CameraValue>(cam);
+    return v;
+}
+
+namespace {
+scene::NurbsMethod ReadMethod(Evaluator& ev, BlockReader& r, const char* field) {
+    SourceLoc at = r.HereLoc();
+    if (r.AtEnd() || !r.Peek().isKeyword)
+        ev.Fail(at, std::string("global_settings: ") + field +
+                        " expects seedmap, clip, martin or mesh");
+    std::string m = ev.Name(r.Next().sym);
+    if (m == "seedmap") return scene::NurbsMethod::SeedMap;
+    if (m == "clip") return scene::NurbsMethod::Clip;
+    if (m == "martin") return scene::NurbsMethod::Martin;
+    if (m == "mesh") return scene::NurbsMethod::Mesh;
+    ev.Fail(at, std::string("global_settings: unknown ") + field + " '" + m +
+                    "' (expected seedmap, clip, martin or mesh)");
+}
+}  // namespace
+
+void Evaluator::BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc) {
+    BlockReader r(*this, elems, loc, "global_settings");
+    scene::Settings& s = scene_.settings;
+    while (!r.AtEnd()) {
+        if (r.AcceptKeyword("assumed_gamma")) {
+            s.assumedGamma = r.NextFloat("the assumed_gamma value");
+            s.assumedGammaSet = true;
+        } else if (r.AcceptKeyword("max_trace_level")) {
+            double f = r.NextFloat("the max_trace_level value");
+            if (f < 1 || f > 256) Fail(r.Loc(), "global_settings: max_trace_level must be 1 to 256");
+            s.maxTraceLevel = static_cast<int>(f);
+        } else if (r.AcceptKeyword("ambient_light")) {
+            s.ambientLight = r.NextColor("the ambient_light colour");
+        } else if (r.AcceptKeyword("nurbs_method")) {
+            s.nurbsMethod = ReadMethod(*this, r, "nurbs_method");
+        } else if (r.AcceptKeyword("secondary_method")) {
+            s.secondaryMethod = ReadMethod(*this, r, "secondary_method");
+        } else if (r.PeekKeyword("charset")) {
+            r.Next();
+            if (!r.AtEnd() && r.Peek().isKeyword) r.Next();
+            else if (!r.AtEnd()) r.Next();
+        } else if (SkipIgnored(*this, r, {"adc_bailout", "max_intersections", "number_of_waves",
+                                          "noise_generator", "hf_gray_16", "irid_wavelength",
+                                          "mm_per_unit"})) {
+        } else {
+            r.Unexpected();
+        }
+    }
+}
+
+void Evaluator::BuildBackground(std::vector<Elem>& elems, SourceLoc loc) {
+    BlockReader r(*this, elems, loc, "background");
+    scene_.settings.background = r.NextColor("the background colour");
+    if (!r.AtEnd()) r.Unexpected();
+}
+
+}  // namespace nsc::lang

@@ -1,0 +1,150 @@
+#include "lang/diagnostics.h"
+
+namespace nsc::lang {
+
+int SourceManager::Add(std::string name, std::string path, std::string text,
+                       SourceLoc includedFrom) {
+    SourceFile f;
+    f.name = std::move(name);
+    f.path = std::move(path);
+    f.text = std::move(text);
+    f.includedFrom = includedFrom;
+    f.lineStarts.push_back(0);
+    for (std::size_t i = 0; i < f.text.size(); ++i)
+        if (f.text[i] == '\n') f.lineStarts.push_back(i + 1);
+    files_.push_back(std::move(f));
+    return static_cast<int>(files_.size()) - 1;
+}
+
+std::string_view SourceManager::Line(int file, int line) const {
+    if (file < 0 || file >= Count()) return {};
+    const SourceFile& f = File(file);
+    if (line < 1 || static_cast<std::size_t>(line) > f.lineStarts.size()) return {};
+    std::size_t begin = f.lineStarts[static_cast<std::size_t>(line - 1)];
+    std::size_t end = f.text.find('\n', begin);
+    if (end == std::string::npos) end = f.text.size();
+    if (end > begin && f.text[end - 1] == '\r') --end;
+    return std::string_view(f.text).substr(begin, end - begin);
+}
+
+std::string Diagnostics::Where(SourceLoc loc) const {
+    if (loc.file < 0 || loc.file >= sources_.Count()) return "<command line>";
+    return sources_.File(loc.file).name + ":" + std::to_string(loc.line) + ":" +
+           std::to_string(loc.column);
+}
+
+void Diagnostics::Emit(Diagnostic::Severity severity, const char* label, SourceLoc loc,
+                       const std::string& message) {
+    std::string text = Where(loc) + ": " + label + ": " + message + "\n";
+    std::string_view line = sources_.Line(loc.file, loc.line);
+    if (!line.empty() || loc.file >= 0) {
+        // Quote the line with non-printable bytes replaced so binary junk cannot garble a
+        // terminal; the caret lines up because the replacement is one byte per byte.
+        std::string quoted;
+        for (char c : line) {
+            unsigned char u = static_cast<unsigned char>(c);
+            quoted += (u == '\t') ? ' ' : (u < 32 || u == 127) ? '?' : c;
+        }
+        if (loc.file >= 0) {
+            // Very long lines (generated or binary files) are shown as a window around the
+            // column so one message stays readable.
+            std::size_t col = static_cast<std::size_t>(std::max(1, loc.column));
+            std::string prefix;
+            if (quoted.size() > 160) {
+                std::size_t start = col > 80 ? col - 80 : 0;
+                quoted = quoted.substr(start, 160);
+                if (start > 0) {
+                    prefix = "...";
+                    col = col - start + 3;
+                }
+            }
+            text += "  " + prefix + quoted + "\n  ";
+            text += std::string(col - 1, ' ') + "^\n";
+        }
+    }
+    // Macro-call chain, innermost first, then the include chain.
+    if (callStack) {
+        for (auto it = callStack->rbegin(); it != callStack->rend(); ++it)
+            text += Where(it->callLoc) + ": note: in macro '" + it->macroName +
+                    "' called here\n";
+    }
+    int file = loc.file;
+    int guard = 0;
+    while (file >= 0 && file < sources_.Count() && guard++ < 1000) {
+        SourceLoc from = sources_.File(file).includedFrom;
+        if (from.file < 0) break;
+        text += Where(from) + ": note: in file included from here\n";
+        file = from.file;
+    }
+    sink_(Diagnostic{severity, text});
+}
+
+void Diagnostics::Error(SourceLoc loc, const std::string& message) {
+    ++errors_;
+    if (errors_ > maxErrors) return;
+    Emit(Diagnostic::Severity::Error, "error", loc, message);
+    if (errors_ == maxErrors)
+        sink_(Diagnostic{Diagnostic::Severity::Note, "note: too many errors, stopping\n"});
+}
+
+void Diagnostics::Warning(SourceLoc loc, const std::string& message) {
+    ++warnings_;
+    if (warnings_ > 200) return;
+    Emit(Diagnostic::Severity::Warning, "warning", loc, message);
+}
+
+void Diagnostics::UserWarning(SourceLoc loc, const std::string& message) {
+    ++warnings_;
+    std::string name = loc.file >= 0 ? sources_.File(loc.file).name : "<command line>";
+    sink_(Diagnostic{Diagnostic::Severity::Warning,
+                     "File '" + name + "' line " + std::to_string(loc.line) +
+                         ": Parse Warning: " + message + "\n"});
+}
+
+void Diagnostics::Debug(std::string_view text) {
+    // POV-Ray's console wraps at 80 columns. When a character would be the 81st, it breaks at
+    // the last space of this message's part of the line counting that character (the space
+    // starts the next line; a space that begins the message does not count), else hard at 80.
+    std::string out, line;
+    std::size_t col0 = static_cast<std::size_t>(debugColumn_);
+    for (char c : text) {
+        if (c == '\n' || c == '\r') {
+            out += line;
+            out += '\n';
+            line.clear();
+            col0 = 0;
+            continue;
+        }
+        if (col0 + line.size() >= 80) {
+            line += c;
+            std::size_t sp = line.rfind(' ');
+            if (sp != std::string::npos && sp > 0) {
+                out.append(line, 0, sp);
+                line.erase(0, sp);
+            } else {
+                out.append(line, 0, line.size() - 1);
+                line.erase(0, line.size() - 1);
+            }
+            out += '\n';
+            col0 = 0;
+            continue;
+        }
+        line += c;
+    }
+    out += line;
+    debugColumn_ = static_cast<int>(col0 + line.size());
+    // POV-Ray's debug stream prints whole lines only: a partial line waits for its newline
+    // (messages of other kinds go out before it) and one still open when parsing ends is lost.
+    pendingDebug_ += out;
+    std::size_t lastNewline = pendingDebug_.rfind('\n');
+    if (lastNewline == std::string::npos) return;
+    sink_(Diagnostic{Diagnostic::Severity::Debug, pendingDebug_.substr(0, lastNewline + 1)});
+    pendingDebug_.erase(0, lastNewline + 1);
+}
+
+void Diagnostics::DropPartialDebugLine() {
+    pendingDebug_.clear();
+    debugColumn_ = 0;
+}
+
+}  // namespace nsc::lang

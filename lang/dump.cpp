@@ -1,0 +1,200 @@
+// DumpScene: the evaluated scene as stable text or JSON (`nsc dump`). Numbers print with %.17g
+// so the dump is exact and reproducible; the order is the description's order.
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "lang/lang.h"
+
+namespace nsc::lang {
+
+namespace {
+
+std::string N(double d) {
+    if (!std::isfinite(d)) return "null";  // cannot happen for validated scenes; keeps JSON valid
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", d);
+    std::string s(buf);
+    if (s == "-0") s = "0";
+    return s;
+}
+
+struct Writer {
+    bool json;
+    std::ostringstream out;
+
+    std::string Vec(const double* v, int n) {
+        std::string s = json ? "[" : "<";
+        for (int i = 0; i < n; ++i) s += (i ? ", " : "") + N(v[i]);
+        return s + (json ? "]" : ">");
+    }
+    std::string V3(const glm::dvec3& v) { double a[3] = {v.x, v.y, v.z}; return Vec(a, 3); }
+    std::string V2(const glm::dvec2& v) { double a[2] = {v.x, v.y}; return Vec(a, 2); }
+    std::string V4(const glm::dvec4& v) { double a[4] = {v.x, v.y, v.z, v.w}; return Vec(a, 4); }
+    std::string C(const scene::Color& c) {
+        double a[5] = {c.r, c.g, c.b, c.filter, c.transmit};
+        return Vec(a, 5);
+    }
+    std::string M(const glm::dmat4& m) {
+        // Rows of the 3x4 affine part, as a reader writes matrices.
+        std::string s = json ? "[" : "[";
+        for (int r = 0; r < 3; ++r) {
+            double row[4] = {m[0][r], m[1][r], m[2][r], m[3][r]};
+            s += (r ? ", " : "") + Vec(row, 4);
+        }
+        return s + "]";
+    }
+    std::string List(const std::vector<double>& v) {
+        std::string s = json ? "[" : "{";
+        for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + N(v[i]);
+        return s + (json ? "]" : "}");
+    }
+    std::string Q(const std::string& s) {
+        std::string r = "\"";
+        for (char c : s) {
+            if (c == '"' || c == '\\') { r += '\\'; r += c; }
+            else if (static_cast<unsigned char>(c) < 32) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); r += b; }
+            else r += c;
+        }
+        return r + "\"";
+    }
+
+    // One key/value: text "key value", JSON "\"key\": value".
+    std::string KV(const std::string& k, const std::string& v) {
+        return json ? Q(k) + ": " + v : k + " " + v;
+    }
+    std::string Join(const std::vector<std::string>& parts) {
+        std::string s;
+        for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? (json ? ", " : " ") : "") + parts[i];
+        return json ? "{" + s + "}" : s;
+    }
+
+    std::string ShapeParams(const scene::Shape& shape, std::string& kind) {
+        std::vector<std::string> p;
+        if (auto* s = std::get_if<scene::Sphere>(&shape)) {
+            kind = "sphere"; p = {KV("center", V3(s->center)), KV("radius", N(s->radius))};
+        } else if (auto* b = std::get_if<scene::Box>(&shape)) {
+            kind = "box"; p = {KV("corner1", V3(b->corner1)), KV("corner2", V3(b->corner2))};
+        } else if (auto* pl = std::get_if<scene::Plane>(&shape)) {
+            kind = "plane"; p = {KV("normal", V3(pl->normal)), KV("distance", N(pl->distance))};
+        } else if (auto* c = std::get_if<scene::Cylinder>(&shape)) {
+            kind = "cylinder"; p = {KV("base", V3(c->base)), KV("cap", V3(c->cap)), KV("radius", N(c->radius)), KV("open", c->open ? "true" : "false")};
+        } else if (auto* co = std::get_if<scene::Cone>(&shape)) {
+            kind = "cone"; p = {KV("base", V3(co->base)), KV("base_radius", N(co->baseRadius)), KV("cap", V3(co->cap)), KV("cap_radius", N(co->capRadius)), KV("open", co->open ? "true" : "false")};
+        } else if (auto* t = std::get_if<scene::Torus>(&shape)) {
+            kind = "torus"; p = {KV("major", N(t->major)), KV("minor", N(t->minor))};
+        } else if (auto* tr = std::get_if<scene::Triangle>(&shape)) {
+            kind = "triangle"; p = {KV("p0", V3(tr->p[0])), KV("p1", V3(tr->p[1])), KV("p2", V3(tr->p[2]))};
+        } else if (auto* st = std::get_if<scene::SmoothTriangle>(&shape)) {
+            kind = "smooth_triangle";
+            for (int i = 0; i < 3; ++i) { p.push_back(KV("p" + std::to_string(i), V3(st->p[i]))); p.push_back(KV("n" + std::to_string(i), V3(st->n[i]))); }
+        } else if (auto* m = std::get_if<scene::Mesh>(&shape)) {
+            kind = "mesh"; p = {KV("triangles", std::to_string(m->indices.size() / 3)), KV("vertices", std::to_string(m->vertices.size())), KV("smooth", m->normals.empty() ? "false" : "true")};
+        } else if (auto* n = std::get_if<scene::NurbsPatch>(&shape)) {
+            kind = "nurbs_patch";
+            double o[2] = {double(n->orderU), double(n->orderV)}, cnt[2] = {double(n->countU), double(n->countV)};
+            std::string pts = json ? "[" : "{";
+            for (std::size_t i = 0; i < n->points.size(); ++i) pts += (i ? ", " : "") + V4(n->points[i]);
+            pts += json ? "]" : "}";
+            p = {KV("order", Vec(o, 2)), KV("size", Vec(cnt, 2)), KV("u_knots", List(n->knotsU)), KV("v_knots", List(n->knotsV)), KV("u_range", V2(n->uRange)), KV("v_range", V2(n->vRange)), KV("points", pts)};
+        } else if (auto* g = std::get_if<scene::Csg>(&shape)) {
+            static const char* ops[] = {"union", "merge", "intersection", "difference"};
+            kind = ops[static_cast<int>(g->op)];
+            p = {KV("children", std::to_string(g->children.size()))};
+        }
+        return json ? Join(p) : Join(p);
+    }
+
+    std::string Material(const scene::Object& o) {
+        const scene::Pigment& pg = o.texture.pigment;
+        std::vector<std::string> pig = {KV("kind", json ? Q(pg.kind == scene::Pigment::Kind::Solid ? "solid" : "checker") : (pg.kind == scene::Pigment::Kind::Solid ? "solid" : "checker")), KV("color1", C(pg.color1))};
+        if (pg.kind == scene::Pigment::Kind::Checker) pig.push_back(KV("color2", C(pg.color2)));
+        pig.push_back(KV("pattern_from_world", M(pg.patternFromWorld)));
+        const scene::Finish& f = o.texture.finish;
+        std::vector<std::string> fin = {KV("ambient", C(f.ambient)), KV("diffuse", N(f.diffuse)), KV("brilliance", N(f.brilliance)), KV("phong", N(f.phong)), KV("phong_size", N(f.phongSize)), KV("specular", N(f.specular)), KV("roughness", N(f.roughness)), KV("reflection", C(f.reflection)), KV("metallic", N(f.metallic))};
+        if (json) return KV("pigment", Join(pig)) + ", " + KV("finish", Join(fin)) + ", " + KV("ior", N(o.interior.ior));
+        return "pigment { " + Join(pig) + " } finish { " + Join(fin) + " } ior " + N(o.interior.ior);
+    }
+
+    void Object(const scene::Object& o, const std::string& index, int depth) {
+        std::string kind;
+        std::string params = ShapeParams(o.shape, kind);
+        std::string src = o.source.file + ":" + std::to_string(o.source.line) + ":" + std::to_string(o.source.column);
+        if (json) {
+            out << "{" << KV("index", Q(index)) << ", " << KV("kind", Q(kind)) << ", "
+                << KV("params", params) << ", " << KV("world_from_object", M(o.worldFromObject))
+                << ", " << Material(o) << ", " << KV("no_shadow", o.noShadow ? "true" : "false")
+                << ", " << KV("inverse", o.inverse ? "true" : "false") << ", "
+                << KV("source", Q(src));
+            if (auto* g = std::get_if<scene::Csg>(&o.shape)) {
+                out << ", \"children\": [";
+                for (std::size_t i = 0; i < g->children.size(); ++i) {
+                    if (i) out << ", ";
+                    Object(g->children[i], index + "." + std::to_string(i), depth + 1);
+                }
+                out << "]";
+            }
+            out << "}";
+            return;
+        }
+        std::string pad(static_cast<std::size_t>(depth * 2), ' ');
+        out << pad << "object " << index << " " << kind << " " << params << "\n";
+        out << pad << "  transform " << M(o.worldFromObject) << "\n";
+        out << pad << "  " << Material(o) << "\n";
+        if (o.noShadow || o.inverse)
+            out << pad << "  flags" << (o.noShadow ? " no_shadow" : "") << (o.inverse ? " inverse" : "") << "\n";
+        out << pad << "  source " << src << "\n";
+        if (auto* g = std::get_if<scene::Csg>(&o.shape))
+            for (std::size_t i = 0; i < g->children.size(); ++i)
+                Object(g->children[i], index + "." + std::to_string(i), depth + 1);
+    }
+};
+
+const char* MethodName(scene::NurbsMethod m) {
+    switch (m) {
+        case scene::NurbsMethod::Default: return "default";
+        case scene::NurbsMethod::SeedMap: return "seedmap";
+        case scene::NurbsMethod::Clip: return "clip";
+        case scene::NurbsMethod::Martin: return "martin";
+        case scene::NurbsMethod::Mesh: return "mesh";
+    }
+    return "default";
+}
+
+}  // namespace
+
+std::string DumpScene(const scene::Description& scene, bool json) {
+    Writer w{json, {}};
+    const scene::Camera& c = scene.camera;
+    const char* camKind = c.kind == scene::Camera::Kind::Perspective ? "perspective" : "orthographic";
+    std::vector<std::string> cam = {w.KV("kind", json ? w.Q(camKind) : camKind), w.KV("location", w.V3(c.location)), w.KV("direction", w.V3(c.direction)), w.KV("right", w.V3(c.right)), w.KV("up", w.V3(c.up))};
+    const scene::Settings& s = scene.settings;
+    std::vector<std::string> set = {w.KV("assumed_gamma", s.assumedGammaSet ? N(s.assumedGamma) : (json ? "null" : "unset")), w.KV("max_trace_level", std::to_string(s.maxTraceLevel)), w.KV("ambient_light", w.C(s.ambientLight)), w.KV("background", w.C(s.background)), w.KV("nurbs_method", json ? w.Q(MethodName(s.nurbsMethod)) : MethodName(s.nurbsMethod)), w.KV("secondary_method", json ? w.Q(MethodName(s.secondaryMethod)) : MethodName(s.secondaryMethod))};
+    if (json) w.out << "{\"camera\": " << w.Join(cam) << ",\n \"settings\": " << w.Join(set) << ",\n \"lights\": [";
+    else w.out << "camera " << w.Join(cam) << "\nsettings " << w.Join(set) << "\n";
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const scene::Light& L = scene.lights[i];
+        const char* kind = L.kind == scene::Light::Kind::Point ? "point" : "spotlight";
+        std::vector<std::string> p = {w.KV("index", std::to_string(i)), w.KV("kind", json ? w.Q(kind) : kind), w.KV("position", w.V3(L.position)), w.KV("color", w.C(L.color))};
+        if (L.kind == scene::Light::Kind::Spot) {
+            p.push_back(w.KV("point_at", w.V3(L.pointAt)));
+            p.push_back(w.KV("radius", N(L.radius)));
+            p.push_back(w.KV("falloff", N(L.falloff)));
+            p.push_back(w.KV("tightness", N(L.tightness)));
+        }
+        p.push_back(w.KV("shadowless", L.shadowless ? "true" : "false"));
+        p.push_back(w.KV("fade_distance", N(L.fadeDistance)));
+        p.push_back(w.KV("fade_power", N(L.fadePower)));
+        if (json) w.out << (i ? ",\n  " : "\n  ") << w.Join(p);
+        else w.out << "light " << w.Join(p) << "\n";
+    }
+    if (json) w.out << "],\n \"objects\": [";
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        if (json) w.out << (i ? ",\n  " : "\n  ");
+        w.Object(scene.objects[i], std::to_string(i), 0);
+    }
+    if (json) w.out << "]}\n";
+    return w.out.str();
+}
+
+}  // namespace nsc::lang

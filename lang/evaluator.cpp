@@ -1,0 +1,546 @@
+#include "lang/evaluator.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lang/lexer.h"
+#include "lang/parser.h"
+
+#ifndef NSC_STDLIB_DIR
+#define NSC_STDLIB_DIR ""
+#endif
+
+namespace nsc::lang {
+
+namespace fs = std::filesystem;
+
+void FlattenObject(const ObjNode& node, scene::Object& out);
+void CollectLights(const ObjNode& node, std::vector<scene::Light>& out);
+constexpr double kEpsilon = 1e-10;  // POV-Ray 3.7's EPSILON for #for and #case
+
+const char* KindName(ValueKind kind) {
+    switch (kind) {
+        case ValueKind::None: return "nothing";
+        case ValueKind::Float: return "a float";
+        case ValueKind::Vector: return "a vector";
+        case ValueKind::Color: return "a colour";
+        case ValueKind::String: return "a string";
+        case ValueKind::Array: return "an array";
+        case ValueKind::Object: return "an object";
+        case ValueKind::Pigment: return "a pigment";
+        case ValueKind::Finish: return "a finish";
+        case ValueKind::Texture: return "a texture";
+        case ValueKind::Interior: return "an interior";
+        case ValueKind::Camera: return "a camera";
+        case ValueKind::Transform: return "a transform";
+        case ValueKind::Macro: return "a macro";
+    }
+    return "a value";
+}
+
+Evaluator::Evaluator(const Options& options, SourceManager& sources, Diagnostics& diags)
+    : options_(options), sources_(sources), diags_(diags) {
+    scopes_.emplace_back();
+    diags_.callStack = &callStack_;
+    scene_.camera = scene::Camera{};
+}
+
+void Evaluator::Fail(SourceLoc loc, const std::string& message) {
+    diags_.Error(loc, message);
+    throw EvalAbort{};
+}
+
+void Evaluator::Warn(SourceLoc loc, const std::string& message) { diags_.Warning(loc, message); }
+
+void Evaluator::CheckLength(std::size_t length, SourceLoc loc) {
+    if (static_cast<std::int64_t>(length) > options_.limits.maxStringLength)
+        Fail(loc, "string of " + std::to_string(length) + " characters exceeds the limit of " +
+                      std::to_string(options_.limits.maxStringLength) +
+                      " (Limits::maxStringLength)");
+}
+
+// ---- symbols ----
+
+Value* Evaluator::Lookup(Sym s) {
+    for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
+        auto found = it->vars.find(s);
+        if (found != it->vars.end()) {
+            if (!it->declaredAt.empty()) it->declaredAt.erase(s);
+            return &found->second;
+        }
+    }
+    return nullptr;
+}
+
+void Evaluator::Assign(Sym s, Value v, bool local, SourceLoc loc) {
+    Scope* target = &scopes_.front();
+    if (local) {
+        target = &scopes_.back();
+    } else {
+        // #declare changes the innermost existing identifier, else creates a global one.
+        for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
+            if (it->vars.count(s)) {
+                target = &*it;
+                break;
+            }
+    }
+    auto [it, inserted] = target->vars.insert_or_assign(s, std::move(v));
+    (void)it;
+    if (inserted && options_.warnUnused && !target->isMacro && loc.file == 0 &&
+        it->second.kind != ValueKind::Macro)
+        target->declaredAt[s] = loc;
+}
+
+void Evaluator::CheckUnused(Scope& scope) {
+    if (!options_.warnUnused) return;
+    std::vector<std::pair<SourceLoc, Sym>> unused;
+    for (auto& [sym, loc] : scope.declaredAt) unused.emplace_back(loc, sym);
+    std::sort(unused.begin(), unused.end(), [](auto& a, auto& b) {
+        return a.first.line != b.first.line ? a.first.line < b.first.line
+                                            : a.first.column < b.first.column;
+    });
+    for (auto& [loc, sym] : unused) Warn(loc, "'" + Name(sym) + "' is declared but never used");
+    scope.declaredAt.clear();
+}
+
+// ---- running files ----
+
+void Evaluator::RunFile(int file) {
+    auto t0 = std::chrono::steady_clock::now();
+    int before = diags_.ErrorCount();
+    std::unique_ptr<Program> program;
+    {
+        std::vector<Token> tokens = Tokenize(sources_.File(file).text, file);
+        program = Parse(tokens, file, names_, diags_);
+    }  // the tokens go before evaluation starts
+    parseSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (diags_.ErrorCount() > before) return;
+    programs_.push_back(std::move(program));
+    const Program& prog = *programs_.back();
+    includeStack_.push_back(file);
+    try {
+        // Top-level items are handed to the scene as soon as each one is evaluated, so a big
+        // scene never holds all its objects twice.
+        std::vector<Elem> elems;
+        for (const ItemPtr& item : prog.items) {
+            Flow flow = ExpandItem(*item, &elems);
+            TopLevel(elems);
+            elems.clear();
+            if (flow == Flow::Break) break;
+        }
+        CheckUnused(scopes_.front());
+    } catch (const EvalAbort&) {
+    }
+    includeStack_.pop_back();
+}
+
+void Evaluator::TopLevel(std::vector<Elem>& elems) {
+    for (Elem& el : elems) {
+        if (el.isKeyword) Fail(el.loc, "unexpected keyword '" + Name(el.sym) + "' at top level");
+        Value& v = el.value;
+        switch (v.kind) {
+            case ValueKind::None: break;
+            case ValueKind::Object: {
+                const ObjNode& node = v.Obj();
+                if (node.isLight) {
+                    scene_.lights.push_back(node.light);
+                } else {
+                    scene::Object obj;
+                    CollectLights(node, scene_.lights);
+                    FlattenObject(node, obj);
+                    scene_.objects.push_back(std::move(obj));
+                }
+                break;
+            }
+            case ValueKind::Camera: {
+                const auto& cam = std::get<std::shared_ptr<const CameraValue>>(v.ref);
+                scene_.camera = cam->camera;
+                cameraSet_ = true;
+                break;
+            }
+            default:
+                Fail(el.loc, std::string(KindName(v.kind)) +
+                                 " is not allowed at top level (expected an object, light, "
+                                 "camera or directive)");
+        }
+    }
+}
+
+Evaluator::Flow Evaluator::Expand(const ItemList& items, std::vector<Elem>* out) {
+    for (const ItemPtr& item : items)
+        if (ExpandItem(*item, out) == Flow::Break) return Flow::Break;
+    return Flow::Normal;
+}
+
+Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) {
+    switch (item.kind) {
+        case Item::Kind::Expr: {
+            const Expr& e = *item.expr;
+            if (e.kind == Expr::Kind::Call && e.builtin == Builtin::None) {
+                CallMacro(e, out);
+                return Flow::Normal;
+            }
+            Elem el;
+            el.loc = item.loc;
+            el.value = Eval(e);
+            out->push_back(std::move(el));
+            return Flow::Normal;
+        }
+        case Item::Kind::Keyword: {
+            Elem el;
+            el.isKeyword = true;
+            el.sym = item.sym;
+            el.loc = item.loc;
+            out->push_back(std::move(el));
+            return Flow::Normal;
+        }
+        case Item::Kind::Block: {
+            const std::string& kw = Name(item.sym);
+            if (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection") {
+                // A list block reads as its keyword followed by the list, so `points Array`
+                // and `points { ... }` look the same to the builder.
+                Elem key;
+                key.isKeyword = true;
+                key.sym = item.sym;
+                key.loc = item.loc;
+                out->push_back(std::move(key));
+            }
+            Elem el;
+            el.loc = item.loc;
+            el.value = EvalBlock(item);
+            if (el.value.kind != ValueKind::None) out->push_back(std::move(el));
+            return Flow::Normal;
+        }
+        case Item::Kind::Declare: Declare(item); return Flow::Normal;
+        case Item::Kind::Undef: {
+            for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
+                if (it->vars.erase(item.sym)) {
+                    it->declaredAt.erase(item.sym);
+                    break;
+                }
+            return Flow::Normal;
+        }
+        case Item::Kind::Include: Include(item, out); return Flow::Normal;
+        case Item::Kind::MacroDef: {
+            Value m;
+            m.kind = ValueKind::Macro;
+            m.ref = &item;
+            Assign(item.sym, std::move(m), false, item.loc);
+            return Flow::Normal;
+        }
+        case Item::Kind::While: return RunWhile(item, out);
+        case Item::Kind::For: return RunFor(item, out);
+        case Item::Kind::If: {
+            for (std::size_t i = 0; i < item.exprs.size(); ++i)
+                if (IsTrue(EvalFloat(*item.exprs[i]))) return Expand(item.bodies[i], out);
+            if (item.hasElse) return Expand(item.bodies.back(), out);
+            return Flow::Normal;
+        }
+        case Item::Kind::Ifdef: {
+            bool defined = Lookup(item.sym) != nullptr;
+            if (defined && !item.exprs.empty()) {
+                // #ifdef (A[i]): the element must exist and be initialised.
+                Value a = *Lookup(item.sym);  // a copy: evaluating indices may add names
+                if (a.kind != ValueKind::Array) {
+                    defined = false;
+                } else {
+                    const ArrayValue& arr = *a.Arr();
+                    std::int64_t flat = 0;
+                    bool ok = item.exprs.size() == arr.dims.size();
+                    for (std::size_t d = 0; ok && d < item.exprs.size(); ++d) {
+                        double f = EvalFloat(*item.exprs[d]);
+                        auto ix = static_cast<std::int64_t>(f);
+                        if (!(f >= 0) || ix >= arr.dims[d]) ok = false;
+                        else flat = flat * arr.dims[d] + ix;
+                    }
+                    defined = ok && arr.elems[static_cast<std::size_t>(flat)].kind !=
+                                        ValueKind::None;
+                }
+            }
+            if (defined != item.negate) return Expand(item.bodies[0], out);
+            if (item.hasElse) return Expand(item.bodies[1], out);
+            return Flow::Normal;
+        }
+        case Item::Kind::Switch: return RunSwitch(item, out);
+        case Item::Kind::Break: return Flow::Break;
+        case Item::Kind::Version: {
+            languageVersion_ = EvalFloat(*item.expr);
+            return Flow::Normal;
+        }
+        case Item::Kind::Debug: {
+            Value v = Eval(*item.expr);
+            diags_.Debug(ToStr(v, item.expr->loc));
+            return Flow::Normal;
+        }
+        case Item::Kind::Warning: {
+            Value v = Eval(*item.expr);
+            diags_.UserWarning(item.loc, ToStr(v, item.expr->loc));
+            return Flow::Normal;
+        }
+        case Item::Kind::Error: {
+            Value v = Eval(*item.expr);
+            Fail(item.loc, "#error: " + ToStr(v, item.expr->loc));
+        }
+    }
+    return Flow::Normal;
+}
+
+void Evaluator::Declare(const Item& item) {
+    Value v = Eval(*item.expr);
+    if (v.kind == ValueKind::None)
+        Fail(item.expr->loc, "the right side of #declare gives no value");
+    if (!item.semicolon && v.IsNumeric() && languageVersion_ >= 3.5)
+        Fail(item.expr->loc, "a #declare of a float, vector or colour needs a ';' at its end "
+                             "(required since language version 3.5)");
+    if (item.exprs.empty()) {
+        Assign(item.sym, std::move(v), item.isLocal, item.loc);
+        return;
+    }
+    Value* a = Lookup(item.sym);
+    if (!a) Fail(item.loc, "undefined array '" + Name(item.sym) + "'");
+    if (a->kind != ValueKind::Array)
+        Fail(item.loc, "'" + Name(item.sym) + "' is " + KindName(a->kind) + ", not an array");
+    std::vector<std::int64_t> idx;
+    for (const ExprPtr& ix : item.exprs) {
+        double f = EvalFloat(*ix);
+        idx.push_back(std::isfinite(f) ? static_cast<std::int64_t>(std::max(-1.0, std::min(f, 9e18))) : -1);
+    }
+    a = Lookup(item.sym);  // evaluation may have rehashed the table
+    std::shared_ptr<ArrayValue>& arr = std::get<std::shared_ptr<ArrayValue>>(a->ref);
+    if (idx.size() != arr->dims.size())
+        Fail(item.loc, "array '" + Name(item.sym) + "' has " + std::to_string(arr->dims.size()) +
+                           " dimension(s), " + std::to_string(idx.size()) + " index(es) given");
+    std::int64_t flat = 0;
+    for (std::size_t d = 0; d < idx.size(); ++d) {
+        if (idx[d] < 0 || idx[d] >= arr->dims[d])
+            Fail(item.exprs[d]->loc, "array index " + std::to_string(idx[d]) +
+                                         " out of range 0.." + std::to_string(arr->dims[d] - 1));
+        flat = flat * arr->dims[d] + idx[d];
+    }
+    if (arr.use_count() > 1) arr = std::make_shared<ArrayValue>(*arr);  // copy on write
+    arr->elems[static_cast<std::size_t>(flat)] = std::move(v);
+}
+
+Evaluator::Flow Evaluator::RunWhile(const Item& item, std::vector<Elem>* out) {
+    std::int64_t n = 0;
+    while (IsTrue(EvalFloat(*item.expr))) {
+        if (++n > options_.limits.maxLoopIterations)
+            Fail(item.loc, "#while loop exceeded " +
+                               std::to_string(options_.limits.maxLoopIterations) +
+                               " iterations (Limits::maxLoopIterations; raise it with "
+                               "--max-loop-iterations)");
+        if (Expand(item.body, out) == Flow::Break) break;
+    }
+    return Flow::Normal;
+}
+
+Evaluator::Flow Evaluator::RunFor(const Item& item, std::vector<Elem>* out) {
+    double start = EvalFloat(*item.exprs[0]);
+    double end = EvalFloat(*item.exprs[1]);
+    double step = item.exprs.size() > 2 ? EvalFloat(*item.exprs[2]) : 1.0;
+    if (step == 0 || !std::isfinite(step))
+        Fail(item.exprs.size() > 2 ? item.exprs[2]->loc : item.loc,
+             "#for step must be a non-zero finite number");
+    Assign(item.sym, Value::Float(start), false, item.loc);
+    Lookup(item.sym);  // a loop variable need not be used: no unused-declaration warning
+    std::int64_t n = 0;
+    while (true) {
+        Value* var = Lookup(item.sym);
+        if (!var || var->kind != ValueKind::Float)
+            Fail(item.loc, "#for loop variable '" + Name(item.sym) + "' is no longer a float");
+        double i = var->v[0];
+        if (step > 0 ? !(i <= end + kEpsilon) : !(i >= end - kEpsilon)) break;
+        if (++n > options_.limits.maxLoopIterations)
+            Fail(item.loc, "#for loop exceeded " +
+                               std::to_string(options_.limits.maxLoopIterations) +
+                               " iterations (Limits::maxLoopIterations; raise it with "
+                               "--max-loop-iterations)");
+        if (Expand(item.body, out) == Flow::Break) break;
+        var = Lookup(item.sym);
+        if (!var || var->kind != ValueKind::Float)
+            Fail(item.loc, "#for loop variable '" + Name(item.sym) + "' is no longer a float");
+        var->v[0] += step;
+    }
+    return Flow::Normal;
+}
+
+Evaluator::Flow Evaluator::RunSwitch(const Item& item, std::vector<Elem>* out) {
+    double v = EvalFloat(*item.expr);
+    bool running = false;
+    for (const SwitchCase& c : item.cases) {
+        if (!running) {
+            if (c.isElse) {
+                running = true;
+            } else if (c.isRange) {
+                double lo = EvalFloat(*c.a), hi = EvalFloat(*c.b);
+                running = v >= lo && v <= hi;
+            } else {
+                running = std::fabs(v - EvalFloat(*c.a)) < kEpsilon;
+            }
+        }
+        if (running && Expand(c.body, out) == Flow::Break) return Flow::Normal;
+    }
+    return Flow::Normal;
+}
+
+void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
+    Value* mv = Lookup(call.sym);
+    if (!mv) Fail(call.loc, "undefined macro '" + Name(call.sym) + "'");
+    if (mv->kind != ValueKind::Macro)
+        Fail(call.loc, "'" + Name(call.sym) + "' is " + KindName(mv->kind) + ", not a macro");
+    const Item& macro = *std::get<const Item*>(mv->ref);
+    if (macro.params.size() != call.args.size())
+        Fail(call.loc, "macro '" + Name(call.sym) + "' takes " +
+                           std::to_string(macro.params.size()) + " argument(s), " +
+                           std::to_string(call.args.size()) + " given");
+    if (static_cast<int>(callStack_.size()) >= options_.limits.maxMacroDepth)
+        Fail(call.loc, "macro calls nested deeper than " +
+                           std::to_string(options_.limits.maxMacroDepth) +
+                           " (Limits::maxMacroDepth; runaway recursion in '" +
+                           Name(call.sym) + "'?)");
+    Scope scope;
+    scope.isMacro = true;
+    std::vector<std::pair<Sym, Sym>> byReference;  // parameter -> caller identifier
+    for (std::size_t i = 0; i < call.args.size(); ++i) {
+        Value arg = Eval(*call.args[i]);
+        if (arg.kind == ValueKind::None)
+            Fail(call.args[i]->loc, "macro argument gives no value");
+        if (call.args[i]->kind == Expr::Kind::Ident)
+            byReference.emplace_back(macro.params[i], call.args[i]->sym);
+        scope.vars[macro.params[i]] = std::move(arg);
+    }
+    scopes_.push_back(std::move(scope));
+    callStack_.push_back(CallFrame{Name(call.sym), call.loc});
+    Expand(macro.body, out);
+    callStack_.pop_back();
+    // POV-Ray passes identifiers by reference: a #declare to the parameter reaches the caller.
+    std::vector<std::pair<Sym, Value>> results;
+    for (auto& [param, callerSym] : byReference) {
+        auto it = scopes_.back().vars.find(param);
+        if (it != scopes_.back().vars.end()) results.emplace_back(callerSym, it->second);
+    }
+    scopes_.pop_back();
+    for (auto& [sym, value] : results)
+        if (Value* target = Lookup(sym)) *target = std::move(value);
+}
+
+Value Evaluator::EvalMacroValue(const Expr& e) {
+    std::vector<Elem> elems;
+    CallMacro(e, &elems);
+    const Elem* found = nullptr;
+    for (const Elem& el : elems) {
+        if (el.isKeyword)
+            Fail(el.loc, "macro '" + Name(e.sym) + "' used as a value produced the keyword '" +
+                             Name(el.sym) + "'");
+        if (el.value.kind == ValueKind::None) continue;
+        if (found)
+            Fail(e.loc, "macro '" + Name(e.sym) + "' used as a value produced more than one "
+                                                  "value");
+        found = &el;
+    }
+    if (!found) Fail(e.loc, "macro '" + Name(e.sym) + "' used as a value produced no value");
+    return found->value;
+}
+
+// ---- include ----
+
+namespace {
+bool ReadWholeFile(const std::string& path, std::string& text) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) return false;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+    return true;
+}
+}  // namespace
+
+void Evaluator::Include(const Item& item, std::vector<Elem>* out) {
+    Value nameValue = Eval(*item.expr);
+    if (nameValue.kind != ValueKind::String)
+        Fail(item.expr->loc, std::string("#include expects a file name string, got ") +
+                                 KindName(nameValue.kind));
+    const std::string& name = nameValue.Str();
+    if (static_cast<int>(includeStack_.size()) >= options_.limits.maxIncludeDepth)
+        Fail(item.loc, "#include nested deeper than " +
+                           std::to_string(options_.limits.maxIncludeDepth) +
+                           " files (Limits::maxIncludeDepth)");
+    std::vector<std::string> dirs;
+    const SourceFile& from = sources_.File(item.loc.file);
+    fs::path fromPath = from.path.empty() ? fs::path(from.name) : fs::path(from.path);
+    dirs.push_back(fromPath.has_parent_path() ? fromPath.parent_path().string() : ".");
+    for (const std::string& d : options_.includePaths) dirs.push_back(d);
+    if (options_.useEnvironmentIncludePath) {
+        if (const char* env = std::getenv("NSC_INCLUDE_PATH")) {
+            std::string s(env);
+            std::size_t b = 0;
+            while (b <= s.size()) {
+                std::size_t e = s.find(':', b);
+                if (e == std::string::npos) e = s.size();
+                if (e > b) dirs.push_back(s.substr(b, e - b));
+                b = e + 1;
+            }
+        }
+    }
+    dirs.push_back(options_.stdlibDir.empty() ? std::string(NSC_STDLIB_DIR) : options_.stdlibDir);
+    std::string found, text;
+    if (fs::path(name).is_absolute()) {
+        if (ReadWholeFile(name, text)) found = name;
+    } else {
+        for (const std::string& d : dirs) {
+            if (d.empty()) continue;
+            std::string candidate = (fs::path(d) / name).lexically_normal().string();
+            if (ReadWholeFile(candidate, text)) {
+                found = candidate;
+                break;
+            }
+        }
+    }
+    if (found.empty()) {
+        std::string searched;
+        for (const std::string& d : dirs)
+            if (!d.empty()) searched += (searched.empty() ? "" : ", ") + d;
+        Fail(item.expr->loc, "cannot find include file '" + name + "' (searched " + searched + ")");
+    }
+    std::error_code ec;
+    std::string canonical = fs::weakly_canonical(found, ec).string();
+    for (std::size_t i = 0; i < includeStack_.size(); ++i) {
+        const SourceFile& f = sources_.File(includeStack_[i]);
+        std::string other = f.path.empty() ? "" : fs::weakly_canonical(f.path, ec).string();
+        if (!other.empty() && other == canonical) {
+            std::string chain;
+            for (std::size_t j = i; j < includeStack_.size(); ++j)
+                chain += sources_.File(includeStack_[j]).name + " -> ";
+            Fail(item.loc, "include cycle: " + chain + name);
+        }
+    }
+    int file = sources_.Add(name, found, std::move(text), item.loc);
+    auto t0 = std::chrono::steady_clock::now();
+    int before = diags_.ErrorCount();
+    std::unique_ptr<Program> program;
+    {
+        std::vector<Token> tokens = Tokenize(sources_.File(file).text, file);
+        program = Parse(tokens, file, names_, diags_);
+    }  // the tokens go before evaluation starts
+    parseSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (diags_.ErrorCount() > before) throw EvalAbort{};
+    programs_.push_back(std::move(program));
+    const Program& prog = *programs_.back();
+    includeStack_.push_back(file);
+    scopes_.emplace_back();
+    // An include is not a statement list of its own: what it produces joins the includer's
+    // block (POV-Ray allows #include inside an object).
+    Expand(prog.items, out);
+    scopes_.pop_back();
+    includeStack_.pop_back();
+}
+
+}  // namespace nsc::lang

@@ -1,0 +1,128 @@
+// The tree-walking evaluator: runs a parsed Program and builds a scene::Description.
+//
+// Design note. Directives execute as the tree is walked; blocks (`sphere { ... }`) are first
+// expanded into a flat stream of evaluated elements (keywords and values, with #if, #while and
+// macro calls already run in place) and then read by the builder for their keyword, which is
+// how POV-Ray lets a macro or an #if supply any part of an object. Symbol tables are a stack
+// of hash maps over interned names (global, then one per include file and per macro call);
+// lookup is dynamic, innermost first, as in POV-Ray. An error is reported where it happens
+// (with the macro-call chain) and then unwinds the whole evaluation: like POV-Ray, evaluation
+// stops at its first error, while the parser reports several syntax errors per file.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "lang/ast.h"
+#include "lang/diagnostics.h"
+#include "lang/lang.h"
+#include "lang/value.h"
+
+namespace nsc::lang {
+
+/// Thrown after an error has been reported, to unwind the evaluation.
+struct EvalAbort {};
+
+/// \brief One element of an expanded block: a keyword or an evaluated value.
+struct Elem {
+    bool isKeyword = false;
+    Sym sym = 0;
+    Value value;
+    SourceLoc loc{};
+};
+
+class Evaluator {
+  public:
+    Evaluator(const Options& options, SourceManager& sources, Diagnostics& diags);
+
+    /// Runs a file already loaded into the SourceManager.
+    void RunFile(int file);
+    /// Declares NAME = VALUE (a float, vector or string expression) before the scene runs.
+    bool Define(const std::string& name, const std::string& valueText);
+    scene::Description& Scene() { return scene_; }
+    double parseSeconds = 0;
+
+    // ---- used by the builders (objects.cpp) and built-ins (builtins.cpp) ----
+    [[noreturn]] void Fail(SourceLoc loc, const std::string& message);
+    void Warn(SourceLoc loc, const std::string& message);
+    const std::string& Name(Sym s) const { return names_.Name(s); }
+
+  private:
+    friend class BlockReader;
+    enum class Flow { Normal, Break };
+    struct Scope {
+        std::unordered_map<Sym, Value> vars;
+        std::unordered_map<Sym, SourceLoc> declaredAt;  ///< for unused-declaration warnings
+        bool isMacro = false;
+    };
+    struct MacroCall;
+
+    // statements
+    Flow Expand(const ItemList& items, std::vector<Elem>* out);
+    Flow ExpandItem(const Item& item, std::vector<Elem>* out);
+    void TopLevel(std::vector<Elem>& elems);
+    void Declare(const Item& item);
+    void Include(const Item& item, std::vector<Elem>* out);
+    Flow RunFor(const Item& item, std::vector<Elem>* out);
+    Flow RunWhile(const Item& item, std::vector<Elem>* out);
+    Flow RunSwitch(const Item& item, std::vector<Elem>* out);
+    void CallMacro(const Expr& call, std::vector<Elem>* out);
+
+    // symbols
+    Value* Lookup(Sym s);
+    void Assign(Sym s, Value v, bool local, SourceLoc loc);
+    void CheckUnused(Scope& scope);
+
+  public:
+    // expressions
+    Value Eval(const Expr& e);
+    double EvalFloat(const Expr& e);
+    Value EvalBuiltin(const Expr& e);
+    Value EvalColor(const Expr& e);
+    Value EvalBlock(const Item& block);
+    Value EvalArrayDecl(const Expr& e);
+    Value EvalMacroValue(const Expr& e);
+    double ToFloat(const Value& v, SourceLoc loc, const char* what = "a float");
+    glm::dvec3 ToVec3(const Value& v, SourceLoc loc, const char* what = "a vector");
+    scene::Color ToColor(const Value& v, SourceLoc loc);
+    std::string ToStr(const Value& v, SourceLoc loc);
+    void CheckLength(std::size_t length, SourceLoc loc);
+
+    // builders (objects.cpp); each reads the expanded block content
+    Value BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildPigment(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildFinish(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildTexture(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildInterior(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildCamera(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildTransform(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildList(std::vector<Elem>& elems, SourceLoc loc);
+    void BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc);
+    void BuildBackground(std::vector<Elem>& elems, SourceLoc loc);
+    bool IsIgnoredBlock(const std::string& keyword) const;
+
+    const Options& options_;
+    SourceManager& sources_;
+    Diagnostics& diags_;
+    Interner names_;
+    scene::Description scene_;
+    bool cameraSet_ = false;
+
+  private:
+    std::vector<std::unique_ptr<Program>> programs_;  ///< kept alive: macros point into them
+    std::vector<ExprPtr> keepAlive_;
+    std::vector<Scope> scopes_;
+    std::vector<CallFrame> callStack_;
+    std::vector<int> includeStack_;  ///< file indices being evaluated
+    double languageVersion_ = 3.7;
+
+  public:
+    // random streams (POV-Ray 3.7's generator)
+    std::vector<std::uint32_t> randStreams_;
+    std::int64_t objectCount_ = 0;
+};
+
+}  // namespace nsc::lang

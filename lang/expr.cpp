@@ -1,0 +1,346 @@
+// Expression evaluation: arithmetic with POV-Ray's promotion rules, colours, arrays, members.
+#include <cmath>
+
+#include "lang/evaluator.h"
+#include "lang/lexer.h"
+#include "lang/parser.h"
+
+namespace nsc::lang {
+
+namespace {
+
+// POV-Ray promotes a float to every component; a shorter vector is padded with zeros.
+void Promote(const Value& a, int n, double* out) {
+    if (a.n == 1) {
+        for (int i = 0; i < n; ++i) out[i] = a.v[0];
+    } else {
+        for (int i = 0; i < n; ++i) out[i] = i < a.n ? a.v[i] : 0.0;
+    }
+}
+
+// POV-Ray's absolute comparison tolerance (EPSILON in its parser): `=` and truth tests use it.
+constexpr double kEpsilon = 1e-10;
+
+int MemberIndex(const std::string& m) {
+    if (m == "x" || m == "u" || m == "red") return 0;
+    if (m == "y" || m == "v" || m == "green") return 1;
+    if (m == "z" || m == "blue") return 2;
+    if (m == "t" || m == "filter") return 3;
+    if (m == "transmit") return 4;
+    return -1;
+}
+
+}  // namespace
+
+double Evaluator::ToFloat(const Value& v, SourceLoc loc, const char* what) {
+    if (v.kind == ValueKind::Float) return v.v[0];
+    Fail(loc, std::string("expected ") + what + ", got " + KindName(v.kind));
+}
+
+double Evaluator::EvalFloat(const Expr& e) { return ToFloat(Eval(e), e.loc); }
+
+glm::dvec3 Evaluator::ToVec3(const Value& v, SourceLoc loc, const char* what) {
+    if (v.kind == ValueKind::Float) return glm::dvec3(v.v[0]);
+    if (v.kind == ValueKind::Vector || v.kind == ValueKind::Color) {
+        double c[3];
+        Promote(v, 3, c);
+        return {c[0], c[1], c[2]};
+    }
+    Fail(loc, std::string("expected ") + what + ", got " + KindName(v.kind));
+}
+
+scene::Color Evaluator::ToColor(const Value& v, SourceLoc loc) {
+    double c[5] = {0, 0, 0, 0, 0};
+    if (v.kind == ValueKind::Float) {
+        for (double& x : c) x = v.v[0];
+    } else if (v.kind == ValueKind::Vector || v.kind == ValueKind::Color) {
+        Promote(v, 5, c);
+    } else {
+        Fail(loc, std::string("expected a colour, got ") + KindName(v.kind));
+    }
+    for (double x : c)
+        if (!std::isfinite(x)) Fail(loc, "colour component is not a finite number");
+    return scene::Color{c[0], c[1], c[2], c[3], c[4]};
+}
+
+std::string Evaluator::ToStr(const Value& v, SourceLoc loc) {
+    if (v.kind == ValueKind::String) return v.Str();
+    Fail(loc, std::string("expected a string, got ") + KindName(v.kind));
+}
+
+Value Evaluator::EvalColor(const Expr& e) {
+    double c[5] = {0, 0, 0, 0, 0};
+    if (e.args[0]) {
+        Value base = Eval(*e.args[0]);
+        if (!base.IsNumeric())
+            Fail(e.args[0]->loc, std::string("expected a colour, got ") + KindName(base.kind));
+        if (e.x->colorKind == 0) {
+            Promote(base, 5, c);  // `color 0.5` sets all five components, as in POV-Ray
+        } else if (base.n == 1) {
+            double f = base.v[0];
+            c[0] = c[1] = c[2] = f;
+            if (e.x->colorKind == 2) c[3] = f;
+            if (e.x->colorKind == 3) c[4] = f;
+            if (e.x->colorKind == 4) c[3] = c[4] = f;
+        } else {
+            double w[5];
+            Promote(base, 5, w);
+            c[0] = w[0];
+            c[1] = w[1];
+            c[2] = w[2];
+            if (e.x->colorKind == 2) c[3] = w[3];
+            if (e.x->colorKind == 3) c[4] = w[3];
+            if (e.x->colorKind == 4) {
+                c[3] = w[3];
+                c[4] = w[4];
+            }
+        }
+    }
+    for (const auto& [comp, valueExpr] : e.x->mods) c[comp] = EvalFloat(*valueExpr);
+    return Value::Color(c);
+}
+
+Value Evaluator::EvalArrayDecl(const Expr& e) {
+    auto arr = std::make_shared<ArrayValue>();
+    std::int64_t total = 1;
+    for (const ExprPtr& d : e.args) {
+        double f = EvalFloat(*d);
+        if (!(f >= 1) || f > 1e15)
+            Fail(d->loc, "array size must be at least 1, got " + std::to_string(f));
+        auto n = static_cast<std::int64_t>(f);
+        arr->dims.push_back(n);
+        if (total > options_.limits.maxArraySize / n) {
+            total = options_.limits.maxArraySize + 1;
+        } else {
+            total *= n;
+        }
+        if (total > options_.limits.maxArraySize)
+            Fail(d->loc, "array of more than " + std::to_string(options_.limits.maxArraySize) +
+                             " elements (Limits::maxArraySize)");
+    }
+    arr->elems.resize(static_cast<std::size_t>(total));
+    if (e.x && e.x->init) {
+        // Walk the nested initialiser: each level must match its dimension exactly.
+        std::size_t next = 0;
+        std::function<void(const Expr&, std::size_t)> fill = [&](const Expr& list,
+                                                                  std::size_t dim) {
+            if (list.kind != Expr::Kind::List)
+                Fail(list.loc, "expected a '{ ... }' initialiser for array dimension " +
+                                   std::to_string(dim + 1));
+            if (static_cast<std::int64_t>(list.args.size()) != arr->dims[dim])
+                Fail(list.loc, "array initialiser for dimension " + std::to_string(dim + 1) +
+                                   " has " + std::to_string(list.args.size()) +
+                                   " element(s), the array declares " +
+                                   std::to_string(arr->dims[dim]));
+            for (const ExprPtr& a : list.args) {
+                if (dim + 1 < arr->dims.size()) {
+                    fill(*a, dim + 1);
+                } else {
+                    if (a->kind == Expr::Kind::List)
+                        Fail(a->loc, "too many levels of '{' in the array initialiser");
+                    arr->elems[next++] = Eval(*a);
+                }
+            }
+        };
+        fill(*e.x->init, 0);
+    }
+    Value v;
+    v.kind = ValueKind::Array;
+    v.ref = std::move(arr);
+    return v;
+}
+
+Value Evaluator::Eval(const Expr& e) {
+    switch (e.kind) {
+        case Expr::Kind::Number: return Value::Float(e.number);
+        case Expr::Kind::String: return Value::String(e.text);
+        case Expr::Kind::Ident: {
+            Value* v = Lookup(e.sym);
+            if (!v) Fail(e.loc, "undefined identifier '" + Name(e.sym) + "'");
+            if (v->kind == ValueKind::Macro)
+                Fail(e.loc, "macro '" + Name(e.sym) + "' used without an argument list '()'");
+            return *v;
+        }
+        case Expr::Kind::Unary: {
+            Value a = Eval(*e.args[0]);
+            if (!a.IsNumeric())
+                Fail(e.loc, "operator '" + e.text + "' needs a number, got " + KindName(a.kind));
+            if (e.text == "-") {
+                for (int i = 0; i < a.n; ++i) a.v[i] = -a.v[i];
+            } else if (e.text == "!") {
+                if (a.kind != ValueKind::Float)
+                    Fail(e.loc, std::string("operator '!' needs a float, got ") + KindName(a.kind));
+                a.v[0] = IsTrue(a.v[0]) ? 0 : 1;
+            }
+            return a;
+        }
+        case Expr::Kind::Binary: {
+            const std::string& op = e.text;
+            if (op == "&" || op == "|") {
+                // POV-Ray evaluates both sides; so do we (side effects like rand() count).
+                double a = EvalFloat(*e.args[0]);
+                double b = EvalFloat(*e.args[1]);
+                return Value::Float(op == "&" ? (IsTrue(a) && IsTrue(b)) : (IsTrue(a) || IsTrue(b)));
+            }
+            Value a = Eval(*e.args[0]);
+            Value b = Eval(*e.args[1]);
+            if (!a.IsNumeric() || !b.IsNumeric()) {
+                const Value& bad = a.IsNumeric() ? b : a;
+                Fail(e.loc, "operator '" + op + "' needs numbers, got " + KindName(bad.kind));
+            }
+            if (op == "<" || op == "<=" || op == ">" || op == ">=" || op == "=" || op == "!=") {
+                if (a.kind != ValueKind::Float || b.kind != ValueKind::Float)
+                    Fail(e.loc, "comparison '" + op + "' needs floats, got " +
+                                    KindName(a.kind == ValueKind::Float ? b.kind : a.kind));
+                double x = a.v[0], y = b.v[0];
+                // As POV-Ray: `=` within 1e-10, `<=`/`>=` with the same tolerance, `<`/`>`
+                // exact.
+                bool r = op == "<" ? x < y : op == "<=" ? x <= y + kEpsilon : op == ">" ? x > y
+                       : op == ">=" ? x >= y - kEpsilon : op == "=" ? std::fabs(x - y) < kEpsilon
+                                                       : !(std::fabs(x - y) < kEpsilon);
+                return Value::Float(r ? 1 : 0);
+            }
+            int n = std::max(a.n, b.n);
+            ValueKind kind = (a.kind == ValueKind::Color || b.kind == ValueKind::Color)
+                                 ? ValueKind::Color
+                             : n > 1 ? ValueKind::Vector
+                                     : ValueKind::Float;
+            if (kind == ValueKind::Color) n = 5;
+            double x[5], y[5];
+            Promote(a, n, x);
+            Promote(b, n, y);
+            Value r;
+            r.kind = kind;
+            r.n = n;
+            for (int i = 0; i < n; ++i) {
+                switch (op[0]) {
+                    case '+': r.v[i] = x[i] + y[i]; break;
+                    case '-': r.v[i] = x[i] - y[i]; break;
+                    case '*': r.v[i] = x[i] * y[i]; break;
+                    case '/':
+                        if (y[i] == 0) Warn(e.loc, "division by zero");
+                        r.v[i] = x[i] / y[i];
+                        break;
+                }
+            }
+            return r;
+        }
+        case Expr::Kind::Ternary: {
+            double c = EvalFloat(*e.args[0]);
+            return Eval(*e.args[IsTrue(c) ? 1 : 2]);
+        }
+        case Expr::Kind::Vector: {
+            std::size_t n = e.args.size();
+            if (n > 5) {
+                // A long vector is only meaningful to `matrix`; it becomes a list of floats.
+                auto arr = std::make_shared<ArrayValue>();
+                arr->isList = true;
+                arr->dims.push_back(static_cast<std::int64_t>(n));
+                for (const ExprPtr& a : e.args) arr->elems.push_back(Value::Float(EvalFloat(*a)));
+                Value v;
+                v.kind = ValueKind::Array;
+                v.ref = std::move(arr);
+                return v;
+            }
+            double c[5];
+            for (std::size_t i = 0; i < n; ++i) {
+                Value a = Eval(*e.args[i]);
+                if (a.kind != ValueKind::Float)
+                    Fail(e.args[i]->loc, std::string("vector components must be floats, got ") +
+                                             KindName(a.kind));
+                c[i] = a.v[0];
+            }
+            if (n == 1) return Value::Float(c[0]);
+            return Value::Vector(static_cast<int>(n), c);
+        }
+        case Expr::Kind::Call:
+            if (e.builtin != Builtin::None) return EvalBuiltin(e);
+            return EvalMacroValue(e);
+        case Expr::Kind::Member: {
+            Value a = Eval(*e.args[0]);
+            const std::string& m = Name(e.sym);
+            if (m == "gray" || m == "grey") {
+                // POV-Ray 3.7's luminance weights (GREY_SCALE in its colour code).
+                if (a.kind != ValueKind::Vector && a.kind != ValueKind::Color)
+                    Fail(e.loc, "'." + m + "' needs a colour, got " + KindName(a.kind));
+                double c[3];
+                Promote(a, 3, c);
+                return Value::Float(0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]);
+            }
+            int idx = MemberIndex(m);
+            if (idx < 0) Fail(e.loc, "unknown component '." + m + "'");
+            if (a.kind != ValueKind::Vector && a.kind != ValueKind::Color)
+                Fail(e.loc, "'." + m + "' needs a vector or colour, got " + KindName(a.kind));
+            if (idx >= a.n)
+                Fail(e.loc, "a " + std::to_string(a.n) + "-component vector has no '." + m +
+                                "' component");
+            return Value::Float(a.v[idx]);
+        }
+        case Expr::Kind::Index: {
+            // A[i][j] indexes a 2-D array, or an element of an array of arrays.
+            Value cur = Eval(*e.args[0]);
+            const std::string& name = Name(e.args[0]->sym);
+            std::size_t next = 1;
+            while (next < e.args.size()) {
+                if (cur.kind != ValueKind::Array)
+                    Fail(e.loc, "'" + name + "' is " + KindName(cur.kind) + ", not an array");
+                std::shared_ptr<ArrayValue> arr = cur.Arr();
+                std::size_t nIdx = arr->dims.size();
+                if (e.args.size() - next < nIdx)
+                    Fail(e.loc, "array '" + name + "' has " + std::to_string(nIdx) +
+                                    " dimension(s), " + std::to_string(e.args.size() - next) +
+                                    " index(es) given");
+                std::int64_t flat = 0;
+                for (std::size_t d = 0; d < nIdx; ++d) {
+                    const Expr& ixExpr = *e.args[next + d];
+                    double f = EvalFloat(ixExpr);
+                    std::int64_t ix = std::isfinite(f) ? static_cast<std::int64_t>(
+                                                             std::max(-1.0, std::min(f, 9e18)))
+                                                       : -1;
+                    if (ix < 0 || ix >= arr->dims[d])
+                        Fail(ixExpr.loc, "array index " + std::to_string(ix) + " out of range 0.." +
+                                             std::to_string(arr->dims[d] - 1));
+                    flat = flat * arr->dims[d] + ix;
+                }
+                next += nIdx;
+                const Value& el = arr->elems[static_cast<std::size_t>(flat)];
+                if (el.kind == ValueKind::None)
+                    Fail(e.loc, "array element of '" + name + "' is used before it is initialised");
+                cur = el;
+            }
+            return cur;
+        }
+        case Expr::Kind::Color: return EvalColor(e);
+        case Expr::Kind::Block: return EvalBlock(*e.x->block);
+        case Expr::Kind::ArrayDecl: return EvalArrayDecl(e);
+        case Expr::Kind::List: Fail(e.loc, "a '{ ... }' list is only allowed in an array "
+                                           "initialiser");
+    }
+    Fail(e.loc, "internal error: unknown expression");
+}
+
+bool Evaluator::Define(const std::string& name, const std::string& valueText) {
+    int file = sources_.Add("<-D " + name + ">", "", valueText, SourceLoc{});
+    std::vector<Token> tokens = Tokenize(sources_.File(file).text, file);
+    int before = diags_.ErrorCount();
+    ExprPtr e = ParseExpression(tokens, names_, diags_);
+    if (!e || diags_.ErrorCount() > before) return false;
+    if (name.empty() || IsReservedWord(name)) {
+        diags_.Error(SourceLoc{}, "-D: '" + name + "' is not a valid identifier");
+        return false;
+    }
+    try {
+        Value v = Eval(*e);
+        if (!v.IsNumeric() && v.kind != ValueKind::String)
+            Fail(e->loc, "-D " + name + ": the value must be a float, vector or string");
+        scopes_.front().vars[names_.Intern(name)] = std::move(v);
+    } catch (const EvalAbort&) {
+        return false;
+    }
+    programs_.push_back(std::make_unique<Program>());
+    programs_.back()->items.clear();
+    keepAlive_.push_back(std::move(e));
+    return true;
+}
+
+}  // namespace nsc::lang

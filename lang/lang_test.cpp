@@ -1,0 +1,376 @@
+// Unit tests of the language front end through its public API (EvaluateString).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "lang/lang.h"
+
+using namespace nsc;
+
+namespace {
+
+struct Run {
+    lang::Result result;
+    std::string debug, errors, warnings;
+    const scene::Description& Scene() const { return *result.scene; }
+};
+
+Run Eval(const std::string& text, lang::Options options = {}, const std::string& name = "test.nsc") {
+    Run r;
+    r.result = lang::EvaluateString(text, name, options, [&](const lang::Diagnostic& d) {
+        switch (d.severity) {
+            case lang::Diagnostic::Severity::Debug: r.debug += d.text; break;
+            case lang::Diagnostic::Severity::Error: r.errors += d.text; break;
+            default: r.warnings += d.text; break;
+        }
+    });
+    return r;
+}
+
+void CheckVec(glm::dvec3 a, glm::dvec3 b, double eps = 1e-12) {
+    INFO("got <" << a.x << ", " << a.y << ", " << a.z << "> want <" << b.x << ", " << b.y << ", "
+                 << b.z << ">");
+    CHECK(glm::length(a - b) <= eps);
+}
+
+}  // namespace
+
+TEST_CASE("debug output and str() formatting follow POV-Ray", "[lang]") {
+    Run r = Eval("#debug concat(str(-3.5,-8,2), \"|\", str(2,0,0), \"|\", str(0.5,3,1), \"|\", "
+                 "str(1/3,0,-1), \"\\n\")");
+    CHECK(r.errors.empty());
+    CHECK(r.debug == "-0003.50|2|0.5|0.333333\n");
+}
+
+TEST_CASE("rand() reproduces POV-Ray 3.7's generator", "[lang]") {
+    // Values printed by POV-Ray 3.7.0.10 for seed(42).
+    Run r = Eval("#declare S = seed(42);\n#debug concat(str(rand(S),0,10), \" \", "
+                 "str(rand(S),0,10), \"\\n\")");
+    CHECK(r.debug == "0.7235829112 0.3299792596\n");
+}
+
+TEST_CASE("#debug lines wrap at 80 columns like POV-Ray's console", "[lang]") {
+    std::string a79(79, 'a');
+    Run r = Eval("#debug \"" + a79 + " bcd\\n\"");
+    CHECK(r.debug == a79 + "\n bcd\n");
+    std::string a100(100, 'a');
+    r = Eval("#debug \"" + a100 + "\\n\"");
+    CHECK(r.debug == std::string(80, 'a') + "\n" + std::string(20, 'a') + "\n");
+}
+
+TEST_CASE("#debug prints whole lines only, as POV-Ray's debug stream", "[lang]") {
+    Run r = Eval("#debug \"partial\"\n#warning \"w\"\n#debug \"next\\n\"\n#debug \"lost\"\n");
+    CHECK(r.debug == "partialnext\n");
+    CHECK(r.warnings == "File 'test.nsc' line 2: Parse Warning: w\n");
+}
+
+TEST_CASE("errors are located, quoted with a caret, and several are reported", "[lang]") {
+    Run r = Eval("#declare A = ;\n#declare B = 1;\n#declare C = * 2;\n");
+    CHECK(r.result.errors == 2);
+    CHECK(!r.result.scene);
+    CHECK(r.errors.find("test.nsc:1:14: error: expected a value") != std::string::npos);
+    CHECK(r.errors.find("test.nsc:3:14: error:") != std::string::npos);
+    CHECK(r.errors.find("  #declare A = ;\n               ^\n") != std::string::npos);
+}
+
+TEST_CASE("macro-call chain appears as notes", "[lang]") {
+    Run r = Eval("#macro Inner() #declare Q = Nope; #end\n#macro Outer() Inner() #end\nOuter()\n");
+    CHECK(r.result.errors == 1);
+    CHECK(r.errors.find("test.nsc:1:29: error: undefined identifier 'Nope'") != std::string::npos);
+    auto inner = r.errors.find("test.nsc:2:16: note: in macro 'Inner' called here");
+    auto outer = r.errors.find("test.nsc:3:1: note: in macro 'Outer' called here");
+    CHECK(inner != std::string::npos);
+    CHECK(outer != std::string::npos);
+    CHECK(inner < outer);
+}
+
+TEST_CASE("include search order, include chain notes and cycles", "[lang]") {
+    namespace fs = std::filesystem;
+    fs::path dir = fs::temp_directory_path() / ("nsc_lang_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir / "inc");
+    std::ofstream(dir / "inc" / "lib.inc") << "#declare FromLib = 5;\n";
+    std::ofstream(dir / "inc" / "bad.inc") << "\n#declare X = Missing;\n";
+    std::ofstream(dir / "inc" / "self.inc") << "#include \"self.inc\"\n";
+    lang::Options o;
+    o.includePaths.push_back((dir / "inc").string());
+    o.useEnvironmentIncludePath = false;
+    Run r = Eval("#include \"lib.inc\"\n#debug concat(str(FromLib,0,0), \"\\n\")\n", o);
+    CHECK(r.errors.empty());
+    CHECK(r.debug == "5\n");
+    r = Eval("#include \"bad.inc\"\n", o);
+    CHECK(r.errors.find("bad.inc:2:14: error: undefined identifier 'Missing'") != std::string::npos);
+    CHECK(r.errors.find("test.nsc:1:1: note: in file included from here") != std::string::npos);
+    r = Eval("#include \"self.inc\"\n", o);
+    CHECK(r.errors.find("include cycle: self.inc -> self.inc") != std::string::npos);
+    r = Eval("#include \"nowhere.inc\"\n", o);
+    CHECK(r.errors.find("cannot find include file 'nowhere.inc'") != std::string::npos);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("defines from options are floats, vectors or strings", "[lang]") {
+    lang::Options o;
+    o.defines = {{"N", "2*3"}, {"V", "<1,2,3>"}, {"S", "\"hi\""}};
+    Run r = Eval("#debug concat(str(N,0,0), str(V.y,0,0), S, \"\\n\")", o);
+    CHECK(r.debug == "62hi\n");
+}
+
+TEST_CASE("limits stop runaway scenes with a named limit", "[lang]") {
+    lang::Options o;
+    o.limits.maxLoopIterations = 1000;
+    Run r = Eval("#while (1) #end", o);
+    CHECK(r.errors.find("Limits::maxLoopIterations") != std::string::npos);
+    r = Eval("#macro R() R() #end\nR()\n");
+    CHECK(r.errors.find("Limits::maxMacroDepth") != std::string::npos);
+    o.limits.maxArraySize = 100;
+    r = Eval("#declare A = array[11][10];", o);
+    CHECK(r.errors.find("Limits::maxArraySize") != std::string::npos);
+    o.limits.maxStringLength = 10;
+    r = Eval("#declare S = concat(\"123456\", \"789012\");", o);
+    CHECK(r.errors.find("Limits::maxStringLength") != std::string::npos);
+    o.limits.maxObjects = 3;
+    r = Eval("#for (I, 1, 4) sphere { 0, 1 } #end", o);
+    CHECK(r.errors.find("Limits::maxObjects") != std::string::npos);
+}
+
+TEST_CASE("default camera is POV-Ray's", "[lang][camera]") {
+    Run r = Eval("sphere { 0, 1 }");
+    const scene::Camera& c = r.Scene().camera;
+    CheckVec(c.location, {0, 0, 0});
+    CheckVec(c.direction, {0, 0, 1});
+    CheckVec(c.right, {1.33, 0, 0});
+    CheckVec(c.up, {0, 1, 0});
+}
+
+TEST_CASE("camera angle and look_at resolve as POV-Ray 3.7 does", "[lang][camera]") {
+    Run r = Eval("camera { location <0, 0, -5> right x*4/3 angle 90 look_at <0, 0, 0> }");
+    REQUIRE(r.errors.empty());
+    const scene::Camera& c = r.Scene().camera;
+    // angle 90: |direction| = |right| / tan(45 deg) / 2 = 2/3; look_at keeps the lengths.
+    CheckVec(c.direction, {0, 0, 2.0 / 3.0});
+    CheckVec(c.right, {4.0 / 3.0, 0, 0});
+    CheckVec(c.up, {0, 1, 0});
+    // Looking down -x from +x: right = sky x direction (left-handed), up = direction x right.
+    r = Eval("camera { location <5, 0, 0> look_at <0, 0, 0> }");
+    const scene::Camera& d = r.Scene().camera;
+    CheckVec(d.direction, {-1, 0, 0});
+    CheckVec(d.right, {0, 0, 1.33});
+    CheckVec(d.up, {0, 1, 0});
+    // A right-handed right vector (negative x) stays right-handed after look_at.
+    r = Eval("camera { right -x look_at <0, 0, 1> }");
+    CheckVec(r.Scene().camera.right, {-1, 0, 0});
+    // sky z turns the frame.
+    r = Eval("camera { location <0, -5, 0> sky z look_at <0, 0, 0> }");
+    CheckVec(r.Scene().camera.up, {0, 0, 1});
+    CheckVec(r.Scene().camera.direction, {0, 1, 0});
+}
+
+TEST_CASE("camera transforms apply after look_at", "[lang][camera]") {
+    Run r = Eval("camera { location <0, 0, -5> look_at 0 translate <1, 2, 3> rotate <0, 90, 0> }");
+    const scene::Camera& c = r.Scene().camera;
+    // translate to <1,2,-2>, then rotate 90 about y (x' = z, z' = -x): <-2, 2, -1>.
+    CheckVec(c.location, {-2, 2, -1});
+    CheckVec(c.direction, {1, 0, 0});
+}
+
+TEST_CASE("orthographic camera sizes right and up by the look_at distance", "[lang][camera]") {
+    Run r = Eval("camera { orthographic location <0, 0, -10> look_at 0 }");
+    const scene::Camera& c = r.Scene().camera;
+    CHECK(c.kind == scene::Camera::Kind::Orthographic);
+    CheckVec(c.right, {13.3, 0, 0});
+    CheckVec(c.up, {0, 10, 0});
+    r = Eval("camera { orthographic location <0, 0, -10> up y*2 right x*2 look_at 0 }");
+    CheckVec(r.Scene().camera.right, {2, 0, 0});
+}
+
+TEST_CASE("transforms compose in order and move textures given before them", "[lang]") {
+    Run r = Eval("sphere { 0, 1 pigment { checker } scale 2 translate x }\n"
+                 "sphere { 0, 1 scale 2 pigment { checker } translate x }\n");
+    REQUIRE(r.errors.empty());
+    const auto& objs = r.Scene().objects;
+    REQUIRE(objs.size() == 2);
+    glm::dmat4 want = glm::translate(glm::dmat4(1.0), glm::dvec3(1, 0, 0)) *
+                      glm::scale(glm::dmat4(1.0), glm::dvec3(2));
+    for (const auto& o : objs)
+        for (int c = 0; c < 4; ++c)
+            for (int k = 0; k < 4; ++k) CHECK(o.worldFromObject[c][k] == Approx(want[c][k]));
+    glm::dvec4 p(3, 0, 0, 1);  // world point
+    glm::dvec4 a = objs[0].texture.pigment.patternFromWorld * p;  // both transforms undone
+    glm::dvec4 b = objs[1].texture.pigment.patternFromWorld * p;  // only the translate
+    CHECK(a.x == Approx(1.0));
+    CHECK(b.x == Approx(2.0));
+}
+
+TEST_CASE("rotate follows POV-Ray's x, then y, then z order", "[lang]") {
+    Run r = Eval("#declare V = vrotate(<1, 0, 0>, <0, 90, 90>);\n"
+                 "#debug concat(str(V.x,0,3), \" \", str(V.y,0,3), \" \", str(V.z,0,3), \"\\n\")");
+    // about y: <1,0,0> -> <0,0,-1>; then about z leaves it.
+    CHECK(r.debug == "0.000 0.000 -1.000\n");
+}
+
+TEST_CASE("CSG children carry world transforms and inherit the parent's texture", "[lang]") {
+    Run r = Eval("union { sphere { 0, 1 } sphere { x, 1 pigment { rgb <0, 1, 0> } }\n"
+                 "  pigment { rgb <1, 0, 0> } translate y }");
+    REQUIRE(r.errors.empty());
+    const auto& u = std::get<scene::Csg>(r.Scene().objects.at(0).shape);
+    REQUIRE(u.children.size() == 2);
+    CHECK(u.children[0].texture.pigment.color1.r == 1.0);
+    CHECK(u.children[1].texture.pigment.color1.g == 1.0);
+    CHECK(u.children[0].worldFromObject[3][1] == 1.0);
+    CHECK(u.children[1].worldFromObject[3][1] == 1.0);
+}
+
+TEST_CASE("bicubic_patch becomes an exact Bezier NURBS with POV-Ray's point order", "[lang]") {
+    std::string pts;
+    for (int k = 0; k < 16; ++k) {
+        pts += '<';
+        pts += std::to_string(k);
+        pts += ", ";
+        pts += std::to_string(k % 4);
+        pts += ", 0> ";
+    }
+    Run r = Eval("bicubic_patch { type 1 u_steps 3 " + pts + "}");
+    REQUIRE(r.errors.empty());
+    const auto& p = std::get<scene::NurbsPatch>(r.Scene().objects.at(0).shape);
+    CHECK(p.orderU == 4);
+    CHECK(p.knotsU == std::vector<double>{0, 0, 0, 0, 1, 1, 1, 1});
+    // P(i, j) = P_{4i+j+1}: u runs over the rows of four points, v along a row.
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) CHECK(p.points[size_t(i + 4 * j)].x == double(4 * i + j));
+}
+
+TEST_CASE("nurbs_patch defaults and array input", "[lang][nurbs]") {
+    Run r = Eval("#declare P = array[2][3] { {<0,0,0>, <1,0,0>, <2,0,0,2>}, {<0,1,0>, <1,1,1>, <2,1,0>} };\n"
+                 "nurbs_patch { order <3, 2> size <3, 2> points P }");
+    REQUIRE(r.errors.empty());
+    const auto& p = std::get<scene::NurbsPatch>(r.Scene().objects.at(0).shape);
+    CHECK(p.knotsU == std::vector<double>{0, 0, 0, 1, 1, 1});
+    CHECK(p.knotsV == std::vector<double>{0, 0, 1, 1});
+    CHECK(p.points.size() == 6);
+    CHECK(p.points[2].w == 2.0);
+    CHECK(p.points[4].z == 1.0);
+    CHECK(p.uRange == glm::dvec2(0, 1));
+    r = Eval("nurbs_patch { order <2,2> size <3,2> u_knots {0, 0, 1, 3, 3} points { 0*x x 2*x y x+y 2*x+y } }");
+    CHECK(r.errors.find("must be <x, y, z> or <x, y, z, w>") == std::string::npos);
+    REQUIRE(r.errors.empty());
+    CHECK(std::get<scene::NurbsPatch>(r.Scene().objects.at(0).shape).uRange == glm::dvec2(0, 3));
+}
+
+TEST_CASE("nurbs_patch rejects every kind of bad data at the object", "[lang][nurbs]") {
+    const char* pts = " points { <0,0,0> <1,0,0> <0,1,0> <1,1,0> } }";
+    struct Case { std::string body, message; };
+    std::vector<Case> cases = {
+        {"nurbs_patch { size <2,2>" + std::string(pts), "'order <OU, OV>' is required"},
+        {"nurbs_patch { order <2,2>" + std::string(pts), "'size <NU, NV>' is required"},
+        {"nurbs_patch { order <2,2> size <2,2> }", "'points { ... }' is required"},
+        {"nurbs_patch { order <1,2> size <2,2>" + std::string(pts), "out of range"},
+        {"nurbs_patch { order <2.5,2> size <2,2>" + std::string(pts), "whole numbers"},
+        {"nurbs_patch { order <2,2> size <1,2>" + std::string(pts), "at least the order"},
+        {"nurbs_patch { order <2,2> size <2,2> u_knots {0,1,1}" + std::string(pts), "u_knots has 3 values, expected 4"},
+        {"nurbs_patch { order <2,2> size <2,2> v_knots {0,1,0.5,1}" + std::string(pts), "non-decreasing"},
+        {"nurbs_patch { order <2,2> size <2,2> u_knots {0,1,1,2}" + std::string(pts), "zero width"},
+        {"nurbs_patch { order <2,2> size <2,2> u_range <1, 0>" + std::string(pts), "empty or inverted"},
+        {"nurbs_patch { order <2,2> size <2,2> u_range <0.5, 0.5>" + std::string(pts), "empty or inverted"},
+        {"nurbs_patch { order <2,2> size <2,2> v_range <-1, 0.5>" + std::string(pts), "outside the knot domain"},
+        {"nurbs_patch { order <2,2> size <2,2> points { <0,0,0> <1,0,0> <0,1,0> } }", "points has 3 entries, expected 4"},
+        {"nurbs_patch { order <2,2> size <2,2> points { <0,0,0> <1,0,0> <0,1,0> <1,1,0,-1> } }", "weight -1"},
+        {"nurbs_patch { order <2,2> size <2,2> points { <0,0,0> <1,0,0> <0,1,0> <1,1,1e300*1e300> } }", "not finite"},
+        {"nurbs_patch { order <2,2> size <2,2> points { <0,0,0> <1,0,0> <0,1,0> <1,1> } }", "must be <x, y, z> or <x, y, z, w>"},
+        {"nurbs_patch { order <2,2> size <2,2> u_knots {0,0,1,1e300*1e300}" + std::string(pts), "not a finite number"},
+    };
+    for (const Case& c : cases) {
+        INFO(c.body);
+        Run r = Eval(c.body);
+        CHECK(r.result.errors == 1);
+        CHECK(r.errors.find("nurbs_patch: ") != std::string::npos);
+        CHECK(r.errors.find(c.message) != std::string::npos);
+        CHECK(r.errors.find("test.nsc:1:") == 0);
+    }
+}
+
+TEST_CASE("lights, spotlights and global settings", "[lang]") {
+    Run r = Eval("global_settings { assumed_gamma 1.0 max_trace_level 7 ambient_light rgb 0.5 "
+                 "nurbs_method clip secondary_method mesh }\n"
+                 "background { rgb <0.1, 0.2, 0.3> }\n"
+                 "light_source { <1, 2, 3> color rgb <1, 1, 0> spotlight point_at <0, 0, 0> "
+                 "radius 10 falloff 20 tightness 5 shadowless fade_distance 4 fade_power 2 "
+                 "translate x }\n");
+    REQUIRE(r.errors.empty());
+    const auto& s = r.Scene().settings;
+    CHECK(s.assumedGammaSet);
+    CHECK(s.maxTraceLevel == 7);
+    CHECK(s.ambientLight.g == 0.5);
+    CHECK(s.nurbsMethod == scene::NurbsMethod::Clip);
+    CHECK(s.secondaryMethod == scene::NurbsMethod::Mesh);
+    CHECK(s.background.b == Approx(0.3));
+    REQUIRE(r.Scene().lights.size() == 1);
+    const auto& L = r.Scene().lights[0];
+    CHECK(L.kind == scene::Light::Kind::Spot);
+    CheckVec(L.position, {2, 2, 3});
+    CheckVec(L.pointAt, {1, 0, 0});
+    CHECK(L.radius == 10);
+    CHECK(L.falloff == 20);
+    CHECK(L.tightness == 5);
+    CHECK(L.shadowless);
+    CHECK(L.fadeDistance == 4);
+    CHECK(L.fadePower == 2);
+    r = Eval("global_settings { nurbs_method fast }");
+    CHECK(r.errors.find("unknown nurbs_method 'fast'") != std::string::npos);
+}
+
+TEST_CASE("finish and declared textures", "[lang]") {
+    Run r = Eval("#declare F = finish { ambient 0.2 diffuse 0.7 phong 0.5 phong_size 20 specular 0.3 "
+                 "roughness 0.01 brilliance 2 reflection { 0.1, 0.4 } metallic }\n"
+                 "#declare T = texture { pigment { rgb <1, 0, 0> } finish { F } }\n"
+                 "sphere { 0, 1 texture { T } interior { ior 1.5 } no_shadow }\n");
+    REQUIRE(r.errors.empty());
+    const auto& o = r.Scene().objects.at(0);
+    CHECK(o.texture.finish.ambient.r == Approx(0.2));
+    CHECK(o.texture.finish.diffuse == Approx(0.7));
+    CHECK(o.texture.finish.phongSize == 20);
+    CHECK(o.texture.finish.reflection.r == Approx(0.4));
+    CHECK(o.texture.finish.metallic == 1.0);
+    CHECK(o.texture.pigment.color1.r == 1.0);
+    CHECK(o.interior.ior == 1.5);
+    CHECK(o.noShadow);
+}
+
+TEST_CASE("dump is stable and lists objects by index", "[lang]") {
+    Run r = Eval("sphere { 0, 1 }\nbox { -1, 1 }\n");
+    std::string text = lang::DumpScene(r.Scene(), false);
+    CHECK(text == lang::DumpScene(r.Scene(), false));
+    CHECK(text.find("object 0 sphere center <0, 0, 0> radius 1") != std::string::npos);
+    CHECK(text.find("object 1 box corner1 <-1, -1, -1> corner2 <1, 1, 1>") != std::string::npos);
+    std::string json = lang::DumpScene(r.Scene(), true);
+    CHECK(json.find("\"index\": \"1\", \"kind\": \"box\"") != std::string::npos);
+    CHECK(json.front() == '{');
+}
+
+TEST_CASE("unused declarations warn only for the main file", "[lang]") {
+    Run r = Eval("#declare Used = 1;\n#declare Unused = 2;\n#debug str(Used,0,0)\n");
+    CHECK(r.warnings.find("test.nsc:2:1: warning: 'Unused' is declared but never used") !=
+          std::string::npos);
+    CHECK(r.warnings.find("'Used'") == std::string::npos);
+}
+
+TEST_CASE("malformed input never crashes", "[lang][robust]") {
+    std::vector<std::string> inputs = {
+        "", "{", "}", "sphere {", "#if (1)", "#macro M(", "<1,2", "\"abc", "/* ...",
+        std::string("\x00\x01\xff\xfe", 4), "#declare = 1;", "#declare A[1] = 2;",
+        "array[3]", "#for (I, 0, 1e300, 1e-300) #end", "#declare A = 1e308 * 10;",
+        "sphere { 0, 1 pigment { checker rgb 1 rgb 0 rgb 2 } }", "object { 1 }",
+        "camera { location 0 look_at 0 }", "mesh { }", "union { }",
+        std::string(3000, '('), std::string(3000, '<'), std::string(5000, '-') + "1",
+    };
+    lang::Options o;
+    o.limits.maxLoopIterations = 10000;
+    for (const std::string& in : inputs) {
+        INFO(in.substr(0, 40));
+        Run r = Eval(in, o);
+        if (!in.empty()) CHECK((r.result.errors > 0 || r.result.scene.has_value()));
+    }
+}

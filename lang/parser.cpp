@@ -1,0 +1,919 @@
+#include "lang/parser.h"
+
+#include <unordered_set>
+
+namespace nsc::lang {
+
+Sym Interner::Intern(std::string_view name) {
+    auto it = map_.find(name);
+    if (it != map_.end()) return it->second;
+    Sym s = static_cast<Sym>(names_.size());
+    names_.emplace_back(name);
+    map_.emplace(names_.back(), s);
+    return s;
+}
+
+namespace {
+
+struct BuiltinInfo {
+    const char* name;
+    Builtin id;
+    int minArgs, maxArgs;  ///< -1,-1: a constant (no parentheses)
+};
+
+const BuiltinInfo kBuiltins[] = {
+    {"abs", Builtin::Abs, 1, 1},          {"sqrt", Builtin::Sqrt, 1, 1},
+    {"pow", Builtin::Pow, 2, 2},          {"exp", Builtin::Exp, 1, 1},
+    {"log", Builtin::Log, 1, 1},          {"ln", Builtin::Ln, 1, 1},
+    {"sin", Builtin::Sin, 1, 1},          {"cos", Builtin::Cos, 1, 1},
+    {"tan", Builtin::Tan, 1, 1},          {"asin", Builtin::Asin, 1, 1},
+    {"acos", Builtin::Acos, 1, 1},        {"atan", Builtin::Atan, 1, 1},
+    {"atan2", Builtin::Atan2, 2, 2},      {"sinh", Builtin::Sinh, 1, 1},
+    {"cosh", Builtin::Cosh, 1, 1},        {"tanh", Builtin::Tanh, 1, 1},
+    {"asinh", Builtin::Asinh, 1, 1},      {"acosh", Builtin::Acosh, 1, 1},
+    {"atanh", Builtin::Atanh, 1, 1},      {"radians", Builtin::Radians, 1, 1},
+    {"degrees", Builtin::Degrees, 1, 1},  {"int", Builtin::Int, 1, 1},
+    {"floor", Builtin::Floor, 1, 1},      {"ceil", Builtin::Ceil, 1, 1},
+    {"mod", Builtin::Mod, 2, 2},          {"div", Builtin::Div, 2, 2},
+    {"min", Builtin::Min, 1, 1000},       {"max", Builtin::Max, 1, 1000},
+    {"select", Builtin::Select, 3, 4},    {"rand", Builtin::Rand, 1, 1},
+    {"seed", Builtin::Seed, 1, 1},        {"vlength", Builtin::Vlength, 1, 1},
+    {"vnormalize", Builtin::Vnormalize, 1, 1}, {"vdot", Builtin::Vdot, 2, 2},
+    {"vcross", Builtin::Vcross, 2, 2},    {"vrotate", Builtin::Vrotate, 2, 2},
+    {"vaxis_rotate", Builtin::VaxisRotate, 3, 3}, {"str", Builtin::Str, 3, 3},
+    {"vstr", Builtin::Vstr, 5, 5},        {"concat", Builtin::Concat, 1, 100000},
+    {"chr", Builtin::Chr, 1, 1},          {"strlen", Builtin::Strlen, 1, 1},
+    {"substr", Builtin::Substr, 3, 3},    {"strupr", Builtin::Strupr, 1, 1},
+    {"strlwr", Builtin::Strlwr, 1, 1},    {"val", Builtin::Val, 1, 1},
+    {"asc", Builtin::Asc, 1, 1},          {"strcmp", Builtin::Strcmp, 2, 2},
+    {"datetime", Builtin::Datetime, 1, 2},          {"defined", Builtin::Defined, 1, 1},
+    {"dimension_size", Builtin::DimensionSize, 2, 2},
+    {"dimensions", Builtin::Dimensions, 1, 1},
+    {"file_exists", Builtin::FileExists, 1, 1},
+    {"bitwise_and", Builtin::Bitwise_And, 2, 1000}, {"bitwise_or", Builtin::Bitwise_Or, 2, 1000},
+    {"bitwise_xor", Builtin::Bitwise_Xor, 2, 1000},
+    {"pi", Builtin::Pi, -1, -1},          {"true", Builtin::True, -1, -1},
+    {"false", Builtin::False, -1, -1},    {"on", Builtin::On, -1, -1},
+    {"off", Builtin::Off, -1, -1},        {"yes", Builtin::Yes, -1, -1},
+    {"no", Builtin::No, -1, -1},          {"x", Builtin::X, -1, -1},
+    {"y", Builtin::Y, -1, -1},            {"z", Builtin::Z, -1, -1},
+    {"t", Builtin::T, -1, -1},            {"u", Builtin::U, -1, -1},
+    {"v", Builtin::V, -1, -1},            {"clock", Builtin::Clock, -1, -1},
+    {"clock_delta", Builtin::ClockDelta, -1, -1}, {"clock_on", Builtin::ClockOn, -1, -1},
+    {"frame_number", Builtin::FrameNumber, -1, -1},
+    {"initial_frame", Builtin::InitialFrame, -1, -1},
+    {"final_frame", Builtin::FinalFrame, -1, -1},
+    {"initial_clock", Builtin::InitialClock, -1, -1},
+    {"final_clock", Builtin::FinalClock, -1, -1},
+    {"image_width", Builtin::ImageWidth, -1, -1},
+    {"image_height", Builtin::ImageHeight, -1, -1}, {"version", Builtin::Version, -1, -1},
+};
+
+const std::unordered_map<std::string_view, const BuiltinInfo*>& BuiltinTable() {
+    static const auto* table = [] {
+        auto* m = new std::unordered_map<std::string_view, const BuiltinInfo*>();
+        for (const BuiltinInfo& b : kBuiltins) (*m)[b.name] = &b;
+        return m;
+    }();
+    return *table;
+}
+
+// Keywords that are object/texture/camera vocabulary rather than expressions. A block keyword
+// followed by '{' becomes a Block item whatever the word; these also stand alone as Keyword
+// items (`translate`, `no_shadow`, ...).
+const std::unordered_set<std::string_view>& ItemKeywords() {
+    static const std::unordered_set<std::string_view> k = {
+        "translate", "rotate", "scale", "matrix", "transform", "inverse", "no_shadow",
+        "hollow", "open", "sturm", "smooth", "double_illuminate", "no_image", "no_reflection",
+        "no_radiosity", "perspective", "orthographic", "fisheye", "ultra_wide_angle",
+        "panoramic", "location", "look_at", "up", "right", "sky", "direction", "angle",
+        "spotlight", "point_at", "radius", "falloff", "tightness", "shadowless",
+        "fade_distance", "fade_power", "parallel", "area_light", "jitter", "adaptive",
+        "circular", "orient", "media_interaction", "media_attenuation", "looks_like",
+        "assumed_gamma", "max_trace_level", "ambient_light", "adc_bailout", "charset",
+        "max_intersections", "noise_generator", "number_of_waves", "checker", "ambient",
+        "diffuse", "brilliance", "specular", "roughness", "phong", "phong_size", "reflection",
+        "metallic", "ior", "type", "flatness", "u_steps", "v_steps", "accuracy", "uv_vectors",
+        "order", "size", "u_knots", "v_knots", "points", "u_range", "v_range",
+        "nurbs_method", "secondary_method", "seedmap", "clip", "martin", "mesh", "sphere",
+        "box", "plane", "cylinder", "cone", "torus", "triangle", "smooth_triangle",
+        "bicubic_patch", "nurbs_patch", "union", "difference", "intersection", "merge",
+        "object", "light_source", "camera", "texture", "pigment", "finish", "interior",
+        "normal", "global_settings", "background", "red", "green", "blue", "filter",
+        "transmit", "gray", "grey", "fresnel", "conserve_energy", "caustics", "dispersion",
+        "fade_color", "fade_colour", "emission", "crand", "irid", "albedo", "subsurface",
+        "inside_vector", "hierarchy", "bounded_by", "clipped_by", "photons", "media",
+        "radiosity", "fog", "sky_sphere", "rainbow", "material", "uv_mapping",
+        "split_union", "cutaway_textures", "brick", "hexagon", "gradient", "bozo", "agate",
+        "marble", "wood", "granite", "spotted", "color_map", "colour_map", "pigment_map",
+        "turbulence", "octaves", "omega", "lambda", "frequency", "phase", "warp", "quaternion",
+        "mm_per_unit", "subsurface", "blur_samples", "aperture", "focal_point", "confidence",
+        "variance", "interior_texture", "texture_list", "face_indices", "vertex_vectors",
+        "normal_vectors", "mesh2", "lathe", "sor", "prism", "blob", "isosurface", "text",
+        "height_field", "superellipsoid", "polygon", "disc", "quadric", "cubic", "quartic",
+        "poly", "julia_fractal", "parametric", "sphere_sweep", "ovus", "lemon",
+    };
+    return k;
+}
+
+const std::unordered_map<std::string_view, int>& ColorKeywords() {
+    static const std::unordered_map<std::string_view, int> k = {
+        {"color", 0}, {"colour", 0}, {"rgb", 1}, {"rgbf", 2}, {"rgbt", 3}, {"rgbft", 4},
+    };
+    return k;
+}
+
+int ComponentIndex(std::string_view w) {
+    if (w == "red") return 0;
+    if (w == "green") return 1;
+    if (w == "blue") return 2;
+    if (w == "filter") return 3;
+    if (w == "transmit") return 4;
+    return -1;
+}
+
+struct ParseError {};
+
+class Parser {
+  public:
+    Parser(const std::vector<Token>& tokens, int file, Interner& names, Diagnostics& diags)
+        : t_(tokens), file_(file), names_(names), diags_(diags) {}
+
+    std::unique_ptr<Program> ParseProgram() {
+        auto prog = std::make_unique<Program>();
+        prog->file = file_;
+        while (!AtEnd()) {
+            if (diags_.ErrorCount() >= diags_.maxErrors) break;
+            if (IsPunct("}")) {
+                ErrorAt(Peek(), "unbalanced '}'");
+                Next();
+                continue;
+            }
+            if (Peek().kind == TokenKind::Directive && IsBodyTerminator(Peek().text)) {
+                ErrorAt(Peek(), "#" + Peek().text + " without a matching opening directive");
+                Next();
+                continue;
+            }
+            ParseItemInto(prog->items);
+        }
+        return prog;
+    }
+
+    ExprPtr ParseLoneExpression() {
+        try {
+            ExprPtr e = ParseExpr();
+            if (!AtEnd()) ErrorAt(Peek(), "unexpected '" + Describe(Peek()) + "' after value");
+            return e;
+        } catch (const ParseError&) {
+            return nullptr;
+        }
+    }
+
+  private:
+    // ---- token helpers ----
+    const Token& Peek(std::size_t ahead = 0) const {
+        std::size_t i = pos_ + ahead;
+        return i < t_.size() ? t_[i] : t_.back();
+    }
+    bool AtEnd() const { return Peek().kind == TokenKind::End; }
+    const Token& Next() {
+        const Token& tok = Peek();
+        if (pos_ < t_.size() - 1) ++pos_;
+        return tok;
+    }
+    bool IsPunct(std::string_view p, std::size_t ahead = 0) const {
+        const Token& tok = Peek(ahead);
+        return tok.kind == TokenKind::Punct && tok.text == p;
+    }
+    bool IsIdent(std::string_view w) const {
+        return Peek().kind == TokenKind::Identifier && Peek().text == w;
+    }
+    bool Accept(std::string_view p) {
+        if (IsPunct(p)) {
+            Next();
+            return true;
+        }
+        return false;
+    }
+    static std::string Describe(const Token& tok) {
+        switch (tok.kind) {
+            case TokenKind::End: return "end of file";
+            case TokenKind::String: {
+                std::string r(1, '"');
+                r.append(tok.text, 0, 30);
+                r += '"';
+                return r;
+            }
+            case TokenKind::Directive: return "#" + tok.text;
+            case TokenKind::Error: return tok.text;
+            default: return tok.text;
+        }
+    }
+    [[noreturn]] void Fail(const Token& tok, const std::string& message) {
+        ErrorAt(tok, message);
+        throw ParseError{};
+    }
+    void ErrorAt(const Token& tok, const std::string& message) {
+        if (tok.kind == TokenKind::Error) {
+            diags_.Error(tok.loc, tok.text);
+        } else {
+            diags_.Error(tok.loc, message);
+        }
+    }
+    void Expect(std::string_view p, const char* context) {
+        if (!Accept(p))
+            Fail(Peek(), std::string("expected '") + std::string(p) + "' " + context +
+                             ", found '" + Describe(Peek()) + "'");
+    }
+    Sym ExpectIdent(const char* context) {
+        if (Peek().kind != TokenKind::Identifier)
+            Fail(Peek(), std::string("expected an identifier ") + context + ", found '" +
+                             Describe(Peek()) + "'");
+        const Token& tok = Next();
+        return names_.Intern(tok.text);
+    }
+    static bool IsBodyTerminator(const std::string& d) {
+        return d == "end" || d == "else" || d == "elseif" || d == "case" || d == "range";
+    }
+
+    // Panic-mode recovery: skip to the next directive or to the end of the current block.
+    void Synchronize() {
+        int depth = 0;
+        while (!AtEnd()) {
+            const Token& tok = Peek();
+            if (tok.kind == TokenKind::Directive && depth == 0) return;
+            if (tok.kind == TokenKind::Punct) {
+                if (tok.text == "{") ++depth;
+                if (tok.text == "}") {
+                    if (depth == 0) return;
+                    --depth;
+                }
+                if (tok.text == ";" && depth == 0) {
+                    Next();
+                    return;
+                }
+            }
+            Next();
+        }
+    }
+
+    // ---- items ----
+    // Parses items until '}' (inBlock), a body-terminating directive, or end of file.
+    void ParseItemsUntilTerminator(ItemList& out, bool inBlock) {
+        while (!AtEnd()) {
+            if (diags_.ErrorCount() >= diags_.maxErrors) {
+                while (!AtEnd()) Next();
+                return;
+            }
+            if (inBlock && IsPunct("}")) return;
+            if (Peek().kind == TokenKind::Directive && IsBodyTerminator(Peek().text)) return;
+            ParseItemInto(out);
+        }
+    }
+
+    void ParseItemInto(ItemList& out) {
+        std::size_t start = pos_;
+        try {
+            ItemPtr item = ParseItem();
+            if (item) out.push_back(std::move(item));
+        } catch (const ParseError&) {
+            if (pos_ == start) Next();
+            Synchronize();
+        }
+    }
+
+    ItemPtr MakeItem(Item::Kind kind, SourceLoc loc) {
+        auto item = std::make_unique<Item>();
+        item->kind = kind;
+        item->loc = loc;
+        return item;
+    }
+
+    ItemPtr ParseItem() {
+        DepthGuard guard(*this);
+        const Token& tok = Peek();
+        if (tok.kind == TokenKind::Error) Fail(tok, tok.text);
+        if (tok.kind == TokenKind::Directive) return ParseDirective();
+        if (tok.kind == TokenKind::Punct && (tok.text == "," || tok.text == ";")) {
+            Next();
+            return nullptr;
+        }
+        if (tok.kind == TokenKind::Identifier) {
+            if (methodWordNext_) {
+                // `nurbs_method NAME`: the method name is a word, not an identifier.
+                methodWordNext_ = false;
+                Next();
+                auto item = MakeItem(Item::Kind::Keyword, tok.loc);
+                item->sym = names_.Intern(tok.text);
+                return item;
+            }
+            if (IsPunct("{", 1)) return ParseBlock();
+            if (ItemKeywords().count(tok.text) && !ColorKeywords().count(tok.text)) {
+                Next();
+                auto item = MakeItem(Item::Kind::Keyword, tok.loc);
+                item->sym = names_.Intern(tok.text);
+                methodWordNext_ = tok.text == "nurbs_method" || tok.text == "secondary_method";
+                return item;
+            }
+        }
+        methodWordNext_ = false;
+        if (tok.kind == TokenKind::Punct && tok.text == "{")
+            Fail(tok, "unexpected '{' (a block needs a keyword before it)");
+        if (tok.kind == TokenKind::Punct && tok.text == "}") Fail(tok, "unbalanced '}'");
+        auto item = MakeItem(Item::Kind::Expr, tok.loc);
+        item->expr = ParseExpr();
+        return item;
+    }
+
+    ItemPtr ParseBlock() {
+        const Token& kw = Next();
+        auto item = MakeItem(Item::Kind::Block, kw.loc);
+        item->sym = names_.Intern(kw.text);
+        const Token& open = Next();  // '{'
+        ParseItemsUntilTerminator(item->body, true);
+        methodWordNext_ = false;
+        if (!Accept("}")) {
+            if (AtEnd())
+                Fail(open, "'" + kw.text + " {' is never closed (missing '}')");
+            Fail(Peek(), "expected '}' to close '" + kw.text + "', found '" +
+                             Describe(Peek()) + "'");
+        }
+        return item;
+    }
+
+    // ---- directives ----
+    void ParseBodyUntil(ItemList& body) { ParseItemsUntilTerminator(body, false); }
+
+    void ExpectEnd(const Token& opener) {
+        if (Peek().kind == TokenKind::Directive && Peek().text == "end") {
+            Next();
+            return;
+        }
+        if (AtEnd()) Fail(opener, "#" + opener.text + " is never closed (missing #end)");
+        Fail(Peek(), "expected #end for #" + opener.text + ", found '" + Describe(Peek()) + "'");
+    }
+
+    ItemPtr ParseDirective() {
+        const Token& d = Next();
+        const std::string& name = d.text;
+        if (name == "declare" || name == "local") {
+            auto item = MakeItem(Item::Kind::Declare, d.loc);
+            item->isLocal = name == "local";
+            if (Peek().kind == TokenKind::Identifier && IsReservedWord(Peek().text))
+                Fail(Peek(), "'" + Peek().text + "' is a keyword and cannot be declared");
+            item->sym = ExpectIdent("after #declare");
+            while (Accept("[")) {
+                item->exprs.push_back(ParseExpr());
+                Expect("]", "after array index");
+            }
+            Expect("=", "in #declare");
+            item->expr = ParseDeclValue();
+            item->semicolon = Accept(";");
+            if (!item->semicolon && Peek().kind == TokenKind::Punct && Peek().text != "}")
+                Fail(Peek(), "expected ';' at the end of #declare, found '" + Peek().text +
+                                 "' (comparisons, & | and ?: need parentheses)");
+            return item;
+        }
+        if (name == "undef") {
+            auto item = MakeItem(Item::Kind::Undef, d.loc);
+            item->sym = ExpectIdent("after #undef");
+            return item;
+        }
+        if (name == "include") {
+            auto item = MakeItem(Item::Kind::Include, d.loc);
+            item->expr = ParseExpr();
+            return item;
+        }
+        if (name == "macro") {
+            auto item = MakeItem(Item::Kind::MacroDef, d.loc);
+            item->sym = ExpectIdent("after #macro");
+            Expect("(", "after the macro name");
+            if (!IsPunct(")")) {
+                do {
+                    item->params.push_back(ExpectIdent("as a macro parameter"));
+                } while (Accept(","));
+            }
+            Expect(")", "after macro parameters");
+            ParseBodyUntil(item->body);
+            ExpectEnd(d);
+            return item;
+        }
+        if (name == "while") {
+            auto item = MakeItem(Item::Kind::While, d.loc);
+            item->expr = ParseExpr();
+            ParseBodyUntil(item->body);
+            ExpectEnd(d);
+            return item;
+        }
+        if (name == "for") {
+            auto item = MakeItem(Item::Kind::For, d.loc);
+            Expect("(", "after #for");
+            item->sym = ExpectIdent("as the #for loop variable");
+            Expect(",", "after the #for loop variable");
+            item->exprs.push_back(ParseExpr());
+            Expect(",", "after the #for start value");
+            item->exprs.push_back(ParseExpr());
+            if (Accept(",")) item->exprs.push_back(ParseExpr());
+            Expect(")", "to close #for");
+            ParseBodyUntil(item->body);
+            ExpectEnd(d);
+            return item;
+        }
+        if (name == "if") {
+            auto item = MakeItem(Item::Kind::If, d.loc);
+            item->exprs.push_back(ParseExpr());
+            item->bodies.emplace_back();
+            ParseBodyUntil(item->bodies.back());
+            while (Peek().kind == TokenKind::Directive) {
+                if (Peek().text == "elseif") {
+                    Next();
+                    item->exprs.push_back(ParseExpr());
+                    item->bodies.emplace_back();
+                    ParseBodyUntil(item->bodies.back());
+                } else if (Peek().text == "else" && !item->hasElse) {
+                    Next();
+                    item->hasElse = true;
+                    item->bodies.emplace_back();
+                    ParseBodyUntil(item->bodies.back());
+                } else {
+                    break;
+                }
+            }
+            ExpectEnd(d);
+            return item;
+        }
+        if (name == "ifdef" || name == "ifndef") {
+            auto item = MakeItem(Item::Kind::Ifdef, d.loc);
+            item->negate = name == "ifndef";
+            Expect("(", ("after #" + name).c_str());
+            item->sym = ExpectIdent(("in #" + name).c_str());
+            // POV-Ray also accepts an array element here; we test the array's existence.
+            while (Accept("[")) {
+                item->exprs.push_back(ParseExpr());
+                Expect("]", "after array index");
+            }
+            Expect(")", ("to close #" + name).c_str());
+            item->bodies.emplace_back();
+            ParseBodyUntil(item->bodies.back());
+            if (Peek().kind == TokenKind::Directive && Peek().text == "else") {
+                Next();
+                item->hasElse = true;
+                item->bodies.emplace_back();
+                ParseBodyUntil(item->bodies.back());
+            }
+            ExpectEnd(d);
+            return item;
+        }
+        if (name == "switch") {
+            auto item = MakeItem(Item::Kind::Switch, d.loc);
+            item->expr = ParseExpr();
+            // Anything before the first #case is ignored by POV-Ray; we require nothing there.
+            while (Peek().kind == TokenKind::Directive &&
+                   (Peek().text == "case" || Peek().text == "range" || Peek().text == "else")) {
+                const Token& c = Next();
+                SwitchCase sc;
+                sc.loc = c.loc;
+                if (c.text == "case") {
+                    sc.a = ParseExpr();
+                } else if (c.text == "range") {
+                    Expect("(", "after #range");
+                    sc.isRange = true;
+                    sc.a = ParseExpr();
+                    Expect(",", "between the #range bounds");
+                    sc.b = ParseExpr();
+                    Expect(")", "to close #range");
+                } else {
+                    sc.isElse = true;
+                }
+                ParseBodyUntil(sc.body);
+                item->cases.push_back(std::move(sc));
+            }
+            ExpectEnd(d);
+            return item;
+        }
+        if (name == "break") return MakeItem(Item::Kind::Break, d.loc);
+        if (name == "version") {
+            auto item = MakeItem(Item::Kind::Version, d.loc);
+            item->expr = ParseExpr();
+            Accept(";");
+            return item;
+        }
+        if (name == "debug" || name == "warning" || name == "error") {
+            auto item = MakeItem(name == "debug"     ? Item::Kind::Debug
+                                 : name == "warning" ? Item::Kind::Warning
+                                                     : Item::Kind::Error,
+                                 d.loc);
+            item->expr = ParseExpr();
+            return item;
+        }
+        if (IsBodyTerminator(name)) Fail(d, "#" + name + " without a matching opening directive");
+        if (name == "fopen" || name == "fclose" || name == "read" || name == "write" ||
+            name == "default" || name == "render" || name == "statistics")
+            Fail(d, "the directive #" + name + " is not supported by nsc");
+        Fail(d, "unknown directive #" + name);
+    }
+
+    ExprPtr ParseDeclValue() {
+        const Token& tok = Peek();
+        if (tok.kind == TokenKind::Identifier && tok.text == "array") return ParseArrayDecl();
+        if (tok.kind == TokenKind::Identifier && IsPunct("{", 1)) {
+            auto e = MakeExpr(Expr::Kind::Block, tok.loc);
+            e->x = std::make_unique<ExprExtra>();
+            e->x->block = ParseBlock();
+            return e;
+        }
+        return ParseExpr();
+    }
+
+    ExprPtr ParseArrayDecl() {
+        const Token& kw = Next();
+        auto e = MakeExpr(Expr::Kind::ArrayDecl, kw.loc);
+        while (Accept("[")) {
+            e->args.push_back(ParseExpr());
+            Expect("]", "after array size");
+        }
+        if (e->args.empty()) Fail(Peek(), "expected '[' size ']' after 'array'");
+        if (IsPunct("{")) {
+            e->x = std::make_unique<ExprExtra>();
+            e->x->init = ParseInitList();
+        }
+        return e;
+    }
+
+    ExprPtr ParseInitList() {
+        const Token& open = Next();
+        auto e = MakeExpr(Expr::Kind::List, open.loc);
+        while (!IsPunct("}")) {
+            if (AtEnd()) Fail(open, "array initialiser is never closed (missing '}')");
+            if (IsPunct("{")) {
+                e->args.push_back(ParseInitList());
+            } else if (IsIdent("array")) {
+                e->args.push_back(ParseArrayDecl());  // an array of arrays
+            } else if (Peek().kind == TokenKind::Identifier && IsPunct("{", 1)) {
+                auto b = MakeExpr(Expr::Kind::Block, Peek().loc);
+                b->x = std::make_unique<ExprExtra>();
+                b->x->block = ParseBlock();
+                e->args.push_back(std::move(b));
+            } else {
+                e->args.push_back(ParseExpr());
+            }
+            if (!Accept(",")) break;
+        }
+        Expect("}", "to close the array initialiser");
+        return e;
+    }
+
+    // ---- expressions ----
+    ExprPtr MakeExpr(Expr::Kind kind, SourceLoc loc) {
+        auto e = std::make_unique<Expr>();
+        e->kind = kind;
+        e->loc = loc;
+        return e;
+    }
+    ExprPtr MakeBinary(const std::string& op, ExprPtr a, ExprPtr b, SourceLoc loc) {
+        auto e = MakeExpr(Expr::Kind::Binary, loc);
+        e->text = op;
+        e->args.push_back(std::move(a));
+        e->args.push_back(std::move(b));
+        SetDepth(*e);
+        return e;
+    }
+    // Long operator chains build deep trees without nesting the parser; capping the height
+    // keeps evaluation (and destruction) of any tree within the stack.
+    static constexpr int kMaxExprDepth = 1000;
+    void SetDepth(Expr& e) {
+        int d = 0;
+        for (const ExprPtr& a : e.args)
+            if (a) d = std::max(d, int(a->depth));
+        if (e.x)
+            for (const auto& m : e.x->mods) d = std::max(d, int(m.second->depth));
+        if (d + 1 > kMaxExprDepth) {
+            diags_.Error(e.loc, "expression too long or nested too deeply (limit " +
+                                    std::to_string(kMaxExprDepth) + " levels)");
+            throw ParseError{};
+        }
+        e.depth = static_cast<std::uint16_t>(d + 1);
+    }
+
+    struct DepthGuard {
+        Parser& p;
+        explicit DepthGuard(Parser& parser) : p(parser) {
+            if (++p.depth_ > 400) {
+                --p.depth_;
+                p.Fail(p.Peek(), "nesting too deep (limit 400 levels of blocks, directives "
+                                 "and parentheses)");
+            }
+        }
+        ~DepthGuard() { --p.depth_; }
+    };
+
+  public:
+    // POV-Ray parses comparisons, & | and ?: only directly inside parentheses; elsewhere an
+    // expression stops at them, which is also why `u_steps 3 <0,0,0>` and `<1,0,0> <0,1,0>`
+    // read as separate values.
+    ExprPtr ParseExpr() {
+        DepthGuard guard(*this);
+        if (!relationalOk_) return ParseAdd();
+        bool saved = relationalOk_;
+        relationalOk_ = false;  // nested function arguments and vectors start plain again
+        ExprPtr e = ParseOr();
+        relationalOk_ = saved;
+        return e;
+    }
+
+  private:
+    // POV-Ray gives `&` and `|` the same precedence, left to right: `1|0&0` is 0.
+    ExprPtr ParseOr() {
+        ExprPtr a = ParseRel();
+        while (IsPunct("|") || IsPunct("&")) {
+            const Token& tok = Next();
+            a = MakeBinary(tok.text, std::move(a), ParseRel(), tok.loc);
+        }
+        return a;
+    }
+    ExprPtr ParseRel() {
+        ExprPtr a = ParseAdd();
+        while (true) {
+            const Token& tok = Peek();
+            if (tok.kind != TokenKind::Punct) break;
+            const std::string& op = tok.text;
+            bool rel = op == "<" || op == "<=" || op == "=" || op == "!=" || op == ">=" ||
+                       (op == ">" && !inVector_);
+            if (!rel) break;
+            SourceLoc loc = Next().loc;
+            a = MakeBinary(op, std::move(a), ParseAdd(), loc);
+        }
+        return a;
+    }
+    ExprPtr ParseAdd() {
+        ExprPtr a = ParseMul();
+        while (IsPunct("+") || IsPunct("-")) {
+            const Token& tok = Next();
+            a = MakeBinary(tok.text, std::move(a), ParseMul(), tok.loc);
+        }
+        return a;
+    }
+    ExprPtr ParseMul() {
+        ExprPtr a = ParseUnary();
+        while (IsPunct("*") || IsPunct("/")) {
+            const Token& tok = Next();
+            a = MakeBinary(tok.text, std::move(a), ParseUnary(), tok.loc);
+        }
+        return a;
+    }
+    ExprPtr ParseUnary() {
+        if (IsPunct("-") || IsPunct("+") || IsPunct("!")) {
+            DepthGuard guard(*this);
+            const Token& tok = Next();
+            auto e = MakeExpr(Expr::Kind::Unary, tok.loc);
+            e->text = tok.text;
+            e->args.push_back(ParseUnary());
+            SetDepth(*e);
+            return e;
+        }
+        return ParsePostfix();
+    }
+    ExprPtr ParsePostfix() {
+        ExprPtr e = ParsePrimary();
+        while (true) {
+            if (IsPunct(".") && Peek(1).kind == TokenKind::Identifier) {
+                SourceLoc loc = Next().loc;
+                auto m = MakeExpr(Expr::Kind::Member, loc);
+                m->sym = names_.Intern(Next().text);
+                m->args.push_back(std::move(e));
+                SetDepth(*m);
+                e = std::move(m);
+            } else if (IsPunct("[") && e->kind == Expr::Kind::Ident) {
+                auto ix = MakeExpr(Expr::Kind::Index, e->loc);
+                ix->args.push_back(std::move(e));
+                while (Accept("[")) {
+                    bool saved = inVector_;
+                    inVector_ = false;
+                    ix->args.push_back(ParseExpr());
+                    inVector_ = saved;
+                    Expect("]", "after array index");
+                }
+                SetDepth(*ix);
+                e = std::move(ix);
+            } else {
+                return e;
+            }
+        }
+    }
+
+    ExprPtr ParseColor(const Token& kw, int colorKind) {
+        auto e = MakeExpr(Expr::Kind::Color, kw.loc);
+        e->x = std::make_unique<ExprExtra>();
+        e->x->colorKind = colorKind;
+        if (colorKind == 0) {
+            // `color` may be followed by rgb..., by component keywords, or by a value.
+            auto ck = Peek().kind == TokenKind::Identifier ? ColorKeywords().find(Peek().text)
+                                                           : ColorKeywords().end();
+            if (ck != ColorKeywords().end() && ck->second != 0) {
+                const Token& inner = Next();
+                e->x->colorKind = ck->second;
+                e->args.push_back(ParseExpr());
+                (void)inner;
+            } else if (Peek().kind == TokenKind::Identifier && ComponentIndex(Peek().text) >= 0) {
+                e->args.push_back(nullptr);
+            } else {
+                e->args.push_back(ParseExpr());
+            }
+        } else {
+            e->args.push_back(ParseExpr());
+        }
+        while (Peek().kind == TokenKind::Identifier && ComponentIndex(Peek().text) >= 0) {
+            int comp = ComponentIndex(Next().text);
+            e->x->mods.emplace_back(comp, ParseExpr());
+        }
+        SetDepth(*e);
+        return e;
+    }
+
+    ExprPtr ParsePrimary() {
+        const Token& tok = Peek();
+        switch (tok.kind) {
+            case TokenKind::Number: {
+                Next();
+                auto e = MakeExpr(Expr::Kind::Number, tok.loc);
+                e->number = tok.number;
+                return e;
+            }
+            case TokenKind::String: {
+                Next();
+                auto e = MakeExpr(Expr::Kind::String, tok.loc);
+                e->text = tok.text;
+                return e;
+            }
+            case TokenKind::Error: Fail(tok, tok.text);
+            case TokenKind::End: Fail(tok, "unexpected end of file, expected a value");
+            case TokenKind::Directive:
+                Fail(tok, "expected a value, found directive #" + tok.text);
+            case TokenKind::Punct: break;
+            case TokenKind::Identifier: return ParseIdentifierPrimary();
+        }
+        if (tok.text == "(") {
+            Next();
+            bool saved = inVector_;
+            inVector_ = false;
+            ++parenDepth_;
+            bool savedRel = relationalOk_;
+            relationalOk_ = true;
+            ExprPtr e = ParseExpr();
+            relationalOk_ = true;
+            // As in POV-Ray, `c ? a : b` exists only directly inside parentheses.
+            if (IsPunct("?")) {
+                SourceLoc loc = Next().loc;
+                auto t = MakeExpr(Expr::Kind::Ternary, loc);
+                t->args.push_back(std::move(e));
+                t->args.push_back(ParseExpr());
+                Expect(":", "in a ( ? : ) expression");
+                t->args.push_back(ParseExpr());
+                SetDepth(*t);
+                e = std::move(t);
+            }
+            relationalOk_ = savedRel;
+            --parenDepth_;
+            inVector_ = saved;
+            Expect(")", "to close '('");
+            return e;
+        }
+        if (tok.text == "<") {
+            Next();
+            auto e = MakeExpr(Expr::Kind::Vector, tok.loc);
+            bool saved = inVector_;
+            inVector_ = true;
+            do {
+                e->args.push_back(ParseExpr());
+            } while (Accept(","));
+            inVector_ = saved;
+            if (!Accept(">"))
+                Fail(Peek(), "expected '>' to close the vector started at " +
+                                 std::to_string(tok.loc.line) + ":" +
+                                 std::to_string(tok.loc.column) + ", found '" +
+                                 Describe(Peek()) + "'");
+            SetDepth(*e);
+            return e;
+        }
+        Fail(tok, "expected a value, found '" + Describe(tok) + "'");
+    }
+
+    ExprPtr ParseIdentifierPrimary() {
+        const Token& tok = Next();
+        auto ck = ColorKeywords().find(tok.text);
+        if (ck != ColorKeywords().end()) return ParseColor(tok, ck->second);
+        auto bi = BuiltinTable().find(tok.text);
+        if (bi != BuiltinTable().end()) {
+            const BuiltinInfo& info = *bi->second;
+            if (info.minArgs < 0) {
+                auto e = MakeExpr(Expr::Kind::Call, tok.loc);
+                e->builtin = info.id;
+                return e;
+            }
+            auto e = MakeExpr(Expr::Kind::Call, tok.loc);
+            e->builtin = info.id;
+            e->text = tok.text;
+            Expect("(", ("after '" + tok.text + "'").c_str());
+            bool saved = inVector_;
+            inVector_ = false;
+            if (info.id == Builtin::Defined) {
+                // defined(Name) takes an identifier, not a value.
+                auto id = MakeExpr(Expr::Kind::Ident, Peek().loc);
+                if (Peek().kind != TokenKind::Identifier)
+                    Fail(Peek(), "defined() expects an identifier");
+                id->sym = names_.Intern(Next().text);
+                if (IsPunct("[")) {
+                    // defined(A[I]): is this array element initialised?
+                    auto ix = MakeExpr(Expr::Kind::Index, id->loc);
+                    ix->args.push_back(std::move(id));
+                    while (Accept("[")) {
+                        ix->args.push_back(ParseExpr());
+                        Expect("]", "after array index");
+                    }
+                    SetDepth(*ix);
+                    e->args.push_back(std::move(ix));
+                } else {
+                    e->args.push_back(std::move(id));
+                }
+            } else if (!IsPunct(")")) {
+                ++parenDepth_;
+                do {
+                    e->args.push_back(ParseExpr());
+                } while (Accept(","));
+                --parenDepth_;
+            }
+            inVector_ = saved;
+            Expect(")", ("to close '" + tok.text + "('").c_str());
+            int n = static_cast<int>(e->args.size());
+            if (n < info.minArgs || n > info.maxArgs) {
+                std::string want = info.minArgs == info.maxArgs
+                                       ? std::to_string(info.minArgs)
+                                       : std::to_string(info.minArgs) + " or more";
+                if (info.maxArgs < 100 && info.maxArgs != info.minArgs)
+                    want = std::to_string(info.minArgs) + " to " + std::to_string(info.maxArgs);
+                SetDepth(*e);
+                diags_.Error(tok.loc, "'" + tok.text + "' takes " + want + " argument" +
+                                          (want == "1" ? "" : "s") + ", got " +
+                                          std::to_string(n));
+                throw ParseError{};
+            }
+            SetDepth(*e);
+            return e;
+        }
+        if (ItemKeywords().count(tok.text))
+            Fail(tok, "expected a value, found keyword '" + tok.text + "'");
+        if (tok.text == "array") Fail(tok, "'array' is only allowed on the right of #declare");
+        Sym s = names_.Intern(tok.text);
+        if (IsPunct("(")) {
+            auto e = MakeExpr(Expr::Kind::Call, tok.loc);
+            e->sym = s;
+            e->text = tok.text;
+            Next();
+            bool saved = inVector_;
+            inVector_ = false;
+            if (!IsPunct(")")) {
+                ++parenDepth_;
+                do {
+                    e->args.push_back(ParseExpr());
+                } while (Accept(","));
+                --parenDepth_;
+            }
+            inVector_ = saved;
+            Expect(")", ("to close the call of macro '" + tok.text + "'").c_str());
+            SetDepth(*e);
+            return e;
+        }
+        auto e = MakeExpr(Expr::Kind::Ident, tok.loc);
+        e->sym = s;
+        return e;
+    }
+
+    const std::vector<Token>& t_;
+    std::size_t pos_ = 0;
+    int file_;
+    Interner& names_;
+    Diagnostics& diags_;
+    bool inVector_ = false;
+    int depth_ = 0;
+    int parenDepth_ = 0;
+    bool relationalOk_ = false;
+    bool methodWordNext_ = false;
+};
+
+}  // namespace
+
+bool IsReservedWord(std::string_view word) {
+    return ItemKeywords().count(word) || BuiltinTable().count(word) ||
+           ColorKeywords().count(word) || word == "array";
+}
+
+std::unique_ptr<Program> Parse(const std::vector<Token>& tokens, int file, Interner& names,
+                               Diagnostics& diags) {
+    return Parser(tokens, file, names, diags).ParseProgram();
+}
+
+ExprPtr ParseExpression(const std::vector<Token>& tokens, Interner& names, Diagnostics& diags) {
+    return Parser(tokens, -1, names, diags).ParseLoneExpression();
+}
+
+}  // namespace nsc::lang

@@ -1,0 +1,26 @@
+// Recursive-descent parser: tokens to an AST (Program).
+//
+// Design note. Errors go to Diagnostics; after one the parser resynchronises at the next
+// directive or statement boundary (panic mode, as in Crafting Interpreters), so one run
+// reports several independent errors. The parser resolves built-in names but never looks at
+// user identifiers' values: `Foo(1)` is a macro call whatever Foo turns out to be.
+#pragma once
+
+#include <memory>
+
+#include "lang/ast.h"
+#include "lang/lexer.h"
+
+namespace nsc::lang {
+
+/// Parses one file's tokens. Returns the program even after errors (with what could be read).
+std::unique_ptr<Program> Parse(const std::vector<Token>& tokens, int file, Interner& names,
+                               Diagnostics& diags);
+
+/// Parses a lone expression (used for -D NAME=VALUE); null after an error.
+ExprPtr ParseExpression(const std::vector<Token>& tokens, Interner& names, Diagnostics& diags);
+
+/// True for words the language reserves as keywords (not usable as identifiers).
+bool IsReservedWord(std::string_view word);
+
+}  // namespace nsc::lang

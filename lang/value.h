@@ -1,0 +1,110 @@
+// Values of the scene language as the evaluator holds them.
+//
+// Design note. Numbers, vectors and colours live inline (five doubles and a component count,
+// as POV-Ray's own expression evaluator does); everything larger is shared and immutable
+// (strings, objects, textures) or copy-on-write (arrays), so passing values around, storing
+// them in symbol tables and copying them into macro scopes never deep-copies big data.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "lang/ast.h"
+#include "renderer/scene/description.h"
+
+namespace nsc::lang {
+
+enum class ValueKind {
+    None, Float, Vector, Color, String, Array, Object, Pigment, Finish, Texture, Interior,
+    Camera, Transform, Macro,
+};
+
+const char* KindName(ValueKind kind);
+
+/// POV-Ray's truth test: a float is true when |x| > 1e-10 (its parser's EPSILON), so tiny
+/// rounding residue counts as false in #if, #while, !, &, | and ?:.
+inline bool IsTrue(double x) { return x > 1e-10 || x < -1e-10; }
+
+struct Value;
+
+struct ArrayValue {
+    std::vector<std::int64_t> dims;
+    std::vector<Value> elems;  ///< row-major; kind None = not yet initialised
+    bool isList = false;       ///< a `{ ... }` list or a long `< ... >` (matrix)
+};
+
+/// \brief An object as the evaluator builds it: CSG children kept as a tree until the scene
+/// is finished, with the bookkeeping POV-Ray needs for texture inheritance.
+struct ObjNode {
+    scene::Object obj;             ///< shape, transform, texture; a Csg's children are below
+    std::vector<ObjNode> children;  ///< CSG children (world-composed transforms)
+    bool textured = false;         ///< a texture/pigment/finish was given (not inherited)
+    bool inheritsTexture = false;  ///< carries a CSG parent's texture (moves with transforms)
+    bool isLight = false;
+    scene::Light light;            ///< for light_source (position already transformed)
+};
+
+/// \brief A camera value: the resolved camera plus what a later `camera { C ... }` needs.
+struct CameraValue {
+    scene::Camera camera;
+    glm::dvec3 sky{0, 1, 0};
+    glm::dvec3 lookAt{0, 0, 1};
+    double angle = -1;
+};
+
+struct Value {
+    ValueKind kind = ValueKind::None;
+    int n = 0;          ///< components of a Float (1), Vector (2..5) or Color (5)
+    double v[5] = {0, 0, 0, 0, 0};
+    std::variant<std::monostate, std::shared_ptr<const std::string>, std::shared_ptr<ArrayValue>,
+                 std::shared_ptr<const ObjNode>, std::shared_ptr<const scene::Pigment>,
+                 std::shared_ptr<const scene::Finish>, std::shared_ptr<const scene::Texture>,
+                 std::shared_ptr<const scene::Interior>, std::shared_ptr<const CameraValue>,
+                 std::shared_ptr<const glm::dmat4>, const Item*>
+        ref;
+
+    static Value Float(double f) {
+        Value r;
+        r.kind = ValueKind::Float;
+        r.n = 1;
+        r.v[0] = f;
+        return r;
+    }
+    static Value Vector(int n, const double* c) {
+        Value r;
+        r.kind = ValueKind::Vector;
+        r.n = n;
+        for (int i = 0; i < n; ++i) r.v[i] = c[i];
+        return r;
+    }
+    static Value Vec3(glm::dvec3 p) {
+        double c[3] = {p.x, p.y, p.z};
+        return Vector(3, c);
+    }
+    static Value Color(const double* c) {
+        Value r;
+        r.kind = ValueKind::Color;
+        r.n = 5;
+        for (int i = 0; i < 5; ++i) r.v[i] = c[i];
+        return r;
+    }
+    static Value String(std::string s) {
+        Value r;
+        r.kind = ValueKind::String;
+        r.ref = std::make_shared<const std::string>(std::move(s));
+        return r;
+    }
+    bool IsNumeric() const {
+        return kind == ValueKind::Float || kind == ValueKind::Vector || kind == ValueKind::Color;
+    }
+    const std::string& Str() const { return *std::get<std::shared_ptr<const std::string>>(ref); }
+    const std::shared_ptr<ArrayValue>& Arr() const {
+        return std::get<std::shared_ptr<ArrayValue>>(ref);
+    }
+    const ObjNode& Obj() const { return *std::get<std::shared_ptr<const ObjNode>>(ref); }
+    glm::dvec3 AsVec3() const { return {v[0], v[1], v[2]}; }
+};
+
+}  // namespace nsc::lang

@@ -1,0 +1,59 @@
+// Bézier clipping (Nishita, Sederberg, Kakimoto 1990) of a ray against one rational Bézier piece.
+//
+// Design note. The piece is projected onto the ray's two planes (RayPlanes), leaving a 2D
+// polynomial net whose roots are the hits. Each step bounds the u-roots by the convex hull of the
+// control points' signed distances from a line through the origin parallel to the net's
+// v-direction (and likewise for v), cuts the net to that interval by de Casteljau, and halves the
+// box when a cut removes less than 20 %. Robustness (after Efremov, Havran, Seidel 2005): every
+// cut is widened by a small fraction so round-off cannot clip a root away, degenerate directions
+// (poles, collapsed edges) fall back to the coordinate axes, the work per ray is bounded, and a
+// final Newton polish on the whole piece brings each root to full precision. It finds all roots.
+#pragma once
+
+#include "renderer/methods/ray_planes.h"
+#include "renderer/nurbs/bezier.h"
+
+namespace nsc::render {
+
+struct ClipOptions {
+    /// Stop when a box is narrower than this in both local parameters (piece-local, [0,1]).
+    double paramTolerance = 1e-7;
+    /// Upper bound on clip steps per piece (a grazing ray subdivides a lot; never loops forever).
+    int maxSteps = 4000;
+};
+
+/// \brief One root: surface parameters, ray parameter, distance from the ray (|F|).
+struct ClipRoot {
+    double u = 0, v = 0, t = 0, distance = 0;
+};
+
+struct ClipStats {
+    int steps = 0, roots = 0;
+    bool exhausted = false;  ///< maxSteps reached
+};
+
+/// Calls emit(const ClipRoot&) for every root of the ray on the piece (duplicates from adjacent
+/// boxes are merged). projected is the piece's net projected on planes (ProjectNet).
+template <typename Emit>
+void ClipPiece(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
+               const RayPlanes& planes, const ClipOptions& options, ClipStats* stats, Emit&& emit);
+
+/// Non-template core: writes up to maxRoots roots; returns the number found.
+int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
+                   const RayPlanes& planes, const ClipOptions& options, ClipRoot* roots,
+                   int maxRoots, ClipStats* stats);
+
+template <typename Emit>
+void ClipPiece(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
+               const RayPlanes& planes, const ClipOptions& options, ClipStats* stats, Emit&& emit) {
+    ClipRoot roots[32];
+    const int n = ClipPieceRoots(piece, projected, planes, options, roots, 32, stats);
+    for (int k = 0; k < n; ++k) emit(roots[k]);
+}
+
+/// Newton–Cramer on a projected net from local (s, r); true when |G| fell below tolerance g
+/// (in the net's units) with (s, r) inside [-slack, 1+slack]^2. Updates s, r; *iterations += n.
+bool NewtonOnNet(const glm::dvec2* net, int degU, int degV, double* s, double* r, double tolerance,
+                 int maxIterations, double slack, int* iterations);
+
+}  // namespace nsc::render

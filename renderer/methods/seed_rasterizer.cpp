@@ -1,0 +1,268 @@
+#include "renderer/methods/seed_rasterizer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <mutex>
+
+#include "renderer/methods/gl_api.h"
+
+namespace nsc::render {
+namespace {
+
+constexpr int kOsmesaFormat = 0x22, kOsmesaDepthBits = 0x30, kOsmesaProfile = 0x33,
+              kOsmesaCoreProfile = 0x34, kOsmesaMajor = 0x36, kOsmesaMinor = 0x37;
+
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec4 clipPosition;
+layout(location = 1) in vec4 params;
+layout(location = 2) in uint id;
+out vec3 vParams;
+flat out float vCoverage;
+flat out uint vId;
+void main() {
+    gl_Position = clipPosition;
+    vParams = params.xyz;
+    vCoverage = params.w;
+    vId = id;
+}
+)";
+
+const char* kFragmentShader = R"(#version 330 core
+in vec3 vParams;
+flat in float vCoverage;
+flat in uint vId;
+layout(location = 0) out vec4 outParams;
+layout(location = 1) out uint outId;
+void main() {
+    outParams = vec4(vParams, vCoverage);
+    outId = vId;
+}
+)";
+
+double Since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+struct SeedRasterizer::Impl {
+    const gl::Api* gl = nullptr;
+    gl::OSMesaContext context = nullptr;
+    float dummy[4 * 4] = {};
+    GLuint program = 0, vao = 0, vbo = 0, ebo = 0, fbo = 0, rbParams = 0, rbIds = 0, rbDepth = 0;
+    int fbWidth = 0, fbHeight = 0;
+
+    bool MakeCurrent() { return gl->MakeCurrent(context, dummy, GL_FLOAT, 1, 1) != 0; }
+    void Release() { gl->MakeCurrent(nullptr, nullptr, 0, 0, 0); }
+
+    GLuint Compile(GLenum type, const char* source, std::string* error) {
+        GLuint s = gl->CreateShader(type);
+        gl->ShaderSource(s, 1, &source, nullptr);
+        gl->CompileShader(s);
+        GLint ok = 0;
+        gl->GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+        if (!ok) {
+            char log[1024] = {};
+            gl->GetShaderInfoLog(s, sizeof log, nullptr, log);
+            *error = std::string("seed map shader: ") + log;
+            gl->DeleteShader(s);
+            return 0;
+        }
+        return s;
+    }
+
+    bool ResizeFramebuffer(int w, int h, std::string* error) {
+        if (fbo && w == fbWidth && h == fbHeight) return true;
+        if (fbo) {
+            gl->DeleteFramebuffers(1, &fbo);
+            GLuint rbs[3] = {rbParams, rbIds, rbDepth};
+            gl->DeleteRenderbuffers(3, rbs);
+        }
+        gl->GenFramebuffers(1, &fbo);
+        gl->BindFramebuffer(GL_FRAMEBUFFER, fbo);
+        GLuint rbs[3];
+        gl->GenRenderbuffers(3, rbs);
+        rbParams = rbs[0], rbIds = rbs[1], rbDepth = rbs[2];
+        const GLenum formats[3] = {GL_RGBA32F, GL_R32UI, GL_DEPTH_COMPONENT32F};
+        const GLenum points[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_DEPTH_ATTACHMENT};
+        for (int i = 0; i < 3; ++i) {
+            gl->BindRenderbuffer(GL_RENDERBUFFER, rbs[i]);
+            gl->RenderbufferStorage(GL_RENDERBUFFER, formats[i], w, h);
+            gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, points[i], GL_RENDERBUFFER, rbs[i]);
+        }
+        GLenum status = gl->CheckFramebufferStatus(GL_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE) {
+            *error = "seed map framebuffer incomplete (status " + std::to_string(status) + ")";
+            gl->DeleteFramebuffers(1, &fbo);
+            gl->DeleteRenderbuffers(3, rbs);
+            fbo = 0;
+            return false;
+        }
+        const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        gl->DrawBuffers(2, bufs);
+        fbWidth = w, fbHeight = h;
+        return true;
+    }
+};
+
+std::unique_ptr<SeedRasterizer> SeedRasterizer::Create(std::string* error) {
+    std::string local;
+    if (!error) error = &local;
+    const gl::Api* api = gl::Load(error);  // timed separately (gl::LoadSeconds)
+    if (!api) return nullptr;
+    auto t0 = std::chrono::steady_clock::now();
+    std::unique_ptr<SeedRasterizer> r(new SeedRasterizer);
+    r->impl_ = std::make_unique<Impl>();
+    Impl& im = *r->impl_;
+    im.gl = api;
+    const int attribs[] = {kOsmesaFormat, GL_RGBA, kOsmesaDepthBits, 24, kOsmesaProfile,
+                           kOsmesaCoreProfile, kOsmesaMajor, 3, kOsmesaMinor, 3, 0};
+    im.context = api->CreateContextAttribs(attribs, nullptr);
+    if (!im.context) {
+        *error = "OSMesa could not create an OpenGL 3.3 core context";
+        r->impl_.reset();
+        return nullptr;
+    }
+    if (!im.MakeCurrent()) {
+        *error = "OSMesaMakeCurrent failed";
+        return nullptr;  // ~SeedRasterizer destroys the context
+    }
+    GLuint vs = im.Compile(GL_VERTEX_SHADER, kVertexShader, error);
+    GLuint fs = vs ? im.Compile(GL_FRAGMENT_SHADER, kFragmentShader, error) : 0;
+    if (!vs || !fs) {
+        im.Release();
+        return nullptr;
+    }
+    im.program = api->CreateProgram();
+    api->AttachShader(im.program, vs);
+    api->AttachShader(im.program, fs);
+    api->LinkProgram(im.program);
+    api->DeleteShader(vs);
+    api->DeleteShader(fs);
+    GLint linked = 0;
+    api->GetProgramiv(im.program, GL_LINK_STATUS, &linked);
+    if (!linked) {
+        char log[1024] = {};
+        api->GetProgramInfoLog(im.program, sizeof log, nullptr, log);
+        *error = std::string("seed map program: ") + log;
+        im.Release();
+        return nullptr;
+    }
+    GLint maxRb = 0, maxVp[2] = {0, 0};
+    api->GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRb);
+    api->GetIntegerv(GL_MAX_VIEWPORT_DIMS, maxVp);
+    r->maxSize_ = std::min<int>(maxRb, std::min(maxVp[0], maxVp[1]));
+
+    api->GenVertexArrays(1, &im.vao);
+    api->BindVertexArray(im.vao);
+    api->GenBuffers(1, &im.vbo);
+    api->GenBuffers(1, &im.ebo);
+    api->BindBuffer(GL_ARRAY_BUFFER, im.vbo);
+    api->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, im.ebo);
+    const GLsizei stride = sizeof(SeedVertex);
+    api->EnableVertexAttribArray(0);
+    api->VertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride,
+                             reinterpret_cast<void*>(offsetof(SeedVertex, clip)));
+    api->EnableVertexAttribArray(1);
+    api->VertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
+                             reinterpret_cast<void*>(offsetof(SeedVertex, params)));
+    api->EnableVertexAttribArray(2);
+    api->VertexAttribIPointer(2, 1, GL_UNSIGNED_INT, stride,
+                              reinterpret_cast<void*>(offsetof(SeedVertex, id)));
+    im.Release();
+    r->createSeconds_ = Since(t0);
+    return r;
+}
+
+SeedRasterizer::~SeedRasterizer() {
+    if (!impl_ || !impl_->context) return;
+    Impl& im = *impl_;
+    if (im.MakeCurrent()) {
+        if (im.fbo) {
+            im.gl->DeleteFramebuffers(1, &im.fbo);
+            GLuint rbs[3] = {im.rbParams, im.rbIds, im.rbDepth};
+            im.gl->DeleteRenderbuffers(3, rbs);
+        }
+        GLuint bufs[2] = {im.vbo, im.ebo};
+        if (im.vbo) im.gl->DeleteBuffers(2, bufs);
+        if (im.vao) im.gl->DeleteVertexArrays(1, &im.vao);
+        if (im.program) im.gl->DeleteProgram(im.program);
+        im.Release();
+    }
+    im.gl->DestroyContext(im.context);
+}
+
+bool SeedRasterizer::Render(const SeedMesh& mesh, int width, int height, SeedMap* out,
+                            std::string* error) {
+    auto t0 = std::chrono::steady_clock::now();
+    std::string local;
+    if (!error) error = &local;
+    if (width <= 0 || height <= 0 || width > maxSize_ || height > maxSize_) {
+        *error = "seed map size " + std::to_string(width) + "x" + std::to_string(height) +
+                 " outside the OpenGL limit " + std::to_string(maxSize_);
+        return false;
+    }
+    Impl& im = *impl_;
+    const gl::Api& g = *im.gl;
+    if (!im.MakeCurrent()) {
+        *error = "OSMesaMakeCurrent failed";
+        return false;
+    }
+    if (!im.ResizeFramebuffer(width, height, error)) {
+        im.Release();
+        return false;
+    }
+    g.BindFramebuffer(GL_FRAMEBUFFER, im.fbo);
+    g.Viewport(0, 0, width, height);
+    g.Enable(GL_DEPTH_TEST);
+    g.DepthFunc(GL_LESS);
+    g.Disable(GL_CULL_FACE);  // two-sided: the camera may see either side of a surface
+    const float zeroF[4] = {0, 0, 0, 0};
+    const GLuint zeroU[4] = {0, 0, 0, 0};
+    const float one = 1.0f;
+    g.ClearBufferfv(GL_COLOR, 0, zeroF);
+    g.ClearBufferuiv(GL_COLOR, 1, zeroU);
+    g.ClearBufferfv(GL_DEPTH, 0, &one);
+    if (!mesh.indices.empty()) {
+        g.UseProgram(im.program);
+        g.BindVertexArray(im.vao);
+        g.BindBuffer(GL_ARRAY_BUFFER, im.vbo);
+        g.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(SeedVertex)),
+                     mesh.vertices.data(), GL_STREAM_DRAW);
+        g.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, im.ebo);
+        g.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                     GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
+                     GL_STREAM_DRAW);
+        g.DrawElements(GL_TRIANGLES, GLsizei(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
+    }
+    out->width = width;
+    out->height = height;
+    out->ids.resize(size_t(width) * height);
+    out->params.resize(size_t(width) * height * 4);
+    g.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    // GL's row 0 is the bottom; read row by row into top-down order.
+    std::vector<float> paramsBottomUp(size_t(width) * height * 4);
+    std::vector<std::uint32_t> idsBottomUp(size_t(width) * height);
+    g.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    g.ReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, paramsBottomUp.data());
+    g.ReadBuffer(GL_COLOR_ATTACHMENT1);
+    g.ReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, idsBottomUp.data());
+    GLenum err = g.GetError();
+    g.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    im.Release();
+    if (err != GL_NO_ERROR) {
+        *error = "OpenGL error " + std::to_string(err) + " while building the seed map";
+        return false;
+    }
+    for (int y = 0; y < height; ++y) {
+        int src = height - 1 - y;
+        std::copy_n(&paramsBottomUp[size_t(src) * width * 4], size_t(width) * 4,
+                    &out->params[size_t(y) * width * 4]);
+        std::copy_n(&idsBottomUp[size_t(src) * width], size_t(width), &out->ids[size_t(y) * width]);
+    }
+    renderSeconds_ = Since(t0);
+    return true;
+}
+
+}  // namespace nsc::render

@@ -1,0 +1,154 @@
+// The seed-map rasteriser and the camera projection: a seed must lie under its pixel's ray.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "renderer/methods/camera_projection.h"
+#include "renderer/methods/seed_rasterizer.h"
+
+using namespace nsc;
+using namespace nsc::render;
+
+namespace {
+
+scene::Camera PerspectiveCamera() {
+    scene::Camera c;
+    c.location = {0.3, -0.2, -1.0};
+    c.direction = {0.05, 0.02, 1.0};
+    c.right = {1.33, 0.0, -0.05};
+    c.up = {0.0, 1.0, 0.1};
+    return c;
+}
+
+// A quad in the plane z = 4 covering x, y in [-1, 1], u = (x+1)/2, v = (y+1)/2, as two triangles.
+SeedMesh Quad(const CameraProjection& proj, double zNear, double zFar, std::uint32_t id) {
+    SeedMesh m;
+    const double xs[2] = {-1, 1}, ys[2] = {-1, 1};
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) {
+            const glm::dvec3 q = proj.ToCamera({xs[i], ys[j], 4.0});
+            const glm::dvec4 c = proj.ClipOf(q, zNear, zFar);
+            SeedVertex v{{float(c.x), float(c.y), float(c.z), float(c.w)},
+                         {float(i), float(j), float(q.z), 1.0f}, id};
+            m.vertices.push_back(v);
+        }
+    m.indices = {0, 1, 3, 0, 3, 2};
+    return m;
+}
+
+void CheckQuadMap(const scene::Camera& camera, int W, int H, std::uint32_t id) {
+    std::string error;
+    auto r = SeedRasterizer::Create(&error);
+    INFO(error);
+    REQUIRE(r);
+    const CameraProjection proj(camera);
+    REQUIRE(proj.Valid());
+    SeedMap map;
+    REQUIRE(r->Render(Quad(proj, 0.5, 20.0, id), W, H, &map, &error));
+    REQUIRE(map.width == W);
+    REQUIRE(map.height == H);
+    int inside = 0, outside = 0, bad = 0;
+    double worstUv = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const WorldRay ray = proj.RayThrough(x + 0.5, y + 0.5, W, H);
+            const double t = (4.0 - ray.origin.z) / ray.direction.z;
+            const glm::dvec3 p = ray.origin + t * ray.direction;
+            // Distance to the quad's border in pixels, from the projected footprint.
+            const glm::dvec3 q = proj.ToCamera(p + glm::dvec3(0.01, 0, 0));
+            const double pxPerUnit =
+                glm::length(proj.ImageOf(q, W, H) - proj.ImageOf(proj.ToCamera(p), W, H)) / 0.01;
+            const double border = std::min(1 - std::abs(p.x), 1 - std::abs(p.y)) * pxPerUnit;
+            if (border > 0.02) {
+                ++inside;
+                if (map.Id(x, y) != id) {
+                    ++bad;
+                    continue;
+                }
+                const float* s = map.Params(x, y);
+                worstUv = std::max({worstUv, std::abs(s[0] - (p.x + 1) / 2),
+                                    std::abs(s[1] - (p.y + 1) / 2)});
+                CHECK(s[2] == Approx(proj.ToCamera(p).z).epsilon(1e-5));
+            } else if (border < -0.02) {
+                ++outside;
+                if (map.Id(x, y) != 0) ++bad;
+            }
+        }
+    INFO("inside " << inside << " outside " << outside << " worst uv " << worstUv);
+    CHECK(inside > W * H / 20);
+    CHECK(outside > W * H / 20);
+    CHECK(bad == 0);
+    CHECK(worstUv < 2e-5);
+}
+
+}  // namespace
+
+TEST_CASE("camera projection inverts the ray convention", "[methods][seedmap]") {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> uni(0.0, 1.0);
+    for (int kind = 0; kind < 2; ++kind) {
+        scene::Camera cam = PerspectiveCamera();
+        if (kind == 1) cam.kind = scene::Camera::Kind::Orthographic;
+        const CameraProjection proj(cam);
+        REQUIRE(proj.Valid());
+        for (int i = 0; i < 200; ++i) {
+            const double x = uni(rng) * 640, y = uni(rng) * 480, t = 0.5 + 10 * uni(rng);
+            const WorldRay ray = proj.RayThrough(x, y, 640, 480);
+            const glm::dvec3 q = proj.ToCamera(ray.origin + t * ray.direction);
+            const glm::dvec2 img = proj.ImageOf(q, 640, 480);
+            CHECK(img.x == Approx(x).margin(1e-9));
+            CHECK(img.y == Approx(y).margin(1e-9));
+            CHECK(q.z == Approx(t).margin(1e-9));  // depth is the ray parameter
+        }
+    }
+    scene::Camera degenerate;
+    degenerate.right = {0, 0, 0};
+    CHECK_FALSE(CameraProjection(degenerate).Valid());
+}
+
+TEST_CASE("seed map of a quad: ids and exact (u,v) under each pixel's ray", "[methods][seedmap]") {
+    SECTION("perspective") { CheckQuadMap(PerspectiveCamera(), 96, 72, 1); }
+    SECTION("orthographic") {
+        scene::Camera c = PerspectiveCamera();
+        c.kind = scene::Camera::Kind::Orthographic;
+        c.right = {3.0, 0, 0};
+        c.up = {0, 2.5, 0};
+        CheckQuadMap(c, 80, 64, 1);
+    }
+    SECTION("ids above 2^24 survive") { CheckQuadMap(PerspectiveCamera(), 40, 30, 0x1234567u); }
+}
+
+TEST_CASE("seed map keeps the nearest surface", "[methods][seedmap]") {
+    std::string error;
+    auto r = SeedRasterizer::Create(&error);
+    REQUIRE(r);
+    const CameraProjection proj(PerspectiveCamera());
+    SeedMesh far = Quad(proj, 0.5, 20, 7);
+    // A second, nearer quad (z = 4 scaled towards the eye: every vertex halfway to the eye).
+    SeedMesh nearQuad;
+    for (SeedVertex v : far.vertices) {
+        const glm::dvec3 q(v.clip[0] / 2.0 * v.clip[3], v.clip[1] / 2.0 * v.clip[3], v.clip[3]);
+        const glm::dvec3 qn = 0.5 * q;  // same image position, half the depth
+        const glm::dvec4 c = proj.ClipOf(qn, 0.5, 20);
+        nearQuad.vertices.push_back({{float(c.x), float(c.y), float(c.z), float(c.w)},
+                                     {v.params[0], v.params[1], float(qn.z), 1.0f}, 3});
+    }
+    SeedMesh both = far;
+    for (auto v : nearQuad.vertices) both.vertices.push_back(v);
+    for (std::uint32_t i : far.indices) both.indices.push_back(i + 4);
+    SeedMap map;
+    REQUIRE(r->Render(both, 64, 48, &map, &error));
+    int near = 0, other = 0;
+    for (std::uint32_t id : map.ids) {
+        if (id == 3) ++near;
+        if (id == 7) ++other;
+    }
+    CHECK(near > 100);
+    CHECK(other == 0);
+    // Re-rendering at another size reuses the context.
+    REQUIRE(r->Render(both, 32, 24, &map, &error));
+    CHECK(map.ids.size() == 32u * 24u);
+    CHECK_FALSE(r->Render(both, 0, 24, &map, &error));
+    CHECK_FALSE(r->Render(both, r->MaxSize() + 1, 24, &map, &error));
+}

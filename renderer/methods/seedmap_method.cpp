@@ -1,0 +1,484 @@
+#include "renderer/methods/seedmap_method.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "renderer/methods/counter_batch.h"
+#include "renderer/methods/gl_api.h"
+
+namespace nsc::render {
+namespace {
+
+double Since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Counter keys are built once: a std::string from a literal per increment would allocate.
+enum CountIndex { kSeeds, kIterations, kHandovers, kClamps, kPerturbations, kFailures,
+                  kNeighbourSeeds, kSilhouetteMisses, kCountN };
+const std::string kCountNames[kCountN] = {
+    "seedmap.seeds",         "seedmap.iterations",      "seedmap.handovers",
+    "seedmap.clamps",        "seedmap.perturbations",   "seedmap.failures",
+    "seedmap.neighbour_seeds", "seedmap.silhouette_misses"};
+
+double MaxScale(const glm::dmat4& m) {
+    return std::max({glm::length(glm::dvec3(m[0])), glm::length(glm::dvec3(m[1])),
+                     glm::length(glm::dvec3(m[2]))});
+}
+
+nurbs::Bounds3 TransformBox(const nurbs::Bounds3& b, const glm::dmat4& m) {
+    nurbs::Bounds3 out;
+    if (b.Empty()) return out;
+    for (int c = 0; c < 8; ++c) {
+        glm::dvec3 p((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y, (c & 4) ? b.hi.z : b.lo.z);
+        out.Extend(glm::dvec3(m * glm::dvec4(p, 1.0)));
+    }
+    return out;
+}
+
+}  // namespace
+
+SeedMapMethod::SeedMapMethod(SeedMapOptions options) : options_(options), clip_(options.clip) {}
+SeedMapMethod::~SeedMapMethod() = default;
+
+void SeedMapMethod::Build(std::span<const NurbsInstance> instances) {
+    clip_.Build(instances);
+    instances_.clear();
+    nurbs::Bounds3 all;
+    for (const NurbsInstance& inst : instances) {
+        InstanceData d;
+        d.instance = inst;
+        d.pieces = inst.surface ? clip_.Pieces(inst.surface) : nullptr;
+        if (d.pieces) d.worldBounds = TransformBox(d.pieces->Bounds(), inst.worldFromObject);
+        all.Extend(d.worldBounds);
+        instances_.push_back(d);
+    }
+    sceneDiagonal_ = all.Empty() ? 1.0 : std::max(glm::length(all.Diagonal()), 1e-300);
+}
+
+bool SeedMapMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray, double tMin,
+                              double tMax, NurbsHit* hit, MethodCounters& counters) const {
+    return clip_.Intersect(instance, ray, tMin, tMax, hit, counters);
+}
+
+int SeedMapMethod::ReportIndex(int k) const {
+    return instances_[k].instance.instanceIndex >= 0 ? instances_[k].instance.instanceIndex : k;
+}
+
+void SeedMapMethod::Record(const Counts& c, MethodCounters& counters) const {
+    // Fixed integer fields per ray; the map is touched once per ray, or once per tile when
+    // batching (FlushCounters).
+    Tally<kCountN> t;
+    t.v[kSeeds] = c.seeds, t.v[kIterations] = c.iterations, t.v[kHandovers] = c.handovers;
+    t.v[kClamps] = c.clamps, t.v[kPerturbations] = c.perturbations, t.v[kFailures] = c.failures;
+    t.v[kNeighbourSeeds] = c.neighbourSeeds, t.v[kSilhouetteMisses] = c.silhouetteMisses;
+    TallyBatch<kCountN>::Record(this, options_.batchCounters, t, kCountNames, counters);
+}
+
+void SeedMapMethod::FlushCounters(MethodCounters& counters) const {
+    TallyBatch<kCountN>::Flush(this, counters);
+}
+
+double SeedMapMethod::Tolerance(double depth) const {
+    const double footprint =
+        projection_.Orthographic() ? pixelAngle_ : pixelAngle_ * std::max(depth, 0.0);
+    double tol = options_.relativeTolerance * sceneDiagonal_;
+    if (footprint > 0) tol = std::min(tol, options_.footprintFraction * footprint);
+    return std::max(tol, 1e-14 * sceneDiagonal_);
+}
+
+void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int height) {
+    const auto t0 = std::chrono::steady_clock::now();
+    projection_ = CameraProjection(camera);
+    width_ = width, height_ = height;
+    map_ = SeedMap{};
+    buildStats_ = SeedMapBuildStats{};
+    if (!projection_.Valid() || width <= 0 || height <= 0) {
+        warning_ = "seedmap: the camera cannot form an image; camera rays use clip";
+        return;
+    }
+    const double rightLen = glm::length(camera.right), upLen = glm::length(camera.up);
+    pixelAngle_ = std::min(rightLen / width, upLen / height);
+    const bool ortho = projection_.Orthographic();
+
+    // Which instances are in view, and the depth range for the projection.
+    struct Visible { int k; double zMin; };
+    std::vector<Visible> visible;
+    double zMin = HUGE_VAL, zMax = -HUGE_VAL;
+    const double margin = 4.0 / std::min(width, height);
+    for (int k = 0; k < int(instances_.size()); ++k) {
+        const InstanceData& d = instances_[k];
+        if (!d.pieces || d.pieces->PieceCount() == 0 || d.worldBounds.Empty()) continue;
+        double lo = HUGE_VAL, hi = -HUGE_VAL;
+        bool allFront = true;
+        double aMin = HUGE_VAL, aMax = -HUGE_VAL, bMin = HUGE_VAL, bMax = -HUGE_VAL;
+        for (int c = 0; c < 8; ++c) {
+            const nurbs::Bounds3& b = d.worldBounds;
+            glm::dvec3 p((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y,
+                         (c & 4) ? b.hi.z : b.lo.z);
+            const glm::dvec3 q = projection_.ToCamera(p);
+            lo = std::min(lo, q.z), hi = std::max(hi, q.z);
+            if (!ortho && q.z <= 0) {
+                allFront = false;
+                continue;
+            }
+            const double a = ortho ? q.x : q.x / q.z, bb = ortho ? q.y : q.y / q.z;
+            aMin = std::min(aMin, a), aMax = std::max(aMax, a);
+            bMin = std::min(bMin, bb), bMax = std::max(bMax, bb);
+        }
+        if (hi <= 0) continue;  // behind the camera
+        if (allFront && (aMin > 0.5 + margin || aMax < -0.5 - margin || bMin > 0.5 + margin ||
+                         bMax < -0.5 - margin))
+            continue;
+        visible.push_back({k, lo});
+        zMin = std::min(zMin, lo), zMax = std::max(zMax, hi);
+    }
+    buildStats_.instancesInView = visible.size();
+    if (visible.empty()) {
+        // Nothing to rasterise: an empty map answers every camera ray without loading OpenGL.
+        map_.width = width, map_.height = height;
+        map_.ids.assign(std::size_t(width) * height, 0u);
+        map_.params.assign(std::size_t(width) * height * 4, 0.0f);
+        ClassifyPixels();
+        buildStats_.haveMap = true;
+        buildStats_.totalSeconds = Since(t0);
+        return;
+    }
+    double zNear, zFar;
+    if (ortho) {
+        zNear = std::max(zMin, 0.0) - 1e-3 * (zMax - zMin) - 1e-12;
+        zFar = zMax + 1e-2 * (zMax - zMin) + 1e-12;
+    } else {
+        zNear = std::max(zMin * 0.99, zMax * 1e-5);
+        zFar = zMax * 1.01;
+    }
+
+    // Tessellate each visible instance as densely as its nearest depth needs.
+    const auto tTess = std::chrono::steady_clock::now();
+    SeedMesh mesh;
+    for (const Visible& vis : visible) {
+        const InstanceData& d = instances_[vis.k];
+        const nurbs::Surface& surface = d.pieces->Surface();
+        const double depth = ortho ? 1.0 : std::max(vis.zMin, zNear);
+        const double pixWorld = ortho ? pixelAngle_ : pixelAngle_ * depth;
+        const double scale = std::max(MaxScale(d.instance.worldFromObject), 1e-300);
+        const double tolObject = options_.seedTolerancePixels * pixWorld / scale;
+        const nurbs::Resolution res =
+            nurbs::ChooseResolution(surface, tolObject, options_.maxPerSpan);
+        const nurbs::Tessellation tess = nurbs::Tessellate(surface, res, std::size_t(1) << 20);
+        const std::uint32_t base = std::uint32_t(mesh.vertices.size());
+        for (std::size_t i = 0; i < tess.points.size(); ++i) {
+            const glm::dvec3 w = glm::dvec3(d.instance.worldFromObject * glm::dvec4(tess.points[i], 1.0));
+            const glm::dvec3 q = projection_.ToCamera(w);
+            const glm::dvec4 c = projection_.ClipOf(q, zNear, zFar);
+            SeedVertex v;
+            v.clip[0] = float(c.x), v.clip[1] = float(c.y), v.clip[2] = float(c.z), v.clip[3] = float(c.w);
+            v.params[0] = float(tess.uv[i].x), v.params[1] = float(tess.uv[i].y);
+            v.params[2] = float(q.z), v.params[3] = 1.0f;
+            v.id = std::uint32_t(vis.k) + 1;
+            mesh.vertices.push_back(v);
+        }
+        for (std::uint32_t idx : tess.indices) mesh.indices.push_back(base + idx);
+    }
+    buildStats_.tessellateSeconds = Since(tTess);
+    buildStats_.vertices = mesh.vertices.size();
+    buildStats_.triangles = mesh.indices.size() / 3;
+
+    std::string error;
+    if (!rasterizer_ && !rasterizerFailed_) {
+        rasterizer_ = SeedRasterizer::Create(&error);
+        buildStats_.loadSeconds = gl::LoadSeconds();
+        if (rasterizer_) buildStats_.contextSeconds = rasterizer_->CreateSeconds();
+        rasterizerFailed_ = !rasterizer_;
+    }
+    if (!rasterizer_) {
+        warning_ = "seedmap: no OpenGL seed map (" + (error.empty() ? std::string("unavailable") : error) +
+                   "); camera rays use clip";
+        buildStats_.totalSeconds = Since(t0);
+        return;
+    }
+    if (!rasterizer_->Render(mesh, width, height, &map_, &error)) {
+        warning_ = "seedmap: " + error + "; camera rays use clip";
+        map_ = SeedMap{};
+        buildStats_.totalSeconds = Since(t0);
+        return;
+    }
+    buildStats_.rasterSeconds = rasterizer_->RenderSeconds();
+    ClassifyPixels();
+    buildStats_.haveMap = true;
+    buildStats_.totalSeconds = Since(t0);
+}
+
+void SeedMapMethod::ClassifyPixels() {
+    // A pixel is uniform when its 3x3 neighbourhood shows the same id at about the same depth;
+    // otherwise it lies at a silhouette, a border between surfaces, or a fold (a part of a
+    // surface occluding another part of itself), and gets the careful path.
+    const int W = map_.width, H = map_.height;
+    uniform_.assign(std::size_t(W) * H, 0);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const std::uint32_t id0 = map_.Id(x, y);
+            const float depth0 = map_.Params(x, y)[2];
+            bool same = true;
+            for (int dy = -1; dy <= 1 && same; ++dy)
+                for (int dx = -1; dx <= 1 && same; ++dx) {
+                    const int qx = x + dx, qy = y + dy;
+                    if (qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
+                    const std::uint32_t id = map_.Id(qx, qy);
+                    if (id != id0 ||
+                        (id != 0 && std::abs(map_.Params(qx, qy)[2] - depth0) > 0.02f * depth0))
+                        same = false;
+                }
+            uniform_[std::size_t(y) * W + x] = same ? 1 : 0;
+        }
+}
+
+void SeedMapMethod::ReportTimings(std::map<std::string, double>& timings) const {
+    timings["seedmap.build"] += buildStats_.totalSeconds;
+    timings["seedmap.gl_load"] += buildStats_.loadSeconds;
+    timings["seedmap.gl_context"] += buildStats_.contextSeconds;
+    timings["seedmap.tessellate"] += buildStats_.tessellateSeconds;
+    timings["seedmap.raster"] += buildStats_.rasterSeconds;
+}
+
+bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double v0,
+                                   double seedDepth, double tMin, double tMax, NurbsHit* hit,
+                                   Counts* counts, std::vector<glm::dvec3>* trace) const {
+    if (k < 0 || k >= int(instances_.size())) return false;
+    const InstanceData& d = instances_[k];
+    const PieceSet* set = d.pieces;
+    if (!set || set->PieceCount() == 0) return false;
+    ++counts->seeds;
+    glm::dvec3 o, dir;
+    ToObjectSpace(d.instance, ray, &o, &dir);
+    const double dirLen2 = glm::dot(dir, dir), worldLen = glm::length(ray.direction);
+    if (!(dirLen2 > 0) || !(worldLen > 0) || !std::isfinite(u0) || !std::isfinite(v0)) {
+        ++counts->failures;
+        return false;
+    }
+    const RayPlanes planes(o, dir);
+    const double tolObject = Tolerance(seedDepth) * std::sqrt(dirLen2) / worldLen;
+    const nurbs::Surface& surface = set->Surface();
+    const glm::dvec2 ur = surface.URange(), vr = surface.VRange();
+    double u = std::clamp(u0, ur.x, ur.y), v = std::clamp(v0, vr.x, vr.y);
+    int pk = set->FindPiece(u, v);
+    if (pk < 0) {
+        ++counts->failures;
+        return false;
+    }
+    const nurbs::BezierPatch* piece = &set->Piece(pk);
+    glm::dvec2 net[nurbs::kMaxOrder * nurbs::kMaxOrder];
+    ProjectNet(planes, piece->points.data(), int(piece->points.size()), net);
+    double wMin = set->MinWeight(pk);
+    double prev = HUGE_VAL;
+    int grows = 0, perturbs = 0, clamps = 0, iterations = 0;
+    for (int it = 0;; ++it) {
+        const double du = piece->u1 - piece->u0, dv = piece->v1 - piece->v0;
+        const double s = (u - piece->u0) / du, r = (v - piece->v0) / dv;
+        const ProjectedEval e = EvaluateNetAny(net, piece->degreeU, piece->degreeV, s, r);
+        const double g = glm::length(e.g);
+        if (trace) trace->push_back({u, v, g / wMin});
+        if (g <= tolObject * wMin) {
+            const glm::dvec4 h = EvaluatePieceHomogeneous(*piece, u, v);  // fixed-degree path
+            const double t = h.w > 0 ? planes.ParameterOf(glm::dvec3(h) / h.w) : -HUGE_VAL;
+            counts->iterations += std::uint64_t(iterations);
+            if (!(t > tMin && t < tMax)) break;
+            hit->t = t;
+            hit->uv = {u, v};
+            hit->iterations = iterations;
+            hit->method = MethodId::SeedMap;
+            return true;
+        }
+        if (it >= options_.maxIterations) break;
+        if (g >= prev && ++grows > 2) break;
+        prev = g;
+        const double det = e.gs.x * e.gr.y - e.gr.x * e.gs.y;
+        const double jn = glm::length(e.gs) * glm::length(e.gr);
+        double nu, nv;
+        if (!(std::abs(det) > 1e-12 * jn) || !std::isfinite(det)) {
+            // Singular Jacobian: step towards the piece centre and try again.
+            if (++perturbs > 2) break;
+            ++counts->perturbations;
+            nu = u + (0.1 + 0.05 * perturbs) * (0.5 * (piece->u0 + piece->u1) - u);
+            nv = v + (0.1 + 0.05 * perturbs) * (0.5 * (piece->v0 + piece->v1) - v);
+        } else {
+            ++iterations;
+            nu = u + du * (e.g.y * e.gr.x - e.g.x * e.gr.y) / det;
+            nv = v + dv * (e.g.x * e.gs.y - e.g.y * e.gs.x) / det;
+        }
+        if (!std::isfinite(nu) || !std::isfinite(nv)) break;
+        // Across the seam of a closed surface Newton continues on the other side.
+        if (set->ClosedU() && (nu < ur.x || nu > ur.y)) {
+            nu = ur.x + std::fmod(nu - ur.x, ur.y - ur.x);
+            if (nu < ur.x) nu += ur.y - ur.x;
+        }
+        if (set->ClosedV() && (nv < vr.x || nv > vr.y)) {
+            nv = vr.x + std::fmod(nv - vr.x, vr.y - vr.x);
+            if (nv < vr.x) nv += vr.y - vr.x;
+        }
+        if (nu < ur.x || nu > ur.y || nv < vr.x || nv > vr.y) {
+            // Leaving the surface: the root may be just inside its edge; clamp once.
+            if (++clamps > 1) break;
+            ++counts->clamps;
+            nu = std::clamp(nu, ur.x, ur.y);
+            nv = std::clamp(nv, vr.x, vr.y);
+        }
+        u = nu, v = nv;
+        if (u < piece->u0 || u > piece->u1 || v < piece->v0 || v > piece->v1) {
+            const int nk = set->FindPiece(u, v);
+            if (nk < 0) break;
+            if (nk != pk) {
+                ++counts->handovers;
+                pk = nk;
+                piece = &set->Piece(pk);
+                ProjectNet(planes, piece->points.data(), int(piece->points.size()), net);
+                wMin = set->MinWeight(pk);
+            }
+        }
+    }
+    ++counts->failures;
+    return false;
+}
+
+bool SeedMapMethod::ClipAll(const WorldRay& ray, double tMin, double tMax, int* instanceIndex,
+                            NurbsHit* hit, MethodCounters& counters) const {
+    bool found = false;
+    double best = tMax;
+    const glm::dvec3 invD(1.0 / ray.direction.x, 1.0 / ray.direction.y, 1.0 / ray.direction.z);
+    for (int k = 0; k < int(instances_.size()); ++k) {
+        const InstanceData& d = instances_[k];
+        if (!d.pieces || PieceSet::BoxEntry(d.worldBounds, ray.origin, invD, tMin, best) == HUGE_VAL)
+            continue;
+        NurbsHit h;
+        if (clip_.Intersect(d.instance, ray, tMin, best, &h, counters)) {
+            best = h.t;
+            *hit = h;
+            hit->method = MethodId::SeedMapFallbackClip;
+            *instanceIndex = ReportIndex(k);
+            found = true;
+        }
+    }
+    return found;
+}
+
+bool SeedMapMethod::DepthSuspect(const WorldRay& ray, const NurbsHit& hit, double seedDepth) const {
+    // Newton may converge to another root of the same surface (a fold, the far side). The seed's
+    // depth is the rasterised nearest surface, so a root much deeper than it is suspect: clip
+    // then decides. Nearer roots are fine (the tessellation lies behind a convex surface).
+    const double depth = projection_.ToCamera(ray.origin + hit.t * ray.direction).z;
+    return depth > seedDepth * 1.02 + 1e-9 * sceneDiagonal_;
+}
+
+bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, double tMin,
+                                    double tMax, int* instanceIndex, NurbsHit* hit,
+                                    MethodCounters& counters) const {
+    if (!buildStats_.haveMap) {
+        ++counters["seedmap.nomap"];
+        return ClipAll(ray, tMin, tMax, instanceIndex, hit, counters);
+    }
+    const int W = map_.width, H = map_.height;
+    // Clamp in double first: a NaN or huge coordinate must not reach the int conversion.
+    const int px = int(std::floor(std::clamp(std::isfinite(x) ? x : 0.0, 0.0, W - 1.0)));
+    const int py = int(std::floor(std::clamp(std::isfinite(y) ? y : 0.0, 0.0, H - 1.0)));
+    const std::uint32_t id0 = map_.Id(px, py);
+    const bool uniform = uniform_[std::size_t(py) * W + px] != 0;
+    Counts c;
+    if (uniform) {
+        if (id0 == 0) return false;
+        const float* p = map_.Params(px, py);
+        // Newton looks for the root at any depth: one beyond tMax (the surface is behind
+        // something the caller already hit) is an answer, not a failure for clip to redo.
+        const bool ok =
+            NewtonFromSeed(int(id0) - 1, ray, p[0], p[1], p[2], tMin, HUGE_VAL, hit, &c);
+        if (ok && !DepthSuspect(ray, *hit, p[2])) {
+            Record(c, counters);
+            if (!(hit->t < tMax)) return false;
+            *instanceIndex = ReportIndex(int(id0) - 1);
+            return true;
+        }
+    }
+    // Candidates: each distinct id of the neighbourhood, seeded from its pixel nearest (x, y),
+    // plus the seeds of same-id neighbours across a depth jump.
+    struct Candidate { std::uint32_t id; int qx, qy; double dist; };
+    Candidate cand[9];
+    int nc = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const int qx = px + dx, qy = py + dy;
+            if (qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
+            const std::uint32_t id = map_.Id(qx, qy);
+            if (id == 0) continue;
+            const double ex = qx + 0.5 - x, ey = qy + 0.5 - y, dist = ex * ex + ey * ey;
+            const float dq = map_.Params(qx, qy)[2];
+            int j = 0;
+            while (j < nc && !(cand[j].id == id &&
+                               std::abs(map_.Params(cand[j].qx, cand[j].qy)[2] - dq) <= 0.02f * dq))
+                ++j;
+            if (j == nc) cand[nc++] = {id, qx, qy, dist};
+            else if (dist < cand[j].dist) cand[j] = {id, qx, qy, dist};
+        }
+    bool found = false;
+    NurbsHit best;
+    double bestDepth = HUGE_VAL;
+    int bestK = -1;
+    bool failed[9] = {};
+    for (int j = 0; j < nc; ++j) {
+        if (uniform) {  // the only candidate, the own seed, already failed above
+            failed[j] = true;
+            continue;
+        }
+        const float* p = map_.Params(cand[j].qx, cand[j].qy);
+        if (cand[j].qx != px || cand[j].qy != py) ++c.neighbourSeeds;
+        NurbsHit h;
+        // A neighbour's seed on a sloped surface is nearer or farther than this pixel's hit by
+        // nature; only a root deeper than both it and this pixel's own seed is suspect.
+        const double refDepth = cand[j].id == id0 ? std::max(double(p[2]), double(map_.Params(px, py)[2]))
+                                                  : double(p[2]);
+        if (NewtonFromSeed(int(cand[j].id) - 1, ray, p[0], p[1], p[2], tMin, HUGE_VAL, &h, &c) &&
+            !DepthSuspect(ray, h, refDepth)) {
+            if (!(h.t < (found ? best.t : tMax))) continue;  // behind a nearer hit: answered
+            best = h;
+            found = true;
+            bestK = int(cand[j].id) - 1;
+            bestDepth = projection_.ToCamera(ray.origin + h.t * ray.direction).z;
+        } else {
+            failed[j] = true;
+        }
+    }
+    // What Newton could not solve goes to clip, unless a converged hit is clearly in front of it.
+    if (options_.fallback) {
+        for (int j = 0; j < nc; ++j) {
+            if (!failed[j]) continue;
+            if (id0 == 0 && !options_.fallbackWithoutOwnSeed) {
+                // Outside the tessellated outline and no neighbour's seed converged: a miss at a
+                // silhouette (clip here would cost more than all the Newton work of the image).
+                ++c.silhouetteMisses;
+                continue;
+            }
+            const float* p = map_.Params(cand[j].qx, cand[j].qy);
+            // A converged hit at about this seed's depth (a border shared with a neighbouring
+            // surface) or nearer leaves nothing for clip to find in front of it.
+            if (found && double(p[2]) > bestDepth * 0.98) continue;
+            const int k = int(cand[j].id) - 1;
+            counters["seedmap.fallbacks"] += 1;
+            NurbsHit h;
+            if (clip_.Intersect(instances_[k].instance, ray, tMin, found ? best.t : tMax, &h,
+                                counters)) {
+                counters["seedmap.fallback_hits"] += 1;
+                best = h;
+                best.method = MethodId::SeedMapFallbackClip;
+                found = true;
+                bestK = k;
+                bestDepth = projection_.ToCamera(ray.origin + h.t * ray.direction).z;
+            }
+        }
+    }
+    Record(c, counters);
+    if (!found) return false;
+    *hit = best;
+    *instanceIndex = ReportIndex(bestK);
+    return true;
+}
+
+}  // namespace nsc::render

@@ -1,0 +1,123 @@
+// `seedmap`: camera rays from a rasterised seed map, refined by Newton–Cramer (method.md §1-2).
+//
+// Design note. BuildForCamera() tessellates every NURBS instance in view (kernel Tessellate, at a
+// chordal tolerance of `seedTolerancePixels` at the instance's nearest depth) and rasterises it
+// with OSMesa (SeedRasterizer): per pixel the nearest instance and its (u, v, depth). A camera
+// ray then runs Newton–Cramer on the two-plane system G_k = N_k·(X,Y,Z) + d_k·W from its pixel's
+// seed, on the Bézier piece holding the seed (PieceSet). Beyond the paper it survives its
+// failure modes:
+// - pixels whose 3x3 neighbourhood holds other ids (silhouettes, borders between surfaces, seed
+//   holes) try one seed per distinct id from the nearest pixel holding it and keep the nearest
+//   converged hit;
+// - a step that leaves the piece hands over to the piece holding the new (u, v); leaving the
+//   render range clamps once to its edge, then gives up on that seed;
+// - a singular Jacobian (poles, collapsed edges, grazing) is perturbed towards the piece centre;
+// - whatever still fails falls back to `clip` on that instance (method SeedMapFallbackClip).
+// Acceptance: |F| = |G|/W below min(footprintFraction × pixel footprint at the seed's depth,
+// relativeTolerance × the NURBS bounding-box diagonal), (u, v) in the render range, t in range.
+// Secondary rays (Intersect) have no seed: they go to clip directly. Without OpenGL (or for an
+// image beyond its size limit) every camera ray goes to clip, and Warning() says so.
+//
+// Counters: seedmap.rays, seedmap.seeds (Newton starts), seedmap.iterations, seedmap.hits,
+// seedmap.handovers (piece changes), seedmap.clamps (range edge), seedmap.perturbations,
+// seedmap.neighbour_seeds (starts from a neighbour pixel), seedmap.failures (starts that did not
+// converge), seedmap.fallbacks (rays sent to clip), seedmap.fallback_hits, seedmap.nomap,
+// seedmap.silhouette_misses (seedless pixels beside a silhouette whose neighbour seeds failed:
+// reported as misses unless fallbackWithoutOwnSeed).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "renderer/methods/camera_projection.h"
+#include "renderer/methods/clip_method.h"
+#include "renderer/methods/nurbs_method.h"
+#include "renderer/methods/seed_rasterizer.h"
+
+namespace nsc::render {
+
+struct SeedMapOptions {
+    double seedTolerancePixels = 1.0;  ///< chordal error of the seed tessellation, in pixels
+    int maxPerSpan = 48;               ///< tessellation cap, segments per knot span
+    int maxIterations = 10;
+    double footprintFraction = 1e-3;   ///< of the pixel footprint at the hit's depth
+    /// of the NURBS instances' world bounding-box diagonal: 10x below issue 5's 1e-6 accuracy bound
+    double relativeTolerance = 1e-7;
+    bool fallback = true;              ///< send what Newton cannot solve to clip
+    /// Also for pixels without a seed of their own whose neighbours' seeds failed (rays just
+    /// outside a tessellated silhouette, nearly all misses): exact at silhouettes, but slow.
+    bool fallbackWithoutOwnSeed = false;
+    ClipOptions clip{};
+    /// Count into per-thread integer fields, added to the map only in FlushCounters().
+    bool batchCounters = false;
+};
+
+/// \brief Figures of the last BuildForCamera, for --stats and tests.
+struct SeedMapBuildStats {
+    double loadSeconds = 0, contextSeconds = 0, tessellateSeconds = 0, rasterSeconds = 0,
+           totalSeconds = 0;
+    std::size_t instancesInView = 0, triangles = 0, vertices = 0;
+    bool haveMap = false;
+};
+
+class SeedMapMethod final : public CameraNurbsMethod {
+  public:
+    explicit SeedMapMethod(SeedMapOptions options = {});
+    ~SeedMapMethod() override;
+    const char* Name() const override { return "seedmap"; }
+    void Build(std::span<const NurbsInstance> instances) override;
+    bool Intersect(const NurbsInstance& instance, const WorldRay& ray, double tMin, double tMax,
+                   NurbsHit* hit, MethodCounters& counters) const override;
+    void BuildForCamera(const scene::Camera& camera, int width, int height) override;
+    bool IntersectCamera(double x, double y, const WorldRay& ray, double tMin, double tMax,
+                         int* instanceIndex, NurbsHit* hit,
+                         MethodCounters& counters) const override;
+    void ReportTimings(std::map<std::string, double>& timings) const override;
+    std::string Warning() const override { return warning_; }
+    void FlushCounters(MethodCounters& counters) const override;
+
+    const SeedMap& Map() const { return map_; }
+    const SeedMapBuildStats& BuildStats() const { return buildStats_; }
+    const ClipMethod& Clip() const { return clip_; }
+
+    /// Newton–Cramer from one seed on instance k (index into the built instances); public for
+    /// tests and `nsc probe`. trace, when given, receives (u, v, |F|) per iteration.
+    struct Counts {
+        std::uint64_t seeds = 0, iterations = 0, handovers = 0, clamps = 0, perturbations = 0,
+                      failures = 0, neighbourSeeds = 0, silhouetteMisses = 0;
+    };
+    bool NewtonFromSeed(int k, const WorldRay& ray, double u0, double v0, double seedDepth,
+                        double tMin, double tMax, NurbsHit* hit, Counts* counts,
+                        std::vector<glm::dvec3>* trace = nullptr) const;
+
+  private:
+    struct InstanceData {
+        NurbsInstance instance;
+        const PieceSet* pieces = nullptr;
+        nurbs::Bounds3 worldBounds;
+    };
+    bool ClipAll(const WorldRay& ray, double tMin, double tMax, int* instanceIndex, NurbsHit* hit,
+                 MethodCounters& counters) const;
+    double Tolerance(double depth) const;
+    void Record(const Counts& c, MethodCounters& counters) const;
+    bool DepthSuspect(const WorldRay& ray, const NurbsHit& hit, double seedDepth) const;
+    void ClassifyPixels();
+    int ReportIndex(int k) const;
+
+    SeedMapOptions options_;
+    ClipMethod clip_;
+    std::vector<InstanceData> instances_;
+    double sceneDiagonal_ = 1;
+    std::unique_ptr<SeedRasterizer> rasterizer_;
+    bool rasterizerFailed_ = false;
+    CameraProjection projection_;
+    int width_ = 0, height_ = 0;
+    double pixelAngle_ = 0;  ///< footprint per unit depth (perspective) or per pixel (ortho)
+    SeedMap map_;
+    std::vector<std::uint8_t> uniform_;  ///< per pixel: 3x3 neighbourhood of one id and depth
+    SeedMapBuildStats buildStats_;
+    std::string warning_;
+};
+
+}  // namespace nsc::render

@@ -1,0 +1,63 @@
+// Whitted-style ray tracing with POV-Ray 3.7's finish model.
+//
+// Design note. Trace() follows POV-Ray's Trace::TraceRay / ComputeLightedTexture for a single
+// texture layer: ambient and lights scaled by the layer's opacity, highlights unscaled, then
+// the transmitted ray (straight through when the IOR does not change, which does not count as
+// a trace level, as in POV-Ray), filtered by filter*colour + transmit, then reflection. Shadow
+// rays pass through transparent objects and are coloured by every surface they cross. Secondary
+// rays start on the surface, moved off it along the geometric normal by an amount relative to
+// the hit's coordinates, so acne does not depend on the scene's scale.
+#pragma once
+
+#include <cstdint>
+
+#include "renderer/math/ray.h"
+#include "renderer/render/scene_geometry.h"
+#include "renderer/render/shading.h"
+
+namespace nsc::render {
+
+/// \brief Per-thread ray counters (summed after the render).
+struct RayCounters {
+    std::uint64_t camera = 0, shadow = 0, reflection = 0, refraction = 0;
+};
+
+/// \brief The camera-ray result, including what the AOVs need.
+struct PrimaryResult {
+    Rgb color{0.0};
+    double alpha = 0.0;  ///< 0 where the camera ray missed everything
+    bool hit = false;
+    shapes::SurfaceHit surface{};
+};
+
+/// Moves a secondary ray origin off a surface to the side `towards` points to.
+glm::dvec3 OffsetOrigin(const glm::dvec3& p, const glm::dvec3& ng, const glm::dvec3& towards,
+                        double errorBound = 0.0);
+
+class Integrator {
+  public:
+    Integrator(const SceneGeometry& geometry, const scene::Description& scene);
+
+    /// A camera ray through image position (x, y) in pixels (for the camera NURBS method).
+    PrimaryResult TracePrimary(const math::Ray& ray, double x, double y, RayCounters& counters) const;
+
+    /// The camera ray's nearest hit without shading (AOVs, probes).
+    bool PrimaryHit(const math::Ray& ray, double x, double y, shapes::SurfaceHit* hit) const;
+
+  private:
+    Rgb Trace(const math::Ray& ray, int level, double weight, int continued, RayCounters& counters,
+              bool* hitOut = nullptr) const;
+    Rgb Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int level, double weight,
+              int continued, RayCounters& counters) const;
+    /// Light arriving at p from `light`, after shadows (black when blocked).
+    Rgb LightArriving(const scene::Light& light, const glm::dvec3& p, const glm::dvec3& ng,
+                      double errorBound,
+                      const glm::dvec3& toLight, double distance, int level,
+                      RayCounters& counters) const;
+
+    const SceneGeometry& geometry_;
+    const scene::Description& scene_;
+    double adcBailout_ = 1.0 / 255.0;
+};
+
+}  // namespace nsc::render

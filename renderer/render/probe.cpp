@@ -1,0 +1,52 @@
+// Probe(): one camera ray through the same machinery as Render(), reported field by field.
+#include <cmath>
+
+#include "renderer/render/camera.h"
+#include "renderer/render/integrator.h"
+#include "renderer/render/render.h"
+#include "renderer/render/scene_geometry.h"
+
+namespace nsc::render {
+
+ProbeResult Probe(const scene::Description& scene, const Options& options, double x, double y) {
+    ProbeResult result;
+    int width = std::max(1, options.width), height = std::max(1, options.height);
+    scene::NurbsMethod cameraKind = options.cameraMethod != scene::NurbsMethod::Default
+                                        ? options.cameraMethod : scene.settings.nurbsMethod;
+    scene::NurbsMethod secondaryKind = options.secondaryMethod != scene::NurbsMethod::Default
+                                           ? options.secondaryMethod : scene.settings.secondaryMethod;
+    std::map<std::string, std::uint64_t> buildCounters;
+    SceneGeometry geometry;
+    geometry.Build(scene, cameraKind, secondaryKind, width, height, buildCounters);
+    Integrator integrator(geometry, scene);
+
+    MethodCounters counters;
+    shapes::CounterScope scope(&counters);
+    math::Ray ray = GenerateCameraRay(scene.camera, width, height, x, y);
+    shapes::SurfaceHit hit;
+    if (integrator.PrimaryHit(ray, x, y, &hit)) {
+        result.hit = true;
+        result.t = hit.t;
+        result.point = hit.p;
+        result.geometricNormal = hit.ng;
+        result.shadingNormal = hit.ns;
+        result.objectIndex = hit.objectIndex;
+        result.uv = hit.uv;
+        result.iterations = hit.iterations;
+        result.method = static_cast<int>(hit.method);
+    }
+    // The counters above belong to the hit query alone; shading adds its own rays after.
+    result.counters = counters;
+    RayCounters rays;
+    PrimaryResult shaded = integrator.TracePrimary(ray, x, y, rays);
+    double gamma = scene.settings.assumedGamma;
+    Rgb c = shaded.color;
+    if (gamma > 0 && gamma != 1.0 && std::isfinite(gamma)) c = glm::pow(glm::max(c, Rgb(0.0)), Rgb(gamma));
+    result.r = c.x;
+    result.g = c.y;
+    result.b = c.z;
+    result.alpha = shaded.alpha;
+    return result;
+}
+
+}  // namespace nsc::render

@@ -1,0 +1,189 @@
+// Render(): builds the scene geometry, then traces tiles on `threads` threads.
+//
+// Tiles are handed out by an atomic counter (dynamic load balancing), but every pixel is
+// computed from its own coordinates and its own seeded Rng, and written to its own slot, so
+// the image is bit-identical for any thread count. Counters are summed per thread and merged
+// after the join (sums do not depend on order).
+#include "renderer/render/render.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <numeric>
+#include <thread>
+
+#include <glm/exponential.hpp>
+#include <glm/common.hpp>
+
+#include "renderer/math/rng.h"
+#include "renderer/render/camera.h"
+#include "renderer/render/integrator.h"
+#include "renderer/render/sampler.h"
+#include "renderer/render/scene_geometry.h"
+
+namespace nsc::render {
+
+namespace {
+
+constexpr int kTileSize = 16;
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+const char* const kAovNames[] = {"Z", "P.X", "P.Y", "P.Z", "N.X", "N.Y", "N.Z",
+                                 "objectid", "u", "v", "iterations", "method"};
+constexpr int kAovCount = 12;
+
+struct WorkerResult {
+    RayCounters rays;
+    MethodCounters methods;
+    std::exception_ptr error;
+};
+
+}  // namespace
+
+Image Render(const scene::Description& scene, const Options& options, Stats* stats) {
+    auto buildStart = std::chrono::steady_clock::now();
+    Image image;
+    image.width = std::max(0, options.width);
+    image.height = std::max(0, options.height);
+    const int width = image.width, height = image.height;
+    image.rgba.assign(static_cast<size_t>(width) * height * 4, 0.0f);
+
+    scene::NurbsMethod cameraKind = options.cameraMethod != scene::NurbsMethod::Default
+                                        ? options.cameraMethod : scene.settings.nurbsMethod;
+    scene::NurbsMethod secondaryKind = options.secondaryMethod != scene::NurbsMethod::Default
+                                           ? options.secondaryMethod : scene.settings.secondaryMethod;
+    std::map<std::string, std::uint64_t> buildCounters;
+    SceneGeometry geometry;
+    if (width > 0 && height > 0) geometry.Build(scene, cameraKind, secondaryKind, width, height, buildCounters);
+    double buildSeconds = Seconds(buildStart);
+
+    if (options.wantAovs) {
+        for (const char* name : kAovNames)
+            image.aovs.emplace_back(name, std::vector<float>(static_cast<size_t>(width) * height, 0.0f));
+    }
+
+    auto renderStart = std::chrono::steady_clock::now();
+    Integrator integrator(geometry, scene);
+    const int spp = std::max(1, options.samplesPerPixel);
+    const int tilesX = (width + kTileSize - 1) / kTileSize, tilesY = (height + kTileSize - 1) / kTileSize;
+    const int tileCount = tilesX * tilesY;
+    int threads = options.threads > 0 ? options.threads
+                                      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    threads = std::max(1, std::min(threads, std::max(1, tileCount)));
+
+    const double gamma = scene.settings.assumedGamma;
+    const bool decodeGamma = gamma > 0 && gamma != 1.0 && std::isfinite(gamma);
+    std::atomic<int> nextTile{0};
+    std::atomic<int> tilesDone{0};
+    std::mutex progressMutex;
+    std::vector<WorkerResult> results(threads);
+    float* aov[kAovCount] = {};
+    if (options.wantAovs)
+        for (int i = 0; i < kAovCount; ++i) aov[i] = image.aovs[i].second.data();
+
+    auto worker = [&](int id) {
+        WorkerResult& out = results[id];
+        shapes::CounterScope scope(&out.methods);
+        try {
+            for (;;) {
+                int tile = nextTile.fetch_add(1);
+                if (tile >= tileCount) break;
+                int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
+                int x1 = std::min(width, x0 + kTileSize), y1 = std::min(height, y0 + kTileSize);
+                for (int y = y0; y < y1; ++y) {
+                    for (int x = x0; x < x1; ++x) {
+                        math::Rng rng(math::Rng::Hash(static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y)));
+                        Rgb sum(0.0);
+                        double alpha = 0.0;
+                        PixelSampler sampler(spp, rng);
+                        for (int s = 0; s < spp; ++s) {
+                            glm::dvec2 offset = sampler.Offset(s);
+                            double px = x + offset.x, py = y + offset.y;
+                            math::Ray ray = GenerateCameraRay(scene.camera, width, height, px, py);
+                            PrimaryResult r = integrator.TracePrimary(ray, px, py, out.rays);
+                            sum += r.color;
+                            alpha += r.alpha;
+                        }
+                        sum /= spp;
+                        if (decodeGamma) {
+                            // POV-Ray works in the scene's assumed gamma: a computed value v is
+                            // light v^gamma (measured: assumed_gamma 2.2, rgb 0.5 -> 128/255).
+                            sum = glm::pow(glm::max(sum, Rgb(0.0)), Rgb(gamma));
+                        }
+                        size_t idx = static_cast<size_t>(y) * width + x;
+                        float* px4 = &image.rgba[idx * 4];
+                        px4[0] = static_cast<float>(sum.x);
+                        px4[1] = static_cast<float>(sum.y);
+                        px4[2] = static_cast<float>(sum.z);
+                        px4[3] = static_cast<float>(alpha / spp);
+                        if (options.wantAovs) {
+                            // The AOVs describe what the ray through the pixel centre hits.
+                            double cx = x + 0.5, cy = y + 0.5;
+                            math::Ray ray = GenerateCameraRay(scene.camera, width, height, cx, cy);
+                            shapes::SurfaceHit h;
+                            if (integrator.PrimaryHit(ray, cx, cy, &h)) {
+                                float v[kAovCount] = {
+                                    float(h.t), float(h.p.x), float(h.p.y), float(h.p.z),
+                                    float(h.ns.x), float(h.ns.y), float(h.ns.z), float(h.objectIndex),
+                                    float(h.uv.x), float(h.uv.y), float(h.iterations),
+                                    float(static_cast<int>(h.method))};
+                                for (int i = 0; i < kAovCount; ++i) aov[i][idx] = v[i];
+                            } else {
+                                for (int i = 0; i < kAovCount; ++i) aov[i][idx] = 0.0f;
+                                aov[7][idx] = -1.0f;  // objectid of a miss
+                            }
+                        }
+                    }
+                }
+                int done = tilesDone.fetch_add(1) + 1;
+                if (options.progress) {
+                    std::lock_guard<std::mutex> lock(progressMutex);
+                    options.progress(static_cast<double>(done) / tileCount);
+                }
+            }
+        } catch (...) {
+            out.error = std::current_exception();
+            nextTile.store(tileCount);  // stop the other workers early
+        }
+    };
+
+    if (threads == 1) {
+        worker(0);
+    } else {
+        std::vector<std::thread> pool;
+        for (int i = 0; i < threads; ++i) pool.emplace_back(worker, i);
+        for (auto& t : pool) t.join();
+    }
+    for (const auto& r : results)
+        if (r.error) std::rethrow_exception(r.error);
+    if (options.progress && tileCount == 0) options.progress(1.0);
+
+    if (stats) {
+        stats->buildSeconds = buildSeconds;
+        stats->renderSeconds = Seconds(renderStart);
+        for (const auto& r : results) {
+            stats->cameraRays += r.rays.camera;
+            stats->shadowRays += r.rays.shadow;
+            stats->reflectionRays += r.rays.reflection;
+            stats->refractionRays += r.rays.refraction;
+            for (const auto& [k, v] : r.methods) stats->counters[k] += v;
+        }
+        for (const auto& [k, v] : buildCounters) stats->counters[k] += v;
+        stats->counters["render.primitives"] = geometry.PrimitiveCount();
+        stats->counters["render.unbounded_primitives"] = geometry.UnboundedCount();
+        stats->counters["render.nurbs_instances"] = geometry.NurbsCount();
+        stats->counters["render.bvh_nodes"] = geometry.Bvh().Nodes().size();
+        stats->counters["render.threads"] = static_cast<std::uint64_t>(threads);
+        stats->counters["render.samples_per_pixel"] = static_cast<std::uint64_t>(spp);
+        for (const auto& [k, v] : geometry.BuildTimings()) stats->timings[k] = v;
+    }
+    return image;
+}
+
+}  // namespace nsc::render

@@ -1,0 +1,294 @@
+#include "renderer/render/scene_geometry.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "renderer/nurbs/surface.h"
+#include "renderer/shapes/csg.h"
+#include "renderer/shapes/quadrics.h"
+#include "renderer/shapes/triangle.h"
+
+namespace nsc::render {
+
+namespace {
+
+using shapes::Primitive;
+
+void CollectNurbs(const scene::Object& o, bool topLevel, int objectIndex,
+                  std::vector<std::pair<const scene::Object*, int>>& top,
+                  std::vector<std::pair<const scene::Object*, int>>& nested) {
+    if (std::holds_alternative<scene::NurbsPatch>(o.shape)) {
+        (topLevel ? top : nested).push_back({&o, objectIndex});
+    } else if (const auto* csg = std::get_if<scene::Csg>(&o.shape)) {
+        for (const auto& c : csg->children) CollectNurbs(c, false, objectIndex, top, nested);
+    }
+}
+
+/// \brief An object the renderer treats as top level, with what it inherits from its groups.
+struct TopItem {
+    const scene::Object* object;
+    int objectIndex;
+    bool noShadow;
+};
+
+// A union that is not inverted only groups its children (POV-Ray: a union's one meaning beyond
+// grouping is for inside tests, which matter only below intersection or difference). Its
+// children are therefore top level for the renderer: in the top-level BVH each on its own, and
+// its NURBS patches served by the camera method (the seed map) like any top-level patch.
+void Flatten(const scene::Object& o, int objectIndex, bool noShadow, std::vector<TopItem>& out) {
+    const auto* csg = std::get_if<scene::Csg>(&o.shape);
+    if (csg && csg->op == scene::Csg::Op::Union && !o.inverse) {
+        for (const auto& c : csg->children) Flatten(c, objectIndex, noShadow || o.noShadow, out);
+        return;
+    }
+    out.push_back({&o, objectIndex, noShadow});
+}
+
+const char* KindName(scene::NurbsMethod kind) {
+    switch (kind) {
+    case scene::NurbsMethod::Default: return "default";
+    case scene::NurbsMethod::SeedMap: return "seedmap";
+    case scene::NurbsMethod::Clip: return "clip";
+    case scene::NurbsMethod::Martin: return "martin";
+    case scene::NurbsMethod::Mesh: return "mesh";
+    }
+    return "unknown";
+}
+
+std::unique_ptr<NurbsMethod> MakeMethod(scene::NurbsMethod kind, bool camera) {
+    auto method = CreateNurbsMethod(kind, camera);
+    if (!method)
+        throw RenderError{std::string("NURBS method '") + KindName(kind) + "' is not available" +
+                          (camera ? " for camera rays" : " for secondary rays")};
+    return method;
+}
+
+}  // namespace
+
+SceneGeometry::SceneGeometry() = default;
+SceneGeometry::~SceneGeometry() = default;
+
+const shapes::Material* SceneGeometry::AddMaterial(const scene::Object& object, bool noShadow) {
+    auto m = std::make_unique<shapes::Material>();
+    m->texture = object.texture;
+    m->interior = object.interior;
+    m->noShadow = noShadow;
+    materials_.push_back(std::move(m));
+    return materials_.back().get();
+}
+
+std::unique_ptr<Primitive> SceneGeometry::MakePrimitive(const scene::Object& object, int objectIndex,
+                                                        bool parentNoShadow, bool topLevel,
+                                                        std::map<std::string, std::uint64_t>& counters) {
+    bool noShadow = parentNoShadow || object.noShadow;
+    if (const auto* csg = std::get_if<scene::Csg>(&object.shape)) {
+        std::vector<std::unique_ptr<Primitive>> children;
+        for (const auto& c : csg->children) {
+            auto p = MakePrimitive(c, objectIndex, noShadow, false, counters);
+            if (p) children.push_back(std::move(p));
+            else if (csg->op != scene::Csg::Op::Union && csg->op != scene::Csg::Op::Merge) {
+                // A missing child would change what intersection/difference keep: drop the
+                // whole object rather than render something else.
+                counters["render.skipped_objects"]++;
+                return nullptr;
+            }
+        }
+        return std::make_unique<shapes::CsgPrimitive>(csg->op, std::move(children), object.inverse);
+    }
+    const shapes::Material* material = AddMaterial(object, noShadow);
+    if (std::holds_alternative<scene::NurbsPatch>(object.shape)) {
+        auto it = instanceOf_.find(&object);
+        size_t index = it == instanceOf_.end() ? instances_.size() : it->second;
+        if (index >= instances_.size() || !instances_[index].surface) {
+            counters["render.skipped_nurbs"]++;
+            return nullptr;
+        }
+        auto p = std::make_unique<shapes::NurbsPrimitive>(&instances_[index], secondaryMethod_.get(), material);
+        nurbsPrimitives_[index] = p.get();
+        (void)topLevel;
+        return p;
+    }
+    math::Transform xf(object.worldFromObject);
+    if (!xf.Valid()) {
+        counters["render.skipped_objects"]++;
+        return nullptr;
+    }
+    std::unique_ptr<shapes::Shape> shape;
+    std::visit(
+        [&](const auto& s) {
+            using T = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<T, scene::Sphere>) {
+                shape = std::make_unique<shapes::SphereShape>(s.center, s.radius);
+            } else if constexpr (std::is_same_v<T, scene::Box>) {
+                shape = std::make_unique<shapes::BoxShape>(s.corner1, s.corner2);
+            } else if constexpr (std::is_same_v<T, scene::Plane>) {
+                shape = std::make_unique<shapes::PlaneShape>(s.normal, s.distance);
+            } else if constexpr (std::is_same_v<T, scene::Cylinder>) {
+                shape = std::make_unique<shapes::ConeShape>(s.base, s.radius, s.cap, s.radius, s.open);
+            } else if constexpr (std::is_same_v<T, scene::Cone>) {
+                shape = std::make_unique<shapes::ConeShape>(s.base, s.baseRadius, s.cap, s.capRadius, s.open);
+            } else if constexpr (std::is_same_v<T, scene::Torus>) {
+                shape = std::make_unique<shapes::TorusShape>(s.major, s.minor);
+            } else if constexpr (std::is_same_v<T, scene::Triangle>) {
+                shape = std::make_unique<shapes::TriangleShape>(s.p[0], s.p[1], s.p[2]);
+            } else if constexpr (std::is_same_v<T, scene::SmoothTriangle>) {
+                shape = std::make_unique<shapes::TriangleShape>(s.p[0], s.p[1], s.p[2], s.n[0], s.n[1], s.n[2]);
+            } else if constexpr (std::is_same_v<T, scene::Mesh>) {
+                shape = std::make_unique<shapes::MeshShape>(s.vertices, s.normals, s.indices);
+            }
+        },
+        object.shape);
+    if (!shape) return nullptr;
+    return std::make_unique<shapes::TransformedPrimitive>(std::move(shape), xf, material, objectIndex,
+                                                          object.inverse);
+}
+
+void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod cameraKind,
+                          scene::NurbsMethod secondaryKind, int width, int height,
+                          std::map<std::string, std::uint64_t>& counters) {
+    // 1. NURBS surfaces and instances, top-level ones first.
+    std::vector<TopItem> items;
+    for (size_t i = 0; i < scene.objects.size(); ++i)
+        Flatten(scene.objects[i], static_cast<int>(i), false, items);
+    std::vector<std::pair<const scene::Object*, int>> top, nested;
+    for (const TopItem& item : items) CollectNurbs(*item.object, true, item.objectIndex, top, nested);
+    cameraInstanceCount_ = top.size();
+    std::vector<std::pair<const scene::Object*, int>> all = top;
+    all.insert(all.end(), nested.begin(), nested.end());
+    instances_.resize(all.size());
+    nurbsPrimitives_.assign(all.size(), nullptr);
+    for (size_t i = 0; i < all.size(); ++i) {
+        const scene::Object& o = *all[i].first;
+        math::Transform xf(o.worldFromObject);
+        NurbsInstance& inst = instances_[i];
+        inst.objectIndex = all[i].second;
+        inst.instanceIndex = static_cast<int>(i);
+        instanceOf_[&o] = i;
+        if (!xf.Valid()) continue;
+        try {
+            surfaces_.push_back(std::make_unique<nurbs::Surface>(std::get<scene::NurbsPatch>(o.shape)));
+        } catch (const std::exception&) {
+            continue;  // counted as skipped when its primitive is made
+        }
+        inst.surface = surfaces_.back().get();
+        inst.worldFromObject = xf.Matrix();
+        inst.objectFromWorld = xf.Inverse();
+    }
+    if (!instances_.empty()) {
+        auto t0 = std::chrono::steady_clock::now();
+        secondaryMethod_ = MakeMethod(secondaryKind, false);
+        secondaryMethod_->Build(instances_);
+        timings_["build.secondary_method"] =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (cameraInstanceCount_ > 0) {
+            auto t1 = std::chrono::steady_clock::now();
+            cameraOwner_ = MakeMethod(cameraKind, true);
+            std::span<const NurbsInstance> topLevel(instances_.data(), cameraInstanceCount_);
+            cameraOwner_->Build(topLevel);
+            if (auto* cm = dynamic_cast<CameraNurbsMethod*>(cameraOwner_.get())) {
+                cm->BuildForCamera(scene.camera, width, height);
+                cameraMethod_ = cm;
+            } else {
+                // A method without a per-pixel path (e.g. clip) answers camera rays per
+                // instance, through a BVH of the top-level patches.
+                cameraPlainMethod_ = cameraOwner_.get();
+            }
+            timings_["build.camera_method"] =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+        }
+    }
+
+    // 2. Primitives, in object order.
+    for (const TopItem& item : items) {
+        auto p = MakePrimitive(*item.object, item.objectIndex, item.noShadow, true, counters);
+        if (p) primitives_.push_back(std::move(p));
+    }
+
+    // 3. The top-level BVH over bounded primitives.
+    std::vector<math::Bounds3> bounds;
+    for (const auto& p : primitives_) {
+        math::Bounds3 b = p->WorldBounds();
+        if (b.Empty()) continue;  // e.g. an intersection of disjoint solids: never hit
+        if (b.Finite()) {
+            bounded_.push_back(p.get());
+            bounds.push_back(b);
+        } else {
+            unbounded_.push_back(p.get());
+        }
+    }
+    bvh_.Build(bounds, 2);
+    if (cameraPlainMethod_) {
+        std::vector<math::Bounds3> nb(cameraInstanceCount_);
+        for (size_t i = 0; i < cameraInstanceCount_; ++i)
+            if (nurbsPrimitives_[i]) nb[i] = nurbsPrimitives_[i]->WorldBounds();
+        cameraNurbsBvh_.Build(nb, 2);
+    }
+}
+
+bool SceneGeometry::Intersect(const math::Ray& ray, double tMin, double tMax, shapes::SurfaceHit* hit,
+                              bool skipCameraNurbs) const {
+    bool found = false;
+    bool skip = skipCameraNurbs && (cameraMethod_ != nullptr || cameraPlainMethod_ != nullptr);
+    bvh_.Traverse(ray, tMin, tMax, [&](std::uint32_t i, double& tFar) {
+        const Primitive* p = bounded_[i];
+        if (skip && p->IsNurbs() &&
+            static_cast<const shapes::NurbsPrimitive*>(p)->Instance().instanceIndex <
+                static_cast<int>(cameraInstanceCount_))
+            return false;
+        shapes::SurfaceHit h;
+        if (!p->Intersect(ray, tMin, tFar, &h)) return false;
+        tFar = h.t;
+        *hit = h;
+        found = true;
+        return true;
+    });
+    for (const Primitive* p : unbounded_) {
+        shapes::SurfaceHit h;
+        if (p->Intersect(ray, tMin, tMax, &h)) {
+            tMax = h.t;
+            *hit = h;
+            found = true;
+        }
+    }
+    return found;
+}
+
+bool SceneGeometry::IntersectCameraNurbs(double x, double y, const math::Ray& ray, double tMin,
+                                         double tMax, shapes::SurfaceHit* hit) const {
+    if (cameraPlainMethod_) {
+        bool found = false;
+        WorldRay wr{ray.origin, ray.direction};
+        cameraNurbsBvh_.Traverse(ray, tMin, tMax, [&](std::uint32_t i, double& tFar) {
+            NurbsHit nh;
+            if (!nurbsPrimitives_[i] ||
+                !cameraPlainMethod_->Intersect(instances_[i], wr, tMin, tFar, &nh, shapes::ThreadCounters()) ||
+                !(nh.t > tMin && nh.t < tFar))
+                return false;
+            tFar = nh.t;
+            *hit = nurbsPrimitives_[i]->MakeHit(ray, nh);
+            found = true;
+            return true;
+        });
+        return found;
+    }
+    if (!cameraMethod_) return false;
+    int instance = -1;
+    NurbsHit nh;
+    if (!cameraMethod_->IntersectCamera(x, y, WorldRay{ray.origin, ray.direction}, tMin, tMax, &instance,
+                                        &nh, shapes::ThreadCounters()))
+        return false;
+    if (instance < 0 || instance >= static_cast<int>(cameraInstanceCount_) || !nurbsPrimitives_[instance])
+        return false;
+    if (!(nh.t > tMin && nh.t < tMax)) return false;
+    *hit = nurbsPrimitives_[instance]->MakeHit(ray, nh);
+    return true;
+}
+
+const char* SceneGeometry::SecondaryMethodName() const {
+    return secondaryMethod_ ? secondaryMethod_->Name() : "none";
+}
+const char* SceneGeometry::CameraMethodName() const {
+    return cameraOwner_ ? cameraOwner_->Name() : "none";
+}
+
+}  // namespace nsc::render

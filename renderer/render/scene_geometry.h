@@ -1,0 +1,89 @@
+// Everything intersectable that Render() builds from a scene description.
+//
+// Design note. Top-level objects become Primitives (CSG trees keep their children); bounded
+// ones go into one SAH BVH, unbounded ones (planes, CSG containing them, inverses) are tested
+// one by one beside it. NURBS patches become NurbsInstances served by two methods: the
+// secondary method answers every ray through NurbsPrimitives in the BVH; the camera method
+// (when the build has one) answers camera rays for top-level patches by pixel, and those
+// patches are then skipped by the BVH for camera rays. A camera-ray choice without a per-pixel
+// path (clip) serves the same patches per instance. Unavailable methods throw RenderError. Top-level NURBS instances come first,
+// so an instance index below CameraInstanceCount() is one the camera method serves.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "renderer/accel/bvh.h"
+#include "renderer/methods/nurbs_method.h"
+#include "renderer/render/render.h"
+#include "renderer/shapes/nurbs_primitive.h"
+#include "renderer/shapes/primitive.h"
+
+namespace nsc::nurbs {
+class Surface;
+}
+
+namespace nsc::render {
+
+class SceneGeometry {
+  public:
+    SceneGeometry();
+    ~SceneGeometry();
+    SceneGeometry(const SceneGeometry&) = delete;
+    SceneGeometry& operator=(const SceneGeometry&) = delete;
+
+    /// Builds primitives, NURBS methods and the BVH. Invalid pieces (singular transforms,
+    /// invalid NURBS) are skipped and counted in `counters` ("render.skipped_*").
+    void Build(const scene::Description& scene, scene::NurbsMethod cameraKind,
+               scene::NurbsMethod secondaryKind, int width, int height,
+               std::map<std::string, std::uint64_t>& counters);
+
+    /// Nearest hit in (tMin, tMax). With skipCameraNurbs, top-level NURBS served by the camera
+    /// method are ignored (the caller asks the camera method for them).
+    bool Intersect(const math::Ray& ray, double tMin, double tMax, shapes::SurfaceHit* hit,
+                   bool skipCameraNurbs = false) const;
+
+    /// Whether camera rays ask IntersectCameraNurbs for top-level NURBS (a camera method, or
+    /// a different plain method chosen for camera rays).
+    bool HasCameraNurbs() const { return cameraMethod_ != nullptr || cameraPlainMethod_ != nullptr; }
+    /// Camera-ray NURBS hit for image position (x, y) turned into a hit record.
+    bool IntersectCameraNurbs(double x, double y, const math::Ray& ray, double tMin, double tMax,
+                              shapes::SurfaceHit* hit) const;
+
+    size_t PrimitiveCount() const { return primitives_.size(); }
+    size_t UnboundedCount() const { return unbounded_.size(); }
+    size_t NurbsCount() const { return instances_.size(); }
+    const accel::Bvh& Bvh() const { return bvh_; }
+    const char* SecondaryMethodName() const;
+    const char* CameraMethodName() const;
+    /// Named build phases in seconds (e.g. "build.camera_method" for the seed map).
+    const std::map<std::string, double>& BuildTimings() const { return timings_; }
+
+  private:
+    std::unique_ptr<shapes::Primitive> MakePrimitive(const scene::Object& object, int objectIndex,
+                                                     bool parentNoShadow, bool topLevel,
+                                                     std::map<std::string, std::uint64_t>& counters);
+    const shapes::Material* AddMaterial(const scene::Object& object, bool noShadow);
+
+    std::vector<std::unique_ptr<shapes::Material>> materials_;
+    std::vector<std::unique_ptr<shapes::Primitive>> primitives_;
+    std::vector<const shapes::Primitive*> bounded_, unbounded_;
+    accel::Bvh bvh_;
+
+    // NURBS: surfaces, instances (top-level first), the primitives serving them.
+    std::vector<std::unique_ptr<nurbs::Surface>> surfaces_;
+    std::vector<NurbsInstance> instances_;
+    std::vector<const shapes::NurbsPrimitive*> nurbsPrimitives_;  // by instance index
+    size_t cameraInstanceCount_ = 0;
+    std::unique_ptr<NurbsMethod> secondaryMethod_;
+    std::unique_ptr<NurbsMethod> cameraOwner_;
+    const CameraNurbsMethod* cameraMethod_ = nullptr;
+    const NurbsMethod* cameraPlainMethod_ = nullptr;
+    accel::Bvh cameraNurbsBvh_;  // over top-level instances, for cameraPlainMethod_
+    std::map<const scene::Object*, size_t> instanceOf_;
+    std::map<std::string, double> timings_;
+};
+
+}  // namespace nsc::render

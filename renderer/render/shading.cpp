@@ -1,0 +1,102 @@
+#include "renderer/render/shading.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+
+namespace nsc::render {
+
+namespace {
+// POV-Ray 3.7 nudges pattern coordinates up by EPSILON before the checker's floor(), so a
+// plane exactly on a cell boundary does not flicker. Measured against povray 3.7.0.10: planes
+// 5e-5 .. 5e-11 below an integer match only with 1e-10 (not the 1e-3 of older versions).
+constexpr double kSmallTolerance = 1e-10;
+}
+
+Rgb TransmittedColor(const scene::Color& c) {
+    return Rgb(c.filter * c.r + c.transmit, c.filter * c.g + c.transmit, c.filter * c.b + c.transmit);
+}
+
+double Opacity(const scene::Color& c) {
+    // POV-Ray 3.7's Colour::opacity() (measured: the 3.6 formula with filter*max(rgb) and
+    // the greyscale variant both render filtered spheres too bright).
+    return 1.0 - (c.filter + c.transmit);
+}
+
+double DiffuseIntensity(double cosAngle, double brilliance) {
+    double c = std::abs(cosAngle);
+    return brilliance != 1.0 ? std::pow(c, brilliance) : c;
+}
+
+double PhongIntensity(const glm::dvec3& viewDir, const glm::dvec3& n, const glm::dvec3& l,
+                      double phong, double phongSize) {
+    glm::dvec3 r = viewDir - 2.0 * glm::dot(viewDir, n) * n;
+    double c = glm::dot(r, l);
+    if (c <= 0.0) return 0.0;
+    // POV-Ray drops tiny highlights of large exponents (they only cost time).
+    if (phongSize >= 60 && c <= 0.0008) return 0.0;
+    return phong * std::pow(c, phongSize);
+}
+
+double SpecularIntensity(const glm::dvec3& viewDir, const glm::dvec3& n, const glm::dvec3& l,
+                         double specular, double roughness) {
+    glm::dvec3 h = 0.5 * (-viewDir + l);
+    double len = glm::length(h);
+    if (len <= 0.0) return 0.0;
+    double c = glm::dot(h, n) / len;
+    if (c <= 0.0) return 0.0;
+    double exponent = roughness > 0 ? 1.0 / roughness : 1e9;
+    return specular * std::pow(c, exponent);
+}
+
+Rgb HighlightColor(const Rgb& light, const Rgb& surface, double metallic, double cosNL) {
+    if (metallic <= 0.0) return light;
+    double x = std::abs(std::acos(std::clamp(cosNL, -1.0, 1.0))) / (M_PI / 2);
+    double f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
+    f = std::clamp(f, 0.0, 1.0);
+    return light * (Rgb(1.0) + (metallic * (1.0 - f)) * (surface - Rgb(1.0)));
+}
+
+double SpotAttenuation(const scene::Light& light, const glm::dvec3& lightToPoint) {
+    if (light.kind != scene::Light::Kind::Spot) return 1.0;
+    glm::dvec3 axis = light.pointAt - light.position;
+    double len = glm::length(axis);
+    if (!(len > 0)) return 0.0;
+    double cosTheta = glm::dot(lightToPoint, axis / len);
+    if (cosTheta <= 0.0) return 0.0;
+    double a = light.tightness != 0 ? std::pow(cosTheta, light.tightness) : 1.0;
+    double cosRadius = std::cos(light.radius * M_PI / 180.0);
+    double cosFalloff = std::cos(light.falloff * M_PI / 180.0);
+    if (cosRadius > 0.0) {
+        // Full light inside `radius`, none outside `falloff`, a cubic ramp between.
+        double spline;
+        if (cosTheta < cosFalloff) spline = 0.0;
+        else if (cosTheta >= cosRadius) spline = 1.0;
+        else {
+            double pos = (cosTheta - cosFalloff) / (cosRadius - cosFalloff);
+            spline = (3 - 2 * pos) * pos * pos;
+        }
+        a *= spline;
+    }
+    return a;
+}
+
+double FadeAttenuation(const scene::Light& light, double distance) {
+    if (light.fadePower > 0.0 && std::abs(light.fadeDistance) > 1e-10)
+        return 2.0 / (1.0 + std::pow(distance / light.fadeDistance, light.fadePower));
+    return 1.0;
+}
+
+scene::Color EvaluatePigment(const scene::Pigment& pigment, const glm::dvec3& worldPoint) {
+    if (pigment.kind == scene::Pigment::Kind::Solid) return pigment.color1;
+    glm::dvec3 p = glm::dvec3(pigment.patternFromWorld * glm::dvec4(worldPoint, 1.0));
+    double sum = std::floor(p.x + kSmallTolerance) + std::floor(p.y + kSmallTolerance) +
+                 std::floor(p.z + kSmallTolerance);
+    if (!std::isfinite(sum)) return pigment.color1;
+    auto value = static_cast<long long>(std::fmod(sum, 2.0));
+    return (value & 1) ? pigment.color2 : pigment.color1;
+}
+
+}  // namespace nsc::render

@@ -1,0 +1,243 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+#include <memory>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "renderer/math/rng.h"
+#include "renderer/shapes/quadrics.h"
+#include "renderer/shapes/triangle.h"
+
+using namespace nsc;
+using namespace nsc::shapes;
+using math::Rng;
+
+namespace {
+
+struct SurfaceSample {
+    glm::dvec3 p, n;  // object space, n unit outward
+};
+
+glm::dvec3 RandomUnit(Rng& rng) {
+    for (;;) {
+        glm::dvec3 v(rng.Uniform() * 2 - 1, rng.Uniform() * 2 - 1, rng.Uniform() * 2 - 1);
+        double l = glm::length(v);
+        if (l > 1e-3 && l <= 1) return v / l;
+    }
+}
+
+glm::dmat4 RandomTransform(Rng& rng) {
+    glm::dvec3 t(rng.Uniform() * 10 - 5, rng.Uniform() * 10 - 5, rng.Uniform() * 10 - 5);
+    glm::dvec3 s(0.3 + 2 * rng.Uniform(), 0.3 + 2 * rng.Uniform(), 0.3 + 2 * rng.Uniform());
+    return glm::translate(glm::dmat4(1.0), t) * glm::rotate(glm::dmat4(1.0), rng.Uniform() * 6.28, RandomUnit(rng)) *
+           glm::scale(glm::dmat4(1.0), s);
+}
+
+// Shoots rays from outside at sampled surface points; checks the hit is found at the point
+// with the right normal, and that inside/outside flip across the surface.
+void CheckShape(const std::function<std::unique_ptr<Shape>(Rng&)>& make,
+                const std::function<SurfaceSample(Rng&)>& sample, bool convex, bool solid, int seeds = 500) {
+    static const Material material;
+    int checked = 0;
+    for (int seed = 0; seed < seeds; ++seed) {
+        Rng rng(seed);
+        auto shape = make(rng);
+        SurfaceSample s = sample(rng);
+        glm::dmat4 m = (seed % 2) ? RandomTransform(rng) : glm::dmat4(1.0);
+        math::Transform xf(m);
+        TransformedPrimitive prim(std::move(shape), xf, &material, 3, false);
+        glm::dvec3 wp = xf.Point(s.p);
+        glm::dvec3 wn = glm::normalize(xf.Normal(s.n));
+        // Direction toward the surface from the outside half-space.
+        glm::dvec3 d = RandomUnit(rng);
+        if (glm::dot(d, wn) > 0) d = -d;
+        if (glm::dot(d, wn) > -0.05) continue;  // too grazing to be a fair test
+        double dist = 1 + 10 * rng.Uniform();
+        math::Ray ray{wp - dist * d, d * (0.5 + rng.Uniform())};
+        double tExpected = dist / glm::length(ray.direction);
+        std::vector<SurfaceHit> all;
+        prim.IntersectAll(ray, 0, math::kInfinity, all);
+        bool foundAtPoint = false;
+        for (const auto& h : all) {
+            if (std::abs(h.t - tExpected) < 1e-7 * (1 + tExpected)) {
+                foundAtPoint = true;
+                REQUIRE(glm::length(h.p - wp) < 1e-6 * (1 + math::MaxAbs(wp)));
+                REQUIRE(glm::dot(h.ng, wn) == Approx(1.0).margin(1e-6));
+                REQUIRE(h.objectIndex == 3);
+                REQUIRE(h.material == &material);
+            }
+        }
+        INFO("seed " << seed);
+        REQUIRE(foundAtPoint);
+        SurfaceHit nearest;
+        REQUIRE(prim.Intersect(ray, 0, math::kInfinity, &nearest));
+        REQUIRE(nearest.t <= tExpected * (1 + 1e-9) + 1e-9);
+        if (convex) REQUIRE(nearest.t == Approx(tExpected).epsilon(1e-7));
+        // tMax just before the point excludes it.
+        SurfaceHit h2;
+        if (convex) REQUIRE_FALSE(prim.Intersect(ray, 0, tExpected * (1 - 1e-6), &h2));
+        if (solid) {
+            double eps = 1e-4;
+            REQUIRE(prim.Inside(wp - eps * wn));
+            REQUIRE_FALSE(prim.Inside(wp + eps * wn));
+        }
+        ++checked;
+    }
+    REQUIRE(checked > seeds / 4);
+}
+
+}  // namespace
+
+TEST_CASE("Sphere: rays at sampled surface points hit them", "[shapes]") {
+    glm::dvec3 c(0.5, -1, 2);
+    double r = 1.5;
+    CheckShape([&](Rng&) { return std::make_unique<SphereShape>(c, r); },
+               [&](Rng& rng) { glm::dvec3 n = RandomUnit(rng); return SurfaceSample{c + r * n, n}; }, true, true);
+}
+
+TEST_CASE("Box: rays at sampled surface points hit them", "[shapes]") {
+    glm::dvec3 lo(-1, -0.5, 0), hi(2, 1, 3);
+    CheckShape([&](Rng&) { return std::make_unique<BoxShape>(hi, lo); },
+               [&](Rng& rng) {
+                   int face = static_cast<int>(rng.Uniform() * 6);
+                   int axis = face / 2;
+                   glm::dvec3 p(lo.x + (hi.x - lo.x) * (0.02 + 0.96 * rng.Uniform()),
+                                lo.y + (hi.y - lo.y) * (0.02 + 0.96 * rng.Uniform()),
+                                lo.z + (hi.z - lo.z) * (0.02 + 0.96 * rng.Uniform()));
+                   glm::dvec3 n(0.0);
+                   p[axis] = (face % 2) ? hi[axis] : lo[axis];
+                   n[axis] = (face % 2) ? 1 : -1;
+                   return SurfaceSample{p, n};
+               },
+               true, true);
+}
+
+TEST_CASE("Cylinder and cone: lateral surface and caps", "[shapes]") {
+    glm::dvec3 base(0.2, -1, 0.3), cap(1, 2, -0.5);
+    glm::dvec3 axis = glm::normalize(cap - base);
+    double len = glm::length(cap - base);
+    glm::dvec3 ex = glm::normalize(glm::cross(axis, glm::dvec3(1, 0, 0))), ey = glm::cross(axis, ex);
+    for (double r1 : {0.7, 0.2, 0.0}) {
+        double r0 = 0.7;
+        double k = (r1 - r0) / len;
+        auto sampler = [&](Rng& rng) {
+            double which = rng.Uniform();
+            double phi = rng.Uniform() * 2 * M_PI;
+            glm::dvec3 radial = std::cos(phi) * ex + std::sin(phi) * ey;
+            if (which < 0.6) {
+                double h = len * (0.02 + 0.96 * rng.Uniform());
+                double r = r0 + k * h;
+                return SurfaceSample{base + h * axis + r * radial, glm::normalize(radial - k * axis)};
+            }
+            double rr = std::sqrt(rng.Uniform()) * 0.95;
+            if (which < 0.8 || r1 == 0) return SurfaceSample{base + rr * r0 * radial, -axis};
+            return SurfaceSample{cap + rr * r1 * radial, axis};
+        };
+        CheckShape([&](Rng&) { return std::make_unique<ConeShape>(base, r0, cap, r1, false); }, sampler, true, true);
+    }
+    // An open cylinder has no caps: a ray along the axis passes through.
+    ConeShape open(glm::dvec3(0), 1, glm::dvec3(0, 2, 0), 1, true);
+    LocalHit hits[8];
+    REQUIRE(open.Hits(math::Ray{{0, -5, 0}, {0, 1, 0}}, 0, math::kInfinity, hits, 8) == 0);
+    ConeShape closed(glm::dvec3(0), 1, glm::dvec3(0, 2, 0), 1, false);
+    REQUIRE(closed.Hits(math::Ray{{0, -5, 0}, {0, 1, 0}}, 0, math::kInfinity, hits, 8) == 2);
+}
+
+TEST_CASE("Torus: sampled points, four crossings and inside", "[shapes]") {
+    double R = 2, r = 0.5;
+    CheckShape([&](Rng&) { return std::make_unique<TorusShape>(R, r); },
+               [&](Rng& rng) {
+                   double theta = rng.Uniform() * 2 * M_PI, phi = rng.Uniform() * 2 * M_PI;
+                   glm::dvec3 ring(R * std::cos(theta), 0, R * std::sin(theta));
+                   glm::dvec3 n(std::cos(phi) * std::cos(theta), std::sin(phi), std::cos(phi) * std::sin(theta));
+                   return SurfaceSample{ring + r * n, n};
+               },
+               false, true, 1000);
+    TorusShape torus(R, r);
+    LocalHit hits[8];
+    // Along the x axis: crossings at +-2.5 and +-1.5.
+    int n = torus.Hits(math::Ray{{-10, 0, 0}, {1, 0, 0}}, 0, math::kInfinity, hits, 8);
+    REQUIRE(n == 4);
+    std::vector<double> ts;
+    for (int i = 0; i < n; ++i) ts.push_back(hits[i].t);
+    std::sort(ts.begin(), ts.end());
+    REQUIRE(ts[0] == Approx(7.5));
+    REQUIRE(ts[1] == Approx(8.5));
+    REQUIRE(ts[2] == Approx(11.5));
+    REQUIRE(ts[3] == Approx(12.5));
+    // Far away and huge: the shifted-origin quartic stays accurate.
+    n = torus.Hits(math::Ray{{-1e6, 0, 0}, {1, 0, 0}}, 0, math::kInfinity, hits, 8);
+    REQUIRE(n == 4);
+    double tmin = 1e300;
+    for (int i = 0; i < n; ++i) tmin = std::min(tmin, hits[i].t);
+    REQUIRE(tmin == Approx(1e6 - 2.5).epsilon(1e-12));
+    REQUIRE(torus.Hits(math::Ray{{0, 5, 0}, {0, -1, 0}}, 0, math::kInfinity, hits, 8) == 0);  // the hole
+}
+
+TEST_CASE("Triangles and meshes", "[shapes]") {
+    glm::dvec3 a(0, 0, 0), b(2, 0, 0.5), c(0.3, 1.5, -0.2);
+    glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+    auto sampler = [&](Rng& rng) {
+        double u = rng.Uniform(), v = rng.Uniform();
+        if (u + v > 1) { u = 1 - u; v = 1 - v; }
+        return SurfaceSample{a + u * (b - a) + v * (c - a), n};
+    };
+    CheckShape([&](Rng&) { return std::make_unique<TriangleShape>(a, b, c); }, sampler, true, false);
+    // A mesh of many random triangles agrees with testing each triangle alone.
+    Rng rng(99);
+    std::vector<glm::dvec3> verts;
+    std::vector<std::uint32_t> idx;
+    for (int i = 0; i < 300; ++i) {
+        glm::dvec3 o(rng.Uniform() * 10, rng.Uniform() * 10, rng.Uniform() * 10);
+        for (int k = 0; k < 3; ++k) {
+            verts.push_back(o + RandomUnit(rng));
+            idx.push_back(static_cast<std::uint32_t>(verts.size() - 1));
+        }
+    }
+    MeshShape mesh(verts, {}, idx);
+    REQUIRE(mesh.TriangleCount() == 300);
+    for (int i = 0; i < 500; ++i) {
+        math::Ray ray{{rng.Uniform() * 10, rng.Uniform() * 10, -5}, glm::normalize(glm::dvec3(rng.Uniform() - 0.5, rng.Uniform() - 0.5, 1))};
+        double best = math::kInfinity;
+        for (int t = 0; t < 300; ++t) {
+            double tt, b1, b2;
+            if (IntersectTriangle(ray, verts[3 * t], verts[3 * t + 1], verts[3 * t + 2], 0, best, &tt, &b1, &b2)) best = tt;
+        }
+        LocalHit h;
+        bool found = mesh.Nearest(ray, 0, math::kInfinity, &h);
+        REQUIRE(found == (best < math::kInfinity));
+        if (found) REQUIRE(h.t == best);
+    }
+    // Smooth triangle: the shading normal blends the vertex normals.
+    TriangleShape smooth(a, b, c, n, n, glm::normalize(n + glm::dvec3(0.5, 0, 0)));
+    LocalHit hits[8];
+    glm::dvec3 target = a + 0.2 * (b - a) + 0.2 * (c - a);
+    REQUIRE(smooth.Hits(math::Ray{target + n, -n}, 0, math::kInfinity, hits, 8) == 1);
+    REQUIRE(glm::length(hits[0].ns) == Approx(1));
+    REQUIRE(glm::dot(hits[0].ns, n) < 0.99999);
+}
+
+TEST_CASE("Plane: unbounded, inside below the normal", "[shapes]") {
+    PlaneShape plane(glm::dvec3(0, 2, 0), 1);  // y = 1 (normal is normalised, distance kept)
+    REQUIRE_FALSE(plane.ObjectBounds().Finite());
+    LocalHit hits[8];
+    REQUIRE(plane.Hits(math::Ray{{0, 5, 0}, {0, -1, 0}}, 0, math::kInfinity, hits, 8) == 1);
+    REQUIRE(hits[0].t == Approx(4));
+    REQUIRE(plane.Inside({0, 0.5, 0}));
+    REQUIRE_FALSE(plane.Inside({0, 1.5, 0}));
+    REQUIRE(plane.Hits(math::Ray{{0, 5, 0}, {1, 0, 0}}, 0, math::kInfinity, hits, 8) == 0);
+}
+
+TEST_CASE("Inverse flips inside and normals", "[shapes]") {
+    static const Material material;
+    TransformedPrimitive sphere(std::make_unique<SphereShape>(glm::dvec3(0), 1), math::Transform(), &material, 0, true);
+    REQUIRE_FALSE(sphere.Inside({0, 0, 0}));
+    REQUIRE(sphere.Inside({0, 0, 2}));
+    SurfaceHit h;
+    REQUIRE(sphere.Intersect(math::Ray{{0, 0, -5}, {0, 0, 1}}, 0, math::kInfinity, &h));
+    REQUIRE(h.ng.z == Approx(1));  // out of the inverted solid = into the sphere
+    REQUIRE(sphere.Bounded());  // its crossings are on the sphere
+    REQUIRE_FALSE(sphere.SolidBounds().Finite());
+}

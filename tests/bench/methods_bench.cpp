@@ -1,0 +1,245 @@
+// nsc_methods_bench: camera-ray throughput of the NURBS methods on Newell's teapot (issue 6).
+//
+// A benchmark, not a test: it prints figures, it does not judge them. One run times camera rays
+// at 512x512 (one ray per pixel centre) with seedmap, martin, clip and mesh, on one and two
+// threads, and prints rays/s, NURBS hits/s per core (wall and thread-CPU based; the machine is
+// shared, so CPU seconds are the steadier figure), the ratio seedmap/martin and 2-thread scaling.
+// Plain methods (martin, clip, mesh) answer per instance, so they share one top-level BVH over
+// the 32 patches' world boxes; the seed map answers per pixel. Counters are batched per thread
+// (MethodParameters::batchCounters) and flushed once per thread, as a tile renderer would.
+//
+//   nsc_methods_bench [--size N] [--only NAME] [--threads T] [--clip-stride S] [--no-batch]
+//                     [--repeat R] [--martin-c C] [--mesh-n N]
+// --only/--threads run a single configuration; clip traces every S-th pixel in x and y
+// (default 4) since it is the slow reference; its rates are per traced ray. --no-batch counts
+// into the map per ray (the renderer's behaviour until it calls FlushCounters). Under callgrind,
+// `valgrind --tool=callgrind --collect-atstart=no` collects the ray loops only (not the build).
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_TOGGLE_COLLECT
+#endif
+
+#include "renderer/accel/bvh.h"
+#include "renderer/methods/camera_projection.h"
+#include "renderer/methods/nurbs_method.h"
+#include "renderer/nurbs/test_support.h"
+
+using namespace nsc;
+using namespace nsc::render;
+
+namespace {
+
+double ThreadCpu() {
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+struct Result {
+    double wall = 0, cpu = 0;
+    std::uint64_t rays = 0, hits = 0;
+    MethodCounters counters;
+};
+
+struct Bench {
+    std::vector<nurbs::Surface> surfaces;
+    std::vector<NurbsInstance> instances;
+    std::vector<math::Bounds3> worldBoxes;
+    accel::Bvh top;
+    scene::Camera camera;
+    int size = 512;
+    int repeat = 4;  ///< the image is traced this many times per timing (short runs are noisy)
+
+    void Load() {
+        surfaces = nurbs::testing::LoadTeaset(nurbs::testing::SharedData("teaset/teapot.txt"));
+        glm::dmat4 m(1.0);  // z-up to y-up
+        m[1] = glm::dvec4(0, 0, 1, 0);
+        m[2] = glm::dvec4(0, 1, 0, 0);
+        for (std::size_t i = 0; i < surfaces.size(); ++i) {
+            NurbsInstance in;
+            in.surface = &surfaces[i];
+            in.worldFromObject = m;
+            in.objectFromWorld = glm::inverse(m);
+            in.objectIndex = in.instanceIndex = int(i);
+            instances.push_back(in);
+            const nurbs::Bounds3 b = surfaces[i].HullBounds();
+            math::Bounds3 w;
+            for (int c = 0; c < 8; ++c)
+                w.Extend(glm::dvec3(m * glm::dvec4((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y,
+                                                   (c & 4) ? b.hi.z : b.lo.z, 1.0)));
+            worldBoxes.push_back(w);
+        }
+        top.Build(worldBoxes, 1);
+        // The teapot (about 6.4 x 3.2 x 4) filling most of a square frame, from above the front.
+        camera.location = {0.0, 5.0, -8.0};
+        const glm::dvec3 at(0, 1.4, 0);
+        camera.direction = glm::normalize(at - camera.location);
+        const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), camera.direction));
+        camera.right = 0.72 * right;
+        camera.up = 0.72 * glm::normalize(glm::cross(camera.direction, right));
+    }
+
+    Result Run(const NurbsMethod& method, int threads, int stride) const {
+        const CameraProjection proj(camera);
+        const auto* cam = dynamic_cast<const CameraNurbsMethod*>(&method);
+        std::atomic<int> nextRow{0};
+        std::vector<Result> per(threads);
+        auto work = [&](int id) {
+            Result& r = per[id];
+            const double c0 = ThreadCpu();
+            for (;;) {
+                const int row = nextRow.fetch_add(stride);
+                if (row >= size * repeat) break;
+                const int y = row % size;
+                for (int x = 0; x < size; x += stride) {
+                    const double px = x + 0.5, py = y + 0.5;
+                    const WorldRay ray = proj.RayThrough(px, py, size, size);
+                    ++r.rays;
+                    NurbsHit h;
+                    bool found = false;
+                    if (cam) {
+                        int inst = -1;
+                        found = cam->IntersectCamera(px, py, ray, 1e-9, HUGE_VAL, &inst, &h, r.counters);
+                    } else {
+                        double tMax = HUGE_VAL;
+                        found = top.Traverse(math::Ray{ray.origin, ray.direction}, 1e-9, tMax,
+                                             [&](std::uint32_t i, double& tFar) {
+                                                 NurbsHit hh;
+                                                 if (!method.Intersect(instances[i], ray, 1e-9, tFar, &hh,
+                                                                       r.counters))
+                                                     return false;
+                                                 tFar = hh.t;
+                                                 h = hh;
+                                                 return true;
+                                             });
+                    }
+                    r.hits += found;
+                }
+            }
+            method.FlushCounters(r.counters);
+            r.cpu = ThreadCpu() - c0;
+        };
+        const auto t0 = std::chrono::steady_clock::now();
+        if (threads == 1) {
+            work(0);
+        } else {
+            std::vector<std::thread> pool;
+            for (int i = 0; i < threads; ++i) pool.emplace_back(work, i);
+            for (auto& t : pool) t.join();
+        }
+        Result total;
+        total.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        for (const Result& r : per) {
+            total.rays += r.rays, total.hits += r.hits, total.cpu += r.cpu;
+            for (const auto& [k, v] : r.counters) total.counters[k] += v;
+        }
+        return total;
+    }
+};
+
+scene::NurbsMethod KindOf(const std::string& n) {
+    if (n == "seedmap") return scene::NurbsMethod::SeedMap;
+    if (n == "martin") return scene::NurbsMethod::Martin;
+    if (n == "clip") return scene::NurbsMethod::Clip;
+    if (n == "mesh") return scene::NurbsMethod::Mesh;
+    return scene::NurbsMethod::Default;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Bench bench;
+    std::string only;
+    int onlyThreads = 0, clipStride = 4;
+    MethodParameters params;
+    params.batchCounters = true;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : ""; };
+        if (a == "--size") bench.size = std::max(8, std::atoi(next()));
+        else if (a == "--only") only = next();
+        else if (a == "--threads") onlyThreads = std::max(1, std::atoi(next()));
+        else if (a == "--clip-stride") clipStride = std::max(1, std::atoi(next()));
+        else if (a == "--martin-c") params.martinFlatness = std::atof(next());
+        else if (a == "--repeat") bench.repeat = std::max(1, std::atoi(next()));
+        else if (a == "--no-batch") params.batchCounters = false;
+        else if (a == "--mesh-n") params.meshSegmentsPerSpan = std::max(1, std::atoi(next()));
+        else {
+            std::fprintf(stderr, "usage: %s [--size N] [--only seedmap|martin|clip|mesh] [--threads T] "
+                                 "[--clip-stride S] [--martin-c C] [--mesh-n N] [--no-batch] [--repeat R]\n", argv[0]);
+            return 2;
+        }
+    }
+    try {
+        bench.Load();
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "nsc_methods_bench: %s\n", e.what());
+        return 1;
+    }
+    std::printf("teapot, %d patches, %dx%d camera rays, one per pixel, image traced %d times per "
+                "timing; hardware threads %u\n",
+                int(bench.instances.size()), bench.size, bench.size, bench.repeat,
+                std::thread::hardware_concurrency());
+    std::printf("martin C = %g, mesh N = %d per span; clip every %d-th pixel in x and y; counters %s\n",
+                params.martinFlatness, params.meshSegmentsPerSpan, clipStride,
+                params.batchCounters ? "batched per thread" : "per ray into the map");
+    std::printf("%-8s %3s %9s %9s %9s %9s %11s %13s %13s\n", "method", "thr", "build s", "wall s",
+                "cpu s", "rays", "nurbs hits", "hits/s/core", "hits/cpu-s");
+    const char* names[] = {"seedmap", "martin", "clip", "mesh"};
+    double wall1[4] = {}, wall2[4] = {}, cpu1[4] = {}, cpu2[4] = {};
+    for (int m = 0; m < 4; ++m) {
+        if (!only.empty() && only != names[m]) continue;
+        auto method = CreateNurbsMethod(KindOf(names[m]), std::string(names[m]) == "seedmap", params);
+        if (!method) {
+            std::printf("%-8s unavailable\n", names[m]);
+            continue;
+        }
+        const auto b0 = std::chrono::steady_clock::now();
+        method->Build(bench.instances);
+        if (auto* cam = dynamic_cast<CameraNurbsMethod*>(method.get()))
+            cam->BuildForCamera(bench.camera, bench.size, bench.size);
+        const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();
+        if (!method->Warning().empty()) std::printf("  warning: %s\n", method->Warning().c_str());
+        const int stride = std::string(names[m]) == "clip" ? clipStride : 1;
+        for (int threads : {1, 2}) {
+            if (onlyThreads && threads != onlyThreads) continue;
+            CALLGRIND_TOGGLE_COLLECT;
+            const Result r = bench.Run(*method, threads, stride);
+            CALLGRIND_TOGGLE_COLLECT;
+            (threads == 1 ? wall1 : wall2)[m] = r.wall / std::max<std::uint64_t>(r.rays, 1);
+            (threads == 1 ? cpu1 : cpu2)[m] = r.cpu / std::max<std::uint64_t>(r.rays, 1);
+            std::printf("%-8s %3d %9.3f %9.3f %9.3f %9llu %11llu %13.3g %13.3g\n", names[m], threads,
+                        build, r.wall, r.cpu, (unsigned long long)r.rays, (unsigned long long)r.hits,
+                        r.hits / r.wall / threads, r.hits / r.cpu);
+            if (threads == 1 || onlyThreads) {
+                std::printf("          counters:");
+                for (const auto& [k, v] : r.counters) std::printf(" %s=%llu", k.c_str(), (unsigned long long)v);
+                std::printf("\n");
+            }
+        }
+    }
+    auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+    std::printf("\nper-ray time ratios (same run):\n");
+    std::printf("  seedmap/martin, 1 thread: wall %.3f  cpu %.3f   (target <= 0.5; paper 0.79-0.87)\n",
+                ratio(wall1[0], wall1[1]), ratio(cpu1[0], cpu1[1]));
+    std::printf("  seedmap/martin, 2 threads: wall %.3f  cpu %.3f\n", ratio(wall2[0], wall2[1]),
+                ratio(cpu2[0], cpu2[1]));
+    std::printf("  seedmap/clip, 1 thread: wall %.4f   seedmap/mesh: wall %.3f\n",
+                ratio(wall1[0], wall1[2]), ratio(wall1[0], wall1[3]));
+    std::printf("2-thread scaling (wall rays/s, 2 threads / 1 thread; target >= 1.8):\n");
+    for (int m = 0; m < 4; ++m)
+        if (wall1[m] > 0 && wall2[m] > 0)
+            std::printf("  %-8s %.2f\n", names[m], wall1[m] / wall2[m]);
+    return 0;
+}

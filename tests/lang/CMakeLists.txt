@@ -1,0 +1,28 @@
+# Language tests: small scene files with their expectations in comments, run by run.py.
+# nsc_lang_check is lang alone behind a tiny `check`/`dump` front end, so these tests do not
+# need the renderer; when the full nsc binary exists the runner can drive `nsc check` instead.
+add_executable(nsc_lang_check check_main.cpp)
+target_link_libraries(nsc_lang_check PRIVATE nsc_lang nsc_warnings)
+
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME lang.scripts
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run.py
+                   --check $<TARGET_FILE:nsc_lang_check> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(lang.scripts PROPERTIES LABELS lang ENVIRONMENT "${NSC_TEST_ENV}")
+  if(TARGET nsc)
+    add_test(NAME lang.scripts.nsc
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run.py
+                     --nsc $<TARGET_FILE:nsc> ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(lang.scripts.nsc PROPERTIES LABELS lang)
+  endif()
+endif()
+
+# Benchmark (not a test): evaluate a generated ~1 MB scene of ~10,000 objects and print the time.
+if(Python3_Interpreter_FOUND)
+  add_custom_target(nsc_lang_bench
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/gen_scene.py
+            ${CMAKE_CURRENT_BINARY_DIR}/bench.nsc
+    COMMAND $<TARGET_FILE:nsc_lang_check> ${CMAKE_CURRENT_BINARY_DIR}/bench.nsc --time
+    DEPENDS nsc_lang_check USES_TERMINAL)
+endif()

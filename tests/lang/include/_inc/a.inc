@@ -1,0 +1,1 @@
+#declare FromA = 42;

@@ -1,0 +1,2 @@
+// a broken include
+#declare X = Nope;

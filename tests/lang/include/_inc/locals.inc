@@ -1,0 +1,2 @@
+#local HiddenLocal = 1;
+#declare Visible = HiddenLocal + 1;

@@ -1,0 +1,21 @@
+// Operator precedence and associativity of the arithmetic operators.
+#version 3.7;
+#macro Show(Label, F) #debug concat(Label, " = ", str(F, 0, 6), "\n") #end
+Show("1+2*3", 1+2*3)
+Show("(1+2)*3", (1+2)*3)
+Show("10-4-3", 10-4-3)
+Show("100/10/5", 100/10/5)
+Show("2*3/4", 2*3/4)
+Show("-2*3", -2*3)
+Show("- -2", - -2)
+Show("-(2+3)*2", -(2+3)*2)
+Show("1+-1", 1+-1)
+Show("2*-3+4", 2*-3+4)
+Show("7/2", 7/2)
+Show("1-2+3-4", 1-2+3-4)
+Show("+5", +5)
+Show("2*(3+(4-1)*2)", 2*(3+(4-1)*2))
+Show("1.5e2", 1.5e2)
+Show("2.5E-3", 2.5E-3)
+Show(".5+.25", .5+.25)
+Show("3.", 3.)

@@ -1,0 +1,20 @@
+// Rounding of halves, negative zero and large and tiny magnitudes in str().
+#version 3.7;
+#macro S(V, L, P) #debug concat("[", str(V, L, P), "]\n") #end
+S(0.5, 0, 0)
+S(1.5, 0, 0)
+S(2.5, 0, 0)
+S(-0.5, 0, 0)
+S(0.125, 0, 2)
+S(0.375, 0, 2)
+S(-0.0, 0, 2)
+S(-0.001, 0, 2)
+S(1e20, 0, 0)
+S(1e15, 0, 3)
+S(123456789, 0, -1)
+S(1e-7, 0, -1)
+S(1e-7, 0, 10)
+S(0.1, 0, 20)
+S(2.5, 0, 25)
+S(999.9999, 0, 2)
+S(9.995, 0, 2)
