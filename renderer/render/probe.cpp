@@ -36,6 +36,7 @@ ProbeResult Probe(const scene::Description& scene, const Options& options, doubl
         result.method = static_cast<int>(hit.method);
     }
     // The counters above belong to the hit query alone; shading adds its own rays after.
+    geometry.FlushMethodCounters(counters);
     result.counters = counters;
     RayCounters rays;
     PrimaryResult shaded = integrator.TracePrimary(ray, x, y, rays);

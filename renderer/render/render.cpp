@@ -141,6 +141,7 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
                         }
                     }
                 }
+                geometry.FlushMethodCounters(out.methods);
                 int done = tilesDone.fetch_add(1) + 1;
                 if (options.progress) {
                     std::lock_guard<std::mutex> lock(progressMutex);
@@ -148,6 +149,7 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
                 }
             }
         } catch (...) {
+            geometry.FlushMethodCounters(out.methods);
             out.error = std::current_exception();
             nextTile.store(tileCount);  // stop the other workers early
         }

@@ -56,7 +56,11 @@ const char* KindName(scene::NurbsMethod kind) {
 }
 
 std::unique_ptr<NurbsMethod> MakeMethod(scene::NurbsMethod kind, bool camera) {
-    auto method = CreateNurbsMethod(kind, camera);
+    // Methods count into fixed per-thread fields and add them to the string-keyed counters
+    // only when flushed (per tile): a map update per ray cost seedmap ~14 % of its time.
+    MethodParameters params;
+    params.batchCounters = true;
+    auto method = CreateNurbsMethod(kind, camera, params);
     if (!method)
         throw RenderError{std::string("NURBS method '") + KindName(kind) + "' is not available" +
                           (camera ? " for camera rays" : " for secondary rays")};
@@ -282,6 +286,11 @@ bool SceneGeometry::IntersectCameraNurbs(double x, double y, const math::Ray& ra
     if (!(nh.t > tMin && nh.t < tMax)) return false;
     *hit = nurbsPrimitives_[instance]->MakeHit(ray, nh);
     return true;
+}
+
+void SceneGeometry::FlushMethodCounters(MethodCounters& counters) const {
+    if (secondaryMethod_) secondaryMethod_->FlushCounters(counters);
+    if (cameraOwner_) cameraOwner_->FlushCounters(counters);
 }
 
 const char* SceneGeometry::SecondaryMethodName() const {

@@ -57,6 +57,8 @@ class SceneGeometry {
     size_t NurbsCount() const { return instances_.size(); }
     const accel::Bvh& Bvh() const { return bvh_; }
     const char* SecondaryMethodName() const;
+    /// Adds the calling thread's batched method counters to `counters` (call per tile).
+    void FlushMethodCounters(MethodCounters& counters) const;
     const char* CameraMethodName() const;
     /// Named build phases in seconds (e.g. "build.camera_method" for the seed map).
     const std::map<std::string, double>& BuildTimings() const { return timings_; }
