@@ -16,7 +16,7 @@ expect_code() {  # expect_code WANT CMD...
 
 # --help lists every subcommand; --version prints one.
 "$nsc" --help >"$tmp/help"; check "help exits 0" [ $? -eq 0 ]
-for cmd in render check dump test; do
+for cmd in render check dump test probe validate; do
     check "help lists $cmd" grep -q "^  $cmd " "$tmp/help"
 done
 check "version" bash -c "'$nsc' --version | grep -q '^nsc [0-9]'"
@@ -69,6 +69,22 @@ check "aov needs exr" expect_code 2 "$nsc" render "$root/examples/default.nsc" -
 check "frames" expect_code 0 "$nsc" render "$root/examples/default.nsc" -o "$tmp/anim.png" \
       --frames 1:3 --frame 2 --width 16 --height 12 --quiet
 check "frame file named" test -f "$tmp/anim2.png"
+
+# probe: what one pixel's ray hits; a pixel outside the image is a usage error.
+check "probe sky" expect_code 0 "$nsc" probe "$root/examples/default.nsc" --pixel 0,0 --width 64 --height 48
+check "probe sky misses" grep -q "^hit  *no" "$tmp/out"
+check "probe sphere" expect_code 0 "$nsc" probe "$root/examples/default.nsc" --pixel 32,20 --width 64 --height 48
+check "probe sphere hits object 1" grep -q "^hit  *object 1" "$tmp/out"
+check "probe teapot" expect_code 0 "$nsc" probe "$root/examples/teapot.nsc" --pixel 256,256 --width 512 --height 512
+check "probe teapot by seedmap" grep -Eq "^method  *seedmap" "$tmp/out"
+check "probe teapot uv" grep -Eq "^u v  *[0-9.e-]+ [0-9.e-]+" "$tmp/out"
+check "probe outside" expect_code 2 "$nsc" probe "$root/examples/default.nsc" --pixel 64,0 --width 64 --height 48
+check "probe no pixel" expect_code 2 "$nsc" probe "$root/examples/default.nsc"
+
+# validate: the teapot's 32 Bezier patches against OpenSubdiv.
+check "validate teapot" expect_code 0 "$nsc" validate "$root/examples/teapot.nsc" --width 64 --height 48
+check "validate eligible" grep -q "32 eligible surfaces (0 over their bound)" "$tmp/out"
+check "validate no nurbs" expect_code 0 "$nsc" validate "$root/examples/default.nsc" --width 32 --height 24
 
 # Progress goes nowhere when stderr is not a terminal.
 "$nsc" render "$root/examples/default.nsc" -o "$tmp/d.png" --width 32 --height 24 2>"$tmp/err"
