@@ -156,7 +156,7 @@ scene::NurbsPatch BuildNurbs(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     if (!haveOrder) ev.Fail(loc, "nurbs_patch: 'order <OU, OV>' is required");
     if (!haveSize) ev.Fail(loc, "nurbs_patch: 'size <NU, NV>' is required");
     if (!havePoints) ev.Fail(loc, "nurbs_patch: 'points { ... }' is required");
-    constexpr int kMaxOrder = 32;
+    constexpr int kMaxOrder = scene::NurbsPatch::kMaxOrder;
     if (p.orderU < 2 || p.orderV < 2 || p.orderU > kMaxOrder || p.orderV > kMaxOrder)
         ev.Fail(loc, "nurbs_patch: order <" + std::to_string(p.orderU) + ", " +
                          std::to_string(p.orderV) + "> out of range (each must be 2 to " +
@@ -354,7 +354,8 @@ Value Evaluator::BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc lo
                  : kw == "intersection" ? scene::Csg::Op::Intersection
                                         : scene::Csg::Op::Difference;
         while (r.PeekValue(ValueKind::Object)) node->children.push_back(r.Next().value.Obj());
-        if (node->children.empty()) Fail(loc, kw + ": needs at least one object");
+        if (node->children.empty() && !placeholderObject_)
+            Fail(loc, kw + ": needs at least one object");
         --objectCount_;
         node->obj.shape = std::move(csg);
     }

@@ -6,11 +6,15 @@
 // non-decreasing, with count + order entries; `n` below is count - 1 as in the book.
 #pragma once
 
+#include "renderer/scene/description.h"
+
 namespace nsc::nurbs {
 
 /// Highest supported degree (order kMaxDegree + 1); stack arrays are sized by it.
 inline constexpr int kMaxDegree = 15;
 inline constexpr int kMaxOrder = kMaxDegree + 1;
+static_assert(kMaxOrder == scene::NurbsPatch::kMaxOrder,
+              "the kernel must evaluate every order the scene description allows");
 /// Highest derivative order the kernel computes (surface second derivatives).
 inline constexpr int kMaxDerivative = 2;
 

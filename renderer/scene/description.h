@@ -93,6 +93,9 @@ struct Mesh {
 /// count + order entries and are non-decreasing. The rendered part of the domain is
 /// [uRange.x, uRange.y] x [vRange.x, vRange.y], inside the knots' valid interval.
 struct NurbsPatch {
+    /// The highest order (degree + 1) the renderer evaluates; the evaluator rejects more. The
+    /// kernel sizes its stack arrays by it (renderer/nurbs/basis.h checks they agree).
+    static constexpr int kMaxOrder = 16;
     int orderU = 4, orderV = 4;
     int countU = 4, countV = 4;
     std::vector<double> knotsU, knotsV;
