@@ -7,9 +7,9 @@ set -euo pipefail
 
 packages=(cmake g++ ninja-build pkg-config make
           libglm-dev libosmesa6-dev libosd-dev libpng-dev libopenexr-dev
-          libopenimageio-dev catch2)
+          libopenimageio-dev catch2 python3)
 case "${1:-}" in
-  --test) packages+=(povray povray-includes povray-examples gnuplot-nox python3) ;;
+  --test) packages+=(povray povray-includes povray-examples gnuplot-nox) ;;
   --fuzz) packages+=(clang libclang-rt-14-dev) ;;
 esac
 

@@ -53,7 +53,7 @@ enum class Builtin : std::int16_t {
     Asinh, Acosh, Atanh, Radians, Degrees, Int, Floor, Ceil, Mod, Div, Min, Max, Select, Rand,
     Seed, Vlength, Vnormalize, Vdot, Vcross, Vrotate, VaxisRotate, Str, Vstr, Concat, Chr,
     Strlen, Substr, Strupr, Strlwr, Val, Asc, Defined, DimensionSize, Dimensions, Sqr,
-    FileExists, Bitwise_And, Bitwise_Or, Bitwise_Xor, Strcmp, Datetime,
+    FileExists, Bitwise_And, Bitwise_Or, Bitwise_Xor, Strcmp,
     // constants
     Pi, True, False, On, Off, Yes, No, X, Y, Z, T, U, V, Clock, ClockDelta, ClockOn,
     FrameNumber, InitialFrame, FinalFrame, InitialClock, FinalClock, ImageWidth, ImageHeight,
@@ -82,6 +82,7 @@ struct Expr {
     Kind kind = Kind::Number;
     Builtin builtin = Builtin::None;
     std::uint16_t depth = 1;  ///< height of this subtree (the parser caps it)
+    bool parens = false;      ///< written inside ( ): `M((A))` passes A by value
     Sym sym = 0;             ///< Ident, Call (macro), Member (component name)
     SourceLoc loc{};
     double number = 0;
@@ -102,6 +103,7 @@ struct Item {
     enum class Kind {
         Expr, Keyword, Block, Declare, Undef, Include, MacroDef, While, For, If, Ifdef,
         Switch, Break, Version, Debug, Warning, Error,
+        Unparsed,  ///< a conditional body that did not parse: its errors count only if it runs
     };
     Kind kind = Kind::Expr;
     SourceLoc loc{};
@@ -116,6 +118,7 @@ struct Item {
     ItemList body;               ///< block content, loop and macro bodies
     std::vector<SwitchCase> cases;
     bool hasElse = false;
+    std::vector<std::pair<SourceLoc, std::string>> deferredErrors;  ///< Unparsed
 };
 
 /// One parsed file.

@@ -154,11 +154,21 @@ Value Evaluator::EvalBuiltin(const Expr& e) {
             return Value::String(out);
         }
         case Builtin::Concat: {
-            std::string out;
+            // The parts are shared, not copied; the total is checked against the limit before
+            // anything is built, so runaway doubling stops without allocating the result.
+            std::vector<Value> parts;
+            parts.reserve(e.args.size());
+            std::size_t total = 0;
             for (std::size_t i = 0; i < e.args.size(); ++i) {
-                out += S(i);
-                CheckLength(out.size(), e.loc);
+                parts.push_back(Eval(*e.args[i]));
+                if (parts.back().kind != ValueKind::String)
+                    ToStr(parts.back(), e.args[i]->loc);  // reports the type error
+                total += parts.back().Str().size();
+                CheckLength(total, e.loc);
             }
+            std::string out;
+            out.reserve(total);
+            for (const Value& part : parts) out += part.Str();
             return Value::String(std::move(out));
         }
         case Builtin::Chr: {
@@ -193,7 +203,9 @@ Value Evaluator::EvalBuiltin(const Expr& e) {
                 return Value::Float(Lookup(arg.sym) ? 1 : 0);
             // defined(A[i]...): false for an unset element; the array itself must exist.
             Value* base = Lookup(arg.args[0]->sym);
-            if (!base) return Value::Float(0);
+            if (!base)  // POV-Ray stops here too ("Expected ')', [ found instead")
+                Fail(arg.loc, "defined(" + Name(arg.args[0]->sym) +
+                                  "[...]): the array is not declared");
             Value cur = *base;
             std::size_t next = 1;
             while (next < arg.args.size()) {
@@ -219,12 +231,16 @@ Value Evaluator::EvalBuiltin(const Expr& e) {
             return Value::Float(1);
         }
         case Builtin::Strcmp: {
-            int c = S(0).compare(S(1));
-            return Value::Float(c < 0 ? -1 : c > 0 ? 1 : 0);
+            // POV-Ray returns C strcmp()'s value, which glibc makes the difference of the
+            // first differing bytes (strcmp("abc", "abzz") is -23); scripts see that number.
+            std::string a = S(0), b = S(1);
+            std::size_t i = 0;
+            while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+            int ca = i < a.size() ? static_cast<unsigned char>(a[i]) : 0;
+            int cb = i < b.size() ? static_cast<unsigned char>(b[i]) : 0;
+            return Value::Float(ca - cb);
         }
-        case Builtin::Datetime:
-            // Time-dependent output would make scenes irreproducible; nsc refuses it.
-            Fail(e.loc, "datetime() is not supported by nsc (POV-Ray 3.7.1+ only)");
+
         case Builtin::DimensionSize:
         case Builtin::Dimensions: {
             Value a = Eval(*e.args[0]);

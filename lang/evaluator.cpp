@@ -286,6 +286,12 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
             Value v = Eval(*item.expr);
             Fail(item.loc, "#error: " + ToStr(v, item.expr->loc));
         }
+        case Item::Kind::Unparsed: {
+            // A branch that did not parse is now taken: its syntax errors are real.
+            for (std::size_t i = 0; i + 1 < item.deferredErrors.size(); ++i)
+                diags_.Error(item.deferredErrors[i].first, item.deferredErrors[i].second);
+            Fail(item.deferredErrors.back().first, item.deferredErrors.back().second);
+        }
     }
     return Flow::Normal;
 }
@@ -410,7 +416,7 @@ void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
         Value arg = Eval(*call.args[i]);
         if (arg.kind == ValueKind::None)
             Fail(call.args[i]->loc, "macro argument gives no value");
-        if (call.args[i]->kind == Expr::Kind::Ident)
+        if (call.args[i]->kind == Expr::Kind::Ident && !call.args[i]->parens)
             byReference.emplace_back(macro.params[i], call.args[i]->sym);
         scope.vars[macro.params[i]] = std::move(arg);
     }

@@ -108,6 +108,7 @@ class Evaluator {
     SourceManager& sources_;
     Diagnostics& diags_;
     Interner names_;
+    bool placeholderObject_ = false;  ///< building the empty stand-in for an unsupported object
     scene::Description scene_;
     bool cameraSet_ = false;
 

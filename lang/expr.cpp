@@ -259,7 +259,7 @@ Value Evaluator::Eval(const Expr& e) {
         case Expr::Kind::Member: {
             Value a = Eval(*e.args[0]);
             const std::string& m = Name(e.sym);
-            if (m == "gray" || m == "grey") {
+            if (m == "gray") {
                 // POV-Ray 3.7's luminance weights (GREY_SCALE in its colour code).
                 if (a.kind != ValueKind::Vector && a.kind != ValueKind::Color)
                     Fail(e.loc, "'." + m + "' needs a colour, got " + KindName(a.kind));

@@ -34,7 +34,7 @@ struct Options {
     std::vector<std::pair<std::string, std::string>> defines;  ///< -D NAME=VALUE, in order
     int imageWidth = 800, imageHeight = 600;
     double clock = 0.0, clockDelta = 0.0;
-    int frameNumber = 0, initialFrame = 1, finalFrame = 1;
+    int frameNumber = 0, initialFrame = 0, finalFrame = 0;  // POV-Ray without animation
     double initialClock = 0.0, finalClock = 0.0;
     Limits limits{};
     bool warnUnused = true;

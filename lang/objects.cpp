@@ -146,6 +146,24 @@ Value Evaluator::EvalBlock(const Item& block) {
             Warn(block.loc, "'" + kw + " { ... }' is not supported by nsc and is ignored");
         return Value{};
     }
+    static const std::set<std::string> unsupportedObjects = {
+        "mesh2", "lathe", "sor", "prism", "blob", "isosurface", "text", "height_field",
+        "superellipsoid", "polygon", "disc", "quadric", "cubic", "quartic", "poly",
+        "julia_fractal", "parametric", "sphere_sweep", "ovus", "lemon",
+    };
+    if (unsupportedObjects.count(kw)) {
+        // POV-Ray's include files declare many such shapes (shapes.inc, shapes_old.inc); a
+        // scene that only includes them must still run. The object is an empty union that
+        // renders nothing, and the user is told once per kind.
+        if (WarnedOnce().insert(kw + "{obj}").second)
+            Warn(block.loc, "the object '" + kw + "' is not supported by nsc and renders "
+                            "nothing");
+        std::vector<Elem> none;
+        placeholderObject_ = true;
+        Value v = BuildObject(names_.Intern("union"), none, block.loc);
+        placeholderObject_ = false;
+        return v;
+    }
     std::vector<Elem> elems;
     Expand(block.body, &elems);
     if (kw == "pigment") return BuildPigment(elems, block.loc);
@@ -170,13 +188,6 @@ Value Evaluator::EvalBlock(const Item& block) {
         "merge", "object", "light_source",
     };
     if (objects.count(kw)) return BuildObject(block.sym, elems, block.loc);
-    static const std::set<std::string> unsupportedObjects = {
-        "mesh2", "lathe", "sor", "prism", "blob", "isosurface", "text", "height_field",
-        "superellipsoid", "polygon", "disc", "quadric", "cubic", "quartic", "poly",
-        "julia_fractal", "parametric", "sphere_sweep", "ovus", "lemon",
-    };
-    if (unsupportedObjects.count(kw))
-        Fail(block.loc, "the object '" + kw + "' is not supported by nsc");
     Fail(block.loc, "unknown block '" + kw + " { ... }'");
 }
 

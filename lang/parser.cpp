@@ -45,8 +45,7 @@ const BuiltinInfo kBuiltins[] = {
     {"chr", Builtin::Chr, 1, 1},          {"strlen", Builtin::Strlen, 1, 1},
     {"substr", Builtin::Substr, 3, 3},    {"strupr", Builtin::Strupr, 1, 1},
     {"strlwr", Builtin::Strlwr, 1, 1},    {"val", Builtin::Val, 1, 1},
-    {"asc", Builtin::Asc, 1, 1},          {"strcmp", Builtin::Strcmp, 2, 2},
-    {"datetime", Builtin::Datetime, 1, 2},          {"defined", Builtin::Defined, 1, 1},
+    {"asc", Builtin::Asc, 1, 1},          {"strcmp", Builtin::Strcmp, 2, 2},          {"defined", Builtin::Defined, 1, 1},
     {"dimension_size", Builtin::DimensionSize, 2, 2},
     {"dimensions", Builtin::Dimensions, 1, 1},
     {"file_exists", Builtin::FileExists, 1, 1},
@@ -209,15 +208,24 @@ class Parser {
             default: return tok.text;
         }
     }
+    // Errors go to the sink, or, while a conditional body is parsed, to that body's list:
+    // POV-Ray never parses a branch it does not take, so they count only if it runs.
+    void Report(SourceLoc loc, const std::string& message) {
+        if (capture_) {
+            capture_->emplace_back(loc, message);
+        } else {
+            diags_.Error(loc, message);
+        }
+    }
     [[noreturn]] void Fail(const Token& tok, const std::string& message) {
         ErrorAt(tok, message);
         throw ParseError{};
     }
     void ErrorAt(const Token& tok, const std::string& message) {
         if (tok.kind == TokenKind::Error) {
-            diags_.Error(tok.loc, tok.text);
+            Report(tok.loc, tok.text);
         } else {
-            diags_.Error(tok.loc, message);
+            Report(tok.loc, message);
         }
     }
     void Expect(std::string_view p, const char* context) {
@@ -344,6 +352,51 @@ class Parser {
     // ---- directives ----
     void ParseBodyUntil(ItemList& body) { ParseItemsUntilTerminator(body, false); }
 
+    // A body that runs only if a condition holds (#if branches, #ifdef, #switch cases,
+    // #while). If it does not parse, it becomes one Unparsed item holding the errors, which the
+    // evaluator reports only when the body runs; the tokens up to the body's terminator are
+    // skipped with #if/#end nesting balanced, as POV-Ray skips a branch it does not take.
+    void ParseConditionalBody(ItemList& body) {
+        std::size_t start = pos_;
+        std::vector<std::pair<SourceLoc, std::string>> captured;
+        auto* saved = capture_;
+        capture_ = &captured;
+        try {
+            ParseBodyUntil(body);
+        } catch (const ParseError&) {
+            if (captured.empty()) captured.emplace_back(Peek().loc, "syntax error");
+        }
+        capture_ = saved;
+        if (captured.empty()) return;
+        body.clear();
+        pos_ = start;
+        SkipToBodyEnd();
+        auto item = MakeItem(Item::Kind::Unparsed, t_[start].loc);
+        item->deferredErrors = std::move(captured);
+        body.push_back(std::move(item));
+    }
+
+    // Skips to the #end/#else/#elseif/#case/#range/#break-free terminator at nesting 0.
+    void SkipToBodyEnd() {
+        int depth = 0;
+        while (!AtEnd()) {
+            const Token& tok = Peek();
+            if (tok.kind == TokenKind::Directive) {
+                const std::string& d = tok.text;
+                if (d == "if" || d == "ifdef" || d == "ifndef" || d == "while" || d == "for" ||
+                    d == "macro" || d == "switch") {
+                    ++depth;
+                } else if (d == "end") {
+                    if (depth == 0) return;
+                    --depth;
+                } else if (depth == 0 && IsBodyTerminator(d)) {
+                    return;
+                }
+            }
+            Next();
+        }
+    }
+
     void ExpectEnd(const Token& opener) {
         if (Peek().kind == TokenKind::Directive && Peek().text == "end") {
             Next();
@@ -394,14 +447,17 @@ class Parser {
                 } while (Accept(","));
             }
             Expect(")", "after macro parameters");
-            ParseBodyUntil(item->body);
+            // POV-Ray replays a macro's tokens when it is called, so a body that only makes sense
+            // with its #if branches spliced (a block closed in two branches) is legal until
+            // a call actually reaches the broken part: the body is deferred like a branch.
+            ParseConditionalBody(item->body);
             ExpectEnd(d);
             return item;
         }
         if (name == "while") {
             auto item = MakeItem(Item::Kind::While, d.loc);
             item->expr = ParseExpr();
-            ParseBodyUntil(item->body);
+            ParseConditionalBody(item->body);
             ExpectEnd(d);
             return item;
         }
@@ -423,18 +479,18 @@ class Parser {
             auto item = MakeItem(Item::Kind::If, d.loc);
             item->exprs.push_back(ParseExpr());
             item->bodies.emplace_back();
-            ParseBodyUntil(item->bodies.back());
+            ParseConditionalBody(item->bodies.back());
             while (Peek().kind == TokenKind::Directive) {
                 if (Peek().text == "elseif") {
                     Next();
                     item->exprs.push_back(ParseExpr());
                     item->bodies.emplace_back();
-                    ParseBodyUntil(item->bodies.back());
+                    ParseConditionalBody(item->bodies.back());
                 } else if (Peek().text == "else" && !item->hasElse) {
                     Next();
                     item->hasElse = true;
                     item->bodies.emplace_back();
-                    ParseBodyUntil(item->bodies.back());
+                    ParseConditionalBody(item->bodies.back());
                 } else {
                     break;
                 }
@@ -454,12 +510,12 @@ class Parser {
             }
             Expect(")", ("to close #" + name).c_str());
             item->bodies.emplace_back();
-            ParseBodyUntil(item->bodies.back());
+            ParseConditionalBody(item->bodies.back());
             if (Peek().kind == TokenKind::Directive && Peek().text == "else") {
                 Next();
                 item->hasElse = true;
                 item->bodies.emplace_back();
-                ParseBodyUntil(item->bodies.back());
+                ParseConditionalBody(item->bodies.back());
             }
             ExpectEnd(d);
             return item;
@@ -485,7 +541,7 @@ class Parser {
                 } else {
                     sc.isElse = true;
                 }
-                ParseBodyUntil(sc.body);
+                ParseConditionalBody(sc.body);
                 item->cases.push_back(std::move(sc));
             }
             ExpectEnd(d);
@@ -588,7 +644,7 @@ class Parser {
         if (e.x)
             for (const auto& m : e.x->mods) d = std::max(d, int(m.second->depth));
         if (d + 1 > kMaxExprDepth) {
-            diags_.Error(e.loc, "expression too long or nested too deeply (limit " +
+            Report(e.loc, "expression too long or nested too deeply (limit " +
                                     std::to_string(kMaxExprDepth) + " levels)");
             throw ParseError{};
         }
@@ -776,6 +832,7 @@ class Parser {
             --parenDepth_;
             inVector_ = saved;
             Expect(")", "to close '('");
+            e->parens = true;
             return e;
         }
         if (tok.text == "<") {
@@ -852,7 +909,7 @@ class Parser {
                 if (info.maxArgs < 100 && info.maxArgs != info.minArgs)
                     want = std::to_string(info.minArgs) + " to " + std::to_string(info.maxArgs);
                 SetDepth(*e);
-                diags_.Error(tok.loc, "'" + tok.text + "' takes " + want + " argument" +
+                Report(tok.loc, "'" + tok.text + "' takes " + want + " argument" +
                                           (want == "1" ? "" : "s") + ", got " +
                                           std::to_string(n));
                 throw ParseError{};
@@ -874,7 +931,13 @@ class Parser {
             if (!IsPunct(")")) {
                 ++parenDepth_;
                 do {
-                    e->args.push_back(ParseExpr());
+                    // A macro argument may be a block: M(transform { ... }) as in POV-Ray.
+                    if (Peek().kind == TokenKind::Identifier && Peek().text != "array" &&
+                        IsPunct("{", 1)) {
+                        e->args.push_back(ParseDeclValue());
+                    } else {
+                        e->args.push_back(ParseExpr());
+                    }
                 } while (Accept(","));
                 --parenDepth_;
             }
@@ -893,6 +956,7 @@ class Parser {
     int file_;
     Interner& names_;
     Diagnostics& diags_;
+    std::vector<std::pair<SourceLoc, std::string>>* capture_ = nullptr;
     bool inVector_ = false;
     int depth_ = 0;
     int parenDepth_ = 0;
