@@ -38,6 +38,7 @@ const char* KindName(ValueKind kind) {
         case ValueKind::Camera: return "a camera";
         case ValueKind::Transform: return "a transform";
         case ValueKind::Macro: return "a macro";
+        case ValueKind::Ignored: return "an ignored block";
     }
     return "a value";
 }
@@ -188,7 +189,7 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
             Elem el;
             el.loc = item.loc;
             el.value = Eval(e);
-            out->push_back(std::move(el));
+            if (el.value.kind != ValueKind::Ignored) out->push_back(std::move(el));
             return Flow::Normal;
         }
         case Item::Kind::Keyword: {
@@ -298,6 +299,9 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
 
 void Evaluator::Declare(const Item& item) {
     Value v = Eval(*item.expr);
+    if (v.kind == ValueKind::None && item.expr->kind == Expr::Kind::Block &&
+        IsIgnoredBlock(Name(item.expr->x->block->sym)))
+        v.kind = ValueKind::Ignored;  // `#declare N = normal { ... }` as in textures.inc
     if (v.kind == ValueKind::None)
         Fail(item.expr->loc, "the right side of #declare gives no value");
     if (!item.semicolon && v.IsNumeric() && languageVersion_ >= 3.5)

@@ -250,6 +250,15 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
             p.color1 = r.NextColor("the pigment colour");
         } else if (SkipIgnored(*this, r, {"turbulence", "octaves", "omega", "lambda",
                                           "frequency", "phase", "quaternion"})) {
+        } else if (SkipIgnored(*this, r, {"brick", "hexagon", "gradient", "bozo", "agate",
+                                          "marble", "wood", "granite", "spotted", "leopard",
+                                          "onion", "ripples", "waves", "wrinkles", "dents",
+                                          "bumps", "radial", "spiral1", "spiral2", "crackle",
+                                          "cells", "ramp_wave", "sine_wave", "triangle_wave",
+                                          "scallop_wave", "cubic_wave", "poly_wave", "mortar",
+                                          "brick_size"})) {
+            // A pattern pigment keeps its solid colour (black unless one is given); its
+            // color_map is ignored. POV-Ray would show the pattern.
         } else {
             r.Unexpected();
         }

@@ -111,6 +111,10 @@ const std::unordered_set<std::string_view>& ItemKeywords() {
         "normal_vectors", "mesh2", "lathe", "sor", "prism", "blob", "isosurface", "text",
         "height_field", "superellipsoid", "polygon", "disc", "quadric", "cubic", "quartic",
         "poly", "julia_fractal", "parametric", "sphere_sweep", "ovus", "lemon",
+        // pattern words of POV-Ray pigments (nsc ignores patterns other than checker)
+        "leopard", "onion", "ripples", "waves", "wrinkles", "dents", "bumps", "radial",
+        "spiral1", "spiral2", "crackle", "cells", "ramp_wave", "sine_wave", "triangle_wave",
+        "scallop_wave", "cubic_wave", "poly_wave", "mortar", "brick_size",
     };
     return k;
 }
@@ -325,6 +329,18 @@ class Parser {
             }
         }
         methodWordNext_ = false;
+        if (tok.kind == TokenKind::Punct && tok.text == "[" && blockDepth_ > 0) {
+            // A map entry `[0.5 color Red]` (color_map, pigment_map, ...): nsc ignores maps,
+            // so the entry is skipped with its brackets balanced.
+            int depth = 0;
+            do {
+                if (IsPunct("[")) ++depth;
+                if (IsPunct("]")) --depth;
+                if (IsPunct("}") && depth > 0) Fail(Peek(), "'[' map entry is never closed");
+                Next();
+            } while (depth > 0 && !AtEnd());
+            return nullptr;
+        }
         if (tok.kind == TokenKind::Punct && tok.text == "{")
             Fail(tok, "unexpected '{' (a block needs a keyword before it)");
         if (tok.kind == TokenKind::Punct && tok.text == "}") Fail(tok, "unbalanced '}'");
@@ -338,7 +354,15 @@ class Parser {
         auto item = MakeItem(Item::Kind::Block, kw.loc);
         item->sym = names_.Intern(kw.text);
         const Token& open = Next();  // '{'
-        ParseItemsUntilTerminator(item->body, true);
+        struct BlockDepth {
+            int& d;
+            explicit BlockDepth(int& depth) : d(depth) { ++d; }
+            ~BlockDepth() { --d; }
+        };
+        {
+            BlockDepth inBlock(blockDepth_);
+            ParseItemsUntilTerminator(item->body, true);
+        }
         methodWordNext_ = false;
         if (!Accept("}")) {
             if (AtEnd())
@@ -412,7 +436,9 @@ class Parser {
         if (name == "declare" || name == "local") {
             auto item = MakeItem(Item::Kind::Declare, d.loc);
             item->isLocal = name == "local";
-            if (Peek().kind == TokenKind::Identifier && IsReservedWord(Peek().text))
+            // nsc's own method words are not POV-Ray keywords; math.inc declares `clip`.
+            bool nscWord = IsIdent("clip") || IsIdent("martin") || IsIdent("seedmap");
+            if (Peek().kind == TokenKind::Identifier && IsReservedWord(Peek().text) && !nscWord)
                 Fail(Peek(), "'" + Peek().text + "' is a keyword and cannot be declared");
             item->sym = ExpectIdent("after #declare");
             while (Accept("[")) {
@@ -420,6 +446,7 @@ class Parser {
                 Expect("]", "after array index");
             }
             Expect("=", "in #declare");
+            if (IsIdent("function") && item->exprs.empty()) return ParseFunction(std::move(item));
             item->expr = ParseDeclValue();
             item->semicolon = Accept(";");
             if (!item->semicolon && Peek().kind == TokenKind::Punct && Peek().text != "}")
@@ -569,6 +596,64 @@ class Parser {
         Fail(d, "unknown directive #" + name);
     }
 
+    // `#declare F = function (a, b) { expr }` becomes a macro whose body is the expression,
+    // so F(1, 2) evaluates it (default parameters x, y, z, as in POV-Ray). A body that is not
+    // a plain expression (pattern functions, internal f_* functions' special syntax) is kept
+    // unparsed and is an error only if F is called.
+    ItemPtr ParseFunction(ItemPtr decl) {
+        Next();  // function
+        auto item = MakeItem(Item::Kind::MacroDef, decl->loc);
+        item->sym = decl->sym;
+        if (Accept("(")) {
+            if (!IsPunct(")")) {
+                do {
+                    item->params.push_back(ExpectIdent("as a function parameter"));
+                } while (Accept(","));
+            }
+            Expect(")", "after function parameters");
+        } else {
+            for (const char* p : {"x", "y", "z"}) item->params.push_back(names_.Intern(p));
+        }
+        const Token& open = Peek();
+        Expect("{", "to open the function body");
+        std::size_t start = pos_;
+        std::vector<std::pair<SourceLoc, std::string>> captured;
+        auto* savedCapture = capture_;
+        capture_ = &captured;
+        std::vector<std::string> savedParams = functionParams_;
+        for (Sym p : item->params) functionParams_.push_back(names_.Name(p));
+        bool savedRel = relationalOk_;
+        relationalOk_ = true;
+        try {
+            auto body = MakeItem(Item::Kind::Expr, Peek().loc);
+            body->expr = ParseExpr();
+            if (!IsPunct("}"))
+                Fail(Peek(), "nsc supports only a plain expression as a function body, found '" +
+                                 Describe(Peek()) + "'");
+            item->body.push_back(std::move(body));
+        } catch (const ParseError&) {
+        }
+        relationalOk_ = savedRel;
+        functionParams_ = std::move(savedParams);
+        capture_ = savedCapture;
+        if (!captured.empty()) {
+            item->body.clear();
+            pos_ = start;
+            int depth = 0;
+            while (!AtEnd() && !(depth == 0 && IsPunct("}"))) {
+                if (IsPunct("{")) ++depth;
+                if (IsPunct("}")) --depth;
+                Next();
+            }
+            auto bad = MakeItem(Item::Kind::Unparsed, open.loc);
+            bad->deferredErrors = std::move(captured);
+            item->body.push_back(std::move(bad));
+        }
+        if (!Accept("}")) Fail(open, "'function {' is never closed (missing '}')");
+        Accept(";");
+        return item;
+    }
+
     ExprPtr ParseDeclValue() {
         const Token& tok = Peek();
         if (tok.kind == TokenKind::Identifier && tok.text == "array") return ParseArrayDecl();
@@ -576,6 +661,16 @@ class Parser {
             auto e = MakeExpr(Expr::Kind::Block, tok.loc);
             e->x = std::make_unique<ExprExtra>();
             e->x->block = ParseBlock();
+            if (tok.text == "texture") {
+                // A layered texture (`texture {...} texture {...}`, as in textures.inc): nsc
+                // has no layering and keeps the bottom layer.
+                while (IsIdent("texture") && IsPunct("{", 1)) {
+                    if (!capture_) diags_.Warning(Peek().loc, "layered textures are not "
+                                                              "supported by nsc: only the "
+                                                              "first layer is used");
+                    ParseBlock();
+                }
+            }
             return e;
         }
         return ParseExpr();
@@ -857,6 +952,13 @@ class Parser {
 
     ExprPtr ParseIdentifierPrimary() {
         const Token& tok = Next();
+        for (const std::string& p : functionParams_) {
+            if (p == tok.text) {  // a function parameter shadows x, y, z and the like
+                auto e = MakeExpr(Expr::Kind::Ident, tok.loc);
+                e->sym = names_.Intern(tok.text);
+                return e;
+            }
+        }
         auto ck = ColorKeywords().find(tok.text);
         if (ck != ColorKeywords().end()) return ParseColor(tok, ck->second);
         auto bi = BuiltinTable().find(tok.text);
@@ -957,6 +1059,8 @@ class Parser {
     Interner& names_;
     Diagnostics& diags_;
     std::vector<std::pair<SourceLoc, std::string>>* capture_ = nullptr;
+    std::vector<std::string> functionParams_;
+    int blockDepth_ = 0;  ///< nesting of `keyword { ... }` blocks being parsed  ///< names bound inside a function body
     bool inVector_ = false;
     int depth_ = 0;
     int parenDepth_ = 0;

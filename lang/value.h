@@ -19,6 +19,7 @@ namespace nsc::lang {
 enum class ValueKind {
     None, Float, Vector, Color, String, Array, Object, Pigment, Finish, Texture, Interior,
     Camera, Transform, Macro,
+    Ignored,  ///< a declared block nsc ignores (normal, color_map, ...): using it does nothing
 };
 
 const char* KindName(ValueKind kind);
