@@ -86,6 +86,13 @@ check "validate teapot" expect_code 0 "$nsc" validate "$root/examples/teapot.nsc
 check "validate eligible" grep -q "32 eligible surfaces (0 over their bound)" "$tmp/out"
 check "validate no nurbs" expect_code 0 "$nsc" validate "$root/examples/default.nsc" --width 32 --height 24
 
+# POV-Ray's own teapot scene (Debian povray-examples, installed by make test) reads unchanged.
+teapot_pov=/usr/share/doc/povray/examples/advanced/teapot/teapot.pov
+check "povray teapot.pov present" test -f "$teapot_pov"
+check "povray teapot.pov evaluates" expect_code 0 "$nsc" check -I /usr/share/povray-3.7/include "$teapot_pov"
+check "povray teapot.pov renders" expect_code 0 "$nsc" render -I /usr/share/povray-3.7/include \
+      "$teapot_pov" -o "$tmp/pov_teapot.png" --width 64 --height 48 --quiet
+
 # Progress goes nowhere when stderr is not a terminal.
 "$nsc" render "$root/examples/default.nsc" -o "$tmp/d.png" --width 32 --height 24 2>"$tmp/err"
 check "no progress when not a tty" bash -c "! grep -q '%' '$tmp/err'"
