@@ -5,6 +5,13 @@ set(NSC_TEST_ENV "ASAN_OPTIONS=abort_on_error=1:detect_leaks=1"
                  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
                  "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
                  "NSC_OIIO_MODULE=${CMAKE_BINARY_DIR}/nsc_oiio.so")
+# The end-to-end tests (scripts running the nsc executable) keep ASan and UBSan but not the
+# leak check: LeakSanitizer's own tracer crashed (signal 11 in its stop-the-world thread) at
+# exit of nsc processes that had loaded OSMesa/llvmpipe, under ctest only and not reproducibly
+# outside it. Leaks stay checked by the unit tests, which run the same code in-process
+# (seed map included).
+set(NSC_E2E_ENV ${NSC_TEST_ENV})
+list(TRANSFORM NSC_E2E_ENV REPLACE "detect_leaks=1" "detect_leaks=0")
 
 # Unit tests live beside the code they test (foo_test.cpp next to foo.cpp), one executable per
 # library so each can be built and run alone.

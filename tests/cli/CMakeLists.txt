@@ -4,4 +4,4 @@ add_test(NAME cli.behaviour
 add_test(NAME determinism.threads
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh $<TARGET_FILE:nsc> ${NSC_ROOT})
 set_tests_properties(cli.behaviour determinism.threads PROPERTIES
-                     LABELS "cli" ENVIRONMENT "${NSC_TEST_ENV}")
+                     LABELS "cli" ENVIRONMENT "${NSC_E2E_ENV}")

@@ -7,8 +7,8 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 failures=0; passes=0
 for scene in "$root"/examples/*.nsc; do
     name=$(basename "$scene" .nsc)
-    "$nsc" render "$scene" -o "$tmp/$name-1.exr" --threads 1 --width 96 --height 72 --spp 2 --quiet || { failures=$((failures+1)); continue; }
-    "$nsc" render "$scene" -o "$tmp/$name-2.exr" --threads 2 --width 96 --height 72 --spp 2 --quiet || { failures=$((failures+1)); continue; }
+    "$nsc" render "$scene" -o "$tmp/$name-1.exr" --threads 1 --width 96 --height 72 --spp 2 --quiet || { echo "FAIL: $name with 1 thread"; failures=$((failures+1)); continue; }
+    "$nsc" render "$scene" -o "$tmp/$name-2.exr" --threads 2 --width 96 --height 72 --spp 2 --quiet || { echo "FAIL: $name with 2 threads"; failures=$((failures+1)); continue; }
     if cmp -s "$tmp/$name-1.exr" "$tmp/$name-2.exr"; then passes=$((passes+1)); else echo "FAIL: $name differs between 1 and 2 threads"; failures=$((failures+1)); fi
 done
 echo "$passes passed, $failures failed"

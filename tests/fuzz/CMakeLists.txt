@@ -7,7 +7,7 @@ add_test(NAME fuzz.regressions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_regressions.sh $<TARGET_FILE:nsc>
                  ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
 set_tests_properties(fuzz.regressions PROPERTIES LABELS "fuzz" TIMEOUT 600
-                     ENVIRONMENT "${NSC_TEST_ENV}")
+                     ENVIRONMENT "${NSC_E2E_ENV}")
 
 if(NSC_FUZZ)
   add_executable(lang_fuzz lang_fuzz.cpp)

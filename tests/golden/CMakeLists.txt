@@ -6,4 +6,4 @@ add_test(NAME golden.detects_change
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/detects_change_test.sh $<TARGET_FILE:nsc>
                  ${NSC_ROOT})
 set_tests_properties(golden.examples golden.detects_change PROPERTIES
-                     LABELS "golden" ENVIRONMENT "${NSC_TEST_ENV}")
+                     LABELS "golden" ENVIRONMENT "${NSC_E2E_ENV}")

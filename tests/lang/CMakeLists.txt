@@ -9,7 +9,7 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME lang.scripts
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run.py
                    --check $<TARGET_FILE:nsc_lang_check> ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(lang.scripts PROPERTIES LABELS lang ENVIRONMENT "${NSC_TEST_ENV}")
+  set_tests_properties(lang.scripts PROPERTIES LABELS lang ENVIRONMENT "${NSC_E2E_ENV}")
   if(TARGET nsc)
     add_test(NAME lang.scripts.nsc
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run.py

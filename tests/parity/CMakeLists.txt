@@ -6,4 +6,4 @@ add_test(NAME parity.povray
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_parity.py
                  --nsc $<TARGET_FILE:nsc> -j 2)
 set_tests_properties(parity.povray PROPERTIES LABELS "parity" TIMEOUT 900
-                     ENVIRONMENT "${NSC_TEST_ENV}")
+                     ENVIRONMENT "${NSC_E2E_ENV}")
