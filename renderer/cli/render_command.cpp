@@ -68,6 +68,7 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
         return kExitInternal;
     }
     progress.Finish();
+    for (const std::string& w : stats.warnings) std::fprintf(stderr, "nsc: warning: %s\n", w.c_str());
     timings.build = stats.buildSeconds;
     timings.render = stats.renderSeconds;
 

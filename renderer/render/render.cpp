@@ -184,6 +184,7 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
         stats->counters["render.threads"] = static_cast<std::uint64_t>(threads);
         stats->counters["render.samples_per_pixel"] = static_cast<std::uint64_t>(spp);
         for (const auto& [k, v] : geometry.BuildTimings()) stats->timings[k] = v;
+        stats->warnings = geometry.Warnings();
     }
     return image;
 }

@@ -46,6 +46,7 @@ struct Stats {
     std::uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0, refractionRays = 0;
     std::map<std::string, double> timings;          ///< further named phases, seconds
     std::map<std::string, std::uint64_t> counters;  ///< e.g. "seedmap.fallbacks"
+    std::vector<std::string> warnings;              ///< for the user, e.g. a missing seed map
 };
 
 /// Thrown for conditions the scene description allows but the renderer cannot serve

@@ -199,6 +199,8 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
             }
             timings_["build.camera_method"] =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+            cameraOwner_->ReportTimings(timings_);  // seedmap: gl_load, gl_context, raster, ...
+            if (std::string w = cameraOwner_->Warning(); !w.empty()) warnings_.push_back(w);
         }
     }
 

@@ -62,6 +62,8 @@ class SceneGeometry {
     const char* CameraMethodName() const;
     /// Named build phases in seconds (e.g. "build.camera_method" for the seed map).
     const std::map<std::string, double>& BuildTimings() const { return timings_; }
+    /// Messages for the user from building (e.g. no seed map: camera rays fall back to clip).
+    const std::vector<std::string>& Warnings() const { return warnings_; }
 
   private:
     std::unique_ptr<shapes::Primitive> MakePrimitive(const scene::Object& object, int objectIndex,
@@ -86,6 +88,7 @@ class SceneGeometry {
     accel::Bvh cameraNurbsBvh_;  // over top-level instances, for cameraPlainMethod_
     std::map<const scene::Object*, size_t> instanceOf_;
     std::map<std::string, double> timings_;
+    std::vector<std::string> warnings_;
 };
 
 }  // namespace nsc::render
