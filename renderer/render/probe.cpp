@@ -11,10 +11,9 @@ namespace nsc::render {
 ProbeResult Probe(const scene::Description& scene, const Options& options, double x, double y) {
     ProbeResult result;
     int width = std::max(1, options.width), height = std::max(1, options.height);
-    scene::NurbsMethod cameraKind = options.cameraMethod != scene::NurbsMethod::Default
-                                        ? options.cameraMethod : scene.settings.nurbsMethod;
-    scene::NurbsMethod secondaryKind = options.secondaryMethod != scene::NurbsMethod::Default
-                                           ? options.secondaryMethod : scene.settings.secondaryMethod;
+    scene::NurbsMethod cameraKind = ChooseMethod(options.cameraMethod, scene.settings.nurbsMethod);
+    scene::NurbsMethod secondaryKind =
+        ChooseMethod(options.secondaryMethod, scene.settings.secondaryMethod);
     std::map<std::string, std::uint64_t> buildCounters;
     SceneGeometry geometry;
     geometry.Build(scene, cameraKind, secondaryKind, width, height, buildCounters);

@@ -54,10 +54,9 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
     const int width = image.width, height = image.height;
     image.rgba.assign(static_cast<size_t>(width) * height * 4, 0.0f);
 
-    scene::NurbsMethod cameraKind = options.cameraMethod != scene::NurbsMethod::Default
-                                        ? options.cameraMethod : scene.settings.nurbsMethod;
-    scene::NurbsMethod secondaryKind = options.secondaryMethod != scene::NurbsMethod::Default
-                                           ? options.secondaryMethod : scene.settings.secondaryMethod;
+    scene::NurbsMethod cameraKind = ChooseMethod(options.cameraMethod, scene.settings.nurbsMethod);
+    scene::NurbsMethod secondaryKind =
+        ChooseMethod(options.secondaryMethod, scene.settings.secondaryMethod);
     std::map<std::string, std::uint64_t> buildCounters;
     SceneGeometry geometry;
     if (width > 0 && height > 0) geometry.Build(scene, cameraKind, secondaryKind, width, height, buildCounters);

@@ -27,6 +27,11 @@ class Surface;
 
 namespace nsc::render {
 
+/// The method for a role: the command line's choice when it made one, else the scene's.
+inline scene::NurbsMethod ChooseMethod(scene::NurbsMethod option, scene::NurbsMethod setting) {
+    return option != scene::NurbsMethod::Default ? option : setting;
+}
+
 class SceneGeometry {
   public:
     SceneGeometry();
