@@ -5,7 +5,7 @@ JOBS       ?= $(shell nproc)
 DEMO       ?= examples/default.nsc
 DEMO_OUT   := out/$(basename $(notdir $(DEMO))).png
 
-.PHONY: all deps test-deps build demo test test-release test-asan clean
+.PHONY: all deps test-deps build demo test test-release test-asan evaluation clean
 
 all: build
 
@@ -37,6 +37,11 @@ test-asan: test-deps $(ASAN_BUILD)/build.ninja
 	cd $(ASAN_BUILD) && ctest --output-on-failure -j $(JOBS) -LE no-sanitizer
 
 test: test-release test-asan
+
+# Regenerates docs/evaluation.md and docs/images/eval/ (nsc bench on the examples, scaling,
+# stability; about 15 minutes here). Needs gnuplot for the charts (make test-deps installs it).
+evaluation: test-deps build
+	sh tests/bench/evaluate.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) out

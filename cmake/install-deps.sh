@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages nsc needs, and only the missing ones.
 #   cmake/install-deps.sh          build and run dependencies
-#   cmake/install-deps.sh --test   also what the test suite needs (POV-Ray for parity, gnuplot)
+#   cmake/install-deps.sh --test   also what the test suite and benchmarks need (POV-Ray for parity
+#                                  and tests/bench/targets.sh, gnuplot, Google Benchmark, time)
 #   cmake/install-deps.sh --fuzz   also clang and its libFuzzer runtime (tests/fuzz/run_fuzz.sh)
 set -euo pipefail
 
@@ -9,7 +10,7 @@ packages=(cmake g++ ninja-build pkg-config make
           libglm-dev libosmesa6-dev libosd-dev libpng-dev libopenexr-dev
           libopenimageio-dev catch2 python3)
 case "${1:-}" in
-  --test) packages+=(povray povray-includes povray-examples gnuplot-nox) ;;
+  --test) packages+=(povray povray-includes povray-examples gnuplot-nox libbenchmark-dev time) ;;
   --fuzz) packages+=(clang libclang-rt-14-dev) ;;
 esac
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "lang/diagnostics.h"
+#include "lang/node_pool.h"
 
 namespace nsc::lang {
 
@@ -63,26 +64,31 @@ enum class Builtin : std::int16_t {
 /// Fields only colours, blocks and arrays need, kept out of line so the common nodes
 /// (numbers, names, operators) stay small.
 struct ExprExtra {
+    NSC_POOLED_NODE
     /// Color: 0 = plain colour keyword, 1 rgb, 2 rgbf, 3 rgbt, 4 rgbft; args[0] (may be null)
     /// is the base; mods are (component 0..4, value).
     int colorKind = 0;
     std::vector<std::pair<int, ExprPtr>> mods;
     ItemPtr block;  ///< Block
+    ItemList items; ///< Directives: the directives (and the value after them) run in place
     ExprPtr init;   ///< ArrayDecl
 };
 
 struct Expr {
+    NSC_POOLED_NODE
     enum class Kind : std::uint8_t {
         Number, String, Ident, Unary, Binary, Ternary, Vector, Call, Member, Index,
         Color,      ///< rgb/rgbf/... or `color ...` with component modifiers
         Block,      ///< `sphere { ... }` and the like used as a value
         ArrayDecl,  ///< array[N]...[M] { initialiser }
         List,       ///< a `{ a, b, ... }` initialiser
+        Directives, ///< directives where a value is expected: `<1, #if (B) 2 #else 3 #end>`
     };
     Kind kind = Kind::Number;
     Builtin builtin = Builtin::None;
     std::uint16_t depth = 1;  ///< height of this subtree (the parser caps it)
     bool parens = false;      ///< written inside ( ): `M((A))` passes A by value
+    std::uint16_t op = 0;     ///< Unary/Binary: the operator's PunctCode (`'+'`, `'<' | 0x100`)
     Sym sym = 0;             ///< Ident, Call (macro), Member (component name)
     SourceLoc loc{};
     double number = 0;
@@ -100,6 +106,7 @@ struct SwitchCase {
 };
 
 struct Item {
+    NSC_POOLED_NODE
     enum class Kind {
         Expr, Keyword, Block, Declare, Undef, Include, MacroDef, While, For, If, Ifdef,
         Switch, Break, Version, Debug, Warning, Error,

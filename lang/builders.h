@@ -5,6 +5,7 @@
 #include <initializer_list>
 #include <set>
 #include <string>
+#include <string_view>
 
 #include "lang/evaluator.h"
 
@@ -35,45 +36,45 @@ class BlockReader {
     bool PeekNumeric() { return !AtEnd() && !Peek().isKeyword && Peek().value.IsNumeric(); }
     SourceLoc HereLoc() { return AtEnd() ? loc_ : Peek().loc; }
 
-    const Value& NextValue(const std::string& field) {
-        if (AtEnd()) ev_.Fail(loc_, std::string(what_) + ": missing " + field);
+    const Value& NextValue(std::string_view field) {
+        if (AtEnd()) ev_.Fail(loc_, std::string(what_) + ": missing " + std::string(field));
         Elem& el = Next();
         if (el.isKeyword)
-            ev_.Fail(el.loc, std::string(what_) + ": expected " + field + ", found keyword '" +
+            ev_.Fail(el.loc, std::string(what_) + ": expected " + std::string(field) + ", found keyword '" +
                                  ev_.Name(el.sym) + "'");
         return el.value;
     }
-    double NextFloat(const std::string& field) {
+    double NextFloat(std::string_view field) {
         SourceLoc at = HereLoc();
         const Value& v = NextValue(field);
         if (v.kind != ValueKind::Float)
-            ev_.Fail(at, std::string(what_) + ": " + field + " must be a float, got " +
+            ev_.Fail(at, std::string(what_) + ": " + std::string(field) + " must be a float, got " +
                              KindName(v.kind));
         if (!std::isfinite(v.v[0]))
-            ev_.Fail(at, std::string(what_) + ": " + field + " is not a finite number");
+            ev_.Fail(at, std::string(what_) + ": " + std::string(field) + " is not a finite number");
         return v.v[0];
     }
-    glm::dvec3 NextVec3(const std::string& field) {
+    glm::dvec3 NextVec3(std::string_view field) {
         SourceLoc at = HereLoc();
         const Value& v = NextValue(field);
         if (!v.IsNumeric())
-            ev_.Fail(at, std::string(what_) + ": " + field + " must be a vector, got " +
+            ev_.Fail(at, std::string(what_) + ": " + std::string(field) + " must be a vector, got " +
                              KindName(v.kind));
         glm::dvec3 r = ev_.ToVec3(v, at);
         if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.z))
-            ev_.Fail(at, std::string(what_) + ": " + field + " is not finite");
+            ev_.Fail(at, std::string(what_) + ": " + std::string(field) + " is not finite");
         return r;
     }
-    glm::dvec2 NextVec2(const std::string& field) {
+    glm::dvec2 NextVec2(std::string_view field) {
         SourceLoc at = HereLoc();
         const Value& v = NextValue(field);
         if (!v.IsNumeric())
-            ev_.Fail(at, std::string(what_) + ": " + field + " must be a 2-D vector, got " +
+            ev_.Fail(at, std::string(what_) + ": " + std::string(field) + " must be a 2-D vector, got " +
                              KindName(v.kind));
         glm::dvec2 r = v.n == 1 ? glm::dvec2(v.v[0]) : glm::dvec2(v.v[0], v.v[1]);
         return r;
     }
-    scene::Color NextColor(const std::string& field) {
+    scene::Color NextColor(std::string_view field) {
         SourceLoc at = HereLoc();
         return ev_.ToColor(NextValue(field), at);
     }

@@ -201,8 +201,7 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
             return Flow::Normal;
         }
         case Item::Kind::Block: {
-            const std::string& kw = Name(item.sym);
-            if (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection") {
+            if (ClassifyBlock(item.sym) == BlockClass::List) {
                 // A list block reads as its keyword followed by the list, so `points Array`
                 // and `points { ... }` look the same to the builder.
                 Elem key;
@@ -300,7 +299,7 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
 void Evaluator::Declare(const Item& item) {
     Value v = Eval(*item.expr);
     if (v.kind == ValueKind::None && item.expr->kind == Expr::Kind::Block &&
-        IsIgnoredBlock(Name(item.expr->x->block->sym)))
+        ClassifyBlock(item.expr->x->block->sym) == BlockClass::Ignored)
         v.kind = ValueKind::Ignored;  // `#declare N = normal { ... }` as in textures.inc
     if (v.kind == ValueKind::None)
         Fail(item.expr->loc, "the right side of #declare gives no value");

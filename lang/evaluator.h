@@ -85,6 +85,9 @@ class Evaluator {
     Value EvalBlock(const Item& block);
     Value EvalArrayDecl(const Expr& e);
     Value EvalMacroValue(const Expr& e);
+    std::vector<Value> EvalDirectives(const Expr& e);
+    void CheckMacroSplice(const Expr& binary);
+    Value EvalSplicedVector(const Expr& e);
     double ToFloat(const Value& v, SourceLoc loc, const char* what = "a float");
     glm::dvec3 ToVec3(const Value& v, SourceLoc loc, const char* what = "a vector");
     scene::Color ToColor(const Value& v, SourceLoc loc);
@@ -103,6 +106,12 @@ class Evaluator {
     void BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc);
     void BuildBackground(std::vector<Elem>& elems, SourceLoc loc);
     bool IsIgnoredBlock(const std::string& keyword) const;
+    enum class BlockClass : std::uint8_t {
+        Unknown, Ignored, Unsupported, Pigment, Finish, Texture, Interior, Camera, Transform,
+        GlobalSettings, Background, List, Object, Bad,
+    };
+    BlockClass ClassifyBlock(Sym keyword);
+    std::vector<BlockClass> blockClass_;  ///< by keyword Sym; Unknown until first classified
 
     const Options& options_;
     SourceManager& sources_;

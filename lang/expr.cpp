@@ -1,6 +1,7 @@
 // Expression evaluation: arithmetic with POV-Ray's promotion rules, colours, arrays, members.
 #include <cmath>
 
+#include "lang/builders.h"
 #include "lang/evaluator.h"
 #include "lang/lexer.h"
 #include "lang/parser.h"
@@ -165,9 +166,9 @@ Value Evaluator::Eval(const Expr& e) {
             Value a = Eval(*e.args[0]);
             if (!a.IsNumeric())
                 Fail(e.loc, "operator '" + e.text + "' needs a number, got " + KindName(a.kind));
-            if (e.text == "-") {
+            if (e.op == '-') {
                 for (int i = 0; i < a.n; ++i) a.v[i] = -a.v[i];
-            } else if (e.text == "!") {
+            } else if (e.op == '!') {
                 if (a.kind != ValueKind::Float)
                     Fail(e.loc, std::string("operator '!' needs a float, got ") + KindName(a.kind));
                 a.v[0] = IsTrue(a.v[0]) ? 0 : 1;
@@ -175,30 +176,45 @@ Value Evaluator::Eval(const Expr& e) {
             return a;
         }
         case Expr::Kind::Binary: {
-            const std::string& op = e.text;
-            if (op == "&" || op == "|") {
+            const std::uint16_t op = e.op;
+            constexpr std::uint16_t kLe = PunctCode("<="), kGe = PunctCode(">="),
+                                    kNe = PunctCode("!=");
+            if (op == '&' || op == '|') {
                 // POV-Ray evaluates both sides; so do we (side effects like rand() count).
                 double a = EvalFloat(*e.args[0]);
                 double b = EvalFloat(*e.args[1]);
-                return Value::Float(op == "&" ? (IsTrue(a) && IsTrue(b)) : (IsTrue(a) || IsTrue(b)));
+                return Value::Float(op == '&' ? (IsTrue(a) && IsTrue(b)) : (IsTrue(a) || IsTrue(b)));
             }
+            if (e.args[0]->kind == Expr::Kind::Call || e.args[1]->kind == Expr::Kind::Call)
+                CheckMacroSplice(e);
             Value a = Eval(*e.args[0]);
             Value b = Eval(*e.args[1]);
             if (!a.IsNumeric() || !b.IsNumeric()) {
                 const Value& bad = a.IsNumeric() ? b : a;
-                Fail(e.loc, "operator '" + op + "' needs numbers, got " + KindName(bad.kind));
+                Fail(e.loc, "operator '" + e.text + "' needs numbers, got " + KindName(bad.kind));
             }
-            if (op == "<" || op == "<=" || op == ">" || op == ">=" || op == "=" || op == "!=") {
+            if (op == '<' || op == kLe || op == '>' || op == kGe || op == '=' || op == kNe) {
                 if (a.kind != ValueKind::Float || b.kind != ValueKind::Float)
-                    Fail(e.loc, "comparison '" + op + "' needs floats, got " +
+                    Fail(e.loc, "comparison '" + e.text + "' needs floats, got " +
                                     KindName(a.kind == ValueKind::Float ? b.kind : a.kind));
                 double x = a.v[0], y = b.v[0];
                 // As POV-Ray: `=` within 1e-10, `<=`/`>=` with the same tolerance, `<`/`>`
                 // exact.
-                bool r = op == "<" ? x < y : op == "<=" ? x <= y + kEpsilon : op == ">" ? x > y
-                       : op == ">=" ? x >= y - kEpsilon : op == "=" ? std::fabs(x - y) < kEpsilon
+                bool r = op == '<' ? x < y : op == kLe ? x <= y + kEpsilon : op == '>' ? x > y
+                       : op == kGe ? x >= y - kEpsilon : op == '=' ? std::fabs(x - y) < kEpsilon
                                                        : !(std::fabs(x - y) < kEpsilon);
                 return Value::Float(r ? 1 : 0);
+            }
+            if (a.kind == ValueKind::Float && b.kind == ValueKind::Float) {
+                double x = a.v[0], y = b.v[0];
+                switch (op) {
+                    case '+': return Value::Float(x + y);
+                    case '-': return Value::Float(x - y);
+                    case '*': return Value::Float(x * y);
+                    default:
+                        if (y == 0) Warn(e.loc, "division by zero");
+                        return Value::Float(x / y);
+                }
             }
             int n = std::max(a.n, b.n);
             ValueKind kind = (a.kind == ValueKind::Color || b.kind == ValueKind::Color)
@@ -213,7 +229,7 @@ Value Evaluator::Eval(const Expr& e) {
             r.kind = kind;
             r.n = n;
             for (int i = 0; i < n; ++i) {
-                switch (op[0]) {
+                switch (op) {
                     case '+': r.v[i] = x[i] + y[i]; break;
                     case '-': r.v[i] = x[i] - y[i]; break;
                     case '*': r.v[i] = x[i] * y[i]; break;
@@ -243,13 +259,20 @@ Value Evaluator::Eval(const Expr& e) {
                 return v;
             }
             double c[5];
+            bool spliced = false;
             for (std::size_t i = 0; i < n; ++i) {
+                if (e.args[i]->kind == Expr::Kind::Directives ||
+                    (e.args[i]->kind == Expr::Kind::Call && e.args[i]->builtin == Builtin::None)) {
+                    spliced = true;
+                    break;
+                }
                 Value a = Eval(*e.args[i]);
                 if (a.kind != ValueKind::Float)
                     Fail(e.args[i]->loc, std::string("vector components must be floats, got ") +
                                              KindName(a.kind));
                 c[i] = a.v[0];
             }
+            if (spliced) return EvalSplicedVector(e);
             if (n == 1) return Value::Float(c[0]);
             return Value::Vector(static_cast<int>(n), c);
         }
@@ -315,8 +338,108 @@ Value Evaluator::Eval(const Expr& e) {
         case Expr::Kind::ArrayDecl: return EvalArrayDecl(e);
         case Expr::Kind::List: Fail(e.loc, "a '{ ... }' list is only allowed in an array "
                                            "initialiser");
+        case Expr::Kind::Directives: {
+            std::vector<Value> values = EvalDirectives(e);
+            if (values.size() != 1)
+                Fail(e.loc, "the directives here produce " + std::to_string(values.size()) +
+                                " values where one value is expected (only a vector's "
+                                "components can come several at a time)");
+            return std::move(values[0]);
+        }
     }
     Fail(e.loc, "internal error: unknown expression");
+}
+
+namespace {
+int Precedence(std::uint16_t op) {
+    if (op == '*' || op == '/') return 3;
+    if (op == '+' || op == '-') return 2;
+    return 1;  // comparisons, & and |
+}
+}  // namespace
+
+// POV-Ray pastes a macro's tokens into the expression that calls it, so with
+// `#macro Sum(A, B) A + B #end`, `2 * Sum(1, 2)` is `2 * 1 + 2` (4) there; nsc evaluates the
+// macro to a value first (6). Where the two readings differ (the body is a bare operator
+// expression binding looser than the operator around the call), the user is warned once per
+// place.
+void Evaluator::CheckMacroSplice(const Expr& e) {
+    for (int side = 0; side < 2; ++side) {
+        const Expr& call = *e.args[static_cast<std::size_t>(side)];
+        if (call.kind != Expr::Kind::Call || call.builtin != Builtin::None) continue;
+        Value* mv = Lookup(call.sym);
+        if (!mv || mv->kind != ValueKind::Macro) continue;
+        const Item& macro = *std::get<const Item*>(mv->ref);
+        if (macro.body.size() != 1 || macro.body[0]->kind != Item::Kind::Expr) continue;
+        const Expr& body = *macro.body[0]->expr;
+        if (body.kind != Expr::Kind::Binary || body.parens) continue;
+        int inner = Precedence(body.op), outer = Precedence(e.op);
+        // On the right of the operator an equal precedence also differs (left to right).
+        bool differs = side == 0 ? inner < outer : inner <= outer;
+        if (!differs) continue;
+        std::string key = "splice:" + std::to_string(call.loc.file) + ":" +
+                          std::to_string(call.loc.line) + ":" + std::to_string(call.loc.column);
+        if (!WarnedOnce().insert(key).second) continue;
+        Warn(call.loc, "macro '" + Name(call.sym) + "' is a bare '" + body.text +
+                           "' expression used as an operand of '" + e.text +
+                           "': nsc uses its value, POV-Ray pastes its tokens and groups "
+                           "them differently (write parentheses in the macro body)");
+    }
+}
+
+std::vector<Value> Evaluator::EvalDirectives(const Expr& e) {
+    std::vector<Elem> elems;
+    Expand(e.x->items, &elems);  // a #break here has nothing to leave: the values stand
+    std::vector<Value> values;
+    for (Elem& el : elems) {
+        if (el.isKeyword)
+            Fail(el.loc, "unexpected keyword '" + Name(el.sym) + "' inside an expression");
+        if (el.value.kind != ValueKind::None && el.value.kind != ValueKind::Ignored)
+            values.push_back(std::move(el.value));
+    }
+    return values;
+}
+
+// A vector with directives or macro calls among its components: `<#for (I, 1, 3) I, #end 0>`,
+// `<XY(), 0>` with `#macro XY() 1, 2 #end`. Each may give any number of components, as the
+// tokens they stand for would in POV-Ray.
+Value Evaluator::EvalSplicedVector(const Expr& e) {
+    std::vector<std::pair<Value, SourceLoc>> comps;
+    for (const ExprPtr& a : e.args) {
+        if (a->kind == Expr::Kind::Directives) {
+            for (Value& v : EvalDirectives(*a)) comps.emplace_back(std::move(v), a->loc);
+        } else if (a->kind == Expr::Kind::Call && a->builtin == Builtin::None) {
+            std::vector<Elem> elems;
+            CallMacro(*a, &elems);
+            for (Elem& el : elems) {
+                if (el.isKeyword)
+                    Fail(el.loc, "macro '" + Name(a->sym) + "' used in a vector produced the "
+                                 "keyword '" + Name(el.sym) + "'");
+                if (el.value.kind != ValueKind::None)
+                    comps.emplace_back(std::move(el.value), a->loc);
+            }
+        } else {
+            comps.emplace_back(Eval(*a), a->loc);
+        }
+    }
+    for (auto& [v, loc] : comps)
+        if (v.kind != ValueKind::Float)
+            Fail(loc, std::string("vector components must be floats, got ") + KindName(v.kind));
+    if (comps.empty()) Fail(e.loc, "the vector has no components");
+    if (comps.size() > 5) {
+        auto arr = std::make_shared<ArrayValue>();
+        arr->isList = true;
+        arr->dims.push_back(static_cast<std::int64_t>(comps.size()));
+        for (auto& c : comps) arr->elems.push_back(std::move(c.first));
+        Value v;
+        v.kind = ValueKind::Array;
+        v.ref = std::move(arr);
+        return v;
+    }
+    double c[5];
+    for (std::size_t i = 0; i < comps.size(); ++i) c[i] = comps[i].first.v[0];
+    if (comps.size() == 1) return Value::Float(c[0]);
+    return Value::Vector(static_cast<int>(comps.size()), c);
 }
 
 bool Evaluator::Define(const std::string& name, const std::string& valueText) {

@@ -18,20 +18,19 @@ class Lexer {
 
     std::vector<Token> Run() {
         std::vector<Token> out;
-        out.reserve(s_.size() / 8 + 16);
+        out.reserve(s_.size() / 4 + 16);  // generated scenes run to about one token per 4 bytes
         while (true) {
             SkipSpaceAndComments(out);
-            Token t;
+            Token& t = out.emplace_back();
             t.loc = Loc();
             if (pos_ >= s_.size()) {
                 t.kind = TokenKind::End;
-                out.push_back(std::move(t));
                 return out;
             }
             char c = s_[pos_];
             if (IsIdentStart(c)) {
                 std::size_t b = pos_;
-                while (pos_ < s_.size() && IsIdentChar(s_[pos_])) Advance();
+                while (pos_ < s_.size() && IsIdentChar(s_[pos_])) ++pos_;  // no newline inside
                 t.kind = TokenKind::Identifier;
                 t.text = std::string(s_.substr(b, pos_ - b));
             } else if (IsDigit(c) || (c == '.' && pos_ + 1 < s_.size() && IsDigit(s_[pos_ + 1]))) {
@@ -53,18 +52,17 @@ class Lexer {
             } else {
                 LexPunct(t);
             }
-            out.push_back(std::move(t));
         }
     }
 
   private:
-    SourceLoc Loc() const { return SourceLoc{file_, line_, col_}; }
+    // The column is derived from where the current line starts, so scanning a run of
+    // characters that cannot contain a newline is a plain index increment.
+    SourceLoc Loc() const { return SourceLoc{file_, line_, static_cast<int>(pos_ - lineStart_) + 1}; }
     void Advance() {
         if (s_[pos_] == '\n') {
             ++line_;
-            col_ = 1;
-        } else {
-            ++col_;
+            lineStart_ = pos_ + 1;
         }
         ++pos_;
     }
@@ -75,7 +73,7 @@ class Lexer {
             if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') {
                 Advance();
             } else if (c == '/' && pos_ + 1 < s_.size() && s_[pos_ + 1] == '/') {
-                while (pos_ < s_.size() && s_[pos_] != '\n') Advance();
+                while (pos_ < s_.size() && s_[pos_] != '\n') ++pos_;
             } else if (c == '/' && pos_ + 1 < s_.size() && s_[pos_ + 1] == '*') {
                 // POV-Ray block comments nest.
                 SourceLoc start = Loc();
@@ -108,34 +106,76 @@ class Lexer {
     }
 
     void LexNumber(Token& t) {
-        std::size_t b = pos_;
-        while (pos_ < s_.size() && IsDigit(s_[pos_])) Advance();
+        std::size_t b = pos_;  // a number never contains a newline: plain increments
+        while (pos_ < s_.size() && IsDigit(s_[pos_])) ++pos_;
         if (pos_ < s_.size() && s_[pos_] == '.') {
-            Advance();
-            while (pos_ < s_.size() && IsDigit(s_[pos_])) Advance();
+            ++pos_;
+            while (pos_ < s_.size() && IsDigit(s_[pos_])) ++pos_;
         }
         if (pos_ < s_.size() && (s_[pos_] == 'e' || s_[pos_] == 'E')) {
             std::size_t save = pos_;
-            int saveLine = line_, saveCol = col_;
-            Advance();
-            if (pos_ < s_.size() && (s_[pos_] == '+' || s_[pos_] == '-')) Advance();
+            ++pos_;
+            if (pos_ < s_.size() && (s_[pos_] == '+' || s_[pos_] == '-')) ++pos_;
             if (pos_ < s_.size() && IsDigit(s_[pos_])) {
-                while (pos_ < s_.size() && IsDigit(s_[pos_])) Advance();
+                while (pos_ < s_.size() && IsDigit(s_[pos_])) ++pos_;
             } else {
                 pos_ = save;
-                line_ = saveLine;
-                col_ = saveCol;
             }
         }
-        std::string text(s_.substr(b, pos_ - b));
+        std::string_view text = s_.substr(b, pos_ - b);
         t.kind = TokenKind::Number;
-        t.number = std::strtod(text.c_str(), nullptr);
+        t.number = ParseNumber(text);
         if (!std::isfinite(t.number)) {
             t.kind = TokenKind::Error;
-            t.text = "number '" + text.substr(0, 40) + "' is out of range";
+            t.text = "number is out of range";
+        } else {
+            t.text = std::string(text);
         }
-        t.text = std::move(text);
-        if (t.kind == TokenKind::Error) t.text = "number is out of range";
+    }
+
+    // Decimal literals as strtod reads them, correctly rounded. Scenes are full of short
+    // literals like `0.10604`: when the digits form an integer below 2^53 and the power of ten
+    // is at most 10^22, both are exact doubles and one multiplication or division rounds
+    // correctly (Clinger's fast path), so only long or extreme literals go to strtod.
+    static double ParseNumber(std::string_view text) {
+        static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                            1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                            1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+        std::uint64_t mantissa = 0;
+        int digits = 0, exponent = 0;
+        std::size_t i = 0;
+        bool fraction = false;
+        for (; i < text.size(); ++i) {
+            char c = text[i];
+            if (c == '.') {
+                fraction = true;
+                continue;
+            }
+            if (!IsDigit(c)) break;
+            if (mantissa == 0 && c == '0') {
+                if (fraction) --exponent;
+                continue;
+            }
+            if (++digits > 15) return std::strtod(std::string(text).c_str(), nullptr);
+            mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
+            if (fraction) --exponent;
+        }
+        if (i < text.size()) {  // exponent part: e[+-]digits
+            ++i;
+            bool negative = false;
+            if (text[i] == '+' || text[i] == '-') negative = text[i++] == '-';
+            int e = 0;
+            for (; i < text.size(); ++i) {
+                e = e * 10 + (text[i] - '0');
+                if (e > 10000) return std::strtod(std::string(text).c_str(), nullptr);
+            }
+            exponent += negative ? -e : e;
+        }
+        double m = static_cast<double>(mantissa);
+        if (mantissa == 0) return 0.0;
+        if (exponent >= 0 && exponent <= 22) return m * kPow10[exponent];
+        if (exponent < 0 && exponent >= -22) return m / kPow10[-exponent];
+        return std::strtod(std::string(text).c_str(), nullptr);
     }
 
     void LexString(Token& t) {
@@ -185,6 +225,7 @@ class Lexer {
         t.kind = TokenKind::Punct;
         if ((c == '<' || c == '>' || c == '!') && n == '=') {
             t.text = std::string{c, n};
+            t.punct = PunctCode(t.text);
             Advance();
             Advance();
             return;
@@ -192,6 +233,7 @@ class Lexer {
         static const std::string_view kSingles = "{}()[]<>,;.+-*/?:=!&|";
         if (kSingles.find(c) != std::string_view::npos) {
             t.text = std::string(1, c);
+            t.punct = static_cast<unsigned char>(c);
             Advance();
             return;
         }
@@ -210,7 +252,8 @@ class Lexer {
     std::string_view s_;
     int file_;
     std::size_t pos_ = 0;
-    int line_ = 1, col_ = 1;
+    int line_ = 1;
+    std::size_t lineStart_ = 0;
 };
 
 }  // namespace

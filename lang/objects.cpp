@@ -139,22 +139,55 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
     return ignored.count(kw) > 0;
 }
 
-Value Evaluator::EvalBlock(const Item& block) {
-    const std::string& kw = Name(block.sym);
-    if (IsIgnoredBlock(kw)) {
-        if (WarnedOnce().insert(kw + "{}").second)
-            Warn(block.loc, "'" + kw + " { ... }' is not supported by nsc and is ignored");
-        return Value{};
-    }
+Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
+    // Blocks are classified by keyword once per name: the evaluator dispatches on the class
+    // instead of comparing the keyword's text for every block it runs.
+    if (keyword >= blockClass_.size())
+        blockClass_.resize(std::max<std::size_t>(keyword + 1, blockClass_.size() * 2),
+                           BlockClass::Unknown);
+    BlockClass& c = blockClass_[keyword];
+    if (c != BlockClass::Unknown) return c;
     static const std::set<std::string> unsupportedObjects = {
         "mesh2", "lathe", "sor", "prism", "blob", "isosurface", "text", "height_field",
         "superellipsoid", "polygon", "disc", "quadric", "cubic", "quartic", "poly",
         "julia_fractal", "parametric", "sphere_sweep", "ovus", "lemon",
     };
-    if (unsupportedObjects.count(kw)) {
+    static const std::set<std::string> objects = {
+        "sphere", "box", "plane", "cylinder", "cone", "torus", "triangle", "smooth_triangle",
+        "mesh", "bicubic_patch", "nurbs_patch", "union", "difference", "intersection",
+        "merge", "object", "light_source",
+    };
+    const std::string& kw = Name(keyword);
+    c = IsIgnoredBlock(kw)                ? BlockClass::Ignored
+        : unsupportedObjects.count(kw)    ? BlockClass::Unsupported
+        : kw == "pigment"                 ? BlockClass::Pigment
+        : kw == "finish"                  ? BlockClass::Finish
+        : kw == "texture"                 ? BlockClass::Texture
+        : kw == "interior"                ? BlockClass::Interior
+        : kw == "camera"                  ? BlockClass::Camera
+        : kw == "transform"               ? BlockClass::Transform
+        : kw == "global_settings"         ? BlockClass::GlobalSettings
+        : kw == "background"              ? BlockClass::Background
+        : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection")
+            ? BlockClass::List
+        : objects.count(kw) ? BlockClass::Object
+                            : BlockClass::Bad;
+    return c;
+}
+
+Value Evaluator::EvalBlock(const Item& block) {
+    BlockClass c = ClassifyBlock(block.sym);
+    if (c == BlockClass::Ignored) {
+        const std::string& kw = Name(block.sym);
+        if (WarnedOnce().insert(kw + "{}").second)
+            Warn(block.loc, "'" + kw + " { ... }' is not supported by nsc and is ignored");
+        return Value{};
+    }
+    if (c == BlockClass::Unsupported) {
         // POV-Ray's include files declare many such shapes (shapes.inc, shapes_old.inc); a
         // scene that only includes them must still run. The object is an empty union that
         // renders nothing, and the user is told once per kind.
+        const std::string& kw = Name(block.sym);
         if (WarnedOnce().insert(kw + "{obj}").second)
             Warn(block.loc, "the object '" + kw + "' is not supported by nsc and renders "
                             "nothing");
@@ -164,31 +197,22 @@ Value Evaluator::EvalBlock(const Item& block) {
         placeholderObject_ = false;
         return v;
     }
+    if (c == BlockClass::Bad) Fail(block.loc, "unknown block '" + Name(block.sym) + " { ... }'");
     std::vector<Elem> elems;
+    elems.reserve(block.body.size() + 4);
     Expand(block.body, &elems);
-    if (kw == "pigment") return BuildPigment(elems, block.loc);
-    if (kw == "finish") return BuildFinish(elems, block.loc);
-    if (kw == "texture") return BuildTexture(elems, block.loc);
-    if (kw == "interior") return BuildInterior(elems, block.loc);
-    if (kw == "camera") return BuildCamera(elems, block.loc);
-    if (kw == "transform") return BuildTransform(elems, block.loc);
-    if (kw == "global_settings") {
-        BuildGlobalSettings(elems, block.loc);
-        return Value{};
+    switch (c) {
+        case BlockClass::Pigment: return BuildPigment(elems, block.loc);
+        case BlockClass::Finish: return BuildFinish(elems, block.loc);
+        case BlockClass::Texture: return BuildTexture(elems, block.loc);
+        case BlockClass::Interior: return BuildInterior(elems, block.loc);
+        case BlockClass::Camera: return BuildCamera(elems, block.loc);
+        case BlockClass::Transform: return BuildTransform(elems, block.loc);
+        case BlockClass::GlobalSettings: BuildGlobalSettings(elems, block.loc); return Value{};
+        case BlockClass::Background: BuildBackground(elems, block.loc); return Value{};
+        case BlockClass::List: return BuildList(elems, block.loc);
+        default: return BuildObject(block.sym, elems, block.loc);
     }
-    if (kw == "background") {
-        BuildBackground(elems, block.loc);
-        return Value{};
-    }
-    if (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection")
-        return BuildList(elems, block.loc);
-    static const std::set<std::string> objects = {
-        "sphere", "box", "plane", "cylinder", "cone", "torus", "triangle", "smooth_triangle",
-        "mesh", "bicubic_patch", "nurbs_patch", "union", "difference", "intersection",
-        "merge", "object", "light_source",
-    };
-    if (objects.count(kw)) return BuildObject(block.sym, elems, block.loc);
-    Fail(block.loc, "unknown block '" + kw + " { ... }'");
 }
 
 Value Evaluator::BuildList(std::vector<Elem>& elems, SourceLoc loc) {

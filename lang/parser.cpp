@@ -137,10 +137,25 @@ int ComponentIndex(std::string_view w) {
 
 struct ParseError {};
 
+/// What the parser needs to know about a word, computed once per distinct name and file
+/// (the keyword tables are hashed once per name instead of several times per token).
+struct WordInfo {
+    bool computed = false;
+    bool itemKeyword = false;
+    std::int8_t colorKind = -1;  ///< ColorKeywords() value, -1 if not a colour keyword
+    std::int8_t component = -1;  ///< ComponentIndex()
+    const BuiltinInfo* builtin = nullptr;
+};
+
 class Parser {
   public:
     Parser(const std::vector<Token>& tokens, int file, Interner& names, Diagnostics& diags)
-        : t_(tokens), file_(file), names_(names), diags_(diags) {}
+        : t_(tokens), file_(file), names_(names), diags_(diags) {
+        // Every identifier is interned once, up front; the parser then works with symbols.
+        syms_.resize(tokens.size());
+        for (std::size_t i = 0; i < tokens.size(); ++i)
+            if (tokens[i].kind == TokenKind::Identifier) syms_[i] = names_.Intern(tokens[i].text);
+    }
 
     std::unique_ptr<Program> ParseProgram() {
         auto prog = std::make_unique<Program>();
@@ -178,6 +193,33 @@ class Parser {
         std::size_t i = pos_ + ahead;
         return i < t_.size() ? t_[i] : t_.back();
     }
+    /// The interned name of the identifier token `ahead` tokens on (0 for other tokens).
+    Sym SymAt(std::size_t ahead = 0) const {
+        std::size_t i = pos_ + ahead;
+        return i < syms_.size() ? syms_[i] : 0;
+    }
+    /// The token just consumed by Next() (for its interned name).
+    Sym PrevSym() const { return pos_ > 0 ? syms_[pos_ - 1] : 0; }
+    const WordInfo& Word(Sym s) {
+        if (s >= words_.size()) words_.resize(std::max<std::size_t>(s + 1, words_.size() * 2));
+        WordInfo& w = words_[s];
+        if (!w.computed) {
+            std::string_view name = names_.Name(s);
+            w.computed = true;
+            w.itemKeyword = ItemKeywords().count(name) > 0;
+            auto ck = ColorKeywords().find(name);
+            if (ck != ColorKeywords().end()) w.colorKind = static_cast<std::int8_t>(ck->second);
+            w.component = static_cast<std::int8_t>(ComponentIndex(name));
+            auto bi = BuiltinTable().find(name);
+            if (bi != BuiltinTable().end()) w.builtin = bi->second;
+        }
+        return w;
+    }
+    /// Word information of the token `ahead` on, or null when it is not an identifier.
+    const WordInfo* PeekWord(std::size_t ahead = 0) {
+        if (Peek(ahead).kind != TokenKind::Identifier) return nullptr;
+        return &Word(SymAt(ahead));
+    }
     bool AtEnd() const { return Peek().kind == TokenKind::End; }
     const Token& Next() {
         const Token& tok = Peek();
@@ -186,7 +228,7 @@ class Parser {
     }
     bool IsPunct(std::string_view p, std::size_t ahead = 0) const {
         const Token& tok = Peek(ahead);
-        return tok.kind == TokenKind::Punct && tok.text == p;
+        return tok.kind == TokenKind::Punct && tok.punct == PunctCode(p);
     }
     bool IsIdent(std::string_view w) const {
         return Peek().kind == TokenKind::Identifier && Peek().text == w;
@@ -241,8 +283,8 @@ class Parser {
         if (Peek().kind != TokenKind::Identifier)
             Fail(Peek(), std::string("expected an identifier ") + context + ", found '" +
                              Describe(Peek()) + "'");
-        const Token& tok = Next();
-        return names_.Intern(tok.text);
+        Next();
+        return PrevSym();
     }
     static bool IsBodyTerminator(const std::string& d) {
         return d == "end" || d == "else" || d == "elseif" || d == "case" || d == "range";
@@ -316,14 +358,15 @@ class Parser {
                 methodWordNext_ = false;
                 Next();
                 auto item = MakeItem(Item::Kind::Keyword, tok.loc);
-                item->sym = names_.Intern(tok.text);
+                item->sym = PrevSym();
                 return item;
             }
             if (IsPunct("{", 1)) return ParseBlock();
-            if (ItemKeywords().count(tok.text) && !ColorKeywords().count(tok.text)) {
+            const WordInfo& w = Word(SymAt());
+            if (w.itemKeyword && w.colorKind < 0) {
                 Next();
                 auto item = MakeItem(Item::Kind::Keyword, tok.loc);
-                item->sym = names_.Intern(tok.text);
+                item->sym = PrevSym();
                 methodWordNext_ = tok.text == "nurbs_method" || tok.text == "secondary_method";
                 return item;
             }
@@ -352,7 +395,7 @@ class Parser {
     ItemPtr ParseBlock() {
         const Token& kw = Next();
         auto item = MakeItem(Item::Kind::Block, kw.loc);
-        item->sym = names_.Intern(kw.text);
+        item->sym = PrevSym();
         const Token& open = Next();  // '{'
         struct BlockDepth {
             int& d;
@@ -620,8 +663,8 @@ class Parser {
         std::vector<std::pair<SourceLoc, std::string>> captured;
         auto* savedCapture = capture_;
         capture_ = &captured;
-        std::vector<std::string> savedParams = functionParams_;
-        for (Sym p : item->params) functionParams_.push_back(names_.Name(p));
+        std::vector<Sym> savedParams = functionParams_;
+        for (Sym p : item->params) functionParams_.push_back(p);
         bool savedRel = relationalOk_;
         relationalOk_ = true;
         try {
@@ -724,6 +767,8 @@ class Parser {
     ExprPtr MakeBinary(const std::string& op, ExprPtr a, ExprPtr b, SourceLoc loc) {
         auto e = MakeExpr(Expr::Kind::Binary, loc);
         e->text = op;
+        e->op = PunctCode(op);
+        e->args.reserve(2);
         e->args.push_back(std::move(a));
         e->args.push_back(std::move(b));
         SetDepth(*e);
@@ -818,6 +863,7 @@ class Parser {
             const Token& tok = Next();
             auto e = MakeExpr(Expr::Kind::Unary, tok.loc);
             e->text = tok.text;
+            e->op = tok.punct;
             e->args.push_back(ParseUnary());
             SetDepth(*e);
             return e;
@@ -830,7 +876,8 @@ class Parser {
             if (IsPunct(".") && Peek(1).kind == TokenKind::Identifier) {
                 SourceLoc loc = Next().loc;
                 auto m = MakeExpr(Expr::Kind::Member, loc);
-                m->sym = names_.Intern(Next().text);
+                Next();
+                m->sym = PrevSym();
                 m->args.push_back(std::move(e));
                 SetDepth(*m);
                 e = std::move(m);
@@ -858,14 +905,12 @@ class Parser {
         e->x->colorKind = colorKind;
         if (colorKind == 0) {
             // `color` may be followed by rgb..., by component keywords, or by a value.
-            auto ck = Peek().kind == TokenKind::Identifier ? ColorKeywords().find(Peek().text)
-                                                           : ColorKeywords().end();
-            if (ck != ColorKeywords().end() && ck->second != 0) {
-                const Token& inner = Next();
-                e->x->colorKind = ck->second;
+            const WordInfo* w = PeekWord();
+            if (w && w->colorKind > 0) {
+                Next();
+                e->x->colorKind = w->colorKind;
                 e->args.push_back(ParseExpr());
-                (void)inner;
-            } else if (Peek().kind == TokenKind::Identifier && ComponentIndex(Peek().text) >= 0) {
+            } else if (w && w->component >= 0) {
                 e->args.push_back(nullptr);
             } else {
                 e->args.push_back(ParseExpr());
@@ -873,8 +918,9 @@ class Parser {
         } else {
             e->args.push_back(ParseExpr());
         }
-        while (Peek().kind == TokenKind::Identifier && ComponentIndex(Peek().text) >= 0) {
-            int comp = ComponentIndex(Next().text);
+        while (PeekWord() && PeekWord()->component >= 0) {
+            int comp = PeekWord()->component;
+            Next();
             e->x->mods.emplace_back(comp, ParseExpr());
         }
         SetDepth(*e);
@@ -899,7 +945,9 @@ class Parser {
             case TokenKind::Error: Fail(tok, tok.text);
             case TokenKind::End: Fail(tok, "unexpected end of file, expected a value");
             case TokenKind::Directive:
-                Fail(tok, "expected a value, found directive #" + tok.text);
+                if (IsBodyTerminator(tok.text) || tok.text == "break")
+                    Fail(tok, "expected a value, found directive #" + tok.text);
+                return ParseDirectiveOperand();
             case TokenKind::Punct: break;
             case TokenKind::Identifier: return ParseIdentifierPrimary();
         }
@@ -933,6 +981,7 @@ class Parser {
         if (tok.text == "<") {
             Next();
             auto e = MakeExpr(Expr::Kind::Vector, tok.loc);
+            e->args.reserve(3);
             bool saved = inVector_;
             inVector_ = true;
             do {
@@ -950,20 +999,75 @@ class Parser {
         Fail(tok, "expected a value, found '" + Describe(tok) + "'");
     }
 
+    // POV-Ray runs directives wherever its tokenizer meets them, so they may stand where a
+    // value is expected: `<1, #if (B) 2 #else 3 #end, 4>`, `(#local Z = 5; Z + 1)`,
+    // `max(1, #if (B) 5 #else 0 #end)`. Here they become one Directives node holding the
+    // directives as items; their branches are ordinary item lists, so a branch holds complete
+    // values (`#if (B) 2 #else 3 #end`), not fragments like `#if (B) 2 + #end`. Declarations
+    // and messages produce no value, so a value must follow them (`#local Z = 5; Z`): it is
+    // parsed as a unary operand and joins the node; binary operators around the node apply
+    // to its value. In a vector, several values from one node become several components.
+    ExprPtr ParseDirectiveOperand() {
+        DepthGuard guard(*this);
+        auto e = MakeExpr(Expr::Kind::Directives, Peek().loc);
+        e->x = std::make_unique<ExprExtra>();
+        bool producesValues = false;
+        while (Peek().kind == TokenKind::Directive && !IsBodyTerminator(Peek().text) &&
+               Peek().text != "break") {
+            const std::string& d = Peek().text;
+            if (d != "declare" && d != "local" && d != "undef" && d != "debug" &&
+                d != "warning" && d != "version" && d != "macro")
+                producesValues = true;
+            // The directive is parsed in statement context (its own rules for `;` and
+            // comparisons), then the expression context is restored.
+            bool savedVec = inVector_, savedRel = relationalOk_;
+            inVector_ = false;
+            relationalOk_ = false;
+            ItemPtr item = ParseDirective();
+            inVector_ = savedVec;
+            relationalOk_ = savedRel;
+            if (item) e->x->items.push_back(std::move(item));
+            if (producesValues) break;
+        }
+        // A value may follow the directives, as a token would in POV-Ray: after declarations
+        // it must (`#local Z = 5; Z`); after a loop or conditional it may
+        // (`(#while (C) ... #end 0)`, `<#for (I, 1, 3) I, #end 0>`), where a sign is the
+        // binary operator, not the start of a value.
+        if (!producesValues || StartsOperand()) {
+            auto value = MakeItem(Item::Kind::Expr, Peek().loc);
+            value->expr = ParseUnary();
+            e->x->items.push_back(std::move(value));
+        }
+        return e;
+    }
+    bool StartsOperand() {
+        const Token& tok = Peek();
+        switch (tok.kind) {
+            case TokenKind::Number:
+            case TokenKind::String: return true;
+            case TokenKind::Identifier: {
+                const WordInfo& w = Word(SymAt());
+                return !w.itemKeyword || w.colorKind >= 0;
+            }
+            case TokenKind::Punct: return tok.punct == '(' || tok.punct == '<' || tok.punct == '!';
+            default: return false;
+        }
+    }
+
     ExprPtr ParseIdentifierPrimary() {
         const Token& tok = Next();
-        for (const std::string& p : functionParams_) {
-            if (p == tok.text) {  // a function parameter shadows x, y, z and the like
+        Sym s = PrevSym();
+        for (Sym p : functionParams_) {
+            if (p == s) {  // a function parameter shadows x, y, z and the like
                 auto e = MakeExpr(Expr::Kind::Ident, tok.loc);
-                e->sym = names_.Intern(tok.text);
+                e->sym = s;
                 return e;
             }
         }
-        auto ck = ColorKeywords().find(tok.text);
-        if (ck != ColorKeywords().end()) return ParseColor(tok, ck->second);
-        auto bi = BuiltinTable().find(tok.text);
-        if (bi != BuiltinTable().end()) {
-            const BuiltinInfo& info = *bi->second;
+        const WordInfo& word = Word(s);
+        if (word.colorKind >= 0) return ParseColor(tok, word.colorKind);
+        if (word.builtin) {
+            const BuiltinInfo& info = *word.builtin;
             if (info.minArgs < 0) {
                 auto e = MakeExpr(Expr::Kind::Call, tok.loc);
                 e->builtin = info.id;
@@ -980,7 +1084,8 @@ class Parser {
                 auto id = MakeExpr(Expr::Kind::Ident, Peek().loc);
                 if (Peek().kind != TokenKind::Identifier)
                     Fail(Peek(), "defined() expects an identifier");
-                id->sym = names_.Intern(Next().text);
+                Next();
+                id->sym = PrevSym();
                 if (IsPunct("[")) {
                     // defined(A[I]): is this array element initialised?
                     auto ix = MakeExpr(Expr::Kind::Index, id->loc);
@@ -1019,10 +1124,8 @@ class Parser {
             SetDepth(*e);
             return e;
         }
-        if (ItemKeywords().count(tok.text))
-            Fail(tok, "expected a value, found keyword '" + tok.text + "'");
+        if (word.itemKeyword) Fail(tok, "expected a value, found keyword '" + tok.text + "'");
         if (tok.text == "array") Fail(tok, "'array' is only allowed on the right of #declare");
-        Sym s = names_.Intern(tok.text);
         if (IsPunct("(")) {
             auto e = MakeExpr(Expr::Kind::Call, tok.loc);
             e->sym = s;
@@ -1059,7 +1162,9 @@ class Parser {
     Interner& names_;
     Diagnostics& diags_;
     std::vector<std::pair<SourceLoc, std::string>>* capture_ = nullptr;
-    std::vector<std::string> functionParams_;
+    std::vector<Sym> syms_;        ///< interned name of each identifier token
+    std::vector<WordInfo> words_;  ///< by Sym, filled on first use
+    std::vector<Sym> functionParams_;
     int blockDepth_ = 0;  ///< nesting of `keyword { ... }` blocks being parsed  ///< names bound inside a function body
     bool inVector_ = false;
     int depth_ = 0;

@@ -238,7 +238,7 @@ scene::NurbsPatch BuildBicubic(Evaluator& ev, BlockReader& r, SourceLoc loc) {
 }  // namespace
 
 Value Evaluator::BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc loc) {
-    const std::string kw = Name(keyword);
+    const std::string& kw = Name(keyword);
     BlockReader r(*this, elems, loc, kw == "light_source" ? "light_source" : "object");
     auto node = std::make_shared<ObjNode>();
     node->obj.source = scene::SourceRef{loc.file >= 0 ? sources_.File(loc.file).name : "",
@@ -246,7 +246,6 @@ Value Evaluator::BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc lo
     if (++objectCount_ > options_.limits.maxObjects)
         Fail(loc, "more than " + std::to_string(options_.limits.maxObjects) +
                       " objects (Limits::maxObjects)");
-    std::string what = kw;
     if (kw == "object") {
         if (!r.PeekValue(ValueKind::Object))
             Fail(r.HereLoc(), "object { ... } must start with an object or object identifier");

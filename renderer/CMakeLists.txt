@@ -44,6 +44,22 @@ function(nsc_link_validate_tests)
 endfunction()
 cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL nsc_link_validate_tests)
 
+# Accuracy measurement (renderer/evaluation/): renders with per-pixel hits, the polished clip
+# reference, and the comparison `nsc bench` and the stability suite report. Built on the public
+# render interface plus the NURBS kernel; only the tools and tests that measure link it.
+file(GLOB NSC_EVALUATION_SOURCES CONFIGURE_DEPENDS evaluation/*.cpp)
+list(FILTER NSC_EVALUATION_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+add_library(nsc_evaluation STATIC ${NSC_EVALUATION_SOURCES})
+target_include_directories(nsc_evaluation PUBLIC ${NSC_ROOT})
+target_link_libraries(nsc_evaluation PUBLIC nsc_render PRIVATE nsc_warnings)
+# renderer/evaluation/*_test.cpp are globbed into nsc_render_tests like the validate tests.
+function(nsc_link_evaluation_tests)
+  if(TARGET nsc_render_tests)
+    target_link_libraries(nsc_render_tests PRIVATE nsc_evaluation)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL nsc_link_evaluation_tests)
+
 # stdlib/tests: the stdlib macros and models evaluated by nsc's own language front end and
 # checked with the kernel and OpenSubdiv (needs nsc_lang, defined later; CMake resolves the
 # name at generation time).

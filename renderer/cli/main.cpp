@@ -10,6 +10,8 @@
 
 namespace nsc::cli {
 
+int RunBench(const Words& args);  // bench_command.cpp
+
 const std::vector<Command>& AllCommands() {
     static const std::vector<Command> commands = {
         {"render",
@@ -34,6 +36,14 @@ const std::vector<Command>& AllCommands() {
          "              [-D NAME=VALUE]",
          "what the camera ray through one pixel hits: point, normal, (u,v), method, counters",
          RunProbe},
+        {"bench",
+         "bench SCENE... -o DIR [--methods LIST] [--runs N] [--width N] [--height N]\n"
+         "              [--threads N] [--quick] [--sweep METHOD:PARAM=V1,V2,...]\n"
+         "              [--secondary-method M] [--defaults-only] [--no-accuracy] [-I DIR]\n"
+         "              [-D NAME=VALUE]\n"
+         "       nsc bench --stability [ARGS...]",
+         "speed against accuracy: each method across its parameter sweep, against a reference",
+         RunBench},
     };
     return commands;
 }

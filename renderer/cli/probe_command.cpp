@@ -1,5 +1,7 @@
 // nsc probe: what the camera ray through one pixel's centre hits, and how it was found.
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
@@ -21,16 +23,168 @@ const char* MethodName(int id) {
     return "unknown";
 }
 
+const char* KindName(render::TraceKind k) {
+    using K = render::TraceKind;
+    switch (k) {
+        case K::Seed: return "seed";
+        case K::Start: return "start";
+        case K::Iteration: return "iteration";
+        case K::Perturbation: return "perturbation";
+        case K::Handover: return "handover";
+        case K::Clamp: return "clamp";
+        case K::End: return "end";
+        case K::Rejected: return "rejected";
+        case K::Fallback: return "fallback";
+        case K::SilhouetteMiss: return "silhouette_miss";
+        case K::NoMap: return "no_map";
+        case K::ClipRoot: return "clip_root";
+        case K::ClipSummary: return "clip_summary";
+    }
+    return "unknown";
+}
+
+const char* EndName(render::TraceEnd e) {
+    using E = render::TraceEnd;
+    switch (e) {
+        case E::None: return "none";
+        case E::Converged: return "converged";
+        case E::OutOfRange: return "converged_out_of_range";
+        case E::LeftDomain: return "left_domain";
+        case E::MaxIterations: return "max_iterations";
+        case E::Diverging: return "diverging";
+        case E::Singular: return "singular";
+        case E::BadStart: return "bad_start";
+    }
+    return "unknown";
+}
+
+// The trace as lines for a reader: one event a line, Newton steps numbered within their start.
+void PrintTrace(const render::NewtonTrace& trace) {
+    using K = render::TraceKind;
+    if (trace.events.empty()) return;
+    std::printf("trace\n");
+    int step = 0;
+    for (const render::TraceEvent& e : trace.events) {
+        switch (e.kind) {
+            case K::Seed:
+                std::printf("  seed           pixel %d,%d (%s): object %d, u v %.9g %.9g, depth %.9g\n",
+                            e.pixelX, e.pixelY, e.neighbour ? "neighbour" : "own", e.object, e.u,
+                            e.v, e.t);
+                break;
+            case K::Start:
+                step = 0;
+                std::printf("  start          object %d piece %d at u v %.17g %.17g, tolerance |F| < %.3g\n",
+                            e.object, e.piece, e.u, e.v, e.tolerance);
+                break;
+            case K::Iteration:
+            case K::Perturbation:
+                ++step;
+                std::printf("  %-14s u v %.17g %.17g  F %.3e %.3e  |F| %.3e  det %.3e  step %.3e %.3e\n",
+                            (std::string(e.kind == K::Iteration ? "iteration " : "perturbed ") +
+                             std::to_string(step)).c_str(),
+                            e.u, e.v, e.f.x, e.f.y, e.residual, e.det, e.step.x, e.step.y);
+                break;
+            case K::Handover:
+                std::printf("  handover       to piece %d at u v %.17g %.17g\n", e.piece, e.u, e.v);
+                break;
+            case K::Clamp:
+                std::printf("  clamp          to the range edge at u v %.17g %.17g\n", e.u, e.v);
+                break;
+            case K::End:
+                if (e.end == render::TraceEnd::Converged || e.end == render::TraceEnd::OutOfRange)
+                    std::printf("  %-14s u v %.17g %.17g  |F| %.3e  t %.17g  (%d Newton step%s)\n",
+                                EndName(e.end), e.u, e.v, e.residual, e.t, e.count,
+                                e.count == 1 ? "" : "s");
+                else
+                    std::printf("  %-14s at u v %.17g %.17g  |F| %.3e\n", EndName(e.end), e.u, e.v,
+                                e.residual);
+                break;
+            case K::Rejected:
+                std::printf("  rejected       root at t %.17g lies deeper than the seed (a fold)\n", e.t);
+                break;
+            case K::Fallback:
+                std::printf("  fallback       clip on object %d\n", e.object);
+                break;
+            case K::SilhouetteMiss:
+                std::printf("  silhouette     no own seed, neighbour seeds failed on object %d: a miss\n",
+                            e.object);
+                break;
+            case K::NoMap:
+                std::printf("  no seed map    clip on every NURBS object\n");
+                break;
+            case K::ClipRoot:
+                std::printf("  clip root      object %d u v %.17g %.17g  t %.17g  distance %.3e\n",
+                            e.object, e.u, e.v, e.t, e.residual);
+                break;
+            case K::ClipSummary:
+                std::printf("  clip           object %d: %d clipping/subdivision steps, %d roots%s\n",
+                            e.object, e.count, e.roots, e.exhausted ? " (step limit reached)" : "");
+                break;
+        }
+    }
+}
+
+std::string Num(double v) {
+    if (!std::isfinite(v)) return "null";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+std::string Vec(double a, double b) { return "[" + Num(a) + ", " + Num(b) + "]"; }
+std::string Vec(const glm::dvec3& v) { return "[" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + "]"; }
+
+// Every field of every event is written, whatever its kind: a reader needs no schema per kind.
+void PrintJson(const render::ProbeResult& p, int px, int py, const render::Options& options) {
+    std::printf("{\n  \"pixel\": [%d, %d],\n  \"width\": %d,\n  \"height\": %d,\n", px, py,
+                options.width, options.height);
+    std::printf("  \"hit\": %s,\n", p.hit ? "true" : "false");
+    if (p.hit) {
+        std::printf("  \"object\": %d,\n  \"Z\": %s,\n  \"P\": %s,\n", p.objectIndex, Num(p.t).c_str(),
+                    Vec(p.point).c_str());
+        std::printf("  \"N_shading\": %s,\n  \"N_geometric\": %s,\n", Vec(p.shadingNormal).c_str(),
+                    Vec(p.geometricNormal).c_str());
+        if (p.method != 0)
+            std::printf("  \"uv\": %s,\n  \"iterations\": %d,\n", Vec(p.uv.x, p.uv.y).c_str(),
+                        p.iterations);
+        std::printf("  \"method\": \"%s\",\n", MethodName(p.method));
+    }
+    std::printf("  \"colour\": %s,\n  \"alpha\": %s,\n", Vec({p.r, p.g, p.b}).c_str(), Num(p.alpha).c_str());
+    std::printf("  \"counters\": {");
+    const char* sep = "";
+    for (const auto& [k, v] : p.counters) {
+        std::printf("%s\n    \"%s\": %llu", sep, k.c_str(), static_cast<unsigned long long>(v));
+        sep = ",";
+    }
+    std::printf("%s},\n  \"trace\": [", p.counters.empty() ? "" : "\n  ");
+    sep = "";
+    for (const render::TraceEvent& e : p.trace.events) {
+        std::printf("%s\n    {\"event\": \"%s\", \"end\": \"%s\", \"object\": %d, \"piece\": %d, "
+                    "\"pixel\": [%d, %d], \"neighbour\": %s, \"uv\": %s, \"F\": %s, "
+                    "\"residual\": %s, \"tolerance\": %s, \"det\": %s, \"step\": %s, \"t\": %s, "
+                    "\"count\": %d, \"roots\": %d, \"exhausted\": %s}",
+                    sep, KindName(e.kind), EndName(e.end), e.object, e.piece, e.pixelX, e.pixelY,
+                    e.neighbour ? "true" : "false", Vec(e.u, e.v).c_str(), Vec(e.f.x, e.f.y).c_str(),
+                    Num(e.residual).c_str(), Num(e.tolerance).c_str(), Num(e.det).c_str(),
+                    Vec(e.step.x, e.step.y).c_str(), Num(e.t).c_str(), e.count, e.roots,
+                    e.exhausted ? "true" : "false");
+        sep = ",";
+    }
+    std::printf("%s]\n}\n", p.trace.events.empty() ? "" : "\n  ");
+}
+
 }  // namespace
 
 int RunProbe(const Words& words) {
     render::Options options;
     int px = 0, py = 0;
+    bool json = false;
     std::optional<scene::Description> scene;
     try {
         std::vector<std::string> valued = SceneValuedOptions();
         valued.insert(valued.end(), {"--pixel", "--nurbs-method", "--secondary-method"});
-        Arguments args(words, valued, {"--help"}, SceneAliases());
+        Arguments args(words, valued, {"--help", "--json"}, SceneAliases());
+        json = args.Has("--json");
         if (args.Positionals().size() != 1)
             throw UsageError{args.Positionals().empty() ? "no scene file given"
                                                         : "more than one scene file given"};
@@ -63,6 +217,10 @@ int RunProbe(const Words& words) {
         std::fprintf(stderr, "nsc: error: %s\n", e.message.c_str());
         return kExitInternal;
     }
+    if (json) {
+        PrintJson(p, px, py, options);
+        return kExitOk;
+    }
     std::printf("pixel          %d,%d of %dx%d (ray through its centre)\n", px, py, options.width,
                 options.height);
     if (!p.hit) {
@@ -87,6 +245,7 @@ int RunProbe(const Words& words) {
         for (const auto& [k, v] : p.counters) std::printf("  %-28s %llu\n", k.c_str(),
                                                           static_cast<unsigned long long>(v));
     }
+    PrintTrace(p.trace);
     return kExitOk;
 }
 

@@ -57,33 +57,54 @@ void Restrict(glm::dvec2* p, int degree, int stride, double a, double b) {
     for (int i = 0; i <= degree; ++i) p[i * stride] = q[i];
 }
 
-// Range [lo, hi] of x in [0,1] where the convex hull of (i/n, d) for d in [dmin_i, dmax_i]
-// meets d = 0; false when it does not.
+}  // namespace
+
 bool HullZeroRange(const double* dmin, const double* dmax, int n, double* lo, double* hi) {
+    // The hull meets d = 0 at points (i/n with 0 in [dmin_i, dmax_i]) and at crossings of the
+    // segments between points of opposite sign; its extent is the min and max of those. Pairs
+    // that cannot cross are skipped before any arithmetic (this was 11 % of a teapot render's
+    // instructions): the same candidates in the same order give the same result, bit for bit.
     double a = HUGE_VAL, b = -HUGE_VAL;
     const double invN = n > 0 ? 1.0 / n : 0.0;
-    for (int i = 0; i <= n; ++i)
+    bool anyNeg = false, anyPos = false;
+    for (int i = 0; i <= n; ++i) {
+        anyNeg = anyNeg || dmin[i] < 0;
+        anyPos = anyPos || dmax[i] > 0;
         if (dmin[i] <= 0 && dmax[i] >= 0) {
             a = std::min(a, i * invN);
             b = std::max(b, i * invN);
         }
-    for (int i = 0; i <= n; ++i)
-        for (int k = i + 1; k <= n; ++k) {
-            const double di[2] = {dmin[i], dmax[i]}, dk[2] = {dmin[k], dmax[k]};
-            for (double x : di)
-                for (double y : dk) {
-                    if ((x > 0 && y < 0) || (x < 0 && y > 0)) {
-                        const double c = (i + (k - i) * x / (x - y)) * invN;
-                        a = std::min(a, c);
-                        b = std::max(b, c);
+    }
+    if (anyNeg && anyPos) {
+        auto cross = [&](int i, int k, double x, double y) {
+            const double c = (i + (k - i) * x / (x - y)) * invN;
+            a = std::min(a, c);
+            b = std::max(b, c);
+        };
+        for (int i = 0; i < n; ++i) {
+            const double x0 = dmin[i], x1 = dmax[i];
+            if (!(x0 < 0) && !(x1 > 0)) continue;  // a zero point crosses nothing
+            for (int k = i + 1; k <= n; ++k) {
+                const double y0 = dmin[k], y1 = dmax[k];
+                for (double x : {x0, x1}) {
+                    if (x < 0) {
+                        if (y0 > 0) cross(i, k, x, y0);
+                        if (y1 > 0) cross(i, k, x, y1);
+                    } else if (x > 0) {
+                        if (y0 < 0) cross(i, k, x, y0);
+                        if (y1 < 0) cross(i, k, x, y1);
                     }
                 }
+            }
         }
+    }
     if (!(a <= b)) return false;
     *lo = std::clamp(a, 0.0, 1.0);
     *hi = std::clamp(b, 0.0, 1.0);
     return true;
 }
+
+namespace {
 
 // Clip direction: true for u (distances from a line parallel to the net's v-direction).
 bool ClipDirection(const glm::dvec2* net, int degU, int degV, bool alongU, double* lo, double* hi) {

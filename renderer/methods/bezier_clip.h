@@ -51,6 +51,11 @@ void ClipPiece(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
     for (int k = 0; k < n; ++k) emit(roots[k]);
 }
 
+/// Range [lo, hi] of x in [0,1] where the convex hull of the points (i/n, d), d in
+/// [dmin_i, dmax_i], i = 0..n, meets d = 0 (the clip interval of one direction); false when it
+/// does not meet it.
+bool HullZeroRange(const double* dmin, const double* dmax, int n, double* lo, double* hi);
+
 /// Newton–Cramer on a projected net from local (s, r); true when |G| fell below tolerance g
 /// (in the net's units) with (s, r) inside [-slack, 1+slack]^2. Updates s, r; *iterations += n.
 bool NewtonOnNet(const glm::dvec2* net, int degU, int degV, double* s, double* r, double tolerance,

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "renderer/methods/newton_trace.h"
+
 namespace nsc::render {
 
 void ClipMethod::Build(std::span<const NurbsInstance> instances) {
@@ -41,7 +43,12 @@ bool ClipMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray, d
     double best = tMax;
     ClipRoot bestRoot;
     bool found = false;
+    NewtonTrace* const tr = ActiveTrace();  // null unless probing
     const bool built = Walk(instance, ray, tMin, &best, &stats, [&](const ClipRoot& r) {
+        if (tr) {
+            TraceEvent& ev = tr->Add(TraceKind::ClipRoot);
+            ev.object = instance.objectIndex, ev.u = r.u, ev.v = r.v, ev.t = r.t, ev.residual = r.distance;
+        }
         if (r.t > tMin && r.t < best) {
             best = r.t;
             bestRoot = r;
@@ -53,6 +60,11 @@ bool ClipMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray, d
         return false;
     }
     ++counters["clip.rays"];
+    if (tr) {
+        TraceEvent& ev = tr->Add(TraceKind::ClipSummary);
+        ev.object = instance.objectIndex, ev.count = stats.steps, ev.roots = stats.roots;
+        ev.exhausted = stats.exhausted;
+    }
     counters["clip.steps"] += std::uint64_t(stats.steps);
     if (stats.exhausted) ++counters["clip.exhausted"];
     if (!found) return false;

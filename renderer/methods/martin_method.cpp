@@ -7,6 +7,7 @@
 
 #include "renderer/methods/clip_method.h"
 #include "renderer/methods/counter_batch.h"
+#include "renderer/methods/newton_trace.h"
 
 namespace nsc::render {
 namespace {
@@ -133,6 +134,12 @@ bool MartinMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray,
         const glm::dvec2 ur = set->Surface().URange(), vr = set->Surface().VRange();
         glm::dvec2 net[nurbs::kMaxOrder * nurbs::kMaxOrder];
         double best = tMax;
+        NewtonTrace* const tr = ActiveTrace();  // null unless probing
+        // (u, v), F, |F| at the end of a start, for the trace.
+        auto stop = [&](TraceEnd why, double u, double v, glm::dvec2 f, double t) {
+            TraceEvent& ev = tr->Add(TraceKind::End);
+            ev.end = why, ev.u = u, ev.v = v, ev.f = f, ev.residual = glm::length(f), ev.t = t;
+        };
         set->Traverse(o, d, tMin, &best, [&](int leaf) {
             ++c.v[kStarts];
             int pk = leaf;
@@ -142,6 +149,11 @@ bool MartinMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray,
             const double u0 = 0.5 * (piece->u0 + piece->u1), v0 = 0.5 * (piece->v0 + piece->v1);
             double u = u0, v = v0, prev = HUGE_VAL;
             RayRng rng(ray, leaf);
+            if (tr) {
+                TraceEvent& ev = tr->Add(TraceKind::Start);
+                ev.object = instance.objectIndex, ev.piece = leaf, ev.u = u0, ev.v = v0;
+                ev.tolerance = eps;
+            }
             for (int it = 0;; ++it) {
                 const double du = piece->u1 - piece->u0, dv = piece->v1 - piece->v0;
                 const ProjectedEval e = EvaluateNetAny(net, piece->degreeU, piece->degreeV,
@@ -150,6 +162,7 @@ bool MartinMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray,
                 if (g < eps * wMin) {  // |F| = |G| / W < eps
                     const glm::dvec4 h = EvaluatePieceHomogeneous(*piece, u, v);
                     const double t = h.w > 0 ? planes.ParameterOf(glm::dvec3(h) / h.w) : -HUGE_VAL;
+                    if (tr) stop(t > tMin && t < best ? TraceEnd::Converged : TraceEnd::OutOfRange, u, v, e.g / wMin, t);
                     if (t > tMin && t < best) {
                         ++c.v[kConverged];
                         best = t;
@@ -162,10 +175,12 @@ bool MartinMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray,
                     break;
                 }
                 if (g > prev) {
+                    if (tr) stop(TraceEnd::Diverging, u, v, e.g / wMin, 0);
                     ++c.v[kGrew];
                     break;
                 }
                 if (it >= options_.maxIterations) {
+                    if (tr) stop(TraceEnd::MaxIterations, u, v, e.g / wMin, 0);
                     ++c.v[kMaxIter];
                     break;
                 }
@@ -182,7 +197,14 @@ bool MartinMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray,
                     nu = u + du * (e.g.y * e.gr.x - e.g.x * e.gr.y) / det;
                     nv = v + dv * (e.g.x * e.gs.y - e.g.y * e.gs.x) / det;
                 }
+                if (tr) {
+                    const bool newton = std::abs(det) > 1e-12 * jn && std::isfinite(det);
+                    TraceEvent& ev = tr->Add(newton ? TraceKind::Iteration : TraceKind::Perturbation);
+                    ev.u = u, ev.v = v, ev.f = e.g / wMin, ev.residual = g / wMin, ev.det = det;
+                    ev.step = {nu - u, nv - v};
+                }
                 if (!(nu >= ur.x && nu <= ur.y && nv >= vr.x && nv <= vr.y)) {  // NaN too
+                    if (tr) stop(TraceEnd::LeftDomain, nu, nv, e.g / wMin, 0);
                     ++c.v[kLeft];
                     break;
                 }
@@ -190,8 +212,13 @@ bool MartinMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray,
                 if (u < piece->u0 || u > piece->u1 || v < piece->v0 || v > piece->v1) {
                     const int nk = set->FindPiece(u, v);
                     if (nk < 0) {
+                        if (tr) stop(TraceEnd::LeftDomain, u, v, e.g / wMin, 0);
                         ++c.v[kLeft];
                         break;
+                    }
+                    if (tr) {
+                        TraceEvent& ev = tr->Add(TraceKind::Handover);
+                        ev.piece = nk, ev.u = u, ev.v = v;
                     }
                     pk = nk;
                     piece = &set->Piece(pk);

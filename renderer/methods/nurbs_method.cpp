@@ -18,10 +18,20 @@ std::unique_ptr<NurbsMethod> CreateNurbsMethod(scene::NurbsMethod kind, bool for
     switch (kind) {
         case K::SeedMap: {
             SeedMapOptions o;
+            o.seedTolerancePixels = p.seedmapTolerancePixels;
+            o.maxPerSpan = p.seedmapMaxPerSpan;
+            o.relativeTolerance = p.seedmapRelativeTolerance;
+            o.footprintFraction = p.seedmapFootprintFraction;
+            o.maxIterations = p.seedmapMaxIterations;
+            o.clip.paramTolerance = p.clipParamTolerance;
             o.batchCounters = p.batchCounters;
             return std::make_unique<SeedMapMethod>(o);
         }
-        case K::Clip: return std::make_unique<ClipMethod>();
+        case K::Clip: {
+            ClipOptions o;
+            o.paramTolerance = p.clipParamTolerance;
+            return std::make_unique<ClipMethod>(o);
+        }
         case K::Martin: {
             MartinOptions o;
             o.flatness = p.martinFlatness;

@@ -101,6 +101,18 @@ struct MethodParameters {
     /// diagonal), capped at meshMaxSegmentsPerSpan.
     double meshChordalTolerance = 0;
     int meshMaxSegmentsPerSpan = 256;
+    /// seedmap: chordal error of the seed-map tessellation in pixels at each instance's nearest
+    /// depth (the factor on projected size that sets segments per span; smaller: denser) ...
+    double seedmapTolerancePixels = 1.0;
+    int seedmapMaxPerSpan = 48;  ///< ... capped at this many segments per knot span
+    /// seedmap: Newton accepts |F| below this × the NURBS bounding-box diagonal (and below
+    /// seedmapFootprintFraction × the pixel footprint at the hit's depth) ...
+    double seedmapRelativeTolerance = 1e-7;
+    double seedmapFootprintFraction = 1e-3;
+    int seedmapMaxIterations = 10;  ///< ... within this many iterations per seed
+    /// clip (and seedmap's clip fallback): stop subdividing when a box is narrower than this in
+    /// both piece-local parameters.
+    double clipParamTolerance = 1e-7;
     /// Count into fixed per-thread fields and add them to the MethodCounters map only in
     /// FlushCounters (the caller must then call it; see NurbsMethod::FlushCounters).
     bool batchCounters = false;

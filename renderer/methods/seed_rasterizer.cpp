@@ -241,13 +241,12 @@ bool SeedRasterizer::Render(const SeedMesh& mesh, int width, int height, SeedMap
     out->ids.resize(size_t(width) * height);
     out->params.resize(size_t(width) * height * 4);
     g.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    // GL's row 0 is the bottom; read row by row into top-down order.
-    std::vector<float> paramsBottomUp(size_t(width) * height * 4);
-    std::vector<std::uint32_t> idsBottomUp(size_t(width) * height);
+    // Read straight into the map and turn it top-down in place afterwards: bottom-up copies
+    // cost 5 MB of zero-filled, page-faulted memory at 512x512 (about 3 % of a teapot render).
     g.ReadBuffer(GL_COLOR_ATTACHMENT0);
-    g.ReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, paramsBottomUp.data());
+    g.ReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out->params.data());
     g.ReadBuffer(GL_COLOR_ATTACHMENT1);
-    g.ReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, idsBottomUp.data());
+    g.ReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, out->ids.data());
     GLenum err = g.GetError();
     g.BindFramebuffer(GL_FRAMEBUFFER, 0);
     im.Release();
@@ -255,11 +254,14 @@ bool SeedRasterizer::Render(const SeedMesh& mesh, int width, int height, SeedMap
         *error = "OpenGL error " + std::to_string(err) + " while building the seed map";
         return false;
     }
-    for (int y = 0; y < height; ++y) {
-        int src = height - 1 - y;
-        std::copy_n(&paramsBottomUp[size_t(src) * width * 4], size_t(width) * 4,
-                    &out->params[size_t(y) * width * 4]);
-        std::copy_n(&idsBottomUp[size_t(src) * width], size_t(width), &out->ids[size_t(y) * width]);
+    // GL's row 0 is the bottom.
+    for (int y = 0, src = height - 1; y < src; ++y, --src) {
+        std::swap_ranges(out->params.begin() + std::ptrdiff_t(y) * width * 4,
+                         out->params.begin() + std::ptrdiff_t(y + 1) * width * 4,
+                         out->params.begin() + std::ptrdiff_t(src) * width * 4);
+        std::swap_ranges(out->ids.begin() + std::ptrdiff_t(y) * width,
+                         out->ids.begin() + std::ptrdiff_t(y + 1) * width,
+                         out->ids.begin() + std::ptrdiff_t(src) * width);
     }
     renderSeconds_ = Since(t0);
     return true;

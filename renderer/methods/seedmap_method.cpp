@@ -6,6 +6,7 @@
 
 #include "renderer/methods/counter_batch.h"
 #include "renderer/methods/gl_api.h"
+#include "renderer/methods/newton_trace.h"
 
 namespace nsc::render {
 namespace {
@@ -21,6 +22,18 @@ const std::string kCountNames[kCountN] = {
     "seedmap.seeds",         "seedmap.iterations",      "seedmap.handovers",
     "seedmap.clamps",        "seedmap.perturbations",   "seedmap.failures",
     "seedmap.neighbour_seeds", "seedmap.silhouette_misses"};
+
+// nsc probe's trace (newton_trace.h): only called when a trace is set.
+void TraceSeed(NewtonTrace* tr, int px, int py, bool neighbour, int object, const float* p) {
+    TraceEvent& ev = tr->Add(TraceKind::Seed);
+    ev.pixelX = px, ev.pixelY = py, ev.neighbour = neighbour, ev.object = object;
+    ev.u = p[0], ev.v = p[1], ev.t = p[2];
+}
+
+void TraceStop(NewtonTrace* tr, TraceEnd why, double u, double v, glm::dvec2 f) {
+    TraceEvent& ev = tr->Add(TraceKind::End);
+    ev.end = why, ev.u = u, ev.v = v, ev.f = f, ev.residual = glm::length(f);
+}
 
 double MaxScale(const glm::dmat4& m) {
     return std::max({glm::length(glm::dvec3(m[0])), glm::length(glm::dvec3(m[1])),
@@ -249,11 +262,13 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
     const InstanceData& d = instances_[k];
     const PieceSet* set = d.pieces;
     if (!set || set->PieceCount() == 0) return false;
+    NewtonTrace* const tr = ActiveTrace();  // null unless probing
     ++counts->seeds;
     glm::dvec3 o, dir;
     ToObjectSpace(d.instance, ray, &o, &dir);
     const double dirLen2 = glm::dot(dir, dir), worldLen = glm::length(ray.direction);
     if (!(dirLen2 > 0) || !(worldLen > 0) || !std::isfinite(u0) || !std::isfinite(v0)) {
+        if (tr) tr->Add(TraceKind::End).end = TraceEnd::BadStart;
         ++counts->failures;
         return false;
     }
@@ -264,6 +279,7 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
     double u = std::clamp(u0, ur.x, ur.y), v = std::clamp(v0, vr.x, vr.y);
     int pk = set->FindPiece(u, v);
     if (pk < 0) {
+        if (tr) tr->Add(TraceKind::End).end = TraceEnd::BadStart;
         ++counts->failures;
         return false;
     }
@@ -273,6 +289,10 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
     double wMin = set->MinWeight(pk);
     double prev = HUGE_VAL;
     int grows = 0, perturbs = 0, clamps = 0, iterations = 0;
+    if (tr) {
+        TraceEvent& ev = tr->Add(TraceKind::Start);
+        ev.object = d.instance.objectIndex, ev.piece = pk, ev.u = u, ev.v = v, ev.tolerance = tolObject;
+    }
     for (int it = 0;; ++it) {
         const double du = piece->u1 - piece->u0, dv = piece->v1 - piece->v0;
         const double s = (u - piece->u0) / du, r = (v - piece->v0) / dv;
@@ -283,6 +303,11 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
             const glm::dvec4 h = EvaluatePieceHomogeneous(*piece, u, v);  // fixed-degree path
             const double t = h.w > 0 ? planes.ParameterOf(glm::dvec3(h) / h.w) : -HUGE_VAL;
             counts->iterations += std::uint64_t(iterations);
+            if (tr) {
+                TraceEvent& ev = tr->Add(TraceKind::End);
+                ev.end = t > tMin && t < tMax ? TraceEnd::Converged : TraceEnd::OutOfRange;
+                ev.u = u, ev.v = v, ev.f = e.g / wMin, ev.residual = g / wMin, ev.t = t, ev.count = iterations;
+            }
             if (!(t > tMin && t < tMax)) break;
             hit->t = t;
             hit->uv = {u, v};
@@ -290,15 +315,24 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
             hit->method = MethodId::SeedMap;
             return true;
         }
-        if (it >= options_.maxIterations) break;
-        if (g >= prev && ++grows > 2) break;
+        if (it >= options_.maxIterations) {
+            if (tr) TraceStop(tr, TraceEnd::MaxIterations, u, v, e.g / wMin);
+            break;
+        }
+        if (g >= prev && ++grows > 2) {
+            if (tr) TraceStop(tr, TraceEnd::Diverging, u, v, e.g / wMin);
+            break;
+        }
         prev = g;
         const double det = e.gs.x * e.gr.y - e.gr.x * e.gs.y;
         const double jn = glm::length(e.gs) * glm::length(e.gr);
         double nu, nv;
         if (!(std::abs(det) > 1e-12 * jn) || !std::isfinite(det)) {
             // Singular Jacobian: step towards the piece centre and try again.
-            if (++perturbs > 2) break;
+            if (++perturbs > 2) {
+                if (tr) TraceStop(tr, TraceEnd::Singular, u, v, e.g / wMin);
+                break;
+            }
             ++counts->perturbations;
             nu = u + (0.1 + 0.05 * perturbs) * (0.5 * (piece->u0 + piece->u1) - u);
             nv = v + (0.1 + 0.05 * perturbs) * (0.5 * (piece->v0 + piece->v1) - v);
@@ -306,6 +340,13 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
             ++iterations;
             nu = u + du * (e.g.y * e.gr.x - e.g.x * e.gr.y) / det;
             nv = v + dv * (e.g.x * e.gs.y - e.g.y * e.gs.x) / det;
+        }
+        if (tr) {
+            const bool newton = std::abs(det) > 1e-12 * jn && std::isfinite(det);
+            TraceEvent& ev = tr->Add(newton ? TraceKind::Iteration : TraceKind::Perturbation);
+            ev.u = u, ev.v = v, ev.f = e.g / wMin, ev.residual = g / wMin, ev.det = det;
+            ev.step = {nu - u, nv - v};
+            if (!std::isfinite(nu) || !std::isfinite(nv)) TraceStop(tr, TraceEnd::Singular, u, v, e.g / wMin);
         }
         if (!std::isfinite(nu) || !std::isfinite(nv)) break;
         // Across the seam of a closed surface Newton continues on the other side.
@@ -319,16 +360,30 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
         }
         if (nu < ur.x || nu > ur.y || nv < vr.x || nv > vr.y) {
             // Leaving the surface: the root may be just inside its edge; clamp once.
-            if (++clamps > 1) break;
+            if (++clamps > 1) {
+                if (tr) TraceStop(tr, TraceEnd::LeftDomain, nu, nv, e.g / wMin);
+                break;
+            }
             ++counts->clamps;
             nu = std::clamp(nu, ur.x, ur.y);
             nv = std::clamp(nv, vr.x, vr.y);
+            if (tr) {
+                TraceEvent& ev = tr->Add(TraceKind::Clamp);
+                ev.u = nu, ev.v = nv;
+            }
         }
         u = nu, v = nv;
         if (u < piece->u0 || u > piece->u1 || v < piece->v0 || v > piece->v1) {
             const int nk = set->FindPiece(u, v);
-            if (nk < 0) break;
+            if (nk < 0) {
+                if (tr) TraceStop(tr, TraceEnd::LeftDomain, u, v, e.g / wMin);
+                break;
+            }
             if (nk != pk) {
+                if (tr) {
+                    TraceEvent& ev = tr->Add(TraceKind::Handover);
+                    ev.piece = nk, ev.u = u, ev.v = v;
+                }
                 ++counts->handovers;
                 pk = nk;
                 piece = &set->Piece(pk);
@@ -373,7 +428,9 @@ bool SeedMapMethod::DepthSuspect(const WorldRay& ray, const NurbsHit& hit, doubl
 bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, double tMin,
                                     double tMax, int* instanceIndex, NurbsHit* hit,
                                     MethodCounters& counters) const {
+    NewtonTrace* const tr = ActiveTrace();  // null unless probing
     if (!buildStats_.haveMap) {
+        if (tr) tr->Add(TraceKind::NoMap);
         ++counters["seedmap.nomap"];
         return ClipAll(ray, tMin, tMax, instanceIndex, hit, counters);
     }
@@ -387,6 +444,7 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
     if (uniform) {
         if (id0 == 0) return false;
         const float* p = map_.Params(px, py);
+        if (tr) TraceSeed(tr, px, py, false, instances_[int(id0) - 1].instance.objectIndex, p);
         // Newton looks for the root at any depth: one beyond tMax (the surface is behind
         // something the caller already hit) is an answer, not a failure for clip to redo.
         const bool ok =
@@ -397,6 +455,7 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
             *instanceIndex = ReportIndex(int(id0) - 1);
             return true;
         }
+        if (tr && ok) tr->Add(TraceKind::Rejected).t = hit->t;
     }
     // Candidates: each distinct id of the neighbourhood, seeded from its pixel nearest (x, y),
     // plus the seeds of same-id neighbours across a depth jump.
@@ -423,6 +482,7 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
     double bestDepth = HUGE_VAL;
     int bestK = -1;
     bool failed[9] = {};
+    bool suspect[9] = {};  // Newton converged, but to a root DepthSuspect rejected
     for (int j = 0; j < nc; ++j) {
         if (uniform) {  // the only candidate, the own seed, already failed above
             failed[j] = true;
@@ -430,30 +490,41 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
         }
         const float* p = map_.Params(cand[j].qx, cand[j].qy);
         if (cand[j].qx != px || cand[j].qy != py) ++c.neighbourSeeds;
+        if (tr) TraceSeed(tr, cand[j].qx, cand[j].qy, cand[j].qx != px || cand[j].qy != py,
+                          instances_[int(cand[j].id) - 1].instance.objectIndex, p);
         NurbsHit h;
         // A neighbour's seed on a sloped surface is nearer or farther than this pixel's hit by
         // nature; only a root deeper than both it and this pixel's own seed is suspect.
         const double refDepth = cand[j].id == id0 ? std::max(double(p[2]), double(map_.Params(px, py)[2]))
                                                   : double(p[2]);
-        if (NewtonFromSeed(int(cand[j].id) - 1, ray, p[0], p[1], p[2], tMin, HUGE_VAL, &h, &c) &&
-            !DepthSuspect(ray, h, refDepth)) {
+        const bool converged =
+            NewtonFromSeed(int(cand[j].id) - 1, ray, p[0], p[1], p[2], tMin, HUGE_VAL, &h, &c);
+        if (converged && !DepthSuspect(ray, h, refDepth)) {
             if (!(h.t < (found ? best.t : tMax))) continue;  // behind a nearer hit: answered
             best = h;
             found = true;
             bestK = int(cand[j].id) - 1;
             bestDepth = projection_.ToCamera(ray.origin + h.t * ray.direction).z;
         } else {
+            if (tr && h.method == MethodId::SeedMap) tr->Add(TraceKind::Rejected).t = h.t;
             failed[j] = true;
+            suspect[j] = converged;
         }
     }
     // What Newton could not solve goes to clip, unless a converged hit is clearly in front of it.
     if (options_.fallback) {
         for (int j = 0; j < nc; ++j) {
             if (!failed[j]) continue;
-            if (id0 == 0 && !options_.fallbackWithoutOwnSeed) {
+            // A seed that converged to a rejected root proves the surface is under this pixel:
+            // at a silhouette the true root lies deeper than the neighbour's seed by the
+            // surface's steep slope there, so clip decides (stability suite, silhouette holes).
+            if (id0 == 0 && !options_.fallbackWithoutOwnSeed && !suspect[j]) {
                 // Outside the tessellated outline and no neighbour's seed converged: a miss at a
                 // silhouette (clip here would cost more than all the Newton work of the image).
                 ++c.silhouetteMisses;
+                if (tr)
+                    tr->Add(TraceKind::SilhouetteMiss).object =
+                        instances_[int(cand[j].id) - 1].instance.objectIndex;
                 continue;
             }
             const float* p = map_.Params(cand[j].qx, cand[j].qy);
@@ -462,6 +533,7 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
             if (found && double(p[2]) > bestDepth * 0.98) continue;
             const int k = int(cand[j].id) - 1;
             counters["seedmap.fallbacks"] += 1;
+            if (tr) tr->Add(TraceKind::Fallback).object = instances_[k].instance.objectIndex;
             NurbsHit h;
             if (clip_.Intersect(instances_[k].instance, ray, tMin, found ? best.t : tMax, &h,
                                 counters)) {

@@ -84,6 +84,18 @@ Rgb Integrator::LightArriving(const scene::Light& light, const glm::dvec3& p, co
     math::Ray shadow{OffsetOrigin(p, ng, toLight, errorBound), toLight};
     double tMax = glm::length(light.position - shadow.origin);
     double tMin = 0.0;
+    // Any-hit first: one opaque surface anywhere on the segment leaves no light (the walk
+    // below would end on it with colour * 0), and an empty segment lets it all through. Only
+    // segments with no_shadow or filtering surfaces and no opaque one need the ordered walk.
+    const auto occlusion = geometry_.Occluded(shadow, tMin, tMax, [](const shapes::SurfaceHit& h) {
+        if (!h.material || h.material->noShadow) return false;
+        const Rgb through = TransmittedColor(EvaluatePigment(h.material->texture.pigment, h.p));
+        return through.x == 0.0 && through.y == 0.0 && through.z == 0.0;
+    });
+    if (occlusion != SceneGeometry::Occlusion::Undecided) {
+        counters.shadow++;
+        return occlusion == SceneGeometry::Occlusion::Clear ? color : Rgb(0.0);
+    }
     // Walk to the light through every surface; transparent ones colour the light.
     for (int crossings = 0; crossings < 256; ++crossings) {
         counters.shadow++;

@@ -2,16 +2,28 @@
 // written as POV-Ray SDL with POV-Ray itself; at least 99 % of pixels must agree within 4/255
 // (the target; both without anti-aliasing). Cameras and transforms are given
 // explicitly (direction/right/up, matrix) so the two descriptions are the same numbers.
+//
+// NURBS scenes use `bicubic_patch`, which POV-Ray tessellates (2^u_steps x 2^v_steps pieces of
+// two triangles, smooth normals) while nsc is exact; they are written with fine settings
+// (kPatchSteps, flatness 0). The teapot is POV-Ray's own teapot.inc data
+// (Debian povray-examples), read as numbers: this test links the renderer only. The hidden
+// test "[.povray-report]" prints the agreement of every NURBS scene with the mismatches sorted
+// by cause (docs/methods.md, "Agreement with POV-Ray on NURBS scenes").
 #include <catch2/catch.hpp>
 
 #include <png.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <utility>
+#include <variant>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include <unistd.h>
 
@@ -23,6 +35,12 @@ using namespace nsc::render;
 namespace {
 
 constexpr int kWidth = 160, kHeight = 120;
+/// POV-Ray's subdivision levels for bicubic_patch in this test: 2^6 x 2^6 pieces per patch.
+/// The report below measures 8 as well (POV-Ray then needs ~0.5 GB and 2.5 s for the teapot,
+/// 15x the time of 6, for at most 0.35 % more pixels in agreement).
+constexpr int kPatchSteps = 6;
+/// The levels the scenes are written with (the report also tries coarser ones).
+int gPatchSteps = kPatchSteps;
 
 struct Pair {
     scene::Description scene;
@@ -265,12 +283,185 @@ Pair CsgLightsScene() {
     return p;
 }
 
-bool ReadPng(const std::string& path, std::vector<unsigned char>& rgb) {
+// --- NURBS scenes: bicubic_patch in both ---------------------------------------------------
+
+using Patch16 = std::array<glm::dvec3, 16>;
+
+/// POV-Ray's teapot.inc: 32 bicubic patches, read as numbers (16 "<x, y, z>" per patch).
+std::vector<Patch16> TeapotPatches() {
+    std::vector<Patch16> out;
+    std::ifstream in("/usr/share/doc/povray/examples/advanced/teapot/teapot.inc");
+    if (!in) return out;
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string s = text.str();
+    for (std::size_t at = s.find("bicubic_patch"); at != std::string::npos;
+         at = s.find("bicubic_patch", at + 1)) {
+        Patch16 p;
+        std::size_t q = at;
+        int n = 0;
+        for (; n < 16; ++n) {
+            q = s.find('<', q);
+            if (q == std::string::npos) break;
+            if (std::sscanf(s.c_str() + q, "<%lf , %lf , %lf>", &p[n].x, &p[n].y, &p[n].z) != 3) break;
+            ++q;
+        }
+        if (n != 16) return {};
+        out.push_back(p);
+    }
+    return out;
+}
+
+/// nsc's reading of a bicubic_patch (lang/shapes.cpp): P(i, j) = P_{4i+j}, u fastest.
+scene::NurbsPatch ToNurbs(const Patch16& p) {
+    scene::NurbsPatch n;
+    n.knotsU = n.knotsV = {0, 0, 0, 0, 1, 1, 1, 1};
+    n.points.resize(16);
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) n.points[std::size_t(i + 4 * j)] = glm::dvec4(p[4 * i + j], 1.0);
+    return n;
+}
+
+std::string PatchSdl(const Patch16& p) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "bicubic_patch { type 1 flatness 0 u_steps " << gPatchSteps << " v_steps " << gPatchSteps;
+    for (const glm::dvec3& q : p) s << " " << V(q);
+    return s.str();
+}
+
+void AddPatches(Pair& p, const std::vector<Patch16>& patches, const scene::Object& proto) {
+    for (const Patch16& q : patches) {
+        scene::Object o = proto;
+        o.shape = ToNurbs(q);
+        Add(p, o, PatchSdl(q));
+    }
+}
+
+scene::Camera TeapotCamera() {
+    scene::Camera cam;
+    cam.location = {0, 3, -7};
+    glm::dvec3 dir = glm::normalize(glm::dvec3(0, 0.2, 0) - cam.location);
+    cam.direction = dir * 1.4;
+    cam.right = glm::dvec3(4.0 / 3.0, 0, 0);
+    cam.up = glm::normalize(glm::cross(dir, glm::dvec3(1, 0, 0)));
+    return cam;
+}
+
+/// teapot.inc is z-up: turn it y-up, standing on y = -1, its spout to the right, a little turned.
+glm::dmat4 TeapotPlacement() {
+    glm::dmat4 upright = Rotated(-M_PI / 2, {1, 0, 0}, {0, 0, 0});
+    glm::dmat4 turn = Rotated(0.5, {0, 1, 0}, {0, -1, 0});
+    return turn * glm::dmat4(glm::dmat3(0.8)) * upright;
+}
+
+void TeapotLights(Pair& p) {
+    scene::Light l;
+    l.position = {-4, 7, -5};
+    AddLight(p, l);
+    l.position = {6, 3, -4};
+    l.color = {0.35, 0.35, 0.4};
+    AddLight(p, l);
+}
+
+scene::Object TeapotProto(scene::Color color) {
+    scene::Object o = Obj(scene::Sphere{}, color);
+    o.worldFromObject = TeapotPlacement();
+    return o;
+}
+
+Pair TeapotScene() {  // plain finish, no floor: silhouettes against the background
+    Pair p;
+    Header(p, TeapotCamera(), {0.1, 0.15, 0.3});
+    TeapotLights(p);
+    AddPatches(p, TeapotPatches(), TeapotProto({0.9, 0.5, 0.3}));
+    return p;
+}
+
+void AddFloor(Pair& p, double reflection) {
+    auto plane = Obj(scene::Plane{{0, 1, 0}, -1}, {1, 1, 1});
+    plane.texture.pigment.kind = scene::Pigment::Kind::Checker;
+    plane.texture.pigment.color2 = {0.25, 0.3, 0.45};
+    plane.texture.finish.reflection = {reflection, reflection, reflection};
+    Add(p, plane, "plane { <0,1,0>, -1");
+}
+
+Pair TeapotFloorScene() {  // shadows of the teapot on a floor and on itself, phong
+    Pair p;
+    Header(p, TeapotCamera(), {0.1, 0.15, 0.3});
+    TeapotLights(p);
+    AddFloor(p, 0);
+    scene::Object proto = TeapotProto({0.9, 0.5, 0.3});
+    proto.texture.finish.phong = 0.7;
+    proto.texture.finish.phongSize = 40;
+    AddPatches(p, TeapotPatches(), proto);
+    return p;
+}
+
+Pair TeapotReflectScene() {  // a mirror-like teapot on a reflecting floor
+    Pair p;
+    p.scene.settings.maxTraceLevel = 5;
+    Header(p, TeapotCamera(), {0.3, 0.4, 0.6});
+    TeapotLights(p);
+    AddFloor(p, 0.2);
+    scene::Object proto = TeapotProto({0.7, 0.75, 0.8});
+    proto.texture.finish.reflection = {0.5, 0.5, 0.5};
+    proto.texture.finish.diffuse = 0.4;
+    proto.texture.finish.specular = 0.6;
+    proto.texture.finish.roughness = 0.02;
+    AddPatches(p, TeapotPatches(), proto);
+    return p;
+}
+
+/// One curved patch, a hump over [-1.5, 1.5]^2, seen from above at an angle.
+Patch16 Hump(double height, double twist) {
+    Patch16 q;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            const double x = -1.5 + i, z = -1.5 + j;
+            const bool inner = (i == 1 || i == 2) && (j == 1 || j == 2);
+            q[4 * i + j] = {x, (inner ? height : 0.0) + twist * x * z, z};
+        }
+    return q;
+}
+
+Pair SinglePatchScene() {
+    Pair p;
+    Header(p, Camera(), {0.1, 0.15, 0.3});
+    TeapotLights(p);
+    scene::Object proto = Obj(scene::Sphere{}, {0.3, 0.8, 0.5});
+    proto.worldFromObject = Rotated(0.3, {0, 1, 0}, {0, -0.3, 0.5});
+    AddPatches(p, {Hump(1.8, 0.15)}, proto);
+    return p;
+}
+
+/// Four patches in a 2x2 grid (a wavy sheet, C0 at the borders) with phong highlights.
+Pair PhongPatchesScene() {
+    Pair p;
+    Header(p, Camera(), {0.1, 0.15, 0.3});
+    TeapotLights(p);
+    std::vector<Patch16> patches;
+    for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) {
+            const double heights[4] = {1.2, 0.5, 0.8, -0.4};
+            Patch16 q = Hump(heights[2 * a + b], 0);  // no twist: the borders meet without cracks
+            for (glm::dvec3& v : q) v = glm::dvec3(0.7 * v.x + 1.05 * (2 * a - 1), v.y * 0.7, 0.7 * v.z + 1.05 * (2 * b - 1));
+            patches.push_back(q);
+        }
+    scene::Object proto = Obj(scene::Sphere{}, {0.8, 0.3, 0.5});
+    proto.texture.finish.phong = 0.9;
+    proto.texture.finish.phongSize = 60;
+    proto.worldFromObject = Rotated(0.4, {0, 1, 0}, {0, -0.2, 0.8});
+    AddPatches(p, patches, proto);
+    return p;
+}
+
+bool ReadPng(const std::string& path, int width, int height, std::vector<unsigned char>& rgb) {
     png_image img{};
     img.version = PNG_IMAGE_VERSION;
     if (!png_image_begin_read_from_file(&img, path.c_str())) return false;
     img.format = PNG_FORMAT_RGB;
-    if (int(img.width) != kWidth || int(img.height) != kHeight) { png_image_free(&img); return false; }
+    if (int(img.width) != width || int(img.height) != height) { png_image_free(&img); return false; }
     rgb.resize(PNG_IMAGE_SIZE(img));
     return png_image_finish_read(&img, nullptr, rgb.data(), 0, nullptr) != 0;
 }
@@ -281,43 +472,162 @@ int Encode(double v) {
     return static_cast<int>(std::lround(e * 255));
 }
 
+namespace fs = std::filesystem;
+
+bool HavePovray() { return std::system("povray --version > /dev/null 2>&1") == 0; }
+
+/// How one scene agrees, and its mismatches (> 4/255 in some channel) by cause, from nsc's AOVs:
+/// "edge" (the 3x3 neighbourhood holds another object or the background: a silhouette or an
+/// outline, where POV-Ray's tessellated outline differs by a fraction of a pixel), "terminator"
+/// (a NURBS pixel lit at a grazing angle, |N·L| < 0.15, where interpolated normals and shadow
+/// tests against triangles differ most), "nurbs" (other NURBS pixels), "other object" (floor:
+/// shadows and reflections of the NURBS), "background".
+struct Agreement {
+    int pixels = 0, within = 0, hits = 0;
+    std::map<std::string, int> causes;
+    double Fraction() const { return pixels ? double(within) / pixels : 0.0; }
+};
+
+/// Renders with POV-Ray in dir and with nsc; false (and *error) when POV-Ray's image is missing.
+bool Compare(const fs::path& dir, const std::string& name, const Pair& p, int width, int height,
+             Agreement* out, std::string* error) {
+    fs::path pov = dir / (name + ".pov"), png = dir / (name + ".png");
+    std::ofstream(pov) << p.pov.str();
+    std::string cmd = "cd '" + dir.string() + "' && povray +I" + pov.filename().string() + " +O" +
+                      png.filename().string() + " +W" + std::to_string(width) + " +H" +
+                      std::to_string(height) + " -A -D -V -GA +WT1 > /dev/null 2>&1";
+    std::vector<unsigned char> ref;
+    if (std::system(cmd.c_str()) != 0 || !ReadPng(png.string(), width, height, ref)) {
+        *error = "povray failed on " + pov.string();
+        return false;
+    }
+    Options o;
+    o.width = width;
+    o.height = height;
+    o.threads = 2;
+    o.wantAovs = true;
+    Image img = Render(p.scene, o);
+    auto channel = [&](const char* n) -> const std::vector<float>& {
+        for (const auto& [k, v] : img.aovs)
+            if (k == n) return v;
+        static const std::vector<float> none;
+        return none;
+    };
+    const auto& id = channel("objectid");
+    const auto& nx = channel("N.X"); const auto& ny = channel("N.Y"); const auto& nz = channel("N.Z");
+    const auto& px = channel("P.X"); const auto& py = channel("P.Y"); const auto& pz = channel("P.Z");
+    Agreement a;
+    a.pixels = width * height;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const int i = y * width + x;
+            a.hits += img.rgba[i * 4 + 3] > 0;
+            int worst = 0;
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, std::abs(Encode(img.rgba[i * 4 + c]) - ref[i * 3 + c]));
+            if (worst <= 4) {
+                ++a.within;
+                continue;
+            }
+            if (id.empty()) {
+                ++a.causes["unclassified"];
+                continue;
+            }
+            bool edge = false;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int qx = x + dx, qy = y + dy;
+                    if (qx >= 0 && qy >= 0 && qx < width && qy < height && id[qy * width + qx] != id[i])
+                        edge = true;
+                }
+            const int object = int(id[i]);
+            const bool nurbs = object >= 0 && object < int(p.scene.objects.size()) &&
+                               std::holds_alternative<scene::NurbsPatch>(p.scene.objects[object].shape);
+            bool grazing = false;
+            if (nurbs)
+                for (const scene::Light& l : p.scene.lights) {
+                    const glm::dvec3 n(nx[i], ny[i], nz[i]), q(px[i], py[i], pz[i]);
+                    if (std::abs(glm::dot(glm::normalize(n), glm::normalize(l.position - q))) < 0.15)
+                        grazing = true;
+                }
+            ++a.causes[edge ? "edge" : object < 0 ? "background" : grazing ? "terminator" : nurbs ? "nurbs" : "other object"];
+        }
+    *out = a;
+    return true;
+}
+
+struct Named {
+    const char* name;
+    Pair (*make)();
+    double minHits;  ///< the fraction of the frame nsc must hit (the scene is where it should be)
+};
+
 }  // namespace
 
 TEST_CASE("nsc matches POV-Ray 3.7 on shared scenes (>= 99% of pixels within 4/255)", "[render][povray]") {
-    if (std::system("povray --version > /dev/null 2>&1") != 0) {
+    if (!HavePovray()) {
         WARN("povray not installed: parity test skipped");
         return;
     }
-    namespace fs = std::filesystem;
     fs::path dir = fs::temp_directory_path() / ("nsc_parity_" + std::to_string(::getpid()));
     fs::create_directories(dir);
-    struct Named { const char* name; Pair (*make)(); };
-    for (Named n : {Named{"basic", BasicScene}, Named{"glass", GlassScene}, Named{"csg_lights", CsgLightsScene}}) {
+    std::vector<Named> scenes = {{"basic", BasicScene, 0.5}, {"glass", GlassScene, 0.5},
+                                 {"csg_lights", CsgLightsScene, 0.5}};
+    // NURBS scenes that meet the aim (docs/methods.md has the figures of all of them).
+    if (!TeapotPatches().empty()) {
+        scenes.insert(scenes.end(), {{"teapot", TeapotScene, 0.1},
+                                     {"teapot_floor", TeapotFloorScene, 0.5},
+                                     {"teapot_reflect", TeapotReflectScene, 0.5}});
+    } else {
+        WARN("POV-Ray's teapot.inc (povray-examples) not found: teapot scenes skipped");
+    }
+    scenes.insert(scenes.end(), {{"single_patch", SinglePatchScene, 0.05},
+                                 {"phong_patches", PhongPatchesScene, 0.05}});
+    for (const Named& n : scenes) {
         Pair p = n.make();
-        fs::path pov = dir / (std::string(n.name) + ".pov"), png = dir / (std::string(n.name) + ".png");
-        std::ofstream(pov) << p.pov.str();
-        std::string cmd = "cd '" + dir.string() + "' && povray +I" + pov.filename().string() + " +O" +
-                          png.filename().string() + " +W" + std::to_string(kWidth) + " +H" + std::to_string(kHeight) +
-                          " -A -D -V -GA +WT1 > /dev/null 2>&1";
-        REQUIRE(std::system(cmd.c_str()) == 0);
-        std::vector<unsigned char> ref;
-        REQUIRE(ReadPng(png.string(), ref));
-        Options o;
-        o.width = kWidth;
-        o.height = kHeight;
-        o.threads = 2;
-        Image img = Render(p.scene, o);
-        int within = 0, hits = 0;
-        for (int i = 0; i < kWidth * kHeight; ++i) {
-            hits += img.rgba[i * 4 + 3] > 0;
-            int worst = 0;
-            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(Encode(img.rgba[i * 4 + c]) - ref[i * 3 + c]));
-            within += worst <= 4;
-        }
-        double fraction = double(within) / (kWidth * kHeight);
-        INFO(n.name << ": " << 100 * fraction << "% within 4/255");
-        CHECK(fraction >= 0.99);
-        CHECK(hits > kWidth * kHeight / 2);  // the scene fills the frame (a plane under all)
+        Agreement a;
+        std::string error;
+        INFO(n.name);
+        REQUIRE(Compare(dir, n.name, p, kWidth, kHeight, &a, &error));
+        INFO(n.name << ": " << 100 * a.Fraction() << "% within 4/255");
+        CHECK(a.Fraction() >= 0.99);
+        CHECK(a.hits > n.minHits * a.pixels);
     }
     fs::remove_all(dir);
+}
+
+// The figures of docs/methods.md: every NURBS scene at two sizes, mismatches by cause.
+// Run: nsc_render_tests "[.povray-report]"  (hidden: it renders each scene four times).
+TEST_CASE("agreement with POV-Ray 3.7 on NURBS scenes, by cause", "[.povray-report]") {
+    if (!HavePovray() || TeapotPatches().empty()) {
+        WARN("povray or its teapot.inc not installed: report skipped");
+        return;
+    }
+    fs::path dir = fs::temp_directory_path() / ("nsc_parity_report_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::vector<Named> scenes = {{"teapot", TeapotScene, 0.1},
+                                       {"teapot_floor", TeapotFloorScene, 0.5},
+                                       {"teapot_reflect", TeapotReflectScene, 0.5},
+                                       {"single_patch", SinglePatchScene, 0.1},
+                                       {"phong_patches", PhongPatchesScene, 0.1}};
+    std::printf("POV-Ray bicubic_patch: type 1, flatness 0, u_steps = v_steps = steps\n");
+    std::printf("%-16s %5s %9s %9s %10s  mismatches by cause\n", "scene", "steps", "size", "within", "hit");
+    // steps 8: the finest practical; 6: the parity test's; 5: teapot.inc's own; 3: coarse.
+    for (auto [steps, w, h] : {std::tuple{8, 160, 120}, std::tuple{8, 256, 192}, std::tuple{6, 160, 120},
+                               std::tuple{6, 256, 192}, std::tuple{5, 256, 192}, std::tuple{3, 256, 192}})
+        for (const Named& n : scenes) {
+            gPatchSteps = steps;
+            Agreement a;
+            std::string error;
+            REQUIRE(Compare(dir, n.name, n.make(), w, h, &a, &error));
+            CHECK(a.hits > n.minHits * a.pixels);
+            std::printf("%-16s %5d %4dx%-4d %8.2f%% %9.1f%% ", n.name, steps, w, h, 100 * a.Fraction(),
+                        100.0 * a.hits / a.pixels);
+            for (const auto& [cause, count] : a.causes) std::printf(" %s %d", cause.c_str(), count);
+            std::printf("\n");
+            std::fflush(stdout);
+        }
+    gPatchSteps = kPatchSteps;
+    if (std::getenv("NSC_PARITY_KEEP")) std::printf("scenes and POV-Ray images kept in %s\n", dir.c_str());
+    else fs::remove_all(dir);
 }

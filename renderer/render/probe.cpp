@@ -23,7 +23,12 @@ ProbeResult Probe(const scene::Description& scene, const Options& options, doubl
     shapes::CounterScope scope(&counters);
     math::Ray ray = GenerateCameraRay(scene.camera, width, height, x, y);
     shapes::SurfaceHit hit;
-    if (integrator.PrimaryHit(ray, x, y, &hit)) {
+    bool found;
+    {
+        TraceScope traceScope(&result.trace);  // the hit query only, not the shading after it
+        found = integrator.PrimaryHit(ray, x, y, &hit);
+    }
+    if (found) {
         result.hit = true;
         result.t = hit.t;
         result.point = hit.p;
@@ -39,6 +44,10 @@ ProbeResult Probe(const scene::Description& scene, const Options& options, doubl
     result.counters = counters;
     RayCounters rays;
     PrimaryResult shaded = integrator.TracePrimary(ray, x, y, rays);
+    // Empty this thread's batched counters of the shading too: left behind, they would be
+    // counted by the next method object that happens to get the same address (the next Probe).
+    MethodCounters shadingCounters;
+    geometry.FlushMethodCounters(shadingCounters);
     double gamma = scene.settings.assumedGamma;
     Rgb c = shaded.color;
     if (gamma > 0 && gamma != 1.0 && std::isfinite(gamma)) c = glm::pow(glm::max(c, Rgb(0.0)), Rgb(gamma));

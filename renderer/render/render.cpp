@@ -15,6 +15,8 @@
 #include <numeric>
 #include <thread>
 
+#include <time.h>
+
 #include <glm/exponential.hpp>
 #include <glm/common.hpp>
 
@@ -34,6 +36,14 @@ double Seconds(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+/// CPU time of the calling thread: unlike wall time, not inflated when a loaded machine
+/// deschedules the thread.
+double ThreadCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 const char* const kAovNames[] = {"Z", "P.X", "P.Y", "P.Z", "N.X", "N.Y", "N.Z",
                                  "objectid", "u", "v", "iterations", "method"};
 constexpr int kAovCount = 12;
@@ -41,6 +51,7 @@ constexpr int kAovCount = 12;
 struct WorkerResult {
     RayCounters rays;
     MethodCounters methods;
+    double pixelHitSeconds = 0;  ///< thread CPU time of the pixel-centre hit pass (AOVs, pixelHits)
     std::exception_ptr error;
 };
 
@@ -59,9 +70,12 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
         ChooseMethod(options.secondaryMethod, scene.settings.secondaryMethod);
     std::map<std::string, std::uint64_t> buildCounters;
     SceneGeometry geometry;
-    if (width > 0 && height > 0) geometry.Build(scene, cameraKind, secondaryKind, width, height, buildCounters);
+    if (width > 0 && height > 0) geometry.Build(scene, cameraKind, secondaryKind, width, height, buildCounters,
+                       options.methodParameters);
     double buildSeconds = Seconds(buildStart);
 
+    if (options.pixelHits)
+        options.pixelHits->assign(static_cast<size_t>(width) * height, PixelHit{});
     if (options.wantAovs) {
         for (const char* name : kAovNames)
             image.aovs.emplace_back(name, std::vector<float>(static_cast<size_t>(width) * height, 0.0f));
@@ -95,6 +109,43 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
                 if (tile >= tileCount) break;
                 int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
                 int x1 = std::min(width, x0 + kTileSize), y1 = std::min(height, y0 + kTileSize);
+                if (options.wantAovs || options.pixelHits) {
+                    // The AOVs and pixel hits describe what the ray through each pixel centre
+                    // hits. A pass of its own over the tile, timed in thread CPU time (two
+                    // clock reads per tile): `nsc bench` reports it as the camera rays' cost.
+                    const double hitStart = ThreadCpuSeconds();
+                    for (int y = y0; y < y1; ++y) {
+                        for (int x = x0; x < x1; ++x) {
+                            size_t idx = static_cast<size_t>(y) * width + x;
+                            double cx = x + 0.5, cy = y + 0.5;
+                            math::Ray ray = GenerateCameraRay(scene.camera, width, height, cx, cy);
+                            shapes::SurfaceHit h;
+                            const bool hit = integrator.PrimaryHit(ray, cx, cy, &h);
+                            if (options.pixelHits && hit) {
+                                PixelHit& ph = (*options.pixelHits)[idx];
+                                ph.t = h.t;
+                                ph.point = h.p;
+                                ph.shadingNormal = h.ns;
+                                ph.objectIndex = h.objectIndex;
+                                ph.uv = h.uv;
+                                ph.iterations = h.iterations;
+                                ph.method = static_cast<int>(h.method);
+                            }
+                            if (options.wantAovs && hit) {
+                                float v[kAovCount] = {
+                                    float(h.t), float(h.p.x), float(h.p.y), float(h.p.z),
+                                    float(h.ns.x), float(h.ns.y), float(h.ns.z), float(h.objectIndex),
+                                    float(h.uv.x), float(h.uv.y), float(h.iterations),
+                                    float(static_cast<int>(h.method))};
+                                for (int i = 0; i < kAovCount; ++i) aov[i][idx] = v[i];
+                            } else if (options.wantAovs) {
+                                for (int i = 0; i < kAovCount; ++i) aov[i][idx] = 0.0f;
+                                aov[7][idx] = -1.0f;  // objectid of a miss
+                            }
+                        }
+                    }
+                    out.pixelHitSeconds += ThreadCpuSeconds() - hitStart;
+                }
                 for (int y = y0; y < y1; ++y) {
                     for (int x = x0; x < x1; ++x) {
                         math::Rng rng(math::Rng::Hash(static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y)));
@@ -121,23 +172,6 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
                         px4[1] = static_cast<float>(sum.y);
                         px4[2] = static_cast<float>(sum.z);
                         px4[3] = static_cast<float>(alpha / spp);
-                        if (options.wantAovs) {
-                            // The AOVs describe what the ray through the pixel centre hits.
-                            double cx = x + 0.5, cy = y + 0.5;
-                            math::Ray ray = GenerateCameraRay(scene.camera, width, height, cx, cy);
-                            shapes::SurfaceHit h;
-                            if (integrator.PrimaryHit(ray, cx, cy, &h)) {
-                                float v[kAovCount] = {
-                                    float(h.t), float(h.p.x), float(h.p.y), float(h.p.z),
-                                    float(h.ns.x), float(h.ns.y), float(h.ns.z), float(h.objectIndex),
-                                    float(h.uv.x), float(h.uv.y), float(h.iterations),
-                                    float(static_cast<int>(h.method))};
-                                for (int i = 0; i < kAovCount; ++i) aov[i][idx] = v[i];
-                            } else {
-                                for (int i = 0; i < kAovCount; ++i) aov[i][idx] = 0.0f;
-                                aov[7][idx] = -1.0f;  // objectid of a miss
-                            }
-                        }
                     }
                 }
                 geometry.FlushMethodCounters(out.methods);
@@ -183,6 +217,11 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
         stats->counters["render.threads"] = static_cast<std::uint64_t>(threads);
         stats->counters["render.samples_per_pixel"] = static_cast<std::uint64_t>(spp);
         for (const auto& [k, v] : geometry.BuildTimings()) stats->timings[k] = v;
+        if (options.wantAovs || options.pixelHits) {
+            double hitSeconds = 0;  // thread CPU time summed over the threads
+            for (const auto& r : results) hitSeconds += r.pixelHitSeconds;
+            stats->timings["render.pixel_hits_cpu"] = hitSeconds;
+        }
         stats->warnings = geometry.Warnings();
     }
     return image;

@@ -15,9 +15,23 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "renderer/methods/newton_trace.h"
 #include "renderer/scene/description.h"
 
 namespace nsc::render {
+
+/// \brief What the camera ray through one pixel centre hits, in double precision (for
+/// accuracy measurement: `nsc bench`, tests/stability/). objectIndex -1: a miss.
+struct PixelHit {
+    double t = 0;
+    glm::dvec3 point{0}, shadingNormal{0};
+    int objectIndex = -1;  ///< as `nsc dump` reports it
+    glm::dvec2 uv{0};
+    int iterations = 0;
+    int method = 0;        ///< MethodId of renderer/methods/nurbs_method.h (0: not NURBS)
+};
+
+struct MethodParameters;  // renderer/methods/nurbs_method.h
 
 struct Options {
     int width = 800, height = 600;
@@ -27,6 +41,11 @@ struct Options {
     scene::NurbsMethod cameraMethod = scene::NurbsMethod::Default;
     scene::NurbsMethod secondaryMethod = scene::NurbsMethod::Default;
     bool wantAovs = false;     ///< fill Image::aovs
+    /// When set, filled with width*height PixelHits (row 0 at the top) for pixel centres.
+    std::vector<PixelHit>* pixelHits = nullptr;
+    /// When set, the accuracy / density parameters of the methods (`nsc bench` sweeps);
+    /// otherwise each method's defaults.
+    const MethodParameters* methodParameters = nullptr;
     /// Called from the rendering threads, serialised, with the fraction done in [0, 1].
     std::function<void(double)> progress;
 };
@@ -69,6 +88,9 @@ struct ProbeResult {
     int method = 0;               ///< MethodId of renderer/methods/nurbs_method.h (0: not NURBS)
     double r = 0, g = 0, b = 0, alpha = 0;  ///< linear colour of the pixel sample
     std::map<std::string, std::uint64_t> counters;
+    /// What the NURBS methods did for the camera ray, in order: seeds, Newton iterations,
+    /// hand-overs, perturbations, fallbacks, clip roots (renderer/methods/newton_trace.h).
+    NewtonTrace trace;
 };
 
 /// Traces the camera ray through image position (x, y) in pixels ((x + 0.5, y + 0.5) is the

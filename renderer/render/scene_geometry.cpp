@@ -55,10 +55,11 @@ const char* KindName(scene::NurbsMethod kind) {
     return "unknown";
 }
 
-std::unique_ptr<NurbsMethod> MakeMethod(scene::NurbsMethod kind, bool camera) {
+std::unique_ptr<NurbsMethod> MakeMethod(scene::NurbsMethod kind, bool camera,
+                                        const MethodParameters* parameters) {
     // Methods count into fixed per-thread fields and add them to the string-keyed counters
     // only when flushed (per tile): a map update per ray cost seedmap ~14 % of its time.
-    MethodParameters params;
+    MethodParameters params = parameters ? *parameters : MethodParameters{};
     params.batchCounters = true;
     auto method = CreateNurbsMethod(kind, camera, params);
     if (!method)
@@ -149,7 +150,8 @@ std::unique_ptr<Primitive> SceneGeometry::MakePrimitive(const scene::Object& obj
 
 void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod cameraKind,
                           scene::NurbsMethod secondaryKind, int width, int height,
-                          std::map<std::string, std::uint64_t>& counters) {
+                          std::map<std::string, std::uint64_t>& counters,
+                          const MethodParameters* parameters) {
     // 1. NURBS surfaces and instances, top-level ones first.
     std::vector<TopItem> items;
     for (size_t i = 0; i < scene.objects.size(); ++i)
@@ -180,13 +182,13 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
     }
     if (!instances_.empty()) {
         auto t0 = std::chrono::steady_clock::now();
-        secondaryMethod_ = MakeMethod(secondaryKind, false);
+        secondaryMethod_ = MakeMethod(secondaryKind, false, parameters);
         secondaryMethod_->Build(instances_);
         timings_["build.secondary_method"] =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (cameraInstanceCount_ > 0) {
             auto t1 = std::chrono::steady_clock::now();
-            cameraOwner_ = MakeMethod(cameraKind, true);
+            cameraOwner_ = MakeMethod(cameraKind, true, parameters);
             std::span<const NurbsInstance> topLevel(instances_.data(), cameraInstanceCount_);
             cameraOwner_->Build(topLevel);
             if (auto* cm = dynamic_cast<CameraNurbsMethod*>(cameraOwner_.get())) {

@@ -40,15 +40,42 @@ class SceneGeometry {
     SceneGeometry& operator=(const SceneGeometry&) = delete;
 
     /// Builds primitives, NURBS methods and the BVH. Invalid pieces (singular transforms,
-    /// invalid NURBS) are skipped and counted in `counters` ("render.skipped_*").
+    /// invalid NURBS) are skipped and counted in `counters` ("render.skipped_*"). `parameters`
+    /// (null: the defaults) configures both methods (`nsc bench` sweeps).
     void Build(const scene::Description& scene, scene::NurbsMethod cameraKind,
                scene::NurbsMethod secondaryKind, int width, int height,
-               std::map<std::string, std::uint64_t>& counters);
+               std::map<std::string, std::uint64_t>& counters,
+               const MethodParameters* parameters = nullptr);
 
     /// Nearest hit in (tMin, tMax). With skipCameraNurbs, top-level NURBS served by the camera
     /// method are ignored (the caller asks the camera method for them).
     bool Intersect(const math::Ray& ray, double tMin, double tMax, shapes::SurfaceHit* hit,
                    bool skipCameraNurbs = false) const;
+
+    /// What an any-hit query along a shadow ray found.
+    enum class Occlusion { Clear, Blocked, Undecided };
+    /// Any-hit query for shadow rays: Blocked as soon as a surface in (tMin, tMax) satisfies
+    /// `blocks(hit)` (an opaque one: the light is zero whatever else lies on the segment),
+    /// Clear when no surface at all lies there, Undecided when only surfaces that do not block
+    /// were met (no_shadow, filtering: the caller walks the segment with Intersect). Each
+    /// primitive reports its nearest hit; the traversal stops at the first blocking one.
+    template <typename Blocks>
+    Occlusion Occluded(const math::Ray& ray, double tMin, double tMax, Blocks&& blocks) const {
+        bool any = false;
+        double far = tMax;
+        auto test = [&](const shapes::Primitive* p) {
+            shapes::SurfaceHit h;
+            if (!p->Intersect(ray, tMin, tMax, &h)) return false;
+            any = true;
+            return static_cast<bool>(blocks(h));
+        };
+        if (bvh_.Traverse(ray, tMin, far, [&](std::uint32_t i, double&) { return test(bounded_[i]); },
+                          /*stopAtFirst=*/true))
+            return Occlusion::Blocked;
+        for (const shapes::Primitive* p : unbounded_)
+            if (test(p)) return Occlusion::Blocked;
+        return any ? Occlusion::Undecided : Occlusion::Clear;
+    }
 
     /// Whether camera rays ask IntersectCameraNurbs for top-level NURBS (a camera method, or
     /// a different plain method chosen for camera rays).

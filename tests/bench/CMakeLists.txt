@@ -10,3 +10,31 @@ add_custom_target(lang_bench
 add_executable(nsc_methods_bench ${CMAKE_CURRENT_SOURCE_DIR}/methods_bench.cpp)
 target_link_libraries(nsc_methods_bench PRIVATE nsc_render)
 target_compile_definitions(nsc_methods_bench PRIVATE NSC_SHARED_DIR="${NSC_ROOT}/../shared")
+# --scene FILE reads one of the example scenes through the language front end.
+target_link_libraries(nsc_methods_bench PRIVATE nsc_lang)
+
+# Kernel micro-benchmarks (issue 7) on Google Benchmark (Debian libbenchmark-dev, installed by
+# cmake/install-deps.sh --test); skipped when it is absent. Not a timed test: the smoke run only
+# checks that every kernel still does the work it times (exit 1 otherwise).
+#   cmake --build build --target nsc_micro_bench && build/tests/bench/nsc_micro_bench
+find_package(benchmark CONFIG QUIET)
+if(benchmark_FOUND)
+  add_executable(nsc_micro_bench ${CMAKE_CURRENT_SOURCE_DIR}/micro_bench.cpp)
+  target_link_libraries(nsc_micro_bench PRIVATE nsc_render benchmark::benchmark)
+  target_compile_definitions(nsc_micro_bench PRIVATE NSC_SHARED_DIR="${NSC_ROOT}/../shared")
+  add_test(NAME bench.micro_smoke
+           COMMAND nsc_micro_bench --benchmark_min_time=0.001 --benchmark_filter=-/10000$)
+  set_tests_properties(bench.micro_smoke PROPERTIES LABELS bench ENVIRONMENT "${NSC_TEST_ENV}")
+else()
+  message(STATUS "Google Benchmark not found: nsc_micro_bench is not built")
+endif()
+
+# `nsc bench --quick` on a tiny scene (seconds): rows and columns of results.csv/json, and a
+# deliberately coarse mesh setting showing up as lower accuracy.
+find_program(NSC_BENCH_PYTHON3 python3)
+if(NSC_BENCH_PYTHON3)
+  add_test(NAME bench.smoke
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:nsc>
+                   ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(bench.smoke PROPERTIES LABELS bench ENVIRONMENT "${NSC_E2E_ENV}")
+endif()

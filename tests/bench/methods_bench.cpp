@@ -8,20 +8,29 @@
 // the 32 patches' world boxes; the seed map answers per pixel. Counters are batched per thread
 // (MethodParameters::batchCounters) and flushed once per thread, as a tile renderer would.
 //
-//   nsc_methods_bench [--size N] [--only NAME] [--threads T] [--clip-stride S] [--no-batch]
-//                     [--repeat R] [--martin-c C] [--mesh-n N]
+//   nsc_methods_bench [--size N] [--only NAME] [--methods A,B] [--threads T] [--clip-stride S]
+//                     [--no-batch] [--repeat R] [--martin-c C] [--mesh-n N]
+//                     [--scene FILE.nsc [-I DIR]...]
 // --only/--threads run a single configuration; clip traces every S-th pixel in x and y
 // (default 4) since it is the slow reference; its rates are per traced ray. --no-batch counts
 // into the map per ray (the renderer's behaviour until it calls FlushCounters). Under callgrind,
 // `valgrind --tool=callgrind --collect-atstart=no` collects the ray loops only (not the build).
+// --scene reads a scene through the language front end instead of the built-in teapot and uses
+// its camera and its top-level NURBS patches (those the renderer's camera method serves: unions
+// that are not inverted only group), so the four example scenes can be compared (issue 6's
+// seedmap/martin target; tests/bench/targets.sh). Every timing also prints one `RESULT key=value`
+// line for scripts.
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
 #if __has_include(<valgrind/callgrind.h>)
@@ -30,6 +39,7 @@
 #define CALLGRIND_TOGGLE_COLLECT
 #endif
 
+#include "lang/lang.h"
 #include "renderer/accel/bvh.h"
 #include "renderer/methods/camera_projection.h"
 #include "renderer/methods/nurbs_method.h"
@@ -60,18 +70,79 @@ struct Bench {
     scene::Camera camera;
     int size = 512;
     int repeat = 4;  ///< the image is traced this many times per timing (short runs are noisy)
+    std::string label = "teapot";
 
     void Load() {
         surfaces = nurbs::testing::LoadTeaset(nurbs::testing::SharedData("teaset/teapot.txt"));
         glm::dmat4 m(1.0);  // z-up to y-up
         m[1] = glm::dvec4(0, 0, 1, 0);
         m[2] = glm::dvec4(0, 1, 0, 0);
+        std::vector<glm::dmat4> placement(surfaces.size(), m);
+        std::vector<int> objectIndex(surfaces.size());
+        for (std::size_t i = 0; i < surfaces.size(); ++i) objectIndex[i] = int(i);
+        Place(placement, objectIndex);
+        // The teapot (about 6.4 x 3.2 x 4) filling most of a square frame, from above the front.
+        camera.location = {0.0, 5.0, -8.0};
+        const glm::dvec3 at(0, 1.4, 0);
+        camera.direction = glm::normalize(at - camera.location);
+        const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), camera.direction));
+        camera.right = 0.72 * right;
+        camera.up = 0.72 * glm::normalize(glm::cross(camera.direction, right));
+    }
+
+    /// Reads a scene file: its camera and its top-level NURBS patches. Throws on errors.
+    void LoadScene(const std::string& path, const std::vector<std::string>& includes) {
+        lang::Options options;
+        options.includePaths = includes;
+        options.imageWidth = options.imageHeight = size;
+        std::string messages;
+        lang::Result result = lang::EvaluateFile(path, options, [&](const lang::Diagnostic& d) {
+            if (d.severity == lang::Diagnostic::Severity::Error) messages += d.text;
+        });
+        if (!result.scene) throw std::runtime_error(messages.empty() ? path + ": cannot read" : messages);
+        const scene::Description& desc = *result.scene;
+        camera = desc.camera;
+        std::vector<std::pair<const scene::Object*, int>> top;
+        for (std::size_t i = 0; i < desc.objects.size(); ++i) Flatten(desc.objects[i], int(i), top);
+        std::vector<glm::dmat4> placement;
+        std::vector<int> objectIndex;
+        for (const auto& [o, index] : top) {
+            try {
+                surfaces.emplace_back(std::get<scene::NurbsPatch>(o->shape));
+            } catch (const std::exception&) {
+                continue;  // the renderer skips invalid patches too
+            }
+            placement.push_back(o->worldFromObject);
+            objectIndex.push_back(index);
+        }
+        Place(placement, objectIndex);
+        const std::size_t slash = path.find_last_of('/');
+        label = path.substr(slash == std::string::npos ? 0 : slash + 1);
+        if (label.size() > 4 && label.compare(label.size() - 4, 4, ".nsc") == 0) label.resize(label.size() - 4);
+    }
+
+    /// As the renderer decides what is top level (render/scene_geometry.cpp): a union that is
+    /// not inverted only groups.
+    static void Flatten(const scene::Object& o, int index,
+                        std::vector<std::pair<const scene::Object*, int>>& out) {
+        const auto* csg = std::get_if<scene::Csg>(&o.shape);
+        if (csg && csg->op == scene::Csg::Op::Union && !o.inverse) {
+            for (const auto& c : csg->children) Flatten(c, index, out);
+        } else if (std::holds_alternative<scene::NurbsPatch>(o.shape)) {
+            out.push_back({&o, index});
+        }
+    }
+
+    /// Instances of `surfaces` (complete: pointers into it are taken) and the top-level BVH.
+    void Place(const std::vector<glm::dmat4>& placement, const std::vector<int>& objectIndex) {
         for (std::size_t i = 0; i < surfaces.size(); ++i) {
+            const glm::dmat4& m = placement[i];
             NurbsInstance in;
             in.surface = &surfaces[i];
             in.worldFromObject = m;
             in.objectFromWorld = glm::inverse(m);
-            in.objectIndex = in.instanceIndex = int(i);
+            in.objectIndex = objectIndex[i];
+            in.instanceIndex = int(i);
             instances.push_back(in);
             const nurbs::Bounds3 b = surfaces[i].HullBounds();
             math::Bounds3 w;
@@ -81,13 +152,6 @@ struct Bench {
             worldBoxes.push_back(w);
         }
         top.Build(worldBoxes, 1);
-        // The teapot (about 6.4 x 3.2 x 4) filling most of a square frame, from above the front.
-        camera.location = {0.0, 5.0, -8.0};
-        const glm::dvec3 at(0, 1.4, 0);
-        camera.direction = glm::normalize(at - camera.location);
-        const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), camera.direction));
-        camera.right = 0.72 * right;
-        camera.up = 0.72 * glm::normalize(glm::cross(camera.direction, right));
     }
 
     Result Run(const NurbsMethod& method, int threads, int stride) const {
@@ -160,7 +224,8 @@ scene::NurbsMethod KindOf(const std::string& n) {
 
 int main(int argc, char** argv) {
     Bench bench;
-    std::string only;
+    std::string only, scenePath, methodList;
+    std::vector<std::string> includes;
     int onlyThreads = 0, clipStride = 4;
     MethodParameters params;
     params.batchCounters = true;
@@ -169,6 +234,9 @@ int main(int argc, char** argv) {
         auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : ""; };
         if (a == "--size") bench.size = std::max(8, std::atoi(next()));
         else if (a == "--only") only = next();
+        else if (a == "--methods") methodList = std::string(",") + next() + ",";
+        else if (a == "--scene") scenePath = next();
+        else if (a == "-I") includes.push_back(next());
         else if (a == "--threads") onlyThreads = std::max(1, std::atoi(next()));
         else if (a == "--clip-stride") clipStride = std::max(1, std::atoi(next()));
         else if (a == "--martin-c") params.martinFlatness = std::atof(next());
@@ -177,19 +245,21 @@ int main(int argc, char** argv) {
         else if (a == "--mesh-n") params.meshSegmentsPerSpan = std::max(1, std::atoi(next()));
         else {
             std::fprintf(stderr, "usage: %s [--size N] [--only seedmap|martin|clip|mesh] [--threads T] "
-                                 "[--clip-stride S] [--martin-c C] [--mesh-n N] [--no-batch] [--repeat R]\n", argv[0]);
+                                 "[--methods A,B] [--clip-stride S] [--martin-c C] [--mesh-n N] [--no-batch] "
+                                 "[--repeat R] [--scene FILE.nsc [-I DIR]...]\n", argv[0]);
             return 2;
         }
     }
     try {
-        bench.Load();
+        if (scenePath.empty()) bench.Load();
+        else bench.LoadScene(scenePath, includes);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "nsc_methods_bench: %s\n", e.what());
         return 1;
     }
-    std::printf("teapot, %d patches, %dx%d camera rays, one per pixel, image traced %d times per "
+    std::printf("%s, %d patches, %dx%d camera rays, one per pixel, image traced %d times per "
                 "timing; hardware threads %u\n",
-                int(bench.instances.size()), bench.size, bench.size, bench.repeat,
+                bench.label.c_str(), int(bench.instances.size()), bench.size, bench.size, bench.repeat,
                 std::thread::hardware_concurrency());
     std::printf("martin C = %g, mesh N = %d per span; clip every %d-th pixel in x and y; counters %s\n",
                 params.martinFlatness, params.meshSegmentsPerSpan, clipStride,
@@ -200,6 +270,8 @@ int main(int argc, char** argv) {
     double wall1[4] = {}, wall2[4] = {}, cpu1[4] = {}, cpu2[4] = {};
     for (int m = 0; m < 4; ++m) {
         if (!only.empty() && only != names[m]) continue;
+        if (!methodList.empty() && methodList.find(std::string(",") + names[m] + ",") == std::string::npos)
+            continue;
         auto method = CreateNurbsMethod(KindOf(names[m]), std::string(names[m]) == "seedmap", params);
         if (!method) {
             std::printf("%-8s unavailable\n", names[m]);
@@ -210,6 +282,10 @@ int main(int argc, char** argv) {
         if (auto* cam = dynamic_cast<CameraNurbsMethod*>(method.get()))
             cam->BuildForCamera(bench.camera, bench.size, bench.size);
         const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();
+        // The seed map's one-time OpenGL start-up (library load, context), part of `build`.
+        std::map<std::string, double> timings;
+        method->ReportTimings(timings);
+        const double glOnce = timings["seedmap.gl_load"] + timings["seedmap.gl_context"];
         if (!method->Warning().empty()) std::printf("  warning: %s\n", method->Warning().c_str());
         const int stride = std::string(names[m]) == "clip" ? clipStride : 1;
         for (int threads : {1, 2}) {
@@ -222,6 +298,11 @@ int main(int argc, char** argv) {
             std::printf("%-8s %3d %9.3f %9.3f %9.3f %9llu %11llu %13.3g %13.3g\n", names[m], threads,
                         build, r.wall, r.cpu, (unsigned long long)r.rays, (unsigned long long)r.hits,
                         r.hits / r.wall / threads, r.hits / r.cpu);
+            std::printf("RESULT scene=%s method=%s threads=%d patches=%d size=%d repeat=%d build_s=%.6f "
+                        "gl_once_s=%.6f wall_s=%.6f cpu_s=%.6f rays=%llu hits=%llu\n",
+                        bench.label.c_str(), names[m], threads, int(bench.instances.size()), bench.size,
+                        bench.repeat, build, glOnce, r.wall, r.cpu, (unsigned long long)r.rays,
+                        (unsigned long long)r.hits);
             if (threads == 1 || onlyThreads) {
                 std::printf("          counters:");
                 for (const auto& [k, v] : r.counters) std::printf(" %s=%llu", k.c_str(), (unsigned long long)v);
@@ -233,10 +314,12 @@ int main(int argc, char** argv) {
     std::printf("\nper-ray time ratios (same run):\n");
     std::printf("  seedmap/martin, 1 thread: wall %.3f  cpu %.3f   (target <= 0.5; paper 0.79-0.87)\n",
                 ratio(wall1[0], wall1[1]), ratio(cpu1[0], cpu1[1]));
-    std::printf("  seedmap/martin, 2 threads: wall %.3f  cpu %.3f\n", ratio(wall2[0], wall2[1]),
-                ratio(cpu2[0], cpu2[1]));
-    std::printf("  seedmap/clip, 1 thread: wall %.4f   seedmap/mesh: wall %.3f\n",
-                ratio(wall1[0], wall1[2]), ratio(wall1[0], wall1[3]));
+    if (wall2[0] > 0 && wall2[1] > 0)
+        std::printf("  seedmap/martin, 2 threads: wall %.3f  cpu %.3f\n", ratio(wall2[0], wall2[1]),
+                    ratio(cpu2[0], cpu2[1]));
+    if (wall1[0] > 0 && (wall1[2] > 0 || wall1[3] > 0))
+        std::printf("  seedmap/clip, 1 thread: wall %.4f   seedmap/mesh: wall %.3f\n",
+                    ratio(wall1[0], wall1[2]), ratio(wall1[0], wall1[3]));
     std::printf("2-thread scaling (wall rays/s, 2 threads / 1 thread; target >= 1.8):\n");
     for (int m = 0; m < 4; ++m)
         if (wall1[m] > 0 && wall2[m] > 0)

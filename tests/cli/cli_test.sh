@@ -78,6 +78,28 @@ check "probe sphere hits object 1" grep -q "^hit  *object 1" "$tmp/out"
 check "probe teapot" expect_code 0 "$nsc" probe "$root/examples/teapot.nsc" --pixel 256,256 --width 512 --height 512
 check "probe teapot by seedmap" grep -Eq "^method  *seedmap" "$tmp/out"
 check "probe teapot uv" grep -Eq "^u v  *[0-9.e-]+ [0-9.e-]+" "$tmp/out"
+# The Newton trace: the pixel's own seed, numbered Newton steps, how the start ended; --json
+# carries the same events, and its iterations equal the hit's.
+check "probe trace seed" grep -Eq "^  seed  +pixel 256,256 \(own\): object 1" "$tmp/out"
+check "probe trace iteration" grep -Eq "^  iteration 1 +u v .* det .* step " "$tmp/out"
+check "probe trace converged" grep -Eq "^  converged +u v .* t [0-9.e-]+" "$tmp/out"
+check "probe json" expect_code 0 "$nsc" probe "$root/examples/teapot.nsc" --pixel 256,256 --width 512 --height 512 --json
+check "probe json trace" python3 -c '
+import json, sys
+p = json.load(open(sys.argv[1]))
+ev = p["trace"]
+assert p["hit"] and p["method"] == "seedmap", p
+assert ev[0]["event"] == "seed" and ev[0]["pixel"] == [256, 256] and not ev[0]["neighbour"]
+ends = [e for e in ev if e["event"] == "end" and e["end"] == "converged"]
+assert ends and ends[-1]["uv"] == p["uv"] and ends[-1]["t"] == p["Z"], ends
+start = [e for e in ev if e["event"] == "start"][-1]
+assert ends[-1]["residual"] <= start["tolerance"]
+assert sum(e["event"] == "iteration" for e in ev) == p["iterations"] == p["counters"]["seedmap.iterations"]
+' "$tmp/out"
+check "probe clip trace" expect_code 0 "$nsc" probe "$root/examples/teapot.nsc" --pixel 256,256 --width 512 --height 512 --nurbs-method clip
+check "probe clip steps and roots" grep -Eq "^  clip  +object 1: [1-9][0-9]* clipping/subdivision steps, [1-9][0-9]* roots" "$tmp/out"
+check "probe martin trace" expect_code 0 "$nsc" probe "$root/examples/teapot.nsc" --pixel 256,256 --width 512 --height 512 --nurbs-method martin
+check "probe martin leaves" grep -Eq "^  start  +object [0-9]+ piece [0-9]+ at u v" "$tmp/out"
 check "probe outside" expect_code 2 "$nsc" probe "$root/examples/default.nsc" --pixel 64,0 --width 64 --height 48
 check "probe no pixel" expect_code 2 "$nsc" probe "$root/examples/default.nsc"
 

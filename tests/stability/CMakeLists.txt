@@ -1,0 +1,21 @@
+# The stability suite (issue 7): one scene per failure mode of shared/method.md §4. Each case is
+# its own test, so a failure names the case: the complete seedmap path must have zero failures,
+# every other method at most the rate recorded in recorded_rates.csv. `nsc bench --stability`
+# renders the case with every method and compares each with the clip reference.
+file(GLOB NSC_STABILITY_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.nsc)
+foreach(case_file ${NSC_STABILITY_CASES})
+  get_filename_component(case_name ${case_file} NAME_WE)
+  add_test(NAME stability.${case_name}
+           COMMAND $<TARGET_FILE:nsc> bench --stability ${case_file}
+                   --check ${CMAKE_CURRENT_SOURCE_DIR}/recorded_rates.csv)
+  set_tests_properties(stability.${case_name} PROPERTIES LABELS "stability"
+                       ENVIRONMENT "${NSC_E2E_ENV}")
+endforeach()
+
+# The check itself must be able to fail: a tightened recorded file, a missing row and a broken
+# file are each rejected.
+add_test(NAME stability.check_detects_regression
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_detects_regression.sh $<TARGET_FILE:nsc>
+                 ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(stability.check_detects_regression PROPERTIES LABELS "stability"
+                     ENVIRONMENT "${NSC_E2E_ENV}")
