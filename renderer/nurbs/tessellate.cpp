@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "renderer/nurbs/basis.h"
 #include "renderer/nurbs/surface.h"
 
 namespace nsc::nurbs {
@@ -31,7 +32,7 @@ std::vector<double> Samples(const std::vector<double>& breaks, int perSpan) {
 }
 
 // Largest distance between the triangle grid and the surface at sample points of every cell
-// (edge and diagonal midpoints, a 4 x 4 interior lattice), each compared with the point of the
+// (edge and diagonal midpoints, the triangles' centroids), each compared with the point of the
 // triangle at the same (u, v).
 double MeasureDeviation(const Surface& surface, Resolution r);
 
@@ -79,39 +80,86 @@ Tessellation Tessellate(const Surface& surface, Resolution resolution, std::size
 
 namespace {
 
+// Basis functions of one direction at a list of parameters, computed once: the measurement
+// evaluates the surface at every pairing of a few hundred u and v values, and the basis (not the
+// sum over control points) is most of the cost of each evaluation.
+struct BasisTable {
+    int degree = 0;
+    std::vector<int> span;
+    std::vector<double> N;  ///< (degree + 1) per parameter
+
+    BasisTable(const std::vector<double>& knots, int count, int p, const std::vector<double>& at)
+        : degree(p), span(at.size()), N(at.size() * std::size_t(p + 1)) {
+        for (std::size_t k = 0; k < at.size(); ++k) {
+            span[k] = FindSpan(count - 1, p, knots.data(), at[k]);
+            BasisFuns(span[k], at[k], p, knots.data(), &N[k * std::size_t(p + 1)]);
+        }
+    }
+};
+
+glm::dvec3 EvaluateAt(const Surface& surface, const BasisTable& bu, std::size_t a,
+                      const BasisTable& bv, std::size_t b) {
+    const int p = bu.degree, q = bv.degree, su = bu.span[a], sv = bv.span[b];
+    const double* Nu = &bu.N[a * std::size_t(p + 1)];
+    const double* Nv = &bv.N[b * std::size_t(q + 1)];
+    const std::vector<glm::dvec4>& cw = surface.HomogeneousPoints();
+    glm::dvec4 s(0);
+    for (int l = 0; l <= q; ++l) {
+        const glm::dvec4* row = &cw[std::size_t(su - p) + std::size_t(sv - q + l) * surface.CountU()];
+        glm::dvec4 t(0);
+        for (int k = 0; k <= p; ++k) t += Nu[k] * row[k];
+        s += Nv[l] * t;
+    }
+    return glm::dvec3(s) / s.w;
+}
+
 double MeasureDeviation(const Surface& surface, Resolution r) {
     const std::vector<double> bu = ClipBreaks(surface.BreaksU(), surface.URange());
     const std::vector<double> bv = ClipBreaks(surface.BreaksV(), surface.VRange());
     const std::vector<double> us = Samples(bu, r.perSpanU), vs = Samples(bv, r.perSpanV);
-    // Cell-local (s, t) samples: edge and diagonal midpoints and a 4 x 4 interior lattice.
-    static const double kS[] = {0.5, 0.0, 0.5, 0.125, 0.375, 0.625, 0.875};
-    // Bound the cost (at most ~2.5 M evaluations): on huge grids probe a lattice of
-    // cells, every `stride`-th in each direction.
+    // Bound the cost: on huge grids probe a lattice of cells, every `stride`-th in each
+    // direction (deviation varies smoothly from cell to cell within a span).
     const std::size_t cells = (us.size() - 1) * (vs.size() - 1);
     const std::size_t stride =
         std::max<std::size_t>(1, std::size_t(std::ceil(std::sqrt(double(cells) / 131072.0))));
+    // Each probed cell is sampled at these cell-local fractions: the corners (0, 1), the edge
+    // and diagonal midpoints (1/2) and the two triangles' centroids (1/3, 2/3), which is where
+    // the deviation of a surface that is nearly quadratic across the cell peaks.
+    static const double kF[] = {0.0, 1.0 / 3, 0.5, 2.0 / 3, 1.0};
+    constexpr std::size_t kFN = 5;
+    std::vector<std::size_t> iu, jv;
+    for (std::size_t i = 0; i + 1 < us.size(); i += stride) iu.push_back(i);
+    for (std::size_t j = 0; j + 1 < vs.size(); j += stride) jv.push_back(j);
+    auto at = [](const std::vector<double>& s, const std::vector<std::size_t>& cellsOf) {
+        std::vector<double> out;
+        out.reserve(cellsOf.size() * kFN);
+        for (std::size_t c : cellsOf)
+            for (double f : kF) out.push_back(f == 1.0 ? s[c + 1] : s[c] + f * (s[c + 1] - s[c]));
+        return out;
+    };
+    const BasisTable tu(surface.KnotsU(), surface.CountU(), surface.DegreeU(), at(us, iu));
+    const BasisTable tv(surface.KnotsV(), surface.CountV(), surface.DegreeV(), at(vs, jv));
     double worst = 0;
-    for (std::size_t j = 0; j + 1 < vs.size(); j += stride) {
-        for (std::size_t i = 0; i + 1 < us.size(); i += stride) {
-            const glm::dvec3 a = surface.Evaluate(us[i], vs[j]);
-            const glm::dvec3 b = surface.Evaluate(us[i + 1], vs[j]);
-            const glm::dvec3 c = surface.Evaluate(us[i], vs[j + 1]);
-            const glm::dvec3 d = surface.Evaluate(us[i + 1], vs[j + 1]);
-            auto probe = [&](double s, double t) {
-                // Triangles (a, b, d) below the diagonal s = t and (a, d, c) above it.
-                const glm::dvec3 lin = s >= t ? (1 - s) * a + (s - t) * b + t * d
-                                              : (1 - t) * a + s * d + (t - s) * c;
-                const glm::dvec3 p = surface.Evaluate(us[i] + s * (us[i + 1] - us[i]),
-                                                      vs[j] + t * (vs[j + 1] - vs[j]));
-                worst = std::max(worst, glm::length(p - lin));
+    for (std::size_t b = 0; b < jv.size(); ++b) {
+        for (std::size_t a = 0; a < iu.size(); ++a) {
+            auto S = [&](int fs, int ft) {
+                return EvaluateAt(surface, tu, a * kFN + std::size_t(fs), tv, b * kFN + std::size_t(ft));
             };
-            probe(0.5, 0.0);
-            probe(0.0, 0.5);
-            probe(0.5, 0.5);
-            for (int y = 3; y < 7; ++y)
-                for (int x = 3; x < 7; ++x) probe(kS[x], kS[y]);
-            probe(0.5, 1.0);
-            probe(1.0, 0.5);
+            const glm::dvec3 pa = S(0, 0), pb = S(4, 0), pc = S(0, 4), pd = S(4, 4);
+            auto probe = [&](int fs, int ft) {
+                // Triangles (a, b, d) below the diagonal s = t and (a, d, c) above it.
+                const double s = kF[fs], t = kF[ft];
+                const glm::dvec3 lin = s >= t ? (1 - s) * pa + (s - t) * pb + t * pd
+                                              : (1 - t) * pa + s * pd + (t - s) * pc;
+                worst = std::max(worst, glm::length(S(fs, ft) - lin));
+            };
+            probe(2, 0);  // edge midpoints ...
+            probe(4, 2);
+            probe(2, 2);  // ... the diagonal's ...
+            probe(0, 2);
+            probe(2, 4);
+            probe(3, 1);  // ... and the centroids
+            probe(1, 3);
         }
     }
     return worst;
