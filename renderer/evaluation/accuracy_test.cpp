@@ -7,6 +7,7 @@
 #include "renderer/evaluation/accuracy.h"
 #include "renderer/methods/nurbs_method.h"
 #include "renderer/nurbs/surface.h"
+#include "renderer/nurbs/test_support.h"
 
 using namespace nsc;
 using namespace nsc::evaluation;
@@ -15,17 +16,7 @@ namespace {
 
 // A bicubic Bézier bump over [-1,1]^2 near z = 2 (inner control points pulled towards the
 // camera), and a sphere beside it that is not NURBS.
-scene::NurbsPatch Bump() {
-    scene::NurbsPatch patch;
-    patch.knotsU = {0, 0, 0, 0, 1, 1, 1, 1};
-    patch.knotsV = patch.knotsU;
-    for (int j = 0; j < 4; ++j)
-        for (int i = 0; i < 4; ++i) {
-            const bool inner = (i == 1 || i == 2) && (j == 1 || j == 2);
-            patch.points.push_back({-1 + 2.0 * i / 3, -1 + 2.0 * j / 3, inner ? 1.4 : 2.0, 1});
-        }
-    return patch;
-}
+scene::NurbsPatch Bump() { return nurbs::testing::BumpPatch(2.0, 1.4); }
 
 scene::Description BumpScene() {
     scene::Description d;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "renderer/nurbs/surface.h"
+#include "renderer/scene/description.h"
 
 namespace nsc::nurbs::testing {
 
@@ -88,6 +89,20 @@ inline std::vector<Surface> LoadTeaset(const std::string& path) {
         out.emplace_back(4, 4, 4, 4, std::vector<double>{}, std::vector<double>{}, pts);
     }
     return out;
+}
+
+/// A bicubic Bézier patch over [-1, 1]^2 in the plane z = `z`, its four inner control points
+/// moved to z = `innerZ`: a smooth bump (towards the camera when innerZ < z) with a silhouette.
+inline scene::NurbsPatch BumpPatch(double z, double innerZ) {
+    scene::NurbsPatch patch;
+    patch.knotsU = {0, 0, 0, 0, 1, 1, 1, 1};
+    patch.knotsV = patch.knotsU;
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) {
+            const bool inner = (i == 1 || i == 2) && (j == 1 || j == 2);
+            patch.points.push_back({-1 + 2.0 * i / 3, -1 + 2.0 * j / 3, inner ? innerZ : z, 1});
+        }
+    return patch;
 }
 
 inline std::string SharedData(const std::string& rel) {

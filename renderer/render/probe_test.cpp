@@ -7,6 +7,7 @@
 
 #include "renderer/methods/seedmap_method.h"
 #include "renderer/nurbs/surface.h"
+#include "renderer/nurbs/test_support.h"
 #include "renderer/render/render.h"
 
 using namespace nsc;
@@ -18,14 +19,7 @@ constexpr int kW = 64, kH = 48;
 
 // A bicubic hump over [-1, 1]^2 at z = 0, bulging towards the camera, in front of nothing.
 scene::Description HumpScene() {
-    scene::NurbsPatch patch;
-    patch.knotsU = {0, 0, 0, 0, 1, 1, 1, 1};
-    patch.knotsV = patch.knotsU;
-    for (int j = 0; j < 4; ++j)
-        for (int i = 0; i < 4; ++i) {
-            const bool inner = (i == 1 || i == 2) && (j == 1 || j == 2);
-            patch.points.push_back({-1 + 2.0 * i / 3, -1 + 2.0 * j / 3, inner ? -0.9 : 0.0, 1});
-        }
+    const scene::NurbsPatch patch = nurbs::testing::BumpPatch(0.0, -0.9);
     scene::Description d;
     d.camera.location = {0.1, 0.05, -3};
     d.camera.right = {4.0 / 3.0, 0, 0};
