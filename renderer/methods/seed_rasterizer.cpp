@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstddef>
 #include <mutex>
+#include <vector>
 
 #include "renderer/methods/gl_api.h"
 
@@ -52,6 +53,7 @@ struct SeedRasterizer::Impl {
     float dummy[4 * 4] = {};
     GLuint program = 0, vao = 0, vbo = 0, ebo = 0, fbo = 0, rbParams = 0, rbIds = 0, rbDepth = 0;
     int fbWidth = 0, fbHeight = 0;
+    int maxSize = 0;
 
     bool MakeCurrent() { return gl->MakeCurrent(context, dummy, GL_FLOAT, 1, 1) != 0; }
     void Release() { gl->MakeCurrent(nullptr, nullptr, 0, 0, 0); }
@@ -106,6 +108,20 @@ struct SeedRasterizer::Impl {
     }
 };
 
+struct SeedRasterizer::Pool {
+    // Two cover a renderer's seed map beside a test's or a benchmark's own rasteriser; more
+    // contexts alive at once are destroyed as before.
+    static constexpr std::size_t kMax = 2;
+    std::mutex mutex;
+    std::vector<std::unique_ptr<Impl>> free;
+    /// Never destroyed: contexts must not be torn down after OSMesa's own static state at exit,
+    /// and a pool reachable from a static pointer is no leak for LeakSanitizer.
+    static Pool& Get() {
+        static Pool* pool = new Pool;
+        return *pool;
+    }
+};
+
 std::unique_ptr<SeedRasterizer> SeedRasterizer::Create(std::string* error) {
     std::string local;
     if (!error) error = &local;
@@ -113,6 +129,17 @@ std::unique_ptr<SeedRasterizer> SeedRasterizer::Create(std::string* error) {
     if (!api) return nullptr;
     auto t0 = std::chrono::steady_clock::now();
     std::unique_ptr<SeedRasterizer> r(new SeedRasterizer);
+    {
+        Pool& pool = Pool::Get();
+        std::lock_guard<std::mutex> lock(pool.mutex);
+        if (!pool.free.empty()) {
+            r->impl_ = std::move(pool.free.back());
+            pool.free.pop_back();
+            r->maxSize_ = r->impl_->maxSize;
+            r->createSeconds_ = Since(t0);
+            return r;
+        }
+    }
     r->impl_ = std::make_unique<Impl>();
     Impl& im = *r->impl_;
     im.gl = api;
@@ -152,7 +179,7 @@ std::unique_ptr<SeedRasterizer> SeedRasterizer::Create(std::string* error) {
     GLint maxRb = 0, maxVp[2] = {0, 0};
     api->GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRb);
     api->GetIntegerv(GL_MAX_VIEWPORT_DIMS, maxVp);
-    r->maxSize_ = std::min<int>(maxRb, std::min(maxVp[0], maxVp[1]));
+    r->maxSize_ = im.maxSize = std::min<int>(maxRb, std::min(maxVp[0], maxVp[1]));
 
     api->GenVertexArrays(1, &im.vao);
     api->BindVertexArray(im.vao);
@@ -177,6 +204,15 @@ std::unique_ptr<SeedRasterizer> SeedRasterizer::Create(std::string* error) {
 
 SeedRasterizer::~SeedRasterizer() {
     if (!impl_ || !impl_->context) return;
+    // Only a fully created rasteriser (maxSize is set after the program linked) is kept.
+    if (impl_->maxSize > 0) {
+        Pool& pool = Pool::Get();
+        std::lock_guard<std::mutex> lock(pool.mutex);
+        if (pool.free.size() < Pool::kMax) {
+            pool.free.push_back(std::move(impl_));
+            return;
+        }
+    }
     Impl& im = *impl_;
     if (im.MakeCurrent()) {
         if (im.fbo) {

@@ -8,6 +8,10 @@
 // precision (CameraProjection), so the shaders are trivial pass-throughs and large world
 // coordinates lose nothing to float matrices. Draws are indexed (vertex cost dominates
 // llvmpipe). The context is made current only inside Render(), so any one thread may use it.
+// A destroyed rasteriser leaves its context (with its shaders and framebuffer) to the next
+// Create() in the process: creating one costs tens of milliseconds (llvmpipe's screen and
+// threads, compiling the shaders), which an animation or a benchmark sweep would otherwise pay
+// per image.
 #pragma once
 
 #include <cstdint>
@@ -50,7 +54,8 @@ class SeedRasterizer {
     /// size exceeds the implementation's limits.
     bool Render(const SeedMesh& mesh, int width, int height, SeedMap* out, std::string* error);
 
-    /// Seconds of the last Create (context + shaders) and Render (upload, draw, readback).
+    /// Seconds of the last Create (context + shaders; about 0 when it reused a pooled one) and
+    /// Render (upload, draw, readback).
     double CreateSeconds() const { return createSeconds_; }
     double RenderSeconds() const { return renderSeconds_; }
     int MaxSize() const { return maxSize_; }
@@ -58,6 +63,7 @@ class SeedRasterizer {
   private:
     SeedRasterizer() = default;
     struct Impl;
+    struct Pool;  // contexts of destroyed rasterisers, for the next Create
     std::unique_ptr<Impl> impl_;
     double createSeconds_ = 0, renderSeconds_ = 0;
     int maxSize_ = 0;

@@ -3,17 +3,21 @@
 // Tiles are handed out by an atomic counter (dynamic load balancing), but every pixel is
 // computed from its own coordinates and its own seeded Rng, and written to its own slot, so
 // the image is bit-identical for any thread count. Counters are summed per thread and merged
-// after the join (sums do not depend on order).
+// after the join (sums do not depend on order). With more than one thread the seed map, a
+// serial fixed cost, is built while the other threads trace the tiles outside the camera
+// NURBS' image rectangle (SceneGeometry::OutsideCameraNurbs), which are handed out first.
 #include "renderer/render/render.h"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <exception>
 #include <mutex>
 #include <numeric>
 #include <thread>
+#include <vector>
 
 #include <time.h>
 
@@ -48,7 +52,9 @@ const char* const kAovNames[] = {"Z", "P.X", "P.Y", "P.Z", "N.X", "N.Y", "N.Z",
                                  "objectid", "u", "v", "iterations", "method"};
 constexpr int kAovCount = 12;
 
-struct WorkerResult {
+// One cache line each: the ray counters are incremented per ray, and adjacent workers' results
+// sharing a line would bounce it between the cores (false sharing).
+struct alignas(64) WorkerResult {
     RayCounters rays;
     MethodCounters methods;
     double pixelHitSeconds = 0;  ///< thread CPU time of the pixel-centre hit pass (AOVs, pixelHits)
@@ -68,11 +74,22 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
     scene::NurbsMethod cameraKind = ChooseMethod(options.cameraMethod, scene.settings.nurbsMethod);
     scene::NurbsMethod secondaryKind =
         ChooseMethod(options.secondaryMethod, scene.settings.secondaryMethod);
+    const int tilesX = (width + kTileSize - 1) / kTileSize, tilesY = (height + kTileSize - 1) / kTileSize;
+    const int tileCount = tilesX * tilesY;
+    int threads = options.threads > 0 ? options.threads
+                                      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    threads = std::max(1, std::min(threads, std::max(1, tileCount)));
+
+    // With more than one thread the seed map (OpenGL start-up, tessellation, rasterisation: a
+    // serial fixed cost) is built on this thread while the others trace the tiles no camera-ray
+    // NURBS can reach; every pixel is still computed the same way, so the image and the
+    // counters do not depend on the thread count.
     std::map<std::string, std::uint64_t> buildCounters;
     SceneGeometry geometry;
     if (width > 0 && height > 0) geometry.Build(scene, cameraKind, secondaryKind, width, height, buildCounters,
-                       options.methodParameters);
+                       options.methodParameters, /*deferCameraMap=*/threads > 1);
     double buildSeconds = Seconds(buildStart);
+    const bool deferred = geometry.CameraMapPending();
 
     if (options.pixelHits)
         options.pixelHits->assign(static_cast<size_t>(width) * height, PixelHit{});
@@ -84,11 +101,28 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
     auto renderStart = std::chrono::steady_clock::now();
     Integrator integrator(geometry, scene);
     const int spp = std::max(1, options.samplesPerPixel);
-    const int tilesX = (width + kTileSize - 1) / kTileSize, tilesY = (height + kTileSize - 1) / kTileSize;
-    const int tileCount = tilesX * tilesY;
-    int threads = options.threads > 0 ? options.threads
-                                      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    threads = std::max(1, std::min(threads, std::max(1, tileCount)));
+    // Tiles in the order they are handed out: those outside the camera NURBS' rectangle first
+    // (they need no seed map), then the others, each group in raster order.
+    std::vector<int> order;
+    order.reserve(tileCount);
+    auto tileOutside = [&](int tile) {
+        const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
+        return geometry.RegionOutsideCameraNurbs(x0, y0, std::min(width, x0 + kTileSize),
+                                                 std::min(height, y0 + kTileSize));
+    };
+    for (int t = 0; t < tileCount; ++t)
+        if (tileOutside(t)) order.push_back(t);
+    const int freeTiles = static_cast<int>(order.size());
+    for (int t = 0; t < tileCount; ++t)
+        if (!tileOutside(t)) order.push_back(t);
+    std::atomic<bool> mapReady{!deferred}, buildFailed{false};
+    std::mutex readyMutex;
+    std::condition_variable readyCv;
+    auto waitForMap = [&] {
+        if (mapReady.load(std::memory_order_acquire)) return;
+        std::unique_lock<std::mutex> lock(readyMutex);
+        readyCv.wait(lock, [&] { return mapReady.load(std::memory_order_acquire); });
+    };
 
     const double gamma = scene.settings.assumedGamma;
     const bool decodeGamma = gamma > 0 && gamma != 1.0 && std::isfinite(gamma);
@@ -105,8 +139,11 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
         shapes::CounterScope scope(&out.methods);
         try {
             for (;;) {
-                int tile = nextTile.fetch_add(1);
-                if (tile >= tileCount) break;
+                const int slot = nextTile.fetch_add(1);
+                if (slot >= tileCount) break;
+                if (slot >= freeTiles) waitForMap();
+                if (buildFailed.load()) break;
+                const int tile = order[slot];
                 int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
                 int x1 = std::min(width, x0 + kTileSize), y1 = std::min(height, y0 + kTileSize);
                 if (options.wantAovs || options.pixelHits) {
@@ -188,20 +225,44 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
         }
     };
 
+    double overlappedBuild = 0;
+    std::exception_ptr buildError;
     if (threads == 1) {
         worker(0);
     } else {
         std::vector<std::thread> pool;
-        for (int i = 0; i < threads; ++i) pool.emplace_back(worker, i);
+        // While the map is built here, threads - 1 workers trace; then this thread joins them.
+        for (int i = deferred ? 1 : 0; i < threads; ++i) pool.emplace_back(worker, i);
+        if (deferred) {
+            const auto mapStart = std::chrono::steady_clock::now();
+            try {
+                geometry.BuildCameraMap();
+            } catch (...) {
+                buildError = std::current_exception();
+                buildFailed.store(true);
+                nextTile.store(tileCount);  // stop the workers
+            }
+            overlappedBuild = Seconds(mapStart);
+            {
+                std::lock_guard<std::mutex> lock(readyMutex);
+                mapReady.store(true, std::memory_order_release);
+            }
+            readyCv.notify_all();
+            if (!buildError) worker(0);
+        }
         for (auto& t : pool) t.join();
     }
+    if (buildError) std::rethrow_exception(buildError);
     for (const auto& r : results)
         if (r.error) std::rethrow_exception(r.error);
     if (options.progress && tileCount == 0) options.progress(1.0);
 
     if (stats) {
-        stats->buildSeconds = buildSeconds;
+        // Deferred, the map's build overlapped the tracing: it counts in both phases, and
+        // render.overlapped_build says how long it ran beside the tracing.
+        stats->buildSeconds = buildSeconds + overlappedBuild;
         stats->renderSeconds = Seconds(renderStart);
+        if (deferred) stats->timings["render.overlapped_build"] = overlappedBuild;
         for (const auto& r : results) {
             stats->cameraRays += r.rays.camera;
             stats->shadowRays += r.rays.shadow;
@@ -216,6 +277,8 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
         stats->counters["render.bvh_nodes"] = geometry.Bvh().Nodes().size();
         stats->counters["render.threads"] = static_cast<std::uint64_t>(threads);
         stats->counters["render.samples_per_pixel"] = static_cast<std::uint64_t>(spp);
+        stats->counters["render.tiles"] = static_cast<std::uint64_t>(tileCount);
+        stats->counters["render.tiles_outside_camera_nurbs"] = static_cast<std::uint64_t>(freeTiles);
         for (const auto& [k, v] : geometry.BuildTimings()) stats->timings[k] = v;
         if (options.wantAovs || options.pixelHits) {
             double hitSeconds = 0;  // thread CPU time summed over the threads

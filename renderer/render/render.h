@@ -60,7 +60,10 @@ struct Image {
 
 /// \brief Counters and timings for --stats.
 struct Stats {
-    double buildSeconds = 0;   ///< primitives, BVH, method preprocessing (seed map, ...)
+    /// Primitives, BVH, method preprocessing (seed map, ...). With more than one thread the seed
+    /// map's build runs beside the first tiles: it is in both figures, and
+    /// timings["render.overlapped_build"] says how long.
+    double buildSeconds = 0;
     double renderSeconds = 0;
     std::uint64_t cameraRays = 0, shadowRays = 0, reflectionRays = 0, refractionRays = 0;
     std::map<std::string, double> timings;          ///< further named phases, seconds

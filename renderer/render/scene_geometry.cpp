@@ -1,8 +1,10 @@
 #include "renderer/render/scene_geometry.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
+#include "renderer/methods/camera_projection.h"
 #include "renderer/nurbs/surface.h"
 #include "renderer/shapes/csg.h"
 #include "renderer/shapes/quadrics.h"
@@ -151,7 +153,7 @@ std::unique_ptr<Primitive> SceneGeometry::MakePrimitive(const scene::Object& obj
 void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod cameraKind,
                           scene::NurbsMethod secondaryKind, int width, int height,
                           std::map<std::string, std::uint64_t>& counters,
-                          const MethodParameters* parameters) {
+                          const MethodParameters* parameters, bool deferCameraMap) {
     // 1. NURBS surfaces and instances, top-level ones first.
     std::vector<TopItem> items;
     for (size_t i = 0; i < scene.objects.size(); ++i)
@@ -191,18 +193,20 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
             cameraOwner_ = MakeMethod(cameraKind, true, parameters);
             std::span<const NurbsInstance> topLevel(instances_.data(), cameraInstanceCount_);
             cameraOwner_->Build(topLevel);
+            timings_["build.camera_method"] =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
             if (auto* cm = dynamic_cast<CameraNurbsMethod*>(cameraOwner_.get())) {
-                cm->BuildForCamera(scene.camera, width, height);
                 cameraMethod_ = cm;
+                pendingCamera_ = cm;  // BuildForCamera: in BuildCameraMap, now or deferred
+                camera_ = &scene.camera;
+                width_ = width, height_ = height;
             } else {
                 // A method without a per-pixel path (e.g. clip) answers camera rays per
                 // instance, through a BVH of the top-level patches.
                 cameraPlainMethod_ = cameraOwner_.get();
+                cameraOwner_->ReportTimings(timings_);
+                if (std::string w = cameraOwner_->Warning(); !w.empty()) warnings_.push_back(w);
             }
-            timings_["build.camera_method"] =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-            cameraOwner_->ReportTimings(timings_);  // seedmap: gl_load, gl_context, raster, ...
-            if (std::string w = cameraOwner_->Warning(); !w.empty()) warnings_.push_back(w);
         }
     }
 
@@ -225,12 +229,60 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
         }
     }
     bvh_.Build(bounds, 2);
+    if (cameraMethod_) ComputeCameraRect(scene.camera, width, height);
+    if (pendingCamera_ && !deferCameraMap) BuildCameraMap();
     if (cameraPlainMethod_) {
         std::vector<math::Bounds3> nb(cameraInstanceCount_);
         for (size_t i = 0; i < cameraInstanceCount_; ++i)
             if (nurbsPrimitives_[i]) nb[i] = nurbsPrimitives_[i]->WorldBounds();
         cameraNurbsBvh_.Build(nb, 2);
     }
+}
+
+void SceneGeometry::BuildCameraMap() {
+    if (!pendingCamera_) return;
+    CameraNurbsMethod* cm = pendingCamera_;
+    pendingCamera_ = nullptr;
+    const auto t0 = std::chrono::steady_clock::now();
+    cm->BuildForCamera(*camera_, width_, height_);
+    timings_["build.camera_method"] +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cm->ReportTimings(timings_);  // seedmap: gl_load, gl_context, raster, ...
+    if (std::string w = cm->Warning(); !w.empty()) warnings_.push_back(w);
+}
+
+void SceneGeometry::ComputeCameraRect(const scene::Camera& camera, int width, int height) {
+    // The projection of a box holds the projection of everything inside it only when the whole
+    // box lies in front of a perspective camera; otherwise the rectangle stays the whole plane.
+    // A seed-map pixel holds an id only when its centre is inside a projected tessellation
+    // triangle (surface points: inside the box), and the method looks at the 3x3 neighbourhood
+    // of the pixel holding a sample; 3 pixels of margin cover that and any rounding.
+    constexpr double kMarginPixels = 3.0;
+    const CameraProjection projection(camera);
+    if (!projection.Valid()) return;
+    double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+    for (size_t i = 0; i < cameraInstanceCount_; ++i) {
+        if (!nurbsPrimitives_[i]) continue;  // IntersectCameraNurbs never reports it
+        const math::Bounds3 b = nurbsPrimitives_[i]->WorldBounds();
+        if (b.Empty()) continue;
+        if (!b.Finite()) return;
+        for (int c = 0; c < 8; ++c) {
+            const glm::dvec3 p((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y,
+                               (c & 4) ? b.max.z : b.min.z);
+            const glm::dvec3 q = projection.ToCamera(p);
+            if (!projection.Orthographic() && !(q.z > 0)) return;
+            const glm::dvec2 xy = projection.ImageOf(q, width, height);
+            if (!std::isfinite(xy.x) || !std::isfinite(xy.y)) return;
+            lo[0] = std::min(lo[0], xy.x), lo[1] = std::min(lo[1], xy.y);
+            hi[0] = std::max(hi[0], xy.x), hi[1] = std::max(hi[1], xy.y);
+        }
+    }
+    if (lo[0] > hi[0]) {  // no box at all: no camera ray can meet a served instance
+        cameraRect_[0] = cameraRect_[1] = cameraRect_[2] = cameraRect_[3] = 0;
+        return;
+    }
+    cameraRect_[0] = lo[0] - kMarginPixels, cameraRect_[1] = lo[1] - kMarginPixels;
+    cameraRect_[2] = hi[0] + kMarginPixels, cameraRect_[3] = hi[1] + kMarginPixels;
 }
 
 bool SceneGeometry::Intersect(const math::Ray& ray, double tMin, double tMax, shapes::SurfaceHit* hit,
@@ -279,7 +331,7 @@ bool SceneGeometry::IntersectCameraNurbs(double x, double y, const math::Ray& ra
         });
         return found;
     }
-    if (!cameraMethod_) return false;
+    if (!cameraMethod_ || OutsideCameraNurbs(x, y)) return false;
     int instance = -1;
     NurbsHit nh;
     if (!cameraMethod_->IntersectCamera(x, y, WorldRay{ray.origin, ray.direction}, tMin, tMax, &instance,

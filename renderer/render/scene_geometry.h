@@ -10,6 +10,7 @@
 // so an instance index below CameraInstanceCount() is one the camera method serves.
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <string>
@@ -45,7 +46,29 @@ class SceneGeometry {
     void Build(const scene::Description& scene, scene::NurbsMethod cameraKind,
                scene::NurbsMethod secondaryKind, int width, int height,
                std::map<std::string, std::uint64_t>& counters,
-               const MethodParameters* parameters = nullptr);
+               const MethodParameters* parameters = nullptr, bool deferCameraMap = false);
+
+    /// With deferCameraMap, Build() leaves the camera method's per-image preprocessing (the
+    /// seed map: OpenGL start-up, tessellation, rasterisation) to this call, so a renderer can
+    /// trace the tiles no camera-ray NURBS can reach (OutsideCameraNurbs) meanwhile. Call it
+    /// once, before any IntersectCameraNurbs inside the region; without deferral a no-op.
+    void BuildCameraMap();
+
+    /// True when the camera ray through image position (x, y) cannot meet a NURBS instance the
+    /// camera method serves: (x, y) lies outside the image rectangle that holds the projection
+    /// of every such instance's world box, widened by a few pixels (the seed map's neighbour
+    /// seeds reach one pixel beyond its tessellated outline). IntersectCameraNurbs answers
+    /// these positions with a miss without asking the method, before and after BuildCameraMap.
+    bool OutsideCameraNurbs(double x, double y) const {
+        return x < cameraRect_[0] || x >= cameraRect_[2] || y < cameraRect_[1] || y >= cameraRect_[3];
+    }
+    /// True when every position of [x0, x1) x [y0, y1) is OutsideCameraNurbs.
+    bool RegionOutsideCameraNurbs(double x0, double y0, double x1, double y1) const {
+        return x1 <= cameraRect_[0] || x0 >= cameraRect_[2] || y1 <= cameraRect_[1] ||
+               y0 >= cameraRect_[3];
+    }
+    /// Whether BuildCameraMap still has work to do.
+    bool CameraMapPending() const { return pendingCamera_ != nullptr; }
 
     /// Nearest hit in (tMin, tMax). With skipCameraNurbs, top-level NURBS served by the camera
     /// method are ignored (the caller asks the camera method for them).
@@ -102,6 +125,7 @@ class SceneGeometry {
                                                      bool parentNoShadow, bool topLevel,
                                                      std::map<std::string, std::uint64_t>& counters);
     const shapes::Material* AddMaterial(const scene::Object& object, bool noShadow);
+    void ComputeCameraRect(const scene::Camera& camera, int width, int height);
 
     std::vector<std::unique_ptr<shapes::Material>> materials_;
     std::vector<std::unique_ptr<shapes::Primitive>> primitives_;
@@ -118,6 +142,11 @@ class SceneGeometry {
     const CameraNurbsMethod* cameraMethod_ = nullptr;
     const NurbsMethod* cameraPlainMethod_ = nullptr;
     accel::Bvh cameraNurbsBvh_;  // over top-level instances, for cameraPlainMethod_
+    CameraNurbsMethod* pendingCamera_ = nullptr;  // BuildForCamera still to run (deferred)
+    const scene::Camera* camera_ = nullptr;
+    int width_ = 0, height_ = 0;
+    /// x0, y0, x1, y1 in pixels of OutsideCameraNurbs; the whole plane until computed.
+    double cameraRect_[4] = {-HUGE_VAL, -HUGE_VAL, HUGE_VAL, HUGE_VAL};
     std::map<const scene::Object*, size_t> instanceOf_;
     std::map<std::string, double> timings_;
     std::vector<std::string> warnings_;

@@ -56,7 +56,9 @@ double ThreadCpu() {
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-struct Result {
+// One cache line each: the per-thread results are incremented per ray, and two threads' results
+// sharing a line would bounce it between the cores (false sharing) and distort the 2-thread figure.
+struct alignas(64) Result {
     double wall = 0, cpu = 0;
     std::uint64_t rays = 0, hits = 0;
     MethodCounters counters;
