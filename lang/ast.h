@@ -61,8 +61,8 @@ enum class Builtin : std::int16_t {
     Version,
 };
 
-/// Fields only colours, blocks and arrays need, kept out of line so the common nodes
-/// (numbers, names, operators) stay small.
+/// Fields only strings, colours, blocks and arrays need, kept out of line so the common nodes
+/// (numbers, names, operators) stay small: an Expr is 64 bytes.
 struct ExprExtra {
     NSC_POOLED_NODE
     /// Color: 0 = plain colour keyword, 1 rgb, 2 rgbf, 3 rgbt, 4 rgbft; args[0] (may be null)
@@ -72,6 +72,7 @@ struct ExprExtra {
     ItemPtr block;  ///< Block
     ItemList items; ///< Directives: the directives (and the value after them) run in place
     ExprPtr init;   ///< ArrayDecl
+    std::string text;  ///< String: the value
 };
 
 struct Expr {
@@ -85,16 +86,15 @@ struct Expr {
         Directives, ///< directives where a value is expected: `<1, #if (B) 2 #else 3 #end>`
     };
     Kind kind = Kind::Number;
+    bool parens = false;      ///< written inside ( ): `M((A))` passes A by value
     Builtin builtin = Builtin::None;
     std::uint16_t depth = 1;  ///< height of this subtree (the parser caps it)
-    bool parens = false;      ///< written inside ( ): `M((A))` passes A by value
     std::uint16_t op = 0;     ///< Unary/Binary: the operator's PunctCode (`'+'`, `'<' | 0x100`)
-    Sym sym = 0;             ///< Ident, Call (macro), Member (component name)
+    Sym sym = 0;             ///< Ident, Call (macro or built-in name), Member (component name)
     SourceLoc loc{};
     double number = 0;
-    std::string text;        ///< String: value; Binary/Unary: operator; Call: name
     std::vector<ExprPtr> args;
-    std::unique_ptr<ExprExtra> x;  ///< Color, Block, ArrayDecl only
+    std::unique_ptr<ExprExtra> x;  ///< String, Color, Block, ArrayDecl, Directives only
 };
 
 struct SwitchCase {
@@ -105,26 +105,35 @@ struct SwitchCase {
     ItemList body;
 };
 
+struct ItemExtra;
+
+/// Fields of #macro, #if, #ifdef, #switch and unparsed bodies, kept out of line so the common
+/// items (values, keywords, blocks, declarations) stay small.
 struct Item {
     NSC_POOLED_NODE
-    enum class Kind {
+    enum class Kind : std::uint8_t {
         Expr, Keyword, Block, Declare, Undef, Include, MacroDef, While, For, If, Ifdef,
         Switch, Break, Version, Debug, Warning, Error,
         Unparsed,  ///< a conditional body that did not parse: its errors count only if it runs
     };
     Kind kind = Kind::Expr;
-    SourceLoc loc{};
-    Sym sym = 0;                 ///< keyword, block keyword, declared/undef'd/macro/loop name
     bool isLocal = false;        ///< #local
     bool negate = false;         ///< #ifndef
     bool semicolon = false;      ///< #declare ... ; (required for float/vector/colour)
+    bool hasElse = false;        ///< #if, #ifdef
+    Sym sym = 0;                 ///< keyword, block keyword, declared/undef'd/macro/loop name
+    SourceLoc loc{};
     ExprPtr expr;                ///< value, condition, include name, message
     std::vector<ExprPtr> exprs;  ///< #declare indices; #for start,end,step; #if conditions
-    std::vector<Sym> params;     ///< #macro parameters
-    std::vector<ItemList> bodies;  ///< #if branches (+ else), #ifdef then/else
     ItemList body;               ///< block content, loop and macro bodies
+    std::unique_ptr<ItemExtra> x;  ///< MacroDef, If, Ifdef, Switch, Unparsed only
+};
+
+struct ItemExtra {
+    NSC_POOLED_NODE
+    std::vector<Sym> params;       ///< #macro parameters
+    std::vector<ItemList> bodies;  ///< #if branches (+ else), #ifdef then/else
     std::vector<SwitchCase> cases;
-    bool hasElse = false;
     std::vector<std::pair<SourceLoc, std::string>> deferredErrors;  ///< Unparsed
 };
 

@@ -52,7 +52,7 @@ Value Evaluator::EvalBuiltin(const Expr& e) {
     auto V = [&](std::size_t i) { return ToVec3(Eval(*e.args[i]), e.args[i]->loc); };
     auto S = [&](std::size_t i) { return ToStr(Eval(*e.args[i]), e.args[i]->loc); };
     auto Domain = [&](bool ok) {
-        if (!ok) Fail(e.loc, "argument of '" + e.text + "' is outside its domain");
+        if (!ok) Fail(e.loc, "argument of '" + Name(e.sym) + "' is outside its domain");
     };
     switch (e.builtin) {
         case Builtin::Abs: return Value::Float(std::fabs(F(0)));

@@ -33,6 +33,23 @@ std::string Diagnostics::Where(SourceLoc loc) const {
            std::to_string(loc.column);
 }
 
+// A runaway recursion (200 macro calls, 64 includes) would bury the message under hundreds of
+// identical notes: long chains show their innermost and outermost links only.
+void Diagnostics::AppendChain(std::string& text, const std::vector<Note>& notes,
+                              std::size_t begin, std::size_t end, const char* what) {
+    constexpr std::size_t kKeep = 6;  // at each end
+    for (std::size_t i = begin; i < end; ++i) {
+        if (end - begin > 2 * kKeep + 1 && i == begin + kKeep) {
+            std::size_t skipped = end - begin - 2 * kKeep;
+            text += notes[i].where + ": note: ... and " + std::to_string(skipped) + " more " +
+                    what + " ...\n";
+            i = end - kKeep - 1;
+            continue;
+        }
+        text += notes[i].where + ": note: " + notes[i].message + "\n";
+    }
+}
+
 void Diagnostics::Emit(Diagnostic::Severity severity, const char* label, SourceLoc loc,
                        const std::string& message) {
     std::string text = Where(loc) + ": " + label + ": " + message + "\n";
@@ -63,19 +80,22 @@ void Diagnostics::Emit(Diagnostic::Severity severity, const char* label, SourceL
         }
     }
     // Macro-call chain, innermost first, then the include chain.
+    std::vector<Note> notes;
     if (callStack) {
         for (auto it = callStack->rbegin(); it != callStack->rend(); ++it)
-            text += Where(it->callLoc) + ": note: in macro '" + it->macroName +
-                    "' called here\n";
+            notes.push_back({Where(it->callLoc), "in macro '" + it->macroName + "' called here"});
     }
+    std::size_t macroNotes = notes.size();
     int file = loc.file;
     int guard = 0;
-    while (file >= 0 && file < sources_.Count() && guard++ < 1000) {
+    while (file >= 0 && file < sources_.Count() && guard++ < 100000) {
         SourceLoc from = sources_.File(file).includedFrom;
         if (from.file < 0) break;
-        text += Where(from) + ": note: in file included from here\n";
+        notes.push_back({Where(from), "in file included from here"});
         file = from.file;
     }
+    AppendChain(text, notes, 0, macroNotes, "macro calls");
+    AppendChain(text, notes, macroNotes, notes.size(), "included files");
     sink_(Diagnostic{severity, text});
 }
 

@@ -75,6 +75,11 @@ class Diagnostics {
     int maxErrors = 50;
 
   private:
+    struct Note {
+        std::string where, message;
+    };
+    void AppendChain(std::string& text, const std::vector<Note>& notes, std::size_t begin,
+                     std::size_t end, const char* what);
     void Emit(Diagnostic::Severity severity, const char* label, SourceLoc loc,
               const std::string& message);
 

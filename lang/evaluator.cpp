@@ -1,11 +1,16 @@
 #include "lang/evaluator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#if defined(__linux__)
+#include <pthread.h>
+#endif
 
 #include "lang/lexer.h"
 #include "lang/parser.h"
@@ -110,13 +115,46 @@ void Evaluator::CheckUnused(Scope& scope) {
 
 // ---- running files ----
 
+// The limits on macro and include nesting can be raised from the command line past what the
+// thread's stack holds; a recursion that deep must end in an error, not a stack overflow. The
+// evaluator measures the stack it has used from where the scene starts running and stops at
+// half the thread's stack (the rest is the margin for one level's own calls).
+namespace {
+std::size_t ThreadStackBudget() {
+    std::size_t size = 1 << 20;  // a conservative guess where the size cannot be read
+#if defined(__linux__)
+    pthread_attr_t attr;
+    if (pthread_getattr_np(pthread_self(), &attr) == 0) {
+        void* addr = nullptr;
+        std::size_t s = 0;
+        if (pthread_attr_getstack(&attr, &addr, &s) == 0 && s > 0) size = s;
+        pthread_attr_destroy(&attr);
+    }
+#endif
+    return size / 2;
+}
+}  // namespace
+
+void Evaluator::CheckStack(SourceLoc loc, const char* what, std::size_t depth) {
+    // The frame address, not a local's: under AddressSanitizer locals may live elsewhere.
+    auto top = reinterpret_cast<std::uintptr_t>(__builtin_frame_address(0));
+    std::size_t used = stackBase_ > top ? stackBase_ - top : 0;
+    if (used > stackBudget_)
+        Fail(loc, std::string(what) + " nested " + std::to_string(depth) +
+                      " deep use more than half of the thread's stack (" +
+                      std::to_string((stackBudget_ * 2 + (1 << 19)) >> 20) +
+                      " MiB): lower the limit or raise the stack size (ulimit -s)");
+}
+
 void Evaluator::RunFile(int file) {
+    stackBase_ = reinterpret_cast<std::uintptr_t>(__builtin_frame_address(0));
+    stackBudget_ = ThreadStackBudget();
     auto t0 = std::chrono::steady_clock::now();
     int before = diags_.ErrorCount();
     std::unique_ptr<Program> program;
     {
-        std::vector<Token> tokens = Tokenize(sources_.File(file).text, file);
-        program = Parse(tokens, file, names_, diags_);
+        Tokens tokens = Tokenize(sources_.File(file).text, file);
+        program = Parse(tokens.list, file, names_, diags_);
     }  // the tokens go before evaluation starts
     parseSeconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -124,6 +162,12 @@ void Evaluator::RunFile(int file) {
     programs_.push_back(std::move(program));
     const Program& prog = *programs_.back();
     includeStack_.push_back(file);
+    {
+        const SourceFile& f = sources_.File(file);
+        std::error_code ec;
+        includeCanonical_.push_back(f.path.empty() ? std::string()
+                                                   : fs::weakly_canonical(f.path, ec).string());
+    }
     try {
         // Top-level items are handed to the scene as soon as each one is evaluated, so a big
         // scene never holds all its objects twice.
@@ -138,6 +182,7 @@ void Evaluator::RunFile(int file) {
     } catch (const EvalAbort&) {
     }
     includeStack_.pop_back();
+    includeCanonical_.pop_back();
 }
 
 void Evaluator::TopLevel(std::vector<Elem>& elems) {
@@ -237,8 +282,8 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
         case Item::Kind::For: return RunFor(item, out);
         case Item::Kind::If: {
             for (std::size_t i = 0; i < item.exprs.size(); ++i)
-                if (IsTrue(EvalFloat(*item.exprs[i]))) return Expand(item.bodies[i], out);
-            if (item.hasElse) return Expand(item.bodies.back(), out);
+                if (IsTrue(EvalFloat(*item.exprs[i]))) return Expand(item.x->bodies[i], out);
+            if (item.hasElse) return Expand(item.x->bodies.back(), out);
             return Flow::Normal;
         }
         case Item::Kind::Ifdef: {
@@ -262,8 +307,8 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
                                         ValueKind::None;
                 }
             }
-            if (defined != item.negate) return Expand(item.bodies[0], out);
-            if (item.hasElse) return Expand(item.bodies[1], out);
+            if (defined != item.negate) return Expand(item.x->bodies[0], out);
+            if (item.hasElse) return Expand(item.x->bodies[1], out);
             return Flow::Normal;
         }
         case Item::Kind::Switch: return RunSwitch(item, out);
@@ -288,9 +333,9 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
         }
         case Item::Kind::Unparsed: {
             // A branch that did not parse is now taken: its syntax errors are real.
-            for (std::size_t i = 0; i + 1 < item.deferredErrors.size(); ++i)
-                diags_.Error(item.deferredErrors[i].first, item.deferredErrors[i].second);
-            Fail(item.deferredErrors.back().first, item.deferredErrors.back().second);
+            for (std::size_t i = 0; i + 1 < item.x->deferredErrors.size(); ++i)
+                diags_.Error(item.x->deferredErrors[i].first, item.x->deferredErrors[i].second);
+            Fail(item.x->deferredErrors.back().first, item.x->deferredErrors.back().second);
         }
     }
     return Flow::Normal;
@@ -381,7 +426,7 @@ Evaluator::Flow Evaluator::RunFor(const Item& item, std::vector<Elem>* out) {
 Evaluator::Flow Evaluator::RunSwitch(const Item& item, std::vector<Elem>* out) {
     double v = EvalFloat(*item.expr);
     bool running = false;
-    for (const SwitchCase& c : item.cases) {
+    for (const SwitchCase& c : item.x->cases) {
         if (!running) {
             if (c.isElse) {
                 running = true;
@@ -403,10 +448,11 @@ void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
     if (mv->kind != ValueKind::Macro)
         Fail(call.loc, "'" + Name(call.sym) + "' is " + KindName(mv->kind) + ", not a macro");
     const Item& macro = *std::get<const Item*>(mv->ref);
-    if (macro.params.size() != call.args.size())
+    if (macro.x->params.size() != call.args.size())
         Fail(call.loc, "macro '" + Name(call.sym) + "' takes " +
-                           std::to_string(macro.params.size()) + " argument(s), " +
+                           std::to_string(macro.x->params.size()) + " argument(s), " +
                            std::to_string(call.args.size()) + " given");
+    CheckStack(call.loc, "macro calls", callStack_.size());
     if (static_cast<int>(callStack_.size()) >= options_.limits.maxMacroDepth)
         Fail(call.loc, "macro calls nested deeper than " +
                            std::to_string(options_.limits.maxMacroDepth) +
@@ -420,8 +466,8 @@ void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
         if (arg.kind == ValueKind::None)
             Fail(call.args[i]->loc, "macro argument gives no value");
         if (call.args[i]->kind == Expr::Kind::Ident && !call.args[i]->parens)
-            byReference.emplace_back(macro.params[i], call.args[i]->sym);
-        scope.vars[macro.params[i]] = std::move(arg);
+            byReference.emplace_back(macro.x->params[i], call.args[i]->sym);
+        scope.vars[macro.x->params[i]] = std::move(arg);
     }
     scopes_.push_back(std::move(scope));
     callStack_.push_back(CallFrame{Name(call.sym), call.loc});
@@ -477,10 +523,6 @@ void Evaluator::Include(const Item& item, std::vector<Elem>* out) {
         Fail(item.expr->loc, std::string("#include expects a file name string, got ") +
                                  KindName(nameValue.kind));
     const std::string& name = nameValue.Str();
-    if (static_cast<int>(includeStack_.size()) >= options_.limits.maxIncludeDepth)
-        Fail(item.loc, "#include nested deeper than " +
-                           std::to_string(options_.limits.maxIncludeDepth) +
-                           " files (Limits::maxIncludeDepth)");
     std::vector<std::string> dirs;
     const SourceFile& from = sources_.File(item.loc.file);
     fs::path fromPath = from.path.empty() ? fs::path(from.name) : fs::path(from.path);
@@ -520,23 +562,38 @@ void Evaluator::Include(const Item& item, std::vector<Elem>* out) {
     }
     std::error_code ec;
     std::string canonical = fs::weakly_canonical(found, ec).string();
-    for (std::size_t i = 0; i < includeStack_.size(); ++i) {
-        const SourceFile& f = sources_.File(includeStack_[i]);
-        std::string other = f.path.empty() ? "" : fs::weakly_canonical(f.path, ec).string();
-        if (!other.empty() && other == canonical) {
-            std::string chain;
-            for (std::size_t j = i; j < includeStack_.size(); ++j)
-                chain += sources_.File(includeStack_[j]).name + " -> ";
-            Fail(item.loc, "include cycle: " + chain + name);
+    // As in POV-Ray, a file may include itself, directly or through others: an #ifndef guard
+    // or a counter stops the recursion. Only recursion that never stops is an error, caught
+    // by the depth limit; when the file is already open that is an include cycle, and the
+    // message names it.
+    if (static_cast<int>(includeStack_.size()) >= options_.limits.maxIncludeDepth) {
+        std::string limit = std::to_string(options_.limits.maxIncludeDepth) +
+                            " files (Limits::maxIncludeDepth; raise it with --max-include-depth";
+        if (std::find(includeCanonical_.begin(), includeCanonical_.end(), canonical) ==
+            includeCanonical_.end())
+            Fail(item.loc, "#include nested deeper than " + limit + ")");
+        // Name the chain from the main file to the first file that comes round again.
+        std::string chain;
+        std::vector<std::string_view> seen;
+        bool repeated = false;
+        for (std::size_t i = 0; i < includeStack_.size() && !repeated; ++i) {
+            const std::string& c = includeCanonical_[i];
+            repeated = !c.empty() && std::find(seen.begin(), seen.end(), c) != seen.end();
+            seen.push_back(c);
+            chain += sources_.File(includeStack_[i]).name + " -> ";
         }
+        if (!repeated) chain += name + " -> ";
+        Fail(item.loc, "include cycle: " + chain + "... reached the include depth limit of " +
+                           limit + "; a file meant to be read once needs an #ifndef guard)");
     }
+    CheckStack(item.loc, "#include files", includeStack_.size());
     int file = sources_.Add(name, found, std::move(text), item.loc);
     auto t0 = std::chrono::steady_clock::now();
     int before = diags_.ErrorCount();
     std::unique_ptr<Program> program;
     {
-        std::vector<Token> tokens = Tokenize(sources_.File(file).text, file);
-        program = Parse(tokens, file, names_, diags_);
+        Tokens tokens = Tokenize(sources_.File(file).text, file);
+        program = Parse(tokens.list, file, names_, diags_, /*included=*/true);
     }  // the tokens go before evaluation starts
     parseSeconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -544,12 +601,14 @@ void Evaluator::Include(const Item& item, std::vector<Elem>* out) {
     programs_.push_back(std::move(program));
     const Program& prog = *programs_.back();
     includeStack_.push_back(file);
+    includeCanonical_.push_back(std::move(canonical));
     scopes_.emplace_back();
     // An include is not a statement list of its own: what it produces joins the includer's
     // block (POV-Ray allows #include inside an object).
     Expand(prog.items, out);
     scopes_.pop_back();
     includeStack_.pop_back();
+    includeCanonical_.pop_back();
 }
 
 }  // namespace nsc::lang

@@ -10,6 +10,7 @@
 // stops at its first error, while the parser reports several syntax errors per file.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -127,6 +128,10 @@ class Evaluator {
     std::vector<Scope> scopes_;
     std::vector<CallFrame> callStack_;
     std::vector<int> includeStack_;  ///< file indices being evaluated
+    std::vector<std::string> includeCanonical_;  ///< their canonical paths ("" for text)
+    std::uintptr_t stackBase_ = 0;   ///< stack address where RunFile started
+    std::size_t stackBudget_ = 0;    ///< bytes of stack the evaluation may use below it
+    void CheckStack(SourceLoc loc, const char* what, std::size_t depth);
     double languageVersion_ = 3.7;
 
   public:

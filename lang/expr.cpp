@@ -133,6 +133,8 @@ Value Evaluator::EvalArrayDecl(const Expr& e) {
                                    " has " + std::to_string(list.args.size()) +
                                    " element(s), the array declares " +
                                    std::to_string(arr->dims[dim]));
+            // Each element is one value: POV-Ray 3.7 does not paste a macro's several values
+            // (or a #for's) into an initialiser either ("Insufficient number of initializers").
             for (const ExprPtr& a : list.args) {
                 if (dim + 1 < arr->dims.size()) {
                     fill(*a, dim + 1);
@@ -154,7 +156,7 @@ Value Evaluator::EvalArrayDecl(const Expr& e) {
 Value Evaluator::Eval(const Expr& e) {
     switch (e.kind) {
         case Expr::Kind::Number: return Value::Float(e.number);
-        case Expr::Kind::String: return Value::String(e.text);
+        case Expr::Kind::String: return Value::String(e.x->text);
         case Expr::Kind::Ident: {
             Value* v = Lookup(e.sym);
             if (!v) Fail(e.loc, "undefined identifier '" + Name(e.sym) + "'");
@@ -165,7 +167,8 @@ Value Evaluator::Eval(const Expr& e) {
         case Expr::Kind::Unary: {
             Value a = Eval(*e.args[0]);
             if (!a.IsNumeric())
-                Fail(e.loc, "operator '" + e.text + "' needs a number, got " + KindName(a.kind));
+                Fail(e.loc, "operator '" + PunctText(e.op) + "' needs a number, got " +
+                                KindName(a.kind));
             if (e.op == '-') {
                 for (int i = 0; i < a.n; ++i) a.v[i] = -a.v[i];
             } else if (e.op == '!') {
@@ -191,11 +194,12 @@ Value Evaluator::Eval(const Expr& e) {
             Value b = Eval(*e.args[1]);
             if (!a.IsNumeric() || !b.IsNumeric()) {
                 const Value& bad = a.IsNumeric() ? b : a;
-                Fail(e.loc, "operator '" + e.text + "' needs numbers, got " + KindName(bad.kind));
+                Fail(e.loc, "operator '" + PunctText(e.op) + "' needs numbers, got " +
+                                KindName(bad.kind));
             }
             if (op == '<' || op == kLe || op == '>' || op == kGe || op == '=' || op == kNe) {
                 if (a.kind != ValueKind::Float || b.kind != ValueKind::Float)
-                    Fail(e.loc, "comparison '" + e.text + "' needs floats, got " +
+                    Fail(e.loc, "comparison '" + PunctText(e.op) + "' needs floats, got " +
                                     KindName(a.kind == ValueKind::Float ? b.kind : a.kind));
                 double x = a.v[0], y = b.v[0];
                 // As POV-Ray: `=` within 1e-10, `<=`/`>=` with the same tolerance, `<`/`>`
@@ -380,8 +384,8 @@ void Evaluator::CheckMacroSplice(const Expr& e) {
         std::string key = "splice:" + std::to_string(call.loc.file) + ":" +
                           std::to_string(call.loc.line) + ":" + std::to_string(call.loc.column);
         if (!WarnedOnce().insert(key).second) continue;
-        Warn(call.loc, "macro '" + Name(call.sym) + "' is a bare '" + body.text +
-                           "' expression used as an operand of '" + e.text +
+        Warn(call.loc, "macro '" + Name(call.sym) + "' is a bare '" + PunctText(body.op) +
+                           "' expression used as an operand of '" + PunctText(e.op) +
                            "': nsc uses its value, POV-Ray pastes its tokens and groups "
                            "them differently (write parentheses in the macro body)");
     }
@@ -444,9 +448,9 @@ Value Evaluator::EvalSplicedVector(const Expr& e) {
 
 bool Evaluator::Define(const std::string& name, const std::string& valueText) {
     int file = sources_.Add("<-D " + name + ">", "", valueText, SourceLoc{});
-    std::vector<Token> tokens = Tokenize(sources_.File(file).text, file);
+    Tokens tokens = Tokenize(sources_.File(file).text, file);
     int before = diags_.ErrorCount();
-    ExprPtr e = ParseExpression(tokens, names_, diags_);
+    ExprPtr e = ParseExpression(tokens.list, names_, diags_);
     if (!e || diags_.ErrorCount() > before) return false;
     if (name.empty() || IsReservedWord(name)) {
         diags_.Error(SourceLoc{}, "-D: '" + name + "' is not a valid identifier");

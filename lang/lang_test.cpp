@@ -106,7 +106,18 @@ TEST_CASE("include search order, include chain notes and cycles", "[lang]") {
     CHECK(r.errors.find("bad.inc:2:14: error: undefined identifier 'Missing'") != std::string::npos);
     CHECK(r.errors.find("test.nsc:1:1: note: in file included from here") != std::string::npos);
     r = Eval("#include \"self.inc\"\n", o);
-    CHECK(r.errors.find("include cycle: self.inc -> self.inc") != std::string::npos);
+    CHECK(r.errors.find("include cycle: test.nsc -> self.inc -> self.inc -> ... reached the "
+                        "include depth limit of 64 files") != std::string::npos);
+    // The 64 levels of notes are cut to both ends of the chain.
+    CHECK(r.errors.find("note: ... and 51 more included files ...") != std::string::npos);
+    // Re-entering a file is legal (as in POV-Ray) when a guard stops the recursion.
+    std::ofstream(dir / "inc" / "guard.inc")
+        << "#ifndef (G)\n#declare G = 1;\n#declare Runs = Runs + 1;\n"
+           "#include \"guard.inc\"\n#end\n";
+    r = Eval("#declare Runs = 0;\n#include \"guard.inc\"\n#include \"guard.inc\"\n"
+             "#debug concat(str(Runs,0,0), \"\\n\")\n", o);
+    CHECK(r.errors.empty());
+    CHECK(r.debug == "1\n");
     r = Eval("#include \"nowhere.inc\"\n", o);
     CHECK(r.errors.find("cannot find include file 'nowhere.inc'") != std::string::npos);
     fs::remove_all(dir);
@@ -203,6 +214,53 @@ TEST_CASE("transforms compose in order and move textures given before them", "[l
     glm::dvec4 b = objs[1].texture.pigment.patternFromWorld * p;  // only the translate
     CHECK(a.x == Approx(1.0));
     CHECK(b.x == Approx(2.0));
+}
+
+TEST_CASE("macros supply parts of a block: modifier lists, textures, colours, components",
+          "[lang][macros]") {
+    // What POV-Ray users put in macros: a list of modifiers (transforms, flags, a texture)
+    // called inside an object block, a colour inside a pigment, several of a vector's
+    // components, a list of objects inside a union, and camera settings.
+    Run r = Eval(
+        "#macro Mods(S) scale S translate <1, 2, 3> no_shadow #end\n"
+        "#macro Tex() texture { pigment { rgb <1, 0, 0> } finish { phong 0.5 } } #end\n"
+        "#macro Col() rgb <0.2, 0.4, 0.6> #end\n"
+        "#macro XY() 4, 5 #end\n"
+        "#macro Pair() sphere { 0, 1 } box { -1, 1 } #end\n"
+        "#macro Cam() location <0, 1, -5> look_at <0, 1, 0> #end\n"
+        "sphere { 0, 1 Mods(2) Tex() }\n"
+        "sphere { <XY(), 6>, 1 pigment { color Col() } }\n"
+        "union { Pair() Mods(1) }\n"
+        "camera { Cam() }\n");
+    REQUIRE(r.errors.empty());
+    const auto& objs = r.Scene().objects;
+    REQUIRE(objs.size() == 3);
+    glm::dmat4 want = glm::translate(glm::dmat4(1.0), glm::dvec3(1, 2, 3)) *
+                      glm::scale(glm::dmat4(1.0), glm::dvec3(2));
+    for (int c = 0; c < 4; ++c)
+        for (int k = 0; k < 4; ++k) CHECK(objs[0].worldFromObject[c][k] == Approx(want[c][k]));
+    CHECK(objs[0].noShadow);
+    CHECK(objs[0].texture.pigment.color1.r == 1.0);
+    CHECK(objs[0].texture.finish.phong == 0.5);
+    CheckVec(std::get<scene::Sphere>(objs[1].shape).center, {4, 5, 6});
+    CHECK(objs[1].texture.pigment.color1.b == Approx(0.6));
+    const auto& u = std::get<scene::Csg>(objs[2].shape);
+    CHECK(u.children.size() == 2);
+    CHECK(objs[2].noShadow);
+    CheckVec(r.Scene().camera.location, {0, 1, -5});
+}
+
+TEST_CASE("a macro or include file that leaves a block open is rejected with a clear error",
+          "[lang][macros]") {
+    // POV-Ray pastes tokens, so a macro may open a block that its caller closes; nsc parses
+    // each macro body and include file on its own and says so.
+    Run r = Eval("#macro Open() sphere { 0, 1 #end\nOpen() pigment { rgb 1 } }\n");
+    CHECK(r.result.errors >= 1);
+    CHECK(r.errors.find("macro 'Open' (test.nsc:1:1) opens a block it does not close") !=
+          std::string::npos);
+    r = Eval("#macro Close() } #end\nsphere { 0, 1 Close()\n");
+    CHECK(r.errors.find("macro 'Close' (test.nsc:1:1) closes a block it did not open") !=
+          std::string::npos);
 }
 
 TEST_CASE("rotate follows POV-Ray's x, then y, then z order", "[lang]") {

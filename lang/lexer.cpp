@@ -16,23 +16,29 @@ class Lexer {
   public:
     Lexer(std::string_view text, int file) : s_(text), file_(file) {}
 
-    std::vector<Token> Run() {
-        std::vector<Token> out;
-        out.reserve(s_.size() / 4 + 16);  // generated scenes run to about one token per 4 bytes
+    Tokens Run() {
+        Tokens result;
+        std::vector<Token>& out = result.list;
+        // Generated scenes run to about one token per 3.7 bytes (the benchmark scene: 279k
+        // tokens in 1 MB). Reserving for one per 2 bytes avoids regrowing - a copy of the whole
+        // vector into a fresh, twice as large block - and costs only address space: a block
+        // this size is mapped on demand, so pages never written are never touched.
+        out.reserve(s_.size() / 2 + 16);
         while (true) {
             SkipSpaceAndComments(out);
             Token& t = out.emplace_back();
             t.loc = Loc();
             if (pos_ >= s_.size()) {
                 t.kind = TokenKind::End;
-                return out;
+                decoded_.swap(result.decoded);
+                return result;
             }
             char c = s_[pos_];
             if (IsIdentStart(c)) {
                 std::size_t b = pos_;
                 while (pos_ < s_.size() && IsIdentChar(s_[pos_])) ++pos_;  // no newline inside
                 t.kind = TokenKind::Identifier;
-                t.text = std::string(s_.substr(b, pos_ - b));
+                t.text = s_.substr(b, pos_ - b);
             } else if (IsDigit(c) || (c == '.' && pos_ + 1 < s_.size() && IsDigit(s_[pos_ + 1]))) {
                 LexNumber(t);
             } else if (c == '"') {
@@ -47,7 +53,7 @@ class Lexer {
                     t.text = "expected a directive name after '#'";
                 } else {
                     t.kind = TokenKind::Directive;
-                    t.text = std::string(s_.substr(b, pos_ - b));
+                    t.text = s_.substr(b, pos_ - b);
                 }
             } else {
                 LexPunct(t);
@@ -129,7 +135,7 @@ class Lexer {
             t.kind = TokenKind::Error;
             t.text = "number is out of range";
         } else {
-            t.text = std::string(text);
+            t.text = text;
         }
     }
 
@@ -216,7 +222,7 @@ class Lexer {
             Advance();
         }
         t.kind = TokenKind::String;
-        t.text = std::move(value);
+        t.text = decoded_.emplace_back(std::move(value));
     }
 
     void LexPunct(Token& t) {
@@ -224,7 +230,7 @@ class Lexer {
         char n = pos_ + 1 < s_.size() ? s_[pos_ + 1] : '\0';
         t.kind = TokenKind::Punct;
         if ((c == '<' || c == '>' || c == '!') && n == '=') {
-            t.text = std::string{c, n};
+            t.text = s_.substr(pos_, 2);
             t.punct = PunctCode(t.text);
             Advance();
             Advance();
@@ -232,7 +238,7 @@ class Lexer {
         }
         static const std::string_view kSingles = "{}()[]<>,;.+-*/?:=!&|";
         if (kSingles.find(c) != std::string_view::npos) {
-            t.text = std::string(1, c);
+            t.text = s_.substr(pos_, 1);
             t.punct = static_cast<unsigned char>(c);
             Advance();
             return;
@@ -240,16 +246,17 @@ class Lexer {
         t.kind = TokenKind::Error;
         unsigned char u = static_cast<unsigned char>(c);
         if (u >= 32 && u < 127) {
-            t.text = std::string("unexpected character '") + c + "'";
+            t.text = decoded_.emplace_back(std::string("unexpected character '") + c + "'");
         } else {
             char buf[16];
             std::snprintf(buf, sizeof buf, "0x%02X", u);
-            t.text = std::string("unexpected byte ") + buf;
+            t.text = decoded_.emplace_back(std::string("unexpected byte ") + buf);
         }
         Advance();
     }
 
     std::string_view s_;
+    std::deque<std::string> decoded_;  ///< becomes Tokens::decoded (a deque: no moves)
     int file_;
     std::size_t pos_ = 0;
     int line_ = 1;
@@ -258,7 +265,7 @@ class Lexer {
 
 }  // namespace
 
-std::vector<Token> Tokenize(std::string_view text, int fileIndex) {
+Tokens Tokenize(std::string_view text, int fileIndex) {
     return Lexer(text, fileIndex).Run();
 }
 

@@ -149,8 +149,9 @@ struct WordInfo {
 
 class Parser {
   public:
-    Parser(const std::vector<Token>& tokens, int file, Interner& names, Diagnostics& diags)
-        : t_(tokens), file_(file), names_(names), diags_(diags) {
+    Parser(const std::vector<Token>& tokens, int file, Interner& names, Diagnostics& diags,
+           bool included = false)
+        : t_(tokens), file_(file), included_(included), names_(names), diags_(diags) {
         // Every identifier is interned once, up front; the parser then works with symbols.
         syms_.resize(tokens.size());
         for (std::size_t i = 0; i < tokens.size(); ++i)
@@ -163,12 +164,12 @@ class Parser {
         while (!AtEnd()) {
             if (diags_.ErrorCount() >= diags_.maxErrors) break;
             if (IsPunct("}")) {
-                ErrorAt(Peek(), "unbalanced '}'");
+                ErrorAt(Peek(), "unbalanced '}'" + BraceHint(+1));
                 Next();
                 continue;
             }
             if (Peek().kind == TokenKind::Directive && IsBodyTerminator(Peek().text)) {
-                ErrorAt(Peek(), "#" + Peek().text + " without a matching opening directive");
+                ErrorAt(Peek(), "#" + Text(Peek()) + " without a matching opening directive");
                 Next();
                 continue;
             }
@@ -240,6 +241,7 @@ class Parser {
         }
         return false;
     }
+    static std::string Text(const Token& tok) { return std::string(tok.text); }
     static std::string Describe(const Token& tok) {
         switch (tok.kind) {
             case TokenKind::End: return "end of file";
@@ -249,9 +251,9 @@ class Parser {
                 r += '"';
                 return r;
             }
-            case TokenKind::Directive: return "#" + tok.text;
-            case TokenKind::Error: return tok.text;
-            default: return tok.text;
+            case TokenKind::Directive: return "#" + Text(tok);
+            case TokenKind::Error: return Text(tok);
+            default: return Text(tok);
         }
     }
     // Errors go to the sink, or, while a conditional body is parsed, to that body's list:
@@ -269,7 +271,7 @@ class Parser {
     }
     void ErrorAt(const Token& tok, const std::string& message) {
         if (tok.kind == TokenKind::Error) {
-            Report(tok.loc, tok.text);
+            Report(tok.loc, Text(tok));
         } else {
             Report(tok.loc, message);
         }
@@ -286,7 +288,7 @@ class Parser {
         Next();
         return PrevSym();
     }
-    static bool IsBodyTerminator(const std::string& d) {
+    static bool IsBodyTerminator(std::string_view d) {
         return d == "end" || d == "else" || d == "elseif" || d == "case" || d == "range";
     }
 
@@ -340,13 +342,17 @@ class Parser {
         auto item = std::make_unique<Item>();
         item->kind = kind;
         item->loc = loc;
+        if (kind == Item::Kind::MacroDef || kind == Item::Kind::If ||
+            kind == Item::Kind::Ifdef || kind == Item::Kind::Switch ||
+            kind == Item::Kind::Unparsed)
+            item->x = std::make_unique<ItemExtra>();
         return item;
     }
 
     ItemPtr ParseItem() {
         DepthGuard guard(*this);
         const Token& tok = Peek();
-        if (tok.kind == TokenKind::Error) Fail(tok, tok.text);
+        if (tok.kind == TokenKind::Error) Fail(tok, Text(tok));
         if (tok.kind == TokenKind::Directive) return ParseDirective();
         if (tok.kind == TokenKind::Punct && (tok.text == "," || tok.text == ";")) {
             Next();
@@ -386,7 +392,8 @@ class Parser {
         }
         if (tok.kind == TokenKind::Punct && tok.text == "{")
             Fail(tok, "unexpected '{' (a block needs a keyword before it)");
-        if (tok.kind == TokenKind::Punct && tok.text == "}") Fail(tok, "unbalanced '}'");
+        if (tok.kind == TokenKind::Punct && tok.text == "}")
+            Fail(tok, "unbalanced '}'" + BraceHint(+1));
         auto item = MakeItem(Item::Kind::Expr, tok.loc);
         item->expr = ParseExpr();
         return item;
@@ -409,11 +416,58 @@ class Parser {
         methodWordNext_ = false;
         if (!Accept("}")) {
             if (AtEnd())
-                Fail(open, "'" + kw.text + " {' is never closed (missing '}')");
-            Fail(Peek(), "expected '}' to close '" + kw.text + "', found '" +
-                             Describe(Peek()) + "'");
+                Fail(open, "'" + Text(kw) + " {' is never closed (missing '}')" +
+                               (included_ ? kIncludeHint : BraceHint(-1)));
+            Fail(Peek(), "expected '}' to close '" + Text(kw) + "', found '" +
+                             Describe(Peek()) + "'" + BraceHint(-1));
         }
         return item;
+    }
+
+    // ---- partial items ----
+    // POV-Ray pastes a macro's tokens where it is called, so a macro may open a block that
+    // its caller closes (`#macro Open() sphere { 0, 1 #end  Open() }`) or close one the caller
+    // opened. nsc parses each macro body and include file as complete items, so such a
+    // scene is an error; these hints make the error say why instead of only "unbalanced".
+    static constexpr const char* kIncludeHint =
+        " (nsc needs an include file to hold complete items: a block it opens must close in "
+        "it, unlike POV-Ray)";
+
+    /// Macros whose body opens more blocks than it closes (balance > 0) or the reverse.
+    struct UnbalancedMacro {
+        Sym name;
+        SourceLoc loc;
+        int balance;
+    };
+    void NoteMacroBalance(Item& macro, std::size_t begin, std::size_t end) {
+        int balance = 0;
+        for (std::size_t i = begin; i < end && i < t_.size(); ++i)
+            if (t_[i].kind == TokenKind::Punct)
+                balance += t_[i].punct == '{' ? 1 : t_[i].punct == '}' ? -1 : 0;
+        if (balance == 0) return;
+        unbalancedMacros_.push_back({macro.sym, macro.loc, balance});
+        // A call that reaches the broken body reports its deferred error: say why there too.
+        if (macro.body.size() == 1 && macro.body[0]->kind == Item::Kind::Unparsed)
+            macro.body[0]->x->deferredErrors.back().second += MacroHint(unbalancedMacros_.back());
+    }
+    std::string MacroHint(const UnbalancedMacro& m) const {
+        return std::string(" (macro '") + names_.Name(m.name) + "' (" + diags_.Where(m.loc) +
+               ") " + (m.balance > 0 ? "opens a block it does not close" :
+                                       "closes a block it did not open") +
+               ": nsc needs a macro body to be complete items, unlike POV-Ray, which lets the "
+               "caller " + (m.balance > 0 ? "close" : "open") + " it)";
+    }
+    /// A hint for a brace error here: +1 for a '}' too many (a macro may have opened its
+    /// block), -1 for a '}' missing (a macro may have closed it).
+    std::string BraceHint(int sign) const {
+        if (macroBodyDepth_ > 0) return "";  // the macro's own hint follows (NoteMacroBalance)
+        for (const UnbalancedMacro& m : unbalancedMacros_)
+            if ((m.balance > 0) == (sign > 0)) return MacroHint(m);
+        if (sawInclude_)
+            return std::string(" (if an included file was to ") +
+                   (sign > 0 ? "open" : "close") +
+                   " it: nsc needs an include file to hold complete items, unlike POV-Ray)";
+        return "";
     }
 
     // ---- directives ----
@@ -439,7 +493,7 @@ class Parser {
         pos_ = start;
         SkipToBodyEnd();
         auto item = MakeItem(Item::Kind::Unparsed, t_[start].loc);
-        item->deferredErrors = std::move(captured);
+        item->x->deferredErrors = std::move(captured);
         body.push_back(std::move(item));
     }
 
@@ -449,7 +503,7 @@ class Parser {
         while (!AtEnd()) {
             const Token& tok = Peek();
             if (tok.kind == TokenKind::Directive) {
-                const std::string& d = tok.text;
+                std::string_view d = tok.text;
                 if (d == "if" || d == "ifdef" || d == "ifndef" || d == "while" || d == "for" ||
                     d == "macro" || d == "switch") {
                     ++depth;
@@ -469,20 +523,20 @@ class Parser {
             Next();
             return;
         }
-        if (AtEnd()) Fail(opener, "#" + opener.text + " is never closed (missing #end)");
-        Fail(Peek(), "expected #end for #" + opener.text + ", found '" + Describe(Peek()) + "'");
+        if (AtEnd()) Fail(opener, "#" + Text(opener) + " is never closed (missing #end)");
+        Fail(Peek(), "expected #end for #" + Text(opener) + ", found '" + Describe(Peek()) + "'");
     }
 
     ItemPtr ParseDirective() {
         const Token& d = Next();
-        const std::string& name = d.text;
+        const std::string name(d.text);
         if (name == "declare" || name == "local") {
             auto item = MakeItem(Item::Kind::Declare, d.loc);
             item->isLocal = name == "local";
             // nsc's own method words are not POV-Ray keywords; math.inc declares `clip`.
             bool nscWord = IsIdent("clip") || IsIdent("martin") || IsIdent("seedmap");
             if (Peek().kind == TokenKind::Identifier && IsReservedWord(Peek().text) && !nscWord)
-                Fail(Peek(), "'" + Peek().text + "' is a keyword and cannot be declared");
+                Fail(Peek(), "'" + Text(Peek()) + "' is a keyword and cannot be declared");
             item->sym = ExpectIdent("after #declare");
             while (Accept("[")) {
                 item->exprs.push_back(ParseExpr());
@@ -493,7 +547,7 @@ class Parser {
             item->expr = ParseDeclValue();
             item->semicolon = Accept(";");
             if (!item->semicolon && Peek().kind == TokenKind::Punct && Peek().text != "}")
-                Fail(Peek(), "expected ';' at the end of #declare, found '" + Peek().text +
+                Fail(Peek(), "expected ';' at the end of #declare, found '" + Text(Peek()) +
                                  "' (comparisons, & | and ?: need parentheses)");
             return item;
         }
@@ -503,6 +557,7 @@ class Parser {
             return item;
         }
         if (name == "include") {
+            sawInclude_ = true;
             auto item = MakeItem(Item::Kind::Include, d.loc);
             item->expr = ParseExpr();
             return item;
@@ -513,14 +568,18 @@ class Parser {
             Expect("(", "after the macro name");
             if (!IsPunct(")")) {
                 do {
-                    item->params.push_back(ExpectIdent("as a macro parameter"));
+                    item->x->params.push_back(ExpectIdent("as a macro parameter"));
                 } while (Accept(","));
             }
             Expect(")", "after macro parameters");
             // POV-Ray replays a macro's tokens when it is called, so a body that only makes sense
             // with its #if branches spliced (a block closed in two branches) is legal until
             // a call actually reaches the broken part: the body is deferred like a branch.
+            std::size_t bodyStart = pos_;
+            ++macroBodyDepth_;
             ParseConditionalBody(item->body);
+            --macroBodyDepth_;
+            NoteMacroBalance(*item, bodyStart, pos_);
             ExpectEnd(d);
             return item;
         }
@@ -548,19 +607,19 @@ class Parser {
         if (name == "if") {
             auto item = MakeItem(Item::Kind::If, d.loc);
             item->exprs.push_back(ParseExpr());
-            item->bodies.emplace_back();
-            ParseConditionalBody(item->bodies.back());
+            item->x->bodies.emplace_back();
+            ParseConditionalBody(item->x->bodies.back());
             while (Peek().kind == TokenKind::Directive) {
                 if (Peek().text == "elseif") {
                     Next();
                     item->exprs.push_back(ParseExpr());
-                    item->bodies.emplace_back();
-                    ParseConditionalBody(item->bodies.back());
+                    item->x->bodies.emplace_back();
+                    ParseConditionalBody(item->x->bodies.back());
                 } else if (Peek().text == "else" && !item->hasElse) {
                     Next();
                     item->hasElse = true;
-                    item->bodies.emplace_back();
-                    ParseConditionalBody(item->bodies.back());
+                    item->x->bodies.emplace_back();
+                    ParseConditionalBody(item->x->bodies.back());
                 } else {
                     break;
                 }
@@ -579,13 +638,13 @@ class Parser {
                 Expect("]", "after array index");
             }
             Expect(")", ("to close #" + name).c_str());
-            item->bodies.emplace_back();
-            ParseConditionalBody(item->bodies.back());
+            item->x->bodies.emplace_back();
+            ParseConditionalBody(item->x->bodies.back());
             if (Peek().kind == TokenKind::Directive && Peek().text == "else") {
                 Next();
                 item->hasElse = true;
-                item->bodies.emplace_back();
-                ParseConditionalBody(item->bodies.back());
+                item->x->bodies.emplace_back();
+                ParseConditionalBody(item->x->bodies.back());
             }
             ExpectEnd(d);
             return item;
@@ -612,7 +671,7 @@ class Parser {
                     sc.isElse = true;
                 }
                 ParseConditionalBody(sc.body);
-                item->cases.push_back(std::move(sc));
+                item->x->cases.push_back(std::move(sc));
             }
             ExpectEnd(d);
             return item;
@@ -650,12 +709,12 @@ class Parser {
         if (Accept("(")) {
             if (!IsPunct(")")) {
                 do {
-                    item->params.push_back(ExpectIdent("as a function parameter"));
+                    item->x->params.push_back(ExpectIdent("as a function parameter"));
                 } while (Accept(","));
             }
             Expect(")", "after function parameters");
         } else {
-            for (const char* p : {"x", "y", "z"}) item->params.push_back(names_.Intern(p));
+            for (const char* p : {"x", "y", "z"}) item->x->params.push_back(names_.Intern(p));
         }
         const Token& open = Peek();
         Expect("{", "to open the function body");
@@ -664,7 +723,7 @@ class Parser {
         auto* savedCapture = capture_;
         capture_ = &captured;
         std::vector<Sym> savedParams = functionParams_;
-        for (Sym p : item->params) functionParams_.push_back(p);
+        for (Sym p : item->x->params) functionParams_.push_back(p);
         bool savedRel = relationalOk_;
         relationalOk_ = true;
         try {
@@ -689,7 +748,7 @@ class Parser {
                 Next();
             }
             auto bad = MakeItem(Item::Kind::Unparsed, open.loc);
-            bad->deferredErrors = std::move(captured);
+            bad->x->deferredErrors = std::move(captured);
             item->body.push_back(std::move(bad));
         }
         if (!Accept("}")) Fail(open, "'function {' is never closed (missing '}')");
@@ -764,9 +823,8 @@ class Parser {
         e->loc = loc;
         return e;
     }
-    ExprPtr MakeBinary(const std::string& op, ExprPtr a, ExprPtr b, SourceLoc loc) {
+    ExprPtr MakeBinary(std::string_view op, ExprPtr a, ExprPtr b, SourceLoc loc) {
         auto e = MakeExpr(Expr::Kind::Binary, loc);
-        e->text = op;
         e->op = PunctCode(op);
         e->args.reserve(2);
         e->args.push_back(std::move(a));
@@ -832,7 +890,7 @@ class Parser {
         while (true) {
             const Token& tok = Peek();
             if (tok.kind != TokenKind::Punct) break;
-            const std::string& op = tok.text;
+            std::string_view op = tok.text;
             bool rel = op == "<" || op == "<=" || op == "=" || op == "!=" || op == ">=" ||
                        (op == ">" && !inVector_);
             if (!rel) break;
@@ -862,7 +920,6 @@ class Parser {
             DepthGuard guard(*this);
             const Token& tok = Next();
             auto e = MakeExpr(Expr::Kind::Unary, tok.loc);
-            e->text = tok.text;
             e->op = tok.punct;
             e->args.push_back(ParseUnary());
             SetDepth(*e);
@@ -939,14 +996,15 @@ class Parser {
             case TokenKind::String: {
                 Next();
                 auto e = MakeExpr(Expr::Kind::String, tok.loc);
-                e->text = tok.text;
+                e->x = std::make_unique<ExprExtra>();
+                e->x->text = tok.text;
                 return e;
             }
-            case TokenKind::Error: Fail(tok, tok.text);
+            case TokenKind::Error: Fail(tok, Text(tok));
             case TokenKind::End: Fail(tok, "unexpected end of file, expected a value");
             case TokenKind::Directive:
                 if (IsBodyTerminator(tok.text) || tok.text == "break")
-                    Fail(tok, "expected a value, found directive #" + tok.text);
+                    Fail(tok, "expected a value, found directive #" + Text(tok));
                 return ParseDirectiveOperand();
             case TokenKind::Punct: break;
             case TokenKind::Identifier: return ParseIdentifierPrimary();
@@ -1014,7 +1072,7 @@ class Parser {
         bool producesValues = false;
         while (Peek().kind == TokenKind::Directive && !IsBodyTerminator(Peek().text) &&
                Peek().text != "break") {
-            const std::string& d = Peek().text;
+            std::string_view d = Peek().text;
             if (d != "declare" && d != "local" && d != "undef" && d != "debug" &&
                 d != "warning" && d != "version" && d != "macro")
                 producesValues = true;
@@ -1075,8 +1133,8 @@ class Parser {
             }
             auto e = MakeExpr(Expr::Kind::Call, tok.loc);
             e->builtin = info.id;
-            e->text = tok.text;
-            Expect("(", ("after '" + tok.text + "'").c_str());
+            e->sym = s;  // the name, for messages
+            Expect("(", ("after '" + Text(tok) + "'").c_str());
             bool saved = inVector_;
             inVector_ = false;
             if (info.id == Builtin::Defined) {
@@ -1107,7 +1165,7 @@ class Parser {
                 --parenDepth_;
             }
             inVector_ = saved;
-            Expect(")", ("to close '" + tok.text + "('").c_str());
+            Expect(")", ("to close '" + Text(tok) + "('").c_str());
             int n = static_cast<int>(e->args.size());
             if (n < info.minArgs || n > info.maxArgs) {
                 std::string want = info.minArgs == info.maxArgs
@@ -1116,7 +1174,7 @@ class Parser {
                 if (info.maxArgs < 100 && info.maxArgs != info.minArgs)
                     want = std::to_string(info.minArgs) + " to " + std::to_string(info.maxArgs);
                 SetDepth(*e);
-                Report(tok.loc, "'" + tok.text + "' takes " + want + " argument" +
+                Report(tok.loc, "'" + Text(tok) + "' takes " + want + " argument" +
                                           (want == "1" ? "" : "s") + ", got " +
                                           std::to_string(n));
                 throw ParseError{};
@@ -1124,12 +1182,11 @@ class Parser {
             SetDepth(*e);
             return e;
         }
-        if (word.itemKeyword) Fail(tok, "expected a value, found keyword '" + tok.text + "'");
+        if (word.itemKeyword) Fail(tok, "expected a value, found keyword '" + Text(tok) + "'");
         if (tok.text == "array") Fail(tok, "'array' is only allowed on the right of #declare");
         if (IsPunct("(")) {
             auto e = MakeExpr(Expr::Kind::Call, tok.loc);
             e->sym = s;
-            e->text = tok.text;
             Next();
             bool saved = inVector_;
             inVector_ = false;
@@ -1147,7 +1204,7 @@ class Parser {
                 --parenDepth_;
             }
             inVector_ = saved;
-            Expect(")", ("to close the call of macro '" + tok.text + "'").c_str());
+            Expect(")", ("to close the call of macro '" + Text(tok) + "'").c_str());
             SetDepth(*e);
             return e;
         }
@@ -1159,6 +1216,10 @@ class Parser {
     const std::vector<Token>& t_;
     std::size_t pos_ = 0;
     int file_;
+    bool included_;  ///< an #include'd file, not the scene itself
+    std::vector<UnbalancedMacro> unbalancedMacros_;  ///< see NoteMacroBalance
+    bool sawInclude_ = false;  ///< an #include came before: a brace error may be its doing
+    int macroBodyDepth_ = 0;   ///< parsing a #macro body
     Interner& names_;
     Diagnostics& diags_;
     std::vector<std::pair<SourceLoc, std::string>>* capture_ = nullptr;
@@ -1181,8 +1242,8 @@ bool IsReservedWord(std::string_view word) {
 }
 
 std::unique_ptr<Program> Parse(const std::vector<Token>& tokens, int file, Interner& names,
-                               Diagnostics& diags) {
-    return Parser(tokens, file, names, diags).ParseProgram();
+                               Diagnostics& diags, bool included) {
+    return Parser(tokens, file, names, diags, included).ParseProgram();
 }
 
 ExprPtr ParseExpression(const std::vector<Token>& tokens, Interner& names, Diagnostics& diags) {

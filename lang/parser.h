@@ -14,8 +14,9 @@
 namespace nsc::lang {
 
 /// Parses one file's tokens. Returns the program even after errors (with what could be read).
+/// `included`: the file is read by #include (its messages say what an include may hold).
 std::unique_ptr<Program> Parse(const std::vector<Token>& tokens, int file, Interner& names,
-                               Diagnostics& diags);
+                               Diagnostics& diags, bool included = false);
 
 /// Parses a lone expression (used for -D NAME=VALUE); null after an error.
 ExprPtr ParseExpression(const std::vector<Token>& tokens, Interner& names, Diagnostics& diags);

@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
         else if (a == "--no-warn-unused") options.warnUnused = false;
         else if (a == "--clock" && i + 1 < argc) options.clock = std::atof(argv[++i]);
         else if (a == "--max-loop-iterations" && i + 1 < argc) options.limits.maxLoopIterations = std::atoll(argv[++i]);
+        else if (a == "--max-include-depth" && i + 1 < argc)
+            options.limits.maxIncludeDepth = std::atoi(argv[++i]);
+        else if (a == "--max-macro-depth" && i + 1 < argc)
+            options.limits.maxMacroDepth = std::atoi(argv[++i]);
         else file = a;
     }
     if (file.empty()) {

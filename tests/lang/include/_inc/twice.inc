@@ -1,0 +1,1 @@
+#declare TwiceCount = TwiceCount + 1;
