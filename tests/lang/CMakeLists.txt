@@ -17,12 +17,3 @@ if(Python3_Interpreter_FOUND)
     set_tests_properties(lang.scripts.nsc PROPERTIES LABELS lang)
   endif()
 endif()
-
-# Benchmark (not a test): evaluate a generated ~1 MB scene of ~10,000 objects and print the time.
-if(Python3_Interpreter_FOUND)
-  add_custom_target(nsc_lang_bench
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/gen_scene.py
-            ${CMAKE_CURRENT_BINARY_DIR}/bench.nsc
-    COMMAND $<TARGET_FILE:nsc_lang_check> ${CMAKE_CURRENT_BINARY_DIR}/bench.nsc --time
-    DEPENDS nsc_lang_check USES_TERMINAL)
-endif()
