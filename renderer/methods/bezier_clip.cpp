@@ -10,6 +10,8 @@ namespace {
 struct BoxHeader {
     double s0, s1, r0, r1;  ///< piece-local parameter box
     int slot;               ///< index of its net in the scratch pool
+    /// Stopping tolerance of this box: the options' one, finer after a failed polish.
+    double tol;
 };
 
 struct Scratch {
@@ -139,12 +141,17 @@ bool ClipDirection(const glm::dvec2* net, int degU, int degV, bool alongU, doubl
 }  // namespace
 
 bool NewtonOnNet(const glm::dvec2* net, int degU, int degV, double* s, double* r, double tolerance,
-                 int maxIterations, double slack, int* iterations) {
+                 int maxIterations, double slack, int* iterations, const glm::dvec2* weightNet) {
+    // With a weight net the test is |G| <= tolerance * W(s, r): a Euclidean distance bound.
+    auto within = [&](const ProjectedEval& e, double cs, double cr) {
+        const double g = std::max(std::abs(e.g.x), std::abs(e.g.y));
+        const double w = weightNet ? EvaluateNetAny(weightNet, degU, degV, cs, cr).g.x : 1.0;
+        return g <= tolerance * w;
+    };
     double cs = *s, cr = *r;
     for (int it = 0; it < maxIterations; ++it) {
         const ProjectedEval e = EvaluateNetAny(net, degU, degV, cs, cr);
-        const double g = std::max(std::abs(e.g.x), std::abs(e.g.y));
-        if (g <= tolerance) {
+        if (within(e, cs, cr)) {
             *s = cs, *r = cr;
             return true;
         }
@@ -155,8 +162,7 @@ bool NewtonOnNet(const glm::dvec2* net, int degU, int degV, double* s, double* r
         cr += (e.g.x * e.gs.y - e.g.y * e.gs.x) / det;
         if (!(cs >= -slack && cs <= 1 + slack && cr >= -slack && cr <= 1 + slack)) return false;
     }
-    const ProjectedEval e = EvaluateNetAny(net, degU, degV, cs, cr);
-    if (std::max(std::abs(e.g.x), std::abs(e.g.y)) <= tolerance) {
+    if (within(EvaluateNetAny(net, degU, degV, cs, cr), cs, cr)) {
         *s = cs, *r = cr;
         return true;
     }
@@ -168,44 +174,71 @@ int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
                    int maxRoots, ClipStats* stats) {
     const int degU = piece.degreeU, degV = piece.degreeV, nu = degU + 1, nv = degV + 1;
     const int count = nu * nv;
-    // Scale of the projected net: tolerances in G units are relative to it.
-    double netScale = 0;
-    for (int k = 0; k < count; ++k)
-        netScale = std::max(netScale, std::max(std::abs(projected[k].x), std::abs(projected[k].y)));
-    if (!(netScale > 0)) netScale = 1;
+    // Tolerances are Euclidean. The net holds G = W·(distance from the ray's planes), so a
+    // hull extent in G over the piece's smallest weight bounds the box's extent in space
+    // (W >= min weight everywhere on the piece). geomScale, the control points' largest
+    // distance from the ray, makes paramTolerance a fraction of the piece's size. With equal
+    // weights this is the plain extent test; with weights of 1e-3..1e3 a test in G units
+    // would stop on a box that is still 1e-2 of the piece wide where W is small (stability
+    // suite, extreme_weights).
+    double wMin = HUGE_VAL, wMax = 0, geomScale = 0;
+    glm::dvec2 weightNet[nurbs::kMaxOrder * nurbs::kMaxOrder];
+    for (int k = 0; k < count; ++k) {
+        const double w = piece.points[k].w;
+        wMin = std::min(wMin, w), wMax = std::max(wMax, w);
+        weightNet[k] = glm::dvec2(w, 0.0);
+        if (w > 0)
+            geomScale = std::max(geomScale, std::max(std::abs(projected[k].x), std::abs(projected[k].y)) / w);
+    }
+    if (!(wMin > 0)) wMin = 1;  // the kernel rejects such weights; stay finite regardless
+    if (!(geomScale > 0)) geomScale = 1;
+    const bool rational = wMax > wMin;
     const double tol = std::max(options.paramTolerance, 1e-15);
-    const double spatialTol = tol * netScale;
+    // Below this the box is a point in double precision: stop whatever the polish says.
+    constexpr double kFloorTol = 1e-15;
 
     Scratch& sc = tScratch;
     sc.Reset(count);
     {
         const int slot = sc.Acquire();
         std::copy_n(projected, count, sc.Net(slot));
-        sc.stack.push_back({0.0, 1.0, 0.0, 1.0, slot});
+        sc.stack.push_back({0.0, 1.0, 0.0, 1.0, slot, tol});
     }
     int found = 0;
     int steps = 0;
-    auto emitCandidate = [&](double s, double r) {
+    // Polishes the box centre by Newton on the whole piece and records the root. False when the
+    // polish did not converge near the box and the box may still shrink: clipping goes on with
+    // a finer tolerance instead of reporting the centre, which can lie far from the ray where
+    // the parametrisation is very uneven.
+    auto emitCandidate = [&](const BoxHeader& box) {
+        double s = 0.5 * (box.s0 + box.s1), r = 0.5 * (box.r0 + box.r1);
         int iterations = 0;
         double ps = s, pr = r;
-        const double gTol = 1e-14 * netScale;
-        if (NewtonOnNet(projected, degU, degV, &ps, &pr, gTol, 8, 2 * tol, &iterations) &&
-            std::abs(ps - s) <= 100 * tol + 1e-9 && std::abs(pr - r) <= 100 * tol + 1e-9) {
+        const double gTol = 1e-14 * geomScale;
+        const double window = 100 * box.tol + 1e-9;
+        const bool polished =
+            NewtonOnNet(projected, degU, degV, &ps, &pr, gTol, 8, 2 * box.tol, &iterations,
+                        rational ? weightNet : nullptr) &&
+            std::abs(ps - s) <= window && std::abs(pr - r) <= window;
+        if (polished) {
             s = std::clamp(ps, 0.0, 1.0);
             r = std::clamp(pr, 0.0, 1.0);
+        } else if (box.tol > kFloorTol) {
+            return false;
         }
         const double u = piece.u0 + s * (piece.u1 - piece.u0);
         const double v = piece.v0 + r * (piece.v1 - piece.v0);
         for (int k = 0; k < found; ++k) {
             const double su = std::abs(roots[k].u - u) / std::max(piece.u1 - piece.u0, 1e-300);
             const double sv = std::abs(roots[k].v - v) / std::max(piece.v1 - piece.v0, 1e-300);
-            if (su <= 10 * tol && sv <= 10 * tol) return;
+            if (su <= 10 * tol && sv <= 10 * tol) return true;
         }
         const glm::dvec4 h = piece.EvaluateHomogeneous(u, v);
-        if (!(h.w > 0)) return;
+        if (!(h.w > 0)) return true;
         const glm::dvec3 p = glm::dvec3(h) / h.w;
         const glm::dvec2 g = planes.Project(h) / h.w;
         if (found < maxRoots) roots[found++] = {u, v, planes.ParameterOf(p), glm::length(g)};
+        return true;
     };
 
     while (!sc.stack.empty()) {
@@ -230,10 +263,13 @@ int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
                 break;
             }
             const double ws = box.s1 - box.s0, wr = box.r1 - box.r0;
-            if ((ws <= tol && wr <= tol) || std::max(hi.x - lo.x, hi.y - lo.y) <= spatialTol) {
-                emitCandidate(0.5 * (box.s0 + box.s1), 0.5 * (box.r0 + box.r1));
-                keep = false;
-                break;
+            const double extent = std::max(hi.x - lo.x, hi.y - lo.y) / wMin;
+            if ((ws <= box.tol && wr <= box.tol) || extent <= box.tol * geomScale) {
+                if (emitCandidate(box)) {
+                    keep = false;
+                    break;
+                }
+                box.tol = std::max(box.tol * 1e-3, kFloorTol);
             }
             // Clip in u, then in v; widen each cut so round-off cannot remove a root.
             double a, b;
@@ -256,7 +292,7 @@ int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
             const double nws = box.s1 - box.s0, nwr = box.r1 - box.r0;
             // Poor progress in a direction not yet converged (several roots, a tangency): halve
             // it (the wider of the two when both are poor).
-            const bool poorU = nws > tol && nws > 0.8 * ws, poorV = nwr > tol && nwr > 0.8 * wr;
+            const bool poorU = nws > box.tol && nws > 0.8 * ws, poorV = nwr > box.tol && nwr > 0.8 * wr;
             if (poorU || poorV) {
                 const int other = sc.Acquire();
                 net = sc.Net(box.slot);  // the pool may have moved

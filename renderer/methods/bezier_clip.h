@@ -7,7 +7,9 @@
 // box when a cut removes less than 20 %. Robustness (after Efremov, Havran, Seidel 2005): every
 // cut is widened by a small fraction so round-off cannot clip a root away, degenerate directions
 // (poles, collapsed edges) fall back to the coordinate axes, the work per ray is bounded, and a
-// final Newton polish on the whole piece brings each root to full precision. It finds all roots.
+// final Newton polish on the whole piece brings each root to full precision. Stopping tests are
+// Euclidean (G divided by the weights), not in G or parameter units alone: with weights of
+// 1e-3..1e3 either can be small while the box is still far from the ray. It finds all roots.
 #pragma once
 
 #include "renderer/methods/ray_planes.h"
@@ -16,7 +18,9 @@
 namespace nsc::render {
 
 struct ClipOptions {
-    /// Stop when a box is narrower than this in both local parameters (piece-local, [0,1]).
+    /// Stop when a box is narrower than this in both local parameters (piece-local, [0,1]), or
+    /// when its extent in space is below this fraction of the piece's distance scale. A box
+    /// whose centre the final polish cannot bring onto the ray is clipped on, 1000x finer.
     double paramTolerance = 1e-7;
     /// Upper bound on clip steps per piece (a grazing ray subdivides a lot; never loops forever).
     int maxSteps = 4000;
@@ -56,9 +60,12 @@ void ClipPiece(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
 /// does not meet it.
 bool HullZeroRange(const double* dmin, const double* dmax, int n, double* lo, double* hi);
 
-/// Newton–Cramer on a projected net from local (s, r); true when |G| fell below tolerance g
-/// (in the net's units) with (s, r) inside [-slack, 1+slack]^2. Updates s, r; *iterations += n.
+/// Newton–Cramer on a projected net from local (s, r); true when |G| fell below tolerance
+/// (in the net's units, or, given weightNet, the piece's weights as (w, 0) in the same layout,
+/// below tolerance × W(s, r): a Euclidean distance) with (s, r) inside [-slack, 1+slack]^2.
+/// Updates s, r; *iterations += n.
 bool NewtonOnNet(const glm::dvec2* net, int degU, int degV, double* s, double* r, double tolerance,
-                 int maxIterations, double slack, int* iterations);
+                 int maxIterations, double slack, int* iterations,
+                 const glm::dvec2* weightNet = nullptr);
 
 }  // namespace nsc::render

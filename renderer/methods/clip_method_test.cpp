@@ -231,6 +231,37 @@ TEST_CASE("clip: a folded patch is hit twice, nearest root wins", "[methods][cli
     CHECK(5 - back.t == Approx(-5 + roots.back().t).margin(1e-9));
 }
 
+TEST_CASE("clip: weights of 1e-3..1e3, hits on the surface at the default tolerance", "[methods][clip]") {
+    // The stability suite's graded patch: flat (x from i, y and z from j), weights 10^(-3+2i)
+    // along u, so nearly all of it lies in u < 0.02 where W is tiny. Stopping tests in G or
+    // parameter units alone returned points 1e-2 off the ray there.
+    std::vector<glm::dvec4> pts;
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i)
+            pts.emplace_back(0.9 + 0.45 * i, 0.05 * j, -0.7 + 0.5 * j, std::pow(10.0, -3 + 2 * i));
+    const nurbs::Surface s(4, 4, 4, 4, {}, {}, pts);
+    const NurbsInstance inst = Instance(s);
+    ClipMethod clip;  // default paramTolerance
+    clip.Build({&inst, 1});
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> uni(0.0, 1.0);
+    MethodCounters c;
+    double worst = 0;
+    for (int i = 0; i < 400; ++i) {
+        const double u = (i % 2 ? 0.02 : 1.0) * uni(rng), v = uni(rng);
+        const glm::dvec3 target = s.Evaluate(u, v);
+        const glm::dvec3 o(0, 3.4, -4.6);  // the suite's camera
+        NurbsHit hit;
+        INFO("u v " << u << " " << v);
+        REQUIRE(clip.Intersect(inst, {o, target - o}, 1e-9, HUGE_VAL, &hit, c));
+        // The patch is planar: the ray meets it once, at target.
+        worst = std::max(worst, glm::length(o + hit.t * (target - o) - target));
+        CHECK(glm::length(s.Evaluate(hit.uv.x, hit.uv.y) - target) < 1e-9);
+    }
+    CHECK(worst < 1e-9);
+    CHECK(c["clip.exhausted"] == 0);
+}
+
 TEST_CASE("factory names the methods", "[methods]") {
     auto cam = CreateNurbsMethod(scene::NurbsMethod::Default, true);
     REQUIRE(cam);

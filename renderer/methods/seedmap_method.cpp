@@ -17,11 +17,13 @@ double Since(std::chrono::steady_clock::time_point t0) {
 
 // Counter keys are built once: a std::string from a literal per increment would allocate.
 enum CountIndex { kSeeds, kIterations, kHandovers, kClamps, kPerturbations, kFailures,
-                  kNeighbourSeeds, kSilhouetteMisses, kCountN };
+                  kNeighbourSeeds, kSilhouetteMisses, kVerifications, kChecks, kBorderChecks,
+                  kCountN };
 const std::string kCountNames[kCountN] = {
     "seedmap.seeds",         "seedmap.iterations",      "seedmap.handovers",
     "seedmap.clamps",        "seedmap.perturbations",   "seedmap.failures",
-    "seedmap.neighbour_seeds", "seedmap.silhouette_misses"};
+    "seedmap.neighbour_seeds", "seedmap.silhouette_misses", "seedmap.verifications",
+    "seedmap.checks", "seedmap.border_checks"};
 
 // nsc probe's trace (newton_trace.h): only called when a trace is set.
 void TraceSeed(NewtonTrace* tr, int px, int py, bool neighbour, int object, const float* p) {
@@ -33,6 +35,30 @@ void TraceSeed(NewtonTrace* tr, int px, int py, bool neighbour, int object, cons
 void TraceStop(NewtonTrace* tr, TraceEnd why, double u, double v, glm::dvec2 f) {
     TraceEvent& ev = tr->Add(TraceKind::End);
     ev.end = why, ev.u = u, ev.v = v, ev.f = f, ev.residual = glm::length(f);
+}
+
+// |cos| between the ray and the surface normal at a root (local (s, r) on the piece, e the
+// projected net's evaluation there), in object space: n·d = 0 survives any affine map, so a
+// grazing root is grazing in the world too. In the orthonormal frame (N1, N2, d̂) the partials
+// are (G1', G2', G3' - F3·W') / W with G3 the net projected on d̂; G1 = G2 = 0 at the root.
+double RootCosine(const RayPlanes& planes, const nurbs::BezierPatch& piece, double s, double r,
+                  const ProjectedEval& e) {
+    const int count = int(piece.points.size());
+    const glm::dvec3 dh = planes.direction * std::sqrt(planes.invDirLength2);
+    const double d3 = -glm::dot(dh, planes.origin);
+    glm::dvec2 net[nurbs::kMaxOrder * nurbs::kMaxOrder];
+    for (int k = 0; k < count; ++k) {
+        const glm::dvec4& p = piece.points[k];
+        net[k] = {dh.x * p.x + dh.y * p.y + dh.z * p.z + d3 * p.w, p.w};
+    }
+    const ProjectedEval z = EvaluateNetAny(net, piece.degreeU, piece.degreeV, s, r);
+    const double w = z.g.y;
+    if (!(std::abs(w) > 0)) return 0;
+    const double f3 = z.g.x / w;
+    const glm::dvec3 a(e.gs.x, e.gs.y, z.gs.x - f3 * z.gs.y), b(e.gr.x, e.gr.y, z.gr.x - f3 * z.gr.y);
+    const glm::dvec3 n = glm::cross(a, b);  // the common factor 1/W² cancels
+    const double len = glm::length(n);
+    return len > 0 ? std::abs(n.z) / len : 0;
 }
 
 double MaxScale(const glm::dmat4& m) {
@@ -86,6 +112,7 @@ void SeedMapMethod::Record(const Counts& c, MethodCounters& counters) const {
     t.v[kSeeds] = c.seeds, t.v[kIterations] = c.iterations, t.v[kHandovers] = c.handovers;
     t.v[kClamps] = c.clamps, t.v[kPerturbations] = c.perturbations, t.v[kFailures] = c.failures;
     t.v[kNeighbourSeeds] = c.neighbourSeeds, t.v[kSilhouetteMisses] = c.silhouetteMisses;
+    t.v[kVerifications] = c.verifications, t.v[kChecks] = c.checks, t.v[kBorderChecks] = c.borderChecks;
     TallyBatch<kCountN>::Record(this, options_.batchCounters, t, kCountNames, counters);
 }
 
@@ -113,10 +140,11 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
     }
     const double rightLen = glm::length(camera.right), upLen = glm::length(camera.up);
     pixelAngle_ = std::min(rightLen / width, upLen / height);
+    depthUnit_ = std::max(glm::length(camera.direction), 1e-300);
     const bool ortho = projection_.Orthographic();
 
     // Which instances are in view, and the depth range for the projection.
-    struct Visible { int k; double zMin; };
+    struct Visible { int k; double zMin, zMax; bool boxed; double x0, y0, x1, y1; };
     std::vector<Visible> visible;
     double zMin = HUGE_VAL, zMax = -HUGE_VAL;
     const double margin = 4.0 / std::min(width, height);
@@ -144,7 +172,9 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
         if (allFront && (aMin > 0.5 + margin || aMax < -0.5 - margin || bMin > 0.5 + margin ||
                          bMax < -0.5 - margin))
             continue;
-        visible.push_back({k, lo});
+        // The screen box in pixels (only when the whole box is in front of the camera).
+        visible.push_back({k, lo, hi, allFront, (aMin + 0.5) * width, (0.5 - bMax) * height,
+                           (aMax + 0.5) * width, (0.5 - bMin) * height});
         zMin = std::min(zMin, lo), zMax = std::max(zMax, hi);
     }
     buildStats_.instancesInView = visible.size();
@@ -154,6 +184,8 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
         map_.ids.assign(std::size_t(width) * height, 0u);
         map_.params.assign(std::size_t(width) * height * 4, 0.0f);
         ClassifyPixels();
+        checks_.Build({}, width, height);
+        buildStats_.checkedInstances = 0;
         buildStats_.haveMap = true;
         buildStats_.totalSeconds = Since(t0);
         return;
@@ -170,6 +202,7 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
     // Tessellate each visible instance as densely as its nearest depth needs.
     const auto tTess = std::chrono::steady_clock::now();
     SeedMesh mesh;
+    std::vector<std::pair<int, std::array<int, 4>>> checked;  // instance, pixel box
     for (const Visible& vis : visible) {
         const InstanceData& d = instances_[vis.k];
         const nurbs::Surface& surface = d.pieces->Surface();
@@ -180,6 +213,25 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
         const nurbs::Resolution res =
             nurbs::ChooseResolution(surface, tolObject, options_.maxPerSpan);
         const nurbs::Tessellation tess = nurbs::Tessellate(surface, res, std::size_t(1) << 20);
+        if (vis.boxed) {
+            // Tiny on screen, or tessellated too coarsely to be trusted (ChooseResolution meets
+            // its tolerance unless a direction hit the cap; only then is the grid measured).
+            const double wPx = vis.x1 - vis.x0, hPx = vis.y1 - vis.y0;
+            bool check = wPx < options_.tinyPixels && hPx < options_.tinyPixels;
+            if (!check && (d.pieces->ClosedU() || d.pieces->ClosedV())) {
+                // A tube thinner than a few pixels (at its far end): its near and far sides lie
+                // within the seeds' error, so a seed cannot tell Newton which side is in front.
+                const double farWorld = ortho ? pixelAngle_ : pixelAngle_ * std::max(vis.zMax, zNear);
+                check = LoopThickness(tess, d.pieces->ClosedU(), d.pieces->ClosedV()) * scale <
+                        options_.tinyPixels * farWorld;
+            }
+            if (!check && (res.perSpanU >= options_.maxPerSpan || res.perSpanV >= options_.maxPerSpan))
+                check = SeedGridDeviation(surface, tess) * scale >
+                        options_.untrustedPixels * pixWorld;
+            if (check)
+                checked.push_back({vis.k, {int(std::floor(vis.x0)) - 1, int(std::floor(vis.y0)) - 1,
+                                           int(std::floor(vis.x1)) + 1, int(std::floor(vis.y1)) + 1}});
+        }
         const std::uint32_t base = std::uint32_t(mesh.vertices.size());
         for (std::size_t i = 0; i < tess.points.size(); ++i) {
             const glm::dvec3 w = glm::dvec3(d.instance.worldFromObject * glm::dvec4(tess.points[i], 1.0));
@@ -219,6 +271,8 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
     }
     buildStats_.rasterSeconds = rasterizer_->RenderSeconds();
     ClassifyPixels();
+    checks_.Build(checked, width, height);
+    buildStats_.checkedInstances = checked.size();
     buildStats_.haveMap = true;
     buildStats_.totalSeconds = Since(t0);
 }
@@ -257,7 +311,9 @@ void SeedMapMethod::ReportTimings(std::map<std::string, double>& timings) const 
 
 bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double v0,
                                    double seedDepth, double tMin, double tMax, NurbsHit* hit,
-                                   Counts* counts, std::vector<glm::dvec3>* trace) const {
+                                   Counts* counts, std::vector<glm::dvec3>* trace,
+                                   NewtonDetail* detail) const {
+    if (detail) *detail = NewtonDetail{};
     if (k < 0 || k >= int(instances_.size())) return false;
     const InstanceData& d = instances_[k];
     const PieceSet* set = d.pieces;
@@ -289,6 +345,9 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
     double wMin = set->MinWeight(pk);
     double prev = HUGE_VAL;
     int grows = 0, perturbs = 0, clamps = 0, iterations = 0;
+    // Sign of det J at the seed: the side of the surface the map drew there. The sign of det in
+    // piece-local parameters is that of (S_u x S_v)·d, the same on every piece.
+    double seedDet = 0;
     if (tr) {
         TraceEvent& ev = tr->Add(TraceKind::Start);
         ev.object = d.instance.objectIndex, ev.piece = pk, ev.u = u, ev.v = v, ev.tolerance = tolObject;
@@ -299,7 +358,15 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
         const ProjectedEval e = EvaluateNetAny(net, piece->degreeU, piece->degreeV, s, r);
         const double g = glm::length(e.g);
         if (trace) trace->push_back({u, v, g / wMin});
+        const double det = e.gs.x * e.gr.y - e.gr.x * e.gs.y;
+        if (it == 0) seedDet = det;
         if (g <= tolObject * wMin) {
+            // A root facing the other way than the seed lies behind a fold or on the far side
+            // of a thin object (Newton crossed over): the caller has clip look for a nearer one.
+            if (detail) {
+                detail->flipped = !(seedDet * det > 0);
+                detail->cosine = RootCosine(planes, *piece, s, r, e);
+            }
             const glm::dvec4 h = EvaluatePieceHomogeneous(*piece, u, v);  // fixed-degree path
             const double t = h.w > 0 ? planes.ParameterOf(glm::dvec3(h) / h.w) : -HUGE_VAL;
             counts->iterations += std::uint64_t(iterations);
@@ -324,7 +391,6 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
             break;
         }
         prev = g;
-        const double det = e.gs.x * e.gr.y - e.gr.x * e.gs.y;
         const double jn = glm::length(e.gs) * glm::length(e.gr);
         double nu, nv;
         if (!(std::abs(det) > 1e-12 * jn) || !std::isfinite(det)) {
@@ -362,6 +428,7 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
             // Leaving the surface: the root may be just inside its edge; clamp once.
             if (++clamps > 1) {
                 if (tr) TraceStop(tr, TraceEnd::LeftDomain, nu, nv, e.g / wMin);
+                if (detail) detail->leftDomain = true, detail->edgeUv = {u, v};
                 break;
             }
             ++counts->clamps;
@@ -425,6 +492,56 @@ bool SeedMapMethod::DepthSuspect(const WorldRay& ray, const NurbsHit& hit, doubl
     return depth > seedDepth * 1.02 + 1e-9 * sceneDiagonal_;
 }
 
+double SeedMapMethod::FootprintDepth(double depth) const {
+    // A pixel's width in world units, expressed in camera depth units (|direction|).
+    const double footprint = projection_.Orthographic() ? pixelAngle_ : pixelAngle_ * std::max(depth, 0.0);
+    return footprint / depthUnit_;
+}
+
+bool SeedMapMethod::DeeperThanSeed(const WorldRay& ray, const NurbsHit& hit, double seedDepth) const {
+    const double depth = projection_.ToCamera(ray.origin + hit.t * ray.direction).z;
+    return depth > seedDepth + options_.verifyDepthPixels * FootprintDepth(seedDepth);
+}
+
+void SeedMapMethod::BorderNeighbours(int k, glm::dvec2 uv, const WorldRay& ray, double tMin,
+                                     double tMax, bool* found, NurbsHit* best, int* bestK,
+                                     Counts* c, MethodCounters& counters) const {
+    // Newton left instance k across its edge at uv: the root may lie on the instance that
+    // continues the surface there (the next patch of a multi-patch object), which the map
+    // need not show in this pixel's neighbourhood when it is at a silhouette. Clip asks every
+    // other instance whose box holds that edge point (with a margin of the tolerance).
+    const InstanceData& d = instances_[k];
+    const glm::dvec3 edge =
+        glm::dvec3(d.instance.worldFromObject * glm::dvec4(d.pieces->Surface().Evaluate(uv.x, uv.y), 1.0));
+    const double margin = 1e-6 * sceneDiagonal_;
+    for (int j = 0; j < int(instances_.size()); ++j) {
+        if (j == k || !instances_[j].pieces) continue;
+        const nurbs::Bounds3& b = instances_[j].worldBounds;
+        if (b.Empty() || edge.x < b.lo.x - margin || edge.y < b.lo.y - margin || edge.z < b.lo.z - margin ||
+            edge.x > b.hi.x + margin || edge.y > b.hi.y + margin || edge.z > b.hi.z + margin)
+            continue;
+        ++c->borderChecks;
+        NurbsHit h;
+        if (clip_.Intersect(instances_[j].instance, ray, tMin, *found ? best->t : tMax, &h, counters)) {
+            *best = h;
+            best->method = MethodId::SeedMapFallbackClip;
+            *found = true;
+            *bestK = j;
+        }
+    }
+}
+
+void SeedMapMethod::VerifyNearest(int k, const WorldRay& ray, double tMin, double limit,
+                                  NurbsHit* hit, Counts* c, MethodCounters& counters) const {
+    // Clip finds every root: any on instance k in front of `limit` replaces the hit.
+    ++c->verifications;
+    NurbsHit h;
+    if (clip_.Intersect(instances_[k].instance, ray, tMin, limit, &h, counters)) {
+        *hit = h;
+        hit->method = MethodId::SeedMapFallbackClip;
+    }
+}
+
 bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, double tMin,
                                     double tMax, int* instanceIndex, NurbsHit* hit,
                                     MethodCounters& counters) const {
@@ -441,21 +558,57 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
     const std::uint32_t id0 = map_.Id(px, py);
     const bool uniform = uniform_[std::size_t(py) * W + px] != 0;
     Counts c;
+    // The answer so far; finish() adds the instances clip must be asked about at this pixel.
+    bool found = false;
+    struct Edge { int k; glm::dvec2 uv; };
+    Edge edges[10];  // seeds whose Newton ran off their instance's edge, and where
+    int nEdges = 0;
+    NurbsHit best;
+    int bestK = -1;
+    auto finish = [&]() {
+        if (!checks_.Empty()) {
+            const std::size_t p = std::size_t(py) * W + px;
+            for (const int* it = checks_.Begin(p); it != checks_.End(p); ++it) {
+                const int k = *it;
+                ++c.checks;
+                if (tr) tr->Add(TraceKind::Fallback).object = instances_[k].instance.objectIndex;
+                NurbsHit h;
+                if (clip_.Intersect(instances_[k].instance, ray, tMin,
+                                    found ? std::min(best.t, tMax) : tMax, &h, counters)) {
+                    best = h;
+                    best.method = MethodId::SeedMapFallbackClip;
+                    found = true;
+                    bestK = k;
+                }
+            }
+        }
+        Record(c, counters);
+        // A root beyond tMax (Newton looks at any depth) answers the ray as a miss here.
+        if (!found || !(best.t < tMax)) return false;
+        *hit = best;
+        *instanceIndex = ReportIndex(bestK);
+        return true;
+    };
     if (uniform) {
-        if (id0 == 0) return false;
+        if (id0 == 0) return finish();
         const float* p = map_.Params(px, py);
         if (tr) TraceSeed(tr, px, py, false, instances_[int(id0) - 1].instance.objectIndex, p);
         // Newton looks for the root at any depth: one beyond tMax (the surface is behind
         // something the caller already hit) is an answer, not a failure for clip to redo.
-        const bool ok =
-            NewtonFromSeed(int(id0) - 1, ray, p[0], p[1], p[2], tMin, HUGE_VAL, hit, &c);
-        if (ok && !DepthSuspect(ray, *hit, p[2])) {
-            Record(c, counters);
-            if (!(hit->t < tMax)) return false;
-            *instanceIndex = ReportIndex(int(id0) - 1);
-            return true;
+        NurbsHit h;
+        NewtonDetail nd;
+        const bool ok = NewtonFromSeed(int(id0) - 1, ray, p[0], p[1], p[2], tMin, HUGE_VAL, &h, &c,
+                                       nullptr, &nd);
+        if (ok && !DepthSuspect(ray, h, p[2])) {
+            if (nd.flipped || DeeperThanSeed(ray, h, p[2]))
+                VerifyNearest(int(id0) - 1, ray, tMin, std::min(h.t, tMax), &h, &c, counters);
+            found = true;
+            best = h;
+            bestK = int(id0) - 1;
+            return finish();
         }
-        if (tr && ok) tr->Add(TraceKind::Rejected).t = hit->t;
+        if (tr && ok) tr->Add(TraceKind::Rejected).t = h.t;
+        if (nd.leftDomain) edges[nEdges++] = {int(id0) - 1, nd.edgeUv};
     }
     // Candidates: each distinct id of the neighbourhood, seeded from its pixel nearest (x, y),
     // plus the seeds of same-id neighbours across a depth jump.
@@ -477,11 +630,9 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
             if (j == nc) cand[nc++] = {id, qx, qy, dist};
             else if (dist < cand[j].dist) cand[j] = {id, qx, qy, dist};
         }
-    bool found = false;
-    NurbsHit best;
     double bestDepth = HUGE_VAL;
-    int bestK = -1;
     bool failed[9] = {};
+    bool verify[9] = {};  // converged, accepted, but clip must confirm there is no nearer root
     bool suspect[9] = {};  // Newton converged, but to a root DepthSuspect rejected
     for (int j = 0; j < nc; ++j) {
         if (uniform) {  // the only candidate, the own seed, already failed above
@@ -493,14 +644,22 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
         if (tr) TraceSeed(tr, cand[j].qx, cand[j].qy, cand[j].qx != px || cand[j].qy != py,
                           instances_[int(cand[j].id) - 1].instance.objectIndex, p);
         NurbsHit h;
+        NewtonDetail nd;
         // A neighbour's seed on a sloped surface is nearer or farther than this pixel's hit by
         // nature; only a root deeper than both it and this pixel's own seed is suspect.
         const double refDepth = cand[j].id == id0 ? std::max(double(p[2]), double(map_.Params(px, py)[2]))
                                                   : double(p[2]);
         const bool converged =
-            NewtonFromSeed(int(cand[j].id) - 1, ray, p[0], p[1], p[2], tMin, HUGE_VAL, &h, &c);
+            NewtonFromSeed(int(cand[j].id) - 1, ray, p[0], p[1], p[2], tMin, HUGE_VAL, &h, &c,
+                           nullptr, &nd);
         if (converged && !DepthSuspect(ray, h, refDepth)) {
-            if (!(h.t < (found ? best.t : tMax))) continue;  // behind a nearer hit: answered
+            // Here, at a silhouette, border or depth jump, a root met at a grazing angle may
+            // have a second one just in front (a fold seen edge-on, the rim of a surface over
+            // another). Checked once the nearest candidate is known (another seed may still
+            // find a nearer root), also when this root is behind it: the surface may have
+            // another root in front of that one.
+            verify[j] = nd.flipped || nd.cosine < options_.grazingCos || DeeperThanSeed(ray, h, refDepth);
+            if (!(h.t < (found ? best.t : tMax))) continue;  // behind a nearer hit
             best = h;
             found = true;
             bestK = int(cand[j].id) - 1;
@@ -509,6 +668,7 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
             if (tr && h.method == MethodId::SeedMap) tr->Add(TraceKind::Rejected).t = h.t;
             failed[j] = true;
             suspect[j] = converged;
+            if (nd.leftDomain) edges[nEdges++] = {int(cand[j].id) - 1, nd.edgeUv};
         }
     }
     // What Newton could not solve goes to clip, unless a converged hit is clearly in front of it.
@@ -529,9 +689,13 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
             }
             const float* p = map_.Params(cand[j].qx, cand[j].qy);
             // A converged hit at about this seed's depth (a border shared with a neighbouring
-            // surface) or nearer leaves nothing for clip to find in front of it.
-            if (found && double(p[2]) > bestDepth * 0.98) continue;
+            // surface) or nearer leaves nothing for clip to find in front of it - unless this is
+            // the pixel's own seed, the surface the map drew nearest here, and the hit is on
+            // another instance: the failed surface may be in front by less than the seeds'
+            // error (duck, pixel 132,223: 0.7 %).
             const int k = int(cand[j].id) - 1;
+            const bool own = cand[j].qx == px && cand[j].qy == py;
+            if (found && double(p[2]) > bestDepth * (own && k != bestK ? 1.02 : 0.98)) continue;
             counters["seedmap.fallbacks"] += 1;
             if (tr) tr->Add(TraceKind::Fallback).object = instances_[k].instance.objectIndex;
             NurbsHit h;
@@ -546,11 +710,26 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
             }
         }
     }
-    Record(c, counters);
-    if (!found) return false;
-    *hit = best;
-    *instanceIndex = ReportIndex(bestK);
-    return true;
+    // Still nothing: a seed that ran off its instance's edge points at the next instance.
+    if (!found)
+        for (int e = 0; e < nEdges; ++e)
+            BorderNeighbours(edges[e].k, edges[e].uv, ray, tMin, tMax, &found, &best, &bestK, &c, counters);
+    for (int j = 0; j < nc; ++j) {
+        if (!verify[j]) continue;
+        bool done = false;  // one check per instance
+        for (int i = 0; i < j; ++i) done = done || (verify[i] && cand[i].id == cand[j].id);
+        if (done) continue;
+        const int k = int(cand[j].id) - 1;
+        ++c.verifications;
+        NurbsHit h;
+        if (clip_.Intersect(instances_[k].instance, ray, tMin, found ? best.t : tMax, &h, counters)) {
+            best = h;
+            best.method = MethodId::SeedMapFallbackClip;
+            found = true;
+            bestK = k;
+        }
+    }
+    return finish();
 }
 
 }  // namespace nsc::render

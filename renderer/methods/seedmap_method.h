@@ -12,7 +12,13 @@
 // - a step that leaves the piece hands over to the piece holding the new (u, v); leaving the
 //   render range clamps once to its edge, then gives up on that seed;
 // - a singular Jacobian (poles, collapsed edges, grazing) is perturbed towards the piece centre;
-// - whatever still fails falls back to `clip` on that instance (method SeedMapFallbackClip).
+// - whatever still fails falls back to `clip` on that instance (method SeedMapFallbackClip);
+// - a converged root clearly deeper than its seed is checked by clip for a nearer root on the
+//   same instance (folds seen edge-on, the far side of objects of about a pixel);
+// - instances the map cannot be trusted on (smaller than a few pixels, or tessellated farther
+//   than a few pixels from the surface) are asked by clip in every pixel of their screen box;
+// - a pixel left without a hit after a seed's Newton ran off its instance's edge asks clip
+//   about the instances whose boxes hold that edge point (the next patch of the object).
 // Acceptance: |F| = |G|/W below min(footprintFraction × pixel footprint at the seed's depth,
 // relativeTolerance × the NURBS bounding-box diagonal), (u, v) in the render range, t in range.
 // Secondary rays (Intersect) have no seed: they go to clip directly. Without OpenGL (or for an
@@ -23,7 +29,10 @@
 // seedmap.neighbour_seeds (starts from a neighbour pixel), seedmap.failures (starts that did not
 // converge), seedmap.fallbacks (rays sent to clip), seedmap.fallback_hits, seedmap.nomap,
 // seedmap.silhouette_misses (seedless pixels beside a silhouette whose neighbour seeds failed:
-// reported as misses unless fallbackWithoutOwnSeed).
+// reported as misses unless fallbackWithoutOwnSeed), seedmap.verifications (clip asked for a
+// nearer root), seedmap.border_checks (clip asked about the instances at the edge a seedless
+// pixel's Newton ran off), seedmap.checks (clip asked about a tiny or untrusted instance; how many
+// instances are so marked is BuildStats().checkedInstances).
 #pragma once
 
 #include <memory>
@@ -34,6 +43,7 @@
 #include "renderer/methods/clip_method.h"
 #include "renderer/methods/nurbs_method.h"
 #include "renderer/methods/seed_rasterizer.h"
+#include "renderer/methods/seed_map_checks.h"
 
 namespace nsc::render {
 
@@ -48,6 +58,21 @@ struct SeedMapOptions {
     /// Also for pixels without a seed of their own whose neighbours' seeds failed (rays just
     /// outside a tessellated silhouette, nearly all misses): exact at silhouettes, but slow.
     bool fallbackWithoutOwnSeed = false;
+    /// A converged root deeper than its seed by more than this many pixel footprints may be a
+    /// farther fold or the far side of a thin object (the nearer sheet can lie within any fixed
+    /// depth fraction): clip on that instance, limited to nearer roots, confirms it.
+    double verifyDepthPixels = 0.5;
+    /// Instances whose projected box is smaller than this in both directions can fall between
+    /// the rasteriser's samples, and closed ones (tubes, spheres) thinner than this have their
+    /// near and far sides within a seed's error: pixels inside the box also ask clip about them.
+    double tinyPixels = 4.0;
+    /// At a silhouette, border or depth jump (the careful path) a root met at a grazing angle,
+    /// |cos| between ray and normal below this, is confirmed by clip as well.
+    double grazingCos = 0.3;
+    /// Instances whose seed tessellation stays farther than this from the surface (the
+    /// per-span cap reached, uneven rational parametrisations) give seeds that cannot be
+    /// trusted, not even as to which surface is nearest: pixels inside their box ask clip too.
+    double untrustedPixels = 2.0;
     ClipOptions clip{};
     /// Count into per-thread integer fields, added to the map only in FlushCounters().
     bool batchCounters = false;
@@ -58,6 +83,7 @@ struct SeedMapBuildStats {
     double loadSeconds = 0, contextSeconds = 0, tessellateSeconds = 0, rasterSeconds = 0,
            totalSeconds = 0;
     std::size_t instancesInView = 0, triangles = 0, vertices = 0;
+    std::size_t checkedInstances = 0;  ///< tiny or untrusted instances clip also answers for
     bool haveMap = false;
 };
 
@@ -82,14 +108,24 @@ class SeedMapMethod final : public CameraNurbsMethod {
     const ClipMethod& Clip() const { return clip_; }
 
     /// Newton–Cramer from one seed on instance k (index into the built instances); public for
-    /// tests and `nsc probe`. trace, when given, receives (u, v, |F|) per iteration.
+    /// tests and `nsc probe`. trace, when given, receives (u, v, |F|) per iteration; detail,
+    /// when given, what the checks after Newton need (NewtonDetail).
     struct Counts {
         std::uint64_t seeds = 0, iterations = 0, handovers = 0, clamps = 0, perturbations = 0,
-                      failures = 0, neighbourSeeds = 0, silhouetteMisses = 0;
+                      failures = 0, neighbourSeeds = 0, silhouetteMisses = 0, verifications = 0,
+                      checks = 0, borderChecks = 0;
+    };
+    /// What a Newton run learnt beyond its hit, for the caller's checks.
+    struct NewtonDetail {
+        bool flipped = false;    ///< the root faces the ray the other way than the seed did
+        double cosine = 1;       ///< |cos| between the ray and the normal at the root
+        bool leftDomain = false; ///< gave up leaving the instance's domain, at edgeUv
+        glm::dvec2 edgeUv{0};
     };
     bool NewtonFromSeed(int k, const WorldRay& ray, double u0, double v0, double seedDepth,
                         double tMin, double tMax, NurbsHit* hit, Counts* counts,
-                        std::vector<glm::dvec3>* trace = nullptr) const;
+                        std::vector<glm::dvec3>* trace = nullptr,
+                        NewtonDetail* detail = nullptr) const;
 
   private:
     struct InstanceData {
@@ -102,6 +138,13 @@ class SeedMapMethod final : public CameraNurbsMethod {
     double Tolerance(double depth) const;
     void Record(const Counts& c, MethodCounters& counters) const;
     bool DepthSuspect(const WorldRay& ray, const NurbsHit& hit, double seedDepth) const;
+    double FootprintDepth(double depth) const;
+    bool DeeperThanSeed(const WorldRay& ray, const NurbsHit& hit, double seedDepth) const;
+    void BorderNeighbours(int k, glm::dvec2 uv, const WorldRay& ray, double tMin, double tMax,
+                          bool* found, NurbsHit* best, int* bestK, Counts* c,
+                          MethodCounters& counters) const;
+    void VerifyNearest(int k, const WorldRay& ray, double tMin, double limit, NurbsHit* hit,
+                       Counts* c, MethodCounters& counters) const;
     void ClassifyPixels();
     int ReportIndex(int k) const;
 
@@ -114,8 +157,10 @@ class SeedMapMethod final : public CameraNurbsMethod {
     CameraProjection projection_;
     int width_ = 0, height_ = 0;
     double pixelAngle_ = 0;  ///< footprint per unit depth (perspective) or per pixel (ortho)
+    double depthUnit_ = 1;   ///< |camera direction|: the map's depths are in this unit
     SeedMap map_;
     std::vector<std::uint8_t> uniform_;  ///< per pixel: 3x3 neighbourhood of one id and depth
+    PixelInstanceLists checks_;  ///< per pixel, the tiny or untrusted instances clip answers for
     SeedMapBuildStats buildStats_;
     std::string warning_;
 };

@@ -254,6 +254,36 @@ TEST_CASE("seedmap: folded patch seen twice along a ray gives the nearest root",
     }
 }
 
+TEST_CASE("seedmap: spheres of 0.1-1.5 pixels and a thin tube are neither missed nor seen from behind", "[methods][seedmap]") {
+    // The rasteriser can miss a sphere between its pixel samples, and on objects of about a
+    // pixel the far side lies within any depth allowance: the map marks such instances and
+    // clip answers for them (stability suite, subpixel_slivers).
+    Scene scene;
+    scene.Add(nurbs::MakeSphere(1.0));
+    scene.Add(nurbs::MakeTorus(1.0, 0.02));  // tube 0.3 pixel thick at this distance
+    const int W = 96, H = 72;
+    const double pixel = 1.33 * 10.0 / W;  // footprint at depth 10
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    for (int i = 0; i < 40; ++i) {
+        const double radius = (0.1 + 1.4 * (i % 8) / 7.0) * pixel;
+        scene.Place(0, Translate({5.5 * uni(rng), 4.0 * uni(rng), 0.5 * uni(rng)}, radius));
+    }
+    glm::dmat4 tube = Translate({0.3, -0.2, 0.0}, 3.0);
+    tube[1] = glm::dvec4(0, 0, 3.0, 0), tube[2] = glm::dvec4(0, 3.0, 0, 0);  // face the camera
+    scene.Place(1, tube);
+    MethodCounters counters;
+    const Comparison c = CompareImage(scene, LookAt({0, 0, -10}, {0, 0, 0}), W, H, &counters);
+    INFO("hits " << c.hits << " silhouette pixels " << c.silhouette << " disagreements away "
+                 << c.disagreeAway << " at silhouettes " << c.disagreeSilhouette << " bad points "
+                 << c.pointBad << " checks " << counters["seedmap.checks"]);
+    CHECK(c.hits > 60);
+    CHECK(c.disagreeAway == 0);
+    CHECK(c.disagreeSilhouette == 0);
+    CHECK(c.pointBad == 0);
+    CHECK(counters["seedmap.checks"] > 0);
+}
+
 TEST_CASE("seedmap: nothing in view needs no OpenGL; secondary rays go to clip", "[methods][seedmap]") {
     Scene scene;
     scene.Add(nurbs::MakeSphere(1.0));
