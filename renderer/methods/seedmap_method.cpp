@@ -560,7 +560,7 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
     Counts c;
     // The answer so far; finish() adds the instances clip must be asked about at this pixel.
     bool found = false;
-    struct Edge { int k; glm::dvec2 uv; };
+    struct Edge { int k; glm::dvec2 uv; double seedDepth; };
     Edge edges[10];  // seeds whose Newton ran off their instance's edge, and where
     int nEdges = 0;
     NurbsHit best;
@@ -608,7 +608,7 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
             return finish();
         }
         if (tr && ok) tr->Add(TraceKind::Rejected).t = h.t;
-        if (nd.leftDomain) edges[nEdges++] = {int(id0) - 1, nd.edgeUv};
+        if (nd.leftDomain) edges[nEdges++] = {int(id0) - 1, nd.edgeUv, double(p[2])};
     }
     // Candidates: each distinct id of the neighbourhood, seeded from its pixel nearest (x, y),
     // plus the seeds of same-id neighbours across a depth jump.
@@ -668,7 +668,7 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
             if (tr && h.method == MethodId::SeedMap) tr->Add(TraceKind::Rejected).t = h.t;
             failed[j] = true;
             suspect[j] = converged;
-            if (nd.leftDomain) edges[nEdges++] = {int(cand[j].id) - 1, nd.edgeUv};
+            if (nd.leftDomain) edges[nEdges++] = {int(cand[j].id) - 1, nd.edgeUv, double(p[2])};
         }
     }
     // What Newton could not solve goes to clip, unless a converged hit is clearly in front of it.
@@ -710,9 +710,11 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
             }
         }
     }
-    // Still nothing: a seed that ran off its instance's edge points at the next instance.
-    if (!found)
-        for (int e = 0; e < nEdges; ++e)
+    // A seed that ran off its instance's edge points at the next instance: when nothing was
+    // found, and when the seed lay in front of what was found (the continuing instance may
+    // pass in front of a farther surface at its silhouette: teacup, pixel 330,318 at 512x512).
+    for (int e = 0; e < nEdges; ++e)
+        if (!found || edges[e].seedDepth < bestDepth * 0.98)
             BorderNeighbours(edges[e].k, edges[e].uv, ray, tMin, tMax, &found, &best, &bestK, &c, counters);
     for (int j = 0; j < nc; ++j) {
         if (!verify[j]) continue;
