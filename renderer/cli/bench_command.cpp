@@ -59,8 +59,8 @@ std::vector<std::pair<std::string, double>> SweptParameters(const std::string& m
 }
 
 /// Sets one parameter. seedmap "tolerance" scales both of Newton's acceptance bounds (relative
-/// to the diagonal, and to the pixel footprint) by the same factor, keeping their 1e-7 : 1e-3
-/// ratio: the footprint bound alone would otherwise take over below 1e-7.
+/// to the diagonal, and to the pixel footprint) by the same factor, keeping the ratio of their
+/// defaults: the footprint bound alone would otherwise take over at fine settings.
 void Apply(const std::string& method, const std::string& parameter, double value,
            render::MethodParameters* p) {
     if (method == "seedmap" && parameter == "density") p->seedmapTolerancePixels = value;

@@ -107,8 +107,8 @@ struct MethodParameters {
     int seedmapMaxPerSpan = 48;  ///< ... capped at this many segments per knot span
     /// seedmap: Newton accepts |F| below this × the NURBS bounding-box diagonal (and below
     /// seedmapFootprintFraction × the pixel footprint at the hit's depth) ...
-    double seedmapRelativeTolerance = 1e-7;
-    double seedmapFootprintFraction = 1e-3;
+    double seedmapRelativeTolerance = 1e-9;
+    double seedmapFootprintFraction = 1e-5;
     int seedmapMaxIterations = 10;  ///< ... within this many iterations per seed
     /// clip (and seedmap's clip fallback): stop subdividing when a box is narrower than this in
     /// both piece-local parameters.

@@ -51,9 +51,12 @@ struct SeedMapOptions {
     double seedTolerancePixels = 1.0;  ///< chordal error of the seed tessellation, in pixels
     int maxPerSpan = 48;               ///< tessellation cap, segments per knot span
     int maxIterations = 10;
-    double footprintFraction = 1e-3;   ///< of the pixel footprint at the hit's depth
-    /// of the NURBS instances' world bounding-box diagonal: 10x below issue 5's 1e-6 accuracy bound
-    double relativeTolerance = 1e-7;
+    double footprintFraction = 1e-5;   ///< of the pixel footprint at the hit's depth
+    /// of the NURBS instances' world bounding-box diagonal. 1e-9, not just below issue 5's 1e-6
+    /// bound: Newton converges quadratically, so the last factor of 100 costs at most one step,
+    /// and at 1e-7 a few hits in ten thousand still missed 1e-6 (docs/evaluation.md, the
+    /// tolerance sweep: same camera cost, every hit within 1e-6 at 1e-9).
+    double relativeTolerance = 1e-9;
     bool fallback = true;              ///< send what Newton cannot solve to clip
     /// Also for pixels without a seed of their own whose neighbours' seeds failed (rays just
     /// outside a tessellated silhouette, nearly all misses): exact at silhouettes, but slow.
