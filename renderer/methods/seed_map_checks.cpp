@@ -46,16 +46,24 @@ void PixelInstanceLists::Build(const std::vector<std::pair<int, std::array<int, 
     if (rects.empty() || width <= 0 || height <= 0) return;
     const std::size_t n = std::size_t(width) * height;
     start_.assign(n + 1, 0u);
+    // An instance is listed once per pixel: its rectangles come one after another (one per
+    // triangle for a thin tube), so the last instance written to a pixel is enough to tell.
+    std::vector<int> last;
     auto each = [&](auto&& f) {
+        last.assign(n, -1);
         for (const auto& [k, r] : rects)
             for (int y = std::clamp(r[1], 0, height - 1); y <= std::clamp(r[3], 0, height - 1); ++y)
-                for (int x = std::clamp(r[0], 0, width - 1); x <= std::clamp(r[2], 0, width - 1); ++x)
-                    f(std::size_t(y) * width + x, k);
+                for (int x = std::clamp(r[0], 0, width - 1); x <= std::clamp(r[2], 0, width - 1); ++x) {
+                    const std::size_t p = std::size_t(y) * width + x;
+                    if (last[p] == k) continue;
+                    last[p] = k;
+                    f(p, k);
+                }
     };
     each([&](std::size_t p, int) { ++start_[p + 1]; });
     for (std::size_t p = 0; p < n; ++p) start_[p + 1] += start_[p];
     list_.assign(start_.back(), 0);
-    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
     each([&](std::size_t p, int k) { list_[fill[p]++] = k; });
 }
 

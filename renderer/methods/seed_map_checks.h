@@ -38,7 +38,7 @@ class PixelInstanceLists {
     const int* End(std::size_t p) const { return list_.data() + start_[p + 1]; }
 
   private:
-    std::vector<std::uint32_t> start_;
+    std::vector<std::size_t> start_;  ///< 64-bit: the lists' total grows with screen-box areas
     std::vector<int> list_;
 };
 

@@ -245,6 +245,10 @@ bool SeedRasterizer::Render(const SeedMesh& mesh, int width, int height, SeedMap
         *error = "OSMesaMakeCurrent failed";
         return false;
     }
+    // A context from the pool may still hold an error latched by an earlier image's failed
+    // render; it is not this image's, and GetError below must only see this one's.
+    for (int i = 0; i < 16 && g.GetError() != GL_NO_ERROR; ++i) {
+    }
     if (!im.ResizeFramebuffer(width, height, error)) {
         im.Release();
         return false;

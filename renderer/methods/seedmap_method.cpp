@@ -218,19 +218,43 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
             // its tolerance unless a direction hit the cap; only then is the grid measured).
             const double wPx = vis.x1 - vis.x0, hPx = vis.y1 - vis.y0;
             bool check = wPx < options_.tinyPixels && hPx < options_.tinyPixels;
+            bool thin = false;
             if (!check && (d.pieces->ClosedU() || d.pieces->ClosedV())) {
                 // A tube thinner than a few pixels (at its far end): its near and far sides lie
                 // within the seeds' error, so a seed cannot tell Newton which side is in front.
                 const double farWorld = ortho ? pixelAngle_ : pixelAngle_ * std::max(vis.zMax, zNear);
-                check = LoopThickness(tess, d.pieces->ClosedU(), d.pieces->ClosedV()) * scale <
-                        options_.tinyPixels * farWorld;
+                thin = check = LoopThickness(tess, d.pieces->ClosedU(), d.pieces->ClosedV()) * scale <
+                               options_.tinyPixels * farWorld;
             }
             if (!check && (res.perSpanU >= options_.maxPerSpan || res.perSpanV >= options_.maxPerSpan))
                 check = SeedGridDeviation(surface, tess) * scale >
                         options_.untrustedPixels * pixWorld;
-            if (check)
-                checked.push_back({vis.k, {int(std::floor(vis.x0)) - 1, int(std::floor(vis.y0)) - 1,
-                                           int(std::floor(vis.x1)) + 1, int(std::floor(vis.y1)) + 1}});
+            // Clamped in double first: a box just in front of the camera plane projects to
+            // coordinates beyond int's range.
+            auto px = [&](double v, int size) { return int(std::floor(std::clamp(v, -2.0, size + 1.0))); };
+            const bool capped = res.perSpanU >= options_.maxPerSpan || res.perSpanV >= options_.maxPerSpan;
+            if (thin && !capped) {
+                // Only where the tube is: each triangle's pixel box, widened by the seeds' error
+                // (the grid is within seedTolerancePixels of the surface). Its whole screen box
+                // would make every pixel of a thin ring's disc ask clip (review: 24 thin tori,
+                // 15 clip calls per camera ray, slower than clip alone).
+                const double grow = options_.seedTolerancePixels + 1.0;
+                for (std::size_t t = 0; t + 2 < tess.indices.size(); t += 3) {
+                    double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+                    for (int c = 0; c < 3; ++c) {
+                        const glm::dvec3 w = glm::dvec3(d.instance.worldFromObject *
+                                                        glm::dvec4(tess.points[tess.indices[t + c]], 1.0));
+                        const glm::dvec2 ip = projection_.ImageOf(projection_.ToCamera(w), width, height);
+                        x0 = std::min(x0, ip.x), x1 = std::max(x1, ip.x);
+                        y0 = std::min(y0, ip.y), y1 = std::max(y1, ip.y);
+                    }
+                    checked.push_back({vis.k, {px(x0 - grow, width), px(y0 - grow, height),
+                                               px(x1 + grow, width), px(y1 + grow, height)}});
+                }
+            } else if (check) {
+                checked.push_back({vis.k, {px(vis.x0, width) - 1, px(vis.y0, height) - 1,
+                                           px(vis.x1, width) + 1, px(vis.y1, height) + 1}});
+            }
         }
         const std::uint32_t base = std::uint32_t(mesh.vertices.size());
         for (std::size_t i = 0; i < tess.points.size(); ++i) {

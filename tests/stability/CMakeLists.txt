@@ -19,3 +19,13 @@ add_test(NAME stability.check_detects_regression
                  ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(stability.check_detects_regression PROPERTIES LABELS "stability"
                      ENVIRONMENT "${NSC_E2E_ENV}")
+
+# The seedmap path's "zero failures" must not be an artefact of one resolution: the whole suite
+# again at 320 x 240 (a review found two false hits there before Newton's acceptance was
+# tightened to 1e-9 of the diagonal).
+add_test(NAME stability.seedmap_320x240
+         COMMAND $<TARGET_FILE:nsc> bench --stability ${CMAKE_CURRENT_SOURCE_DIR}
+                 --methods seedmap --width 320 --height 240
+                 --check ${CMAKE_CURRENT_SOURCE_DIR}/recorded_rates.csv)
+set_tests_properties(stability.seedmap_320x240 PROPERTIES LABELS "stability"
+                     ENVIRONMENT "${NSC_E2E_ENV}")
