@@ -94,6 +94,37 @@ void SeedMapMethod::Build(std::span<const NurbsInstance> instances) {
         instances_.push_back(d);
     }
     sceneDiagonal_ = all.Empty() ? 1.0 : std::max(glm::length(all.Diagonal()), 1e-300);
+    BuildTouching();
+}
+
+void SeedMapMethod::BuildTouching() {
+    // The instances whose boxes (widened by BorderNeighbours' margin) overlap each instance's
+    // box: a point on instance k's edge lies in k's box, so only these can hold it. Sort and
+    // sweep along x; a scan of all instances per edge was 64 % of a 10,000-patch render.
+    const double margin = 1e-6 * sceneDiagonal_;
+    const int n = int(instances_.size());
+    touching_.assign(std::size_t(n), {});
+    std::vector<int> order;
+    for (int k = 0; k < n; ++k)
+        if (instances_[k].pieces && !instances_[k].worldBounds.Empty()) order.push_back(k);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+        return instances_[a].worldBounds.lo.x < instances_[b].worldBounds.lo.x ||
+               (instances_[a].worldBounds.lo.x == instances_[b].worldBounds.lo.x && a < b);
+    });
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const nurbs::Bounds3& a = instances_[order[i]].worldBounds;
+        for (std::size_t j = i + 1; j < order.size(); ++j) {
+            const nurbs::Bounds3& b = instances_[order[j]].worldBounds;
+            if (b.lo.x > a.hi.x + 2 * margin) break;
+            if (b.lo.y > a.hi.y + 2 * margin || a.lo.y > b.hi.y + 2 * margin ||
+                b.lo.z > a.hi.z + 2 * margin || a.lo.z > b.hi.z + 2 * margin)
+                continue;
+            touching_[std::size_t(order[i])].push_back(order[j]);
+            touching_[std::size_t(order[j])].push_back(order[i]);
+        }
+    }
+    // Ascending, so the border checks run in instance order as the full scan did.
+    for (std::vector<int>& t : touching_) std::sort(t.begin(), t.end());
 }
 
 bool SeedMapMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray, double tMin,
@@ -538,7 +569,7 @@ void SeedMapMethod::BorderNeighbours(int k, glm::dvec2 uv, const WorldRay& ray, 
     const glm::dvec3 edge =
         glm::dvec3(d.instance.worldFromObject * glm::dvec4(d.pieces->Surface().Evaluate(uv.x, uv.y), 1.0));
     const double margin = 1e-6 * sceneDiagonal_;
-    for (int j = 0; j < int(instances_.size()); ++j) {
+    for (int j : touching_[std::size_t(k)]) {
         if (j == k || !instances_[j].pieces) continue;
         const nurbs::Bounds3& b = instances_[j].worldBounds;
         if (b.Empty() || edge.x < b.lo.x - margin || edge.y < b.lo.y - margin || edge.z < b.lo.z - margin ||

@@ -154,6 +154,9 @@ class SeedMapMethod final : public CameraNurbsMethod {
     SeedMapOptions options_;
     ClipMethod clip_;
     std::vector<InstanceData> instances_;
+    /// Per instance, the others whose (widened) boxes overlap its box: BorderNeighbours' candidates.
+    std::vector<std::vector<int>> touching_;
+    void BuildTouching();
     double sceneDiagonal_ = 1;
     std::unique_ptr<SeedRasterizer> rasterizer_;
     bool rasterizerFailed_ = false;
