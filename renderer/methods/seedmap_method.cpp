@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include <glm/common.hpp>
+
 #include "renderer/methods/counter_batch.h"
 #include "renderer/methods/gl_api.h"
 #include "renderer/methods/newton_trace.h"
@@ -98,7 +100,7 @@ void SeedMapMethod::Build(std::span<const NurbsInstance> instances) {
 }
 
 void SeedMapMethod::BuildTouching() {
-    // The instances whose boxes (widened by BorderNeighbours' margin) overlap each instance's
+    // The instances whose boxes (widened by ForEachBorderNeighbour's margin) overlap each instance's
     // box: a point on instance k's edge lies in k's box, so only these can hold it. Sort and
     // sweep along x; a scan of all instances per edge was 64 % of a 10,000-patch render.
     const double margin = 1e-6 * sceneDiagonal_;
@@ -244,9 +246,14 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
         const nurbs::Resolution res =
             nurbs::ChooseResolution(surface, tolObject, options_.maxPerSpan);
         const nurbs::Tessellation tess = nurbs::Tessellate(surface, res, std::size_t(1) << 20);
+        // Clamped in double first: a box just in front of the camera plane projects to
+        // coordinates beyond int's range.
+        auto px = [](double v, int size) { return int(std::floor(std::clamp(v, -2.0, size + 1.0))); };
+        bool perTriangle = false;  // thin tube: its clip checks go where its triangles are
         if (vis.boxed) {
             // Tiny on screen, or tessellated too coarsely to be trusted (ChooseResolution meets
             // its tolerance unless a direction hit the cap; only then is the grid measured).
+            const bool capped = res.perSpanU >= options_.maxPerSpan || res.perSpanV >= options_.maxPerSpan;
             const double wPx = vis.x1 - vis.x0, hPx = vis.y1 - vis.y0;
             bool check = wPx < options_.tinyPixels && hPx < options_.tinyPixels;
             bool thin = false;
@@ -257,37 +264,21 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
                 thin = check = LoopThickness(tess, d.pieces->ClosedU(), d.pieces->ClosedV()) * scale <
                                options_.tinyPixels * farWorld;
             }
-            if (!check && (res.perSpanU >= options_.maxPerSpan || res.perSpanV >= options_.maxPerSpan))
+            if (!check && capped)
                 check = SeedGridDeviation(surface, tess) * scale >
                         options_.untrustedPixels * pixWorld;
-            // Clamped in double first: a box just in front of the camera plane projects to
-            // coordinates beyond int's range.
-            auto px = [&](double v, int size) { return int(std::floor(std::clamp(v, -2.0, size + 1.0))); };
-            const bool capped = res.perSpanU >= options_.maxPerSpan || res.perSpanV >= options_.maxPerSpan;
-            if (thin && !capped) {
-                // Only where the tube is: each triangle's pixel box, widened by the seeds' error
-                // (the grid is within seedTolerancePixels of the surface). Its whole screen box
-                // would make every pixel of a thin ring's disc ask clip (review: 24 thin tori,
-                // 15 clip calls per camera ray, slower than clip alone).
-                const double grow = options_.seedTolerancePixels + 1.0;
-                for (std::size_t t = 0; t + 2 < tess.indices.size(); t += 3) {
-                    double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
-                    for (int c = 0; c < 3; ++c) {
-                        const glm::dvec3 w = glm::dvec3(d.instance.worldFromObject *
-                                                        glm::dvec4(tess.points[tess.indices[t + c]], 1.0));
-                        const glm::dvec2 ip = projection_.ImageOf(projection_.ToCamera(w), width, height);
-                        x0 = std::min(x0, ip.x), x1 = std::max(x1, ip.x);
-                        y0 = std::min(y0, ip.y), y1 = std::max(y1, ip.y);
-                    }
-                    checked.push_back({vis.k, {px(x0 - grow, width), px(y0 - grow, height),
-                                               px(x1 + grow, width), px(y1 + grow, height)}});
-                }
-            } else if (check) {
+            // A thin tube's whole screen box would make every pixel of a thin ring's disc ask
+            // clip (review: 24 thin tori, 15 clip calls per camera ray, slower than clip alone);
+            // uncapped, its grid is within seedTolerancePixels of the surface, so its
+            // triangles say where it is.
+            perTriangle = thin && !capped;
+            if (check && !perTriangle)
                 checked.push_back({vis.k, {px(vis.x0, width) - 1, px(vis.y0, height) - 1,
                                            px(vis.x1, width) + 1, px(vis.y1, height) + 1}});
-            }
         }
         const std::uint32_t base = std::uint32_t(mesh.vertices.size());
+        std::vector<glm::dvec2> image;  // vertex positions in pixels, for perTriangle only
+        if (perTriangle) image.reserve(tess.points.size());
         for (std::size_t i = 0; i < tess.points.size(); ++i) {
             const glm::dvec3 w = glm::dvec3(d.instance.worldFromObject * glm::dvec4(tess.points[i], 1.0));
             const glm::dvec3 q = projection_.ToCamera(w);
@@ -298,6 +289,18 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
             v.params[2] = float(q.z), v.params[3] = 1.0f;
             v.id = std::uint32_t(vis.k) + 1;
             mesh.vertices.push_back(v);
+            if (perTriangle) image.push_back(projection_.ImageOf(q, width, height));
+        }
+        if (perTriangle) {
+            // Each triangle's pixel box, widened by the seeds' error.
+            const double grow = options_.seedTolerancePixels + 1.0;
+            for (std::size_t t = 0; t + 2 < tess.indices.size(); t += 3) {
+                const glm::dvec2 a = image[tess.indices[t]], b = image[tess.indices[t + 1]],
+                                 c = image[tess.indices[t + 2]];
+                const glm::dvec2 lo = glm::min(a, glm::min(b, c)), hi = glm::max(a, glm::max(b, c));
+                checked.push_back({vis.k, {px(lo.x - grow, width), px(lo.y - grow, height),
+                                           px(hi.x + grow, width), px(hi.y + grow, height)}});
+            }
         }
         for (std::uint32_t idx : tess.indices) mesh.indices.push_back(base + idx);
     }
@@ -368,7 +371,7 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
                                    double seedDepth, double tMin, double tMax, NurbsHit* hit,
                                    Counts* counts, std::vector<glm::dvec3>* trace,
                                    NewtonDetail* detail) const {
-    if (detail) *detail = NewtonDetail{};
+    if (detail) *detail = NewtonDetail{detail->wantCosine};
     if (k < 0 || k >= int(instances_.size())) return false;
     const InstanceData& d = instances_[k];
     const PieceSet* set = d.pieces;
@@ -420,7 +423,7 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
             // of a thin object (Newton crossed over): the caller has clip look for a nearer one.
             if (detail) {
                 detail->flipped = !(seedDet * det > 0);
-                detail->cosine = RootCosine(planes, *piece, s, r, e);
+                if (detail->wantCosine) detail->cosine = RootCosine(planes, *piece, s, r, e);
             }
             const glm::dvec4 h = EvaluatePieceHomogeneous(*piece, u, v);  // fixed-degree path
             const double t = h.w > 0 ? planes.ParameterOf(glm::dvec3(h) / h.w) : -HUGE_VAL;
@@ -558,13 +561,12 @@ bool SeedMapMethod::DeeperThanSeed(const WorldRay& ray, const NurbsHit& hit, dou
     return depth > seedDepth + options_.verifyDepthPixels * FootprintDepth(seedDepth);
 }
 
-void SeedMapMethod::BorderNeighbours(int k, glm::dvec2 uv, const WorldRay& ray, double tMin,
-                                     double tMax, bool* found, NurbsHit* best, int* bestK,
-                                     Counts* c, MethodCounters& counters) const {
+template <typename F>
+void SeedMapMethod::ForEachBorderNeighbour(int k, glm::dvec2 uv, F&& f) const {
     // Newton left instance k across its edge at uv: the root may lie on the instance that
     // continues the surface there (the next patch of a multi-patch object), which the map
-    // need not show in this pixel's neighbourhood when it is at a silhouette. Clip asks every
-    // other instance whose box holds that edge point (with a margin of the tolerance).
+    // need not show in this pixel's neighbourhood when it is at a silhouette. The candidates
+    // are the other instances whose box holds that edge point (with a margin of the tolerance).
     const InstanceData& d = instances_[k];
     const glm::dvec3 edge =
         glm::dvec3(d.instance.worldFromObject * glm::dvec4(d.pieces->Surface().Evaluate(uv.x, uv.y), 1.0));
@@ -575,25 +577,7 @@ void SeedMapMethod::BorderNeighbours(int k, glm::dvec2 uv, const WorldRay& ray, 
         if (b.Empty() || edge.x < b.lo.x - margin || edge.y < b.lo.y - margin || edge.z < b.lo.z - margin ||
             edge.x > b.hi.x + margin || edge.y > b.hi.y + margin || edge.z > b.hi.z + margin)
             continue;
-        ++c->borderChecks;
-        NurbsHit h;
-        if (clip_.Intersect(instances_[j].instance, ray, tMin, *found ? best->t : tMax, &h, counters)) {
-            *best = h;
-            best->method = MethodId::SeedMapFallbackClip;
-            *found = true;
-            *bestK = j;
-        }
-    }
-}
-
-void SeedMapMethod::VerifyNearest(int k, const WorldRay& ray, double tMin, double limit,
-                                  NurbsHit* hit, Counts* c, MethodCounters& counters) const {
-    // Clip finds every root: any on instance k in front of `limit` replaces the hit.
-    ++c->verifications;
-    NurbsHit h;
-    if (clip_.Intersect(instances_[k].instance, ray, tMin, limit, &h, counters)) {
-        *hit = h;
-        hit->method = MethodId::SeedMapFallbackClip;
+        f(j);
     }
 }
 
@@ -620,6 +604,16 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
     int nEdges = 0;
     NurbsHit best;
     int bestK = -1;
+    // Clip on instance k in front of `limit`: every answer that does not come from Newton.
+    auto clipNearer = [&](int k, double limit) {
+        NurbsHit h;
+        if (!clip_.Intersect(instances_[k].instance, ray, tMin, limit, &h, counters)) return false;
+        best = h;
+        best.method = MethodId::SeedMapFallbackClip;
+        found = true;
+        bestK = k;
+        return true;
+    };
     auto finish = [&]() {
         if (!checks_.Empty()) {
             const std::size_t p = std::size_t(py) * W + px;
@@ -627,14 +621,7 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
                 const int k = *it;
                 ++c.checks;
                 if (tr) tr->Add(TraceKind::Fallback).object = instances_[k].instance.objectIndex;
-                NurbsHit h;
-                if (clip_.Intersect(instances_[k].instance, ray, tMin,
-                                    found ? std::min(best.t, tMax) : tMax, &h, counters)) {
-                    best = h;
-                    best.method = MethodId::SeedMapFallbackClip;
-                    found = true;
-                    bestK = k;
-                }
+                clipNearer(k, found ? std::min(best.t, tMax) : tMax);
             }
         }
         Record(c, counters);
@@ -655,11 +642,13 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
         const bool ok = NewtonFromSeed(int(id0) - 1, ray, p[0], p[1], p[2], tMin, HUGE_VAL, &h, &c,
                                        nullptr, &nd);
         if (ok && !DepthSuspect(ray, h, p[2])) {
-            if (nd.flipped || DeeperThanSeed(ray, h, p[2]))
-                VerifyNearest(int(id0) - 1, ray, tMin, std::min(h.t, tMax), &h, &c, counters);
             found = true;
             best = h;
             bestK = int(id0) - 1;
+            if (nd.flipped || DeeperThanSeed(ray, h, p[2])) {
+                ++c.verifications;  // clip finds every root: one in front replaces this one
+                clipNearer(bestK, std::min(h.t, tMax));
+            }
             return finish();
         }
         if (tr && ok) tr->Add(TraceKind::Rejected).t = h.t;
@@ -700,6 +689,7 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
                           instances_[int(cand[j].id) - 1].instance.objectIndex, p);
         NurbsHit h;
         NewtonDetail nd;
+        nd.wantCosine = true;  // the grazing test below
         // A neighbour's seed on a sloped surface is nearer or farther than this pixel's hit by
         // nature; only a root deeper than both it and this pixel's own seed is suspect.
         const double refDepth = cand[j].id == id0 ? std::max(double(p[2]), double(map_.Params(px, py)[2]))
@@ -753,15 +743,9 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
             if (found && double(p[2]) > bestDepth * (own && k != bestK ? 1.02 : 0.98)) continue;
             counters["seedmap.fallbacks"] += 1;
             if (tr) tr->Add(TraceKind::Fallback).object = instances_[k].instance.objectIndex;
-            NurbsHit h;
-            if (clip_.Intersect(instances_[k].instance, ray, tMin, found ? best.t : tMax, &h,
-                                counters)) {
+            if (clipNearer(k, found ? best.t : tMax)) {
                 counters["seedmap.fallback_hits"] += 1;
-                best = h;
-                best.method = MethodId::SeedMapFallbackClip;
-                found = true;
-                bestK = k;
-                bestDepth = projection_.ToCamera(ray.origin + h.t * ray.direction).z;
+                bestDepth = projection_.ToCamera(ray.origin + best.t * ray.direction).z;
             }
         }
     }
@@ -770,21 +754,17 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
     // pass in front of a farther surface at its silhouette: teacup, pixel 330,318 at 512x512).
     for (int e = 0; e < nEdges; ++e)
         if (!found || edges[e].seedDepth < bestDepth * 0.98)
-            BorderNeighbours(edges[e].k, edges[e].uv, ray, tMin, tMax, &found, &best, &bestK, &c, counters);
+            ForEachBorderNeighbour(edges[e].k, edges[e].uv, [&](int j) {
+                ++c.borderChecks;
+                clipNearer(j, found ? best.t : tMax);
+            });
     for (int j = 0; j < nc; ++j) {
         if (!verify[j]) continue;
         bool done = false;  // one check per instance
         for (int i = 0; i < j; ++i) done = done || (verify[i] && cand[i].id == cand[j].id);
         if (done) continue;
-        const int k = int(cand[j].id) - 1;
         ++c.verifications;
-        NurbsHit h;
-        if (clip_.Intersect(instances_[k].instance, ray, tMin, found ? best.t : tMax, &h, counters)) {
-            best = h;
-            best.method = MethodId::SeedMapFallbackClip;
-            found = true;
-            bestK = k;
-        }
+        clipNearer(int(cand[j].id) - 1, found ? best.t : tMax);
     }
     return finish();
 }

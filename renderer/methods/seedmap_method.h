@@ -120,8 +120,9 @@ class SeedMapMethod final : public CameraNurbsMethod {
     };
     /// What a Newton run learnt beyond its hit, for the caller's checks.
     struct NewtonDetail {
+        bool wantCosine = false; ///< in: compute `cosine` (a second net projection per root)
         bool flipped = false;    ///< the root faces the ray the other way than the seed did
-        double cosine = 1;       ///< |cos| between the ray and the normal at the root
+        double cosine = 1;       ///< |cos| between the ray and the normal at the root, if wanted
         bool leftDomain = false; ///< gave up leaving the instance's domain, at edgeUv
         glm::dvec2 edgeUv{0};
     };
@@ -143,18 +144,16 @@ class SeedMapMethod final : public CameraNurbsMethod {
     bool DepthSuspect(const WorldRay& ray, const NurbsHit& hit, double seedDepth) const;
     double FootprintDepth(double depth) const;
     bool DeeperThanSeed(const WorldRay& ray, const NurbsHit& hit, double seedDepth) const;
-    void BorderNeighbours(int k, glm::dvec2 uv, const WorldRay& ray, double tMin, double tMax,
-                          bool* found, NurbsHit* best, int* bestK, Counts* c,
-                          MethodCounters& counters) const;
-    void VerifyNearest(int k, const WorldRay& ray, double tMin, double limit, NurbsHit* hit,
-                       Counts* c, MethodCounters& counters) const;
+    /// The instances other than k whose boxes hold the point of instance k at uv.
+    template <typename F>
+    void ForEachBorderNeighbour(int k, glm::dvec2 uv, F&& f) const;
     void ClassifyPixels();
     int ReportIndex(int k) const;
 
     SeedMapOptions options_;
     ClipMethod clip_;
     std::vector<InstanceData> instances_;
-    /// Per instance, the others whose (widened) boxes overlap its box: BorderNeighbours' candidates.
+    /// Per instance, the others whose (widened) boxes overlap its box: ForEachBorderNeighbour's candidates.
     std::vector<std::vector<int>> touching_;
     void BuildTouching();
     double sceneDiagonal_ = 1;
