@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <utility>
 #include <vector>
 
 namespace nsc::render {
@@ -42,10 +44,19 @@ struct Scratch {
 
 thread_local Scratch tScratch;
 
+// The kernel is written once over its degrees: a template argument kDegree > 0 (kDU, kDV,
+// kN) fixes a degree at compile time so the loops over control points unroll (bicubic and
+// biquadratic pieces are nearly all of them); 0 takes it from the run-time argument instead.
+// Both instantiations run the same floating-point operations in the same order, so the fixed
+// degrees return the generic path's roots bit for bit (bezier_clip_test.cpp checks this).
+
 // Keep the part [a, b] (0 <= a < b <= 1) of a polygon, exactly by de Casteljau: the right part
 // at a (in place, the last point of each level), then the left part of that at (b-a)/(1-a).
-void Restrict(glm::dvec2* p, int degree, int stride, double a, double b) {
-    glm::dvec2 q[nurbs::kMaxOrder];
+template <int kDegree>
+[[gnu::always_inline]] inline void Restrict(glm::dvec2* p, int degreeRun, int stride, double a,
+                                            double b) {
+    const int degree = kDegree > 0 ? kDegree : degreeRun;
+    glm::dvec2 q[kDegree > 0 ? kDegree + 1 : nurbs::kMaxOrder];
     for (int i = 0; i <= degree; ++i) q[i] = p[i * stride];
     if (a > 0) {
         for (int k = 1; k <= degree; ++k)
@@ -59,9 +70,111 @@ void Restrict(glm::dvec2* p, int degree, int stride, double a, double b) {
     for (int i = 0; i <= degree; ++i) p[i * stride] = q[i];
 }
 
-}  // namespace
+// Splits a polygon at 1/2: left gets [0, 1/2] in place, right gets [1/2, 1]. One de Casteljau
+// triangle gives both: Restrict(.., 0, 1/2) keeps its left edge and Restrict(.., 1/2, 1) its
+// right edge, each point being 0.5 * (lower neighbour) + 0.5 * (upper neighbour) in both, so
+// the halves equal those two calls bit for bit at half the work.
+template <int kDegree>
+[[gnu::always_inline]] inline void Halve(glm::dvec2* left, glm::dvec2* right, int degreeRun,
+                                         int stride) {
+    const int degree = kDegree > 0 ? kDegree : degreeRun;
+    glm::dvec2 q[kDegree > 0 ? kDegree + 1 : nurbs::kMaxOrder];
+    for (int i = 0; i <= degree; ++i) q[i] = left[i * stride];
+    for (int k = 1; k <= degree; ++k) {
+        for (int i = 0; i <= degree - k; ++i) q[i] = 0.5 * q[i] + 0.5 * q[i + 1];
+        left[k * stride] = q[0];
+    }
+    for (int i = 0; i <= degree; ++i) right[i * stride] = q[i];
+}
 
-bool HullZeroRange(const double* dmin, const double* dmax, int n, double* lo, double* hi) {
+// The fixed-degree paths keep a control point's (x, y) in one SSE register (GCC/Clang vector
+// extension): every operation is still the same IEEE operation per component, in the same
+// order, only two at a time (x86-64 has no FMA by default, and nothing here asks for one).
+typedef double Pair __attribute__((vector_size(16)));
+[[gnu::always_inline]] inline Pair Load(const glm::dvec2& p) {
+    Pair v;
+    std::memcpy(&v, &p, sizeof v);
+    return v;
+}
+[[gnu::always_inline]] inline void Store(glm::dvec2& p, Pair v) { std::memcpy(&p, &v, sizeof v); }
+
+// Restrict on every row (kAlongU, to [a, b] in u) or every column of a fixed-degree net, each
+// polygon held in registers.
+template <int kDU, int kDV, bool kAlongU>
+[[gnu::always_inline]] inline void RestrictNet(glm::dvec2* net, double a, double b) {
+    constexpr int kDegree = kAlongU ? kDU : kDV, kLines = kAlongU ? kDV + 1 : kDU + 1;
+    constexpr int kStep = kAlongU ? 1 : kDU + 1, kLineStep = kAlongU ? kDU + 1 : 1;
+    const double t = a > 0 ? (b - a) / (1 - a) : b;
+    for (int l = 0; l < kLines; ++l) {
+        glm::dvec2* p = net + l * kLineStep;
+        Pair q[kDegree + 1];
+        for (int i = 0; i <= kDegree; ++i) q[i] = Load(p[i * kStep]);
+        if (a > 0) {
+            for (int k = 1; k <= kDegree; ++k)
+                for (int i = 0; i <= kDegree - k; ++i) q[i] = (1 - a) * q[i] + a * q[i + 1];
+        }
+        if (b < 1) {
+            for (int k = 1; k <= kDegree; ++k)
+                for (int i = kDegree; i >= k; --i) q[i] = (1 - t) * q[i - 1] + t * q[i];
+        }
+        for (int i = 0; i <= kDegree; ++i) Store(p[i * kStep], q[i]);
+    }
+}
+
+// Halve on every row or column of a fixed-degree net (see Halve).
+template <int kDU, int kDV, bool kAlongU>
+[[gnu::always_inline]] inline void HalveNet(glm::dvec2* left, glm::dvec2* right) {
+    constexpr int kDegree = kAlongU ? kDU : kDV, kLines = kAlongU ? kDV + 1 : kDU + 1;
+    constexpr int kStep = kAlongU ? 1 : kDU + 1, kLineStep = kAlongU ? kDU + 1 : 1;
+    for (int l = 0; l < kLines; ++l) {
+        glm::dvec2* pl = left + l * kLineStep;
+        glm::dvec2* pr = right + l * kLineStep;
+        Pair q[kDegree + 1];
+        for (int i = 0; i <= kDegree; ++i) q[i] = Load(pl[i * kStep]);
+        for (int k = 1; k <= kDegree; ++k) {
+            for (int i = 0; i <= kDegree - k; ++i) q[i] = 0.5 * q[i] + 0.5 * q[i + 1];
+            Store(pl[k * kStep], q[0]);
+        }
+        for (int i = 0; i <= kDegree; ++i) Store(pr[i * kStep], q[i]);
+    }
+}
+
+// BezierPatch::EvaluateHomogeneous for fixed degrees: the same de Casteljau (each row at the
+// local u, then the column of results at the local v, each level s * left + t * right with
+// s = 1 - t), on (x, y) and (z, w) pairs. A reported root is evaluated here once per hit, where
+// the generic loops cost about as much as several clip steps.
+template <int kDU, int kDV>
+glm::dvec4 EvaluateHomogeneousFixed(const nurbs::BezierPatch& piece, double u, double v) {
+    auto local = [](double x, double a, double b) { return b > a ? (x - a) / (b - a) : 0.0; };
+    const double tu = local(u, piece.u0, piece.u1), tv = local(v, piece.v0, piece.v1);
+    const double su = 1.0 - tu, sv = 1.0 - tv;
+    const glm::dvec4* pts = piece.points.data();
+    Pair colXY[kDV + 1], colZW[kDV + 1];
+    for (int j = 0; j <= kDV; ++j) {
+        Pair xy[kDU + 1], zw[kDU + 1];
+        for (int i = 0; i <= kDU; ++i) {
+            const glm::dvec4& q = pts[i + j * (kDU + 1)];
+            xy[i] = Pair{q.x, q.y}, zw[i] = Pair{q.z, q.w};
+        }
+        for (int k = 1; k <= kDU; ++k)
+            for (int i = 0; i <= kDU - k; ++i) {
+                xy[i] = su * xy[i] + tu * xy[i + 1];
+                zw[i] = su * zw[i] + tu * zw[i + 1];
+            }
+        colXY[j] = xy[0], colZW[j] = zw[0];
+    }
+    for (int k = 1; k <= kDV; ++k)
+        for (int j = 0; j <= kDV - k; ++j) {
+            colXY[j] = sv * colXY[j] + tv * colXY[j + 1];
+            colZW[j] = sv * colZW[j] + tv * colZW[j + 1];
+        }
+    return {colXY[0][0], colXY[0][1], colZW[0][0], colZW[0][1]};
+}
+
+template <int kN>
+[[gnu::always_inline]] inline bool HullZeroRangeImpl(const double* dmin, const double* dmax,
+                                                     int nRun, double* lo, double* hi) {
+    const int n = kN > 0 ? kN : nRun;
     // The hull meets d = 0 at points (i/n with 0 in [dmin_i, dmax_i]) and at crossings of the
     // segments between points of opposite sign; its extent is the min and max of those. Pairs
     // that cannot cross are skipped before any arithmetic (this was 11 % of a teapot render's
@@ -83,9 +196,9 @@ bool HullZeroRange(const double* dmin, const double* dmax, int n, double* lo, do
             a = std::min(a, c);
             b = std::max(b, c);
         };
-        for (int i = 0; i < n; ++i) {
+        auto fromPoint = [&](int i) {
             const double x0 = dmin[i], x1 = dmax[i];
-            if (!(x0 < 0) && !(x1 > 0)) continue;  // a zero point crosses nothing
+            if (!(x0 < 0) && !(x1 > 0)) return;  // a zero point crosses nothing
             for (int k = i + 1; k <= n; ++k) {
                 const double y0 = dmin[k], y1 = dmax[k];
                 for (double x : {x0, x1}) {
@@ -98,6 +211,14 @@ bool HullZeroRange(const double* dmin, const double* dmax, int n, double* lo, do
                     }
                 }
             }
+        };
+        if constexpr (kN > 0) {
+            // i = 0, 1, ..., kN - 1 in order, unrolled: i and k are constants in each crossing.
+            [&]<int... I>(std::integer_sequence<int, I...>) {
+                (fromPoint(I), ...);
+            }(std::make_integer_sequence<int, kN>{});
+        } else {
+            for (int i = 0; i < n; ++i) fromPoint(i);
         }
     }
     if (!(a <= b)) return false;
@@ -106,36 +227,84 @@ bool HullZeroRange(const double* dmin, const double* dmax, int n, double* lo, do
     return true;
 }
 
+}  // namespace
+
+bool HullZeroRange(const double* dmin, const double* dmax, int n, double* lo, double* hi) {
+    // The kernel's fixed degrees too, so the all-pairs test covers those instantiations.
+    if (n == 3) return HullZeroRangeImpl<3>(dmin, dmax, n, lo, hi);
+    if (n == 2) return HullZeroRangeImpl<2>(dmin, dmax, n, lo, hi);
+    return HullZeroRangeImpl<0>(dmin, dmax, n, lo, hi);
+}
+
 namespace {
 
-// Clip direction: true for u (distances from a line parallel to the net's v-direction).
-bool ClipDirection(const glm::dvec2* net, int degU, int degV, bool alongU, double* lo, double* hi) {
+// Clip direction: kAlongU for u (distances from a line parallel to the net's v-direction).
+template <int kDU, int kDV, bool kAlongU>
+[[gnu::always_inline]] inline bool ClipDirection(const glm::dvec2* net, int degURun, int degVRun,
+                                                 double* lo, double* hi) {
+    const int degU = kDU > 0 ? kDU : degURun, degV = kDV > 0 ? kDV : degVRun;
     const int nu = degU + 1;
     auto P = [&](int i, int j) { return net[i + j * nu]; };
     const glm::dvec2 du = (P(degU, 0) - P(0, 0)) + (P(degU, degV) - P(0, degV));
     const glm::dvec2 dv = (P(0, degV) - P(0, 0)) + (P(degU, degV) - P(degU, 0));
     // The line through the origin: parallel to the other direction, or perpendicular to this one
-    // when the other is degenerate (a collapsed edge), or an axis as a last resort.
-    glm::dvec2 line = alongU ? dv : du;
-    const glm::dvec2 own = alongU ? du : dv;
-    const double scale = std::max(glm::length(du), glm::length(dv));
-    if (glm::length(line) <= 1e-12 * scale) line = glm::dvec2(-own.y, own.x);
-    double len = glm::length(line);
-    if (!(len > 0)) line = alongU ? glm::dvec2(0, 1) : glm::dvec2(1, 0), len = 1;
+    // when the other is degenerate (a collapsed edge), or an axis as a last resort. The lengths
+    // of du and dv serve both the scale and the line's own length (one square root fewer).
+    glm::dvec2 line = kAlongU ? dv : du;
+    const glm::dvec2 own = kAlongU ? du : dv;
+    const double lengthU = glm::length(du), lengthV = glm::length(dv);
+    const double scale = std::max(lengthU, lengthV);
+    double len = kAlongU ? lengthV : lengthU;
+    if (len <= 1e-12 * scale) {
+        line = glm::dvec2(-own.y, own.x);
+        len = glm::length(line);
+    }
+    if (!(len > 0)) line = kAlongU ? glm::dvec2(0, 1) : glm::dvec2(1, 0), len = 1;
     line /= len;
-    const int n = alongU ? degU : degV, m = alongU ? degV : degU;
-    double dmin[nurbs::kMaxOrder], dmax[nurbs::kMaxOrder];
-    for (int i = 0; i <= n; ++i) {
-        dmin[i] = HUGE_VAL;
-        dmax[i] = -HUGE_VAL;
-        for (int j = 0; j <= m; ++j) {
-            const glm::dvec2 p = alongU ? P(i, j) : P(j, i);
-            const double d = line.x * p.y - line.y * p.x;
-            dmin[i] = std::min(dmin[i], d);
-            dmax[i] = std::max(dmax[i], d);
+    const int n = kAlongU ? degU : degV, m = kAlongU ? degV : degU;
+    constexpr int kN = kAlongU ? kDU : kDV;
+    double dmin[kN > 0 ? kN + 1 : nurbs::kMaxOrder], dmax[kN > 0 ? kN + 1 : nurbs::kMaxOrder];
+    if constexpr (kDU > 0 && kDV > 0) {
+        // Two neighbouring i at once, each seeing its j in the same order; an odd last one alone.
+        constexpr int kM = kAlongU ? kDV : kDU;
+        auto at = [&](int i, int j) -> const glm::dvec2& {
+            return kAlongU ? net[i + j * nu] : net[j + i * nu];
+        };
+        for (int i = 0; i + 1 <= kN; i += 2) {
+            Pair mn = {HUGE_VAL, HUGE_VAL}, mx = {-HUGE_VAL, -HUGE_VAL};
+            for (int j = 0; j <= kM; ++j) {
+                const glm::dvec2 &p0 = at(i, j), &p1 = at(i + 1, j);
+                const Pair x = {p0.x, p1.x}, y = {p0.y, p1.y};
+                const Pair dd = line.x * y - line.y * x;
+                mn = dd < mn ? dd : mn;
+                mx = mx < dd ? dd : mx;
+            }
+            dmin[i] = mn[0], dmin[i + 1] = mn[1];
+            dmax[i] = mx[0], dmax[i + 1] = mx[1];
+        }
+        if constexpr (kN % 2 == 0) {
+            dmin[kN] = HUGE_VAL;
+            dmax[kN] = -HUGE_VAL;
+            for (int j = 0; j <= kM; ++j) {
+                const glm::dvec2& p = at(kN, j);
+                const double dd = line.x * p.y - line.y * p.x;
+                dmin[kN] = std::min(dmin[kN], dd);
+                dmax[kN] = std::max(dmax[kN], dd);
+            }
+        }
+    } else {
+        for (int i = 0; i <= n; ++i) {
+            dmin[i] = HUGE_VAL;
+            dmax[i] = -HUGE_VAL;
+            for (int j = 0; j <= m; ++j) {
+                const glm::dvec2 p = kAlongU ? P(i, j) : P(j, i);
+                const double d = line.x * p.y - line.y * p.x;
+                dmin[i] = std::min(dmin[i], d);
+                dmax[i] = std::max(dmax[i], d);
+            }
         }
     }
-    return HullZeroRange(dmin, dmax, n, lo, hi);
+    return HullZeroRangeImpl<kN>(dmin, dmax, n, lo, hi);
 }
 
 }  // namespace
@@ -169,10 +338,14 @@ bool NewtonOnNet(const glm::dvec2* net, int degU, int degV, double* s, double* r
     return false;
 }
 
-int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
-                   const RayPlanes& planes, const ClipOptions& options, ClipRoot* roots,
-                   int maxRoots, ClipStats* stats) {
-    const int degU = piece.degreeU, degV = piece.degreeV, nu = degU + 1, nv = degV + 1;
+namespace {
+
+template <int kDU, int kDV>
+int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
+                       const RayPlanes& planes, const ClipOptions& options, ClipRoot* roots,
+                       int maxRoots, ClipStats* stats, const ClipQuery* query) {
+    const int degU = kDU > 0 ? kDU : piece.degreeU, degV = kDV > 0 ? kDV : piece.degreeV;
+    const int nu = degU + 1, nv = degV + 1;
     const int count = nu * nv;
     // Tolerances are Euclidean. The net holds G = W·(distance from the ray's planes), so a
     // hull extent in G over the piece's smallest weight bounds the box's extent in space
@@ -181,18 +354,36 @@ int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
     // weights this is the plain extent test; with weights of 1e-3..1e3 a test in G units
     // would stop on a box that is still 1e-2 of the piece wide where W is small (stability
     // suite, extreme_weights).
+    //
+    // With one weight w0 > 0 throughout (the non-rational pieces), the largest of |g| / w0 is
+    // the largest |g| divided once by w0: correctly rounded division is monotone, so this is
+    // the same double as the per-point quotients' maximum (a NaN is skipped by both).
     double wMin = HUGE_VAL, wMax = 0, geomScale = 0;
-    glm::dvec2 weightNet[nurbs::kMaxOrder * nurbs::kMaxOrder];
+    const double w0 = piece.points[0].w;
+    bool sameWeight = w0 > 0;
     for (int k = 0; k < count; ++k) {
         const double w = piece.points[k].w;
         wMin = std::min(wMin, w), wMax = std::max(wMax, w);
-        weightNet[k] = glm::dvec2(w, 0.0);
-        if (w > 0)
-            geomScale = std::max(geomScale, std::max(std::abs(projected[k].x), std::abs(projected[k].y)) / w);
+        sameWeight = sameWeight && w == w0;
+    }
+    if (sameWeight) {
+        double gMax = 0;
+        for (int k = 0; k < count; ++k)
+            gMax = std::max(gMax, std::max(std::abs(projected[k].x), std::abs(projected[k].y)));
+        geomScale = gMax / w0;
+    } else {
+        for (int k = 0; k < count; ++k) {
+            const double w = piece.points[k].w;
+            if (w > 0)
+                geomScale = std::max(geomScale, std::max(std::abs(projected[k].x), std::abs(projected[k].y)) / w);
+        }
     }
     if (!(wMin > 0)) wMin = 1;  // the kernel rejects such weights; stay finite regardless
     if (!(geomScale > 0)) geomScale = 1;
     const bool rational = wMax > wMin;
+    glm::dvec2 weightNet[kDU > 0 && kDV > 0 ? (kDU + 1) * (kDV + 1) : nurbs::kMaxOrder * nurbs::kMaxOrder];
+    if (rational)
+        for (int k = 0; k < count; ++k) weightNet[k] = glm::dvec2(piece.points[k].w, 0.0);
     const double tol = std::max(options.paramTolerance, 1e-15);
     // Below this the box is a point in double precision: stop whatever the polish says.
     constexpr double kFloorTol = 1e-15;
@@ -206,6 +397,7 @@ int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
     }
     int found = 0;
     int steps = 0;
+    bool done = false;
     // Polishes the box centre by Newton on the whole piece and records the root. False when the
     // polish did not converge near the box and the box may still shrink: clipping goes on with
     // a finer tolerance instead of reporting the centre, which can lie far from the ray where
@@ -233,20 +425,32 @@ int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
             const double sv = std::abs(roots[k].v - v) / std::max(piece.v1 - piece.v0, 1e-300);
             if (su <= 10 * tol && sv <= 10 * tol) return true;
         }
-        const glm::dvec4 h = piece.EvaluateHomogeneous(u, v);
+        glm::dvec4 h;
+        if constexpr (kDU > 0 && kDV > 0)
+            h = EvaluateHomogeneousFixed<kDU, kDV>(piece, u, v);
+        else
+            h = piece.EvaluateHomogeneous(u, v);
         if (!(h.w > 0)) return true;
         const glm::dvec3 p = glm::dvec3(h) / h.w;
         const glm::dvec2 g = planes.Project(h) / h.w;
         if (found < maxRoots) roots[found++] = {u, v, planes.ParameterOf(p), glm::length(g)};
+        if (query && query->stopAtFirst && found > 0 && roots[found - 1].t > query->tMin &&
+            roots[found - 1].t < query->tMax)
+            done = true;  // any-hit: answered
         return true;
     };
+    const bool excluding = query && query->exS0 <= query->exS1;
 
-    while (!sc.stack.empty()) {
+    while (!sc.stack.empty() && !done) {
         BoxHeader box = sc.stack.back();
         sc.stack.pop_back();
         glm::dvec2* net = sc.Net(box.slot);
         bool keep = true;
-        while (keep) {
+        while (keep && !done) {
+            // Inside the box the caller proved holds no root it wants (ClipQuery).
+            if (excluding && box.s0 >= query->exS0 && box.s1 <= query->exS1 &&
+                box.r0 >= query->exR0 && box.r1 <= query->exR1)
+                break;
             if (++steps > options.maxSteps) {
                 if (stats) stats->exhausted = true;
                 keep = false;
@@ -254,9 +458,21 @@ int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
             }
             // Quick reject: the net's box must contain the origin.
             glm::dvec2 lo(HUGE_VAL), hi(-HUGE_VAL);
-            for (int k = 0; k < count; ++k) {
-                lo = glm::min(lo, net[k]);
-                hi = glm::max(hi, net[k]);
+            if constexpr (kDU > 0 && kDV > 0) {
+                // glm::min and glm::max, (p < lo ? p : lo) and (hi < p ? p : hi), on both
+                // components at once.
+                Pair vlo = {HUGE_VAL, HUGE_VAL}, vhi = {-HUGE_VAL, -HUGE_VAL};
+                for (int k = 0; k < count; ++k) {
+                    const Pair q = Load(net[k]);
+                    vlo = q < vlo ? q : vlo;
+                    vhi = vhi < q ? q : vhi;
+                }
+                lo = glm::dvec2(vlo[0], vlo[1]), hi = glm::dvec2(vhi[0], vhi[1]);
+            } else {
+                for (int k = 0; k < count; ++k) {
+                    lo = glm::min(lo, net[k]);
+                    hi = glm::max(hi, net[k]);
+                }
             }
             if (lo.x > 0 || hi.x < 0 || lo.y > 0 || hi.y < 0) {
                 keep = false;
@@ -273,19 +489,25 @@ int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
             }
             // Clip in u, then in v; widen each cut so round-off cannot remove a root.
             double a, b;
-            if (!ClipDirection(net, degU, degV, true, &a, &b)) { keep = false; break; }
+            if (!ClipDirection<kDU, kDV, true>(net, degU, degV, &a, &b)) { keep = false; break; }
             constexpr double kWiden = 1e-7;
             a = std::max(0.0, a - kWiden), b = std::min(1.0, b + kWiden);
             if (a > 0 || b < 1) {
-                for (int j = 0; j < nv; ++j) Restrict(net + j * nu, degU, 1, a, b);
+                if constexpr (kDU > 0 && kDV > 0)
+                    RestrictNet<kDU, kDV, true>(net, a, b);
+                else
+                    for (int j = 0; j < nv; ++j) Restrict<kDU>(net + j * nu, degU, 1, a, b);
                 const double ns0 = box.s0 + a * ws, ns1 = box.s0 + b * ws;
                 box.s0 = ns0, box.s1 = ns1;
             }
             double c, d;
-            if (!ClipDirection(net, degU, degV, false, &c, &d)) { keep = false; break; }
+            if (!ClipDirection<kDU, kDV, false>(net, degU, degV, &c, &d)) { keep = false; break; }
             c = std::max(0.0, c - kWiden), d = std::min(1.0, d + kWiden);
             if (c > 0 || d < 1) {
-                for (int i = 0; i < nu; ++i) Restrict(net + i, degV, nu, c, d);
+                if constexpr (kDU > 0 && kDV > 0)
+                    RestrictNet<kDU, kDV, false>(net, c, d);
+                else
+                    for (int i = 0; i < nu; ++i) Restrict<kDV>(net + i, degV, nu, c, d);
                 const double nr0 = box.r0 + c * wr, nr1 = box.r0 + d * wr;
                 box.r0 = nr0, box.r1 = nr1;
             }
@@ -297,26 +519,24 @@ int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
                 const int other = sc.Acquire();
                 net = sc.Net(box.slot);  // the pool may have moved
                 glm::dvec2* netB = sc.Net(other);
-                std::copy_n(net, count, netB);
                 BoxHeader boxB = box;
                 boxB.slot = other;
                 if (poorU && (!poorV || nws >= nwr)) {
-                    for (int j = 0; j < nv; ++j) {
-                        Restrict(net + j * nu, degU, 1, 0.0, 0.5);
-                        Restrict(netB + j * nu, degU, 1, 0.5, 1.0);
-                    }
+                    if constexpr (kDU > 0 && kDV > 0)
+                        HalveNet<kDU, kDV, true>(net, netB);
+                    else
+                        for (int j = 0; j < nv; ++j) Halve<kDU>(net + j * nu, netB + j * nu, degU, 1);
                     box.s1 = boxB.s0 = 0.5 * (box.s0 + box.s1);
                 } else {
-                    for (int i = 0; i < nu; ++i) {
-                        Restrict(net + i, degV, nu, 0.0, 0.5);
-                        Restrict(netB + i, degV, nu, 0.5, 1.0);
-                    }
+                    if constexpr (kDU > 0 && kDV > 0)
+                        HalveNet<kDU, kDV, false>(net, netB);
+                    else
+                        for (int i = 0; i < nu; ++i) Halve<kDV>(net + i, netB + i, degV, nu);
                     box.r1 = boxB.r0 = 0.5 * (box.r0 + box.r1);
                 }
+                // Go on with the first half at once: the same order as pushing both and popping
+                // it next, without the round trip through the stack.
                 sc.stack.push_back(boxB);
-                sc.stack.push_back(box);
-                keep = false;
-                box.slot = -1;  // both halves are on the stack now
             }
         }
         if (box.slot >= 0) sc.Release(box.slot);
@@ -326,6 +546,19 @@ int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
         stats->roots += found;
     }
     return found;
+}
+
+}  // namespace
+
+int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
+                   const RayPlanes& planes, const ClipOptions& options, ClipRoot* roots,
+                   int maxRoots, ClipStats* stats, const ClipQuery* query) {
+    const int du = piece.degreeU, dv = piece.degreeV;
+    if (du == 3 && dv == 3) return ClipPieceRootsImpl<3, 3>(piece, projected, planes, options, roots, maxRoots, stats, query);
+    if (du == 2 && dv == 2) return ClipPieceRootsImpl<2, 2>(piece, projected, planes, options, roots, maxRoots, stats, query);
+    if (du == 2 && dv == 3) return ClipPieceRootsImpl<2, 3>(piece, projected, planes, options, roots, maxRoots, stats, query);
+    if (du == 3 && dv == 2) return ClipPieceRootsImpl<3, 2>(piece, projected, planes, options, roots, maxRoots, stats, query);
+    return ClipPieceRootsImpl<0, 0>(piece, projected, planes, options, roots, maxRoots, stats, query);
 }
 
 }  // namespace nsc::render

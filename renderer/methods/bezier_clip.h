@@ -26,6 +26,16 @@ struct ClipOptions {
     int maxSteps = 4000;
 };
 
+/// \brief Per-call limits of one clip (secondary rays; see start_root.h).
+struct ClipQuery {
+    /// A piece-local box proved to hold no root the caller wants (the root a secondary ray
+    /// starts on): clip boxes inside it are dropped. Empty while exS0 > exS1.
+    double exS0 = 1, exS1 = 0, exR0 = 1, exR1 = 0;
+    /// Any-hit: stop at the first root with t in (tMin, tMax).
+    bool stopAtFirst = false;
+    double tMin = 0, tMax = HUGE_VAL;
+};
+
 /// \brief One root: surface parameters, ray parameter, distance from the ray (|F|).
 struct ClipRoot {
     double u = 0, v = 0, t = 0, distance = 0;
@@ -34,6 +44,7 @@ struct ClipRoot {
 struct ClipStats {
     int steps = 0, roots = 0;
     bool exhausted = false;  ///< maxSteps reached
+    int startProved = 0;     ///< pieces where the caller proved the start root away (ClipQuery)
 };
 
 /// Calls emit(const ClipRoot&) for every root of the ray on the piece (duplicates from adjacent
@@ -45,7 +56,7 @@ void ClipPiece(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
 /// Non-template core: writes up to maxRoots roots; returns the number found.
 int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
                    const RayPlanes& planes, const ClipOptions& options, ClipRoot* roots,
-                   int maxRoots, ClipStats* stats);
+                   int maxRoots, ClipStats* stats, const ClipQuery* query = nullptr);
 
 template <typename Emit>
 void ClipPiece(const nurbs::BezierPatch& piece, const glm::dvec2* projected,

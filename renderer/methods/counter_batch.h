@@ -36,7 +36,7 @@ template <int N>
 class TallyBatch {
   public:
     /// Adds t for owner: into the map now, or into this thread's slot when batching.
-    static void Record(const void* owner, bool batch, const Tally<N>& t, const std::string* names,
+    static void Record(std::uint64_t owner, bool batch, const Tally<N>& t, const std::string* names,
                        MethodCounters& counters) {
         if (!batch) {
             AddTally(t, names, counters);
@@ -60,20 +60,28 @@ class TallyBatch {
         s.tally[free] = t;
     }
     /// Empties owner's slot on this thread into counters.
-    static void Flush(const void* owner, MethodCounters& counters) {
+    static void Flush(std::uint64_t owner, MethodCounters& counters) {
         Slots& s = slots_;
         for (int k = 0; k < kSlots; ++k)
             if (s.owner[k] == owner) {
                 AddTally(s.tally[k], s.names[k], counters);
                 s.tally[k] = {};
-                s.owner[k] = nullptr;
+                s.owner[k] = 0;
             }
+    }
+
+    /// Drops owner's slot on this thread unflushed (its destructor: counts of an object that
+    /// is gone must not reach a later map by eviction).
+    static void Discard(std::uint64_t owner) {
+        Slots& s = slots_;
+        for (int k = 0; k < kSlots; ++k)
+            if (s.owner[k] == owner) s.tally[k] = {}, s.owner[k] = 0;
     }
 
   private:
     static constexpr int kSlots = 4;
     struct Slots {
-        const void* owner[kSlots] = {};
+        std::uint64_t owner[kSlots] = {};  // 0: free
         const std::string* names[kSlots] = {};
         Tally<N> tally[kSlots];
     };

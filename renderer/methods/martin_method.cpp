@@ -46,6 +46,8 @@ struct RayRng {
 
 }  // namespace
 
+MartinMethod::~MartinMethod() { TallyBatch<kN>::Discard(CounterKey()); }
+
 std::vector<double> MartinRefinementKnots(const nurbs::Surface& s, bool alongU, double C,
                                           int maxPerSpan) {
     std::vector<double> out;
@@ -117,7 +119,7 @@ void MartinMethod::ReportTimings(std::map<std::string, double>& timings) const {
 }
 
 void MartinMethod::FlushCounters(MethodCounters& counters) const {
-    TallyBatch<kN>::Flush(this, counters);
+    TallyBatch<kN>::Flush(CounterKey(), counters);
 }
 
 bool MartinMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray, double tMin,
@@ -230,7 +232,7 @@ bool MartinMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray,
         });
     }
     if (found) ++c.v[kHits];
-    TallyBatch<kN>::Record(this, options_.batchCounters, c, kNames, counters);
+    TallyBatch<kN>::Record(CounterKey(), options_.batchCounters, c, kNames, counters);
     return found;
 }
 

@@ -46,6 +46,7 @@ std::vector<double> MartinRefinementKnots(const nurbs::Surface& surface, bool al
 
 class MartinMethod final : public NurbsMethod {
   public:
+    ~MartinMethod() override;
     explicit MartinMethod(MartinOptions options = {}) : options_(options) {}
     const char* Name() const override { return "martin"; }
     void Build(std::span<const NurbsInstance> instances) override;

@@ -15,6 +15,8 @@ const std::string kNames[kN] = {"mesh.rays", "mesh.triangle_tests", "mesh.hits"}
 
 }  // namespace
 
+MeshMethod::~MeshMethod() { TallyBatch<kN>::Discard(CounterKey()); }
+
 void MeshMethod::Build(std::span<const NurbsInstance> instances) {
     const auto t0 = std::chrono::steady_clock::now();
     for (const NurbsInstance& inst : instances) {
@@ -65,7 +67,7 @@ void MeshMethod::ReportTimings(std::map<std::string, double>& timings) const {
 }
 
 void MeshMethod::FlushCounters(MethodCounters& counters) const {
-    TallyBatch<kN>::Flush(this, counters);
+    TallyBatch<kN>::Flush(CounterKey(), counters);
 }
 
 bool MeshMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray, double tMin,
@@ -111,7 +113,7 @@ bool MeshMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray, d
         });
     }
     if (found) ++c.v[kHits];
-    TallyBatch<kN>::Record(this, options_.batchCounters, c, kNames, counters);
+    TallyBatch<kN>::Record(CounterKey(), options_.batchCounters, c, kNames, counters);
     return found;
 }
 

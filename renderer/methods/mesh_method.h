@@ -33,6 +33,7 @@ struct MeshOptions {
 
 class MeshMethod final : public NurbsMethod {
   public:
+    ~MeshMethod() override;
     explicit MeshMethod(MeshOptions options = {}) : options_(options) {}
     const char* Name() const override { return "mesh"; }
     void Build(std::span<const NurbsInstance> instances) override;

@@ -1,11 +1,19 @@
 #include "renderer/methods/nurbs_method.h"
 
+#include <atomic>
+
 #include "renderer/methods/clip_method.h"
 #include "renderer/methods/martin_method.h"
 #include "renderer/methods/mesh_method.h"
 #include "renderer/methods/seedmap_method.h"
 
 namespace nsc::render {
+
+std::uint64_t NurbsMethod::NextCounterKey() {
+    static std::atomic<std::uint64_t> next{1};
+    return next.fetch_add(1, std::memory_order_relaxed);
+}
+
 
 std::unique_ptr<NurbsMethod> CreateNurbsMethod(scene::NurbsMethod kind, bool forCameraRays) {
     return CreateNurbsMethod(kind, forCameraRays, MethodParameters{});
@@ -30,7 +38,7 @@ std::unique_ptr<NurbsMethod> CreateNurbsMethod(scene::NurbsMethod kind, bool for
         case K::Clip: {
             ClipOptions o;
             o.paramTolerance = p.clipParamTolerance;
-            return std::make_unique<ClipMethod>(o);
+            return std::make_unique<ClipMethod>(o, p.batchCounters);
         }
         case K::Martin: {
             MartinOptions o;

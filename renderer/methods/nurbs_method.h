@@ -60,6 +60,18 @@ class NurbsMethod {
     /// Nearest hit on one instance with t in (tMin, tMax). Thread-safe after Build.
     virtual bool Intersect(const NurbsInstance& instance, const WorldRay& ray, double tMin,
                            double tMax, NurbsHit* hit, MethodCounters& counters) const = 0;
+    /// Secondary-ray form of Intersect. `startUv`, when not null, are the surface parameters
+    /// of the point on this instance the ray leaves (the previous hit; the origin is moved off
+    /// the surface by less than the hit's error bound, so the ray has a root there just behind
+    /// tMin): a method may prove that root away instead of resolving it. With `anyHit` any
+    /// crossing in (tMin, tMax) is an answer, not only the nearest (shadow rays). The answer
+    /// is the same set of roots either way; the default is Intersect.
+    virtual bool IntersectSecondary(const NurbsInstance& instance, const WorldRay& ray, double tMin,
+                                    double tMax, const glm::dvec2* startUv, bool anyHit,
+                                    NurbsHit* hit, MethodCounters& counters) const {
+        (void)startUv, (void)anyHit;
+        return Intersect(instance, ray, tMin, tMax, hit, counters);
+    }
     /// Adds named timings of its preprocessing in seconds (e.g. "seedmap.build"), for --stats.
     virtual void ReportTimings(std::map<std::string, double>& timings) const {}
     /// A message for the user when the method runs degraded (e.g. no OpenGL: the seed map falls
@@ -71,6 +83,15 @@ class NurbsMethod {
     /// counters, at the end of every tile (and before the thread ends). Without batching it does
     /// nothing and every Intersect adds its counts before returning.
     virtual void FlushCounters(MethodCounters& counters) const {}
+
+  protected:
+    /// A key for this object's batched counters that no other method object ever had (a
+    /// pointer can be reused by the next object and inherit a thread's unflushed counts).
+    std::uint64_t CounterKey() const { return counterKey_; }
+
+  private:
+    static std::uint64_t NextCounterKey();
+    std::uint64_t counterKey_ = NextCounterKey();
 };
 
 /// \brief A method that serves camera rays by pixel, from state built per camera.

@@ -16,13 +16,24 @@ std::vector<double> CutBreaks(const std::vector<double>& all, double lo, double 
     return out;
 }
 
+// Each interval of `breaks` cut into `split` equal parts.
+std::vector<double> Refine(const std::vector<double>& breaks, int split) {
+    if (split <= 1 || breaks.size() < 2) return breaks;
+    std::vector<double> out;
+    for (std::size_t i = 0; i + 1 < breaks.size(); ++i)
+        for (int k = 0; k < split; ++k)
+            out.push_back(k == 0 ? breaks[i] : breaks[i] + (breaks[i + 1] - breaks[i]) * k / split);
+    out.push_back(breaks.back());
+    return out;
+}
+
 }  // namespace
 
-PieceSet::PieceSet(const nurbs::Surface& surface) : surface_(&surface) {
+PieceSet::PieceSet(const nurbs::Surface& surface, int split) : surface_(&surface) {
     const glm::dvec2 ur = surface.URange(), vr = surface.VRange();
     if (!(ur.y > ur.x) || !(vr.y > vr.x)) return;  // empty range: nothing to hit
-    breaksU_ = CutBreaks(surface.BreaksU(), ur.x, ur.y);
-    breaksV_ = CutBreaks(surface.BreaksV(), vr.x, vr.y);
+    breaksU_ = Refine(CutBreaks(surface.BreaksU(), ur.x, ur.y), split);
+    breaksV_ = Refine(CutBreaks(surface.BreaksV(), vr.x, vr.y), split);
     const int nu = PiecesU(), nv = PiecesV();
     pieces_.resize(std::size_t(nu) * nv);
     std::vector<char> filled(pieces_.size(), 0);
@@ -30,16 +41,20 @@ PieceSet::PieceSet(const nurbs::Surface& surface) : surface_(&surface) {
         const double ua = std::max(b.u0, ur.x), ub = std::min(b.u1, ur.y);
         const double va = std::max(b.v0, vr.x), vb = std::min(b.v1, vr.y);
         if (!(ub > ua) || !(vb > va)) continue;
-        const int iu = int(std::lower_bound(breaksU_.begin(), breaksU_.end(), ua) - breaksU_.begin());
-        const int iv = int(std::lower_bound(breaksV_.begin(), breaksV_.end(), va) - breaksV_.begin());
-        if (iu >= nu || iv >= nv) continue;
-        const int k = iu + iv * nu;
-        if (ua > b.u0 || ub < b.u1 || va > b.v0 || vb < b.v1)
-            pieces_[k] = nurbs::SubPatch(b, ua, ub, va, vb);
-        else
-            pieces_[k] = std::move(b);
-        pieces_[k].u0 = ua, pieces_[k].u1 = ub, pieces_[k].v0 = va, pieces_[k].v1 = vb;
-        filled[k] = 1;
+        const int iu0 = int(std::lower_bound(breaksU_.begin(), breaksU_.end(), ua) - breaksU_.begin());
+        const int iv0 = int(std::lower_bound(breaksV_.begin(), breaksV_.end(), va) - breaksV_.begin());
+        // The grid cells inside this piece: one, or split x split of them.
+        for (int iv = iv0; iv < nv && breaksV_[iv] < vb; ++iv)
+            for (int iu = iu0; iu < nu && breaksU_[iu] < ub; ++iu) {
+                const int k = iu + iv * nu;
+                const double ca = breaksU_[iu], cb = breaksU_[iu + 1], cc = breaksV_[iv], cd = breaksV_[iv + 1];
+                if (ca > b.u0 || cb < b.u1 || cc > b.v0 || cd < b.v1)
+                    pieces_[k] = nurbs::SubPatch(b, ca, cb, cc, cd);
+                else
+                    pieces_[k] = b;
+                pieces_[k].u0 = ca, pieces_[k].u1 = cb, pieces_[k].v0 = cc, pieces_[k].v1 = cd;
+                filled[k] = 1;
+            }
     }
     for (std::size_t k = 0; k < pieces_.size(); ++k)
         if (!filled[k]) {  // not expected; keep the grid consistent with an empty piece

@@ -27,7 +27,9 @@ class PieceSet {
         int right = -1;            ///< interior: left child is this+1, right child here
     };
 
-    explicit PieceSet(const nurbs::Surface& surface);
+    /// split > 1 cuts every Bézier piece into split x split equal sub-pieces (de Casteljau,
+    /// exact): smaller, flatter pieces for clipping (ClipMethod).
+    explicit PieceSet(const nurbs::Surface& surface, int split = 1);
 
     const nurbs::Surface& Surface() const { return *surface_; }
     int PieceCount() const { return int(pieces_.size()); }

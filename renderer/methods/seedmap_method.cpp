@@ -80,8 +80,9 @@ nurbs::Bounds3 TransformBox(const nurbs::Bounds3& b, const glm::dmat4& m) {
 
 }  // namespace
 
-SeedMapMethod::SeedMapMethod(SeedMapOptions options) : options_(options), clip_(options.clip) {}
-SeedMapMethod::~SeedMapMethod() = default;
+SeedMapMethod::SeedMapMethod(SeedMapOptions options)
+    : options_(options), clip_(options.clip, options.batchCounters) {}
+SeedMapMethod::~SeedMapMethod() { TallyBatch<kCountN>::Discard(CounterKey()); }
 
 void SeedMapMethod::Build(std::span<const NurbsInstance> instances) {
     clip_.Build(instances);
@@ -134,6 +135,12 @@ bool SeedMapMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray
     return clip_.Intersect(instance, ray, tMin, tMax, hit, counters);
 }
 
+bool SeedMapMethod::IntersectSecondary(const NurbsInstance& instance, const WorldRay& ray,
+                                       double tMin, double tMax, const glm::dvec2* startUv,
+                                       bool anyHit, NurbsHit* hit, MethodCounters& counters) const {
+    return clip_.IntersectSecondary(instance, ray, tMin, tMax, startUv, anyHit, hit, counters);
+}
+
 int SeedMapMethod::ReportIndex(int k) const {
     return instances_[k].instance.instanceIndex >= 0 ? instances_[k].instance.instanceIndex : k;
 }
@@ -146,11 +153,12 @@ void SeedMapMethod::Record(const Counts& c, MethodCounters& counters) const {
     t.v[kClamps] = c.clamps, t.v[kPerturbations] = c.perturbations, t.v[kFailures] = c.failures;
     t.v[kNeighbourSeeds] = c.neighbourSeeds, t.v[kSilhouetteMisses] = c.silhouetteMisses;
     t.v[kVerifications] = c.verifications, t.v[kChecks] = c.checks, t.v[kBorderChecks] = c.borderChecks;
-    TallyBatch<kCountN>::Record(this, options_.batchCounters, t, kCountNames, counters);
+    TallyBatch<kCountN>::Record(CounterKey(), options_.batchCounters, t, kCountNames, counters);
 }
 
 void SeedMapMethod::FlushCounters(MethodCounters& counters) const {
-    TallyBatch<kCountN>::Flush(this, counters);
+    TallyBatch<kCountN>::Flush(CounterKey(), counters);
+    clip_.FlushCounters(counters);
 }
 
 double SeedMapMethod::Tolerance(double depth) const {

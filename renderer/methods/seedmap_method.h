@@ -98,6 +98,10 @@ class SeedMapMethod final : public CameraNurbsMethod {
     void Build(std::span<const NurbsInstance> instances) override;
     bool Intersect(const NurbsInstance& instance, const WorldRay& ray, double tMin, double tMax,
                    NurbsHit* hit, MethodCounters& counters) const override;
+    /// Secondary rays are clip's (ClipMethod::IntersectSecondary).
+    bool IntersectSecondary(const NurbsInstance& instance, const WorldRay& ray, double tMin,
+                            double tMax, const glm::dvec2* startUv, bool anyHit, NurbsHit* hit,
+                            MethodCounters& counters) const override;
     void BuildForCamera(const scene::Camera& camera, int width, int height) override;
     bool IntersectCamera(double x, double y, const WorldRay& ray, double tMin, double tMax,
                          int* instanceIndex, NurbsHit* hit,

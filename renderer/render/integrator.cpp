@@ -60,13 +60,24 @@ PrimaryResult Integrator::TracePrimary(const math::Ray& ray, double x, double y,
     return result;
 }
 
+namespace {
+// The query of a secondary ray leaving `from`.
+shapes::RayQuery StartingAt(const shapes::SurfaceHit& from) {
+    shapes::RayQuery q;
+    q.start = from.primitive;
+    q.startUv = from.uv;
+    return q;
+}
+}  // namespace
+
 Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int continued,
-                      RayCounters& counters, bool* hitOut) const {
+                      RayCounters& counters, const shapes::SurfaceHit* from, bool* hitOut) const {
     // POV-Ray: a ray asked for at the maximum trace level is black.
     if (level >= scene_.settings.maxTraceLevel) return Rgb(0.0);
     if (weight < adcBailout_ || continued > kMaxContinued) return Rgb(0.0);
     shapes::SurfaceHit hit;
-    if (!geometry_.Intersect(ray, 0.0, math::kInfinity, &hit, false)) {
+    const shapes::RayQuery start = from ? StartingAt(*from) : shapes::RayQuery{};
+    if (!geometry_.Intersect(ray, 0.0, math::kInfinity, &hit, false, &start)) {
         if (hitOut) *hitOut = false;
         return ToRgb(scene_.settings.background);
     }
@@ -74,14 +85,15 @@ Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int contin
     return Shade(hit, ray, continued > 0 ? level : level + 1, weight, continued, counters);
 }
 
-Rgb Integrator::LightArriving(const scene::Light& light, const glm::dvec3& p, const glm::dvec3& ng,
-                              double errorBound, const glm::dvec3& toLight, double distance,
-                              int level, RayCounters& counters) const {
+Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,
+                              const glm::dvec3& toLight, double distance, int level,
+                              RayCounters& counters) const {
     Rgb color = ToRgb(light.color) * SpotAttenuation(light, -toLight) * FadeAttenuation(light, distance);
     if (MaxComponent(color) < kEpsilon) return Rgb(0.0);
     if (light.shadowless) return color;
     if (level > scene_.settings.maxTraceLevel) return Rgb(0.0);
-    math::Ray shadow{OffsetOrigin(p, ng, toLight, errorBound), toLight};
+    math::Ray shadow{OffsetOrigin(at.p, at.ng, toLight, at.errorBound), toLight};
+    shapes::RayQuery start = StartingAt(at);
     double tMax = glm::length(light.position - shadow.origin);
     double tMin = 0.0;
     // Any-hit first: one opaque surface anywhere on the segment leaves no light (the walk
@@ -91,7 +103,7 @@ Rgb Integrator::LightArriving(const scene::Light& light, const glm::dvec3& p, co
         if (!h.material || h.material->noShadow) return false;
         const Rgb through = TransmittedColor(EvaluatePigment(h.material->texture.pigment, h.p));
         return through.x == 0.0 && through.y == 0.0 && through.z == 0.0;
-    });
+    }, &start);
     if (occlusion != SceneGeometry::Occlusion::Undecided) {
         counters.shadow++;
         return occlusion == SceneGeometry::Occlusion::Clear ? color : Rgb(0.0);
@@ -103,7 +115,7 @@ Rgb Integrator::LightArriving(const scene::Light& light, const glm::dvec3& p, co
         bool found = false;
         // no_shadow objects are transparent to shadow rays: step past them.
         double from = tMin;
-        for (int skipped = 0; skipped < 256 && geometry_.Intersect(shadow, from, tMax, &hit, false); ++skipped) {
+        for (int skipped = 0; skipped < 256 && geometry_.Intersect(shadow, from, tMax, &hit, false, &start); ++skipped) {
             if (!hit.material || !hit.material->noShadow) { found = true; break; }
             // Step past the no_shadow surface; always forward, even at t = 0 or p = 0.
             double step = kRelativeOffset * 64.0 * math::MaxAbs(hit.p);
@@ -115,6 +127,7 @@ Rgb Integrator::LightArriving(const scene::Light& light, const glm::dvec3& p, co
         if (MaxComponent(color) < kEpsilon) return Rgb(0.0);
         // Continue from just past this surface.
         shadow.origin = OffsetOrigin(hit.p, hit.ng, toLight, hit.errorBound);
+        start = StartingAt(hit);
         tMax = glm::length(light.position - shadow.origin);
         tMin = 0.0;
     }
@@ -148,7 +161,7 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
             toLight /= dist;
             double cosNL = glm::dot(n, toLight);
             if (cosNL < kEpsilon) continue;  // light behind the surface
-            Rgb lightColor = LightArriving(light, p, hit.ng, hit.errorBound, toLight, dist, level, counters);
+            Rgb lightColor = LightArriving(light, hit, toLight, dist, level, counters);
             if (MaxComponent(lightColor) < kEpsilon) continue;
             result += DiffuseIntensity(cosNL, finish.brilliance) * finish.diffuse * att * layer * lightColor;
             // POV-Ray treats shadowless lights as fill lights: they give no highlights.
@@ -175,7 +188,7 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
         if (std::abs(ratio - 1.0) < kEpsilon) {
             counters.refraction++;
             math::Ray next{OffsetOrigin(p, hit.ng, d, hit.errorBound), d};
-            transmitted = Trace(next, level, weight * w1, continued + 1, counters);
+            transmitted = Trace(next, level, weight * w1, continued + 1, counters, &hit);
         } else {
             double cosI = -glm::dot(d, n);
             double k = 1.0 + ratio * ratio * (cosI * cosI - 1.0);
@@ -184,12 +197,12 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
                 counters.reflection++;
                 glm::dvec3 r = glm::normalize(d + 2.0 * cosI * n);
                 math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
-                transmitted = Trace(next, level, weight * w1, 0, counters);
+                transmitted = Trace(next, level, weight * w1, 0, counters, &hit);
             } else {
                 counters.refraction++;
                 glm::dvec3 t = glm::normalize(ratio * d + (ratio * cosI - std::sqrt(k)) * n);
                 math::Ray next{OffsetOrigin(p, hit.ng, t, hit.errorBound), t};
-                transmitted = Trace(next, level, weight * w1, 0, counters);
+                transmitted = Trace(next, level, weight * w1, 0, counters, &hit);
             }
         }
         result += tir ? transmitted : transmitted * filter;
@@ -206,7 +219,7 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
         if (glm::dot(r, ngv) < 0.0) r = d - 2.0 * glm::dot(d, ngv) * ngv;
         r = glm::normalize(r);
         math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
-        result += reflection * Trace(next, level, weight * MaxComponent(reflection), 0, counters);
+        result += reflection * Trace(next, level, weight * MaxComponent(reflection), 0, counters, &hit);
     }
     return result;
 }

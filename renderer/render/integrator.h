@@ -45,13 +45,13 @@ class Integrator {
     bool PrimaryHit(const math::Ray& ray, double x, double y, shapes::SurfaceHit* hit) const;
 
   private:
+    /// `from` is the hit a secondary ray leaves (null for none).
     Rgb Trace(const math::Ray& ray, int level, double weight, int continued, RayCounters& counters,
-              bool* hitOut = nullptr) const;
+              const shapes::SurfaceHit* from = nullptr, bool* hitOut = nullptr) const;
     Rgb Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int level, double weight,
               int continued, RayCounters& counters) const;
-    /// Light arriving at p from `light`, after shadows (black when blocked).
-    Rgb LightArriving(const scene::Light& light, const glm::dvec3& p, const glm::dvec3& ng,
-                      double errorBound,
+    /// Light arriving at the hit point from `light`, after shadows (black when blocked).
+    Rgb LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,
                       const glm::dvec3& toLight, double distance, int level,
                       RayCounters& counters) const;
 

@@ -286,7 +286,10 @@ void SceneGeometry::ComputeCameraRect(const scene::Camera& camera, int width, in
 }
 
 bool SceneGeometry::Intersect(const math::Ray& ray, double tMin, double tMax, shapes::SurfaceHit* hit,
-                              bool skipCameraNurbs) const {
+                              bool skipCameraNurbs, const shapes::RayQuery* start) const {
+    shapes::RayQuery query;
+    if (start) query = *start;
+    query.anyHit = false;
     bool found = false;
     bool skip = skipCameraNurbs && (cameraMethod_ != nullptr || cameraPlainMethod_ != nullptr);
     bvh_.Traverse(ray, tMin, tMax, [&](std::uint32_t i, double& tFar) {
@@ -296,7 +299,7 @@ bool SceneGeometry::Intersect(const math::Ray& ray, double tMin, double tMax, sh
                 static_cast<int>(cameraInstanceCount_))
             return false;
         shapes::SurfaceHit h;
-        if (!p->Intersect(ray, tMin, tFar, &h)) return false;
+        if (!p->IntersectQuery(ray, tMin, tFar, query, &h)) return false;
         tFar = h.t;
         *hit = h;
         found = true;
@@ -304,7 +307,7 @@ bool SceneGeometry::Intersect(const math::Ray& ray, double tMin, double tMax, sh
     });
     for (const Primitive* p : unbounded_) {
         shapes::SurfaceHit h;
-        if (p->Intersect(ray, tMin, tMax, &h)) {
+        if (p->IntersectQuery(ray, tMin, tMax, query, &h)) {
             tMax = h.t;
             *hit = h;
             found = true;

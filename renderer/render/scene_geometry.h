@@ -71,9 +71,10 @@ class SceneGeometry {
     bool CameraMapPending() const { return pendingCamera_ != nullptr; }
 
     /// Nearest hit in (tMin, tMax). With skipCameraNurbs, top-level NURBS served by the camera
-    /// method are ignored (the caller asks the camera method for them).
+    /// method are ignored (the caller asks the camera method for them). `start`, for a
+    /// secondary ray, names the hit it leaves (shapes::RayQuery; its anyHit is ignored here).
     bool Intersect(const math::Ray& ray, double tMin, double tMax, shapes::SurfaceHit* hit,
-                   bool skipCameraNurbs = false) const;
+                   bool skipCameraNurbs = false, const shapes::RayQuery* start = nullptr) const;
 
     /// What an any-hit query along a shadow ray found.
     enum class Occlusion { Clear, Blocked, Undecided };
@@ -81,14 +82,19 @@ class SceneGeometry {
     /// `blocks(hit)` (an opaque one: the light is zero whatever else lies on the segment),
     /// Clear when no surface at all lies there, Undecided when only surfaces that do not block
     /// were met (no_shadow, filtering: the caller walks the segment with Intersect). Each
-    /// primitive reports its nearest hit; the traversal stops at the first blocking one.
+    /// primitive reports a hit of its own (any one: query.anyHit); the traversal stops at the
+    /// first blocking one. `start` names the hit the ray leaves, as for Intersect.
     template <typename Blocks>
-    Occlusion Occluded(const math::Ray& ray, double tMin, double tMax, Blocks&& blocks) const {
+    Occlusion Occluded(const math::Ray& ray, double tMin, double tMax, Blocks&& blocks,
+                       const shapes::RayQuery* start = nullptr) const {
         bool any = false;
         double far = tMax;
+        shapes::RayQuery query;
+        if (start) query = *start;
+        query.anyHit = true;
         auto test = [&](const shapes::Primitive* p) {
             shapes::SurfaceHit h;
-            if (!p->Intersect(ray, tMin, tMax, &h)) return false;
+            if (!p->IntersectQuery(ray, tMin, tMax, query, &h)) return false;
             any = true;
             return static_cast<bool>(blocks(h));
         };

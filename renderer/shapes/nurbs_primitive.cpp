@@ -61,6 +61,20 @@ bool NurbsPrimitive::Intersect(const Ray& ray, double tMin, double tMax, Surface
     return true;
 }
 
+bool NurbsPrimitive::IntersectQuery(const Ray& ray, double tMin, double tMax, const RayQuery& query,
+                                    SurfaceHit* hit) const {
+    if (!method_ || bounds_.Empty()) return false;
+    render::NurbsHit nh;
+    render::WorldRay wr{ray.origin, ray.direction};
+    const glm::dvec2* startUv = query.start == this ? &query.startUv : nullptr;
+    if (!method_->IntersectSecondary(*instance_, wr, tMin, tMax, startUv, query.anyHit, &nh,
+                                     ThreadCounters()))
+        return false;
+    if (!(nh.t > tMin && nh.t < tMax)) return false;
+    *hit = MakeHit(ray, nh);
+    return true;
+}
+
 void NurbsPrimitive::IntersectAll(const Ray& ray, double tMin, double tMax,
                                   std::vector<SurfaceHit>& hits) const {
     // Methods answer the nearest hit; walk along the ray for the others. The step past each

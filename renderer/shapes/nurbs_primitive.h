@@ -33,6 +33,8 @@ class NurbsPrimitive : public Primitive {
 
     Bounds3 WorldBounds() const override { return bounds_; }
     bool Intersect(const Ray& ray, double tMin, double tMax, SurfaceHit* hit) const override;
+    bool IntersectQuery(const Ray& ray, double tMin, double tMax, const RayQuery& query,
+                        SurfaceHit* hit) const override;
     void IntersectAll(const Ray& ray, double tMin, double tMax,
                       std::vector<SurfaceHit>& hits) const override;
     bool Inside(const glm::dvec3&) const override { return false; }  // a surface, not a solid

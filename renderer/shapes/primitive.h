@@ -50,6 +50,17 @@ struct SurfaceHit {
     double errorBound = 0.0;
 };
 
+/// \brief What a secondary ray knows and asks beyond its segment.
+struct RayQuery {
+    /// The leaf primitive the ray leaves and its surface parameters there (null: none). A
+    /// NURBS method uses it to skip the root the ray starts on (see
+    /// NurbsMethod::IntersectSecondary).
+    const Primitive* start = nullptr;
+    glm::dvec2 startUv{0.0};
+    /// Any crossing in (tMin, tMax) is an answer (shadow rays), not only the nearest.
+    bool anyHit = false;
+};
+
 class Primitive {
   public:
     virtual ~Primitive() = default;
@@ -61,6 +72,13 @@ class Primitive {
     virtual Bounds3 SolidBounds() const { return WorldBounds(); }
     /// Nearest crossing with t in (tMin, tMax); fills *hit completely.
     virtual bool Intersect(const Ray& ray, double tMin, double tMax, SurfaceHit* hit) const = 0;
+    /// Intersect for a secondary ray: with query.anyHit any crossing in (tMin, tMax) may be
+    /// returned. Primitives that cannot use the query answer Intersect.
+    virtual bool IntersectQuery(const Ray& ray, double tMin, double tMax, const RayQuery& query,
+                                SurfaceHit* hit) const {
+        (void)query;
+        return Intersect(ray, tMin, tMax, hit);
+    }
     /// Every crossing with t in (tMin, tMax), appended in any order.
     virtual void IntersectAll(const Ray& ray, double tMin, double tMax,
                               std::vector<SurfaceHit>& hits) const = 0;
