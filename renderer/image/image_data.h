@@ -36,6 +36,8 @@ struct IoStatus {
 
 /// Linear light to an 8-bit sRGB code value (IEC 61966-2-1), rounded to nearest; NaN -> 0.
 unsigned char LinearToSrgb8(float linear);
+/// The same by its formula (a pow per call): the definition LinearToSrgb8's table follows.
+unsigned char LinearToSrgb8Exact(float linear);
 
 /// Converts R, G, B of `view` to interleaved 8-bit sRGB (3 bytes a pixel).
 std::vector<unsigned char> EncodeSrgb8(const ImageView& view);

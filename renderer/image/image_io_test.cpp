@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -66,6 +68,38 @@ TEST_CASE("sRGB encoding follows IEC 61966-2-1", "[image]") {
     CHECK(LinearToSrgb8(0.5f) == 188);
     CHECK(LinearToSrgb8(0.002f) == 7);   // 12.92 * 0.002 * 255 = 6.59
     CHECK(LinearToSrgb8(0.18f) == 118);  // middle grey
+}
+
+TEST_CASE("sRGB codes from the table equal the formula's", "[image]") {
+    // The table holds each code's first float; check both sides of every boundary, ulp by ulp,
+    // and random floats (the full sweep over all 1.07e9 floats in (0, 1) took 30 s, once).
+    using nsc::image::LinearToSrgb8;
+    using nsc::image::LinearToSrgb8Exact;
+    int checked = 0, codeChanges = 0;
+    float x = 1e-6f;
+    unsigned char last = LinearToSrgb8Exact(x);
+    while (x < 1.0f) {  // walk up by ~1/4096 relative steps, then scan each change in ulps
+        const float next = std::min(1.0f, x * (1.0f + 1.0f / 4096));
+        const unsigned char code = LinearToSrgb8Exact(next);
+        if (code != last) {
+            ++codeChanges;
+            for (float y = x; y <= next; y = std::nextafter(y, 2.0f)) {
+                REQUIRE(LinearToSrgb8(y) == LinearToSrgb8Exact(y));
+                ++checked;
+                if (checked > 50000000) break;
+            }
+        }
+        last = code, x = next;
+    }
+    CHECK(codeChanges >= 200);
+    std::uint32_t state = 12345;
+    for (int i = 0; i < 100000; ++i) {
+        state = state * 1664525u + 1013904223u;
+        const float y = float(state >> 8) / float(1u << 24) * 1.25f - 0.1f;
+        REQUIRE(LinearToSrgb8(y) == LinearToSrgb8Exact(y));
+    }
+    for (float y : {-1.0f, -0.0f, 0.0f, 1.0f, 2.0f, 1e30f, std::nanf("")})
+        CHECK(LinearToSrgb8(y) == LinearToSrgb8Exact(y));
 }
 
 TEST_CASE("PNG and EXR are written and read back", "[image]") {

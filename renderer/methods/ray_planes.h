@@ -121,6 +121,9 @@ template <int N>
     } else if constexpr (N == 2) {
         B[0] = t * t, B[1] = 2 * s * t, B[2] = s * s;
         dB[0] = -2 * t, dB[1] = 2 * (t - s), dB[2] = 2 * s;
+    } else if constexpr (N == 1) {  // the same values as Bernstein(1, ...)
+        B[0] = t, B[1] = s;
+        dB[0] = -1, dB[1] = 1;
     } else {
         Bernstein(N, s, B, dB);
     }
@@ -159,6 +162,12 @@ inline ProjectedEval EvaluateNetAny(const glm::dvec2* net, int degU, int degV, d
     if (degU == 2 && degV == 2) return EvaluateNetFixed<2, 2>(net, s, r);
     if (degU == 2 && degV == 3) return EvaluateNetFixed<2, 3>(net, s, r);
     if (degU == 3 && degV == 2) return EvaluateNetFixed<3, 2>(net, s, r);
+    // Bilinear and ruled pieces (flat faces, extrusions: the phone example).
+    if (degU == 1 && degV == 1) return EvaluateNetFixed<1, 1>(net, s, r);
+    if (degU == 1 && degV == 2) return EvaluateNetFixed<1, 2>(net, s, r);
+    if (degU == 2 && degV == 1) return EvaluateNetFixed<2, 1>(net, s, r);
+    if (degU == 1 && degV == 3) return EvaluateNetFixed<1, 3>(net, s, r);
+    if (degU == 3 && degV == 1) return EvaluateNetFixed<3, 1>(net, s, r);
     return EvaluateNet(net, degU, degV, s, r);
 }
 
@@ -192,6 +201,11 @@ inline glm::dvec4 EvaluatePointFixed(const glm::dvec4* points, double s, double 
     if (piece.degreeU == 2 && piece.degreeV == 2) return EvaluatePointFixed<2, 2>(p, s, r);
     if (piece.degreeU == 2 && piece.degreeV == 3) return EvaluatePointFixed<2, 3>(p, s, r);
     if (piece.degreeU == 3 && piece.degreeV == 2) return EvaluatePointFixed<3, 2>(p, s, r);
+    if (piece.degreeU == 1 && piece.degreeV == 1) return EvaluatePointFixed<1, 1>(p, s, r);
+    if (piece.degreeU == 1 && piece.degreeV == 2) return EvaluatePointFixed<1, 2>(p, s, r);
+    if (piece.degreeU == 2 && piece.degreeV == 1) return EvaluatePointFixed<2, 1>(p, s, r);
+    if (piece.degreeU == 1 && piece.degreeV == 3) return EvaluatePointFixed<1, 3>(p, s, r);
+    if (piece.degreeU == 3 && piece.degreeV == 1) return EvaluatePointFixed<3, 1>(p, s, r);
     return piece.EvaluateHomogeneous(u, v);
 }
 

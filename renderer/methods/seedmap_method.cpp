@@ -20,12 +20,12 @@ double Since(std::chrono::steady_clock::time_point t0) {
 // Counter keys are built once: a std::string from a literal per increment would allocate.
 enum CountIndex { kSeeds, kIterations, kHandovers, kClamps, kPerturbations, kFailures,
                   kNeighbourSeeds, kSilhouetteMisses, kVerifications, kChecks, kBorderChecks,
-                  kCountN };
+                  kFallbacks, kFallbackHits, kCountN };
 const std::string kCountNames[kCountN] = {
     "seedmap.seeds",         "seedmap.iterations",      "seedmap.handovers",
     "seedmap.clamps",        "seedmap.perturbations",   "seedmap.failures",
     "seedmap.neighbour_seeds", "seedmap.silhouette_misses", "seedmap.verifications",
-    "seedmap.checks", "seedmap.border_checks"};
+    "seedmap.checks", "seedmap.border_checks", "seedmap.fallbacks", "seedmap.fallback_hits"};
 
 // nsc probe's trace (newton_trace.h): only called when a trace is set.
 void TraceSeed(NewtonTrace* tr, int px, int py, bool neighbour, int object, const float* p) {
@@ -146,6 +146,11 @@ int SeedMapMethod::ReportIndex(int k) const {
 }
 
 void SeedMapMethod::Record(const Counts& c, MethodCounters& counters) const {
+    // Most rays (background pixels) count nothing: skip the slot lookup.
+    if ((c.seeds | c.iterations | c.handovers | c.clamps | c.perturbations | c.failures |
+         c.neighbourSeeds | c.silhouetteMisses | c.verifications | c.checks | c.borderChecks |
+         c.fallbacks | c.fallbackHits) == 0)
+        return;
     // Fixed integer fields per ray; the map is touched once per ray, or once per tile when
     // batching (FlushCounters).
     Tally<kCountN> t;
@@ -153,6 +158,7 @@ void SeedMapMethod::Record(const Counts& c, MethodCounters& counters) const {
     t.v[kClamps] = c.clamps, t.v[kPerturbations] = c.perturbations, t.v[kFailures] = c.failures;
     t.v[kNeighbourSeeds] = c.neighbourSeeds, t.v[kSilhouetteMisses] = c.silhouetteMisses;
     t.v[kVerifications] = c.verifications, t.v[kChecks] = c.checks, t.v[kBorderChecks] = c.borderChecks;
+    t.v[kFallbacks] = c.fallbacks, t.v[kFallbackHits] = c.fallbackHits;
     TallyBatch<kCountN>::Record(CounterKey(), options_.batchCounters, t, kCountNames, counters);
 }
 
@@ -749,10 +755,10 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
             const int k = int(cand[j].id) - 1;
             const bool own = cand[j].qx == px && cand[j].qy == py;
             if (found && double(p[2]) > bestDepth * (own && k != bestK ? 1.02 : 0.98)) continue;
-            counters["seedmap.fallbacks"] += 1;
+            ++c.fallbacks;
             if (tr) tr->Add(TraceKind::Fallback).object = instances_[k].instance.objectIndex;
             if (clipNearer(k, found ? best.t : tMax)) {
-                counters["seedmap.fallback_hits"] += 1;
+                ++c.fallbackHits;
                 bestDepth = projection_.ToCamera(ray.origin + best.t * ray.direction).z;
             }
         }

@@ -120,7 +120,7 @@ class SeedMapMethod final : public CameraNurbsMethod {
     struct Counts {
         std::uint64_t seeds = 0, iterations = 0, handovers = 0, clamps = 0, perturbations = 0,
                       failures = 0, neighbourSeeds = 0, silhouetteMisses = 0, verifications = 0,
-                      checks = 0, borderChecks = 0;
+                      checks = 0, borderChecks = 0, fallbacks = 0, fallbackHits = 0;
     };
     /// What a Newton run learnt beyond its hit, for the caller's checks.
     struct NewtonDetail {

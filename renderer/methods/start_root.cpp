@@ -6,8 +6,11 @@
 namespace nsc::render {
 namespace {
 
-// The part [a, b] of one row of a 2D net (stride apart), by de Casteljau.
-void KeepPart(glm::dvec2* p, int degree, int stride, double a, double b) {
+// The part [a, b] of one row of a 2D net (stride apart), by de Casteljau. kDegree > 0 fixes the
+// degree at compile time (the loops unroll); 0 reads `degree`.
+template <int kDegree>
+void KeepPart(glm::dvec2* p, int degreeArg, int stride, double a, double b) {
+    const int degree = kDegree > 0 ? kDegree : degreeArg;
     glm::dvec2 q[nurbs::kMaxOrder];
     for (int i = 0; i <= degree; ++i) q[i] = p[i * stride];
     if (a > 0)
@@ -36,7 +39,9 @@ Interval Scale(double a, const Interval& x) {
 
 // kappa = ||I - A J||∞ over the box the net covers, J its interval Jacobian (d/ds, d/dr in the
 // net's own local parameters), A the inverse of J's midpoint; HUGE_VAL when that is singular.
-double Contraction(const glm::dvec2* net, int degU, int degV, double A[2][2]) {
+template <int kDU, int kDV>
+double Contraction(const glm::dvec2* net, int degUArg, int degVArg, double A[2][2]) {
+    const int degU = kDU > 0 ? kDU : degUArg, degV = kDV > 0 ? kDV : degVArg;
     const int nu = degU + 1;
     Interval J[2][2];  // J[component][direction]
     for (int j = 0; j <= degV; ++j)
@@ -68,11 +73,11 @@ double Contraction(const glm::dvec2* net, int degU, int degV, double A[2][2]) {
     return std::isfinite(kappa) ? kappa : HUGE_VAL;
 }
 
-}  // namespace
-
-bool ProveStartRoot(const nurbs::BezierPatch& piece, const glm::dvec2* net, const RayPlanes& planes,
-                    double s0, double r0, double tMin, ClipQuery* query) {
-    const int degU = piece.degreeU, degV = piece.degreeV, nu = degU + 1, count = nu * (degV + 1);
+template <int kDU, int kDV>
+bool Prove(const nurbs::BezierPatch& piece, const glm::dvec2* net, const RayPlanes& planes,
+           double s0, double r0, double tMin, ClipQuery* query) {
+    const int degU = kDU > 0 ? kDU : piece.degreeU, degV = kDV > 0 ? kDV : piece.degreeV;
+    const int nu = degU + 1, count = nu * (degV + 1);
     if (degU < 1 || degV < 1 || count > nurbs::kMaxOrder * nurbs::kMaxOrder) return false;
     // Weights and the net's scale (for Newton's tolerance).
     double wMin = HUGE_VAL, wMax = 0, geomScale = 0;
@@ -140,13 +145,13 @@ bool ProveStartRoot(const nurbs::BezierPatch& piece, const glm::dvec2* net, cons
         if (a > 0 || b < 1 || c > 0 || d < 1) {
             std::copy_n(net, count, sub);
             if (a > 0 || b < 1)
-                for (int j = 0; j <= degV; ++j) KeepPart(sub + j * nu, degU, 1, a, b);
+                for (int j = 0; j <= degV; ++j) KeepPart<kDU>(sub + j * nu, degU, 1, a, b);
             if (c > 0 || d < 1)
-                for (int i = 0; i <= degU; ++i) KeepPart(sub + i, degV, nu, c, d);
+                for (int i = 0; i <= degU; ++i) KeepPart<kDV>(sub + i, degV, nu, c, d);
             box = sub;
         }
         double A[2][2];
-        const double kappa = Contraction(box, degU, degV, A);
+        const double kappa = Contraction<kDU, kDV>(box, degU, degV, A);
         if (!(kappa <= 0.75)) continue;  // not proved injective here: a smaller box
         // The box's root is within rho (box-local units) of (s, r); its t within dt of tAt.
         const double rho = std::max(std::abs(A[0][0] * gAt.x + A[0][1] * gAt.y),
@@ -156,6 +161,18 @@ bool ProveStartRoot(const nurbs::BezierPatch& piece, const glm::dvec2* net, cons
         return true;
     }
     return false;
+}
+
+}  // namespace
+
+bool ProveStartRoot(const nurbs::BezierPatch& piece, const glm::dvec2* net, const RayPlanes& planes,
+                    double s0, double r0, double tMin, ClipQuery* query) {
+    const int du = piece.degreeU, dv = piece.degreeV;
+    if (du == 3 && dv == 3) return Prove<3, 3>(piece, net, planes, s0, r0, tMin, query);
+    if (du == 2 && dv == 2) return Prove<2, 2>(piece, net, planes, s0, r0, tMin, query);
+    if (du == 2 && dv == 3) return Prove<2, 3>(piece, net, planes, s0, r0, tMin, query);
+    if (du == 3 && dv == 2) return Prove<3, 2>(piece, net, planes, s0, r0, tMin, query);
+    return Prove<0, 0>(piece, net, planes, s0, r0, tMin, query);
 }
 
 }  // namespace nsc::render

@@ -229,6 +229,21 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
         }
     }
     bvh_.Build(bounds, 2);
+    // Camera rays skip the NURBS the camera method serves: a BVH without them, so those rays
+    // do not walk the patches' boxes only to skip them (a plane under a patch model: most of
+    // the camera rays' scene traversal).
+    if (cameraMethod_ || cameraPlainMethod_) {
+        std::vector<math::Bounds3> rest;
+        for (std::size_t i = 0; i < bounded_.size(); ++i) {
+            const Primitive* p = bounded_[i];
+            if (p->IsNurbs() && static_cast<const shapes::NurbsPrimitive*>(p)->Instance().instanceIndex <
+                                    static_cast<int>(cameraInstanceCount_))
+                continue;
+            nonCameraBounded_.push_back(p);
+            rest.push_back(bounds[i]);
+        }
+        nonCameraBvh_.Build(rest, 2);
+    }
     if (cameraMethod_) ComputeCameraRect(scene.camera, width, height);
     if (pendingCamera_ && !deferCameraMap) BuildCameraMap();
     if (cameraPlainMethod_) {
@@ -291,13 +306,11 @@ bool SceneGeometry::Intersect(const math::Ray& ray, double tMin, double tMax, sh
     if (start) query = *start;
     query.anyHit = false;
     bool found = false;
-    bool skip = skipCameraNurbs && (cameraMethod_ != nullptr || cameraPlainMethod_ != nullptr);
-    bvh_.Traverse(ray, tMin, tMax, [&](std::uint32_t i, double& tFar) {
-        const Primitive* p = bounded_[i];
-        if (skip && p->IsNurbs() &&
-            static_cast<const shapes::NurbsPrimitive*>(p)->Instance().instanceIndex <
-                static_cast<int>(cameraInstanceCount_))
-            return false;
+    const bool skip = skipCameraNurbs && (cameraMethod_ != nullptr || cameraPlainMethod_ != nullptr);
+    const accel::Bvh& bvh = skip ? nonCameraBvh_ : bvh_;
+    const std::vector<const Primitive*>& bounded = skip ? nonCameraBounded_ : bounded_;
+    bvh.Traverse(ray, tMin, tMax, [&](std::uint32_t i, double& tFar) {
+        const Primitive* p = bounded[i];
         shapes::SurfaceHit h;
         if (!p->IntersectQuery(ray, tMin, tFar, query, &h)) return false;
         tFar = h.t;

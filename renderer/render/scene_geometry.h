@@ -137,6 +137,9 @@ class SceneGeometry {
     std::vector<std::unique_ptr<shapes::Primitive>> primitives_;
     std::vector<const shapes::Primitive*> bounded_, unbounded_;
     accel::Bvh bvh_;
+    // The bounded primitives other than the NURBS the camera method serves, for camera rays.
+    std::vector<const shapes::Primitive*> nonCameraBounded_;
+    accel::Bvh nonCameraBvh_;
 
     // NURBS: surfaces, instances (top-level first), the primitives serving them.
     std::vector<std::unique_ptr<nurbs::Surface>> surfaces_;
