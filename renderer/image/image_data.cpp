@@ -21,7 +21,11 @@ namespace {
 // The smallest float giving each code (LinearToSrgb8Exact is non-decreasing), found once by
 // bisection over the ordered bit patterns of the positive floats below 1.
 struct SrgbThresholds {
-    float first[256];  // first[v]: smallest x with code >= v (first[0] unused)
+    float first[257];  // first[v]: smallest x with code >= v (first[0] unused, first[256] = inf)
+    // The code of the smallest float of each 2^16-ulp bucket of [0, 1) (its top 16 bits): the
+    // start of a search that then moves up by a step or two at most.
+    static constexpr std::uint32_t kBuckets = 0x3F80;  // bits of 1.0f >> 16
+    unsigned char bucket[kBuckets];
     SrgbThresholds() {
         const std::uint32_t one = std::bit_cast<std::uint32_t>(1.0f);
         first[0] = 0.0f;
@@ -32,6 +36,11 @@ struct SrgbThresholds {
                 (LinearToSrgb8Exact(std::bit_cast<float>(mid)) >= v ? hi : lo) = mid;
             }
             first[v] = std::bit_cast<float>(hi);
+        }
+        first[256] = HUGE_VALF;
+        for (std::uint32_t b = 0; b < kBuckets; ++b) {
+            const float x = std::bit_cast<float>(b << 16);
+            bucket[b] = static_cast<unsigned char>(std::upper_bound(first + 1, first + 256, x) - first - 1);
         }
     }
 };
@@ -44,8 +53,9 @@ unsigned char LinearToSrgb8(float linear) {
     static const SrgbThresholds table;
     if (!(linear > 0.0f)) return 0;
     if (linear >= 1.0f) return 255;
-    const float* end = table.first + 256;
-    return static_cast<unsigned char>(std::upper_bound(table.first + 1, end, linear) - table.first - 1);
+    int code = table.bucket[std::bit_cast<std::uint32_t>(linear) >> 16];
+    while (linear >= table.first[code + 1]) ++code;
+    return static_cast<unsigned char>(code);
 }
 
 std::vector<unsigned char> EncodeSrgb8(const ImageView& view) {
