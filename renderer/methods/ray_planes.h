@@ -52,10 +52,22 @@ struct RayPlanes {
     }
 };
 
-/// Projects (degU+1)*(degV+1) homogeneous points (u fastest) onto the planes.
+/// Two doubles in one SSE register (GCC/Clang vector extension): the two plane components of a
+/// projected net side by side. Each operation on it is the per-component IEEE operation, so
+/// sums written in the same order give the same doubles as the scalar code.
+typedef double NetPair __attribute__((vector_size(16)));
+
+/// Projects (degU+1)*(degV+1) homogeneous points (u fastest) onto the planes; the same doubles
+/// as planes.Project per point.
 inline void ProjectNet(const RayPlanes& planes, const glm::dvec4* points, int count,
                        glm::dvec2* out) {
-    for (int k = 0; k < count; ++k) out[k] = planes.Project(points[k]);
+    const NetPair nx = {planes.n1.x, planes.n2.x}, ny = {planes.n1.y, planes.n2.y};
+    const NetPair nz = {planes.n1.z, planes.n2.z}, nd = {planes.d1, planes.d2};
+    for (int k = 0; k < count; ++k) {
+        const glm::dvec4& p = points[k];
+        const NetPair g = nx * p.x + ny * p.y + nz * p.z + nd * p.w;
+        out[k] = glm::dvec2(g[0], g[1]);
+    }
 }
 
 /// Bernstein values B[i] and derivatives dB[i] (d/ds) of degree n at s, i = 0..n.
@@ -136,23 +148,25 @@ inline ProjectedEval EvaluateNetFixed(const glm::dvec2* net, double s, double r)
     double bu[DU + 1], dbu[DU + 1], bv[DV + 1], dbv[DV + 1];
     BernsteinFixed<DU>(s, bu, dbu);
     BernsteinFixed<DV>(r, bv, dbv);
-    const double* p = &net[0].x;
-    double gx = 0, gy = 0, gsx = 0, gsy = 0, grx = 0, gry = 0;
+    // Both components at once (NetPair); per component the same sums in the same order as the
+    // scalar form (x, y separately), so the same doubles.
+    NetPair g = {0, 0}, gs = {0, 0}, gr = {0, 0};
     for (int j = 0; j <= DV; ++j) {
-        double rx = 0, ry = 0, rsx = 0, rsy = 0;
+        NetPair row = {0, 0}, rowS = {0, 0};
         for (int i = 0; i <= DU; ++i) {
-            const double px = p[2 * (i + j * (DU + 1))], py = p[2 * (i + j * (DU + 1)) + 1];
-            rx += bu[i] * px, ry += bu[i] * py;
-            rsx += dbu[i] * px, rsy += dbu[i] * py;
+            const glm::dvec2& q = net[i + j * (DU + 1)];
+            const NetPair pq = {q.x, q.y};
+            row += bu[i] * pq;
+            rowS += dbu[i] * pq;
         }
-        gx += bv[j] * rx, gy += bv[j] * ry;
-        gsx += bv[j] * rsx, gsy += bv[j] * rsy;
-        grx += dbv[j] * rx, gry += dbv[j] * ry;
+        g += bv[j] * row;
+        gs += bv[j] * rowS;
+        gr += dbv[j] * row;
     }
     ProjectedEval e;
-    e.g = {gx, gy};
-    e.gs = {gsx, gsy};
-    e.gr = {grx, gry};
+    e.g = {g[0], g[1]};
+    e.gs = {gs[0], gs[1]};
+    e.gr = {gr[0], gr[1]};
     return e;
 }
 
@@ -179,17 +193,19 @@ inline glm::dvec4 EvaluatePointFixed(const glm::dvec4* points, double s, double 
     double bu[DU + 1], dbu[DU + 1], bv[DV + 1], dbv[DV + 1];
     BernsteinFixed<DU>(s, bu, dbu);
     BernsteinFixed<DV>(r, bv, dbv);
-    const double* p = &points[0].x;  // plain doubles: the loops unroll and vectorise
-    double x = 0, y = 0, z = 0, w = 0;
+    // (x, y) and (z, w) in NetPairs: per component the same sums in the same order.
+    NetPair xy = {0, 0}, zw = {0, 0};
     for (int j = 0; j <= DV; ++j) {
-        double rx = 0, ry = 0, rz = 0, rw = 0;
+        NetPair rxy = {0, 0}, rzw = {0, 0};
         for (int i = 0; i <= DU; ++i) {
-            const double* q = p + 4 * (i + j * (DU + 1));
-            rx += bu[i] * q[0], ry += bu[i] * q[1], rz += bu[i] * q[2], rw += bu[i] * q[3];
+            const glm::dvec4& q = points[i + j * (DU + 1)];
+            rxy += bu[i] * NetPair{q.x, q.y};
+            rzw += bu[i] * NetPair{q.z, q.w};
         }
-        x += bv[j] * rx, y += bv[j] * ry, z += bv[j] * rz, w += bv[j] * rw;
+        xy += bv[j] * rxy;
+        zw += bv[j] * rzw;
     }
-    return {x, y, z, w};
+    return {xy[0], xy[1], zw[0], zw[1]};
 }
 
 /// The piece's homogeneous point at surface parameters (u, v): fixed-degree fast path where one
