@@ -610,6 +610,11 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
     const int py = int(std::floor(std::clamp(std::isfinite(y) ? y : 0.0, 0.0, H - 1.0)));
     const std::uint32_t id0 = map_.Id(px, py);
     const bool uniform = uniform_[std::size_t(py) * W + px] != 0;
+    // Background with background all around and no instance to check here: a miss, counted as
+    // nothing (most pixels of most images).
+    if (uniform && id0 == 0 &&
+        (checks_.Empty() || checks_.Begin(std::size_t(py) * W + px) == checks_.End(std::size_t(py) * W + px)))
+        return false;
     Counts c;
     // The answer so far; finish() adds the instances clip must be asked about at this pixel.
     bool found = false;
