@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "renderer/methods/method_test_support.h"
 #include "renderer/methods/clip_method.h"
 #include "renderer/methods/nurbs_method.h"
 #include "renderer/nurbs/primitives.h"
@@ -12,23 +13,10 @@
 
 using namespace nsc;
 using namespace nsc::render;
+using nsc::render::testing::Instance;
+using nsc::render::testing::RandomUnit;
 
 namespace {
-
-NurbsInstance Instance(const nurbs::Surface& s, int index = 0) {
-    NurbsInstance in;
-    in.surface = &s;
-    in.instanceIndex = index;
-    return in;
-}
-
-glm::dvec3 RandomDirection(std::mt19937_64& rng) {
-    std::normal_distribution<double> n(0, 1);
-    glm::dvec3 d;
-    do d = {n(rng), n(rng), n(rng)};
-    while (glm::length(d) < 1e-3);
-    return glm::normalize(d);
-}
 
 // Analytic nearest sphere root with t > 0.
 bool SphereRoot(const glm::dvec3& o, const glm::dvec3& d, double r, double* t) {
@@ -51,7 +39,7 @@ TEST_CASE("projected net matches the kernel's homogeneous derivatives", "[method
                                                                6, 5, true, 0.2, 5.0);
         const PieceSet set(s);
         REQUIRE(set.PieceCount() > 0);
-        const RayPlanes planes(glm::dvec3(uni(rng), uni(rng), 3.0), RandomDirection(rng));
+        const RayPlanes planes(glm::dvec3(uni(rng), uni(rng), 3.0), RandomUnit(rng));
         for (int i = 0; i < 20; ++i) {
             const glm::dvec2 ur = s.URange(), vr = s.VRange();
             const double u = ur.x + uni(rng) * (ur.y - ur.x), v = vr.x + uni(rng) * (vr.y - vr.x);
@@ -86,9 +74,9 @@ TEST_CASE("clip: exact NURBS sphere, hits at the radius", "[methods][clip]") {
     MethodCounters counters;
     int hits = 0, misses = 0;
     for (int i = 0; i < 400; ++i) {
-        const glm::dvec3 o = 4.0 * RandomDirection(rng);
+        const glm::dvec3 o = 4.0 * RandomUnit(rng);
         // Aim at a random point near the sphere (some rays miss).
-        const glm::dvec3 target = 1.3 * R * RandomDirection(rng) * std::cbrt(std::uniform_real_distribution<double>(0, 1)(rng));
+        const glm::dvec3 target = 1.3 * R * RandomUnit(rng) * std::cbrt(std::uniform_real_distribution<double>(0, 1)(rng));
         const glm::dvec3 d = target - o;
         double tRef = 0;
         const bool expect = SphereRoot(o, d, R, &tRef);
@@ -130,7 +118,7 @@ TEST_CASE("clip: torus, all roots on the surface and the nearest first", "[metho
     for (int i = 0; i < 300; ++i) {
         const double u = uni(rng), v = uni(rng);
         const glm::dvec3 target = torus.Evaluate(u, v);
-        const glm::dvec3 o = 6.0 * RandomDirection(rng);
+        const glm::dvec3 o = 6.0 * RandomUnit(rng);
         const glm::dvec3 d = target - o;  // t = 1 is a root
         const auto roots = clip.AllRoots(inst, {o, d}, 1e-9, HUGE_VAL);
         REQUIRE(!roots.empty());
@@ -172,7 +160,7 @@ TEST_CASE("clip: transformed instances and random surfaces", "[methods][clip]") 
             const glm::dvec2 ur = s.URange(), vr = s.VRange();
             const double u = ur.x + uni(rng) * (ur.y - ur.x), v = vr.x + uni(rng) * (vr.y - vr.x);
             const glm::dvec3 target = glm::dvec3(inst.worldFromObject * glm::dvec4(s.Evaluate(u, v), 1));
-            const glm::dvec3 o = target + 8.0 * RandomDirection(rng);
+            const glm::dvec3 o = target + 8.0 * RandomUnit(rng);
             const glm::dvec3 d = target - o;
             NurbsHit hit;
             INFO("trial " << trial << " ray " << i);
