@@ -50,26 +50,6 @@ thread_local Scratch tScratch;
 // Both instantiations run the same floating-point operations in the same order, so the fixed
 // degrees return the generic path's roots bit for bit (bezier_clip_test.cpp checks this).
 
-// Keep the part [a, b] (0 <= a < b <= 1) of a polygon, exactly by de Casteljau: the right part
-// at a (in place, the last point of each level), then the left part of that at (b-a)/(1-a).
-template <int kDegree>
-[[gnu::always_inline]] inline void Restrict(glm::dvec2* p, int degreeRun, int stride, double a,
-                                            double b) {
-    const int degree = kDegree > 0 ? kDegree : degreeRun;
-    glm::dvec2 q[kDegree > 0 ? kDegree + 1 : nurbs::kMaxOrder];
-    for (int i = 0; i <= degree; ++i) q[i] = p[i * stride];
-    if (a > 0) {
-        for (int k = 1; k <= degree; ++k)
-            for (int i = 0; i <= degree - k; ++i) q[i] = (1 - a) * q[i] + a * q[i + 1];
-    }
-    if (b < 1) {
-        const double t = a > 0 ? (b - a) / (1 - a) : b;
-        for (int k = 1; k <= degree; ++k)
-            for (int i = degree; i >= k; --i) q[i] = (1 - t) * q[i - 1] + t * q[i];
-    }
-    for (int i = 0; i <= degree; ++i) p[i * stride] = q[i];
-}
-
 // Splits a polygon at 1/2: left gets [0, 1/2] in place, right gets [1/2, 1]. One de Casteljau
 // triangle gives both: Restrict(.., 0, 1/2) keeps its left edge and Restrict(.., 1/2, 1) its
 // right edge, each point being 0.5 * (lower neighbour) + 0.5 * (upper neighbour) in both, so

@@ -47,6 +47,28 @@ struct ClipStats {
     int startProved = 0;     ///< pieces where the caller proved the start root away (ClipQuery)
 };
 
+/// Keeps the part [a, b] (0 <= a < b <= 1) of a 2D control polygon (points `stride` apart),
+/// exactly by de Casteljau: the right part at a (in place, the last point of each level), then
+/// the left part of that at (b-a)/(1-a). kDegree > 0 fixes the degree at compile time (the
+/// loops unroll); 0 takes `degreeRun`. Used by the kernel and by ProveStartRoot (start_root.h).
+template <int kDegree>
+[[gnu::always_inline]] inline void Restrict(glm::dvec2* p, int degreeRun, int stride, double a,
+                                            double b) {
+    const int degree = kDegree > 0 ? kDegree : degreeRun;
+    glm::dvec2 q[kDegree > 0 ? kDegree + 1 : nurbs::kMaxOrder];
+    for (int i = 0; i <= degree; ++i) q[i] = p[i * stride];
+    if (a > 0) {
+        for (int k = 1; k <= degree; ++k)
+            for (int i = 0; i <= degree - k; ++i) q[i] = (1 - a) * q[i] + a * q[i + 1];
+    }
+    if (b < 1) {
+        const double t = a > 0 ? (b - a) / (1 - a) : b;
+        for (int k = 1; k <= degree; ++k)
+            for (int i = degree; i >= k; --i) q[i] = (1 - t) * q[i - 1] + t * q[i];
+    }
+    for (int i = 0; i <= degree; ++i) p[i * stride] = q[i];
+}
+
 /// Calls emit(const ClipRoot&) for every root of the ray on the piece (duplicates from adjacent
 /// boxes are merged). projected is the piece's net projected on planes (ProjectNet).
 template <typename Emit>

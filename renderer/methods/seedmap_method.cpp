@@ -146,11 +146,6 @@ int SeedMapMethod::ReportIndex(int k) const {
 }
 
 void SeedMapMethod::Record(const Counts& c, MethodCounters& counters) const {
-    // Most rays (background pixels) count nothing: skip the slot lookup.
-    if ((c.seeds | c.iterations | c.handovers | c.clamps | c.perturbations | c.failures |
-         c.neighbourSeeds | c.silhouetteMisses | c.verifications | c.checks | c.borderChecks |
-         c.fallbacks | c.fallbackHits) == 0)
-        return;
     // Fixed integer fields per ray; the map is touched once per ray, or once per tile when
     // batching (FlushCounters).
     Tally<kCountN> t;

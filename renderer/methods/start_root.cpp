@@ -6,23 +6,6 @@
 namespace nsc::render {
 namespace {
 
-// The part [a, b] of one row of a 2D net (stride apart), by de Casteljau. kDegree > 0 fixes the
-// degree at compile time (the loops unroll); 0 reads `degree`.
-template <int kDegree>
-void KeepPart(glm::dvec2* p, int degreeArg, int stride, double a, double b) {
-    const int degree = kDegree > 0 ? kDegree : degreeArg;
-    glm::dvec2 q[nurbs::kMaxOrder];
-    for (int i = 0; i <= degree; ++i) q[i] = p[i * stride];
-    if (a > 0)
-        for (int k = 1; k <= degree; ++k)  // right part at a
-            for (int i = 0; i <= degree - k; ++i) q[i] = (1 - a) * q[i] + a * q[i + 1];
-    const double t = a > 0 ? (b - a) / (1 - a) : b;
-    if (t < 1)
-        for (int k = 1; k <= degree; ++k)  // left part of that at (b - a) / (1 - a)
-            for (int i = degree; i >= k; --i) q[i] = (1 - t) * q[i - 1] + t * q[i];
-    for (int i = 0; i <= degree; ++i) p[i * stride] = q[i];
-}
-
 struct Interval {
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     void Add(double x) { lo = std::min(lo, x), hi = std::max(hi, x); }
@@ -145,9 +128,9 @@ bool Prove(const nurbs::BezierPatch& piece, const glm::dvec2* net, const RayPlan
         if (a > 0 || b < 1 || c > 0 || d < 1) {
             std::copy_n(net, count, sub);
             if (a > 0 || b < 1)
-                for (int j = 0; j <= degV; ++j) KeepPart<kDU>(sub + j * nu, degU, 1, a, b);
+                for (int j = 0; j <= degV; ++j) Restrict<kDU>(sub + j * nu, degU, 1, a, b);
             if (c > 0 || d < 1)
-                for (int i = 0; i <= degU; ++i) KeepPart<kDV>(sub + i, degV, nu, c, d);
+                for (int i = 0; i <= degU; ++i) Restrict<kDV>(sub + i, degV, nu, c, d);
             box = sub;
         }
         double A[2][2];
