@@ -327,6 +327,31 @@ int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projec
     const int degU = kDU > 0 ? kDU : piece.degreeU, degV = kDV > 0 ? kDV : piece.degreeV;
     const int nu = degU + 1, nv = degV + 1;
     const int count = nu * nv;
+    const bool excluding = query && query->exS0 <= query->exS1;
+    // The first step's quick reject (below), before any set-up: most pieces a secondary ray's
+    // walk reaches are rejected by it (teapot with shadows: most of the calls). Same test,
+    // same count of one step, same answer as the loop would give.
+    if (options.maxSteps >= 1 &&
+        !(excluding && query->exS0 <= 0 && query->exS1 >= 1 && query->exR0 <= 0 && query->exR1 >= 1)) {
+        bool reject;
+        if constexpr (kDU > 0 && kDV > 0) {
+            Pair vlo = {HUGE_VAL, HUGE_VAL}, vhi = {-HUGE_VAL, -HUGE_VAL};
+            for (int k = 0; k < count; ++k) {
+                const Pair q = Load(projected[k]);
+                vlo = q < vlo ? q : vlo;
+                vhi = vhi < q ? q : vhi;
+            }
+            reject = vlo[0] > 0 || vhi[0] < 0 || vlo[1] > 0 || vhi[1] < 0;
+        } else {
+            glm::dvec2 lo(HUGE_VAL), hi(-HUGE_VAL);
+            for (int k = 0; k < count; ++k) lo = glm::min(lo, projected[k]), hi = glm::max(hi, projected[k]);
+            reject = lo.x > 0 || hi.x < 0 || lo.y > 0 || hi.y < 0;
+        }
+        if (reject) {
+            if (stats) stats->steps += 1;
+            return 0;
+        }
+    }
     // Tolerances are Euclidean. The net holds G = W·(distance from the ray's planes), so a
     // hull extent in G over the piece's smallest weight bounds the box's extent in space
     // (W >= min weight everywhere on the piece). geomScale, the control points' largest
@@ -419,7 +444,6 @@ int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projec
             done = true;  // any-hit: answered
         return true;
     };
-    const bool excluding = query && query->exS0 <= query->exS1;
 
     while (!sc.stack.empty() && !done) {
         BoxHeader box = sc.stack.back();

@@ -42,6 +42,25 @@ void ClipMethod::Build(std::span<const NurbsInstance> instances) {
         clipSets_[surface] = fine.get();
         splitSets_.emplace(surface, std::move(fine));
     }
+    clipSetByIndex_.clear();
+    for (const NurbsInstance& inst : instances) {
+        // Dense indices only (the scene numbers its instances 0..n-1); others use the hash.
+        if (inst.instanceIndex < 0 || std::size_t(inst.instanceIndex) >= 4 * instances.size() + 16) continue;
+        auto it = clipSets_.find(inst.surface);
+        if (it == clipSets_.end()) continue;
+        if (clipSetByIndex_.size() <= std::size_t(inst.instanceIndex))
+            clipSetByIndex_.resize(std::size_t(inst.instanceIndex) + 1, {nullptr, nullptr});
+        clipSetByIndex_[std::size_t(inst.instanceIndex)] = {inst.surface, it->second};
+    }
+}
+
+const PieceSet* ClipMethod::ClipSetOf(const NurbsInstance& instance) const {
+    const std::size_t i = std::size_t(instance.instanceIndex);
+    if (instance.instanceIndex >= 0 && i < clipSetByIndex_.size() &&
+        clipSetByIndex_[i].first == instance.surface && instance.surface)
+        return clipSetByIndex_[i].second;
+    auto it = clipSets_.find(instance.surface);
+    return it == clipSets_.end() ? nullptr : it->second;
 }
 
 const PieceSet* ClipMethod::Pieces(const nurbs::Surface* surface) const {
@@ -53,8 +72,7 @@ template <typename F>
 bool ClipMethod::Walk(const NurbsInstance& instance, const WorldRay& ray, double tMin,
                       double* tMax, const glm::dvec2* startUv, bool anyHit, ClipStats* stats,
                       F&& onRoot) const {
-    auto it = clipSets_.find(instance.surface);
-    const PieceSet* set = it == clipSets_.end() ? nullptr : it->second;
+    const PieceSet* set = ClipSetOf(instance);
     if (!set) return false;
     glm::dvec3 o, d;
     ToObjectSpace(instance, ray, &o, &d);

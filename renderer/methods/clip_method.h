@@ -68,6 +68,10 @@ class ClipMethod final : public NurbsMethod {
     // walks, the same pieces cut into split x split sub-pieces (Build() says why and how many).
     std::unordered_map<const nurbs::Surface*, std::unique_ptr<PieceSet>> sets_, splitSets_;
     std::unordered_map<const nurbs::Surface*, const PieceSet*> clipSets_;
+    // clipSets_ by NurbsInstance::instanceIndex, with the surface to confirm it: every shadow
+    // ray asks per instance, and a pointer hash costs a division (ClipSetOf).
+    std::vector<std::pair<const nurbs::Surface*, const PieceSet*>> clipSetByIndex_;
+    const PieceSet* ClipSetOf(const NurbsInstance& instance) const;
     int split_ = 1;
 };
 

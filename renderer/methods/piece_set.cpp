@@ -143,6 +143,7 @@ int PieceSet::FindPiece(double u, double v) const {
           v <= breaksV_.back()))
         return -1;
     auto find = [](const std::vector<double>& b, double x) {
+        if (b.size() == 2) return 0;  // one span (most patches): x is in range, checked above
         int i = int(std::upper_bound(b.begin(), b.end(), x) - b.begin()) - 1;
         return std::clamp(i, 0, int(b.size()) - 2);
     };

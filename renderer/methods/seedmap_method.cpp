@@ -348,23 +348,48 @@ void SeedMapMethod::ClassifyPixels() {
     // A pixel is uniform when its 3x3 neighbourhood shows the same id at about the same depth;
     // otherwise it lies at a silhouette, a border between surfaces, or a fold (a part of a
     // surface occluding another part of itself), and gets the careful path.
+    // Separably, because it is on the seed map's serial path: per pixel first whether its row
+    // neighbours share its id and their depth range, then the same over the rows above and
+    // below. "Same depth" is |d - d0| <= 0.02 d0 for every neighbour d, that is for the
+    // neighbourhood's least and greatest depth (float rounding is monotone, so this is the
+    // per-neighbour test exactly).
     const int W = map_.width, H = map_.height;
-    uniform_.assign(std::size_t(W) * H, 0);
+    const std::size_t n = std::size_t(W) * H;
+    uniform_.assign(n, 0);
+    std::vector<std::uint8_t> rowSame(n);
+    std::vector<float> rowLo(n), rowHi(n);
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
+            const std::size_t i = std::size_t(y) * W + x;
             const std::uint32_t id0 = map_.Id(x, y);
-            const float depth0 = map_.Params(x, y)[2];
+            float lo = map_.Params(x, y)[2], hi = lo;
             bool same = true;
-            for (int dy = -1; dy <= 1 && same; ++dy)
-                for (int dx = -1; dx <= 1 && same; ++dx) {
-                    const int qx = x + dx, qy = y + dy;
-                    if (qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
-                    const std::uint32_t id = map_.Id(qx, qy);
-                    if (id != id0 ||
-                        (id != 0 && std::abs(map_.Params(qx, qy)[2] - depth0) > 0.02f * depth0))
-                        same = false;
-                }
-            uniform_[std::size_t(y) * W + x] = same ? 1 : 0;
+            for (int qx : {x - 1, x + 1}) {
+                if (qx < 0 || qx >= W) continue;
+                same = same && map_.Id(qx, y) == id0;
+                const float d = map_.Params(qx, y)[2];
+                lo = std::min(lo, d), hi = std::max(hi, d);
+            }
+            rowSame[i] = same ? 1 : 0, rowLo[i] = lo, rowHi[i] = hi;
+        }
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const std::size_t i = std::size_t(y) * W + x;
+            const std::uint32_t id0 = map_.Id(x, y);
+            bool same = rowSame[i] != 0;
+            float lo = rowLo[i], hi = rowHi[i];
+            for (int qy : {y - 1, y + 1}) {
+                if (!same) break;
+                if (qy < 0 || qy >= H) continue;
+                const std::size_t j = std::size_t(qy) * W + x;
+                same = rowSame[j] != 0 && map_.Id(x, qy) == id0;
+                lo = std::min(lo, rowLo[j]), hi = std::max(hi, rowHi[j]);
+            }
+            if (same && id0 != 0) {
+                const float depth0 = map_.Params(x, y)[2];
+                same = !(hi - depth0 > 0.02f * depth0) && !(depth0 - lo > 0.02f * depth0);
+            }
+            uniform_[i] = same ? 1 : 0;
         }
 }
 
@@ -600,9 +625,10 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
         return ClipAll(ray, tMin, tMax, instanceIndex, hit, counters);
     }
     const int W = map_.width, H = map_.height;
-    // Clamp in double first: a NaN or huge coordinate must not reach the int conversion.
-    const int px = int(std::floor(std::clamp(std::isfinite(x) ? x : 0.0, 0.0, W - 1.0)));
-    const int py = int(std::floor(std::clamp(std::isfinite(y) ? y : 0.0, 0.0, H - 1.0)));
+    // Clamp in double first: a NaN or huge coordinate must not reach the int conversion. The
+    // clamped value is >= 0, where truncation is floor (std::floor is a libm call per ray).
+    const int px = int(std::clamp(std::isfinite(x) ? x : 0.0, 0.0, W - 1.0));
+    const int py = int(std::clamp(std::isfinite(y) ? y : 0.0, 0.0, H - 1.0));
     const std::uint32_t id0 = map_.Id(px, py);
     const bool uniform = uniform_[std::size_t(py) * W + px] != 0;
     // Background with background all around and no instance to check here: a miss, counted as

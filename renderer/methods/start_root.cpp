@@ -25,19 +25,31 @@ Interval Scale(double a, const Interval& x) {
 template <int kDU, int kDV>
 double Contraction(const glm::dvec2* net, int degUArg, int degVArg, double A[2][2]) {
     const int degU = kDU > 0 ? kDU : degUArg, degV = kDV > 0 ? kDV : degVArg;
+    if (degU == 0 || degV == 0) return HUGE_VAL;
     const int nu = degU + 1;
-    Interval J[2][2];  // J[component][direction]
+    // The ranges of the net's differences, scaled by the degree afterwards: the same doubles as
+    // scaling each difference (rounding is monotone), in plain scalar loops (this runs for
+    // every shadow ray leaving a NURBS surface).
+    double lo[4] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL};
+    double hi[4] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     for (int j = 0; j <= degV; ++j)
         for (int i = 0; i < degU; ++i) {
-            const glm::dvec2 d = double(degU) * (net[i + 1 + j * nu] - net[i + j * nu]);
-            J[0][0].Add(d.x), J[1][0].Add(d.y);
+            const glm::dvec2 &a = net[i + j * nu], &b = net[i + 1 + j * nu];
+            const double dx = b.x - a.x, dy = b.y - a.y;
+            lo[0] = std::min(lo[0], dx), hi[0] = std::max(hi[0], dx);
+            lo[1] = std::min(lo[1], dy), hi[1] = std::max(hi[1], dy);
         }
     for (int j = 0; j < degV; ++j)
         for (int i = 0; i <= degU; ++i) {
-            const glm::dvec2 d = double(degV) * (net[i + (j + 1) * nu] - net[i + j * nu]);
-            J[0][1].Add(d.x), J[1][1].Add(d.y);
+            const glm::dvec2 &a = net[i + j * nu], &b = net[i + (j + 1) * nu];
+            const double dx = b.x - a.x, dy = b.y - a.y;
+            lo[2] = std::min(lo[2], dx), hi[2] = std::max(hi[2], dx);
+            lo[3] = std::min(lo[3], dy), hi[3] = std::max(hi[3], dy);
         }
-    if (degU == 0 || degV == 0) return HUGE_VAL;
+    Interval J[2][2];  // J[component][direction]
+    const double fu = double(degU), fv = double(degV);
+    J[0][0] = {fu * lo[0], fu * hi[0]}, J[1][0] = {fu * lo[1], fu * hi[1]};
+    J[0][1] = {fv * lo[2], fv * hi[2]}, J[1][1] = {fv * lo[3], fv * hi[3]};
     const double m00 = J[0][0].Mid(), m01 = J[0][1].Mid(), m10 = J[1][0].Mid(), m11 = J[1][1].Mid();
     const double det = m00 * m11 - m01 * m10;
     const double scale = std::max({std::abs(m00), std::abs(m01), std::abs(m10), std::abs(m11)});
@@ -64,16 +76,17 @@ bool Prove(const nurbs::BezierPatch& piece, const glm::dvec2* net, const RayPlan
     if (degU < 1 || degV < 1 || count > nurbs::kMaxOrder * nurbs::kMaxOrder) return false;
     // Weights and the net's scale (for Newton's tolerance).
     double wMin = HUGE_VAL, wMax = 0, geomScale = 0;
-    glm::dvec2 weightNet[nurbs::kMaxOrder * nurbs::kMaxOrder];
     for (int k = 0; k < count; ++k) {
         const double w = piece.points[k].w;
         if (!(w > 0)) return false;
         wMin = std::min(wMin, w), wMax = std::max(wMax, w);
-        weightNet[k] = {w, 0.0};
         geomScale = std::max(geomScale, std::max(std::abs(net[k].x), std::abs(net[k].y)) / w);
     }
     if (!(geomScale > 0)) return false;
     const bool rational = wMax > wMin;
+    glm::dvec2 weightNet[nurbs::kMaxOrder * nurbs::kMaxOrder];
+    if (rational)
+        for (int k = 0; k < count; ++k) weightNet[k] = {piece.points[k].w, 0.0};
 
     // The root near the start, by Newton on the whole piece.
     double s = std::clamp(s0, 0.0, 1.0), r = std::clamp(r0, 0.0, 1.0);

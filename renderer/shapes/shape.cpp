@@ -3,7 +3,14 @@
 namespace nsc::shapes {
 
 bool Shape::Nearest(const Ray& ray, double tMin, double tMax, LocalHit* hit) const {
-    LocalHit hits[kMaxHits];
+    // Left uninitialised: LocalHit's member initialisers would cost more than a plane's Hits,
+    // and this runs for every camera and shadow ray that reaches a quadric. Hits writes what
+    // it reports.
+    union Slots {
+        Slots() {}
+        LocalHit hits[kMaxHits];
+    } slots;
+    LocalHit* const hits = slots.hits;
     int n = Hits(ray, tMin, tMax, hits, kMaxHits);
     int best = -1;
     for (int i = 0; i < n; ++i)
