@@ -45,17 +45,25 @@ struct SrgbThresholds {
     }
 };
 
-}  // namespace
-
-unsigned char LinearToSrgb8(float linear) {
-    // A pow per channel was 5.6 % of a 512x512 teapot render's instructions (callgrind); the
-    // codes are the exact function's (checked over every float in (0, 1) when this was written).
+const SrgbThresholds& Thresholds() {
     static const SrgbThresholds table;
+    return table;
+}
+
+inline unsigned char Encode(const SrgbThresholds& table, float linear) {
     if (!(linear > 0.0f)) return 0;
     if (linear >= 1.0f) return 255;
     int code = table.bucket[std::bit_cast<std::uint32_t>(linear) >> 16];
     while (linear >= table.first[code + 1]) ++code;
     return static_cast<unsigned char>(code);
+}
+
+}  // namespace
+
+unsigned char LinearToSrgb8(float linear) {
+    // A pow per channel was 5.6 % of a 512x512 teapot render's instructions (callgrind); the
+    // codes are the exact function's (checked over every float in (0, 1) when this was written).
+    return Encode(Thresholds(), linear);
 }
 
 std::vector<unsigned char> EncodeSrgb8(const ImageView& view) {
@@ -65,10 +73,12 @@ std::vector<unsigned char> EncodeSrgb8(const ImageView& view) {
     const size_t n = static_cast<size_t>(view.width) * view.height;
     std::vector<unsigned char> out(n * 3, 0);
     if (!r || !g || !b) return out;
+    // The table once, the encoding inlined: a call per channel was most of this loop's cost.
+    const SrgbThresholds& table = Thresholds();
     for (size_t i = 0; i < n; ++i) {
-        out[3 * i + 0] = LinearToSrgb8(r[i]);
-        out[3 * i + 1] = LinearToSrgb8(g[i]);
-        out[3 * i + 2] = LinearToSrgb8(b[i]);
+        out[3 * i + 0] = Encode(table, r[i]);
+        out[3 * i + 1] = Encode(table, g[i]);
+        out[3 * i + 2] = Encode(table, b[i]);
     }
     return out;
 }

@@ -101,20 +101,39 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
     auto renderStart = std::chrono::steady_clock::now();
     Integrator integrator(geometry, scene);
     const int spp = std::max(1, options.samplesPerPixel);
-    // Tiles in the order they are handed out: those outside the camera NURBS' rectangle first
-    // (they need no seed map), then the others, each group in raster order.
-    std::vector<int> order;
-    order.reserve(tileCount);
+    // Jobs in the order they are handed out: the tiles outside every camera NURBS' screen
+    // rectangle first (they need no seed map), then the others, each group in raster order.
+    // While the map is being built (deferred) the others come in two parts: first their
+    // pixels outside those rectangles, which other threads can trace meanwhile, then the rest.
+    // A pixel's colour does not depend on which job traces it, so neither does the image.
+    enum Part : std::uint8_t { kWhole, kOutsidePixels, kInsidePixels };
+    struct Job { int tile; Part part; };
+    std::vector<Job> order;
+    order.reserve(std::size_t(tileCount) * (deferred ? 2 : 1));
     auto tileOutside = [&](int tile) {
         const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
         return geometry.RegionOutsideCameraNurbs(x0, y0, std::min(width, x0 + kTileSize),
                                                  std::min(height, y0 + kTileSize));
     };
-    for (int t = 0; t < tileCount; ++t)
-        if (tileOutside(t)) order.push_back(t);
+    std::vector<int> inside;
+    for (int t = 0; t < tileCount; ++t) {
+        if (tileOutside(t)) order.push_back({t, kWhole});
+        else inside.push_back(t);
+    }
     const int freeTiles = static_cast<int>(order.size());
-    for (int t = 0; t < tileCount; ++t)
-        if (!tileOutside(t)) order.push_back(t);
+    if (deferred) {
+        for (int t : inside) {
+            const int x0 = (t % tilesX) * kTileSize, y0 = (t / tilesX) * kTileSize;
+            const int x1 = std::min(width, x0 + kTileSize), y1 = std::min(height, y0 + kTileSize);
+            bool any = false;
+            for (int y = y0; y < y1 && !any; ++y)
+                for (int x = x0; x < x1 && !any; ++x) any = geometry.PixelOutsideCameraNurbs(x, y);
+            if (any) order.push_back({t, kOutsidePixels});
+        }
+    }
+    const int freeJobs = static_cast<int>(order.size());
+    for (int t : inside) order.push_back({t, deferred ? kInsidePixels : kWhole});
+    const int jobCount = static_cast<int>(order.size());
     std::atomic<bool> mapReady{!deferred}, buildFailed{false};
     std::mutex readyMutex;
     std::condition_variable readyCv;
@@ -140,12 +159,17 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
         try {
             for (;;) {
                 const int slot = nextTile.fetch_add(1);
-                if (slot >= tileCount) break;
-                if (slot >= freeTiles) waitForMap();
+                if (slot >= jobCount) break;
+                if (slot >= freeJobs) waitForMap();
                 if (buildFailed.load()) break;
-                const int tile = order[slot];
+                const int tile = order[slot].tile;
+                const Part part = order[slot].part;
                 int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
                 int x1 = std::min(width, x0 + kTileSize), y1 = std::min(height, y0 + kTileSize);
+                // Whether this job traces pixel (x, y).
+                auto mine = [&](int x, int y) {
+                    return part == kWhole || geometry.PixelOutsideCameraNurbs(x, y) == (part == kOutsidePixels);
+                };
                 if (options.wantAovs || options.pixelHits) {
                     // The AOVs and pixel hits describe what the ray through each pixel centre
                     // hits. A pass of its own over the tile, timed in thread CPU time (two
@@ -153,6 +177,7 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
                     const double hitStart = ThreadCpuSeconds();
                     for (int y = y0; y < y1; ++y) {
                         for (int x = x0; x < x1; ++x) {
+                            if (!mine(x, y)) continue;
                             size_t idx = static_cast<size_t>(y) * width + x;
                             double cx = x + 0.5, cy = y + 0.5;
                             math::Ray ray = GenerateCameraRay(scene.camera, width, height, cx, cy);
@@ -185,6 +210,7 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
                 }
                 for (int y = y0; y < y1; ++y) {
                     for (int x = x0; x < x1; ++x) {
+                        if (!mine(x, y)) continue;
                         math::Rng rng(math::Rng::Hash(static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y)));
                         Rgb sum(0.0);
                         double alpha = 0.0;
@@ -215,13 +241,13 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
                 int done = tilesDone.fetch_add(1) + 1;
                 if (options.progress) {
                     std::lock_guard<std::mutex> lock(progressMutex);
-                    options.progress(static_cast<double>(done) / tileCount);
+                    options.progress(static_cast<double>(done) / jobCount);
                 }
             }
         } catch (...) {
             geometry.FlushMethodCounters(out.methods);
             out.error = std::current_exception();
-            nextTile.store(tileCount);  // stop the other workers early
+            nextTile.store(jobCount);  // stop the other workers early
         }
     };
 
@@ -240,7 +266,7 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
             } catch (...) {
                 buildError = std::current_exception();
                 buildFailed.store(true);
-                nextTile.store(tileCount);  // stop the workers
+                nextTile.store(jobCount);  // stop the workers
             }
             overlappedBuild = Seconds(mapStart);
             {

@@ -1,5 +1,6 @@
 #include "renderer/render/scene_geometry.h"
 
+#include <array>
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
@@ -276,11 +277,13 @@ void SceneGeometry::ComputeCameraRect(const scene::Camera& camera, int width, in
     const CameraProjection projection(camera);
     if (!projection.Valid()) return;
     double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+    std::vector<std::array<glm::dvec2, 8>> corners;  // per instance, the box's corners in pixels
     for (size_t i = 0; i < cameraInstanceCount_; ++i) {
         if (!nurbsPrimitives_[i]) continue;  // IntersectCameraNurbs never reports it
         const math::Bounds3 b = nurbsPrimitives_[i]->WorldBounds();
         if (b.Empty()) continue;
         if (!b.Finite()) return;
+        std::array<glm::dvec2, 8>& xy8 = corners.emplace_back();
         for (int c = 0; c < 8; ++c) {
             const glm::dvec3 p((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y,
                                (c & 4) ? b.max.z : b.min.z);
@@ -288,6 +291,7 @@ void SceneGeometry::ComputeCameraRect(const scene::Camera& camera, int width, in
             if (!projection.Orthographic() && !(q.z > 0)) return;
             const glm::dvec2 xy = projection.ImageOf(q, width, height);
             if (!std::isfinite(xy.x) || !std::isfinite(xy.y)) return;
+            xy8[c] = xy;
             lo[0] = std::min(lo[0], xy.x), lo[1] = std::min(lo[1], xy.y);
             hi[0] = std::max(hi[0], xy.x), hi[1] = std::max(hi[1], xy.y);
         }
@@ -298,6 +302,64 @@ void SceneGeometry::ComputeCameraRect(const scene::Camera& camera, int width, in
     }
     cameraRect_[0] = lo[0] - kMarginPixels, cameraRect_[1] = lo[1] - kMarginPixels;
     cameraRect_[2] = hi[0] + kMarginPixels, cameraRect_[3] = hi[1] + kMarginPixels;
+    // The pixels within kMarginPixels (in x and in y) of some instance's projected box, the
+    // convex hull of its 8 projected corners: a sample at (x, y) lies in pixel (floor x,
+    // floor y), which is marked when (x, y) is that near the hull. Per pixel row Y the hull's
+    // points with y in [Y - m, Y + 1 + m] span an x range; the pixels of that range widened by
+    // m are marked. The range is found on the 28 segments between corners: the hull's edges
+    // are among them and the others lie inside it.
+    constexpr std::size_t kMaxCoverPixels = std::size_t(1) << 26;
+    if (width <= 0 || height <= 0 || std::size_t(width) * std::size_t(height) > kMaxCoverPixels) return;
+    cameraCover_.assign(std::size_t(width) * height, 0);
+    const double m = kMarginPixels;
+    for (const std::array<glm::dvec2, 8>& xy8 : corners) {
+        double yLo = HUGE_VAL, yHi = -HUGE_VAL;
+        for (const glm::dvec2& p : xy8) yLo = std::min(yLo, p.y), yHi = std::max(yHi, p.y);
+        if (yHi + m < 0 || yLo - m >= height) continue;
+        // Clamped in double first: the box may project far beyond the image.
+        const int rowLo = int(std::floor(std::clamp(yLo - m, 0.0, height - 1.0)));
+        const int rowHi = int(std::floor(std::clamp(yHi + m, 0.0, height - 1.0)));
+        for (int row = rowLo; row <= rowHi; ++row) {
+            const double s0 = row - m, s1 = row + 1 + m;  // the slab
+            double xLo = HUGE_VAL, xHi = -HUGE_VAL;
+            for (int a = 0; a < 8; ++a)
+                for (int b = a; b < 8; ++b) {
+                    glm::dvec2 p = xy8[a], q = xy8[b];
+                    if (p.y > q.y) std::swap(p, q);
+                    if (q.y < s0 || p.y > s1) continue;
+                    // The part of segment pq inside the slab, by its end points' x.
+                    auto xAt = [&](double y) {
+                        return q.y > p.y ? p.x + (q.x - p.x) * ((y - p.y) / (q.y - p.y)) : p.x;
+                    };
+                    const double xa = p.y >= s0 ? p.x : xAt(s0), xb = q.y <= s1 ? q.x : xAt(s1);
+                    xLo = std::min({xLo, xa, xb}), xHi = std::max({xHi, xa, xb});
+                }
+            if (!(xLo <= xHi) || xHi + m < 0 || xLo - m >= width) continue;
+            const int x0 = int(std::floor(std::clamp(xLo - m, 0.0, width - 1.0)));
+            const int x1 = int(std::floor(std::clamp(xHi + m, 0.0, width - 1.0)));
+            std::fill_n(cameraCover_.begin() + std::ptrdiff_t(std::size_t(row) * width + x0), x1 - x0 + 1,
+                        std::uint8_t(1));
+        }
+    }
+}
+
+bool SceneGeometry::RegionOutsideCameraNurbs(double x0, double y0, double x1, double y1) const {
+    if (x1 <= cameraRect_[0] || x0 >= cameraRect_[2] || y1 <= cameraRect_[1] || y0 >= cameraRect_[3])
+        return true;
+    if (cameraCover_.empty() || !(x0 < x1) || !(y0 < y1)) return false;
+    // The pixels holding positions of the region (its far edges excluded).
+    const int px0 = int(std::floor(std::clamp(x0, 0.0, width_ - 1.0)));
+    const int py0 = int(std::floor(std::clamp(y0, 0.0, height_ - 1.0)));
+    const int px1 = int(std::ceil(std::clamp(x1, 0.0, double(width_)))) - 1;
+    const int py1 = int(std::ceil(std::clamp(y1, 0.0, double(height_)))) - 1;
+    for (int y = py0; y <= py1; ++y)
+        for (int x = px0; x <= px1; ++x)
+            if (cameraCover_[std::size_t(y) * width_ + x]) return false;
+    return true;
+}
+
+bool SceneGeometry::PixelOutsideCameraNurbs(int x, int y) const {
+    return RegionOutsideCameraNurbs(x, y, x + 1.5, y + 1.5);
 }
 
 bool SceneGeometry::Intersect(const math::Ray& ray, double tMin, double tMax, shapes::SurfaceHit* hit,

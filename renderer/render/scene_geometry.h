@@ -10,7 +10,9 @@
 // so an instance index below CameraInstanceCount() is one the camera method serves.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -55,18 +57,26 @@ class SceneGeometry {
     void BuildCameraMap();
 
     /// True when the camera ray through image position (x, y) cannot meet a NURBS instance the
-    /// camera method serves: (x, y) lies outside the image rectangle that holds the projection
-    /// of every such instance's world box, widened by a few pixels (the seed map's neighbour
-    /// seeds reach one pixel beyond its tessellated outline). IntersectCameraNurbs answers
-    /// these positions with a miss without asking the method, before and after BuildCameraMap.
+    /// camera method serves: (x, y) lies in a pixel that no such instance's screen rectangle
+    /// (the projection of its world box, widened by a few pixels: the seed map's neighbour
+    /// seeds reach one pixel beyond its tessellated outline) touches. IntersectCameraNurbs
+    /// answers these positions with a miss without asking the method, before and after
+    /// BuildCameraMap, at every thread count.
     bool OutsideCameraNurbs(double x, double y) const {
-        return x < cameraRect_[0] || x >= cameraRect_[2] || y < cameraRect_[1] || y >= cameraRect_[3];
+        if (x < cameraRect_[0] || x >= cameraRect_[2] || y < cameraRect_[1] || y >= cameraRect_[3])
+            return true;
+        if (cameraCover_.empty()) return false;
+        // Clamped first (x, y >= 0 then, where truncation is floor).
+        const int px = int(std::clamp(std::isfinite(x) ? x : 0.0, 0.0, width_ - 1.0));
+        const int py = int(std::clamp(std::isfinite(y) ? y : 0.0, 0.0, height_ - 1.0));
+        return cameraCover_[std::size_t(py) * width_ + px] == 0;
     }
     /// True when every position of [x0, x1) x [y0, y1) is OutsideCameraNurbs.
-    bool RegionOutsideCameraNurbs(double x0, double y0, double x1, double y1) const {
-        return x1 <= cameraRect_[0] || x0 >= cameraRect_[2] || y1 <= cameraRect_[1] ||
-               y0 >= cameraRect_[3];
-    }
+    bool RegionOutsideCameraNurbs(double x0, double y0, double x1, double y1) const;
+    /// True when every sample position of pixel (x, y), [x, x + 1] x [y, y + 1] with its far
+    /// edges (a jittered offset may round up to 1), is OutsideCameraNurbs: the renderer may
+    /// trace that pixel before BuildCameraMap.
+    bool PixelOutsideCameraNurbs(int x, int y) const;
     /// Whether BuildCameraMap still has work to do.
     bool CameraMapPending() const { return pendingCamera_ != nullptr; }
 
@@ -156,6 +166,10 @@ class SceneGeometry {
     int width_ = 0, height_ = 0;
     /// x0, y0, x1, y1 in pixels of OutsideCameraNurbs; the whole plane until computed.
     double cameraRect_[4] = {-HUGE_VAL, -HUGE_VAL, HUGE_VAL, HUGE_VAL};
+    /// Per pixel, 1 where some served instance's widened screen rectangle touches it (inside
+    /// cameraRect_ only the union of the instances' rectangles can be met, a much smaller area
+    /// for models of many patches); empty when not computed (then cameraRect_ alone decides).
+    std::vector<std::uint8_t> cameraCover_;
     std::map<const scene::Object*, size_t> instanceOf_;
     std::map<std::string, double> timings_;
     std::vector<std::string> warnings_;

@@ -61,6 +61,17 @@ int CheckRectangleHoldsHits(const scene::Description& d, int width, int height) 
                 CHECK_FALSE(g.IntersectCameraNurbs(cx, cy, ray, 0.0, math::kInfinity, &c));
             }
             hits += hit;
+            // A pixel the renderer may trace before the seed map exists: every sample position
+            // in it, its far edges included, is outside, and no ray through one meets a patch.
+            if (g.PixelOutsideCameraNurbs(x, y)) {
+                for (const auto& [ox, oy] : {std::pair{0.0, 0.0}, {1.0, 1.0}, {0.999, 0.001}, {0.25, 0.75}}) {
+                    INFO("pixel " << x << ", " << y << " at offset " << ox << ", " << oy);
+                    CHECK(g.OutsideCameraNurbs(x + ox, y + oy));
+                    const math::Ray r = GenerateCameraRay(d.camera, width, height, x + ox, y + oy);
+                    shapes::SurfaceHit h2;
+                    CHECK_FALSE(g.Intersect(r, 0.0, math::kInfinity, &h2, false));
+                }
+            }
         }
     REQUIRE(hits > 0);  // the patch is in view: the check above was exercised
     return outside;
@@ -77,6 +88,15 @@ TEST_CASE("camera NURBS rectangle holds every camera-ray hit on a top-level patc
     SECTION("two patches on either side") {
         const auto d = SceneWith({BumpPatch(-1.2, -0.6, 0.4, 2.5), BumpPatch(0.6, 0.3, 0.4, 4.0)});
         CHECK(CheckRectangleHoldsHits(d, 80, 60) > 0);
+        // Between them, inside the rectangle that holds both, but outside each patch's own
+        // projected box: outside too (per-instance coverage, not one rectangle).
+        SceneGeometry g;
+        std::map<std::string, std::uint64_t> counters;
+        g.Build(d, scene::NurbsMethod::SeedMap, scene::NurbsMethod::Clip, 80, 60, counters);
+        CHECK(g.OutsideCameraNurbs(40.5, 30.5));
+        CHECK(g.PixelOutsideCameraNurbs(40, 30));
+        CHECK(g.RegionOutsideCameraNurbs(36, 26, 44, 34));
+        CHECK_FALSE(g.RegionOutsideCameraNurbs(0, 0, 80, 60));
     }
     SECTION("a patch reaching behind the camera: no position is excluded") {
         const auto d = SceneWith({BumpPatch(-2, -2, 4, 3.0), BumpPatch(-0.2, -0.2, 0.4, 0.05)});
