@@ -92,7 +92,13 @@ bool ClipMethod::Walk(const NurbsInstance& instance, const WorldRay& ray, double
             ++stats->startProved;
         if (query.exS0 <= 0 && query.exS1 >= 1 && query.exR0 <= 0 && query.exR1 >= 1)
             return true;  // the whole piece holds only the start root
-        ClipRoot roots[32];
+        // Left uninitialised (ClipRoot's member initialisers: 1 kB of stores per piece visited;
+        // the kernel writes the roots it reports).
+        union Roots {
+            Roots() {}
+            ClipRoot r[32];
+        } slots;
+        ClipRoot* const roots = slots.r;
         const int n = ClipPieceRoots(piece, net, planes, options_, roots, 32, stats, &query);
         for (int i = 0; i < n; ++i)
             if (!onRoot(roots[i])) return false;

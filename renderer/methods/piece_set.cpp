@@ -150,19 +150,5 @@ int PieceSet::FindPiece(double u, double v) const {
     return find(breaksU_, u) + find(breaksV_, v) * PiecesU();
 }
 
-double PieceSet::BoxEntry(const nurbs::Bounds3& b, const glm::dvec3& o, const glm::dvec3& invD,
-                          double tMin, double tMax) {
-    double t0 = tMin, t1 = tMax;
-    for (int a = 0; a < 3; ++a) {
-        double tn = (b.lo[a] - o[a]) * invD[a], tf = (b.hi[a] - o[a]) * invD[a];
-        if (tn > tf) std::swap(tn, tf);
-        if (std::isnan(tn)) tn = -HUGE_VAL;  // 0 * inf: origin on the slab plane
-        if (std::isnan(tf)) tf = HUGE_VAL;
-        t0 = tn > t0 ? tn : t0;
-        t1 = tf < t1 ? tf : t1;
-        if (t0 > t1) return HUGE_VAL;
-    }
-    return t0;
-}
 
 }  // namespace nsc::render

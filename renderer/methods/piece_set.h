@@ -9,7 +9,9 @@
 // shared by every instance of the surface.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -57,9 +59,22 @@ class PieceSet {
     void Traverse(const glm::dvec3& o, const glm::dvec3& d, double tMin, const double* tMax,
                   F&& f) const;
 
-    /// Slab test; returns entry parameter or +inf.
+    /// Slab test; returns entry parameter or +inf. Inline: a secondary ray's walk makes about
+    /// eight of these per instance it asks.
     static double BoxEntry(const nurbs::Bounds3& b, const glm::dvec3& o, const glm::dvec3& invD,
-                           double tMin, double tMax);
+                           double tMin, double tMax) {
+        double t0 = tMin, t1 = tMax;
+        for (int a = 0; a < 3; ++a) {
+            double tn = (b.lo[a] - o[a]) * invD[a], tf = (b.hi[a] - o[a]) * invD[a];
+            if (tn > tf) std::swap(tn, tf);
+            if (std::isnan(tn)) tn = -HUGE_VAL;  // 0 * inf: origin on the slab plane
+            if (std::isnan(tf)) tf = HUGE_VAL;
+            t0 = tn > t0 ? tn : t0;
+            t1 = tf < t1 ? tf : t1;
+            if (t0 > t1) return HUGE_VAL;
+        }
+        return t0;
+    }
 
   private:
     int BuildNode(int first, int count, std::vector<glm::dvec3>& centres);
@@ -80,28 +95,34 @@ void PieceSet::Traverse(const glm::dvec3& o, const glm::dvec3& d, double tMin, c
                         F&& f) const {
     if (nodes_.empty()) return;
     const glm::dvec3 invD(1.0 / d.x, 1.0 / d.y, 1.0 / d.z);
-    int stack[64];
+    // Each node is pushed with its box's entry parameter. Popped after *tMax has shrunk (a
+    // nearer root found), the box is still crossed exactly when that entry is <= *tMax (its
+    // exit was >= the entry), so the slab test is not repeated.
+    struct Entry { int node; double t; };
+    Entry stack[64];
     int top = 0;
-    stack[top++] = 0;
+    const double t0 = BoxEntry(nodes_[0].box, o, invD, tMin, *tMax);
+    if (t0 == HUGE_VAL) return;
+    stack[top++] = {0, t0};
     while (top > 0) {
-        const int n = stack[--top];
-        const Node& node = nodes_[n];
-        if (BoxEntry(node.box, o, invD, tMin, *tMax) == HUGE_VAL) continue;
+        const Entry e = stack[--top];
+        if (e.t > *tMax) continue;
+        const Node& node = nodes_[e.node];
         if (node.right < 0) {
             for (int k = 0; k < node.count; ++k)
                 if (!f(order_[node.first + k])) return;
             continue;
         }
         // Visit the nearer child first.
-        const int left = n + 1, right = node.right;
+        const int left = e.node + 1, right = node.right;
         const double tl = BoxEntry(nodes_[left].box, o, invD, tMin, *tMax);
         const double tr = BoxEntry(nodes_[right].box, o, invD, tMin, *tMax);
         if (tl <= tr) {
-            if (tr != HUGE_VAL) stack[top++] = right;
-            if (tl != HUGE_VAL) stack[top++] = left;
+            if (tr != HUGE_VAL) stack[top++] = {right, tr};
+            if (tl != HUGE_VAL) stack[top++] = {left, tl};
         } else {
-            if (tl != HUGE_VAL) stack[top++] = left;
-            if (tr != HUGE_VAL) stack[top++] = right;
+            if (tl != HUGE_VAL) stack[top++] = {left, tl};
+            if (tr != HUGE_VAL) stack[top++] = {right, tr};
         }
     }
 }
