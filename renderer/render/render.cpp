@@ -4,8 +4,9 @@
 // computed from its own coordinates and its own seeded Rng, and written to its own slot, so
 // the image is bit-identical for any thread count. Counters are summed per thread and merged
 // after the join (sums do not depend on order). With more than one thread the seed map, a
-// serial fixed cost, is built while the other threads trace the tiles outside the camera
-// NURBS' image rectangle (SceneGeometry::OutsideCameraNurbs), which are handed out first.
+// serial fixed cost, is built while the other threads trace what no camera-ray NURBS can
+// reach (SceneGeometry::OutsideCameraNurbs): the tiles outside every patch's screen coverage,
+// handed out first, then the uncovered pixels of the other tiles.
 #include "renderer/render/render.h"
 
 #include <algorithm>
@@ -102,18 +103,19 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
     Integrator integrator(geometry, scene);
     const int spp = std::max(1, options.samplesPerPixel);
     // Jobs in the order they are handed out: the tiles outside every camera NURBS' screen
-    // rectangle first (they need no seed map), then the others, each group in raster order.
+    // coverage first (they need no seed map), then the others, each group in raster order.
     // While the map is being built (deferred) the others come in two parts: first their
-    // pixels outside those rectangles, which other threads can trace meanwhile, then the rest.
-    // A pixel's colour does not depend on which job traces it, so neither does the image.
+    // uncovered pixels, which other threads can trace meanwhile, then the rest. A pixel's
+    // colour does not depend on which job traces it, so neither does the image.
     enum Part : std::uint8_t { kWhole, kOutsidePixels, kInsidePixels };
     struct Job { int tile; Part part; };
     std::vector<Job> order;
     order.reserve(std::size_t(tileCount) * (deferred ? 2 : 1));
     auto tileOutside = [&](int tile) {
+        // With its far edges: a jittered sample offset may round up to 1 (PixelOutsideCameraNurbs).
         const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
-        return geometry.RegionOutsideCameraNurbs(x0, y0, std::min(width, x0 + kTileSize),
-                                                 std::min(height, y0 + kTileSize));
+        return geometry.RegionOutsideCameraNurbs(x0, y0, std::min(width, x0 + kTileSize) + 0.5,
+                                                 std::min(height, y0 + kTileSize) + 0.5);
     };
     std::vector<int> inside;
     for (int t = 0; t < tileCount; ++t) {
