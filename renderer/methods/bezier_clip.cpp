@@ -320,6 +320,25 @@ bool NewtonOnNet(const glm::dvec2* net, int degU, int degV, double* s, double* r
 
 namespace {
 
+// The bounding box of a projected net: glm::min and glm::max, (p < lo ? p : lo) and
+// (hi < p ? p : hi), on both components at once for fixed degrees.
+template <int kDU, int kDV>
+[[gnu::always_inline]] inline void NetBox(const glm::dvec2* net, int count, glm::dvec2* lo, glm::dvec2* hi) {
+    if constexpr (kDU > 0 && kDV > 0) {
+        Pair vlo = {HUGE_VAL, HUGE_VAL}, vhi = {-HUGE_VAL, -HUGE_VAL};
+        for (int k = 0; k < count; ++k) {
+            const Pair q = Load(net[k]);
+            vlo = q < vlo ? q : vlo;
+            vhi = vhi < q ? q : vhi;
+        }
+        *lo = glm::dvec2(vlo[0], vlo[1]), *hi = glm::dvec2(vhi[0], vhi[1]);
+    } else {
+        glm::dvec2 l(HUGE_VAL), h(-HUGE_VAL);
+        for (int k = 0; k < count; ++k) l = glm::min(l, net[k]), h = glm::max(h, net[k]);
+        *lo = l, *hi = h;
+    }
+}
+
 template <int kDU, int kDV>
 int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
                        const RayPlanes& planes, const ClipOptions& options, ClipRoot* roots,
@@ -333,21 +352,9 @@ int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projec
     // same count of one step, same answer as the loop would give.
     if (options.maxSteps >= 1 &&
         !(excluding && query->exS0 <= 0 && query->exS1 >= 1 && query->exR0 <= 0 && query->exR1 >= 1)) {
-        bool reject;
-        if constexpr (kDU > 0 && kDV > 0) {
-            Pair vlo = {HUGE_VAL, HUGE_VAL}, vhi = {-HUGE_VAL, -HUGE_VAL};
-            for (int k = 0; k < count; ++k) {
-                const Pair q = Load(projected[k]);
-                vlo = q < vlo ? q : vlo;
-                vhi = vhi < q ? q : vhi;
-            }
-            reject = vlo[0] > 0 || vhi[0] < 0 || vlo[1] > 0 || vhi[1] < 0;
-        } else {
-            glm::dvec2 lo(HUGE_VAL), hi(-HUGE_VAL);
-            for (int k = 0; k < count; ++k) lo = glm::min(lo, projected[k]), hi = glm::max(hi, projected[k]);
-            reject = lo.x > 0 || hi.x < 0 || lo.y > 0 || hi.y < 0;
-        }
-        if (reject) {
+        glm::dvec2 lo, hi;
+        NetBox<kDU, kDV>(projected, count, &lo, &hi);
+        if (lo.x > 0 || hi.x < 0 || lo.y > 0 || hi.y < 0) {
             if (stats) stats->steps += 1;
             return 0;
         }
@@ -461,23 +468,8 @@ int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projec
                 break;
             }
             // Quick reject: the net's box must contain the origin.
-            glm::dvec2 lo(HUGE_VAL), hi(-HUGE_VAL);
-            if constexpr (kDU > 0 && kDV > 0) {
-                // glm::min and glm::max, (p < lo ? p : lo) and (hi < p ? p : hi), on both
-                // components at once.
-                Pair vlo = {HUGE_VAL, HUGE_VAL}, vhi = {-HUGE_VAL, -HUGE_VAL};
-                for (int k = 0; k < count; ++k) {
-                    const Pair q = Load(net[k]);
-                    vlo = q < vlo ? q : vlo;
-                    vhi = vhi < q ? q : vhi;
-                }
-                lo = glm::dvec2(vlo[0], vlo[1]), hi = glm::dvec2(vhi[0], vhi[1]);
-            } else {
-                for (int k = 0; k < count; ++k) {
-                    lo = glm::min(lo, net[k]);
-                    hi = glm::max(hi, net[k]);
-                }
-            }
+            glm::dvec2 lo, hi;
+            NetBox<kDU, kDV>(net, count, &lo, &hi);
             if (lo.x > 0 || hi.x < 0 || lo.y > 0 || hi.y < 0) {
                 keep = false;
                 break;
