@@ -790,10 +790,13 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
         }
     }
     // A seed that ran off its instance's edge points at the next instance: when nothing was
-    // found, and when the seed lay in front of what was found (the continuing instance may
-    // pass in front of a farther surface at its silhouette: teacup, pixel 330,318 at 512x512).
+    // found, and when the seed lay in front of what was found by more than a pixel's footprint
+    // (the continuing instance may pass in front of a farther surface at its silhouette:
+    // teacup, pixel 330,318 at 512x512; or in front of its own instance's root where two
+    // patches overlap: teapot, pixel 231,101 at 256x256, 0.45 % nearer, which the earlier
+    // margin of 2 % of the depth let through).
     for (int e = 0; e < nEdges; ++e)
-        if (!found || edges[e].seedDepth < bestDepth * 0.98)
+        if (!found || edges[e].seedDepth < bestDepth - FootprintDepth(bestDepth))
             ForEachBorderNeighbour(edges[e].k, edges[e].uv, [&](int j) {
                 ++c.borderChecks;
                 clipNearer(j, found ? best.t : tMax);

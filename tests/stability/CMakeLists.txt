@@ -29,3 +29,13 @@ add_test(NAME stability.seedmap_320x240
                  --check ${CMAKE_CURRENT_SOURCE_DIR}/recorded_rates.csv)
 set_tests_properties(stability.seedmap_320x240 PROPERTIES LABELS "stability"
                      ENVIRONMENT "${NSC_E2E_ENV}")
+
+# Regression: examples/teapot.nsc at 256 x 256 had one wrong seedmap root at pixel 231,101
+# (two overlapping patches; the border check after Newton left a patch skipped the nearer
+# one while the seed lay within 2 % of the depth it found). Seedmap must agree with clip there.
+add_test(NAME stability.teapot_256x256
+         COMMAND $<TARGET_FILE:nsc> bench --stability ${NSC_ROOT}/examples/teapot.nsc
+                 -I ${NSC_ROOT}/stdlib --methods seedmap --width 256 --height 256
+                 --check ${CMAKE_CURRENT_SOURCE_DIR}/recorded_rates.csv)
+set_tests_properties(stability.teapot_256x256 PROPERTIES LABELS "stability"
+                     ENVIRONMENT "${NSC_E2E_ENV}")
