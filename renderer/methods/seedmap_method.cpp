@@ -352,7 +352,8 @@ void SeedMapMethod::ClassifyPixels() {
     // neighbours share its id and their depth range, then the same over the rows above and
     // below. "Same depth" is |d - d0| <= 0.02 d0 for every neighbour d, that is for the
     // neighbourhood's least and greatest depth (float rounding is monotone, so this is the
-    // per-neighbour test exactly).
+    // per-neighbour test exactly). A NaN depth fails no comparison, as in the per-neighbour
+    // test: the ranges skip it (they start empty and take a depth only by comparison).
     const int W = map_.width, H = map_.height;
     const std::size_t n = std::size_t(W) * H;
     uniform_.assign(n, 0);
@@ -362,13 +363,13 @@ void SeedMapMethod::ClassifyPixels() {
         for (int x = 0; x < W; ++x) {
             const std::size_t i = std::size_t(y) * W + x;
             const std::uint32_t id0 = map_.Id(x, y);
-            float lo = map_.Params(x, y)[2], hi = lo;
+            float lo = HUGE_VALF, hi = -HUGE_VALF;
             bool same = true;
-            for (int qx : {x - 1, x + 1}) {
-                if (qx < 0 || qx >= W) continue;
+            for (int qx = std::max(x - 1, 0); qx <= std::min(x + 1, W - 1); ++qx) {
                 same = same && map_.Id(qx, y) == id0;
                 const float d = map_.Params(qx, y)[2];
-                lo = std::min(lo, d), hi = std::max(hi, d);
+                if (d < lo) lo = d;
+                if (d > hi) hi = d;
             }
             rowSame[i] = same ? 1 : 0, rowLo[i] = lo, rowHi[i] = hi;
         }
@@ -383,7 +384,8 @@ void SeedMapMethod::ClassifyPixels() {
                 if (qy < 0 || qy >= H) continue;
                 const std::size_t j = std::size_t(qy) * W + x;
                 same = rowSame[j] != 0 && map_.Id(x, qy) == id0;
-                lo = std::min(lo, rowLo[j]), hi = std::max(hi, rowHi[j]);
+                if (rowLo[j] < lo) lo = rowLo[j];
+                if (rowHi[j] > hi) hi = rowHi[j];
             }
             if (same && id0 != 0) {
                 const float depth0 = map_.Params(x, y)[2];

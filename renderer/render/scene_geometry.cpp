@@ -307,23 +307,31 @@ void SceneGeometry::ComputeCameraRect(const scene::Camera& camera, int width, in
     // floor y), which is marked when (x, y) is that near the hull. Per pixel row Y the hull's
     // points with y in [Y - m, Y + 1 + m] span an x range; the pixels of that range widened by
     // m are marked. The range is found on the 28 segments between corners: the hull's edges
-    // are among them and the others lie inside it.
+    // are among them and the others lie inside it. Positions off the image are looked up at
+    // the nearest edge pixel (OutsideCameraNurbs clamps), so the first and last rows' slabs
+    // reach to infinity and x ranges are clamped, not dropped, at the image's sides.
     constexpr std::size_t kMaxCoverPixels = std::size_t(1) << 26;
     if (width <= 0 || height <= 0 || std::size_t(width) * std::size_t(height) > kMaxCoverPixels) return;
+    // Far beyond the image (a box corner almost in the camera's plane) the interpolation below
+    // would round by more than the margin (from about 1e15 pixels): then the rectangle alone
+    // decides.
+    constexpr double kMaxPixels = 1e12;
+    for (const std::array<glm::dvec2, 8>& xy8 : corners)
+        for (const glm::dvec2& p : xy8)
+            if (!(std::abs(p.x) < kMaxPixels && std::abs(p.y) < kMaxPixels)) return;
     cameraCover_.assign(std::size_t(width) * height, 0);
     const double m = kMarginPixels;
     for (const std::array<glm::dvec2, 8>& xy8 : corners) {
         double yLo = HUGE_VAL, yHi = -HUGE_VAL;
         for (const glm::dvec2& p : xy8) yLo = std::min(yLo, p.y), yHi = std::max(yHi, p.y);
-        if (yHi + m < 0 || yLo - m >= height) continue;
-        // Clamped in double first: the box may project far beyond the image.
         const int rowLo = int(std::floor(std::clamp(yLo - m, 0.0, height - 1.0)));
         const int rowHi = int(std::floor(std::clamp(yHi + m, 0.0, height - 1.0)));
         for (int row = rowLo; row <= rowHi; ++row) {
-            const double s0 = row - m, s1 = row + 1 + m;  // the slab
+            const double s0 = row == 0 ? -HUGE_VAL : row - m;               // the slab
+            const double s1 = row == height - 1 ? HUGE_VAL : row + 1 + m;
             double xLo = HUGE_VAL, xHi = -HUGE_VAL;
             for (int a = 0; a < 8; ++a)
-                for (int b = a; b < 8; ++b) {
+                for (int b = a + 1; b < 8; ++b) {
                     glm::dvec2 p = xy8[a], q = xy8[b];
                     if (p.y > q.y) std::swap(p, q);
                     if (q.y < s0 || p.y > s1) continue;
@@ -334,7 +342,7 @@ void SceneGeometry::ComputeCameraRect(const scene::Camera& camera, int width, in
                     const double xa = p.y >= s0 ? p.x : xAt(s0), xb = q.y <= s1 ? q.x : xAt(s1);
                     xLo = std::min({xLo, xa, xb}), xHi = std::max({xHi, xa, xb});
                 }
-            if (!(xLo <= xHi) || xHi + m < 0 || xLo - m >= width) continue;
+            if (!(xLo <= xHi)) continue;  // the hull does not reach this row's slab
             const int x0 = int(std::floor(std::clamp(xLo - m, 0.0, width - 1.0)));
             const int x1 = int(std::floor(std::clamp(xHi + m, 0.0, width - 1.0)));
             std::fill_n(cameraCover_.begin() + std::ptrdiff_t(std::size_t(row) * width + x0), x1 - x0 + 1,
@@ -347,11 +355,12 @@ bool SceneGeometry::RegionOutsideCameraNurbs(double x0, double y0, double x1, do
     if (x1 <= cameraRect_[0] || x0 >= cameraRect_[2] || y1 <= cameraRect_[1] || y0 >= cameraRect_[3])
         return true;
     if (cameraCover_.empty() || !(x0 < x1) || !(y0 < y1)) return false;
-    // The pixels holding positions of the region (its far edges excluded).
+    // The pixels OutsideCameraNurbs looks up for positions of the region (its far edges
+    // excluded; positions off the image at the nearest edge pixel).
     const int px0 = int(std::floor(std::clamp(x0, 0.0, width_ - 1.0)));
     const int py0 = int(std::floor(std::clamp(y0, 0.0, height_ - 1.0)));
-    const int px1 = int(std::ceil(std::clamp(x1, 0.0, double(width_)))) - 1;
-    const int py1 = int(std::ceil(std::clamp(y1, 0.0, double(height_)))) - 1;
+    const int px1 = std::max(px0, int(std::ceil(std::clamp(x1, 0.0, double(width_)))) - 1);
+    const int py1 = std::max(py0, int(std::ceil(std::clamp(y1, 0.0, double(height_)))) - 1);
     for (int y = py0; y <= py1; ++y)
         for (int x = px0; x <= px1; ++x)
             if (cameraCover_[std::size_t(y) * width_ + x]) return false;

@@ -57,11 +57,11 @@ class SceneGeometry {
     void BuildCameraMap();
 
     /// True when the camera ray through image position (x, y) cannot meet a NURBS instance the
-    /// camera method serves: (x, y) lies in a pixel that no such instance's screen rectangle
-    /// (the projection of its world box, widened by a few pixels: the seed map's neighbour
-    /// seeds reach one pixel beyond its tessellated outline) touches. IntersectCameraNurbs
-    /// answers these positions with a miss without asking the method, before and after
-    /// BuildCameraMap, at every thread count.
+    /// camera method serves: (x, y) lies in a pixel (off the image: the nearest edge pixel)
+    /// that no such instance's screen coverage touches (the projection of its world box,
+    /// widened by a few pixels: the seed map's neighbour seeds reach one pixel beyond its
+    /// tessellated outline). IntersectCameraNurbs answers these positions with a miss without
+    /// asking the method, before and after BuildCameraMap, at every thread count.
     bool OutsideCameraNurbs(double x, double y) const {
         if (x < cameraRect_[0] || x >= cameraRect_[2] || y < cameraRect_[1] || y >= cameraRect_[3])
             return true;
@@ -166,9 +166,10 @@ class SceneGeometry {
     int width_ = 0, height_ = 0;
     /// x0, y0, x1, y1 in pixels of OutsideCameraNurbs; the whole plane until computed.
     double cameraRect_[4] = {-HUGE_VAL, -HUGE_VAL, HUGE_VAL, HUGE_VAL};
-    /// Per pixel, 1 where some served instance's widened screen rectangle touches it (inside
-    /// cameraRect_ only the union of the instances' rectangles can be met, a much smaller area
-    /// for models of many patches); empty when not computed (then cameraRect_ alone decides).
+    /// Per pixel, 1 where some served instance's widened screen coverage (the convex hull of
+    /// its projected box) touches it: inside cameraRect_ only their union can be met, a much
+    /// smaller area for models of many patches. Empty when not computed (then cameraRect_
+    /// alone decides).
     std::vector<std::uint8_t> cameraCover_;
     std::map<const scene::Object*, size_t> instanceOf_;
     std::map<std::string, double> timings_;

@@ -98,6 +98,26 @@ TEST_CASE("camera NURBS rectangle holds every camera-ray hit on a top-level patc
         CHECK(g.RegionOutsideCameraNurbs(36, 26, 44, 34));
         CHECK_FALSE(g.RegionOutsideCameraNurbs(0, 0, 80, 60));
     }
+    SECTION("a patch off the image: positions off the image where it projects are not outside") {
+        // Off-image positions are looked up at the nearest edge pixel, which must then be
+        // covered (review: a patch at x in [-20, -8] pixels was missed by the lookup at -10).
+        const auto d = SceneWith({BumpPatch(-3.0, -0.2, 0.4, 3.0), BumpPatch(0.3, 0.1, 0.5, 3.0)});
+        SceneGeometry g;
+        std::map<std::string, std::uint64_t> counters;
+        g.Build(d, scene::NurbsMethod::SeedMap, scene::NurbsMethod::Clip, 80, 60, counters);
+        int hits = 0;
+        for (double x = -400; x < 0; x += 0.5)
+            for (double y = 0.5; y < 60; y += 1.0) {
+                const math::Ray ray = GenerateCameraRay(d.camera, 80, 60, x, y);
+                shapes::SurfaceHit h;
+                if (!g.Intersect(ray, 0.0, math::kInfinity, &h, false)) continue;
+                ++hits;
+                INFO("position " << x << ", " << y);
+                CHECK_FALSE(g.OutsideCameraNurbs(x, y));
+                CHECK_FALSE(g.RegionOutsideCameraNurbs(x - 1, y - 1, x + 0.5, y + 0.5));
+            }
+        CHECK(hits > 0);
+    }
     SECTION("a patch reaching behind the camera: no position is excluded") {
         const auto d = SceneWith({BumpPatch(-2, -2, 4, 3.0), BumpPatch(-0.2, -0.2, 0.4, 0.05)});
         CHECK(CheckRectangleHoldsHits(d, 40, 30) == 0);
