@@ -154,14 +154,10 @@ long ImageDifferences(const render::Image& a, const render::Image& b) {
 }
 
 bool WritePng(const std::string& path, int width, int height, const std::vector<float>& rgba) {
-    std::vector<float> planes[3];
-    for (int c = 0; c < 3; ++c) {
-        planes[c].resize(static_cast<size_t>(width) * height);
-        for (size_t p = 0; p < planes[c].size(); ++p) planes[c][p] = rgba[p * 4 + c];
-    }
     image::ImageView view;
     view.width = width, view.height = height;
-    view.channels = {{"R", planes[0].data()}, {"G", planes[1].data()}, {"B", planes[2].data()}};
+    if (rgba.size() < static_cast<size_t>(width) * height * 4) view.width = view.height = 0;
+    view.channels = {{"R", rgba.data(), 4}, {"G", rgba.data() + 1, 4}, {"B", rgba.data() + 2, 4}};
     const image::IoStatus s = image::WriteImage(path, view);
     if (!s.ok) std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
     return s.ok;

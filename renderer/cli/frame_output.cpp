@@ -9,16 +9,17 @@
 namespace nsc::cli {
 namespace {
 
-void SplitColour(const render::Image& frame, std::vector<std::vector<float>>& planes,
-                 image::ImageView& view) {
-    const size_t n = static_cast<size_t>(frame.width) * frame.height;
-    planes.assign(4, std::vector<float>(n));
-    for (size_t i = 0; i < n && i * 4 + 3 < frame.rgba.size(); ++i)
-        for (int c = 0; c < 4; ++c) planes[c][i] = frame.rgba[i * 4 + c];
+void AddColour(const render::Image& frame, image::ImageView& view) {
+    // The writers read the frame's interleaved RGBA in place (stride 4): a planar copy cost
+    // 4 MB of freshly faulted memory and a pass over it at 512x512.
     static const char* kNames[4] = {"R", "G", "B", "A"};
     view.width = frame.width;
     view.height = frame.height;
-    for (int c = 0; c < 4; ++c) view.channels.push_back({kNames[c], planes[c].data()});
+    if (frame.rgba.size() < static_cast<size_t>(frame.width) * frame.height * 4) {
+        view.width = view.height = 0;  // not a frame Render made; nothing to read
+        return;
+    }
+    for (int c = 0; c < 4; ++c) view.channels.push_back({kNames[c], frame.rgba.data() + c, 4});
 }
 
 std::string JsonString(const std::string& s) {
@@ -38,15 +39,15 @@ std::string JsonString(const std::string& s) {
 
 }  // namespace
 
-image::ImageView ColourView(const render::Image& frame, std::vector<std::vector<float>>& planes) {
+image::ImageView ColourView(const render::Image& frame) {
     image::ImageView view;
-    SplitColour(frame, planes, view);
+    AddColour(frame, view);
     return view;
 }
 
-image::ImageView AovView(const render::Image& frame, std::vector<std::vector<float>>& planes) {
+image::ImageView AovView(const render::Image& frame) {
     image::ImageView view;
-    SplitColour(frame, planes, view);
+    AddColour(frame, view);
     for (const auto& [name, data] : frame.aovs) view.channels.push_back({name, data.data()});
     return view;
 }

@@ -8,11 +8,12 @@
 
 namespace nsc::cli {
 
-/// The colour channels (R G B A) of a frame, as the writers see them. `planes` keeps the data.
-image::ImageView ColourView(const render::Image& frame, std::vector<std::vector<float>>& planes);
+/// The colour channels (R G B A) of a frame, as the writers see them: a view into frame's own
+/// data, valid while frame lives.
+image::ImageView ColourView(const render::Image& frame);
 
-/// Colour plus every AOV channel.
-image::ImageView AovView(const render::Image& frame, std::vector<std::vector<float>>& planes);
+/// Colour plus every AOV channel (a view, as ColourView).
+image::ImageView AovView(const render::Image& frame);
 
 /// Phase timings and counters for --stats.
 struct RunTimings {

@@ -73,14 +73,12 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
     timings.render = stats.renderSeconds;
 
     const auto writeStart = Clock::now();
-    std::vector<std::vector<float>> planes;
-    if (auto s = image::WriteImage(output, ColourView(frameImage, planes)); !s.ok) {
+    if (auto s = image::WriteImage(output, ColourView(frameImage)); !s.ok) {
         std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
         return kExitIo;
     }
     if (!aov.empty()) {
-        std::vector<std::vector<float>> aovPlanes;
-        if (auto s = image::WriteImage(aov, AovView(frameImage, aovPlanes)); !s.ok) {
+        if (auto s = image::WriteImage(aov, AovView(frameImage)); !s.ok) {
             std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
             return kExitIo;
         }

@@ -61,8 +61,7 @@ bool RenderCase(const GoldenCase& c, int threads, std::vector<unsigned char>* rg
     }
     try {
         render::Image frame = render::Render(*scene, options);
-        std::vector<std::vector<float>> planes;
-        *rgb = image::EncodeSrgb8(ColourView(frame, planes));
+        *rgb = image::EncodeSrgb8(ColourView(frame));
         *w = frame.width;
         *h = frame.height;
     } catch (const render::RenderError& e) {

@@ -14,9 +14,9 @@ IoStatus WriteExr(const std::string& path, const ImageView& view) {
         Imf::Header header(view.width, view.height);
         header.compression() = Imf::ZIP_COMPRESSION;
         Imf::FrameBuffer frame;
-        const size_t xStride = sizeof(float);
-        const size_t yStride = sizeof(float) * static_cast<size_t>(view.width);
         for (const Channel& c : view.channels) {
+            const size_t xStride = sizeof(float) * static_cast<size_t>(c.stride);
+            const size_t yStride = xStride * static_cast<size_t>(view.width);
             header.channels().insert(c.name, Imf::Channel(Imf::FLOAT));
             frame.insert(c.name, Imf::Slice(Imf::FLOAT,
                                             reinterpret_cast<char*>(const_cast<float*>(c.data)),

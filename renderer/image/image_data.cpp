@@ -67,18 +67,20 @@ unsigned char LinearToSrgb8(float linear) {
 }
 
 std::vector<unsigned char> EncodeSrgb8(const ImageView& view) {
-    const float* r = view.Find("R");
-    const float* g = view.Find("G");
-    const float* b = view.Find("B");
+    const Channel* r = view.Find("R");
+    const Channel* g = view.Find("G");
+    const Channel* b = view.Find("B");
     const size_t n = static_cast<size_t>(view.width) * view.height;
     std::vector<unsigned char> out(n * 3, 0);
     if (!r || !g || !b) return out;
     // The table once, the encoding inlined: a call per channel was most of this loop's cost.
     const SrgbThresholds& table = Thresholds();
+    const float *pr = r->data, *pg = g->data, *pb = b->data;
+    const size_t sr = size_t(r->stride), sg = size_t(g->stride), sb = size_t(b->stride);
     for (size_t i = 0; i < n; ++i) {
-        out[3 * i + 0] = Encode(table, r[i]);
-        out[3 * i + 1] = Encode(table, g[i]);
-        out[3 * i + 2] = Encode(table, b[i]);
+        out[3 * i + 0] = Encode(table, pr[i * sr]);
+        out[3 * i + 1] = Encode(table, pg[i * sg]);
+        out[3 * i + 2] = Encode(table, pb[i * sb]);
     }
     return out;
 }

@@ -1,27 +1,32 @@
-// Image data as the file writers see it: planar float channels with names.
+// Image data as the file writers see it: named float channels, planar or interleaved.
 //
 // Design note. The writers depend on nothing of the renderer: the CLI hands them a view of a
 // rendered frame. Colour channels are linear light; writers encode for their format.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace nsc::image {
 
-/// \brief One named channel, width*height floats, row 0 at the top.
+/// \brief One named channel, width*height floats, row 0 at the top; pixel i is data[i * stride].
+/// A stride lets a view name the channels of an interleaved frame (RGBA: stride 4) without
+/// copying it into planes first (4 MB of page-faulted memory for a 512x512 frame).
 struct Channel {
     std::string name;
     const float* data = nullptr;
+    int stride = 1;
+    float At(std::size_t i) const { return data[i * std::size_t(stride)]; }
 };
 
 /// \brief A frame to write: at least R, G, B (linear); A and further channels optional.
 struct ImageView {
     int width = 0, height = 0;
     std::vector<Channel> channels;
-    const float* Find(const std::string& name) const {
+    const Channel* Find(const std::string& name) const {
         for (const Channel& c : channels)
-            if (c.name == name) return c.data;
+            if (c.name == name) return &c;
         return nullptr;
     }
 };

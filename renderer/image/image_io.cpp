@@ -21,14 +21,14 @@ std::string LowerExtension(const std::string& path) {
 IoStatus WriteThroughOiio(const std::string& path, const ImageView& view) {
     const OiioModule& oiio = LoadOiioModule();
     if (!oiio.Loaded()) return IoStatus::Error(oiio.error);
-    const float* a = view.Find("A");
+    const Channel* a = view.Find("A");
     const int channels = a ? 4 : 3;
     const char* names[4] = {"R", "G", "B", "A"};
     const size_t n = static_cast<size_t>(view.width) * view.height;
     std::vector<float> interleaved(n * channels);
     for (int c = 0; c < channels; ++c) {
-        const float* src = view.Find(names[c]);
-        for (size_t i = 0; i < n; ++i) interleaved[i * channels + c] = src ? src[i] : 0.0f;
+        const Channel* src = view.Find(names[c]);
+        for (size_t i = 0; i < n; ++i) interleaved[i * channels + c] = src ? src->At(i) : 0.0f;
     }
     char err[1024] = {0};
     if (oiio.write(path.c_str(), view.width, view.height, channels, interleaved.data(), 1, err,

@@ -142,6 +142,29 @@ TEST_CASE("PNG and EXR are written and read back", "[image]") {
                        0.002, nullptr, 1.0, &wrongSize, err, sizeof err) != 0);
 }
 
+TEST_CASE("an interleaved view (stride) writes what the planar view writes", "[image]") {
+    // The CLI hands the writers the frame's RGBA in place, one channel every 4 floats.
+    TempDir dir;
+    Planes p;
+    std::vector<float> rgbaz;
+    for (int i = 0; i < p.w * p.h; ++i)
+        for (float v : {p.r[i], p.g[i], p.b[i], p.a[i], p.z[i]}) rgbaz.push_back(v);
+    ImageView inter{p.w, p.h, {}};
+    const char* names[5] = {"R", "G", "B", "A", "Z"};
+    for (int c = 0; c < 5; ++c) inter.channels.push_back({names[c], rgbaz.data() + c, 5});
+    CHECK(EncodeSrgb8(inter) == EncodeSrgb8(p.View(true)));
+    for (const char* ext : {".png", ".exr", ".tif"}) {
+        INFO(ext);
+        const fs::path a = dir.path / (std::string("planar") + ext);
+        const fs::path b = dir.path / (std::string("inter") + ext);
+        const IoStatus sa = WriteImage(a.string(), p.View(true)), sb = WriteImage(b.string(), inter);
+        INFO(sa.message << sb.message);
+        REQUIRE(sa.ok);
+        REQUIRE(sb.ok);
+        CHECK(ReadAll(a) == ReadAll(b));
+    }
+}
+
 TEST_CASE("other formats go through the OpenImageIO module", "[image]") {
     TempDir dir;
     Planes p;
