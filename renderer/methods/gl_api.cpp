@@ -46,6 +46,7 @@ void DoLoad() {
     NSC_SYM(GetError, "glGetError");
     NSC_SYM(GetIntegerv, "glGetIntegerv");
     NSC_SYM(Viewport, "glViewport");
+    NSC_SYM(Scissor, "glScissor");
     NSC_SYM(Enable, "glEnable");
     NSC_SYM(Disable, "glDisable");
     NSC_SYM(DepthFunc, "glDepthFunc");

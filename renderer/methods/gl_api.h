@@ -28,6 +28,7 @@ struct Api {
     PFNGLGETERRORPROC GetError = nullptr;
     PFNGLGETINTEGERVPROC GetIntegerv = nullptr;
     PFNGLVIEWPORTPROC Viewport = nullptr;
+    PFNGLSCISSORPROC Scissor = nullptr;
     PFNGLENABLEPROC Enable = nullptr;
     PFNGLDISABLEPROC Disable = nullptr;
     PFNGLDEPTHFUNCPROC DepthFunc = nullptr;

@@ -229,8 +229,8 @@ SeedRasterizer::~SeedRasterizer() {
     im.gl->DestroyContext(im.context);
 }
 
-bool SeedRasterizer::Render(const SeedMesh& mesh, int width, int height, SeedMap* out,
-                            std::string* error) {
+bool SeedRasterizer::Render(const SeedMesh& mesh, int width, int height, PixelRect rect,
+                            SeedMap* out, std::string* error) {
     auto t0 = std::chrono::steady_clock::now();
     std::string local;
     if (!error) error = &local;
@@ -238,6 +238,18 @@ bool SeedRasterizer::Render(const SeedMesh& mesh, int width, int height, SeedMap
         *error = "seed map size " + std::to_string(width) + "x" + std::to_string(height) +
                  " outside the OpenGL limit " + std::to_string(maxSize_);
         return false;
+    }
+    rect.x0 = std::clamp(rect.x0, 0, width), rect.x1 = std::clamp(rect.x1, rect.x0, width);
+    rect.y0 = std::clamp(rect.y0, 0, height), rect.y1 = std::clamp(rect.y1, rect.y0, height);
+    const int w = rect.Width(), h = rect.Height();
+    out->width = width;
+    out->height = height;
+    out->rect = rect;
+    if (w == 0 || h == 0) {  // nothing held: no GL work
+        out->ids.clear();
+        out->params.clear();
+        renderSeconds_ = Since(t0);
+        return true;
     }
     Impl& im = *impl_;
     const gl::Api& g = *im.gl;
@@ -249,12 +261,18 @@ bool SeedRasterizer::Render(const SeedMesh& mesh, int width, int height, SeedMap
     // render; it is not this image's, and GetError below must only see this one's.
     for (int i = 0; i < 16 && g.GetError() != GL_NO_ERROR; ++i) {
     }
-    if (!im.ResizeFramebuffer(width, height, error)) {
+    // A framebuffer at least the rectangle's size (one kept from an earlier, larger map is
+    // used in its lower-left corner: the scissor keeps the clear and the draw there).
+    if (!im.ResizeFramebuffer(std::max(w, im.fbWidth), std::max(h, im.fbHeight), error)) {
         im.Release();
         return false;
     }
     g.BindFramebuffer(GL_FRAMEBUFFER, im.fbo);
-    g.Viewport(0, 0, width, height);
+    // Image row y (top-down) is GL row height-1-y of the whole image; the rectangle's bottom row
+    // y1-1 goes to framebuffer row 0, so the whole image's viewport starts y1-height below it.
+    g.Viewport(-rect.x0, rect.y1 - height, width, height);
+    g.Enable(GL_SCISSOR_TEST);
+    g.Scissor(0, 0, w, h);
     g.Enable(GL_DEPTH_TEST);
     g.DepthFunc(GL_LESS);
     g.Disable(GL_CULL_FACE);  // two-sided: the camera may see either side of a surface
@@ -276,17 +294,16 @@ bool SeedRasterizer::Render(const SeedMesh& mesh, int width, int height, SeedMap
                      GL_STREAM_DRAW);
         g.DrawElements(GL_TRIANGLES, GLsizei(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
     }
-    out->width = width;
-    out->height = height;
-    out->ids.resize(size_t(width) * height);
-    out->params.resize(size_t(width) * height * 4);
+    out->ids.resize(size_t(w) * h);
+    out->params.resize(size_t(w) * h * 4);
     g.PixelStorei(GL_PACK_ALIGNMENT, 1);
     // Read straight into the map and turn it top-down in place afterwards: bottom-up copies
     // cost 5 MB of zero-filled, page-faulted memory at 512x512 (about 3 % of a teapot render).
     g.ReadBuffer(GL_COLOR_ATTACHMENT0);
-    g.ReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out->params.data());
+    g.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, out->params.data());
     g.ReadBuffer(GL_COLOR_ATTACHMENT1);
-    g.ReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, out->ids.data());
+    g.ReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, out->ids.data());
+    g.Disable(GL_SCISSOR_TEST);
     GLenum err = g.GetError();
     g.BindFramebuffer(GL_FRAMEBUFFER, 0);
     im.Release();
@@ -295,13 +312,13 @@ bool SeedRasterizer::Render(const SeedMesh& mesh, int width, int height, SeedMap
         return false;
     }
     // GL's row 0 is the bottom.
-    for (int y = 0, src = height - 1; y < src; ++y, --src) {
-        std::swap_ranges(out->params.begin() + std::ptrdiff_t(y) * width * 4,
-                         out->params.begin() + std::ptrdiff_t(y + 1) * width * 4,
-                         out->params.begin() + std::ptrdiff_t(src) * width * 4);
-        std::swap_ranges(out->ids.begin() + std::ptrdiff_t(y) * width,
-                         out->ids.begin() + std::ptrdiff_t(y + 1) * width,
-                         out->ids.begin() + std::ptrdiff_t(src) * width);
+    for (int y = 0, src = h - 1; y < src; ++y, --src) {
+        std::swap_ranges(out->params.begin() + std::ptrdiff_t(y) * w * 4,
+                         out->params.begin() + std::ptrdiff_t(y + 1) * w * 4,
+                         out->params.begin() + std::ptrdiff_t(src) * w * 4);
+        std::swap_ranges(out->ids.begin() + std::ptrdiff_t(y) * w,
+                         out->ids.begin() + std::ptrdiff_t(y + 1) * w,
+                         out->ids.begin() + std::ptrdiff_t(src) * w);
     }
     renderSeconds_ = Since(t0);
     return true;

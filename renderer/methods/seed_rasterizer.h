@@ -14,6 +14,7 @@
 // per image.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -33,13 +34,28 @@ struct SeedMesh {
     std::vector<std::uint32_t> indices;  ///< three per triangle
 };
 
-/// \brief The read-back map; row 0 is the top of the image.
+/// \brief A rectangle of image pixels: columns [x0, x1), rows [y0, y1), row 0 at the top.
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    int Width() const { return x1 - x0; }
+    int Height() const { return y1 - y0; }
+};
+
+/// \brief The read-back map of a width x height image; row 0 is the top of the image. It holds
+/// the pixels of `rect` only (the caller's bound on where the mesh can project); every pixel
+/// outside it shows no surface.
 struct SeedMap {
-    int width = 0, height = 0;
-    std::vector<std::uint32_t> ids;  ///< width*height; instance index + 1, 0 for none
-    std::vector<float> params;       ///< 4 per pixel: u, v, depth (= camera-ray t), coverage
-    std::uint32_t Id(int x, int y) const { return ids[size_t(y) * width + x]; }
-    const float* Params(int x, int y) const { return &params[(size_t(y) * width + x) * 4]; }
+    int width = 0, height = 0;       ///< the image's size
+    PixelRect rect;                  ///< the pixels held
+    std::vector<std::uint32_t> ids;  ///< per held pixel, rows of rect; instance index + 1, 0 for none
+    std::vector<float> params;       ///< 4 per held pixel: u, v, depth (= camera-ray t), coverage
+    bool Holds(int x, int y) const { return x >= rect.x0 && y >= rect.y0 && x < rect.x1 && y < rect.y1; }
+    /// Index of a held pixel (x, y are image coordinates).
+    std::size_t Index(int x, int y) const {
+        return std::size_t(y - rect.y0) * std::size_t(rect.Width()) + std::size_t(x - rect.x0);
+    }
+    std::uint32_t Id(int x, int y) const { return ids[Index(x, y)]; }
+    const float* Params(int x, int y) const { return &params[Index(x, y) * 4]; }
 };
 
 class SeedRasterizer {
@@ -52,7 +68,15 @@ class SeedRasterizer {
 
     /// Rasterises mesh into a width x height map. False (and *error) on GL failure or when the
     /// size exceeds the implementation's limits.
-    bool Render(const SeedMesh& mesh, int width, int height, SeedMap* out, std::string* error);
+    bool Render(const SeedMesh& mesh, int width, int height, SeedMap* out, std::string* error) {
+        return Render(mesh, width, height, PixelRect{0, 0, width, height}, out, error);
+    }
+    /// The same, holding only the pixels of `rect` (clamped to the image): the framebuffer,
+    /// its clear, the read-back and the map are the rectangle's size, the projection is the
+    /// whole image's (the viewport is offset), so each held pixel is the one a whole-image
+    /// raster gives up to float rounding of window coordinates.
+    bool Render(const SeedMesh& mesh, int width, int height, PixelRect rect, SeedMap* out,
+                std::string* error);
 
     /// Seconds of the last Create (context + shaders; about 0 when it reused a pooled one) and
     /// Render (upload, draw, readback).

@@ -152,3 +152,52 @@ TEST_CASE("seed map keeps the nearest surface", "[methods][seedmap]") {
     CHECK_FALSE(r->Render(both, 0, 24, &map, &error));
     CHECK_FALSE(r->Render(both, r->MaxSize() + 1, 24, &map, &error));
 }
+
+TEST_CASE("a rectangle of the seed map holds what the whole map shows there", "[methods][seedmap]") {
+    std::string error;
+    auto r = SeedRasterizer::Create(&error);
+    INFO(error);
+    REQUIRE(r);
+    const CameraProjection proj(PerspectiveCamera());
+    const SeedMesh quad = Quad(proj, 0.5, 20.0, 5);
+    const int W = 96, H = 72;
+    SeedMap whole;
+    REQUIRE(r->Render(quad, W, H, &whole, &error));
+    REQUIRE(whole.ids.size() == std::size_t(W) * H);
+    // Inside the image, across its corner (clamped), and after a larger map (the framebuffer is
+    // kept and used in its corner).
+    for (PixelRect rect : {PixelRect{20, 10, 71, 50}, PixelRect{-5, -7, 40, 30}, PixelRect{50, 35, 200, 100},
+                           PixelRect{0, 0, W, H}}) {
+        SeedMap part;
+        REQUIRE(r->Render(quad, W, H, rect, &part, &error));
+        const PixelRect held{std::max(rect.x0, 0), std::max(rect.y0, 0), std::min(rect.x1, W),
+                             std::min(rect.y1, H)};
+        INFO("rect " << rect.x0 << "," << rect.y0 << " - " << rect.x1 << "," << rect.y1);
+        CHECK(part.width == W);
+        CHECK(part.height == H);
+        CHECK(part.rect.x0 == held.x0);
+        CHECK(part.rect.y1 == held.y1);
+        CHECK(part.ids.size() == std::size_t(held.Width()) * held.Height());
+        int drawn = 0, differ = 0;
+        double worst = 0;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                const bool in = x >= held.x0 && x < held.x1 && y >= held.y0 && y < held.y1;
+                REQUIRE(part.Holds(x, y) == in);
+                if (!in) continue;
+                if (part.Id(x, y) != whole.Id(x, y)) ++differ;
+                if (whole.Id(x, y) == 0) continue;
+                ++drawn;
+                for (int c = 0; c < 3; ++c)
+                    worst = std::max(worst, double(std::abs(part.Params(x, y)[c] - whole.Params(x, y)[c])) /
+                                                std::max(1.0, double(std::abs(whole.Params(x, y)[c]))));
+            }
+        CHECK(drawn > 50);
+        CHECK(differ == 0);
+        CHECK(worst < 1e-5);  // window coordinates round differently by the viewport's offset
+    }
+    SeedMap none;
+    REQUIRE(r->Render(quad, W, H, PixelRect{200, 0, 300, 10}, &none, &error));
+    CHECK(none.ids.empty());
+    CHECK_FALSE(none.Holds(0, 0));
+}

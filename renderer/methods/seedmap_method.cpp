@@ -222,9 +222,8 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
     buildStats_.instancesInView = visible.size();
     if (visible.empty()) {
         // Nothing to rasterise: an empty map answers every camera ray without loading OpenGL.
-        map_.width = width, map_.height = height;
-        map_.ids.assign(std::size_t(width) * height, 0u);
-        map_.params.assign(std::size_t(width) * height * 4, 0.0f);
+        map_ = SeedMap{};
+        map_.width = width, map_.height = height;  // holds no pixel: none shows a surface
         ClassifyPixels();
         checks_.Build({}, width, height);
         buildStats_.checkedInstances = 0;
@@ -330,7 +329,23 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
         buildStats_.totalSeconds = Since(t0);
         return;
     }
-    if (!rasterizer_->Render(mesh, width, height, &map_, &error)) {
+    // The map holds only the pixels the visible boxes project to, with the 3x3 neighbourhood's
+    // margin and some for float rounding: outside them no triangle can land, so every pixel
+    // there shows no surface and is uniform, as a whole-image map would have it. The teapot at
+    // 512x512 covers about a third of the image: the framebuffer, its clear, the read-back and
+    // ClassifyPixels shrink with it. A box reaching behind the camera has no screen box.
+    PixelRect rect{0, 0, width, height};
+    if (std::all_of(visible.begin(), visible.end(), [](const Visible& v) { return v.boxed; })) {
+        constexpr int kMargin = 3;
+        auto lo = [](double v, int size) { return int(std::floor(std::clamp(v, -8.0, size + 8.0))) - kMargin; };
+        auto hi = [](double v, int size) { return int(std::floor(std::clamp(v, -8.0, size + 8.0))) + 1 + kMargin; };
+        rect = {width, height, 0, 0};
+        for (const Visible& v : visible) {
+            rect.x0 = std::min(rect.x0, lo(v.x0, width)), rect.x1 = std::max(rect.x1, hi(v.x1, width));
+            rect.y0 = std::min(rect.y0, lo(v.y0, height)), rect.y1 = std::max(rect.y1, hi(v.y1, height));
+        }
+    }
+    if (!rasterizer_->Render(mesh, width, height, rect, &map_, &error)) {
         warning_ = "seedmap: " + error + "; camera rays use clip";
         map_ = SeedMap{};
         buildStats_.totalSeconds = Since(t0);
@@ -340,6 +355,7 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
     ClassifyPixels();
     checks_.Build(checked, width, height);
     buildStats_.checkedInstances = checked.size();
+    buildStats_.heldPixels = std::size_t(map_.rect.Width()) * std::size_t(map_.rect.Height());
     buildStats_.haveMap = true;
     buildStats_.totalSeconds = Since(t0);
 }
@@ -354,20 +370,27 @@ void SeedMapMethod::ClassifyPixels() {
     // neighbourhood's least and greatest depth (float rounding is monotone, so this is the
     // per-neighbour test exactly). A NaN depth fails no comparison, as in the per-neighbour
     // test: the ranges skip it (they start empty and take a depth only by comparison).
-    const int W = map_.width, H = map_.height;
+    // Over the held rectangle only: outside it no pixel shows a surface, so its border pixels'
+    // neighbours outside are background as theirs inside are (the rectangle has a margin).
+    const PixelRect& r = map_.rect;
+    const int W = r.Width(), H = r.Height();
     const std::size_t n = std::size_t(W) * H;
     uniform_.assign(n, 0);
+    if (n == 0) return;
     std::vector<std::uint8_t> rowSame(n);
     std::vector<float> rowLo(n), rowHi(n);
+    const std::uint32_t* ids = map_.ids.data();
+    const float* params = map_.params.data();
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             const std::size_t i = std::size_t(y) * W + x;
-            const std::uint32_t id0 = map_.Id(x, y);
+            const std::uint32_t id0 = ids[i];
             float lo = HUGE_VALF, hi = -HUGE_VALF;
             bool same = true;
             for (int qx = std::max(x - 1, 0); qx <= std::min(x + 1, W - 1); ++qx) {
-                same = same && map_.Id(qx, y) == id0;
-                const float d = map_.Params(qx, y)[2];
+                const std::size_t q = std::size_t(y) * W + qx;
+                same = same && ids[q] == id0;
+                const float d = params[q * 4 + 2];
                 if (d < lo) lo = d;
                 if (d > hi) hi = d;
             }
@@ -376,19 +399,19 @@ void SeedMapMethod::ClassifyPixels() {
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             const std::size_t i = std::size_t(y) * W + x;
-            const std::uint32_t id0 = map_.Id(x, y);
+            const std::uint32_t id0 = ids[i];
             bool same = rowSame[i] != 0;
             float lo = rowLo[i], hi = rowHi[i];
             for (int qy : {y - 1, y + 1}) {
                 if (!same) break;
                 if (qy < 0 || qy >= H) continue;
                 const std::size_t j = std::size_t(qy) * W + x;
-                same = rowSame[j] != 0 && map_.Id(x, qy) == id0;
+                same = rowSame[j] != 0 && ids[j] == id0;
                 if (rowLo[j] < lo) lo = rowLo[j];
                 if (rowHi[j] > hi) hi = rowHi[j];
             }
             if (same && id0 != 0) {
-                const float depth0 = map_.Params(x, y)[2];
+                const float depth0 = params[i * 4 + 2];
                 same = !(hi - depth0 > 0.02f * depth0) && !(depth0 - lo > 0.02f * depth0);
             }
             uniform_[i] = same ? 1 : 0;
@@ -631,8 +654,10 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
     // clamped value is >= 0, where truncation is floor (std::floor is a libm call per ray).
     const int px = int(std::clamp(std::isfinite(x) ? x : 0.0, 0.0, W - 1.0));
     const int py = int(std::clamp(std::isfinite(y) ? y : 0.0, 0.0, H - 1.0));
-    const std::uint32_t id0 = map_.Id(px, py);
-    const bool uniform = uniform_[std::size_t(py) * W + px] != 0;
+    // A pixel the map does not hold shows no surface, and neither do its neighbours.
+    const bool held = map_.Holds(px, py);
+    const std::uint32_t id0 = held ? map_.Id(px, py) : 0u;
+    const bool uniform = !held || uniform_[map_.Index(px, py)] != 0;
     // Background with background all around and no instance to check here: a miss, counted as
     // nothing (most pixels of most images).
     if (uniform && id0 == 0 &&
@@ -704,7 +729,7 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
     for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
             const int qx = px + dx, qy = py + dy;
-            if (qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
+            if (!map_.Holds(qx, qy)) continue;  // no surface there (or off the image)
             const std::uint32_t id = map_.Id(qx, qy);
             if (id == 0) continue;
             const double ex = qx + 0.5 - x, ey = qy + 0.5 - y, dist = ex * ex + ey * ey;

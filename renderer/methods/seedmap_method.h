@@ -87,6 +87,7 @@ struct SeedMapBuildStats {
            totalSeconds = 0;
     std::size_t instancesInView = 0, triangles = 0, vertices = 0;
     std::size_t checkedInstances = 0;  ///< tiny or untrusted instances clip also answers for
+    std::size_t heldPixels = 0;  ///< pixels the map holds (the rectangle the visible boxes project to)
     bool haveMap = false;
 };
 
@@ -168,7 +169,7 @@ class SeedMapMethod final : public CameraNurbsMethod {
     double pixelAngle_ = 0;  ///< footprint per unit depth (perspective) or per pixel (ortho)
     double depthUnit_ = 1;   ///< |camera direction|: the map's depths are in this unit
     SeedMap map_;
-    std::vector<std::uint8_t> uniform_;  ///< per pixel: 3x3 neighbourhood of one id and depth
+    std::vector<std::uint8_t> uniform_;  ///< per held pixel (map_.Index): 3x3 neighbourhood of one id and depth
     PixelInstanceLists checks_;  ///< per pixel, the tiny or untrusted instances clip answers for
     SeedMapBuildStats buildStats_;
     std::string warning_;

@@ -187,6 +187,53 @@ TEST_CASE("seedmap agrees with clip on an image of exact and random surfaces", "
     CHECK(counters["seedmap.fallbacks"] < counters["seedmap.seeds"] / 3);
 }
 
+TEST_CASE("seedmap: the map holds only the pixels its visible boxes project to", "[methods][seedmap]") {
+    // Outside the held rectangle no pixel may show a surface, and the rectangle keeps a margin
+    // of background for the 3x3 neighbourhood: a pixel outside then reads as the whole map has it.
+    Scene scene;
+    scene.Add(nurbs::MakeSphere(1.0));
+    scene.Place(0, Translate({1.5, 0.8, 0}, 0.5));
+    SeedMapMethod seed;
+    seed.Build(scene.instances);
+    const int W = 160, H = 120;
+    seed.BuildForCamera(LookAt({0, 0, -8}, {0, 0, 0}), W, H);
+    REQUIRE(seed.BuildStats().haveMap);
+    const SeedMap& map = seed.Map();
+    const PixelRect& r = map.rect;
+    INFO("held " << r.x0 << "," << r.y0 << " - " << r.x1 << "," << r.y1);
+    CHECK(seed.BuildStats().heldPixels == std::size_t(r.Width()) * r.Height());
+    CHECK(seed.BuildStats().heldPixels < std::size_t(W) * H / 4);
+    int drawn = 0, nearEdge = 0;
+    for (int y = r.y0; y < r.y1; ++y)
+        for (int x = r.x0; x < r.x1; ++x) {
+            if (map.Id(x, y) == 0) continue;
+            ++drawn;
+            const bool edgeX = (r.x0 > 0 && x < r.x0 + 2) || (r.x1 < W && x >= r.x1 - 2);
+            const bool edgeY = (r.y0 > 0 && y < r.y0 + 2) || (r.y1 < H && y >= r.y1 - 2);
+            if (edgeX || edgeY) ++nearEdge;
+        }
+    CHECK(drawn > 100);
+    CHECK(nearEdge == 0);
+    // Camera rays outside it are misses, inside they hit as before.
+    MethodCounters c;
+    NurbsHit hit;
+    int inst = -1;
+    const CameraProjection proj(LookAt({0, 0, -8}, {0, 0, 0}));
+    CHECK_FALSE(seed.IntersectCamera(5.5, 5.5, proj.RayThrough(5.5, 5.5, W, H), 0, HUGE_VAL, &inst, &hit, c));
+    const double cx = 0.5 * (r.x0 + r.x1), cy = 0.5 * (r.y0 + r.y1);
+    CHECK(seed.IntersectCamera(cx, cy, proj.RayThrough(cx, cy, W, H), 0, HUGE_VAL, &inst, &hit, c));
+
+    // A box reaching behind the camera has no screen box: the map holds the whole image.
+    SeedMapMethod inside;
+    Scene around;
+    around.Add(nurbs::MakeSphere(3.0));
+    around.Place(0, Translate({0, 0, 0}));
+    inside.Build(around.instances);
+    inside.BuildForCamera(LookAt({0, 0, -2}, {0, 0, 1}), W, H);
+    REQUIRE(inside.BuildStats().haveMap);
+    CHECK(inside.BuildStats().heldPixels == std::size_t(W) * H);
+}
+
 TEST_CASE("seedmap: the teapot's patch borders and collapsed lid", "[methods][seedmap]") {
     Scene scene;
     for (auto& s : nurbs::testing::LoadTeaset(nurbs::testing::SharedData("teaset/teapot.txt"))) scene.Add(std::move(s));
