@@ -72,8 +72,12 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
     timings.build = stats.buildSeconds;
     timings.render = stats.renderSeconds;
 
+    // The image's encoding uses the render's threads (the file is the same for any number).
+    const int threads = options.threads > 0
+                            ? options.threads
+                            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     const auto writeStart = Clock::now();
-    if (auto s = image::WriteImage(output, ColourView(frameImage)); !s.ok) {
+    if (auto s = image::WriteImage(output, ColourView(frameImage), threads); !s.ok) {
         std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
         return kExitIo;
     }
@@ -86,8 +90,6 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
     timings.write = Since(writeStart);
     timings.total = Since(start);
     if (!req.stats.empty()) {
-        int threads = options.threads > 0 ? options.threads
-                                          : static_cast<int>(std::thread::hardware_concurrency());
         if (auto s = WriteStatsJson(statsPath, req.scene, options, threads, stats, timings); !s.ok) {
             std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
             return kExitIo;

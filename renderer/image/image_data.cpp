@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <thread>
 
 #include <cmath>
 
@@ -66,7 +67,7 @@ unsigned char LinearToSrgb8(float linear) {
     return Encode(Thresholds(), linear);
 }
 
-std::vector<unsigned char> EncodeSrgb8(const ImageView& view) {
+std::vector<unsigned char> EncodeSrgb8(const ImageView& view, int threads) {
     const Channel* r = view.Find("R");
     const Channel* g = view.Find("G");
     const Channel* b = view.Find("B");
@@ -77,11 +78,19 @@ std::vector<unsigned char> EncodeSrgb8(const ImageView& view) {
     const SrgbThresholds& table = Thresholds();
     const float *pr = r->data, *pg = g->data, *pb = b->data;
     const size_t sr = size_t(r->stride), sg = size_t(g->stride), sb = size_t(b->stride);
-    for (size_t i = 0; i < n; ++i) {
-        out[3 * i + 0] = Encode(table, pr[i * sr]);
-        out[3 * i + 1] = Encode(table, pg[i * sg]);
-        out[3 * i + 2] = Encode(table, pb[i * sb]);
-    }
+    auto encode = [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+            out[3 * i + 0] = Encode(table, pr[i * sr]);
+            out[3 * i + 1] = Encode(table, pg[i * sg]);
+            out[3 * i + 2] = Encode(table, pb[i * sb]);
+        }
+    };
+    // Split only where it pays (about 2 ms a megapixel on one thread).
+    const size_t parts = std::min<size_t>(std::max(threads, 1), std::max<size_t>(1, n / 65536));
+    std::vector<std::thread> pool;
+    for (size_t p = 1; p < parts; ++p) pool.emplace_back(encode, n * p / parts, n * (p + 1) / parts);
+    encode(0, n / parts);
+    for (std::thread& t : pool) t.join();
     return out;
 }
 

@@ -44,7 +44,8 @@ unsigned char LinearToSrgb8(float linear);
 /// The same by its formula (a pow per call): the definition LinearToSrgb8's table follows.
 unsigned char LinearToSrgb8Exact(float linear);
 
-/// Converts R, G, B of `view` to interleaved 8-bit sRGB (3 bytes a pixel).
-std::vector<unsigned char> EncodeSrgb8(const ImageView& view);
+/// Converts R, G, B of `view` to interleaved 8-bit sRGB (3 bytes a pixel), on up to `threads`
+/// threads (the same bytes on any number).
+std::vector<unsigned char> EncodeSrgb8(const ImageView& view, int threads = 1);
 
 }  // namespace nsc::image

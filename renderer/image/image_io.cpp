@@ -53,12 +53,12 @@ IoStatus CheckOutputPath(const std::string& path) {
     return AtomicOutput(path).CheckWritable();
 }
 
-IoStatus WriteImage(const std::string& path, const ImageView& view) {
+IoStatus WriteImage(const std::string& path, const ImageView& view, int threads) {
     AtomicOutput out(path);
     if (IoStatus s = out.CheckWritable(); !s.ok) return s;
     IoStatus s;
     switch (FormatOf(path)) {
-        case Format::Png: s = WritePng(out.TempPath(), view); break;
+        case Format::Png: s = WritePng(out.TempPath(), view, threads); break;
         case Format::Exr: s = WriteExr(out.TempPath(), view); break;
         case Format::Other: s = WriteThroughOiio(out.TempPath(), view); break;
     }

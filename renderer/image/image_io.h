@@ -1,6 +1,6 @@
 // Writing a rendered frame to a file, the format chosen by the extension.
 //
-// Design note. .png (8-bit sRGB, libpng) and .exr (linear float with every channel, OpenEXR)
+// Design note. .png (8-bit sRGB, zlib) and .exr (linear float with every channel, OpenEXR)
 // are written by code linked into nsc; any other extension OpenImageIO knows goes through the
 // dlopen'd module. Every write is atomic (atomic_file.h).
 #pragma once
@@ -19,7 +19,8 @@ Format FormatOf(const std::string& path);
 /// known extension); so a render is not wasted on an output that will fail.
 IoStatus CheckOutputPath(const std::string& path);
 
-/// Writes `view` to `path` atomically.
-IoStatus WriteImage(const std::string& path, const ImageView& view);
+/// Writes `view` to `path` atomically; PNG encoding uses up to `threads` threads (the file is
+/// the same for any number).
+IoStatus WriteImage(const std::string& path, const ImageView& view, int threads = 1);
 
 }  // namespace nsc::image

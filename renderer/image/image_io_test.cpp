@@ -165,6 +165,40 @@ TEST_CASE("an interleaved view (stride) writes what the planar view writes", "[i
     }
 }
 
+TEST_CASE("PNG in strips: the same file on any thread count, read back exactly", "[image]") {
+    // 300x200: three strips of deflate, each primed with the window before it.
+    TempDir dir;
+    const int w = 300, h = 200;
+    std::vector<float> rgba(std::size_t(w) * h * 4);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float* p = &rgba[(std::size_t(y) * w + x) * 4];
+            p[0] = float(x) / w, p[1] = 0.5f + 0.5f * std::sin(0.1f * float(x + 3 * y)), p[2] = float((x * y) % 17) / 16;
+            p[3] = 1;
+        }
+    ImageView view{w, h, {{"R", rgba.data(), 4}, {"G", rgba.data() + 1, 4}, {"B", rgba.data() + 2, 4}}};
+    std::string first;
+    for (int threads : {1, 2, 3, 8}) {
+        const fs::path png = dir.path / ("t" + std::to_string(threads) + ".png");
+        REQUIRE(WriteImage(png.string(), view, threads).ok);
+        const std::string bytes = ReadAll(png);
+        if (first.empty()) first = bytes;
+        INFO("threads " << threads);
+        CHECK(bytes == first);
+    }
+    const OiioModule& oiio = LoadOiioModule();
+    INFO(oiio.error);
+    REQUIRE(oiio.Loaded());
+    const std::vector<unsigned char> rgb = EncodeSrgb8(view);
+    CHECK(EncodeSrgb8(view, 4) == rgb);
+    NscCompareResult same{};
+    char err[512] = {0};
+    REQUIRE(oiio.compare(rgb.data(), w, h, (dir.path / "t3.png").string().c_str(), 0.0, 0.0, nullptr,
+                         1.0, &same, err, sizeof err) == 0);
+    CHECK_FALSE(same.sizeMismatch);
+    CHECK(same.maxError == 0.0);
+}
+
 TEST_CASE("other formats go through the OpenImageIO module", "[image]") {
     TempDir dir;
     Planes p;
