@@ -1,6 +1,7 @@
 // nsc: the command-line front end. It wires the language (lang) to the renderer and owns the
 // process: arguments, exit codes, files. Library code never exits or prints on its own.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
@@ -71,6 +72,21 @@ void PrintHelp() {
         "            70 internal error, 74 input/output error\n");
 }
 
+// Leaves without running the process's exit handlers once the command is done and its output
+// flushed: libLLVM's static destructors and Mesa's queue teardown, which a render that built a
+// seed map has loaded, cost about 5 ms of wall time (strace: last output to exit_group) and are
+// only memory the kernel frees anyway (as clang's -disable-free does). Every file is complete
+// by then (atomic_file.h commits before the command returns). Sanitizer builds exit normally,
+// so LeakSanitizer still checks.
+int Finish(int code) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    return code;
+#else
+    std::fflush(nullptr);
+    std::_Exit(code);
+#endif
+}
+
 }  // namespace
 }  // namespace nsc::cli
 
@@ -90,7 +106,7 @@ int main(int argc, char** argv) {
     for (const Command& c : AllCommands()) {
         if (first != c.name) continue;
         try {
-            return c.run(rest);
+            return Finish(c.run(rest));
         } catch (const std::bad_alloc&) {
             std::fprintf(stderr, "nsc: error: out of memory\n");
             return kExitInternal;

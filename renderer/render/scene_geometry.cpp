@@ -3,6 +3,8 @@
 #include <array>
 #include <algorithm>
 #include <chrono>
+#include <exception>
+#include <thread>
 #include <stdexcept>
 
 #include "renderer/methods/camera_projection.h"
@@ -184,18 +186,42 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
         inst.objectFromWorld = xf.Inverse();
     }
     if (!instances_.empty()) {
-        auto t0 = std::chrono::steady_clock::now();
         secondaryMethod_ = MakeMethod(secondaryKind, false, parameters);
-        secondaryMethod_->Build(instances_);
-        timings_["build.secondary_method"] =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (cameraInstanceCount_ > 0) {
+        if (cameraInstanceCount_ > 0) cameraOwner_ = MakeMethod(cameraKind, true, parameters);
+        double secondarySeconds = 0;
+        std::exception_ptr secondaryError;
+        auto buildSecondary = [&] {
+            auto t0 = std::chrono::steady_clock::now();
+            try {
+                secondaryMethod_->Build(instances_);
+            } catch (...) {
+                secondaryError = std::current_exception();
+            }
+            secondarySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        };
+        // The two builds read the instances and write only their own method: with a second
+        // thread to spare (the caller defers the map because it renders with more than one),
+        // they run side by side, off the serial start of the render.
+        std::thread secondaryThread;
+        if (deferCameraMap && cameraOwner_) secondaryThread = std::thread(buildSecondary);
+        else buildSecondary();
+        std::exception_ptr cameraError;
+        if (cameraOwner_) {
             auto t1 = std::chrono::steady_clock::now();
-            cameraOwner_ = MakeMethod(cameraKind, true, parameters);
             std::span<const NurbsInstance> topLevel(instances_.data(), cameraInstanceCount_);
-            cameraOwner_->Build(topLevel);
+            try {
+                cameraOwner_->Build(topLevel);
+            } catch (...) {
+                cameraError = std::current_exception();
+            }
             timings_["build.camera_method"] =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+        }
+        if (secondaryThread.joinable()) secondaryThread.join();
+        if (secondaryError) std::rethrow_exception(secondaryError);
+        if (cameraError) std::rethrow_exception(cameraError);
+        timings_["build.secondary_method"] = secondarySeconds;
+        if (cameraOwner_) {
             if (auto* cm = dynamic_cast<CameraNurbsMethod*>(cameraOwner_.get())) {
                 cameraMethod_ = cm;
                 pendingCamera_ = cm;  // BuildForCamera: in BuildCameraMap, now or deferred

@@ -11,7 +11,7 @@
 #       whole-process CPU (user+sys, /usr/bin/time) against POV-Ray 3.7's on the same file
 #       (POV-Ray's own teapot.inc, bicubic_patch type 1, u_steps 5), with peak memory: <= 0.5;
 #   (c) camera-ray throughput on NURBS hits, per core (seedmap, one thread): >= 3 M hits/s;
-#   (d) thread scaling on examples/teapot.nsc, whole process and render phase: 2 threads
+#   (d) thread scaling on examples/teapot.nsc, whole process and build + trace phase: 2 threads
 #       >= 1.8x one thread.
 # Every figure is the median and the minimum (best) of RUNS runs (default 5), the configurations
 # interleaved run by run so that a change in machine load hits all of them alike.
@@ -103,6 +103,10 @@ s, t = j["seconds"], j.get("timings", {})
 out = {k: s.get(k, 0) for k in ("parse", "evaluate", "build", "render", "write", "total")}
 for k in ("gl_load", "gl_context", "raster", "tessellate"):
     out[k] = t.get("seedmap." + k, 0)
+# Build and trace: all but loading the scene and writing the image. seconds.render alone is no
+# measure of scaling: with two threads it holds the seed map's build (run beside the tracing),
+# with one it does not.
+out["trace"] = out["total"] - out["parse"] - out["evaluate"] - out["write"]
 print(" ".join(f"{k}={v}" for k, v in out.items()))
 EOF
 )
@@ -140,7 +144,7 @@ for run in $(seq 1 "$RUNS"); do
             (cd "$WORK" && timed "b scene=$scene tool=povray threads=$t" "$run" "$WORK/log.pov" "${cmd[@]}")
         done
     done
-    # (d): nsc's own teapot scene, whole process and render phase, 1 and 2 threads.
+    # (d): nsc's own teapot scene, whole process and build + trace phase, 1 and 2 threads.
     for t in 1 2; do
         cmd=("$NSC" render "$ROOT/examples/teapot.nsc" -o "$WORK/teapot.t$t.png" --width "$SIZE" --height "$SIZE"
              --threads "$t" --quiet --stats "$WORK/teapot.t$t.json" -I "$ROOT/stdlib")
@@ -291,19 +295,22 @@ print()
 
 # (d) threads
 print("### (d) thread scaling on examples/teapot.nsc (target 2 threads ≥ 1.8 × one thread)\n")
-print("Whole-process wall time (`/usr/bin/time`) and the render phase (`--stats` "
-      "`seconds.render`: camera rays, shading, shadow and reflection rays), 1 and 2 threads. "
+print("Whole-process wall time (`/usr/bin/time`) and the build and trace phase (`--stats` "
+      "`seconds.total` less parse, evaluate and write: the scene's geometry, the seed map, camera "
+      "rays, shading, shadow and reflection rays), 1 and 2 threads. (`seconds.render` alone would "
+      "not compare: with two threads it holds the seed map's build, which runs beside the tracing; "
+      "with one it does not.) "
       "Speed-up = time with 1 thread / time with 2; on a machine with other load, two threads "
       "cannot show their scaling (see the load average above).\n")
-print("| threads | wall s | render s | CPU s |\n|---|---|---|---|")
+print("| threads | wall s | build + trace s | CPU s |\n|---|---|---|---|")
 for t in (1, 2):
-    print(f"| {t} | {mm(vals('d', 'wall', threads=t))} | {mm(vals('d', 'render', threads=t))} | "
+    print(f"| {t} | {mm(vals('d', 'wall', threads=t))} | {mm(vals('d', 'trace', threads=t))} | "
           f"{mm(vals('d', 'cpu', threads=t))} |")
 w1, w2 = vals("d", "wall", threads=1), vals("d", "wall", threads=2)
-r1, r2 = vals("d", "render", threads=1), vals("d", "render", threads=2)
+r1, r2 = vals("d", "trace", threads=1), vals("d", "trace", threads=2)
 print(f"\n| speed-up, 2 threads | medians | best runs | target ≥ 1.8 |\n|---|---|---|---|")
 print(f"| whole process | {med(w1)/med(w2):.2f} | {min(w1)/min(w2):.2f} | {mark(med(w1)/med(w2) >= 1.8)} |")
-print(f"| render phase | {med(r1)/med(r2):.2f} | {min(r1)/min(r2):.2f} | {mark(med(r1)/med(r2) >= 1.8)} |")
+print(f"| build + trace | {med(r1)/med(r2):.2f} | {min(r1)/min(r2):.2f} | {mark(med(r1)/med(r2) >= 1.8)} |")
 print()
 
 if os.path.exists(os.path.join(E["WORK"], "micro.txt")):
