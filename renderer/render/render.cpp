@@ -70,7 +70,6 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
     image.width = std::max(0, options.width);
     image.height = std::max(0, options.height);
     const int width = image.width, height = image.height;
-    image.rgba.assign(static_cast<size_t>(width) * height * 4, 0.0f);
 
     scene::NurbsMethod cameraKind = ChooseMethod(options.cameraMethod, scene.settings.nurbsMethod);
     scene::NurbsMethod secondaryKind =
@@ -87,8 +86,30 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
     // counters do not depend on the thread count.
     std::map<std::string, std::uint64_t> buildCounters;
     SceneGeometry geometry;
-    if (width > 0 && height > 0) geometry.Build(scene, cameraKind, secondaryKind, width, height, buildCounters,
-                       options.methodParameters, /*deferCameraMap=*/threads > 1);
+    {
+        // The frame's memory (4 MB at 512x512) is zero-filled page by page as it is first
+        // touched: with a second thread that happens beside the geometry's build, not before it.
+        std::exception_ptr allocError;
+        auto allocate = [&] {
+            try {
+                image.rgba.assign(static_cast<size_t>(width) * height * 4, 0.0f);
+            } catch (...) {
+                allocError = std::current_exception();
+            }
+        };
+        std::thread allocThread;
+        if (threads > 1) allocThread = std::thread(allocate);
+        else allocate();
+        struct Join {
+            std::thread& t;
+            ~Join() { if (t.joinable()) t.join(); }
+        } join{allocThread};
+        if (width > 0 && height > 0)
+            geometry.Build(scene, cameraKind, secondaryKind, width, height, buildCounters,
+                           options.methodParameters, /*deferCameraMap=*/threads > 1);
+        if (allocThread.joinable()) allocThread.join();
+        if (allocError) std::rethrow_exception(allocError);
+    }
     double buildSeconds = Seconds(buildStart);
     const bool deferred = geometry.CameraMapPending();
 
