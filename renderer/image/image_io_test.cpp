@@ -197,6 +197,25 @@ TEST_CASE("PNG in strips: the same file on any thread count, read back exactly",
                          1.0, &same, err, sizeof err) == 0);
     CHECK_FALSE(same.sizeMismatch);
     CHECK(same.maxError == 0.0);
+
+    // Noise does not compress: its stream spans more than one IDAT chunk (1 MB each).
+    const int nw = 700, nh = 520;
+    std::vector<float> noise(std::size_t(nw) * nh * 4);
+    std::uint32_t state = 12345;
+    for (float& v : noise) v = float((state = state * 1664525u + 1013904223u) >> 8) / float(1 << 24);
+    ImageView noisy{nw, nh, {{"R", noise.data(), 4}, {"G", noise.data() + 1, 4}, {"B", noise.data() + 2, 4}}};
+    const fs::path big = dir.path / "noise.png";
+    REQUIRE(WriteImage(big.string(), noisy, 2).ok);
+    const std::string bytes = ReadAll(big);
+    std::size_t idats = 0;
+    for (std::size_t at = bytes.find("IDAT"); at != std::string::npos; at = bytes.find("IDAT", at + 4)) ++idats;
+    CHECK(idats >= 2);
+    const std::vector<unsigned char> noisyRgb = EncodeSrgb8(noisy);
+    NscCompareResult exact{};
+    REQUIRE(oiio.compare(noisyRgb.data(), nw, nh, big.string().c_str(), 0.0, 0.0, nullptr, 1.0, &exact,
+                         err, sizeof err) == 0);
+    CHECK_FALSE(exact.sizeMismatch);
+    CHECK(exact.maxError == 0.0);
 }
 
 TEST_CASE("other formats go through the OpenImageIO module", "[image]") {

@@ -76,7 +76,7 @@ bool DeflateStrip(const unsigned char* dict, std::size_t dictSize, const unsigne
 
 IoStatus WritePng8(const std::string& path, int width, int height, const unsigned char* rgb,
                    int threads) {
-    // The container by hand (signature, IHDR, sRGB/gAMA/cHRM, one IDAT, IEND), because its
+    // The container by hand (signature, IHDR, sRGB/gAMA/cHRM, IDAT, IEND), because its
     // stream is deflated in strips that threads compress side by side. The strips are a fixed
     // function of the width, never of the thread count, so neither are the file's bytes. Each
     // strip is primed with the 32 kB before it (what one stream's window would hold: the file
@@ -84,9 +84,9 @@ IoStatus WritePng8(const std::string& path, int width, int height, const unsigne
     // the strips concatenate into one zlib stream, as pigz does.
     const std::size_t rowBytes = 1 + 3 * static_cast<std::size_t>(std::max(width, 0));
     const std::size_t size = rowBytes * static_cast<std::size_t>(std::max(height, 0));
-    if (width <= 0 || height <= 0 || size > 0x7fffffffu / 2)
+    if (width <= 0 || height <= 0)
         return IoStatus::Error("cannot write '" + path + "': image size " + std::to_string(width) + "x" +
-                               std::to_string(height) + " is not one PNG can hold here");
+                               std::to_string(height) + " has no pixels");
     // Filter Up on every row (row 0 against zeros): one subtraction per byte, and the best of
     // the five on smooth rendered images at this level.
     std::vector<unsigned char> raw(size);
@@ -137,7 +137,11 @@ IoStatus WritePng8(const std::string& path, int width, int height, const unsigne
     std::vector<unsigned char> idat = {0x78, 0x5e};  // zlib header: deflate, 32 kB window
     for (const auto& p : packed) idat.insert(idat.end(), p.begin(), p.end());
     PutU32(idat, static_cast<std::uint32_t>(adler32_z(adler32(0L, Z_NULL, 0), raw.data(), size)));
-    PutChunk(file, "IDAT", idat.data(), idat.size());
+    // IDAT chunks of at most 1 MB (a chunk's length must stay below 2^31; decoders read the
+    // stream across them).
+    constexpr std::size_t kChunk = std::size_t(1) << 20;
+    for (std::size_t at = 0; at < idat.size(); at += kChunk)
+        PutChunk(file, "IDAT", idat.data() + at, std::min(kChunk, idat.size() - at));
     PutChunk(file, "IEND", nullptr, 0);
 
     FILE* f = std::fopen(path.c_str(), "wb");
