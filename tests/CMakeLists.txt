@@ -27,8 +27,9 @@ if(NSC_LANG_TESTS)
 endif()
 if(NSC_RENDER_TESTS)
   add_executable(nsc_render_tests ${NSC_RENDER_TESTS} ${NSC_UNIT_SUPPORT})
-  # libpng: the POV-Ray parity test reads POV-Ray's PNGs (nsc writes its own with zlib).
-  target_link_libraries(nsc_render_tests PRIVATE nsc_render nsc_image PNG::PNG Catch2::Catch2WithMain)
+  # libpng: the POV-Ray parity test reads POV-Ray's PNGs (nsc writes its own with zlib, which
+  # the image test uses to check the files' structure).
+  target_link_libraries(nsc_render_tests PRIVATE nsc_render nsc_image PNG::PNG ZLIB::ZLIB Catch2::Catch2WithMain)
   add_dependencies(nsc_render_tests nsc_oiio)
   target_compile_definitions(nsc_render_tests PRIVATE NSC_SOURCE_DIR="${NSC_ROOT}"
                              NSC_SHARED_DIR="${NSC_ROOT}/../shared")

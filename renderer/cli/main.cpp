@@ -78,8 +78,17 @@ void PrintHelp() {
 // only memory the kernel frees anyway (as clang's -disable-free does). Every file is complete
 // by then (atomic_file.h commits before the command returns). Sanitizer builds exit normally,
 // so LeakSanitizer still checks.
-int Finish(int code) {
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(leak_sanitizer)
+#define NSC_SANITIZER_BUILD 1
+#endif
+#endif
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define NSC_SANITIZER_BUILD 1
+#endif
+
+int Finish(int code) {
+#ifdef NSC_SANITIZER_BUILD
     return code;
 #else
     std::fflush(nullptr);

@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <thread>
 
 #include <cmath>
+
+#include "renderer/image/parallel_for.h"
 
 namespace nsc::image {
 
@@ -86,11 +87,8 @@ std::vector<unsigned char> EncodeSrgb8(const ImageView& view, int threads) {
         }
     };
     // Split only where it pays (about 2 ms a megapixel on one thread).
-    const size_t parts = std::min<size_t>(std::max(threads, 1), std::max<size_t>(1, n / 65536));
-    std::vector<std::thread> pool;
-    for (size_t p = 1; p < parts; ++p) pool.emplace_back(encode, n * p / parts, n * (p + 1) / parts);
-    encode(0, n / parts);
-    for (std::thread& t : pool) t.join();
+    const int parts = int(std::min<size_t>(size_t(std::max(threads, 1)), std::max<size_t>(1, n / 65536)));
+    ParallelFor(parts, parts, [&](int p) { encode(n * size_t(p) / size_t(parts), n * size_t(p + 1) / size_t(parts)); });
     return out;
 }
 

@@ -10,6 +10,8 @@
 #include <iterator>
 #include <vector>
 
+#include <zlib.h>
+
 #include "renderer/image/atomic_file.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/oiio_loader.h"
@@ -186,11 +188,58 @@ TEST_CASE("PNG in strips: the same file on any thread count, read back exactly",
         INFO("threads " << threads);
         CHECK(bytes == first);
     }
+    {
+        // The container itself: every chunk's CRC, IHDR's fields, and one zlib stream across the
+        // IDATs that inflates to filter-Up rows (libpng only warns on a bad ancillary CRC).
+        const std::string& b = first;
+        REQUIRE(b.size() > 8);
+        CHECK(b.compare(0, 8, std::string("\x89PNG\r\n\x1a\n", 8)) == 0);
+        auto u32 = [&](std::size_t at) {
+            return (std::uint32_t(std::uint8_t(b[at])) << 24) | (std::uint32_t(std::uint8_t(b[at + 1])) << 16) |
+                   (std::uint32_t(std::uint8_t(b[at + 2])) << 8) | std::uint32_t(std::uint8_t(b[at + 3]));
+        };
+        std::vector<std::string> types;
+        std::string stream;
+        for (std::size_t at = 8; at + 12 <= b.size();) {
+            const std::uint32_t len = u32(at);
+            REQUIRE(at + 12 + len <= b.size());
+            const std::string type = b.substr(at + 4, 4);
+            const auto* p = reinterpret_cast<const Bytef*>(b.data() + at + 4);
+            CHECK(crc32(0L, p, 4 + len) == u32(at + 8 + len));
+            if (type == "IHDR") {
+                CHECK(len == 13);
+                CHECK(u32(at + 8) == std::uint32_t(w));
+                CHECK(u32(at + 12) == std::uint32_t(h));
+                CHECK(b.substr(at + 16, 5) == std::string("\x08\x02\x00\x00\x00", 5));
+            }
+            if (type == "IDAT") stream += b.substr(at + 8, len);
+            types.push_back(type);
+            at += 12 + len;
+        }
+        REQUIRE(!types.empty());
+        CHECK(types.front() == "IHDR");
+        CHECK(types.back() == "IEND");
+        const std::size_t rowBytes = 1 + 3 * std::size_t(w);
+        std::vector<unsigned char> raw(rowBytes * h + 1);
+        uLongf rawLen = raw.size();
+        REQUIRE(uncompress(raw.data(), &rawLen, reinterpret_cast<const Bytef*>(stream.data()), stream.size()) == Z_OK);
+        CHECK(rawLen == rowBytes * h);
+        int upRows = 0;
+        for (int y = 0; y < h; ++y) upRows += raw[std::size_t(y) * rowBytes] == 2;
+        CHECK(upRows == h);
+    }
     const OiioModule& oiio = LoadOiioModule();
     INFO(oiio.error);
     REQUIRE(oiio.Loaded());
     const std::vector<unsigned char> rgb = EncodeSrgb8(view);
-    CHECK(EncodeSrgb8(view, 4) == rgb);
+    {
+        // 240,000 pixels: EncodeSrgb8 splits them into 3 parts on 4 threads (65,536 a part at least).
+        std::vector<float> wide(std::size_t(600) * 400 * 4);
+        for (std::size_t i = 0; i < wide.size(); ++i) wide[i] = float((i * 2654435761u) % 1000) / 999.0f;
+        ImageView big{600, 400, {{"R", wide.data(), 4}, {"G", wide.data() + 1, 4}, {"B", wide.data() + 2, 4}}};
+        CHECK(EncodeSrgb8(big, 4) == EncodeSrgb8(big, 1));
+        CHECK(EncodeSrgb8(big, 2) == EncodeSrgb8(big, 1));
+    }
     NscCompareResult same{};
     char err[512] = {0};
     REQUIRE(oiio.compare(rgb.data(), w, h, (dir.path / "t3.png").string().c_str(), 0.0, 0.0, nullptr,

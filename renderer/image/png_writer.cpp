@@ -3,13 +3,15 @@
 #include <zlib.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
+#include <climits>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <thread>
+#include <new>
 #include <vector>
+
+#include "renderer/image/parallel_for.h"
 
 namespace nsc::image {
 namespace {
@@ -19,21 +21,6 @@ namespace {
 constexpr int kLevel = 3;
 constexpr std::size_t kWindow = 32768;       // deflate's window: a strip is primed with this much
 constexpr std::size_t kStripBytes = 65536;   // filtered bytes per strip, about
-
-/// Runs f(i) for i in [0, n) on up to `threads` threads (the caller is one of them). Which
-/// thread runs which i does not matter: every f(i) writes only its own outputs.
-template <typename F>
-void ParallelFor(int n, int threads, F&& f) {
-    threads = std::max(1, std::min(threads, n));
-    std::atomic<int> next{0};
-    auto run = [&] {
-        for (int i; (i = next.fetch_add(1)) < n;) f(i);
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(run);
-    run();
-    for (std::thread& t : pool) t.join();
-}
 
 void PutU32(std::vector<unsigned char>& out, std::uint32_t v) {
     const unsigned char b[4] = {static_cast<unsigned char>(v >> 24), static_cast<unsigned char>(v >> 16),
@@ -57,16 +44,23 @@ void PutChunk(std::vector<unsigned char>& out, const char type[5], const unsigne
 /// sync flush (byte-aligned, not final) unless `last`, so strips concatenate into one stream.
 bool DeflateStrip(const unsigned char* dict, std::size_t dictSize, const unsigned char* data,
                   std::size_t size, bool last, std::vector<unsigned char>* out) {
+    if (size > UINT_MAX / 2) return false;  // one row of over 2 GB: beyond zlib's counters
     z_stream z{};
     if (deflateInit2(&z, kLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) return false;
     bool ok = dictSize == 0 || deflateSetDictionary(&z, dict, static_cast<uInt>(dictSize)) == Z_OK;
-    out->resize(deflateBound(&z, static_cast<uLong>(size)) + 16);
+    try {
+        out->resize(deflateBound(&z, static_cast<uLong>(size)) + 16);
+    } catch (const std::bad_alloc&) {
+        deflateEnd(&z);
+        return false;
+    }
     z.next_in = const_cast<unsigned char*>(data);
     z.avail_in = static_cast<uInt>(size);
     z.next_out = out->data();
     z.avail_out = static_cast<uInt>(out->size());
     const int r = ok ? deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH) : Z_STREAM_ERROR;
-    ok = ok && (last ? r == Z_STREAM_END : r == Z_OK) && z.avail_in == 0;
+    // All input taken and room left over: a full buffer could still hold back flushed bytes.
+    ok = ok && (last ? r == Z_STREAM_END : r == Z_OK) && z.avail_in == 0 && z.avail_out > 0;
     out->resize(out->size() - z.avail_out);
     deflateEnd(&z);
     return ok;
@@ -116,7 +110,7 @@ IoStatus WritePng8(const std::string& path, int width, int height, const unsigne
                                   s + 1 == strips, &packed[s]);
     });
     if (std::find(stripOk.begin(), stripOk.end(), 0) != stripOk.end())
-        return IoStatus::Error("cannot write '" + path + "': zlib failed to compress the image");
+        return IoStatus::Error("cannot write '" + path + "': zlib could not compress the image (out of memory?)");
 
     std::vector<unsigned char> file = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     std::vector<unsigned char> ihdr;

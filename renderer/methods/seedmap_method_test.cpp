@@ -234,6 +234,47 @@ TEST_CASE("seedmap: the map holds only the pixels its visible boxes project to",
     CHECK(inside.BuildStats().heldPixels == std::size_t(W) * H);
 }
 
+TEST_CASE("seedmap: a held rectangle at the image's edge, orthographic, answers as clip does", "[methods][seedmap]") {
+    // A sphere cut by the image's right edge, seen by an orthographic camera: the rectangle is
+    // clamped there, and every pixel's camera ray, held or not, gets clip's nearest root.
+    Scene scene;
+    scene.Add(nurbs::MakeSphere(1.0));
+    scene.Place(0, Translate({2.3, -0.4, 0}, 0.6));
+    scene::Camera cam = LookAt({0, 0, -8}, {0, 0, 0});
+    cam.kind = scene::Camera::Kind::Orthographic;
+    cam.right = {5.32, 0, 0};
+    cam.up = {0, 4.0, 0};
+    SeedMapMethod seed;
+    seed.Build(scene.instances);
+    const int W = 120, H = 90;
+    seed.BuildForCamera(cam, W, H);
+    REQUIRE(seed.BuildStats().haveMap);
+    const PixelRect& r = seed.Map().rect;
+    INFO("held " << r.x0 << "," << r.y0 << " - " << r.x1 << "," << r.y1);
+    CHECK(r.x1 == W);  // clamped at the right edge
+    CHECK(r.x0 > W / 2);
+    CHECK(seed.BuildStats().heldPixels < std::size_t(W) * H / 3);
+    ClipMethod clip;
+    clip.Build(scene.instances);
+    const CameraProjection proj(cam);
+    MethodCounters c;
+    int hits = 0, disagree = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const double px = x + 0.5, py = y + 0.5;
+            const WorldRay ray = proj.RayThrough(px, py, W, H);
+            const Reference ref = ClipNearest(clip, scene.instances, ray);
+            NurbsHit h;
+            int inst = -1;
+            const bool got = seed.IntersectCamera(px, py, ray, 0, HUGE_VAL, &inst, &h, c);
+            hits += got;
+            if (got != ref.hit || (got && std::abs(h.t - ref.h.t) > 1e-7 * (1 + ref.h.t))) ++disagree;
+        }
+    INFO("hits " << hits);
+    CHECK(hits > 300);
+    CHECK(disagree == 0);
+}
+
 TEST_CASE("seedmap: the teapot's patch borders and collapsed lid", "[methods][seedmap]") {
     Scene scene;
     for (auto& s : nurbs::testing::LoadTeaset(nurbs::testing::SharedData("teaset/teapot.txt"))) scene.Add(std::move(s));

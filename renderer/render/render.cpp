@@ -17,6 +17,7 @@
 #include <exception>
 #include <mutex>
 #include <numeric>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -98,8 +99,15 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
             }
         };
         std::thread allocThread;
-        if (threads > 1) allocThread = std::thread(allocate);
-        else allocate();
+        if (threads > 1) {
+            try {
+                allocThread = std::thread(allocate);
+            } catch (const std::system_error&) {
+                allocate();
+            }
+        } else {
+            allocate();
+        }
         struct Join {
             std::thread& t;
             ~Join() { if (t.joinable()) t.join(); }

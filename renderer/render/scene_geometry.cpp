@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <system_error>
 #include <thread>
 #include <stdexcept>
 
@@ -203,9 +204,17 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
         // thread to spare (the caller defers the map because it renders with more than one),
         // they run side by side, off the serial start of the render.
         std::thread secondaryThread;
-        if (deferCameraMap && cameraOwner_) secondaryThread = std::thread(buildSecondary);
-        else buildSecondary();
+        if (deferCameraMap && cameraOwner_) {
+            try {
+                secondaryThread = std::thread(buildSecondary);
+            } catch (const std::system_error&) {
+                buildSecondary();  // no second thread to be had: one after the other
+            }
+        } else {
+            buildSecondary();
+        }
         std::exception_ptr cameraError;
+        double cameraSeconds = 0;
         if (cameraOwner_) {
             auto t1 = std::chrono::steady_clock::now();
             std::span<const NurbsInstance> topLevel(instances_.data(), cameraInstanceCount_);
@@ -214,13 +223,14 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
             } catch (...) {
                 cameraError = std::current_exception();
             }
-            timings_["build.camera_method"] =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+            cameraSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
         }
+        // Nothing above throws while the thread runs (both builds catch); join before anything can.
         if (secondaryThread.joinable()) secondaryThread.join();
         if (secondaryError) std::rethrow_exception(secondaryError);
         if (cameraError) std::rethrow_exception(cameraError);
         timings_["build.secondary_method"] = secondarySeconds;
+        if (cameraOwner_) timings_["build.camera_method"] = cameraSeconds;
         if (cameraOwner_) {
             if (auto* cm = dynamic_cast<CameraNurbsMethod*>(cameraOwner_.get())) {
                 cameraMethod_ = cm;
