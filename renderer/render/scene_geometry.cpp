@@ -230,8 +230,8 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
         if (secondaryError) std::rethrow_exception(secondaryError);
         if (cameraError) std::rethrow_exception(cameraError);
         timings_["build.secondary_method"] = secondarySeconds;
-        if (cameraOwner_) timings_["build.camera_method"] = cameraSeconds;
         if (cameraOwner_) {
+            timings_["build.camera_method"] = cameraSeconds;
             if (auto* cm = dynamic_cast<CameraNurbsMethod*>(cameraOwner_.get())) {
                 cameraMethod_ = cm;
                 pendingCamera_ = cm;  // BuildForCamera: in BuildCameraMap, now or deferred
