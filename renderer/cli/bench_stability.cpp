@@ -172,7 +172,7 @@ enum class PixelClass { Agree, Other, Hole, WrongRoot, FalseHit };
 /// One pixel, reference against test, by the rules of evaluation::Compare (accuracy.h).
 PixelClass Classify(const render::PixelHit& r, const render::PixelHit& t, double tol) {
     const bool rHit = r.objectIndex >= 0, tHit = t.objectIndex >= 0;
-    const bool rNurbs = rHit && r.method != 0, tNurbs = tHit && t.method != 0;
+    const bool rNurbs = rHit && r.method != render::MethodId::None, tNurbs = tHit && t.method != render::MethodId::None;
     if (rNurbs) {
         if (!tHit) return PixelClass::Hole;
         if (t.objectIndex == r.objectIndex && glm::length(t.point - r.point) <= tol)

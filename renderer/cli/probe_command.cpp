@@ -11,18 +11,6 @@
 namespace nsc::cli {
 namespace {
 
-const char* MethodName(int id) {
-    switch (id) {
-        case 0: return "none";
-        case 1: return "seedmap";
-        case 2: return "clip";
-        case 3: return "martin";
-        case 4: return "mesh";
-        case 5: return "seedmap, fell back to clip";
-    }
-    return "unknown";
-}
-
 const char* KindName(render::TraceKind k) {
     using K = render::TraceKind;
     switch (k) {
@@ -144,10 +132,10 @@ void PrintJson(const render::ProbeResult& p, int px, int py, const render::Optio
                     Vec(p.point).c_str());
         std::printf("  \"N_shading\": %s,\n  \"N_geometric\": %s,\n", Vec(p.shadingNormal).c_str(),
                     Vec(p.geometricNormal).c_str());
-        if (p.method != 0)
+        if (p.method != render::MethodId::None)
             std::printf("  \"uv\": %s,\n  \"iterations\": %d,\n", Vec(p.uv.x, p.uv.y).c_str(),
                         p.iterations);
-        std::printf("  \"method\": \"%s\",\n", MethodName(p.method));
+        std::printf("  \"method\": \"%s\",\n", render::NameOf(p.method).c_str());
     }
     std::printf("  \"colour\": %s,\n  \"alpha\": %s,\n", Vec({p.r, p.g, p.b}).c_str(), Num(p.alpha).c_str());
     std::printf("  \"counters\": {");
@@ -232,11 +220,11 @@ int RunProbe(const Words& words) {
                     p.shadingNormal.z);
         std::printf("N (geometric)  %.17g %.17g %.17g\n", p.geometricNormal.x,
                     p.geometricNormal.y, p.geometricNormal.z);
-        if (p.method != 0) {
+        if (p.method != render::MethodId::None) {
             std::printf("u v            %.17g %.17g\n", p.uv.x, p.uv.y);
             std::printf("iterations     %d\n", p.iterations);
         }
-        std::printf("method         %s\n", MethodName(p.method));
+        std::printf("method         %s\n", render::NameOf(p.method).c_str());
     }
     std::printf("colour         %.6f %.6f %.6f (linear), alpha %.0f\n", p.r, p.g, p.b, p.alpha);
     if (!p.counters.empty()) {

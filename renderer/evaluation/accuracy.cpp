@@ -127,7 +127,7 @@ Capture RenderReference(const scene::Description& scene, const render::Options& 
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
             render::PixelHit& hit = capture.hits[static_cast<size_t>(y) * width + x];
-            if (hit.method == 0) continue;  // not a NURBS hit
+            if (hit.method == render::MethodId::None) continue;  // not a NURBS hit
             // The surface of this object whose point at (u, v) is nearest the reported hit.
             const PlacedSurface* best = nullptr;
             double bestDistance = std::numeric_limits<double>::infinity();
@@ -194,7 +194,7 @@ Accuracy Compare(const Capture& reference, const Capture& test, double diagonal,
         const render::PixelHit& r = reference.hits[i];
         const render::PixelHit& t = test.hits[i];
         const bool rHit = r.objectIndex >= 0, tHit = t.objectIndex >= 0;
-        const bool rNurbs = rHit && r.method != 0, tNurbs = tHit && t.method != 0;
+        const bool rNurbs = rHit && r.method != render::MethodId::None, tNurbs = tHit && t.method != render::MethodId::None;
         if (rNurbs) ++a.referenceNurbs;
         if (tNurbs) ++a.testNurbs;
         if (!rNurbs && !tNurbs) continue;  // "other"

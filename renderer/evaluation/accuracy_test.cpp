@@ -65,7 +65,7 @@ TEST_CASE("The reference's NURBS hits lie on the exact surface and on the pixel'
     long nurbs = 0, sphere = 0;
     for (const render::PixelHit& h : ref.hits) {
         if (h.objectIndex == 1) ++sphere;
-        if (h.method == 0) continue;
+        if (h.method == render::MethodId::None) continue;
         ++nurbs;
         CHECK(h.objectIndex == 0);
         CHECK(glm::length(surface.Evaluate(h.uv.x, h.uv.y) - h.point) < 1e-12);
@@ -94,7 +94,7 @@ TEST_CASE("Compare counts holes, false hits and shifted points", "[evaluation]")
     size_t nurbsPixel = 0, missPixel = 0, shiftPixel = 0, nearPixel = 0;
     int found = 0;
     for (size_t i = 0; i < ref.hits.size(); ++i) {
-        if (ref.hits[i].method != 0) {
+        if (ref.hits[i].method != render::MethodId::None) {
             if (found == 0) nurbsPixel = i;
             else if (found == 1) shiftPixel = i;
             else if (found == 2) nearPixel = i;

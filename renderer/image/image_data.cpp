@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "renderer/image/parallel_for.h"
+#include "renderer/parallel/parallel.h"
 
 namespace nsc::image {
 
@@ -88,7 +88,7 @@ std::vector<unsigned char> EncodeSrgb8(const ImageView& view, int threads) {
     };
     // Split only where it pays (about 2 ms a megapixel on one thread).
     const int parts = int(std::min<size_t>(size_t(std::max(threads, 1)), std::max<size_t>(1, n / 65536)));
-    ParallelFor(parts, parts, [&](int p) { encode(n * size_t(p) / size_t(parts), n * size_t(p + 1) / size_t(parts)); });
+    parallel::ParallelFor(parts, parts, [&](int p) { encode(n * size_t(p) / size_t(parts), n * size_t(p + 1) / size_t(parts)); });
     return out;
 }
 

@@ -11,7 +11,7 @@
 #include <new>
 #include <vector>
 
-#include "renderer/image/parallel_for.h"
+#include "renderer/parallel/parallel.h"
 
 namespace nsc::image {
 namespace {
@@ -85,7 +85,7 @@ IoStatus WritePng8(const std::string& path, int width, int height, const unsigne
     // the five on smooth rendered images at this level.
     std::vector<unsigned char> raw(size);
     const int rowsPerBlock = 64;
-    ParallelFor((height + rowsPerBlock - 1) / rowsPerBlock, threads, [&](int b) {
+    parallel::ParallelFor((height + rowsPerBlock - 1) / rowsPerBlock, threads, [&](int b) {
         for (int y = b * rowsPerBlock; y < std::min(height, (b + 1) * rowsPerBlock); ++y) {
             unsigned char* dst = raw.data() + std::size_t(y) * rowBytes;
             const unsigned char* cur = rgb + std::size_t(y) * (rowBytes - 1);
@@ -102,7 +102,7 @@ IoStatus WritePng8(const std::string& path, int width, int height, const unsigne
     const int strips = (height + rowsPerStrip - 1) / rowsPerStrip;
     std::vector<std::vector<unsigned char>> packed(strips);
     std::vector<char> stripOk(strips, 0);
-    ParallelFor(strips, threads, [&](int s) {
+    parallel::ParallelFor(strips, threads, [&](int s) {
         const std::size_t begin = std::size_t(s) * rowsPerStrip * rowBytes;
         const std::size_t end = std::min(size, begin + std::size_t(rowsPerStrip) * rowBytes);
         const std::size_t dict = std::min(begin, kWindow);

@@ -146,7 +146,7 @@ bool ClipMethod::Answer(const NurbsInstance& instance, const WorldRay& ray, doub
     hit->t = bestRoot.t;
     hit->uv = {bestRoot.u, bestRoot.v};
     hit->iterations = stats.steps;
-    hit->method = MethodId::Clip;
+    hit->method = IdOf(scene::NurbsMethod::Clip);
     return true;
 }
 

@@ -99,7 +99,7 @@ TEST_CASE("clip: exact NURBS sphere, hits at the radius", "[methods][clip]") {
         // Reported (u,v) evaluates to the hit point; the normal is radial.
         CHECK(glm::length(sphere.Evaluate(hit.uv.x, hit.uv.y) - p) < 1e-9);
         CHECK(std::abs(glm::dot(sphere.Normal(hit.uv.x, hit.uv.y), p / R)) > 1 - 1e-9);
-        CHECK(hit.method == MethodId::Clip);
+        CHECK(hit.method == IdOf(scene::NurbsMethod::Clip));
     }
     INFO("hits " << hits << " misses " << misses);
     CHECK(hits > 100);

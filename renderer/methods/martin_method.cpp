@@ -171,7 +171,7 @@ bool MartinMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray,
                         hit->t = t;
                         hit->uv = {u, v};
                         hit->iterations = it;
-                        hit->method = MethodId::Martin;
+                        hit->method = IdOf(scene::NurbsMethod::Martin);
                         found = true;
                     }
                     break;

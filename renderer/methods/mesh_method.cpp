@@ -107,7 +107,7 @@ bool MeshMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray, d
             hit->t = t;
             hit->uv = (1 - b1 - b2) * ua + b1 * ub + b2 * uc;
             hit->iterations = 0;
-            hit->method = MethodId::Mesh;
+            hit->method = IdOf(scene::NurbsMethod::Mesh);
             found = true;
             return true;
         });

@@ -15,6 +15,17 @@ std::uint64_t NurbsMethod::NextCounterKey() {
 }
 
 
+std::string NameOf(MethodId id) {
+    const auto value = static_cast<std::uint8_t>(id);
+    if (id == MethodId::None) return "none";
+    const auto kind = static_cast<scene::NurbsMethod>(value & ~kFellBack);
+    const std::string name = scene::NameOf(kind);
+    if (name == "default") return "unknown";
+    return value & kFellBack ? std::string(scene::NameOf(scene::NurbsMethod::SeedMap)) +
+                                   ", fell back to " + name
+                             : name;
+}
+
 std::size_t BuildBytesPerPiece(scene::NurbsMethod kind) {
     // Peak resident memory of `nsc render` on one bicubic patch of 297 x 297 and 497 x 497
     // pieces at 64 x 48 (/usr/bin/time %M, less `nsc check` of the same scene), per piece.

@@ -32,9 +32,21 @@ struct NurbsInstance {
     int instanceIndex = -1;
 };
 
-/// \brief Which method produced a hit (the AOV `method` channel); fallbacks keep their own id.
-enum class MethodId : std::uint8_t { None = 0, SeedMap = 1, Clip = 2, Martin = 3, Mesh = 4,
-                                     SeedMapFallbackClip = 5 };
+/// \brief Which method produced a hit (the AOV `method` channel): the scene::NurbsMethod's
+/// value (1 seedmap, 2 clip, ...), None (0) for a hit on no NURBS, plus kFellBack when the
+/// camera method handed the ray to the method named by the rest.
+enum class MethodId : std::uint8_t { None = 0 };
+inline constexpr std::uint8_t kFellBack = 0x80;
+
+constexpr MethodId IdOf(scene::NurbsMethod kind) {
+    return static_cast<MethodId>(static_cast<std::uint8_t>(kind));
+}
+/// The seed map gave up on a ray and clip answered it (130).
+inline constexpr MethodId kSeedMapFellBackToClip =
+    static_cast<MethodId>(kFellBack | static_cast<std::uint8_t>(scene::NurbsMethod::Clip));
+
+/// "seedmap", ..., "none", or "seedmap, fell back to clip" (for probe and reports).
+std::string NameOf(MethodId id);
 
 struct NurbsHit {
     double t = 0;            ///< world-ray parameter

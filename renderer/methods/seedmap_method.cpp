@@ -496,7 +496,7 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
             hit->t = t;
             hit->uv = {u, v};
             hit->iterations = iterations;
-            hit->method = MethodId::SeedMap;
+            hit->method = IdOf(scene::NurbsMethod::SeedMap);
             return true;
         }
         if (it >= options_.maxIterations) {
@@ -593,7 +593,7 @@ bool SeedMapMethod::ClipAll(const WorldRay& ray, double tMin, double tMax, int* 
         if (clip_.Intersect(d.instance, ray, tMin, best, &h, counters)) {
             best = h.t;
             *hit = h;
-            hit->method = MethodId::SeedMapFallbackClip;
+            hit->method = kSeedMapFellBackToClip;
             *instanceIndex = ReportIndex(k);
             found = true;
         }
@@ -676,7 +676,7 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
         NurbsHit h;
         if (!clip_.Intersect(instances_[k].instance, ray, tMin, limit, &h, counters)) return false;
         best = h;
-        best.method = MethodId::SeedMapFallbackClip;
+        best.method = kSeedMapFellBackToClip;
         found = true;
         bestK = k;
         return true;
@@ -777,7 +777,7 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
             bestK = int(cand[j].id) - 1;
             bestDepth = projection_.ToCamera(ray.origin + h.t * ray.direction).z;
         } else {
-            if (tr && h.method == MethodId::SeedMap) tr->Add(TraceKind::Rejected).t = h.t;
+            if (tr && h.method == IdOf(scene::NurbsMethod::SeedMap)) tr->Add(TraceKind::Rejected).t = h.t;
             failed[j] = true;
             suspect[j] = converged;
             if (nd.leftDomain) edges[nEdges++] = {int(cand[j].id) - 1, nd.edgeUv, double(p[2])};

@@ -394,7 +394,7 @@ TEST_CASE("seedmap: nothing in view needs no OpenGL; secondary rays go to clip",
     CHECK_FALSE(seed.IntersectCamera(10, 10, proj.RayThrough(10, 10, 20, 20), 0, HUGE_VAL, &inst, &hit, c));
     REQUIRE(seed.Intersect(scene.instances[0], {{0, 0, -5}, {0, 0, 1}}, 1e-9, HUGE_VAL, &hit, c));
     CHECK(hit.t == Approx(4.0).epsilon(1e-12));
-    CHECK(hit.method == MethodId::Clip);
+    CHECK(hit.method == IdOf(scene::NurbsMethod::Clip));
 }
 
 TEST_CASE("seedmap: results do not depend on thread count", "[methods][seedmap]") {
@@ -446,7 +446,7 @@ TEST_CASE("seedmap: an image beyond OpenGL's limits falls back to clip", "[metho
     int inst = -1;
     REQUIRE(seed.IntersectCamera(10000.0, 0.5, proj.RayThrough(10000.0, 0.5, 20000, 1), 1e-9,
                                  HUGE_VAL, &inst, &hit, c));
-    CHECK(hit.method == MethodId::SeedMapFallbackClip);
+    CHECK(hit.method == kSeedMapFellBackToClip);
     CHECK(hit.t == Approx(4.0).margin(1e-3));
     CHECK(c["seedmap.nomap"] == 1);
     // Pixel coordinates outside the image or not finite never crash.

@@ -86,7 +86,7 @@ TEST_CASE("A flat NURBS patch renders like the same square as triangles", "[rend
         const auto& objectAov = img.Channel(Aov::ObjectId);
         size_t centre = 20 * 64 + 20;  // on the patch, clear of the ball
         REQUIRE(objectAov[centre] == 0.0f);
-        const MethodId want = method == scene::NurbsMethod::SeedMap ? MethodId::SeedMap : MethodId::Clip;
+        const MethodId want = method == scene::NurbsMethod::SeedMap ? IdOf(scene::NurbsMethod::SeedMap) : IdOf(scene::NurbsMethod::Clip);
         REQUIRE(methodAov[centre] == float(want));
         REQUIRE(stats.counters["render.nurbs_instances"] == 1u);
     }

@@ -37,7 +37,7 @@ ProbeResult Probe(const scene::Description& scene, const Options& options, doubl
         result.objectIndex = hit.objectIndex;
         result.uv = hit.uv;
         result.iterations = hit.iterations;
-        result.method = static_cast<int>(hit.method);
+        result.method = hit.method;
     }
     // The counters above belong to the hit query alone; shading adds its own rays after.
     geometry.FlushMethodCounters(counters);

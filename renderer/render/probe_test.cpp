@@ -75,7 +75,7 @@ Winner FindWinner(const NewtonTrace& t) {
 TEST_CASE("probe: the seed-map trace explains the hit", "[render][probe][seedmap]") {
     const ProbeResult p = ProbeWith(scene::NurbsMethod::SeedMap, kW / 2 + 3.5, kH / 2 - 2.5);
     REQUIRE(p.hit);
-    REQUIRE(p.method == 1);  // seedmap, no fallback
+    REQUIRE(p.method == IdOf(scene::NurbsMethod::SeedMap));  // no fallback
     REQUIRE(Count(p.trace, TraceKind::NoMap) == 0);
     // The pixel's own seed, then one Newton start on the patch.
     REQUIRE(!p.trace.events.empty());
@@ -155,7 +155,7 @@ TEST_CASE("probe: at a silhouette the trace shows neighbour seeds or the fallbac
 TEST_CASE("probe: martin traces the leaves it tried", "[render][probe][martin]") {
     const ProbeResult p = ProbeWith(scene::NurbsMethod::Martin, kW / 2 + 3.5, kH / 2 - 2.5);
     REQUIRE(p.hit);
-    REQUIRE(p.method == 3);
+    REQUIRE(p.method == IdOf(scene::NurbsMethod::Martin));
     CHECK(Count(p.trace, TraceKind::Start) >= 1);
     CHECK(std::uint64_t(Count(p.trace, TraceKind::Start)) == p.counters.at("martin.starts"));
     CHECK(std::uint64_t(Count(p.trace, TraceKind::Iteration) + Count(p.trace, TraceKind::Perturbation)) ==
@@ -171,7 +171,7 @@ TEST_CASE("probe: martin traces the leaves it tried", "[render][probe][martin]")
 TEST_CASE("probe: clip reports its steps and roots", "[render][probe][clip]") {
     const ProbeResult p = ProbeWith(scene::NurbsMethod::Clip, kW / 2 + 3.5, kH / 2 - 2.5);
     REQUIRE(p.hit);
-    REQUIRE(p.method == 2);
+    REQUIRE(p.method == IdOf(scene::NurbsMethod::Clip));
     REQUIRE(Count(p.trace, TraceKind::ClipSummary) == 1);
     const TraceEvent* summary = nullptr;
     bool rootAtHit = false;

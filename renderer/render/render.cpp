@@ -1,4 +1,4 @@
-// Render(): builds the scene geometry, then traces tiles on `threads` threads.
+// Render(): plans the frame, builds the scene geometry, then traces tiles on worker threads.
 //
 // Tiles are handed out by an atomic counter (dynamic load balancing), but every pixel is
 // computed from its own coordinates and its own seeded Rng, and written to its own slot, so
@@ -16,8 +16,6 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
-#include <numeric>
-#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -27,6 +25,7 @@
 #include <glm/common.hpp>
 
 #include "renderer/math/rng.h"
+#include "renderer/parallel/parallel.h"
 #include "renderer/render/camera.h"
 #include "renderer/render/integrator.h"
 #include "renderer/render/sampler.h"
@@ -38,6 +37,7 @@ namespace nsc::render {
 namespace {
 
 constexpr int kTileSize = 16;
+constexpr int kAovCount = static_cast<int>(Aov::Count);
 
 double Seconds(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -51,7 +51,139 @@ double ThreadCpuSeconds() {
     return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
-constexpr int kAovCount = static_cast<int>(Aov::Count);
+/// What the options and the scene settle before anything is built.
+struct RenderPlan {
+    int width = 0, height = 0;
+    scene::NurbsMethod cameraKind{}, secondaryKind{};
+    int tilesX = 0, tilesY = 0, tileCount = 0;
+    int threads = 1;
+    int spp = 1;
+};
+
+RenderPlan MakePlan(const scene::Description& scene, const Options& options) {
+    RenderPlan plan;
+    plan.width = std::max(0, options.width);
+    plan.height = std::max(0, options.height);
+    plan.cameraKind = ChooseMethod(options.cameraMethod, scene.settings.nurbsMethod);
+    plan.secondaryKind = ChooseMethod(options.secondaryMethod, scene.settings.secondaryMethod);
+    plan.tilesX = (plan.width + kTileSize - 1) / kTileSize;
+    plan.tilesY = (plan.height + kTileSize - 1) / kTileSize;
+    plan.tileCount = plan.tilesX * plan.tilesY;
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads = options.threads > 0 ? options.threads : cores;
+    // More threads than four per core only add stacks and contention (with --threads 1024,
+    // glibc ran out of room for their thread-local data and aborted); the image is the same.
+    plan.threads = std::max(1, std::min({threads, 4 * cores, std::max(1, plan.tileCount)}));
+    plan.spp = std::max(1, options.samplesPerPixel);
+    return plan;
+}
+
+// The frame (RGBA floats, the AOV channels) and what the writers make of it (8-bit rows and
+// their deflated strips) are asked of the memory budget before any is allocated. The size
+// is the command line's: the error has no place in the scene.
+void CheckFrameMemory(const RenderPlan& plan, const Options& options) {
+    if (options.maxMemoryBytes <= 0) return;
+    const double pixels = double(plan.width) * double(plan.height);
+    const double bytesPerPixel = 4 * sizeof(float) + 4 + (options.wantAovs ? 12 * sizeof(float) : 0);
+    const double need = pixels * bytesPerPixel;
+    const double resident = double(ProcessResidentBytes());
+    // Over the budget already, the scene is why (the evaluator and the build check it): the
+    // frame is named only when it is what crosses the budget.
+    if (resident > double(options.maxMemoryBytes) ||
+        resident + need <= double(options.maxMemoryBytes))
+        return;
+    RenderError e;
+    e.overBudget = true;
+    e.message = "an image of " + std::to_string(plan.width) + " x " + std::to_string(plan.height) +
+                " needs about " + FormatMiB(need) + " with " + FormatMiB(resident) +
+                " in use: over the memory budget of " + FormatMiB(double(options.maxMemoryBytes)) +
+                " (--max-memory)";
+    throw e;
+}
+
+/// Builds the geometry (deferring the camera map when other threads can trace meanwhile) and
+/// allocates the frame. The frame's memory (4 MB at 512x512) is zero-filled page by page as
+/// it is first touched: with a second thread that happens beside the build, not before it.
+void BuildGeometryAndFrame(const scene::Description& scene, const Options& options,
+                           const RenderPlan& plan, SceneGeometry& geometry, Image& image,
+                           std::map<std::string, std::uint64_t>& buildCounters) {
+    CheckFrameMemory(plan, options);
+    image.width = plan.width;
+    image.height = plan.height;
+    parallel::RunBeside(
+        plan.threads > 1,
+        [&] { image.rgba.assign(static_cast<size_t>(plan.width) * plan.height * 4, 0.0f); },
+        [&] {
+            geometry.SetMemoryBudget(options.maxMemoryBytes);
+            if (plan.width > 0 && plan.height > 0)
+                geometry.Build(scene, plan.cameraKind, plan.secondaryKind, plan.width, plan.height,
+                               buildCounters, options.methodParameters,
+                               /*deferCameraMap=*/plan.threads > 1);
+        });
+}
+
+/// The pixel-hit and AOV outputs, zeroed, as the options ask for them.
+void AllocateInspectionOutputs(const Options& options, const RenderPlan& plan, Image& image) {
+    const size_t pixels = static_cast<size_t>(plan.width) * plan.height;
+    if (options.pixelHits) options.pixelHits->assign(pixels, PixelHit{});
+    if (options.wantAovs)
+        for (const char* name : kAovNames) image.aovs.emplace_back(name, std::vector<float>(pixels, 0.0f));
+}
+
+/// One unit of tracing: a tile, or one part of it while the camera map is being built.
+struct Job {
+    enum class Part : std::uint8_t { Whole, OutsidePixels, InsidePixels };
+    int tile = 0;
+    Part part = Part::Whole;
+};
+
+/// The jobs in the order they are handed out. Jobs before `freeJobs` need no camera map.
+struct JobOrder {
+    std::vector<Job> jobs;
+    int freeTiles = 0;  ///< tiles outside every camera NURBS' screen coverage
+    int freeJobs = 0;
+};
+
+struct TileRect {
+    int x0, y0, x1, y1;
+};
+
+TileRect RectOf(const RenderPlan& plan, int tile) {
+    const int x0 = (tile % plan.tilesX) * kTileSize, y0 = (tile / plan.tilesX) * kTileSize;
+    return {x0, y0, std::min(plan.width, x0 + kTileSize), std::min(plan.height, y0 + kTileSize)};
+}
+
+// The tiles outside every camera NURBS' screen coverage first (they need no seed map), then
+// the others, each group in raster order. While the map is being built (deferred) the others
+// come in two parts: first their uncovered pixels, which other threads can trace meanwhile,
+// then the rest. A pixel's colour does not depend on which job traces it, so neither does the
+// image.
+JobOrder OrderJobs(const RenderPlan& plan, const SceneGeometry& geometry, bool deferred) {
+    JobOrder order;
+    order.jobs.reserve(std::size_t(plan.tileCount) * (deferred ? 2 : 1));
+    std::vector<int> inside;
+    for (int t = 0; t < plan.tileCount; ++t) {
+        const TileRect r = RectOf(plan, t);
+        // With its far edges: a jittered sample offset may round up to 1 (PixelOutsideCameraNurbs).
+        if (geometry.RegionOutsideCameraNurbs(r.x0, r.y0, r.x1 + 0.5, r.y1 + 0.5))
+            order.jobs.push_back({t, Job::Part::Whole});
+        else
+            inside.push_back(t);
+    }
+    order.freeTiles = static_cast<int>(order.jobs.size());
+    if (deferred) {
+        for (int t : inside) {
+            const TileRect r = RectOf(plan, t);
+            bool any = false;
+            for (int y = r.y0; y < r.y1 && !any; ++y)
+                for (int x = r.x0; x < r.x1 && !any; ++x) any = geometry.PixelOutsideCameraNurbs(x, y);
+            if (any) order.jobs.push_back({t, Job::Part::OutsidePixels});
+        }
+    }
+    order.freeJobs = static_cast<int>(order.jobs.size());
+    for (int t : inside) order.jobs.push_back({t, deferred ? Job::Part::InsidePixels : Job::Part::Whole});
+    return order;
+}
 
 // One cache line each: the ray counters are incremented per ray, and adjacent workers' results
 // sharing a line would bounce it between the cores (false sharing).
@@ -63,345 +195,273 @@ struct alignas(64) WorkerResult {
     std::exception_ptr error;
 };
 
-// The frame (RGBA floats, the AOV channels) and what the writers make of it (8-bit rows and
-// their deflated strips) are asked of the memory budget before any is allocated. The size
-// is the command line's: the error has no place in the scene.
-void CheckFrameMemory(int width, int height, const Options& options) {
-    if (options.maxMemoryBytes <= 0) return;
-    const double pixels = double(width) * double(height);
-    const double bytesPerPixel = 4 * sizeof(float) + 4 + (options.wantAovs ? 12 * sizeof(float) : 0);
-    const double need = pixels * bytesPerPixel;
-    const double resident = double(ProcessResidentBytes());
-    // Over the budget already, the scene is why (the evaluator and the build check it): the
-    // frame is named only when it is what crosses the budget.
-    if (resident > double(options.maxMemoryBytes) ||
-        resident + need <= double(options.maxMemoryBytes))
-        return;
-    RenderError e;
-    e.overBudget = true;
-    e.message = "an image of " + std::to_string(width) + " x " + std::to_string(height) +
-                " needs about " + FormatMiB(need) + " with " + FormatMiB(resident) +
-                " in use: over the memory budget of " + FormatMiB(double(options.maxMemoryBytes)) +
-                " (--max-memory)";
-    throw e;
-}
+/// What every job reads and the frame every job writes (each pixel its own slots).
+class TileTracer {
+  public:
+    TileTracer(const scene::Description& scene, const Options& options, const RenderPlan& plan,
+               const SceneGeometry& geometry, Image& image)
+        : scene_(scene), options_(options), plan_(plan), geometry_(geometry), image_(image),
+          integrator_(geometry, scene) {
+        const double gamma = scene.settings.assumedGamma;
+        decodeGamma_ = gamma > 0 && gamma != 1.0 && std::isfinite(gamma);
+        if (options.wantAovs)
+            for (int i = 0; i < kAovCount; ++i) aov_[i] = image.aovs[i].second.data();
+    }
 
-}  // namespace
-
-Image Render(const scene::Description& scene, const Options& options, Stats* stats) {
-    auto buildStart = std::chrono::steady_clock::now();
-    Image image;
-    image.width = std::max(0, options.width);
-    image.height = std::max(0, options.height);
-    const int width = image.width, height = image.height;
-
-    scene::NurbsMethod cameraKind = ChooseMethod(options.cameraMethod, scene.settings.nurbsMethod);
-    scene::NurbsMethod secondaryKind =
-        ChooseMethod(options.secondaryMethod, scene.settings.secondaryMethod);
-    const int tilesX = (width + kTileSize - 1) / kTileSize, tilesY = (height + kTileSize - 1) / kTileSize;
-    const int tileCount = tilesX * tilesY;
-    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    int threads = options.threads > 0 ? options.threads : cores;
-    // More threads than four per core only add stacks and contention (with --threads 1024,
-    // glibc ran out of room for their thread-local data and aborted); the image is the same.
-    threads = std::max(1, std::min({threads, 4 * cores, std::max(1, tileCount)}));
-
-    // With more than one thread the seed map (OpenGL start-up, tessellation, rasterisation: a
-    // serial fixed cost) is built on this thread while the others trace the tiles no camera-ray
-    // NURBS can reach; every pixel is still computed the same way, so the image and the
-    // counters do not depend on the thread count.
-    CheckFrameMemory(width, height, options);
-    std::map<std::string, std::uint64_t> buildCounters;
-    SceneGeometry geometry;
-    {
-        // The frame's memory (4 MB at 512x512) is zero-filled page by page as it is first
-        // touched: with a second thread that happens beside the geometry's build, not before it.
-        std::exception_ptr allocError;
-        auto allocate = [&] {
-            try {
-                image.rgba.assign(static_cast<size_t>(width) * height * 4, 0.0f);
-            } catch (...) {
-                allocError = std::current_exception();
-            }
-        };
-        std::thread allocThread;
-        if (threads > 1) {
-            try {
-                allocThread = std::thread(allocate);
-            } catch (const std::system_error&) {
-                allocate();
-            }
-        } else {
-            allocate();
+    void Trace(const Job& job, WorkerResult& out) const {
+        const TileRect r = RectOf(plan_, job.tile);
+        if (options_.wantAovs || options_.pixelHits) {
+            // A pass of its own over the tile, timed in thread CPU time (two clock reads per
+            // tile): `nsc bench` reports it as the camera rays' cost.
+            const double hitStart = ThreadCpuSeconds();
+            for (int y = r.y0; y < r.y1; ++y)
+                for (int x = r.x0; x < r.x1; ++x)
+                    if (Mine(job, x, y)) RecordCentreHit(x, y);
+            out.pixelHitSeconds += ThreadCpuSeconds() - hitStart;
         }
-        struct Join {
-            std::thread& t;
-            ~Join() { if (t.joinable()) t.join(); }
-        } join{allocThread};
-        geometry.SetMemoryBudget(options.maxMemoryBytes);
-        if (width > 0 && height > 0)
-            geometry.Build(scene, cameraKind, secondaryKind, width, height, buildCounters,
-                           options.methodParameters, /*deferCameraMap=*/threads > 1);
-        if (allocThread.joinable()) allocThread.join();
-        if (allocError) std::rethrow_exception(allocError);
-    }
-    double buildSeconds = Seconds(buildStart);
-    const bool deferred = geometry.CameraMapPending();
-
-    if (options.pixelHits)
-        options.pixelHits->assign(static_cast<size_t>(width) * height, PixelHit{});
-    if (options.wantAovs) {
-        for (const char* name : kAovNames)
-            image.aovs.emplace_back(name, std::vector<float>(static_cast<size_t>(width) * height, 0.0f));
+        for (int y = r.y0; y < r.y1; ++y)
+            for (int x = r.x0; x < r.x1; ++x)
+                if (Mine(job, x, y)) EvaluatePixel(x, y, out);
     }
 
-    auto renderStart = std::chrono::steady_clock::now();
-    Integrator integrator(geometry, scene);
-    const int spp = std::max(1, options.samplesPerPixel);
-    // Jobs in the order they are handed out: the tiles outside every camera NURBS' screen
-    // coverage first (they need no seed map), then the others, each group in raster order.
-    // While the map is being built (deferred) the others come in two parts: first their
-    // uncovered pixels, which other threads can trace meanwhile, then the rest. A pixel's
-    // colour does not depend on which job traces it, so neither does the image.
-    enum Part : std::uint8_t { kWhole, kOutsidePixels, kInsidePixels };
-    struct Job { int tile; Part part; };
-    std::vector<Job> order;
-    order.reserve(std::size_t(tileCount) * (deferred ? 2 : 1));
-    auto tileOutside = [&](int tile) {
-        // With its far edges: a jittered sample offset may round up to 1 (PixelOutsideCameraNurbs).
-        const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
-        return geometry.RegionOutsideCameraNurbs(x0, y0, std::min(width, x0 + kTileSize) + 0.5,
-                                                 std::min(height, y0 + kTileSize) + 0.5);
-    };
-    std::vector<int> inside;
-    for (int t = 0; t < tileCount; ++t) {
-        if (tileOutside(t)) order.push_back({t, kWhole});
-        else inside.push_back(t);
+  private:
+    // Whether `job` traces pixel (x, y).
+    bool Mine(const Job& job, int x, int y) const {
+        return job.part == Job::Part::Whole ||
+               geometry_.PixelOutsideCameraNurbs(x, y) == (job.part == Job::Part::OutsidePixels);
     }
-    const int freeTiles = static_cast<int>(order.size());
-    if (deferred) {
-        for (int t : inside) {
-            const int x0 = (t % tilesX) * kTileSize, y0 = (t / tilesX) * kTileSize;
-            const int x1 = std::min(width, x0 + kTileSize), y1 = std::min(height, y0 + kTileSize);
-            bool any = false;
-            for (int y = y0; y < y1 && !any; ++y)
-                for (int x = x0; x < x1 && !any; ++x) any = geometry.PixelOutsideCameraNurbs(x, y);
-            if (any) order.push_back({t, kOutsidePixels});
+
+    // The AOVs and pixel hits: what the ray through the pixel centre hits.
+    void RecordCentreHit(int x, int y) const {
+        const size_t idx = static_cast<size_t>(y) * plan_.width + x;
+        const double cx = x + 0.5, cy = y + 0.5;
+        math::Ray ray = GenerateCameraRay(scene_.camera, plan_.width, plan_.height, cx, cy);
+        shapes::SurfaceHit h;
+        const bool hit = integrator_.PrimaryHit(ray, cx, cy, &h);
+        if (options_.pixelHits && hit) {
+            PixelHit& ph = (*options_.pixelHits)[idx];
+            ph.t = h.t;
+            ph.point = h.p;
+            ph.shadingNormal = h.ns;
+            ph.objectIndex = h.objectIndex;
+            ph.uv = h.uv;
+            ph.iterations = h.iterations;
+            ph.method = h.method;
         }
+        if (!options_.wantAovs) return;
+        if (!hit) {
+            for (int i = 0; i < kAovCount; ++i) aov_[i][idx] = 0.0f;
+            aov_[static_cast<int>(Aov::ObjectId)][idx] = -1.0f;  // a miss
+            return;
+        }
+        const float v[kAovCount] = {
+            float(h.t),   float(h.p.x),  float(h.p.y),          float(h.p.z),
+            float(h.ns.x), float(h.ns.y), float(h.ns.z),        float(h.objectIndex),
+            float(h.uv.x), float(h.uv.y), float(h.iterations), float(static_cast<int>(h.method))};
+        for (int i = 0; i < kAovCount; ++i) aov_[i][idx] = v[i];
     }
-    const int freeJobs = static_cast<int>(order.size());
-    for (int t : inside) order.push_back({t, deferred ? kInsidePixels : kWhole});
-    const int jobCount = static_cast<int>(order.size());
-    std::atomic<bool> mapReady{!deferred}, buildFailed{false};
-    std::mutex readyMutex;
-    std::condition_variable readyCv;
-    auto waitForMap = [&] {
-        if (mapReady.load(std::memory_order_acquire)) return;
-        std::unique_lock<std::mutex> lock(readyMutex);
-        readyCv.wait(lock, [&] { return mapReady.load(std::memory_order_acquire); });
-    };
 
-    const double gamma = scene.settings.assumedGamma;
-    const bool decodeGamma = gamma > 0 && gamma != 1.0 && std::isfinite(gamma);
-    std::atomic<int> nextTile{0};
-    std::atomic<int> tilesDone{0};
+    // The pixel's samples, averaged, into the frame.
+    void EvaluatePixel(int x, int y, WorkerResult& out) const {
+        math::Rng rng(math::Rng::Hash(static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y)));
+        Rgb sum(0.0);
+        double alpha = 0.0;
+        PixelSampler sampler(plan_.spp, rng);
+        for (int s = 0; s < plan_.spp; ++s) {
+            glm::dvec2 offset = sampler.Offset(s);
+            double px = x + offset.x, py = y + offset.y;
+            math::Ray ray = GenerateCameraRay(scene_.camera, plan_.width, plan_.height, px, py);
+            PrimaryResult r = integrator_.TracePrimary(ray, px, py, out.rays);
+            sum += r.color;
+            alpha += r.alpha;
+        }
+        sum /= plan_.spp;
+        if (decodeGamma_) {
+            // POV-Ray works in the scene's assumed gamma: a computed value v is light v^gamma
+            // (measured: assumed_gamma 2.2, rgb 0.5 -> 128/255).
+            sum = glm::pow(glm::max(sum, Rgb(0.0)), Rgb(scene_.settings.assumedGamma));
+        }
+        // An image never holds NaN or infinity: such a pixel (colours or finish values large
+        // enough to overflow the shading) is black and counted.
+        constexpr double kFloatMax = 3.4e38;  // the frame holds floats
+        if (!(std::abs(sum.x) <= kFloatMax && std::abs(sum.y) <= kFloatMax &&
+              std::abs(sum.z) <= kFloatMax && std::isfinite(alpha))) {
+            sum = Rgb(0.0);
+            alpha = 0;
+            ++out.nonFinitePixels;
+        }
+        float* px4 = &image_.rgba[(static_cast<size_t>(y) * plan_.width + x) * 4];
+        px4[0] = static_cast<float>(sum.x);
+        px4[1] = static_cast<float>(sum.y);
+        px4[2] = static_cast<float>(sum.z);
+        px4[3] = static_cast<float>(alpha / plan_.spp);
+    }
+
+    const scene::Description& scene_;
+    const Options& options_;
+    const RenderPlan& plan_;
+    const SceneGeometry& geometry_;
+    Image& image_;
+    Integrator integrator_;
+    bool decodeGamma_ = false;
+    float* aov_[kAovCount] = {};
+};
+
+/// Hands the jobs out to the workers; holds back those that need the camera map until it is
+/// built.
+class JobQueue {
+  public:
+    JobQueue(const JobOrder& order, bool mapPending) : order_(order), mapReady_(!mapPending) {}
+
+    /// The next job's slot, or -1 when there is none (or the work was stopped).
+    int Take() {
+        const int slot = next_.fetch_add(1);
+        if (slot >= Count()) return -1;
+        if (slot >= order_.freeJobs) WaitForMap();
+        return stopped_.load() ? -1 : slot;
+    }
+    const Job& operator[](int slot) const { return order_.jobs[static_cast<size_t>(slot)]; }
+    int Count() const { return static_cast<int>(order_.jobs.size()); }
+    /// The count of jobs finished, this one included.
+    int Finished() { return done_.fetch_add(1) + 1; }
+    /// No further jobs are handed out (a worker failed).
+    void Drain() { next_.store(Count()); }
+    /// The map was built (or failed: `failed` stops every worker that waits for it).
+    void MapDone(bool failed) {
+        if (failed) {
+            stopped_.store(true);
+            Drain();
+        }
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            mapReady_.store(true, std::memory_order_release);
+        }
+        ready_.notify_all();
+    }
+
+  private:
+    void WaitForMap() {
+        if (mapReady_.load(std::memory_order_acquire)) return;
+        std::unique_lock<std::mutex> lock(mutex_);
+        ready_.wait(lock, [&] { return mapReady_.load(std::memory_order_acquire); });
+    }
+
+    const JobOrder& order_;
+    std::atomic<int> next_{0}, done_{0};
+    std::atomic<bool> mapReady_, stopped_{false};
+    std::mutex mutex_;
+    std::condition_variable ready_;
+};
+
+/// Runs the workers until the queue is empty; with the map deferred, this thread builds it
+/// first while the others trace the jobs that need none. Returns the map's build time.
+double RunWorkers(const RenderPlan& plan, const Options& options, SceneGeometry& geometry,
+                  const TileTracer& tracer, JobQueue& queue, bool deferred,
+                  std::vector<WorkerResult>& results) {
     std::mutex progressMutex;
-    std::vector<WorkerResult> results(threads);
-    float* aov[kAovCount] = {};
-    if (options.wantAovs)
-        for (int i = 0; i < kAovCount; ++i) aov[i] = image.aovs[i].second.data();
-
     auto worker = [&](int id) {
-        WorkerResult& out = results[id];
+        WorkerResult& out = results[static_cast<size_t>(id)];
         shapes::CounterScope scope(&out.methods);
         try {
-            for (;;) {
-                const int slot = nextTile.fetch_add(1);
-                if (slot >= jobCount) break;
-                if (slot >= freeJobs) waitForMap();
-                if (buildFailed.load()) break;
-                const int tile = order[slot].tile;
-                const Part part = order[slot].part;
-                int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
-                int x1 = std::min(width, x0 + kTileSize), y1 = std::min(height, y0 + kTileSize);
-                // Whether this job traces pixel (x, y).
-                auto mine = [&](int x, int y) {
-                    return part == kWhole || geometry.PixelOutsideCameraNurbs(x, y) == (part == kOutsidePixels);
-                };
-                if (options.wantAovs || options.pixelHits) {
-                    // The AOVs and pixel hits describe what the ray through each pixel centre
-                    // hits. A pass of its own over the tile, timed in thread CPU time (two
-                    // clock reads per tile): `nsc bench` reports it as the camera rays' cost.
-                    const double hitStart = ThreadCpuSeconds();
-                    for (int y = y0; y < y1; ++y) {
-                        for (int x = x0; x < x1; ++x) {
-                            if (!mine(x, y)) continue;
-                            size_t idx = static_cast<size_t>(y) * width + x;
-                            double cx = x + 0.5, cy = y + 0.5;
-                            math::Ray ray = GenerateCameraRay(scene.camera, width, height, cx, cy);
-                            shapes::SurfaceHit h;
-                            const bool hit = integrator.PrimaryHit(ray, cx, cy, &h);
-                            if (options.pixelHits && hit) {
-                                PixelHit& ph = (*options.pixelHits)[idx];
-                                ph.t = h.t;
-                                ph.point = h.p;
-                                ph.shadingNormal = h.ns;
-                                ph.objectIndex = h.objectIndex;
-                                ph.uv = h.uv;
-                                ph.iterations = h.iterations;
-                                ph.method = static_cast<int>(h.method);
-                            }
-                            if (options.wantAovs && hit) {
-                                float v[kAovCount] = {
-                                    float(h.t), float(h.p.x), float(h.p.y), float(h.p.z),
-                                    float(h.ns.x), float(h.ns.y), float(h.ns.z), float(h.objectIndex),
-                                    float(h.uv.x), float(h.uv.y), float(h.iterations),
-                                    float(static_cast<int>(h.method))};
-                                for (int i = 0; i < kAovCount; ++i) aov[i][idx] = v[i];
-                            } else if (options.wantAovs) {
-                                for (int i = 0; i < kAovCount; ++i) aov[i][idx] = 0.0f;
-                                aov[static_cast<int>(Aov::ObjectId)][idx] = -1.0f;  // a miss
-                            }
-                        }
-                    }
-                    out.pixelHitSeconds += ThreadCpuSeconds() - hitStart;
-                }
-                for (int y = y0; y < y1; ++y) {
-                    for (int x = x0; x < x1; ++x) {
-                        if (!mine(x, y)) continue;
-                        math::Rng rng(math::Rng::Hash(static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y)));
-                        Rgb sum(0.0);
-                        double alpha = 0.0;
-                        PixelSampler sampler(spp, rng);
-                        for (int s = 0; s < spp; ++s) {
-                            glm::dvec2 offset = sampler.Offset(s);
-                            double px = x + offset.x, py = y + offset.y;
-                            math::Ray ray = GenerateCameraRay(scene.camera, width, height, px, py);
-                            PrimaryResult r = integrator.TracePrimary(ray, px, py, out.rays);
-                            sum += r.color;
-                            alpha += r.alpha;
-                        }
-                        sum /= spp;
-                        if (decodeGamma) {
-                            // POV-Ray works in the scene's assumed gamma: a computed value v is
-                            // light v^gamma (measured: assumed_gamma 2.2, rgb 0.5 -> 128/255).
-                            sum = glm::pow(glm::max(sum, Rgb(0.0)), Rgb(gamma));
-                        }
-                        // An image never holds NaN or infinity: such a pixel (colours or finish
-                        // values large enough to overflow the shading) is black and counted.
-                        constexpr double kFloatMax = 3.4e38;  // the frame holds floats
-                        if (!(std::abs(sum.x) <= kFloatMax && std::abs(sum.y) <= kFloatMax &&
-                              std::abs(sum.z) <= kFloatMax && std::isfinite(alpha))) {
-                            sum = Rgb(0.0);
-                            alpha = 0;
-                            ++out.nonFinitePixels;
-                        }
-                        size_t idx = static_cast<size_t>(y) * width + x;
-                        float* px4 = &image.rgba[idx * 4];
-                        px4[0] = static_cast<float>(sum.x);
-                        px4[1] = static_cast<float>(sum.y);
-                        px4[2] = static_cast<float>(sum.z);
-                        px4[3] = static_cast<float>(alpha / spp);
-                    }
-                }
+            for (int slot; (slot = queue.Take()) >= 0;) {
+                tracer.Trace(queue[slot], out);
                 geometry.FlushMethodCounters(out.methods);
-                int done = tilesDone.fetch_add(1) + 1;
+                const int done = queue.Finished();
                 if (options.progress) {
                     std::lock_guard<std::mutex> lock(progressMutex);
-                    options.progress(static_cast<double>(done) / jobCount);
+                    options.progress(static_cast<double>(done) / queue.Count());
                 }
             }
         } catch (...) {
             geometry.FlushMethodCounters(out.methods);
             out.error = std::current_exception();
-            nextTile.store(jobCount);  // stop the other workers early
+            queue.Drain();  // stop the other workers early
         }
     };
-
-    double overlappedBuild = 0;
-    std::exception_ptr buildError;
-    if (threads == 1) {
-        worker(0);
-    } else {
-        std::vector<std::thread> pool;
-        struct JoinAll {
-            std::vector<std::thread>& pool;
-            ~JoinAll() {
-                for (std::thread& t : pool)
-                    if (t.joinable()) t.join();
-            }
-        } joinAll{pool};
-        // While the map is built here, threads - 1 workers trace; then this thread joins them.
-        int started = deferred ? 1 : 0;
+    double mapSeconds = 0;
+    std::exception_ptr mapError;
+    auto buildMap = [&] {
+        if (!deferred) return;
+        const auto mapStart = std::chrono::steady_clock::now();
         try {
-            pool.reserve(static_cast<std::size_t>(threads));
-            for (; started < threads; ++started) pool.emplace_back(worker, started);
+            geometry.BuildCameraMap();
         } catch (...) {
-            // No more threads (EAGAIN, memory): those started and this one share the tiles.
+            mapError = std::current_exception();
         }
-        if (!deferred && started < threads) worker(started);
-        if (deferred) {
-            const auto mapStart = std::chrono::steady_clock::now();
-            try {
-                geometry.BuildCameraMap();
-            } catch (...) {
-                buildError = std::current_exception();
-                buildFailed.store(true);
-                nextTile.store(jobCount);  // stop the workers
-            }
-            overlappedBuild = Seconds(mapStart);
-            {
-                std::lock_guard<std::mutex> lock(readyMutex);
-                mapReady.store(true, std::memory_order_release);
-            }
-            readyCv.notify_all();
-            if (!buildError) worker(0);
-        }
-        for (auto& t : pool) t.join();
-    }
-    if (buildError) std::rethrow_exception(buildError);
+        mapSeconds = Seconds(mapStart);
+        queue.MapDone(mapError != nullptr);
+    };
+    parallel::RunWorkers(plan.threads, worker, buildMap);
+    if (mapError) std::rethrow_exception(mapError);
     for (const auto& r : results)
         if (r.error) std::rethrow_exception(r.error);
-    if (options.progress && tileCount == 0) options.progress(1.0);
+    return mapSeconds;
+}
 
-    if (stats) {
-        // Deferred, the map's build overlapped the tracing: it counts in both phases, and
-        // render.overlapped_build says how long it ran beside the tracing.
-        stats->buildSeconds = buildSeconds + overlappedBuild;
-        stats->renderSeconds = Seconds(renderStart);
-        if (deferred) stats->timings["render.overlapped_build"] = overlappedBuild;
-        for (const auto& r : results) {
-            stats->cameraRays += r.rays.camera;
-            stats->shadowRays += r.rays.shadow;
-            stats->reflectionRays += r.rays.reflection;
-            stats->refractionRays += r.rays.refraction;
-            for (const auto& [k, v] : r.methods) stats->counters[k] += v;
-        }
-        for (const auto& [k, v] : buildCounters) stats->counters[k] += v;
-        stats->counters["render.primitives"] = geometry.PrimitiveCount();
-        stats->counters["render.unbounded_primitives"] = geometry.UnboundedCount();
-        stats->counters["render.nurbs_instances"] = geometry.NurbsCount();
-        stats->counters["render.bvh_nodes"] = geometry.Bvh().Nodes().size();
-        stats->counters["render.threads"] = static_cast<std::uint64_t>(threads);
-        stats->counters["render.samples_per_pixel"] = static_cast<std::uint64_t>(spp);
-        stats->counters["render.tiles"] = static_cast<std::uint64_t>(tileCount);
-        stats->counters["render.tiles_outside_camera_nurbs"] = static_cast<std::uint64_t>(freeTiles);
-        for (const auto& [k, v] : geometry.BuildTimings()) stats->timings[k] = v;
-        if (options.wantAovs || options.pixelHits) {
-            double hitSeconds = 0;  // thread CPU time summed over the threads
-            for (const auto& r : results) hitSeconds += r.pixelHitSeconds;
-            stats->timings["render.pixel_hits_cpu"] = hitSeconds;
-        }
-        stats->warnings = geometry.Warnings();
-        std::uint64_t nonFinite = 0;
-        for (const auto& r : results) nonFinite += r.nonFinitePixels;
-        if (nonFinite > 0) {
-            stats->counters["render.nonfinite_pixels"] = nonFinite;
-            stats->warnings.push_back(std::to_string(nonFinite) +
-                                      " pixels had no finite colour (a colour, light or finish "
-                                      "value too large for the shading) and are black");
-        }
+void FillStats(const RenderPlan& plan, const Options& options, const SceneGeometry& geometry,
+               const JobOrder& order, const std::vector<WorkerResult>& results,
+               const std::map<std::string, std::uint64_t>& buildCounters, bool deferred,
+               double buildSeconds, double overlappedBuild, double renderSeconds, Stats& stats) {
+    // Deferred, the map's build overlapped the tracing: it counts in both phases, and
+    // render.overlapped_build says how long it ran beside the tracing.
+    stats.buildSeconds = buildSeconds + overlappedBuild;
+    stats.renderSeconds = renderSeconds;
+    if (deferred) stats.timings["render.overlapped_build"] = overlappedBuild;
+    std::uint64_t nonFinite = 0;
+    double hitSeconds = 0;  // thread CPU time summed over the threads
+    for (const auto& r : results) {
+        stats.cameraRays += r.rays.camera;
+        stats.shadowRays += r.rays.shadow;
+        stats.reflectionRays += r.rays.reflection;
+        stats.refractionRays += r.rays.refraction;
+        for (const auto& [k, v] : r.methods) stats.counters[k] += v;
+        nonFinite += r.nonFinitePixels;
+        hitSeconds += r.pixelHitSeconds;
     }
+    for (const auto& [k, v] : buildCounters) stats.counters[k] += v;
+    stats.counters["render.primitives"] = geometry.PrimitiveCount();
+    stats.counters["render.unbounded_primitives"] = geometry.UnboundedCount();
+    stats.counters["render.nurbs_instances"] = geometry.NurbsCount();
+    stats.counters["render.bvh_nodes"] = geometry.Bvh().Nodes().size();
+    stats.counters["render.threads"] = static_cast<std::uint64_t>(plan.threads);
+    stats.counters["render.samples_per_pixel"] = static_cast<std::uint64_t>(plan.spp);
+    stats.counters["render.tiles"] = static_cast<std::uint64_t>(plan.tileCount);
+    stats.counters["render.tiles_outside_camera_nurbs"] = static_cast<std::uint64_t>(order.freeTiles);
+    for (const auto& [k, v] : geometry.BuildTimings()) stats.timings[k] = v;
+    if (options.wantAovs || options.pixelHits) stats.timings["render.pixel_hits_cpu"] = hitSeconds;
+    stats.warnings = geometry.Warnings();
+    if (nonFinite > 0) {
+        stats.counters["render.nonfinite_pixels"] = nonFinite;
+        stats.warnings.push_back(std::to_string(nonFinite) +
+                                 " pixels had no finite colour (a colour, light or finish "
+                                 "value too large for the shading) and are black");
+    }
+}
+
+}  // namespace
+
+Image Render(const scene::Description& scene, const Options& options, Stats* stats) {
+    const auto buildStart = std::chrono::steady_clock::now();
+    const RenderPlan plan = MakePlan(scene, options);
+    Image image;
+    std::map<std::string, std::uint64_t> buildCounters;
+    SceneGeometry geometry;
+    BuildGeometryAndFrame(scene, options, plan, geometry, image, buildCounters);
+    const double buildSeconds = Seconds(buildStart);
+    const bool deferred = geometry.CameraMapPending();
+    AllocateInspectionOutputs(options, plan, image);
+
+    const auto renderStart = std::chrono::steady_clock::now();
+    const TileTracer tracer(scene, options, plan, geometry, image);
+    const JobOrder order = OrderJobs(plan, geometry, deferred);
+    JobQueue queue(order, deferred);
+    std::vector<WorkerResult> results(static_cast<size_t>(plan.threads));
+    const double overlappedBuild =
+        RunWorkers(plan, options, geometry, tracer, queue, deferred, results);
+    if (options.progress && plan.tileCount == 0) options.progress(1.0);
+    if (stats)
+        FillStats(plan, options, geometry, order, results, buildCounters, deferred, buildSeconds,
+                  overlappedBuild, Seconds(renderStart), *stats);
     return image;
 }
 

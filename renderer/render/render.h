@@ -17,6 +17,7 @@
 #include <glm/vec3.hpp>
 
 #include "renderer/methods/newton_trace.h"
+#include "renderer/methods/nurbs_method.h"
 #include "renderer/scene/description.h"
 
 namespace nsc::render {
@@ -29,7 +30,7 @@ struct PixelHit {
     int objectIndex = -1;  ///< as `nsc dump` reports it
     glm::dvec2 uv{0};
     int iterations = 0;
-    int method = 0;        ///< MethodId of renderer/methods/nurbs_method.h (0: not NURBS)
+    MethodId method = MethodId::None;
 };
 
 struct MethodParameters;  // renderer/methods/nurbs_method.h
@@ -107,7 +108,7 @@ struct ProbeResult {
     int objectIndex = -1;         ///< as `nsc dump` reports it
     glm::dvec2 uv{0};
     int iterations = 0;
-    int method = 0;               ///< MethodId of renderer/methods/nurbs_method.h (0: not NURBS)
+    MethodId method = MethodId::None;
     double r = 0, g = 0, b = 0, alpha = 0;  ///< linear colour of the pixel sample
     std::map<std::string, std::uint64_t> counters;
     /// What the NURBS methods did for the camera ray, in order: seeds, Newton iterations,

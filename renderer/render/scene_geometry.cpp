@@ -10,6 +10,7 @@
 
 #include "renderer/methods/camera_projection.h"
 #include "renderer/nurbs/surface.h"
+#include "renderer/parallel/parallel.h"
 #include "renderer/render/resident_memory.h"
 #include "renderer/shapes/csg.h"
 #include "renderer/shapes/quadrics.h"
@@ -217,46 +218,22 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
     if (!instances_.empty()) {
         secondaryMethod_ = MakeMethod(secondaryKind, false, parameters);
         if (cameraInstanceCount_ > 0) cameraOwner_ = MakeMethod(cameraKind, true, parameters);
-        double secondarySeconds = 0;
-        std::exception_ptr secondaryError;
+        double secondarySeconds = 0, cameraSeconds = 0;
         auto buildSecondary = [&] {
             auto t0 = std::chrono::steady_clock::now();
-            try {
-                secondaryMethod_->Build(instances_);
-            } catch (...) {
-                secondaryError = std::current_exception();
-            }
+            secondaryMethod_->Build(instances_);
             secondarySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        };
+        auto buildCamera = [&] {
+            if (!cameraOwner_) return;
+            auto t1 = std::chrono::steady_clock::now();
+            cameraOwner_->Build(std::span<const NurbsInstance>(instances_.data(), cameraInstanceCount_));
+            cameraSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
         };
         // The two builds read the instances and write only their own method: with a second
         // thread to spare (the caller defers the map because it renders with more than one),
         // they run side by side, off the serial start of the render.
-        std::thread secondaryThread;
-        if (deferCameraMap && cameraOwner_) {
-            try {
-                secondaryThread = std::thread(buildSecondary);
-            } catch (const std::system_error&) {
-                buildSecondary();  // no second thread to be had: one after the other
-            }
-        } else {
-            buildSecondary();
-        }
-        std::exception_ptr cameraError;
-        double cameraSeconds = 0;
-        if (cameraOwner_) {
-            auto t1 = std::chrono::steady_clock::now();
-            std::span<const NurbsInstance> topLevel(instances_.data(), cameraInstanceCount_);
-            try {
-                cameraOwner_->Build(topLevel);
-            } catch (...) {
-                cameraError = std::current_exception();
-            }
-            cameraSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-        }
-        // Nothing above throws while the thread runs (both builds catch); join before anything can.
-        if (secondaryThread.joinable()) secondaryThread.join();
-        if (secondaryError) std::rethrow_exception(secondaryError);
-        if (cameraError) std::rethrow_exception(cameraError);
+        parallel::RunBeside(deferCameraMap && cameraOwner_, buildSecondary, buildCamera);
         timings_["build.secondary_method"] = secondarySeconds;
         if (cameraOwner_) {
             timings_["build.camera_method"] = cameraSeconds;
