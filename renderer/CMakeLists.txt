@@ -27,10 +27,16 @@ set_target_properties(nsc_oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${C
 add_library(nsc_render STATIC
             math/roots.cpp
             math/transform.cpp
+            shapes/box.cpp
+            shapes/cone.cpp
             shapes/csg.cpp
+            shapes/mesh.cpp
             shapes/nurbs_primitive.cpp
-            shapes/quadrics.cpp
+            shapes/plane.cpp
             shapes/shape.cpp
+            shapes/shape_factory.cpp
+            shapes/sphere.cpp
+            shapes/torus.cpp
             shapes/triangle.cpp
             accel/bvh.cpp
             nurbs/basis.cpp

@@ -13,8 +13,7 @@
 #include "renderer/parallel/parallel.h"
 #include "renderer/render/resident_memory.h"
 #include "renderer/shapes/csg.h"
-#include "renderer/shapes/quadrics.h"
-#include "renderer/shapes/triangle.h"
+#include "renderer/shapes/shape_factory.h"
 
 namespace nsc::render {
 
@@ -152,31 +151,7 @@ std::unique_ptr<Primitive> SceneGeometry::MakePrimitive(const scene::Object& obj
         counters["render.skipped_objects"]++;
         return nullptr;
     }
-    std::unique_ptr<shapes::Shape> shape;
-    std::visit(
-        [&](const auto& s) {
-            using T = std::decay_t<decltype(s)>;
-            if constexpr (std::is_same_v<T, scene::Sphere>) {
-                shape = std::make_unique<shapes::SphereShape>(s.center, s.radius);
-            } else if constexpr (std::is_same_v<T, scene::Box>) {
-                shape = std::make_unique<shapes::BoxShape>(s.corner1, s.corner2);
-            } else if constexpr (std::is_same_v<T, scene::Plane>) {
-                shape = std::make_unique<shapes::PlaneShape>(s.normal, s.distance);
-            } else if constexpr (std::is_same_v<T, scene::Cylinder>) {
-                shape = std::make_unique<shapes::ConeShape>(s.base, s.radius, s.cap, s.radius, s.open);
-            } else if constexpr (std::is_same_v<T, scene::Cone>) {
-                shape = std::make_unique<shapes::ConeShape>(s.base, s.baseRadius, s.cap, s.capRadius, s.open);
-            } else if constexpr (std::is_same_v<T, scene::Torus>) {
-                shape = std::make_unique<shapes::TorusShape>(s.major, s.minor);
-            } else if constexpr (std::is_same_v<T, scene::Triangle>) {
-                shape = std::make_unique<shapes::TriangleShape>(s.p[0], s.p[1], s.p[2]);
-            } else if constexpr (std::is_same_v<T, scene::SmoothTriangle>) {
-                shape = std::make_unique<shapes::TriangleShape>(s.p[0], s.p[1], s.p[2], s.n[0], s.n[1], s.n[2]);
-            } else if constexpr (std::is_same_v<T, scene::Mesh>) {
-                shape = std::make_unique<shapes::MeshShape>(s.vertices, s.normals, s.indices);
-            }
-        },
-        object.shape);
+    std::unique_ptr<shapes::Shape> shape = shapes::CreateShape(object.shape);
     if (!shape) return nullptr;
     return std::make_unique<shapes::TransformedPrimitive>(std::move(shape), xf, material, objectIndex,
                                                           object.inverse);

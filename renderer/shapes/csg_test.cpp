@@ -5,7 +5,11 @@
 
 #include "renderer/math/rng.h"
 #include "renderer/shapes/csg.h"
-#include "renderer/shapes/quadrics.h"
+#include "renderer/shapes/box.h"
+#include "renderer/shapes/cone.h"
+#include "renderer/shapes/plane.h"
+#include "renderer/shapes/sphere.h"
+#include "renderer/shapes/torus.h"
 
 using namespace nsc;
 using namespace nsc::shapes;

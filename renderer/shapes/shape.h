@@ -21,6 +21,12 @@ struct LocalHit {
     glm::dvec2 uv{0};
 };
 
+/// Appends a crossing to a Hits() output when there is room (the shapes' common step).
+inline void PushHit(LocalHit* out, int& n, int maxHits, double t, const glm::dvec3& normal,
+                    const glm::dvec2& uv = glm::dvec2(0.0)) {
+    if (n < maxHits) out[n++] = LocalHit{t, normal, glm::dvec3(0.0), uv};
+}
+
 class Shape {
   public:
     static constexpr int kMaxHits = 8;

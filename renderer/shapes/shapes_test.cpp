@@ -7,7 +7,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "renderer/math/rng.h"
-#include "renderer/shapes/quadrics.h"
+#include "renderer/shapes/box.h"
+#include "renderer/shapes/cone.h"
+#include "renderer/shapes/plane.h"
+#include "renderer/shapes/sphere.h"
+#include "renderer/shapes/torus.h"
+#include "renderer/shapes/mesh.h"
 #include "renderer/shapes/triangle.h"
 
 using namespace nsc;

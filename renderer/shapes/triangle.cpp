@@ -4,6 +4,14 @@
 
 namespace nsc::shapes {
 
+std::unique_ptr<Shape> TriangleShape::Create(const scene::Triangle& s) {
+    return std::make_unique<TriangleShape>(s.p[0], s.p[1], s.p[2]);
+}
+
+std::unique_ptr<Shape> TriangleShape::Create(const scene::SmoothTriangle& s) {
+    return std::make_unique<TriangleShape>(s.p[0], s.p[1], s.p[2], s.n[0], s.n[1], s.n[2]);
+}
+
 bool IntersectTriangle(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1,
                        const glm::dvec3& p2, double tMin, double tMax, double* t, double* b1,
                        double* b2) {
@@ -26,17 +34,13 @@ bool IntersectTriangle(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p
     return true;
 }
 
-namespace {
-
-glm::dvec3 ShadingNormal(const glm::dvec3& ng, const glm::dvec3* n, double b1, double b2) {
+glm::dvec3 SmoothShadingNormal(const glm::dvec3& ng, const glm::dvec3* n, double b1, double b2) {
     glm::dvec3 ns = (1 - b1 - b2) * n[0] + b1 * n[1] + b2 * n[2];
     double len = glm::length(ns);
     if (!(len > 0)) return glm::dvec3(0.0);
     ns /= len;
     return glm::dot(ns, ng) < 0 ? -ns : ns;
 }
-
-}  // namespace
 
 TriangleShape::TriangleShape(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2)
     : p_{p0, p1, p2}, n_{}, smooth_(false) {}
@@ -55,72 +59,9 @@ int TriangleShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out,
     double t, b1, b2;
     if (maxHits < 1 || !IntersectTriangle(ray, p_[0], p_[1], p_[2], tMin, tMax, &t, &b1, &b2)) return 0;
     glm::dvec3 ng = glm::cross(p_[1] - p_[0], p_[2] - p_[0]);
-    out[0] = LocalHit{t, ng, smooth_ ? ShadingNormal(glm::normalize(ng), n_, b1, b2) : glm::dvec3(0.0),
+    out[0] = LocalHit{t, ng, smooth_ ? SmoothShadingNormal(glm::normalize(ng), n_, b1, b2) : glm::dvec3(0.0),
                       {b1, b2}};
     return 1;
-}
-
-MeshShape::MeshShape(std::vector<glm::dvec3> vertices, std::vector<glm::dvec3> normals,
-                     const std::vector<std::uint32_t>& indices)
-    : vertices_(std::move(vertices)), normals_(std::move(normals)) {
-    if (normals_.size() != vertices_.size()) normals_.clear();
-    std::vector<Bounds3> bounds;
-    for (size_t i = 0; i + 2 < indices.size(); i += 3) {
-        std::uint32_t a = indices[i], b = indices[i + 1], c = indices[i + 2];
-        if (a >= vertices_.size() || b >= vertices_.size() || c >= vertices_.size()) continue;
-        glm::dvec3 ng = glm::cross(vertices_[b] - vertices_[a], vertices_[c] - vertices_[a]);
-        if (!(glm::dot(ng, ng) > 0)) continue;
-        tris_.insert(tris_.end(), {a, b, c});
-        Bounds3 bb;
-        bb.Extend(vertices_[a]);
-        bb.Extend(vertices_[b]);
-        bb.Extend(vertices_[c]);
-        bounds.push_back(bb);
-    }
-    bvh_.Build(bounds, 4);
-}
-
-LocalHit MeshShape::MakeHit(std::uint32_t tri, double t, double b1, double b2) const {
-    const std::uint32_t* idx = &tris_[3 * tri];
-    glm::dvec3 ng = glm::cross(vertices_[idx[1]] - vertices_[idx[0]], vertices_[idx[2]] - vertices_[idx[0]]);
-    glm::dvec3 ns(0.0);
-    if (!normals_.empty()) {
-        glm::dvec3 n[3] = {normals_[idx[0]], normals_[idx[1]], normals_[idx[2]]};
-        ns = ShadingNormal(glm::normalize(ng), n, b1, b2);
-    }
-    return LocalHit{t, ng, ns, {b1, b2}};
-}
-
-bool MeshShape::Nearest(const Ray& ray, double tMin, double tMax, LocalHit* hit) const {
-    std::uint32_t bestTri = 0;
-    double bt = 0, bb1 = 0, bb2 = 0;
-    bool found = bvh_.Traverse(ray, tMin, tMax, [&](std::uint32_t tri, double& tFar) {
-        const std::uint32_t* idx = &tris_[3 * tri];
-        double t, b1, b2;
-        if (!IntersectTriangle(ray, vertices_[idx[0]], vertices_[idx[1]], vertices_[idx[2]], tMin,
-                               tFar, &t, &b1, &b2))
-            return false;
-        tFar = t;
-        bestTri = tri; bt = t; bb1 = b1; bb2 = b2;
-        return true;
-    });
-    if (found) *hit = MakeHit(bestTri, bt, bb1, bb2);
-    return found;
-}
-
-int MeshShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const {
-    int n = 0;
-    double far = tMax;
-    bvh_.Traverse(ray, tMin, far, [&](std::uint32_t tri, double&) {
-        const std::uint32_t* idx = &tris_[3 * tri];
-        double t, b1, b2;
-        if (n < maxHits &&
-            IntersectTriangle(ray, vertices_[idx[0]], vertices_[idx[1]], vertices_[idx[2]], tMin, tMax,
-                              &t, &b1, &b2))
-            out[n++] = MakeHit(tri, t, b1, b2);
-        return false;
-    });
-    return n;
 }
 
 }  // namespace nsc::shapes

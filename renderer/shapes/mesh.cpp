@@ -1,0 +1,76 @@
+#include "renderer/shapes/mesh.h"
+
+#include <cmath>
+
+#include "renderer/shapes/triangle.h"
+
+namespace nsc::shapes {
+
+std::unique_ptr<Shape> MeshShape::Create(const scene::Mesh& s) {
+    return std::make_unique<MeshShape>(s.vertices, s.normals, s.indices);
+}
+
+MeshShape::MeshShape(std::vector<glm::dvec3> vertices, std::vector<glm::dvec3> normals,
+                     const std::vector<std::uint32_t>& indices)
+    : vertices_(std::move(vertices)), normals_(std::move(normals)) {
+    if (normals_.size() != vertices_.size()) normals_.clear();
+    std::vector<Bounds3> bounds;
+    for (size_t i = 0; i + 2 < indices.size(); i += 3) {
+        std::uint32_t a = indices[i], b = indices[i + 1], c = indices[i + 2];
+        if (a >= vertices_.size() || b >= vertices_.size() || c >= vertices_.size()) continue;
+        glm::dvec3 ng = glm::cross(vertices_[b] - vertices_[a], vertices_[c] - vertices_[a]);
+        if (!(glm::dot(ng, ng) > 0)) continue;
+        tris_.insert(tris_.end(), {a, b, c});
+        Bounds3 bb;
+        bb.Extend(vertices_[a]);
+        bb.Extend(vertices_[b]);
+        bb.Extend(vertices_[c]);
+        bounds.push_back(bb);
+    }
+    bvh_.Build(bounds, 4);
+}
+
+LocalHit MeshShape::MakeHit(std::uint32_t tri, double t, double b1, double b2) const {
+    const std::uint32_t* idx = &tris_[3 * tri];
+    glm::dvec3 ng = glm::cross(vertices_[idx[1]] - vertices_[idx[0]], vertices_[idx[2]] - vertices_[idx[0]]);
+    glm::dvec3 ns(0.0);
+    if (!normals_.empty()) {
+        glm::dvec3 n[3] = {normals_[idx[0]], normals_[idx[1]], normals_[idx[2]]};
+        ns = SmoothShadingNormal(glm::normalize(ng), n, b1, b2);
+    }
+    return LocalHit{t, ng, ns, {b1, b2}};
+}
+
+bool MeshShape::Nearest(const Ray& ray, double tMin, double tMax, LocalHit* hit) const {
+    std::uint32_t bestTri = 0;
+    double bt = 0, bb1 = 0, bb2 = 0;
+    bool found = bvh_.Traverse(ray, tMin, tMax, [&](std::uint32_t tri, double& tFar) {
+        const std::uint32_t* idx = &tris_[3 * tri];
+        double t, b1, b2;
+        if (!IntersectTriangle(ray, vertices_[idx[0]], vertices_[idx[1]], vertices_[idx[2]], tMin,
+                               tFar, &t, &b1, &b2))
+            return false;
+        tFar = t;
+        bestTri = tri; bt = t; bb1 = b1; bb2 = b2;
+        return true;
+    });
+    if (found) *hit = MakeHit(bestTri, bt, bb1, bb2);
+    return found;
+}
+
+int MeshShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const {
+    int n = 0;
+    double far = tMax;
+    bvh_.Traverse(ray, tMin, far, [&](std::uint32_t tri, double&) {
+        const std::uint32_t* idx = &tris_[3 * tri];
+        double t, b1, b2;
+        if (n < maxHits &&
+            IntersectTriangle(ray, vertices_[idx[0]], vertices_[idx[1]], vertices_[idx[2]], tMin, tMax,
+                              &t, &b1, &b2))
+            out[n++] = MakeHit(tri, t, b1, b2);
+        return false;
+    });
+    return n;
+}
+
+}  // namespace nsc::shapes
