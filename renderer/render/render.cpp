@@ -261,21 +261,25 @@ class TileTracer {
         for (int i = 0; i < kAovCount; ++i) aov_[i][idx] = v[i];
     }
 
-    // The pixel's samples, averaged, into the frame.
-    void EvaluatePixel(int x, int y, WorkerResult& out) const {
+    // The pixel's samples, averaged, into the frame. Hot: it is inlined into Trace's loop, and
+    // every value the sample loop reads is a local, not a member that the calls inside it could
+    // (for all the compiler knows) change; as a call it cost some 30 instructions a pixel.
+    [[gnu::always_inline]] void EvaluatePixel(int x, int y, WorkerResult& out) const {
+        const int spp = plan_.spp, width = plan_.width, height = plan_.height;
+        const scene::Camera& camera = scene_.camera;
         math::Rng rng(math::Rng::Hash(static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y)));
         Rgb sum(0.0);
         double alpha = 0.0;
-        PixelSampler sampler(plan_.spp, rng);
-        for (int s = 0; s < plan_.spp; ++s) {
+        PixelSampler sampler(spp, rng);
+        for (int s = 0; s < spp; ++s) {
             glm::dvec2 offset = sampler.Offset(s);
             double px = x + offset.x, py = y + offset.y;
-            math::Ray ray = GenerateCameraRay(scene_.camera, plan_.width, plan_.height, px, py);
+            math::Ray ray = GenerateCameraRay(camera, width, height, px, py);
             PrimaryResult r = integrator_.TracePrimary(ray, px, py, out.rays);
             sum += r.color;
             alpha += r.alpha;
         }
-        sum /= plan_.spp;
+        sum /= spp;
         if (decodeGamma_) {
             // POV-Ray works in the scene's assumed gamma: a computed value v is light v^gamma
             // (measured: assumed_gamma 2.2, rgb 0.5 -> 128/255).
@@ -290,11 +294,11 @@ class TileTracer {
             alpha = 0;
             ++out.nonFinitePixels;
         }
-        float* px4 = &image_.rgba[(static_cast<size_t>(y) * plan_.width + x) * 4];
+        float* px4 = &image_.rgba[(static_cast<size_t>(y) * width + x) * 4];
         px4[0] = static_cast<float>(sum.x);
         px4[1] = static_cast<float>(sum.y);
         px4[2] = static_cast<float>(sum.z);
-        px4[3] = static_cast<float>(alpha / plan_.spp);
+        px4[3] = static_cast<float>(alpha / spp);
     }
 
     const scene::Description& scene_;
