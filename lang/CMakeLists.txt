@@ -1,19 +1,28 @@
-# The scene language: lexer, parser, AST, evaluator. Depends on the scene description only.
+# The scene language, by phase: syntax/ (lexer, parser, AST), eval/ (evaluator, expressions,
+# built-ins, blocks), io/ (the files a scene may read), build/ (values to the scene
+# description: objects and the shape table, textures, transforms, camera and settings).
+# Depends on the scene description only.
 add_library(nsc_lang STATIC
-            builtins.cpp
-            camera.cpp
+            build/builders.cpp
+            build/camera.cpp
+            build/geometry_limits.cpp
+            build/nurbs_builder.cpp
+            build/objects.cpp
+            build/shape_table.cpp
+            build/textures.cpp
+            build/transforms.cpp
             diagnostics.cpp
             dump.cpp
-            evaluator.cpp
-            expr.cpp
-            file_access.cpp
+            eval/blocks.cpp
+            eval/builtins.cpp
+            eval/evaluator.cpp
+            eval/expr.cpp
+            io/file_access.cpp
             lang.cpp
-            lexer.cpp
             memory_budget.cpp
-            node_pool.cpp
-            objects.cpp
-            parser.cpp
-            shapes.cpp
-            stack_guard.cpp)
+            stack_guard.cpp
+            syntax/lexer.cpp
+            syntax/node_pool.cpp
+            syntax/parser.cpp)
 target_include_directories(nsc_lang PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_lang PUBLIC nsc_scene nsc_warnings)

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "lang/build/shape_table.h"
 #include "lang/lang.h"
 #include "lang/stack_guard.h"
 
@@ -70,40 +71,30 @@ struct Writer {
         return json ? "{" + s + "}" : s;
     }
 
+    // One shape parameter: numbers as N(), vectors as V2/V3, lists in braces (text) or brackets.
+    std::string Field(const ShapeFieldValue& value) {
+        struct Print {
+            Writer& w;
+            std::string operator()(double d) const { return N(d); }
+            std::string operator()(const glm::dvec2& v) const { return w.V2(v); }
+            std::string operator()(const glm::dvec3& v) const { return w.V3(v); }
+            std::string operator()(bool b) const { return b ? "true" : "false"; }
+            std::string operator()(std::size_t n) const { return std::to_string(n); }
+            std::string operator()(const std::vector<double>* v) const { return w.List(*v); }
+            std::string operator()(const std::vector<glm::dvec4>* v) const {
+                std::string pts = w.json ? "[" : "{";
+                for (std::size_t i = 0; i < v->size(); ++i) pts += (i ? ", " : "") + w.V4((*v)[i]);
+                return pts + (w.json ? "]" : "}");
+            }
+        };
+        return std::visit(Print{*this}, value);
+    }
+
     std::string ShapeParams(const scene::Shape& shape, std::string& kind) {
+        kind = std::string(ShapeKeyword(shape));
         std::vector<std::string> p;
-        if (auto* s = std::get_if<scene::Sphere>(&shape)) {
-            kind = "sphere"; p = {KV("center", V3(s->center)), KV("radius", N(s->radius))};
-        } else if (auto* b = std::get_if<scene::Box>(&shape)) {
-            kind = "box"; p = {KV("corner1", V3(b->corner1)), KV("corner2", V3(b->corner2))};
-        } else if (auto* pl = std::get_if<scene::Plane>(&shape)) {
-            kind = "plane"; p = {KV("normal", V3(pl->normal)), KV("distance", N(pl->distance))};
-        } else if (auto* c = std::get_if<scene::Cylinder>(&shape)) {
-            kind = "cylinder"; p = {KV("base", V3(c->base)), KV("cap", V3(c->cap)), KV("radius", N(c->radius)), KV("open", c->open ? "true" : "false")};
-        } else if (auto* co = std::get_if<scene::Cone>(&shape)) {
-            kind = "cone"; p = {KV("base", V3(co->base)), KV("base_radius", N(co->baseRadius)), KV("cap", V3(co->cap)), KV("cap_radius", N(co->capRadius)), KV("open", co->open ? "true" : "false")};
-        } else if (auto* t = std::get_if<scene::Torus>(&shape)) {
-            kind = "torus"; p = {KV("major", N(t->major)), KV("minor", N(t->minor))};
-        } else if (auto* tr = std::get_if<scene::Triangle>(&shape)) {
-            kind = "triangle"; p = {KV("p0", V3(tr->p[0])), KV("p1", V3(tr->p[1])), KV("p2", V3(tr->p[2]))};
-        } else if (auto* st = std::get_if<scene::SmoothTriangle>(&shape)) {
-            kind = "smooth_triangle";
-            for (int i = 0; i < 3; ++i) { p.push_back(KV("p" + std::to_string(i), V3(st->p[i]))); p.push_back(KV("n" + std::to_string(i), V3(st->n[i]))); }
-        } else if (auto* m = std::get_if<scene::Mesh>(&shape)) {
-            kind = "mesh"; p = {KV("triangles", std::to_string(m->indices.size() / 3)), KV("vertices", std::to_string(m->vertices.size())), KV("smooth", m->normals.empty() ? "false" : "true")};
-        } else if (auto* n = std::get_if<scene::NurbsPatch>(&shape)) {
-            kind = "nurbs_patch";
-            double o[2] = {double(n->orderU), double(n->orderV)}, cnt[2] = {double(n->countU), double(n->countV)};
-            std::string pts = json ? "[" : "{";
-            for (std::size_t i = 0; i < n->points.size(); ++i) pts += (i ? ", " : "") + V4(n->points[i]);
-            pts += json ? "]" : "}";
-            p = {KV("order", Vec(o, 2)), KV("size", Vec(cnt, 2)), KV("u_knots", List(n->knotsU)), KV("v_knots", List(n->knotsV)), KV("u_range", V2(n->uRange)), KV("v_range", V2(n->vRange)), KV("points", pts)};
-        } else if (auto* g = std::get_if<scene::Csg>(&shape)) {
-            static const char* ops[] = {"union", "merge", "intersection", "difference"};
-            kind = ops[static_cast<int>(g->op)];
-            p = {KV("children", std::to_string(g->children.size()))};
-        }
-        return json ? Join(p) : Join(p);
+        for (const ShapeField& f : ShapeFields(shape)) p.push_back(KV(f.name, Field(f.value)));
+        return Join(p);
     }
 
     std::string Material(const scene::Object& o) {

@@ -4,8 +4,8 @@
 #include <chrono>
 
 #include "lang/diagnostics.h"
-#include "lang/evaluator.h"
-#include "lang/file_access.h"
+#include "lang/eval/evaluator.h"
+#include "lang/io/file_access.h"
 #include "lang/stack_guard.h"
 
 namespace nsc::lang {

@@ -1,5 +1,5 @@
 // libFuzzer target over the language's file reading: #include, file_exists and the I/O
-// restrictions (lang/file_access.h).
+// restrictions (lang/io/file_access.h).
 //
 // Design note. The input is a scene and up to three include files, separated by lines
 // "#@a.inc", "#@b.inc", "#@sub/c.inc". They are written into a folder of this process; beside

@@ -1,11 +1,11 @@
-#include "lang/lexer.h"
+#include "lang/syntax/lexer.h"
 
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
-#include "lang/ast.h"
+#include "lang/syntax/ast.h"
 
 namespace nsc::lang {
 namespace {

@@ -1,4 +1,4 @@
-#include "lang/node_pool.h"
+#include "lang/syntax/node_pool.h"
 
 #include <memory>
 #include <mutex>

@@ -7,7 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "lang/builders.h"
+#include "lang/build/builders.h"
 
 namespace nsc::lang {
 

@@ -8,8 +8,8 @@
 
 #include <memory>
 
-#include "lang/ast.h"
-#include "lang/lexer.h"
+#include "lang/syntax/ast.h"
+#include "lang/syntax/lexer.h"
 #include "lang/memory_budget.h"
 #include "lang/stack_guard.h"
 

@@ -1,4 +1,4 @@
-#include "lang/file_access.h"
+#include "lang/io/file_access.h"
 
 #include <fcntl.h>
 #include <poll.h>

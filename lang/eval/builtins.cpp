@@ -7,8 +7,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "lang/builders.h"
-#include "lang/evaluator.h"
+#include "lang/build/builders.h"
+#include "lang/eval/evaluator.h"
 
 namespace nsc::lang {
 

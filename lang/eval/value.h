@@ -11,7 +11,7 @@
 #include <variant>
 #include <vector>
 
-#include "lang/ast.h"
+#include "lang/syntax/ast.h"
 #include "renderer/scene/description.h"
 
 namespace nsc::lang {

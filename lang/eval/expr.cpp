@@ -1,10 +1,10 @@
 // Expression evaluation: arithmetic with POV-Ray's promotion rules, colours, arrays, members.
 #include <cmath>
 
-#include "lang/builders.h"
-#include "lang/evaluator.h"
-#include "lang/lexer.h"
-#include "lang/parser.h"
+#include "lang/build/builders.h"
+#include "lang/eval/evaluator.h"
+#include "lang/syntax/lexer.h"
+#include "lang/syntax/parser.h"
 
 namespace nsc::lang {
 

@@ -19,13 +19,13 @@
 #include <unordered_set>
 #include <vector>
 
-#include "lang/ast.h"
+#include "lang/syntax/ast.h"
 #include "lang/diagnostics.h"
-#include "lang/file_access.h"
+#include "lang/io/file_access.h"
 #include "lang/memory_budget.h"
 #include "lang/stack_guard.h"
 #include "lang/lang.h"
-#include "lang/value.h"
+#include "lang/eval/value.h"
 
 namespace nsc::lang {
 

@@ -1,4 +1,4 @@
-#include "lang/evaluator.h"
+#include "lang/eval/evaluator.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,8 +9,8 @@
 #include <sstream>
 
 
-#include "lang/lexer.h"
-#include "lang/parser.h"
+#include "lang/syntax/lexer.h"
+#include "lang/syntax/parser.h"
 
 namespace nsc::lang {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "lang/evaluator.h"
+#include "lang/eval/evaluator.h"
 
 namespace nsc::lang {
 
@@ -21,7 +21,7 @@ inline std::string Num(double d) {
 /// CSG levels an object may nest: the renderer and `nsc dump` walk CSG recursively, on threads
 /// whose stack is whatever `ulimit -s` gives.
 constexpr std::uint32_t kMaxCsgDepth = 128;
-/// The largest magnitude a coordinate, radius or knot may have (lang/shapes.cpp says why).
+/// The largest magnitude a coordinate, radius or knot may have (lang/build/geometry_limits.cpp says why).
 constexpr double kMaxMagnitude = 1e30;
 
 /// \brief A cursor over an expanded block, with typed reads that report located errors.

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "lang/diagnostics.h"
-#include "lang/node_pool.h"
+#include "lang/syntax/node_pool.h"
 
 namespace nsc::lang {
 

@@ -1,0 +1,205 @@
+// The object builder: `object`, `light_source`, CSG and every shape of the shape table, then the
+// modifiers every object takes, in POV-Ray's order; and the object tree flattened into the
+// scene description.
+#include <algorithm>
+#include <memory>
+#include <string>
+
+#include "lang/build/builders.h"
+#include "lang/build/geometry_limits.h"
+#include "lang/build/shape_table.h"
+
+namespace nsc::lang {
+
+namespace {
+
+// `object { O ... }`: a copy of O, which the modifiers then change.
+void CopyObject(Evaluator& ev, BlockReader& r, SourceLoc loc, ObjNode& node) {
+    if (!r.PeekValue(ValueKind::Object))
+        ev.Fail(r.HereLoc(), "object { ... } must start with an object or object identifier");
+    const ObjNode& original = r.Next().value.Obj();
+    ev.CheckCopy(loc, original);
+    node = original;
+}
+
+void ReadLightSource(Evaluator& ev, BlockReader& r, ObjNode& node) {
+    node.isLight = true;
+    node.light.source = node.obj.source;
+    SourceLoc at = r.HereLoc();
+    node.light.position = r.NextVec3("the light position");
+    CheckPoint(ev, at, "light_source: ", "the light position", node.light.position);
+    node.light.color = r.NextColor("the light colour");
+}
+
+void ReadCsg(Evaluator& ev, const std::string& kw, BlockReader& r, SourceLoc loc, ObjNode& node) {
+    scene::Csg csg;
+    csg.op = kw == "union"          ? scene::Csg::Op::Union
+             : kw == "merge"        ? scene::Csg::Op::Merge
+             : kw == "intersection" ? scene::Csg::Op::Intersection
+                                    : scene::Csg::Op::Difference;
+    while (r.PeekValue(ValueKind::Object)) {
+        const ObjNode& child = r.Next().value.Obj();
+        ev.CheckCopy(loc, child);
+        if (child.depth >= kMaxCsgDepth)
+            ev.Fail(loc, kw + ": CSG nested more than " + std::to_string(kMaxCsgDepth) +
+                             " levels deep (the renderer walks CSG recursively)");
+        node.depth = std::max(node.depth, child.depth + 1);
+        node.parts += child.parts;
+        node.children.push_back(child);
+    }
+    if (node.children.empty() && !ev.placeholderObject_) ev.Fail(loc, kw + ": needs at least one object");
+    --ev.objectCount_;
+    node.obj.shape = std::move(csg);
+}
+
+// A texture, pigment, finish or interior value among the modifiers.
+void ReadMaterialValue(BlockReader& r, ObjNode& node, bool isCsg) {
+    const Value& v = r.Peek().value;
+    bool textureChange = true;
+    if (node.isLight) {
+        r.Unexpected();
+    } else if (v.kind == ValueKind::Texture) {
+        node.obj.texture = *std::get<std::shared_ptr<const scene::Texture>>(v.ref);
+    } else if (v.kind == ValueKind::Pigment) {
+        node.obj.texture.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(v.ref);
+    } else if (v.kind == ValueKind::Finish) {
+        node.obj.texture.finish = *std::get<std::shared_ptr<const scene::Finish>>(v.ref);
+    } else if (v.kind == ValueKind::Interior) {
+        node.obj.interior = *std::get<std::shared_ptr<const scene::Interior>>(v.ref);
+        textureChange = false;
+    } else {
+        r.Unexpected();
+    }
+    r.Next();
+    if (textureChange) {
+        node.textured = true;
+        node.inheritsTexture = false;
+        if (isCsg) PropagateTexture(node);
+    }
+}
+
+// A light's own modifier keyword (`spotlight`, `radius`, ...); false if `mod` is none.
+bool ReadLightModifier(Evaluator& ev, BlockReader& r, const std::string& mod, scene::Light& L) {
+    auto shading = [&](double& field, const char* what) {
+        r.Next();
+        field = r.NextShadingFloat(what);
+        return true;
+    };
+    if (mod == "spotlight") { r.Next(); L.kind = scene::Light::Kind::Spot; return true; }
+    if (mod == "point_at") {
+        r.Next();
+        SourceLoc at = r.HereLoc();
+        L.pointAt = r.NextVec3("the point_at vector");
+        CheckPoint(ev, at, "light_source: ", "point_at", L.pointAt);
+        return true;
+    }
+    if (mod == "radius") return shading(L.radius, "the spotlight radius");
+    if (mod == "falloff") return shading(L.falloff, "the spotlight falloff");
+    if (mod == "tightness") return shading(L.tightness, "the spotlight tightness");
+    if (mod == "shadowless") { r.Next(); L.shadowless = true; return true; }
+    if (mod == "fade_distance") return shading(L.fadeDistance, "the fade_distance");
+    if (mod == "fade_power") return shading(L.fadePower, "the fade_power");
+    if (mod == "area_light") {
+        SourceLoc at = r.Peek().loc;
+        r.Next();
+        if (ev.FirstTime("area_light"))
+            ev.Warn(at, "'area_light' is not supported by nsc: the light is a point light");
+        for (int i = 0; i < 4 && r.PeekNumeric(); ++i) r.Next();
+        return true;
+    }
+    return SkipIgnored(ev, r, {"parallel", "jitter", "adaptive", "circular", "orient",
+                               "media_interaction", "media_attenuation"});
+}
+
+// An object's own modifier keyword (`inverse`, `no_shadow`, ...); false if `mod` is none.
+bool ReadObjectFlag(Evaluator& ev, BlockReader& r, const std::string& mod, ObjNode& node) {
+    if (mod == "inverse") { r.Next(); node.obj.inverse = !node.obj.inverse; return true; }
+    if (mod == "no_shadow") { r.Next(); node.obj.noShadow = true; return true; }
+    return SkipIgnored(ev, r, {"hollow", "double_illuminate", "no_image", "no_reflection",
+                               "no_radiosity", "sturm", "uv_mapping", "split_union",
+                               "cutaway_textures"});
+}
+
+// Object modifiers, in order: each transform also moves any texture already given.
+void ReadModifiers(Evaluator& ev, const std::string& kw, BlockReader& r, ObjNode& node) {
+    const bool isCsg = std::holds_alternative<scene::Csg>(node.obj.shape) && !node.isLight;
+    while (!r.AtEnd()) {
+        glm::dmat4 m;
+        Elem& el = r.Peek();
+        const SourceLoc transformAt = el.loc;
+        const bool namedTransform = el.isKeyword;
+        const Sym transformSym = el.sym;
+        if (ReadTransform(ev, r, m)) {
+            ApplyTransform(node, m, false);
+            static const std::string kTransformValue = "transform";  // a declared transform
+            CheckPlaced(ev, node, transformAt, kw, namedTransform ? ev.Name(transformSym) : kTransformValue);
+            continue;
+        }
+        if (!el.isKeyword) {
+            ReadMaterialValue(r, node, isCsg);
+            continue;
+        }
+        const std::string& mod = ev.Name(el.sym);
+        if (node.isLight ? ReadLightModifier(ev, r, mod, node.light) : ReadObjectFlag(ev, r, mod, node))
+            continue;
+        r.Unexpected();
+    }
+}
+
+}  // namespace
+
+Value Evaluator::BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc loc) {
+    const std::string& kw = Name(keyword);
+    BlockReader r(*this, elems, loc, kw == "light_source" ? "light_source" : "object");
+    auto node = std::make_shared<ObjNode>();
+    node->obj.source = scene::SourceRef{loc.file >= 0 ? sources_.File(loc.file).name : "",
+                                        loc.line, loc.column};
+    if (++objectCount_ > options_.limits.maxObjects)
+        Fail(loc, "more than " + std::to_string(options_.limits.maxObjects) +
+                      " objects (Limits::maxObjects)");
+    if (kw == "object")
+        CopyObject(*this, r, loc, *node);
+    else if (kw == "light_source")
+        ReadLightSource(*this, r, *node);
+    else if (const ShapeKind* shape = FindShapeKind(kw))
+        node->obj.shape = shape->build(*this, r, loc);
+    else
+        ReadCsg(*this, kw, r, loc, *node);
+    ReadModifiers(*this, kw, r, *node);
+    Value v;
+    v.kind = ValueKind::Object;
+    v.ref = std::shared_ptr<const ObjNode>(std::move(node));
+    return v;
+}
+
+// A texture change on a CSG reaches every child that has no texture of its own.
+void PropagateTexture(ObjNode& node) {
+    for (ObjNode& c : node.children) {
+        if (c.textured) continue;
+        c.obj.texture = node.obj.texture;
+        c.inheritsTexture = true;
+        PropagateTexture(c);
+    }
+}
+
+void FlattenObject(const ObjNode& node, scene::Object& out) {
+    out = node.obj;
+    if (auto* csg = std::get_if<scene::Csg>(&out.shape)) {
+        csg->children.clear();
+        for (const ObjNode& c : node.children) {
+            if (c.isLight) continue;
+            scene::Object child;
+            FlattenObject(c, child);
+            csg->children.push_back(std::move(child));
+        }
+    }
+}
+
+void CollectLights(const ObjNode& node, std::vector<scene::Light>& out) {
+    for (const ObjNode& c : node.children) {
+        if (c.isLight) out.push_back(c.light);
+        CollectLights(c, out);
+    }
+}
+
+}  // namespace nsc::lang

@@ -1,0 +1,310 @@
+// The shapes the language builds: their builders, the keyword table, boxes and dump fields.
+#include "lang/build/shape_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "lang/build/geometry_limits.h"
+
+namespace nsc::lang {
+
+namespace {
+
+// ---- builders: a shape's parameters, in POV-Ray's order ----
+
+scene::Shape BuildSphere(Evaluator& ev, BlockReader& r, SourceLoc) {
+    scene::Sphere s;
+    SourceLoc at = r.HereLoc();
+    s.center = r.NextVec3("the sphere centre");
+    CheckPoint(ev, at, "sphere: ", "the centre", s.center);
+    at = r.HereLoc();
+    s.radius = r.NextFloat("the sphere radius");
+    CheckMagnitude(ev, at, "sphere: the radius", s.radius);
+    return s;
+}
+
+scene::Shape BuildBox(Evaluator& ev, BlockReader& r, SourceLoc) {
+    scene::Box b;
+    SourceLoc at = r.HereLoc();
+    b.corner1 = r.NextVec3("the first box corner");
+    CheckPoint(ev, at, "box: ", "the first corner", b.corner1);
+    at = r.HereLoc();
+    b.corner2 = r.NextVec3("the second box corner");
+    CheckPoint(ev, at, "box: ", "the second corner", b.corner2);
+    return b;
+}
+
+scene::Shape BuildPlane(Evaluator& ev, BlockReader& r, SourceLoc) {
+    scene::Plane p;
+    SourceLoc at = r.HereLoc();
+    glm::dvec3 n = r.NextVec3("the plane normal");
+    CheckPoint(ev, at, "plane: ", "the normal", n);  // its length is a sum of squares
+    double len = glm::length(n);
+    if (len < 1e-10) ev.Fail(at, "plane: degenerate (zero-length) normal");
+    p.normal = n / len;
+    at = r.HereLoc();
+    p.distance = r.NextFloat("the plane distance");
+    CheckMagnitude(ev, at, "plane: the distance", p.distance);
+    return p;
+}
+
+scene::Shape BuildCylinder(Evaluator& ev, BlockReader& r, SourceLoc loc) {
+    scene::Cylinder c;
+    SourceLoc at = r.HereLoc();
+    c.base = r.NextVec3("the cylinder base point");
+    CheckPoint(ev, at, "cylinder: ", "the base point", c.base);
+    at = r.HereLoc();
+    c.cap = r.NextVec3("the cylinder cap point");
+    CheckPoint(ev, at, "cylinder: ", "the cap point", c.cap);
+    at = r.HereLoc();
+    c.radius = r.NextFloat("the cylinder radius");
+    CheckMagnitude(ev, at, "cylinder: the radius", c.radius);
+    if (glm::length(c.cap - c.base) < 1e-10) ev.Fail(loc, "cylinder: base and cap are the same point");
+    c.open = r.AcceptKeyword("open");
+    return c;
+}
+
+scene::Shape BuildCone(Evaluator& ev, BlockReader& r, SourceLoc loc) {
+    scene::Cone c;
+    SourceLoc at = r.HereLoc();
+    c.base = r.NextVec3("the cone base point");
+    CheckPoint(ev, at, "cone: ", "the base point", c.base);
+    at = r.HereLoc();
+    c.baseRadius = r.NextFloat("the cone base radius");
+    CheckMagnitude(ev, at, "cone: the base radius", c.baseRadius);
+    at = r.HereLoc();
+    c.cap = r.NextVec3("the cone cap point");
+    CheckPoint(ev, at, "cone: ", "the cap point", c.cap);
+    at = r.HereLoc();
+    c.capRadius = r.NextFloat("the cone cap radius");
+    CheckMagnitude(ev, at, "cone: the cap radius", c.capRadius);
+    if (glm::length(c.cap - c.base) < 1e-10) ev.Fail(loc, "cone: base and cap are the same point");
+    c.open = r.AcceptKeyword("open");
+    return c;
+}
+
+scene::Shape BuildTorus(Evaluator& ev, BlockReader& r, SourceLoc) {
+    scene::Torus t;
+    SourceLoc at = r.HereLoc();
+    t.major = r.NextFloat("the torus major radius");
+    CheckMagnitude(ev, at, "torus: the major radius", t.major);
+    at = r.HereLoc();
+    t.minor = r.NextFloat("the torus minor radius");
+    CheckMagnitude(ev, at, "torus: the minor radius", t.minor);
+    r.AcceptKeyword("sturm");
+    return t;
+}
+
+scene::Shape BuildTriangle(Evaluator& ev, BlockReader& r, SourceLoc) {
+    scene::Triangle t;
+    for (int i = 0; i < 3; ++i) {
+        SourceLoc at = r.HereLoc();
+        t.p[i] = r.NextVec3("triangle corner " + std::to_string(i + 1));
+        CheckPoint(ev, at, "triangle: ", "corner", t.p[i], static_cast<std::size_t>(i + 1));
+    }
+    return t;
+}
+
+scene::Shape BuildSmoothTriangle(Evaluator& ev, BlockReader& r, SourceLoc) {
+    scene::SmoothTriangle t;
+    for (int i = 0; i < 3; ++i) {
+        SourceLoc at = r.HereLoc();
+        t.p[i] = r.NextVec3("smooth_triangle corner " + std::to_string(i + 1));
+        CheckPoint(ev, at, "smooth_triangle: ", "corner", t.p[i],
+                   static_cast<std::size_t>(i + 1));
+        at = r.HereLoc();
+        t.n[i] = r.NextVec3("smooth_triangle normal " + std::to_string(i + 1));
+        CheckPoint(ev, at, "smooth_triangle: ", "normal", t.n[i],
+                   static_cast<std::size_t>(i + 1));
+    }
+    return t;
+}
+
+scene::Shape BuildMesh(Evaluator& ev, BlockReader& r, SourceLoc loc) {
+    scene::Mesh m;
+    bool smooth = false;
+    std::vector<glm::dvec3> normals;
+    while (r.PeekValue(ValueKind::Object)) {
+        SourceLoc at = r.HereLoc();
+        const ObjNode& tri = r.Next().value.Obj();
+        glm::dvec3 p[3], n[3];
+        if (auto* t = std::get_if<scene::Triangle>(&tri.obj.shape)) {
+            for (int i = 0; i < 3; ++i) p[i] = t->p[i];
+            glm::dvec3 fn = glm::cross(p[1] - p[0], p[2] - p[0]);
+            double l = glm::length(fn);
+            for (int i = 0; i < 3; ++i) n[i] = l > 0 ? fn / l : glm::dvec3(0, 1, 0);
+        } else if (auto* s = std::get_if<scene::SmoothTriangle>(&tri.obj.shape)) {
+            for (int i = 0; i < 3; ++i) {
+                p[i] = s->p[i];
+                n[i] = s->n[i];
+            }
+            smooth = true;
+        } else {
+            ev.Fail(at, "mesh: only triangle and smooth_triangle are allowed inside a mesh");
+        }
+        for (int i = 0; i < 3; ++i) {
+            p[i] = glm::dvec3(tri.obj.worldFromObject * glm::dvec4(p[i], 1.0));
+            m.indices.push_back(static_cast<std::uint32_t>(m.vertices.size()));
+            m.vertices.push_back(p[i]);
+            normals.push_back(n[i]);
+        }
+        --ev.objectCount_;
+    }
+    if (m.vertices.empty()) ev.Fail(loc, "mesh: needs at least one triangle");
+    if (smooth) m.normals = std::move(normals);
+    SkipIgnored(ev, r, {"inside_vector", "hierarchy"});
+    return m;  // moved: C++20 moves a returned local into the variant
+}
+
+// ---- object-space boxes (one overload per scene shape) ----
+
+struct Box {
+    glm::dvec3 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
+    void Add(glm::dvec3 p, double r = 0) {
+        lo = glm::min(lo, p - glm::dvec3(std::fabs(r)));
+        hi = glm::max(hi, p + glm::dvec3(std::fabs(r)));
+    }
+};
+
+struct BoxOf {
+    Box operator()(const scene::Sphere& s) const { return Around(s.center, s.radius); }
+    Box operator()(const scene::Box& s) const { return Around(s.corner1, 0, s.corner2, 0); }
+    // Unbounded: where the plane passes nearest the origin of its object space.
+    Box operator()(const scene::Plane& s) const { return Around(s.normal * s.distance, 0); }
+    Box operator()(const scene::Cylinder& s) const { return Around(s.base, s.radius, s.cap, s.radius); }
+    Box operator()(const scene::Cone& s) const { return Around(s.base, s.baseRadius, s.cap, s.capRadius); }
+    Box operator()(const scene::Torus& s) const {
+        return Around(glm::dvec3(0), std::fabs(s.major) + std::fabs(s.minor));
+    }
+    Box operator()(const scene::Triangle& s) const { return Points(s.p, 3); }
+    Box operator()(const scene::SmoothTriangle& s) const { return Points(s.p, 3); }
+    Box operator()(const scene::Mesh& s) const { return Points(s.vertices.data(), s.vertices.size()); }
+    Box operator()(const scene::NurbsPatch& s) const {
+        Box b;
+        for (const glm::dvec4& p : s.points) b.Add(glm::dvec3(p));
+        return b;
+    }
+    Box operator()(const scene::Csg&) const { return Box{}; }
+
+    static Box Around(glm::dvec3 a, double ra, glm::dvec3 b, double rb) {
+        Box box;
+        box.Add(a, ra);
+        box.Add(b, rb);
+        return box;
+    }
+    static Box Around(glm::dvec3 a, double ra) { return Around(a, ra, a, ra); }
+    static Box Points(const glm::dvec3* p, std::size_t n) {
+        Box box;
+        for (std::size_t i = 0; i < n; ++i) box.Add(p[i]);
+        return box;
+    }
+};
+
+// ---- keywords and dump fields (one overload per scene shape) ----
+
+struct Describe {
+    std::string_view& keyword;
+    std::vector<ShapeField>* fields;  // null: the keyword only
+
+    void operator()(const scene::Sphere& s) const { Is("sphere", {{"center", s.center}, {"radius", s.radius}}); }
+    void operator()(const scene::Box& s) const { Is("box", {{"corner1", s.corner1}, {"corner2", s.corner2}}); }
+    void operator()(const scene::Plane& s) const { Is("plane", {{"normal", s.normal}, {"distance", s.distance}}); }
+    void operator()(const scene::Cylinder& s) const {
+        Is("cylinder", {{"base", s.base}, {"cap", s.cap}, {"radius", s.radius}, {"open", s.open}});
+    }
+    void operator()(const scene::Cone& s) const {
+        Is("cone", {{"base", s.base}, {"base_radius", s.baseRadius}, {"cap", s.cap},
+                    {"cap_radius", s.capRadius}, {"open", s.open}});
+    }
+    void operator()(const scene::Torus& s) const { Is("torus", {{"major", s.major}, {"minor", s.minor}}); }
+    void operator()(const scene::Triangle& s) const {
+        Is("triangle", {{"p0", s.p[0]}, {"p1", s.p[1]}, {"p2", s.p[2]}});
+    }
+    void operator()(const scene::SmoothTriangle& s) const {
+        Is("smooth_triangle", {{"p0", s.p[0]}, {"n0", s.n[0]}, {"p1", s.p[1]}, {"n1", s.n[1]},
+                               {"p2", s.p[2]}, {"n2", s.n[2]}});
+    }
+    void operator()(const scene::Mesh& s) const {
+        Is("mesh", {{"triangles", s.indices.size() / 3}, {"vertices", s.vertices.size()},
+                    {"smooth", !s.normals.empty()}});
+    }
+    void operator()(const scene::NurbsPatch& s) const {
+        Is("nurbs_patch", {{"order", glm::dvec2(s.orderU, s.orderV)},
+                           {"size", glm::dvec2(s.countU, s.countV)},
+                           {"u_knots", &s.knotsU},
+                           {"v_knots", &s.knotsV},
+                           {"u_range", s.uRange},
+                           {"v_range", s.vRange},
+                           {"points", &s.points}});
+    }
+    void operator()(const scene::Csg& s) const {
+        static constexpr const char* kOps[] = {"union", "merge", "intersection", "difference"};
+        Is(kOps[static_cast<int>(s.op)], {{"children", s.children.size()}});
+    }
+
+    void Is(std::string_view name, std::initializer_list<ShapeField> list) const {
+        keyword = name;
+        if (fields) fields->assign(list.begin(), list.end());
+    }
+};
+
+// ---- the table ----
+
+constexpr ShapeKind kShapeKinds[] = {
+    {"sphere", BuildSphere},
+    {"box", BuildBox},
+    {"plane", BuildPlane},
+    {"cylinder", BuildCylinder},
+    {"cone", BuildCone},
+    {"torus", BuildTorus},
+    {"triangle", BuildTriangle},
+    {"smooth_triangle", BuildSmoothTriangle},
+    {"mesh", BuildMesh},
+    {"bicubic_patch", BuildBicubic},
+    {"nurbs_patch", BuildNurbs},
+};
+
+// POV-Ray 3.7's shapes that nsc does not build yet.
+constexpr std::string_view kUnsupportedShapes[] = {
+    "mesh2", "lathe", "sor", "prism", "blob", "isosurface", "text", "height_field",
+    "superellipsoid", "polygon", "disc", "quadric", "cubic", "quartic", "poly",
+    "julia_fractal", "parametric", "sphere_sweep", "ovus", "lemon",
+};
+
+}  // namespace
+
+std::span<const ShapeKind> ShapeKinds() { return kShapeKinds; }
+
+const ShapeKind* FindShapeKind(std::string_view keyword) {
+    for (const ShapeKind& k : kShapeKinds)
+        if (k.keyword == keyword) return &k;
+    return nullptr;
+}
+
+bool IsUnsupportedShape(std::string_view keyword) {
+    return std::find(std::begin(kUnsupportedShapes), std::end(kUnsupportedShapes), keyword) !=
+           std::end(kUnsupportedShapes);
+}
+
+bool ObjectBoxOf(const scene::Shape& shape, glm::dvec3& lo, glm::dvec3& hi) {
+    const Box box = std::visit(BoxOf{}, shape);
+    lo = box.lo;
+    hi = box.hi;
+    return lo.x <= hi.x;
+}
+
+std::string_view ShapeKeyword(const scene::Shape& shape) {
+    std::string_view keyword;
+    std::visit(Describe{keyword, nullptr}, shape);
+    return keyword;
+}
+
+std::vector<ShapeField> ShapeFields(const scene::Shape& shape) {
+    std::string_view keyword;
+    std::vector<ShapeField> fields;
+    std::visit(Describe{keyword, &fields}, shape);
+    return fields;
+}
+
+}  // namespace nsc::lang

@@ -1,0 +1,58 @@
+// The shapes the language builds: one table from keyword to builder, and per shape what the
+// limits and `nsc dump` read of it.
+//
+// Design note. A shape is a keyword, a builder that reads its parameters (what follows the
+// keyword, before the modifiers every object takes), its object-space box (for the limits on
+// where an object may reach) and its fields (for dump). All four live in shape_table.cpp, in
+// overload sets that std::visit the description's variant, so a shape added to
+// scene::Shape without them does not compile. CSG, `object` and `light_source` are not shapes:
+// the object builder (objects.cpp) makes them.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "lang/build/builders.h"
+
+namespace nsc::lang {
+
+/// Reads one shape's parameters from `r`; `loc` is the block's.
+using ShapeBuilder = scene::Shape (*)(Evaluator& ev, BlockReader& r, SourceLoc loc);
+
+struct ShapeKind {
+    std::string_view keyword;
+    ShapeBuilder build;
+};
+
+/// Every shape the language builds, in the order `nsc --help` and the docs list them.
+std::span<const ShapeKind> ShapeKinds();
+/// The shape called `keyword`, or null.
+const ShapeKind* FindShapeKind(std::string_view keyword);
+/// POV-Ray's shapes nsc does not build yet: each is read as an empty object (with a warning),
+/// so that a scene that only declares them (shapes.inc) still runs.
+bool IsUnsupportedShape(std::string_view keyword);
+
+/// The object-space box of a shape (of its control hull for a NURBS: with positive weights the
+/// surface lies inside it; for a plane the point nearest the origin of its object space);
+/// false for CSG.
+bool ObjectBoxOf(const scene::Shape& shape, glm::dvec3& lo, glm::dvec3& hi);
+
+/// One parameter of a shape as dump prints it.
+using ShapeFieldValue = std::variant<double, glm::dvec2, glm::dvec3, bool, std::size_t,
+                                     const std::vector<double>*, const std::vector<glm::dvec4>*>;
+struct ShapeField {
+    const char* name;
+    ShapeFieldValue value;
+};
+/// The keyword a shape is written with ("sphere", ..., the CSG operation) and its parameters.
+std::string_view ShapeKeyword(const scene::Shape& shape);
+std::vector<ShapeField> ShapeFields(const scene::Shape& shape);
+
+// Builders with files of their own (nurbs_builder.cpp).
+scene::Shape BuildNurbs(Evaluator& ev, BlockReader& r, SourceLoc loc);
+scene::Shape BuildBicubic(Evaluator& ev, BlockReader& r, SourceLoc loc);
+
+}  // namespace nsc::lang

@@ -1,0 +1,142 @@
+// Textures: pigment, finish, texture and interior blocks, with POV-Ray's defaults.
+#include <cmath>
+#include <string_view>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "lang/build/builders.h"
+
+namespace nsc::lang {
+
+Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
+    BlockReader r(*this, elems, loc, "pigment");
+    scene::Pigment p;
+    if (r.PeekValue(ValueKind::Pigment))
+        p = *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
+    while (!r.AtEnd()) {
+        glm::dmat4 m;
+        if (ReadTransform(*this, r, m)) {
+            p.patternFromWorld = p.patternFromWorld * glm::inverse(m);
+        } else if (r.AcceptKeyword("checker")) {
+            p.kind = scene::Pigment::Kind::Checker;
+            // POV-Ray's default checker colours are blue and green.
+            p.color1 = scene::Color{0, 0, 1};
+            p.color2 = scene::Color{0, 1, 0};
+            if (r.PeekNumeric()) {
+                p.color1 = r.NextColor("the first checker colour");
+                if (r.PeekNumeric()) p.color2 = r.NextColor("the second checker colour");
+            }
+        } else if (r.PeekNumeric()) {
+            p.kind = scene::Pigment::Kind::Solid;
+            p.color1 = r.NextColor("the pigment colour");
+        } else if (SkipIgnored(*this, r, {"turbulence", "octaves", "omega", "lambda",
+                                          "frequency", "phase", "quaternion"})) {
+        } else if (SkipIgnored(*this, r, {"brick", "hexagon", "gradient", "bozo", "agate",
+                                          "marble", "wood", "granite", "spotted", "leopard",
+                                          "onion", "ripples", "waves", "wrinkles", "dents",
+                                          "bumps", "radial", "spiral1", "spiral2", "crackle",
+                                          "cells", "ramp_wave", "sine_wave", "triangle_wave",
+                                          "scallop_wave", "cubic_wave", "poly_wave", "mortar",
+                                          "brick_size"})) {
+            // A pattern pigment keeps its solid colour (black unless one is given); its
+            // color_map is ignored. POV-Ray would show the pattern.
+        } else {
+            r.Unexpected();
+        }
+    }
+    Value v;
+    v.kind = ValueKind::Pigment;
+    v.ref = std::make_shared<const scene::Pigment>(p);
+    return v;
+}
+
+Value Evaluator::BuildFinish(std::vector<Elem>& elems, SourceLoc loc) {
+    BlockReader r(*this, elems, loc, "finish");
+    scene::Finish f;
+    if (r.PeekValue(ValueKind::Finish))
+        f = *std::get<std::shared_ptr<const scene::Finish>>(r.Next().value.ref);
+    while (!r.AtEnd()) {
+        if (r.AcceptKeyword("ambient")) {
+            f.ambient = r.NextColor("the ambient value");
+        } else if (r.AcceptKeyword("diffuse")) {
+            f.diffuse = r.NextShadingFloat("the diffuse value");
+        } else if (r.AcceptKeyword("brilliance")) {
+            f.brilliance = r.NextShadingFloat("the brilliance value");
+        } else if (r.AcceptKeyword("specular")) {
+            f.specular = r.NextShadingFloat("the specular value");
+        } else if (r.AcceptKeyword("roughness")) {
+            f.roughness = r.NextShadingFloat("the roughness value");
+            if (f.roughness <= 0) Fail(r.Loc(), "finish: roughness must be > 0");
+        } else if (r.AcceptKeyword("phong")) {
+            f.phong = r.NextShadingFloat("the phong value");
+        } else if (r.AcceptKeyword("phong_size")) {
+            f.phongSize = r.NextShadingFloat("the phong_size value");
+        } else if (r.AcceptKeyword("metallic")) {
+            f.metallic = r.PeekNumeric() ? r.NextShadingFloat("the metallic value") : 1.0;
+        } else if (r.AcceptKeyword("reflection")) {
+            SourceLoc at = r.HereLoc();
+            const Value& v = r.NextValue("the reflection value");
+            if (v.kind == ValueKind::Array) {
+                // reflection { [min,] max ... }: nsc uses the maximum (last colour given).
+                const auto& list = v.Arr()->elems;
+                if (list.empty()) Fail(at, "finish: reflection { } needs a value");
+                f.reflection = ToColor(list.size() > 1 ? list[1] : list[0], at);
+            } else {
+                f.reflection = ToColor(v, at);
+            }
+        } else if (SkipIgnored(*this, r, {"conserve_energy", "crand", "irid", "albedo",
+                                          "fresnel", "emission"})) {
+        } else {
+            r.Unexpected();
+        }
+    }
+    Value v;
+    v.kind = ValueKind::Finish;
+    v.ref = std::make_shared<const scene::Finish>(f);
+    return v;
+}
+
+Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
+    BlockReader r(*this, elems, loc, "texture");
+    scene::Texture t;
+    if (r.PeekValue(ValueKind::Texture))
+        t = *std::get<std::shared_ptr<const scene::Texture>>(r.Next().value.ref);
+    while (!r.AtEnd()) {
+        glm::dmat4 m;
+        if (ReadTransform(*this, r, m)) {
+            TransformTexture(t, m);
+        } else if (r.PeekValue(ValueKind::Pigment)) {
+            t.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
+        } else if (r.PeekValue(ValueKind::Finish)) {
+            t.finish = *std::get<std::shared_ptr<const scene::Finish>>(r.Next().value.ref);
+        } else {
+            r.Unexpected();
+        }
+    }
+    Value v;
+    v.kind = ValueKind::Texture;
+    v.ref = std::make_shared<const scene::Texture>(t);
+    return v;
+}
+
+Value Evaluator::BuildInterior(std::vector<Elem>& elems, SourceLoc loc) {
+    BlockReader r(*this, elems, loc, "interior");
+    scene::Interior in;
+    if (r.PeekValue(ValueKind::Interior))
+        in = *std::get<std::shared_ptr<const scene::Interior>>(r.Next().value.ref);
+    while (!r.AtEnd()) {
+        if (r.AcceptKeyword("ior")) {
+            in.ior = r.NextShadingFloat("the ior value");
+        } else if (SkipIgnored(*this, r, {"caustics", "dispersion", "fade_distance",
+                                          "fade_power", "fade_color", "fade_colour"})) {
+        } else {
+            r.Unexpected();
+        }
+    }
+    Value v;
+    v.kind = ValueKind::Interior;
+    v.ref = std::make_shared<const scene::Interior>(in);
+    return v;
+}
+
+}  // namespace nsc::lang

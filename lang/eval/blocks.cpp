@@ -1,0 +1,106 @@
+// Blocks: `keyword { ... }` classified once per keyword, expanded, and handed to its builder.
+#include <set>
+#include <string>
+
+#include "lang/build/builders.h"
+#include "lang/build/shape_table.h"
+
+namespace nsc::lang {
+
+bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
+    static const std::set<std::string> ignored = {
+        "normal", "photons", "media", "radiosity", "fog", "sky_sphere", "rainbow",
+        "bounded_by", "clipped_by", "looks_like", "subsurface", "interior_texture",
+        "material", "color_map", "colour_map", "pigment_map", "warp", "mm_per_unit",
+    };
+    return ignored.count(kw) > 0;
+}
+
+Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
+    // Blocks are classified by keyword once per name: the evaluator dispatches on the class
+    // instead of comparing the keyword's text for every block it runs.
+    if (keyword >= blockClass_.size())
+        blockClass_.resize(std::max<std::size_t>(keyword + 1, blockClass_.size() * 2),
+                           BlockClass::Unknown);
+    BlockClass& c = blockClass_[keyword];
+    if (c != BlockClass::Unknown) return c;
+    // Objects that are not shapes of the shape table (objects.cpp builds them).
+    static const std::set<std::string, std::less<>> otherObjects = {
+        "union", "difference", "intersection", "merge", "object", "light_source",
+    };
+    const std::string& kw = Name(keyword);
+    c = IsIgnoredBlock(kw)                ? BlockClass::Ignored
+        : IsUnsupportedShape(kw)          ? BlockClass::Unsupported
+        : kw == "pigment"                 ? BlockClass::Pigment
+        : kw == "finish"                  ? BlockClass::Finish
+        : kw == "texture"                 ? BlockClass::Texture
+        : kw == "interior"                ? BlockClass::Interior
+        : kw == "camera"                  ? BlockClass::Camera
+        : kw == "transform"               ? BlockClass::Transform
+        : kw == "global_settings"         ? BlockClass::GlobalSettings
+        : kw == "background"              ? BlockClass::Background
+        : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection")
+            ? BlockClass::List
+        : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
+                            : BlockClass::Bad;
+    return c;
+}
+
+Value Evaluator::EvalBlock(const Item& block) {
+    BlockClass c = ClassifyBlock(block.sym);
+    if (c == BlockClass::Ignored) {
+        const std::string& kw = Name(block.sym);
+        if (FirstTime(kw + "{}"))
+            Warn(block.loc, "'" + kw + " { ... }' is not supported by nsc and is ignored");
+        return Value{};
+    }
+    if (c == BlockClass::Unsupported) {
+        // POV-Ray's include files declare many such shapes (shapes.inc, shapes_old.inc); a
+        // scene that only includes them must still run. The object is an empty union that
+        // renders nothing, and the user is told once per kind.
+        const std::string& kw = Name(block.sym);
+        if (FirstTime(kw + "{obj}"))
+            Warn(block.loc, "the object '" + kw + "' is not supported by nsc and renders "
+                            "nothing");
+        std::vector<Elem> none;
+        placeholderObject_ = true;
+        Value v = BuildObject(names_.Intern("union"), none, block.loc);
+        placeholderObject_ = false;
+        return v;
+    }
+    if (c == BlockClass::Bad) Fail(block.loc, "unknown block '" + Name(block.sym) + " { ... }'");
+    std::vector<Elem> elems;
+    elems.reserve(block.body.size() + 4);
+    Expand(block.body, &elems);
+    switch (c) {
+        case BlockClass::Pigment: return BuildPigment(elems, block.loc);
+        case BlockClass::Finish: return BuildFinish(elems, block.loc);
+        case BlockClass::Texture: return BuildTexture(elems, block.loc);
+        case BlockClass::Interior: return BuildInterior(elems, block.loc);
+        case BlockClass::Camera: return BuildCamera(elems, block.loc);
+        case BlockClass::Transform: return BuildTransform(elems, block.loc);
+        case BlockClass::GlobalSettings: BuildGlobalSettings(elems, block.loc); return Value{};
+        case BlockClass::Background: BuildBackground(elems, block.loc); return Value{};
+        case BlockClass::List: return BuildList(elems, block.loc);
+        default: return BuildObject(block.sym, elems, block.loc);
+    }
+}
+
+Value Evaluator::BuildList(std::vector<Elem>& elems, SourceLoc loc) {
+    auto arr = std::make_shared<ArrayValue>();
+    arr->isList = true;
+    for (Elem& el : elems) {
+        if (el.isKeyword) {
+            if (Name(el.sym) == "metallic" || Name(el.sym) == "fresnel") continue;
+            Fail(el.loc, "unexpected keyword '" + Name(el.sym) + "' in a list");
+        }
+        arr->elems.push_back(el.value);
+    }
+    arr->dims.push_back(static_cast<std::int64_t>(arr->elems.size()));
+    Value v;
+    v.kind = ValueKind::Array;
+    v.ref = std::move(arr);
+    return v;
+}
+
+}  // namespace nsc::lang
