@@ -1,5 +1,9 @@
 #include "lang/syntax/parser.h"
 
+#include <algorithm>
+#include <iterator>
+#include <span>
+#include <string_view>
 #include <unordered_set>
 
 namespace nsc::lang {
@@ -94,7 +98,7 @@ const std::unordered_set<std::string_view>& ItemKeywords() {
         "diffuse", "brilliance", "specular", "roughness", "phong", "phong_size", "reflection",
         "metallic", "ior", "type", "flatness", "u_steps", "v_steps", "accuracy", "uv_vectors",
         "order", "size", "u_knots", "v_knots", "points", "u_range", "v_range",
-        "nurbs_method", "secondary_method", "seedmap", "clip", "martin", "mesh", "sphere",
+        "nurbs_method", "secondary_method", "mesh", "sphere",
         "box", "plane", "cylinder", "cone", "torus", "triangle", "smooth_triangle",
         "bicubic_patch", "nurbs_patch", "union", "difference", "intersection", "merge",
         "object", "light_source", "camera", "texture", "pigment", "finish", "interior",
@@ -536,8 +540,7 @@ class Parser {
             const Token tok = Peek();
             if (tok.kind == TokenKind::Directive) {
                 std::string_view d = tok.text;
-                if (d == "if" || d == "ifdef" || d == "ifndef" || d == "while" || d == "for" ||
-                    d == "macro" || d == "switch") {
+                if (const DirectiveRow* row = FindDirective(d); row && row->opensBody) {
                     ++depth;
                 } else if (d == "end") {
                     if (depth == 0) return;
@@ -559,177 +562,234 @@ class Parser {
         Fail(Peek(), "expected #end for #" + Text(opener) + ", found '" + Describe(Peek()) + "'");
     }
 
+    // ---- directives: one row each in Directives(), one method each ----
+    using DirectiveParser = ItemPtr (Parser::*)(const Token& d);
+    struct DirectiveRow {
+        std::string_view name;
+        DirectiveParser parse;
+        bool opensBody;  ///< closed by #end: SkipToBodyEnd counts it as nesting
+    };
+    /// The directives nsc runs. A new directive is a row here, its method below, its
+    /// Item::Kind (ast.h) and its case in Evaluator::ExpandItem.
+    static std::span<const DirectiveRow> Directives() {
+        static constexpr DirectiveRow kRows[] = {
+            {"declare", &Parser::ParseDeclare, false},
+            {"local", &Parser::ParseDeclare, false},
+            {"undef", &Parser::ParseUndef, false},
+            {"include", &Parser::ParseInclude, false},
+            {"macro", &Parser::ParseMacro, true},
+            {"while", &Parser::ParseWhile, true},
+            {"for", &Parser::ParseFor, true},
+            {"if", &Parser::ParseIf, true},
+            {"ifdef", &Parser::ParseIfdef, true},
+            {"ifndef", &Parser::ParseIfdef, true},
+            {"switch", &Parser::ParseSwitch, true},
+            {"break", &Parser::ParseBreak, false},
+            {"version", &Parser::ParseVersion, false},
+            {"debug", &Parser::ParseMessage, false},
+            {"warning", &Parser::ParseMessage, false},
+            {"error", &Parser::ParseMessage, false},
+        };
+        return kRows;
+    }
+    static const DirectiveRow* FindDirective(std::string_view name) {
+        for (const DirectiveRow& row : Directives())
+            if (row.name == name) return &row;
+        return nullptr;
+    }
+    /// POV-Ray's directives that nsc does not run (an error that says so, not "unknown").
+    static bool IsUnsupportedDirective(std::string_view name) {
+        static constexpr std::string_view kNames[] = {"fopen", "fclose", "read", "write",
+                                                      "default", "render", "statistics"};
+        return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
+    }
+
     ItemPtr ParseDirective() {
         const Token d = Next();
+        if (const DirectiveRow* row = FindDirective(d.text)) return (this->*row->parse)(d);
         const std::string name(d.text);
-        if (name == "declare" || name == "local") {
-            auto item = MakeItem(Item::Kind::Declare, d.loc);
-            item->isLocal = name == "local";
-            // nsc's own method words are not POV-Ray keywords; math.inc declares `clip`.
-            bool nscWord = IsIdent("clip") || IsIdent("martin") || IsIdent("seedmap");
-            if (Peek().kind == TokenKind::Identifier && IsReservedWord(Peek().text) && !nscWord)
-                Fail(Peek(), "'" + Text(Peek()) + "' is a keyword and cannot be declared");
-            item->sym = ExpectIdent("after #declare");
-            while (Accept("[")) {
+        if (IsBodyTerminator(name)) Fail(d, "#" + name + " without a matching opening directive");
+        if (IsUnsupportedDirective(name)) Fail(d, "the directive #" + name + " is not supported by nsc");
+        Fail(d, "unknown directive #" + name);
+    }
+
+    ItemPtr ParseDeclare(const Token& d) {
+        const std::string name(d.text);
+        auto item = MakeItem(Item::Kind::Declare, d.loc);
+        item->isLocal = name == "local";
+        // The NURBS method names are not keywords (the word after nurbs_method is read as a
+        // name, methodWordNext_): math.inc declares `clip`.
+        if (Peek().kind == TokenKind::Identifier && IsReservedWord(Peek().text))
+            Fail(Peek(), "'" + Text(Peek()) + "' is a keyword and cannot be declared");
+        item->sym = ExpectIdent("after #declare");
+        while (Accept("[")) {
+            item->exprs.push_back(ParseExpr());
+            Expect("]", "after array index");
+        }
+        Expect("=", "in #declare");
+        if (IsIdent("function") && item->exprs.empty()) return ParseFunction(std::move(item));
+        item->expr = ParseDeclValue();
+        item->semicolon = Accept(";");
+        if (!item->semicolon && Peek().kind == TokenKind::Punct && Peek().text != "}")
+            Fail(Peek(), "expected ';' at the end of #declare, found '" + Text(Peek()) +
+                             "' (comparisons, & | and ?: need parentheses)");
+        return item;
+    }
+
+    ItemPtr ParseUndef(const Token& d) {
+        auto item = MakeItem(Item::Kind::Undef, d.loc);
+        item->sym = ExpectIdent("after #undef");
+        return item;
+    }
+
+    ItemPtr ParseInclude(const Token& d) {
+        sawInclude_ = true;
+        auto item = MakeItem(Item::Kind::Include, d.loc);
+        item->expr = ParseExpr();
+        return item;
+    }
+
+    ItemPtr ParseMacro(const Token& d) {
+        const std::string name(d.text);
+        auto item = MakeItem(Item::Kind::MacroDef, d.loc);
+        item->sym = ExpectIdent("after #macro");
+        Expect("(", "after the macro name");
+        if (!IsPunct(")")) {
+            do {
+                item->x->params.push_back(ExpectIdent("as a macro parameter"));
+            } while (Accept(","));
+        }
+        Expect(")", "after macro parameters");
+        // POV-Ray replays a macro's tokens when it is called, so a body that only makes sense
+        // with its #if branches spliced (a block closed in two branches) is legal until
+        // a call actually reaches the broken part: the body is deferred like a branch.
+        Pin pin(*this);  // NoteMacroBalance reads the body's tokens again
+        std::size_t bodyStart = pos_;
+        ++macroBodyDepth_;
+        ParseConditionalBody(item->body);
+        --macroBodyDepth_;
+        NoteMacroBalance(*item, bodyStart, pos_);
+        ExpectEnd(d);
+        return item;
+    }
+
+    ItemPtr ParseWhile(const Token& d) {
+        auto item = MakeItem(Item::Kind::While, d.loc);
+        item->expr = ParseExpr();
+        ParseConditionalBody(item->body);
+        ExpectEnd(d);
+        return item;
+    }
+
+    ItemPtr ParseFor(const Token& d) {
+        auto item = MakeItem(Item::Kind::For, d.loc);
+        Expect("(", "after #for");
+        item->sym = ExpectIdent("as the #for loop variable");
+        Expect(",", "after the #for loop variable");
+        item->exprs.push_back(ParseExpr());
+        Expect(",", "after the #for start value");
+        item->exprs.push_back(ParseExpr());
+        if (Accept(",")) item->exprs.push_back(ParseExpr());
+        Expect(")", "to close #for");
+        ParseBodyUntil(item->body);
+        ExpectEnd(d);
+        return item;
+    }
+
+    ItemPtr ParseIf(const Token& d) {
+        auto item = MakeItem(Item::Kind::If, d.loc);
+        item->exprs.push_back(ParseExpr());
+        item->x->bodies.emplace_back();
+        ParseConditionalBody(item->x->bodies.back());
+        while (Peek().kind == TokenKind::Directive) {
+            if (Peek().text == "elseif") {
+                Next();
                 item->exprs.push_back(ParseExpr());
-                Expect("]", "after array index");
-            }
-            Expect("=", "in #declare");
-            if (IsIdent("function") && item->exprs.empty()) return ParseFunction(std::move(item));
-            item->expr = ParseDeclValue();
-            item->semicolon = Accept(";");
-            if (!item->semicolon && Peek().kind == TokenKind::Punct && Peek().text != "}")
-                Fail(Peek(), "expected ';' at the end of #declare, found '" + Text(Peek()) +
-                                 "' (comparisons, & | and ?: need parentheses)");
-            return item;
-        }
-        if (name == "undef") {
-            auto item = MakeItem(Item::Kind::Undef, d.loc);
-            item->sym = ExpectIdent("after #undef");
-            return item;
-        }
-        if (name == "include") {
-            sawInclude_ = true;
-            auto item = MakeItem(Item::Kind::Include, d.loc);
-            item->expr = ParseExpr();
-            return item;
-        }
-        if (name == "macro") {
-            auto item = MakeItem(Item::Kind::MacroDef, d.loc);
-            item->sym = ExpectIdent("after #macro");
-            Expect("(", "after the macro name");
-            if (!IsPunct(")")) {
-                do {
-                    item->x->params.push_back(ExpectIdent("as a macro parameter"));
-                } while (Accept(","));
-            }
-            Expect(")", "after macro parameters");
-            // POV-Ray replays a macro's tokens when it is called, so a body that only makes sense
-            // with its #if branches spliced (a block closed in two branches) is legal until
-            // a call actually reaches the broken part: the body is deferred like a branch.
-            Pin pin(*this);  // NoteMacroBalance reads the body's tokens again
-            std::size_t bodyStart = pos_;
-            ++macroBodyDepth_;
-            ParseConditionalBody(item->body);
-            --macroBodyDepth_;
-            NoteMacroBalance(*item, bodyStart, pos_);
-            ExpectEnd(d);
-            return item;
-        }
-        if (name == "while") {
-            auto item = MakeItem(Item::Kind::While, d.loc);
-            item->expr = ParseExpr();
-            ParseConditionalBody(item->body);
-            ExpectEnd(d);
-            return item;
-        }
-        if (name == "for") {
-            auto item = MakeItem(Item::Kind::For, d.loc);
-            Expect("(", "after #for");
-            item->sym = ExpectIdent("as the #for loop variable");
-            Expect(",", "after the #for loop variable");
-            item->exprs.push_back(ParseExpr());
-            Expect(",", "after the #for start value");
-            item->exprs.push_back(ParseExpr());
-            if (Accept(",")) item->exprs.push_back(ParseExpr());
-            Expect(")", "to close #for");
-            ParseBodyUntil(item->body);
-            ExpectEnd(d);
-            return item;
-        }
-        if (name == "if") {
-            auto item = MakeItem(Item::Kind::If, d.loc);
-            item->exprs.push_back(ParseExpr());
-            item->x->bodies.emplace_back();
-            ParseConditionalBody(item->x->bodies.back());
-            while (Peek().kind == TokenKind::Directive) {
-                if (Peek().text == "elseif") {
-                    Next();
-                    item->exprs.push_back(ParseExpr());
-                    item->x->bodies.emplace_back();
-                    ParseConditionalBody(item->x->bodies.back());
-                } else if (Peek().text == "else" && !item->hasElse) {
-                    Next();
-                    item->hasElse = true;
-                    item->x->bodies.emplace_back();
-                    ParseConditionalBody(item->x->bodies.back());
-                } else {
-                    break;
-                }
-            }
-            ExpectEnd(d);
-            return item;
-        }
-        if (name == "ifdef" || name == "ifndef") {
-            auto item = MakeItem(Item::Kind::Ifdef, d.loc);
-            item->negate = name == "ifndef";
-            Expect("(", ("after #" + name).c_str());
-            item->sym = ExpectIdent(("in #" + name).c_str());
-            // POV-Ray also accepts an array element here; we test the array's existence.
-            while (Accept("[")) {
-                item->exprs.push_back(ParseExpr());
-                Expect("]", "after array index");
-            }
-            Expect(")", ("to close #" + name).c_str());
-            item->x->bodies.emplace_back();
-            ParseConditionalBody(item->x->bodies.back());
-            if (Peek().kind == TokenKind::Directive && Peek().text == "else") {
+                item->x->bodies.emplace_back();
+                ParseConditionalBody(item->x->bodies.back());
+            } else if (Peek().text == "else" && !item->hasElse) {
                 Next();
                 item->hasElse = true;
                 item->x->bodies.emplace_back();
                 ParseConditionalBody(item->x->bodies.back());
+            } else {
+                break;
             }
-            ExpectEnd(d);
-            return item;
         }
-        if (name == "switch") {
-            auto item = MakeItem(Item::Kind::Switch, d.loc);
-            item->expr = ParseExpr();
-            // Anything before the first #case is ignored by POV-Ray; we require nothing there.
-            while (Peek().kind == TokenKind::Directive &&
-                   (Peek().text == "case" || Peek().text == "range" || Peek().text == "else")) {
-                const Token c = Next();
-                SwitchCase sc;
-                sc.loc = c.loc;
-                if (c.text == "case") {
-                    sc.a = ParseExpr();
-                } else if (c.text == "range") {
-                    Expect("(", "after #range");
-                    sc.isRange = true;
-                    sc.a = ParseExpr();
-                    Expect(",", "between the #range bounds");
-                    sc.b = ParseExpr();
-                    Expect(")", "to close #range");
-                } else {
-                    sc.isElse = true;
-                }
-                ParseConditionalBody(sc.body);
-                item->x->cases.push_back(std::move(sc));
-            }
-            ExpectEnd(d);
-            return item;
-        }
-        if (name == "break") return MakeItem(Item::Kind::Break, d.loc);
-        if (name == "version") {
-            auto item = MakeItem(Item::Kind::Version, d.loc);
-            item->expr = ParseExpr();
-            Accept(";");
-            return item;
-        }
-        if (name == "debug" || name == "warning" || name == "error") {
-            auto item = MakeItem(name == "debug"     ? Item::Kind::Debug
-                                 : name == "warning" ? Item::Kind::Warning
-                                                     : Item::Kind::Error,
-                                 d.loc);
-            item->expr = ParseExpr();
-            return item;
-        }
-        if (IsBodyTerminator(name)) Fail(d, "#" + name + " without a matching opening directive");
-        if (name == "fopen" || name == "fclose" || name == "read" || name == "write" ||
-            name == "default" || name == "render" || name == "statistics")
-            Fail(d, "the directive #" + name + " is not supported by nsc");
-        Fail(d, "unknown directive #" + name);
+        ExpectEnd(d);
+        return item;
     }
+
+    ItemPtr ParseIfdef(const Token& d) {
+        const std::string name(d.text);
+        auto item = MakeItem(Item::Kind::Ifdef, d.loc);
+        item->negate = name == "ifndef";
+        Expect("(", ("after #" + name).c_str());
+        item->sym = ExpectIdent(("in #" + name).c_str());
+        // POV-Ray also accepts an array element here; we test the array's existence.
+        while (Accept("[")) {
+            item->exprs.push_back(ParseExpr());
+            Expect("]", "after array index");
+        }
+        Expect(")", ("to close #" + name).c_str());
+        item->x->bodies.emplace_back();
+        ParseConditionalBody(item->x->bodies.back());
+        if (Peek().kind == TokenKind::Directive && Peek().text == "else") {
+            Next();
+            item->hasElse = true;
+            item->x->bodies.emplace_back();
+            ParseConditionalBody(item->x->bodies.back());
+        }
+        ExpectEnd(d);
+        return item;
+    }
+
+    ItemPtr ParseSwitch(const Token& d) {
+        auto item = MakeItem(Item::Kind::Switch, d.loc);
+        item->expr = ParseExpr();
+        // Anything before the first #case is ignored by POV-Ray; we require nothing there.
+        while (Peek().kind == TokenKind::Directive &&
+               (Peek().text == "case" || Peek().text == "range" || Peek().text == "else")) {
+            const Token c = Next();
+            SwitchCase sc;
+            sc.loc = c.loc;
+            if (c.text == "case") {
+                sc.a = ParseExpr();
+            } else if (c.text == "range") {
+                Expect("(", "after #range");
+                sc.isRange = true;
+                sc.a = ParseExpr();
+                Expect(",", "between the #range bounds");
+                sc.b = ParseExpr();
+                Expect(")", "to close #range");
+            } else {
+                sc.isElse = true;
+            }
+            ParseConditionalBody(sc.body);
+            item->x->cases.push_back(std::move(sc));
+        }
+        ExpectEnd(d);
+        return item;
+    }
+
+    ItemPtr ParseVersion(const Token& d) {
+        auto item = MakeItem(Item::Kind::Version, d.loc);
+        item->expr = ParseExpr();
+        Accept(";");
+        return item;
+    }
+
+    ItemPtr ParseMessage(const Token& d) {
+        const std::string name(d.text);
+        auto item = MakeItem(name == "debug"     ? Item::Kind::Debug
+                             : name == "warning" ? Item::Kind::Warning
+                                                 : Item::Kind::Error,
+                             d.loc);
+        item->expr = ParseExpr();
+        return item;
+    }
+
+    ItemPtr ParseBreak(const Token& d) { return MakeItem(Item::Kind::Break, d.loc); }
 
     // `#declare F = function (a, b) { expr }` becomes a macro whose body is the expression,
     // so F(1, 2) evaluates it (default parameters x, y, z, as in POV-Ray). A body that is not
