@@ -170,25 +170,9 @@ double SeedMapMethod::Tolerance(double depth) const {
     return std::max(tol, 1e-14 * sceneDiagonal_);
 }
 
-void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int height) {
-    const auto t0 = std::chrono::steady_clock::now();
-    projection_ = CameraProjection(camera);
-    width_ = width, height_ = height;
-    map_ = SeedMap{};
-    buildStats_ = SeedMapBuildStats{};
-    if (!projection_.Valid() || width <= 0 || height <= 0) {
-        warning_ = "seedmap: the camera cannot form an image; camera rays use clip";
-        return;
-    }
-    const double rightLen = glm::length(camera.right), upLen = glm::length(camera.up);
-    pixelAngle_ = std::min(rightLen / width, upLen / height);
-    depthUnit_ = std::max(glm::length(camera.direction), 1e-300);
+std::vector<SeedMapMethod::Visible> SeedMapMethod::FindVisible(int width, int height) const {
     const bool ortho = projection_.Orthographic();
-
-    // Which instances are in view, and the depth range for the projection.
-    struct Visible { int k; double zMin, zMax; bool boxed; double x0, y0, x1, y1; };
     std::vector<Visible> visible;
-    double zMin = HUGE_VAL, zMax = -HUGE_VAL;
     const double margin = 4.0 / std::min(width, height);
     for (int k = 0; k < int(instances_.size()); ++k) {
         const InstanceData& d = instances_[k];
@@ -217,146 +201,184 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
         // The screen box in pixels (only when the whole box is in front of the camera).
         visible.push_back({k, lo, hi, allFront, (aMin + 0.5) * width, (0.5 - bMax) * height,
                            (aMax + 0.5) * width, (0.5 - bMin) * height});
-        zMin = std::min(zMin, lo), zMax = std::max(zMax, hi);
     }
+    return visible;
+}
+
+void SeedMapMethod::DepthRange(const std::vector<Visible>& visible, double* zNear,
+                               double* zFar) const {
+    double zMin = HUGE_VAL, zMax = -HUGE_VAL;
+    for (const Visible& v : visible) zMin = std::min(zMin, v.zMin), zMax = std::max(zMax, v.zMax);
+    if (projection_.Orthographic()) {
+        *zNear = std::max(zMin, 0.0) - 1e-3 * (zMax - zMin) - 1e-12;
+        *zFar = zMax + 1e-2 * (zMax - zMin) + 1e-12;
+    } else {
+        *zNear = std::max(zMin * 0.99, zMax * 1e-5);
+        *zFar = zMax * 1.01;
+    }
+}
+
+namespace {
+
+// A pixel coordinate clamped in double first: a box just in front of the camera plane projects
+// to coordinates beyond int's range.
+int ClampedPixel(double v, int size) { return int(std::floor(std::clamp(v, -2.0, size + 1.0))); }
+
+}  // namespace
+
+void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar, int width,
+                                  int height, SeedMesh& mesh, std::vector<CheckedBox>& checked) const {
+    const bool ortho = projection_.Orthographic();
+    const InstanceData& d = instances_[vis.k];
+    const nurbs::Surface& surface = d.pieces->Surface();
+    const double depth = ortho ? 1.0 : std::max(vis.zMin, zNear);
+    const double pixWorld = ortho ? pixelAngle_ : pixelAngle_ * depth;
+    const double scale = std::max(MaxScale(d.instance.worldFromObject), 1e-300);
+    const double tolObject = options_.seedTolerancePixels * pixWorld / scale;
+    const nurbs::Resolution res = nurbs::ChooseResolution(surface, tolObject, options_.maxPerSpan);
+    const nurbs::Tessellation tess = nurbs::Tessellate(surface, res, std::size_t(1) << 20);
+    bool perTriangle = false;  // thin tube: its clip checks go where its triangles are
+    if (vis.boxed) {
+        // Tiny on screen, or tessellated too coarsely to be trusted (ChooseResolution meets
+        // its tolerance unless a direction hit the cap; only then is the grid measured).
+        const bool capped = res.perSpanU >= options_.maxPerSpan || res.perSpanV >= options_.maxPerSpan;
+        const double wPx = vis.x1 - vis.x0, hPx = vis.y1 - vis.y0;
+        bool check = wPx < options_.tinyPixels && hPx < options_.tinyPixels;
+        bool thin = false;
+        if (!check && (d.pieces->ClosedU() || d.pieces->ClosedV())) {
+            // A tube thinner than a few pixels (at its far end): its near and far sides lie
+            // within the seeds' error, so a seed cannot tell Newton which side is in front.
+            const double farWorld = ortho ? pixelAngle_ : pixelAngle_ * std::max(vis.zMax, zNear);
+            thin = check = LoopThickness(tess, d.pieces->ClosedU(), d.pieces->ClosedV()) * scale <
+                           options_.tinyPixels * farWorld;
+        }
+        if (!check && capped)
+            check = SeedGridDeviation(surface, tess) * scale > options_.untrustedPixels * pixWorld;
+        // A thin tube's whole screen box would make every pixel of a thin ring's disc ask clip
+        // (24 thin tori: 15 clip calls per camera ray, slower than clip alone); uncapped, its
+        // grid is within seedTolerancePixels of the surface, so its triangles say where it is.
+        perTriangle = thin && !capped;
+        if (check && !perTriangle)
+            checked.push_back({vis.k, {ClampedPixel(vis.x0, width) - 1, ClampedPixel(vis.y0, height) - 1,
+                                       ClampedPixel(vis.x1, width) + 1, ClampedPixel(vis.y1, height) + 1}});
+    }
+    const std::uint32_t base = std::uint32_t(mesh.vertices.size());
+    std::vector<glm::dvec2> image;  // vertex positions in pixels, for perTriangle only
+    if (perTriangle) image.reserve(tess.points.size());
+    for (std::size_t i = 0; i < tess.points.size(); ++i) {
+        const glm::dvec3 w = glm::dvec3(d.instance.worldFromObject * glm::dvec4(tess.points[i], 1.0));
+        const glm::dvec3 q = projection_.ToCamera(w);
+        const glm::dvec4 c = projection_.ClipOf(q, zNear, zFar);
+        SeedVertex v;
+        v.clip[0] = float(c.x), v.clip[1] = float(c.y), v.clip[2] = float(c.z), v.clip[3] = float(c.w);
+        v.params[0] = float(tess.uv[i].x), v.params[1] = float(tess.uv[i].y);
+        v.params[2] = float(q.z), v.params[3] = 1.0f;
+        v.id = std::uint32_t(vis.k) + 1;
+        mesh.vertices.push_back(v);
+        if (perTriangle) image.push_back(projection_.ImageOf(q, width, height));
+    }
+    if (perTriangle) {
+        // Each triangle's pixel box, widened by the seeds' error.
+        const double grow = options_.seedTolerancePixels + 1.0;
+        for (std::size_t t = 0; t + 2 < tess.indices.size(); t += 3) {
+            const glm::dvec2 a = image[tess.indices[t]], b = image[tess.indices[t + 1]],
+                             c = image[tess.indices[t + 2]];
+            const glm::dvec2 lo = glm::min(a, glm::min(b, c)), hi = glm::max(a, glm::max(b, c));
+            checked.push_back({vis.k, {ClampedPixel(lo.x - grow, width), ClampedPixel(lo.y - grow, height),
+                                       ClampedPixel(hi.x + grow, width), ClampedPixel(hi.y + grow, height)}});
+        }
+    }
+    for (std::uint32_t idx : tess.indices) mesh.indices.push_back(base + idx);
+}
+
+bool SeedMapMethod::EnsureRasterizer(std::string* error) {
+    if (!rasterizer_ && !rasterizerFailed_) {
+        rasterizer_ = SeedRasterizer::Create(error);
+        buildStats_.loadSeconds = gl::LoadSeconds();
+        if (rasterizer_) buildStats_.contextSeconds = rasterizer_->CreateSeconds();
+        rasterizerFailed_ = !rasterizer_;
+    }
+    return rasterizer_ != nullptr;
+}
+
+// The map holds only the pixels the visible boxes project to, with the 3x3 neighbourhood's
+// margin and some for float rounding: outside them no triangle can land, so every pixel there
+// shows no surface and is uniform, as a whole-image map would have it. The teapot at 512x512
+// covers about a third of the image: the framebuffer, its clear, the read-back and
+// ClassifyPixels shrink with it. A box reaching behind the camera has no screen box.
+PixelRect SeedMapMethod::MapRect(const std::vector<Visible>& visible, int width, int height) {
+    PixelRect rect{0, 0, width, height};
+    if (!std::all_of(visible.begin(), visible.end(), [](const Visible& v) { return v.boxed; }))
+        return rect;
+    constexpr int kMargin = 3;
+    auto lo = [](double v, int size) { return int(std::floor(std::clamp(v, -8.0, size + 8.0))) - kMargin; };
+    auto hi = [](double v, int size) { return int(std::floor(std::clamp(v, -8.0, size + 8.0))) + 1 + kMargin; };
+    rect = {width, height, 0, 0};
+    for (const Visible& v : visible) {
+        rect.x0 = std::min(rect.x0, lo(v.x0, width)), rect.x1 = std::max(rect.x1, hi(v.x1, width));
+        rect.y0 = std::min(rect.y0, lo(v.y0, height)), rect.y1 = std::max(rect.y1, hi(v.y1, height));
+    }
+    return rect;
+}
+
+void SeedMapMethod::FinishMap(const std::vector<CheckedBox>& checked, int width, int height) {
+    ClassifyPixels();
+    checks_.Build(checked, width, height);
+    buildStats_.checkedInstances = checked.size();
+    buildStats_.haveMap = true;
+}
+
+void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int height) {
+    const auto t0 = std::chrono::steady_clock::now();
+    projection_ = CameraProjection(camera);
+    width_ = width, height_ = height;
+    map_ = SeedMap{};
+    buildStats_ = SeedMapBuildStats{};
+    if (!projection_.Valid() || width <= 0 || height <= 0) {
+        warning_ = "seedmap: the camera cannot form an image; camera rays use clip";
+        return;
+    }
+    const double rightLen = glm::length(camera.right), upLen = glm::length(camera.up);
+    pixelAngle_ = std::min(rightLen / width, upLen / height);
+    depthUnit_ = std::max(glm::length(camera.direction), 1e-300);
+
+    const std::vector<Visible> visible = FindVisible(width, height);
     buildStats_.instancesInView = visible.size();
     if (visible.empty()) {
         // Nothing to rasterise: an empty map answers every camera ray without loading OpenGL.
-        map_ = SeedMap{};
         map_.width = width, map_.height = height;  // holds no pixel: none shows a surface
-        ClassifyPixels();
-        checks_.Build({}, width, height);
-        buildStats_.checkedInstances = 0;
-        buildStats_.haveMap = true;
+        FinishMap({}, width, height);
         buildStats_.totalSeconds = Since(t0);
         return;
     }
     double zNear, zFar;
-    if (ortho) {
-        zNear = std::max(zMin, 0.0) - 1e-3 * (zMax - zMin) - 1e-12;
-        zFar = zMax + 1e-2 * (zMax - zMin) + 1e-12;
-    } else {
-        zNear = std::max(zMin * 0.99, zMax * 1e-5);
-        zFar = zMax * 1.01;
-    }
+    DepthRange(visible, &zNear, &zFar);
 
-    // Tessellate each visible instance as densely as its nearest depth needs.
+    // Each visible instance tessellated as densely as its nearest depth needs.
     const auto tTess = std::chrono::steady_clock::now();
     SeedMesh mesh;
-    std::vector<std::pair<int, std::array<int, 4>>> checked;  // instance, pixel box
-    for (const Visible& vis : visible) {
-        const InstanceData& d = instances_[vis.k];
-        const nurbs::Surface& surface = d.pieces->Surface();
-        const double depth = ortho ? 1.0 : std::max(vis.zMin, zNear);
-        const double pixWorld = ortho ? pixelAngle_ : pixelAngle_ * depth;
-        const double scale = std::max(MaxScale(d.instance.worldFromObject), 1e-300);
-        const double tolObject = options_.seedTolerancePixels * pixWorld / scale;
-        const nurbs::Resolution res =
-            nurbs::ChooseResolution(surface, tolObject, options_.maxPerSpan);
-        const nurbs::Tessellation tess = nurbs::Tessellate(surface, res, std::size_t(1) << 20);
-        // Clamped in double first: a box just in front of the camera plane projects to
-        // coordinates beyond int's range.
-        auto px = [](double v, int size) { return int(std::floor(std::clamp(v, -2.0, size + 1.0))); };
-        bool perTriangle = false;  // thin tube: its clip checks go where its triangles are
-        if (vis.boxed) {
-            // Tiny on screen, or tessellated too coarsely to be trusted (ChooseResolution meets
-            // its tolerance unless a direction hit the cap; only then is the grid measured).
-            const bool capped = res.perSpanU >= options_.maxPerSpan || res.perSpanV >= options_.maxPerSpan;
-            const double wPx = vis.x1 - vis.x0, hPx = vis.y1 - vis.y0;
-            bool check = wPx < options_.tinyPixels && hPx < options_.tinyPixels;
-            bool thin = false;
-            if (!check && (d.pieces->ClosedU() || d.pieces->ClosedV())) {
-                // A tube thinner than a few pixels (at its far end): its near and far sides lie
-                // within the seeds' error, so a seed cannot tell Newton which side is in front.
-                const double farWorld = ortho ? pixelAngle_ : pixelAngle_ * std::max(vis.zMax, zNear);
-                thin = check = LoopThickness(tess, d.pieces->ClosedU(), d.pieces->ClosedV()) * scale <
-                               options_.tinyPixels * farWorld;
-            }
-            if (!check && capped)
-                check = SeedGridDeviation(surface, tess) * scale >
-                        options_.untrustedPixels * pixWorld;
-            // A thin tube's whole screen box would make every pixel of a thin ring's disc ask
-            // clip (review: 24 thin tori, 15 clip calls per camera ray, slower than clip alone);
-            // uncapped, its grid is within seedTolerancePixels of the surface, so its
-            // triangles say where it is.
-            perTriangle = thin && !capped;
-            if (check && !perTriangle)
-                checked.push_back({vis.k, {px(vis.x0, width) - 1, px(vis.y0, height) - 1,
-                                           px(vis.x1, width) + 1, px(vis.y1, height) + 1}});
-        }
-        const std::uint32_t base = std::uint32_t(mesh.vertices.size());
-        std::vector<glm::dvec2> image;  // vertex positions in pixels, for perTriangle only
-        if (perTriangle) image.reserve(tess.points.size());
-        for (std::size_t i = 0; i < tess.points.size(); ++i) {
-            const glm::dvec3 w = glm::dvec3(d.instance.worldFromObject * glm::dvec4(tess.points[i], 1.0));
-            const glm::dvec3 q = projection_.ToCamera(w);
-            const glm::dvec4 c = projection_.ClipOf(q, zNear, zFar);
-            SeedVertex v;
-            v.clip[0] = float(c.x), v.clip[1] = float(c.y), v.clip[2] = float(c.z), v.clip[3] = float(c.w);
-            v.params[0] = float(tess.uv[i].x), v.params[1] = float(tess.uv[i].y);
-            v.params[2] = float(q.z), v.params[3] = 1.0f;
-            v.id = std::uint32_t(vis.k) + 1;
-            mesh.vertices.push_back(v);
-            if (perTriangle) image.push_back(projection_.ImageOf(q, width, height));
-        }
-        if (perTriangle) {
-            // Each triangle's pixel box, widened by the seeds' error.
-            const double grow = options_.seedTolerancePixels + 1.0;
-            for (std::size_t t = 0; t + 2 < tess.indices.size(); t += 3) {
-                const glm::dvec2 a = image[tess.indices[t]], b = image[tess.indices[t + 1]],
-                                 c = image[tess.indices[t + 2]];
-                const glm::dvec2 lo = glm::min(a, glm::min(b, c)), hi = glm::max(a, glm::max(b, c));
-                checked.push_back({vis.k, {px(lo.x - grow, width), px(lo.y - grow, height),
-                                           px(hi.x + grow, width), px(hi.y + grow, height)}});
-            }
-        }
-        for (std::uint32_t idx : tess.indices) mesh.indices.push_back(base + idx);
-    }
+    std::vector<CheckedBox> checked;
+    for (const Visible& vis : visible) AddToSeedMesh(vis, zNear, zFar, width, height, mesh, checked);
     buildStats_.tessellateSeconds = Since(tTess);
     buildStats_.vertices = mesh.vertices.size();
     buildStats_.triangles = mesh.indices.size() / 3;
 
     std::string error;
-    if (!rasterizer_ && !rasterizerFailed_) {
-        rasterizer_ = SeedRasterizer::Create(&error);
-        buildStats_.loadSeconds = gl::LoadSeconds();
-        if (rasterizer_) buildStats_.contextSeconds = rasterizer_->CreateSeconds();
-        rasterizerFailed_ = !rasterizer_;
-    }
-    if (!rasterizer_) {
+    if (!EnsureRasterizer(&error)) {
         warning_ = "seedmap: no OpenGL seed map (" + (error.empty() ? std::string("unavailable") : error) +
                    "); camera rays use clip";
         buildStats_.totalSeconds = Since(t0);
         return;
     }
-    // The map holds only the pixels the visible boxes project to, with the 3x3 neighbourhood's
-    // margin and some for float rounding: outside them no triangle can land, so every pixel
-    // there shows no surface and is uniform, as a whole-image map would have it. The teapot at
-    // 512x512 covers about a third of the image: the framebuffer, its clear, the read-back and
-    // ClassifyPixels shrink with it. A box reaching behind the camera has no screen box.
-    PixelRect rect{0, 0, width, height};
-    if (std::all_of(visible.begin(), visible.end(), [](const Visible& v) { return v.boxed; })) {
-        constexpr int kMargin = 3;
-        auto lo = [](double v, int size) { return int(std::floor(std::clamp(v, -8.0, size + 8.0))) - kMargin; };
-        auto hi = [](double v, int size) { return int(std::floor(std::clamp(v, -8.0, size + 8.0))) + 1 + kMargin; };
-        rect = {width, height, 0, 0};
-        for (const Visible& v : visible) {
-            rect.x0 = std::min(rect.x0, lo(v.x0, width)), rect.x1 = std::max(rect.x1, hi(v.x1, width));
-            rect.y0 = std::min(rect.y0, lo(v.y0, height)), rect.y1 = std::max(rect.y1, hi(v.y1, height));
-        }
-    }
-    if (!rasterizer_->Render(mesh, width, height, rect, &map_, &error)) {
+    if (!rasterizer_->Render(mesh, width, height, MapRect(visible, width, height), &map_, &error)) {
         warning_ = "seedmap: " + error + "; camera rays use clip";
         map_ = SeedMap{};
         buildStats_.totalSeconds = Since(t0);
         return;
     }
     buildStats_.rasterSeconds = rasterizer_->RenderSeconds();
-    ClassifyPixels();
-    checks_.Build(checked, width, height);
-    buildStats_.checkedInstances = checked.size();
+    FinishMap(checked, width, height);
     buildStats_.heldPixels = std::size_t(map_.rect.Width()) * std::size_t(map_.rect.Height());
-    buildStats_.haveMap = true;
     buildStats_.totalSeconds = Since(t0);
 }
 
@@ -640,6 +662,222 @@ void SeedMapMethod::ForEachBorderNeighbour(int k, glm::dvec2 uv, F&& f) const {
     }
 }
 
+// One camera ray's search, in the phases IntersectCamera runs: the pixel's own seed when its
+// neighbourhood is uniform, otherwise each distinct seed of the neighbourhood; clip for what
+// Newton could not solve, for the instances across an edge Newton ran off, for the roots that
+// need confirming, and for the instances the map marks for checking at this pixel.
+struct SeedMapMethod::CameraRay {
+    // A constructor, not aggregate initialisation, so that edges and cand stay uninitialised
+    // until written (zeroing them would cost every ray half a kilobyte of stores).
+    CameraRay(const SeedMapMethod& method, double x_, double y_, const WorldRay& ray_, double tMin_,
+              double tMax_, MethodCounters& counters_, NewtonTrace* tr_)
+        : m(method), x(x_), y(y_), ray(ray_), tMin(tMin_), tMax(tMax_), counters(counters_), tr(tr_) {}
+
+    const SeedMapMethod& m;
+    const double x, y;
+    const WorldRay& ray;
+    const double tMin, tMax;
+    MethodCounters& counters;
+    NewtonTrace* const tr;  // null unless probing
+    int px = 0, py = 0;
+    std::uint32_t id0 = 0;  // the instance the map shows at the pixel (0: none)
+    bool uniform = true;    // the pixel's 3x3 neighbourhood shows one instance at one depth
+
+    Counts c;
+    bool found = false;  // the answer so far
+    NurbsHit best;
+    int bestK = -1;
+    double bestDepth = HUGE_VAL;
+    struct Edge { int k; glm::dvec2 uv; double seedDepth; };
+    Edge edges[10];  // seeds whose Newton ran off their instance's edge, and where
+    int nEdges = 0;
+
+    // Each distinct id of the neighbourhood, seeded from its pixel nearest (x, y), plus the
+    // seeds of same-id neighbours across a depth jump.
+    struct Candidate { std::uint32_t id; int qx, qy; double dist; };
+    Candidate cand[9];
+    int nc = 0;
+    bool failed[9] = {};
+    bool verify[9] = {};   // converged, accepted, but clip must confirm there is no nearer root
+    bool suspect[9] = {};  // Newton converged, but to a root DepthSuspect rejected
+
+    // Clip on instance k in front of `limit`: every answer that does not come from Newton.
+    bool ClipNearer(int k, double limit) {
+        NurbsHit h;
+        if (!m.clip_.Intersect(m.instances_[k].instance, ray, tMin, limit, &h, counters)) return false;
+        best = h;
+        best.method = kSeedMapFellBackToClip;
+        found = true;
+        bestK = k;
+        return true;
+    }
+
+    // The instances the map marks for checking here, then the answer.
+    bool Finish(int* instanceIndex, NurbsHit* hit) {
+        if (!m.checks_.Empty()) {
+            const std::size_t p = std::size_t(py) * m.map_.width + px;
+            for (const int* it = m.checks_.Begin(p); it != m.checks_.End(p); ++it) {
+                const int k = *it;
+                ++c.checks;
+                if (tr) tr->Add(TraceKind::Fallback).object = m.instances_[k].instance.objectIndex;
+                ClipNearer(k, found ? std::min(best.t, tMax) : tMax);
+            }
+        }
+        m.Record(c, counters);
+        // A root beyond tMax (Newton looks at any depth) answers the ray as a miss here.
+        if (!found || !(best.t < tMax)) return false;
+        *hit = best;
+        *instanceIndex = m.ReportIndex(bestK);
+        return true;
+    }
+
+    // A uniform neighbourhood: Newton from the pixel's own seed; true when it answered.
+    bool TryOwnSeed() {
+        const float* p = m.map_.Params(px, py);
+        if (tr) TraceSeed(tr, px, py, false, m.instances_[int(id0) - 1].instance.objectIndex, p);
+        // Newton looks for the root at any depth: one beyond tMax (the surface is behind
+        // something the caller already hit) is an answer, not a failure for clip to redo.
+        NurbsHit h;
+        NewtonDetail nd;
+        const bool ok = m.NewtonFromSeed(int(id0) - 1, ray, p[0], p[1], p[2], tMin, HUGE_VAL, &h,
+                                         &c, nullptr, &nd);
+        if (ok && !m.DepthSuspect(ray, h, p[2])) {
+            found = true;
+            best = h;
+            bestK = int(id0) - 1;
+            if (nd.flipped || m.DeeperThanSeed(ray, h, p[2])) {
+                ++c.verifications;  // clip finds every root: one in front replaces this one
+                ClipNearer(bestK, std::min(h.t, tMax));
+            }
+            return true;
+        }
+        if (tr && ok) tr->Add(TraceKind::Rejected).t = h.t;
+        if (nd.leftDomain) edges[nEdges++] = {int(id0) - 1, nd.edgeUv, double(p[2])};
+        return false;
+    }
+
+    void GatherCandidates() {
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int qx = px + dx, qy = py + dy;
+                if (!m.map_.Holds(qx, qy)) continue;  // no surface there (or off the image)
+                const std::uint32_t id = m.map_.Id(qx, qy);
+                if (id == 0) continue;
+                const double ex = qx + 0.5 - x, ey = qy + 0.5 - y, dist = ex * ex + ey * ey;
+                const float dq = m.map_.Params(qx, qy)[2];
+                int j = 0;
+                while (j < nc && !(cand[j].id == id &&
+                                   std::abs(m.map_.Params(cand[j].qx, cand[j].qy)[2] - dq) <= 0.02f * dq))
+                    ++j;
+                if (j == nc) cand[nc++] = {id, qx, qy, dist};
+                else if (dist < cand[j].dist) cand[j] = {id, qx, qy, dist};
+            }
+    }
+
+    // Newton from each candidate's seed; the nearest accepted root is the answer so far.
+    void RunCandidates() {
+        for (int j = 0; j < nc; ++j) {
+            if (uniform) {  // the only candidate, the own seed, already failed
+                failed[j] = true;
+                continue;
+            }
+            const float* p = m.map_.Params(cand[j].qx, cand[j].qy);
+            if (cand[j].qx != px || cand[j].qy != py) ++c.neighbourSeeds;
+            if (tr) TraceSeed(tr, cand[j].qx, cand[j].qy, cand[j].qx != px || cand[j].qy != py,
+                              m.instances_[int(cand[j].id) - 1].instance.objectIndex, p);
+            NurbsHit h;
+            NewtonDetail nd;
+            nd.wantCosine = true;  // the grazing test below
+            // A neighbour's seed on a sloped surface is nearer or farther than this pixel's hit
+            // by nature; only a root deeper than both it and this pixel's own seed is suspect.
+            const double refDepth = cand[j].id == id0
+                                        ? std::max(double(p[2]), double(m.map_.Params(px, py)[2]))
+                                        : double(p[2]);
+            const bool converged = m.NewtonFromSeed(int(cand[j].id) - 1, ray, p[0], p[1], p[2],
+                                                    tMin, HUGE_VAL, &h, &c, nullptr, &nd);
+            if (converged && !m.DepthSuspect(ray, h, refDepth)) {
+                // Here, at a silhouette, border or depth jump, a root met at a grazing angle may
+                // have a second one just in front (a fold seen edge-on, the rim of a surface over
+                // another). Checked once the nearest candidate is known (another seed may still
+                // find a nearer root), also when this root is behind it: the surface may have
+                // another root in front of that one.
+                verify[j] = nd.flipped || nd.cosine < m.options_.grazingCos ||
+                            m.DeeperThanSeed(ray, h, refDepth);
+                if (!(h.t < (found ? best.t : tMax))) continue;  // behind a nearer hit
+                best = h;
+                found = true;
+                bestK = int(cand[j].id) - 1;
+                bestDepth = m.projection_.ToCamera(ray.origin + h.t * ray.direction).z;
+            } else {
+                if (tr && h.method == IdOf(scene::NurbsMethod::SeedMap)) tr->Add(TraceKind::Rejected).t = h.t;
+                failed[j] = true;
+                suspect[j] = converged;
+                if (nd.leftDomain) edges[nEdges++] = {int(cand[j].id) - 1, nd.edgeUv, double(p[2])};
+            }
+        }
+    }
+
+    // What Newton could not solve goes to clip, unless a converged hit is clearly in front of it.
+    void FallBack() {
+        for (int j = 0; j < nc; ++j) {
+            if (!failed[j]) continue;
+            // A seed that converged to a rejected root proves the surface is under this pixel:
+            // at a silhouette the true root lies deeper than the neighbour's seed by the
+            // surface's steep slope there, so clip decides (stability suite, silhouette holes).
+            if (id0 == 0 && !m.options_.fallbackWithoutOwnSeed && !suspect[j]) {
+                // Outside the tessellated outline and no neighbour's seed converged: a miss at a
+                // silhouette (clip here would cost more than all the Newton work of the image).
+                ++c.silhouetteMisses;
+                if (tr)
+                    tr->Add(TraceKind::SilhouetteMiss).object =
+                        m.instances_[int(cand[j].id) - 1].instance.objectIndex;
+                continue;
+            }
+            const float* p = m.map_.Params(cand[j].qx, cand[j].qy);
+            // A converged hit at about this seed's depth (a border shared with a neighbouring
+            // surface) or nearer leaves nothing for clip to find in front of it - unless this is
+            // the pixel's own seed, the surface the map drew nearest here, and the hit is on
+            // another instance: the failed surface may be in front by less than the seeds'
+            // error (duck, pixel 132,223: 0.7 %).
+            const int k = int(cand[j].id) - 1;
+            const bool own = cand[j].qx == px && cand[j].qy == py;
+            if (found && double(p[2]) > bestDepth * (own && k != bestK ? 1.02 : 0.98)) continue;
+            ++c.fallbacks;
+            if (tr) tr->Add(TraceKind::Fallback).object = m.instances_[k].instance.objectIndex;
+            if (ClipNearer(k, found ? best.t : tMax)) {
+                ++c.fallbackHits;
+                bestDepth = m.projection_.ToCamera(ray.origin + best.t * ray.direction).z;
+            }
+        }
+    }
+
+    // A seed that ran off its instance's edge points at the next instance: when nothing was
+    // found, and when the seed lay in front of what was found by more than a pixel's footprint
+    // (the continuing instance may pass in front of a farther surface at its silhouette:
+    // teacup, pixel 330,318 at 512x512; or in front of its own instance's root where two
+    // patches overlap: teapot, pixel 231,101 at 256x256, 0.45 % nearer).
+    void CheckBorders() {
+        for (int e = 0; e < nEdges; ++e)
+            if (!found || edges[e].seedDepth < bestDepth - m.FootprintDepth(bestDepth))
+                m.ForEachBorderNeighbour(edges[e].k, edges[e].uv, [&](int j) {
+                    ++c.borderChecks;
+                    ClipNearer(j, found ? best.t : tMax);
+                });
+    }
+
+    // The accepted roots that need confirming, once per instance.
+    void Verify() {
+        for (int j = 0; j < nc; ++j) {
+            if (!verify[j]) continue;
+            bool done = false;
+            for (int i = 0; i < j; ++i) done = done || (verify[i] && cand[i].id == cand[j].id);
+            if (done) continue;
+            ++c.verifications;
+            ClipNearer(int(cand[j].id) - 1, found ? best.t : tMax);
+        }
+    }
+};
+
 bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, double tMin,
                                     double tMax, int* instanceIndex, NurbsHit* hit,
                                     MethodCounters& counters) const {
@@ -663,180 +901,17 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
     if (uniform && id0 == 0 &&
         (checks_.Empty() || checks_.Begin(std::size_t(py) * W + px) == checks_.End(std::size_t(py) * W + px)))
         return false;
-    Counts c;
-    // The answer so far; finish() adds the instances clip must be asked about at this pixel.
-    bool found = false;
-    struct Edge { int k; glm::dvec2 uv; double seedDepth; };
-    Edge edges[10];  // seeds whose Newton ran off their instance's edge, and where
-    int nEdges = 0;
-    NurbsHit best;
-    int bestK = -1;
-    // Clip on instance k in front of `limit`: every answer that does not come from Newton.
-    auto clipNearer = [&](int k, double limit) {
-        NurbsHit h;
-        if (!clip_.Intersect(instances_[k].instance, ray, tMin, limit, &h, counters)) return false;
-        best = h;
-        best.method = kSeedMapFellBackToClip;
-        found = true;
-        bestK = k;
-        return true;
-    };
-    auto finish = [&]() {
-        if (!checks_.Empty()) {
-            const std::size_t p = std::size_t(py) * W + px;
-            for (const int* it = checks_.Begin(p); it != checks_.End(p); ++it) {
-                const int k = *it;
-                ++c.checks;
-                if (tr) tr->Add(TraceKind::Fallback).object = instances_[k].instance.objectIndex;
-                clipNearer(k, found ? std::min(best.t, tMax) : tMax);
-            }
-        }
-        Record(c, counters);
-        // A root beyond tMax (Newton looks at any depth) answers the ray as a miss here.
-        if (!found || !(best.t < tMax)) return false;
-        *hit = best;
-        *instanceIndex = ReportIndex(bestK);
-        return true;
-    };
+    CameraRay q(*this, x, y, ray, tMin, tMax, counters, tr);
+    q.px = px, q.py = py, q.id0 = id0, q.uniform = uniform;
     if (uniform) {
-        if (id0 == 0) return finish();
-        const float* p = map_.Params(px, py);
-        if (tr) TraceSeed(tr, px, py, false, instances_[int(id0) - 1].instance.objectIndex, p);
-        // Newton looks for the root at any depth: one beyond tMax (the surface is behind
-        // something the caller already hit) is an answer, not a failure for clip to redo.
-        NurbsHit h;
-        NewtonDetail nd;
-        const bool ok = NewtonFromSeed(int(id0) - 1, ray, p[0], p[1], p[2], tMin, HUGE_VAL, &h, &c,
-                                       nullptr, &nd);
-        if (ok && !DepthSuspect(ray, h, p[2])) {
-            found = true;
-            best = h;
-            bestK = int(id0) - 1;
-            if (nd.flipped || DeeperThanSeed(ray, h, p[2])) {
-                ++c.verifications;  // clip finds every root: one in front replaces this one
-                clipNearer(bestK, std::min(h.t, tMax));
-            }
-            return finish();
-        }
-        if (tr && ok) tr->Add(TraceKind::Rejected).t = h.t;
-        if (nd.leftDomain) edges[nEdges++] = {int(id0) - 1, nd.edgeUv, double(p[2])};
+        if (id0 == 0 || q.TryOwnSeed()) return q.Finish(instanceIndex, hit);
     }
-    // Candidates: each distinct id of the neighbourhood, seeded from its pixel nearest (x, y),
-    // plus the seeds of same-id neighbours across a depth jump.
-    struct Candidate { std::uint32_t id; int qx, qy; double dist; };
-    Candidate cand[9];
-    int nc = 0;
-    for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-            const int qx = px + dx, qy = py + dy;
-            if (!map_.Holds(qx, qy)) continue;  // no surface there (or off the image)
-            const std::uint32_t id = map_.Id(qx, qy);
-            if (id == 0) continue;
-            const double ex = qx + 0.5 - x, ey = qy + 0.5 - y, dist = ex * ex + ey * ey;
-            const float dq = map_.Params(qx, qy)[2];
-            int j = 0;
-            while (j < nc && !(cand[j].id == id &&
-                               std::abs(map_.Params(cand[j].qx, cand[j].qy)[2] - dq) <= 0.02f * dq))
-                ++j;
-            if (j == nc) cand[nc++] = {id, qx, qy, dist};
-            else if (dist < cand[j].dist) cand[j] = {id, qx, qy, dist};
-        }
-    double bestDepth = HUGE_VAL;
-    bool failed[9] = {};
-    bool verify[9] = {};  // converged, accepted, but clip must confirm there is no nearer root
-    bool suspect[9] = {};  // Newton converged, but to a root DepthSuspect rejected
-    for (int j = 0; j < nc; ++j) {
-        if (uniform) {  // the only candidate, the own seed, already failed above
-            failed[j] = true;
-            continue;
-        }
-        const float* p = map_.Params(cand[j].qx, cand[j].qy);
-        if (cand[j].qx != px || cand[j].qy != py) ++c.neighbourSeeds;
-        if (tr) TraceSeed(tr, cand[j].qx, cand[j].qy, cand[j].qx != px || cand[j].qy != py,
-                          instances_[int(cand[j].id) - 1].instance.objectIndex, p);
-        NurbsHit h;
-        NewtonDetail nd;
-        nd.wantCosine = true;  // the grazing test below
-        // A neighbour's seed on a sloped surface is nearer or farther than this pixel's hit by
-        // nature; only a root deeper than both it and this pixel's own seed is suspect.
-        const double refDepth = cand[j].id == id0 ? std::max(double(p[2]), double(map_.Params(px, py)[2]))
-                                                  : double(p[2]);
-        const bool converged =
-            NewtonFromSeed(int(cand[j].id) - 1, ray, p[0], p[1], p[2], tMin, HUGE_VAL, &h, &c,
-                           nullptr, &nd);
-        if (converged && !DepthSuspect(ray, h, refDepth)) {
-            // Here, at a silhouette, border or depth jump, a root met at a grazing angle may
-            // have a second one just in front (a fold seen edge-on, the rim of a surface over
-            // another). Checked once the nearest candidate is known (another seed may still
-            // find a nearer root), also when this root is behind it: the surface may have
-            // another root in front of that one.
-            verify[j] = nd.flipped || nd.cosine < options_.grazingCos || DeeperThanSeed(ray, h, refDepth);
-            if (!(h.t < (found ? best.t : tMax))) continue;  // behind a nearer hit
-            best = h;
-            found = true;
-            bestK = int(cand[j].id) - 1;
-            bestDepth = projection_.ToCamera(ray.origin + h.t * ray.direction).z;
-        } else {
-            if (tr && h.method == IdOf(scene::NurbsMethod::SeedMap)) tr->Add(TraceKind::Rejected).t = h.t;
-            failed[j] = true;
-            suspect[j] = converged;
-            if (nd.leftDomain) edges[nEdges++] = {int(cand[j].id) - 1, nd.edgeUv, double(p[2])};
-        }
-    }
-    // What Newton could not solve goes to clip, unless a converged hit is clearly in front of it.
-    if (options_.fallback) {
-        for (int j = 0; j < nc; ++j) {
-            if (!failed[j]) continue;
-            // A seed that converged to a rejected root proves the surface is under this pixel:
-            // at a silhouette the true root lies deeper than the neighbour's seed by the
-            // surface's steep slope there, so clip decides (stability suite, silhouette holes).
-            if (id0 == 0 && !options_.fallbackWithoutOwnSeed && !suspect[j]) {
-                // Outside the tessellated outline and no neighbour's seed converged: a miss at a
-                // silhouette (clip here would cost more than all the Newton work of the image).
-                ++c.silhouetteMisses;
-                if (tr)
-                    tr->Add(TraceKind::SilhouetteMiss).object =
-                        instances_[int(cand[j].id) - 1].instance.objectIndex;
-                continue;
-            }
-            const float* p = map_.Params(cand[j].qx, cand[j].qy);
-            // A converged hit at about this seed's depth (a border shared with a neighbouring
-            // surface) or nearer leaves nothing for clip to find in front of it - unless this is
-            // the pixel's own seed, the surface the map drew nearest here, and the hit is on
-            // another instance: the failed surface may be in front by less than the seeds'
-            // error (duck, pixel 132,223: 0.7 %).
-            const int k = int(cand[j].id) - 1;
-            const bool own = cand[j].qx == px && cand[j].qy == py;
-            if (found && double(p[2]) > bestDepth * (own && k != bestK ? 1.02 : 0.98)) continue;
-            ++c.fallbacks;
-            if (tr) tr->Add(TraceKind::Fallback).object = instances_[k].instance.objectIndex;
-            if (clipNearer(k, found ? best.t : tMax)) {
-                ++c.fallbackHits;
-                bestDepth = projection_.ToCamera(ray.origin + best.t * ray.direction).z;
-            }
-        }
-    }
-    // A seed that ran off its instance's edge points at the next instance: when nothing was
-    // found, and when the seed lay in front of what was found by more than a pixel's footprint
-    // (the continuing instance may pass in front of a farther surface at its silhouette:
-    // teacup, pixel 330,318 at 512x512; or in front of its own instance's root where two
-    // patches overlap: teapot, pixel 231,101 at 256x256, 0.45 % nearer, which the earlier
-    // margin of 2 % of the depth let through).
-    for (int e = 0; e < nEdges; ++e)
-        if (!found || edges[e].seedDepth < bestDepth - FootprintDepth(bestDepth))
-            ForEachBorderNeighbour(edges[e].k, edges[e].uv, [&](int j) {
-                ++c.borderChecks;
-                clipNearer(j, found ? best.t : tMax);
-            });
-    for (int j = 0; j < nc; ++j) {
-        if (!verify[j]) continue;
-        bool done = false;  // one check per instance
-        for (int i = 0; i < j; ++i) done = done || (verify[i] && cand[i].id == cand[j].id);
-        if (done) continue;
-        ++c.verifications;
-        clipNearer(int(cand[j].id) - 1, found ? best.t : tMax);
-    }
-    return finish();
+    q.GatherCandidates();
+    q.RunCandidates();
+    if (options_.fallback) q.FallBack();
+    q.CheckBorders();
+    q.Verify();
+    return q.Finish(instanceIndex, hit);
 }
 
 }  // namespace nsc::render

@@ -35,8 +35,10 @@
 // instances are so marked is BuildStats().checkedInstances).
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "renderer/methods/camera_projection.h"
@@ -154,6 +156,26 @@ class SeedMapMethod final : public CameraNurbsMethod {
     void ForEachBorderNeighbour(int k, glm::dvec2 uv, F&& f) const;
     void ClassifyPixels();
     int ReportIndex(int k) const;
+
+    struct CameraRay;  // IntersectCamera's phases, for one ray
+
+    // BuildForCamera's phases.
+    /// An instance in view: its depth range and, when wholly in front, its screen box.
+    struct Visible {
+        int k;
+        double zMin, zMax;
+        bool boxed;
+        double x0, y0, x1, y1;
+    };
+    /// An instance clip answers for in a pixel box (x0, y0, x1, y1).
+    using CheckedBox = std::pair<int, std::array<int, 4>>;
+    std::vector<Visible> FindVisible(int width, int height) const;
+    void DepthRange(const std::vector<Visible>& visible, double* zNear, double* zFar) const;
+    void AddToSeedMesh(const Visible& vis, double zNear, double zFar, int width, int height,
+                       SeedMesh& mesh, std::vector<CheckedBox>& checked) const;
+    bool EnsureRasterizer(std::string* error);
+    static PixelRect MapRect(const std::vector<Visible>& visible, int width, int height);
+    void FinishMap(const std::vector<CheckedBox>& checked, int width, int height);
 
     SeedMapOptions options_;
     ClipMethod clip_;
