@@ -43,12 +43,19 @@ void CheckMagnitude(Evaluator& ev, SourceLoc at, std::string_view subject, doubl
 
 void CheckPoint(Evaluator& ev, SourceLoc at, std::string_view prefix, std::string_view noun,
                 glm::dvec3 v, std::size_t index) {
-    for (int i = 0; i < 3; ++i)
-        if (!(std::fabs(v[i]) <= kMaxMagnitude))
-            FailTooLarge(ev, at,
-                         std::string(prefix) + "a coordinate of " + std::string(noun) +
-                             (index > 0 ? " " + std::to_string(index) : ""),
-                         v[i]);
+    for (int i = 0; i < 3; ++i) {
+        if (!(std::fabs(v[i]) <= kMaxMagnitude)) {
+            // Appended, not `+`: GCC 12's -Wrestrict misreads the sum (GCC bug 105329).
+            std::string subject(prefix);
+            subject += "a coordinate of ";
+            subject += noun;
+            if (index > 0) {
+                subject += ' ';
+                subject += std::to_string(index);
+            }
+            FailTooLarge(ev, at, subject, v[i]);
+        }
+    }
 }
 
 void CheckPlaced(Evaluator& ev, const ObjNode& node, SourceLoc at, const std::string& what,

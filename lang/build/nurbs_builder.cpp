@@ -119,6 +119,17 @@ std::string Whole(double d) {
     return buf;
 }
 
+// "<u, v>" of two whole numbers. Built by appending: GCC 12's -Wrestrict misreads
+// `"<" + std::string` here (a false positive, GCC bug 105329).
+std::string Pair(glm::dvec2 v) {
+    std::string s(1, '<');
+    s += Whole(v.x);
+    s += ", ";
+    s += Whole(v.y);
+    s += '>';
+    return s;
+}
+
 // order and size: two whole numbers. Their ranges are the caller's, which names the limit.
 glm::dvec2 ReadOrderLike(Evaluator& ev, BlockReader& r, const char* field) {
     SourceLoc at = r.HereLoc();
@@ -181,8 +192,7 @@ scene::Shape BuildNurbs(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     if (!haveSize) ev.Fail(loc, "nurbs_patch: 'size <NU, NV>' is required");
     if (!havePoints) ev.Fail(loc, "nurbs_patch: 'points { ... }' is required");
     constexpr int kMaxOrder = scene::NurbsPatch::kMaxOrder;
-    const std::string orderText = "<" + Whole(order.x) + ", " + Whole(order.y) + ">";
-    const std::string sizeText = "<" + Whole(size.x) + ", " + Whole(size.y) + ">";
+    const std::string orderText = Pair(order), sizeText = Pair(size);
     if (order.x < 2 || order.y < 2 || order.x > kMaxOrder || order.y > kMaxOrder)
         ev.Fail(loc, "nurbs_patch: order " + orderText + " out of range (each must be 2 to " +
                          std::to_string(kMaxOrder) + ")");

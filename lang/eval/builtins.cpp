@@ -59,106 +59,145 @@ glm::dmat4 PovRotation(glm::dvec3 degrees) {
     return m;
 }
 
-Value Evaluator::EvalBuiltin(const Expr& e) {
-    auto F = [&](std::size_t i) { return EvalFloat(*e.args[i]); };
-    auto V = [&](std::size_t i) { return ToVec3(Eval(*e.args[i]), e.args[i]->loc); };
-    auto S = [&](std::size_t i) { return ToStr(Eval(*e.args[i]), e.args[i]->loc); };
-    // Arguments where the function has no real, finite value are errors (as ln(0) is in
-    // POV-Ray too), never a silent inf or NaN. A result merely too large for a double (exp(1000))
-    // is inf, as from the operators and in POV-Ray; geometry refuses it where it is used.
-    // OutOfDomain's message is built only once the argument is known to be bad.
-    auto OutOfDomain = [&](const std::string& why) {
-        Fail(e.loc, "argument of '" + Name(e.sym) + "' is outside its domain" +
-                        (why.empty() ? "" : ": " + why));
-    };
-    auto Domain = [&](bool ok) {
+namespace {
+
+// A built-in's call: its arguments read by type, and its domain errors. Arguments where the
+// function has no real, finite value are errors (as ln(0) is in POV-Ray too), never a silent
+// inf or NaN. A result merely too large for a double (exp(1000)) is inf, as from the operators
+// and in POV-Ray; geometry refuses it where it is used.
+struct BuiltinCall {
+    Evaluator& ev;
+    const Expr& e;
+    double F(std::size_t i) const { return ev.EvalFloat(*e.args[i]); }
+    glm::dvec3 V(std::size_t i) const { return ev.ToVec3(ev.Eval(*e.args[i]), e.args[i]->loc); }
+    std::string S(std::size_t i) const { return ev.ToStr(ev.Eval(*e.args[i]), e.args[i]->loc); }
+    // The message is built only once the argument is known to be bad.
+    [[noreturn]] void OutOfDomain(const std::string& why) const {
+        ev.Fail(e.loc, "argument of '" + ev.Name(e.sym) + "' is outside its domain" +
+                           (why.empty() ? "" : ": " + why));
+    }
+    void Domain(bool ok) const {
         if (!ok) OutOfDomain("");
-    };
+    }
+};
+
+}  // namespace
+
+// Built-ins on numbers: arithmetic, trigonometry, rounding, min/max, bitwise, rand and seed.
+Value Evaluator::EvalMathBuiltin(const Expr& e) {
+    BuiltinCall call{*this, e};
     switch (e.builtin) {
-        case Builtin::Abs: return Value::Float(std::fabs(F(0)));
-        case Builtin::Sqrt: { double a = F(0); Domain(a >= 0); return Value::Float(std::sqrt(a)); }
-        case Builtin::Sqr: { double a = F(0); return Value::Float(a * a); }
+        case Builtin::Abs: return Value::Float(std::fabs(call.F(0)));
+        case Builtin::Sqrt: { double a = call.F(0); call.Domain(a >= 0); return Value::Float(std::sqrt(a)); }
+        case Builtin::Sqr: { double a = call.F(0); return Value::Float(a * a); }
         case Builtin::Pow: {
-            double a = F(0), b = F(1);
+            double a = call.F(0), b = call.F(1);
             // POV-Ray 3.7 stops at pow(0, 0) too ("Domain error"); it returns inf for pow(0, -1)
             // and NaN for pow(-8, 1/3), which nsc refuses like ln(0) [diff].
-            if (a == 0 && b == 0) OutOfDomain("pow(0, 0) is undefined");
+            if (a == 0 && b == 0) call.OutOfDomain("pow(0, 0) is undefined");
             if (a == 0 && b < 0)
-                OutOfDomain("pow(0, " + Num(b) + "): 0 to a negative power is infinite");
+                call.OutOfDomain("pow(0, " + Num(b) + "): 0 to a negative power is infinite");
             if (a < 0 && std::isfinite(b) && b != std::floor(b))
-                OutOfDomain("pow(" + Num(a) + ", " + Num(b) +
+                call.OutOfDomain("pow(" + Num(a) + ", " + Num(b) +
                             "): a negative number to a fractional power is not a real number");
             return Value::Float(std::pow(a, b));
         }
-        case Builtin::Exp: return Value::Float(std::exp(F(0)));
-        case Builtin::Log: { double a = F(0); Domain(a > 0); return Value::Float(std::log10(a)); }
-        case Builtin::Ln: { double a = F(0); Domain(a > 0); return Value::Float(std::log(a)); }
-        case Builtin::Sin: return Value::Float(std::sin(F(0)));
-        case Builtin::Cos: return Value::Float(std::cos(F(0)));
-        case Builtin::Tan: return Value::Float(std::tan(F(0)));
-        case Builtin::Asin: { double a = F(0); Domain(a >= -1 && a <= 1); return Value::Float(std::asin(a)); }
-        case Builtin::Acos: { double a = F(0); Domain(a >= -1 && a <= 1); return Value::Float(std::acos(a)); }
-        case Builtin::Atan: return Value::Float(std::atan(F(0)));
+        case Builtin::Exp: return Value::Float(std::exp(call.F(0)));
+        case Builtin::Log: { double a = call.F(0); call.Domain(a > 0); return Value::Float(std::log10(a)); }
+        case Builtin::Ln: { double a = call.F(0); call.Domain(a > 0); return Value::Float(std::log(a)); }
+        case Builtin::Sin: return Value::Float(std::sin(call.F(0)));
+        case Builtin::Cos: return Value::Float(std::cos(call.F(0)));
+        case Builtin::Tan: return Value::Float(std::tan(call.F(0)));
+        case Builtin::Asin: { double a = call.F(0); call.Domain(a >= -1 && a <= 1); return Value::Float(std::asin(a)); }
+        case Builtin::Acos: { double a = call.F(0); call.Domain(a >= -1 && a <= 1); return Value::Float(std::acos(a)); }
+        case Builtin::Atan: return Value::Float(std::atan(call.F(0)));
         case Builtin::Atan2: {
-            double a = F(0), b = F(1);
-            if (a == 0 && b == 0) OutOfDomain("atan2(0, 0) has no angle (POV-Ray stops here too)");
+            double a = call.F(0), b = call.F(1);
+            if (a == 0 && b == 0) call.OutOfDomain("atan2(0, 0) has no angle (POV-Ray stops here too)");
             return Value::Float(std::atan2(a, b));
         }
-        case Builtin::Sinh: return Value::Float(std::sinh(F(0)));
-        case Builtin::Cosh: return Value::Float(std::cosh(F(0)));
-        case Builtin::Tanh: return Value::Float(std::tanh(F(0)));
-        case Builtin::Asinh: return Value::Float(std::asinh(F(0)));
-        case Builtin::Acosh: { double a = F(0); Domain(a >= 1); return Value::Float(std::acosh(a)); }
-        case Builtin::Atanh: { double a = F(0); Domain(a > -1 && a < 1); return Value::Float(std::atanh(a)); }
+        case Builtin::Sinh: return Value::Float(std::sinh(call.F(0)));
+        case Builtin::Cosh: return Value::Float(std::cosh(call.F(0)));
+        case Builtin::Tanh: return Value::Float(std::tanh(call.F(0)));
+        case Builtin::Asinh: return Value::Float(std::asinh(call.F(0)));
+        case Builtin::Acosh: { double a = call.F(0); call.Domain(a >= 1); return Value::Float(std::acosh(a)); }
+        case Builtin::Atanh: { double a = call.F(0); call.Domain(a > -1 && a < 1); return Value::Float(std::atanh(a)); }
         // POV-Ray multiplies by pi/180 in one step (M_PI_180): its last bits (radians(3) differed
         // in the 17th digit), and radians(1e308) does not overflow.
-        case Builtin::Radians: return Value::Float(F(0) * (M_PI / 180.0));
-        case Builtin::Degrees: return Value::Float(F(0) * 180.0 / M_PI);
-        case Builtin::Int: return Value::Float(std::trunc(F(0)));
-        case Builtin::Floor: return Value::Float(std::floor(F(0)));
-        case Builtin::Ceil: return Value::Float(std::ceil(F(0)));
+        case Builtin::Radians: return Value::Float(call.F(0) * (M_PI / 180.0));
+        case Builtin::Degrees: return Value::Float(call.F(0) * 180.0 / M_PI);
+        case Builtin::Int: return Value::Float(std::trunc(call.F(0)));
+        case Builtin::Floor: return Value::Float(std::floor(call.F(0)));
+        case Builtin::Ceil: return Value::Float(std::ceil(call.F(0)));
         // Their remainder or quotient by 0 has no value (POV-Ray prints -nan and -2147483648).
         case Builtin::Mod: {
-            double a = F(0), b = F(1);
-            if (b == 0) OutOfDomain("mod(" + Num(a) + ", 0) divides by zero");
+            double a = call.F(0), b = call.F(1);
+            if (b == 0) call.OutOfDomain("mod(" + Num(a) + ", 0) divides by zero");
             return Value::Float(std::fmod(a, b));
         }
         case Builtin::Div: {
-            double a = F(0), b = F(1);
-            if (b == 0) OutOfDomain("div(" + Num(a) + ", 0) divides by zero");
+            double a = call.F(0), b = call.F(1);
+            if (b == 0) call.OutOfDomain("div(" + Num(a) + ", 0) divides by zero");
             return Value::Float(std::trunc(a / b));
         }
         case Builtin::Min:
         case Builtin::Max: {
-            double r = F(0);
+            double r = call.F(0);
             for (std::size_t i = 1; i < e.args.size(); ++i) {
-                double a = F(i);
+                double a = call.F(i);
                 r = e.builtin == Builtin::Min ? std::min(r, a) : std::max(r, a);
             }
             return Value::Float(r);
         }
         case Builtin::Select: {
-            double a = F(0);
+            double a = call.F(0);
             if (e.args.size() == 3) return Eval(*e.args[a < 0 ? 1 : 2]);
             return Eval(*e.args[a < 0 ? 1 : a == 0 ? 2 : 3]);
         }
         case Builtin::Seed: {
-            double s = F(0);
+            double s = call.F(0);
             randStreams_.push_back(static_cast<std::uint32_t>(static_cast<std::int64_t>(
                 std::isfinite(s) ? Clamp(s, -9e18, 9e18) : 0)));
             return Value::Float(static_cast<double>(randStreams_.size() - 1));
         }
         case Builtin::Rand: {
-            double s = F(0);
+            double s = call.F(0);
             if (!(s >= 0) || s >= static_cast<double>(randStreams_.size()))
                 Fail(e.args[0]->loc, "rand() needs a stream made by seed()");
             std::uint32_t& r = randStreams_[static_cast<std::size_t>(s)];
             r = r * 1812433253u + 12345u;
             return Value::Float(static_cast<double>(r) / 4294967295.0);
         }
-        case Builtin::Vlength: return Value::Float(Length(V(0)));
+        case Builtin::Bitwise_And:
+        case Builtin::Bitwise_Or:
+        case Builtin::Bitwise_Xor: {
+            // Converting a double outside the range of long long is undefined: an error.
+            auto whole = [&](std::size_t i) {
+                double f = call.F(i);
+                if (!(std::fabs(f) < 9.2e18))
+                    Fail(e.args[i]->loc, Name(e.sym) + ": " + Num(f) +
+                                             " is outside the range of 64-bit integers");
+                return static_cast<long long>(f);
+            };
+            long long r = whole(0);
+            for (std::size_t i = 1; i < e.args.size(); ++i) {
+                long long b = whole(i);
+                r = e.builtin == Builtin::Bitwise_And ? (r & b) : e.builtin == Builtin::Bitwise_Or ? (r | b) : (r ^ b);
+            }
+            return Value::Float(static_cast<double>(r));
+        }
+        default: break;
+    }
+    Fail(e.loc, "internal error: a built-in of another family");
+}
+
+// Built-ins on vectors: length, normalisation, products, rotations.
+Value Evaluator::EvalVectorBuiltin(const Expr& e) {
+    BuiltinCall call{*this, e};
+    switch (e.builtin) {
+        case Builtin::Vlength: return Value::Float(Length(call.V(0)));
         case Builtin::Vnormalize: {
-            glm::dvec3 a = V(0);
+            glm::dvec3 a = call.V(0);
             double l = Length(a);
             if (l == 0) {
                 Warn(e.loc, "normalizing a zero-length vector");
@@ -166,30 +205,39 @@ Value Evaluator::EvalBuiltin(const Expr& e) {
             }
             return Value::Vec3(a / l);
         }
-        case Builtin::Vdot: { glm::dvec3 a = V(0), b = V(1); return Value::Float(glm::dot(a, b)); }
-        case Builtin::Vcross: { glm::dvec3 a = V(0), b = V(1); return Value::Vec3(glm::cross(a, b)); }
+        case Builtin::Vdot: { glm::dvec3 a = call.V(0), b = call.V(1); return Value::Float(glm::dot(a, b)); }
+        case Builtin::Vcross: { glm::dvec3 a = call.V(0), b = call.V(1); return Value::Vec3(glm::cross(a, b)); }
         case Builtin::Vrotate: {
-            glm::dvec3 a = V(0), r = V(1);
+            glm::dvec3 a = call.V(0), r = call.V(1);
             return Value::Vec3(glm::dvec3(PovRotation(r) * glm::dvec4(a, 1.0)));
         }
         case Builtin::VaxisRotate: {
-            glm::dvec3 a = V(0), axis = V(1);
-            double deg = F(2);
+            glm::dvec3 a = call.V(0), axis = call.V(1);
+            double deg = call.F(2);
             double axisLength = Length(axis);
             if (axisLength == 0) Fail(e.args[1]->loc, "vaxis_rotate: zero-length axis");
             glm::dmat4 m = glm::rotate(glm::dmat4(1.0), deg * M_PI / 180.0, axis / axisLength);
             return Value::Vec3(glm::dvec3(m * glm::dvec4(a, 1.0)));
         }
+        default: break;
+    }
+    Fail(e.loc, "internal error: a built-in of another family");
+}
+
+// Built-ins on strings: formatting, concatenation, parts, case, conversions.
+Value Evaluator::EvalStringBuiltin(const Expr& e) {
+    BuiltinCall call{*this, e};
+    switch (e.builtin) {
         case Builtin::Str: {
-            double a = F(0);
-            return Value::String(FormatPovFloat(a, ToInt(F(1)), ToInt(F(2))));
+            double a = call.F(0);
+            return Value::String(FormatPovFloat(a, ToInt(call.F(1)), ToInt(call.F(2))));
         }
         case Builtin::Vstr: {
-            int n = ToInt(F(0));
+            int n = ToInt(call.F(0));
             Value vec = Eval(*e.args[1]);
             if (!vec.IsNumeric()) Fail(e.args[1]->loc, "vstr() needs a vector");
-            std::string sep = S(2);
-            int w = ToInt(F(3)), p = ToInt(F(4));
+            std::string sep = call.S(2);
+            int w = ToInt(call.F(3)), p = ToInt(call.F(4));
             n = std::max(2, std::min(n, 5));
             std::string out;
             for (int i = 0; i < n; ++i) {
@@ -219,14 +267,14 @@ Value Evaluator::EvalBuiltin(const Expr& e) {
             return Value::String(std::move(out));
         }
         case Builtin::Chr: {
-            int c = ToInt(F(0));
+            int c = ToInt(call.F(0));
             if (c < 0 || c > 255) Fail(e.args[0]->loc, "chr() needs a value from 0 to 255");
             return Value::String(std::string(1, static_cast<char>(c)));
         }
-        case Builtin::Strlen: return Value::Float(static_cast<double>(S(0).size()));
+        case Builtin::Strlen: return Value::Float(static_cast<double>(call.S(0).size()));
         case Builtin::Substr: {
-            std::string s = S(0);
-            int p = ToInt(F(1)), l = ToInt(F(2));
+            std::string s = call.S(0);
+            int p = ToInt(call.F(1)), l = ToInt(call.F(2));
             if (p < 1 || l < 0 || static_cast<std::size_t>(p - 1) + static_cast<std::size_t>(l) > s.size())
                 Fail(e.loc, "substr(): position " + std::to_string(p) + " and length " +
                                 std::to_string(l) + " are outside a string of length " +
@@ -235,22 +283,42 @@ Value Evaluator::EvalBuiltin(const Expr& e) {
         }
         case Builtin::Strupr:
         case Builtin::Strlwr: {
-            std::string s = S(0);
+            std::string s = call.S(0);
             for (char& c : s) c = static_cast<char>(e.builtin == Builtin::Strupr ? std::toupper(static_cast<unsigned char>(c)) : std::tolower(static_cast<unsigned char>(c)));
             return Value::String(s);
         }
         case Builtin::Val: {
             // As a literal that overflows a double is an error, so is val("1e999") (and
             // val("nan"), val("inf"), which strtod reads): POV-Ray would give inf or nan.
-            std::string text = S(0);
+            std::string text = call.S(0);
             double d = std::atof(text.c_str());
             if (!std::isfinite(d)) Fail(e.loc, "val(\"" + text + "\") is not a finite number");
             return Value::Float(d);
         }
         case Builtin::Asc: {
-            std::string s = S(0);
+            std::string s = call.S(0);
             return Value::Float(s.empty() ? 0.0 : static_cast<unsigned char>(s[0]));
         }
+        case Builtin::Strcmp: {
+            // POV-Ray returns C strcmp()'s value, which glibc makes the difference of the
+            // first differing bytes (strcmp("abc", "abzz") is -23); scripts see that number.
+            std::string a = call.S(0), b = call.S(1);
+            std::size_t i = 0;
+            while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+            int ca = i < a.size() ? static_cast<unsigned char>(a[i]) : 0;
+            int cb = i < b.size() ? static_cast<unsigned char>(b[i]) : 0;
+            return Value::Float(ca - cb);
+        }
+
+        default: break;
+    }
+    Fail(e.loc, "internal error: a built-in of another family");
+}
+
+// Built-ins on what the scene has: defined identifiers, array dimensions, readable files.
+Value Evaluator::EvalQueryBuiltin(const Expr& e) {
+    BuiltinCall call{*this, e};
+    switch (e.builtin) {
         case Builtin::Defined: {
             const Expr& arg = *e.args[0];
             if (arg.kind != Expr::Kind::Index)
@@ -284,17 +352,6 @@ Value Evaluator::EvalBuiltin(const Expr& e) {
             }
             return Value::Float(1);
         }
-        case Builtin::Strcmp: {
-            // POV-Ray returns C strcmp()'s value, which glibc makes the difference of the
-            // first differing bytes (strcmp("abc", "abzz") is -23); scripts see that number.
-            std::string a = S(0), b = S(1);
-            std::size_t i = 0;
-            while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
-            int ca = i < a.size() ? static_cast<unsigned char>(a[i]) : 0;
-            int cb = i < b.size() ? static_cast<unsigned char>(b[i]) : 0;
-            return Value::Float(ca - cb);
-        }
-
         case Builtin::DimensionSize:
         case Builtin::Dimensions: {
             Value a = Eval(*e.args[0]);
@@ -303,14 +360,14 @@ Value Evaluator::EvalBuiltin(const Expr& e) {
             const ArrayValue& arr = *a.Arr();
             if (e.builtin == Builtin::Dimensions)
                 return Value::Float(static_cast<double>(arr.dims.size()));
-            int d = ToInt(F(1));
+            int d = ToInt(call.F(1));
             if (d < 1 || d > static_cast<int>(arr.dims.size())) return Value::Float(0);
             return Value::Float(static_cast<double>(arr.dims[static_cast<std::size_t>(d - 1)]));
         }
         case Builtin::FileExists: {
             // As POV-Ray's: searched like an #include, and a file the scene may not read does
             // not exist for it (the answer must not reveal what lies outside).
-            const std::string name = S(0);
+            const std::string name = call.S(0);
             FileRead r = Files().Find(name, FolderOf(e.loc.file), 0);
             if (r.status == FileRead::Status::Refused)
                 Warn(e.loc, "file_exists(\"" + name + "\") is 0: " +
@@ -319,24 +376,14 @@ Value Evaluator::EvalBuiltin(const Expr& e) {
                                         r.status == FileRead::Status::TooLarge
                                     ? 1 : 0);
         }
-        case Builtin::Bitwise_And:
-        case Builtin::Bitwise_Or:
-        case Builtin::Bitwise_Xor: {
-            // Converting a double outside the range of long long is undefined: an error.
-            auto whole = [&](std::size_t i) {
-                double f = F(i);
-                if (!(std::fabs(f) < 9.2e18))
-                    Fail(e.args[i]->loc, Name(e.sym) + ": " + Num(f) +
-                                             " is outside the range of 64-bit integers");
-                return static_cast<long long>(f);
-            };
-            long long r = whole(0);
-            for (std::size_t i = 1; i < e.args.size(); ++i) {
-                long long b = whole(i);
-                r = e.builtin == Builtin::Bitwise_And ? (r & b) : e.builtin == Builtin::Bitwise_Or ? (r | b) : (r ^ b);
-            }
-            return Value::Float(static_cast<double>(r));
-        }
+        default: break;
+    }
+    Fail(e.loc, "internal error: a built-in of another family");
+}
+
+// Built-ins on constants and what the command line sets (clock, frame, image size).
+Value Evaluator::EvalConstantBuiltin(const Expr& e) {
+    switch (e.builtin) {
         case Builtin::Pi: return Value::Float(M_PI);
         case Builtin::True: case Builtin::On: case Builtin::Yes: return Value::Float(1);
         case Builtin::False: case Builtin::Off: case Builtin::No: return Value::Float(0);
@@ -357,9 +404,18 @@ Value Evaluator::EvalBuiltin(const Expr& e) {
         case Builtin::ImageWidth: return Value::Float(options_.imageWidth);
         case Builtin::ImageHeight: return Value::Float(options_.imageHeight);
         case Builtin::Version: return Value::Float(languageVersion_);
-        case Builtin::None: break;
+        default: break;
     }
-    Fail(e.loc, "internal error: unknown built-in");
+    Fail(e.loc, "internal error: a built-in of another family");
+}
+
+Value Evaluator::EvalBuiltin(const Expr& e) {
+    const Builtin b = e.builtin;
+    if (b <= Builtin::LastNumber) return EvalMathBuiltin(e);
+    if (b <= Builtin::LastVector) return EvalVectorBuiltin(e);
+    if (b <= Builtin::LastString) return EvalStringBuiltin(e);
+    if (b <= Builtin::LastQuery) return EvalQueryBuiltin(e);
+    return EvalConstantBuiltin(e);
 }
 
 }  // namespace nsc::lang

@@ -88,8 +88,21 @@ class Evaluator {
   public:
     // expressions
     Value Eval(const Expr& e);
+    // Eval's cases with more than a line each (expr.cpp).
+    Value EvalUnary(const Expr& e);
+    Value EvalBinary(const Expr& e);
+    Value EvalVector(const Expr& e);
+    Value EvalMember(const Expr& e);
+    Value EvalIndex(const Expr& e);
+    Value EvalDirectivesValue(const Expr& e);
     double EvalFloat(const Expr& e);
     Value EvalBuiltin(const Expr& e);
+    // EvalBuiltin's families (builtins.cpp), by the ranges of the Builtin enum (ast.h).
+    Value EvalMathBuiltin(const Expr& e);
+    Value EvalVectorBuiltin(const Expr& e);
+    Value EvalStringBuiltin(const Expr& e);
+    Value EvalQueryBuiltin(const Expr& e);
+    Value EvalConstantBuiltin(const Expr& e);
     Value EvalColor(const Expr& e);
     Value EvalBlock(const Item& block);
     Value EvalArrayDecl(const Expr& e);

@@ -172,204 +172,217 @@ Value Evaluator::Eval(const Expr& e) {
     switch (e.kind) {
         case Expr::Kind::Number: return Value::Float(e.number);
         case Expr::Kind::String: return Value::String(e.x->text);
-        case Expr::Kind::Ident: {
+        case Expr::Kind::Ident: {  // the commonest expression: kept inline
             Value* v = Lookup(e.sym);
             if (!v) Fail(e.loc, "undefined identifier '" + Name(e.sym) + "'");
             if (v->kind == ValueKind::Macro)
                 Fail(e.loc, "macro '" + Name(e.sym) + "' used without an argument list '()'");
             return *v;
         }
-        case Expr::Kind::Unary: {
-            Value a = Eval(*e.args[0]);
-            if (!a.IsNumeric())
-                Fail(e.loc, "operator '" + PunctText(e.op) + "' needs a number, got " +
-                                KindName(a.kind));
-            if (e.op == '-') {
-                for (int i = 0; i < a.n; ++i) a.v[i] = -a.v[i];
-            } else if (e.op == '!') {
-                if (a.kind != ValueKind::Float)
-                    Fail(e.loc, std::string("operator '!' needs a float, got ") + KindName(a.kind));
-                a.v[0] = IsTrue(a.v[0]) ? 0 : 1;
-            }
-            return a;
-        }
-        case Expr::Kind::Binary: {
-            const std::uint16_t op = e.op;
-            constexpr std::uint16_t kLe = PunctCode("<="), kGe = PunctCode(">="),
-                                    kNe = PunctCode("!=");
-            if (op == '&' || op == '|') {
-                // POV-Ray evaluates both sides; so do we (side effects like rand() count).
-                double a = EvalFloat(*e.args[0]);
-                double b = EvalFloat(*e.args[1]);
-                return Value::Float(op == '&' ? (IsTrue(a) && IsTrue(b)) : (IsTrue(a) || IsTrue(b)));
-            }
-            if (e.args[0]->kind == Expr::Kind::Call || e.args[1]->kind == Expr::Kind::Call)
-                CheckMacroSplice(e);
-            Value a = Eval(*e.args[0]);
-            Value b = Eval(*e.args[1]);
-            if (!a.IsNumeric() || !b.IsNumeric()) {
-                const Value& bad = a.IsNumeric() ? b : a;
-                Fail(e.loc, "operator '" + PunctText(e.op) + "' needs numbers, got " +
-                                KindName(bad.kind));
-            }
-            if (op == '<' || op == kLe || op == '>' || op == kGe || op == '=' || op == kNe) {
-                if (a.kind != ValueKind::Float || b.kind != ValueKind::Float)
-                    Fail(e.loc, "comparison '" + PunctText(e.op) + "' needs floats, got " +
-                                    KindName(a.kind == ValueKind::Float ? b.kind : a.kind));
-                double x = a.v[0], y = b.v[0];
-                // As POV-Ray: `=` within 1e-10, `<=`/`>=` with the same tolerance, `<`/`>`
-                // exact.
-                bool r = op == '<' ? x < y : op == kLe ? x <= y + kEpsilon : op == '>' ? x > y
-                       : op == kGe ? x >= y - kEpsilon : op == '=' ? std::fabs(x - y) < kEpsilon
-                                                       : !(std::fabs(x - y) < kEpsilon);
-                return Value::Float(r ? 1 : 0);
-            }
-            if (a.kind == ValueKind::Float && b.kind == ValueKind::Float) {
-                double x = a.v[0], y = b.v[0];
-                switch (op) {
-                    case '+': return Value::Float(x + y);
-                    case '-': return Value::Float(x - y);
-                    case '*': return Value::Float(x * y);
-                    default:
-                        if (y == 0) {
-                            Warn(e.loc, "division by zero");
-                            return Value::Float(kDivisionByZero);
-                        }
-                        return Value::Float(x / y);
-                }
-            }
-            int n = std::max(a.n, b.n);
-            ValueKind kind = (a.kind == ValueKind::Color || b.kind == ValueKind::Color)
-                                 ? ValueKind::Color
-                             : n > 1 ? ValueKind::Vector
-                                     : ValueKind::Float;
-            if (kind == ValueKind::Color) n = 5;
-            double x[5], y[5];
-            Promote(a, n, x);
-            Promote(b, n, y);
-            Value r;
-            r.kind = kind;
-            r.n = n;
-            for (int i = 0; i < n; ++i) {
-                switch (op) {
-                    case '+': r.v[i] = x[i] + y[i]; break;
-                    case '-': r.v[i] = x[i] - y[i]; break;
-                    case '*': r.v[i] = x[i] * y[i]; break;
-                    case '/':
-                        if (y[i] == 0) Warn(e.loc, "division by zero");
-                        r.v[i] = y[i] == 0 ? kDivisionByZero : x[i] / y[i];
-                        break;
-                }
-            }
-            return r;
-        }
+        case Expr::Kind::Unary: return EvalUnary(e);
+        case Expr::Kind::Binary: return EvalBinary(e);
         case Expr::Kind::Ternary: {
             double c = EvalFloat(*e.args[0]);
             return Eval(*e.args[IsTrue(c) ? 1 : 2]);
         }
-        case Expr::Kind::Vector: {
-            std::size_t n = e.args.size();
-            if (n > 5) {
-                // A long vector is only meaningful to `matrix`; it becomes a list of floats.
-                auto arr = std::make_shared<ArrayValue>();
-                arr->isList = true;
-                arr->dims.push_back(static_cast<std::int64_t>(n));
-                for (const ExprPtr& a : e.args) arr->elems.push_back(Value::Float(EvalFloat(*a)));
-                Value v;
-                v.kind = ValueKind::Array;
-                v.ref = std::move(arr);
-                return v;
-            }
-            double c[5];
-            bool spliced = false;
-            for (std::size_t i = 0; i < n; ++i) {
-                if (e.args[i]->kind == Expr::Kind::Directives ||
-                    (e.args[i]->kind == Expr::Kind::Call && e.args[i]->builtin == Builtin::None)) {
-                    spliced = true;
-                    break;
-                }
-                Value a = Eval(*e.args[i]);
-                if (a.kind != ValueKind::Float)
-                    Fail(e.args[i]->loc, std::string("vector components must be floats, got ") +
-                                             KindName(a.kind));
-                c[i] = a.v[0];
-            }
-            if (spliced) return EvalSplicedVector(e);
-            if (n == 1) return Value::Float(c[0]);
-            return Value::Vector(static_cast<int>(n), c);
-        }
+        case Expr::Kind::Vector: return EvalVector(e);
         case Expr::Kind::Call:
             if (e.builtin != Builtin::None) return EvalBuiltin(e);
             return EvalMacroValue(e);
-        case Expr::Kind::Member: {
-            Value a = Eval(*e.args[0]);
-            const std::string& m = Name(e.sym);
-            if (m == "gray") {
-                // POV-Ray 3.7's luminance weights (GREY_SCALE in its colour code).
-                if (a.kind != ValueKind::Vector && a.kind != ValueKind::Color)
-                    Fail(e.loc, "'." + m + "' needs a colour, got " + KindName(a.kind));
-                double c[3];
-                Promote(a, 3, c);
-                return Value::Float(0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]);
-            }
-            int idx = MemberIndex(m);
-            if (idx < 0) Fail(e.loc, "unknown component '." + m + "'");
-            if (a.kind != ValueKind::Vector && a.kind != ValueKind::Color)
-                Fail(e.loc, "'." + m + "' needs a vector or colour, got " + KindName(a.kind));
-            if (idx >= a.n)
-                Fail(e.loc, "a " + std::to_string(a.n) + "-component vector has no '." + m +
-                                "' component");
-            return Value::Float(a.v[idx]);
-        }
-        case Expr::Kind::Index: {
-            // A[i][j] indexes a 2-D array, or an element of an array of arrays.
-            Value cur = Eval(*e.args[0]);
-            const std::string& name = Name(e.args[0]->sym);
-            std::size_t next = 1;
-            while (next < e.args.size()) {
-                if (cur.kind != ValueKind::Array)
-                    Fail(e.loc, "'" + name + "' is " + KindName(cur.kind) + ", not an array");
-                std::shared_ptr<ArrayValue> arr = cur.Arr();
-                std::size_t nIdx = arr->dims.size();
-                if (e.args.size() - next < nIdx)
-                    Fail(e.loc, "array '" + name + "' has " + std::to_string(nIdx) +
-                                    " dimension(s), " + std::to_string(e.args.size() - next) +
-                                    " index(es) given");
-                std::int64_t flat = 0;
-                for (std::size_t d = 0; d < nIdx; ++d) {
-                    const Expr& ixExpr = *e.args[next + d];
-                    double f = EvalFloat(ixExpr);
-                    std::int64_t ix = std::isfinite(f) ? static_cast<std::int64_t>(
-                                                             std::max(-1.0, std::min(f, 9e18)))
-                                                       : -1;
-                    if (ix < 0 || ix >= arr->dims[d])
-                        Fail(ixExpr.loc, "array index " + std::to_string(ix) + " out of range 0.." +
-                                             std::to_string(arr->dims[d] - 1));
-                    flat = flat * arr->dims[d] + ix;
-                }
-                next += nIdx;
-                const Value& el = arr->elems[static_cast<std::size_t>(flat)];
-                if (el.kind == ValueKind::None)
-                    Fail(e.loc, "array element of '" + name + "' is used before it is initialised");
-                cur = el;
-            }
-            return cur;
-        }
+        case Expr::Kind::Member: return EvalMember(e);
+        case Expr::Kind::Index: return EvalIndex(e);
         case Expr::Kind::Color: return EvalColor(e);
         case Expr::Kind::Block: return EvalBlock(*e.x->block);
         case Expr::Kind::ArrayDecl: return EvalArrayDecl(e);
         case Expr::Kind::List: Fail(e.loc, "a '{ ... }' list is only allowed in an array "
                                            "initialiser");
-        case Expr::Kind::Directives: {
-            std::vector<Value> values = EvalDirectives(e);
-            if (values.size() != 1)
-                Fail(e.loc, "the directives here produce " + std::to_string(values.size()) +
-                                " values where one value is expected (only a vector's "
-                                "components can come several at a time)");
-            return std::move(values[0]);
-        }
+        case Expr::Kind::Directives: return EvalDirectivesValue(e);
     }
     Fail(e.loc, "internal error: unknown expression");
+}
+
+
+Value Evaluator::EvalUnary(const Expr& e) {
+    Value a = Eval(*e.args[0]);
+    if (!a.IsNumeric())
+        Fail(e.loc, "operator '" + PunctText(e.op) + "' needs a number, got " +
+                        KindName(a.kind));
+    if (e.op == '-') {
+        for (int i = 0; i < a.n; ++i) a.v[i] = -a.v[i];
+    } else if (e.op == '!') {
+        if (a.kind != ValueKind::Float)
+            Fail(e.loc, std::string("operator '!' needs a float, got ") + KindName(a.kind));
+        a.v[0] = IsTrue(a.v[0]) ? 0 : 1;
+    }
+    return a;
+}
+
+Value Evaluator::EvalBinary(const Expr& e) {
+    const std::uint16_t op = e.op;
+    constexpr std::uint16_t kLe = PunctCode("<="), kGe = PunctCode(">="),
+                            kNe = PunctCode("!=");
+    if (op == '&' || op == '|') {
+        // POV-Ray evaluates both sides; so do we (side effects like rand() count).
+        double a = EvalFloat(*e.args[0]);
+        double b = EvalFloat(*e.args[1]);
+        return Value::Float(op == '&' ? (IsTrue(a) && IsTrue(b)) : (IsTrue(a) || IsTrue(b)));
+    }
+    if (e.args[0]->kind == Expr::Kind::Call || e.args[1]->kind == Expr::Kind::Call)
+        CheckMacroSplice(e);
+    Value a = Eval(*e.args[0]);
+    Value b = Eval(*e.args[1]);
+    if (!a.IsNumeric() || !b.IsNumeric()) {
+        const Value& bad = a.IsNumeric() ? b : a;
+        Fail(e.loc, "operator '" + PunctText(e.op) + "' needs numbers, got " +
+                        KindName(bad.kind));
+    }
+    if (op == '<' || op == kLe || op == '>' || op == kGe || op == '=' || op == kNe) {
+        if (a.kind != ValueKind::Float || b.kind != ValueKind::Float)
+            Fail(e.loc, "comparison '" + PunctText(e.op) + "' needs floats, got " +
+                            KindName(a.kind == ValueKind::Float ? b.kind : a.kind));
+        double x = a.v[0], y = b.v[0];
+        // As POV-Ray: `=` within 1e-10, `<=`/`>=` with the same tolerance, `<`/`>`
+        // exact.
+        bool r = op == '<' ? x < y : op == kLe ? x <= y + kEpsilon : op == '>' ? x > y
+               : op == kGe ? x >= y - kEpsilon : op == '=' ? std::fabs(x - y) < kEpsilon
+                                               : !(std::fabs(x - y) < kEpsilon);
+        return Value::Float(r ? 1 : 0);
+    }
+    if (a.kind == ValueKind::Float && b.kind == ValueKind::Float) {
+        double x = a.v[0], y = b.v[0];
+        switch (op) {
+            case '+': return Value::Float(x + y);
+            case '-': return Value::Float(x - y);
+            case '*': return Value::Float(x * y);
+            default:
+                if (y == 0) {
+                    Warn(e.loc, "division by zero");
+                    return Value::Float(kDivisionByZero);
+                }
+                return Value::Float(x / y);
+        }
+    }
+    int n = std::max(a.n, b.n);
+    ValueKind kind = (a.kind == ValueKind::Color || b.kind == ValueKind::Color)
+                         ? ValueKind::Color
+                     : n > 1 ? ValueKind::Vector
+                             : ValueKind::Float;
+    if (kind == ValueKind::Color) n = 5;
+    double x[5], y[5];
+    Promote(a, n, x);
+    Promote(b, n, y);
+    Value r;
+    r.kind = kind;
+    r.n = n;
+    for (int i = 0; i < n; ++i) {
+        switch (op) {
+            case '+': r.v[i] = x[i] + y[i]; break;
+            case '-': r.v[i] = x[i] - y[i]; break;
+            case '*': r.v[i] = x[i] * y[i]; break;
+            case '/':
+                if (y[i] == 0) Warn(e.loc, "division by zero");
+                r.v[i] = y[i] == 0 ? kDivisionByZero : x[i] / y[i];
+                break;
+        }
+    }
+    return r;
+}
+
+Value Evaluator::EvalVector(const Expr& e) {
+    std::size_t n = e.args.size();
+    if (n > 5) {
+        // A long vector is only meaningful to `matrix`; it becomes a list of floats.
+        auto arr = std::make_shared<ArrayValue>();
+        arr->isList = true;
+        arr->dims.push_back(static_cast<std::int64_t>(n));
+        for (const ExprPtr& a : e.args) arr->elems.push_back(Value::Float(EvalFloat(*a)));
+        Value v;
+        v.kind = ValueKind::Array;
+        v.ref = std::move(arr);
+        return v;
+    }
+    double c[5];
+    bool spliced = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (e.args[i]->kind == Expr::Kind::Directives ||
+            (e.args[i]->kind == Expr::Kind::Call && e.args[i]->builtin == Builtin::None)) {
+            spliced = true;
+            break;
+        }
+        Value a = Eval(*e.args[i]);
+        if (a.kind != ValueKind::Float)
+            Fail(e.args[i]->loc, std::string("vector components must be floats, got ") +
+                                     KindName(a.kind));
+        c[i] = a.v[0];
+    }
+    if (spliced) return EvalSplicedVector(e);
+    if (n == 1) return Value::Float(c[0]);
+    return Value::Vector(static_cast<int>(n), c);
+}
+
+Value Evaluator::EvalMember(const Expr& e) {
+    Value a = Eval(*e.args[0]);
+    const std::string& m = Name(e.sym);
+    if (m == "gray") {
+        // POV-Ray 3.7's luminance weights (GREY_SCALE in its colour code).
+        if (a.kind != ValueKind::Vector && a.kind != ValueKind::Color)
+            Fail(e.loc, "'." + m + "' needs a colour, got " + KindName(a.kind));
+        double c[3];
+        Promote(a, 3, c);
+        return Value::Float(0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]);
+    }
+    int idx = MemberIndex(m);
+    if (idx < 0) Fail(e.loc, "unknown component '." + m + "'");
+    if (a.kind != ValueKind::Vector && a.kind != ValueKind::Color)
+        Fail(e.loc, "'." + m + "' needs a vector or colour, got " + KindName(a.kind));
+    if (idx >= a.n)
+        Fail(e.loc, "a " + std::to_string(a.n) + "-component vector has no '." + m +
+                        "' component");
+    return Value::Float(a.v[idx]);
+}
+
+Value Evaluator::EvalIndex(const Expr& e) {
+    // A[i][j] indexes a 2-D array, or an element of an array of arrays.
+    Value cur = Eval(*e.args[0]);
+    const std::string& name = Name(e.args[0]->sym);
+    std::size_t next = 1;
+    while (next < e.args.size()) {
+        if (cur.kind != ValueKind::Array)
+            Fail(e.loc, "'" + name + "' is " + KindName(cur.kind) + ", not an array");
+        std::shared_ptr<ArrayValue> arr = cur.Arr();
+        std::size_t nIdx = arr->dims.size();
+        if (e.args.size() - next < nIdx)
+            Fail(e.loc, "array '" + name + "' has " + std::to_string(nIdx) +
+                            " dimension(s), " + std::to_string(e.args.size() - next) +
+                            " index(es) given");
+        std::int64_t flat = 0;
+        for (std::size_t d = 0; d < nIdx; ++d) {
+            const Expr& ixExpr = *e.args[next + d];
+            double f = EvalFloat(ixExpr);
+            std::int64_t ix = std::isfinite(f) ? static_cast<std::int64_t>(
+                                                     std::max(-1.0, std::min(f, 9e18)))
+                                               : -1;
+            if (ix < 0 || ix >= arr->dims[d])
+                Fail(ixExpr.loc, "array index " + std::to_string(ix) + " out of range 0.." +
+                                     std::to_string(arr->dims[d] - 1));
+            flat = flat * arr->dims[d] + ix;
+        }
+        next += nIdx;
+        const Value& el = arr->elems[static_cast<std::size_t>(flat)];
+        if (el.kind == ValueKind::None)
+            Fail(e.loc, "array element of '" + name + "' is used before it is initialised");
+        cur = el;
+    }
+    return cur;
+}
+
+Value Evaluator::EvalDirectivesValue(const Expr& e) {
+    std::vector<Value> values = EvalDirectives(e);
+    if (values.size() != 1)
+        Fail(e.loc, "the directives here produce " + std::to_string(values.size()) +
+                        " values where one value is expected (only a vector's "
+                        "components can come several at a time)");
+    return std::move(values[0]);
 }
 
 namespace {

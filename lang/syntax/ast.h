@@ -49,12 +49,21 @@ using ItemList = std::vector<ItemPtr>;
 /// Built-in functions and constants, resolved by the parser.
 enum class Builtin : std::int16_t {
     None = -1,
-    // functions
-    Abs, Sqrt, Pow, Exp, Log, Ln, Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Sinh, Cosh, Tanh,
-    Asinh, Acosh, Atanh, Radians, Degrees, Int, Floor, Ceil, Mod, Div, Min, Max, Select, Rand,
-    Seed, Vlength, Vnormalize, Vdot, Vcross, Vrotate, VaxisRotate, Str, Vstr, Concat, Chr,
-    Strlen, Substr, Strupr, Strlwr, Val, Asc, Defined, DimensionSize, Dimensions, Sqr,
-    FileExists, Bitwise_And, Bitwise_Or, Bitwise_Xor, Strcmp,
+    // Each family is contiguous, ending at its Last* alias: EvalBuiltin dispatches by range.
+    // numbers
+    Abs, Sqrt, Sqr, Pow, Exp, Log, Ln, Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Sinh, Cosh, Tanh,
+    Asinh, Acosh, Atanh, Radians, Degrees, Int, Floor, Ceil, Mod, Div, Min, Max, Select,
+    Bitwise_And, Bitwise_Or, Bitwise_Xor, Rand, Seed,
+    LastNumber = Seed,
+    // vectors
+    Vlength, Vnormalize, Vdot, Vcross, Vrotate, VaxisRotate,
+    LastVector = VaxisRotate,
+    // strings
+    Str, Vstr, Concat, Chr, Strlen, Substr, Strupr, Strlwr, Val, Asc, Strcmp,
+    LastString = Strcmp,
+    // what the scene has
+    Defined, DimensionSize, Dimensions, FileExists,
+    LastQuery = FileExists,
     // constants
     Pi, True, False, On, Off, Yes, No, X, Y, Z, T, U, V, Clock, ClockDelta, ClockOn,
     FrameNumber, InitialFrame, FinalFrame, InitialClock, FinalClock, ImageWidth, ImageHeight,
