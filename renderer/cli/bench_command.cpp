@@ -425,10 +425,10 @@ std::string SceneName(const std::string& path) { return fs::path(path).stem().st
 
 }  // namespace
 
-int RunBench(const Words& words) {
-    for (const std::string& w : words)
-        if (w == "--stability") return RunBenchStability(words);
+namespace {
 
+/// What `nsc bench` was asked for on its command line.
+struct BenchRequest {
     std::vector<std::string> sceneFiles, methods;
     std::vector<SweepOverride> overrides;
     std::string outDir;
@@ -436,8 +436,11 @@ int RunBench(const Words& words) {
     int runs = 3;
     bool quick = false, defaultsOnly = false, accuracy = true;
     scene::NurbsMethod secondary = scene::NurbsMethod::Default;
-    std::vector<std::string> args = words;
     lang::Options langOptions;
+};
+
+/// Reads the options into `req`; an exit code when the command ends here (--help, usage).
+std::optional<int> ParseBenchRequest(const Words& words, BenchRequest& req) {
     try {
         std::vector<std::string> valued = SceneValuedOptions();
         valued.insert(valued.end(), {"--methods", "--runs", "--output", "--threads", "--sweep",
@@ -449,128 +452,152 @@ int RunBench(const Words& words) {
                 if (std::string(c.name) == "bench") std::printf("usage: nsc %s\n", c.usage);
             return kExitOk;
         }
-        sceneFiles = a.Positionals();
-        if (sceneFiles.empty()) throw UsageError{"no scene file given"};
+        req.sceneFiles = a.Positionals();
+        if (req.sceneFiles.empty()) throw UsageError{"no scene file given"};
         auto out = a.Value("--output");
         if (!out) throw UsageError{"no output directory given (-o DIR)"};
-        outDir = *out;
-        quick = a.Has("--quick");
-        defaultsOnly = a.Has("--defaults-only");
-        accuracy = !a.Has("--no-accuracy");
-        runs = a.Int("--runs", 1, 1000).value_or(quick ? 1 : 3);
-        base.width = a.Int("--width", 1, 16384).value_or(quick ? 64 : 512);
-        base.height = a.Int("--height", 1, 16384).value_or(quick ? 64 : 512);
-        base.threads = a.Int("--threads", 1, 1024).value_or(1);
-        if (auto m = a.Value("--secondary-method")) secondary = ParseMethod("--secondary-method", *m);
+        req.outDir = *out;
+        req.quick = a.Has("--quick");
+        req.defaultsOnly = a.Has("--defaults-only");
+        req.accuracy = !a.Has("--no-accuracy");
+        req.runs = a.Int("--runs", 1, 1000).value_or(req.quick ? 1 : 3);
+        req.base.width = a.Int("--width", 1, 16384).value_or(req.quick ? 64 : 512);
+        req.base.height = a.Int("--height", 1, 16384).value_or(req.quick ? 64 : 512);
+        req.base.threads = a.Int("--threads", 1, 1024).value_or(1);
+        if (auto m = a.Value("--secondary-method")) req.secondary = ParseMethod("--secondary-method", *m);
         if (auto list = a.Value("--methods")) {
             std::stringstream ss(*list);
             for (std::string item; std::getline(ss, item, ',');) {
                 KindOf(item);
-                methods.push_back(item);
+                req.methods.push_back(item);
             }
-            if (methods.empty()) throw UsageError{"option --methods: empty list"};
+            if (req.methods.empty()) throw UsageError{"option --methods: empty list"};
         } else {
-            for (const scene::NurbsMethodName& m : scene::kNurbsMethodNames) methods.push_back(m.name);
+            for (const scene::NurbsMethodName& m : scene::kNurbsMethodNames) req.methods.push_back(m.name);
         }
-        for (const std::string& s : a.Values("--sweep")) overrides.push_back(ParseSweep(s));
-        for (const SweepOverride& o : overrides)
-            if (std::find(methods.begin(), methods.end(), o.method) == methods.end())
+        for (const std::string& s : a.Values("--sweep")) req.overrides.push_back(ParseSweep(s));
+        for (const SweepOverride& o : req.overrides)
+            if (std::find(req.methods.begin(), req.methods.end(), o.method) == req.methods.end())
                 throw UsageError{"option --sweep names " + o.method + ", which --methods leaves out"};
-        langOptions = LangOptionsFrom(a, base.width, base.height);
+        req.langOptions = LangOptionsFrom(a, req.base.width, req.base.height);
         FramePlan plan = FramePlanFrom(a);
-        SetFrame(langOptions, plan, plan.firstFrame);
+        SetFrame(req.langOptions, plan, plan.firstFrame);
     } catch (const UsageError& e) {
         return UsageFailure("bench", e.message);
     }
+    return std::nullopt;
+}
 
-    std::error_code ec;
-    fs::create_directories(outDir, ec);
-    if (ec) {
-        std::fprintf(stderr, "nsc: error: cannot create %s: %s\n", outDir.c_str(), ec.message().c_str());
+// One untimed render first: loading libOSMesa and llvmpipe (seedmap, ~0.4 s here) happens once
+// per process and would otherwise land on the first setting.
+void WarmUp(const BenchRequest& req, const scene::Description& scene, const std::string& method,
+            SceneInfo& info) {
+    render::Options warm = req.base;
+    warm.cameraMethod = KindOf(method);
+    warm.secondaryMethod =
+        req.secondary != scene::NurbsMethod::Default ? req.secondary : warm.cameraMethod;
+    const auto t0 = std::chrono::steady_clock::now();
+    render::Render(scene, warm);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (info.warmupSeconds.empty()) info.warmupSeconds = method + " " + Num(s);
+    else info.warmupSeconds += ", " + method + " " + Num(s);
+}
+
+void PrintRow(const std::string& method, const Setting& s, const BenchRow& row) {
+    std::fprintf(stderr, "  %-8s %-10s %-8s camera %.4f s (build %.4f + trace %.4f)  total %.4f s",
+                 method.c_str(), s.parameter.c_str(), Num(s.value).c_str(), row.CameraCost(),
+                 row.cameraBuild.median, row.trace.median, row.total.median);
+    if (row.haveAccuracy)
+        std::fprintf(stderr, "  failures %.3g  p99 error %.3g", row.accuracy.FailureRate(),
+                     row.accuracy.pixelErrorP99);
+    std::fprintf(stderr, "\n");
+}
+
+/// Every method's settings on one scene, against its reference; an exit code on failure.
+std::optional<int> BenchScene(const BenchRequest& req, const std::string& path,
+                              std::vector<BenchRow>& rows, std::vector<SceneInfo>& infos) {
+    lang::Result result;
+    std::optional<scene::Description> scene = LoadScene(path, req.langOptions, &result);
+    if (!scene) return result.errors > 0 ? kExitSceneError : kExitIo;
+    SceneInfo info;
+    info.name = SceneName(path), info.path = path;
+    info.diagonal = evaluation::NurbsDiagonal(*scene);
+    std::fprintf(stderr, "bench: %s (%dx%d, %d thread%s)\n", info.name.c_str(), req.base.width,
+                 req.base.height, req.base.threads, req.base.threads == 1 ? "" : "s");
+    try {
+        std::optional<evaluation::Capture> reference;
+        if (req.accuracy) {
+            const auto t0 = std::chrono::steady_clock::now();
+            reference = evaluation::RenderReference(*scene, req.base);
+            info.referenceSeconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            info.referencePolishFailed = long(reference->stats.counters["reference.polish_failed"]);
+            std::fprintf(stderr, "  reference: %.3f s, %ld pixel(s) not polished\n",
+                         info.referenceSeconds, info.referencePolishFailed);
+        }
+        for (const std::string& method : req.methods) {
+            WarmUp(req, *scene, method, info);
+            for (const Setting& s : SettingsFor(method, req.quick, req.defaultsOnly, req.overrides)) {
+                BenchRow row = Measure(info.name, *scene, s, req.base, req.runs,
+                                       reference ? &*reference : nullptr, info.diagonal, req.secondary);
+                PrintRow(method, s, row);
+                rows.push_back(std::move(row));
+            }
+        }
+    } catch (const render::RenderError& e) {
+        std::fprintf(stderr, "nsc: error: %s: %s\n", path.c_str(), e.message.c_str());
+        return kExitInternal;
+    }
+    infos.push_back(info);
+    return std::nullopt;
+}
+
+int WriteBenchResults(const BenchRequest& req, const Words& words, const std::vector<BenchRow>& rows,
+                      const Machine& machine, const std::vector<SceneInfo>& infos) {
+    std::string command = "nsc bench";
+    for (const std::string& w : words) command += " " + w;
+    const std::string csv = (fs::path(req.outDir) / "results.csv").string();
+    const std::string json = (fs::path(req.outDir) / "results.json").string();
+    if (!WriteCsv(csv, rows, machine) || !WriteJson(json, rows, machine, infos, command)) {
+        std::fprintf(stderr, "nsc: error: cannot write the results in %s\n", req.outDir.c_str());
         return kExitIo;
     }
+    std::printf("%s\n%s\n", csv.c_str(), json.c_str());
+    if (req.accuracy) {
+        bool skipped = false;
+        for (const std::string& png : WriteCharts(req.outDir, rows, machine, &skipped))
+            std::printf("%s\n", png.c_str());
+        if (skipped)
+            std::fprintf(stderr, "bench: gnuplot not found: charts skipped (scripts in %s/charts)\n",
+                         req.outDir.c_str());
+    }
+    return kExitOk;
+}
 
+}  // namespace
+
+int RunBench(const Words& words) {
+    for (const std::string& w : words)
+        if (w == "--stability") return RunBenchStability(words);
+    BenchRequest req;
+    if (std::optional<int> exit = ParseBenchRequest(words, req)) return *exit;
+
+    std::error_code ec;
+    fs::create_directories(req.outDir, ec);
+    if (ec) {
+        std::fprintf(stderr, "nsc: error: cannot create %s: %s\n", req.outDir.c_str(), ec.message().c_str());
+        return kExitIo;
+    }
     Machine machine = DescribeMachine();
     std::vector<BenchRow> rows;
     std::vector<SceneInfo> infos;
     // Results, charts and their data may not replace a scene (a link in the output folder).
-    for (const std::string& path : sceneFiles) image::ProtectInput(path, "a scene of the bench");
-    for (const std::string& path : sceneFiles) {
-        lang::Result result;
-        std::optional<scene::Description> scene = LoadScene(path, langOptions, &result);
-        if (!scene) return result.errors > 0 ? kExitSceneError : kExitIo;
-        SceneInfo info;
-        info.name = SceneName(path), info.path = path;
-        info.diagonal = evaluation::NurbsDiagonal(*scene);
-        std::fprintf(stderr, "bench: %s (%dx%d, %d thread%s)\n", info.name.c_str(), base.width,
-                     base.height, base.threads, base.threads == 1 ? "" : "s");
-        try {
-            std::optional<evaluation::Capture> reference;
-            if (accuracy) {
-                const auto t0 = std::chrono::steady_clock::now();
-                reference = evaluation::RenderReference(*scene, base);
-                info.referenceSeconds =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                info.referencePolishFailed = long(reference->stats.counters["reference.polish_failed"]);
-                std::fprintf(stderr, "  reference: %.3f s, %ld pixel(s) not polished\n",
-                             info.referenceSeconds, info.referencePolishFailed);
-            }
-            for (const std::string& method : methods) {
-                // One untimed render first: loading libOSMesa and llvmpipe (seedmap, ~0.4 s
-                // here) happens once per process and would otherwise land on the first setting.
-                {
-                    render::Options warm = base;
-                    warm.cameraMethod = KindOf(method);
-                    warm.secondaryMethod = secondary != scene::NurbsMethod::Default ? secondary
-                                                                                    : warm.cameraMethod;
-                    const auto t0 = std::chrono::steady_clock::now();
-                    render::Render(*scene, warm);
-                    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                    if (info.warmupSeconds.empty()) info.warmupSeconds = method + " " + Num(s);
-                    else info.warmupSeconds += ", " + method + " " + Num(s);
-                }
-                for (const Setting& s : SettingsFor(method, quick, defaultsOnly, overrides)) {
-                    BenchRow row = Measure(info.name, *scene, s, base, runs,
-                                           reference ? &*reference : nullptr, info.diagonal, secondary);
-                    std::fprintf(stderr, "  %-8s %-10s %-8s camera %.4f s (build %.4f + trace %.4f)  "
-                                 "total %.4f s",
-                                 method.c_str(), s.parameter.c_str(), Num(s.value).c_str(),
-                                 row.CameraCost(), row.cameraBuild.median, row.trace.median,
-                                 row.total.median);
-                    if (row.haveAccuracy)
-                        std::fprintf(stderr, "  failures %.3g  p99 error %.3g", row.accuracy.FailureRate(),
-                                     row.accuracy.pixelErrorP99);
-                    std::fprintf(stderr, "\n");
-                    rows.push_back(std::move(row));
-                }
-            }
-        } catch (const render::RenderError& e) {
-            std::fprintf(stderr, "nsc: error: %s: %s\n", path.c_str(), e.message.c_str());
-            return kExitInternal;
-        }
-        infos.push_back(info);
-    }
+    for (const std::string& path : req.sceneFiles) image::ProtectInput(path, "a scene of the bench");
+    for (const std::string& path : req.sceneFiles)
+        if (std::optional<int> exit = BenchScene(req, path, rows, infos)) return *exit;
     machine.loadAfter = LoadAverage();
-    if (accuracy) MarkPareto(rows);
-
-    std::string command = "nsc bench";
-    for (const std::string& w : args) command += " " + w;
-    const std::string csv = (fs::path(outDir) / "results.csv").string();
-    const std::string json = (fs::path(outDir) / "results.json").string();
-    if (!WriteCsv(csv, rows, machine) || !WriteJson(json, rows, machine, infos, command)) {
-        std::fprintf(stderr, "nsc: error: cannot write the results in %s\n", outDir.c_str());
-        return kExitIo;
-    }
-    std::printf("%s\n%s\n", csv.c_str(), json.c_str());
-    if (accuracy) {
-        bool skipped = false;
-        for (const std::string& png : WriteCharts(outDir, rows, machine, &skipped))
-            std::printf("%s\n", png.c_str());
-        if (skipped)
-            std::fprintf(stderr, "bench: gnuplot not found: charts skipped (scripts in %s/charts)\n",
-                         outDir.c_str());
-    }
-    return kExitOk;
+    if (req.accuracy) MarkPareto(rows);
+    return WriteBenchResults(req, words, rows, machine, infos);
 }
 
 }  // namespace nsc::cli
