@@ -339,6 +339,10 @@ template <int kDU, int kDV>
     }
 }
 
+// A documented hot kernel, kept whole (about 200 lines): the subdivision loop keeps its stack of
+// sub-rectangles, the two clipped nets and the loop state in registers and on one frame, and
+// its profile is read line by line (docs/profile.md); split into calls, the per-iteration state
+// would cross function boundaries on the path that takes most of clip's time.
 template <int kDU, int kDV>
 int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
                        const RayPlanes& planes, const ClipOptions& options, ClipRoot* roots,

@@ -448,6 +448,10 @@ void SeedMapMethod::ReportTimings(std::map<std::string, double>& timings) const 
     timings["seedmap.raster"] += buildStats_.rasterSeconds;
 }
 
+// The paper's Newton iteration with Cramer's rule, a documented hot kernel kept whole (about
+// 150 lines): each iteration's evaluation, step, clamp and convergence test share the same
+// local state, and the method's profile and failure modes (docs/method.md) are read against
+// this one function.
 bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double v0,
                                    double seedDepth, double tMin, double tMax, NurbsHit* hit,
                                    Counts* counts, std::vector<glm::dvec3>* trace,

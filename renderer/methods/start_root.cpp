@@ -60,8 +60,8 @@ double Contraction(const glm::dvec2* net, int degUArg, int degVArg, double A[2][
         double row = 0;
         for (int k = 0; k < 2; ++k) {
             const Interval a = Scale(A[i][0], J[0][k]), b = Scale(A[i][1], J[1][k]);
-            const double lo = a.lo + b.lo, hi = a.hi + b.hi, delta = i == k ? 1.0 : 0.0;
-            row += std::max(std::abs(delta - lo), std::abs(delta - hi));
+            const double sumLo = a.lo + b.lo, sumHi = a.hi + b.hi, delta = i == k ? 1.0 : 0.0;
+            row += std::max(std::abs(delta - sumLo), std::abs(delta - sumHi));
         }
         kappa = std::max(kappa, row);
     }
