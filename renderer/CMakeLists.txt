@@ -33,6 +33,7 @@ add_library(nsc_render STATIC
             shapes/mesh.cpp
             shapes/nurbs_primitive.cpp
             shapes/plane.cpp
+            shapes/quadric.cpp
             shapes/shape.cpp
             shapes/shape_factory.cpp
             shapes/sphere.cpp

@@ -156,6 +156,22 @@ scene::Shape BuildMesh(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     SkipIgnored(ev, r, {"inside_vector", "hierarchy"});
     return m;  // moved: C++20 moves a returned local into the variant
 }
+scene::Shape BuildQuadric(Evaluator& ev, BlockReader& r, SourceLoc) {
+    scene::Quadric q;
+    SourceLoc at = r.HereLoc();
+    q.square = r.NextVec3("the quadric's <A, B, C> (x^2, y^2, z^2)");
+    CheckPoint(ev, at, "quadric: ", "<A, B, C>", q.square);
+    at = r.HereLoc();
+    q.mixed = r.NextVec3("the quadric's <D, E, F> (xy, xz, yz)");
+    CheckPoint(ev, at, "quadric: ", "<D, E, F>", q.mixed);
+    at = r.HereLoc();
+    q.linear = r.NextVec3("the quadric's <G, H, I> (x, y, z)");
+    CheckPoint(ev, at, "quadric: ", "<G, H, I>", q.linear);
+    at = r.HereLoc();
+    q.constant = r.NextFloat("the quadric's constant J");
+    CheckMagnitude(ev, at, "quadric: the constant J", q.constant);
+    return q;
+}
 
 // ---- object-space boxes (one overload per scene shape) ----
 
@@ -177,6 +193,8 @@ struct BoxOf {
     Box operator()(const scene::Torus& s) const {
         return Around(glm::dvec3(0), std::fabs(s.major) + std::fabs(s.minor));
     }
+    // Unbounded, and no one point stands for where it reaches: only the transform is checked.
+    Box operator()(const scene::Quadric&) const { return Box{}; }
     Box operator()(const scene::Triangle& s) const { return Points(s.p, 3); }
     Box operator()(const scene::SmoothTriangle& s) const { return Points(s.p, 3); }
     Box operator()(const scene::Mesh& s) const { return Points(s.vertices.data(), s.vertices.size()); }
@@ -218,6 +236,10 @@ struct Describe {
                     {"cap_radius", s.capRadius}, {"open", s.open}});
     }
     void operator()(const scene::Torus& s) const { Is("torus", {{"major", s.major}, {"minor", s.minor}}); }
+    void operator()(const scene::Quadric& s) const {
+        Is("quadric", {{"square", s.square}, {"mixed", s.mixed}, {"linear", s.linear},
+                       {"constant", s.constant}});
+    }
     void operator()(const scene::Triangle& s) const {
         Is("triangle", {{"p0", s.p[0]}, {"p1", s.p[1]}, {"p2", s.p[2]}});
     }
@@ -258,6 +280,7 @@ constexpr ShapeKind kShapeKinds[] = {
     {"cylinder", BuildCylinder},
     {"cone", BuildCone},
     {"torus", BuildTorus},
+    {"quadric", BuildQuadric},
     {"triangle", BuildTriangle},
     {"smooth_triangle", BuildSmoothTriangle},
     {"mesh", BuildMesh},
@@ -268,7 +291,7 @@ constexpr ShapeKind kShapeKinds[] = {
 // POV-Ray 3.7's shapes that nsc does not build yet.
 constexpr std::string_view kUnsupportedShapes[] = {
     "mesh2", "lathe", "sor", "prism", "blob", "isosurface", "text", "height_field",
-    "superellipsoid", "polygon", "disc", "quadric", "cubic", "quartic", "poly",
+    "superellipsoid", "polygon", "disc", "cubic", "quartic", "poly",
     "julia_fractal", "parametric", "sphere_sweep", "ovus", "lemon",
 };
 

@@ -28,6 +28,8 @@
 
 #include <unistd.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "renderer/render/render.h"
 
 using namespace nsc;
@@ -281,6 +283,72 @@ Pair CsgLightsScene() {
     Add(p, cone, "cone { <2.5,-1,2.5>, 0.7, <3,1,3>, 0.2 open");
     auto tri = Obj(scene::Triangle{{{-1, -1, 2}, {0, 1.5, 2.5}, {1, -1, 2}}}, {0.6, 0.6, 0.9});
     Add(p, tri, "triangle { <-1,-1,2>, <0,1.5,2.5>, <1,-1,2>");
+    return p;
+}
+
+// POV-Ray's quadric: its ten coefficients in its own order.
+std::string QuadricText(const scene::Quadric& q) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "quadric { " << V(q.square) << ", " << V(q.mixed) << ", " << V(q.linear) << ", " << q.constant;
+    return s.str();
+}
+
+// The quadric of x^T diag(d) x + k = 0 turned by R and moved to t: mixed and linear terms.
+scene::Quadric PlacedQuadric(glm::dvec3 d, double k, const glm::dmat3& R, glm::dvec3 t) {
+    const glm::dmat3 M = R * glm::dmat3(d.x, 0, 0, 0, d.y, 0, 0, 0, d.z) * glm::transpose(R);
+    scene::Quadric q;
+    q.square = {M[0][0], M[1][1], M[2][2]};
+    q.mixed = {2 * M[1][0], 2 * M[2][0], 2 * M[2][1]};
+    q.linear = -2.0 * (M * t);
+    q.constant = glm::dot(t, M * t) + k;
+    return q;
+}
+
+// Quadrics, unbounded shapes: an ellipsoid placed by a matrix, a hyperboloid of one sheet with
+// mixed and linear terms cut by a box, and a paraboloid cut by a box (CSG intersections).
+Pair QuadricScene() {
+    Pair p;
+    Header(p, Camera(), {0.1, 0.15, 0.3});
+    scene::Light l;
+    l.position = {5, 8, -6};
+    AddLight(p, l);
+    l.position = {-6, 4, -2};
+    l.color = {0.3, 0.3, 0.4};
+    AddLight(p, l);
+    auto plane = Obj(scene::Plane{{0, 1, 0}, -1}, {1, 1, 1});
+    plane.texture.pigment.kind = scene::Pigment::Kind::Checker;
+    plane.texture.pigment.color2 = {0.2, 0.3, 0.2};
+    Add(p, plane, "plane { <0,1,0>, -1");
+
+    scene::Quadric ellipsoid;
+    ellipsoid.square = {1, 1 / 0.36, 1 / 0.64};
+    ellipsoid.constant = -1;
+    auto e = Obj(ellipsoid, {0.9, 0.3, 0.2});
+    e.texture.finish.phong = 0.8;
+    e.worldFromObject = Rotated(0.6, {0, 1, 0.3}, {-1.9, 0, 0.3});
+    Add(p, e, QuadricText(ellipsoid));
+
+    auto cut = [&](const scene::Quadric& q, glm::dvec3 lo, glm::dvec3 hi, scene::Color color) {
+        scene::Csg inter;
+        inter.op = scene::Csg::Op::Intersection;
+        auto a = Obj(q, color), b = Obj(scene::Box{lo, hi}, color);
+        a.texture.finish.phong = b.texture.finish.phong = 0.5;
+        inter.children = {a, b};
+        scene::Object o;
+        o.shape = inter;
+        p.pov << "intersection { " << QuadricText(q) << " " << Texture(a) << "} box { " << V(lo) << ", "
+              << V(hi) << " " << Texture(b) << "} }\n";
+        p.scene.objects.push_back(o);
+    };
+    const glm::dmat3 R(glm::rotate(glm::dmat4(1.0), 0.5, glm::normalize(glm::dvec3(1, 0.3, 0.2))));
+    cut(PlacedQuadric({4, -1, 4}, -1, R, {0.3, 0.3, 0.6}), {-0.6, -0.99, -0.3}, {1.2, 1.4, 1.5},
+        {0.3, 0.7, 0.9});
+    scene::Quadric paraboloid;  // y = 1.5 (x - 2)^2 + 1.5 (z + 0.5)^2 - 1
+    paraboloid.square = {1.5, 0, 1.5};
+    paraboloid.linear = {-6, -1, 1.5};
+    paraboloid.constant = 6 + 0.375 - 1;
+    cut(paraboloid, {1.2, -1, -1.3}, {2.8, 0.6, 0.3}, {0.3, 0.9, 0.4});
     return p;
 }
 
@@ -580,7 +648,7 @@ TEST_CASE("nsc matches POV-Ray 3.7 on shared scenes (>= 99% of pixels within 4/2
     fs::path dir = fs::temp_directory_path() / ("nsc_parity_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     std::vector<Named> scenes = {{"basic", BasicScene, 0.5}, {"glass", GlassScene, 0.5},
-                                 {"csg_lights", CsgLightsScene, 0.5}};
+                                 {"csg_lights", CsgLightsScene, 0.5}, {"quadrics", QuadricScene, 0.5}};
     // NURBS scenes that meet the aim (docs/methods.md has the figures of all of them).
     scenes.insert(scenes.end(), {{"teapot", TeapotScene, 0.1},
                                  {"teapot_floor", TeapotFloorScene, 0.5},

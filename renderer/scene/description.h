@@ -80,6 +80,12 @@ struct Cone {
 };
 /// Major radius in the x-z plane around the y axis, as POV-Ray's torus.
 struct Torus { double major = 1, minor = 0.25; };
+/// POV-Ray's quadric: square.x x^2 + square.y y^2 + square.z z^2 + mixed.x xy + mixed.y xz
+/// + mixed.z yz + linear.x x + linear.y y + linear.z z + constant = 0; inside where <= 0.
+struct Quadric {
+    glm::dvec3 square{1}, mixed{0}, linear{0};
+    double constant = 1;
+};
 struct Triangle { glm::dvec3 p[3]; };
 struct SmoothTriangle { glm::dvec3 p[3]; glm::dvec3 n[3]; };
 struct Mesh {
@@ -114,8 +120,8 @@ struct Csg {
     std::vector<Object> children;
 };
 
-using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Triangle, SmoothTriangle,
-                           Mesh, NurbsPatch, Csg>;
+using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Triangle,
+                           SmoothTriangle, Mesh, NurbsPatch, Csg>;
 
 /// \brief One object: its geometry, where it is, what it looks like.
 struct Object {

@@ -6,6 +6,7 @@
 #include "renderer/shapes/cone.h"
 #include "renderer/shapes/mesh.h"
 #include "renderer/shapes/plane.h"
+#include "renderer/shapes/quadric.h"
 #include "renderer/shapes/sphere.h"
 #include "renderer/shapes/torus.h"
 #include "renderer/shapes/triangle.h"
@@ -21,6 +22,7 @@ struct ShapeFactory {
     std::unique_ptr<Shape> operator()(const scene::Cylinder& s) const { return ConeShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::Cone& s) const { return ConeShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::Torus& s) const { return TorusShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Quadric& s) const { return QuadricShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::Triangle& s) const { return TriangleShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::SmoothTriangle& s) const { return TriangleShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::Mesh& s) const { return MeshShape::Create(s); }

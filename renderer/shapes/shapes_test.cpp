@@ -10,6 +10,7 @@
 #include "renderer/shapes/box.h"
 #include "renderer/shapes/cone.h"
 #include "renderer/shapes/plane.h"
+#include "renderer/shapes/quadric.h"
 #include "renderer/shapes/sphere.h"
 #include "renderer/shapes/torus.h"
 #include "renderer/shapes/mesh.h"
@@ -245,4 +246,96 @@ TEST_CASE("Inverse flips inside and normals", "[shapes]") {
     REQUIRE(h.ng.z == Approx(1));  // out of the inverted solid = into the sphere
     REQUIRE(sphere.Bounded());  // its crossings are on the sphere
     REQUIRE_FALSE(sphere.SolidBounds().Finite());
+}
+
+namespace {
+
+// The quadric f(p) = g(R^T (p - t)) of the axis-aligned g(x) = x^T diag(d) x + k, written in
+// POV-Ray's ten coefficients: a rotated, moved quadric has mixed and linear terms.
+scene::Quadric PlacedQuadric(glm::dvec3 d, double k, const glm::dmat3& R, glm::dvec3 t) {
+    const glm::dmat3 M = R * glm::dmat3(d.x, 0, 0, 0, d.y, 0, 0, 0, d.z) * glm::transpose(R);
+    scene::Quadric q;
+    q.square = {M[0][0], M[1][1], M[2][2]};
+    q.mixed = {2 * M[1][0], 2 * M[2][0], 2 * M[2][1]};
+    q.linear = -2.0 * (M * t);
+    q.constant = glm::dot(t, M * t) + k;
+    return q;
+}
+
+}  // namespace
+
+TEST_CASE("Quadric: an ellipsoid's sampled surface points are hit with its normals", "[shapes]") {
+    const glm::dvec3 radii(1.5, 0.7, 1.1);
+    const glm::dvec3 d(1 / (radii.x * radii.x), 1 / (radii.y * radii.y), 1 / (radii.z * radii.z));
+    scene::Quadric q;
+    q.square = d;
+    q.constant = -1;
+    CheckShape([&](Rng&) { return QuadricShape::Create(q); },
+               [&](Rng& rng) {
+                   const glm::dvec3 u = RandomUnit(rng);
+                   const glm::dvec3 p = u * radii;
+                   return SurfaceSample{p, glm::normalize(p * d)};
+               },
+               true, true);
+}
+
+TEST_CASE("Quadric: a rotated hyperboloid (mixed and linear terms) is hit where it is", "[shapes]") {
+    // x^2 + y^2 - z^2 - 1 = 0 (one sheet), turned and moved.
+    const glm::dmat3 R(glm::rotate(glm::dmat4(1.0), 0.7, glm::normalize(glm::dvec3(1, 2, -0.5))));
+    const glm::dvec3 t(0.4, -0.3, 1.2);
+    const scene::Quadric q = PlacedQuadric({1, 1, -1}, -1, R, t);
+    QuadricShape shape(q);
+    CheckShape([&](Rng&) { return QuadricShape::Create(q); },
+               [&](Rng& rng) {
+                   const double u = rng.Uniform() * 2 * M_PI, v = rng.Uniform() * 2 - 1;
+                   const glm::dvec3 local(std::cosh(v) * std::cos(u), std::cosh(v) * std::sin(u), std::sinh(v));
+                   const glm::dvec3 p = R * local + t;
+                   REQUIRE(std::abs(shape.Value(p)) < 1e-9);
+                   return SurfaceSample{p, glm::normalize(shape.Gradient(p))};
+               },
+               false, true);
+}
+
+TEST_CASE("Quadric: the linear case, a tangent ray, and the apex of a cone", "[shapes]") {
+    // Paraboloid z = x^2 + y^2: along z the quadratic term vanishes and one root remains.
+    scene::Quadric paraboloid;
+    paraboloid.square = {1, 1, 0};
+    paraboloid.linear = {0, 0, -1};
+    paraboloid.constant = 0;
+    QuadricShape p(paraboloid);
+    LocalHit hits[Shape::kMaxHits];
+    const math::Ray up{{0.3, 0.2, -5}, {0, 0, 2}};
+    REQUIRE(p.Hits(up, 0, math::kInfinity, hits, Shape::kMaxHits) == 1);
+    CHECK(hits[0].t == Approx((0.13 + 5) / 2));
+    CHECK(glm::dot(glm::normalize(hits[0].n), glm::normalize(glm::dvec3(0.6, 0.4, -1))) == Approx(1.0));
+    CHECK(p.Inside({0, 0, 1}));
+    CHECK_FALSE(p.Inside({2, 0, 1}));
+
+    // The unit sphere as a quadric: a ray touching it at (1, 0, 0) misses, as in POV-Ray.
+    scene::Quadric sphere;
+    sphere.square = {1, 1, 1};
+    sphere.constant = -1;
+    QuadricShape s(sphere);
+    CHECK(s.Hits(math::Ray{{1, -5, 0}, {0, 1, 0}}, 0, math::kInfinity, hits, Shape::kMaxHits) == 0);
+    REQUIRE(s.Hits(math::Ray{{0.5, -5, 0}, {0, 1, 0}}, 0, math::kInfinity, hits, Shape::kMaxHits) == 2);
+    CHECK(std::min(hits[0].t, hits[1].t) == Approx(5 - std::sqrt(0.75)));
+    CHECK(std::max(hits[0].t, hits[1].t) == Approx(5 + std::sqrt(0.75)));
+    CHECK(s.Inside({0, 0, 0}));
+    CHECK(s.Inside({1, 0, 0}));  // on the surface counts as inside (POV-Ray's <= 0)
+
+    // The cone x^2 + y^2 - z^2 = 0: a ray along its axis beside the apex crosses both nappes,
+    // with normals of the gradient's sense; a ray through the apex meets a double root and
+    // misses like a tangent one, and the gradient at the apex vanishes.
+    scene::Quadric cone;
+    cone.square = {1, 1, -1};
+    cone.constant = 0;
+    QuadricShape c(cone);
+    REQUIRE(c.Hits(math::Ray{{0.5, 0, -2}, {0, 0, 1}}, 0, math::kInfinity, hits, Shape::kMaxHits) == 2);
+    for (int i = 0; i < 2; ++i) {
+        const double z = -2 + hits[i].t;
+        CHECK(std::abs(z) == Approx(0.5));
+        CHECK(glm::dot(glm::normalize(hits[i].n), glm::normalize(glm::dvec3(1, 0, -2 * z))) == Approx(1.0));
+    }
+    CHECK(c.Hits(math::Ray{{0, 0, -2}, {0, 0, 1}}, 0, math::kInfinity, hits, Shape::kMaxHits) == 0);
+    CHECK(c.Gradient({0, 0, 0}) == glm::dvec3(0.0));
 }
