@@ -45,48 +45,64 @@ struct Setting {
 };
 
 
-/// The parameters a method sweeps and their default values (MethodParameters' defaults).
+/// One parameter `nsc bench` sweeps: how it is set, its default (MethodParameters'), and its
+/// sweeps coarse to fine. A method without rows is measured at its one setting.
+struct SweptParameter {
+    std::string_view method, name;
+    void (*set)(render::MethodParameters& p, double value);
+    double (*get)(const render::MethodParameters& p);
+    std::vector<double> sweep, quickSweep;
+};
+
+using P = render::MethodParameters;
+const std::vector<SweptParameter>& SweptParameterTable() {
+    static const std::vector<SweptParameter> table = {
+        {"seedmap", "density", [](P& p, double v) { p.seedmapTolerancePixels = v; },
+         [](const P& p) { return p.seedmapTolerancePixels; }, {8, 4, 2, 1, 0.5, 0.25}, {1}},
+        // "tolerance" scales both of Newton's acceptance bounds (relative to the diagonal, and
+        // to the pixel footprint) by the same factor, keeping the ratio of their defaults: the
+        // footprint bound alone would otherwise take over at fine settings.
+        {"seedmap", "tolerance",
+         [](P& p, double v) {
+             p.seedmapRelativeTolerance = v;
+             p.seedmapFootprintFraction = v * (P{}.seedmapFootprintFraction / P{}.seedmapRelativeTolerance);
+         },
+         [](const P& p) { return p.seedmapRelativeTolerance; }, {1e-3, 1e-5, 1e-7, 1e-9, 1e-11}, {}},
+        {"seedmap", "iterations", [](P& p, double v) { p.seedmapMaxIterations = int(v); },
+         [](const P& p) { return double(p.seedmapMaxIterations); }, {1, 2, 3, 5, 10, 20}, {2}},
+        {"martin", "flatness", [](P& p, double v) { p.martinFlatness = v; },
+         [](const P& p) { return p.martinFlatness; }, {0.125, 0.25, 0.5, 1, 2, 4, 8}, {1}},
+        {"clip", "tolerance", [](P& p, double v) { p.clipParamTolerance = v; },
+         [](const P& p) { return p.clipParamTolerance; }, {1e-2, 1e-3, 1e-5, 1e-7, 1e-9}, {1e-7}},
+        {"mesh", "segments", [](P& p, double v) { p.meshSegmentsPerSpan = int(v); },
+         [](const P& p) { return double(p.meshSegmentsPerSpan); }, {1, 2, 4, 8, 16, 32, 64}, {2, 16}},
+    };
+    return table;
+}
+
+const SweptParameter* FindSwept(const std::string& method, const std::string& parameter) {
+    for (const SweptParameter& row : SweptParameterTable())
+        if (row.method == method && row.name == parameter) return &row;
+    return nullptr;
+}
+
+/// The parameters a method sweeps and their default values.
 std::vector<std::pair<std::string, double>> SweptParameters(const std::string& method) {
-    const render::MethodParameters d;
-    if (method == "seedmap")
-        return {{"density", d.seedmapTolerancePixels},
-                {"tolerance", d.seedmapRelativeTolerance},
-                {"iterations", double(d.seedmapMaxIterations)}};
-    if (method == "martin") return {{"flatness", d.martinFlatness}};
-    if (method == "clip") return {{"tolerance", d.clipParamTolerance}};
-    if (method == "mesh") return {{"segments", double(d.meshSegmentsPerSpan)}};
-    return {};
+    std::vector<std::pair<std::string, double>> out;
+    for (const SweptParameter& row : SweptParameterTable())
+        if (row.method == method) out.emplace_back(std::string(row.name), row.get(P{}));
+    return out;
 }
 
-/// Sets one parameter. seedmap "tolerance" scales both of Newton's acceptance bounds (relative
-/// to the diagonal, and to the pixel footprint) by the same factor, keeping the ratio of their
-/// defaults: the footprint bound alone would otherwise take over at fine settings.
-void Apply(const std::string& method, const std::string& parameter, double value,
-           render::MethodParameters* p) {
-    if (method == "seedmap" && parameter == "density") p->seedmapTolerancePixels = value;
-    else if (method == "seedmap" && parameter == "tolerance") {
-        p->seedmapRelativeTolerance = value;
-        p->seedmapFootprintFraction = value * (render::MethodParameters{}.seedmapFootprintFraction /
-                                               render::MethodParameters{}.seedmapRelativeTolerance);
-    } else if (method == "seedmap" && parameter == "iterations")
-        p->seedmapMaxIterations = int(value);
-    else if (method == "martin" && parameter == "flatness") p->martinFlatness = value;
-    else if (method == "clip" && parameter == "tolerance") p->clipParamTolerance = value;
-    else if (method == "mesh" && parameter == "segments") p->meshSegmentsPerSpan = int(value);
+void Apply(const std::string& method, const std::string& parameter, double value, P* p) {
+    if (const SweptParameter* row = FindSwept(method, parameter)) row->set(*p, value);
 }
 
-/// The default sweep of one parameter, coarse to fine (`quick`: two points).
+/// The default sweep of one parameter, coarse to fine (`quick`: fewer points).
 std::vector<double> DefaultValues(const std::string& method, const std::string& parameter, bool quick) {
-    if (method == "seedmap" && parameter == "density")
-        return quick ? std::vector<double>{1} : std::vector<double>{8, 4, 2, 1, 0.5, 0.25};
-    if (method == "seedmap" && parameter == "tolerance")
-        return quick ? std::vector<double>{} : std::vector<double>{1e-3, 1e-5, 1e-7, 1e-9, 1e-11};
-    if (method == "seedmap" && parameter == "iterations")
-        return quick ? std::vector<double>{2} : std::vector<double>{1, 2, 3, 5, 10, 20};
-    if (method == "martin") return quick ? std::vector<double>{1} : std::vector<double>{0.125, 0.25, 0.5, 1, 2, 4, 8};
-    if (method == "clip") return quick ? std::vector<double>{1e-7} : std::vector<double>{1e-2, 1e-3, 1e-5, 1e-7, 1e-9};
-    if (method == "mesh") return quick ? std::vector<double>{2, 16} : std::vector<double>{1, 2, 4, 8, 16, 32, 64};
-    return {};
+    const SweptParameter* row = FindSwept(method, parameter);
+    if (!row) return {};
+    return quick ? row->quickSweep : row->sweep;
 }
 
 scene::NurbsMethod KindOf(const std::string& method) {
@@ -151,6 +167,14 @@ std::vector<Setting> SettingsFor(const std::string& method, bool quick, bool def
     }
     if (overridden) return out;
     const auto params = SweptParameters(method);
+    if (params.empty()) {  // nothing to sweep: the method's one setting
+        Setting only;
+        only.method = method;
+        only.kind = KindOf(method);
+        only.parameter = "default";
+        only.isDefault = true;
+        return {only};
+    }
     add(params.front().first, params.front().second);  // the default first
     if (defaultsOnly) return out;
     for (const auto& [name, def] : params)
