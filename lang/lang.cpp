@@ -3,6 +3,7 @@
 
 #include <chrono>
 
+#include "lang/build/shape_table.h"
 #include "lang/diagnostics.h"
 #include "lang/eval/evaluator.h"
 #include "lang/io/file_access.h"
@@ -69,6 +70,12 @@ Result EvaluateFile(const std::string& path, const Options& options, const Diagn
 Result EvaluateString(const std::string& text, const std::string& name, const Options& options,
                       const DiagnosticSink& sink) {
     return Run(text, name, "", options, sink);
+}
+
+std::vector<std::string_view> ShapeKeywords() {
+    std::vector<std::string_view> keywords;
+    for (const ShapeKind& kind : ShapeKinds()) keywords.push_back(kind.keyword);
+    return keywords;
 }
 
 }  // namespace nsc::lang

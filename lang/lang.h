@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "renderer/scene/description.h"
@@ -75,5 +76,10 @@ Result EvaluateString(const std::string& text, const std::string& name, const Op
 
 /// Writes the evaluated scene as `nsc dump` shows it: stable order, one object per index.
 std::string DumpScene(const scene::Description& scene, bool json);
+
+/// What the language's tables hold, for `nsc --help` and the docs: the shapes it builds
+/// (build/shape_table.cpp) and the directives it runs (syntax/parser.cpp), in table order.
+std::vector<std::string_view> ShapeKeywords();
+std::vector<std::string_view> DirectiveNames();
 
 }  // namespace nsc::lang

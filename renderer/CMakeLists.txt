@@ -46,16 +46,16 @@ add_library(nsc_render STATIC
             nurbs/surface.cpp
             nurbs/tessellate.cpp
             methods/bezier_clip.cpp
-            methods/camera_projection.cpp
             methods/clip_method.cpp
-            methods/gl_api.cpp
             methods/martin_method.cpp
             methods/mesh_method.cpp
             methods/nurbs_method.cpp
             methods/piece_set.cpp
-            methods/seed_map_checks.cpp
-            methods/seed_rasterizer.cpp
-            methods/seedmap_method.cpp
+            methods/seedmap/camera_projection.cpp
+            methods/seedmap/gl_api.cpp
+            methods/seedmap/seed_map_checks.cpp
+            methods/seedmap/seed_rasterizer.cpp
+            methods/seedmap/seedmap_method.cpp
             methods/start_root.cpp
             render/camera.cpp
             render/integrator.cpp
@@ -76,9 +76,9 @@ add_library(nsc_validate STATIC validate/osd_net.cpp validate/validate.cpp)
 target_include_directories(nsc_validate PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_validate PUBLIC nsc_render PRIVATE nsc_warnings OpenSubdiv::osdCPU)
 
-# Accuracy measurement (renderer/evaluation/): renders with per-pixel hits, the polished clip
+# Accuracy measurement (renderer/accuracy/): renders with per-pixel hits, the polished clip
 # reference, and the comparison `nsc bench` and the stability suite report. Built on the public
 # render interface plus the NURBS kernel; only the tools and tests that measure link it.
-add_library(nsc_evaluation STATIC evaluation/accuracy.cpp)
-target_include_directories(nsc_evaluation PUBLIC ${NSC_ROOT})
-target_link_libraries(nsc_evaluation PUBLIC nsc_render PRIVATE nsc_warnings)
+add_library(nsc_accuracy STATIC accuracy/accuracy.cpp)
+target_include_directories(nsc_accuracy PUBLIC ${NSC_ROOT})
+target_link_libraries(nsc_accuracy PUBLIC nsc_render PRIVATE nsc_warnings)

@@ -35,7 +35,7 @@ set_tests_properties(suite.skips PROPERTIES LABELS suite ENVIRONMENT "${NSC_E2E_
 set(NSC_LANG_TESTS ${NSC_ROOT}/lang/lang_test.cpp)
 set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/accel/bvh_test.cpp
-    ${NSC_ROOT}/renderer/evaluation/accuracy_test.cpp
+    ${NSC_ROOT}/renderer/accuracy/accuracy_test.cpp
     ${NSC_ROOT}/renderer/image/image_io_test.cpp
     ${NSC_ROOT}/renderer/math/math_test.cpp
     ${NSC_ROOT}/renderer/methods/bezier_clip_test.cpp
@@ -43,9 +43,9 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/methods/martin_method_test.cpp
     ${NSC_ROOT}/renderer/methods/mesh_method_test.cpp
     ${NSC_ROOT}/renderer/methods/piece_set_test.cpp
-    ${NSC_ROOT}/renderer/methods/seed_map_checks_test.cpp
-    ${NSC_ROOT}/renderer/methods/seed_rasterizer_test.cpp
-    ${NSC_ROOT}/renderer/methods/seedmap_method_test.cpp
+    ${NSC_ROOT}/renderer/methods/seedmap/seed_map_checks_test.cpp
+    ${NSC_ROOT}/renderer/methods/seedmap/seed_rasterizer_test.cpp
+    ${NSC_ROOT}/renderer/methods/seedmap/seedmap_method_test.cpp
     ${NSC_ROOT}/renderer/methods/start_root_test.cpp
     ${NSC_ROOT}/renderer/nurbs/basis_test.cpp
     ${NSC_ROOT}/renderer/nurbs/bezier_test.cpp
@@ -71,7 +71,7 @@ nsc_add_catch_tests(nsc_lang_tests unit.lang SOURCES ${NSC_LANG_TESTS} LABELS un
 add_executable(nsc_render_tests ${NSC_RENDER_TESTS})
 # libpng: the POV-Ray parity test reads POV-Ray's PNGs (nsc writes its own with zlib, which
 # the image test uses to check the files' structure).
-target_link_libraries(nsc_render_tests PRIVATE nsc_render nsc_image nsc_validate nsc_evaluation
+target_link_libraries(nsc_render_tests PRIVATE nsc_render nsc_image nsc_validate nsc_accuracy
                       PNG::PNG ZLIB::ZLIB OpenMP::OpenMP_CXX Catch2::Catch2WithMain)
 add_dependencies(nsc_render_tests nsc_oiio)
 target_compile_definitions(nsc_render_tests PRIVATE NSC_SOURCE_DIR="${NSC_ROOT}"

@@ -563,6 +563,7 @@ class Parser {
     }
 
     // ---- directives: one row each in Directives(), one method each ----
+  public:  // the table, for DirectiveNames()
     using DirectiveParser = ItemPtr (Parser::*)(const Token& d);
     struct DirectiveRow {
         std::string_view name;
@@ -592,6 +593,7 @@ class Parser {
         };
         return kRows;
     }
+  private:
     static const DirectiveRow* FindDirective(std::string_view name) {
         for (const DirectiveRow& row : Directives())
             if (row.name == name) return &row;
@@ -1340,6 +1342,12 @@ class Parser {
 };
 
 }  // namespace
+
+std::vector<std::string_view> DirectiveNames() {
+    std::vector<std::string_view> names;
+    for (const auto& row : Parser::Directives()) names.push_back(row.name);
+    return names;
+}
 
 bool IsReservedWord(std::string_view word) {
     return ItemKeywords().count(word) || BuiltinTable().count(word) ||

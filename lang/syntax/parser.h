@@ -6,6 +6,9 @@
 // user identifiers' values: `Foo(1)` is a macro call whatever Foo turns out to be.
 #pragma once
 
+#include <string_view>
+#include <vector>
+
 #include <memory>
 
 #include "lang/syntax/ast.h"
@@ -26,6 +29,9 @@ std::unique_ptr<Program> Parse(TokenStream& tokens, int file, Interner& names,
 
 /// Parses a lone expression (used for -D NAME=VALUE); null after an error.
 ExprPtr ParseExpression(const std::vector<Token>& tokens, Interner& names, Diagnostics& diags);
+
+/// The directives the language runs, without their '#', in the parser's table order.
+std::vector<std::string_view> DirectiveNames();
 
 /// True for words the language reserves as keywords (not usable as identifiers).
 bool IsReservedWord(std::string_view word);

@@ -16,7 +16,7 @@ add_executable(nsc
                scene_options.cpp
                test_command.cpp
                validate_command.cpp)
-target_link_libraries(nsc PRIVATE nsc_lang nsc_render nsc_validate nsc_evaluation nsc_image
+target_link_libraries(nsc PRIVATE nsc_lang nsc_render nsc_validate nsc_accuracy nsc_image
                       nsc_warnings)
 target_compile_definitions(nsc PRIVATE NSC_VERSION="${PROJECT_VERSION}"
                            NSC_STDLIB_FROM_BIN="${NSC_STDLIB_FROM_BIN}"

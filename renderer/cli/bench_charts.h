@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/evaluation/accuracy.h"
+#include "renderer/accuracy/accuracy.h"
 
 namespace nsc::cli {
 
@@ -34,7 +34,7 @@ struct BenchRow {
     std::map<std::string, double> phases;  ///< further build phases (medians), e.g. seedmap.raster
     double peakRssMb = 0;                  ///< peak resident set over the runs of this setting
     bool haveAccuracy = false;
-    evaluation::Accuracy accuracy;
+    accuracy::Accuracy accuracy;
     std::map<std::string, double> counters;  ///< selected method counters of the first run
     bool pareto = false;                     ///< on its scene's Pareto front
     double CameraCost() const { return cameraBuild.median + trace.median; }

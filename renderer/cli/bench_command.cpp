@@ -1,6 +1,6 @@
 // nsc bench: speed against accuracy. Each scene is rendered with each method across a sweep of
 // that method's own accuracy parameter, N runs per setting, and every setting is compared with
-// one reference per scene (renderer/evaluation/accuracy.h).
+// one reference per scene (renderer/accuracy/accuracy.h).
 //
 // Design note. Every run records the per-pixel hits (render::Options::pixelHits), so each run
 // times the camera rays alone (the hit pass through the pixel centres, "trace") beside the full
@@ -25,7 +25,7 @@
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
 #include "renderer/cli/scene_options.h"
-#include "renderer/evaluation/accuracy.h"
+#include "renderer/accuracy/accuracy.h"
 #include "renderer/image/atomic_file.h"
 #include "renderer/methods/nurbs_method.h"
 #include "renderer/render/render.h"
@@ -253,7 +253,7 @@ double Timing(const render::Stats& stats, const std::string& name) {
 }
 
 BenchRow Measure(const std::string& sceneName, const scene::Description& scene, const Setting& s,
-                 const render::Options& base, int runs, const evaluation::Capture* reference,
+                 const render::Options& base, int runs, const accuracy::Capture* reference,
                  double diagonal, scene::NurbsMethod secondary) {
     BenchRow row;
     row.scene = sceneName, row.method = s.method, row.parameter = s.parameter;
@@ -268,7 +268,7 @@ BenchRow Measure(const std::string& sceneName, const scene::Description& scene, 
     ResetPeakRss();
     for (int r = 0; r < runs; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
-        evaluation::Capture capture = evaluation::RenderWithHits(scene, o);
+        accuracy::Capture capture = accuracy::RenderWithHits(scene, o);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const render::Stats& st = capture.stats;
         // Without an OpenGL context the seed map hands every ray to clip: its rows would
@@ -297,7 +297,7 @@ BenchRow Measure(const std::string& sceneName, const scene::Description& scene, 
             for (const auto& [k, v] : st.counters)
                 if (k.rfind("render.", 0) != 0) row.counters[k] = double(v);
             if (reference) {
-                row.accuracy = evaluation::Compare(*reference, capture, diagonal);
+                row.accuracy = accuracy::Compare(*reference, capture, diagonal);
                 row.haveAccuracy = true;
             }
         }
@@ -335,7 +335,7 @@ std::string JsonString(const std::string& s) {
 
 /// The columns of results.csv and the fields of each results.json row, in one list.
 std::vector<std::pair<std::string, std::string>> Fields(const BenchRow& r, const Machine& m) {
-    const evaluation::Accuracy& a = r.accuracy;
+    const accuracy::Accuracy& a = r.accuracy;
     auto acc = [&](double v) { return r.haveAccuracy ? Num(v) : std::string(); };
     auto counter = [&](const char* k) {
         auto it = r.counters.find(k);
@@ -545,14 +545,14 @@ std::optional<int> BenchScene(const BenchRequest& req, const std::string& path,
     if (!scene) return result.errors > 0 ? kExitSceneError : kExitIo;
     SceneInfo info;
     info.name = SceneName(path), info.path = path;
-    info.diagonal = evaluation::NurbsDiagonal(*scene);
+    info.diagonal = accuracy::NurbsDiagonal(*scene);
     std::fprintf(stderr, "bench: %s (%dx%d, %d thread%s)\n", info.name.c_str(), req.base.width,
                  req.base.height, req.base.threads, req.base.threads == 1 ? "" : "s");
     try {
-        std::optional<evaluation::Capture> reference;
+        std::optional<accuracy::Capture> reference;
         if (req.accuracy) {
             const auto t0 = std::chrono::steady_clock::now();
-            reference = evaluation::RenderReference(*scene, req.base);
+            reference = accuracy::RenderReference(*scene, req.base);
             info.referenceSeconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             info.referencePolishFailed = long(reference->stats.counters["reference.polish_failed"]);

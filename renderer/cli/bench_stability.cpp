@@ -1,5 +1,5 @@
 // nsc bench --stability: each stability case (tests/stability/*.nsc) rendered by every NURBS
-// method and compared pixel by pixel with the reference (renderer/evaluation/accuracy.h).
+// method and compared pixel by pixel with the reference (renderer/accuracy/accuracy.h).
 //
 // Design note. The suite's job is to show where methods fail, so what it reports is a count of
 // wrong pixels, not an error statistic: holes, wrong roots and false hits of the camera rays,
@@ -24,7 +24,7 @@
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
 #include "renderer/cli/scene_options.h"
-#include "renderer/evaluation/accuracy.h"
+#include "renderer/accuracy/accuracy.h"
 #include "renderer/image/atomic_file.h"
 #include "renderer/image/image_data.h"
 #include "renderer/image/image_io.h"
@@ -58,7 +58,7 @@ const std::vector<MethodChoice>& AllMethods() {
 struct Row {
     std::string caseName, method;
     bool imageMeasure = false;  ///< the case is judged by its shaded image
-    evaluation::Accuracy accuracy;
+    accuracy::Accuracy accuracy;
     long imagePixels = 0;       ///< pixels whose sRGB differs from the reference's by > 4/255
     long noMapRays = 0;         ///< camera rays seedmap sent to clip for want of a seed map
     double imageRate = 0;       ///< imagePixels / all pixels
@@ -169,7 +169,7 @@ bool WritePng(const std::string& path, int width, int height, const std::vector<
 
 enum class PixelClass { Agree, Other, Hole, WrongRoot, FalseHit };
 
-/// One pixel, reference against test, by the rules of evaluation::Compare (accuracy.h).
+/// One pixel, reference against test, by the rules of accuracy::Compare (accuracy.h).
 PixelClass Classify(const render::PixelHit& r, const render::PixelHit& t, double tol) {
     const bool rHit = r.objectIndex >= 0, tHit = t.objectIndex >= 0;
     const bool rNurbs = rHit && r.method != render::MethodId::None, tNurbs = tHit && t.method != render::MethodId::None;
@@ -186,10 +186,10 @@ PixelClass Classify(const render::PixelHit& r, const render::PixelHit& t, double
 
 /// The failure map of a test render: the reference image dimmed, failed pixels in colour
 /// (red: hole, yellow: wrong root, cyan: false hit; magenta: shaded colour differs > 4/255 on
-/// an otherwise agreeing pixel). Classification as evaluation::Compare's.
-std::vector<float> FailureMap(const evaluation::Capture& ref, const evaluation::Capture& test,
+/// an otherwise agreeing pixel). Classification as accuracy::Compare's.
+std::vector<float> FailureMap(const accuracy::Capture& ref, const accuracy::Capture& test,
                               double diagonal, bool showImage) {
-    const double tol = evaluation::CompareOptions{}.rootTolerance * diagonal;
+    const double tol = accuracy::CompareOptions{}.rootTolerance * diagonal;
     std::vector<float> out(ref.image.rgba.size());
     const size_t n = std::min(ref.hits.size(), test.hits.size());
     for (size_t i = 0; i < n; ++i) {
@@ -217,9 +217,9 @@ std::vector<float> FailureMap(const evaluation::Capture& ref, const evaluation::
 
 /// Prints up to `limit` failed pixels of a row as "x,y class", for `nsc probe --pixel X,Y`.
 void ListFailures(const std::string& caseName, const std::string& method,
-                  const evaluation::Capture& ref, const evaluation::Capture& test, double diagonal,
+                  const accuracy::Capture& ref, const accuracy::Capture& test, double diagonal,
                   int width, int limit) {
-    const double tol = evaluation::CompareOptions{}.rootTolerance * diagonal;
+    const double tol = accuracy::CompareOptions{}.rootTolerance * diagonal;
     int listed = 0;
     for (size_t i = 0; i < std::min(ref.hits.size(), test.hits.size()) && listed < limit; ++i) {
         const PixelClass c = Classify(ref.hits[i], test.hits[i], tol);
@@ -437,8 +437,8 @@ int RunBenchStability(const std::vector<std::string>& words) {
         options.width = width, options.height = height;
         options.threads = threads;  // the counts are the same at any thread count
         try {
-            const evaluation::Capture reference = evaluation::RenderReference(*scene, options);
-            const double diagonal = evaluation::NurbsDiagonal(*scene);
+            const accuracy::Capture reference = accuracy::RenderReference(*scene, options);
+            const double diagonal = accuracy::NurbsDiagonal(*scene);
             if (images && !WritePng((fs::path(outDir) / (name + ".png")).string(), width, height,
                                     reference.image.rgba))
                 return kExitIo;
@@ -446,10 +446,10 @@ int RunBenchStability(const std::vector<std::string>& words) {
                 render::Options o = options;
                 o.cameraMethod = m.camera;
                 o.secondaryMethod = m.secondary;
-                const evaluation::Capture test = evaluation::RenderWithHits(*scene, o);
+                const accuracy::Capture test = accuracy::RenderWithHits(*scene, o);
                 Row row;
                 row.caseName = name, row.method = m.name, row.imageMeasure = imageMeasure;
-                row.accuracy = evaluation::Compare(reference, test, diagonal);
+                row.accuracy = accuracy::Compare(reference, test, diagonal);
                 row.imagePixels = ImageDifferences(reference.image, test.image);
                 row.imageRate = double(row.imagePixels) / double(std::max(1L, row.accuracy.pixels));
                 if (auto it = test.stats.counters.find("seedmap.nomap"); it != test.stats.counters.end())

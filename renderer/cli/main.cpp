@@ -1,14 +1,19 @@
 // nsc: the command-line front end. It wires the language (lang) to the renderer and owns the
 // process: arguments, exit codes, files. Library code never exits or prints on its own.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
 #include "renderer/cli/install_paths.h"
+#include "renderer/image/image_io.h"
+#include "lang/lang.h"
 
 namespace nsc::cli {
 
@@ -60,6 +65,39 @@ int UsageFailure(const std::string& command, const std::string& message) {
 
 namespace {
 
+// A list under a heading, wrapped at 96 columns.
+void PrintList(const char* heading, const std::vector<std::string>& items) {
+    std::string line = std::string("  ") + heading;
+    line.resize(std::max<std::size_t>(line.size() + 1, 18), ' ');
+    const std::size_t indent = line.size();
+    bool first = true;
+    for (const std::string& item : items) {
+        if (!first && line.size() + 1 + item.size() > 96) {
+            std::printf("%s\n", line.c_str());
+            line = std::string(indent, ' ');
+            first = true;
+        }
+        line += (first ? "" : " ") + item;
+        first = false;
+    }
+    std::printf("%s\n", line.c_str());
+}
+
+// What the extension tables hold: each list is read from its table, not written here.
+void PrintTables() {
+    std::printf("\nwhat this build knows:\n");
+    std::vector<std::string> shapes, directives, methods, formats;
+    for (std::string_view s : lang::ShapeKeywords()) shapes.emplace_back(s);
+    PrintList("shapes", shapes);
+    for (std::string_view d : lang::DirectiveNames()) directives.push_back(std::string(1, '#').append(d));
+    PrintList("directives", directives);
+    for (const scene::NurbsMethodName& m : scene::kNurbsMethodNames) methods.emplace_back(m.name);
+    PrintList("NURBS methods", methods);
+    for (const image::BuiltinFormat& f : image::BuiltinFormats()) formats.emplace_back(f.extension);
+    formats.emplace_back("(others through OpenImageIO)");
+    PrintList("image formats", formats);
+}
+
 void PrintHelp() {
     std::printf(
         "nsc %s - a POV-Ray-style scene language and exact NURBS ray tracer\n\n"
@@ -80,6 +118,7 @@ void PrintHelp() {
         "SCENE may be - (standard input)\n"
         "the model library (teapot.inc, nurbs_shapes.inc, ...) is searched last: %s\n",
         StdlibFolder().empty() ? "(not found)" : StdlibFolder().c_str());
+    PrintTables();
     std::printf(
         "\nexit codes: 0 success, 1 golden test failed, 2 usage error, 65 error in the scene,\n"
         "            70 internal error, 74 input/output error\n");

@@ -172,7 +172,8 @@ int RunRender(const Words& words) {
             req.options.secondaryMethod = ParseMethod("--secondary-method", *m);
         req.stats = args.Value("--stats").value_or("");
         req.aov = args.Value("--aov").value_or("");
-        if (!req.aov.empty() && image::FormatOf(req.aov) != image::Format::Exr)
+        const image::BuiltinFormat* aovFormat = image::BuiltinFormatOf(req.aov);
+        if (!req.aov.empty() && !(aovFormat && aovFormat->allChannels))
             throw UsageError{"option --aov needs a .exr file, not '" + req.aov + "'"};
         req.quiet = args.Has("--quiet");
         req.frames = FramePlanFrom(args);

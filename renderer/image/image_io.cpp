@@ -39,11 +39,22 @@ IoStatus WriteThroughOiio(const std::string& path, const ImageView& view) {
 
 }  // namespace
 
-Format FormatOf(const std::string& path) {
-    std::string ext = LowerExtension(path);
-    if (ext == ".png") return Format::Png;
-    if (ext == ".exr") return Format::Exr;
-    return Format::Other;
+std::span<const BuiltinFormat> BuiltinFormats() {
+    static constexpr BuiltinFormat kFormats[] = {
+        {".png", [](const std::string& path, const ImageView& view, int threads) {
+             return WritePng(path, view, threads);
+         }, false, "8-bit sRGB colour and alpha"},
+        {".exr", [](const std::string& path, const ImageView& view, int) { return WriteExr(path, view); },
+         true, "linear float, every channel (the AOVs too)"},
+    };
+    return kFormats;
+}
+
+const BuiltinFormat* BuiltinFormatOf(const std::string& path) {
+    const std::string ext = LowerExtension(path);
+    for (const BuiltinFormat& f : BuiltinFormats())
+        if (ext == f.extension) return &f;
+    return nullptr;
 }
 
 IoStatus CheckOutputPath(const std::string& path) {
@@ -57,11 +68,10 @@ IoStatus WriteImage(const std::string& path, const ImageView& view, int threads)
     AtomicOutput out(path);
     if (IoStatus s = out.CheckWritable(); !s.ok) return s;
     IoStatus s;
-    switch (FormatOf(path)) {
-        case Format::Png: s = WritePng(out.TempPath(), view, threads); break;
-        case Format::Exr: s = WriteExr(out.TempPath(), view); break;
-        case Format::Other: s = WriteThroughOiio(out.TempPath(), view); break;
-    }
+    if (const BuiltinFormat* format = BuiltinFormatOf(path))
+        s = format->write(out.TempPath(), view, threads);
+    else
+        s = WriteThroughOiio(out.TempPath(), view);
     if (!s.ok) {
         // Messages name the temporary; the user asked for the target.
         std::string m = s.message;

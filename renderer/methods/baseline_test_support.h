@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "renderer/methods/camera_projection.h"
+#include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/methods/clip_method.h"
 #include "renderer/methods/nurbs_method.h"
 #include "renderer/nurbs/primitives.h"

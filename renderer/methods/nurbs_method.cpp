@@ -5,7 +5,7 @@
 #include "renderer/methods/clip_method.h"
 #include "renderer/methods/martin_method.h"
 #include "renderer/methods/mesh_method.h"
-#include "renderer/methods/seedmap_method.h"
+#include "renderer/methods/seedmap/seedmap_method.h"
 
 namespace nsc::render {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <span>
 
-#include "renderer/methods/seedmap_method.h"
+#include "renderer/methods/seedmap/seedmap_method.h"
 #include "renderer/nurbs/surface.h"
 #include "renderer/nurbs/test_support.h"
 #include "renderer/render/render.h"

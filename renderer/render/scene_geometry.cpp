@@ -8,7 +8,7 @@
 #include <thread>
 #include <stdexcept>
 
-#include "renderer/methods/camera_projection.h"
+#include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/nurbs/surface.h"
 #include "renderer/parallel/parallel.h"
 #include "renderer/render/resident_memory.h"

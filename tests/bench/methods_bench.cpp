@@ -41,7 +41,7 @@
 
 #include "lang/lang.h"
 #include "renderer/accel/bvh.h"
-#include "renderer/methods/camera_projection.h"
+#include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/methods/nurbs_method.h"
 #include "renderer/nurbs/test_support.h"
 

@@ -28,9 +28,9 @@
 #include <string>
 #include <vector>
 
-#include "renderer/methods/camera_projection.h"
+#include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/methods/clip_method.h"
-#include "renderer/methods/seedmap_method.h"
+#include "renderer/methods/seedmap/seedmap_method.h"
 #include "renderer/nurbs/surface.h"
 #include "renderer/nurbs/test_support.h"
 

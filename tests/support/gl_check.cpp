@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "renderer/methods/seed_rasterizer.h"
+#include "renderer/methods/seedmap/seed_rasterizer.h"
 
 int main() {
     std::string error;

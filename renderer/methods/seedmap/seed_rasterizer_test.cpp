@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "renderer/methods/camera_projection.h"
-#include "renderer/methods/seed_rasterizer.h"
+#include "renderer/methods/seedmap/camera_projection.h"
+#include "renderer/methods/seedmap/seed_rasterizer.h"
 
 using namespace nsc;
 using namespace nsc::render;

@@ -1,4 +1,4 @@
-#include "renderer/methods/camera_projection.h"
+#include "renderer/methods/seedmap/camera_projection.h"
 
 #include <cmath>
 

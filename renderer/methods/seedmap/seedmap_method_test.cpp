@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <random>
 
-#include "renderer/methods/seedmap_method.h"
+#include "renderer/methods/seedmap/seedmap_method.h"
 #include "renderer/nurbs/primitives.h"
 #include "renderer/nurbs/test_support.h"
 

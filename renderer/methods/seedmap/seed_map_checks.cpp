@@ -1,4 +1,4 @@
-#include "renderer/methods/seed_map_checks.h"
+#include "renderer/methods/seedmap/seed_map_checks.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // The seed map's trust measures on known shapes, and the per-pixel instance lists.
-#include "renderer/methods/seed_map_checks.h"
+#include "renderer/methods/seedmap/seed_map_checks.h"
 
 #include <cmath>
 

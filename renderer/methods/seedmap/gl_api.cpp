@@ -1,4 +1,4 @@
-#include "renderer/methods/gl_api.h"
+#include "renderer/methods/seedmap/gl_api.h"
 
 #include <dlfcn.h>
 

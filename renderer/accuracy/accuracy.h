@@ -22,7 +22,7 @@
 #include "renderer/render/render.h"
 #include "renderer/scene/description.h"
 
-namespace nsc::evaluation {
+namespace nsc::accuracy {
 
 /// \brief Per-pixel classification counts and error statistics of one test render.
 struct Accuracy {
@@ -73,4 +73,4 @@ double NurbsDiagonal(const scene::Description& scene);
 Accuracy Compare(const Capture& reference, const Capture& test, double diagonal,
                  const CompareOptions& options = {});
 
-}  // namespace nsc::evaluation
+}  // namespace nsc::accuracy

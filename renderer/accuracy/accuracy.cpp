@@ -5,7 +5,7 @@
 // surfaces of each object, picks the one whose point at (u, v) is nearest the reported hit
 // (a union of patches shares one object index), and runs Newton on the full ray–surface system
 // S(u, v) = o + t·d in object space, where t is the same as in the world for an affine map.
-#include "renderer/evaluation/accuracy.h"
+#include "renderer/accuracy/accuracy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +20,7 @@
 #include "renderer/nurbs/surface.h"
 #include "renderer/render/camera.h"
 
-namespace nsc::evaluation {
+namespace nsc::accuracy {
 
 namespace {
 
@@ -248,4 +248,4 @@ Accuracy Compare(const Capture& reference, const Capture& test, double diagonal,
     return a;
 }
 
-}  // namespace nsc::evaluation
+}  // namespace nsc::accuracy

@@ -1,4 +1,4 @@
-#include "renderer/methods/seedmap_method.h"
+#include "renderer/methods/seedmap/seedmap_method.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,7 @@
 #include <glm/common.hpp>
 
 #include "renderer/methods/counter_batch.h"
-#include "renderer/methods/gl_api.h"
+#include "renderer/methods/seedmap/gl_api.h"
 #include "renderer/methods/newton_trace.h"
 
 namespace nsc::render {

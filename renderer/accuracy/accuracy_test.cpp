@@ -4,13 +4,13 @@
 
 #include <glm/geometric.hpp>
 
-#include "renderer/evaluation/accuracy.h"
+#include "renderer/accuracy/accuracy.h"
 #include "renderer/methods/nurbs_method.h"
 #include "renderer/nurbs/surface.h"
 #include "renderer/nurbs/test_support.h"
 
 using namespace nsc;
-using namespace nsc::evaluation;
+using namespace nsc::accuracy;
 
 namespace {
 
@@ -44,7 +44,7 @@ render::Options SmallOptions() {
 
 }  // namespace
 
-TEST_CASE("NurbsDiagonal spans the transformed control points", "[evaluation]") {
+TEST_CASE("NurbsDiagonal spans the transformed control points", "[accuracy]") {
     scene::Description d = BumpScene();
     // x, y in [-1, 1], z in [1.4, 2]
     CHECK(NurbsDiagonal(d) == Approx(std::sqrt(4 + 4 + 0.36)));
@@ -55,7 +55,7 @@ TEST_CASE("NurbsDiagonal spans the transformed control points", "[evaluation]") 
     CHECK(NurbsDiagonal(d) == 0.0);
 }
 
-TEST_CASE("The reference's NURBS hits lie on the exact surface and on the pixel's ray", "[evaluation]") {
+TEST_CASE("The reference's NURBS hits lie on the exact surface and on the pixel's ray", "[accuracy]") {
     const scene::Description d = BumpScene();
     const Capture ref = RenderReference(d, SmallOptions());
     REQUIRE(ref.hits.size() == 40u * 40u);
@@ -74,7 +74,7 @@ TEST_CASE("The reference's NURBS hits lie on the exact surface and on the pixel'
     CHECK(sphere > 0);
 }
 
-TEST_CASE("Compare counts holes, false hits and shifted points", "[evaluation]") {
+TEST_CASE("Compare counts holes, false hits and shifted points", "[accuracy]") {
     const scene::Description d = BumpScene();
     const double diagonal = NurbsDiagonal(d);
     const Capture ref = RenderReference(d, SmallOptions());
@@ -133,7 +133,7 @@ TEST_CASE("Compare counts holes, false hits and shifted points", "[evaluation]")
     CHECK(b.withinOneMillionth < 1.0);
 }
 
-TEST_CASE("clip at its default tolerance agrees with the reference; a coarse mesh does not", "[evaluation]") {
+TEST_CASE("clip at its default tolerance agrees with the reference; a coarse mesh does not", "[accuracy]") {
     const scene::Description d = BumpScene();
     const double diagonal = NurbsDiagonal(d);
     const Capture ref = RenderReference(d, SmallOptions());

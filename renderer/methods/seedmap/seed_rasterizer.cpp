@@ -1,4 +1,4 @@
-#include "renderer/methods/seed_rasterizer.h"
+#include "renderer/methods/seedmap/seed_rasterizer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,7 +6,7 @@
 #include <mutex>
 #include <vector>
 
-#include "renderer/methods/gl_api.h"
+#include "renderer/methods/seedmap/gl_api.h"
 
 namespace nsc::render {
 namespace {

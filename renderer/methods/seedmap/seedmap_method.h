@@ -41,11 +41,11 @@
 #include <utility>
 #include <vector>
 
-#include "renderer/methods/camera_projection.h"
+#include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/methods/clip_method.h"
 #include "renderer/methods/nurbs_method.h"
-#include "renderer/methods/seed_rasterizer.h"
-#include "renderer/methods/seed_map_checks.h"
+#include "renderer/methods/seedmap/seed_rasterizer.h"
+#include "renderer/methods/seedmap/seed_map_checks.h"
 
 namespace nsc::render {
 
