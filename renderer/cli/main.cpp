@@ -161,8 +161,8 @@ int main(int argc, char** argv) {
     using namespace nsc::cli;
     // llvmpipe rasterises on threads of its own and waits forever for one it could not start
     // (thread exhaustion hangs the render inside libOSMesa). On its calling thread the seed map
-    // is the same, at the same instruction count and time within noise (docs/profile.md,
-    // session 6): the render's own threads are busy meanwhile. Set before any thread exists;
+    // is the same, at the same instruction count and time within noise (docs/profile.md): the
+    // render's own threads are busy meanwhile. Set before any thread exists;
     // a user's own LP_NUM_THREADS is kept.
     setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
     if (argc < 2) return UsageFailure("", "no command given");
