@@ -3,7 +3,8 @@
 #   cmake/install-deps.sh          build and run dependencies
 #   cmake/install-deps.sh --test   also what the test suite and benchmarks need (POV-Ray for parity
 #                                  and tests/bench/targets.sh, gnuplot, Google Benchmark, time,
-#                                  dpkg-dev and file for the package test, man-db for the man page)
+#                                  dpkg-dev and file for the package test, man-db for the man page,
+#                                  clang-format for the style check)
 #   cmake/install-deps.sh --fuzz   also clang and its libFuzzer runtime (tests/fuzz/run_fuzz.sh)
 #   cmake/install-deps.sh --package  also what `cpack -G DEB` needs (dpkg-shlibdeps, file)
 set -euo pipefail
@@ -13,7 +14,7 @@ packages=(cmake g++ ninja-build pkg-config make
           libopenimageio-dev catch2 python3)
 case "${1:-}" in
   --test) packages+=(povray povray-includes povray-examples gnuplot-nox libbenchmark-dev time
-                   dpkg-dev file man-db) ;;
+                   dpkg-dev file man-db clang-format) ;;
   --fuzz) packages+=(clang libclang-rt-14-dev) ;;
   --package) packages+=(dpkg-dev file) ;;
 esac

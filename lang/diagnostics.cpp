@@ -35,8 +35,8 @@ std::string Diagnostics::Where(SourceLoc loc) const {
 
 // A runaway recursion (200 macro calls, 64 includes) would bury the message under hundreds of
 // identical notes: long chains show their innermost and outermost links only.
-void Diagnostics::AppendChain(std::string& text, const std::vector<Note>& notes,
-                              std::size_t begin, std::size_t end, const char* what) {
+void Diagnostics::AppendChain(std::string& text, const std::vector<Note>& notes, std::size_t begin,
+                              std::size_t end, const char* what) {
     constexpr std::size_t kKeep = 6;  // at each end
     for (std::size_t i = begin; i < end; ++i) {
         if (end - begin > 2 * kKeep + 1 && i == begin + kKeep) {
@@ -135,9 +135,9 @@ void Diagnostics::Warning(SourceLoc loc, const std::string& message) {
 void Diagnostics::UserWarning(SourceLoc loc, const std::string& message) {
     ++warnings_;
     std::string name = loc.file >= 0 ? sources_.File(loc.file).name : "<command line>";
-    sink_(Diagnostic{Diagnostic::Severity::Warning,
-                     "File '" + name + "' line " + std::to_string(loc.line) +
-                         ": Parse Warning: " + message + "\n"});
+    sink_(Diagnostic{Diagnostic::Severity::Warning, "File '" + name + "' line " +
+                                                        std::to_string(loc.line) +
+                                                        ": Parse Warning: " + message + "\n"});
 }
 
 void Diagnostics::Debug(std::string_view text) {

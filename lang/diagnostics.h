@@ -28,8 +28,8 @@ struct SourceLoc {
 
 /// \brief One file's text, with where it was included from.
 struct SourceFile {
-    std::string name;   ///< as shown in messages
-    std::string path;   ///< resolved path on disk (empty for in-memory text)
+    std::string name;  ///< as shown in messages
+    std::string path;  ///< resolved path on disk (empty for in-memory text)
     std::string text;
     std::vector<std::size_t> lineStarts;
     SourceLoc includedFrom{};

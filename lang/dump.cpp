@@ -30,9 +30,18 @@ struct Writer {
         for (int i = 0; i < n; ++i) s += (i ? ", " : "") + N(v[i]);
         return s + (json ? "]" : ">");
     }
-    std::string V3(const glm::dvec3& v) { double a[3] = {v.x, v.y, v.z}; return Vec(a, 3); }
-    std::string V2(const glm::dvec2& v) { double a[2] = {v.x, v.y}; return Vec(a, 2); }
-    std::string V4(const glm::dvec4& v) { double a[4] = {v.x, v.y, v.z, v.w}; return Vec(a, 4); }
+    std::string V3(const glm::dvec3& v) {
+        double a[3] = {v.x, v.y, v.z};
+        return Vec(a, 3);
+    }
+    std::string V2(const glm::dvec2& v) {
+        double a[2] = {v.x, v.y};
+        return Vec(a, 2);
+    }
+    std::string V4(const glm::dvec4& v) {
+        double a[4] = {v.x, v.y, v.z, v.w};
+        return Vec(a, 4);
+    }
     std::string C(const scene::Color& c) {
         double a[5] = {c.r, c.g, c.b, c.filter, c.transmit};
         return Vec(a, 5);
@@ -54,9 +63,15 @@ struct Writer {
     std::string Q(const std::string& s) {
         std::string r = "\"";
         for (char c : s) {
-            if (c == '"' || c == '\\') { r += '\\'; r += c; }
-            else if (static_cast<unsigned char>(c) < 32) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); r += b; }
-            else r += c;
+            if (c == '"' || c == '\\') {
+                r += '\\';
+                r += c;
+            } else if (static_cast<unsigned char>(c) < 32) {
+                char b[8];
+                std::snprintf(b, sizeof b, "\\u%04x", c);
+                r += b;
+            } else
+                r += c;
         }
         return r + "\"";
     }
@@ -67,7 +82,8 @@ struct Writer {
     }
     std::string Join(const std::vector<std::string>& parts) {
         std::string s;
-        for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? (json ? ", " : " ") : "") + parts[i];
+        for (std::size_t i = 0; i < parts.size(); ++i)
+            s += (i ? (json ? ", " : " ") : "") + parts[i];
         return json ? "{" + s + "}" : s;
     }
 
@@ -99,19 +115,31 @@ struct Writer {
 
     std::string Material(const scene::Object& o) {
         const scene::Pigment& pg = o.texture.pigment;
-        std::vector<std::string> pig = {KV("kind", json ? Q(pg.kind == scene::Pigment::Kind::Solid ? "solid" : "checker") : (pg.kind == scene::Pigment::Kind::Solid ? "solid" : "checker")), KV("color1", C(pg.color1))};
+        std::vector<std::string> pig = {
+            KV("kind", json ? Q(pg.kind == scene::Pigment::Kind::Solid ? "solid" : "checker")
+                            : (pg.kind == scene::Pigment::Kind::Solid ? "solid" : "checker")),
+            KV("color1", C(pg.color1))};
         if (pg.kind == scene::Pigment::Kind::Checker) pig.push_back(KV("color2", C(pg.color2)));
         pig.push_back(KV("pattern_from_world", M(pg.patternFromWorld)));
         const scene::Finish& f = o.texture.finish;
-        std::vector<std::string> fin = {KV("ambient", C(f.ambient)), KV("diffuse", N(f.diffuse)), KV("brilliance", N(f.brilliance)), KV("phong", N(f.phong)), KV("phong_size", N(f.phongSize)), KV("specular", N(f.specular)), KV("roughness", N(f.roughness)), KV("reflection", C(f.reflection)), KV("metallic", N(f.metallic))};
-        if (json) return KV("pigment", Join(pig)) + ", " + KV("finish", Join(fin)) + ", " + KV("ior", N(o.interior.ior));
-        return "pigment { " + Join(pig) + " } finish { " + Join(fin) + " } ior " + N(o.interior.ior);
+        std::vector<std::string> fin = {
+            KV("ambient", C(f.ambient)),       KV("diffuse", N(f.diffuse)),
+            KV("brilliance", N(f.brilliance)), KV("phong", N(f.phong)),
+            KV("phong_size", N(f.phongSize)),  KV("specular", N(f.specular)),
+            KV("roughness", N(f.roughness)),   KV("reflection", C(f.reflection)),
+            KV("metallic", N(f.metallic))};
+        if (json)
+            return KV("pigment", Join(pig)) + ", " + KV("finish", Join(fin)) + ", " +
+                   KV("ior", N(o.interior.ior));
+        return "pigment { " + Join(pig) + " } finish { " + Join(fin) + " } ior " +
+               N(o.interior.ior);
     }
 
     void Object(const scene::Object& o, const std::string& index, int depth) {
         std::string kind;
         std::string params = ShapeParams(o.shape, kind);
-        std::string src = o.source.file + ":" + std::to_string(o.source.line) + ":" + std::to_string(o.source.column);
+        std::string src = o.source.file + ":" + std::to_string(o.source.line) + ":" +
+                          std::to_string(o.source.column);
         if (json) {
             out << "{" << KV("index", Q(index)) << ", " << KV("kind", Q(kind)) << ", "
                 << KV("params", params) << ", " << KV("world_from_object", M(o.worldFromObject))
@@ -134,7 +162,8 @@ struct Writer {
         out << pad << "  transform " << M(o.worldFromObject) << "\n";
         out << pad << "  " << Material(o) << "\n";
         if (o.noShadow || o.inverse)
-            out << pad << "  flags" << (o.noShadow ? " no_shadow" : "") << (o.inverse ? " inverse" : "") << "\n";
+            out << pad << "  flags" << (o.noShadow ? " no_shadow" : "")
+                << (o.inverse ? " inverse" : "") << "\n";
         out << pad << "  source " << src << "\n";
         if (auto* g = std::get_if<scene::Csg>(&o.shape))
             for (std::size_t i = 0; i < g->children.size(); ++i)
@@ -142,23 +171,38 @@ struct Writer {
     }
 };
 
-
 }  // namespace
 
 namespace {
 std::string DumpSceneHere(const scene::Description& scene, bool json) {
     Writer w{json, {}};
     const scene::Camera& c = scene.camera;
-    const char* camKind = c.kind == scene::Camera::Kind::Perspective ? "perspective" : "orthographic";
-    std::vector<std::string> cam = {w.KV("kind", json ? w.Q(camKind) : camKind), w.KV("location", w.V3(c.location)), w.KV("direction", w.V3(c.direction)), w.KV("right", w.V3(c.right)), w.KV("up", w.V3(c.up))};
+    const char* camKind =
+        c.kind == scene::Camera::Kind::Perspective ? "perspective" : "orthographic";
+    std::vector<std::string> cam = {
+        w.KV("kind", json ? w.Q(camKind) : camKind), w.KV("location", w.V3(c.location)),
+        w.KV("direction", w.V3(c.direction)), w.KV("right", w.V3(c.right)), w.KV("up", w.V3(c.up))};
     const scene::Settings& s = scene.settings;
-    std::vector<std::string> set = {w.KV("assumed_gamma", s.assumedGammaSet ? N(s.assumedGamma) : (json ? "null" : "unset")), w.KV("max_trace_level", std::to_string(s.maxTraceLevel)), w.KV("ambient_light", w.C(s.ambientLight)), w.KV("background", w.C(s.background)), w.KV("nurbs_method", json ? w.Q(scene::NameOf(s.nurbsMethod)) : scene::NameOf(s.nurbsMethod)), w.KV("secondary_method", json ? w.Q(scene::NameOf(s.secondaryMethod)) : scene::NameOf(s.secondaryMethod))};
-    if (json) w.out << "{\"camera\": " << w.Join(cam) << ",\n \"settings\": " << w.Join(set) << ",\n \"lights\": [";
-    else w.out << "camera " << w.Join(cam) << "\nsettings " << w.Join(set) << "\n";
+    std::vector<std::string> set = {
+        w.KV("assumed_gamma", s.assumedGammaSet ? N(s.assumedGamma) : (json ? "null" : "unset")),
+        w.KV("max_trace_level", std::to_string(s.maxTraceLevel)),
+        w.KV("ambient_light", w.C(s.ambientLight)),
+        w.KV("background", w.C(s.background)),
+        w.KV("nurbs_method",
+             json ? w.Q(scene::NameOf(s.nurbsMethod)) : scene::NameOf(s.nurbsMethod)),
+        w.KV("secondary_method",
+             json ? w.Q(scene::NameOf(s.secondaryMethod)) : scene::NameOf(s.secondaryMethod))};
+    if (json)
+        w.out << "{\"camera\": " << w.Join(cam) << ",\n \"settings\": " << w.Join(set)
+              << ",\n \"lights\": [";
+    else
+        w.out << "camera " << w.Join(cam) << "\nsettings " << w.Join(set) << "\n";
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const scene::Light& L = scene.lights[i];
         const char* kind = L.kind == scene::Light::Kind::Point ? "point" : "spotlight";
-        std::vector<std::string> p = {w.KV("index", std::to_string(i)), w.KV("kind", json ? w.Q(kind) : kind), w.KV("position", w.V3(L.position)), w.KV("color", w.C(L.color))};
+        std::vector<std::string> p = {
+            w.KV("index", std::to_string(i)), w.KV("kind", json ? w.Q(kind) : kind),
+            w.KV("position", w.V3(L.position)), w.KV("color", w.C(L.color))};
         if (L.kind == scene::Light::Kind::Spot) {
             p.push_back(w.KV("point_at", w.V3(L.pointAt)));
             p.push_back(w.KV("radius", N(L.radius)));
@@ -168,8 +212,10 @@ std::string DumpSceneHere(const scene::Description& scene, bool json) {
         p.push_back(w.KV("shadowless", L.shadowless ? "true" : "false"));
         p.push_back(w.KV("fade_distance", N(L.fadeDistance)));
         p.push_back(w.KV("fade_power", N(L.fadePower)));
-        if (json) w.out << (i ? ",\n  " : "\n  ") << w.Join(p);
-        else w.out << "light " << w.Join(p) << "\n";
+        if (json)
+            w.out << (i ? ",\n  " : "\n  ") << w.Join(p);
+        else
+            w.out << "light " << w.Join(p) << "\n";
     }
     if (json) w.out << "],\n \"objects\": [";
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {

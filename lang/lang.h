@@ -20,10 +20,10 @@ namespace nsc::lang {
 /// \brief Caps that turn runaway scenes into errors instead of hangs or crashes.
 struct Limits {
     std::int64_t maxLoopIterations = 10'000'000;  ///< per #while / #for loop
-    int maxMacroDepth = 200;                       ///< nested macro calls
+    int maxMacroDepth = 200;                      ///< nested macro calls
     int maxIncludeDepth = 64;
-    std::int64_t maxArraySize = 50'000'000;        ///< elements in one array
-    std::int64_t maxStringLength = 64 << 20;       ///< characters in one string
+    std::int64_t maxArraySize = 50'000'000;   ///< elements in one array
+    std::int64_t maxStringLength = 64 << 20;  ///< characters in one string
     std::int64_t maxObjects = 20'000'000;
     std::int64_t maxFileBytes = std::int64_t(1) << 30;  ///< one scene or include file
     /// Resident memory the evaluation may bring the process to (memory_budget.h); 0: none.

@@ -20,13 +20,20 @@ struct Run {
     const scene::Description& Scene() const { return *result.scene; }
 };
 
-Run Eval(const std::string& text, lang::Options options = {}, const std::string& name = "test.nsc") {
+Run Eval(const std::string& text, lang::Options options = {},
+         const std::string& name = "test.nsc") {
     Run r;
     r.result = lang::EvaluateString(text, name, options, [&](const lang::Diagnostic& d) {
         switch (d.severity) {
-            case lang::Diagnostic::Severity::Debug: r.debug += d.text; break;
-            case lang::Diagnostic::Severity::Error: r.errors += d.text; break;
-            default: r.warnings += d.text; break;
+            case lang::Diagnostic::Severity::Debug:
+                r.debug += d.text;
+                break;
+            case lang::Diagnostic::Severity::Error:
+                r.errors += d.text;
+                break;
+            default:
+                r.warnings += d.text;
+                break;
         }
     });
     return r;
@@ -41,16 +48,18 @@ void CheckVec(glm::dvec3 a, glm::dvec3 b, double eps = 1e-12) {
 }  // namespace
 
 TEST_CASE("debug output and str() formatting follow POV-Ray", "[lang]") {
-    Run r = Eval("#debug concat(str(-3.5,-8,2), \"|\", str(2,0,0), \"|\", str(0.5,3,1), \"|\", "
-                 "str(1/3,0,-1), \"\\n\")");
+    Run r = Eval(
+        "#debug concat(str(-3.5,-8,2), \"|\", str(2,0,0), \"|\", str(0.5,3,1), \"|\", "
+        "str(1/3,0,-1), \"\\n\")");
     CHECK(r.errors.empty());
     CHECK(r.debug == "-0003.50|2|0.5|0.333333\n");
 }
 
 TEST_CASE("rand() reproduces POV-Ray 3.7's generator", "[lang]") {
     // Values printed by POV-Ray 3.7.0.10 for seed(42).
-    Run r = Eval("#declare S = seed(42);\n#debug concat(str(rand(S),0,10), \" \", "
-                 "str(rand(S),0,10), \"\\n\")");
+    Run r = Eval(
+        "#declare S = seed(42);\n#debug concat(str(rand(S),0,10), \" \", "
+        "str(rand(S),0,10), \"\\n\")");
     CHECK(r.debug == "0.7235829112 0.3299792596\n");
 }
 
@@ -103,7 +112,8 @@ TEST_CASE("include search order, include chain notes and cycles", "[lang]") {
     CHECK(r.errors.empty());
     CHECK(r.debug == "5\n");
     r = Eval("#include \"bad.inc\"\n", o);
-    CHECK(r.errors.find("bad.inc:2:14: error: undefined identifier 'Missing'") != std::string::npos);
+    CHECK(r.errors.find("bad.inc:2:14: error: undefined identifier 'Missing'") !=
+          std::string::npos);
     CHECK(r.errors.find("test.nsc:1:1: note: in file included from here") != std::string::npos);
     r = Eval("#include \"self.inc\"\n", o);
     CHECK(r.errors.find("include cycle: test.nsc -> self.inc -> self.inc -> ... reached the "
@@ -114,8 +124,10 @@ TEST_CASE("include search order, include chain notes and cycles", "[lang]") {
     std::ofstream(dir / "inc" / "guard.inc")
         << "#ifndef (G)\n#declare G = 1;\n#declare Runs = Runs + 1;\n"
            "#include \"guard.inc\"\n#end\n";
-    r = Eval("#declare Runs = 0;\n#include \"guard.inc\"\n#include \"guard.inc\"\n"
-             "#debug concat(str(Runs,0,0), \"\\n\")\n", o);
+    r = Eval(
+        "#declare Runs = 0;\n#include \"guard.inc\"\n#include \"guard.inc\"\n"
+        "#debug concat(str(Runs,0,0), \"\\n\")\n",
+        o);
     CHECK(r.errors.empty());
     CHECK(r.debug == "1\n");
     r = Eval("#include \"nowhere.inc\"\n", o);
@@ -199,8 +211,9 @@ TEST_CASE("orthographic camera sizes right and up by the look_at distance", "[la
 }
 
 TEST_CASE("transforms compose in order and move textures given before them", "[lang]") {
-    Run r = Eval("sphere { 0, 1 pigment { checker } scale 2 translate x }\n"
-                 "sphere { 0, 1 scale 2 pigment { checker } translate x }\n");
+    Run r = Eval(
+        "sphere { 0, 1 pigment { checker } scale 2 translate x }\n"
+        "sphere { 0, 1 scale 2 pigment { checker } translate x }\n");
     REQUIRE(r.errors.empty());
     const auto& objs = r.Scene().objects;
     REQUIRE(objs.size() == 2);
@@ -209,7 +222,7 @@ TEST_CASE("transforms compose in order and move textures given before them", "[l
     for (const auto& o : objs)
         for (int c = 0; c < 4; ++c)
             for (int k = 0; k < 4; ++k) CHECK(o.worldFromObject[c][k] == Approx(want[c][k]));
-    glm::dvec4 p(3, 0, 0, 1);  // world point
+    glm::dvec4 p(3, 0, 0, 1);                                     // world point
     glm::dvec4 a = objs[0].texture.pigment.patternFromWorld * p;  // both transforms undone
     glm::dvec4 b = objs[1].texture.pigment.patternFromWorld * p;  // only the translate
     CHECK(a.x == Approx(1.0));
@@ -264,15 +277,17 @@ TEST_CASE("a macro or include file that leaves a block open is rejected with a c
 }
 
 TEST_CASE("rotate follows POV-Ray's x, then y, then z order", "[lang]") {
-    Run r = Eval("#declare V = vrotate(<1, 0, 0>, <0, 90, 90>);\n"
-                 "#debug concat(str(V.x,0,3), \" \", str(V.y,0,3), \" \", str(V.z,0,3), \"\\n\")");
+    Run r = Eval(
+        "#declare V = vrotate(<1, 0, 0>, <0, 90, 90>);\n"
+        "#debug concat(str(V.x,0,3), \" \", str(V.y,0,3), \" \", str(V.z,0,3), \"\\n\")");
     // about y: <1,0,0> -> <0,0,-1>; then about z leaves it.
     CHECK(r.debug == "0.000 0.000 -1.000\n");
 }
 
 TEST_CASE("CSG children carry world transforms and inherit the parent's texture", "[lang]") {
-    Run r = Eval("union { sphere { 0, 1 } sphere { x, 1 pigment { rgb <0, 1, 0> } }\n"
-                 "  pigment { rgb <1, 0, 0> } translate y }");
+    Run r = Eval(
+        "union { sphere { 0, 1 } sphere { x, 1 pigment { rgb <0, 1, 0> } }\n"
+        "  pigment { rgb <1, 0, 0> } translate y }");
     REQUIRE(r.errors.empty());
     const auto& u = std::get<scene::Csg>(r.Scene().objects.at(0).shape);
     REQUIRE(u.children.size() == 2);
@@ -302,8 +317,9 @@ TEST_CASE("bicubic_patch becomes an exact Bezier NURBS with POV-Ray's point orde
 }
 
 TEST_CASE("nurbs_patch defaults and array input", "[lang][nurbs]") {
-    Run r = Eval("#declare P = array[2][3] { {<0,0,0>, <1,0,0>, <2,0,0,2>}, {<0,1,0>, <1,1,1>, <2,1,0>} };\n"
-                 "nurbs_patch { order <3, 2> size <3, 2> points P }");
+    Run r = Eval(
+        "#declare P = array[2][3] { {<0,0,0>, <1,0,0>, <2,0,0,2>}, {<0,1,0>, <1,1,1>, <2,1,0>} };\n"
+        "nurbs_patch { order <3, 2> size <3, 2> points P }");
     REQUIRE(r.errors.empty());
     const auto& p = std::get<scene::NurbsPatch>(r.Scene().objects.at(0).shape);
     CHECK(p.knotsU == std::vector<double>{0, 0, 0, 1, 1, 1});
@@ -312,7 +328,9 @@ TEST_CASE("nurbs_patch defaults and array input", "[lang][nurbs]") {
     CHECK(p.points[2].w == 2.0);
     CHECK(p.points[4].z == 1.0);
     CHECK(p.uRange == glm::dvec2(0, 1));
-    r = Eval("nurbs_patch { order <2,2> size <3,2> u_knots {0, 0, 1, 3, 3} points { 0*x x 2*x y x+y 2*x+y } }");
+    r = Eval(
+        "nurbs_patch { order <2,2> size <3,2> u_knots {0, 0, 1, 3, 3} points { 0*x x 2*x y x+y "
+        "2*x+y } }");
     CHECK(r.errors.find("must be <x, y, z> or <x, y, z, w>") == std::string::npos);
     REQUIRE(r.errors.empty());
     CHECK(std::get<scene::NurbsPatch>(r.Scene().objects.at(0).shape).uRange == glm::dvec2(0, 3));
@@ -320,7 +338,9 @@ TEST_CASE("nurbs_patch defaults and array input", "[lang][nurbs]") {
 
 TEST_CASE("nurbs_patch rejects every kind of bad data at the object", "[lang][nurbs]") {
     const char* pts = " points { <0,0,0> <1,0,0> <0,1,0> <1,1,0> } }";
-    struct Case { std::string body, message; };
+    struct Case {
+        std::string body, message;
+    };
     std::vector<Case> cases = {
         {"nurbs_patch { size <2,2>" + std::string(pts), "'order <OU, OV>' is required"},
         {"nurbs_patch { order <2,2>" + std::string(pts), "'size <NU, NV>' is required"},
@@ -328,17 +348,28 @@ TEST_CASE("nurbs_patch rejects every kind of bad data at the object", "[lang][nu
         {"nurbs_patch { order <1,2> size <2,2>" + std::string(pts), "out of range"},
         {"nurbs_patch { order <2.5,2> size <2,2>" + std::string(pts), "whole numbers"},
         {"nurbs_patch { order <2,2> size <1,2>" + std::string(pts), "at least the order"},
-        {"nurbs_patch { order <2,2> size <2,2> u_knots {0,1,1}" + std::string(pts), "u_knots has 3 values, expected 4"},
-        {"nurbs_patch { order <2,2> size <2,2> v_knots {0,1,0.5,1}" + std::string(pts), "non-decreasing"},
+        {"nurbs_patch { order <2,2> size <2,2> u_knots {0,1,1}" + std::string(pts),
+         "u_knots has 3 values, expected 4"},
+        {"nurbs_patch { order <2,2> size <2,2> v_knots {0,1,0.5,1}" + std::string(pts),
+         "non-decreasing"},
         {"nurbs_patch { order <2,2> size <2,2> u_knots {0,1,1,2}" + std::string(pts), "zero width"},
-        {"nurbs_patch { order <2,2> size <2,2> u_range <1, 0>" + std::string(pts), "empty or inverted"},
-        {"nurbs_patch { order <2,2> size <2,2> u_range <0.5, 0.5>" + std::string(pts), "empty or inverted"},
-        {"nurbs_patch { order <2,2> size <2,2> v_range <-1, 0.5>" + std::string(pts), "outside the knot domain"},
-        {"nurbs_patch { order <2,2> size <2,2> points { <0,0,0> <1,0,0> <0,1,0> } }", "points has 3 entries, expected 4"},
-        {"nurbs_patch { order <2,2> size <2,2> points { <0,0,0> <1,0,0> <0,1,0> <1,1,0,-1> } }", "weight -1"},
-        {"nurbs_patch { order <2,2> size <2,2> points { <0,0,0> <1,0,0> <0,1,0> <1,1,1e300*1e300> } }", "not finite"},
-        {"nurbs_patch { order <2,2> size <2,2> points { <0,0,0> <1,0,0> <0,1,0> <1,1> } }", "must be <x, y, z> or <x, y, z, w>"},
-        {"nurbs_patch { order <2,2> size <2,2> u_knots {0,0,1,1e300*1e300}" + std::string(pts), "not a finite number"},
+        {"nurbs_patch { order <2,2> size <2,2> u_range <1, 0>" + std::string(pts),
+         "empty or inverted"},
+        {"nurbs_patch { order <2,2> size <2,2> u_range <0.5, 0.5>" + std::string(pts),
+         "empty or inverted"},
+        {"nurbs_patch { order <2,2> size <2,2> v_range <-1, 0.5>" + std::string(pts),
+         "outside the knot domain"},
+        {"nurbs_patch { order <2,2> size <2,2> points { <0,0,0> <1,0,0> <0,1,0> } }",
+         "points has 3 entries, expected 4"},
+        {"nurbs_patch { order <2,2> size <2,2> points { <0,0,0> <1,0,0> <0,1,0> <1,1,0,-1> } }",
+         "weight -1"},
+        {"nurbs_patch { order <2,2> size <2,2> points { <0,0,0> <1,0,0> <0,1,0> <1,1,1e300*1e300> "
+         "} }",
+         "not finite"},
+        {"nurbs_patch { order <2,2> size <2,2> points { <0,0,0> <1,0,0> <0,1,0> <1,1> } }",
+         "must be <x, y, z> or <x, y, z, w>"},
+        {"nurbs_patch { order <2,2> size <2,2> u_knots {0,0,1,1e300*1e300}" + std::string(pts),
+         "not a finite number"},
     };
     for (const Case& c : cases) {
         INFO(c.body);
@@ -351,12 +382,13 @@ TEST_CASE("nurbs_patch rejects every kind of bad data at the object", "[lang][nu
 }
 
 TEST_CASE("lights, spotlights and global settings", "[lang]") {
-    Run r = Eval("global_settings { assumed_gamma 1.0 max_trace_level 7 ambient_light rgb 0.5 "
-                 "nurbs_method clip secondary_method mesh }\n"
-                 "background { rgb <0.1, 0.2, 0.3> }\n"
-                 "light_source { <1, 2, 3> color rgb <1, 1, 0> spotlight point_at <0, 0, 0> "
-                 "radius 10 falloff 20 tightness 5 shadowless fade_distance 4 fade_power 2 "
-                 "translate x }\n");
+    Run r = Eval(
+        "global_settings { assumed_gamma 1.0 max_trace_level 7 ambient_light rgb 0.5 "
+        "nurbs_method clip secondary_method mesh }\n"
+        "background { rgb <0.1, 0.2, 0.3> }\n"
+        "light_source { <1, 2, 3> color rgb <1, 1, 0> spotlight point_at <0, 0, 0> "
+        "radius 10 falloff 20 tightness 5 shadowless fade_distance 4 fade_power 2 "
+        "translate x }\n");
     REQUIRE(r.errors.empty());
     const auto& s = r.Scene().settings;
     CHECK(s.assumedGammaSet);
@@ -381,10 +413,11 @@ TEST_CASE("lights, spotlights and global settings", "[lang]") {
 }
 
 TEST_CASE("finish and declared textures", "[lang]") {
-    Run r = Eval("#declare F = finish { ambient 0.2 diffuse 0.7 phong 0.5 phong_size 20 specular 0.3 "
-                 "roughness 0.01 brilliance 2 reflection { 0.1, 0.4 } metallic }\n"
-                 "#declare T = texture { pigment { rgb <1, 0, 0> } finish { F } }\n"
-                 "sphere { 0, 1 texture { T } interior { ior 1.5 } no_shadow }\n");
+    Run r = Eval(
+        "#declare F = finish { ambient 0.2 diffuse 0.7 phong 0.5 phong_size 20 specular 0.3 "
+        "roughness 0.01 brilliance 2 reflection { 0.1, 0.4 } metallic }\n"
+        "#declare T = texture { pigment { rgb <1, 0, 0> } finish { F } }\n"
+        "sphere { 0, 1 texture { T } interior { ior 1.5 } no_shadow }\n");
     REQUIRE(r.errors.empty());
     const auto& o = r.Scene().objects.at(0);
     CHECK(o.texture.finish.ambient.r == Approx(0.2));
@@ -417,12 +450,29 @@ TEST_CASE("unused declarations warn only for the main file", "[lang]") {
 
 TEST_CASE("malformed input never crashes", "[lang][robust]") {
     std::vector<std::string> inputs = {
-        "", "{", "}", "sphere {", "#if (1)", "#macro M(", "<1,2", "\"abc", "/* ...",
-        std::string("\x00\x01\xff\xfe", 4), "#declare = 1;", "#declare A[1] = 2;",
-        "array[3]", "#for (I, 0, 1e300, 1e-300) #end", "#declare A = 1e308 * 10;",
-        "sphere { 0, 1 pigment { checker rgb 1 rgb 0 rgb 2 } }", "object { 1 }",
-        "camera { location 0 look_at 0 }", "mesh { }", "union { }",
-        std::string(3000, '('), std::string(3000, '<'), std::string(5000, '-') + "1",
+        "",
+        "{",
+        "}",
+        "sphere {",
+        "#if (1)",
+        "#macro M(",
+        "<1,2",
+        "\"abc",
+        "/* ...",
+        std::string("\x00\x01\xff\xfe", 4),
+        "#declare = 1;",
+        "#declare A[1] = 2;",
+        "array[3]",
+        "#for (I, 0, 1e300, 1e-300) #end",
+        "#declare A = 1e308 * 10;",
+        "sphere { 0, 1 pigment { checker rgb 1 rgb 0 rgb 2 } }",
+        "object { 1 }",
+        "camera { location 0 look_at 0 }",
+        "mesh { }",
+        "union { }",
+        std::string(3000, '('),
+        std::string(3000, '<'),
+        std::string(5000, '-') + "1",
     };
     lang::Options o;
     o.limits.maxLoopIterations = 10000;

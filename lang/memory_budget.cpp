@@ -30,10 +30,10 @@ std::string MemoryBudget::Check(const std::string& what, std::size_t moreBytes) 
     const double used = static_cast<double>(ResidentBytes());
     const double need = used + static_cast<double>(moreBytes);
     if (need <= static_cast<double>(limit_)) return {};
-    std::string reason = moreBytes > 0 ? what + " needs " + FormatBytes(double(moreBytes)) +
-                                             " with " + FormatBytes(used) + " in use"
-                                       : "the memory in use reached " + FormatBytes(used) + " " +
-                                             what;
+    std::string reason = moreBytes > 0
+                             ? what + " needs " + FormatBytes(double(moreBytes)) + " with " +
+                                   FormatBytes(used) + " in use"
+                             : "the memory in use reached " + FormatBytes(used) + " " + what;
     return reason + ", over the memory budget of " + FormatBytes(double(limit_)) +
            " (--max-memory)";
 }

@@ -2,8 +2,8 @@
 // over an expanded block and the modifiers every builder reads the same way.
 #pragma once
 
-#include <initializer_list>
 #include <cstdio>
+#include <initializer_list>
 #include <set>
 #include <string>
 #include <string_view>
@@ -21,7 +21,8 @@ inline std::string Num(double d) {
 /// CSG levels an object may nest: the renderer and `nsc dump` walk CSG recursively, on threads
 /// whose stack is whatever `ulimit -s` gives.
 constexpr std::uint32_t kMaxCsgDepth = 128;
-/// The largest magnitude a coordinate, radius or knot may have (lang/build/geometry_limits.cpp says why).
+/// The largest magnitude a coordinate, radius or knot may have (lang/build/geometry_limits.cpp says
+/// why).
 constexpr double kMaxMagnitude = 1e30;
 
 /// \brief A cursor over an expanded block, with typed reads that report located errors.
@@ -53,8 +54,8 @@ class BlockReader {
         if (AtEnd()) ev_.Fail(loc_, std::string(what_) + ": missing " + std::string(field));
         Elem& el = Next();
         if (el.isKeyword)
-            ev_.Fail(el.loc, std::string(what_) + ": expected " + std::string(field) + ", found keyword '" +
-                                 ev_.Name(el.sym) + "'");
+            ev_.Fail(el.loc, std::string(what_) + ": expected " + std::string(field) +
+                                 ", found keyword '" + ev_.Name(el.sym) + "'");
         return el.value;
     }
     double NextFloat(std::string_view field) {
@@ -64,7 +65,8 @@ class BlockReader {
             ev_.Fail(at, std::string(what_) + ": " + std::string(field) + " must be a float, got " +
                              KindName(v.kind));
         if (!std::isfinite(v.v[0]))
-            ev_.Fail(at, std::string(what_) + ": " + std::string(field) + " is not a finite number");
+            ev_.Fail(at,
+                     std::string(what_) + ": " + std::string(field) + " is not a finite number");
         return v.v[0];
     }
     /// A float that the shading multiplies (a finish's or a light's): within kMaxMagnitude,
@@ -75,16 +77,16 @@ class BlockReader {
         if (!(std::fabs(v) <= kMaxMagnitude))
             ev_.Fail(at, std::string(what_) + ": " + std::string(field) + " is " + Num(v) +
                              ", too large: nsc limits the values of textures and lights to "
-                             "magnitudes of " + Num(kMaxMagnitude) +
-                             " (larger ones overflow the shading)");
+                             "magnitudes of " +
+                             Num(kMaxMagnitude) + " (larger ones overflow the shading)");
         return v;
     }
     glm::dvec3 NextVec3(std::string_view field) {
         SourceLoc at = HereLoc();
         const Value& v = NextValue(field);
         if (!v.IsNumeric())
-            ev_.Fail(at, std::string(what_) + ": " + std::string(field) + " must be a vector, got " +
-                             KindName(v.kind));
+            ev_.Fail(at, std::string(what_) + ": " + std::string(field) +
+                             " must be a vector, got " + KindName(v.kind));
         glm::dvec3 r = ev_.ToVec3(v, at);
         if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.z))
             ev_.Fail(at, std::string(what_) + ": " + std::string(field) + " is not finite");
@@ -94,8 +96,8 @@ class BlockReader {
         SourceLoc at = HereLoc();
         const Value& v = NextValue(field);
         if (!v.IsNumeric())
-            ev_.Fail(at, std::string(what_) + ": " + std::string(field) + " must be a 2-D vector, got " +
-                             KindName(v.kind));
+            ev_.Fail(at, std::string(what_) + ": " + std::string(field) +
+                             " must be a 2-D vector, got " + KindName(v.kind));
         glm::dvec2 r = v.n == 1 ? glm::dvec2(v.v[0]) : glm::dvec2(v.v[0], v.v[1]);
         return r;
     }
@@ -106,10 +108,10 @@ class BlockReader {
     [[noreturn]] void Unexpected() {
         Elem& el = Peek();
         if (el.isKeyword)
-            ev_.Fail(el.loc, std::string("unexpected keyword '") + ev_.Name(el.sym) + "' in " +
-                                 what_);
-        ev_.Fail(el.loc, std::string(KindName(el.value.kind)) + " is not expected here in " +
-                             what_);
+            ev_.Fail(el.loc,
+                     std::string("unexpected keyword '") + ev_.Name(el.sym) + "' in " + what_);
+        ev_.Fail(el.loc,
+                 std::string(KindName(el.value.kind)) + " is not expected here in " + what_);
     }
     const char* What() const { return what_; }
     SourceLoc Loc() const { return loc_; }
@@ -121,7 +123,6 @@ class BlockReader {
     SourceLoc loc_;
     const char* what_;
 };
-
 
 /// Reads translate/rotate/scale/matrix/transform (or a transform value) if next.
 bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m);

@@ -36,12 +36,33 @@ Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
             trans = m * trans;
             continue;
         }
-        if (r.AcceptKeyword("location")) { c.location = r.NextVec3("the camera location"); continue; }
-        if (r.AcceptKeyword("right")) { right = r.NextVec3("the right vector"); hadRight = true; continue; }
-        if (r.AcceptKeyword("up")) { up = r.NextVec3("the up vector"); hadUp = true; continue; }
-        if (r.AcceptKeyword("direction")) { c.direction = r.NextVec3("the direction vector"); continue; }
-        if (r.AcceptKeyword("sky")) { cam.sky = r.NextVec3("the sky vector"); continue; }
-        if (r.AcceptKeyword("look_at")) { lookAt = r.NextVec3("the look_at point"); hadLookAt = true; continue; }
+        if (r.AcceptKeyword("location")) {
+            c.location = r.NextVec3("the camera location");
+            continue;
+        }
+        if (r.AcceptKeyword("right")) {
+            right = r.NextVec3("the right vector");
+            hadRight = true;
+            continue;
+        }
+        if (r.AcceptKeyword("up")) {
+            up = r.NextVec3("the up vector");
+            hadUp = true;
+            continue;
+        }
+        if (r.AcceptKeyword("direction")) {
+            c.direction = r.NextVec3("the direction vector");
+            continue;
+        }
+        if (r.AcceptKeyword("sky")) {
+            cam.sky = r.NextVec3("the sky vector");
+            continue;
+        }
+        if (r.AcceptKeyword("look_at")) {
+            lookAt = r.NextVec3("the look_at point");
+            hadLookAt = true;
+            continue;
+        }
         if (r.PeekKeyword("angle")) {
             SourceLoc at = r.Next().loc;
             if (c.kind == scene::Camera::Kind::Orthographic && !r.PeekNumeric()) {
@@ -55,8 +76,8 @@ Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
         }
         if (r.PeekKeyword("perspective") || r.PeekKeyword("orthographic"))
             Fail(r.HereLoc(), "camera: the camera type must come first");
-        if (SkipIgnored(*this, r, {"aperture", "blur_samples", "focal_point", "confidence",
-                                   "variance"}))
+        if (SkipIgnored(*this, r,
+                        {"aperture", "blur_samples", "focal_point", "confidence", "variance"}))
             continue;
         r.Unexpected();
     }
@@ -87,8 +108,9 @@ Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
         c.right = glm::cross(cam.sky, c.direction);
         if (std::fabs(c.right.x) < 1e-10 && std::fabs(c.right.y) < 1e-10 &&
             std::fabs(c.right.z) < 1e-10) {
-            Warn(loc, "camera: the look_at direction and the sky vector are parallel; "
-                      "using the given right vector");
+            Warn(loc,
+                 "camera: the look_at direction and the sky vector are parallel; "
+                 "using the given right vector");
             c.right = savedRight;
         }
         c.right = glm::normalize(c.right);
@@ -121,7 +143,8 @@ Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
         if (!(std::fabs(c.location[i]) <= kMaxMagnitude))
             Fail(loc, "camera: a coordinate of the location is " + Num(c.location[i]) +
                           ", too large: nsc limits geometry to magnitudes of " +
-                          Num(kMaxMagnitude) + " (larger values overflow the renderer's arithmetic)");
+                          Num(kMaxMagnitude) +
+                          " (larger values overflow the renderer's arithmetic)");
     Value v;
     v.kind = ValueKind::Camera;
     v.ref = std::make_shared<const CameraValue>(cam);
@@ -132,8 +155,8 @@ namespace {
 scene::NurbsMethod ReadMethod(Evaluator& ev, BlockReader& r, const char* field) {
     SourceLoc at = r.HereLoc();
     if (r.AtEnd() || !r.Peek().isKeyword)
-        ev.Fail(at, std::string("global_settings: ") + field + " expects " +
-                        scene::NurbsMethodList());
+        ev.Fail(at,
+                std::string("global_settings: ") + field + " expects " + scene::NurbsMethodList());
     std::string m = ev.Name(r.Next().sym);
     if (scene::NurbsMethod kind = scene::NurbsMethodNamed(m); kind != scene::NurbsMethod::Default)
         return kind;
@@ -151,7 +174,8 @@ void Evaluator::BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc) {
             s.assumedGammaSet = true;
         } else if (r.AcceptKeyword("max_trace_level")) {
             double f = r.NextFloat("the max_trace_level value");
-            if (f < 1 || f > 256) Fail(r.Loc(), "global_settings: max_trace_level must be 1 to 256");
+            if (f < 1 || f > 256)
+                Fail(r.Loc(), "global_settings: max_trace_level must be 1 to 256");
             s.maxTraceLevel = static_cast<int>(f);
         } else if (r.AcceptKeyword("ambient_light")) {
             s.ambientLight = r.NextColor("the ambient_light colour");
@@ -161,11 +185,14 @@ void Evaluator::BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc) {
             s.secondaryMethod = ReadMethod(*this, r, "secondary_method");
         } else if (r.PeekKeyword("charset")) {
             r.Next();
-            if (!r.AtEnd() && r.Peek().isKeyword) r.Next();
-            else if (!r.AtEnd()) r.Next();
-        } else if (SkipIgnored(*this, r, {"adc_bailout", "max_intersections", "number_of_waves",
-                                          "noise_generator", "hf_gray_16", "irid_wavelength",
-                                          "mm_per_unit"})) {
+            if (!r.AtEnd() && r.Peek().isKeyword)
+                r.Next();
+            else if (!r.AtEnd())
+                r.Next();
+        } else if (SkipIgnored(
+                       *this, r,
+                       {"adc_bailout", "max_intersections", "number_of_waves", "noise_generator",
+                        "hf_gray_16", "irid_wavelength", "mm_per_unit"})) {
         } else {
             r.Unexpected();
         }

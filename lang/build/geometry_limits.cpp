@@ -98,8 +98,9 @@ void CheckPlaced(Evaluator& ev, const ObjNode& node, SourceLoc at, const std::st
         if (det != 0 && std::isfinite(inverseLargest) && inverseLargest > 0)
             smallest = 1 / inverseLargest;
         ev.Fail(at, after() + "the object's smallest scale factor is " + Num(smallest) +
-                        ", too small: a transform may scale by " + Num(1 / kMaxMagnitude) +
-                        " to " + Num(kMaxMagnitude) + " (rays reach the object through its "
+                        ", too small: a transform may scale by " + Num(1 / kMaxMagnitude) + " to " +
+                        Num(kMaxMagnitude) +
+                        " (rays reach the object through its "
                         "inverse, which would overflow the renderer's arithmetic)");
     }
     glm::dvec3 lo, hi;

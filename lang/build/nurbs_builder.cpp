@@ -39,8 +39,10 @@ void ReadKnots(Evaluator& ev, BlockReader& r, std::vector<double>& knots, const 
         // Non-finite values are reported by ValidateKnots. Within the limit a knot span (a
         // difference of two knots) is finite and so is its square.
         if (std::isfinite(e.v[0]) && std::fabs(e.v[0]) > kMaxMagnitude)
-            FailTooLarge(ev, at, std::string("nurbs_patch: ") + field + " value " +
-                                     std::to_string(knots.size() + 1), e.v[0]);
+            FailTooLarge(
+                ev, at,
+                std::string("nurbs_patch: ") + field + " value " + std::to_string(knots.size() + 1),
+                e.v[0]);
         knots.push_back(e.v[0]);
     }
 }
@@ -104,8 +106,8 @@ glm::dvec4 PointOf(Evaluator& ev, const Value& e, SourceLoc at, std::size_t inde
     CheckPoint(ev, at, "nurbs_patch: ", "point", glm::dvec3(p), index + 1);
     if (p.w > kMaxMagnitude || p.w < 1 / kMaxMagnitude)
         ev.Fail(at, "nurbs_patch: point " + std::to_string(index + 1) + " has weight " + Num(p.w) +
-                        "; weights must be from " +
-                        Num(1 / kMaxMagnitude) + " to " + Num(kMaxMagnitude) +
+                        "; weights must be from " + Num(1 / kMaxMagnitude) + " to " +
+                        Num(kMaxMagnitude) +
                         " (products of weighted values beyond them overflow or underflow the "
                         "renderer's arithmetic)");
     return p;
@@ -136,8 +138,9 @@ glm::dvec2 ReadOrderLike(Evaluator& ev, BlockReader& r, const char* field) {
     glm::dvec2 v = r.NextVec2(std::string("the ") + field + " <u, v>");
     for (double c : {v.x, v.y})
         if (!std::isfinite(c) || c != std::floor(c))
-            ev.Fail(at, std::string("nurbs_patch: ") + field + " values must be whole numbers, got <" +
-                            Num(v.x) + ", " + Num(v.y) + ">");
+            ev.Fail(at, std::string("nurbs_patch: ") + field +
+                            " values must be whole numbers, got <" + Num(v.x) + ", " + Num(v.y) +
+                            ">");
     return v;
 }
 
@@ -213,8 +216,7 @@ scene::Shape BuildNurbs(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     const std::vector<Value>& pts = ListOf(ev, pointsValue, pointsLoc, "points");
     std::vector<const Value*> flat;
     const ArrayValue& arr = *pointsValue.Arr();
-    if (arr.dims.size() == 2 && !arr.isList &&
-        (arr.dims[0] != p.countV || arr.dims[1] != p.countU))
+    if (arr.dims.size() == 2 && !arr.isList && (arr.dims[0] != p.countV || arr.dims[1] != p.countU))
         ev.Fail(pointsLoc, "nurbs_patch: points array is [" + std::to_string(arr.dims[0]) + "][" +
                                std::to_string(arr.dims[1]) + "], expected [" +
                                std::to_string(p.countV) + "][" + std::to_string(p.countU) +
@@ -225,7 +227,8 @@ scene::Shape BuildNurbs(Evaluator& ev, BlockReader& r, SourceLoc loc) {
                                " entries, expected " + std::to_string(want) + " (" +
                                std::to_string(p.countU) + " x " + std::to_string(p.countV) + ")");
     p.points.reserve(want);
-    for (std::size_t i = 0; i < pts.size(); ++i) p.points.push_back(PointOf(ev, pts[i], pointsLoc, i));
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        p.points.push_back(PointOf(ev, pts[i], pointsLoc, i));
     return p;
 }
 
@@ -263,8 +266,8 @@ scene::Shape BuildBicubic(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     for (int k = 0; k < 16; ++k) {
         SourceLoc at = r.HereLoc();
         if (r.AtEnd() || !r.PeekNumeric())
-            ev.Fail(r.AtEnd() ? loc : at, "bicubic_patch: expected 16 control points, got " +
-                                              std::to_string(k));
+            ev.Fail(r.AtEnd() ? loc : at,
+                    "bicubic_patch: expected 16 control points, got " + std::to_string(k));
         glm::dvec3 q = r.NextVec3("control point " + std::to_string(k + 1));
         if (!AllFinite(q))
             ev.Fail(at, "bicubic_patch: control point " + std::to_string(k + 1) + " is not finite");

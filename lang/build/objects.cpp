@@ -47,7 +47,8 @@ void ReadCsg(Evaluator& ev, const std::string& kw, BlockReader& r, SourceLoc loc
         node.parts += child.parts;
         node.children.push_back(child);
     }
-    if (node.children.empty() && !ev.placeholderObject_) ev.Fail(loc, kw + ": needs at least one object");
+    if (node.children.empty() && !ev.placeholderObject_)
+        ev.Fail(loc, kw + ": needs at least one object");
     --ev.objectCount_;
     node.obj.shape = std::move(csg);
 }
@@ -85,7 +86,11 @@ bool ReadLightModifier(Evaluator& ev, BlockReader& r, const std::string& mod, sc
         field = r.NextShadingFloat(what);
         return true;
     };
-    if (mod == "spotlight") { r.Next(); L.kind = scene::Light::Kind::Spot; return true; }
+    if (mod == "spotlight") {
+        r.Next();
+        L.kind = scene::Light::Kind::Spot;
+        return true;
+    }
     if (mod == "point_at") {
         r.Next();
         SourceLoc at = r.HereLoc();
@@ -96,7 +101,11 @@ bool ReadLightModifier(Evaluator& ev, BlockReader& r, const std::string& mod, sc
     if (mod == "radius") return shading(L.radius, "the spotlight radius");
     if (mod == "falloff") return shading(L.falloff, "the spotlight falloff");
     if (mod == "tightness") return shading(L.tightness, "the spotlight tightness");
-    if (mod == "shadowless") { r.Next(); L.shadowless = true; return true; }
+    if (mod == "shadowless") {
+        r.Next();
+        L.shadowless = true;
+        return true;
+    }
     if (mod == "fade_distance") return shading(L.fadeDistance, "the fade_distance");
     if (mod == "fade_power") return shading(L.fadePower, "the fade_power");
     if (mod == "area_light") {
@@ -107,17 +116,26 @@ bool ReadLightModifier(Evaluator& ev, BlockReader& r, const std::string& mod, sc
         for (int i = 0; i < 4 && r.PeekNumeric(); ++i) r.Next();
         return true;
     }
-    return SkipIgnored(ev, r, {"parallel", "jitter", "adaptive", "circular", "orient",
-                               "media_interaction", "media_attenuation"});
+    return SkipIgnored(ev, r,
+                       {"parallel", "jitter", "adaptive", "circular", "orient", "media_interaction",
+                        "media_attenuation"});
 }
 
 // An object's own modifier keyword (`inverse`, `no_shadow`, ...); false if `mod` is none.
 bool ReadObjectFlag(Evaluator& ev, BlockReader& r, const std::string& mod, ObjNode& node) {
-    if (mod == "inverse") { r.Next(); node.obj.inverse = !node.obj.inverse; return true; }
-    if (mod == "no_shadow") { r.Next(); node.obj.noShadow = true; return true; }
-    return SkipIgnored(ev, r, {"hollow", "double_illuminate", "no_image", "no_reflection",
-                               "no_radiosity", "sturm", "uv_mapping", "split_union",
-                               "cutaway_textures"});
+    if (mod == "inverse") {
+        r.Next();
+        node.obj.inverse = !node.obj.inverse;
+        return true;
+    }
+    if (mod == "no_shadow") {
+        r.Next();
+        node.obj.noShadow = true;
+        return true;
+    }
+    return SkipIgnored(ev, r,
+                       {"hollow", "double_illuminate", "no_image", "no_reflection", "no_radiosity",
+                        "sturm", "uv_mapping", "split_union", "cutaway_textures"});
 }
 
 // Object modifiers, in order: each transform also moves any texture already given.
@@ -132,7 +150,8 @@ void ReadModifiers(Evaluator& ev, const std::string& kw, BlockReader& r, ObjNode
         if (ReadTransform(ev, r, m)) {
             ApplyTransform(node, m, false);
             static const std::string kTransformValue = "transform";  // a declared transform
-            CheckPlaced(ev, node, transformAt, kw, namedTransform ? ev.Name(transformSym) : kTransformValue);
+            CheckPlaced(ev, node, transformAt, kw,
+                        namedTransform ? ev.Name(transformSym) : kTransformValue);
             continue;
         }
         if (!el.isKeyword) {
@@ -140,7 +159,8 @@ void ReadModifiers(Evaluator& ev, const std::string& kw, BlockReader& r, ObjNode
             continue;
         }
         const std::string& mod = ev.Name(el.sym);
-        if (node.isLight ? ReadLightModifier(ev, r, mod, node.light) : ReadObjectFlag(ev, r, mod, node))
+        if (node.isLight ? ReadLightModifier(ev, r, mod, node.light)
+                         : ReadObjectFlag(ev, r, mod, node))
             continue;
         r.Unexpected();
     }
@@ -152,8 +172,8 @@ Value Evaluator::BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc lo
     const std::string& kw = Name(keyword);
     BlockReader r(*this, elems, loc, kw == "light_source" ? "light_source" : "object");
     auto node = std::make_shared<ObjNode>();
-    node->obj.source = scene::SourceRef{loc.file >= 0 ? sources_.File(loc.file).name : "",
-                                        loc.line, loc.column};
+    node->obj.source =
+        scene::SourceRef{loc.file >= 0 ? sources_.File(loc.file).name : "", loc.line, loc.column};
     if (++objectCount_ > options_.limits.maxObjects)
         Fail(loc, "more than " + std::to_string(options_.limits.maxObjects) +
                       " objects (Limits::maxObjects)");

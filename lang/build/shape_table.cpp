@@ -60,7 +60,8 @@ scene::Shape BuildCylinder(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     at = r.HereLoc();
     c.radius = r.NextFloat("the cylinder radius");
     CheckMagnitude(ev, at, "cylinder: the radius", c.radius);
-    if (glm::length(c.cap - c.base) < 1e-10) ev.Fail(loc, "cylinder: base and cap are the same point");
+    if (glm::length(c.cap - c.base) < 1e-10)
+        ev.Fail(loc, "cylinder: base and cap are the same point");
     c.open = r.AcceptKeyword("open");
     return c;
 }
@@ -111,12 +112,10 @@ scene::Shape BuildSmoothTriangle(Evaluator& ev, BlockReader& r, SourceLoc) {
     for (int i = 0; i < 3; ++i) {
         SourceLoc at = r.HereLoc();
         t.p[i] = r.NextVec3("smooth_triangle corner " + std::to_string(i + 1));
-        CheckPoint(ev, at, "smooth_triangle: ", "corner", t.p[i],
-                   static_cast<std::size_t>(i + 1));
+        CheckPoint(ev, at, "smooth_triangle: ", "corner", t.p[i], static_cast<std::size_t>(i + 1));
         at = r.HereLoc();
         t.n[i] = r.NextVec3("smooth_triangle normal " + std::to_string(i + 1));
-        CheckPoint(ev, at, "smooth_triangle: ", "normal", t.n[i],
-                   static_cast<std::size_t>(i + 1));
+        CheckPoint(ev, at, "smooth_triangle: ", "normal", t.n[i], static_cast<std::size_t>(i + 1));
     }
     return t;
 }
@@ -176,7 +175,8 @@ scene::Shape BuildQuadric(Evaluator& ev, BlockReader& r, SourceLoc) {
 // ---- object-space boxes (one overload per scene shape) ----
 
 struct Box {
-    glm::dvec3 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
+    glm::dvec3 lo{std::numeric_limits<double>::infinity()},
+        hi{-std::numeric_limits<double>::infinity()};
     void Add(glm::dvec3 p, double r = 0) {
         lo = glm::min(lo, p - glm::dvec3(std::fabs(r)));
         hi = glm::max(hi, p + glm::dvec3(std::fabs(r)));
@@ -188,8 +188,12 @@ struct BoxOf {
     Box operator()(const scene::Box& s) const { return Around(s.corner1, 0, s.corner2, 0); }
     // Unbounded: where the plane passes nearest the origin of its object space.
     Box operator()(const scene::Plane& s) const { return Around(s.normal * s.distance, 0); }
-    Box operator()(const scene::Cylinder& s) const { return Around(s.base, s.radius, s.cap, s.radius); }
-    Box operator()(const scene::Cone& s) const { return Around(s.base, s.baseRadius, s.cap, s.capRadius); }
+    Box operator()(const scene::Cylinder& s) const {
+        return Around(s.base, s.radius, s.cap, s.radius);
+    }
+    Box operator()(const scene::Cone& s) const {
+        return Around(s.base, s.baseRadius, s.cap, s.capRadius);
+    }
     Box operator()(const scene::Torus& s) const {
         return Around(glm::dvec3(0), std::fabs(s.major) + std::fabs(s.minor));
     }
@@ -197,7 +201,9 @@ struct BoxOf {
     Box operator()(const scene::Quadric&) const { return Box{}; }
     Box operator()(const scene::Triangle& s) const { return Points(s.p, 3); }
     Box operator()(const scene::SmoothTriangle& s) const { return Points(s.p, 3); }
-    Box operator()(const scene::Mesh& s) const { return Points(s.vertices.data(), s.vertices.size()); }
+    Box operator()(const scene::Mesh& s) const {
+        return Points(s.vertices.data(), s.vertices.size());
+    }
     Box operator()(const scene::NurbsPatch& s) const {
         Box b;
         for (const glm::dvec4& p : s.points) b.Add(glm::dvec3(p));
@@ -225,30 +231,48 @@ struct Describe {
     std::string_view& keyword;
     std::vector<ShapeField>* fields;  // null: the keyword only
 
-    void operator()(const scene::Sphere& s) const { Is("sphere", {{"center", s.center}, {"radius", s.radius}}); }
-    void operator()(const scene::Box& s) const { Is("box", {{"corner1", s.corner1}, {"corner2", s.corner2}}); }
-    void operator()(const scene::Plane& s) const { Is("plane", {{"normal", s.normal}, {"distance", s.distance}}); }
+    void operator()(const scene::Sphere& s) const {
+        Is("sphere", {{"center", s.center}, {"radius", s.radius}});
+    }
+    void operator()(const scene::Box& s) const {
+        Is("box", {{"corner1", s.corner1}, {"corner2", s.corner2}});
+    }
+    void operator()(const scene::Plane& s) const {
+        Is("plane", {{"normal", s.normal}, {"distance", s.distance}});
+    }
     void operator()(const scene::Cylinder& s) const {
         Is("cylinder", {{"base", s.base}, {"cap", s.cap}, {"radius", s.radius}, {"open", s.open}});
     }
     void operator()(const scene::Cone& s) const {
-        Is("cone", {{"base", s.base}, {"base_radius", s.baseRadius}, {"cap", s.cap},
-                    {"cap_radius", s.capRadius}, {"open", s.open}});
+        Is("cone", {{"base", s.base},
+                    {"base_radius", s.baseRadius},
+                    {"cap", s.cap},
+                    {"cap_radius", s.capRadius},
+                    {"open", s.open}});
     }
-    void operator()(const scene::Torus& s) const { Is("torus", {{"major", s.major}, {"minor", s.minor}}); }
+    void operator()(const scene::Torus& s) const {
+        Is("torus", {{"major", s.major}, {"minor", s.minor}});
+    }
     void operator()(const scene::Quadric& s) const {
-        Is("quadric", {{"square", s.square}, {"mixed", s.mixed}, {"linear", s.linear},
+        Is("quadric", {{"square", s.square},
+                       {"mixed", s.mixed},
+                       {"linear", s.linear},
                        {"constant", s.constant}});
     }
     void operator()(const scene::Triangle& s) const {
         Is("triangle", {{"p0", s.p[0]}, {"p1", s.p[1]}, {"p2", s.p[2]}});
     }
     void operator()(const scene::SmoothTriangle& s) const {
-        Is("smooth_triangle", {{"p0", s.p[0]}, {"n0", s.n[0]}, {"p1", s.p[1]}, {"n1", s.n[1]},
-                               {"p2", s.p[2]}, {"n2", s.n[2]}});
+        Is("smooth_triangle", {{"p0", s.p[0]},
+                               {"n0", s.n[0]},
+                               {"p1", s.p[1]},
+                               {"n1", s.n[1]},
+                               {"p2", s.p[2]},
+                               {"n2", s.n[2]}});
     }
     void operator()(const scene::Mesh& s) const {
-        Is("mesh", {{"triangles", s.indices.size() / 3}, {"vertices", s.vertices.size()},
+        Is("mesh", {{"triangles", s.indices.size() / 3},
+                    {"vertices", s.vertices.size()},
                     {"smooth", !s.normals.empty()}});
     }
     void operator()(const scene::NurbsPatch& s) const {
@@ -290,14 +314,16 @@ constexpr ShapeKind kShapeKinds[] = {
 
 // POV-Ray 3.7's shapes that nsc does not build yet.
 constexpr std::string_view kUnsupportedShapes[] = {
-    "mesh2", "lathe", "sor", "prism", "blob", "isosurface", "text", "height_field",
-    "superellipsoid", "polygon", "disc", "cubic", "quartic", "poly",
-    "julia_fractal", "parametric", "sphere_sweep", "ovus", "lemon",
+    "mesh2",         "lathe",          "sor",          "prism", "blob",  "isosurface", "text",
+    "height_field",  "superellipsoid", "polygon",      "disc",  "cubic", "quartic",    "poly",
+    "julia_fractal", "parametric",     "sphere_sweep", "ovus",  "lemon",
 };
 
 }  // namespace
 
-std::span<const ShapeKind> ShapeKinds() { return kShapeKinds; }
+std::span<const ShapeKind> ShapeKinds() {
+    return kShapeKinds;
+}
 
 const ShapeKind* FindShapeKind(std::string_view keyword) {
     for (const ShapeKind& k : kShapeKinds)

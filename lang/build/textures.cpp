@@ -29,15 +29,17 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
         } else if (r.PeekNumeric()) {
             p.kind = scene::Pigment::Kind::Solid;
             p.color1 = r.NextColor("the pigment colour");
-        } else if (SkipIgnored(*this, r, {"turbulence", "octaves", "omega", "lambda",
-                                          "frequency", "phase", "quaternion"})) {
-        } else if (SkipIgnored(*this, r, {"brick", "hexagon", "gradient", "bozo", "agate",
-                                          "marble", "wood", "granite", "spotted", "leopard",
-                                          "onion", "ripples", "waves", "wrinkles", "dents",
-                                          "bumps", "radial", "spiral1", "spiral2", "crackle",
-                                          "cells", "ramp_wave", "sine_wave", "triangle_wave",
-                                          "scallop_wave", "cubic_wave", "poly_wave", "mortar",
-                                          "brick_size"})) {
+        } else if (SkipIgnored(*this, r,
+                               {"turbulence", "octaves", "omega", "lambda", "frequency", "phase",
+                                "quaternion"})) {
+        } else if (SkipIgnored(
+                       *this, r,
+                       {"brick",      "hexagon",   "gradient",  "bozo",          "agate",
+                        "marble",     "wood",      "granite",   "spotted",       "leopard",
+                        "onion",      "ripples",   "waves",     "wrinkles",      "dents",
+                        "bumps",      "radial",    "spiral1",   "spiral2",       "crackle",
+                        "cells",      "ramp_wave", "sine_wave", "triangle_wave", "scallop_wave",
+                        "cubic_wave", "poly_wave", "mortar",    "brick_size"})) {
             // A pattern pigment keeps its solid colour (black unless one is given); its
             // color_map is ignored. POV-Ray would show the pattern.
         } else {
@@ -84,8 +86,9 @@ Value Evaluator::BuildFinish(std::vector<Elem>& elems, SourceLoc loc) {
             } else {
                 f.reflection = ToColor(v, at);
             }
-        } else if (SkipIgnored(*this, r, {"conserve_energy", "crand", "irid", "albedo",
-                                          "fresnel", "emission"})) {
+        } else if (SkipIgnored(
+                       *this, r,
+                       {"conserve_energy", "crand", "irid", "albedo", "fresnel", "emission"})) {
         } else {
             r.Unexpected();
         }
@@ -127,8 +130,9 @@ Value Evaluator::BuildInterior(std::vector<Elem>& elems, SourceLoc loc) {
     while (!r.AtEnd()) {
         if (r.AcceptKeyword("ior")) {
             in.ior = r.NextShadingFloat("the ior value");
-        } else if (SkipIgnored(*this, r, {"caustics", "dispersion", "fade_distance",
-                                          "fade_power", "fade_color", "fade_colour"})) {
+        } else if (SkipIgnored(*this, r,
+                               {"caustics", "dispersion", "fade_distance", "fade_power",
+                                "fade_color", "fade_colour"})) {
         } else {
             r.Unexpected();
         }

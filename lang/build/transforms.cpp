@@ -72,7 +72,8 @@ bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m) {
         const auto& e = v.Arr()->elems;
         m = glm::dmat4(1.0);
         for (int c = 0; c < 4; ++c)
-            for (int row = 0; row < 3; ++row) m[c][row] = e[static_cast<std::size_t>(c * 3 + row)].v[0];
+            for (int row = 0; row < 3; ++row)
+                m[c][row] = e[static_cast<std::size_t>(c * 3 + row)].v[0];
         for (const Value& x : e)
             if (!std::isfinite(x.v[0])) ev.Fail(at, "matrix has a value that is not finite");
         if (std::fabs(glm::determinant(m)) < 1e-300) ev.Fail(at, "matrix is singular");
@@ -92,8 +93,9 @@ bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m) {
     // but its inverse, computed from 3x3 cofactors over the determinant, is not.
     const std::string_view what = r.What();
     if (what != "object" && what != "light_source" && !FiniteBothWays(m))
-        ev.Fail(kwAt, std::string(what) + ": this " + kw + " cannot be undone: its matrix or "
-                                                         "its inverse overflows a double");
+        ev.Fail(kwAt, std::string(what) + ": this " + kw +
+                          " cannot be undone: its matrix or "
+                          "its inverse overflows a double");
     return true;
 }
 
@@ -125,8 +127,9 @@ Value Evaluator::BuildTransform(std::vector<Elem>& elems, SourceLoc loc) {
             r.Unexpected();
         }
         if (!FiniteBothWays(m))
-            Fail(at, "transform: with this step the transform overflows a double (its matrix or "
-                     "its inverse is no longer finite)");
+            Fail(at,
+                 "transform: with this step the transform overflows a double (its matrix or "
+                 "its inverse is no longer finite)");
     }
     Value v;
     v.kind = ValueKind::Transform;

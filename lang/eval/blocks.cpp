@@ -9,9 +9,9 @@ namespace nsc::lang {
 
 bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
     static const std::set<std::string> ignored = {
-        "normal", "photons", "media", "radiosity", "fog", "sky_sphere", "rainbow",
-        "bounded_by", "clipped_by", "looks_like", "subsurface", "interior_texture",
-        "material", "color_map", "colour_map", "pigment_map", "warp", "mm_per_unit",
+        "normal",   "photons",    "media",      "radiosity",   "fog",        "sky_sphere",
+        "rainbow",  "bounded_by", "clipped_by", "looks_like",  "subsurface", "interior_texture",
+        "material", "color_map",  "colour_map", "pigment_map", "warp",       "mm_per_unit",
     };
     return ignored.count(kw) > 0;
 }
@@ -29,20 +29,20 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         "union", "difference", "intersection", "merge", "object", "light_source",
     };
     const std::string& kw = Name(keyword);
-    c = IsIgnoredBlock(kw)                ? BlockClass::Ignored
-        : IsUnsupportedShape(kw)          ? BlockClass::Unsupported
-        : kw == "pigment"                 ? BlockClass::Pigment
-        : kw == "finish"                  ? BlockClass::Finish
-        : kw == "texture"                 ? BlockClass::Texture
-        : kw == "interior"                ? BlockClass::Interior
-        : kw == "camera"                  ? BlockClass::Camera
-        : kw == "transform"               ? BlockClass::Transform
-        : kw == "global_settings"         ? BlockClass::GlobalSettings
-        : kw == "background"              ? BlockClass::Background
+    c = IsIgnoredBlock(kw)        ? BlockClass::Ignored
+        : IsUnsupportedShape(kw)  ? BlockClass::Unsupported
+        : kw == "pigment"         ? BlockClass::Pigment
+        : kw == "finish"          ? BlockClass::Finish
+        : kw == "texture"         ? BlockClass::Texture
+        : kw == "interior"        ? BlockClass::Interior
+        : kw == "camera"          ? BlockClass::Camera
+        : kw == "transform"       ? BlockClass::Transform
+        : kw == "global_settings" ? BlockClass::GlobalSettings
+        : kw == "background"      ? BlockClass::Background
         : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection")
             ? BlockClass::List
         : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
-                            : BlockClass::Bad;
+                                                      : BlockClass::Bad;
     return c;
 }
 
@@ -60,8 +60,9 @@ Value Evaluator::EvalBlock(const Item& block) {
         // renders nothing, and the user is told once per kind.
         const std::string& kw = Name(block.sym);
         if (FirstTime(kw + "{obj}"))
-            Warn(block.loc, "the object '" + kw + "' is not supported by nsc and renders "
-                            "nothing");
+            Warn(block.loc, "the object '" + kw +
+                                "' is not supported by nsc and renders "
+                                "nothing");
         std::vector<Elem> none;
         placeholderObject_ = true;
         Value v = BuildObject(names_.Intern("union"), none, block.loc);
@@ -73,16 +74,28 @@ Value Evaluator::EvalBlock(const Item& block) {
     elems.reserve(block.body.size() + 4);
     Expand(block.body, &elems);
     switch (c) {
-        case BlockClass::Pigment: return BuildPigment(elems, block.loc);
-        case BlockClass::Finish: return BuildFinish(elems, block.loc);
-        case BlockClass::Texture: return BuildTexture(elems, block.loc);
-        case BlockClass::Interior: return BuildInterior(elems, block.loc);
-        case BlockClass::Camera: return BuildCamera(elems, block.loc);
-        case BlockClass::Transform: return BuildTransform(elems, block.loc);
-        case BlockClass::GlobalSettings: BuildGlobalSettings(elems, block.loc); return Value{};
-        case BlockClass::Background: BuildBackground(elems, block.loc); return Value{};
-        case BlockClass::List: return BuildList(elems, block.loc);
-        default: return BuildObject(block.sym, elems, block.loc);
+        case BlockClass::Pigment:
+            return BuildPigment(elems, block.loc);
+        case BlockClass::Finish:
+            return BuildFinish(elems, block.loc);
+        case BlockClass::Texture:
+            return BuildTexture(elems, block.loc);
+        case BlockClass::Interior:
+            return BuildInterior(elems, block.loc);
+        case BlockClass::Camera:
+            return BuildCamera(elems, block.loc);
+        case BlockClass::Transform:
+            return BuildTransform(elems, block.loc);
+        case BlockClass::GlobalSettings:
+            BuildGlobalSettings(elems, block.loc);
+            return Value{};
+        case BlockClass::Background:
+            BuildBackground(elems, block.loc);
+            return Value{};
+        case BlockClass::List:
+            return BuildList(elems, block.loc);
+        default:
+            return BuildObject(block.sym, elems, block.loc);
     }
 }
 

@@ -14,8 +14,12 @@ namespace nsc::lang {
 
 namespace {
 
-double Clamp(double f, double lo, double hi) { return f < lo ? lo : f > hi ? hi : f; }
-int ToInt(double f) { return std::isfinite(f) ? static_cast<int>(Clamp(f, -2e9, 2e9)) : 0; }
+double Clamp(double f, double lo, double hi) {
+    return f < lo ? lo : f > hi ? hi : f;
+}
+int ToInt(double f) {
+    return std::isfinite(f) ? static_cast<int>(Clamp(f, -2e9, 2e9)) : 0;
+}
 
 // |v| without overflow: the plain formula first (bit for bit what it always gave), and only
 // when its squares overflow, again on v scaled by its largest component (vlength(<1e200,0,0>)
@@ -87,9 +91,17 @@ struct BuiltinCall {
 Value Evaluator::EvalMathBuiltin(const Expr& e) {
     BuiltinCall call{*this, e};
     switch (e.builtin) {
-        case Builtin::Abs: return Value::Float(std::fabs(call.F(0)));
-        case Builtin::Sqrt: { double a = call.F(0); call.Domain(a >= 0); return Value::Float(std::sqrt(a)); }
-        case Builtin::Sqr: { double a = call.F(0); return Value::Float(a * a); }
+        case Builtin::Abs:
+            return Value::Float(std::fabs(call.F(0)));
+        case Builtin::Sqrt: {
+            double a = call.F(0);
+            call.Domain(a >= 0);
+            return Value::Float(std::sqrt(a));
+        }
+        case Builtin::Sqr: {
+            double a = call.F(0);
+            return Value::Float(a * a);
+        }
         case Builtin::Pow: {
             double a = call.F(0), b = call.F(1);
             // POV-Ray 3.7 stops at pow(0, 0) too ("Domain error"); it returns inf for pow(0, -1)
@@ -99,36 +111,75 @@ Value Evaluator::EvalMathBuiltin(const Expr& e) {
                 call.OutOfDomain("pow(0, " + Num(b) + "): 0 to a negative power is infinite");
             if (a < 0 && std::isfinite(b) && b != std::floor(b))
                 call.OutOfDomain("pow(" + Num(a) + ", " + Num(b) +
-                            "): a negative number to a fractional power is not a real number");
+                                 "): a negative number to a fractional power is not a real number");
             return Value::Float(std::pow(a, b));
         }
-        case Builtin::Exp: return Value::Float(std::exp(call.F(0)));
-        case Builtin::Log: { double a = call.F(0); call.Domain(a > 0); return Value::Float(std::log10(a)); }
-        case Builtin::Ln: { double a = call.F(0); call.Domain(a > 0); return Value::Float(std::log(a)); }
-        case Builtin::Sin: return Value::Float(std::sin(call.F(0)));
-        case Builtin::Cos: return Value::Float(std::cos(call.F(0)));
-        case Builtin::Tan: return Value::Float(std::tan(call.F(0)));
-        case Builtin::Asin: { double a = call.F(0); call.Domain(a >= -1 && a <= 1); return Value::Float(std::asin(a)); }
-        case Builtin::Acos: { double a = call.F(0); call.Domain(a >= -1 && a <= 1); return Value::Float(std::acos(a)); }
-        case Builtin::Atan: return Value::Float(std::atan(call.F(0)));
+        case Builtin::Exp:
+            return Value::Float(std::exp(call.F(0)));
+        case Builtin::Log: {
+            double a = call.F(0);
+            call.Domain(a > 0);
+            return Value::Float(std::log10(a));
+        }
+        case Builtin::Ln: {
+            double a = call.F(0);
+            call.Domain(a > 0);
+            return Value::Float(std::log(a));
+        }
+        case Builtin::Sin:
+            return Value::Float(std::sin(call.F(0)));
+        case Builtin::Cos:
+            return Value::Float(std::cos(call.F(0)));
+        case Builtin::Tan:
+            return Value::Float(std::tan(call.F(0)));
+        case Builtin::Asin: {
+            double a = call.F(0);
+            call.Domain(a >= -1 && a <= 1);
+            return Value::Float(std::asin(a));
+        }
+        case Builtin::Acos: {
+            double a = call.F(0);
+            call.Domain(a >= -1 && a <= 1);
+            return Value::Float(std::acos(a));
+        }
+        case Builtin::Atan:
+            return Value::Float(std::atan(call.F(0)));
         case Builtin::Atan2: {
             double a = call.F(0), b = call.F(1);
-            if (a == 0 && b == 0) call.OutOfDomain("atan2(0, 0) has no angle (POV-Ray stops here too)");
+            if (a == 0 && b == 0)
+                call.OutOfDomain("atan2(0, 0) has no angle (POV-Ray stops here too)");
             return Value::Float(std::atan2(a, b));
         }
-        case Builtin::Sinh: return Value::Float(std::sinh(call.F(0)));
-        case Builtin::Cosh: return Value::Float(std::cosh(call.F(0)));
-        case Builtin::Tanh: return Value::Float(std::tanh(call.F(0)));
-        case Builtin::Asinh: return Value::Float(std::asinh(call.F(0)));
-        case Builtin::Acosh: { double a = call.F(0); call.Domain(a >= 1); return Value::Float(std::acosh(a)); }
-        case Builtin::Atanh: { double a = call.F(0); call.Domain(a > -1 && a < 1); return Value::Float(std::atanh(a)); }
+        case Builtin::Sinh:
+            return Value::Float(std::sinh(call.F(0)));
+        case Builtin::Cosh:
+            return Value::Float(std::cosh(call.F(0)));
+        case Builtin::Tanh:
+            return Value::Float(std::tanh(call.F(0)));
+        case Builtin::Asinh:
+            return Value::Float(std::asinh(call.F(0)));
+        case Builtin::Acosh: {
+            double a = call.F(0);
+            call.Domain(a >= 1);
+            return Value::Float(std::acosh(a));
+        }
+        case Builtin::Atanh: {
+            double a = call.F(0);
+            call.Domain(a > -1 && a < 1);
+            return Value::Float(std::atanh(a));
+        }
         // POV-Ray multiplies by pi/180 in one step (M_PI_180): its last bits (radians(3) differed
         // in the 17th digit), and radians(1e308) does not overflow.
-        case Builtin::Radians: return Value::Float(call.F(0) * (M_PI / 180.0));
-        case Builtin::Degrees: return Value::Float(call.F(0) * 180.0 / M_PI);
-        case Builtin::Int: return Value::Float(std::trunc(call.F(0)));
-        case Builtin::Floor: return Value::Float(std::floor(call.F(0)));
-        case Builtin::Ceil: return Value::Float(std::ceil(call.F(0)));
+        case Builtin::Radians:
+            return Value::Float(call.F(0) * (M_PI / 180.0));
+        case Builtin::Degrees:
+            return Value::Float(call.F(0) * 180.0 / M_PI);
+        case Builtin::Int:
+            return Value::Float(std::trunc(call.F(0)));
+        case Builtin::Floor:
+            return Value::Float(std::floor(call.F(0)));
+        case Builtin::Ceil:
+            return Value::Float(std::ceil(call.F(0)));
         // Their remainder or quotient by 0 has no value (POV-Ray prints -nan and -2147483648).
         case Builtin::Mod: {
             double a = call.F(0), b = call.F(1);
@@ -156,8 +207,8 @@ Value Evaluator::EvalMathBuiltin(const Expr& e) {
         }
         case Builtin::Seed: {
             double s = call.F(0);
-            randStreams_.push_back(static_cast<std::uint32_t>(static_cast<std::int64_t>(
-                std::isfinite(s) ? Clamp(s, -9e18, 9e18) : 0)));
+            randStreams_.push_back(static_cast<std::uint32_t>(
+                static_cast<std::int64_t>(std::isfinite(s) ? Clamp(s, -9e18, 9e18) : 0)));
             return Value::Float(static_cast<double>(randStreams_.size() - 1));
         }
         case Builtin::Rand: {
@@ -175,18 +226,21 @@ Value Evaluator::EvalMathBuiltin(const Expr& e) {
             auto whole = [&](std::size_t i) {
                 double f = call.F(i);
                 if (!(std::fabs(f) < 9.2e18))
-                    Fail(e.args[i]->loc, Name(e.sym) + ": " + Num(f) +
-                                             " is outside the range of 64-bit integers");
+                    Fail(e.args[i]->loc,
+                         Name(e.sym) + ": " + Num(f) + " is outside the range of 64-bit integers");
                 return static_cast<long long>(f);
             };
             long long r = whole(0);
             for (std::size_t i = 1; i < e.args.size(); ++i) {
                 long long b = whole(i);
-                r = e.builtin == Builtin::Bitwise_And ? (r & b) : e.builtin == Builtin::Bitwise_Or ? (r | b) : (r ^ b);
+                r = e.builtin == Builtin::Bitwise_And  ? (r & b)
+                    : e.builtin == Builtin::Bitwise_Or ? (r | b)
+                                                       : (r ^ b);
             }
             return Value::Float(static_cast<double>(r));
         }
-        default: break;
+        default:
+            break;
     }
     Fail(e.loc, "internal error: a built-in of another family");
 }
@@ -195,7 +249,8 @@ Value Evaluator::EvalMathBuiltin(const Expr& e) {
 Value Evaluator::EvalVectorBuiltin(const Expr& e) {
     BuiltinCall call{*this, e};
     switch (e.builtin) {
-        case Builtin::Vlength: return Value::Float(Length(call.V(0)));
+        case Builtin::Vlength:
+            return Value::Float(Length(call.V(0)));
         case Builtin::Vnormalize: {
             glm::dvec3 a = call.V(0);
             double l = Length(a);
@@ -205,8 +260,14 @@ Value Evaluator::EvalVectorBuiltin(const Expr& e) {
             }
             return Value::Vec3(a / l);
         }
-        case Builtin::Vdot: { glm::dvec3 a = call.V(0), b = call.V(1); return Value::Float(glm::dot(a, b)); }
-        case Builtin::Vcross: { glm::dvec3 a = call.V(0), b = call.V(1); return Value::Vec3(glm::cross(a, b)); }
+        case Builtin::Vdot: {
+            glm::dvec3 a = call.V(0), b = call.V(1);
+            return Value::Float(glm::dot(a, b));
+        }
+        case Builtin::Vcross: {
+            glm::dvec3 a = call.V(0), b = call.V(1);
+            return Value::Vec3(glm::cross(a, b));
+        }
         case Builtin::Vrotate: {
             glm::dvec3 a = call.V(0), r = call.V(1);
             return Value::Vec3(glm::dvec3(PovRotation(r) * glm::dvec4(a, 1.0)));
@@ -219,7 +280,8 @@ Value Evaluator::EvalVectorBuiltin(const Expr& e) {
             glm::dmat4 m = glm::rotate(glm::dmat4(1.0), deg * M_PI / 180.0, axis / axisLength);
             return Value::Vec3(glm::dvec3(m * glm::dvec4(a, 1.0)));
         }
-        default: break;
+        default:
+            break;
     }
     Fail(e.loc, "internal error: a built-in of another family");
 }
@@ -271,20 +333,26 @@ Value Evaluator::EvalStringBuiltin(const Expr& e) {
             if (c < 0 || c > 255) Fail(e.args[0]->loc, "chr() needs a value from 0 to 255");
             return Value::String(std::string(1, static_cast<char>(c)));
         }
-        case Builtin::Strlen: return Value::Float(static_cast<double>(call.S(0).size()));
+        case Builtin::Strlen:
+            return Value::Float(static_cast<double>(call.S(0).size()));
         case Builtin::Substr: {
             std::string s = call.S(0);
             int p = ToInt(call.F(1)), l = ToInt(call.F(2));
-            if (p < 1 || l < 0 || static_cast<std::size_t>(p - 1) + static_cast<std::size_t>(l) > s.size())
+            if (p < 1 || l < 0 ||
+                static_cast<std::size_t>(p - 1) + static_cast<std::size_t>(l) > s.size())
                 Fail(e.loc, "substr(): position " + std::to_string(p) + " and length " +
                                 std::to_string(l) + " are outside a string of length " +
                                 std::to_string(s.size()));
-            return Value::String(s.substr(static_cast<std::size_t>(p - 1), static_cast<std::size_t>(l)));
+            return Value::String(
+                s.substr(static_cast<std::size_t>(p - 1), static_cast<std::size_t>(l)));
         }
         case Builtin::Strupr:
         case Builtin::Strlwr: {
             std::string s = call.S(0);
-            for (char& c : s) c = static_cast<char>(e.builtin == Builtin::Strupr ? std::toupper(static_cast<unsigned char>(c)) : std::tolower(static_cast<unsigned char>(c)));
+            for (char& c : s)
+                c = static_cast<char>(e.builtin == Builtin::Strupr
+                                          ? std::toupper(static_cast<unsigned char>(c))
+                                          : std::tolower(static_cast<unsigned char>(c)));
             return Value::String(s);
         }
         case Builtin::Val: {
@@ -310,7 +378,8 @@ Value Evaluator::EvalStringBuiltin(const Expr& e) {
             return Value::Float(ca - cb);
         }
 
-        default: break;
+        default:
+            break;
     }
     Fail(e.loc, "internal error: a built-in of another family");
 }
@@ -321,13 +390,12 @@ Value Evaluator::EvalQueryBuiltin(const Expr& e) {
     switch (e.builtin) {
         case Builtin::Defined: {
             const Expr& arg = *e.args[0];
-            if (arg.kind != Expr::Kind::Index)
-                return Value::Float(Lookup(arg.sym) ? 1 : 0);
+            if (arg.kind != Expr::Kind::Index) return Value::Float(Lookup(arg.sym) ? 1 : 0);
             // defined(A[i]...): false for an unset element; the array itself must exist.
             Value* base = Lookup(arg.args[0]->sym);
             if (!base)  // POV-Ray stops here too ("Expected ')', [ found instead")
-                Fail(arg.loc, "defined(" + Name(arg.args[0]->sym) +
-                                  "[...]): the array is not declared");
+                Fail(arg.loc,
+                     "defined(" + Name(arg.args[0]->sym) + "[...]): the array is not declared");
             Value cur = *base;
             std::size_t next = 1;
             while (next < arg.args.size()) {
@@ -370,13 +438,13 @@ Value Evaluator::EvalQueryBuiltin(const Expr& e) {
             const std::string name = call.S(0);
             FileRead r = Files().Find(name, FolderOf(e.loc.file), 0);
             if (r.status == FileRead::Status::Refused)
-                Warn(e.loc, "file_exists(\"" + name + "\") is 0: " +
-                                FileReadMessage(r, "file", name, Files()));
-            return Value::Float(r.status == FileRead::Status::Ok ||
-                                        r.status == FileRead::Status::TooLarge
-                                    ? 1 : 0);
+                Warn(e.loc, "file_exists(\"" + name +
+                                "\") is 0: " + FileReadMessage(r, "file", name, Files()));
+            return Value::Float(
+                r.status == FileRead::Status::Ok || r.status == FileRead::Status::TooLarge ? 1 : 0);
         }
-        default: break;
+        default:
+            break;
     }
     Fail(e.loc, "internal error: a built-in of another family");
 }
@@ -384,27 +452,64 @@ Value Evaluator::EvalQueryBuiltin(const Expr& e) {
 // Built-ins on constants and what the command line sets (clock, frame, image size).
 Value Evaluator::EvalConstantBuiltin(const Expr& e) {
     switch (e.builtin) {
-        case Builtin::Pi: return Value::Float(M_PI);
-        case Builtin::True: case Builtin::On: case Builtin::Yes: return Value::Float(1);
-        case Builtin::False: case Builtin::Off: case Builtin::No: return Value::Float(0);
-        case Builtin::X: { double c[3] = {1, 0, 0}; return Value::Vector(3, c); }
-        case Builtin::Y: { double c[3] = {0, 1, 0}; return Value::Vector(3, c); }
-        case Builtin::Z: { double c[3] = {0, 0, 1}; return Value::Vector(3, c); }
-        case Builtin::T: { double c[4] = {0, 0, 0, 1}; return Value::Vector(4, c); }
-        case Builtin::U: { double c[2] = {1, 0}; return Value::Vector(2, c); }
-        case Builtin::V: { double c[2] = {0, 1}; return Value::Vector(2, c); }
-        case Builtin::Clock: return Value::Float(options_.clock);
-        case Builtin::ClockDelta: return Value::Float(options_.clockDelta);
-        case Builtin::ClockOn: return Value::Float(options_.finalFrame > options_.initialFrame ? 1 : 0);
-        case Builtin::FrameNumber: return Value::Float(options_.frameNumber);
-        case Builtin::InitialFrame: return Value::Float(options_.initialFrame);
-        case Builtin::FinalFrame: return Value::Float(options_.finalFrame);
-        case Builtin::InitialClock: return Value::Float(options_.initialClock);
-        case Builtin::FinalClock: return Value::Float(options_.finalClock);
-        case Builtin::ImageWidth: return Value::Float(options_.imageWidth);
-        case Builtin::ImageHeight: return Value::Float(options_.imageHeight);
-        case Builtin::Version: return Value::Float(languageVersion_);
-        default: break;
+        case Builtin::Pi:
+            return Value::Float(M_PI);
+        case Builtin::True:
+        case Builtin::On:
+        case Builtin::Yes:
+            return Value::Float(1);
+        case Builtin::False:
+        case Builtin::Off:
+        case Builtin::No:
+            return Value::Float(0);
+        case Builtin::X: {
+            double c[3] = {1, 0, 0};
+            return Value::Vector(3, c);
+        }
+        case Builtin::Y: {
+            double c[3] = {0, 1, 0};
+            return Value::Vector(3, c);
+        }
+        case Builtin::Z: {
+            double c[3] = {0, 0, 1};
+            return Value::Vector(3, c);
+        }
+        case Builtin::T: {
+            double c[4] = {0, 0, 0, 1};
+            return Value::Vector(4, c);
+        }
+        case Builtin::U: {
+            double c[2] = {1, 0};
+            return Value::Vector(2, c);
+        }
+        case Builtin::V: {
+            double c[2] = {0, 1};
+            return Value::Vector(2, c);
+        }
+        case Builtin::Clock:
+            return Value::Float(options_.clock);
+        case Builtin::ClockDelta:
+            return Value::Float(options_.clockDelta);
+        case Builtin::ClockOn:
+            return Value::Float(options_.finalFrame > options_.initialFrame ? 1 : 0);
+        case Builtin::FrameNumber:
+            return Value::Float(options_.frameNumber);
+        case Builtin::InitialFrame:
+            return Value::Float(options_.initialFrame);
+        case Builtin::FinalFrame:
+            return Value::Float(options_.finalFrame);
+        case Builtin::InitialClock:
+            return Value::Float(options_.initialClock);
+        case Builtin::FinalClock:
+            return Value::Float(options_.finalClock);
+        case Builtin::ImageWidth:
+            return Value::Float(options_.imageWidth);
+        case Builtin::ImageHeight:
+            return Value::Float(options_.imageHeight);
+        case Builtin::Version:
+            return Value::Float(languageVersion_);
+        default:
+            break;
     }
     Fail(e.loc, "internal error: a built-in of another family");
 }

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <sstream>
 
-
 #include "lang/syntax/lexer.h"
 #include "lang/syntax/parser.h"
 
@@ -25,21 +24,36 @@ constexpr std::size_t kLargeCopyElements = 1 << 16;
 
 const char* KindName(ValueKind kind) {
     switch (kind) {
-        case ValueKind::None: return "nothing";
-        case ValueKind::Float: return "a float";
-        case ValueKind::Vector: return "a vector";
-        case ValueKind::Color: return "a colour";
-        case ValueKind::String: return "a string";
-        case ValueKind::Array: return "an array";
-        case ValueKind::Object: return "an object";
-        case ValueKind::Pigment: return "a pigment";
-        case ValueKind::Finish: return "a finish";
-        case ValueKind::Texture: return "a texture";
-        case ValueKind::Interior: return "an interior";
-        case ValueKind::Camera: return "a camera";
-        case ValueKind::Transform: return "a transform";
-        case ValueKind::Macro: return "a macro";
-        case ValueKind::Ignored: return "an ignored block";
+        case ValueKind::None:
+            return "nothing";
+        case ValueKind::Float:
+            return "a float";
+        case ValueKind::Vector:
+            return "a vector";
+        case ValueKind::Color:
+            return "a colour";
+        case ValueKind::String:
+            return "a string";
+        case ValueKind::Array:
+            return "an array";
+        case ValueKind::Object:
+            return "an object";
+        case ValueKind::Pigment:
+            return "a pigment";
+        case ValueKind::Finish:
+            return "a finish";
+        case ValueKind::Texture:
+            return "a texture";
+        case ValueKind::Interior:
+            return "an interior";
+        case ValueKind::Camera:
+            return "a camera";
+        case ValueKind::Transform:
+            return "a transform";
+        case ValueKind::Macro:
+            return "a macro";
+        case ValueKind::Ignored:
+            return "an ignored block";
     }
     return "a value";
 }
@@ -56,7 +70,9 @@ void Evaluator::Fail(SourceLoc loc, const std::string& message) {
     throw EvalAbort{};
 }
 
-void Evaluator::Warn(SourceLoc loc, const std::string& message) { diags_.Warning(loc, message); }
+void Evaluator::Warn(SourceLoc loc, const std::string& message) {
+    diags_.Warning(loc, message);
+}
 
 void Evaluator::CheckLength(std::size_t length, SourceLoc loc) {
     if (length >= (std::size_t(1) << 20))
@@ -129,11 +145,12 @@ std::string Evaluator::FolderOf(int file) const {
 }
 
 std::string Evaluator::OutOfMemory(const std::string& doing) const {
-    std::string budget = memory_.Limit() > 0
-                             ? "the budget is " + FormatBytes(double(memory_.Limit())) + ": --max-memory"
-                             : "--max-memory sets a budget";
-    return "out of memory " + doing + " (" + FormatBytes(double(ResidentBytes())) +
-           " in use; " + budget + ")";
+    std::string budget =
+        memory_.Limit() > 0
+            ? "the budget is " + FormatBytes(double(memory_.Limit())) + ": --max-memory"
+            : "--max-memory sets a budget";
+    return "out of memory " + doing + " (" + FormatBytes(double(ResidentBytes())) + " in use; " +
+           budget + ")";
 }
 
 void Evaluator::CheckMemory(SourceLoc loc, const std::string& what, std::size_t moreBytes) {
@@ -158,8 +175,7 @@ void Evaluator::RunFile(int file) {
         diags_.Error(SourceLoc{file, 1, 1}, OutOfMemory("reading this file"));
         return;
     }
-    parseSeconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    parseSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (diags_.ErrorCount() > before) return;
     programs_.push_back(std::move(program));
     const Program& prog = *programs_.back();
@@ -201,7 +217,8 @@ void Evaluator::TopLevel(std::vector<Elem>& elems) {
         if (el.isKeyword) Fail(el.loc, "unexpected keyword '" + Name(el.sym) + "' at top level");
         Value& v = el.value;
         switch (v.kind) {
-            case ValueKind::None: break;
+            case ValueKind::None:
+                break;
             case ValueKind::Object: {
                 const ObjNode& node = v.Obj();
                 if (node.isLight) {
@@ -273,7 +290,9 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
             if (el.value.kind != ValueKind::None) out->push_back(std::move(el));
             return Flow::Normal;
         }
-        case Item::Kind::Declare: Declare(item); return Flow::Normal;
+        case Item::Kind::Declare:
+            Declare(item);
+            return Flow::Normal;
         case Item::Kind::Undef: {
             for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
                 if (it->vars.erase(item.sym)) {
@@ -282,7 +301,9 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
                 }
             return Flow::Normal;
         }
-        case Item::Kind::Include: Include(item, out); return Flow::Normal;
+        case Item::Kind::Include:
+            Include(item, out);
+            return Flow::Normal;
         case Item::Kind::MacroDef: {
             Value m;
             m.kind = ValueKind::Macro;
@@ -290,8 +311,10 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
             Assign(item.sym, std::move(m), false, item.loc);
             return Flow::Normal;
         }
-        case Item::Kind::While: return RunWhile(item, out);
-        case Item::Kind::For: return RunFor(item, out);
+        case Item::Kind::While:
+            return RunWhile(item, out);
+        case Item::Kind::For:
+            return RunFor(item, out);
         case Item::Kind::If: {
             for (std::size_t i = 0; i < item.exprs.size(); ++i)
                 if (IsTrue(EvalFloat(*item.exprs[i]))) return Expand(item.x->bodies[i], out);
@@ -312,19 +335,23 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
                     for (std::size_t d = 0; ok && d < item.exprs.size(); ++d) {
                         double f = EvalFloat(*item.exprs[d]);
                         auto ix = static_cast<std::int64_t>(f);
-                        if (!(f >= 0) || ix >= arr.dims[d]) ok = false;
-                        else flat = flat * arr.dims[d] + ix;
+                        if (!(f >= 0) || ix >= arr.dims[d])
+                            ok = false;
+                        else
+                            flat = flat * arr.dims[d] + ix;
                     }
-                    defined = ok && arr.elems[static_cast<std::size_t>(flat)].kind !=
-                                        ValueKind::None;
+                    defined =
+                        ok && arr.elems[static_cast<std::size_t>(flat)].kind != ValueKind::None;
                 }
             }
             if (defined != item.negate) return Expand(item.x->bodies[0], out);
             if (item.hasElse) return Expand(item.x->bodies[1], out);
             return Flow::Normal;
         }
-        case Item::Kind::Switch: return RunSwitch(item, out);
-        case Item::Kind::Break: return Flow::Break;
+        case Item::Kind::Switch:
+            return RunSwitch(item, out);
+        case Item::Kind::Break:
+            return Flow::Break;
         case Item::Kind::Version: {
             languageVersion_ = EvalFloat(*item.expr);
             return Flow::Normal;
@@ -361,8 +388,9 @@ void Evaluator::Declare(const Item& item) {
     if (v.kind == ValueKind::None)
         Fail(item.expr->loc, "the right side of #declare gives no value");
     if (!item.semicolon && v.IsNumeric() && languageVersion_ >= 3.5)
-        Fail(item.expr->loc, "a #declare of a float, vector or colour needs a ';' at its end "
-                             "(required since language version 3.5)");
+        Fail(item.expr->loc,
+             "a #declare of a float, vector or colour needs a ';' at its end "
+             "(required since language version 3.5)");
     if (item.exprs.empty()) {
         Assign(item.sym, std::move(v), item.isLocal, item.loc);
         return;
@@ -374,7 +402,8 @@ void Evaluator::Declare(const Item& item) {
     std::vector<std::int64_t> idx;
     for (const ExprPtr& ix : item.exprs) {
         double f = EvalFloat(*ix);
-        idx.push_back(std::isfinite(f) ? static_cast<std::int64_t>(std::max(-1.0, std::min(f, 9e18))) : -1);
+        idx.push_back(
+            std::isfinite(f) ? static_cast<std::int64_t>(std::max(-1.0, std::min(f, 9e18))) : -1);
     }
     a = Lookup(item.sym);  // evaluation may have rehashed the table
     std::shared_ptr<ArrayValue>& arr = std::get<std::shared_ptr<ArrayValue>>(a->ref);
@@ -384,14 +413,15 @@ void Evaluator::Declare(const Item& item) {
     std::int64_t flat = 0;
     for (std::size_t d = 0; d < idx.size(); ++d) {
         if (idx[d] < 0 || idx[d] >= arr->dims[d])
-            Fail(item.exprs[d]->loc, "array index " + std::to_string(idx[d]) +
-                                         " out of range 0.." + std::to_string(arr->dims[d] - 1));
+            Fail(item.exprs[d]->loc, "array index " + std::to_string(idx[d]) + " out of range 0.." +
+                                         std::to_string(arr->dims[d] - 1));
         flat = flat * arr->dims[d] + idx[d];
     }
     if (arr.use_count() > 1) {  // copy on write
         if (arr->elems.size() >= kLargeCopyElements)
-            CheckMemory(item.loc, "copying array '" + Name(item.sym) + "' of " +
-                                      std::to_string(arr->elems.size()) + " elements",
+            CheckMemory(item.loc,
+                        "copying array '" + Name(item.sym) + "' of " +
+                            std::to_string(arr->elems.size()) + " elements",
                         arr->elems.size() * sizeof(Value));
         arr = std::make_shared<ArrayValue>(*arr);
     }
@@ -475,17 +505,15 @@ void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
     CheckStack(call.loc, "macro calls", callStack_.size());
     StepMemory(call.loc, "in macro calls");
     if (static_cast<int>(callStack_.size()) >= options_.limits.maxMacroDepth)
-        Fail(call.loc, "macro calls nested deeper than " +
-                           std::to_string(options_.limits.maxMacroDepth) +
-                           " (Limits::maxMacroDepth; runaway recursion in '" +
-                           Name(call.sym) + "'?)");
+        Fail(call.loc,
+             "macro calls nested deeper than " + std::to_string(options_.limits.maxMacroDepth) +
+                 " (Limits::maxMacroDepth; runaway recursion in '" + Name(call.sym) + "'?)");
     Scope scope;
     scope.isMacro = true;
     std::vector<std::pair<Sym, Sym>> byReference;  // parameter -> caller identifier
     for (std::size_t i = 0; i < call.args.size(); ++i) {
         Value arg = Eval(*call.args[i]);
-        if (arg.kind == ValueKind::None)
-            Fail(call.args[i]->loc, "macro argument gives no value");
+        if (arg.kind == ValueKind::None) Fail(call.args[i]->loc, "macro argument gives no value");
         if (call.args[i]->kind == Expr::Kind::Ident && !call.args[i]->parens)
             byReference.emplace_back(macro.x->params[i], call.args[i]->sym);
         scope.vars[macro.x->params[i]] = std::move(arg);
@@ -515,8 +543,9 @@ Value Evaluator::EvalMacroValue(const Expr& e) {
                              Name(el.sym) + "'");
         if (el.value.kind == ValueKind::None) continue;
         if (found)
-            Fail(e.loc, "macro '" + Name(e.sym) + "' used as a value produced more than one "
-                                                  "value");
+            Fail(e.loc, "macro '" + Name(e.sym) +
+                            "' used as a value produced more than one "
+                            "value");
         found = &el;
     }
     if (!found) Fail(e.loc, "macro '" + Name(e.sym) + "' used as a value produced no value");
@@ -528,8 +557,8 @@ Value Evaluator::EvalMacroValue(const Expr& e) {
 void Evaluator::Include(const Item& item, std::vector<Elem>* out) {
     Value nameValue = Eval(*item.expr);
     if (nameValue.kind != ValueKind::String)
-        Fail(item.expr->loc, std::string("#include expects a file name string, got ") +
-                                 KindName(nameValue.kind));
+        Fail(item.expr->loc,
+             std::string("#include expects a file name string, got ") + KindName(nameValue.kind));
     const std::string& name = nameValue.Str();
     FileRead read = Files().Find(name, FolderOf(item.loc.file), MaxFileBytes());
     if (read.status != FileRead::Status::Ok) {
@@ -580,8 +609,7 @@ void Evaluator::Include(const Item& item, std::vector<Elem>* out) {
         TokenStream tokens(sources_.File(file).text, file, names_);
         program = Parse(tokens, file, names_, diags_, /*included=*/true, &stack_, &memory_);
     }  // the tokens go before evaluation starts
-    parseSeconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    parseSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (diags_.ErrorCount() > before) throw EvalAbort{};
     programs_.push_back(std::move(program));
     const Program& prog = *programs_.back();

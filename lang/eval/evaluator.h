@@ -19,13 +19,13 @@
 #include <unordered_set>
 #include <vector>
 
-#include "lang/syntax/ast.h"
 #include "lang/diagnostics.h"
+#include "lang/eval/value.h"
 #include "lang/io/file_access.h"
+#include "lang/lang.h"
 #include "lang/memory_budget.h"
 #include "lang/stack_guard.h"
-#include "lang/lang.h"
-#include "lang/eval/value.h"
+#include "lang/syntax/ast.h"
 
 namespace nsc::lang {
 
@@ -129,8 +129,20 @@ class Evaluator {
     void BuildBackground(std::vector<Elem>& elems, SourceLoc loc);
     bool IsIgnoredBlock(const std::string& keyword) const;
     enum class BlockClass : std::uint8_t {
-        Unknown, Ignored, Unsupported, Pigment, Finish, Texture, Interior, Camera, Transform,
-        GlobalSettings, Background, List, Object, Bad,
+        Unknown,
+        Ignored,
+        Unsupported,
+        Pigment,
+        Finish,
+        Texture,
+        Interior,
+        Camera,
+        Transform,
+        GlobalSettings,
+        Background,
+        List,
+        Object,
+        Bad,
     };
     BlockClass ClassifyBlock(Sym keyword);
     std::vector<BlockClass> blockClass_;  ///< by keyword Sym; Unknown until first classified
@@ -148,9 +160,9 @@ class Evaluator {
     std::vector<ExprPtr> keepAlive_;
     std::vector<Scope> scopes_;
     std::vector<CallFrame> callStack_;
-    std::vector<int> includeStack_;  ///< file indices being evaluated
+    std::vector<int> includeStack_;              ///< file indices being evaluated
     std::vector<std::string> includeCanonical_;  ///< their canonical paths ("" for text)
-    StackGuard stack_;  ///< from where RunFile started
+    StackGuard stack_;                           ///< from where RunFile started
     void CheckStack(SourceLoc loc, const char* what, std::size_t depth);
     std::optional<FileAccess> files_;  ///< set by the first RunFile, from the scene's folder
     MemoryBudget memory_{0};

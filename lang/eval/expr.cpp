@@ -42,7 +42,9 @@ double Evaluator::ToFloat(const Value& v, SourceLoc loc, const char* what) {
     Fail(loc, std::string("expected ") + what + ", got " + KindName(v.kind));
 }
 
-double Evaluator::EvalFloat(const Expr& e) { return ToFloat(Eval(e), e.loc); }
+double Evaluator::EvalFloat(const Expr& e) {
+    return ToFloat(Eval(e), e.loc);
+}
 
 glm::dvec3 Evaluator::ToVec3(const Value& v, SourceLoc loc, const char* what) {
     if (v.kind == ValueKind::Float) return glm::dvec3(v.v[0]);
@@ -67,8 +69,10 @@ scene::Color Evaluator::ToColor(const Value& v, SourceLoc loc) {
         if (!std::isfinite(x)) Fail(loc, "colour component is not a finite number");
         // A colour is multiplied by lights, finishes and other colours along a ray.
         if (!(std::fabs(x) <= kMaxMagnitude))
-            Fail(loc, "a colour component is " + Num(x) + ", too large: nsc limits colours to "
-                      "magnitudes of " + Num(kMaxMagnitude) + " (larger ones overflow the shading)");
+            Fail(loc, "a colour component is " + Num(x) +
+                          ", too large: nsc limits colours to "
+                          "magnitudes of " +
+                          Num(kMaxMagnitude) + " (larger ones overflow the shading)");
     }
     return scene::Color{c[0], c[1], c[2], c[3], c[4]};
 }
@@ -135,7 +139,7 @@ Value Evaluator::EvalArrayDecl(const Expr& e) {
         // Walk the nested initialiser: each level must match its dimension exactly.
         std::size_t next = 0;
         std::function<void(const Expr&, std::size_t)> fill = [&](const Expr& list,
-                                                                  std::size_t dim) {
+                                                                 std::size_t dim) {
             if (list.kind != Expr::Kind::List)
                 Fail(list.loc, "expected a '{ ... }' initialiser for array dimension " +
                                    std::to_string(dim + 1));
@@ -170,8 +174,10 @@ Value Evaluator::Eval(const Expr& e) {
     // share where macro calls and includes stop, so that those are named when they are why.
     if (stack_.Exhausted(0.5625)) Fail(e.loc, "expression nested too deep for the thread's stack");
     switch (e.kind) {
-        case Expr::Kind::Number: return Value::Float(e.number);
-        case Expr::Kind::String: return Value::String(e.x->text);
+        case Expr::Kind::Number:
+            return Value::Float(e.number);
+        case Expr::Kind::String:
+            return Value::String(e.x->text);
         case Expr::Kind::Ident: {  // the commonest expression: kept inline
             Value* v = Lookup(e.sym);
             if (!v) Fail(e.loc, "undefined identifier '" + Name(e.sym) + "'");
@@ -179,34 +185,43 @@ Value Evaluator::Eval(const Expr& e) {
                 Fail(e.loc, "macro '" + Name(e.sym) + "' used without an argument list '()'");
             return *v;
         }
-        case Expr::Kind::Unary: return EvalUnary(e);
-        case Expr::Kind::Binary: return EvalBinary(e);
+        case Expr::Kind::Unary:
+            return EvalUnary(e);
+        case Expr::Kind::Binary:
+            return EvalBinary(e);
         case Expr::Kind::Ternary: {
             double c = EvalFloat(*e.args[0]);
             return Eval(*e.args[IsTrue(c) ? 1 : 2]);
         }
-        case Expr::Kind::Vector: return EvalVector(e);
+        case Expr::Kind::Vector:
+            return EvalVector(e);
         case Expr::Kind::Call:
             if (e.builtin != Builtin::None) return EvalBuiltin(e);
             return EvalMacroValue(e);
-        case Expr::Kind::Member: return EvalMember(e);
-        case Expr::Kind::Index: return EvalIndex(e);
-        case Expr::Kind::Color: return EvalColor(e);
-        case Expr::Kind::Block: return EvalBlock(*e.x->block);
-        case Expr::Kind::ArrayDecl: return EvalArrayDecl(e);
-        case Expr::Kind::List: Fail(e.loc, "a '{ ... }' list is only allowed in an array "
-                                           "initialiser");
-        case Expr::Kind::Directives: return EvalDirectivesValue(e);
+        case Expr::Kind::Member:
+            return EvalMember(e);
+        case Expr::Kind::Index:
+            return EvalIndex(e);
+        case Expr::Kind::Color:
+            return EvalColor(e);
+        case Expr::Kind::Block:
+            return EvalBlock(*e.x->block);
+        case Expr::Kind::ArrayDecl:
+            return EvalArrayDecl(e);
+        case Expr::Kind::List:
+            Fail(e.loc,
+                 "a '{ ... }' list is only allowed in an array "
+                 "initialiser");
+        case Expr::Kind::Directives:
+            return EvalDirectivesValue(e);
     }
     Fail(e.loc, "internal error: unknown expression");
 }
 
-
 Value Evaluator::EvalUnary(const Expr& e) {
     Value a = Eval(*e.args[0]);
     if (!a.IsNumeric())
-        Fail(e.loc, "operator '" + PunctText(e.op) + "' needs a number, got " +
-                        KindName(a.kind));
+        Fail(e.loc, "operator '" + PunctText(e.op) + "' needs a number, got " + KindName(a.kind));
     if (e.op == '-') {
         for (int i = 0; i < a.n; ++i) a.v[i] = -a.v[i];
     } else if (e.op == '!') {
@@ -219,8 +234,7 @@ Value Evaluator::EvalUnary(const Expr& e) {
 
 Value Evaluator::EvalBinary(const Expr& e) {
     const std::uint16_t op = e.op;
-    constexpr std::uint16_t kLe = PunctCode("<="), kGe = PunctCode(">="),
-                            kNe = PunctCode("!=");
+    constexpr std::uint16_t kLe = PunctCode("<="), kGe = PunctCode(">="), kNe = PunctCode("!=");
     if (op == '&' || op == '|') {
         // POV-Ray evaluates both sides; so do we (side effects like rand() count).
         double a = EvalFloat(*e.args[0]);
@@ -233,8 +247,7 @@ Value Evaluator::EvalBinary(const Expr& e) {
     Value b = Eval(*e.args[1]);
     if (!a.IsNumeric() || !b.IsNumeric()) {
         const Value& bad = a.IsNumeric() ? b : a;
-        Fail(e.loc, "operator '" + PunctText(e.op) + "' needs numbers, got " +
-                        KindName(bad.kind));
+        Fail(e.loc, "operator '" + PunctText(e.op) + "' needs numbers, got " + KindName(bad.kind));
     }
     if (op == '<' || op == kLe || op == '>' || op == kGe || op == '=' || op == kNe) {
         if (a.kind != ValueKind::Float || b.kind != ValueKind::Float)
@@ -243,17 +256,23 @@ Value Evaluator::EvalBinary(const Expr& e) {
         double x = a.v[0], y = b.v[0];
         // As POV-Ray: `=` within 1e-10, `<=`/`>=` with the same tolerance, `<`/`>`
         // exact.
-        bool r = op == '<' ? x < y : op == kLe ? x <= y + kEpsilon : op == '>' ? x > y
-               : op == kGe ? x >= y - kEpsilon : op == '=' ? std::fabs(x - y) < kEpsilon
-                                               : !(std::fabs(x - y) < kEpsilon);
+        bool r = op == '<'   ? x < y
+                 : op == kLe ? x <= y + kEpsilon
+                 : op == '>' ? x > y
+                 : op == kGe ? x >= y - kEpsilon
+                 : op == '=' ? std::fabs(x - y) < kEpsilon
+                             : !(std::fabs(x - y) < kEpsilon);
         return Value::Float(r ? 1 : 0);
     }
     if (a.kind == ValueKind::Float && b.kind == ValueKind::Float) {
         double x = a.v[0], y = b.v[0];
         switch (op) {
-            case '+': return Value::Float(x + y);
-            case '-': return Value::Float(x - y);
-            case '*': return Value::Float(x * y);
+            case '+':
+                return Value::Float(x + y);
+            case '-':
+                return Value::Float(x - y);
+            case '*':
+                return Value::Float(x * y);
             default:
                 if (y == 0) {
                     Warn(e.loc, "division by zero");
@@ -263,10 +282,9 @@ Value Evaluator::EvalBinary(const Expr& e) {
         }
     }
     int n = std::max(a.n, b.n);
-    ValueKind kind = (a.kind == ValueKind::Color || b.kind == ValueKind::Color)
-                         ? ValueKind::Color
-                     : n > 1 ? ValueKind::Vector
-                             : ValueKind::Float;
+    ValueKind kind = (a.kind == ValueKind::Color || b.kind == ValueKind::Color) ? ValueKind::Color
+                     : n > 1                                                    ? ValueKind::Vector
+                                                                                : ValueKind::Float;
     if (kind == ValueKind::Color) n = 5;
     double x[5], y[5];
     Promote(a, n, x);
@@ -276,9 +294,15 @@ Value Evaluator::EvalBinary(const Expr& e) {
     r.n = n;
     for (int i = 0; i < n; ++i) {
         switch (op) {
-            case '+': r.v[i] = x[i] + y[i]; break;
-            case '-': r.v[i] = x[i] - y[i]; break;
-            case '*': r.v[i] = x[i] * y[i]; break;
+            case '+':
+                r.v[i] = x[i] + y[i];
+                break;
+            case '-':
+                r.v[i] = x[i] - y[i];
+                break;
+            case '*':
+                r.v[i] = x[i] * y[i];
+                break;
             case '/':
                 if (y[i] == 0) Warn(e.loc, "division by zero");
                 r.v[i] = y[i] == 0 ? kDivisionByZero : x[i] / y[i];
@@ -311,8 +335,8 @@ Value Evaluator::EvalVector(const Expr& e) {
         }
         Value a = Eval(*e.args[i]);
         if (a.kind != ValueKind::Float)
-            Fail(e.args[i]->loc, std::string("vector components must be floats, got ") +
-                                     KindName(a.kind));
+            Fail(e.args[i]->loc,
+                 std::string("vector components must be floats, got ") + KindName(a.kind));
         c[i] = a.v[0];
     }
     if (spliced) return EvalSplicedVector(e);
@@ -336,8 +360,7 @@ Value Evaluator::EvalMember(const Expr& e) {
     if (a.kind != ValueKind::Vector && a.kind != ValueKind::Color)
         Fail(e.loc, "'." + m + "' needs a vector or colour, got " + KindName(a.kind));
     if (idx >= a.n)
-        Fail(e.loc, "a " + std::to_string(a.n) + "-component vector has no '." + m +
-                        "' component");
+        Fail(e.loc, "a " + std::to_string(a.n) + "-component vector has no '." + m + "' component");
     return Value::Float(a.v[idx]);
 }
 
@@ -352,16 +375,15 @@ Value Evaluator::EvalIndex(const Expr& e) {
         std::shared_ptr<ArrayValue> arr = cur.Arr();
         std::size_t nIdx = arr->dims.size();
         if (e.args.size() - next < nIdx)
-            Fail(e.loc, "array '" + name + "' has " + std::to_string(nIdx) +
-                            " dimension(s), " + std::to_string(e.args.size() - next) +
-                            " index(es) given");
+            Fail(e.loc, "array '" + name + "' has " + std::to_string(nIdx) + " dimension(s), " +
+                            std::to_string(e.args.size() - next) + " index(es) given");
         std::int64_t flat = 0;
         for (std::size_t d = 0; d < nIdx; ++d) {
             const Expr& ixExpr = *e.args[next + d];
             double f = EvalFloat(ixExpr);
-            std::int64_t ix = std::isfinite(f) ? static_cast<std::int64_t>(
-                                                     std::max(-1.0, std::min(f, 9e18)))
-                                               : -1;
+            std::int64_t ix = std::isfinite(f)
+                                  ? static_cast<std::int64_t>(std::max(-1.0, std::min(f, 9e18)))
+                                  : -1;
             if (ix < 0 || ix >= arr->dims[d])
                 Fail(ixExpr.loc, "array index " + std::to_string(ix) + " out of range 0.." +
                                      std::to_string(arr->dims[d] - 1));
@@ -448,8 +470,10 @@ Value Evaluator::EvalSplicedVector(const Expr& e) {
             CallMacro(*a, &elems);
             for (Elem& el : elems) {
                 if (el.isKeyword)
-                    Fail(el.loc, "macro '" + Name(a->sym) + "' used in a vector produced the "
-                                 "keyword '" + Name(el.sym) + "'");
+                    Fail(el.loc, "macro '" + Name(a->sym) +
+                                     "' used in a vector produced the "
+                                     "keyword '" +
+                                     Name(el.sym) + "'");
                 if (el.value.kind != ValueKind::None)
                     comps.emplace_back(std::move(el.value), a->loc);
             }

@@ -17,8 +17,20 @@
 namespace nsc::lang {
 
 enum class ValueKind {
-    None, Float, Vector, Color, String, Array, Object, Pigment, Finish, Texture, Interior,
-    Camera, Transform, Macro,
+    None,
+    Float,
+    Vector,
+    Color,
+    String,
+    Array,
+    Object,
+    Pigment,
+    Finish,
+    Texture,
+    Interior,
+    Camera,
+    Transform,
+    Macro,
     Ignored,  ///< a declared block nsc ignores (normal, color_map, ...): using it does nothing
 };
 
@@ -26,7 +38,9 @@ const char* KindName(ValueKind kind);
 
 /// POV-Ray's truth test: a float is true when |x| > 1e-10 (its parser's EPSILON), so tiny
 /// rounding residue counts as false in #if, #while, !, &, | and ?:.
-inline bool IsTrue(double x) { return x > 1e-10 || x < -1e-10; }
+inline bool IsTrue(double x) {
+    return x > 1e-10 || x < -1e-10;
+}
 
 struct Value;
 
@@ -39,14 +53,14 @@ struct ArrayValue {
 /// \brief An object as the evaluator builds it: CSG children kept as a tree until the scene
 /// is finished, with the bookkeeping POV-Ray needs for texture inheritance.
 struct ObjNode {
-    scene::Object obj;             ///< shape, transform, texture; a Csg's children are below
+    scene::Object obj;              ///< shape, transform, texture; a Csg's children are below
     std::vector<ObjNode> children;  ///< CSG children (world-composed transforms)
-    bool textured = false;         ///< a texture/pigment/finish was given (not inherited)
-    bool inheritsTexture = false;  ///< carries a CSG parent's texture (moves with transforms)
+    bool textured = false;          ///< a texture/pigment/finish was given (not inherited)
+    bool inheritsTexture = false;   ///< carries a CSG parent's texture (moves with transforms)
     bool isLight = false;
-    scene::Light light;            ///< for light_source (position already transformed)
-    std::uint32_t depth = 1;       ///< CSG levels, this one included
-    std::size_t parts = 1;         ///< objects in the tree, this one included
+    scene::Light light;       ///< for light_source (position already transformed)
+    std::uint32_t depth = 1;  ///< CSG levels, this one included
+    std::size_t parts = 1;    ///< objects in the tree, this one included
 };
 
 /// \brief A camera value: the resolved camera plus what a later `camera { C ... }` needs.
@@ -59,7 +73,7 @@ struct CameraValue {
 
 struct Value {
     ValueKind kind = ValueKind::None;
-    int n = 0;          ///< components of a Float (1), Vector (2..5) or Color (5)
+    int n = 0;  ///< components of a Float (1), Vector (2..5) or Color (5)
     double v[5] = {0, 0, 0, 0, 0};
     std::variant<std::monostate, std::shared_ptr<const std::string>, std::shared_ptr<ArrayValue>,
                  std::shared_ptr<const ObjNode>, std::shared_ptr<const scene::Pigment>,

@@ -131,7 +131,8 @@ FileRead ReadSceneInput(const std::string& path, std::size_t maxBytes, double fi
         // A pipe already open in this process (`nsc render <(generator)`) has its writer,
         // however slow it is. A named FIFO nobody writes to would block a plain read forever:
         // wait a bounded time for data.
-        const bool inherited = path.rfind("/dev/fd/", 0) == 0 || path.rfind("/proc/self/fd/", 0) == 0;
+        const bool inherited =
+            path.rfind("/dev/fd/", 0) == 0 || path.rfind("/proc/self/fd/", 0) == 0;
         pollfd p{fd, POLLIN, 0};
         const int ready = inherited ? 1 : ::poll(&p, 1, static_cast<int>(fifoWaitSeconds * 1000));
         if (!inherited && (ready <= 0 || !(p.revents & (POLLIN | POLLHUP)))) {
@@ -195,8 +196,7 @@ bool FileAccess::MayRead(const fs::path& path) const {
 
 std::string FileAccess::ReadableFolders() const {
     std::string list;
-    for (const fs::path& root : readableRoots_)
-        list += (list.empty() ? "" : ", ") + root.string();
+    for (const fs::path& root : readableRoots_) list += (list.empty() ? "" : ", ") + root.string();
     return list;
 }
 
@@ -235,8 +235,10 @@ FileRead FileAccess::Find(const std::string& name, const std::string& includingF
 std::string FileReadMessage(const FileRead& r, const std::string& what, const std::string& name,
                             const FileAccess& access) {
     switch (r.status) {
-        case FileRead::Status::Ok: return {};
-        case FileRead::Status::NotFound: return "cannot find " + what + " '" + name + "'";
+        case FileRead::Status::Ok:
+            return {};
+        case FileRead::Status::NotFound:
+            return "cannot find " + what + " '" + name + "'";
         case FileRead::Status::Refused:
             return "cannot read " + what + " '" + name +
                    "': it is outside the folders a scene may read (" + access.ReadableFolders() +

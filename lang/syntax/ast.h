@@ -51,22 +51,93 @@ enum class Builtin : std::int16_t {
     None = -1,
     // Each family is contiguous, ending at its Last* alias: EvalBuiltin dispatches by range.
     // numbers
-    Abs, Sqrt, Sqr, Pow, Exp, Log, Ln, Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Sinh, Cosh, Tanh,
-    Asinh, Acosh, Atanh, Radians, Degrees, Int, Floor, Ceil, Mod, Div, Min, Max, Select,
-    Bitwise_And, Bitwise_Or, Bitwise_Xor, Rand, Seed,
+    Abs,
+    Sqrt,
+    Sqr,
+    Pow,
+    Exp,
+    Log,
+    Ln,
+    Sin,
+    Cos,
+    Tan,
+    Asin,
+    Acos,
+    Atan,
+    Atan2,
+    Sinh,
+    Cosh,
+    Tanh,
+    Asinh,
+    Acosh,
+    Atanh,
+    Radians,
+    Degrees,
+    Int,
+    Floor,
+    Ceil,
+    Mod,
+    Div,
+    Min,
+    Max,
+    Select,
+    Bitwise_And,
+    Bitwise_Or,
+    Bitwise_Xor,
+    Rand,
+    Seed,
     LastNumber = Seed,
     // vectors
-    Vlength, Vnormalize, Vdot, Vcross, Vrotate, VaxisRotate,
+    Vlength,
+    Vnormalize,
+    Vdot,
+    Vcross,
+    Vrotate,
+    VaxisRotate,
     LastVector = VaxisRotate,
     // strings
-    Str, Vstr, Concat, Chr, Strlen, Substr, Strupr, Strlwr, Val, Asc, Strcmp,
+    Str,
+    Vstr,
+    Concat,
+    Chr,
+    Strlen,
+    Substr,
+    Strupr,
+    Strlwr,
+    Val,
+    Asc,
+    Strcmp,
     LastString = Strcmp,
     // what the scene has
-    Defined, DimensionSize, Dimensions, FileExists,
+    Defined,
+    DimensionSize,
+    Dimensions,
+    FileExists,
     LastQuery = FileExists,
     // constants
-    Pi, True, False, On, Off, Yes, No, X, Y, Z, T, U, V, Clock, ClockDelta, ClockOn,
-    FrameNumber, InitialFrame, FinalFrame, InitialClock, FinalClock, ImageWidth, ImageHeight,
+    Pi,
+    True,
+    False,
+    On,
+    Off,
+    Yes,
+    No,
+    X,
+    Y,
+    Z,
+    T,
+    U,
+    V,
+    Clock,
+    ClockDelta,
+    ClockOn,
+    FrameNumber,
+    InitialFrame,
+    FinalFrame,
+    InitialClock,
+    FinalClock,
+    ImageWidth,
+    ImageHeight,
     Version,
 };
 
@@ -78,28 +149,37 @@ struct ExprExtra {
     /// is the base; mods are (component 0..4, value).
     int colorKind = 0;
     std::vector<std::pair<int, ExprPtr>> mods;
-    ItemPtr block;  ///< Block
-    ItemList items; ///< Directives: the directives (and the value after them) run in place
-    ExprPtr init;   ///< ArrayDecl
+    ItemPtr block;     ///< Block
+    ItemList items;    ///< Directives: the directives (and the value after them) run in place
+    ExprPtr init;      ///< ArrayDecl
     std::string text;  ///< String: the value
 };
 
 struct Expr {
     NSC_POOLED_NODE
     enum class Kind : std::uint8_t {
-        Number, String, Ident, Unary, Binary, Ternary, Vector, Call, Member, Index,
-        Color,      ///< rgb/rgbf/... or `color ...` with component modifiers
-        Block,      ///< `sphere { ... }` and the like used as a value
-        ArrayDecl,  ///< array[N]...[M] { initialiser }
-        List,       ///< a `{ a, b, ... }` initialiser
-        Directives, ///< directives where a value is expected: `<1, #if (B) 2 #else 3 #end>`
+        Number,
+        String,
+        Ident,
+        Unary,
+        Binary,
+        Ternary,
+        Vector,
+        Call,
+        Member,
+        Index,
+        Color,       ///< rgb/rgbf/... or `color ...` with component modifiers
+        Block,       ///< `sphere { ... }` and the like used as a value
+        ArrayDecl,   ///< array[N]...[M] { initialiser }
+        List,        ///< a `{ a, b, ... }` initialiser
+        Directives,  ///< directives where a value is expected: `<1, #if (B) 2 #else 3 #end>`
     };
     Kind kind = Kind::Number;
-    bool parens = false;      ///< written inside ( ): `M((A))` passes A by value
+    bool parens = false;  ///< written inside ( ): `M((A))` passes A by value
     Builtin builtin = Builtin::None;
     std::uint16_t depth = 1;  ///< height of this subtree (the parser caps it)
     std::uint16_t op = 0;     ///< Unary/Binary: the operator's PunctCode (`'+'`, `'<' | 0x100`)
-    Sym sym = 0;             ///< Ident, Call (macro or built-in name), Member (component name)
+    Sym sym = 0;              ///< Ident, Call (macro or built-in name), Member (component name)
     SourceLoc loc{};
     double number = 0;
     std::vector<ExprPtr> args;
@@ -121,20 +201,35 @@ struct ItemExtra;
 struct Item {
     NSC_POOLED_NODE
     enum class Kind : std::uint8_t {
-        Expr, Keyword, Block, Declare, Undef, Include, MacroDef, While, For, If, Ifdef,
-        Switch, Break, Version, Debug, Warning, Error,
+        Expr,
+        Keyword,
+        Block,
+        Declare,
+        Undef,
+        Include,
+        MacroDef,
+        While,
+        For,
+        If,
+        Ifdef,
+        Switch,
+        Break,
+        Version,
+        Debug,
+        Warning,
+        Error,
         Unparsed,  ///< a conditional body that did not parse: its errors count only if it runs
     };
     Kind kind = Kind::Expr;
-    bool isLocal = false;        ///< #local
-    bool negate = false;         ///< #ifndef
-    bool semicolon = false;      ///< #declare ... ; (required for float/vector/colour)
-    bool hasElse = false;        ///< #if, #ifdef
-    Sym sym = 0;                 ///< keyword, block keyword, declared/undef'd/macro/loop name
+    bool isLocal = false;    ///< #local
+    bool negate = false;     ///< #ifndef
+    bool semicolon = false;  ///< #declare ... ; (required for float/vector/colour)
+    bool hasElse = false;    ///< #if, #ifdef
+    Sym sym = 0;             ///< keyword, block keyword, declared/undef'd/macro/loop name
     SourceLoc loc{};
-    ExprPtr expr;                ///< value, condition, include name, message
-    std::vector<ExprPtr> exprs;  ///< #declare indices; #for start,end,step; #if conditions
-    ItemList body;               ///< block content, loop and macro bodies
+    ExprPtr expr;                  ///< value, condition, include name, message
+    std::vector<ExprPtr> exprs;    ///< #declare indices; #for start,end,step; #if conditions
+    ItemList body;                 ///< block content, loop and macro bodies
     std::unique_ptr<ItemExtra> x;  ///< MacroDef, If, Ifdef, Switch, Unparsed only
 };
 

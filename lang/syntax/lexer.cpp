@@ -13,8 +13,12 @@ namespace {
 bool IsIdentStart(char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
 }
-bool IsIdentChar(char c) { return IsIdentStart(c) || (c >= '0' && c <= '9'); }
-bool IsDigit(char c) { return c >= '0' && c <= '9'; }
+bool IsIdentChar(char c) {
+    return IsIdentStart(c) || (c >= '0' && c <= '9');
+}
+bool IsDigit(char c) {
+    return c >= '0' && c <= '9';
+}
 
 // One message per byte value, made once: a file of binary junk is millions of error tokens,
 // and a message of its own for each cost a string each.
@@ -85,7 +89,9 @@ class TokenStream::Lexer {
   private:
     // The column is derived from where the current line starts, so scanning a run of
     // characters that cannot contain a newline is a plain index increment.
-    SourceLoc Loc() const { return SourceLoc{file_, line_, static_cast<int>(pos_ - lineStart_) + 1}; }
+    SourceLoc Loc() const {
+        return SourceLoc{file_, line_, static_cast<int>(pos_ - lineStart_) + 1};
+    }
     void Advance() {
         if (s_[pos_] == '\n') {
             ++line_;
@@ -234,18 +240,43 @@ class TokenStream::Lexer {
                 char e = s_[pos_];
                 Advance();
                 switch (e) {
-                    case 'n': value += '\n'; break;
-                    case 't': value += '\t'; break;
-                    case 'r': value += '\r'; break;
-                    case 'a': value += '\a'; break;
-                    case 'b': value += '\b'; break;
-                    case 'f': value += '\f'; break;
-                    case 'v': value += '\v'; break;
-                    case '0': value += '\0'; break;
-                    case '\\': value += '\\'; break;
-                    case '"': value += '"'; break;
-                    case '\'': value += '\''; break;
-                    default: value += '\\'; value += e; break;
+                    case 'n':
+                        value += '\n';
+                        break;
+                    case 't':
+                        value += '\t';
+                        break;
+                    case 'r':
+                        value += '\r';
+                        break;
+                    case 'a':
+                        value += '\a';
+                        break;
+                    case 'b':
+                        value += '\b';
+                        break;
+                    case 'f':
+                        value += '\f';
+                        break;
+                    case 'v':
+                        value += '\v';
+                        break;
+                    case '0':
+                        value += '\0';
+                        break;
+                    case '\\':
+                        value += '\\';
+                        break;
+                    case '"':
+                        value += '"';
+                        break;
+                    case '\'':
+                        value += '\'';
+                        break;
+                    default:
+                        value += '\\';
+                        value += e;
+                        break;
                 }
                 continue;
             }

@@ -16,10 +16,10 @@ namespace nsc::lang {
 enum class TokenKind : std::uint8_t {
     Identifier,  ///< names and keywords alike; the parser tells them apart
     Number,
-    String,      ///< text holds the decoded value
-    Directive,   ///< `#name`; text holds the name without '#'
-    Punct,       ///< one of { } ( ) [ ] < > , ; . + - * / ? : = ! & | and <= >= !=
-    Error,       ///< text holds the message
+    String,     ///< text holds the decoded value
+    Directive,  ///< `#name`; text holds the name without '#'
+    Punct,      ///< one of { } ( ) [ ] < > , ; . + - * / ? : = ! & | and <= >= !=
+    Error,      ///< text holds the message
     End,
 };
 
@@ -39,15 +39,16 @@ struct Token {
 /// One file's tokens. They view the source text, which must stay unchanged while they are
 /// used (the evaluator parses a file and drops its tokens before it loads another file).
 struct Tokens {
-    std::vector<Token> list;            ///< the last token is always End
-    std::deque<std::string> decoded;    ///< strings with escapes decoded, built messages
+    std::vector<Token> list;          ///< the last token is always End
+    std::deque<std::string> decoded;  ///< strings with escapes decoded, built messages
 };
 
 /// The code of a punctuator: its character, plus 0x100 for the two-character forms `<=`,
 /// `>=`, `!=` (so `PunctCode("<=")` is `'<' | 0x100`). Zero for anything else.
 constexpr std::uint16_t PunctCode(std::string_view p) {
     if (p.size() == 1) return static_cast<unsigned char>(p[0]);
-    if (p.size() == 2 && p[1] == '=') return static_cast<std::uint16_t>(static_cast<unsigned char>(p[0]) | 0x100);
+    if (p.size() == 2 && p[1] == '=')
+        return static_cast<std::uint16_t>(static_cast<unsigned char>(p[0]) | 0x100);
     return 0;
 }
 
@@ -106,7 +107,7 @@ class TokenStream {
     bool ended_ = false;            ///< the End token is in the window (it is never released)
     Interner& names_;
     std::deque<Lexed> window_;
-    std::size_t base_ = 0;  ///< index of window_.front()
+    std::size_t base_ = 0;             ///< index of window_.front()
     std::deque<std::string> decoded_;  ///< decoded strings and messages the tokens view
 };
 

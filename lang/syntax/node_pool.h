@@ -73,8 +73,10 @@ inline void Free(void* p, std::size_t n) noexcept {
 }  // namespace nsc::lang::node_pool
 
 /// Gives a node type the pooled operator new/delete.
-#define NSC_POOLED_NODE                                                                     \
-    static void* operator new(std::size_t n) { return ::nsc::lang::node_pool::Allocate(n); } \
-    static void operator delete(void* p, std::size_t n) noexcept {                          \
-        ::nsc::lang::node_pool::Free(p, n);                                                 \
+#define NSC_POOLED_NODE                                            \
+    static void* operator new(std::size_t n) {                     \
+        return ::nsc::lang::node_pool::Allocate(n);                \
+    }                                                              \
+    static void operator delete(void* p, std::size_t n) noexcept { \
+        ::nsc::lang::node_pool::Free(p, n);                        \
     }

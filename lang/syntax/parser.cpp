@@ -26,50 +26,85 @@ struct BuiltinInfo {
 };
 
 const BuiltinInfo kBuiltins[] = {
-    {"abs", Builtin::Abs, 1, 1},          {"sqrt", Builtin::Sqrt, 1, 1},
-    {"pow", Builtin::Pow, 2, 2},          {"exp", Builtin::Exp, 1, 1},
-    {"log", Builtin::Log, 1, 1},          {"ln", Builtin::Ln, 1, 1},
-    {"sin", Builtin::Sin, 1, 1},          {"cos", Builtin::Cos, 1, 1},
-    {"tan", Builtin::Tan, 1, 1},          {"asin", Builtin::Asin, 1, 1},
-    {"acos", Builtin::Acos, 1, 1},        {"atan", Builtin::Atan, 1, 1},
-    {"atan2", Builtin::Atan2, 2, 2},      {"sinh", Builtin::Sinh, 1, 1},
-    {"cosh", Builtin::Cosh, 1, 1},        {"tanh", Builtin::Tanh, 1, 1},
-    {"asinh", Builtin::Asinh, 1, 1},      {"acosh", Builtin::Acosh, 1, 1},
-    {"atanh", Builtin::Atanh, 1, 1},      {"radians", Builtin::Radians, 1, 1},
-    {"degrees", Builtin::Degrees, 1, 1},  {"int", Builtin::Int, 1, 1},
-    {"floor", Builtin::Floor, 1, 1},      {"ceil", Builtin::Ceil, 1, 1},
-    {"mod", Builtin::Mod, 2, 2},          {"div", Builtin::Div, 2, 2},
-    {"min", Builtin::Min, 1, 1000},       {"max", Builtin::Max, 1, 1000},
-    {"select", Builtin::Select, 3, 4},    {"rand", Builtin::Rand, 1, 1},
-    {"seed", Builtin::Seed, 1, 1},        {"vlength", Builtin::Vlength, 1, 1},
-    {"vnormalize", Builtin::Vnormalize, 1, 1}, {"vdot", Builtin::Vdot, 2, 2},
-    {"vcross", Builtin::Vcross, 2, 2},    {"vrotate", Builtin::Vrotate, 2, 2},
-    {"vaxis_rotate", Builtin::VaxisRotate, 3, 3}, {"str", Builtin::Str, 3, 3},
-    {"vstr", Builtin::Vstr, 5, 5},        {"concat", Builtin::Concat, 1, 100000},
-    {"chr", Builtin::Chr, 1, 1},          {"strlen", Builtin::Strlen, 1, 1},
-    {"substr", Builtin::Substr, 3, 3},    {"strupr", Builtin::Strupr, 1, 1},
-    {"strlwr", Builtin::Strlwr, 1, 1},    {"val", Builtin::Val, 1, 1},
-    {"asc", Builtin::Asc, 1, 1},          {"strcmp", Builtin::Strcmp, 2, 2},          {"defined", Builtin::Defined, 1, 1},
+    {"abs", Builtin::Abs, 1, 1},
+    {"sqrt", Builtin::Sqrt, 1, 1},
+    {"pow", Builtin::Pow, 2, 2},
+    {"exp", Builtin::Exp, 1, 1},
+    {"log", Builtin::Log, 1, 1},
+    {"ln", Builtin::Ln, 1, 1},
+    {"sin", Builtin::Sin, 1, 1},
+    {"cos", Builtin::Cos, 1, 1},
+    {"tan", Builtin::Tan, 1, 1},
+    {"asin", Builtin::Asin, 1, 1},
+    {"acos", Builtin::Acos, 1, 1},
+    {"atan", Builtin::Atan, 1, 1},
+    {"atan2", Builtin::Atan2, 2, 2},
+    {"sinh", Builtin::Sinh, 1, 1},
+    {"cosh", Builtin::Cosh, 1, 1},
+    {"tanh", Builtin::Tanh, 1, 1},
+    {"asinh", Builtin::Asinh, 1, 1},
+    {"acosh", Builtin::Acosh, 1, 1},
+    {"atanh", Builtin::Atanh, 1, 1},
+    {"radians", Builtin::Radians, 1, 1},
+    {"degrees", Builtin::Degrees, 1, 1},
+    {"int", Builtin::Int, 1, 1},
+    {"floor", Builtin::Floor, 1, 1},
+    {"ceil", Builtin::Ceil, 1, 1},
+    {"mod", Builtin::Mod, 2, 2},
+    {"div", Builtin::Div, 2, 2},
+    {"min", Builtin::Min, 1, 1000},
+    {"max", Builtin::Max, 1, 1000},
+    {"select", Builtin::Select, 3, 4},
+    {"rand", Builtin::Rand, 1, 1},
+    {"seed", Builtin::Seed, 1, 1},
+    {"vlength", Builtin::Vlength, 1, 1},
+    {"vnormalize", Builtin::Vnormalize, 1, 1},
+    {"vdot", Builtin::Vdot, 2, 2},
+    {"vcross", Builtin::Vcross, 2, 2},
+    {"vrotate", Builtin::Vrotate, 2, 2},
+    {"vaxis_rotate", Builtin::VaxisRotate, 3, 3},
+    {"str", Builtin::Str, 3, 3},
+    {"vstr", Builtin::Vstr, 5, 5},
+    {"concat", Builtin::Concat, 1, 100000},
+    {"chr", Builtin::Chr, 1, 1},
+    {"strlen", Builtin::Strlen, 1, 1},
+    {"substr", Builtin::Substr, 3, 3},
+    {"strupr", Builtin::Strupr, 1, 1},
+    {"strlwr", Builtin::Strlwr, 1, 1},
+    {"val", Builtin::Val, 1, 1},
+    {"asc", Builtin::Asc, 1, 1},
+    {"strcmp", Builtin::Strcmp, 2, 2},
+    {"defined", Builtin::Defined, 1, 1},
     {"dimension_size", Builtin::DimensionSize, 2, 2},
     {"dimensions", Builtin::Dimensions, 1, 1},
     {"file_exists", Builtin::FileExists, 1, 1},
-    {"bitwise_and", Builtin::Bitwise_And, 2, 1000}, {"bitwise_or", Builtin::Bitwise_Or, 2, 1000},
+    {"bitwise_and", Builtin::Bitwise_And, 2, 1000},
+    {"bitwise_or", Builtin::Bitwise_Or, 2, 1000},
     {"bitwise_xor", Builtin::Bitwise_Xor, 2, 1000},
-    {"pi", Builtin::Pi, -1, -1},          {"true", Builtin::True, -1, -1},
-    {"false", Builtin::False, -1, -1},    {"on", Builtin::On, -1, -1},
-    {"off", Builtin::Off, -1, -1},        {"yes", Builtin::Yes, -1, -1},
-    {"no", Builtin::No, -1, -1},          {"x", Builtin::X, -1, -1},
-    {"y", Builtin::Y, -1, -1},            {"z", Builtin::Z, -1, -1},
-    {"t", Builtin::T, -1, -1},            {"u", Builtin::U, -1, -1},
-    {"v", Builtin::V, -1, -1},            {"clock", Builtin::Clock, -1, -1},
-    {"clock_delta", Builtin::ClockDelta, -1, -1}, {"clock_on", Builtin::ClockOn, -1, -1},
+    {"pi", Builtin::Pi, -1, -1},
+    {"true", Builtin::True, -1, -1},
+    {"false", Builtin::False, -1, -1},
+    {"on", Builtin::On, -1, -1},
+    {"off", Builtin::Off, -1, -1},
+    {"yes", Builtin::Yes, -1, -1},
+    {"no", Builtin::No, -1, -1},
+    {"x", Builtin::X, -1, -1},
+    {"y", Builtin::Y, -1, -1},
+    {"z", Builtin::Z, -1, -1},
+    {"t", Builtin::T, -1, -1},
+    {"u", Builtin::U, -1, -1},
+    {"v", Builtin::V, -1, -1},
+    {"clock", Builtin::Clock, -1, -1},
+    {"clock_delta", Builtin::ClockDelta, -1, -1},
+    {"clock_on", Builtin::ClockOn, -1, -1},
     {"frame_number", Builtin::FrameNumber, -1, -1},
     {"initial_frame", Builtin::InitialFrame, -1, -1},
     {"final_frame", Builtin::FinalFrame, -1, -1},
     {"initial_clock", Builtin::InitialClock, -1, -1},
     {"final_clock", Builtin::FinalClock, -1, -1},
     {"image_width", Builtin::ImageWidth, -1, -1},
-    {"image_height", Builtin::ImageHeight, -1, -1}, {"version", Builtin::Version, -1, -1},
+    {"image_height", Builtin::ImageHeight, -1, -1},
+    {"version", Builtin::Version, -1, -1},
 };
 
 const std::unordered_map<std::string_view, const BuiltinInfo*>& BuiltinTable() {
@@ -86,39 +121,214 @@ const std::unordered_map<std::string_view, const BuiltinInfo*>& BuiltinTable() {
 // items (`translate`, `no_shadow`, ...).
 const std::unordered_set<std::string_view>& ItemKeywords() {
     static const std::unordered_set<std::string_view> k = {
-        "translate", "rotate", "scale", "matrix", "transform", "inverse", "no_shadow",
-        "hollow", "open", "sturm", "smooth", "double_illuminate", "no_image", "no_reflection",
-        "no_radiosity", "perspective", "orthographic", "fisheye", "ultra_wide_angle",
-        "panoramic", "location", "look_at", "up", "right", "sky", "direction", "angle",
-        "spotlight", "point_at", "radius", "falloff", "tightness", "shadowless",
-        "fade_distance", "fade_power", "parallel", "area_light", "jitter", "adaptive",
-        "circular", "orient", "media_interaction", "media_attenuation", "looks_like",
-        "assumed_gamma", "max_trace_level", "ambient_light", "adc_bailout", "charset",
-        "max_intersections", "noise_generator", "number_of_waves", "checker", "ambient",
-        "diffuse", "brilliance", "specular", "roughness", "phong", "phong_size", "reflection",
-        "metallic", "ior", "type", "flatness", "u_steps", "v_steps", "accuracy", "uv_vectors",
-        "order", "size", "u_knots", "v_knots", "points", "u_range", "v_range",
-        "nurbs_method", "secondary_method", "mesh", "sphere",
-        "box", "plane", "cylinder", "cone", "torus", "triangle", "smooth_triangle",
-        "bicubic_patch", "nurbs_patch", "union", "difference", "intersection", "merge",
-        "object", "light_source", "camera", "texture", "pigment", "finish", "interior",
-        "normal", "global_settings", "background", "red", "green", "blue", "filter",
-        "transmit", "gray", "grey", "fresnel", "conserve_energy", "caustics", "dispersion",
-        "fade_color", "fade_colour", "emission", "crand", "irid", "albedo", "subsurface",
-        "inside_vector", "hierarchy", "bounded_by", "clipped_by", "photons", "media",
-        "radiosity", "fog", "sky_sphere", "rainbow", "material", "uv_mapping",
-        "split_union", "cutaway_textures", "brick", "hexagon", "gradient", "bozo", "agate",
-        "marble", "wood", "granite", "spotted", "color_map", "colour_map", "pigment_map",
-        "turbulence", "octaves", "omega", "lambda", "frequency", "phase", "warp", "quaternion",
-        "mm_per_unit", "subsurface", "blur_samples", "aperture", "focal_point", "confidence",
-        "variance", "interior_texture", "texture_list", "face_indices", "vertex_vectors",
-        "normal_vectors", "mesh2", "lathe", "sor", "prism", "blob", "isosurface", "text",
-        "height_field", "superellipsoid", "polygon", "disc", "quadric", "cubic", "quartic",
-        "poly", "julia_fractal", "parametric", "sphere_sweep", "ovus", "lemon",
+        "translate",
+        "rotate",
+        "scale",
+        "matrix",
+        "transform",
+        "inverse",
+        "no_shadow",
+        "hollow",
+        "open",
+        "sturm",
+        "smooth",
+        "double_illuminate",
+        "no_image",
+        "no_reflection",
+        "no_radiosity",
+        "perspective",
+        "orthographic",
+        "fisheye",
+        "ultra_wide_angle",
+        "panoramic",
+        "location",
+        "look_at",
+        "up",
+        "right",
+        "sky",
+        "direction",
+        "angle",
+        "spotlight",
+        "point_at",
+        "radius",
+        "falloff",
+        "tightness",
+        "shadowless",
+        "fade_distance",
+        "fade_power",
+        "parallel",
+        "area_light",
+        "jitter",
+        "adaptive",
+        "circular",
+        "orient",
+        "media_interaction",
+        "media_attenuation",
+        "looks_like",
+        "assumed_gamma",
+        "max_trace_level",
+        "ambient_light",
+        "adc_bailout",
+        "charset",
+        "max_intersections",
+        "noise_generator",
+        "number_of_waves",
+        "checker",
+        "ambient",
+        "diffuse",
+        "brilliance",
+        "specular",
+        "roughness",
+        "phong",
+        "phong_size",
+        "reflection",
+        "metallic",
+        "ior",
+        "type",
+        "flatness",
+        "u_steps",
+        "v_steps",
+        "accuracy",
+        "uv_vectors",
+        "order",
+        "size",
+        "u_knots",
+        "v_knots",
+        "points",
+        "u_range",
+        "v_range",
+        "nurbs_method",
+        "secondary_method",
+        "mesh",
+        "sphere",
+        "box",
+        "plane",
+        "cylinder",
+        "cone",
+        "torus",
+        "triangle",
+        "smooth_triangle",
+        "bicubic_patch",
+        "nurbs_patch",
+        "union",
+        "difference",
+        "intersection",
+        "merge",
+        "object",
+        "light_source",
+        "camera",
+        "texture",
+        "pigment",
+        "finish",
+        "interior",
+        "normal",
+        "global_settings",
+        "background",
+        "red",
+        "green",
+        "blue",
+        "filter",
+        "transmit",
+        "gray",
+        "grey",
+        "fresnel",
+        "conserve_energy",
+        "caustics",
+        "dispersion",
+        "fade_color",
+        "fade_colour",
+        "emission",
+        "crand",
+        "irid",
+        "albedo",
+        "subsurface",
+        "inside_vector",
+        "hierarchy",
+        "bounded_by",
+        "clipped_by",
+        "photons",
+        "media",
+        "radiosity",
+        "fog",
+        "sky_sphere",
+        "rainbow",
+        "material",
+        "uv_mapping",
+        "split_union",
+        "cutaway_textures",
+        "brick",
+        "hexagon",
+        "gradient",
+        "bozo",
+        "agate",
+        "marble",
+        "wood",
+        "granite",
+        "spotted",
+        "color_map",
+        "colour_map",
+        "pigment_map",
+        "turbulence",
+        "octaves",
+        "omega",
+        "lambda",
+        "frequency",
+        "phase",
+        "warp",
+        "quaternion",
+        "mm_per_unit",
+        "subsurface",
+        "blur_samples",
+        "aperture",
+        "focal_point",
+        "confidence",
+        "variance",
+        "interior_texture",
+        "texture_list",
+        "face_indices",
+        "vertex_vectors",
+        "normal_vectors",
+        "mesh2",
+        "lathe",
+        "sor",
+        "prism",
+        "blob",
+        "isosurface",
+        "text",
+        "height_field",
+        "superellipsoid",
+        "polygon",
+        "disc",
+        "quadric",
+        "cubic",
+        "quartic",
+        "poly",
+        "julia_fractal",
+        "parametric",
+        "sphere_sweep",
+        "ovus",
+        "lemon",
         // pattern words of POV-Ray pigments (nsc ignores patterns other than checker)
-        "leopard", "onion", "ripples", "waves", "wrinkles", "dents", "bumps", "radial",
-        "spiral1", "spiral2", "crackle", "cells", "ramp_wave", "sine_wave", "triangle_wave",
-        "scallop_wave", "cubic_wave", "poly_wave", "mortar", "brick_size",
+        "leopard",
+        "onion",
+        "ripples",
+        "waves",
+        "wrinkles",
+        "dents",
+        "bumps",
+        "radial",
+        "spiral1",
+        "spiral2",
+        "crackle",
+        "cells",
+        "ramp_wave",
+        "sine_wave",
+        "triangle_wave",
+        "scallop_wave",
+        "cubic_wave",
+        "poly_wave",
+        "mortar",
+        "brick_size",
     };
     return k;
 }
@@ -156,8 +366,13 @@ class Parser {
   public:
     Parser(TokenStream& tokens, int file, Interner& names, Diagnostics& diags,
            bool included = false, const StackGuard* stack = nullptr, MemoryBudget* memory = nullptr)
-        : ts_(&tokens), file_(file), included_(included), names_(names), diags_(diags),
-          stack_(stack ? stack : &ownStack_), memory_(memory) {}
+        : ts_(&tokens),
+          file_(file),
+          included_(included),
+          names_(names),
+          diags_(diags),
+          stack_(stack ? stack : &ownStack_),
+          memory_(memory) {}
 
     std::unique_ptr<Program> ParseProgram() {
         auto prog = std::make_unique<Program>();
@@ -270,16 +485,20 @@ class Parser {
     static std::string Text(const Token& tok) { return std::string(tok.text); }
     static std::string Describe(const Token& tok) {
         switch (tok.kind) {
-            case TokenKind::End: return "end of file";
+            case TokenKind::End:
+                return "end of file";
             case TokenKind::String: {
                 std::string r(1, '"');
                 r.append(tok.text, 0, 30);
                 r += '"';
                 return r;
             }
-            case TokenKind::Directive: return "#" + Text(tok);
-            case TokenKind::Error: return Text(tok);
-            default: return Text(tok);
+            case TokenKind::Directive:
+                return "#" + Text(tok);
+            case TokenKind::Error:
+                return Text(tok);
+            default:
+                return Text(tok);
         }
     }
     // Errors go to the sink, or, while a conditional body is parsed, to that body's list:
@@ -304,8 +523,8 @@ class Parser {
     }
     void Expect(std::string_view p, const char* context) {
         if (!Accept(p))
-            Fail(Peek(), std::string("expected '") + std::string(p) + "' " + context +
-                             ", found '" + Describe(Peek()) + "'");
+            Fail(Peek(), std::string("expected '") + std::string(p) + "' " + context + ", found '" +
+                             Describe(Peek()) + "'");
     }
     Sym ExpectIdent(const char* context) {
         if (Peek().kind != TokenKind::Identifier)
@@ -376,9 +595,8 @@ class Parser {
         auto item = std::make_unique<Item>();
         item->kind = kind;
         item->loc = loc;
-        if (kind == Item::Kind::MacroDef || kind == Item::Kind::If ||
-            kind == Item::Kind::Ifdef || kind == Item::Kind::Switch ||
-            kind == Item::Kind::Unparsed)
+        if (kind == Item::Kind::MacroDef || kind == Item::Kind::If || kind == Item::Kind::Ifdef ||
+            kind == Item::Kind::Switch || kind == Item::Kind::Unparsed)
             item->x = std::make_unique<ItemExtra>();
         return item;
     }
@@ -452,8 +670,8 @@ class Parser {
             if (AtEnd())
                 Fail(open, "'" + Text(kw) + " {' is never closed (missing '}')" +
                                (included_ ? kIncludeHint : BraceHint(-1)));
-            Fail(Peek(), "expected '}' to close '" + Text(kw) + "', found '" +
-                             Describe(Peek()) + "'" + BraceHint(-1));
+            Fail(Peek(), "expected '}' to close '" + Text(kw) + "', found '" + Describe(Peek()) +
+                             "'" + BraceHint(-1));
         }
         return item;
     }
@@ -486,11 +704,12 @@ class Parser {
             macro.body[0]->x->deferredErrors.back().second += MacroHint(unbalancedMacros_.back());
     }
     std::string MacroHint(const UnbalancedMacro& m) const {
-        return std::string(" (macro '") + names_.Name(m.name) + "' (" + diags_.Where(m.loc) +
-               ") " + (m.balance > 0 ? "opens a block it does not close" :
-                                       "closes a block it did not open") +
+        return std::string(" (macro '") + names_.Name(m.name) + "' (" + diags_.Where(m.loc) + ") " +
+               (m.balance > 0 ? "opens a block it does not close"
+                              : "closes a block it did not open") +
                ": nsc needs a macro body to be complete items, unlike POV-Ray, which lets the "
-               "caller " + (m.balance > 0 ? "close" : "open") + " it)";
+               "caller " +
+               (m.balance > 0 ? "close" : "open") + " it)";
     }
     /// A hint for a brace error here: +1 for a '}' too many (a macro may have opened its
     /// block), -1 for a '}' missing (a macro may have closed it).
@@ -499,8 +718,7 @@ class Parser {
         for (const UnbalancedMacro& m : unbalancedMacros_)
             if ((m.balance > 0) == (sign > 0)) return MacroHint(m);
         if (sawInclude_)
-            return std::string(" (if an included file was to ") +
-                   (sign > 0 ? "open" : "close") +
+            return std::string(" (if an included file was to ") + (sign > 0 ? "open" : "close") +
                    " it: nsc needs an include file to hold complete items, unlike POV-Ray)";
         return "";
     }
@@ -574,25 +792,18 @@ class Parser {
     /// Item::Kind (ast.h) and its case in Evaluator::ExpandItem.
     static std::span<const DirectiveRow> Directives() {
         static constexpr DirectiveRow kRows[] = {
-            {"declare", &Parser::ParseDeclare, false},
-            {"local", &Parser::ParseDeclare, false},
-            {"undef", &Parser::ParseUndef, false},
-            {"include", &Parser::ParseInclude, false},
-            {"macro", &Parser::ParseMacro, true},
-            {"while", &Parser::ParseWhile, true},
-            {"for", &Parser::ParseFor, true},
-            {"if", &Parser::ParseIf, true},
-            {"ifdef", &Parser::ParseIfdef, true},
-            {"ifndef", &Parser::ParseIfdef, true},
-            {"switch", &Parser::ParseSwitch, true},
-            {"break", &Parser::ParseBreak, false},
-            {"version", &Parser::ParseVersion, false},
-            {"debug", &Parser::ParseMessage, false},
-            {"warning", &Parser::ParseMessage, false},
-            {"error", &Parser::ParseMessage, false},
+            {"declare", &Parser::ParseDeclare, false}, {"local", &Parser::ParseDeclare, false},
+            {"undef", &Parser::ParseUndef, false},     {"include", &Parser::ParseInclude, false},
+            {"macro", &Parser::ParseMacro, true},      {"while", &Parser::ParseWhile, true},
+            {"for", &Parser::ParseFor, true},          {"if", &Parser::ParseIf, true},
+            {"ifdef", &Parser::ParseIfdef, true},      {"ifndef", &Parser::ParseIfdef, true},
+            {"switch", &Parser::ParseSwitch, true},    {"break", &Parser::ParseBreak, false},
+            {"version", &Parser::ParseVersion, false}, {"debug", &Parser::ParseMessage, false},
+            {"warning", &Parser::ParseMessage, false}, {"error", &Parser::ParseMessage, false},
         };
         return kRows;
     }
+
   private:
     static const DirectiveRow* FindDirective(std::string_view name) {
         for (const DirectiveRow& row : Directives())
@@ -601,7 +812,7 @@ class Parser {
     }
     /// POV-Ray's directives that nsc does not run (an error that says so, not "unknown").
     static bool IsUnsupportedDirective(std::string_view name) {
-        static constexpr std::string_view kNames[] = {"fopen", "fclose", "read", "write",
+        static constexpr std::string_view kNames[] = {"fopen",   "fclose", "read",      "write",
                                                       "default", "render", "statistics"};
         return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
     }
@@ -611,7 +822,8 @@ class Parser {
         if (const DirectiveRow* row = FindDirective(d.text)) return (this->*row->parse)(d);
         const std::string name(d.text);
         if (IsBodyTerminator(name)) Fail(d, "#" + name + " without a matching opening directive");
-        if (IsUnsupportedDirective(name)) Fail(d, "the directive #" + name + " is not supported by nsc");
+        if (IsUnsupportedDirective(name))
+            Fail(d, "the directive #" + name + " is not supported by nsc");
         Fail(d, "unknown directive #" + name);
     }
 
@@ -863,9 +1075,11 @@ class Parser {
                 // A layered texture (`texture {...} texture {...}`, as in textures.inc): nsc
                 // has no layering and keeps the bottom layer.
                 while (IsIdent("texture") && IsPunct("{", 1)) {
-                    if (!capture_) diags_.Warning(Peek().loc, "layered textures are not "
-                                                              "supported by nsc: only the "
-                                                              "first layer is used");
+                    if (!capture_)
+                        diags_.Warning(Peek().loc,
+                                       "layered textures are not "
+                                       "supported by nsc: only the "
+                                       "first layer is used");
                     ParseBlock();
                 }
             }
@@ -939,7 +1153,7 @@ class Parser {
             for (const auto& m : e.x->mods) d = std::max(d, int(m.second->depth));
         if (d + 1 > kMaxExprDepth) {
             Report(e.loc, "expression too long or nested too deeply (limit " +
-                                    std::to_string(kMaxExprDepth) + " levels)");
+                              std::to_string(kMaxExprDepth) + " levels)");
             throw ParseError{};
         }
         e.depth = static_cast<std::uint16_t>(d + 1);
@@ -950,15 +1164,18 @@ class Parser {
         explicit DepthGuard(Parser& parser) : p(parser) {
             if (++p.depth_ > 400) {
                 --p.depth_;
-                p.Fail(p.Peek(), "nesting too deep (limit 400 levels of blocks, directives "
-                                 "and parentheses)");
+                p.Fail(p.Peek(),
+                       "nesting too deep (limit 400 levels of blocks, directives "
+                       "and parentheses)");
             }
             if (p.stack_->Exhausted(0.625)) {
                 --p.depth_;
-                p.Fail(p.Peek(), "nesting too deep: with the includes and macro calls around "
-                                 "them, these " + std::to_string(p.depth_) +
-                                 " levels of blocks, directives and parentheses use more than "
-                                 "half of the thread's stack");
+                p.Fail(p.Peek(),
+                       "nesting too deep: with the includes and macro calls around "
+                       "them, these " +
+                           std::to_string(p.depth_) +
+                           " levels of blocks, directives and parentheses use more than "
+                           "half of the thread's stack");
             }
         }
         ~DepthGuard() { --p.depth_; }
@@ -1103,14 +1320,18 @@ class Parser {
                 e->x->text = tok.text;
                 return e;
             }
-            case TokenKind::Error: Fail(tok, Text(tok));
-            case TokenKind::End: Fail(tok, "unexpected end of file, expected a value");
+            case TokenKind::Error:
+                Fail(tok, Text(tok));
+            case TokenKind::End:
+                Fail(tok, "unexpected end of file, expected a value");
             case TokenKind::Directive:
                 if (IsBodyTerminator(tok.text) || tok.text == "break")
                     Fail(tok, "expected a value, found directive #" + Text(tok));
                 return ParseDirectiveOperand();
-            case TokenKind::Punct: break;
-            case TokenKind::Identifier: return ParseIdentifierPrimary();
+            case TokenKind::Punct:
+                break;
+            case TokenKind::Identifier:
+                return ParseIdentifierPrimary();
         }
         if (tok.text == "(") {
             Next();
@@ -1152,8 +1373,8 @@ class Parser {
             if (!Accept(">"))
                 Fail(Peek(), "expected '>' to close the vector started at " +
                                  std::to_string(tok.loc.line) + ":" +
-                                 std::to_string(tok.loc.column) + ", found '" +
-                                 Describe(Peek()) + "'");
+                                 std::to_string(tok.loc.column) + ", found '" + Describe(Peek()) +
+                                 "'");
             SetDepth(*e);
             return e;
         }
@@ -1176,8 +1397,8 @@ class Parser {
         while (Peek().kind == TokenKind::Directive && !IsBodyTerminator(Peek().text) &&
                Peek().text != "break") {
             std::string_view d = Peek().text;
-            if (d != "declare" && d != "local" && d != "undef" && d != "debug" &&
-                d != "warning" && d != "version" && d != "macro")
+            if (d != "declare" && d != "local" && d != "undef" && d != "debug" && d != "warning" &&
+                d != "version" && d != "macro")
                 producesValues = true;
             // The directive is parsed in statement context (its own rules for `;` and
             // comparisons), then the expression context is restored.
@@ -1205,13 +1426,16 @@ class Parser {
         const Token tok = Peek();
         switch (tok.kind) {
             case TokenKind::Number:
-            case TokenKind::String: return true;
+            case TokenKind::String:
+                return true;
             case TokenKind::Identifier: {
                 const WordInfo& w = Word(SymAt());
                 return !w.itemKeyword || w.colorKind >= 0;
             }
-            case TokenKind::Punct: return tok.punct == '(' || tok.punct == '<' || tok.punct == '!';
-            default: return false;
+            case TokenKind::Punct:
+                return tok.punct == '(' || tok.punct == '<' || tok.punct == '!';
+            default:
+                return false;
         }
     }
 
@@ -1278,8 +1502,7 @@ class Parser {
                     want = std::to_string(info.minArgs) + " to " + std::to_string(info.maxArgs);
                 SetDepth(*e);
                 Report(tok.loc, "'" + Text(tok) + "' takes " + want + " argument" +
-                                          (want == "1" ? "" : "s") + ", got " +
-                                          std::to_string(n));
+                                    (want == "1" ? "" : "s") + ", got " + std::to_string(n));
                 throw ParseError{};
             }
             SetDepth(*e);
@@ -1321,7 +1544,7 @@ class Parser {
     std::vector<std::size_t> pins_;  ///< positions the parser may go back to (Pin)
     std::size_t released_ = 0;       ///< tokens before this were released
     int file_;
-    bool included_;  ///< an #include'd file, not the scene itself
+    bool included_;                                  ///< an #include'd file, not the scene itself
     std::vector<UnbalancedMacro> unbalancedMacros_;  ///< see NoteMacroBalance
     bool sawInclude_ = false;  ///< an #include came before: a brace error may be its doing
     int macroBodyDepth_ = 0;   ///< parsing a #macro body
@@ -1330,7 +1553,8 @@ class Parser {
     std::vector<std::pair<SourceLoc, std::string>>* capture_ = nullptr;
     std::vector<WordInfo> words_;  ///< by Sym, filled on first use
     std::vector<Sym> functionParams_;
-    int blockDepth_ = 0;  ///< nesting of `keyword { ... }` blocks being parsed  ///< names bound inside a function body
+    int blockDepth_ = 0;  ///< nesting of `keyword { ... }` blocks being parsed  ///< names bound
+                          ///< inside a function body
     bool inVector_ = false;
     int depth_ = 0;
     int parenDepth_ = 0;
@@ -1354,9 +1578,8 @@ bool IsReservedWord(std::string_view word) {
            ColorKeywords().count(word) || word == "array";
 }
 
-std::unique_ptr<Program> Parse(TokenStream& tokens, int file, Interner& names,
-                               Diagnostics& diags, bool included, const StackGuard* stack,
-                               MemoryBudget* memory) {
+std::unique_ptr<Program> Parse(TokenStream& tokens, int file, Interner& names, Diagnostics& diags,
+                               bool included, const StackGuard* stack, MemoryBudget* memory) {
     return Parser(tokens, file, names, diags, included, stack, memory).ParseProgram();
 }
 

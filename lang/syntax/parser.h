@@ -11,21 +11,21 @@
 
 #include <memory>
 
-#include "lang/syntax/ast.h"
-#include "lang/syntax/lexer.h"
 #include "lang/memory_budget.h"
 #include "lang/stack_guard.h"
+#include "lang/syntax/ast.h"
+#include "lang/syntax/lexer.h"
 
 namespace nsc::lang {
 
-/// Parses one file's tokens, reading them from the stream as it goes. Returns the program even after errors (with what could be read).
-/// `included`: the file is read by #include (its messages say what an include may hold).
-/// `stack`: the guard of the evaluation that reads the file (null: measured from here), so that
-/// nesting deeper than the stack holds is an error and not an overflow. `memory`: the budget a
-/// file's syntax tree may grow to (null: none).
-std::unique_ptr<Program> Parse(TokenStream& tokens, int file, Interner& names,
-                               Diagnostics& diags, bool included = false,
-                               const StackGuard* stack = nullptr, MemoryBudget* memory = nullptr);
+/// Parses one file's tokens, reading them from the stream as it goes. Returns the program even
+/// after errors (with what could be read). `included`: the file is read by #include (its messages
+/// say what an include may hold). `stack`: the guard of the evaluation that reads the file (null:
+/// measured from here), so that nesting deeper than the stack holds is an error and not an
+/// overflow. `memory`: the budget a file's syntax tree may grow to (null: none).
+std::unique_ptr<Program> Parse(TokenStream& tokens, int file, Interner& names, Diagnostics& diags,
+                               bool included = false, const StackGuard* stack = nullptr,
+                               MemoryBudget* memory = nullptr);
 
 /// Parses a lone expression (used for -D NAME=VALUE); null after an error.
 ExprPtr ParseExpression(const std::vector<Token>& tokens, Interner& names, Diagnostics& diags);

@@ -41,7 +41,10 @@ class Builder {
         size_t mid;
         if (!(cmax > cmin)) {
             // All centroids coincide: split by count (items are equivalent for SAH).
-            if (n <= 65535 && n <= static_cast<size_t>(maxLeaf_) * 4) { MakeLeaf(nodeIndex, begin, end); return; }
+            if (n <= 65535 && n <= static_cast<size_t>(maxLeaf_) * 4) {
+                MakeLeaf(nodeIndex, begin, end);
+                return;
+            }
             mid = begin + n / 2;
         } else {
             // Binned SAH: cost of each of the kBins-1 split planes, the cheapest wins.
@@ -89,7 +92,8 @@ class Builder {
                 mid = begin + n / 2;
                 std::nth_element(items_.begin() + begin, items_.begin() + mid, items_.begin() + end,
                                  [&](const BuildItem& a, const BuildItem& b) {
-                                     if (a.centroid[axis] != b.centroid[axis]) return a.centroid[axis] < b.centroid[axis];
+                                     if (a.centroid[axis] != b.centroid[axis])
+                                         return a.centroid[axis] < b.centroid[axis];
                                      return a.index < b.index;
                                  });
             }

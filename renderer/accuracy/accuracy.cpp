@@ -31,7 +31,8 @@ struct PlacedSurface {
     int objectIndex = -1;
 };
 
-void CollectSurfaces(const scene::Object& object, int objectIndex, std::vector<PlacedSurface>& out) {
+void CollectSurfaces(const scene::Object& object, int objectIndex,
+                     std::vector<PlacedSurface>& out) {
     if (const auto* csg = std::get_if<scene::Csg>(&object.shape)) {
         for (const auto& child : csg->children) CollectSurfaces(child, objectIndex, out);
         return;
@@ -59,8 +60,12 @@ std::vector<PlacedSurface> SceneSurfaces(const scene::Description& scene) {
     return out;
 }
 
-glm::dvec3 Transform(const glm::dmat4& m, const glm::dvec3& p) { return glm::dvec3(m * glm::dvec4(p, 1.0)); }
-glm::dvec3 TransformDir(const glm::dmat4& m, const glm::dvec3& d) { return glm::dvec3(m * glm::dvec4(d, 0.0)); }
+glm::dvec3 Transform(const glm::dmat4& m, const glm::dvec3& p) {
+    return glm::dvec3(m * glm::dvec4(p, 1.0));
+}
+glm::dvec3 TransformDir(const glm::dmat4& m, const glm::dvec3& d) {
+    return glm::dvec3(m * glm::dvec4(d, 0.0));
+}
 
 /// Newton on F(u, v, t) = S(u, v) - (o + t·d) = 0 from (u, v, t), object space, Cramer's rule
 /// on J = [Su Sv -d]. Succeeds when |F| stops above `tolerance` and (u, v) stays in the render
@@ -133,18 +138,21 @@ Capture RenderReference(const scene::Description& scene, const render::Options& 
             double bestDistance = std::numeric_limits<double>::infinity();
             for (const PlacedSurface& p : surfaces) {
                 if (p.objectIndex != hit.objectIndex) continue;
-                const double dist =
-                    glm::length(Transform(p.worldFromObject, p.surface->Evaluate(hit.uv.x, hit.uv.y)) - hit.point);
+                const double dist = glm::length(
+                    Transform(p.worldFromObject, p.surface->Evaluate(hit.uv.x, hit.uv.y)) -
+                    hit.point);
                 if (dist < bestDistance) bestDistance = dist, best = &p;
             }
             if (!best || bestDistance > 1e-3 * diagonal) {
                 ++failed;
                 continue;
             }
-            const math::Ray ray = render::GenerateCameraRay(scene.camera, width, height, x + 0.5, y + 0.5);
+            const math::Ray ray =
+                render::GenerateCameraRay(scene.camera, width, height, x + 0.5, y + 0.5);
             const glm::dvec3 o3 = Transform(best->objectFromWorld, ray.origin);
             const glm::dvec3 d3 = TransformDir(best->objectFromWorld, ray.direction);
-            const double scale = std::max(glm::length(best->surface->HullBounds().Diagonal()), 1e-300);
+            const double scale =
+                std::max(glm::length(best->surface->HullBounds().Diagonal()), 1e-300);
             glm::dvec2 uv = hit.uv;
             double t = hit.t;
             if (!Polish(*best->surface, o3, d3, 1e-14 * scale, &uv, &t) ||
@@ -168,7 +176,8 @@ Capture RenderReference(const scene::Description& scene, const render::Options& 
 }
 
 double NurbsDiagonal(const scene::Description& scene) {
-    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()),
+        hi(-std::numeric_limits<double>::infinity());
     bool any = false;
     for (const PlacedSurface& p : SceneSurfaces(scene)) {
         const nurbs::Surface& s = *p.surface;
@@ -194,21 +203,23 @@ Accuracy Compare(const Capture& reference, const Capture& test, double diagonal,
         const render::PixelHit& r = reference.hits[i];
         const render::PixelHit& t = test.hits[i];
         const bool rHit = r.objectIndex >= 0, tHit = t.objectIndex >= 0;
-        const bool rNurbs = rHit && r.method != render::MethodId::None, tNurbs = tHit && t.method != render::MethodId::None;
+        const bool rNurbs = rHit && r.method != render::MethodId::None,
+                   tNurbs = tHit && t.method != render::MethodId::None;
         if (rNurbs) ++a.referenceNurbs;
         if (tNurbs) ++a.testNurbs;
         if (!rNurbs && !tNurbs) continue;  // "other"
         const double distance = (rHit && tHit) ? glm::length(t.point - r.point) : 0.0;
-        pixelErrors.push_back(rHit && tHit ? std::min(1.0, diagonal > 0 ? distance / diagonal : distance)
-                                           : 1.0);
+        pixelErrors.push_back(
+            rHit && tHit ? std::min(1.0, diagonal > 0 ? distance / diagonal : distance) : 1.0);
         if (rNurbs) {
             if (!tHit) {
                 ++a.holes;
             } else if (t.objectIndex == r.objectIndex && distance <= tol) {
                 ++a.agree;
                 pointErrors.push_back(diagonal > 0 ? distance / diagonal : distance);
-                const double c = glm::dot(r.shadingNormal, t.shadingNormal) /
-                                 std::max(glm::length(r.shadingNormal) * glm::length(t.shadingNormal), 1e-300);
+                const double c =
+                    glm::dot(r.shadingNormal, t.shadingNormal) /
+                    std::max(glm::length(r.shadingNormal) * glm::length(t.shadingNormal), 1e-300);
                 normalErrors.push_back(std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI);
             } else if (t.t > r.t && (t.objectIndex != r.objectIndex || !tNurbs)) {
                 ++a.holes;  // seen through the surface: a crack or a missed silhouette
@@ -217,8 +228,10 @@ Accuracy Compare(const Capture& reference, const Capture& test, double diagonal,
             }
         } else {
             // The test hits a NURBS surface the reference does not see there.
-            if (!rHit || t.t < r.t) ++a.falseHits;
-            else ++a.wrongRoots;  // behind the reference's (non-NURBS) nearer hit
+            if (!rHit || t.t < r.t)
+                ++a.falseHits;
+            else
+                ++a.wrongRoots;  // behind the reference's (non-NURBS) nearer hit
         }
     }
     if (!pointErrors.empty()) {
@@ -239,7 +252,8 @@ Accuracy Compare(const Capture& reference, const Capture& test, double diagonal,
     double sum = 0;
     for (size_t p = 0; p < channels; ++p)
         for (int c = 0; c < 3; ++c) {
-            const double d = double(reference.image.rgba[p * 4 + c]) - double(test.image.rgba[p * 4 + c]);
+            const double d =
+                double(reference.image.rgba[p * 4 + c]) - double(test.image.rgba[p * 4 + c]);
             sum += d * d;
         }
     const double mse = channels ? sum / double(channels * 3) : 0.0;

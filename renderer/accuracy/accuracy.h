@@ -32,7 +32,8 @@ struct Accuracy {
     long agree = 0, holes = 0, falseHits = 0, wrongRoots = 0;
     /// Hit-point distance / diagonal over the agreeing pixels.
     double pointErrorMedian = 0, pointErrorP99 = 0, pointErrorMax = 0;
-    /// Fraction of agreeing pixels within 1e-6 of the diagonal (the accuracy bound the method comparisons are held to).
+    /// Fraction of agreeing pixels within 1e-6 of the diagonal (the accuracy bound the method
+    /// comparisons are held to).
     double withinOneMillionth = 1;
     /// One figure for speed-against-accuracy charts: the 99th percentile, over every pixel that
     /// either capture sees as NURBS, of the hit-point distance / diagonal, where a pixel only

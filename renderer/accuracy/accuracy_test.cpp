@@ -16,7 +16,9 @@ namespace {
 
 // A bicubic Bézier bump over [-1,1]^2 near z = 2 (inner control points pulled towards the
 // camera), and a sphere beside it that is not NURBS.
-scene::NurbsPatch Bump() { return nurbs::testing::BumpPatch(2.0, 1.4); }
+scene::NurbsPatch Bump() {
+    return nurbs::testing::BumpPatch(2.0, 1.4);
+}
 
 scene::Description BumpScene() {
     scene::Description d;
@@ -55,7 +57,8 @@ TEST_CASE("NurbsDiagonal spans the transformed control points", "[accuracy]") {
     CHECK(NurbsDiagonal(d) == 0.0);
 }
 
-TEST_CASE("The reference's NURBS hits lie on the exact surface and on the pixel's ray", "[accuracy]") {
+TEST_CASE("The reference's NURBS hits lie on the exact surface and on the pixel's ray",
+          "[accuracy]") {
     const scene::Description d = BumpScene();
     const Capture ref = RenderReference(d, SmallOptions());
     REQUIRE(ref.hits.size() == 40u * 40u);
@@ -95,20 +98,26 @@ TEST_CASE("Compare counts holes, false hits and shifted points", "[accuracy]") {
     int found = 0;
     for (size_t i = 0; i < ref.hits.size(); ++i) {
         if (ref.hits[i].method != render::MethodId::None) {
-            if (found == 0) nurbsPixel = i;
-            else if (found == 1) shiftPixel = i;
-            else if (found == 2) nearPixel = i;
+            if (found == 0)
+                nurbsPixel = i;
+            else if (found == 1)
+                shiftPixel = i;
+            else if (found == 2)
+                nearPixel = i;
             ++found;
         }
     }
     for (size_t i = 0; i < ref.hits.size(); ++i)
-        if (ref.hits[i].objectIndex < 0) { missPixel = i; break; }
+        if (ref.hits[i].objectIndex < 0) {
+            missPixel = i;
+            break;
+        }
     REQUIRE(found > 3);
     REQUIRE(ref.hits[missPixel].objectIndex < 0);
 
     Capture test = ref;
-    test.hits[nurbsPixel] = render::PixelHit{};             // a hole
-    test.hits[missPixel] = ref.hits[nurbsPixel];            // a phantom surface
+    test.hits[nurbsPixel] = render::PixelHit{};                        // a hole
+    test.hits[missPixel] = ref.hits[nurbsPixel];                       // a phantom surface
     test.hits[shiftPixel].point += glm::dvec3(0, 0, 1e-2 * diagonal);  // another root
     test.hits[nearPixel].point += glm::dvec3(0, 0, 1e-7 * diagonal);   // agrees, with an error
     test.image.rgba[0] += 0.5f;
@@ -133,7 +142,8 @@ TEST_CASE("Compare counts holes, false hits and shifted points", "[accuracy]") {
     CHECK(b.withinOneMillionth < 1.0);
 }
 
-TEST_CASE("clip at its default tolerance agrees with the reference; a coarse mesh does not", "[accuracy]") {
+TEST_CASE("clip at its default tolerance agrees with the reference; a coarse mesh does not",
+          "[accuracy]") {
     const scene::Description d = BumpScene();
     const double diagonal = NurbsDiagonal(d);
     const Capture ref = RenderReference(d, SmallOptions());

@@ -17,16 +17,21 @@ void Commit(image::TextOutput& out) {
     if (auto s = out.Commit(); !s.ok) std::fprintf(stderr, "bench: %s\n", s.message.c_str());
 }
 
-
 namespace fs = std::filesystem;
 
 // Log axes cannot show 0: errors and rates below these floors are drawn on them.
 constexpr double kErrorFloor = 1e-16, kRateFloor = 1e-6;
 
-double ErrorOf(const BenchRow& r) { return std::max(r.accuracy.pixelErrorP99, kErrorFloor); }
-double RateOf(const BenchRow& r) { return std::max(r.accuracy.FailureRate(), kRateFloor); }
+double ErrorOf(const BenchRow& r) {
+    return std::max(r.accuracy.pixelErrorP99, kErrorFloor);
+}
+double RateOf(const BenchRow& r) {
+    return std::max(r.accuracy.FailureRate(), kRateFloor);
+}
 
-bool HaveGnuplot() { return std::system("gnuplot --version >/dev/null 2>&1") == 0; }
+bool HaveGnuplot() {
+    return std::system("gnuplot --version >/dev/null 2>&1") == 0;
+}
 
 std::string Quote(const std::string& s) {
     std::string out = "'";
@@ -80,9 +85,10 @@ std::vector<std::string> WriteCharts(const std::string& dir, const std::vector<B
     std::vector<std::string> scripts, pngs;
     std::vector<std::string> scenes;
     for (const BenchRow& r : rows)
-        if (std::find(scenes.begin(), scenes.end(), r.scene) == scenes.end()) scenes.push_back(r.scene);
-    const std::string subtitle = machine.cpu + ", " + std::to_string(machine.nproc) + " cores, " +
-                                 machine.date;
+        if (std::find(scenes.begin(), scenes.end(), r.scene) == scenes.end())
+            scenes.push_back(r.scene);
+    const std::string subtitle =
+        machine.cpu + ", " + std::to_string(machine.nproc) + " cores, " + machine.date;
 
     // 1. Per scene: camera-ray cost against error, one curve per method and parameter.
     for (const std::string& scene : scenes) {
@@ -91,7 +97,8 @@ std::vector<std::string> WriteCharts(const std::string& dir, const std::vector<B
         for (const BenchRow& r : rows)
             if (r.scene == scene && r.haveAccuracy) seen.insert({r.method, r.parameter});
         for (const BenchRow& r : rows) {
-            if (r.scene != scene || !r.haveAccuracy || !seen.count({r.method, r.parameter})) continue;
+            if (r.scene != scene || !r.haveAccuracy || !seen.count({r.method, r.parameter}))
+                continue;
             seen.erase({r.method, r.parameter});
             const std::string file = scene + "_" + r.method + "_" + r.parameter + ".dat";
             // The method's default row (measured once) lies on every one of its parameters'
@@ -108,7 +115,8 @@ std::vector<std::string> WriteCharts(const std::string& dir, const std::vector<B
             f << "# camera_cost_s pixel_error_p99 failure_rate " << r.parameter << " (" << r.method
               << "; the default row has its own parameter's value)\n";
             for (const BenchRow* q : points)
-                f << q->CameraCost() << " " << ErrorOf(*q) << " " << RateOf(*q) << " " << q->value << "\n";
+                f << q->CameraCost() << " " << ErrorOf(*q) << " " << RateOf(*q) << " " << q->value
+                  << "\n";
             series.push_back({r.method + " " + r.parameter, file});
             Commit(f);
         }
@@ -117,10 +125,12 @@ std::vector<std::string> WriteCharts(const std::string& dir, const std::vector<B
             std::vector<const BenchRow*> p;
             for (const BenchRow& r : rows)
                 if (r.scene == scene && r.pareto) p.push_back(&r);
-            std::sort(p.begin(), p.end(),
-                      [](const BenchRow* a, const BenchRow* b) { return a->CameraCost() < b->CameraCost(); });
+            std::sort(p.begin(), p.end(), [](const BenchRow* a, const BenchRow* b) {
+                return a->CameraCost() < b->CameraCost();
+            });
             image::TextOutput f((charts / front).string());
-            f << "# the Pareto front: camera_cost_s pixel_error_p99 failure_rate method parameter value\n";
+            f << "# the Pareto front: camera_cost_s pixel_error_p99 failure_rate method parameter "
+                 "value\n";
             for (const BenchRow* r : p)
                 f << r->CameraCost() << " " << ErrorOf(*r) << " " << RateOf(*r) << " " << r->method
                   << " " << r->parameter << " " << r->value << "\n";
@@ -132,21 +142,24 @@ std::vector<std::string> WriteCharts(const std::string& dir, const std::vector<B
         g << "# " << scene << ": camera-ray cost against error (made by nsc bench)\n"
           << "set terminal pngcairo size 900,900 font 'sans,10'\nset output " << Quote(png) << "\n"
           << "cd " << Quote(charts.string()) << "\n"
-          << "set multiplot layout 2,1 title " << DQuote(scene + ": camera-ray cost against error\\n" + subtitle) << "\n"
+          << "set multiplot layout 2,1 title "
+          << DQuote(scene + ": camera-ray cost against error\\n" + subtitle) << "\n"
           << "set logscale xy\nset grid\nset key outside right top\nset format y '10^{%L}'\n"
           << "set xlabel 'camera-ray cost, s (method build + camera rays; median of runs)'\n"
           << "set ylabel 'pixel error p99 / diagonal (failure = 1)'\n"
-          << "plot " << Quote(front) << " using 1:2 with steps lw 2 lc rgb 'black' title 'Pareto front', \\\n"
+          << "plot " << Quote(front)
+          << " using 1:2 with steps lw 2 lc rgb 'black' title 'Pareto front', \\\n"
           << "     " << Quote(front) << " using 1:2 with points pt 6 ps 2.5 lc rgb 'black' notitle";
         for (size_t i = 0; i < series.size(); ++i)
-            g << ", \\\n     " << Quote(series[i].second) << " using 1:2 with linespoints lc " << i + 1
-              << " pt " << i + 1 << " title " << Quote(series[i].first);
+            g << ", \\\n     " << Quote(series[i].second) << " using 1:2 with linespoints lc "
+              << i + 1 << " pt " << i + 1 << " title " << Quote(series[i].first);
         g << "\nset ylabel 'failure rate (holes + false hits + wrong roots)'\n"
           << "set format y '10^{%L}'\n"
-          << "plot " << Quote(front) << " using 1:3 with points pt 6 ps 2.5 lc rgb 'black' title 'Pareto front'";
+          << "plot " << Quote(front)
+          << " using 1:3 with points pt 6 ps 2.5 lc rgb 'black' title 'Pareto front'";
         for (size_t i = 0; i < series.size(); ++i)
-            g << ", \\\n     " << Quote(series[i].second) << " using 1:3 with linespoints lc " << i + 1
-              << " pt " << i + 1 << " title " << Quote(series[i].first);
+            g << ", \\\n     " << Quote(series[i].second) << " using 1:3 with linespoints lc "
+              << i + 1 << " pt " << i + 1 << " title " << Quote(series[i].first);
         g << "\nunset multiplot\n";
         Commit(g);
         scripts.push_back(gp);
@@ -172,8 +185,10 @@ std::vector<std::string> WriteCharts(const std::string& dir, const std::vector<B
             f << scene << " " << s->trace.median / m->trace.median << " "
               << s->CameraCost() / std::max(m->CameraCost(), 1e-12) << " "
               << s->total.median / std::max(m->total.median, 1e-12) << " ";
-            if (std::isnan(paper)) f << "NaN\n";
-            else f << paper << "\n", anyPaper = true;
+            if (std::isnan(paper))
+                f << "NaN\n";
+            else
+                f << paper << "\n", anyPaper = true;
             any = true;
         }
         if (any) {
@@ -181,9 +196,12 @@ std::vector<std::string> WriteCharts(const std::string& dir, const std::vector<B
             const std::string gp = (charts / "paper_comparison.gp").string();
             image::TextOutput g(gp);
             g << "# seedmap / martin per scene beside the paper's Table 2 (made by nsc bench)\n"
-              << "set terminal pngcairo size 900,500 font 'sans,10'\nset output " << Quote(png) << "\n"
+              << "set terminal pngcairo size 900,500 font 'sans,10'\nset output " << Quote(png)
+              << "\n"
               << "cd " << Quote(charts.string()) << "\n"
-              << "set title " << DQuote("seedmap time / martin time (below 1: seedmap faster)\\n" + subtitle) << "\n"
+              << "set title "
+              << DQuote("seedmap time / martin time (below 1: seedmap faster)\\n" + subtitle)
+              << "\n"
               << "set style data histograms\nset style histogram clustered gap 1\n"
               << "set style fill solid 0.8 border -1\nset boxwidth 0.9\nset yrange [0:*]\n"
               << "set grid y\nset key outside right top\nset ylabel 'ratio'\n"
@@ -204,9 +222,11 @@ std::vector<std::string> WriteCharts(const std::string& dir, const std::vector<B
     std::vector<std::string> made;
     for (size_t i = 0; i < scripts.size(); ++i) {
         const std::string cmd = "gnuplot " + Quote(scripts[i]) + " 2>" + Quote(scripts[i] + ".log");
-        if (std::system(cmd.c_str()) == 0 && fs::exists(pngs[i])) made.push_back(pngs[i]);
-        else std::fprintf(stderr, "bench: gnuplot failed on %s (see %s.log)\n", scripts[i].c_str(),
-                          scripts[i].c_str());
+        if (std::system(cmd.c_str()) == 0 && fs::exists(pngs[i]))
+            made.push_back(pngs[i]);
+        else
+            std::fprintf(stderr, "bench: gnuplot failed on %s (see %s.log)\n", scripts[i].c_str(),
+                         scripts[i].c_str());
     }
     return made;
 }

@@ -8,24 +8,24 @@
 // compared. One parameter is varied at a time, the others stay at the method's defaults, so a
 // curve per method and parameter is a line through the default. Timings are medians over the
 // runs (with min and max): the machine is shared, one run is noise.
+#include <malloc.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <malloc.h>
 #include <fstream>
 #include <optional>
 #include <sstream>
 #include <thread>
 
+#include "renderer/accuracy/accuracy.h"
 #include "renderer/cli/bench_charts.h"
 #include "renderer/cli/bench_stability.h"
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
 #include "renderer/cli/scene_options.h"
-#include "renderer/accuracy/accuracy.h"
 #include "renderer/image/atomic_file.h"
 #include "renderer/methods/nurbs_method.h"
 #include "renderer/render/render.h"
@@ -44,7 +44,6 @@ struct Setting {
     render::MethodParameters parameters;
 };
 
-
 /// One parameter `nsc bench` sweeps: how it is set, its default (MethodParameters'), and its
 /// sweeps coarse to fine. A method without rows is measured at its one setting.
 struct SweptParameter {
@@ -57,25 +56,49 @@ struct SweptParameter {
 using P = render::MethodParameters;
 const std::vector<SweptParameter>& SweptParameterTable() {
     static const std::vector<SweptParameter> table = {
-        {"seedmap", "density", [](P& p, double v) { p.seedmapTolerancePixels = v; },
-         [](const P& p) { return p.seedmapTolerancePixels; }, {8, 4, 2, 1, 0.5, 0.25}, {1}},
+        {"seedmap",
+         "density",
+         [](P& p, double v) { p.seedmapTolerancePixels = v; },
+         [](const P& p) { return p.seedmapTolerancePixels; },
+         {8, 4, 2, 1, 0.5, 0.25},
+         {1}},
         // "tolerance" scales both of Newton's acceptance bounds (relative to the diagonal, and
         // to the pixel footprint) by the same factor, keeping the ratio of their defaults: the
         // footprint bound alone would otherwise take over at fine settings.
-        {"seedmap", "tolerance",
+        {"seedmap",
+         "tolerance",
          [](P& p, double v) {
              p.seedmapRelativeTolerance = v;
-             p.seedmapFootprintFraction = v * (P{}.seedmapFootprintFraction / P{}.seedmapRelativeTolerance);
+             p.seedmapFootprintFraction =
+                 v * (P{}.seedmapFootprintFraction / P{}.seedmapRelativeTolerance);
          },
-         [](const P& p) { return p.seedmapRelativeTolerance; }, {1e-3, 1e-5, 1e-7, 1e-9, 1e-11}, {}},
-        {"seedmap", "iterations", [](P& p, double v) { p.seedmapMaxIterations = int(v); },
-         [](const P& p) { return double(p.seedmapMaxIterations); }, {1, 2, 3, 5, 10, 20}, {2}},
-        {"martin", "flatness", [](P& p, double v) { p.martinFlatness = v; },
-         [](const P& p) { return p.martinFlatness; }, {0.125, 0.25, 0.5, 1, 2, 4, 8}, {1}},
-        {"clip", "tolerance", [](P& p, double v) { p.clipParamTolerance = v; },
-         [](const P& p) { return p.clipParamTolerance; }, {1e-2, 1e-3, 1e-5, 1e-7, 1e-9}, {1e-7}},
-        {"mesh", "segments", [](P& p, double v) { p.meshSegmentsPerSpan = int(v); },
-         [](const P& p) { return double(p.meshSegmentsPerSpan); }, {1, 2, 4, 8, 16, 32, 64}, {2, 16}},
+         [](const P& p) { return p.seedmapRelativeTolerance; },
+         {1e-3, 1e-5, 1e-7, 1e-9, 1e-11},
+         {}},
+        {"seedmap",
+         "iterations",
+         [](P& p, double v) { p.seedmapMaxIterations = int(v); },
+         [](const P& p) { return double(p.seedmapMaxIterations); },
+         {1, 2, 3, 5, 10, 20},
+         {2}},
+        {"martin",
+         "flatness",
+         [](P& p, double v) { p.martinFlatness = v; },
+         [](const P& p) { return p.martinFlatness; },
+         {0.125, 0.25, 0.5, 1, 2, 4, 8},
+         {1}},
+        {"clip",
+         "tolerance",
+         [](P& p, double v) { p.clipParamTolerance = v; },
+         [](const P& p) { return p.clipParamTolerance; },
+         {1e-2, 1e-3, 1e-5, 1e-7, 1e-9},
+         {1e-7}},
+        {"mesh",
+         "segments",
+         [](P& p, double v) { p.meshSegmentsPerSpan = int(v); },
+         [](const P& p) { return double(p.meshSegmentsPerSpan); },
+         {1, 2, 4, 8, 16, 32, 64},
+         {2, 16}},
     };
     return table;
 }
@@ -99,7 +122,8 @@ void Apply(const std::string& method, const std::string& parameter, double value
 }
 
 /// The default sweep of one parameter, coarse to fine (`quick`: fewer points).
-std::vector<double> DefaultValues(const std::string& method, const std::string& parameter, bool quick) {
+std::vector<double> DefaultValues(const std::string& method, const std::string& parameter,
+                                  bool quick) {
     const SweptParameter* row = FindSwept(method, parameter);
     if (!row) return {};
     return quick ? row->quickSweep : row->sweep;
@@ -122,10 +146,12 @@ SweepOverride ParseSweep(const std::string& text) {
     SweepOverride s{text.substr(0, colon), text.substr(colon + 1, eq - colon - 1), {}};
     KindOf(s.method);
     bool known = false;
-    for (const auto& [name, value] : SweptParameters(s.method)) known = known || name == s.parameter;
+    for (const auto& [name, value] : SweptParameters(s.method))
+        known = known || name == s.parameter;
     if (!known) {
         std::string names;
-        for (const auto& [name, value] : SweptParameters(s.method)) names += (names.empty() ? "" : ", ") + name;
+        for (const auto& [name, value] : SweptParameters(s.method))
+            names += (names.empty() ? "" : ", ") + name;
         throw UsageError{"option --sweep: " + s.method + " has no parameter '" + s.parameter +
                          "' (it has " + names + ")"};
     }
@@ -269,15 +295,18 @@ BenchRow Measure(const std::string& sceneName, const scene::Description& scene, 
     for (int r = 0; r < runs; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
         accuracy::Capture capture = accuracy::RenderWithHits(scene, o);
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const render::Stats& st = capture.stats;
         // Without an OpenGL context the seed map hands every ray to clip: its rows would
         // measure clip under seedmap's name.
         if (s.kind == scene::NurbsMethod::SeedMap && st.counters.count("seedmap.nomap"))
-            throw render::RenderError{"seedmap built no seed map (" +
-                                      (st.warnings.empty() ? std::string("no warning") : st.warnings[0]) +
-                                      "): its rows would be clip's"};
-        const int threads = int(st.counters.count("render.threads") ? st.counters.at("render.threads") : 1);
+            throw render::RenderError{
+                "seedmap built no seed map (" +
+                (st.warnings.empty() ? std::string("no warning") : st.warnings[0]) +
+                "): its rows would be clip's"};
+        const int threads =
+            int(st.counters.count("render.threads") ? st.counters.at("render.threads") : 1);
         row.threads = threads;
         // The hit pass runs inside the render threads: its CPU time over the threads is its
         // share of the render's wall time.
@@ -293,7 +322,8 @@ BenchRow Measure(const std::string& sceneName, const scene::Description& scene, 
             if (k.rfind("build.", 0) != 0 && k.rfind("render.", 0) != 0) phases[k].push_back(v);
         if (r == 0) {
             row.nurbsInstances = long(st.counters.count("render.nurbs_instances")
-                                          ? st.counters.at("render.nurbs_instances") : 0);
+                                          ? st.counters.at("render.nurbs_instances")
+                                          : 0);
             for (const auto& [k, v] : st.counters)
                 if (k.rfind("render.", 0) != 0) row.counters[k] = double(v);
             if (reference) {
@@ -303,7 +333,8 @@ BenchRow Measure(const std::string& sceneName, const scene::Description& scene, 
         }
     }
     row.peakRssMb = PeakRssMb();
-    row.total = SpreadOf(total), row.build = SpreadOf(build), row.cameraBuild = SpreadOf(cameraBuild);
+    row.total = SpreadOf(total), row.build = SpreadOf(build),
+    row.cameraBuild = SpreadOf(cameraBuild);
     row.render = SpreadOf(render), row.trace = SpreadOf(trace), row.shade = SpreadOf(shade);
     for (auto& [k, v] : phases) row.phases[k] = SpreadOf(v).median;
     return row;
@@ -318,17 +349,21 @@ std::string Num(double v) {
     return buf;
 }
 
-std::string JsonNum(double v) { return std::isfinite(v) ? Num(v) : "null"; }
+std::string JsonNum(double v) {
+    return std::isfinite(v) ? Num(v) : "null";
+}
 
 std::string JsonString(const std::string& s) {
     std::string out = "\"";
     for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\', out += c;
+        if (c == '"' || c == '\\')
+            out += '\\', out += c;
         else if (static_cast<unsigned char>(c) < 0x20) {
             char buf[8];
             std::snprintf(buf, sizeof buf, "\\u%04x", c);
             out += buf;
-        } else out += c;
+        } else
+            out += c;
     }
     return out + "\"";
 }
@@ -346,34 +381,62 @@ std::vector<std::pair<std::string, std::string>> Fields(const BenchRow& r, const
         return it == r.phases.end() ? std::string() : Num(it->second);
     };
     return {
-        {"scene", r.scene}, {"method", r.method}, {"parameter", r.parameter}, {"value", Num(r.value)},
-        {"default", r.isDefault ? "1" : "0"}, {"width", std::to_string(r.width)},
-        {"height", std::to_string(r.height)}, {"threads", std::to_string(r.threads)},
-        {"runs", std::to_string(r.runs)}, {"nurbs_instances", std::to_string(r.nurbsInstances)},
-        {"total_s_median", Num(r.total.median)}, {"total_s_min", Num(r.total.min)},
-        {"total_s_max", Num(r.total.max)}, {"build_s_median", Num(r.build.median)},
+        {"scene", r.scene},
+        {"method", r.method},
+        {"parameter", r.parameter},
+        {"value", Num(r.value)},
+        {"default", r.isDefault ? "1" : "0"},
+        {"width", std::to_string(r.width)},
+        {"height", std::to_string(r.height)},
+        {"threads", std::to_string(r.threads)},
+        {"runs", std::to_string(r.runs)},
+        {"nurbs_instances", std::to_string(r.nurbsInstances)},
+        {"total_s_median", Num(r.total.median)},
+        {"total_s_min", Num(r.total.min)},
+        {"total_s_max", Num(r.total.max)},
+        {"build_s_median", Num(r.build.median)},
         {"camera_build_s_median", Num(r.cameraBuild.median)},
-        {"camera_build_s_min", Num(r.cameraBuild.min)}, {"camera_build_s_max", Num(r.cameraBuild.max)},
-        {"seedmap_gl_load_s", phase("seedmap.gl_load")}, {"seedmap_gl_context_s", phase("seedmap.gl_context")},
-        {"seedmap_tessellate_s", phase("seedmap.tessellate")}, {"seedmap_raster_s", phase("seedmap.raster")},
-        {"martin_build_s", phase("martin.build")}, {"mesh_build_s", phase("mesh.build")},
-        {"render_s_median", Num(r.render.median)}, {"render_s_min", Num(r.render.min)},
-        {"render_s_max", Num(r.render.max)}, {"trace_s_median", Num(r.trace.median)},
-        {"trace_s_min", Num(r.trace.min)}, {"trace_s_max", Num(r.trace.max)},
-        {"shade_s_median", Num(r.shade.median)}, {"camera_cost_s", Num(r.CameraCost())},
+        {"camera_build_s_min", Num(r.cameraBuild.min)},
+        {"camera_build_s_max", Num(r.cameraBuild.max)},
+        {"seedmap_gl_load_s", phase("seedmap.gl_load")},
+        {"seedmap_gl_context_s", phase("seedmap.gl_context")},
+        {"seedmap_tessellate_s", phase("seedmap.tessellate")},
+        {"seedmap_raster_s", phase("seedmap.raster")},
+        {"martin_build_s", phase("martin.build")},
+        {"mesh_build_s", phase("mesh.build")},
+        {"render_s_median", Num(r.render.median)},
+        {"render_s_min", Num(r.render.min)},
+        {"render_s_max", Num(r.render.max)},
+        {"trace_s_median", Num(r.trace.median)},
+        {"trace_s_min", Num(r.trace.min)},
+        {"trace_s_max", Num(r.trace.max)},
+        {"shade_s_median", Num(r.shade.median)},
+        {"camera_cost_s", Num(r.CameraCost())},
         {"peak_rss_mb", Num(r.peakRssMb)},
-        {"reference_nurbs_px", acc(double(a.referenceNurbs))}, {"test_nurbs_px", acc(double(a.testNurbs))},
-        {"agree_px", acc(double(a.agree))}, {"holes_px", acc(double(a.holes))},
-        {"false_hits_px", acc(double(a.falseHits))}, {"wrong_roots_px", acc(double(a.wrongRoots))},
-        {"failure_rate", acc(a.FailureRate())}, {"pixel_error_p99", acc(a.pixelErrorP99)},
-        {"point_error_median", acc(a.pointErrorMedian)}, {"point_error_p99", acc(a.pointErrorP99)},
-        {"point_error_max", acc(a.pointErrorMax)}, {"within_1e-6", acc(a.withinOneMillionth)},
+        {"reference_nurbs_px", acc(double(a.referenceNurbs))},
+        {"test_nurbs_px", acc(double(a.testNurbs))},
+        {"agree_px", acc(double(a.agree))},
+        {"holes_px", acc(double(a.holes))},
+        {"false_hits_px", acc(double(a.falseHits))},
+        {"wrong_roots_px", acc(double(a.wrongRoots))},
+        {"failure_rate", acc(a.FailureRate())},
+        {"pixel_error_p99", acc(a.pixelErrorP99)},
+        {"point_error_median", acc(a.pointErrorMedian)},
+        {"point_error_p99", acc(a.pointErrorP99)},
+        {"point_error_max", acc(a.pointErrorMax)},
+        {"within_1e-6", acc(a.withinOneMillionth)},
         {"normal_error_median_deg", acc(a.normalErrorMedianDeg)},
-        {"normal_error_p99_deg", acc(a.normalErrorP99Deg)}, {"normal_error_max_deg", acc(a.normalErrorMaxDeg)},
-        {"rmse", acc(a.rmse)}, {"psnr_db", acc(a.psnr)},
-        {"seedmap_fallbacks", counter("seedmap.fallbacks")}, {"seedmap_failures", counter("seedmap.failures")},
+        {"normal_error_p99_deg", acc(a.normalErrorP99Deg)},
+        {"normal_error_max_deg", acc(a.normalErrorMaxDeg)},
+        {"rmse", acc(a.rmse)},
+        {"psnr_db", acc(a.psnr)},
+        {"seedmap_fallbacks", counter("seedmap.fallbacks")},
+        {"seedmap_failures", counter("seedmap.failures")},
         {"pareto", r.pareto ? "1" : "0"},
-        {"cpu", m.cpu}, {"nproc", std::to_string(m.nproc)}, {"load_average", m.loadBefore}, {"date", m.date},
+        {"cpu", m.cpu},
+        {"nproc", std::to_string(m.nproc)},
+        {"load_average", m.loadBefore},
+        {"date", m.date},
     };
 }
 
@@ -416,14 +479,16 @@ bool WriteJson(const std::string& path, const std::vector<BenchRow>& rows, const
                const std::vector<SceneInfo>& scenes, const std::string& command) {
     image::TextOutput f(path);
     f << "{\n  \"machine\": {\"cpu\": " << JsonString(m.cpu) << ", \"nproc\": " << m.nproc
-      << ", \"memory_gb\": " << JsonNum(m.memoryGb) << ", \"load_average_before\": "
-      << JsonString(m.loadBefore) << ", \"load_average_after\": " << JsonString(m.loadAfter)
+      << ", \"memory_gb\": " << JsonNum(m.memoryGb)
+      << ", \"load_average_before\": " << JsonString(m.loadBefore)
+      << ", \"load_average_after\": " << JsonString(m.loadAfter)
       << "},\n  \"date\": " << JsonString(m.date) << ",\n  \"command\": " << JsonString(command)
       << ",\n  \"scenes\": [";
     for (size_t i = 0; i < scenes.size(); ++i)
         f << (i ? ",\n    " : "\n    ") << "{\"scene\": " << JsonString(scenes[i].name)
-          << ", \"path\": " << JsonString(scenes[i].path) << ", \"nurbs_diagonal\": "
-          << JsonNum(scenes[i].diagonal) << ", \"reference_s\": " << JsonNum(scenes[i].referenceSeconds)
+          << ", \"path\": " << JsonString(scenes[i].path)
+          << ", \"nurbs_diagonal\": " << JsonNum(scenes[i].diagonal)
+          << ", \"reference_s\": " << JsonNum(scenes[i].referenceSeconds)
           << ", \"reference_polish_failed\": " << scenes[i].referencePolishFailed
           << ", \"warmup_s\": " << JsonString(scenes[i].warmupSeconds) << "}";
     f << "\n  ],\n  \"rows\": [";
@@ -435,9 +500,12 @@ bool WriteJson(const std::string& path, const std::vector<BenchRow>& rows, const
             if (k == "cpu" || k == "nproc" || k == "date") continue;  // in "machine" / "date"
             f << (firstField ? "" : ", ") << JsonString(k) << ": ";
             firstField = false;
-            if (IsTextField(k)) f << JsonString(v);
-            else if (v.empty() || v == "inf" || v == "-inf" || v == "nan") f << "null";
-            else f << v;
+            if (IsTextField(k))
+                f << JsonString(v);
+            else if (v.empty() || v == "inf" || v == "-inf" || v == "nan")
+                f << "null";
+            else
+                f << v;
         }
         f << "}";
     }
@@ -445,7 +513,9 @@ bool WriteJson(const std::string& path, const std::vector<BenchRow>& rows, const
     return f.Commit().ok;
 }
 
-std::string SceneName(const std::string& path) { return fs::path(path).stem().string(); }
+std::string SceneName(const std::string& path) {
+    return fs::path(path).stem().string();
+}
 
 }  // namespace
 
@@ -488,7 +558,8 @@ std::optional<int> ParseBenchRequest(const Words& words, BenchRequest& req) {
         req.base.width = a.Int("--width", 1, 16384).value_or(req.quick ? 64 : 512);
         req.base.height = a.Int("--height", 1, 16384).value_or(req.quick ? 64 : 512);
         req.base.threads = a.Int("--threads", 1, 1024).value_or(1);
-        if (auto m = a.Value("--secondary-method")) req.secondary = ParseMethod("--secondary-method", *m);
+        if (auto m = a.Value("--secondary-method"))
+            req.secondary = ParseMethod("--secondary-method", *m);
         if (auto list = a.Value("--methods")) {
             std::stringstream ss(*list);
             for (std::string item; std::getline(ss, item, ',');) {
@@ -497,12 +568,14 @@ std::optional<int> ParseBenchRequest(const Words& words, BenchRequest& req) {
             }
             if (req.methods.empty()) throw UsageError{"option --methods: empty list"};
         } else {
-            for (const scene::NurbsMethodName& m : scene::kNurbsMethodNames) req.methods.push_back(m.name);
+            for (const scene::NurbsMethodName& m : scene::kNurbsMethodNames)
+                req.methods.push_back(m.name);
         }
         for (const std::string& s : a.Values("--sweep")) req.overrides.push_back(ParseSweep(s));
         for (const SweepOverride& o : req.overrides)
             if (std::find(req.methods.begin(), req.methods.end(), o.method) == req.methods.end())
-                throw UsageError{"option --sweep names " + o.method + ", which --methods leaves out"};
+                throw UsageError{"option --sweep names " + o.method +
+                                 ", which --methods leaves out"};
         req.langOptions = LangOptionsFrom(a, req.base.width, req.base.height);
         FramePlan plan = FramePlanFrom(a);
         SetFrame(req.langOptions, plan, plan.firstFrame);
@@ -523,8 +596,10 @@ void WarmUp(const BenchRequest& req, const scene::Description& scene, const std:
     const auto t0 = std::chrono::steady_clock::now();
     render::Render(scene, warm);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (info.warmupSeconds.empty()) info.warmupSeconds = method + " " + Num(s);
-    else info.warmupSeconds += ", " + method + " " + Num(s);
+    if (info.warmupSeconds.empty())
+        info.warmupSeconds = method + " " + Num(s);
+    else
+        info.warmupSeconds += ", " + method + " " + Num(s);
 }
 
 void PrintRow(const std::string& method, const Setting& s, const BenchRow& row) {
@@ -561,9 +636,11 @@ std::optional<int> BenchScene(const BenchRequest& req, const std::string& path,
         }
         for (const std::string& method : req.methods) {
             WarmUp(req, *scene, method, info);
-            for (const Setting& s : SettingsFor(method, req.quick, req.defaultsOnly, req.overrides)) {
-                BenchRow row = Measure(info.name, *scene, s, req.base, req.runs,
-                                       reference ? &*reference : nullptr, info.diagonal, req.secondary);
+            for (const Setting& s :
+                 SettingsFor(method, req.quick, req.defaultsOnly, req.overrides)) {
+                BenchRow row =
+                    Measure(info.name, *scene, s, req.base, req.runs,
+                            reference ? &*reference : nullptr, info.diagonal, req.secondary);
                 PrintRow(method, s, row);
                 rows.push_back(std::move(row));
             }
@@ -576,8 +653,9 @@ std::optional<int> BenchScene(const BenchRequest& req, const std::string& path,
     return std::nullopt;
 }
 
-int WriteBenchResults(const BenchRequest& req, const Words& words, const std::vector<BenchRow>& rows,
-                      const Machine& machine, const std::vector<SceneInfo>& infos) {
+int WriteBenchResults(const BenchRequest& req, const Words& words,
+                      const std::vector<BenchRow>& rows, const Machine& machine,
+                      const std::vector<SceneInfo>& infos) {
     std::string command = "nsc bench";
     for (const std::string& w : words) command += " " + w;
     const std::string csv = (fs::path(req.outDir) / "results.csv").string();
@@ -592,7 +670,8 @@ int WriteBenchResults(const BenchRequest& req, const Words& words, const std::ve
         for (const std::string& png : WriteCharts(req.outDir, rows, machine, &skipped))
             std::printf("%s\n", png.c_str());
         if (skipped)
-            std::fprintf(stderr, "bench: gnuplot not found: charts skipped (scripts in %s/charts)\n",
+            std::fprintf(stderr,
+                         "bench: gnuplot not found: charts skipped (scripts in %s/charts)\n",
                          req.outDir.c_str());
     }
     return kExitOk;
@@ -609,14 +688,16 @@ int RunBench(const Words& words) {
     std::error_code ec;
     fs::create_directories(req.outDir, ec);
     if (ec) {
-        std::fprintf(stderr, "nsc: error: cannot create %s: %s\n", req.outDir.c_str(), ec.message().c_str());
+        std::fprintf(stderr, "nsc: error: cannot create %s: %s\n", req.outDir.c_str(),
+                     ec.message().c_str());
         return kExitIo;
     }
     Machine machine = DescribeMachine();
     std::vector<BenchRow> rows;
     std::vector<SceneInfo> infos;
     // Results, charts and their data may not replace a scene (a link in the output folder).
-    for (const std::string& path : req.sceneFiles) image::ProtectInput(path, "a scene of the bench");
+    for (const std::string& path : req.sceneFiles)
+        image::ProtectInput(path, "a scene of the bench");
     for (const std::string& path : req.sceneFiles)
         if (std::optional<int> exit = BenchScene(req, path, rows, infos)) return *exit;
     machine.loadAfter = LoadAverage();

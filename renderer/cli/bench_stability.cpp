@@ -21,10 +21,10 @@
 
 #include <glm/geometric.hpp>
 
+#include "renderer/accuracy/accuracy.h"
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
 #include "renderer/cli/scene_options.h"
-#include "renderer/accuracy/accuracy.h"
 #include "renderer/image/atomic_file.h"
 #include "renderer/image/image_data.h"
 #include "renderer/image/image_io.h"
@@ -46,9 +46,9 @@ const std::vector<MethodChoice>& AllMethods() {
     static const std::vector<MethodChoice> methods = [] {
         std::vector<MethodChoice> all;
         for (const scene::NurbsMethodName& m : scene::kNurbsMethodNames)
-            all.push_back({m.name, m.kind,
-                           m.kind == scene::NurbsMethod::SeedMap ? scene::NurbsMethod::Default
-                                                                 : m.kind});
+            all.push_back(
+                {m.name, m.kind,
+                 m.kind == scene::NurbsMethod::SeedMap ? scene::NurbsMethod::Default : m.kind});
         return all;
     }();
     return methods;
@@ -59,9 +59,9 @@ struct Row {
     std::string caseName, method;
     bool imageMeasure = false;  ///< the case is judged by its shaded image
     accuracy::Accuracy accuracy;
-    long imagePixels = 0;       ///< pixels whose sRGB differs from the reference's by > 4/255
-    long noMapRays = 0;         ///< camera rays seedmap sent to clip for want of a seed map
-    double imageRate = 0;       ///< imagePixels / all pixels
+    long imagePixels = 0;  ///< pixels whose sRGB differs from the reference's by > 4/255
+    long noMapRays = 0;    ///< camera rays seedmap sent to clip for want of a seed map
+    double imageRate = 0;  ///< imagePixels / all pixels
     double Measure() const { return imageMeasure ? imageRate : accuracy.FailureRate(); }
 };
 
@@ -172,7 +172,8 @@ enum class PixelClass { Agree, Other, Hole, WrongRoot, FalseHit };
 /// One pixel, reference against test, by the rules of accuracy::Compare (accuracy.h).
 PixelClass Classify(const render::PixelHit& r, const render::PixelHit& t, double tol) {
     const bool rHit = r.objectIndex >= 0, tHit = t.objectIndex >= 0;
-    const bool rNurbs = rHit && r.method != render::MethodId::None, tNurbs = tHit && t.method != render::MethodId::None;
+    const bool rNurbs = rHit && r.method != render::MethodId::None,
+               tNurbs = tHit && t.method != render::MethodId::None;
     if (rNurbs) {
         if (!tHit) return PixelClass::Hole;
         if (t.objectIndex == r.objectIndex && glm::length(t.point - r.point) <= tol)
@@ -197,10 +198,17 @@ std::vector<float> FailureMap(const accuracy::Capture& ref, const accuracy::Capt
         out[i * 4 + 3] = 1;
         float colour[3] = {-1, -1, -1};
         switch (Classify(ref.hits[i], test.hits[i], tol)) {
-            case PixelClass::Hole: colour[0] = 1, colour[1] = 0, colour[2] = 0; break;
-            case PixelClass::WrongRoot: colour[0] = 1, colour[1] = 1, colour[2] = 0; break;
-            case PixelClass::FalseHit: colour[0] = 0, colour[1] = 1, colour[2] = 1; break;
-            default: break;
+            case PixelClass::Hole:
+                colour[0] = 1, colour[1] = 0, colour[2] = 0;
+                break;
+            case PixelClass::WrongRoot:
+                colour[0] = 1, colour[1] = 1, colour[2] = 0;
+                break;
+            case PixelClass::FalseHit:
+                colour[0] = 0, colour[1] = 1, colour[2] = 1;
+                break;
+            default:
+                break;
         }
         if (colour[0] < 0 && showImage) {
             for (int c = 0; c < 3; ++c) {
@@ -230,9 +238,10 @@ void ListFailures(const std::string& caseName, const std::string& method,
         if (!what) continue;
         const render::PixelHit& r = ref.hits[i];
         const render::PixelHit& t = test.hits[i];
-        std::printf("  %s %s pixel %zu,%zu: %s (reference object %d t %.9g, test object %d t %.9g)\n",
-                    caseName.c_str(), method.c_str(), i % size_t(width), i / size_t(width), what,
-                    r.objectIndex, r.t, t.objectIndex, t.t);
+        std::printf(
+            "  %s %s pixel %zu,%zu: %s (reference object %d t %.9g, test object %d t %.9g)\n",
+            caseName.c_str(), method.c_str(), i % size_t(width), i / size_t(width), what,
+            r.objectIndex, r.t, t.objectIndex, t.t);
         ++listed;
     }
 }
@@ -261,8 +270,8 @@ bool WriteCsv(const std::string& path, const std::vector<Row>& rows, int width, 
     char buf[64];
     for (const Row& r : rows) {
         f << r.caseName << ',' << r.method << ',' << width << ',' << height << ','
-          << r.accuracy.pixels << ',' << r.accuracy.referenceNurbs << ',' << r.accuracy.holes
-          << ',' << r.accuracy.wrongRoots << ',' << r.accuracy.falseHits << ',';
+          << r.accuracy.pixels << ',' << r.accuracy.referenceNurbs << ',' << r.accuracy.holes << ','
+          << r.accuracy.wrongRoots << ',' << r.accuracy.falseHits << ',';
         std::snprintf(buf, sizeof buf, "%.9g", r.accuracy.FailureRate());
         f << buf << ',' << r.imagePixels << ',';
         std::snprintf(buf, sizeof buf, "%.9g", r.imageRate);
@@ -300,13 +309,13 @@ bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows, int wi
                 if (r.caseName == c && r.method == m) f << ' ' << Percent(r.Measure()) << " |";
         f << '\n';
     }
-    f << "\n| case | method | NURBS px | holes | wrong roots | false hits | rate | image px > 4/255 |\n"
+    f << "\n| case | method | NURBS px | holes | wrong roots | false hits | rate | image px > "
+         "4/255 |\n"
          "|---|---|---|---|---|---|---|---|\n";
     for (const Row& r : rows)
-        f << "| " << r.caseName << " | " << r.method << " | " << r.accuracy.referenceNurbs
-          << " | " << r.accuracy.holes << " | " << r.accuracy.wrongRoots << " | "
-          << r.accuracy.falseHits << " | " << Percent(r.accuracy.FailureRate()) << " | "
-          << r.imagePixels << " |\n";
+        f << "| " << r.caseName << " | " << r.method << " | " << r.accuracy.referenceNurbs << " | "
+          << r.accuracy.holes << " | " << r.accuracy.wrongRoots << " | " << r.accuracy.falseHits
+          << " | " << Percent(r.accuracy.FailureRate()) << " | " << r.imagePixels << " |\n";
     return f.Commit().ok;
 }
 
@@ -318,17 +327,19 @@ int Check(const std::vector<Row>& rows,
         if (r.method == "seedmap") {
             // Without a seed map the row is clip's, which equals the reference: not a pass.
             if (r.noMapRays > 0) {
-                std::printf("FAIL %s seedmap: no seed map was built; %ld camera rays went to clip\n",
-                            r.caseName.c_str(), r.noMapRays);
+                std::printf(
+                    "FAIL %s seedmap: no seed map was built; %ld camera rays went to clip\n",
+                    r.caseName.c_str(), r.noMapRays);
                 ++failures;
                 continue;
             }
             const long camera = r.accuracy.holes + r.accuracy.wrongRoots + r.accuracy.falseHits;
             if (camera > 0 || (r.imageMeasure && r.imagePixels > 0)) {
-                std::printf("FAIL %s seedmap: %ld holes, %ld wrong roots, %ld false hits, %ld "
-                            "image pixels > 4/255 (must all be 0)\n",
-                            r.caseName.c_str(), r.accuracy.holes, r.accuracy.wrongRoots,
-                            r.accuracy.falseHits, r.imageMeasure ? r.imagePixels : 0L);
+                std::printf(
+                    "FAIL %s seedmap: %ld holes, %ld wrong roots, %ld false hits, %ld "
+                    "image pixels > 4/255 (must all be 0)\n",
+                    r.caseName.c_str(), r.accuracy.holes, r.accuracy.wrongRoots,
+                    r.accuracy.falseHits, r.imageMeasure ? r.imagePixels : 0L);
                 ++failures;
             }
             continue;
@@ -384,7 +395,8 @@ int RunBenchStability(const std::vector<std::string>& words) {
         listLimit = args.Int("--list", 0, 1000000).value_or(0);
         threads = args.Int("--threads", 0, 1024).value_or(0);
         if (images && outDir.empty()) throw UsageError{"--images needs -o OUTDIR"};
-        if (args.Positionals().empty()) throw UsageError{"no stability cases given (a folder or scenes)"};
+        if (args.Positionals().empty())
+            throw UsageError{"no stability cases given (a folder or scenes)"};
         files = CaseFiles(args.Positionals());
         if (files.empty()) throw UsageError{"no .nsc scenes in " + args.Positionals()[0]};
         if (auto list = args.Value("--methods")) {
@@ -394,7 +406,8 @@ int RunBenchStability(const std::vector<std::string>& words) {
                 auto it = std::find_if(AllMethods().begin(), AllMethods().end(),
                                        [&](const MethodChoice& m) { return m.name == name; });
                 if (it == AllMethods().end())
-                    throw UsageError{"option --methods takes " + scene::NurbsMethodList() + ", not '" + name + "'"};
+                    throw UsageError{"option --methods takes " + scene::NurbsMethodList() +
+                                     ", not '" + name + "'"};
                 methods.push_back(*it);
             }
         } else {
@@ -420,7 +433,8 @@ int RunBenchStability(const std::vector<std::string>& words) {
         std::error_code ec;
         fs::create_directories(outDir, ec);
         if (ec) {
-            std::fprintf(stderr, "nsc: error: cannot create %s: %s\n", outDir.c_str(), ec.message().c_str());
+            std::fprintf(stderr, "nsc: error: cannot create %s: %s\n", outDir.c_str(),
+                         ec.message().c_str());
             return kExitIo;
         }
     }
@@ -452,7 +466,8 @@ int RunBenchStability(const std::vector<std::string>& words) {
                 row.accuracy = accuracy::Compare(reference, test, diagonal);
                 row.imagePixels = ImageDifferences(reference.image, test.image);
                 row.imageRate = double(row.imagePixels) / double(std::max(1L, row.accuracy.pixels));
-                if (auto it = test.stats.counters.find("seedmap.nomap"); it != test.stats.counters.end())
+                if (auto it = test.stats.counters.find("seedmap.nomap");
+                    it != test.stats.counters.end())
                     row.noMapRays = long(it->second);
                 rows.push_back(row);
                 std::fprintf(stderr, "  %-22s %-8s %s\n", name.c_str(), m.name.c_str(),

@@ -68,8 +68,8 @@ image::IoStatus WriteStatsJson(const std::string& path, const std::string& scene
       << ", \"build\": " << t.build << ", \"render\": " << t.render << ", \"write\": " << t.write
       << ", \"total\": " << t.total << "},\n";
     j << "  \"rays\": {\"camera\": " << stats.cameraRays << ", \"shadow\": " << stats.shadowRays
-      << ", \"reflection\": " << stats.reflectionRays << ", \"refraction\": "
-      << stats.refractionRays << "},\n";
+      << ", \"reflection\": " << stats.reflectionRays
+      << ", \"refraction\": " << stats.refractionRays << "},\n";
     j << "  \"timings\": {";
     const char* sep = "";
     for (const auto& [k, v] : stats.timings) {

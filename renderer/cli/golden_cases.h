@@ -15,9 +15,9 @@
 namespace nsc::cli {
 
 struct GoldenThresholds {
-    double fail = 0.004;       ///< per-channel difference that counts a pixel as failing
-    double failPercent = 0.02; ///< percent of pixels allowed over `fail`
-    double hardFail = 0.012;   ///< no pixel may differ by more than this
+    double fail = 0.004;        ///< per-channel difference that counts a pixel as failing
+    double failPercent = 0.02;  ///< percent of pixels allowed over `fail`
+    double hardFail = 0.012;    ///< no pixel may differ by more than this
     double warn = 0.002;
 };
 

@@ -9,11 +9,11 @@
 #include <string_view>
 #include <vector>
 
+#include "lang/lang.h"
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
 #include "renderer/cli/install_paths.h"
 #include "renderer/image/image_io.h"
-#include "lang/lang.h"
 
 namespace nsc::cli {
 
@@ -89,7 +89,8 @@ void PrintTables() {
     std::vector<std::string> shapes, directives, methods, formats;
     for (std::string_view s : lang::ShapeKeywords()) shapes.emplace_back(s);
     PrintList("shapes", shapes);
-    for (std::string_view d : lang::DirectiveNames()) directives.push_back(std::string(1, '#').append(d));
+    for (std::string_view d : lang::DirectiveNames())
+        directives.push_back(std::string(1, '#').append(d));
     PrintList("directives", directives);
     for (const scene::NurbsMethodName& m : scene::kNurbsMethodNames) methods.emplace_back(m.name);
     PrintList("NURBS methods", methods);
@@ -131,7 +132,8 @@ void PrintHelp() {
 // by then (atomic_file.h commits before the command returns). Sanitizer builds exit normally,
 // so LeakSanitizer still checks.
 #if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(leak_sanitizer)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(leak_sanitizer)
 #define NSC_SANITIZER_BUILD 1
 #endif
 #endif

@@ -27,11 +27,16 @@ std::optional<std::int64_t> ParseByteSize(const std::string& text) {
     if (end == text.c_str() || !std::isfinite(v) || v <= 0) return std::nullopt;
     std::string unit(end);
     double scale = 1;
-    if (unit == "K" || unit == "k" || unit == "KiB") scale = 1024.0;
-    else if (unit == "M" || unit == "MiB") scale = 1024.0 * 1024;
-    else if (unit == "G" || unit == "GiB") scale = 1024.0 * 1024 * 1024;
-    else if (unit == "T" || unit == "TiB") scale = 1024.0 * 1024 * 1024 * 1024;
-    else if (!unit.empty()) return std::nullopt;
+    if (unit == "K" || unit == "k" || unit == "KiB")
+        scale = 1024.0;
+    else if (unit == "M" || unit == "MiB")
+        scale = 1024.0 * 1024;
+    else if (unit == "G" || unit == "GiB")
+        scale = 1024.0 * 1024 * 1024;
+    else if (unit == "T" || unit == "TiB")
+        scale = 1024.0 * 1024 * 1024 * 1024;
+    else if (!unit.empty())
+        return std::nullopt;
     const double bytes = v * scale;
     if (bytes < 1 || bytes > 9.0e18) return std::nullopt;
     return static_cast<std::int64_t>(bytes);

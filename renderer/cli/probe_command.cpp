@@ -14,19 +14,32 @@ namespace {
 const char* KindName(render::TraceKind k) {
     using K = render::TraceKind;
     switch (k) {
-        case K::Seed: return "seed";
-        case K::Start: return "start";
-        case K::Iteration: return "iteration";
-        case K::Perturbation: return "perturbation";
-        case K::Handover: return "handover";
-        case K::Clamp: return "clamp";
-        case K::End: return "end";
-        case K::Rejected: return "rejected";
-        case K::Fallback: return "fallback";
-        case K::SilhouetteMiss: return "silhouette_miss";
-        case K::NoMap: return "no_map";
-        case K::ClipRoot: return "clip_root";
-        case K::ClipSummary: return "clip_summary";
+        case K::Seed:
+            return "seed";
+        case K::Start:
+            return "start";
+        case K::Iteration:
+            return "iteration";
+        case K::Perturbation:
+            return "perturbation";
+        case K::Handover:
+            return "handover";
+        case K::Clamp:
+            return "clamp";
+        case K::End:
+            return "end";
+        case K::Rejected:
+            return "rejected";
+        case K::Fallback:
+            return "fallback";
+        case K::SilhouetteMiss:
+            return "silhouette_miss";
+        case K::NoMap:
+            return "no_map";
+        case K::ClipRoot:
+            return "clip_root";
+        case K::ClipSummary:
+            return "clip_summary";
     }
     return "unknown";
 }
@@ -34,14 +47,22 @@ const char* KindName(render::TraceKind k) {
 const char* EndName(render::TraceEnd e) {
     using E = render::TraceEnd;
     switch (e) {
-        case E::None: return "none";
-        case E::Converged: return "converged";
-        case E::OutOfRange: return "converged_out_of_range";
-        case E::LeftDomain: return "left_domain";
-        case E::MaxIterations: return "max_iterations";
-        case E::Diverging: return "diverging";
-        case E::Singular: return "singular";
-        case E::BadStart: return "bad_start";
+        case E::None:
+            return "none";
+        case E::Converged:
+            return "converged";
+        case E::OutOfRange:
+            return "converged_out_of_range";
+        case E::LeftDomain:
+            return "left_domain";
+        case E::MaxIterations:
+            return "max_iterations";
+        case E::Diverging:
+            return "diverging";
+        case E::Singular:
+            return "singular";
+        case E::BadStart:
+            return "bad_start";
     }
     return "unknown";
 }
@@ -55,22 +76,26 @@ void PrintTrace(const render::NewtonTrace& trace) {
     for (const render::TraceEvent& e : trace.events) {
         switch (e.kind) {
             case K::Seed:
-                std::printf("  seed           pixel %d,%d (%s): object %d, u v %.9g %.9g, depth %.9g\n",
-                            e.pixelX, e.pixelY, e.neighbour ? "neighbour" : "own", e.object, e.u,
-                            e.v, e.t);
+                std::printf(
+                    "  seed           pixel %d,%d (%s): object %d, u v %.9g %.9g, depth %.9g\n",
+                    e.pixelX, e.pixelY, e.neighbour ? "neighbour" : "own", e.object, e.u, e.v, e.t);
                 break;
             case K::Start:
                 step = 0;
-                std::printf("  start          object %d piece %d at u v %.17g %.17g, tolerance |F| < %.3g\n",
-                            e.object, e.piece, e.u, e.v, e.tolerance);
+                std::printf(
+                    "  start          object %d piece %d at u v %.17g %.17g, tolerance |F| < "
+                    "%.3g\n",
+                    e.object, e.piece, e.u, e.v, e.tolerance);
                 break;
             case K::Iteration:
             case K::Perturbation:
                 ++step;
-                std::printf("  %-14s u v %.17g %.17g  F %.3e %.3e  |F| %.3e  det %.3e  step %.3e %.3e\n",
-                            (std::string(e.kind == K::Iteration ? "iteration " : "perturbed ") +
-                             std::to_string(step)).c_str(),
-                            e.u, e.v, e.f.x, e.f.y, e.residual, e.det, e.step.x, e.step.y);
+                std::printf(
+                    "  %-14s u v %.17g %.17g  F %.3e %.3e  |F| %.3e  det %.3e  step %.3e %.3e\n",
+                    (std::string(e.kind == K::Iteration ? "iteration " : "perturbed ") +
+                     std::to_string(step))
+                        .c_str(),
+                    e.u, e.v, e.f.x, e.f.y, e.residual, e.det, e.step.x, e.step.y);
                 break;
             case K::Handover:
                 std::printf("  handover       to piece %d at u v %.17g %.17g\n", e.piece, e.u, e.v);
@@ -88,14 +113,16 @@ void PrintTrace(const render::NewtonTrace& trace) {
                                 e.residual);
                 break;
             case K::Rejected:
-                std::printf("  rejected       root at t %.17g lies deeper than the seed (a fold)\n", e.t);
+                std::printf("  rejected       root at t %.17g lies deeper than the seed (a fold)\n",
+                            e.t);
                 break;
             case K::Fallback:
                 std::printf("  fallback       clip on object %d\n", e.object);
                 break;
             case K::SilhouetteMiss:
-                std::printf("  silhouette     no own seed, neighbour seeds failed on object %d: a miss\n",
-                            e.object);
+                std::printf(
+                    "  silhouette     no own seed, neighbour seeds failed on object %d: a miss\n",
+                    e.object);
                 break;
             case K::NoMap:
                 std::printf("  no seed map    clip on every NURBS object\n");
@@ -105,8 +132,9 @@ void PrintTrace(const render::NewtonTrace& trace) {
                             e.object, e.u, e.v, e.t, e.residual);
                 break;
             case K::ClipSummary:
-                std::printf("  clip           object %d: %d clipping/subdivision steps, %d roots%s\n",
-                            e.object, e.count, e.roots, e.exhausted ? " (step limit reached)" : "");
+                std::printf(
+                    "  clip           object %d: %d clipping/subdivision steps, %d roots%s\n",
+                    e.object, e.count, e.roots, e.exhausted ? " (step limit reached)" : "");
                 break;
         }
     }
@@ -119,8 +147,12 @@ std::string Num(double v) {
     return buf;
 }
 
-std::string Vec(double a, double b) { return "[" + Num(a) + ", " + Num(b) + "]"; }
-std::string Vec(const glm::dvec3& v) { return "[" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + "]"; }
+std::string Vec(double a, double b) {
+    return "[" + Num(a) + ", " + Num(b) + "]";
+}
+std::string Vec(const glm::dvec3& v) {
+    return "[" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + "]";
+}
 
 // Every field of every event is written, whatever its kind: a reader needs no schema per kind.
 void PrintJson(const render::ProbeResult& p, int px, int py, const render::Options& options) {
@@ -128,8 +160,8 @@ void PrintJson(const render::ProbeResult& p, int px, int py, const render::Optio
                 options.width, options.height);
     std::printf("  \"hit\": %s,\n", p.hit ? "true" : "false");
     if (p.hit) {
-        std::printf("  \"object\": %d,\n  \"Z\": %s,\n  \"P\": %s,\n", p.objectIndex, Num(p.t).c_str(),
-                    Vec(p.point).c_str());
+        std::printf("  \"object\": %d,\n  \"Z\": %s,\n  \"P\": %s,\n", p.objectIndex,
+                    Num(p.t).c_str(), Vec(p.point).c_str());
         std::printf("  \"N_shading\": %s,\n  \"N_geometric\": %s,\n", Vec(p.shadingNormal).c_str(),
                     Vec(p.geometricNormal).c_str());
         if (p.method != render::MethodId::None)
@@ -137,7 +169,8 @@ void PrintJson(const render::ProbeResult& p, int px, int py, const render::Optio
                         p.iterations);
         std::printf("  \"method\": \"%s\",\n", render::NameOf(p.method).c_str());
     }
-    std::printf("  \"colour\": %s,\n  \"alpha\": %s,\n", Vec({p.r, p.g, p.b}).c_str(), Num(p.alpha).c_str());
+    std::printf("  \"colour\": %s,\n  \"alpha\": %s,\n", Vec({p.r, p.g, p.b}).c_str(),
+                Num(p.alpha).c_str());
     std::printf("  \"counters\": {");
     const char* sep = "";
     for (const auto& [k, v] : p.counters) {
@@ -147,15 +180,16 @@ void PrintJson(const render::ProbeResult& p, int px, int py, const render::Optio
     std::printf("%s},\n  \"trace\": [", p.counters.empty() ? "" : "\n  ");
     sep = "";
     for (const render::TraceEvent& e : p.trace.events) {
-        std::printf("%s\n    {\"event\": \"%s\", \"end\": \"%s\", \"object\": %d, \"piece\": %d, "
-                    "\"pixel\": [%d, %d], \"neighbour\": %s, \"uv\": %s, \"F\": %s, "
-                    "\"residual\": %s, \"tolerance\": %s, \"det\": %s, \"step\": %s, \"t\": %s, "
-                    "\"count\": %d, \"roots\": %d, \"exhausted\": %s}",
-                    sep, KindName(e.kind), EndName(e.end), e.object, e.piece, e.pixelX, e.pixelY,
-                    e.neighbour ? "true" : "false", Vec(e.u, e.v).c_str(), Vec(e.f.x, e.f.y).c_str(),
-                    Num(e.residual).c_str(), Num(e.tolerance).c_str(), Num(e.det).c_str(),
-                    Vec(e.step.x, e.step.y).c_str(), Num(e.t).c_str(), e.count, e.roots,
-                    e.exhausted ? "true" : "false");
+        std::printf(
+            "%s\n    {\"event\": \"%s\", \"end\": \"%s\", \"object\": %d, \"piece\": %d, "
+            "\"pixel\": [%d, %d], \"neighbour\": %s, \"uv\": %s, \"F\": %s, "
+            "\"residual\": %s, \"tolerance\": %s, \"det\": %s, \"step\": %s, \"t\": %s, "
+            "\"count\": %d, \"roots\": %d, \"exhausted\": %s}",
+            sep, KindName(e.kind), EndName(e.end), e.object, e.piece, e.pixelX, e.pixelY,
+            e.neighbour ? "true" : "false", Vec(e.u, e.v).c_str(), Vec(e.f.x, e.f.y).c_str(),
+            Num(e.residual).c_str(), Num(e.tolerance).c_str(), Num(e.det).c_str(),
+            Vec(e.step.x, e.step.y).c_str(), Num(e.t).c_str(), e.count, e.roots,
+            e.exhausted ? "true" : "false");
         sep = ",";
     }
     std::printf("%s]\n}\n", p.trace.events.empty() ? "" : "\n  ");
@@ -183,9 +217,10 @@ int RunProbe(const Words& words) {
         if (std::sscanf(pixel->c_str(), "%d,%d", &px, &py) != 2 || px < 0 || py < 0 ||
             px >= options.width || py >= options.height)
             throw UsageError{"option --pixel needs X,Y inside the " +
-                             std::to_string(options.width) + "x" +
-                             std::to_string(options.height) + " image, not '" + *pixel + "'"};
-        if (auto m = args.Value("--nurbs-method")) options.cameraMethod = ParseMethod("--nurbs-method", *m);
+                             std::to_string(options.width) + "x" + std::to_string(options.height) +
+                             " image, not '" + *pixel + "'"};
+        if (auto m = args.Value("--nurbs-method"))
+            options.cameraMethod = ParseMethod("--nurbs-method", *m);
         if (auto m = args.Value("--secondary-method"))
             options.secondaryMethod = ParseMethod("--secondary-method", *m);
         lang::Options langOptions = LangOptionsFrom(args, options.width, options.height);
@@ -218,8 +253,8 @@ int RunProbe(const Words& words) {
         std::printf("P              %.17g %.17g %.17g\n", p.point.x, p.point.y, p.point.z);
         std::printf("N (shading)    %.17g %.17g %.17g\n", p.shadingNormal.x, p.shadingNormal.y,
                     p.shadingNormal.z);
-        std::printf("N (geometric)  %.17g %.17g %.17g\n", p.geometricNormal.x,
-                    p.geometricNormal.y, p.geometricNormal.z);
+        std::printf("N (geometric)  %.17g %.17g %.17g\n", p.geometricNormal.x, p.geometricNormal.y,
+                    p.geometricNormal.z);
         if (p.method != render::MethodId::None) {
             std::printf("u v            %.17g %.17g\n", p.uv.x, p.uv.y);
             std::printf("iterations     %d\n", p.iterations);
@@ -229,8 +264,8 @@ int RunProbe(const Words& words) {
     std::printf("colour         %.6f %.6f %.6f (linear), alpha %.0f\n", p.r, p.g, p.b, p.alpha);
     if (!p.counters.empty()) {
         std::printf("counters\n");
-        for (const auto& [k, v] : p.counters) std::printf("  %-28s %llu\n", k.c_str(),
-                                                          static_cast<unsigned long long>(v));
+        for (const auto& [k, v] : p.counters)
+            std::printf("  %-28s %llu\n", k.c_str(), static_cast<unsigned long long>(v));
     }
     PrintTrace(p.trace);
     return kExitOk;

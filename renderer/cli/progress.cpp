@@ -7,12 +7,18 @@
 namespace nsc::cli {
 
 Progress::Progress(bool enabled, std::string label)
-    : enabled_(enabled), label_(std::move(label)), start_(std::chrono::steady_clock::now()),
+    : enabled_(enabled),
+      label_(std::move(label)),
+      start_(std::chrono::steady_clock::now()),
       lastDraw_(start_) {}
 
-Progress::~Progress() { Finish(); }
+Progress::~Progress() {
+    Finish();
+}
 
-bool Progress::WantedOnStderr(bool quiet) { return !quiet && isatty(STDERR_FILENO) == 1; }
+bool Progress::WantedOnStderr(bool quiet) {
+    return !quiet && isatty(STDERR_FILENO) == 1;
+}
 
 void Progress::Update(double fraction) {
     if (!enabled_) return;
@@ -22,7 +28,8 @@ void Progress::Update(double fraction) {
     lastDraw_ = now;
     double elapsed = std::chrono::duration<double>(now - start_).count();
     char eta[32] = "--";
-    if (fraction > 0.01) std::snprintf(eta, sizeof eta, "%.1f s", elapsed * (1 - fraction) / fraction);
+    if (fraction > 0.01)
+        std::snprintf(eta, sizeof eta, "%.1f s", elapsed * (1 - fraction) / fraction);
     std::fprintf(stderr, "\r\033[K%s %3d%%  elapsed %.1f s  ETA %s", label_.c_str(),
                  static_cast<int>(fraction * 100.0), elapsed, eta);
     std::fflush(stderr);

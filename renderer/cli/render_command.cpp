@@ -18,7 +18,9 @@ namespace nsc::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double Since(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 struct RenderRequest {
     std::string scene, output, stats, aov;
@@ -70,8 +72,7 @@ void RejectSharedFiles(const RenderRequest& req) {
             if (!named[i].second->empty() && !named[k].second->empty() &&
                 same(*named[i].second, *named[k].second))
                 throw UsageError{std::string("options ") + named[i].first + " and " +
-                                 named[k].first + " name the same file '" + *named[k].second +
-                                 "'"};
+                                 named[k].first + " name the same file '" + *named[k].second + "'"};
 }
 
 int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) {
@@ -90,7 +91,8 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
         return kExitSceneError;
     }
     // Nor may an output replace a file the scene included.
-    for (const std::string& read : evaluated.filesRead) image::ProtectInput(read, "a file the scene read");
+    for (const std::string& read : evaluated.filesRead)
+        image::ProtectInput(read, "a file the scene read");
     if (int code = CheckFrameFiles(files); code != kExitOk) return code;
     RunTimings timings;
     timings.parse = evaluated.parseSeconds;
@@ -110,7 +112,8 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
         return ReportRenderError(e);
     }
     progress.Finish();
-    for (const std::string& w : stats.warnings) std::fprintf(stderr, "nsc: warning: %s\n", w.c_str());
+    for (const std::string& w : stats.warnings)
+        std::fprintf(stderr, "nsc: warning: %s\n", w.c_str());
     timings.build = stats.buildSeconds;
     timings.render = stats.renderSeconds;
 
@@ -132,7 +135,8 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
     timings.write = Since(writeStart);
     timings.total = Since(start);
     if (!req.stats.empty()) {
-        if (auto s = WriteStatsJson(statsPath, req.scene, options, threads, stats, timings); !s.ok) {
+        if (auto s = WriteStatsJson(statsPath, req.scene, options, threads, stats, timings);
+            !s.ok) {
             std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
             return kExitIo;
         }
@@ -167,7 +171,8 @@ int RunRender(const Words& words) {
         req.options.height = args.Int("--height", 1, 16384).value_or(600);
         req.options.threads = args.Int("--threads", 1, 1024).value_or(0);
         req.options.samplesPerPixel = args.Int("--spp", 1, 4096).value_or(1);
-        if (auto m = args.Value("--nurbs-method")) req.options.cameraMethod = ParseMethod("--nurbs-method", *m);
+        if (auto m = args.Value("--nurbs-method"))
+            req.options.cameraMethod = ParseMethod("--nurbs-method", *m);
         if (auto m = args.Value("--secondary-method"))
             req.options.secondaryMethod = ParseMethod("--secondary-method", *m);
         req.stats = args.Value("--stats").value_or("");

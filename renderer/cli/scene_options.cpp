@@ -44,8 +44,8 @@ int ToInt(const std::string& option, const std::string& s) {
         if (blank || *dend != '\0' || d != std::floor(d))  // also NaN; inf is out of range
             throw UsageError{"option " + option + " needs whole numbers, not '" + s + "'"};
         if (!(std::fabs(d) < 9e18))
-            throw UsageError{"option " + option + " needs whole numbers " + range + ", not '" +
-                             s + "'"};
+            throw UsageError{"option " + option + " needs whole numbers " + range + ", not '" + s +
+                             "'"};
         n = static_cast<long long>(d);
     }
     if (errno == ERANGE || n < std::numeric_limits<int>::min() ||
@@ -70,14 +70,18 @@ double ToDouble(const std::string& option, const std::string& s) {
 }  // namespace
 
 std::vector<std::string> SceneValuedOptions() {
-    return {"--include-path", "--allow-read", "--max-memory", "--define", "--width", "--height", "--frames", "--frame",
-            "--clock", "--max-loop-iterations", "--max-macro-depth", "--max-include-depth",
-            "--max-array-size", "--max-string-length"};
+    return {"--include-path",    "--allow-read",
+            "--max-memory",      "--define",
+            "--width",           "--height",
+            "--frames",          "--frame",
+            "--clock",           "--max-loop-iterations",
+            "--max-macro-depth", "--max-include-depth",
+            "--max-array-size",  "--max-string-length"};
 }
 
 std::map<std::string, std::string> SceneAliases() {
     return {{"-I", "--include-path"}, {"-D", "--define"}, {"-o", "--output"},
-            {"-h", "--help"}, {"-W", "--width"}, {"-H", "--height"}};
+            {"-h", "--help"},         {"-W", "--width"},  {"-H", "--height"}};
 }
 
 double FramePlan::ClockOf(int frame) const {
@@ -149,7 +153,8 @@ lang::Options LangOptionsFrom(const Arguments& args, int width, int height) {
         const double resident = double(render::ProcessResidentBytes());
         if (double(*bytes) < resident + 16.0 * (1 << 20))
             throw UsageError{"option --max-memory " + *v + " is less than nsc needs to run (" +
-                             render::FormatMiB(resident) + " in use before the scene, and room "
+                             render::FormatMiB(resident) +
+                             " in use before the scene, and room "
                              "to read it)"};
         o.limits.maxMemoryBytes = *bytes;
     } else {
@@ -165,7 +170,8 @@ lang::Options LangOptionsFrom(const Arguments& args, int width, int height) {
                 return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
             });
         if (!identifier)
-            throw UsageError{"option -D needs NAME=VALUE with NAME an identifier, not '" + name + "'"};
+            throw UsageError{"option -D needs NAME=VALUE with NAME an identifier, not '" + name +
+                             "'"};
         if (eq == std::string::npos)
             o.defines.emplace_back(d, "1");  // -DNAME declares NAME = 1, as POV-Ray's Declare=
         else
@@ -173,7 +179,8 @@ lang::Options LangOptionsFrom(const Arguments& args, int width, int height) {
     }
     o.imageWidth = width;
     o.imageHeight = height;
-    if (auto n = args.Int("--max-loop-iterations", 1, 2'000'000'000)) o.limits.maxLoopIterations = *n;
+    if (auto n = args.Int("--max-loop-iterations", 1, 2'000'000'000))
+        o.limits.maxLoopIterations = *n;
     if (auto n = args.Int("--max-macro-depth", 1, 100000)) o.limits.maxMacroDepth = *n;
     if (auto n = args.Int("--max-include-depth", 1, 10000)) o.limits.maxIncludeDepth = *n;
     if (auto n = args.Int("--max-array-size", 1, 2'000'000'000)) o.limits.maxArraySize = *n;
@@ -200,9 +207,8 @@ void SetFrame(lang::Options& o, const FramePlan& plan, int frame) {
 
 std::optional<scene::Description> LoadScene(const std::string& path, const lang::Options& options,
                                             lang::Result* out) {
-    lang::Result r = lang::EvaluateFile(path, options, [](const lang::Diagnostic& d) {
-        std::fputs(d.text.c_str(), stderr);
-    });
+    lang::Result r = lang::EvaluateFile(
+        path, options, [](const lang::Diagnostic& d) { std::fputs(d.text.c_str(), stderr); });
     // An unreadable scene file is an I/O error (exit 74), not an error in the scene.
     if (!r.inputError.empty())
         std::fprintf(stderr, "nsc: error: cannot read scene '%s': %s\n", path.c_str(),
@@ -229,10 +235,11 @@ int ReportRenderError(const render::RenderError& e) {
 }
 
 scene::NurbsMethod ParseMethod(const std::string& option, const std::string& name) {
-    if (scene::NurbsMethod kind = scene::NurbsMethodNamed(name); kind != scene::NurbsMethod::Default)
+    if (scene::NurbsMethod kind = scene::NurbsMethodNamed(name);
+        kind != scene::NurbsMethod::Default)
         return kind;
-    throw UsageError{"option " + option + " takes " + scene::NurbsMethodList() + ", not '" +
-                     name + "'"};
+    throw UsageError{"option " + option + " takes " + scene::NurbsMethodList() + ", not '" + name +
+                     "'"};
 }
 
 }  // namespace nsc::cli

@@ -22,8 +22,8 @@ struct FramePlan {
     int initialFrame = 1, finalFrame = 1;  ///< the whole shot; clock runs over it
     int firstFrame = 1, lastFrame = 1;     ///< what this run renders
     double initialClock = 0, finalClock = 1;
-    bool animated = false;                 ///< --frames or --frame was given
-    bool numbered = false;                 ///< --frames: file names carry the frame number
+    bool animated = false;  ///< --frames or --frame was given
+    bool numbered = false;  ///< --frames: file names carry the frame number
     double ClockOf(int frame) const;
     double ClockDelta() const;
 };

@@ -22,11 +22,16 @@ enum class Verdict { Pass, Warn, Fail, Updated, Error };
 
 const char* VerdictName(Verdict v) {
     switch (v) {
-        case Verdict::Pass: return "PASS";
-        case Verdict::Warn: return "WARN";
-        case Verdict::Fail: return "FAIL";
-        case Verdict::Updated: return "UPDATED";
-        case Verdict::Error: return "ERROR";
+        case Verdict::Pass:
+            return "PASS";
+        case Verdict::Warn:
+            return "WARN";
+        case Verdict::Fail:
+            return "FAIL";
+        case Verdict::Updated:
+            return "UPDATED";
+        case Verdict::Error:
+            return "ERROR";
     }
     return "?";
 }
@@ -48,7 +53,8 @@ bool RenderCase(const GoldenCase& c, int threads, std::vector<unsigned char>* rg
     options.height = args.Int("--height", 1, 16384).value_or(240);
     options.samplesPerPixel = args.Int("--spp", 1, 4096).value_or(1);
     options.threads = threads;
-    if (auto m = args.Value("--nurbs-method")) options.cameraMethod = ParseMethod("--nurbs-method", *m);
+    if (auto m = args.Value("--nurbs-method"))
+        options.cameraMethod = ParseMethod("--nurbs-method", *m);
     if (auto m = args.Value("--secondary-method"))
         options.secondaryMethod = ParseMethod("--secondary-method", *m);
     FramePlan plan = FramePlanFrom(args);
@@ -80,12 +86,14 @@ int RunTest(const Words& words) {
     int threads = 0;
     std::vector<GoldenCase> cases;
     try {
-        Arguments args(words, {"--golden", "--fail", "--failpercent", "--hardfail", "--warn",
-                               "--out", "--threads"},
-                       {"--update", "--help"}, {{"-h", "--help"}});
+        Arguments args(
+            words,
+            {"--golden", "--fail", "--failpercent", "--hardfail", "--warn", "--out", "--threads"},
+            {"--update", "--help"}, {{"-h", "--help"}});
         if (args.Has("--help")) {
-            std::printf("usage: nsc test DIR --golden GDIR [--update] [--fail F] "
-                        "[--failpercent P] [--hardfail H] [--out DIR] [--threads N]\n");
+            std::printf(
+                "usage: nsc test DIR --golden GDIR [--update] [--fail F] "
+                "[--failpercent P] [--hardfail H] [--out DIR] [--threads N]\n");
             return kExitOk;
         }
         if (args.Positionals().size() != 1) throw UsageError{"give exactly one folder of scenes"};
@@ -155,14 +163,14 @@ int RunTest(const Words& words) {
                 o.note = err;
             } else {
                 const double over = o.cmp.pixels ? 100.0 * o.cmp.pixelsOverFail / o.cmp.pixels : 0;
-                const bool fail = o.cmp.sizeMismatch || over > th.failPercent ||
-                                  o.cmp.maxError > th.hardFail;
-                o.verdict = fail ? Verdict::Fail
+                const bool fail =
+                    o.cmp.sizeMismatch || over > th.failPercent || o.cmp.maxError > th.hardFail;
+                o.verdict = fail                       ? Verdict::Fail
                             : o.cmp.pixelsOverWarn > 0 ? Verdict::Warn
                                                        : Verdict::Pass;
                 if (o.cmp.sizeMismatch)
-                    o.note = "size " + std::to_string(w) + "x" + std::to_string(h) +
-                             ", golden " + std::to_string(o.cmp.referenceWidth) + "x" +
+                    o.note = "size " + std::to_string(w) + "x" + std::to_string(h) + ", golden " +
+                             std::to_string(o.cmp.referenceWidth) + "x" +
                              std::to_string(o.cmp.referenceHeight);
                 if (fail) {
                     const std::string renderPath = (fs::path(outDir) / (c.name + ".png")).string();
@@ -179,8 +187,10 @@ int RunTest(const Words& words) {
         if (o.verdict == Verdict::Fail || o.verdict == Verdict::Error) ++failures;
         char psnr[32] = "-", maxErr[32] = "-", over[32] = "-";
         if (rendered && !update && o.cmp.pixels) {
-            if (std::isinf(o.cmp.psnr)) std::snprintf(psnr, sizeof psnr, "inf");
-            else std::snprintf(psnr, sizeof psnr, "%.2f", o.cmp.psnr);
+            if (std::isinf(o.cmp.psnr))
+                std::snprintf(psnr, sizeof psnr, "inf");
+            else
+                std::snprintf(psnr, sizeof psnr, "%.2f", o.cmp.psnr);
             std::snprintf(maxErr, sizeof maxErr, "%.4f", o.cmp.maxError);
             std::snprintf(over, sizeof over, "%lld (%.3f%%)", o.cmp.pixelsOverFail,
                           100.0 * o.cmp.pixelsOverFail / o.cmp.pixels);
@@ -192,8 +202,10 @@ int RunTest(const Words& words) {
     if (!written.empty()) {
         std::printf("\nfailing renders and difference images (x16):\n");
         for (const std::string& p : written) std::printf("  %s\n", p.c_str());
-        std::printf("if the new renders are right, update the goldens: nsc test %s --golden %s "
-                    "--update\n", dir.c_str(), goldenDir.c_str());
+        std::printf(
+            "if the new renders are right, update the goldens: nsc test %s --golden %s "
+            "--update\n",
+            dir.c_str(), goldenDir.c_str());
     }
     std::printf("\n%zu passed, %d failed\n", cases.size() - failures, failures);
     return failures ? kExitTestFailed : kExitOk;

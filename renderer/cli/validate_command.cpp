@@ -143,7 +143,8 @@ int RunValidate(const Words& words) {
         }
         for (int c = 0; c < 3; ++c) {
             double d = std::abs(int(image::LinearToSrgb8(exact.rgba[4 * i + c])) -
-                                int(image::LinearToSrgb8(meshed.rgba[4 * i + c]))) / 255.0;
+                                int(image::LinearToSrgb8(meshed.rgba[4 * i + c]))) /
+                       255.0;
             maxColour = std::max(maxColour, d);
             sumColour += d;
         }

@@ -267,8 +267,8 @@ void RemovePendingAtExit() {
 void InstallInterruptCleanup() {
     // Every signal whose default is to end the process: a closed terminal (SIGHUP), a CPU or
     // file-size limit (SIGXCPU, SIGXFSZ), a broken pipe, a timer or a user's signal.
-    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGALRM, SIGVTALRM, SIGPROF,
-                    SIGUSR1, SIGUSR2, SIGXCPU, SIGXFSZ})
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGALRM, SIGVTALRM, SIGPROF, SIGUSR1,
+                    SIGUSR2, SIGXCPU, SIGXFSZ})
         std::signal(sig, OnSignal);
     // A library that gives up with exit() (libjpeg on a full disk) runs the exit handlers:
     // nsc itself leaves with _Exit once its files are committed, so this runs only then.

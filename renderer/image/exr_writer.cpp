@@ -18,9 +18,9 @@ IoStatus WriteExr(const std::string& path, const ImageView& view) {
             const size_t xStride = sizeof(float) * static_cast<size_t>(c.stride);
             const size_t yStride = xStride * static_cast<size_t>(view.width);
             header.channels().insert(c.name, Imf::Channel(Imf::FLOAT));
-            frame.insert(c.name, Imf::Slice(Imf::FLOAT,
-                                            reinterpret_cast<char*>(const_cast<float*>(c.data)),
-                                            xStride, yStride));
+            frame.insert(c.name,
+                         Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(c.data)),
+                                    xStride, yStride));
         }
         Imf::OutputFile file(path.c_str(), header);
         file.setFrameBuffer(frame);

@@ -42,7 +42,8 @@ struct SrgbThresholds {
         first[256] = HUGE_VALF;
         for (std::uint32_t b = 0; b < kBuckets; ++b) {
             const float x = std::bit_cast<float>(b << 16);
-            bucket[b] = static_cast<unsigned char>(std::upper_bound(first + 1, first + 256, x) - first - 1);
+            bucket[b] =
+                static_cast<unsigned char>(std::upper_bound(first + 1, first + 256, x) - first - 1);
         }
     }
 };
@@ -87,8 +88,11 @@ std::vector<unsigned char> EncodeSrgb8(const ImageView& view, int threads) {
         }
     };
     // Split only where it pays (about 2 ms a megapixel on one thread).
-    const int parts = int(std::min<size_t>(size_t(std::max(threads, 1)), std::max<size_t>(1, n / 65536)));
-    parallel::ParallelFor(parts, parts, [&](int p) { encode(n * size_t(p) / size_t(parts), n * size_t(p + 1) / size_t(parts)); });
+    const int parts =
+        int(std::min<size_t>(size_t(std::max(threads, 1)), std::max<size_t>(1, n / 65536)));
+    parallel::ParallelFor(parts, parts, [&](int p) {
+        encode(n * size_t(p) / size_t(parts), n * size_t(p + 1) / size_t(parts));
+    });
     return out;
 }
 

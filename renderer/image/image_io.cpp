@@ -41,10 +41,13 @@ IoStatus WriteThroughOiio(const std::string& path, const ImageView& view) {
 
 std::span<const BuiltinFormat> BuiltinFormats() {
     static constexpr BuiltinFormat kFormats[] = {
-        {".png", [](const std::string& path, const ImageView& view, int threads) {
+        {".png",
+         [](const std::string& path, const ImageView& view, int threads) {
              return WritePng(path, view, threads);
-         }, false, "8-bit sRGB colour and alpha"},
-        {".exr", [](const std::string& path, const ImageView& view, int) { return WriteExr(path, view); },
+         },
+         false, "8-bit sRGB colour and alpha"},
+        {".exr",
+         [](const std::string& path, const ImageView& view, int) { return WriteExr(path, view); },
          true, "linear float, every channel (the AOVs too)"},
     };
     return kFormats;

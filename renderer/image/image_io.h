@@ -16,7 +16,7 @@ namespace nsc::image {
 struct BuiltinFormat {
     const char* extension;  ///< lower case, with its dot
     IoStatus (*write)(const std::string& path, const ImageView& view, int threads);
-    bool allChannels;       ///< keeps every channel in float (the AOVs need it)
+    bool allChannels;  ///< keeps every channel in float (the AOVs need it)
     const char* summary;
 };
 

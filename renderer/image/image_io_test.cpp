@@ -140,11 +140,11 @@ TEST_CASE("PNG and EXR are written and read back", "[image]") {
     CHECK(fs::exists(diff));
 
     NscCompareResult wrongSize{};
-    REQUIRE(oiio.compare(rgb.data(), p.w - 1, p.h, png.string().c_str(), 0.004, 0.002, nullptr,
-                         1.0, &wrongSize, err, sizeof err) == 0);
+    REQUIRE(oiio.compare(rgb.data(), p.w - 1, p.h, png.string().c_str(), 0.004, 0.002, nullptr, 1.0,
+                         &wrongSize, err, sizeof err) == 0);
     CHECK(wrongSize.sizeMismatch);
-    CHECK(oiio.compare(rgb.data(), p.w, p.h, (dir.path / "none.png").string().c_str(), 0.004,
-                       0.002, nullptr, 1.0, &wrongSize, err, sizeof err) != 0);
+    CHECK(oiio.compare(rgb.data(), p.w, p.h, (dir.path / "none.png").string().c_str(), 0.004, 0.002,
+                       nullptr, 1.0, &wrongSize, err, sizeof err) != 0);
 }
 
 TEST_CASE("an interleaved view (stride) writes what the planar view writes", "[image]") {
@@ -162,7 +162,8 @@ TEST_CASE("an interleaved view (stride) writes what the planar view writes", "[i
         INFO(ext);
         const fs::path a = dir.path / (std::string("planar") + ext);
         const fs::path b = dir.path / (std::string("inter") + ext);
-        const IoStatus sa = WriteImage(a.string(), p.View(true)), sb = WriteImage(b.string(), inter);
+        const IoStatus sa = WriteImage(a.string(), p.View(true)),
+                       sb = WriteImage(b.string(), inter);
         INFO(sa.message << sb.message);
         REQUIRE(sa.ok);
         REQUIRE(sb.ok);
@@ -178,10 +179,12 @@ TEST_CASE("PNG in strips: the same file on any thread count, read back exactly",
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             float* p = &rgba[(std::size_t(y) * w + x) * 4];
-            p[0] = float(x) / w, p[1] = 0.5f + 0.5f * std::sin(0.1f * float(x + 3 * y)), p[2] = float((x * y) % 17) / 16;
+            p[0] = float(x) / w, p[1] = 0.5f + 0.5f * std::sin(0.1f * float(x + 3 * y)),
+            p[2] = float((x * y) % 17) / 16;
             p[3] = 1;
         }
-    ImageView view{w, h, {{"R", rgba.data(), 4}, {"G", rgba.data() + 1, 4}, {"B", rgba.data() + 2, 4}}};
+    ImageView view{
+        w, h, {{"R", rgba.data(), 4}, {"G", rgba.data() + 1, 4}, {"B", rgba.data() + 2, 4}}};
     std::string first;
     for (int threads : {1, 2, 3, 8}) {
         const fs::path png = dir.path / ("t" + std::to_string(threads) + ".png");
@@ -198,8 +201,10 @@ TEST_CASE("PNG in strips: the same file on any thread count, read back exactly",
         REQUIRE(b.size() > 8);
         CHECK(b.compare(0, 8, std::string("\x89PNG\r\n\x1a\n", 8)) == 0);
         auto u32 = [&](std::size_t at) {
-            return (std::uint32_t(std::uint8_t(b[at])) << 24) | (std::uint32_t(std::uint8_t(b[at + 1])) << 16) |
-                   (std::uint32_t(std::uint8_t(b[at + 2])) << 8) | std::uint32_t(std::uint8_t(b[at + 3]));
+            return (std::uint32_t(std::uint8_t(b[at])) << 24) |
+                   (std::uint32_t(std::uint8_t(b[at + 1])) << 16) |
+                   (std::uint32_t(std::uint8_t(b[at + 2])) << 8) |
+                   std::uint32_t(std::uint8_t(b[at + 3]));
         };
         std::vector<std::string> types;
         std::string stream;
@@ -225,7 +230,8 @@ TEST_CASE("PNG in strips: the same file on any thread count, read back exactly",
         const std::size_t rowBytes = 1 + 3 * std::size_t(w);
         std::vector<unsigned char> raw(rowBytes * h + 1);
         uLongf rawLen = raw.size();
-        REQUIRE(uncompress(raw.data(), &rawLen, reinterpret_cast<const Bytef*>(stream.data()), stream.size()) == Z_OK);
+        REQUIRE(uncompress(raw.data(), &rawLen, reinterpret_cast<const Bytef*>(stream.data()),
+                           stream.size()) == Z_OK);
         CHECK(rawLen == rowBytes * h);
         int upRows = 0;
         for (int y = 0; y < h; ++y) upRows += raw[std::size_t(y) * rowBytes] == 2;
@@ -236,17 +242,22 @@ TEST_CASE("PNG in strips: the same file on any thread count, read back exactly",
     REQUIRE(oiio.Loaded());
     const std::vector<unsigned char> rgb = EncodeSrgb8(view);
     {
-        // 240,000 pixels: EncodeSrgb8 splits them into 3 parts on 4 threads (65,536 a part at least).
+        // 240,000 pixels: EncodeSrgb8 splits them into 3 parts on 4 threads (65,536 a part at
+        // least).
         std::vector<float> wide(std::size_t(600) * 400 * 4);
-        for (std::size_t i = 0; i < wide.size(); ++i) wide[i] = float((i * 2654435761u) % 1000) / 999.0f;
-        ImageView big{600, 400, {{"R", wide.data(), 4}, {"G", wide.data() + 1, 4}, {"B", wide.data() + 2, 4}}};
+        for (std::size_t i = 0; i < wide.size(); ++i)
+            wide[i] = float((i * 2654435761u) % 1000) / 999.0f;
+        ImageView big{
+            600,
+            400,
+            {{"R", wide.data(), 4}, {"G", wide.data() + 1, 4}, {"B", wide.data() + 2, 4}}};
         CHECK(EncodeSrgb8(big, 4) == EncodeSrgb8(big, 1));
         CHECK(EncodeSrgb8(big, 2) == EncodeSrgb8(big, 1));
     }
     NscCompareResult same{};
     char err[512] = {0};
-    REQUIRE(oiio.compare(rgb.data(), w, h, (dir.path / "t3.png").string().c_str(), 0.0, 0.0, nullptr,
-                         1.0, &same, err, sizeof err) == 0);
+    REQUIRE(oiio.compare(rgb.data(), w, h, (dir.path / "t3.png").string().c_str(), 0.0, 0.0,
+                         nullptr, 1.0, &same, err, sizeof err) == 0);
     CHECK_FALSE(same.sizeMismatch);
     CHECK(same.maxError == 0.0);
 
@@ -254,18 +265,22 @@ TEST_CASE("PNG in strips: the same file on any thread count, read back exactly",
     const int nw = 700, nh = 520;
     std::vector<float> noise(std::size_t(nw) * nh * 4);
     std::uint32_t state = 12345;
-    for (float& v : noise) v = float((state = state * 1664525u + 1013904223u) >> 8) / float(1 << 24);
-    ImageView noisy{nw, nh, {{"R", noise.data(), 4}, {"G", noise.data() + 1, 4}, {"B", noise.data() + 2, 4}}};
+    for (float& v : noise)
+        v = float((state = state * 1664525u + 1013904223u) >> 8) / float(1 << 24);
+    ImageView noisy{
+        nw, nh, {{"R", noise.data(), 4}, {"G", noise.data() + 1, 4}, {"B", noise.data() + 2, 4}}};
     const fs::path big = dir.path / "noise.png";
     REQUIRE(WriteImage(big.string(), noisy, 2).ok);
     const std::string bytes = ReadAll(big);
     std::size_t idats = 0;
-    for (std::size_t at = bytes.find("IDAT"); at != std::string::npos; at = bytes.find("IDAT", at + 4)) ++idats;
+    for (std::size_t at = bytes.find("IDAT"); at != std::string::npos;
+         at = bytes.find("IDAT", at + 4))
+        ++idats;
     CHECK(idats >= 2);
     const std::vector<unsigned char> noisyRgb = EncodeSrgb8(noisy);
     NscCompareResult exact{};
-    REQUIRE(oiio.compare(noisyRgb.data(), nw, nh, big.string().c_str(), 0.0, 0.0, nullptr, 1.0, &exact,
-                         err, sizeof err) == 0);
+    REQUIRE(oiio.compare(noisyRgb.data(), nw, nh, big.string().c_str(), 0.0, 0.0, nullptr, 1.0,
+                         &exact, err, sizeof err) == 0);
     CHECK_FALSE(exact.sizeMismatch);
     CHECK(exact.maxError == 0.0);
 }
@@ -286,9 +301,7 @@ TEST_CASE("writes are atomic: failures leave nothing and clobber nothing", "[ima
     TempDir dir;
     Planes p;
     const fs::path target = dir.path / "keep.png";
-    {
-        std::ofstream(target) << "old contents";
-    }
+    { std::ofstream(target) << "old contents"; }
     // A view whose channels are missing still encodes (black); make a write fail instead by
     // pointing into a folder that does not exist.
     IoStatus missing = WriteImage((dir.path / "no" / "x.png").string(), p.View(false));
@@ -299,9 +312,7 @@ TEST_CASE("writes are atomic: failures leave nothing and clobber nothing", "[ima
 
     // An unwritable format fails after the temporary was made: the old file at that path stays.
     const fs::path oddTarget = dir.path / "keep.nosuchformat";
-    {
-        std::ofstream(oddTarget) << "old contents";
-    }
+    { std::ofstream(oddTarget) << "old contents"; }
     IoStatus bad = WriteImage(oddTarget.string(), p.View(false));
     CHECK_FALSE(bad.ok);
     CHECK(ReadAll(oddTarget) == "old contents");
@@ -316,7 +327,9 @@ TEST_CASE("writes are atomic: failures leave nothing and clobber nothing", "[ima
 
 namespace {
 
-bool IsPng(const fs::path& p) { return ReadAll(p).substr(1, 3) == "PNG"; }
+bool IsPng(const fs::path& p) {
+    return ReadAll(p).substr(1, 3) == "PNG";
+}
 
 std::vector<std::string> TemporariesIn(const fs::path& dir) {
     std::vector<std::string> found;
@@ -342,14 +355,12 @@ TEST_CASE("outputs never replace a protected input, by any of its names", "[imag
     // the inode would be refused).
     static TempDir inputs;
     const fs::path scene = inputs.path / "s.nsc";
-    {
-        std::ofstream(scene) << "sphere { 0, 1 }";
-    }
+    { std::ofstream(scene) << "sphere { 0, 1 }"; }
     ProtectInput(scene.string(), "the scene file");
     fs::create_hard_link(scene, inputs.path / "hard.nsc");
     fs::create_symlink("s.nsc", inputs.path / "soft.png");
-    for (const fs::path& name : {scene, inputs.path / "." / "s.nsc", inputs.path / "hard.nsc",
-                                 inputs.path / "soft.png"}) {
+    for (const fs::path& name :
+         {scene, inputs.path / "." / "s.nsc", inputs.path / "hard.nsc", inputs.path / "soft.png"}) {
         IoStatus s = CheckWritable(name.string());
         CHECK_FALSE(s.ok);
         CHECK(s.message == "cannot write '" + name.string() + "': it is the scene file '" +
@@ -365,9 +376,7 @@ TEST_CASE("outputs never replace a protected input, by any of its names", "[imag
 TEST_CASE("a write-protected file or a device is not replaced", "[image]") {
     TempDir dir;
     const fs::path target = dir.path / "out.png";
-    {
-        std::ofstream(target) << "old contents";
-    }
+    { std::ofstream(target) << "old contents"; }
     fs::permissions(target, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
     if (geteuid() != 0) {  // root may write anything, as with cp
         IoStatus s = WriteImage(target.string(), Planes().View(false));
@@ -388,9 +397,7 @@ TEST_CASE("a symbolic link is written through and stays a link", "[image]") {
     Planes p;
     fs::create_directory(dir.path / "real");
     const fs::path real = dir.path / "real" / "image.png";
-    {
-        std::ofstream(real) << "old contents";
-    }
+    { std::ofstream(real) << "old contents"; }
     fs::permissions(real, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
     const fs::path link = dir.path / "link.png";
     fs::create_symlink("real/image.png", link);
@@ -423,8 +430,7 @@ TEST_CASE("a symbolic link is written through and stays a link", "[image]") {
     CHECK(loop.message.find("symbolic links") != std::string::npos);
 }
 
-TEST_CASE("temporaries: a recognisable name; stale ones of dead processes are removed",
-          "[image]") {
+TEST_CASE("temporaries: a recognisable name; stale ones of dead processes are removed", "[image]") {
     TempDir dir;
     const fs::path target = dir.path / "frame.png";
     const std::string pid = std::to_string(getpid());
@@ -443,7 +449,7 @@ TEST_CASE("temporaries: a recognisable name; stale ones of dead processes are re
     const std::vector<std::string> stale = {".frame.nsc-tmp-" + dead + "-0123abcd.png",
                                             ".frame.nsc-tmp-" + dead + ".png"};  // the older form
     const std::vector<std::string> kept = {
-        ".frame.nsc-tmp-" + pid + "-0123abcd.png",  // a live process's (ours)
+        ".frame.nsc-tmp-" + pid + "-0123abcd.png",   // a live process's (ours)
         ".other.nsc-tmp-" + dead + "-0123abcd.png",  // another target's
         ".frame.nsc-tmp-" + dead + "-0123abcd.exr",  // another target's (frame.exr)
         ".frame.nsc-tmp-" + dead + "-xyz.png"};      // not a name nsc makes

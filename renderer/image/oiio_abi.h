@@ -17,7 +17,7 @@ typedef struct NscCompareResult {
     double meanError, rmsError, psnr, maxError;
     int maxX, maxY;
     long long pixelsOverFail, pixelsOverWarn, pixels;
-    int sizeMismatch;  /* the images differ in size */
+    int sizeMismatch; /* the images differ in size */
     int referenceWidth, referenceHeight;
 } NscCompareResult;
 

@@ -31,15 +31,14 @@ __attribute__((visibility("default"))) int nsc_oiio_abi_version(void) {
     return NSC_OIIO_ABI_VERSION;
 }
 
-__attribute__((visibility("default"))) int nsc_oiio_write(const char* path, int width,
-                                                          int height, int channels,
-                                                          const float* pixels, int linear,
-                                                          char* err, int errLength) {
+__attribute__((visibility("default"))) int nsc_oiio_write(const char* path, int width, int height,
+                                                          int channels, const float* pixels,
+                                                          int linear, char* err, int errLength) {
     using namespace OIIO;
     auto out = ImageOutput::create(path);
     if (!out) {
-        SetError(err, errLength, std::string("no image format for '") + path + "': " +
-                                     OIIO::geterror());
+        SetError(err, errLength,
+                 std::string("no image format for '") + path + "': " + OIIO::geterror());
         return 1;
     }
     const bool floatFormat = IsFloatFormat(path);
@@ -63,8 +62,9 @@ __attribute__((visibility("default"))) int nsc_oiio_write(const char* path, int 
     // truncated file: read the header back before the file may replace anything.
     auto in = ImageInput::open(path);
     if (!in || in->spec().width != width || in->spec().height != height) {
-        SetError(err, errLength, std::string("cannot write '") + path +
-                                     "': the file written cannot be read back (is the disk full?)");
+        SetError(err, errLength,
+                 std::string("cannot write '") + path +
+                     "': the file written cannot be read back (is the disk full?)");
         return 1;
     }
     in->close();
@@ -78,17 +78,17 @@ __attribute__((visibility("default"))) int nsc_oiio_compare(
     using namespace OIIO;
     ImageBuf reference(referencePath);
     if (!reference.read(0, 0, true, TypeDesc::FLOAT)) {
-        SetError(err, errLength, std::string("cannot read reference '") + referencePath +
-                                     "': " + reference.geterror());
+        SetError(
+            err, errLength,
+            std::string("cannot read reference '") + referencePath + "': " + reference.geterror());
         return 1;
     }
     ImageSpec spec(width, height, 3, TypeDesc::UINT8);
     ImageBuf render(spec);
     render.set_pixels(ROI(0, width, 0, height, 0, 1, 0, 3), TypeDesc::UINT8, rgb);
     // Compare colour only: a reference with alpha is compared on its first three channels.
-    ImageBuf refRgb = reference.nchannels() == 3
-                          ? reference
-                          : ImageBufAlgo::channels(reference, 3, {0, 1, 2});
+    ImageBuf refRgb =
+        reference.nchannels() == 3 ? reference : ImageBufAlgo::channels(reference, 3, {0, 1, 2});
     const ImageSpec& rs = refRgb.spec();
     *result = NscCompareResult{};
     result->referenceWidth = rs.width;
@@ -109,8 +109,8 @@ __attribute__((visibility("default"))) int nsc_oiio_compare(
         diff = ImageBufAlgo::mul(diff, static_cast<float>(diffScale));
         diff = ImageBufAlgo::clamp(diff, 0.0f, 1.0f);
         if (!diff.write(diffPath, TypeDesc::UINT8)) {
-            SetError(err, errLength, std::string("cannot write '") + diffPath + "': " +
-                                         diff.geterror());
+            SetError(err, errLength,
+                     std::string("cannot write '") + diffPath + "': " + diff.geterror());
             return 1;
         }
     }

@@ -19,11 +19,12 @@ namespace {
 // Speed over size: renders are written often, and level 6 costs several times level 1 for a
 // few percent of file size on rendered images.
 constexpr int kLevel = 3;
-constexpr std::size_t kWindow = 32768;       // deflate's window: a strip is primed with this much
-constexpr std::size_t kStripBytes = 65536;   // filtered bytes per strip, about
+constexpr std::size_t kWindow = 32768;      // deflate's window: a strip is primed with this much
+constexpr std::size_t kStripBytes = 65536;  // filtered bytes per strip, about
 
 void PutU32(std::vector<unsigned char>& out, std::uint32_t v) {
-    const unsigned char b[4] = {static_cast<unsigned char>(v >> 24), static_cast<unsigned char>(v >> 16),
+    const unsigned char b[4] = {static_cast<unsigned char>(v >> 24),
+                                static_cast<unsigned char>(v >> 16),
                                 static_cast<unsigned char>(v >> 8), static_cast<unsigned char>(v)};
     out.insert(out.end(), b, b + 4);
 }
@@ -79,8 +80,8 @@ IoStatus WritePng8(const std::string& path, int width, int height, const unsigne
     const std::size_t rowBytes = 1 + 3 * static_cast<std::size_t>(std::max(width, 0));
     const std::size_t size = rowBytes * static_cast<std::size_t>(std::max(height, 0));
     if (width <= 0 || height <= 0)
-        return IoStatus::Error("cannot write '" + path + "': image size " + std::to_string(width) + "x" +
-                               std::to_string(height) + " has no pixels");
+        return IoStatus::Error("cannot write '" + path + "': image size " + std::to_string(width) +
+                               "x" + std::to_string(height) + " has no pixels");
     // Filter Up on every row (row 0 against zeros): one subtraction per byte, and the best of
     // the five on smooth rendered images at this level.
     std::vector<unsigned char> raw(size);
@@ -95,7 +96,8 @@ IoStatus WritePng8(const std::string& path, int width, int height, const unsigne
                 continue;
             }
             const unsigned char* prev = cur - (rowBytes - 1);
-            for (std::size_t i = 0; i + 1 < rowBytes; ++i) dst[1 + i] = static_cast<unsigned char>(cur[i] - prev[i]);
+            for (std::size_t i = 0; i + 1 < rowBytes; ++i)
+                dst[1 + i] = static_cast<unsigned char>(cur[i] - prev[i]);
         }
     });
     const int rowsPerStrip = static_cast<int>(std::max<std::size_t>(1, kStripBytes / rowBytes));
@@ -110,13 +112,15 @@ IoStatus WritePng8(const std::string& path, int width, int height, const unsigne
                                   s + 1 == strips, &packed[s]);
     });
     if (std::find(stripOk.begin(), stripOk.end(), 0) != stripOk.end())
-        return IoStatus::Error("cannot write '" + path + "': zlib could not compress the image (out of memory?)");
+        return IoStatus::Error("cannot write '" + path +
+                               "': zlib could not compress the image (out of memory?)");
 
     std::vector<unsigned char> file = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     std::vector<unsigned char> ihdr;
     PutU32(ihdr, static_cast<std::uint32_t>(width));
     PutU32(ihdr, static_cast<std::uint32_t>(height));
-    ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});  // 8 bits, RGB, deflate, adaptive filters, no interlace
+    ihdr.insert(ihdr.end(),
+                {8, 2, 0, 0, 0});  // 8 bits, RGB, deflate, adaptive filters, no interlace
     PutChunk(file, "IHDR", ihdr.data(), ihdr.size());
     // sRGB (perceptual intent) with the gAMA and cHRM PNG 1.2 says go with it, for decoders
     // that know only those.
@@ -126,7 +130,8 @@ IoStatus WritePng8(const std::string& path, int width, int height, const unsigne
     PutU32(gama, 45455);
     PutChunk(file, "gAMA", gama.data(), gama.size());
     std::vector<unsigned char> chrm;
-    for (std::uint32_t v : {31270u, 32900u, 64000u, 33000u, 30000u, 60000u, 15000u, 6000u}) PutU32(chrm, v);
+    for (std::uint32_t v : {31270u, 32900u, 64000u, 33000u, 30000u, 60000u, 15000u, 6000u})
+        PutU32(chrm, v);
     PutChunk(file, "cHRM", chrm.data(), chrm.size());
     std::vector<unsigned char> idat = {0x78, 0x5e};  // zlib header: deflate, 32 kB window
     for (const auto& p : packed) idat.insert(idat.end(), p.begin(), p.end());

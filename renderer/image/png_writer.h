@@ -12,7 +12,7 @@ namespace nsc::image {
 IoStatus WritePng(const std::string& path, const ImageView& view, int threads = 1);
 
 /// Writes already-encoded interleaved 8-bit pixels (3 channels).
-IoStatus WritePng8(const std::string& path, int width, int height,
-                   const unsigned char* rgb, int threads = 1);
+IoStatus WritePng8(const std::string& path, int width, int height, const unsigned char* rgb,
+                   int threads = 1);
 
 }  // namespace nsc::image

@@ -96,9 +96,7 @@ TEST_CASE("Transform moves points, vectors and normals consistently", "[math]") 
 
 TEST_CASE("Bounds slab test", "[math]") {
     Bounds3 b(glm::dvec3(-1), glm::dvec3(1));
-    auto hit = [&](glm::dvec3 o, glm::dvec3 d) {
-        return b.IntersectP(o, 1.0 / d, 0.0, kInfinity);
-    };
+    auto hit = [&](glm::dvec3 o, glm::dvec3 d) { return b.IntersectP(o, 1.0 / d, 0.0, kInfinity); };
     REQUIRE(hit({0, 0, -5}, {0, 0, 1}));
     REQUIRE_FALSE(hit({0, 0, -5}, {0, 0, -1}));
     REQUIRE_FALSE(hit({2, 0, -5}, {0, 0, 1}));

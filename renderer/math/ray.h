@@ -9,8 +9,8 @@
 #include <cmath>
 #include <limits>
 
-#include <glm/vec3.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 namespace nsc::math {
 
@@ -39,8 +39,14 @@ struct Bounds3 {
         return std::isfinite(min.x) && std::isfinite(min.y) && std::isfinite(min.z) &&
                std::isfinite(max.x) && std::isfinite(max.y) && std::isfinite(max.z);
     }
-    void Extend(const glm::dvec3& p) { min = glm::min(min, p); max = glm::max(max, p); }
-    void Extend(const Bounds3& b) { min = glm::min(min, b.min); max = glm::max(max, b.max); }
+    void Extend(const glm::dvec3& p) {
+        min = glm::min(min, p);
+        max = glm::max(max, p);
+    }
+    void Extend(const Bounds3& b) {
+        min = glm::min(min, b.min);
+        max = glm::max(max, b.max);
+    }
     glm::dvec3 Centroid() const { return 0.5 * (min + max); }
     glm::dvec3 Diagonal() const { return max - min; }
     double SurfaceArea() const {
@@ -62,7 +68,8 @@ struct Bounds3 {
 
     /// Slab test with a precomputed reciprocal direction. The interval is widened by a few ulps
     /// so that rays grazing a face (and flat boxes of zero thickness) are never lost.
-    bool IntersectP(const glm::dvec3& origin, const glm::dvec3& invDir, double tMin, double tMax) const {
+    bool IntersectP(const glm::dvec3& origin, const glm::dvec3& invDir, double tMin,
+                    double tMax) const {
         for (int a = 0; a < 3; ++a) {
             double t0 = (min[a] - origin[a]) * invDir[a];
             double t1 = (max[a] - origin[a]) * invDir[a];
@@ -77,6 +84,9 @@ struct Bounds3 {
     }
 };
 
-inline Bounds3 Union(Bounds3 a, const Bounds3& b) { a.Extend(b); return a; }
+inline Bounds3 Union(Bounds3 a, const Bounds3& b) {
+    a.Extend(b);
+    return a;
+}
 
 }  // namespace nsc::math

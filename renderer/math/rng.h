@@ -34,10 +34,13 @@ class Rng {
 
     /// A seed mixing several integers (pixel x, y, sample, ...), via SplitMix64 finalisation.
     static std::uint64_t Hash(std::uint64_t a, std::uint64_t b = 0, std::uint64_t c = 0) {
-        std::uint64_t h = a * 0x9E3779B97F4A7C15ULL ^ (b + 0x632BE59BD9B4E019ULL) * 0xBF58476D1CE4E5B9ULL ^
+        std::uint64_t h = a * 0x9E3779B97F4A7C15ULL ^
+                          (b + 0x632BE59BD9B4E019ULL) * 0xBF58476D1CE4E5B9ULL ^
                           (c + 0x94D049BB133111EBULL) * 0x94D049BB133111EBULL;
-        h ^= h >> 30; h *= 0xBF58476D1CE4E5B9ULL;
-        h ^= h >> 27; h *= 0x94D049BB133111EBULL;
+        h ^= h >> 30;
+        h *= 0xBF58476D1CE4E5B9ULL;
+        h ^= h >> 27;
+        h *= 0x94D049BB133111EBULL;
         h ^= h >> 31;
         return h;
     }

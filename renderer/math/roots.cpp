@@ -39,12 +39,16 @@ double RefineRoot(std::span<const double> c, std::span<const double> dc, double 
     for (int it = 0; it < 100; ++it) {
         double f = EvaluatePolynomial(c, t);
         if (f == 0.0) return t;
-        if ((f < 0.0) == (flo < 0.0)) lo = t; else hi = t;
+        if ((f < 0.0) == (flo < 0.0))
+            lo = t;
+        else
+            hi = t;
         double df = EvaluatePolynomial(dc, t);
         double next = (df != 0.0) ? t - f / df : 0.5 * (lo + hi);
         // Newton when it stays inside the bracket, bisection otherwise.
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        if (next == t || hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(lo), std::abs(hi)))
+        if (next == t || hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() *
+                                        std::max(std::abs(lo), std::abs(hi)))
             return next;
         t = next;
     }
@@ -62,7 +66,10 @@ int SolvePolynomial(std::span<const double> coeffsIn, double lo, double hi, doub
     int degree = static_cast<int>(n) - 1;
     if (degree == 1) {
         double t = -c[0] / c[1];
-        if (t >= lo && t <= hi) { roots[0] = t; return 1; }
+        if (t >= lo && t <= hi) {
+            roots[0] = t;
+            return 1;
+        }
         return 0;
     }
     if (degree == 2) {
@@ -90,10 +97,14 @@ int SolvePolynomial(std::span<const double> coeffsIn, double lo, double hi, doub
         double a = edges[i], b = edges[i + 1];
         double fa = EvaluatePolynomial(c, a), fb = EvaluatePolynomial(c, b);
         double r;
-        if (fa == 0.0) r = a;
-        else if (fb == 0.0) r = b;
-        else if ((fa < 0.0) != (fb < 0.0)) r = RefineRoot(c, dspan, a, b, fa);
-        else continue;
+        if (fa == 0.0)
+            r = a;
+        else if (fb == 0.0)
+            r = b;
+        else if ((fa < 0.0) != (fb < 0.0))
+            r = RefineRoot(c, dspan, a, b, fa);
+        else
+            continue;
         if (count == 0 || r != roots[count - 1]) roots[count++] = r;
     }
     return count;

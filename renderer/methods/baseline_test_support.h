@@ -10,9 +10,9 @@
 #include <thread>
 #include <vector>
 
-#include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/methods/clip_method.h"
 #include "renderer/methods/nurbs_method.h"
+#include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/nurbs/primitives.h"
 #include "renderer/nurbs/test_support.h"
 
@@ -40,9 +40,10 @@ struct Scene {
         for (const auto& in : instances) {
             const nurbs::Bounds3 b = in.surface->HullBounds();
             for (int c = 0; c < 8; ++c)
-                all.Extend(glm::dvec3(in.worldFromObject *
-                                      glm::dvec4((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y,
-                                                 (c & 4) ? b.hi.z : b.lo.z, 1.0)));
+                all.Extend(
+                    glm::dvec3(in.worldFromObject * glm::dvec4((c & 1) ? b.hi.x : b.lo.x,
+                                                               (c & 2) ? b.hi.y : b.lo.y,
+                                                               (c & 4) ? b.hi.z : b.lo.z, 1.0)));
         }
         return glm::length(all.Diagonal());
     }
@@ -100,10 +101,10 @@ inline Answer Nearest(const NurbsMethod& method, const std::vector<NurbsInstance
 
 struct Comparison {
     int pixels = 0, refHits = 0, hits = 0, silhouette = 0, disagreeAway = 0, disagreeSilhouette = 0;
-    int pointBadAway = 0;           ///< agreeing hits away from silhouettes beyond `bound`
-    double worstAway = 0;           ///< largest |p - p_clip| / diagonal away from silhouettes
-    double worstUvAway = 0;         ///< largest |S(uv) - p| / diagonal away from silhouettes
-    double worstFacingAway = 0;     ///< largest |p - p_clip| / diagonal at |cos| >= 0.3
+    int pointBadAway = 0;        ///< agreeing hits away from silhouettes beyond `bound`
+    double worstAway = 0;        ///< largest |p - p_clip| / diagonal away from silhouettes
+    double worstUvAway = 0;      ///< largest |S(uv) - p| / diagonal away from silhouettes
+    double worstFacingAway = 0;  ///< largest |p - p_clip| / diagonal at |cos| >= 0.3
 };
 
 /// Compares method against clip (paramTolerance 1e-11) on a W x H image through camera; hits
@@ -121,7 +122,8 @@ inline Comparison CompareImage(const Scene& scene, const NurbsMethod& method,
     MethodCounters scratch;
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x)
-            refs[x + y * W] = Nearest(ref, scene.instances, proj.RayThrough(x + 0.5, y + 0.5, W, H), scratch);
+            refs[x + y * W] =
+                Nearest(ref, scene.instances, proj.RayThrough(x + 0.5, y + 0.5, W, H), scratch);
     Comparison out;
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
@@ -152,23 +154,24 @@ inline Comparison CompareImage(const Scene& scene, const NurbsMethod& method,
             ++out.hits;
             if (sil) continue;
             const NurbsInstance& in = scene.instances[a.instance];
-            const glm::dvec3 fromUv =
-                glm::dvec3(in.worldFromObject * glm::dvec4(in.surface->Evaluate(a.h.uv.x, a.h.uv.y), 1));
+            const glm::dvec3 fromUv = glm::dvec3(
+                in.worldFromObject * glm::dvec4(in.surface->Evaluate(a.h.uv.x, a.h.uv.y), 1));
             const double err = glm::length(p - pr) / diag;
             out.worstAway = std::max(out.worstAway, err);
             out.worstUvAway = std::max(out.worstUvAway, glm::length(p - fromUv) / diag);
             const nurbs::Surface& rs = *scene.instances[r.instance].surface;
             glm::dvec3 n = rs.Normal(r.h.uv.x, r.h.uv.y);
-            n = glm::normalize(glm::dvec3(glm::transpose(scene.instances[r.instance].objectFromWorld) *
-                                          glm::dvec4(n, 0)));
+            n = glm::normalize(glm::dvec3(
+                glm::transpose(scene.instances[r.instance].objectFromWorld) * glm::dvec4(n, 0)));
             if (std::abs(glm::dot(n, glm::normalize(ray.direction))) >= 0.3)
                 out.worstFacingAway = std::max(out.worstFacingAway, err);
             if (err > bound) {
                 ++out.pointBadAway;
                 if (std::getenv("NSC_DEBUG_BASELINES"))
-                    std::fprintf(stderr, "bad %d,%d inst %d/%d uv %.6f %.6f ref %.6f %.6f t %.6f ref %.6f\n",
-                                 x, y, a.instance, r.instance, a.h.uv.x, a.h.uv.y, r.h.uv.x,
-                                 r.h.uv.y, a.h.t, r.h.t);
+                    std::fprintf(
+                        stderr, "bad %d,%d inst %d/%d uv %.6f %.6f ref %.6f %.6f t %.6f ref %.6f\n",
+                        x, y, a.instance, r.instance, a.h.uv.x, a.h.uv.y, r.h.uv.x, r.h.uv.y, a.h.t,
+                        r.h.t);
             }
         }
     return out;
@@ -183,7 +186,8 @@ inline std::vector<Answer> RenderAnswers(const Scene& scene, const NurbsMethod& 
         MethodCounters c;
         for (int y = t; y < H; y += threads)
             for (int x = 0; x < W; ++x)
-                out[x + y * W] = Nearest(method, scene.instances, proj.RayThrough(x + 0.5, y + 0.5, W, H), c);
+                out[x + y * W] =
+                    Nearest(method, scene.instances, proj.RayThrough(x + 0.5, y + 0.5, W, H), c);
         method.FlushCounters(c);
     };
     std::vector<std::thread> pool;

@@ -34,7 +34,8 @@ struct Scratch {
             return s;
         }
         int s = slotsUsed++;
-        if (pool.size() < std::size_t(slotsUsed) * stride) pool.resize(std::size_t(slotsUsed) * stride * 2);
+        if (pool.size() < std::size_t(slotsUsed) * stride)
+            pool.resize(std::size_t(slotsUsed) * stride * 2);
         return s;
     }
     void Release(int slot) { freeSlots.push_back(slot); }
@@ -76,7 +77,9 @@ typedef double Pair __attribute__((vector_size(16)));
     std::memcpy(&v, &p, sizeof v);
     return v;
 }
-[[gnu::always_inline]] inline void Store(glm::dvec2& p, Pair v) { std::memcpy(&p, &v, sizeof v); }
+[[gnu::always_inline]] inline void Store(glm::dvec2& p, Pair v) {
+    std::memcpy(&p, &v, sizeof v);
+}
 
 // Restrict on every row (kAlongU, to [a, b] in u) or every column of a fixed-degree net, each
 // polygon held in registers.
@@ -196,7 +199,8 @@ template <int kN>
             // i = 0, 1, ..., kN - 1 in order, unrolled: i and k are constants in each crossing.
             [&]<int... I>(std::integer_sequence<int, I...>) {
                 (fromPoint(I), ...);
-            }(std::make_integer_sequence<int, kN>{});
+            }
+            (std::make_integer_sequence<int, kN>{});
         } else {
             for (int i = 0; i < n; ++i) fromPoint(i);
         }
@@ -323,7 +327,8 @@ namespace {
 // The bounding box of a projected net: glm::min and glm::max, (p < lo ? p : lo) and
 // (hi < p ? p : hi), on both components at once for fixed degrees.
 template <int kDU, int kDV>
-[[gnu::always_inline]] inline void NetBox(const glm::dvec2* net, int count, glm::dvec2* lo, glm::dvec2* hi) {
+[[gnu::always_inline]] inline void NetBox(const glm::dvec2* net, int count, glm::dvec2* lo,
+                                          glm::dvec2* hi) {
     if constexpr (kDU > 0 && kDV > 0) {
         Pair vlo = {HUGE_VAL, HUGE_VAL}, vhi = {-HUGE_VAL, -HUGE_VAL};
         for (int k = 0; k < count; ++k) {
@@ -354,8 +359,8 @@ int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projec
     // The first step's quick reject (below), before any set-up: most pieces a secondary ray's
     // walk reaches are rejected by it (teapot with shadows: most of the calls). Same test,
     // same count of one step, same answer as the loop would give.
-    if (options.maxSteps >= 1 &&
-        !(excluding && query->exS0 <= 0 && query->exS1 >= 1 && query->exR0 <= 0 && query->exR1 >= 1)) {
+    if (options.maxSteps >= 1 && !(excluding && query->exS0 <= 0 && query->exS1 >= 1 &&
+                                   query->exR0 <= 0 && query->exR1 >= 1)) {
         glm::dvec2 lo, hi;
         NetBox<kDU, kDV>(projected, count, &lo, &hi);
         if (lo.x > 0 || hi.x < 0 || lo.y > 0 || hi.y < 0) {
@@ -391,13 +396,15 @@ int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projec
         for (int k = 0; k < count; ++k) {
             const double w = piece.points[k].w;
             if (w > 0)
-                geomScale = std::max(geomScale, std::max(std::abs(projected[k].x), std::abs(projected[k].y)) / w);
+                geomScale = std::max(
+                    geomScale, std::max(std::abs(projected[k].x), std::abs(projected[k].y)) / w);
         }
     }
     if (!(wMin > 0)) wMin = 1;  // the kernel rejects such weights; stay finite regardless
     if (!(geomScale > 0)) geomScale = 1;
     const bool rational = wMax > wMin;
-    glm::dvec2 weightNet[kDU > 0 && kDV > 0 ? (kDU + 1) * (kDV + 1) : nurbs::kMaxOrder * nurbs::kMaxOrder];
+    glm::dvec2
+        weightNet[kDU > 0 && kDV > 0 ? (kDU + 1) * (kDV + 1) : nurbs::kMaxOrder * nurbs::kMaxOrder];
     if (rational)
         for (int k = 0; k < count; ++k) weightNet[k] = glm::dvec2(piece.points[k].w, 0.0);
     const double tol = std::max(options.paramTolerance, 1e-15);
@@ -424,10 +431,9 @@ int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projec
         double ps = s, pr = r;
         const double gTol = 1e-14 * geomScale;
         const double window = 100 * box.tol + 1e-9;
-        const bool polished =
-            NewtonOnNet(projected, degU, degV, &ps, &pr, gTol, 8, 2 * box.tol, &iterations,
-                        rational ? weightNet : nullptr) &&
-            std::abs(ps - s) <= window && std::abs(pr - r) <= window;
+        const bool polished = NewtonOnNet(projected, degU, degV, &ps, &pr, gTol, 8, 2 * box.tol,
+                                          &iterations, rational ? weightNet : nullptr) &&
+                              std::abs(ps - s) <= window && std::abs(pr - r) <= window;
         if (polished) {
             s = std::clamp(ps, 0.0, 1.0);
             r = std::clamp(pr, 0.0, 1.0);
@@ -489,7 +495,10 @@ int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projec
             }
             // Clip in u, then in v; widen each cut so round-off cannot remove a root.
             double a, b;
-            if (!ClipDirection<kDU, kDV, true>(net, degU, degV, &a, &b)) { keep = false; break; }
+            if (!ClipDirection<kDU, kDV, true>(net, degU, degV, &a, &b)) {
+                keep = false;
+                break;
+            }
             constexpr double kWiden = 1e-7;
             a = std::max(0.0, a - kWiden), b = std::min(1.0, b + kWiden);
             if (a > 0 || b < 1) {
@@ -501,7 +510,10 @@ int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projec
                 box.s0 = ns0, box.s1 = ns1;
             }
             double c, d;
-            if (!ClipDirection<kDU, kDV, false>(net, degU, degV, &c, &d)) { keep = false; break; }
+            if (!ClipDirection<kDU, kDV, false>(net, degU, degV, &c, &d)) {
+                keep = false;
+                break;
+            }
             c = std::max(0.0, c - kWiden), d = std::min(1.0, d + kWiden);
             if (c > 0 || d < 1) {
                 if constexpr (kDU > 0 && kDV > 0)
@@ -514,7 +526,8 @@ int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projec
             const double nws = box.s1 - box.s0, nwr = box.r1 - box.r0;
             // Poor progress in a direction not yet converged (several roots, a tangency): halve
             // it (the wider of the two when both are poor).
-            const bool poorU = nws > box.tol && nws > 0.8 * ws, poorV = nwr > box.tol && nwr > 0.8 * wr;
+            const bool poorU = nws > box.tol && nws > 0.8 * ws,
+                       poorV = nwr > box.tol && nwr > 0.8 * wr;
             if (poorU || poorV) {
                 const int other = sc.Acquire();
                 net = sc.Net(box.slot);  // the pool may have moved
@@ -525,7 +538,8 @@ int ClipPieceRootsImpl(const nurbs::BezierPatch& piece, const glm::dvec2* projec
                     if constexpr (kDU > 0 && kDV > 0)
                         HalveNet<kDU, kDV, true>(net, netB);
                     else
-                        for (int j = 0; j < nv; ++j) Halve<kDU>(net + j * nu, netB + j * nu, degU, 1);
+                        for (int j = 0; j < nv; ++j)
+                            Halve<kDU>(net + j * nu, netB + j * nu, degU, 1);
                     box.s1 = boxB.s0 = 0.5 * (box.s0 + box.s1);
                 } else {
                     if constexpr (kDU > 0 && kDV > 0)
@@ -554,11 +568,20 @@ int ClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
                    const RayPlanes& planes, const ClipOptions& options, ClipRoot* roots,
                    int maxRoots, ClipStats* stats, const ClipQuery* query) {
     const int du = piece.degreeU, dv = piece.degreeV;
-    if (du == 3 && dv == 3) return ClipPieceRootsImpl<3, 3>(piece, projected, planes, options, roots, maxRoots, stats, query);
-    if (du == 2 && dv == 2) return ClipPieceRootsImpl<2, 2>(piece, projected, planes, options, roots, maxRoots, stats, query);
-    if (du == 2 && dv == 3) return ClipPieceRootsImpl<2, 3>(piece, projected, planes, options, roots, maxRoots, stats, query);
-    if (du == 3 && dv == 2) return ClipPieceRootsImpl<3, 2>(piece, projected, planes, options, roots, maxRoots, stats, query);
-    return ClipPieceRootsImpl<0, 0>(piece, projected, planes, options, roots, maxRoots, stats, query);
+    if (du == 3 && dv == 3)
+        return ClipPieceRootsImpl<3, 3>(piece, projected, planes, options, roots, maxRoots, stats,
+                                        query);
+    if (du == 2 && dv == 2)
+        return ClipPieceRootsImpl<2, 2>(piece, projected, planes, options, roots, maxRoots, stats,
+                                        query);
+    if (du == 2 && dv == 3)
+        return ClipPieceRootsImpl<2, 3>(piece, projected, planes, options, roots, maxRoots, stats,
+                                        query);
+    if (du == 3 && dv == 2)
+        return ClipPieceRootsImpl<3, 2>(piece, projected, planes, options, roots, maxRoots, stats,
+                                        query);
+    return ClipPieceRootsImpl<0, 0>(piece, projected, planes, options, roots, maxRoots, stats,
+                                    query);
 }
 
 }  // namespace nsc::render

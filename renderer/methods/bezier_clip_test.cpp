@@ -46,7 +46,8 @@ struct Scratch {
             return s;
         }
         int s = slotsUsed++;
-        if (pool.size() < std::size_t(slotsUsed) * stride) pool.resize(std::size_t(slotsUsed) * stride * 2);
+        if (pool.size() < std::size_t(slotsUsed) * stride)
+            pool.resize(std::size_t(slotsUsed) * stride * 2);
         return s;
     }
     void Release(int slot) { freeSlots.push_back(slot); }
@@ -119,7 +120,8 @@ bool ReferenceHullZeroRange(const double* dmin, const double* dmax, int n, doubl
 }
 
 // Clip direction: true for u (distances from a line parallel to the net's v-direction).
-bool ReferenceClipDirection(const glm::dvec2* net, int degU, int degV, bool alongU, double* lo, double* hi) {
+bool ReferenceClipDirection(const glm::dvec2* net, int degU, int degV, bool alongU, double* lo,
+                            double* hi) {
     const int nu = degU + 1;
     auto P = [&](int i, int j) { return net[i + j * nu]; };
     const glm::dvec2 du = (P(degU, 0) - P(0, 0)) + (P(degU, degV) - P(0, degV));
@@ -149,8 +151,8 @@ bool ReferenceClipDirection(const glm::dvec2* net, int degU, int degV, bool alon
 }
 
 int ReferenceClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
-                   const RayPlanes& planes, const ClipOptions& options, ClipRoot* roots,
-                   int maxRoots, ClipStats* stats) {
+                            const RayPlanes& planes, const ClipOptions& options, ClipRoot* roots,
+                            int maxRoots, ClipStats* stats) {
     const int degU = piece.degreeU, degV = piece.degreeV, nu = degU + 1, nv = degV + 1;
     const int count = nu * nv;
     // Tolerances are Euclidean. The net holds G = W·(distance from the ray's planes), so a
@@ -167,7 +169,8 @@ int ReferenceClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* p
         wMin = std::min(wMin, w), wMax = std::max(wMax, w);
         weightNet[k] = glm::dvec2(w, 0.0);
         if (w > 0)
-            geomScale = std::max(geomScale, std::max(std::abs(projected[k].x), std::abs(projected[k].y)) / w);
+            geomScale = std::max(geomScale,
+                                 std::max(std::abs(projected[k].x), std::abs(projected[k].y)) / w);
     }
     if (!(wMin > 0)) wMin = 1;  // the kernel rejects such weights; stay finite regardless
     if (!(geomScale > 0)) geomScale = 1;
@@ -195,10 +198,9 @@ int ReferenceClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* p
         double ps = s, pr = r;
         const double gTol = 1e-14 * geomScale;
         const double window = 100 * box.tol + 1e-9;
-        const bool polished =
-            NewtonOnNet(projected, degU, degV, &ps, &pr, gTol, 8, 2 * box.tol, &iterations,
-                        rational ? weightNet : nullptr) &&
-            std::abs(ps - s) <= window && std::abs(pr - r) <= window;
+        const bool polished = NewtonOnNet(projected, degU, degV, &ps, &pr, gTol, 8, 2 * box.tol,
+                                          &iterations, rational ? weightNet : nullptr) &&
+                              std::abs(ps - s) <= window && std::abs(pr - r) <= window;
         if (polished) {
             s = std::clamp(ps, 0.0, 1.0);
             r = std::clamp(pr, 0.0, 1.0);
@@ -252,7 +254,10 @@ int ReferenceClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* p
             }
             // Clip in u, then in v; widen each cut so round-off cannot remove a root.
             double a, b;
-            if (!ReferenceClipDirection(net, degU, degV, true, &a, &b)) { keep = false; break; }
+            if (!ReferenceClipDirection(net, degU, degV, true, &a, &b)) {
+                keep = false;
+                break;
+            }
             constexpr double kWiden = 1e-7;
             a = std::max(0.0, a - kWiden), b = std::min(1.0, b + kWiden);
             if (a > 0 || b < 1) {
@@ -261,7 +266,10 @@ int ReferenceClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* p
                 box.s0 = ns0, box.s1 = ns1;
             }
             double c, d;
-            if (!ReferenceClipDirection(net, degU, degV, false, &c, &d)) { keep = false; break; }
+            if (!ReferenceClipDirection(net, degU, degV, false, &c, &d)) {
+                keep = false;
+                break;
+            }
             c = std::max(0.0, c - kWiden), d = std::min(1.0, d + kWiden);
             if (c > 0 || d < 1) {
                 for (int i = 0; i < nu; ++i) ReferenceRestrict(net + i, degV, nu, c, d);
@@ -271,7 +279,8 @@ int ReferenceClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* p
             const double nws = box.s1 - box.s0, nwr = box.r1 - box.r0;
             // Poor progress in a direction not yet converged (several roots, a tangency): halve
             // it (the wider of the two when both are poor).
-            const bool poorU = nws > box.tol && nws > 0.8 * ws, poorV = nwr > box.tol && nwr > 0.8 * wr;
+            const bool poorU = nws > box.tol && nws > 0.8 * ws,
+                       poorV = nwr > box.tol && nwr > 0.8 * wr;
             if (poorU || poorV) {
                 const int other = sc.Acquire();
                 net = sc.Net(box.slot);  // the pool may have moved
@@ -306,7 +315,6 @@ int ReferenceClipPieceRoots(const nurbs::BezierPatch& piece, const glm::dvec2* p
     }
     return found;
 }
-
 
 // ---- end of the reference kernel ----
 
@@ -386,13 +394,12 @@ TEST_CASE("HullZeroRange brackets the zero of a line", "[clip]") {
     CHECK(hi == 0.0);
 }
 
-
 // A piece of degree (degU, degV) over [u0,u1]x[v0,v1]: a bumpy sheet over the unit square
 // (bump amplitude sets how many roots a ray meets), optionally with weights spread over
 // 10^-spread..10^spread (all equal to weight when spread is 0) and a collapsed edge (a pole:
 // the first row one point).
-nurbs::BezierPatch RandomPiece(std::mt19937_64& rng, int degU, int degV, double bump,
-                               double spread, double weight, bool pole) {
+nurbs::BezierPatch RandomPiece(std::mt19937_64& rng, int degU, int degV, double bump, double spread,
+                               double weight, bool pole) {
     std::uniform_real_distribution<double> uni(-1.0, 1.0);
     nurbs::BezierPatch p;
     p.degreeU = degU, p.degreeV = degV;
@@ -416,8 +423,9 @@ struct ClipRun {
 };
 
 // The kernel under test, without a ClipQuery (what the reference kernel knows).
-int CurrentKernel(const nurbs::BezierPatch& piece, const glm::dvec2* projected, const RayPlanes& planes,
-                  const ClipOptions& options, ClipRoot* roots, int maxRoots, ClipStats* stats) {
+int CurrentKernel(const nurbs::BezierPatch& piece, const glm::dvec2* projected,
+                  const RayPlanes& planes, const ClipOptions& options, ClipRoot* roots,
+                  int maxRoots, ClipStats* stats) {
     return ClipPieceRoots(piece, projected, planes, options, roots, maxRoots, stats);
 }
 
@@ -450,8 +458,8 @@ bool SameRuns(const ClipRun& a, const ClipRun& b) {
 
 TEST_CASE("ClipPieceRoots returns the reference kernel's roots and steps bit for bit", "[clip]") {
     // Degrees through each fixed instantiation and the generic path (degree 1, 4, 5+).
-    const int degrees[][2] = {{3, 3}, {2, 2}, {2, 3}, {3, 2}, {1, 1}, {1, 3}, {3, 1},
-                              {4, 4}, {5, 5}, {6, 2}, {2, 7}, {3, 4}};
+    const int degrees[][2] = {{3, 3}, {2, 2}, {2, 3}, {3, 2}, {1, 1}, {1, 3},
+                              {3, 1}, {4, 4}, {5, 5}, {6, 2}, {2, 7}, {3, 4}};
     std::mt19937_64 rng(20261217);
     std::uniform_real_distribution<double> uni(0.0, 1.0);
     std::normal_distribution<double> normal(0.0, 1.0);
@@ -474,7 +482,7 @@ TEST_CASE("ClipPieceRoots returns the reference kernel's roots and steps bit for
                                                        piece.v0 + r * (piece.v1 - piece.v0));
         const glm::dvec3 target = glm::dvec3(h) / h.w;
         glm::dvec3 dir(normal(rng), normal(rng), normal(rng));
-        if (trial % 5 == 0) dir.z *= 1e-3;  // grazing
+        if (trial % 5 == 0) dir.z *= 1e-3;              // grazing
         if (trial % 7 == 0) dir = glm::dvec3(0, 0, 1);  // axis-aligned
         dir *= std::pow(10.0, 2 * uni(rng) - 1);
         glm::dvec3 origin = target - 3.0 * dir;
@@ -518,18 +526,20 @@ TEST_CASE("ClipPieceRoots equals the reference on degenerate nets", "[clip]") {
         for (int j = 0; j <= deg[1]; ++j)
             for (int i = 0; i <= deg[0]; ++i) {
                 glm::dvec3 x(double(i) / deg[0], double(j) / deg[1], 0.0);
-                if (mode == 0) x = glm::dvec3(0.5, 0.5, 0.0);                   // one point
-                if (mode == 1) x = glm::dvec3(double(i) / deg[0], 0.5, 0.0);    // a segment in u
-                if (mode == 2) x = glm::dvec3(0.5, double(j) / deg[1], 0.0);    // a segment in v
-                if (mode == 3 && (i == 0 || j == deg[1])) x = glm::dvec3(0.0, 1.0, 0.0);  // two poles
-                if (mode == 4) x.z = 1e-9 * uni(rng);                            // nearly flat
-                if (mode == 5) x.z = 0.3 * x.x * x.y;                           // ray in the sheet
+                if (mode == 0) x = glm::dvec3(0.5, 0.5, 0.0);                 // one point
+                if (mode == 1) x = glm::dvec3(double(i) / deg[0], 0.5, 0.0);  // a segment in u
+                if (mode == 2) x = glm::dvec3(0.5, double(j) / deg[1], 0.0);  // a segment in v
+                if (mode == 3 && (i == 0 || j == deg[1]))
+                    x = glm::dvec3(0.0, 1.0, 0.0);     // two poles
+                if (mode == 4) x.z = 1e-9 * uni(rng);  // nearly flat
+                if (mode == 5) x.z = 0.3 * x.x * x.y;  // ray in the sheet
                 const double w = trial % 2 ? 1.0 : 0.5 + std::abs(uni(rng));
                 piece.At(i, j) = glm::dvec4(w * x, w);
             }
         glm::dvec3 origin(0.5 + 0.01 * uni(rng), 0.5 + 0.01 * uni(rng), -2.0);
         glm::dvec3 dir(0.001 * uni(rng), 0.001 * uni(rng), 1.0);
-        if (mode == 5) origin = glm::dvec3(-1, 0.5 + 0.1 * uni(rng), 0.0), dir = glm::dvec3(1, 0, 0);
+        if (mode == 5)
+            origin = glm::dvec3(-1, 0.5 + 0.1 * uni(rng), 0.0), dir = glm::dvec3(1, 0, 0);
         const RayPlanes planes(origin, dir);
         glm::dvec2 net[nurbs::kMaxOrder * nurbs::kMaxOrder];
         ProjectNet(planes, piece.points.data(), int(piece.points.size()), net);

@@ -10,12 +10,14 @@ namespace nsc::render {
 namespace {
 
 enum { kRays, kSteps, kHits, kExhausted, kUnprepared, kStartProved, kN };
-const std::string kNames[kN] = {"clip.rays", "clip.steps", "clip.hits", "clip.exhausted",
-                                "clip.unprepared", "clip.start_roots_proved"};
+const std::string kNames[kN] = {"clip.rays",      "clip.steps",      "clip.hits",
+                                "clip.exhausted", "clip.unprepared", "clip.start_roots_proved"};
 
 }  // namespace
 
-ClipMethod::~ClipMethod() { TallyBatch<kN>::Discard(CounterKey()); }
+ClipMethod::~ClipMethod() {
+    TallyBatch<kN>::Discard(CounterKey());
+}
 
 void ClipMethod::Build(std::span<const NurbsInstance> instances) {
     std::size_t pieces = 0;
@@ -45,7 +47,8 @@ void ClipMethod::Build(std::span<const NurbsInstance> instances) {
     clipSetByIndex_.clear();
     for (const NurbsInstance& inst : instances) {
         // Dense indices only (the scene numbers its instances 0..n-1); others use the hash.
-        if (inst.instanceIndex < 0 || std::size_t(inst.instanceIndex) >= 4 * instances.size() + 16) continue;
+        if (inst.instanceIndex < 0 || std::size_t(inst.instanceIndex) >= 4 * instances.size() + 16)
+            continue;
         auto it = clipSets_.find(inst.surface);
         if (it == clipSets_.end()) continue;
         if (clipSetByIndex_.size() <= std::size_t(inst.instanceIndex))
@@ -69,9 +72,8 @@ const PieceSet* ClipMethod::Pieces(const nurbs::Surface* surface) const {
 }
 
 template <typename F>
-bool ClipMethod::Walk(const NurbsInstance& instance, const WorldRay& ray, double tMin,
-                      double* tMax, const glm::dvec2* startUv, bool anyHit, ClipStats* stats,
-                      F&& onRoot) const {
+bool ClipMethod::Walk(const NurbsInstance& instance, const WorldRay& ray, double tMin, double* tMax,
+                      const glm::dvec2* startUv, bool anyHit, ClipStats* stats, F&& onRoot) const {
     const PieceSet* set = ClipSetOf(instance);
     if (!set) return false;
     glm::dvec3 o, d;
@@ -115,19 +117,21 @@ bool ClipMethod::Answer(const NurbsInstance& instance, const WorldRay& ray, doub
     ClipRoot bestRoot;
     bool found = false;
     NewtonTrace* const tr = ActiveTrace();  // null unless probing
-    const bool built = Walk(instance, ray, tMin, &best, startUv, anyHit, &stats, [&](const ClipRoot& r) {
-        if (tr) {
-            TraceEvent& ev = tr->Add(TraceKind::ClipRoot);
-            ev.object = instance.objectIndex, ev.u = r.u, ev.v = r.v, ev.t = r.t, ev.residual = r.distance;
-        }
-        if (r.t > tMin && r.t < best) {
-            best = r.t;
-            bestRoot = r;
-            found = true;
-            return !anyHit;
-        }
-        return true;
-    });
+    const bool built =
+        Walk(instance, ray, tMin, &best, startUv, anyHit, &stats, [&](const ClipRoot& r) {
+            if (tr) {
+                TraceEvent& ev = tr->Add(TraceKind::ClipRoot);
+                ev.object = instance.objectIndex, ev.u = r.u, ev.v = r.v, ev.t = r.t,
+                ev.residual = r.distance;
+            }
+            if (r.t > tMin && r.t < best) {
+                best = r.t;
+                bestRoot = r;
+                found = true;
+                return !anyHit;
+            }
+            return true;
+        });
     Tally<kN> c;
     if (!built) {
         c.v[kUnprepared] = 1;
@@ -161,7 +165,9 @@ bool ClipMethod::IntersectSecondary(const NurbsInstance& instance, const WorldRa
     return Answer(instance, ray, tMin, tMax, startUv, anyHit, hit, counters);
 }
 
-void ClipMethod::FlushCounters(MethodCounters& counters) const { TallyBatch<kN>::Flush(CounterKey(), counters); }
+void ClipMethod::FlushCounters(MethodCounters& counters) const {
+    TallyBatch<kN>::Flush(CounterKey(), counters);
+}
 
 std::vector<ClipRoot> ClipMethod::AllRoots(const NurbsInstance& instance, const WorldRay& ray,
                                            double tMin, double tMax) const {
@@ -172,7 +178,8 @@ std::vector<ClipRoot> ClipMethod::AllRoots(const NurbsInstance& instance, const 
         if (r.t > tMin && r.t < tMax) out.push_back(r);
         return true;
     });
-    std::sort(out.begin(), out.end(), [](const ClipRoot& a, const ClipRoot& b) { return a.t < b.t; });
+    std::sort(out.begin(), out.end(),
+              [](const ClipRoot& a, const ClipRoot& b) { return a.t < b.t; });
     // Roots on a shared piece border are found from both pieces: merge equal points.
     std::vector<ClipRoot> merged;
     for (const ClipRoot& r : out)

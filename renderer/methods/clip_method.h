@@ -60,7 +60,8 @@ class ClipMethod final : public NurbsMethod {
     bool Walk(const NurbsInstance& instance, const WorldRay& ray, double tMin, double* tMax,
               const glm::dvec2* startUv, bool anyHit, ClipStats* stats, F&& onRoot) const;
     bool Answer(const NurbsInstance& instance, const WorldRay& ray, double tMin, double tMax,
-                const glm::dvec2* startUv, bool anyHit, NurbsHit* hit, MethodCounters& counters) const;
+                const glm::dvec2* startUv, bool anyHit, NurbsHit* hit,
+                MethodCounters& counters) const;
 
     ClipOptions options_;
     bool batchCounters_ = false;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "renderer/methods/method_test_support.h"
 #include "renderer/methods/clip_method.h"
+#include "renderer/methods/method_test_support.h"
 #include "renderer/methods/nurbs_method.h"
 #include "renderer/nurbs/primitives.h"
 #include "renderer/nurbs/test_support.h"
@@ -35,8 +35,8 @@ TEST_CASE("projected net matches the kernel's homogeneous derivatives", "[method
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> uni(0.0, 1.0);
     for (int trial = 0; trial < 20; ++trial) {
-        const nurbs::Surface s = nurbs::testing::RandomSurface(rng, 2 + trial % 4, 2 + (trial / 2) % 4,
-                                                               6, 5, true, 0.2, 5.0);
+        const nurbs::Surface s = nurbs::testing::RandomSurface(
+            rng, 2 + trial % 4, 2 + (trial / 2) % 4, 6, 5, true, 0.2, 5.0);
         const PieceSet set(s);
         REQUIRE(set.PieceCount() > 0);
         const RayPlanes planes(glm::dvec3(uni(rng), uni(rng), 3.0), RandomUnit(rng));
@@ -50,10 +50,11 @@ TEST_CASE("projected net matches the kernel's homogeneous derivatives", "[method
             REQUIRE(u <= p.u1);
             glm::dvec2 net[nurbs::kMaxOrder * nurbs::kMaxOrder];
             ProjectNet(planes, p.points.data(), int(p.points.size()), net);
-            const ProjectedEval e = EvaluateNet(net, p.degreeU, p.degreeV, (u - p.u0) / (p.u1 - p.u0),
-                                                (v - p.v0) / (p.v1 - p.v0));
+            const ProjectedEval e = EvaluateNet(
+                net, p.degreeU, p.degreeV, (u - p.u0) / (p.u1 - p.u0), (v - p.v0) / (p.v1 - p.v0));
             const nurbs::HomogeneousDerivs h = s.EvaluateHomogeneousDerivs(u, v, 1);
-            const glm::dvec2 g = planes.Project(h.S), gu = planes.Project(h.Su), gv = planes.Project(h.Sv);
+            const glm::dvec2 g = planes.Project(h.S), gu = planes.Project(h.Su),
+                             gv = planes.Project(h.Sv);
             const double scale = 1 + glm::length(g) + glm::length(gu) + glm::length(gv);
             CHECK(glm::length(e.g - g) < 1e-10 * scale);
             CHECK(glm::length(e.gs / (p.u1 - p.u0) - gu) < 1e-9 * scale);
@@ -76,7 +77,8 @@ TEST_CASE("clip: exact NURBS sphere, hits at the radius", "[methods][clip]") {
     for (int i = 0; i < 400; ++i) {
         const glm::dvec3 o = 4.0 * RandomUnit(rng);
         // Aim at a random point near the sphere (some rays miss).
-        const glm::dvec3 target = 1.3 * R * RandomUnit(rng) * std::cbrt(std::uniform_real_distribution<double>(0, 1)(rng));
+        const glm::dvec3 target = 1.3 * R * RandomUnit(rng) *
+                                  std::cbrt(std::uniform_real_distribution<double>(0, 1)(rng));
         const glm::dvec3 d = target - o;
         double tRef = 0;
         const bool expect = SphereRoot(o, d, R, &tRef);
@@ -144,8 +146,8 @@ TEST_CASE("clip: transformed instances and random surfaces", "[methods][clip]") 
     std::mt19937_64 rng(17);
     std::uniform_real_distribution<double> uni(0.0, 1.0);
     for (int trial = 0; trial < 12; ++trial) {
-        const nurbs::Surface s = nurbs::testing::RandomSurface(rng, 2 + trial % 3, 3 + trial % 2, 6, 6,
-                                                               true, 0.3, 3.0);
+        const nurbs::Surface s =
+            nurbs::testing::RandomSurface(rng, 2 + trial % 3, 3 + trial % 2, 6, 6, true, 0.3, 3.0);
         NurbsInstance inst = Instance(s);
         const double scale = 0.5 + 3 * uni(rng);
         inst.worldFromObject = glm::dmat4(scale);
@@ -158,7 +160,8 @@ TEST_CASE("clip: transformed instances and random surfaces", "[methods][clip]") 
         for (int i = 0; i < 40; ++i) {
             const glm::dvec2 ur = s.URange(), vr = s.VRange();
             const double u = ur.x + uni(rng) * (ur.y - ur.x), v = vr.x + uni(rng) * (vr.y - vr.x);
-            const glm::dvec3 target = glm::dvec3(inst.worldFromObject * glm::dvec4(s.Evaluate(u, v), 1));
+            const glm::dvec3 target =
+                glm::dvec3(inst.worldFromObject * glm::dvec4(s.Evaluate(u, v), 1));
             const glm::dvec3 o = target + 8.0 * RandomUnit(rng);
             const glm::dvec3 d = target - o;
             NurbsHit hit;
@@ -166,8 +169,8 @@ TEST_CASE("clip: transformed instances and random surfaces", "[methods][clip]") 
             REQUIRE(clip.Intersect(inst, {o, d}, 1e-9, HUGE_VAL, &hit, c));
             CHECK(hit.t <= 1.0 + 1e-7);
             const glm::dvec3 p = o + hit.t * d;
-            const glm::dvec3 q = glm::dvec3(inst.worldFromObject *
-                                            glm::dvec4(s.Evaluate(hit.uv.x, hit.uv.y), 1));
+            const glm::dvec3 q =
+                glm::dvec3(inst.worldFromObject * glm::dvec4(s.Evaluate(hit.uv.x, hit.uv.y), 1));
             CHECK(glm::length(p - q) < 1e-8 * scale);
         }
         CHECK(c["clip.exhausted"] == 0);
@@ -218,7 +221,8 @@ TEST_CASE("clip: a folded patch is hit twice, nearest root wins", "[methods][cli
     CHECK(5 - back.t == Approx(-5 + roots.back().t).margin(1e-9));
 }
 
-TEST_CASE("clip: weights of 1e-3..1e3, hits on the surface at the default tolerance", "[methods][clip]") {
+TEST_CASE("clip: weights of 1e-3..1e3, hits on the surface at the default tolerance",
+          "[methods][clip]") {
     // The stability suite's graded patch: flat (x from i, y and z from j), weights 10^(-3+2i)
     // along u, so nearly all of it lies in u < 0.02 where W is tiny. Stopping tests in G or
     // parameter units alone returned points 1e-2 off the ray there.

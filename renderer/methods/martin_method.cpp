@@ -13,9 +13,9 @@ namespace nsc::render {
 namespace {
 
 enum Count { kRays, kStarts, kIterations, kHits, kConverged, kGrew, kLeft, kMaxIter, kJitters, kN };
-const std::string kNames[kN] = {"martin.rays",     "martin.starts",      "martin.iterations",
-                                "martin.hits",     "martin.converged",   "martin.grew",
-                                "martin.left_domain", "martin.maxiter",  "martin.jitters"};
+const std::string kNames[kN] = {"martin.rays",        "martin.starts",    "martin.iterations",
+                                "martin.hits",        "martin.converged", "martin.grew",
+                                "martin.left_domain", "martin.maxiter",   "martin.jitters"};
 
 std::uint64_t Mix(std::uint64_t x) {  // splitmix64 finaliser
     x += 0x9E3779B97F4A7C15ull;
@@ -35,7 +35,8 @@ struct RayRng {
     std::uint64_t state;
     RayRng(const WorldRay& ray, int leaf) {
         state = Mix(Bits(ray.origin.x) ^ Mix(Bits(ray.origin.y) ^ Mix(Bits(ray.origin.z))));
-        state = Mix(state ^ Bits(ray.direction.x) ^ Mix(Bits(ray.direction.y) ^ Mix(Bits(ray.direction.z))));
+        state = Mix(state ^ Bits(ray.direction.x) ^
+                    Mix(Bits(ray.direction.y) ^ Mix(Bits(ray.direction.z))));
         state = Mix(state ^ std::uint64_t(leaf));
     }
     double Next() {  // [0, 1)
@@ -46,7 +47,9 @@ struct RayRng {
 
 }  // namespace
 
-MartinMethod::~MartinMethod() { TallyBatch<kN>::Discard(CounterKey()); }
+MartinMethod::~MartinMethod() {
+    TallyBatch<kN>::Discard(CounterKey());
+}
 
 std::vector<double> MartinRefinementKnots(const nurbs::Surface& s, bool alongU, double C,
                                           int maxPerSpan) {
@@ -57,7 +60,9 @@ std::vector<double> MartinRefinementKnots(const nurbs::Surface& s, bool alongU, 
     const int rows = alongU ? s.CountV() : s.CountU();
     const std::vector<double>& U = alongU ? s.KnotsU() : s.KnotsV();
     if (p < 2) return out;  // straight in this direction: A = 0, nothing to insert
-    auto P = [&](int k, int row) { return alongU ? s.ControlPoint(k, row) : s.ControlPoint(row, k); };
+    auto P = [&](int k, int row) {
+        return alongU ? s.ControlPoint(k, row) : s.ControlPoint(row, k);
+    };
     for (int i = p; i <= n; ++i) {
         const double dt = U[i + 1] - U[i];
         if (!(dt > 0)) continue;
@@ -76,7 +81,8 @@ std::vector<double> MartinRefinementKnots(const nurbs::Surface& s, bool alongU, 
             for (int a = 0; a + 1 < nv; ++a) {
                 const int k = i - p + a;
                 const double den = U[k + p + 1] - U[k + 2];
-                if (den > 0) maxA = std::max(maxA, double(p - 1) * glm::length(V[a + 1] - V[a]) / den);
+                if (den > 0)
+                    maxA = std::max(maxA, double(p - 1) * glm::length(V[a + 1] - V[a]) / den);
             }
             const double meanV = sumV / std::max(nv, 1);
             if (!(meanV > 0) || !std::isfinite(maxA)) continue;
@@ -164,7 +170,9 @@ bool MartinMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray,
                 if (g < eps * wMin) {  // |F| = |G| / W < eps
                     const glm::dvec4 h = EvaluatePieceHomogeneous(*piece, u, v);
                     const double t = h.w > 0 ? planes.ParameterOf(glm::dvec3(h) / h.w) : -HUGE_VAL;
-                    if (tr) stop(t > tMin && t < best ? TraceEnd::Converged : TraceEnd::OutOfRange, u, v, e.g / wMin, t);
+                    if (tr)
+                        stop(t > tMin && t < best ? TraceEnd::Converged : TraceEnd::OutOfRange, u,
+                             v, e.g / wMin, t);
                     if (t > tMin && t < best) {
                         ++c.v[kConverged];
                         best = t;
@@ -201,7 +209,8 @@ bool MartinMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray,
                 }
                 if (tr) {
                     const bool newton = std::abs(det) > 1e-12 * jn && std::isfinite(det);
-                    TraceEvent& ev = tr->Add(newton ? TraceKind::Iteration : TraceKind::Perturbation);
+                    TraceEvent& ev =
+                        tr->Add(newton ? TraceKind::Iteration : TraceKind::Perturbation);
                     ev.u = u, ev.v = v, ev.f = e.g / wMin, ev.residual = g / wMin, ev.det = det;
                     ev.step = {nu - u, nv - v};
                 }

@@ -33,10 +33,10 @@
 namespace nsc::render {
 
 struct MartinOptions {
-    double flatness = 1.0;       ///< C
+    double flatness = 1.0;  ///< C
     int maxKnotsPerSpan = 64;
-    int maxIterations = 7;       ///< MAXITER
-    double tolerance = 1e-7;     ///< eps, × the surface's hull-box diagonal (object space)
+    int maxIterations = 7;    ///< MAXITER
+    double tolerance = 1e-7;  ///< eps, × the surface's hull-box diagonal (object space)
     bool batchCounters = false;
 };
 

@@ -11,7 +11,8 @@ using namespace nsc;
 using namespace nsc::render;
 using namespace nsc::render::testing;
 
-TEST_CASE("martin: the curvature criterion refines curved spans only, exactly", "[methods][martin]") {
+TEST_CASE("martin: the curvature criterion refines curved spans only, exactly",
+          "[methods][martin]") {
     // A bicubic plane patch with evenly spaced control points: A = 0, nothing to insert.
     std::vector<glm::dvec4> flat;
     for (int j = 0; j < 4; ++j)
@@ -71,9 +72,9 @@ TEST_CASE("martin agrees with clip on the exact sphere and torus", "[methods][ma
                      << " disagree away " << c.disagreeAway << " at silhouettes "
                      << c.disagreeSilhouette << " bad points away " << c.pointBadAway << " worst "
                      << c.worstAway << " uv " << c.worstUvAway << " starts "
-                     << counters["martin.starts"] << " grew " << counters["martin.grew"]
-                     << " left " << counters["martin.left_domain"] << " maxiter "
-                     << counters["martin.maxiter"] << " jitters " << counters["martin.jitters"]);
+                     << counters["martin.starts"] << " grew " << counters["martin.grew"] << " left "
+                     << counters["martin.left_domain"] << " maxiter " << counters["martin.maxiter"]
+                     << " jitters " << counters["martin.jitters"]);
     CHECK(c.refHits > 1200);
     // Martin's known weak spot (holes where Newton bounces out of every leaf) is rare on these
     // smooth, flattened surfaces: at most 0.5 % of the hits away from silhouettes.
@@ -184,12 +185,14 @@ TEST_CASE("martin: poles, collapsed edges and folds never crash; hits are true r
         ++hits;
         REQUIRE(std::isfinite(h.t));
         const glm::dvec3 p = ray.origin + h.t * ray.direction;
-        const glm::dvec3 s = glm::dvec3(in.worldFromObject * glm::dvec4(in.surface->Evaluate(h.uv.x, h.uv.y), 1));
+        const glm::dvec3 s =
+            glm::dvec3(in.worldFromObject * glm::dvec4(in.surface->Evaluate(h.uv.x, h.uv.y), 1));
         const double diag = glm::length(in.surface->HullBounds().Diagonal());
         CHECK(glm::length(p - s) < 1e-6 * diag);  // a genuine root ...
         const auto roots = clip.AllRoots(in, ray, 1e-9, HUGE_VAL);
-        REQUIRE(!roots.empty());                   // ... that clip finds too
-        CHECK(h.t >= roots.front().t - 1e-7 * (1 + roots.front().t));  // never nearer than the nearest
+        REQUIRE(!roots.empty());  // ... that clip finds too
+        CHECK(h.t >=
+              roots.front().t - 1e-7 * (1 + roots.front().t));  // never nearer than the nearest
         if (h.t > roots.front().t + 1e-7 * (1 + roots.front().t)) ++farther;
     };
     // Rays straight at the sphere's poles and near them, and along the collapsed teapot lid axis.
@@ -205,8 +208,10 @@ TEST_CASE("martin: poles, collapsed edges and folds never crash; hits are true r
         check(scene.instances[1 + i % 4], WorldRay{o, at - o});
     }
     NurbsHit h;
-    CHECK_FALSE(martin.Intersect(scene.instances[0], WorldRay{{0, 0, -3}, {0, 0, 0}}, 0, HUGE_VAL, &h, c));
-    CHECK_FALSE(martin.Intersect(scene.instances[0], WorldRay{{0, 0, -3}, {NAN, 0, 1}}, 0, HUGE_VAL, &h, c));
+    CHECK_FALSE(
+        martin.Intersect(scene.instances[0], WorldRay{{0, 0, -3}, {0, 0, 0}}, 0, HUGE_VAL, &h, c));
+    CHECK_FALSE(martin.Intersect(scene.instances[0], WorldRay{{0, 0, -3}, {NAN, 0, 1}}, 0, HUGE_VAL,
+                                 &h, c));
     INFO("hits " << hits << " farther roots " << farther << " jitters " << c["martin.jitters"]);
     CHECK(hits > 50);
     // A farther root on a fold is martin's known weakness (docs/method.md §4), shown, not
@@ -219,8 +224,8 @@ TEST_CASE("the fixed-degree final point matches the kernel's evaluator", "[metho
     std::mt19937_64 rng(3);
     std::uniform_real_distribution<double> uni(0.0, 1.0);
     for (int trial = 0; trial < 16; ++trial) {
-        const nurbs::Surface s = nurbs::testing::RandomSurface(rng, 2 + trial % 4, 2 + (trial / 4) % 4,
-                                                               6, 6, true, 0.2, 5.0);
+        const nurbs::Surface s = nurbs::testing::RandomSurface(
+            rng, 2 + trial % 4, 2 + (trial / 4) % 4, 6, 6, true, 0.2, 5.0);
         const PieceSet set(s);
         REQUIRE(set.PieceCount() > 0);
         for (int i = 0; i < 50; ++i) {

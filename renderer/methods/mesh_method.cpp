@@ -15,7 +15,9 @@ const std::string kNames[kN] = {"mesh.rays", "mesh.triangle_tests", "mesh.hits"}
 
 }  // namespace
 
-MeshMethod::~MeshMethod() { TallyBatch<kN>::Discard(CounterKey()); }
+MeshMethod::~MeshMethod() {
+    TallyBatch<kN>::Discard(CounterKey());
+}
 
 void MeshMethod::Build(std::span<const NurbsInstance> instances) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -28,8 +30,8 @@ void MeshMethod::Build(std::span<const NurbsInstance> instances) {
             res = nurbs::ChooseResolution(s, options_.chordalTolerance * (diag > 0 ? diag : 1.0),
                                           std::max(1, options_.maxSegmentsPerSpan));
         } else {
-            res.perSpanU = res.perSpanV = std::clamp(options_.segmentsPerSpan, 1,
-                                                     std::max(1, options_.maxSegmentsPerSpan));
+            res.perSpanU = res.perSpanV =
+                std::clamp(options_.segmentsPerSpan, 1, std::max(1, options_.maxSegmentsPerSpan));
         }
         auto m = std::make_unique<Mesh>();
         m->tess = nurbs::Tessellate(s, res);

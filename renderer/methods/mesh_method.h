@@ -25,8 +25,8 @@
 namespace nsc::render {
 
 struct MeshOptions {
-    int segmentsPerSpan = 8;        ///< N (when chordalTolerance <= 0)
-    double chordalTolerance = 0;    ///< × the surface's hull-box diagonal; > 0 selects it
+    int segmentsPerSpan = 8;      ///< N (when chordalTolerance <= 0)
+    double chordalTolerance = 0;  ///< × the surface's hull-box diagonal; > 0 selects it
     int maxSegmentsPerSpan = 256;
     bool batchCounters = false;
 };

@@ -41,10 +41,10 @@ TEST_CASE("mesh: error within the chordal tolerance on the sphere and torus", "[
         for (const auto& s : scene.surfaces)
             surfDiag = std::max(surfDiag, glm::length(s.HullBounds().Diagonal()));
         const double chord = tol * surfDiag / sceneDiag;
-        INFO("tol " << tol << " triangles " << tris << " ref hits " << c.refHits << " hits " << c.hits
-                    << " disagree away " << c.disagreeAway << " at silhouettes "
-                    << c.disagreeSilhouette << " worst facing " << c.worstFacingAway
-                    << " worst " << c.worstAway << " uv " << c.worstUvAway << " chord " << chord);
+        INFO("tol " << tol << " triangles " << tris << " ref hits " << c.refHits << " hits "
+                    << c.hits << " disagree away " << c.disagreeAway << " at silhouettes "
+                    << c.disagreeSilhouette << " worst facing " << c.worstFacingAway << " worst "
+                    << c.worstAway << " uv " << c.worstUvAway << " chord " << chord);
         CHECK(c.refHits > 1200);
         CHECK(c.disagreeAway == 0);
         // Where the ray meets the surface at |cos| >= 0.3 the distance along the ray is at most

@@ -90,7 +90,9 @@ struct NewtonTrace {
 inline thread_local NewtonTrace* tActiveTrace = nullptr;
 
 /// The trace of the ray this thread is tracing, or null (always, outside Probe()).
-inline NewtonTrace* ActiveTrace() { return tActiveTrace; }
+inline NewtonTrace* ActiveTrace() {
+    return tActiveTrace;
+}
 
 /// Sets this thread's trace for its lifetime.
 class TraceScope {

@@ -14,26 +14,29 @@ std::uint64_t NurbsMethod::NextCounterKey() {
     return next.fetch_add(1, std::memory_order_relaxed);
 }
 
-
 std::string NameOf(MethodId id) {
     const auto value = static_cast<std::uint8_t>(id);
     if (id == MethodId::None) return "none";
     const auto kind = static_cast<scene::NurbsMethod>(value & ~kFellBack);
     const std::string name = scene::NameOf(kind);
     if (name == "default") return "unknown";
-    return value & kFellBack ? std::string(scene::NameOf(scene::NurbsMethod::SeedMap)) +
-                                   ", fell back to " + name
-                             : name;
+    return value & kFellBack
+               ? std::string(scene::NameOf(scene::NurbsMethod::SeedMap)) + ", fell back to " + name
+               : name;
 }
 
 std::size_t BuildBytesPerPiece(scene::NurbsMethod kind) {
     // Peak resident memory of `nsc render` on one bicubic patch of 297 x 297 and 497 x 497
     // pieces at 64 x 48 (/usr/bin/time %M, less `nsc check` of the same scene), per piece.
     switch (kind) {
-        case scene::NurbsMethod::SeedMap: return 1700;
-        case scene::NurbsMethod::Martin: return 4500;
-        case scene::NurbsMethod::Mesh: return 15000;  // 8 x 8 quads per piece
-        default: return 1100;                         // clip
+        case scene::NurbsMethod::SeedMap:
+            return 1700;
+        case scene::NurbsMethod::Martin:
+            return 4500;
+        case scene::NurbsMethod::Mesh:
+            return 15000;  // 8 x 8 quads per piece
+        default:
+            return 1100;  // clip
     }
 }
 
@@ -79,7 +82,8 @@ std::unique_ptr<NurbsMethod> CreateNurbsMethod(scene::NurbsMethod kind, bool for
             o.batchCounters = p.batchCounters;
             return std::make_unique<MeshMethod>(o);
         }
-        case K::Default: break;
+        case K::Default:
+            break;
     }
     return nullptr;
 }

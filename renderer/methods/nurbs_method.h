@@ -49,9 +49,9 @@ inline constexpr MethodId kSeedMapFellBackToClip =
 std::string NameOf(MethodId id);
 
 struct NurbsHit {
-    double t = 0;            ///< world-ray parameter
-    glm::dvec2 uv{0};        ///< surface parameters
-    int iterations = 0;      ///< Newton iterations (or subdivision steps) spent
+    double t = 0;        ///< world-ray parameter
+    glm::dvec2 uv{0};    ///< surface parameters
+    int iterations = 0;  ///< Newton iterations (or subdivision steps) spent
     MethodId method = MethodId::None;
 };
 

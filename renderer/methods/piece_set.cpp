@@ -41,13 +41,16 @@ PieceSet::PieceSet(const nurbs::Surface& surface, int split) : surface_(&surface
         const double ua = std::max(b.u0, ur.x), ub = std::min(b.u1, ur.y);
         const double va = std::max(b.v0, vr.x), vb = std::min(b.v1, vr.y);
         if (!(ub > ua) || !(vb > va)) continue;
-        const int iu0 = int(std::lower_bound(breaksU_.begin(), breaksU_.end(), ua) - breaksU_.begin());
-        const int iv0 = int(std::lower_bound(breaksV_.begin(), breaksV_.end(), va) - breaksV_.begin());
+        const int iu0 =
+            int(std::lower_bound(breaksU_.begin(), breaksU_.end(), ua) - breaksU_.begin());
+        const int iv0 =
+            int(std::lower_bound(breaksV_.begin(), breaksV_.end(), va) - breaksV_.begin());
         // The grid cells inside this piece: one, or split x split of them.
         for (int iv = iv0; iv < nv && breaksV_[iv] < vb; ++iv)
             for (int iu = iu0; iu < nu && breaksU_[iu] < ub; ++iu) {
                 const int k = iu + iv * nu;
-                const double ca = breaksU_[iu], cb = breaksU_[iu + 1], cc = breaksV_[iv], cd = breaksV_[iv + 1];
+                const double ca = breaksU_[iu], cb = breaksU_[iu + 1], cc = breaksV_[iv],
+                             cd = breaksV_[iv + 1];
                 if (ca > b.u0 || cb < b.u1 || cc > b.v0 || cd < b.v1)
                     pieces_[k] = nurbs::SubPatch(b, ca, cb, cc, cd);
                 else
@@ -96,12 +99,14 @@ PieceSet::PieceSet(const nurbs::Surface& surface, int split) : surface_(&surface
     if (ur == ud && clampedEnds(surface.KnotsU(), surface.OrderU())) {
         closedU_ = true;
         for (int j = 0; j < surface.CountV() && closedU_; ++j)
-            closedU_ = same(surface.ControlPointW(0, j), surface.ControlPointW(surface.CountU() - 1, j));
+            closedU_ =
+                same(surface.ControlPointW(0, j), surface.ControlPointW(surface.CountU() - 1, j));
     }
     if (vr == vd && clampedEnds(surface.KnotsV(), surface.OrderV())) {
         closedV_ = true;
         for (int i = 0; i < surface.CountU() && closedV_; ++i)
-            closedV_ = same(surface.ControlPointW(i, 0), surface.ControlPointW(i, surface.CountV() - 1));
+            closedV_ =
+                same(surface.ControlPointW(i, 0), surface.ControlPointW(i, surface.CountV() - 1));
     }
     nodes_.reserve(2 * pieces_.size());
     BuildNode(0, int(pieces_.size()), centres);
@@ -116,8 +121,8 @@ int PieceSet::BuildNode(int first, int count, std::vector<glm::dvec3>& centres) 
         cb.Extend(centres[order_[k]]);
     }
     // A box with zero thickness still has to be hit: pad by a relative epsilon.
-    const glm::dvec3 pad = 1e-9 * (glm::dvec3(glm::length(box.Diagonal())) + glm::abs(box.lo) +
-                                   glm::abs(box.hi));
+    const glm::dvec3 pad =
+        1e-9 * (glm::dvec3(glm::length(box.Diagonal())) + glm::abs(box.lo) + glm::abs(box.hi));
     box.lo -= pad;
     box.hi += pad;
     nodes_[index].box = box;
@@ -149,6 +154,5 @@ int PieceSet::FindPiece(double u, double v) const {
     };
     return find(breaksU_, u) + find(breaksV_, v) * PiecesU();
 }
-
 
 }  // namespace nsc::render

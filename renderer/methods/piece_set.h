@@ -98,7 +98,10 @@ void PieceSet::Traverse(const glm::dvec3& o, const glm::dvec3& d, double tMin, c
     // Each node is pushed with its box's entry parameter. Popped after *tMax has shrunk (a
     // nearer root found), the box is still crossed exactly when that entry is <= *tMax (its
     // exit was >= the entry), so the slab test is not repeated.
-    struct Entry { int node; double t; };
+    struct Entry {
+        int node;
+        double t;
+    };
     Entry stack[64];
     int top = 0;
     const double t0 = BoxEntry(nodes_[0].box, o, invD, tMin, *tMax);

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/methods/method_test_support.h"
 #include "renderer/methods/clip_method.h"
+#include "renderer/methods/method_test_support.h"
 #include "renderer/methods/piece_set.h"
 #include "renderer/nurbs/primitives.h"
 #include "renderer/nurbs/test_support.h"
@@ -31,7 +31,8 @@ std::vector<Named> Surfaces(std::mt19937_64& rng) {
     out.push_back({"bump", nurbs::Surface(nurbs::testing::BumpPatch(0.0, 0.5))});
     out.push_back({"random rational 4x4 order 4x3",
                    nurbs::testing::RandomSurface(rng, 4, 3, 7, 5, true, 0.2, 5.0)});
-    out.push_back({"random unclamped", nurbs::testing::RandomSurface(rng, 3, 4, 6, 6, false, 0.5, 2.0)});
+    out.push_back(
+        {"random unclamped", nurbs::testing::RandomSurface(rng, 3, 4, 6, 6, false, 0.5, 2.0)});
     out.push_back({"sphere", nurbs::MakeSphere(1.3)});
     out.push_back({"torus", nurbs::MakeTorus(2.0, 0.6)});
     nurbs::Surface ranged = nurbs::testing::RandomSurface(rng, 4, 4, 7, 7, true, 1, 1);
@@ -109,7 +110,8 @@ TEST_CASE("PieceSet split: sub-pieces are the surface, found by parameter", "[me
             for (int k = 0; k < set.PieceCount(); ++k) {
                 const nurbs::BezierPatch& p = set.Piece(k);
                 for (int i = 0; i < 4; ++i) {
-                    const double u = p.u0 + uni(rng) * (p.u1 - p.u0), v = p.v0 + uni(rng) * (p.v1 - p.v0);
+                    const double u = p.u0 + uni(rng) * (p.u1 - p.u0),
+                                 v = p.v0 + uni(rng) * (p.v1 - p.v0);
                     const glm::dvec3 a = p.Evaluate(u, v), b = s.Evaluate(u, v);
                     CHECK(glm::length(a - b) <= 1e-12 * (1 + glm::length(b) + diag));
                     CHECK(Contains(set.Bounds(), nurbs::Bounds3{b, b}, 1e-12 * (1 + diag)));
@@ -163,8 +165,9 @@ TEST_CASE("ClipMethod: split pieces answer like whole ones", "[methods][pieces][
             const glm::dvec2 ur = s.URange(), vr = s.VRange();
             MethodCounters c;
             for (int i = 0; i < 120; ++i) {
-                const glm::dvec3 target = s.Evaluate(ur.x + uni(rng) * (ur.y - ur.x), vr.x + uni(rng) * (vr.y - vr.x)) +
-                                          (i % 3 == 0 ? 0.2 * diag * RandomUnit(rng) : glm::dvec3(0));
+                const glm::dvec3 target =
+                    s.Evaluate(ur.x + uni(rng) * (ur.y - ur.x), vr.x + uni(rng) * (vr.y - vr.x)) +
+                    (i % 3 == 0 ? 0.2 * diag * RandomUnit(rng) : glm::dvec3(0));
                 const glm::dvec3 o = target + 2.0 * diag * RandomUnit(rng);
                 const WorldRay ray{o, target - o};
                 NurbsHit a, b;

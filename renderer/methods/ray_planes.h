@@ -210,8 +210,10 @@ inline glm::dvec4 EvaluatePointFixed(const glm::dvec4* points, double s, double 
 
 /// The piece's homogeneous point at surface parameters (u, v): fixed-degree fast path where one
 /// exists, the kernel's evaluator otherwise.
-[[gnu::always_inline]] inline glm::dvec4 EvaluatePieceHomogeneous(const nurbs::BezierPatch& piece, double u, double v) {
-    const double s = (u - piece.u0) / (piece.u1 - piece.u0), r = (v - piece.v0) / (piece.v1 - piece.v0);
+[[gnu::always_inline]] inline glm::dvec4 EvaluatePieceHomogeneous(const nurbs::BezierPatch& piece,
+                                                                  double u, double v) {
+    const double s = (u - piece.u0) / (piece.u1 - piece.u0),
+                 r = (v - piece.v0) / (piece.v1 - piece.v0);
     const glm::dvec4* p = piece.points.data();
     if (piece.degreeU == 3 && piece.degreeV == 3) return EvaluatePointFixed<3, 3>(p, s, r);
     if (piece.degreeU == 2 && piece.degreeV == 2) return EvaluatePointFixed<2, 2>(p, s, r);

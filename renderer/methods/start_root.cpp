@@ -103,7 +103,8 @@ bool Prove(const nurbs::BezierPatch& piece, const glm::dvec2* net, const RayPlan
         double tHom[nurbs::kMaxOrder * nurbs::kMaxOrder], tAbs = 0;
         for (int k = 0; k < count; ++k) {
             const glm::dvec4& P = piece.points[k];
-            tHom[k] = glm::dot(glm::dvec3(P) - P.w * planes.origin, planes.direction) * planes.invDirLength2;
+            tHom[k] = glm::dot(glm::dvec3(P) - P.w * planes.origin, planes.direction) *
+                      planes.invDirLength2;
             tAbs = std::max(tAbs, std::abs(tHom[k] / P.w));
         }
         double dT[2] = {0, 0}, dW[2] = {0, 0};
@@ -112,19 +113,21 @@ bool Prove(const nurbs::BezierPatch& piece, const glm::dvec2* net, const RayPlan
                 const int k = i + j * nu;
                 if (i < degU) {
                     dT[0] = std::max(dT[0], degU * std::abs(tHom[k + 1] - tHom[k]));
-                    dW[0] = std::max(dW[0], degU * std::abs(piece.points[k + 1].w - piece.points[k].w));
+                    dW[0] =
+                        std::max(dW[0], degU * std::abs(piece.points[k + 1].w - piece.points[k].w));
                 }
                 if (j < degV) {
                     dT[1] = std::max(dT[1], degV * std::abs(tHom[k + nu] - tHom[k]));
-                    dW[1] = std::max(dW[1], degV * std::abs(piece.points[k + nu].w - piece.points[k].w));
+                    dW[1] = std::max(dW[1],
+                                     degV * std::abs(piece.points[k + nu].w - piece.points[k].w));
                 }
             }
         const double Ls = (dT[0] + tAbs * dW[0]) / wMin, Lr = (dT[1] + tAbs * dW[1]) / wMin;
         // Rounding in t itself: relative to the control points' t and the origin's size.
         const double guard =
             1e-12 * (tAbs + glm::length(planes.origin) * std::sqrt(planes.invDirLength2));
-        const glm::dvec4 h = EvaluatePieceHomogeneous(
-            piece, piece.u0 + s * (piece.u1 - piece.u0), piece.v0 + r * (piece.v1 - piece.v0));
+        const glm::dvec4 h = EvaluatePieceHomogeneous(piece, piece.u0 + s * (piece.u1 - piece.u0),
+                                                      piece.v0 + r * (piece.v1 - piece.v0));
         if (!(h.w > 0) || !std::isfinite(tAbs)) return false;
         const double tAt = planes.ParameterOf(glm::dvec3(h) / h.w);
         return tAt + rho * (Ls * widthS + Lr * widthR) + guard < tMin;
@@ -151,7 +154,8 @@ bool Prove(const nurbs::BezierPatch& piece, const glm::dvec2* net, const RayPlan
         if (!(kappa <= 0.75)) continue;  // not proved injective here: a smaller box
         // The box's root is within rho (box-local units) of (s, r); its t within dt of tAt.
         const double rho = std::max(std::abs(A[0][0] * gAt.x + A[0][1] * gAt.y),
-                                    std::abs(A[1][0] * gAt.x + A[1][1] * gAt.y)) / (1 - kappa);
+                                    std::abs(A[1][0] * gAt.x + A[1][1] * gAt.y)) /
+                           (1 - kappa);
         if (!rootBehind(rho, b - a, d - c)) return false;  // a root the ray may report: clip it
         query->exS0 = a, query->exS1 = b, query->exR0 = c, query->exR1 = d;
         return true;

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "renderer/methods/method_test_support.h"
 #include "renderer/methods/bezier_clip.h"
 #include "renderer/methods/clip_method.h"
+#include "renderer/methods/method_test_support.h"
 #include "renderer/methods/piece_set.h"
 #include "renderer/methods/ray_planes.h"
 #include "renderer/methods/start_root.h"
@@ -26,11 +26,15 @@ using nsc::render::testing::RandomUnit;
 
 namespace {
 
-double Diagonal(const nurbs::Surface& s) { return glm::length(s.HullBounds().Diagonal()); }
+double Diagonal(const nurbs::Surface& s) {
+    return glm::length(s.HullBounds().Diagonal());
+}
 
 // --- The surfaces -------------------------------------------------------------------------
 
-nurbs::Surface Bump(double innerZ) { return nurbs::Surface(nurbs::testing::BumpPatch(0.0, innerZ)); }
+nurbs::Surface Bump(double innerZ) {
+    return nurbs::Surface(nurbs::testing::BumpPatch(0.0, innerZ));
+}
 
 // The bump with random weights in [wMin, wMax] (log-uniform): rational, still gentle.
 nurbs::Surface RationalBump(std::mt19937_64& rng, double innerZ, double wMin, double wMax) {
@@ -89,14 +93,16 @@ nurbs::Surface FarBump() {
 
 // Degree-1 directions: a bilinear saddle and a ruled (linear x quadratic) rational sheet.
 nurbs::Surface Saddle() {
-    const std::vector<glm::dvec4> pts = {{-1, -1, 0.6, 1}, {1, -1, -0.6, 1}, {-1, 1, -0.6, 1}, {1, 1, 0.6, 1}};
+    const std::vector<glm::dvec4> pts = {
+        {-1, -1, 0.6, 1}, {1, -1, -0.6, 1}, {-1, 1, -0.6, 1}, {1, 1, 0.6, 1}};
     return nurbs::Surface(2, 2, 2, 2, {}, {}, pts);
 }
 
 nurbs::Surface Ruled() {
     std::vector<glm::dvec4> pts;
     for (int j = 0; j < 3; ++j)
-        for (int i = 0; i < 2; ++i) pts.emplace_back(-1 + 2.0 * i, -1 + j, j == 1 ? 1.2 : 0.0, j == 1 ? 0.7 : 1.0);
+        for (int i = 0; i < 2; ++i)
+            pts.emplace_back(-1 + 2.0 * i, -1 + j, j == 1 ? 1.2 : 0.0, j == 1 ? 0.7 : 1.0);
     return nurbs::Surface(2, 3, 2, 3, {}, {}, pts);
 }
 
@@ -155,7 +161,8 @@ glm::dvec3 Direction(std::mt19937_64& rng, const glm::dvec3& n, Leaving kind) {
     const double phi = 6.283185307179586 * uni(rng);
     const glm::dvec3 tangent = std::cos(phi) * t1 + std::sin(phi) * t2;
     switch (kind) {
-        case Leaving::Any: return RandomUnit(rng);
+        case Leaving::Any:
+            return RandomUnit(rng);
         case Leaving::Out: {
             const glm::dvec3 d = RandomUnit(rng);
             return glm::dot(d, n) < 0 ? d - 2 * glm::dot(d, n) * n : d;
@@ -164,7 +171,8 @@ glm::dvec3 Direction(std::mt19937_64& rng, const glm::dvec3& n, Leaving kind) {
             const double e = std::pow(10.0, -6 + 4 * uni(rng)) * (uni(rng) < 0.5 ? -1 : 1);
             return glm::normalize(tangent + e * n);
         }
-        case Leaving::Tangent: return tangent;
+        case Leaving::Tangent:
+            return tangent;
     }
     return tangent;
 }
@@ -174,7 +182,9 @@ glm::dvec3 Offset(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& d,
     return p + (glm::dot(n, d) >= 0 ? 1.0 : -1.0) * offset * n;
 }
 
-bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool SameBits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 glm::dmat4 RandomAffine(std::mt19937_64& rng) {
     std::uniform_real_distribution<double> uni(-1.0, 1.0);
@@ -204,7 +214,8 @@ struct Clip {
 
 }  // namespace
 
-TEST_CASE("start hint and any-hit give the same answers as Intersect", "[methods][clip][start_root]") {
+TEST_CASE("start hint and any-hit give the same answers as Intersect",
+          "[methods][clip][start_root]") {
     std::mt19937_64 rng(2026);
     std::uniform_real_distribution<double> uni(0.0, 1.0);
     int rays = 0, found = 0, bitIdentical = 0, anyHitNotNearest = 0;
@@ -236,15 +247,16 @@ TEST_CASE("start hint and any-hit give the same answers as Intersect", "[methods
                 const double offset = 5e-7 * diag * (i % 5 == 3 ? 1e-4 : i % 5 == 4 ? 100.0 : 1.0);
                 const glm::dvec3 o = Offset(p, n, d, offset);
                 // In the world (the affine map keeps the origin on d's side of the surface).
-                const WorldRay ray{glm::dvec3(m * glm::dvec4(o, 1.0)), glm::dvec3(m * glm::dvec4(d, 0.0))};
+                const WorldRay ray{glm::dvec3(m * glm::dvec4(o, 1.0)),
+                                   glm::dvec3(m * glm::dvec4(d, 0.0))};
                 const double tMax = i % 3 == 2 ? (0.05 + 2 * uni(rng)) * diag : HUGE_VAL;
                 INFO(named.name << (unsplit ? " unsplit" : " split") << " ray " << i << " uv "
                                 << uv.x << " " << uv.y << " o " << o.x << " " << o.y << " " << o.z
                                 << " d " << d.x << " " << d.y << " " << d.z << " tMax " << tMax);
                 NurbsHit plain, hinted, any;
                 const bool a = clip.method.Intersect(inst, ray, 0.0, tMax, &plain, counters);
-                const bool b = clip.method.IntersectSecondary(inst, ray, 0.0, tMax, &uv, false, &hinted,
-                                                              secondaryCounters);
+                const bool b = clip.method.IntersectSecondary(inst, ray, 0.0, tMax, &uv, false,
+                                                              &hinted, secondaryCounters);
                 const bool c = clip.method.IntersectSecondary(inst, ray, 0.0, tMax, &uv, true, &any,
                                                               secondaryCounters);
                 ++rays;
@@ -252,7 +264,8 @@ TEST_CASE("start hint and any-hit give the same answers as Intersect", "[methods
                 REQUIRE(a == c);
                 if (!a) continue;
                 ++found;
-                const double rel = std::abs(plain.t - hinted.t) / std::max(std::abs(plain.t), 1e-300);
+                const double rel =
+                    std::abs(plain.t - hinted.t) / std::max(std::abs(plain.t), 1e-300);
                 worstRel = std::max(worstRel, rel);
                 CHECK(rel <= 1e-9);
                 if (SameBits(plain.t, hinted.t) && SameBits(plain.uv.x, hinted.uv.x) &&
@@ -273,13 +286,14 @@ TEST_CASE("start hint and any-hit give the same answers as Intersect", "[methods
         }
     }
     INFO("rays " << rays << " found " << found << " bit-identical " << bitIdentical << " worst rel "
-                 << worstRel << " proved " << proved << " any-hit not nearest " << anyHitNotNearest);
+                 << worstRel << " proved " << proved << " any-hit not nearest "
+                 << anyHitNotNearest);
     // The hint changes which boxes are clipped, never the remaining ones: the same roots bit
     // for bit (a difference would come only from the de-duplication or the step budget).
     CHECK(bitIdentical == found);
     CHECK(found > rays / 4);
     CHECK(proved > std::uint64_t(rays) / 2);  // two hinted calls per ray
-    CHECK(anyHitNotNearest > 0);  // the folds, torus and sphere have several roots
+    CHECK(anyHitNotNearest > 0);              // the folds, torus and sphere have several roots
 }
 
 namespace {
@@ -309,25 +323,29 @@ Hidden RootsInBox(const nurbs::BezierPatch& piece, const glm::dvec2* net, const 
         const double r = (roots[k].v - piece.v0) / (piece.v1 - piece.v0);
         if (!inside(s, r)) {
             if (roots[k].t >= tMin)
-                h.gap = std::min(h.gap, std::max({box.exS0 - s, s - box.exS1, box.exR0 - r, r - box.exR1}));
+                h.gap = std::min(
+                    h.gap, std::max({box.exS0 - s, s - box.exS1, box.exR0 - r, r - box.exR1}));
             continue;
         }
-        if (roots[k].t >= tMin) ++h.clipRoots;
-        else h.startRootInside = true;
+        if (roots[k].t >= tMin)
+            ++h.clipRoots;
+        else
+            h.startRootInside = true;
     }
     double geomScale = 0;
     glm::dvec2 weightNet[nurbs::kMaxOrder * nurbs::kMaxOrder];
     for (std::size_t k = 0; k < piece.points.size(); ++k) {
         weightNet[k] = {piece.points[k].w, 0.0};
-        geomScale = std::max(geomScale, std::max(std::abs(net[k].x), std::abs(net[k].y)) / piece.points[k].w);
+        geomScale = std::max(geomScale,
+                             std::max(std::abs(net[k].x), std::abs(net[k].y)) / piece.points[k].w);
     }
     for (int a = 0; a < 7; ++a)
         for (int b = 0; b < 7; ++b) {
             double s = box.exS0 + (a + 0.5) / 7 * (box.exS1 - box.exS0);
             double r = box.exR0 + (b + 0.5) / 7 * (box.exR1 - box.exR0);
             int it = 0;
-            if (!NewtonOnNet(net, piece.degreeU, piece.degreeV, &s, &r, 1e-12 * geomScale, 30, 0.0, &it,
-                             weightNet) ||
+            if (!NewtonOnNet(net, piece.degreeU, piece.degreeV, &s, &r, 1e-12 * geomScale, 30, 0.0,
+                             &it, weightNet) ||
                 !inside(s, r))
                 continue;
             const glm::dvec4 hp = piece.EvaluateHomogeneous(piece.u0 + s * (piece.u1 - piece.u0),
@@ -353,7 +371,8 @@ ProofCase ProveAndVerify(const PieceSet& set, const glm::dvec2& uv, const glm::d
     const RayPlanes planes(o, d);
     glm::dvec2 net[nurbs::kMaxOrder * nurbs::kMaxOrder];
     ProjectNet(planes, piece.points.data(), int(piece.points.size()), net);
-    const double s0 = (uv.x - piece.u0) / (piece.u1 - piece.u0), r0 = (uv.y - piece.v0) / (piece.v1 - piece.v0);
+    const double s0 = (uv.x - piece.u0) / (piece.u1 - piece.u0),
+                 r0 = (uv.y - piece.v0) / (piece.v1 - piece.v0);
     ClipQuery q;
     out.proved = ProveStartRoot(piece, net, planes, s0, r0, tMin, &q);
     // ProveStartRoot's smallest box reaches 1/16 from the start root on every side (less a
@@ -385,7 +404,8 @@ ProofCase ProveAndVerify(const PieceSet& set, const glm::dvec2& uv, const glm::d
 
 }  // namespace
 
-TEST_CASE("ProveStartRoot: a proved box holds no root the ray may report", "[methods][clip][start_root]") {
+TEST_CASE("ProveStartRoot: a proved box holds no root the ray may report",
+          "[methods][clip][start_root]") {
     std::mt19937_64 rng(77);
     std::uniform_real_distribution<double> uni(0.0, 1.0);
 
@@ -403,8 +423,8 @@ TEST_CASE("ProveStartRoot: a proved box holds no root the ray may report", "[met
                     do d = Direction(rng, n, Leaving::Any);
                     while (std::abs(glm::dot(d, n)) < 0.3);
                     const glm::dvec3 o = Offset(p, n, d, 5e-7 * diag);
-                    INFO("trial " << trial << " split " << split << " ray " << i << " uv " << uv.x << " "
-                                  << uv.y << " d " << d.x << " " << d.y << " " << d.z);
+                    INFO("trial " << trial << " split " << split << " ray " << i << " uv " << uv.x
+                                  << " " << uv.y << " d " << d.x << " " << d.y << " " << d.z);
                     const ProofCase c = ProveAndVerify(set, uv, o, d, 0.0);
                     ++cases;
                     proved += c.proved;
@@ -424,14 +444,16 @@ TEST_CASE("ProveStartRoot: a proved box holds no root the ray may report", "[met
             for (int split : {1, 2, 4}) {
                 const PieceSet set(s, split);
                 for (int i = 0; i < 40; ++i) {
-                    const glm::dvec2 uv(ur.x + uni(rng) * (ur.y - ur.x), vr.x + uni(rng) * (vr.y - vr.x));
+                    const glm::dvec2 uv(ur.x + uni(rng) * (ur.y - ur.x),
+                                        vr.x + uni(rng) * (vr.y - vr.x));
                     const glm::dvec3 p = s.Evaluate(uv.x, uv.y), n = s.Normal(uv.x, uv.y);
                     const glm::dvec3 d = Direction(rng, n, Leaving(i % 4));
                     const glm::dvec3 o = Offset(p, n, d, 5e-7 * diag);
                     // Mostly the renderer's tMin = 0; sometimes a later one (a shadow walk's).
                     const double tMin = i % 5 == 4 ? 0.01 * diag * uni(rng) : 0.0;
-                    INFO(named.name << " split " << split << " ray " << i << " uv " << uv.x << " " << uv.y
-                                    << " d " << d.x << " " << d.y << " " << d.z << " tMin " << tMin);
+                    INFO(named.name << " split " << split << " ray " << i << " uv " << uv.x << " "
+                                    << uv.y << " d " << d.x << " " << d.y << " " << d.z << " tMin "
+                                    << tMin);
                     const ProofCase c = ProveAndVerify(set, uv, o, d, tMin);
                     ++cases;
                     proved += c.proved;
@@ -462,12 +484,12 @@ TEST_CASE("ProveStartRoot: a proved box holds no root the ray may report", "[met
                 const glm::dvec3 inward = glm::dot(n, p) > 0 ? -n : n;
                 const glm::dvec3 along = glm::normalize(glm::cross(glm::dvec3(0, 0, 1), n));
                 const double phi = (3 + 22 * uni(rng)) * 3.141592653589793 / 180;
-                const glm::dvec3 d = glm::normalize(std::sin(phi) * inward +
-                                                    std::cos(phi) * (uni(rng) < 0.5 ? 1.0 : -1.0) * along +
-                                                    glm::dvec3(0, 0, 0.3 * (uni(rng) - 0.5)));
+                const glm::dvec3 d = glm::normalize(
+                    std::sin(phi) * inward + std::cos(phi) * (uni(rng) < 0.5 ? 1.0 : -1.0) * along +
+                    glm::dvec3(0, 0, 0.3 * (uni(rng) - 0.5)));
                 const glm::dvec3 o = Offset(p, n, d, 5e-7 * diag);
-                INFO("split " << split << " ray " << i << " uv " << uv.x << " " << uv.y << " d " << d.x << " "
-                              << d.y << " " << d.z);
+                INFO("split " << split << " ray " << i << " uv " << uv.x << " " << uv.y << " d "
+                              << d.x << " " << d.y << " " << d.z);
                 const ProofCase c = ProveAndVerify(set, uv, o, d, 0.0);
                 proved += c.proved;
                 if (c.proved && c.gap < 0.15) ++close;
@@ -512,7 +534,8 @@ TEST_CASE("ProveStartRoot: a proved box holds no root the ray may report", "[met
             const glm::dvec2 ur = s.URange(), vr = s.VRange();
             const PieceSet set(s, 4);
             for (int i = 0; i < 20; ++i) {
-                const glm::dvec2 uv(ur.x + uni(rng) * (ur.y - ur.x), vr.x + uni(rng) * (vr.y - vr.x));
+                const glm::dvec2 uv(ur.x + uni(rng) * (ur.y - ur.x),
+                                    vr.x + uni(rng) * (vr.y - vr.x));
                 const glm::dvec3 p = s.Evaluate(uv.x, uv.y), n = s.Normal(uv.x, uv.y);
                 glm::dvec3 d;
                 do d = Direction(rng, n, Leaving::Any);
@@ -550,22 +573,24 @@ TEST_CASE("ProveStartRoot: a proved box holds no root the ray may report", "[met
         nurbs::BezierPatch badWeight;  // a plane at z = -3 (proved when healthy) with w = 0
         for (int j = 0; j < 4; ++j)
             for (int i = 0; i < 4; ++i)
-                badWeight.points.emplace_back(-1 + 2.0 * i / 3 + 0.2, -1 + 2.0 * j / 3 + 0.3, -3, 1);
+                badWeight.points.emplace_back(-1 + 2.0 * i / 3 + 0.2, -1 + 2.0 * j / 3 + 0.3, -3,
+                                              1);
         CHECK(tryPiece(badWeight));
         badWeight.points[5] = glm::dvec4(0.0);
         CHECK_FALSE(tryPiece(badWeight));
     }
 }
 
-TEST_CASE("clip kernel: the exclusion box drops exactly the boxes inside it", "[methods][clip][start_root]") {
+TEST_CASE("clip kernel: the exclusion box drops exactly the boxes inside it",
+          "[methods][clip][start_root]") {
     std::mt19937_64 rng(5150);
     std::uniform_real_distribution<double> uni(0.0, 1.0);
     int withRoots = 0, partialChecked = 0;
     for (int trial = 0; trial < 30; ++trial) {
-        const nurbs::Surface s = trial % 3 == 0 ? Fold()
-                                : trial % 3 == 1
-                                    ? nurbs::testing::RandomSurface(rng, 4, 4, 4, 4, true, 0.2, 5.0)
-                                    : nurbs::testing::RandomSurface(rng, 3, 4, 3, 4, true, 1, 1);
+        const nurbs::Surface s =
+            trial % 3 == 0   ? Fold()
+            : trial % 3 == 1 ? nurbs::testing::RandomSurface(rng, 4, 4, 4, 4, true, 0.2, 5.0)
+                             : nurbs::testing::RandomSurface(rng, 3, 4, 3, 4, true, 1, 1);
         const PieceSet set(s);
         const nurbs::BezierPatch& piece = set.Piece(0);
         for (int i = 0; i < 10; ++i) {
@@ -613,7 +638,8 @@ TEST_CASE("clip kernel: the exclusion box drops exactly the boxes inside it", "[
             const int b = ClipPieceRoots(piece, net, planes, options, with, 32, &boxStats, &box);
             CHECK(boxStats.steps <= plainStats.steps);
             auto local = [&](const ClipRoot& r) {
-                return glm::dvec2((r.u - piece.u0) / (piece.u1 - piece.u0), (r.v - piece.v0) / (piece.v1 - piece.v0));
+                return glm::dvec2((r.u - piece.u0) / (piece.u1 - piece.u0),
+                                  (r.v - piece.v0) / (piece.v1 - piece.v0));
             };
             const double margin = 1e-5;
             for (int k = 0; k < n; ++k) {
@@ -624,14 +650,15 @@ TEST_CASE("clip kernel: the exclusion box drops exactly the boxes inside it", "[
                 ++partialChecked;
                 bool seen = false;
                 for (int j = 0; j < b; ++j)
-                    seen = seen || (SameBits(with[j].u, plain[k].u) && SameBits(with[j].v, plain[k].v) &&
-                                    SameBits(with[j].t, plain[k].t));
+                    seen = seen ||
+                           (SameBits(with[j].u, plain[k].u) && SameBits(with[j].v, plain[k].v) &&
+                            SameBits(with[j].t, plain[k].t));
                 CHECK(seen);
             }
             for (int j = 0; j < b; ++j) {
                 const glm::dvec2 l = local(with[j]);
-                CHECK_FALSE((l.x > box.exS0 + margin && l.x < box.exS1 - margin && l.y > box.exR0 + margin &&
-                             l.y < box.exR1 - margin));
+                CHECK_FALSE((l.x > box.exS0 + margin && l.x < box.exS1 - margin &&
+                             l.y > box.exR0 + margin && l.y < box.exR1 - margin));
             }
 
             // Any-hit: stops at the first root in (tMin, tMax), after the same roots as before.
@@ -639,7 +666,8 @@ TEST_CASE("clip kernel: the exclusion box drops exactly the boxes inside it", "[
             first.stopAtFirst = true;
             first.tMin = 0, first.tMax = HUGE_VAL;
             ClipStats firstStats;
-            const int f = ClipPieceRoots(piece, net, planes, options, with, 32, &firstStats, &first);
+            const int f =
+                ClipPieceRoots(piece, net, planes, options, with, 32, &firstStats, &first);
             bool anyInRange = false;
             for (int k = 0; k < n; ++k) anyInRange = anyInRange || (plain[k].t > 0);
             if (anyInRange) {

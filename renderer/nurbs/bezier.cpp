@@ -6,7 +6,9 @@ namespace nsc::nurbs {
 
 namespace {
 
-double Local(double x, double a, double b) { return b > a ? (x - a) / (b - a) : 0.0; }
+double Local(double x, double a, double b) {
+    return b > a ? (x - a) / (b - a) : 0.0;
+}
 
 // One de Casteljau split of a polygon (stride in points) at local t: the left polygon's points
 // are the first points of each level, the right polygon's the last.

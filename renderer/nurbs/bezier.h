@@ -20,8 +20,8 @@ struct BezierPatch {
     int degreeU = 3, degreeV = 3;
     /// Homogeneous control points (w*x, w*y, w*z, w), u fastest: points[i + j*(degreeU+1)].
     std::vector<glm::dvec4> points;
-    double u0 = 0, u1 = 1;  ///< the u interval this patch covers in its source surface
-    double v0 = 0, v1 = 1;  ///< the v interval
+    double u0 = 0, u1 = 1;       ///< the u interval this patch covers in its source surface
+    double v0 = 0, v1 = 1;       ///< the v interval
     int spanU = -1, spanV = -1;  ///< index of the source knot span (decomposition), or -1
 
     int CountU() const { return degreeU + 1; }

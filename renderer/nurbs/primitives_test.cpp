@@ -71,9 +71,10 @@ TEST_CASE("nurbs.primitives: exact torus stays on its tube, normals outward", "[
     REQUIRE(worstN <= 1e-9);
 }
 
-TEST_CASE("nurbs.primitives: teapot collapsed edges have finite unit normals pointing the "
-          "same way as their neighbourhood",
-          "[nurbs]") {
+TEST_CASE(
+    "nurbs.primitives: teapot collapsed edges have finite unit normals pointing the "
+    "same way as their neighbourhood",
+    "[nurbs]") {
     const auto pot = testing::LoadTeaset(testing::TestData("teaset/teapot.txt"));
     REQUIRE(pot.size() == 32);
     int degenerateSamples = 0;
@@ -102,8 +103,7 @@ TEST_CASE("nurbs.primitives: teapot collapsed edges have finite unit normals poi
     REQUIRE(degenerateSamples >= 9 * 4);
 }
 
-TEST_CASE("nurbs.primitives: random surfaces with collapsed edges have limit normals",
-          "[nurbs]") {
+TEST_CASE("nurbs.primitives: random surfaces with collapsed edges have limit normals", "[nurbs]") {
     int checked = 0;
     for (int seed = 0; seed < 60; ++seed) {
         std::mt19937_64 rng(12000 + seed);
@@ -125,7 +125,9 @@ TEST_CASE("nurbs.primitives: random surfaces with collapsed edges have limit nor
         const glm::dvec2 ud = s.UDomain(), vd = s.VDomain();
         for (int k = 1; k < 10; ++k) {
             const double t = k / 10.0;
-            struct Probe { double u, v, du, dv; };
+            struct Probe {
+                double u, v, du, dv;
+            };
             const double hu = 1e-6 * (ud.y - ud.x), hv = 1e-6 * (vd.y - vd.x);
             const double ut = ud.x + t * (ud.y - ud.x), vt = vd.x + t * (vd.y - vd.x);
             const Probe probes[] = {rows ? Probe{ut, vd.x, 0, hv} : Probe{ud.x, vt, hu, 0},

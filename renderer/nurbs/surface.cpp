@@ -93,8 +93,8 @@ void SpanToBezier(const glm::dvec4* c, int stride, int p, const double* t, glm::
 
 // A5.1 on one curve (n+1 homogeneous points at `stride`), knot u inserted r times into span k
 // where it has multiplicity s. Q receives n+r+1 points at `qStride`.
-void CurveKnotIns(int n, int p, const double* UP, const glm::dvec4* P, int stride, double u,
-                  int k, int s, int r, glm::dvec4* Q, int qStride) {
+void CurveKnotIns(int n, int p, const double* UP, const glm::dvec4* P, int stride, double u, int k,
+                  int s, int r, glm::dvec4* Q, int qStride) {
     glm::dvec4 R[kMaxOrder];
     for (int i = 0; i <= k - p; ++i) Q[i * qStride] = P[i * stride];
     for (int i = k - s; i <= n; ++i) Q[(i + r) * qStride] = P[i * stride];
@@ -135,8 +135,8 @@ std::string Surface::Check(int orderU, int orderV, int countU, int countV,
         return os.str();
     }
     if (countU < orderU || countV < orderV) {
-        os << "size: <" << countU << ", " << countV << "> too small for order <" << orderU
-           << ", " << orderV << "> (expected size >= order)";
+        os << "size: <" << countU << ", " << countV << "> too small for order <" << orderU << ", "
+           << orderV << "> (expected size >= order)";
         return os.str();
     }
     if (double(countU) * double(countV) > 1e8) {
@@ -166,12 +166,10 @@ std::string Surface::Check(int orderU, int orderV, int countU, int countV,
         }
     }
     if (uRange.x < uRange.y || uRange.x > uRange.y)  // given (lo == hi means "whole domain")
-        if (auto e = CheckRange("u_range", uRange, knotsU[orderU - 1], knotsU[countU]);
-            !e.empty())
+        if (auto e = CheckRange("u_range", uRange, knotsU[orderU - 1], knotsU[countU]); !e.empty())
             return e;
     if (vRange.x < vRange.y || vRange.x > vRange.y)
-        if (auto e = CheckRange("v_range", vRange, knotsV[orderV - 1], knotsV[countV]);
-            !e.empty())
+        if (auto e = CheckRange("v_range", vRange, knotsV[orderV - 1], knotsV[countV]); !e.empty())
             return e;
     return {};
 }
@@ -190,8 +188,8 @@ Surface::Surface(const scene::NurbsPatch& patch) {
 }
 
 Surface::Surface(int orderU, int orderV, int countU, int countV, std::vector<double> knotsU,
-                 std::vector<double> knotsV, std::span<const glm::dvec4> points,
-                 glm::dvec2 uRange, glm::dvec2 vRange) {
+                 std::vector<double> knotsV, std::span<const glm::dvec4> points, glm::dvec2 uRange,
+                 glm::dvec2 vRange) {
     const std::string e =
         Check(orderU, orderV, countU, countV, knotsU, knotsV, points, uRange, vRange);
     if (!e.empty()) throw std::invalid_argument(e);
@@ -260,8 +258,12 @@ glm::dvec3 Surface::ControlPoint(int i, int j) const {
     return glm::dvec3(p) / p.w;
 }
 
-std::vector<double> Surface::BreaksU() const { return Breaks(knotsU_, orderU_, countU_); }
-std::vector<double> Surface::BreaksV() const { return Breaks(knotsV_, orderV_, countV_); }
+std::vector<double> Surface::BreaksU() const {
+    return Breaks(knotsU_, orderU_, countU_);
+}
+std::vector<double> Surface::BreaksV() const {
+    return Breaks(knotsV_, orderV_, countV_);
+}
 
 double Surface::ClampU(double u) const {
     const glm::dvec2 d = UDomain();

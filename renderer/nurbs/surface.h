@@ -130,8 +130,8 @@ class Surface {
 
   private:
     void Init(int orderU, int orderV, int countU, int countV, std::vector<double> knotsU,
-              std::vector<double> knotsV, std::span<const glm::dvec4> euclidean,
-              glm::dvec2 uRange, glm::dvec2 vRange);
+              std::vector<double> knotsV, std::span<const glm::dvec4> euclidean, glm::dvec2 uRange,
+              glm::dvec2 vRange);
     void UpdateDerived();
     double ClampU(double u) const;
     double ClampV(double v) const;

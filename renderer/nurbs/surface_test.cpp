@@ -38,12 +38,13 @@ glm::dvec3 Reference(const Surface& s, double u, double v) {
     return glm::dvec3(sum) / sum.w;
 }
 
-double Dist(const glm::dvec3& a, const glm::dvec3& b) { return glm::length(a - b); }
+double Dist(const glm::dvec3& a, const glm::dvec3& b) {
+    return glm::length(a - b);
+}
 
 }  // namespace
 
-TEST_CASE("nurbs.surface: evaluation matches Cox-de Boor on random rational surfaces",
-          "[nurbs]") {
+TEST_CASE("nurbs.surface: evaluation matches Cox-de Boor on random rational surfaces", "[nurbs]") {
     for (int seed = 0; seed < 150; ++seed) {
         std::mt19937_64 rng(seed);
         const int ou = 2 + seed % 9, ov = 2 + (seed / 9) % 9;
@@ -93,8 +94,9 @@ TEST_CASE("nurbs.surface: first and second derivatives match finite differences"
             const double gu = 1e-3 * (bu[a + 1] - bu[a]), gv = 1e-3 * (bv[b + 1] - bv[b]);
             const glm::dvec3 fuu = (E(u + gu, v) - 2.0 * E(u, v) + E(u - gu, v)) / (gu * gu);
             const glm::dvec3 fvv = (E(u, v + gv) - 2.0 * E(u, v) + E(u, v - gv)) / (gv * gv);
-            const glm::dvec3 fuv = (E(u + gu, v + gv) - E(u + gu, v - gv) - E(u - gu, v + gv) +
-                                    E(u - gu, v - gv)) / (4 * gu * gv);
+            const glm::dvec3 fuv =
+                (E(u + gu, v + gv) - E(u + gu, v - gv) - E(u - gu, v + gv) + E(u - gu, v - gv)) /
+                (4 * gu * gv);
             const glm::dvec4 hfu = (H(u + hu, v) - H(u - hu, v)) / (2 * hu);
             const glm::dvec4 hfv = (H(u, v + hv) - H(u, v - hv)) / (2 * hv);
             const double s1 = std::max({1.0, glm::length(d.Su), glm::length(d.Sv)});
@@ -112,8 +114,7 @@ TEST_CASE("nurbs.surface: first and second derivatives match finite differences"
     }
 }
 
-TEST_CASE("nurbs.surface: knot insertion and refinement leave the surface unchanged",
-          "[nurbs]") {
+TEST_CASE("nurbs.surface: knot insertion and refinement leave the surface unchanged", "[nurbs]") {
     for (int seed = 0; seed < 150; ++seed) {
         std::mt19937_64 rng(2000 + seed);
         const int ou = 2 + seed % 9, ov = 2 + (seed / 9) % 9;
@@ -143,8 +144,7 @@ TEST_CASE("nurbs.surface: knot insertion and refinement leave the surface unchan
     }
 }
 
-TEST_CASE("nurbs.surface: Bezier decomposition reproduces the surface, orders 2..10",
-          "[nurbs]") {
+TEST_CASE("nurbs.surface: Bezier decomposition reproduces the surface, orders 2..10", "[nurbs]") {
     for (int seed = 0; seed < 150; ++seed) {
         std::mt19937_64 rng(3000 + seed);
         const int ou = 2 + seed % 9, ov = 2 + (seed / 9) % 9;
@@ -182,8 +182,8 @@ TEST_CASE("nurbs.surface: hull bounds contain sampled points", "[nurbs]") {
         std::uniform_real_distribution<double> uni(0.0, 1.0);
         for (int k = 0; k < 100; ++k) {
             const glm::dvec2 ud = s.UDomain(), vd = s.VDomain();
-            const glm::dvec3 p = s.Evaluate(ud.x + uni(rng) * (ud.y - ud.x),
-                                            vd.x + uni(rng) * (vd.y - vd.x));
+            const glm::dvec3 p =
+                s.Evaluate(ud.x + uni(rng) * (ud.y - ud.x), vd.x + uni(rng) * (vd.y - vd.x));
             b.lo -= glm::dvec3(1e-12);
             b.hi += glm::dvec3(1e-12);
             REQUIRE(b.Contains(p));
@@ -191,12 +191,11 @@ TEST_CASE("nurbs.surface: hull bounds contain sampled points", "[nurbs]") {
     }
 }
 
-TEST_CASE("nurbs.surface: invalid data is rejected with a message naming the field",
-          "[nurbs]") {
+TEST_CASE("nurbs.surface: invalid data is rejected with a message naming the field", "[nurbs]") {
     std::vector<glm::dvec4> pts(16, glm::dvec4(0, 0, 0, 1));
-    auto check = [&](int ou, int ov, int nu, int nv, std::vector<double> ku,
-                     std::vector<double> kv, const std::vector<glm::dvec4>& p,
-                     glm::dvec2 ur = {0, 0}, glm::dvec2 vr = {0, 0}) {
+    auto check = [&](int ou, int ov, int nu, int nv, std::vector<double> ku, std::vector<double> kv,
+                     const std::vector<glm::dvec4>& p, glm::dvec2 ur = {0, 0},
+                     glm::dvec2 vr = {0, 0}) {
         return Surface::Check(ou, ov, nu, nv, ku, kv, p, ur, vr);
     };
     CHECK(check(4, 4, 4, 4, {}, {}, pts).empty());
@@ -206,8 +205,7 @@ TEST_CASE("nurbs.surface: invalid data is rejected with a message naming the fie
     CHECK_THAT(check(4, 4, 4, 4, {0, 0, 0, 0, 1, 1, 1}, {}, pts), Catch::Contains("u_knots"));
     CHECK_THAT(check(4, 4, 4, 4, {}, {0, 0, 0, 1, 0.5, 1, 1, 1}, pts),
                Catch::Contains("v_knots") && Catch::Contains("non-decreasing"));
-    CHECK_THAT(check(4, 4, 4, 4, {}, {0, 0, 0, 0, 0, 0, 0, 0}, pts),
-               Catch::Contains("v_knots"));
+    CHECK_THAT(check(4, 4, 4, 4, {}, {0, 0, 0, 0, 0, 0, 0, 0}, pts), Catch::Contains("v_knots"));
     CHECK_THAT(check(4, 4, 4, 4, {0, 0, 0, 0, NAN, 1, 1, 1}, {}, pts),
                Catch::Contains("u_knots") && Catch::Contains("finite"));
     auto bad = pts;

@@ -105,7 +105,8 @@ glm::dvec3 EvaluateAt(const Surface& surface, const BasisTable& bu, std::size_t 
     const std::vector<glm::dvec4>& cw = surface.HomogeneousPoints();
     glm::dvec4 s(0);
     for (int l = 0; l <= q; ++l) {
-        const glm::dvec4* row = &cw[std::size_t(su - p) + std::size_t(sv - q + l) * surface.CountU()];
+        const glm::dvec4* row =
+            &cw[std::size_t(su - p) + std::size_t(sv - q + l) * surface.CountU()];
         glm::dvec4 t(0);
         for (int k = 0; k <= p; ++k) t += Nu[k] * row[k];
         s += Nv[l] * t;
@@ -143,7 +144,8 @@ double MeasureDeviation(const Surface& surface, Resolution r) {
     for (std::size_t b = 0; b < jv.size(); ++b) {
         for (std::size_t a = 0; a < iu.size(); ++a) {
             auto S = [&](int fs, int ft) {
-                return EvaluateAt(surface, tu, a * kFN + std::size_t(fs), tv, b * kFN + std::size_t(ft));
+                return EvaluateAt(surface, tu, a * kFN + std::size_t(fs), tv,
+                                  b * kFN + std::size_t(ft));
             };
             const glm::dvec3 pa = S(0, 0), pb = S(4, 0), pc = S(0, 4), pd = S(4, 4);
             auto probe = [&](int fs, int ft) {
@@ -184,15 +186,15 @@ Resolution ChooseResolution(const Surface& surface, double tolerance, int maxPer
             for (int i = 0; i <= p; ++i) {
                 const glm::dvec3 c = b.Euclidean(i, j);
                 if (i + 2 <= p)
-                    du = std::max(du, glm::length(b.Euclidean(i + 2, j) -
-                                                  2.0 * b.Euclidean(i + 1, j) + c));
+                    du = std::max(
+                        du, glm::length(b.Euclidean(i + 2, j) - 2.0 * b.Euclidean(i + 1, j) + c));
                 if (j + 2 <= q)
-                    dv = std::max(dv, glm::length(b.Euclidean(i, j + 2) -
-                                                  2.0 * b.Euclidean(i, j + 1) + c));
+                    dv = std::max(
+                        dv, glm::length(b.Euclidean(i, j + 2) - 2.0 * b.Euclidean(i, j + 1) + c));
                 if (i + 1 <= p && j + 1 <= q)
-                    duv = std::max(duv, glm::length(b.Euclidean(i + 1, j + 1) -
-                                                    b.Euclidean(i + 1, j) -
-                                                    b.Euclidean(i, j + 1) + c));
+                    duv = std::max(duv,
+                                   glm::length(b.Euclidean(i + 1, j + 1) - b.Euclidean(i + 1, j) -
+                                               b.Euclidean(i, j + 1) + c));
             }
         eu = std::max(eu, ratio * p * (p - 1) * du / 8.0);
         ev = std::max(ev, ratio * q * (q - 1) * dv / 8.0);

@@ -19,11 +19,11 @@ class Surface;
 
 /// \brief A (nu+1) x (nv+1) vertex grid over the render range, u fastest.
 struct Tessellation {
-    int verticesU = 0, verticesV = 0;     ///< grid size; vertex index = i + j*verticesU
-    std::vector<glm::dvec2> uv;           ///< surface parameters of each vertex
-    std::vector<glm::dvec3> points;       ///< S(u, v), object space
-    std::vector<glm::dvec3> normals;      ///< unit normals (limit direction at poles)
-    std::vector<std::uint32_t> indices;   ///< three per triangle, two triangles per grid cell
+    int verticesU = 0, verticesV = 0;    ///< grid size; vertex index = i + j*verticesU
+    std::vector<glm::dvec2> uv;          ///< surface parameters of each vertex
+    std::vector<glm::dvec3> points;      ///< S(u, v), object space
+    std::vector<glm::dvec3> normals;     ///< unit normals (limit direction at poles)
+    std::vector<std::uint32_t> indices;  ///< three per triangle, two triangles per grid cell
 };
 
 /// \brief Segments per knot span in u and v.

@@ -47,9 +47,8 @@ inline std::vector<double> RandomKnots(std::mt19937_64& rng, int count, int orde
 
 /// A random surface: points in [-1,1]^3, weights log-uniform in [wMin, wMax] (1 when wMin ==
 /// wMax == 1).
-inline Surface RandomSurface(std::mt19937_64& rng, int orderU, int orderV, int countU,
-                             int countV, bool clamped = true, double wMin = 0.01,
-                             double wMax = 100) {
+inline Surface RandomSurface(std::mt19937_64& rng, int orderU, int orderV, int countU, int countV,
+                             bool clamped = true, double wMin = 0.01, double wMax = 100) {
     std::uniform_real_distribution<double> uni(-1.0, 1.0), lw(std::log(wMin), std::log(wMax));
     std::vector<glm::dvec4> pts(std::size_t(countU) * countV);
     for (auto& p : pts) {

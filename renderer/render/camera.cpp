@@ -2,7 +2,8 @@
 
 namespace nsc::render {
 
-math::Ray GenerateCameraRay(const scene::Camera& camera, int width, int height, double x, double y) {
+math::Ray GenerateCameraRay(const scene::Camera& camera, int width, int height, double x,
+                            double y) {
     double sx = x / width, sy = y / height;
     glm::dvec3 offset = (sx - 0.5) * camera.right + (0.5 - sy) * camera.up;
     math::Ray ray;

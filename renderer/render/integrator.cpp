@@ -7,11 +7,13 @@ namespace nsc::render {
 
 namespace {
 
-constexpr double kEpsilon = 1e-10;      // POV-Ray's EPSILON
-constexpr int kMaxContinued = 64;       // straight-through rays do not add trace levels
+constexpr double kEpsilon = 1e-10;  // POV-Ray's EPSILON
+constexpr int kMaxContinued = 64;   // straight-through rays do not add trace levels
 constexpr double kRelativeOffset = 1e-9;
 
-double MaxComponent(const Rgb& c) { return std::max({std::abs(c.x), std::abs(c.y), std::abs(c.z)}); }
+double MaxComponent(const Rgb& c) {
+    return std::max({std::abs(c.x), std::abs(c.y), std::abs(c.z)});
+}
 
 }  // namespace
 
@@ -29,11 +31,13 @@ glm::dvec3 OffsetOrigin(const glm::dvec3& p, const glm::dvec3& ng, const glm::dv
 Integrator::Integrator(const SceneGeometry& geometry, const scene::Description& scene)
     : geometry_(geometry), scene_(scene) {}
 
-bool Integrator::PrimaryHit(const math::Ray& ray, double x, double y, shapes::SurfaceHit* hit) const {
+bool Integrator::PrimaryHit(const math::Ray& ray, double x, double y,
+                            shapes::SurfaceHit* hit) const {
     bool found = geometry_.Intersect(ray, 0.0, math::kInfinity, hit, true);
     shapes::SurfaceHit nurbsHit;
     if (geometry_.HasCameraNurbs() &&
-        geometry_.IntersectCameraNurbs(x, y, ray, 0.0, found ? hit->t : math::kInfinity, &nurbsHit)) {
+        geometry_.IntersectCameraNurbs(x, y, ray, 0.0, found ? hit->t : math::kInfinity,
+                                       &nurbsHit)) {
         *hit = nurbsHit;
         found = true;
     }
@@ -88,7 +92,8 @@ Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int contin
 Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,
                               const glm::dvec3& toLight, double distance, int level,
                               RayCounters& counters) const {
-    Rgb color = ToRgb(light.color) * SpotAttenuation(light, -toLight) * FadeAttenuation(light, distance);
+    Rgb color =
+        ToRgb(light.color) * SpotAttenuation(light, -toLight) * FadeAttenuation(light, distance);
     if (MaxComponent(color) < kEpsilon) return Rgb(0.0);
     if (light.shadowless) return color;
     if (level > scene_.settings.maxTraceLevel) return Rgb(0.0);
@@ -99,11 +104,14 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
     // Any-hit first: one opaque surface anywhere on the segment leaves no light (the walk
     // below would end on it with colour * 0), and an empty segment lets it all through. Only
     // segments with no_shadow or filtering surfaces and no opaque one need the ordered walk.
-    const auto occlusion = geometry_.Occluded(shadow, tMin, tMax, [](const shapes::SurfaceHit& h) {
-        if (!h.material || h.material->noShadow) return false;
-        const Rgb through = TransmittedColor(EvaluatePigment(h.material->texture.pigment, h.p));
-        return through.x == 0.0 && through.y == 0.0 && through.z == 0.0;
-    }, &start);
+    const auto occlusion = geometry_.Occluded(
+        shadow, tMin, tMax,
+        [](const shapes::SurfaceHit& h) {
+            if (!h.material || h.material->noShadow) return false;
+            const Rgb through = TransmittedColor(EvaluatePigment(h.material->texture.pigment, h.p));
+            return through.x == 0.0 && through.y == 0.0 && through.z == 0.0;
+        },
+        &start);
     if (occlusion != SceneGeometry::Occlusion::Undecided) {
         counters.shadow++;
         return occlusion == SceneGeometry::Occlusion::Clear ? color : Rgb(0.0);
@@ -115,8 +123,13 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
         bool found = false;
         // no_shadow objects are transparent to shadow rays: step past them.
         double from = tMin;
-        for (int skipped = 0; skipped < 256 && geometry_.Intersect(shadow, from, tMax, &hit, false, &start); ++skipped) {
-            if (!hit.material || !hit.material->noShadow) { found = true; break; }
+        for (int skipped = 0;
+             skipped < 256 && geometry_.Intersect(shadow, from, tMax, &hit, false, &start);
+             ++skipped) {
+            if (!hit.material || !hit.material->noShadow) {
+                found = true;
+                break;
+            }
             // Step past the no_shadow surface; always forward, even at t = 0 or p = 0.
             double step = kRelativeOffset * 64.0 * math::MaxAbs(hit.p);
             from = std::max(hit.t + step, std::nextafter(hit.t, math::kInfinity));
@@ -163,14 +176,16 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
             if (cosNL < kEpsilon) continue;  // light behind the surface
             Rgb lightColor = LightArriving(light, hit, toLight, dist, level, counters);
             if (MaxComponent(lightColor) < kEpsilon) continue;
-            result += DiffuseIntensity(cosNL, finish.brilliance) * finish.diffuse * att * layer * lightColor;
+            result += DiffuseIntensity(cosNL, finish.brilliance) * finish.diffuse * att * layer *
+                      lightColor;
             // POV-Ray treats shadowless lights as fill lights: they give no highlights.
             if (light.shadowless) continue;
             Rgb highlight = HighlightColor(lightColor, layer, finish.metallic, cosNL);
             if (finish.phong > 0.0)
                 result += highlight * PhongIntensity(d, n, toLight, finish.phong, finish.phongSize);
             if (finish.specular > 0.0)
-                result += highlight * SpecularIntensity(d, n, toLight, finish.specular, finish.roughness);
+                result +=
+                    highlight * SpecularIntensity(d, n, toLight, finish.specular, finish.roughness);
         }
     }
 
@@ -219,7 +234,8 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
         if (glm::dot(r, ngv) < 0.0) r = d - 2.0 * glm::dot(d, ngv) * ngv;
         r = glm::normalize(r);
         math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
-        result += reflection * Trace(next, level, weight * MaxComponent(reflection), 0, counters, &hit);
+        result +=
+            reflection * Trace(next, level, weight * MaxComponent(reflection), 0, counters, &hit);
     }
     return result;
 }

@@ -39,7 +39,8 @@ class Integrator {
     Integrator(const SceneGeometry& geometry, const scene::Description& scene);
 
     /// A camera ray through image position (x, y) in pixels (for the camera NURBS method).
-    PrimaryResult TracePrimary(const math::Ray& ray, double x, double y, RayCounters& counters) const;
+    PrimaryResult TracePrimary(const math::Ray& ray, double x, double y,
+                               RayCounters& counters) const;
 
     /// The camera ray's nearest hit without shading (AOVs, probes).
     bool PrimaryHit(const math::Ray& ray, double x, double y, shapes::SurfaceHit* hit) const;

@@ -19,7 +19,8 @@ scene::Object FlatPatch() {
     patch.knotsU = {0, 0, 0, 0, 1, 1, 1, 1};
     patch.knotsV = patch.knotsU;
     for (int j = 0; j < 4; ++j)
-        for (int i = 0; i < 4; ++i) patch.points.push_back({-1 + 2.0 * i / 3, -1 + 2.0 * j / 3, 2, 1});
+        for (int i = 0; i < 4; ++i)
+            patch.points.push_back({-1 + 2.0 * i / 3, -1 + 2.0 * j / 3, 2, 1});
     scene::Object o;
     o.shape = patch;
     o.texture.pigment.color1 = {0.8, 0.6, 0.2};
@@ -58,7 +59,10 @@ double DifferingFraction(const Image& a, const Image& b) {
     int differ = 0;
     for (size_t i = 0; i < a.rgba.size(); i += 4) {
         for (int c = 0; c < 4; ++c)
-            if (std::abs(a.rgba[i + c] - b.rgba[i + c]) > 4.0 / 255) { ++differ; break; }
+            if (std::abs(a.rgba[i + c] - b.rgba[i + c]) > 4.0 / 255) {
+                ++differ;
+                break;
+            }
     }
     return double(differ) / (a.rgba.size() / 4);
 }
@@ -86,7 +90,9 @@ TEST_CASE("A flat NURBS patch renders like the same square as triangles", "[rend
         const auto& objectAov = img.Channel(Aov::ObjectId);
         size_t centre = 20 * 64 + 20;  // on the patch, clear of the ball
         REQUIRE(objectAov[centre] == 0.0f);
-        const MethodId want = method == scene::NurbsMethod::SeedMap ? IdOf(scene::NurbsMethod::SeedMap) : IdOf(scene::NurbsMethod::Clip);
+        const MethodId want = method == scene::NurbsMethod::SeedMap
+                                  ? IdOf(scene::NurbsMethod::SeedMap)
+                                  : IdOf(scene::NurbsMethod::Clip);
         REQUIRE(methodAov[centre] == float(want));
         REQUIRE(stats.counters["render.nurbs_instances"] == 1u);
     }
@@ -125,7 +131,8 @@ TEST_CASE("Curved NURBS: no self-shadowing acne at any scale", "[render][nurbs]"
         for (int j = 0; j < 3; ++j)
             for (int i = 0; i < 3; ++i) {
                 double z = (i == 1 && j == 1) ? -1.5 : (i == 1 || j == 1 ? -0.5 : 0.0);
-                patch.points.push_back({(-1 + i) * scale, (-1 + j) * scale, (2 + z) * scale, (i == 1 && j == 1) ? 2.0 : 1.0});
+                patch.points.push_back({(-1 + i) * scale, (-1 + j) * scale, (2 + z) * scale,
+                                        (i == 1 && j == 1) ? 2.0 : 1.0});
             }
         scene::Description d;
         d.camera.location = glm::dvec3(0, 0, -2) * scale;
@@ -143,8 +150,12 @@ TEST_CASE("Curved NURBS: no self-shadowing acne at any scale", "[render][nurbs]"
         opt.cameraMethod = scene::NurbsMethod::Clip;
         opt.wantAovs = true;
         Image img = Render(d, opt);
-        const auto& nx = img.Channel(Aov::NX); const auto& ny = img.Channel(Aov::NY); const auto& nz = img.Channel(Aov::NZ);
-        const auto& px = img.Channel(Aov::PX); const auto& py = img.Channel(Aov::PY); const auto& pz = img.Channel(Aov::PZ);
+        const auto& nx = img.Channel(Aov::NX);
+        const auto& ny = img.Channel(Aov::NY);
+        const auto& nz = img.Channel(Aov::NZ);
+        const auto& px = img.Channel(Aov::PX);
+        const auto& py = img.Channel(Aov::PY);
+        const auto& pz = img.Channel(Aov::PZ);
         int lit = 0;
         for (int i = 0; i < 40 * 40; ++i) {
             if (img.rgba[i * 4 + 3] == 0) continue;

@@ -19,12 +19,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
-#include <utility>
-#include <variant>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <tuple>
+#include <utility>
+#include <variant>
 
 #include <unistd.h>
 
@@ -60,7 +60,8 @@ std::string V(const glm::dvec3& v) {
 std::string C(const scene::Color& c) {
     std::ostringstream s;
     s.precision(17);
-    s << "rgbft <" << c.r << "," << c.g << "," << c.b << "," << c.filter << "," << c.transmit << ">";
+    s << "rgbft <" << c.r << "," << c.g << "," << c.b << "," << c.filter << "," << c.transmit
+      << ">";
     return s.str();
 }
 
@@ -81,13 +82,15 @@ std::string Texture(const scene::Object& o) {
     std::ostringstream s;
     s.precision(17);
     if (t.pigment.kind == scene::Pigment::Kind::Checker)
-        s << "pigment { checker color " << C(t.pigment.color1) << " color " << C(t.pigment.color2) << " } ";
+        s << "pigment { checker color " << C(t.pigment.color1) << " color " << C(t.pigment.color2)
+          << " } ";
     else
         s << "pigment { color " << C(t.pigment.color1) << " } ";
-    s << "finish { ambient rgb " << V({f.ambient.r, f.ambient.g, f.ambient.b}) << " diffuse " << f.diffuse
-      << " brilliance " << f.brilliance << " phong " << f.phong << " phong_size " << f.phongSize
-      << " specular " << f.specular << " roughness " << f.roughness << " metallic " << f.metallic
-      << " reflection rgb " << V({f.reflection.r, f.reflection.g, f.reflection.b}) << " } ";
+    s << "finish { ambient rgb " << V({f.ambient.r, f.ambient.g, f.ambient.b}) << " diffuse "
+      << f.diffuse << " brilliance " << f.brilliance << " phong " << f.phong << " phong_size "
+      << f.phongSize << " specular " << f.specular << " roughness " << f.roughness << " metallic "
+      << f.metallic << " reflection rgb " << V({f.reflection.r, f.reflection.g, f.reflection.b})
+      << " } ";
     s << "interior { ior " << o.interior.ior << " } ";
     if (o.noShadow) s << "no_shadow ";
     return s.str();
@@ -108,19 +111,22 @@ scene::Object Obj(scene::Shape shape, scene::Color color) {
 void Header(Pair& p, const scene::Camera& cam, const scene::Color& background) {
     p.scene.camera = cam;
     p.scene.settings.background = background;
-    p.pov << "#version 3.7;\nglobal_settings { assumed_gamma 1.0 max_trace_level " << p.scene.settings.maxTraceLevel << " }\n"
-          << "camera { location " << V(cam.location) << " direction " << V(cam.direction) << " right "
-          << V(cam.right) << " up " << V(cam.up) << " }\n"
+    p.pov << "#version 3.7;\nglobal_settings { assumed_gamma 1.0 max_trace_level "
+          << p.scene.settings.maxTraceLevel << " }\n"
+          << "camera { location " << V(cam.location) << " direction " << V(cam.direction)
+          << " right " << V(cam.right) << " up " << V(cam.up) << " }\n"
           << "background { color " << C(background) << " }\n";
 }
 
 void AddLight(Pair& p, const scene::Light& l) {
-    p.pov << "light_source { " << V(l.position) << " color rgb " << V({l.color.r, l.color.g, l.color.b});
+    p.pov << "light_source { " << V(l.position) << " color rgb "
+          << V({l.color.r, l.color.g, l.color.b});
     if (l.kind == scene::Light::Kind::Spot)
-        p.pov << " spotlight point_at " << V(l.pointAt) << " radius " << l.radius << " falloff " << l.falloff
-              << " tightness " << l.tightness;
+        p.pov << " spotlight point_at " << V(l.pointAt) << " radius " << l.radius << " falloff "
+              << l.falloff << " tightness " << l.tightness;
     if (l.shadowless) p.pov << " shadowless";
-    if (l.fadePower > 0) p.pov << " fade_distance " << l.fadeDistance << " fade_power " << l.fadePower;
+    if (l.fadePower > 0)
+        p.pov << " fade_distance " << l.fadeDistance << " fade_power " << l.fadePower;
     p.pov << " }\n";
     p.scene.lights.push_back(l);
 }
@@ -209,7 +215,8 @@ Pair GlassScene() {
     Add(p, glass, "sphere { <1.2,0,-0.5>, 1");
     auto clear = Obj(scene::Sphere{{0.3, -0.4, 2}, 0.6}, {1, 0.6, 0.2, 0, 0.5});
     Add(p, clear, "sphere { <0.3,-0.4,2>, 0.6");
-    auto filter = Obj(scene::Sphere{{-0.2, 0.8, 1.5}, 0.7}, {0.2, 1, 0.2, 0.7, 0});  // coloured shadow
+    auto filter =
+        Obj(scene::Sphere{{-0.2, 0.8, 1.5}, 0.7}, {0.2, 1, 0.2, 0.7, 0});  // coloured shadow
     Add(p, filter, "sphere { <-0.2,0.8,1.5>, 0.7");
     auto cyl = Obj(scene::Cylinder{{-3, -1, 3}, {-3, 2, 3}, 0.5, false}, {0.3, 0.9, 0.4});
     Add(p, cyl, "cylinder { <-3,-1,3>, <-3,2,3>, 0.5");
@@ -247,9 +254,11 @@ Pair CsgLightsScene() {
     diff.children.push_back(Obj(scene::Sphere{{0, 0, 0}, 1.3}, {0.9, 0.4, 0.2}));
     scene::Object d;
     d.shape = diff;
-    for (auto& c : std::get<scene::Csg>(d.shape).children) c.worldFromObject = Rotated(0.5, {0, 1, 0}, {-2.2, 0, 0});
-    p.pov << "difference { box { <-1,-0.99,-1>, <1,1,1> " << Texture(std::get<scene::Csg>(d.shape).children[0])
-          << "} sphere { <0,0,0>, 1.3 " << Texture(std::get<scene::Csg>(d.shape).children[1]) << "} "
+    for (auto& c : std::get<scene::Csg>(d.shape).children)
+        c.worldFromObject = Rotated(0.5, {0, 1, 0}, {-2.2, 0, 0});
+    p.pov << "difference { box { <-1,-0.99,-1>, <1,1,1> "
+          << Texture(std::get<scene::Csg>(d.shape).children[0]) << "} sphere { <0,0,0>, 1.3 "
+          << Texture(std::get<scene::Csg>(d.shape).children[1]) << "} "
           << Matrix(Rotated(0.5, {0, 1, 0}, {-2.2, 0, 0})) << " }\n";
     p.scene.objects.push_back(d);
 
@@ -261,8 +270,9 @@ Pair CsgLightsScene() {
     merge.children = {a, b};
     scene::Object m;
     m.shape = merge;
-    p.pov << "merge { cylinder { <0,-0.99,0>, <0,1,0>, 0.4 " << Texture(a) << "} cone { <0,1,0>, 0.8, <0,2,0>, 0 "
-          << Texture(b) << "} " << Matrix(a.worldFromObject) << " }\n";
+    p.pov << "merge { cylinder { <0,-0.99,0>, <0,1,0>, 0.4 " << Texture(a)
+          << "} cone { <0,1,0>, 0.8, <0,2,0>, 0 " << Texture(b) << "} " << Matrix(a.worldFromObject)
+          << " }\n";
     p.scene.objects.push_back(m);
 
     scene::Csg inter;
@@ -275,8 +285,8 @@ Pair CsgLightsScene() {
     i.shape = inter;
     i.noShadow = true;
     for (auto& c : std::get<scene::Csg>(i.shape).children) c.noShadow = true;
-    p.pov << "intersection { sphere { <-0.4,0,0>, 1 " << Texture(c1) << "} sphere { <0.4,0,0>, 1 " << Texture(c2)
-          << "} no_shadow }\n";
+    p.pov << "intersection { sphere { <-0.4,0,0>, 1 " << Texture(c1) << "} sphere { <0.4,0,0>, 1 "
+          << Texture(c2) << "} no_shadow }\n";
     p.scene.objects.push_back(i);
 
     auto cone = Obj(scene::Cone{{2.5, -1, 2.5}, 0.7, {3, 1, 3}, 0.2, true}, {0.9, 0.2, 0.4});
@@ -290,7 +300,8 @@ Pair CsgLightsScene() {
 std::string QuadricText(const scene::Quadric& q) {
     std::ostringstream s;
     s.precision(17);
-    s << "quadric { " << V(q.square) << ", " << V(q.mixed) << ", " << V(q.linear) << ", " << q.constant;
+    s << "quadric { " << V(q.square) << ", " << V(q.mixed) << ", " << V(q.linear) << ", "
+      << q.constant;
     return s.str();
 }
 
@@ -337,8 +348,8 @@ Pair QuadricScene() {
         inter.children = {a, b};
         scene::Object o;
         o.shape = inter;
-        p.pov << "intersection { " << QuadricText(q) << " " << Texture(a) << "} box { " << V(lo) << ", "
-              << V(hi) << " " << Texture(b) << "} }\n";
+        p.pov << "intersection { " << QuadricText(q) << " " << Texture(a) << "} box { " << V(lo)
+              << ", " << V(hi) << " " << Texture(b) << "} }\n";
         p.scene.objects.push_back(o);
     };
     const glm::dmat3 R(glm::rotate(glm::dmat4(1.0), 0.5, glm::normalize(glm::dvec3(1, 0.3, 0.2))));
@@ -372,7 +383,8 @@ std::vector<Patch16> TeapotPatches() {
         for (; n < 16; ++n) {
             q = s.find('<', q);
             if (q == std::string::npos) break;
-            if (std::sscanf(s.c_str() + q, "<%lf , %lf , %lf>", &p[n].x, &p[n].y, &p[n].z) != 3) break;
+            if (std::sscanf(s.c_str() + q, "<%lf , %lf , %lf>", &p[n].x, &p[n].y, &p[n].z) != 3)
+                break;
             ++q;
         }
         if (n != 16) return {};
@@ -387,7 +399,8 @@ scene::NurbsPatch ToNurbs(const Patch16& p) {
     n.knotsU = n.knotsV = {0, 0, 0, 0, 1, 1, 1, 1};
     n.points.resize(16);
     for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) n.points[std::size_t(i + 4 * j)] = glm::dvec4(p[4 * i + j], 1.0);
+        for (int j = 0; j < 4; ++j)
+            n.points[std::size_t(i + 4 * j)] = glm::dvec4(p[4 * i + j], 1.0);
     return n;
 }
 
@@ -514,7 +527,9 @@ Pair PhongPatchesScene() {
         for (int b = 0; b < 2; ++b) {
             const double heights[4] = {1.2, 0.5, 0.8, -0.4};
             Patch16 q = Hump(heights[2 * a + b], 0);  // no twist: the borders meet without cracks
-            for (glm::dvec3& v : q) v = glm::dvec3(0.7 * v.x + 1.05 * (2 * a - 1), v.y * 0.7, 0.7 * v.z + 1.05 * (2 * b - 1));
+            for (glm::dvec3& v : q)
+                v = glm::dvec3(0.7 * v.x + 1.05 * (2 * a - 1), v.y * 0.7,
+                               0.7 * v.z + 1.05 * (2 * b - 1));
             patches.push_back(q);
         }
     scene::Object proto = Obj(scene::Sphere{}, {0.8, 0.3, 0.5});
@@ -530,7 +545,10 @@ bool ReadPng(const std::string& path, int width, int height, std::vector<unsigne
     img.version = PNG_IMAGE_VERSION;
     if (!png_image_begin_read_from_file(&img, path.c_str())) return false;
     img.format = PNG_FORMAT_RGB;
-    if (int(img.width) != width || int(img.height) != height) { png_image_free(&img); return false; }
+    if (int(img.width) != width || int(img.height) != height) {
+        png_image_free(&img);
+        return false;
+    }
     rgb.resize(PNG_IMAGE_SIZE(img));
     return png_image_finish_read(&img, nullptr, rgb.data(), 0, nullptr) != 0;
 }
@@ -543,7 +561,9 @@ int Encode(double v) {
 
 namespace fs = std::filesystem;
 
-bool HavePovray() { return std::system("povray --version > /dev/null 2>&1") == 0; }
+bool HavePovray() {
+    return std::system("povray --version > /dev/null 2>&1") == 0;
+}
 
 /// How one scene agrees, and its mismatches (> 4/255 in some channel) by cause, from nsc's AOVs:
 /// "edge" (the 3x3 neighbourhood holds another object or the background: a silhouette or an
@@ -590,8 +610,12 @@ bool Compare(const fs::path& dir, const std::string& name, const Pair& p, int wi
         return none;
     };
     const auto& id = channel("objectid");
-    const auto& nx = channel("N.X"); const auto& ny = channel("N.Y"); const auto& nz = channel("N.Z");
-    const auto& px = channel("P.X"); const auto& py = channel("P.Y"); const auto& pz = channel("P.Z");
+    const auto& nx = channel("N.X");
+    const auto& ny = channel("N.Y");
+    const auto& nz = channel("N.Z");
+    const auto& px = channel("P.X");
+    const auto& py = channel("P.Y");
+    const auto& pz = channel("P.Z");
     Agreement a;
     a.pixels = width * height;
     for (int y = 0; y < height; ++y)
@@ -613,20 +637,27 @@ bool Compare(const fs::path& dir, const std::string& name, const Pair& p, int wi
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx) {
                     const int qx = x + dx, qy = y + dy;
-                    if (qx >= 0 && qy >= 0 && qx < width && qy < height && id[qy * width + qx] != id[i])
+                    if (qx >= 0 && qy >= 0 && qx < width && qy < height &&
+                        id[qy * width + qx] != id[i])
                         edge = true;
                 }
             const int object = int(id[i]);
-            const bool nurbs = object >= 0 && object < int(p.scene.objects.size()) &&
-                               std::holds_alternative<scene::NurbsPatch>(p.scene.objects[object].shape);
+            const bool nurbs =
+                object >= 0 && object < int(p.scene.objects.size()) &&
+                std::holds_alternative<scene::NurbsPatch>(p.scene.objects[object].shape);
             bool grazing = false;
             if (nurbs)
                 for (const scene::Light& l : p.scene.lights) {
                     const glm::dvec3 n(nx[i], ny[i], nz[i]), q(px[i], py[i], pz[i]);
-                    if (std::abs(glm::dot(glm::normalize(n), glm::normalize(l.position - q))) < 0.15)
+                    if (std::abs(glm::dot(glm::normalize(n), glm::normalize(l.position - q))) <
+                        0.15)
                         grazing = true;
                 }
-            ++a.causes[edge ? "edge" : object < 0 ? "background" : grazing ? "terminator" : nurbs ? "nurbs" : "other object"];
+            ++a.causes[edge         ? "edge"
+                       : object < 0 ? "background"
+                       : grazing    ? "terminator"
+                       : nurbs      ? "nurbs"
+                                    : "other object"];
         }
     *out = a;
     return true;
@@ -640,15 +671,18 @@ struct Named {
 
 }  // namespace
 
-TEST_CASE("nsc matches POV-Ray 3.7 on shared scenes (>= 99% of pixels within 4/255)", "[render][povray]") {
+TEST_CASE("nsc matches POV-Ray 3.7 on shared scenes (>= 99% of pixels within 4/255)",
+          "[render][povray]") {
     // ctest runs this file only where POV-Ray and its examples are installed (ctest-requires
     // above); run by hand without them, the test fails rather than passing untested.
     REQUIRE(HavePovray());
     REQUIRE(TeapotPatches().size() == 32);
     fs::path dir = fs::temp_directory_path() / ("nsc_parity_" + std::to_string(::getpid()));
     fs::create_directories(dir);
-    std::vector<Named> scenes = {{"basic", BasicScene, 0.5}, {"glass", GlassScene, 0.5},
-                                 {"csg_lights", CsgLightsScene, 0.5}, {"quadrics", QuadricScene, 0.5}};
+    std::vector<Named> scenes = {{"basic", BasicScene, 0.5},
+                                 {"glass", GlassScene, 0.5},
+                                 {"csg_lights", CsgLightsScene, 0.5},
+                                 {"quadrics", QuadricScene, 0.5}};
     // NURBS scenes that meet the aim (docs/methods.md has the figures of all of them).
     scenes.insert(scenes.end(), {{"teapot", TeapotScene, 0.1},
                                  {"teapot_floor", TeapotFloorScene, 0.5},
@@ -683,23 +717,27 @@ TEST_CASE("agreement with POV-Ray 3.7 on NURBS scenes, by cause", "[.povray-repo
                                        {"single_patch", SinglePatchScene, 0.1},
                                        {"phong_patches", PhongPatchesScene, 0.1}};
     std::printf("POV-Ray bicubic_patch: type 1, flatness 0, u_steps = v_steps = steps\n");
-    std::printf("%-16s %5s %9s %9s %10s  mismatches by cause\n", "scene", "steps", "size", "within", "hit");
+    std::printf("%-16s %5s %9s %9s %10s  mismatches by cause\n", "scene", "steps", "size", "within",
+                "hit");
     // steps 8: the finest practical; 6: the parity test's; 5: teapot.inc's own; 3: coarse.
-    for (auto [steps, w, h] : {std::tuple{8, 160, 120}, std::tuple{8, 256, 192}, std::tuple{6, 160, 120},
-                               std::tuple{6, 256, 192}, std::tuple{5, 256, 192}, std::tuple{3, 256, 192}})
+    for (auto [steps, w, h] :
+         {std::tuple{8, 160, 120}, std::tuple{8, 256, 192}, std::tuple{6, 160, 120},
+          std::tuple{6, 256, 192}, std::tuple{5, 256, 192}, std::tuple{3, 256, 192}})
         for (const Named& n : scenes) {
             gPatchSteps = steps;
             Agreement a;
             std::string error;
             REQUIRE(Compare(dir, n.name, n.make(), w, h, &a, &error));
             CHECK(a.hits > n.minHits * a.pixels);
-            std::printf("%-16s %5d %4dx%-4d %8.2f%% %9.1f%% ", n.name, steps, w, h, 100 * a.Fraction(),
-                        100.0 * a.hits / a.pixels);
+            std::printf("%-16s %5d %4dx%-4d %8.2f%% %9.1f%% ", n.name, steps, w, h,
+                        100 * a.Fraction(), 100.0 * a.hits / a.pixels);
             for (const auto& [cause, count] : a.causes) std::printf(" %s %d", cause.c_str(), count);
             std::printf("\n");
             std::fflush(stdout);
         }
     gPatchSteps = kPatchSteps;
-    if (std::getenv("NSC_PARITY_KEEP")) std::printf("scenes and POV-Ray images kept in %s\n", dir.c_str());
-    else fs::remove_all(dir);
+    if (std::getenv("NSC_PARITY_KEEP"))
+        std::printf("scenes and POV-Ray images kept in %s\n", dir.c_str());
+    else
+        fs::remove_all(dir);
 }

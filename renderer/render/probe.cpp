@@ -50,7 +50,8 @@ ProbeResult Probe(const scene::Description& scene, const Options& options, doubl
     geometry.FlushMethodCounters(shadingCounters);
     double gamma = scene.settings.assumedGamma;
     Rgb c = shaded.color;
-    if (gamma > 0 && gamma != 1.0 && std::isfinite(gamma)) c = glm::pow(glm::max(c, Rgb(0.0)), Rgb(gamma));
+    if (gamma > 0 && gamma != 1.0 && std::isfinite(gamma))
+        c = glm::pow(glm::max(c, Rgb(0.0)), Rgb(gamma));
     result.r = c.x;
     result.g = c.y;
     result.b = c.z;

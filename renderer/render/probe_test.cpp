@@ -119,7 +119,8 @@ TEST_CASE("probe: the seed-map trace explains the hit", "[render][probe][seedmap
     CHECK(ActiveTrace() == nullptr);
 }
 
-TEST_CASE("probe: at a silhouette the trace shows neighbour seeds or the fallback", "[render][probe][seedmap]") {
+TEST_CASE("probe: at a silhouette the trace shows neighbour seeds or the fallback",
+          "[render][probe][seedmap]") {
     // Find pixels on the patch's outline: misses next to hits (alpha of a render).
     Options o;
     o.width = kW;
@@ -131,16 +132,20 @@ TEST_CASE("probe: at a silhouette the trace shows neighbour seeds or the fallbac
     int probed = 0, withNeighbourSeeds = 0;
     for (int y = 1; y + 1 < kH && probed < 6; ++y)
         for (int x = 1; x + 1 < kW && probed < 6; ++x) {
-            if (hitAt(x, y) || !(hitAt(x - 1, y) || hitAt(x + 1, y) || hitAt(x, y - 1) || hitAt(x, y + 1)))
+            if (hitAt(x, y) ||
+                !(hitAt(x - 1, y) || hitAt(x + 1, y) || hitAt(x, y - 1) || hitAt(x, y + 1)))
                 continue;
             ++probed;
             const ProbeResult p = ProbeWith(scene::NurbsMethod::SeedMap, x + 0.5, y + 0.5);
             INFO("pixel " << x << "," << y << ": " << p.trace.events.size() << " events");
             CHECK_FALSE(p.hit);  // the same answer as the render
             int neighbours = 0;
-            for (const TraceEvent& e : p.trace.events) neighbours += e.kind == TraceKind::Seed && e.neighbour;
+            for (const TraceEvent& e : p.trace.events)
+                neighbours += e.kind == TraceKind::Seed && e.neighbour;
             withNeighbourSeeds += neighbours > 0;
-            auto counter = [&](const char* k) { return p.counters.count(k) ? p.counters.at(k) : 0u; };
+            auto counter = [&](const char* k) {
+                return p.counters.count(k) ? p.counters.at(k) : 0u;
+            };
             CHECK(counter("seedmap.neighbour_seeds") == std::uint64_t(neighbours));
             // Every Newton start ends, and every seed that found nothing was settled: by the
             // silhouette rule (no seed of its own) or by clip.
@@ -158,7 +163,8 @@ TEST_CASE("probe: martin traces the leaves it tried", "[render][probe][martin]")
     REQUIRE(p.method == IdOf(scene::NurbsMethod::Martin));
     CHECK(Count(p.trace, TraceKind::Start) >= 1);
     CHECK(std::uint64_t(Count(p.trace, TraceKind::Start)) == p.counters.at("martin.starts"));
-    CHECK(std::uint64_t(Count(p.trace, TraceKind::Iteration) + Count(p.trace, TraceKind::Perturbation)) ==
+    CHECK(std::uint64_t(Count(p.trace, TraceKind::Iteration) +
+                        Count(p.trace, TraceKind::Perturbation)) ==
           p.counters.at("martin.iterations"));
     const Winner w = FindWinner(p.trace);
     REQUIRE(w.end != nullptr);
@@ -177,7 +183,8 @@ TEST_CASE("probe: clip reports its steps and roots", "[render][probe][clip]") {
     bool rootAtHit = false;
     for (const TraceEvent& e : p.trace.events) {
         if (e.kind == TraceKind::ClipSummary) summary = &e;
-        if (e.kind == TraceKind::ClipRoot && e.u == p.uv.x && e.v == p.uv.y && e.t == p.t) rootAtHit = true;
+        if (e.kind == TraceKind::ClipRoot && e.u == p.uv.x && e.v == p.uv.y && e.t == p.t)
+            rootAtHit = true;
     }
     CHECK(summary->count == p.iterations);  // clip's iterations are its steps
     CHECK(summary->roots == Count(p.trace, TraceKind::ClipRoot));
@@ -233,14 +240,16 @@ TEST_CASE("probe: the trace shows hand-overs between spans", "[render][probe][se
     CHECK(Count(r.trace, TraceKind::Iteration) == r.h.iterations);
     REQUIRE(!r.trace.events.empty());
     CHECK(r.trace.events.back().end == TraceEnd::Converged);
-    const auto handover = std::find_if(r.trace.events.begin(), r.trace.events.end(),
-                                       [](const TraceEvent& e) { return e.kind == TraceKind::Handover; });
+    const auto handover =
+        std::find_if(r.trace.events.begin(), r.trace.events.end(),
+                     [](const TraceEvent& e) { return e.kind == TraceKind::Handover; });
     REQUIRE(handover != r.trace.events.end());
     CHECK(r.trace.events.front().kind == TraceKind::Start);
     CHECK(r.trace.events.front().piece != handover->piece);  // from the seed's span to the other
 }
 
-TEST_CASE("probe: the trace shows perturbations of a singular Jacobian", "[render][probe][seedmap]") {
+TEST_CASE("probe: the trace shows perturbations of a singular Jacobian",
+          "[render][probe][seedmap]") {
     // A dome whose first row of control points collapses to its apex: at u = 0 the surface
     // does not move with v, so the Jacobian there is singular.
     std::vector<glm::dvec4> points;

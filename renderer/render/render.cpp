@@ -12,8 +12,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cmath>
+#include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -21,15 +21,15 @@
 
 #include <time.h>
 
-#include <glm/exponential.hpp>
 #include <glm/common.hpp>
+#include <glm/exponential.hpp>
 
 #include "renderer/math/rng.h"
 #include "renderer/parallel/parallel.h"
 #include "renderer/render/camera.h"
 #include "renderer/render/integrator.h"
-#include "renderer/render/sampler.h"
 #include "renderer/render/resident_memory.h"
+#include "renderer/render/sampler.h"
 #include "renderer/render/scene_geometry.h"
 
 namespace nsc::render {
@@ -84,7 +84,8 @@ RenderPlan MakePlan(const scene::Description& scene, const Options& options) {
 void CheckFrameMemory(const RenderPlan& plan, const Options& options) {
     if (options.maxMemoryBytes <= 0) return;
     const double pixels = double(plan.width) * double(plan.height);
-    const double bytesPerPixel = 4 * sizeof(float) + 4 + (options.wantAovs ? 12 * sizeof(float) : 0);
+    const double bytesPerPixel =
+        4 * sizeof(float) + 4 + (options.wantAovs ? 12 * sizeof(float) : 0);
     const double need = pixels * bytesPerPixel;
     const double resident = double(ProcessResidentBytes());
     // Over the budget already, the scene is why (the evaluator and the build check it): the
@@ -127,7 +128,8 @@ void AllocateInspectionOutputs(const Options& options, const RenderPlan& plan, I
     const size_t pixels = static_cast<size_t>(plan.width) * plan.height;
     if (options.pixelHits) options.pixelHits->assign(pixels, PixelHit{});
     if (options.wantAovs)
-        for (const char* name : kAovNames) image.aovs.emplace_back(name, std::vector<float>(pixels, 0.0f));
+        for (const char* name : kAovNames)
+            image.aovs.emplace_back(name, std::vector<float>(pixels, 0.0f));
 }
 
 /// One unit of tracing: a tile, or one part of it while the camera map is being built.
@@ -176,12 +178,14 @@ JobOrder OrderJobs(const RenderPlan& plan, const SceneGeometry& geometry, bool d
             const TileRect r = RectOf(plan, t);
             bool any = false;
             for (int y = r.y0; y < r.y1 && !any; ++y)
-                for (int x = r.x0; x < r.x1 && !any; ++x) any = geometry.PixelOutsideCameraNurbs(x, y);
+                for (int x = r.x0; x < r.x1 && !any; ++x)
+                    any = geometry.PixelOutsideCameraNurbs(x, y);
             if (any) order.jobs.push_back({t, Job::Part::OutsidePixels});
         }
     }
     order.freeJobs = static_cast<int>(order.jobs.size());
-    for (int t : inside) order.jobs.push_back({t, deferred ? Job::Part::InsidePixels : Job::Part::Whole});
+    for (int t : inside)
+        order.jobs.push_back({t, deferred ? Job::Part::InsidePixels : Job::Part::Whole});
     return order;
 }
 
@@ -200,7 +204,11 @@ class TileTracer {
   public:
     TileTracer(const scene::Description& scene, const Options& options, const RenderPlan& plan,
                const SceneGeometry& geometry, Image& image)
-        : scene_(scene), options_(options), plan_(plan), geometry_(geometry), image_(image),
+        : scene_(scene),
+          options_(options),
+          plan_(plan),
+          geometry_(geometry),
+          image_(image),
           integrator_(geometry, scene) {
         const double gamma = scene.settings.assumedGamma;
         decodeGamma_ = gamma > 0 && gamma != 1.0 && std::isfinite(gamma);
@@ -255,8 +263,8 @@ class TileTracer {
             return;
         }
         const float v[kAovCount] = {
-            float(h.t),   float(h.p.x),  float(h.p.y),          float(h.p.z),
-            float(h.ns.x), float(h.ns.y), float(h.ns.z),        float(h.objectIndex),
+            float(h.t),    float(h.p.x),  float(h.p.y),        float(h.p.z),
+            float(h.ns.x), float(h.ns.y), float(h.ns.z),       float(h.objectIndex),
             float(h.uv.x), float(h.uv.y), float(h.iterations), float(static_cast<int>(h.method))};
         for (int i = 0; i < kAovCount; ++i) aov_[i][idx] = v[i];
     }
@@ -267,7 +275,8 @@ class TileTracer {
     [[gnu::always_inline]] void EvaluatePixel(int x, int y, WorkerResult& out) const {
         const int spp = plan_.spp, width = plan_.width, height = plan_.height;
         const scene::Camera& camera = scene_.camera;
-        math::Rng rng(math::Rng::Hash(static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y)));
+        math::Rng rng(
+            math::Rng::Hash(static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y)));
         Rgb sum(0.0);
         double alpha = 0.0;
         PixelSampler sampler(spp, rng);
@@ -430,7 +439,8 @@ void FillStats(const RenderPlan& plan, const Options& options, const SceneGeomet
     stats.counters["render.threads"] = static_cast<std::uint64_t>(plan.threads);
     stats.counters["render.samples_per_pixel"] = static_cast<std::uint64_t>(plan.spp);
     stats.counters["render.tiles"] = static_cast<std::uint64_t>(plan.tileCount);
-    stats.counters["render.tiles_outside_camera_nurbs"] = static_cast<std::uint64_t>(order.freeTiles);
+    stats.counters["render.tiles_outside_camera_nurbs"] =
+        static_cast<std::uint64_t>(order.freeTiles);
     for (const auto& [k, v] : geometry.BuildTimings()) stats.timings[k] = v;
     if (options.wantAovs || options.pixelHits) stats.timings["render.pixel_hits_cpu"] = hitSeconds;
     stats.warnings = geometry.Warnings();

@@ -37,12 +37,12 @@ struct MethodParameters;  // renderer/methods/nurbs_method.h
 
 struct Options {
     int width = 800, height = 600;
-    int threads = 0;           ///< 0: all hardware threads
-    int samplesPerPixel = 1;   ///< stratified, deterministic
+    int threads = 0;          ///< 0: all hardware threads
+    int samplesPerPixel = 1;  ///< stratified, deterministic
     /// Override the scene's settings when not Default.
     scene::NurbsMethod cameraMethod = scene::NurbsMethod::Default;
     scene::NurbsMethod secondaryMethod = scene::NurbsMethod::Default;
-    bool wantAovs = false;     ///< fill Image::aovs
+    bool wantAovs = false;  ///< fill Image::aovs
     /// When set, filled with width*height PixelHits (row 0 at the top) for pixel centres.
     std::vector<PixelHit>* pixelHits = nullptr;
     /// When set, the accuracy / density parameters of the methods (`nsc bench` sweeps);
@@ -60,8 +60,8 @@ struct Options {
 /// parameters, iterations, and which NURBS method answered (MethodId).
 enum class Aov : int { Z, PX, PY, PZ, NX, NY, NZ, ObjectId, U, V, Iterations, Method, Count };
 /// The channels' names in files (EXR), by Aov.
-inline constexpr const char* kAovNames[] = {"Z",        "P.X", "P.Y", "P.Z",        "N.X",   "N.Y",
-                                            "N.Z",      "objectid", "u", "v", "iterations", "method"};
+inline constexpr const char* kAovNames[] = {
+    "Z", "P.X", "P.Y", "P.Z", "N.X", "N.Y", "N.Z", "objectid", "u", "v", "iterations", "method"};
 static_assert(std::size(kAovNames) == static_cast<std::size_t>(Aov::Count));
 
 /// \brief A rendered frame: linear RGBA, row 0 at the top; optional named float channels.
@@ -71,7 +71,9 @@ struct Image {
     /// AOV channels (name, values), width*height each, in Aov order.
     std::vector<std::pair<std::string, std::vector<float>>> aovs;
     /// One AOV channel (the image must have them: Options::wantAovs).
-    const std::vector<float>& Channel(Aov aov) const { return aovs.at(static_cast<std::size_t>(aov)).second; }
+    const std::vector<float>& Channel(Aov aov) const {
+        return aovs.at(static_cast<std::size_t>(aov)).second;
+    }
 };
 
 /// \brief Counters and timings for --stats.
@@ -103,9 +105,9 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
 /// method counters this one ray incremented (seeds, iterations, hand-overs, fallbacks, ...).
 struct ProbeResult {
     bool hit = false;
-    double t = 0;                 ///< ray distance (the Z AOV)
+    double t = 0;                                               ///< ray distance (the Z AOV)
     glm::dvec3 point{0}, geometricNormal{0}, shadingNormal{0};  ///< world space, unit normals
-    int objectIndex = -1;         ///< as `nsc dump` reports it
+    int objectIndex = -1;                                       ///< as `nsc dump` reports it
     glm::dvec2 uv{0};
     int iterations = 0;
     MethodId method = MethodId::None;

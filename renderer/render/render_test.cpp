@@ -128,7 +128,8 @@ TEST_CASE("AOVs describe the centre ray's hit; misses have alpha 0", "[render]")
     o.wantAovs = true;
     Image img = Render(d, o);
     auto channel = [&](const std::string& name) -> const std::vector<float>& {
-        for (const auto& [n, v] : img.aovs) if (n == name) return v;
+        for (const auto& [n, v] : img.aovs)
+            if (n == name) return v;
         FAIL("no channel " << name);
         static std::vector<float> none;
         return none;
@@ -196,10 +197,13 @@ TEST_CASE("Shading formulas match POV-Ray's, computed by hand", "[render][shadin
     spot.pointAt = {0, 0, 1};
     spot.radius = 10;
     spot.falloff = 30;
-    auto dirAt = [](double deg) { return glm::dvec3(std::sin(deg * M_PI / 180), 0, std::cos(deg * M_PI / 180)); };
+    auto dirAt = [](double deg) {
+        return glm::dvec3(std::sin(deg * M_PI / 180), 0, std::cos(deg * M_PI / 180));
+    };
     REQUIRE(SpotAttenuation(spot, dirAt(5)) == 1.0);
     REQUIRE(SpotAttenuation(spot, dirAt(40)) == 0.0);
-    double c20 = std::cos(20 * M_PI / 180), c10 = std::cos(10 * M_PI / 180), c30 = std::cos(30 * M_PI / 180);
+    double c20 = std::cos(20 * M_PI / 180), c10 = std::cos(10 * M_PI / 180),
+           c30 = std::cos(30 * M_PI / 180);
     double pos = (c20 - c30) / (c10 - c30);
     REQUIRE(SpotAttenuation(spot, dirAt(20)) == Approx((3 - 2 * pos) * pos * pos));
     spot.tightness = 10;
@@ -212,7 +216,8 @@ TEST_CASE("Shading formulas match POV-Ray's, computed by hand", "[render][shadin
     REQUIRE(Opacity(c) == Approx(0.25));
 }
 
-TEST_CASE("Checker pigment: floor parity with POV-Ray's offset, in pattern space", "[render][shading]") {
+TEST_CASE("Checker pigment: floor parity with POV-Ray's offset, in pattern space",
+          "[render][shading]") {
     scene::Pigment p;
     p.kind = scene::Pigment::Kind::Checker;
     p.color1 = {1, 0, 0};
@@ -244,7 +249,8 @@ TEST_CASE("Pixel samples are stratified and deterministic", "[render]") {
             REQUIRE(p.y < 1);
             cols[std::min(n - 1, int(p.x * n))]++;
             rows[std::min(n - 1, int(p.y * n))]++;
-            cells[std::min(side - 1, int(p.y * side)) * side + std::min(side - 1, int(p.x * side))]++;
+            cells[std::min(side - 1, int(p.y * side)) * side +
+                  std::min(side - 1, int(p.x * side))]++;
         }
         if (side * side == n) {
             // A square count is a jittered grid: one sample in each of its side x side cells.
@@ -277,8 +283,12 @@ TEST_CASE("Secondary ray offsets scale with the scene: no acne at any scale", "[
         o.wantAovs = true;
         Image img = Render(d, o);
         // Every lit-side pixel (N·L > 0.1) must be lit: a self-shadowed pixel would be black.
-        const auto& nx = img.Channel(Aov::NX); const auto& ny = img.Channel(Aov::NY); const auto& nz = img.Channel(Aov::NZ);
-        const auto& px = img.Channel(Aov::PX); const auto& py = img.Channel(Aov::PY); const auto& pz = img.Channel(Aov::PZ);
+        const auto& nx = img.Channel(Aov::NX);
+        const auto& ny = img.Channel(Aov::NY);
+        const auto& nz = img.Channel(Aov::NZ);
+        const auto& px = img.Channel(Aov::PX);
+        const auto& py = img.Channel(Aov::PY);
+        const auto& pz = img.Channel(Aov::PZ);
         int lit = 0;
         for (int i = 0; i < 48 * 48; ++i) {
             if (img.rgba[i * 4 + 3] == 0) continue;

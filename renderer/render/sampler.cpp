@@ -9,12 +9,30 @@ namespace {
 // Multi-Jittered Sampling", permute()).
 unsigned Permute(unsigned i, unsigned l, unsigned p) {
     unsigned w = l - 1;
-    w |= w >> 1; w |= w >> 2; w |= w >> 4; w |= w >> 8; w |= w >> 16;
+    w |= w >> 1;
+    w |= w >> 2;
+    w |= w >> 4;
+    w |= w >> 8;
+    w |= w >> 16;
     do {
-        i ^= p; i *= 0xe170893d; i ^= p >> 16; i ^= (i & w) >> 4; i ^= p >> 8; i *= 0x0929eb3f;
-        i ^= p >> 23; i ^= (i & w) >> 1; i *= 1 | p >> 27; i *= 0x6935fa69; i ^= (i & w) >> 11;
-        i *= 0x74dcb303; i ^= (i & w) >> 2; i *= 0x9e501cc3; i ^= (i & w) >> 2; i *= 0xc860a3df;
-        i &= w; i ^= i >> 5;
+        i ^= p;
+        i *= 0xe170893d;
+        i ^= p >> 16;
+        i ^= (i & w) >> 4;
+        i ^= p >> 8;
+        i *= 0x0929eb3f;
+        i ^= p >> 23;
+        i ^= (i & w) >> 1;
+        i *= 1 | p >> 27;
+        i *= 0x6935fa69;
+        i ^= (i & w) >> 11;
+        i *= 0x74dcb303;
+        i ^= (i & w) >> 2;
+        i *= 0x9e501cc3;
+        i ^= (i & w) >> 2;
+        i *= 0xc860a3df;
+        i &= w;
+        i ^= i >> 5;
     } while (i >= l);
     return (i + p) % l;
 }
@@ -35,7 +53,8 @@ glm::dvec2 PixelSampler::Offset(int index) {
         double jx = rng_.Uniform(), jy = rng_.Uniform();
         return {(cx + jx) / side_, (cy + jy) / side_};
     }
-    unsigned row = Permute(static_cast<unsigned>(index), static_cast<unsigned>(count_), permutationSeed_);
+    unsigned row =
+        Permute(static_cast<unsigned>(index), static_cast<unsigned>(count_), permutationSeed_);
     double jx = rng_.Uniform(), jy = rng_.Uniform();
     return {(index + jx) / count_, (row + jy) / count_};
 }

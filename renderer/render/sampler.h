@@ -18,6 +18,7 @@ class PixelSampler {
     PixelSampler(int count, math::Rng& rng);
     /// Offset in [0,1)^2 of sample `index` (0 <= index < count).
     glm::dvec2 Offset(int index);
+
   private:
     int count_, side_;
     unsigned permutationSeed_ = 0;

@@ -1,12 +1,12 @@
 #include "renderer/render/scene_geometry.h"
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <exception>
+#include <stdexcept>
 #include <system_error>
 #include <thread>
-#include <stdexcept>
 
 #include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/nurbs/surface.h"
@@ -51,7 +51,6 @@ void Flatten(const scene::Object& o, int objectIndex, bool noShadow, std::vector
     out.push_back({&o, objectIndex, noShadow});
 }
 
-
 std::unique_ptr<NurbsMethod> MakeMethod(scene::NurbsMethod kind, bool camera,
                                         const MethodParameters* parameters) {
     // Methods count into fixed per-thread fields and add them to the string-keyed counters
@@ -60,16 +59,17 @@ std::unique_ptr<NurbsMethod> MakeMethod(scene::NurbsMethod kind, bool camera,
     params.batchCounters = true;
     auto method = CreateNurbsMethod(kind, camera, params);
     if (!method)
-        throw RenderError{std::string("NURBS method '") + scene::NameOf(kind) + "' is not available" +
+        throw RenderError{std::string("NURBS method '") + scene::NameOf(kind) +
+                          "' is not available" +
                           (camera ? " for camera rays" : " for secondary rays")};
     return method;
 }
 
 }  // namespace
 
-void SceneGeometry::CheckMemoryBudget(const std::vector<std::pair<const scene::Object*, int>>& nurbs,
-                                      scene::NurbsMethod cameraKind,
-                                      scene::NurbsMethod secondaryKind) const {
+void SceneGeometry::CheckMemoryBudget(
+    const std::vector<std::pair<const scene::Object*, int>>& nurbs, scene::NurbsMethod cameraKind,
+    scene::NurbsMethod secondaryKind) const {
     using K = scene::NurbsMethod;
     if (cameraKind == K::Default) cameraKind = K::SeedMap;
     if (secondaryKind == K::Default) secondaryKind = K::Clip;
@@ -94,12 +94,13 @@ void SceneGeometry::CheckMemoryBudget(const std::vector<std::pair<const scene::O
     RenderError e;
     e.overBudget = true;
     e.source = big.source;
-    e.message = "this NURBS surface (" + std::to_string(s.BreaksU().size() - 1) + " x " +
-                std::to_string(s.BreaksV().size() - 1) + " Bezier pieces) needs about " +
-                FormatMiB(largest) + " to build for rendering" +
-                (total > largest ? " (all the scene's NURBS " + FormatMiB(total) + ")" : std::string()) +
-                ", with " + FormatMiB(resident) + " in use: over the memory budget of " +
-                FormatMiB(double(memoryBudget_)) + " (--max-memory)";
+    e.message =
+        "this NURBS surface (" + std::to_string(s.BreaksU().size() - 1) + " x " +
+        std::to_string(s.BreaksV().size() - 1) + " Bezier pieces) needs about " +
+        FormatMiB(largest) + " to build for rendering" +
+        (total > largest ? " (all the scene's NURBS " + FormatMiB(total) + ")" : std::string()) +
+        ", with " + FormatMiB(resident) + " in use: over the memory budget of " +
+        FormatMiB(double(memoryBudget_)) + " (--max-memory)";
     throw e;
 }
 
@@ -115,15 +116,16 @@ const shapes::Material* SceneGeometry::AddMaterial(const scene::Object& object, 
     return materials_.back().get();
 }
 
-std::unique_ptr<Primitive> SceneGeometry::MakePrimitive(const scene::Object& object, int objectIndex,
-                                                        bool parentNoShadow, bool topLevel,
-                                                        std::map<std::string, std::uint64_t>& counters) {
+std::unique_ptr<Primitive> SceneGeometry::MakePrimitive(
+    const scene::Object& object, int objectIndex, bool parentNoShadow, bool topLevel,
+    std::map<std::string, std::uint64_t>& counters) {
     bool noShadow = parentNoShadow || object.noShadow;
     if (const auto* csg = std::get_if<scene::Csg>(&object.shape)) {
         std::vector<std::unique_ptr<Primitive>> children;
         for (const auto& c : csg->children) {
             auto p = MakePrimitive(c, objectIndex, noShadow, false, counters);
-            if (p) children.push_back(std::move(p));
+            if (p)
+                children.push_back(std::move(p));
             else if (csg->op != scene::Csg::Op::Union && csg->op != scene::Csg::Op::Merge) {
                 // A missing child would change what intersection/difference keep: drop the
                 // whole object rather than render something else.
@@ -141,7 +143,8 @@ std::unique_ptr<Primitive> SceneGeometry::MakePrimitive(const scene::Object& obj
             counters["render.skipped_nurbs"]++;
             return nullptr;
         }
-        auto p = std::make_unique<shapes::NurbsPrimitive>(&instances_[index], secondaryMethod_.get(), material);
+        auto p = std::make_unique<shapes::NurbsPrimitive>(&instances_[index],
+                                                          secondaryMethod_.get(), material);
         nurbsPrimitives_[index] = p.get();
         (void)topLevel;
         return p;
@@ -153,8 +156,8 @@ std::unique_ptr<Primitive> SceneGeometry::MakePrimitive(const scene::Object& obj
     }
     std::unique_ptr<shapes::Shape> shape = shapes::CreateShape(object.shape);
     if (!shape) return nullptr;
-    return std::make_unique<shapes::TransformedPrimitive>(std::move(shape), xf, material, objectIndex,
-                                                          object.inverse);
+    return std::make_unique<shapes::TransformedPrimitive>(std::move(shape), xf, material,
+                                                          objectIndex, object.inverse);
 }
 
 void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod cameraKind,
@@ -166,7 +169,8 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
     for (size_t i = 0; i < scene.objects.size(); ++i)
         Flatten(scene.objects[i], static_cast<int>(i), false, items);
     std::vector<std::pair<const scene::Object*, int>> top, nested;
-    for (const TopItem& item : items) CollectNurbs(*item.object, true, item.objectIndex, top, nested);
+    for (const TopItem& item : items)
+        CollectNurbs(*item.object, true, item.objectIndex, top, nested);
     cameraInstanceCount_ = top.size();
     std::vector<std::pair<const scene::Object*, int>> all = top;
     all.insert(all.end(), nested.begin(), nested.end());
@@ -181,7 +185,8 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
         instanceOf_[&o] = i;
         if (!xf.Valid()) continue;
         try {
-            surfaces_.push_back(std::make_unique<nurbs::Surface>(std::get<scene::NurbsPatch>(o.shape)));
+            surfaces_.push_back(
+                std::make_unique<nurbs::Surface>(std::get<scene::NurbsPatch>(o.shape)));
         } catch (const std::exception&) {
             continue;  // counted as skipped when its primitive is made
         }
@@ -197,13 +202,16 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
         auto buildSecondary = [&] {
             auto t0 = std::chrono::steady_clock::now();
             secondaryMethod_->Build(instances_);
-            secondarySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            secondarySeconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         };
         auto buildCamera = [&] {
             if (!cameraOwner_) return;
             auto t1 = std::chrono::steady_clock::now();
-            cameraOwner_->Build(std::span<const NurbsInstance>(instances_.data(), cameraInstanceCount_));
-            cameraSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+            cameraOwner_->Build(
+                std::span<const NurbsInstance>(instances_.data(), cameraInstanceCount_));
+            cameraSeconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
         };
         // The two builds read the instances and write only their own method: with a second
         // thread to spare (the caller defers the map because it renders with more than one),
@@ -253,8 +261,9 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
         std::vector<math::Bounds3> rest;
         for (std::size_t i = 0; i < bounded_.size(); ++i) {
             const Primitive* p = bounded_[i];
-            if (p->IsNurbs() && static_cast<const shapes::NurbsPrimitive*>(p)->Instance().instanceIndex <
-                                    static_cast<int>(cameraInstanceCount_))
+            if (p->IsNurbs() &&
+                static_cast<const shapes::NurbsPrimitive*>(p)->Instance().instanceIndex <
+                    static_cast<int>(cameraInstanceCount_))
                 continue;
             nonCameraBounded_.push_back(p);
             rest.push_back(bounds[i]);
@@ -327,7 +336,8 @@ void SceneGeometry::ComputeCameraRect(const scene::Camera& camera, int width, in
     // the nearest edge pixel (OutsideCameraNurbs clamps), so the first and last rows' slabs
     // reach to infinity and x ranges are clamped, not dropped, at the image's sides.
     constexpr std::size_t kMaxCoverPixels = std::size_t(1) << 26;
-    if (width <= 0 || height <= 0 || std::size_t(width) * std::size_t(height) > kMaxCoverPixels) return;
+    if (width <= 0 || height <= 0 || std::size_t(width) * std::size_t(height) > kMaxCoverPixels)
+        return;
     // Far beyond the image (a box corner almost in the camera's plane) the interpolation below
     // would round by more than the margin (from about 1e15 pixels): then the rectangle alone
     // decides.
@@ -343,7 +353,7 @@ void SceneGeometry::ComputeCameraRect(const scene::Camera& camera, int width, in
         const int rowLo = int(std::floor(std::clamp(yLo - m, 0.0, height - 1.0)));
         const int rowHi = int(std::floor(std::clamp(yHi + m, 0.0, height - 1.0)));
         for (int row = rowLo; row <= rowHi; ++row) {
-            const double s0 = row == 0 ? -HUGE_VAL : row - m;               // the slab
+            const double s0 = row == 0 ? -HUGE_VAL : row - m;  // the slab
             const double s1 = row == height - 1 ? HUGE_VAL : row + 1 + m;
             double xLo = HUGE_VAL, xHi = -HUGE_VAL;
             for (int a = 0; a < 8; ++a)
@@ -361,14 +371,15 @@ void SceneGeometry::ComputeCameraRect(const scene::Camera& camera, int width, in
             if (!(xLo <= xHi)) continue;  // the hull does not reach this row's slab
             const int x0 = int(std::floor(std::clamp(xLo - m, 0.0, width - 1.0)));
             const int x1 = int(std::floor(std::clamp(xHi + m, 0.0, width - 1.0)));
-            std::fill_n(cameraCover_.begin() + std::ptrdiff_t(std::size_t(row) * width + x0), x1 - x0 + 1,
-                        std::uint8_t(1));
+            std::fill_n(cameraCover_.begin() + std::ptrdiff_t(std::size_t(row) * width + x0),
+                        x1 - x0 + 1, std::uint8_t(1));
         }
     }
 }
 
 bool SceneGeometry::RegionOutsideCameraNurbs(double x0, double y0, double x1, double y1) const {
-    if (x1 <= cameraRect_[0] || x0 >= cameraRect_[2] || y1 <= cameraRect_[1] || y0 >= cameraRect_[3])
+    if (x1 <= cameraRect_[0] || x0 >= cameraRect_[2] || y1 <= cameraRect_[1] ||
+        y0 >= cameraRect_[3])
         return true;
     if (cameraCover_.empty() || !(x0 < x1) || !(y0 < y1)) return false;
     // The pixels OutsideCameraNurbs looks up for positions of the region (its far edges
@@ -387,13 +398,15 @@ bool SceneGeometry::PixelOutsideCameraNurbs(int x, int y) const {
     return RegionOutsideCameraNurbs(x, y, x + 1.5, y + 1.5);
 }
 
-bool SceneGeometry::Intersect(const math::Ray& ray, double tMin, double tMax, shapes::SurfaceHit* hit,
-                              bool skipCameraNurbs, const shapes::RayQuery* start) const {
+bool SceneGeometry::Intersect(const math::Ray& ray, double tMin, double tMax,
+                              shapes::SurfaceHit* hit, bool skipCameraNurbs,
+                              const shapes::RayQuery* start) const {
     shapes::RayQuery query;
     if (start) query = *start;
     query.anyHit = false;
     bool found = false;
-    const bool skip = skipCameraNurbs && (cameraMethod_ != nullptr || cameraPlainMethod_ != nullptr);
+    const bool skip =
+        skipCameraNurbs && (cameraMethod_ != nullptr || cameraPlainMethod_ != nullptr);
     const accel::Bvh& bvh = skip ? nonCameraBvh_ : bvh_;
     const std::vector<const Primitive*>& bounded = skip ? nonCameraBounded_ : bounded_;
     bvh.Traverse(ray, tMin, tMax, [&](std::uint32_t i, double& tFar) {
@@ -424,7 +437,8 @@ bool SceneGeometry::IntersectCameraNurbs(double x, double y, const math::Ray& ra
         cameraNurbsBvh_.Traverse(ray, tMin, tMax, [&](std::uint32_t i, double& tFar) {
             NurbsHit nh;
             if (!nurbsPrimitives_[i] ||
-                !cameraPlainMethod_->Intersect(instances_[i], wr, tMin, tFar, &nh, shapes::ThreadCounters()) ||
+                !cameraPlainMethod_->Intersect(instances_[i], wr, tMin, tFar, &nh,
+                                               shapes::ThreadCounters()) ||
                 !(nh.t > tMin && nh.t < tFar))
                 return false;
             tFar = nh.t;
@@ -437,10 +451,11 @@ bool SceneGeometry::IntersectCameraNurbs(double x, double y, const math::Ray& ra
     if (!cameraMethod_ || OutsideCameraNurbs(x, y)) return false;
     int instance = -1;
     NurbsHit nh;
-    if (!cameraMethod_->IntersectCamera(x, y, WorldRay{ray.origin, ray.direction}, tMin, tMax, &instance,
-                                        &nh, shapes::ThreadCounters()))
+    if (!cameraMethod_->IntersectCamera(x, y, WorldRay{ray.origin, ray.direction}, tMin, tMax,
+                                        &instance, &nh, shapes::ThreadCounters()))
         return false;
-    if (instance < 0 || instance >= static_cast<int>(cameraInstanceCount_) || !nurbsPrimitives_[instance])
+    if (instance < 0 || instance >= static_cast<int>(cameraInstanceCount_) ||
+        !nurbsPrimitives_[instance])
         return false;
     if (!(nh.t > tMin && nh.t < tMax)) return false;
     *hit = nurbsPrimitives_[instance]->MakeHit(ray, nh);

@@ -6,8 +6,9 @@
 // secondary method answers every ray through NurbsPrimitives in the BVH; the camera method
 // (when the build has one) answers camera rays for top-level patches by pixel, and those
 // patches are then skipped by the BVH for camera rays. A camera-ray choice without a per-pixel
-// path (clip) serves the same patches per instance. Unavailable methods throw RenderError. Top-level NURBS instances come first,
-// so an instance index below CameraInstanceCount() is one the camera method serves.
+// path (clip) serves the same patches per instance. Unavailable methods throw RenderError.
+// Top-level NURBS instances come first, so an instance index below CameraInstanceCount() is one the
+// camera method serves.
 #pragma once
 
 #include <algorithm>
@@ -112,8 +113,9 @@ class SceneGeometry {
             any = true;
             return static_cast<bool>(blocks(h));
         };
-        if (bvh_.Traverse(ray, tMin, far, [&](std::uint32_t i, double&) { return test(bounded_[i]); },
-                          /*stopAtFirst=*/true))
+        if (bvh_.Traverse(
+                ray, tMin, far, [&](std::uint32_t i, double&) { return test(bounded_[i]); },
+                /*stopAtFirst=*/true))
             return Occlusion::Blocked;
         for (const shapes::Primitive* p : unbounded_)
             if (test(p)) return Occlusion::Blocked;
@@ -122,7 +124,9 @@ class SceneGeometry {
 
     /// Whether camera rays ask IntersectCameraNurbs for top-level NURBS (a camera method, or
     /// a different plain method chosen for camera rays).
-    bool HasCameraNurbs() const { return cameraMethod_ != nullptr || cameraPlainMethod_ != nullptr; }
+    bool HasCameraNurbs() const {
+        return cameraMethod_ != nullptr || cameraPlainMethod_ != nullptr;
+    }
     /// Camera-ray NURBS hit for image position (x, y) turned into a hit record.
     bool IntersectCameraNurbs(double x, double y, const math::Ray& ray, double tMin, double tMax,
                               shapes::SurfaceHit* hit) const;
@@ -141,9 +145,9 @@ class SceneGeometry {
     const std::vector<std::string>& Warnings() const { return warnings_; }
 
   private:
-    std::unique_ptr<shapes::Primitive> MakePrimitive(const scene::Object& object, int objectIndex,
-                                                     bool parentNoShadow, bool topLevel,
-                                                     std::map<std::string, std::uint64_t>& counters);
+    std::unique_ptr<shapes::Primitive> MakePrimitive(
+        const scene::Object& object, int objectIndex, bool parentNoShadow, bool topLevel,
+        std::map<std::string, std::uint64_t>& counters);
     const shapes::Material* AddMaterial(const scene::Object& object, bool noShadow);
     void ComputeCameraRect(const scene::Camera& camera, int width, int height);
 

@@ -23,7 +23,8 @@ scene::Object BumpPatch(double x0, double y0, double size, double z) {
     for (int j = 0; j < 4; ++j)
         for (int i = 0; i < 4; ++i) {
             const bool inner = i > 0 && i < 3 && j > 0 && j < 3;
-            patch.points.push_back({x0 + size * i / 3, y0 + size * j / 3, inner ? z - 0.4 * size : z, 1});
+            patch.points.push_back(
+                {x0 + size * i / 3, y0 + size * j / 3, inner ? z - 0.4 * size : z, 1});
         }
     scene::Object o;
     o.shape = patch;
@@ -66,7 +67,8 @@ int CheckRectangleHoldsHits(const scene::Description& d, int width, int height) 
             // A pixel the renderer may trace before the seed map exists: every sample position
             // in it, its far edges included, is outside, and no ray through one meets a patch.
             if (g.PixelOutsideCameraNurbs(x, y)) {
-                for (const auto& [ox, oy] : {std::pair{0.0, 0.0}, {1.0, 1.0}, {0.999, 0.001}, {0.25, 0.75}}) {
+                for (const auto& [ox, oy] :
+                     {std::pair{0.0, 0.0}, {1.0, 1.0}, {0.999, 0.001}, {0.25, 0.75}}) {
                     INFO("pixel " << x << ", " << y << " at offset " << ox << ", " << oy);
                     CHECK(g.OutsideCameraNurbs(x + ox, y + oy));
                     const math::Ray r = GenerateCameraRay(d.camera, width, height, x + ox, y + oy);
@@ -81,7 +83,8 @@ int CheckRectangleHoldsHits(const scene::Description& d, int width, int height) 
 
 }  // namespace
 
-TEST_CASE("camera NURBS rectangle holds every camera-ray hit on a top-level patch", "[render][nurbs]") {
+TEST_CASE("camera NURBS rectangle holds every camera-ray hit on a top-level patch",
+          "[render][nurbs]") {
     SECTION("a small patch off the centre leaves most of the image outside") {
         const auto d = SceneWith({BumpPatch(0.3, 0.1, 0.5, 3.0)});
         const int outside = CheckRectangleHoldsHits(d, 64, 48);
@@ -126,7 +129,8 @@ TEST_CASE("camera NURBS rectangle holds every camera-ray hit on a top-level patc
     }
 }
 
-TEST_CASE("seed map built beside the tracing: images and counters as with one thread", "[render][nurbs][determinism]") {
+TEST_CASE("seed map built beside the tracing: images and counters as with one thread",
+          "[render][nurbs][determinism]") {
     // The first patch is small, so most tiles are traced while the seed map is being built.
     auto d = SceneWith({BumpPatch(0.3, 0.1, 0.5, 3.0), BumpPatch(-0.9, -0.5, 0.3, 2.0)});
     scene::Object floor;
@@ -145,7 +149,8 @@ TEST_CASE("seed map built beside the tracing: images and counters as with one th
     const Image c = Render(d, o, &s3);
     CHECK(a.rgba == b.rgba);
     CHECK(a.rgba == c.rgba);
-    s1.counters.erase("render.threads"), s2.counters.erase("render.threads"), s3.counters.erase("render.threads");
+    s1.counters.erase("render.threads"), s2.counters.erase("render.threads"),
+        s3.counters.erase("render.threads");
     CHECK(s1.counters == s2.counters);
     CHECK(s1.counters == s3.counters);
     CHECK(s1.counters["render.tiles_outside_camera_nurbs"] > 0);

@@ -28,7 +28,8 @@ scene::NurbsPatch ToPatch(const nurbs::Surface& s) {
     p.countU = s.CountU(), p.countV = s.CountV();
     p.knotsU = s.KnotsU(), p.knotsV = s.KnotsV();
     for (int j = 0; j < s.CountV(); ++j)
-        for (int i = 0; i < s.CountU(); ++i) p.points.emplace_back(s.ControlPoint(i, j), s.Weight(i, j));
+        for (int i = 0; i < s.CountU(); ++i)
+            p.points.emplace_back(s.ControlPoint(i, j), s.Weight(i, j));
     p.uRange = s.URange(), p.vRange = s.VRange();
     return p;
 }
@@ -72,7 +73,8 @@ scene::Description Scene() {
 
 }  // namespace
 
-TEST_CASE("secondary rays from NURBS hits: the start root is proved, threads agree", "[render][secondary]") {
+TEST_CASE("secondary rays from NURBS hits: the start root is proved, threads agree",
+          "[render][secondary]") {
     Options o;
     o.width = 64, o.height = 48;
     o.cameraMethod = scene::NurbsMethod::Clip;
@@ -92,17 +94,21 @@ TEST_CASE("secondary rays from NURBS hits: the start root is proved, threads agr
     CHECK(one.counters["clip.steps"] == two.counters["clip.steps"]);
     // Most NURBS-leaving secondary rays start on a sphere or a gentle dip: the proof should
     // carry most of them (not checked per ray here; start_root_test.cpp does).
-    INFO("proved " << one.counters["clip.start_roots_proved"] << " clip rays " << one.counters["clip.rays"]);
+    INFO("proved " << one.counters["clip.start_roots_proved"] << " clip rays "
+                   << one.counters["clip.rays"]);
     CHECK(one.counters["clip.start_roots_proved"] * 10 > one.counters["clip.rays"]);
 }
 
 namespace {
 
-bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool SameBits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 }  // namespace
 
-TEST_CASE("secondary rays from NURBS hits: the start query changes no answer", "[render][secondary]") {
+TEST_CASE("secondary rays from NURBS hits: the start query changes no answer",
+          "[render][secondary]") {
     const scene::Description d = Scene();
     const int W = 64, H = 48;
     SceneGeometry g;
@@ -115,18 +121,21 @@ TEST_CASE("secondary rays from NURBS hits: the start query changes no answer", "
         for (int x = 0; x < W; ++x) {
             const math::Ray camera = GenerateCameraRay(d.camera, W, H, x + 0.5, y + 0.5);
             shapes::SurfaceHit at;
-            if (!g.Intersect(camera, 0.0, math::kInfinity, &at, false) || !at.primitive->IsNurbs()) continue;
+            if (!g.Intersect(camera, 0.0, math::kInfinity, &at, false) || !at.primitive->IsNurbs())
+                continue;
             ++leaving;
             const shapes::RayQuery start{at.primitive, at.uv, false};
             const glm::dvec3 dir = glm::normalize(camera.direction);
             const glm::dvec3 toLight = d.lights[0].position - at.p;
             glm::dvec3 random(normal(rng), normal(rng), normal(rng));
             // Shadow, mirror reflection, and a random direction (into the surface half the time).
-            const glm::dvec3 dirs[3] = {glm::normalize(toLight), dir - 2 * glm::dot(dir, at.ng) * at.ng,
+            const glm::dvec3 dirs[3] = {glm::normalize(toLight),
+                                        dir - 2 * glm::dot(dir, at.ng) * at.ng,
                                         glm::normalize(random)};
             for (int k = 0; k < 3; ++k) {
                 const math::Ray ray{OffsetOrigin(at.p, at.ng, dirs[k], at.errorBound), dirs[k]};
-                const double tMax = k == 0 ? glm::length(d.lights[0].position - ray.origin) : math::kInfinity;
+                const double tMax =
+                    k == 0 ? glm::length(d.lights[0].position - ray.origin) : math::kInfinity;
                 INFO("pixel " << x << ", " << y << " ray " << k);
                 shapes::SurfaceHit plain, hinted;
                 const bool a = g.Intersect(ray, 0.0, tMax, &plain, false);
@@ -135,8 +144,10 @@ TEST_CASE("secondary rays from NURBS hits: the start query changes no answer", "
                 REQUIRE(a == b);
                 const auto blocks = [](const shapes::SurfaceHit&) { return true; };
                 const auto clear = [](const shapes::SurfaceHit&) { return false; };
-                CHECK(g.Occluded(ray, 0.0, tMax, blocks) == g.Occluded(ray, 0.0, tMax, blocks, &start));
-                CHECK(g.Occluded(ray, 0.0, tMax, clear) == g.Occluded(ray, 0.0, tMax, clear, &start));
+                CHECK(g.Occluded(ray, 0.0, tMax, blocks) ==
+                      g.Occluded(ray, 0.0, tMax, blocks, &start));
+                CHECK(g.Occluded(ray, 0.0, tMax, clear) ==
+                      g.Occluded(ray, 0.0, tMax, clear, &start));
                 if (!a) continue;
                 ++hits;
                 CHECK(plain.primitive == hinted.primitive);
@@ -146,7 +157,8 @@ TEST_CASE("secondary rays from NURBS hits: the start query changes no answer", "
                 if (plain.primitive == at.primitive) ++sameNurbs;
             }
         }
-    INFO("leaving " << leaving << " rays " << rays << " hits " << hits << " same patch again " << sameNurbs);
+    INFO("leaving " << leaving << " rays " << rays << " hits " << hits << " same patch again "
+                    << sameNurbs);
     CHECK(leaving > 300);
     CHECK(hits > 100);
     CHECK(sameNurbs > 10);  // the bowl sees itself

@@ -13,10 +13,11 @@ namespace {
 // plane exactly on a cell boundary does not flicker. Measured against povray 3.7.0.10: planes
 // 5e-5 .. 5e-11 below an integer match only with 1e-10 (not the 1e-3 of older versions).
 constexpr double kSmallTolerance = 1e-10;
-}
+}  // namespace
 
 Rgb TransmittedColor(const scene::Color& c) {
-    return Rgb(c.filter * c.r + c.transmit, c.filter * c.g + c.transmit, c.filter * c.b + c.transmit);
+    return Rgb(c.filter * c.r + c.transmit, c.filter * c.g + c.transmit,
+               c.filter * c.b + c.transmit);
 }
 
 double Opacity(const scene::Color& c) {
@@ -72,8 +73,10 @@ double SpotAttenuation(const scene::Light& light, const glm::dvec3& lightToPoint
     if (cosRadius > 0.0) {
         // Full light inside `radius`, none outside `falloff`, a cubic ramp between.
         double spline;
-        if (cosTheta < cosFalloff) spline = 0.0;
-        else if (cosTheta >= cosRadius) spline = 1.0;
+        if (cosTheta < cosFalloff)
+            spline = 0.0;
+        else if (cosTheta >= cosRadius)
+            spline = 1.0;
         else {
             double pos = (cosTheta - cosFalloff) / (cosRadius - cosFalloff);
             spline = (3 - 2 * pos) * pos * pos;

@@ -17,10 +17,14 @@ namespace nsc::render {
 
 using Rgb = glm::dvec3;
 
-inline Rgb ToRgb(const scene::Color& c) { return {c.r, c.g, c.b}; }
+inline Rgb ToRgb(const scene::Color& c) {
+    return {c.r, c.g, c.b};
+}
 
 /// POV-Ray's greyscale weights (colour.h): 0.297 R + 0.589 G + 0.114 B.
-inline double Greyscale(const Rgb& c) { return 0.297 * c.x + 0.589 * c.y + 0.114 * c.z; }
+inline double Greyscale(const Rgb& c) {
+    return 0.297 * c.x + 0.589 * c.y + 0.114 * c.z;
+}
 
 /// The light a surface colour lets through: filter * colour + transmit, per channel.
 Rgb TransmittedColor(const scene::Color& c);

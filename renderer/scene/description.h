@@ -9,11 +9,11 @@
 #pragma once
 
 #include <cstdint>
+#include <iterator>
 #include <optional>
 #include <string>
-#include <variant>
 #include <string_view>
-#include <iterator>
+#include <variant>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -38,8 +38,8 @@ struct Color {
 struct Pigment {
     enum class Kind { Solid, Checker };
     Kind kind = Kind::Solid;
-    Color color1{};            ///< the solid colour, or the checker's first colour
-    Color color2{1, 1, 1};     ///< the checker's second colour
+    Color color1{};         ///< the solid colour, or the checker's first colour
+    Color color2{1, 1, 1};  ///< the checker's second colour
     /// Maps world space to pattern space (the inverse of every transform applied to the
     /// texture, including those of the object that carries it).
     glm::dmat4 patternFromWorld{1.0};
@@ -69,28 +69,49 @@ struct Interior {
 
 // ---- shapes, each in its own object space ----
 
-struct Sphere { glm::dvec3 center{0}; double radius = 1; };
-struct Box { glm::dvec3 corner1{-1}, corner2{1}; };
-struct Plane { glm::dvec3 normal{0, 1, 0}; double distance = 0; };  ///< normal·p = distance
-struct Cylinder { glm::dvec3 base{0}, cap{0, 1, 0}; double radius = 1; bool open = false; };
+struct Sphere {
+    glm::dvec3 center{0};
+    double radius = 1;
+};
+struct Box {
+    glm::dvec3 corner1{-1}, corner2{1};
+};
+struct Plane {
+    glm::dvec3 normal{0, 1, 0};
+    double distance = 0;
+};  ///< normal·p = distance
+struct Cylinder {
+    glm::dvec3 base{0}, cap{0, 1, 0};
+    double radius = 1;
+    bool open = false;
+};
 struct Cone {
-    glm::dvec3 base{0}; double baseRadius = 1;
-    glm::dvec3 cap{0, 1, 0}; double capRadius = 0;
+    glm::dvec3 base{0};
+    double baseRadius = 1;
+    glm::dvec3 cap{0, 1, 0};
+    double capRadius = 0;
     bool open = false;
 };
 /// Major radius in the x-z plane around the y axis, as POV-Ray's torus.
-struct Torus { double major = 1, minor = 0.25; };
+struct Torus {
+    double major = 1, minor = 0.25;
+};
 /// POV-Ray's quadric: square.x x^2 + square.y y^2 + square.z z^2 + mixed.x xy + mixed.y xz
 /// + mixed.z yz + linear.x x + linear.y y + linear.z z + constant = 0; inside where <= 0.
 struct Quadric {
     glm::dvec3 square{1}, mixed{0}, linear{0};
     double constant = 1;
 };
-struct Triangle { glm::dvec3 p[3]; };
-struct SmoothTriangle { glm::dvec3 p[3]; glm::dvec3 n[3]; };
+struct Triangle {
+    glm::dvec3 p[3];
+};
+struct SmoothTriangle {
+    glm::dvec3 p[3];
+    glm::dvec3 n[3];
+};
 struct Mesh {
     std::vector<glm::dvec3> vertices;
-    std::vector<glm::dvec3> normals;  ///< empty, or one per vertex (smooth triangles)
+    std::vector<glm::dvec3> normals;     ///< empty, or one per vertex (smooth triangles)
     std::vector<std::uint32_t> indices;  ///< three per triangle
 };
 
@@ -131,7 +152,7 @@ struct Object {
     Texture texture{};
     Interior interior{};
     bool noShadow = false;
-    bool inverse = false;   ///< POV-Ray's `inverse`: inside and outside swap (for CSG)
+    bool inverse = false;  ///< POV-Ray's `inverse`: inside and outside swap (for CSG)
     SourceRef source{};
 };
 
@@ -160,7 +181,7 @@ struct Light {
     glm::dvec3 pointAt{0, 0, 1};
     double radius = 30, falloff = 45, tightness = 0;  ///< spotlight cone, degrees
     bool shadowless = false;
-    double fadeDistance = 0, fadePower = 0;           ///< 0: no fading
+    double fadeDistance = 0, fadePower = 0;  ///< 0: no fading
     SourceRef source{};
 };
 

@@ -5,7 +5,9 @@
 
 namespace nsc::shapes {
 
-std::unique_ptr<Shape> BoxShape::Create(const scene::Box& s) { return std::make_unique<BoxShape>(s.corner1, s.corner2); }
+std::unique_ptr<Shape> BoxShape::Create(const scene::Box& s) {
+    return std::make_unique<BoxShape>(s.corner1, s.corner2);
+}
 
 int BoxShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const {
     double tNear = -math::kInfinity, tFar = math::kInfinity;
@@ -20,9 +22,20 @@ int BoxShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int 
         double t0 = (box_.min[a] - ray.origin[a]) / d;
         double t1 = (box_.max[a] - ray.origin[a]) / d;
         double s0 = -1, s1 = 1;  // outward normal sign of the face at t0, t1
-        if (t0 > t1) { std::swap(t0, t1); std::swap(s0, s1); }
-        if (t0 > tNear) { tNear = t0; axisNear = a; signNear = s0; }
-        if (t1 < tFar) { tFar = t1; axisFar = a; signFar = s1; }
+        if (t0 > t1) {
+            std::swap(t0, t1);
+            std::swap(s0, s1);
+        }
+        if (t0 > tNear) {
+            tNear = t0;
+            axisNear = a;
+            signNear = s0;
+        }
+        if (t1 < tFar) {
+            tFar = t1;
+            axisFar = a;
+            signFar = s1;
+        }
     }
     if (tNear > tFar) return 0;
     int n = 0;

@@ -15,6 +15,7 @@ class BoxShape : public Shape {
     Bounds3 ObjectBounds() const override { return box_; }
     int Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const override;
     bool Inside(const glm::dvec3& p) const override;
+
   private:
     Bounds3 box_;
 };

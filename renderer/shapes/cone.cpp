@@ -17,9 +17,13 @@ glm::dvec3 Perpendicular(const glm::dvec3& a) {
 
 }  // namespace
 
-std::unique_ptr<Shape> ConeShape::Create(const scene::Cone& s) { return std::make_unique<ConeShape>(s.base, s.baseRadius, s.cap, s.capRadius, s.open); }
+std::unique_ptr<Shape> ConeShape::Create(const scene::Cone& s) {
+    return std::make_unique<ConeShape>(s.base, s.baseRadius, s.cap, s.capRadius, s.open);
+}
 
-std::unique_ptr<Shape> ConeShape::Create(const scene::Cylinder& s) { return std::make_unique<ConeShape>(s.base, s.radius, s.cap, s.radius, s.open); }
+std::unique_ptr<Shape> ConeShape::Create(const scene::Cylinder& s) {
+    return std::make_unique<ConeShape>(s.base, s.radius, s.cap, s.radius, s.open);
+}
 
 ConeShape::ConeShape(const glm::dvec3& base, double baseRadius, const glm::dvec3& cap,
                      double capRadius, bool open)

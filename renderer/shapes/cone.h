@@ -19,6 +19,7 @@ class ConeShape : public Shape {
     Bounds3 ObjectBounds() const override;
     int Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const override;
     bool Inside(const glm::dvec3& p) const override;
+
   private:
     glm::dvec3 base_, axis_;  // axis_: unit, from base to cap
     glm::dvec3 ex_, ey_;      // across the axis

@@ -25,7 +25,8 @@ CsgPrimitive::CsgPrimitive(Op op, std::vector<std::unique_ptr<Primitive>> childr
         solidBounds_ = children_.empty() ? Bounds3() : children_[0]->SolidBounds();
         bounds_ = clip(surfaces, solidBounds_);
     }
-    if (op_ != Op::Union && op_ != Op::Merge && solidBounds_.Empty()) bounds_ = Bounds3();  // nothing kept
+    if (op_ != Op::Union && op_ != Op::Merge && solidBounds_.Empty())
+        bounds_ = Bounds3();  // nothing kept
     if (inverse_) solidBounds_ = infinite;
 }
 
@@ -36,17 +37,17 @@ bool CsgPrimitive::ChildInside(size_t i, const glm::dvec3& p) const {
 
 bool CsgPrimitive::Keep(size_t child, const glm::dvec3& p) const {
     switch (op_) {
-    case Op::Union:
-        return true;
-    case Op::Merge:
-        for (size_t j = 0; j < children_.size(); ++j)
-            if (j != child && ChildInside(j, p)) return false;
-        return true;
-    case Op::Intersection:
-    case Op::Difference:
-        for (size_t j = 0; j < children_.size(); ++j)
-            if (j != child && !ChildInside(j, p)) return false;
-        return true;
+        case Op::Union:
+            return true;
+        case Op::Merge:
+            for (size_t j = 0; j < children_.size(); ++j)
+                if (j != child && ChildInside(j, p)) return false;
+            return true;
+        case Op::Intersection:
+        case Op::Difference:
+            for (size_t j = 0; j < children_.size(); ++j)
+                if (j != child && !ChildInside(j, p)) return false;
+            return true;
     }
     return true;
 }
@@ -86,8 +87,9 @@ bool CsgPrimitive::Intersect(const Ray& ray, double tMin, double tMax, SurfaceHi
     std::vector<SurfaceHit> hits;
     IntersectAll(ray, tMin, tMax, hits);
     if (hits.empty()) return false;
-    auto best = std::min_element(hits.begin(), hits.end(),
-                                 [](const SurfaceHit& a, const SurfaceHit& b) { return a.t < b.t; });
+    auto best =
+        std::min_element(hits.begin(), hits.end(),
+                         [](const SurfaceHit& a, const SurfaceHit& b) { return a.t < b.t; });
     *hit = *best;
     return true;
 }

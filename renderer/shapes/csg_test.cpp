@@ -4,9 +4,9 @@
 #include <memory>
 
 #include "renderer/math/rng.h"
-#include "renderer/shapes/csg.h"
 #include "renderer/shapes/box.h"
 #include "renderer/shapes/cone.h"
+#include "renderer/shapes/csg.h"
 #include "renderer/shapes/plane.h"
 #include "renderer/shapes/sphere.h"
 #include "renderer/shapes/torus.h"
@@ -20,8 +20,8 @@ namespace {
 const Material kMaterial;
 
 std::unique_ptr<Primitive> Sphere(glm::dvec3 c, double r, bool inverse = false) {
-    return std::make_unique<TransformedPrimitive>(std::make_unique<SphereShape>(c, r), math::Transform(),
-                                                  &kMaterial, 0, inverse);
+    return std::make_unique<TransformedPrimitive>(std::make_unique<SphereShape>(c, r),
+                                                  math::Transform(), &kMaterial, 0, inverse);
 }
 
 std::unique_ptr<CsgPrimitive> TwoSpheres(Op op, bool inverse = false) {
@@ -115,7 +115,8 @@ TEST_CASE("CSG property loop: merge crossings are on the union's boundary", "[cs
             kids.push_back(Sphere(c, r));
         }
         CsgPrimitive merge(Op::Merge, std::move(kids), false);
-        math::Ray ray{{rng.Uniform() - 0.5, rng.Uniform() - 0.5, -6}, {rng.Uniform() * 0.2 - 0.1, rng.Uniform() * 0.2 - 0.1, 1}};
+        math::Ray ray{{rng.Uniform() - 0.5, rng.Uniform() - 0.5, -6},
+                      {rng.Uniform() * 0.2 - 0.1, rng.Uniform() * 0.2 - 0.1, 1}};
         std::vector<SurfaceHit> hits;
         merge.IntersectAll(ray, 0, math::kInfinity, hits);
         REQUIRE(hits.size() % 2 == 0);  // a closed solid is entered and left

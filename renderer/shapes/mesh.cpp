@@ -32,7 +32,8 @@ MeshShape::MeshShape(std::vector<glm::dvec3> vertices, std::vector<glm::dvec3> n
 
 LocalHit MeshShape::MakeHit(std::uint32_t tri, double t, double b1, double b2) const {
     const std::uint32_t* idx = &tris_[3 * tri];
-    glm::dvec3 ng = glm::cross(vertices_[idx[1]] - vertices_[idx[0]], vertices_[idx[2]] - vertices_[idx[0]]);
+    glm::dvec3 ng =
+        glm::cross(vertices_[idx[1]] - vertices_[idx[0]], vertices_[idx[2]] - vertices_[idx[0]]);
     glm::dvec3 ns(0.0);
     if (!normals_.empty()) {
         glm::dvec3 n[3] = {normals_[idx[0]], normals_[idx[1]], normals_[idx[2]]};
@@ -51,7 +52,10 @@ bool MeshShape::Nearest(const Ray& ray, double tMin, double tMax, LocalHit* hit)
                                tFar, &t, &b1, &b2))
             return false;
         tFar = t;
-        bestTri = tri; bt = t; bb1 = b1; bb2 = b2;
+        bestTri = tri;
+        bt = t;
+        bb1 = b1;
+        bb2 = b2;
         return true;
     });
     if (found) *hit = MakeHit(bestTri, bt, bb1, bb2);
@@ -64,9 +68,8 @@ int MeshShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int
     bvh_.Traverse(ray, tMin, far, [&](std::uint32_t tri, double&) {
         const std::uint32_t* idx = &tris_[3 * tri];
         double t, b1, b2;
-        if (n < maxHits &&
-            IntersectTriangle(ray, vertices_[idx[0]], vertices_[idx[1]], vertices_[idx[2]], tMin, tMax,
-                              &t, &b1, &b2))
+        if (n < maxHits && IntersectTriangle(ray, vertices_[idx[0]], vertices_[idx[1]],
+                                             vertices_[idx[2]], tMin, tMax, &t, &b1, &b2))
             out[n++] = MakeHit(tri, t, b1, b2);
         return false;
     });

@@ -23,6 +23,7 @@ class MeshShape : public Shape {
     bool Nearest(const Ray& ray, double tMin, double tMax, LocalHit* hit) const override;
     bool Inside(const glm::dvec3&) const override { return false; }
     size_t TriangleCount() const { return tris_.size() / 3; }
+
   private:
     LocalHit MakeHit(std::uint32_t tri, double t, double b1, double b2) const;
     std::vector<glm::dvec3> vertices_, normals_;

@@ -10,12 +10,16 @@ thread_local render::MethodCounters* tlsCounters = nullptr;
 thread_local render::MethodCounters tlsScratch;
 }  // namespace
 
-render::MethodCounters& ThreadCounters() { return tlsCounters ? *tlsCounters : tlsScratch; }
+render::MethodCounters& ThreadCounters() {
+    return tlsCounters ? *tlsCounters : tlsScratch;
+}
 
 CounterScope::CounterScope(render::MethodCounters* target) : previous_(tlsCounters) {
     tlsCounters = target;
 }
-CounterScope::~CounterScope() { tlsCounters = previous_; }
+CounterScope::~CounterScope() {
+    tlsCounters = previous_;
+}
 
 NurbsPrimitive::NurbsPrimitive(const render::NurbsInstance* instance,
                                const render::NurbsMethod* method, const Material* material)

@@ -21,6 +21,7 @@ class CounterScope {
     ~CounterScope();
     CounterScope(const CounterScope&) = delete;
     CounterScope& operator=(const CounterScope&) = delete;
+
   private:
     render::MethodCounters* previous_;
 };

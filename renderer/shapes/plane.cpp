@@ -5,7 +5,9 @@
 
 namespace nsc::shapes {
 
-std::unique_ptr<Shape> PlaneShape::Create(const scene::Plane& s) { return std::make_unique<PlaneShape>(s.normal, s.distance); }
+std::unique_ptr<Shape> PlaneShape::Create(const scene::Plane& s) {
+    return std::make_unique<PlaneShape>(s.normal, s.distance);
+}
 
 PlaneShape::PlaneShape(const glm::dvec3& normal, double distance) {
     double len = glm::length(normal);
@@ -27,6 +29,8 @@ int PlaneShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, in
     return n;
 }
 
-bool PlaneShape::Inside(const glm::dvec3& p) const { return glm::dot(normal_, p) < distance_; }
+bool PlaneShape::Inside(const glm::dvec3& p) const {
+    return glm::dot(normal_, p) < distance_;
+}
 
 }  // namespace nsc::shapes

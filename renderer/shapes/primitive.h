@@ -39,7 +39,7 @@ struct SurfaceHit {
     glm::dvec3 ng{0.0, 0.0, 1.0};  ///< unit geometric normal, out of the solid
     glm::dvec3 ns{0.0, 0.0, 1.0};  ///< unit shading normal (interpolated, same side as ng)
     glm::dvec2 uv{0.0};
-    int objectIndex = -1;          ///< top-level object index
+    int objectIndex = -1;  ///< top-level object index
     const Material* material = nullptr;
     const Primitive* primitive = nullptr;  ///< the leaf primitive hit (not the CSG around it)
     int iterations = 0;

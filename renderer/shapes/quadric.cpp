@@ -23,7 +23,9 @@ double QuadricShape::Value(const glm::dvec3& p) const {
     return glm::dot(p, q_ * p) + 2.0 * glm::dot(l_, p) + j_;
 }
 
-glm::dvec3 QuadricShape::Gradient(const glm::dvec3& p) const { return 2.0 * (q_ * p + l_); }
+glm::dvec3 QuadricShape::Gradient(const glm::dvec3& p) const {
+    return 2.0 * (q_ * p + l_);
+}
 
 int QuadricShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const {
     // f(o + t d) = a t^2 + 2 b t + c.
@@ -56,6 +58,8 @@ int QuadricShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, 
     return n;
 }
 
-bool QuadricShape::Inside(const glm::dvec3& p) const { return Value(p) <= 0.0; }
+bool QuadricShape::Inside(const glm::dvec3& p) const {
+    return Value(p) <= 0.0;
+}
 
 }  // namespace nsc::shapes

@@ -23,8 +23,11 @@ bool Shape::Nearest(const Ray& ray, double tMin, double tMax, LocalHit* hit) con
 TransformedPrimitive::TransformedPrimitive(std::unique_ptr<Shape> shape,
                                            const math::Transform& worldFromObject,
                                            const Material* material, int objectIndex, bool inverse)
-    : shape_(std::move(shape)), worldFromObject_(worldFromObject), material_(material),
-      objectIndex_(objectIndex), inverse_(inverse) {
+    : shape_(std::move(shape)),
+      worldFromObject_(worldFromObject),
+      material_(material),
+      objectIndex_(objectIndex),
+      inverse_(inverse) {
     worldBounds_ = worldFromObject_(shape_->ObjectBounds());
 }
 
@@ -58,7 +61,8 @@ SurfaceHit TransformedPrimitive::ToWorld(const Ray& worldRay, const LocalHit& lo
     return h;
 }
 
-bool TransformedPrimitive::Intersect(const Ray& ray, double tMin, double tMax, SurfaceHit* hit) const {
+bool TransformedPrimitive::Intersect(const Ray& ray, double tMin, double tMax,
+                                     SurfaceHit* hit) const {
     if (!worldFromObject_.Valid()) return false;
     Ray local = worldFromObject_.IsIdentity() ? ray : worldFromObject_.Inverted()(ray);
     LocalHit lh;
@@ -79,8 +83,9 @@ void TransformedPrimitive::IntersectAll(const Ray& ray, double tMin, double tMax
 
 bool TransformedPrimitive::Inside(const glm::dvec3& worldPoint) const {
     if (!worldFromObject_.Valid()) return inverse_;
-    glm::dvec3 p = worldFromObject_.IsIdentity() ? worldPoint
-                                                 : glm::dvec3(worldFromObject_.Inverse() * glm::dvec4(worldPoint, 1.0));
+    glm::dvec3 p = worldFromObject_.IsIdentity()
+                       ? worldPoint
+                       : glm::dvec3(worldFromObject_.Inverse() * glm::dvec4(worldPoint, 1.0));
     return shape_->Inside(p) != inverse_;
 }
 

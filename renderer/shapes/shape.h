@@ -33,7 +33,8 @@ class Shape {
     virtual ~Shape() = default;
     virtual Bounds3 ObjectBounds() const = 0;
     /// Up to maxHits crossings with t in (tMin, tMax), any order; returns their count.
-    virtual int Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const = 0;
+    virtual int Hits(const Ray& ray, double tMin, double tMax, LocalHit* out,
+                     int maxHits) const = 0;
     /// Nearest crossing; the default picks it from Hits.
     virtual bool Nearest(const Ray& ray, double tMin, double tMax, LocalHit* hit) const;
     virtual bool Inside(const glm::dvec3& p) const = 0;

@@ -16,15 +16,25 @@ namespace nsc::shapes {
 namespace {
 
 struct ShapeFactory {
-    std::unique_ptr<Shape> operator()(const scene::Sphere& s) const { return SphereShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Sphere& s) const {
+        return SphereShape::Create(s);
+    }
     std::unique_ptr<Shape> operator()(const scene::Box& s) const { return BoxShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::Plane& s) const { return PlaneShape::Create(s); }
-    std::unique_ptr<Shape> operator()(const scene::Cylinder& s) const { return ConeShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Cylinder& s) const {
+        return ConeShape::Create(s);
+    }
     std::unique_ptr<Shape> operator()(const scene::Cone& s) const { return ConeShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::Torus& s) const { return TorusShape::Create(s); }
-    std::unique_ptr<Shape> operator()(const scene::Quadric& s) const { return QuadricShape::Create(s); }
-    std::unique_ptr<Shape> operator()(const scene::Triangle& s) const { return TriangleShape::Create(s); }
-    std::unique_ptr<Shape> operator()(const scene::SmoothTriangle& s) const { return TriangleShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Quadric& s) const {
+        return QuadricShape::Create(s);
+    }
+    std::unique_ptr<Shape> operator()(const scene::Triangle& s) const {
+        return TriangleShape::Create(s);
+    }
+    std::unique_ptr<Shape> operator()(const scene::SmoothTriangle& s) const {
+        return TriangleShape::Create(s);
+    }
     std::unique_ptr<Shape> operator()(const scene::Mesh& s) const { return MeshShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::NurbsPatch&) const { return nullptr; }
     std::unique_ptr<Shape> operator()(const scene::Csg&) const { return nullptr; }
@@ -32,6 +42,8 @@ struct ShapeFactory {
 
 }  // namespace
 
-std::unique_ptr<Shape> CreateShape(const scene::Shape& shape) { return std::visit(ShapeFactory{}, shape); }
+std::unique_ptr<Shape> CreateShape(const scene::Shape& shape) {
+    return std::visit(ShapeFactory{}, shape);
+}
 
 }  // namespace nsc::shapes

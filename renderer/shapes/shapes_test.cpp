@@ -9,11 +9,11 @@
 #include "renderer/math/rng.h"
 #include "renderer/shapes/box.h"
 #include "renderer/shapes/cone.h"
+#include "renderer/shapes/mesh.h"
 #include "renderer/shapes/plane.h"
 #include "renderer/shapes/quadric.h"
 #include "renderer/shapes/sphere.h"
 #include "renderer/shapes/torus.h"
-#include "renderer/shapes/mesh.h"
 #include "renderer/shapes/triangle.h"
 
 using namespace nsc;
@@ -37,14 +37,16 @@ glm::dvec3 RandomUnit(Rng& rng) {
 glm::dmat4 RandomTransform(Rng& rng) {
     glm::dvec3 t(rng.Uniform() * 10 - 5, rng.Uniform() * 10 - 5, rng.Uniform() * 10 - 5);
     glm::dvec3 s(0.3 + 2 * rng.Uniform(), 0.3 + 2 * rng.Uniform(), 0.3 + 2 * rng.Uniform());
-    return glm::translate(glm::dmat4(1.0), t) * glm::rotate(glm::dmat4(1.0), rng.Uniform() * 6.28, RandomUnit(rng)) *
+    return glm::translate(glm::dmat4(1.0), t) *
+           glm::rotate(glm::dmat4(1.0), rng.Uniform() * 6.28, RandomUnit(rng)) *
            glm::scale(glm::dmat4(1.0), s);
 }
 
 // Shoots rays from outside at sampled surface points; checks the hit is found at the point
 // with the right normal, and that inside/outside flip across the surface.
 void CheckShape(const std::function<std::unique_ptr<Shape>(Rng&)>& make,
-                const std::function<SurfaceSample(Rng&)>& sample, bool convex, bool solid, int seeds = 500) {
+                const std::function<SurfaceSample(Rng&)>& sample, bool convex, bool solid,
+                int seeds = 500) {
     static const Material material;
     int checked = 0;
     for (int seed = 0; seed < seeds; ++seed) {
@@ -100,7 +102,11 @@ TEST_CASE("Sphere: rays at sampled surface points hit them", "[shapes]") {
     glm::dvec3 c(0.5, -1, 2);
     double r = 1.5;
     CheckShape([&](Rng&) { return std::make_unique<SphereShape>(c, r); },
-               [&](Rng& rng) { glm::dvec3 n = RandomUnit(rng); return SurfaceSample{c + r * n, n}; }, true, true);
+               [&](Rng& rng) {
+                   glm::dvec3 n = RandomUnit(rng);
+                   return SurfaceSample{c + r * n, n};
+               },
+               true, true);
 }
 
 TEST_CASE("Box: rays at sampled surface points hit them", "[shapes]") {
@@ -124,7 +130,8 @@ TEST_CASE("Cylinder and cone: lateral surface and caps", "[shapes]") {
     glm::dvec3 base(0.2, -1, 0.3), cap(1, 2, -0.5);
     glm::dvec3 axis = glm::normalize(cap - base);
     double len = glm::length(cap - base);
-    glm::dvec3 ex = glm::normalize(glm::cross(axis, glm::dvec3(1, 0, 0))), ey = glm::cross(axis, ex);
+    glm::dvec3 ex = glm::normalize(glm::cross(axis, glm::dvec3(1, 0, 0))),
+               ey = glm::cross(axis, ex);
     for (double r1 : {0.7, 0.2, 0.0}) {
         double r0 = 0.7;
         double k = (r1 - r0) / len;
@@ -135,13 +142,15 @@ TEST_CASE("Cylinder and cone: lateral surface and caps", "[shapes]") {
             if (which < 0.6) {
                 double h = len * (0.02 + 0.96 * rng.Uniform());
                 double r = r0 + k * h;
-                return SurfaceSample{base + h * axis + r * radial, glm::normalize(radial - k * axis)};
+                return SurfaceSample{base + h * axis + r * radial,
+                                     glm::normalize(radial - k * axis)};
             }
             double rr = std::sqrt(rng.Uniform()) * 0.95;
             if (which < 0.8 || r1 == 0) return SurfaceSample{base + rr * r0 * radial, -axis};
             return SurfaceSample{cap + rr * r1 * radial, axis};
         };
-        CheckShape([&](Rng&) { return std::make_unique<ConeShape>(base, r0, cap, r1, false); }, sampler, true, true);
+        CheckShape([&](Rng&) { return std::make_unique<ConeShape>(base, r0, cap, r1, false); },
+                   sampler, true, true);
     }
     // An open cylinder has no caps: a ray along the axis passes through.
     ConeShape open(glm::dvec3(0), 1, glm::dvec3(0, 2, 0), 1, true);
@@ -157,7 +166,8 @@ TEST_CASE("Torus: sampled points, four crossings and inside", "[shapes]") {
                [&](Rng& rng) {
                    double theta = rng.Uniform() * 2 * M_PI, phi = rng.Uniform() * 2 * M_PI;
                    glm::dvec3 ring(R * std::cos(theta), 0, R * std::sin(theta));
-                   glm::dvec3 n(std::cos(phi) * std::cos(theta), std::sin(phi), std::cos(phi) * std::sin(theta));
+                   glm::dvec3 n(std::cos(phi) * std::cos(theta), std::sin(phi),
+                                std::cos(phi) * std::sin(theta));
                    return SurfaceSample{ring + r * n, n};
                },
                false, true, 1000);
@@ -179,7 +189,8 @@ TEST_CASE("Torus: sampled points, four crossings and inside", "[shapes]") {
     double tmin = 1e300;
     for (int i = 0; i < n; ++i) tmin = std::min(tmin, hits[i].t);
     REQUIRE(tmin == Approx(1e6 - 2.5).epsilon(1e-12));
-    REQUIRE(torus.Hits(math::Ray{{0, 5, 0}, {0, -1, 0}}, 0, math::kInfinity, hits, 8) == 0);  // the hole
+    REQUIRE(torus.Hits(math::Ray{{0, 5, 0}, {0, -1, 0}}, 0, math::kInfinity, hits, 8) ==
+            0);  // the hole
 }
 
 TEST_CASE("Triangles and meshes", "[shapes]") {
@@ -187,10 +198,14 @@ TEST_CASE("Triangles and meshes", "[shapes]") {
     glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
     auto sampler = [&](Rng& rng) {
         double u = rng.Uniform(), v = rng.Uniform();
-        if (u + v > 1) { u = 1 - u; v = 1 - v; }
+        if (u + v > 1) {
+            u = 1 - u;
+            v = 1 - v;
+        }
         return SurfaceSample{a + u * (b - a) + v * (c - a), n};
     };
-    CheckShape([&](Rng&) { return std::make_unique<TriangleShape>(a, b, c); }, sampler, true, false);
+    CheckShape([&](Rng&) { return std::make_unique<TriangleShape>(a, b, c); }, sampler, true,
+               false);
     // A mesh of many random triangles agrees with testing each triangle alone.
     Rng rng(99);
     std::vector<glm::dvec3> verts;
@@ -205,11 +220,14 @@ TEST_CASE("Triangles and meshes", "[shapes]") {
     MeshShape mesh(verts, {}, idx);
     REQUIRE(mesh.TriangleCount() == 300);
     for (int i = 0; i < 500; ++i) {
-        math::Ray ray{{rng.Uniform() * 10, rng.Uniform() * 10, -5}, glm::normalize(glm::dvec3(rng.Uniform() - 0.5, rng.Uniform() - 0.5, 1))};
+        math::Ray ray{{rng.Uniform() * 10, rng.Uniform() * 10, -5},
+                      glm::normalize(glm::dvec3(rng.Uniform() - 0.5, rng.Uniform() - 0.5, 1))};
         double best = math::kInfinity;
         for (int t = 0; t < 300; ++t) {
             double tt, b1, b2;
-            if (IntersectTriangle(ray, verts[3 * t], verts[3 * t + 1], verts[3 * t + 2], 0, best, &tt, &b1, &b2)) best = tt;
+            if (IntersectTriangle(ray, verts[3 * t], verts[3 * t + 1], verts[3 * t + 2], 0, best,
+                                  &tt, &b1, &b2))
+                best = tt;
         }
         LocalHit h;
         bool found = mesh.Nearest(ray, 0, math::kInfinity, &h);
@@ -238,13 +256,14 @@ TEST_CASE("Plane: unbounded, inside below the normal", "[shapes]") {
 
 TEST_CASE("Inverse flips inside and normals", "[shapes]") {
     static const Material material;
-    TransformedPrimitive sphere(std::make_unique<SphereShape>(glm::dvec3(0), 1), math::Transform(), &material, 0, true);
+    TransformedPrimitive sphere(std::make_unique<SphereShape>(glm::dvec3(0), 1), math::Transform(),
+                                &material, 0, true);
     REQUIRE_FALSE(sphere.Inside({0, 0, 0}));
     REQUIRE(sphere.Inside({0, 0, 2}));
     SurfaceHit h;
     REQUIRE(sphere.Intersect(math::Ray{{0, 0, -5}, {0, 0, 1}}, 0, math::kInfinity, &h));
     REQUIRE(h.ng.z == Approx(1));  // out of the inverted solid = into the sphere
-    REQUIRE(sphere.Bounded());  // its crossings are on the sphere
+    REQUIRE(sphere.Bounded());     // its crossings are on the sphere
     REQUIRE_FALSE(sphere.SolidBounds().Finite());
 }
 
@@ -279,7 +298,8 @@ TEST_CASE("Quadric: an ellipsoid's sampled surface points are hit with its norma
                true, true);
 }
 
-TEST_CASE("Quadric: a rotated hyperboloid (mixed and linear terms) is hit where it is", "[shapes]") {
+TEST_CASE("Quadric: a rotated hyperboloid (mixed and linear terms) is hit where it is",
+          "[shapes]") {
     // x^2 + y^2 - z^2 - 1 = 0 (one sheet), turned and moved.
     const glm::dmat3 R(glm::rotate(glm::dmat4(1.0), 0.7, glm::normalize(glm::dvec3(1, 2, -0.5))));
     const glm::dvec3 t(0.4, -0.3, 1.2);
@@ -288,7 +308,8 @@ TEST_CASE("Quadric: a rotated hyperboloid (mixed and linear terms) is hit where 
     CheckShape([&](Rng&) { return QuadricShape::Create(q); },
                [&](Rng& rng) {
                    const double u = rng.Uniform() * 2 * M_PI, v = rng.Uniform() * 2 - 1;
-                   const glm::dvec3 local(std::cosh(v) * std::cos(u), std::cosh(v) * std::sin(u), std::sinh(v));
+                   const glm::dvec3 local(std::cosh(v) * std::cos(u), std::cosh(v) * std::sin(u),
+                                          std::sinh(v));
                    const glm::dvec3 p = R * local + t;
                    REQUIRE(std::abs(shape.Value(p)) < 1e-9);
                    return SurfaceSample{p, glm::normalize(shape.Gradient(p))};
@@ -307,7 +328,8 @@ TEST_CASE("Quadric: the linear case, a tangent ray, and the apex of a cone", "[s
     const math::Ray up{{0.3, 0.2, -5}, {0, 0, 2}};
     REQUIRE(p.Hits(up, 0, math::kInfinity, hits, Shape::kMaxHits) == 1);
     CHECK(hits[0].t == Approx((0.13 + 5) / 2));
-    CHECK(glm::dot(glm::normalize(hits[0].n), glm::normalize(glm::dvec3(0.6, 0.4, -1))) == Approx(1.0));
+    CHECK(glm::dot(glm::normalize(hits[0].n), glm::normalize(glm::dvec3(0.6, 0.4, -1))) ==
+          Approx(1.0));
     CHECK(p.Inside({0, 0, 1}));
     CHECK_FALSE(p.Inside({2, 0, 1}));
 
@@ -317,7 +339,8 @@ TEST_CASE("Quadric: the linear case, a tangent ray, and the apex of a cone", "[s
     sphere.constant = -1;
     QuadricShape s(sphere);
     CHECK(s.Hits(math::Ray{{1, -5, 0}, {0, 1, 0}}, 0, math::kInfinity, hits, Shape::kMaxHits) == 0);
-    REQUIRE(s.Hits(math::Ray{{0.5, -5, 0}, {0, 1, 0}}, 0, math::kInfinity, hits, Shape::kMaxHits) == 2);
+    REQUIRE(s.Hits(math::Ray{{0.5, -5, 0}, {0, 1, 0}}, 0, math::kInfinity, hits, Shape::kMaxHits) ==
+            2);
     CHECK(std::min(hits[0].t, hits[1].t) == Approx(5 - std::sqrt(0.75)));
     CHECK(std::max(hits[0].t, hits[1].t) == Approx(5 + std::sqrt(0.75)));
     CHECK(s.Inside({0, 0, 0}));
@@ -330,11 +353,13 @@ TEST_CASE("Quadric: the linear case, a tangent ray, and the apex of a cone", "[s
     cone.square = {1, 1, -1};
     cone.constant = 0;
     QuadricShape c(cone);
-    REQUIRE(c.Hits(math::Ray{{0.5, 0, -2}, {0, 0, 1}}, 0, math::kInfinity, hits, Shape::kMaxHits) == 2);
+    REQUIRE(c.Hits(math::Ray{{0.5, 0, -2}, {0, 0, 1}}, 0, math::kInfinity, hits, Shape::kMaxHits) ==
+            2);
     for (int i = 0; i < 2; ++i) {
         const double z = -2 + hits[i].t;
         CHECK(std::abs(z) == Approx(0.5));
-        CHECK(glm::dot(glm::normalize(hits[i].n), glm::normalize(glm::dvec3(1, 0, -2 * z))) == Approx(1.0));
+        CHECK(glm::dot(glm::normalize(hits[i].n), glm::normalize(glm::dvec3(1, 0, -2 * z))) ==
+              Approx(1.0));
     }
     CHECK(c.Hits(math::Ray{{0, 0, -2}, {0, 0, 1}}, 0, math::kInfinity, hits, Shape::kMaxHits) == 0);
     CHECK(c.Gradient({0, 0, 0}) == glm::dvec3(0.0));

@@ -5,7 +5,9 @@
 
 namespace nsc::shapes {
 
-std::unique_ptr<Shape> SphereShape::Create(const scene::Sphere& s) { return std::make_unique<SphereShape>(s.center, s.radius); }
+std::unique_ptr<Shape> SphereShape::Create(const scene::Sphere& s) {
+    return std::make_unique<SphereShape>(s.center, s.radius);
+}
 
 Bounds3 SphereShape::ObjectBounds() const {
     double r = std::abs(radius_);

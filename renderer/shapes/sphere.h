@@ -11,10 +11,12 @@ namespace nsc::shapes {
 class SphereShape : public Shape {
   public:
     static std::unique_ptr<Shape> Create(const scene::Sphere& s);
-    SphereShape(const glm::dvec3& center, double radius) : center_(center), radius_(std::abs(radius)) {}
+    SphereShape(const glm::dvec3& center, double radius)
+        : center_(center), radius_(std::abs(radius)) {}
     Bounds3 ObjectBounds() const override;
     int Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const override;
     bool Inside(const glm::dvec3& p) const override;
+
   private:
     glm::dvec3 center_;
     double radius_;

@@ -7,7 +7,9 @@
 
 namespace nsc::shapes {
 
-std::unique_ptr<Shape> TorusShape::Create(const scene::Torus& s) { return std::make_unique<TorusShape>(s.major, s.minor); }
+std::unique_ptr<Shape> TorusShape::Create(const scene::Torus& s) {
+    return std::make_unique<TorusShape>(s.major, s.minor);
+}
 
 Bounds3 TorusShape::ObjectBounds() const {
     double R = std::abs(major_), r = std::abs(minor_);
@@ -33,11 +35,8 @@ int TorusShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, in
     if (!(lo <= hi)) return 0;
     double K = c0 + R * R - r * r;
     double R4 = 4 * R * R;
-    double coeffs[5] = {K * K - R4 * (o.x * o.x + o.z * o.z),
-                        -2 * R4 * (o.x * d.x + o.z * d.z),
-                        2 * K - R4 * (d.x * d.x + d.z * d.z),
-                        0.0,
-                        1.0};
+    double coeffs[5] = {K * K - R4 * (o.x * o.x + o.z * o.z), -2 * R4 * (o.x * d.x + o.z * d.z),
+                        2 * K - R4 * (d.x * d.x + d.z * d.z), 0.0, 1.0};
     double roots[4];
     int nr = math::SolvePolynomial(coeffs, lo, hi, roots);
     int n = 0;

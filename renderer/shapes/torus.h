@@ -16,6 +16,7 @@ class TorusShape : public Shape {
     Bounds3 ObjectBounds() const override;
     int Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const override;
     bool Inside(const glm::dvec3& p) const override;
+
   private:
     double major_, minor_;
 };

@@ -55,12 +55,17 @@ Bounds3 TriangleShape::ObjectBounds() const {
     return b;
 }
 
-int TriangleShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const {
+int TriangleShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out,
+                        int maxHits) const {
     double t, b1, b2;
-    if (maxHits < 1 || !IntersectTriangle(ray, p_[0], p_[1], p_[2], tMin, tMax, &t, &b1, &b2)) return 0;
+    if (maxHits < 1 || !IntersectTriangle(ray, p_[0], p_[1], p_[2], tMin, tMax, &t, &b1, &b2))
+        return 0;
     glm::dvec3 ng = glm::cross(p_[1] - p_[0], p_[2] - p_[0]);
-    out[0] = LocalHit{t, ng, smooth_ ? SmoothShadingNormal(glm::normalize(ng), n_, b1, b2) : glm::dvec3(0.0),
-                      {b1, b2}};
+    out[0] =
+        LocalHit{t,
+                 ng,
+                 smooth_ ? SmoothShadingNormal(glm::normalize(ng), n_, b1, b2) : glm::dvec3(0.0),
+                 {b1, b2}};
     return 1;
 }
 

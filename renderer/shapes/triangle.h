@@ -30,6 +30,7 @@ class TriangleShape : public Shape {
     Bounds3 ObjectBounds() const override;
     int Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const override;
     bool Inside(const glm::dvec3&) const override { return false; }
+
   private:
     glm::dvec3 p_[3], n_[3];
     bool smooth_;

@@ -41,12 +41,12 @@ struct Point2 {
 }  // namespace
 
 struct OsdNet::Impl {
-    int padU = 0, padV = 0;                    // padded vertex counts
-    std::vector<Point3> coarse;                // padded net
+    int padU = 0, padV = 0;      // padded vertex counts
+    std::vector<Point3> coarse;  // padded net
     std::unique_ptr<Far::TopologyRefiner> adaptive;
     std::unique_ptr<Far::PatchTable> patches;
     std::unique_ptr<Far::PatchMap> patchMap;
-    std::vector<Point3> all;                   // refined + local points for patch evaluation
+    std::vector<Point3> all;  // refined + local points for patch evaluation
     std::vector<int> vertsPerFace, faceVerts;
 
     std::unique_ptr<Far::TopologyRefiner> NewRefiner() const {
@@ -58,8 +58,7 @@ struct OsdNet::Impl {
         Sdc::Options sdc;
         sdc.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER);
         using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-        Far::TopologyRefiner* r =
-            Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, sdc));
+        Far::TopologyRefiner* r = Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, sdc));
         if (!r) throw std::runtime_error("OpenSubdiv could not build the topology");
         return std::unique_ptr<Far::TopologyRefiner>(r);
     }

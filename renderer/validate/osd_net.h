@@ -23,8 +23,8 @@ namespace nsc::validate {
 /// u = u0 + (x - 1) * du; likewise v. A uniform knot vector with spacing h gives u0 = U[3],
 /// du = h; a cubic Bézier patch after the basis change gives u0 = its u0, du = its width.
 struct UniformNet {
-    int countU = 4, countV = 4;          ///< >= 4 each
-    std::vector<glm::dvec3> points;      ///< u fastest
+    int countU = 4, countV = 4;      ///< >= 4 each
+    std::vector<glm::dvec3> points;  ///< u fastest
     double u0 = 0, du = 1, v0 = 0, dv = 1;
 };
 

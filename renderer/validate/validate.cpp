@@ -36,12 +36,18 @@ bool BezierKnots(const std::vector<double>& k) {
 
 const char* EligibilityName(Eligibility e) {
     switch (e) {
-        case Eligibility::UniformBSpline: return "uniform B-spline net";
-        case Eligibility::BezierPatches: return "Bezier patches (basis change)";
-        case Eligibility::Rational: return "rational";
-        case Eligibility::NotBicubic: return "not bicubic";
-        case Eligibility::NonUniform: return "non-uniform knots";
-        case Eligibility::Invalid: return "invalid";
+        case Eligibility::UniformBSpline:
+            return "uniform B-spline net";
+        case Eligibility::BezierPatches:
+            return "Bezier patches (basis change)";
+        case Eligibility::Rational:
+            return "rational";
+        case Eligibility::NotBicubic:
+            return "not bicubic";
+        case Eligibility::NonUniform:
+            return "non-uniform knots";
+        case Eligibility::Invalid:
+            return "invalid";
     }
     return "?";
 }
@@ -67,8 +73,7 @@ Eligibility CheckEligibility(const nurbs::Surface& s, std::string* reason) {
     if (bu && bv) return say(Eligibility::BezierPatches, "");
     return say(Eligibility::NonUniform,
                std::string("knots are neither uniformly spaced nor of Bezier form (") +
-                   (uu || bu ? "v" : "u") +
-                   " knots); OpenSubdiv represents only uniform spans");
+                   (uu || bu ? "v" : "u") + " knots); OpenSubdiv represents only uniform spans");
 }
 
 std::vector<UniformNet> ToUniformNets(const nurbs::Surface& s) {
@@ -111,8 +116,8 @@ std::vector<UniformNet> ToUniformNets(const nurbs::Surface& s) {
 ValidationReport ValidateSurface(const nurbs::Surface& s, const ValidateOptions& options) {
     ValidationReport r;
     r.eligibility = CheckEligibility(s, &r.reason);
-    r.eligible = r.eligibility == Eligibility::UniformBSpline ||
-                 r.eligibility == Eligibility::BezierPatches;
+    r.eligible =
+        r.eligibility == Eligibility::UniformBSpline || r.eligibility == Eligibility::BezierPatches;
     if (!r.eligible) return r;
     r.bound = options.bound > 0 ? options.bound
                                 : 1e-12 * std::max(1.0, glm::length(s.HullBounds().Diagonal()));
@@ -129,7 +134,8 @@ ValidationReport ValidateSurface(const nurbs::Surface& s, const ValidateOptions&
                         const double u = net.u0 + (a + double(x) / S) * net.du;
                         const double v = net.v0 + (b + double(y) / S) * net.dv;
                         const double d = glm::length(s.Evaluate(u, v) - osd.EvaluateLimit(u, v));
-                        r.maxEvalDeviation = std::max(r.maxEvalDeviation, std::isnan(d) ? INFINITY : d);
+                        r.maxEvalDeviation =
+                            std::max(r.maxEvalDeviation, std::isnan(d) ? INFINITY : d);
                         ++r.samples;
                     }
         ReferenceMesh m = osd.LimitMesh(r.level, s.URange(), s.VRange());

@@ -23,20 +23,20 @@ class Surface;
 namespace nsc::validate {
 
 enum class Eligibility {
-    UniformBSpline,   ///< uniform knots in both directions: the control net itself
-    BezierPatches,    ///< Bézier-form knots: each patch through the basis change
-    Rational,         ///< weights differ
-    NotBicubic,       ///< an order other than 4
-    NonUniform,       ///< knots neither uniform nor of Bézier form
-    Invalid,          ///< an empty surface
+    UniformBSpline,  ///< uniform knots in both directions: the control net itself
+    BezierPatches,   ///< Bézier-form knots: each patch through the basis change
+    Rational,        ///< weights differ
+    NotBicubic,      ///< an order other than 4
+    NonUniform,      ///< knots neither uniform nor of Bézier form
+    Invalid,         ///< an empty surface
 };
 
 const char* EligibilityName(Eligibility e);
 
 struct ValidateOptions {
-    int level = 4;            ///< uniform refinement level of the reference meshes (0..7)
-    int samplesPerSpan = 8;   ///< evaluation samples per span and direction (plus the ends)
-    bool buildMesh = true;    ///< also build the limit-projected reference mesh
+    int level = 4;           ///< uniform refinement level of the reference meshes (0..7)
+    int samplesPerSpan = 8;  ///< evaluation samples per span and direction (plus the ends)
+    bool buildMesh = true;   ///< also build the limit-projected reference mesh
     /// Largest acceptable deviation; <= 0 means 1e-12 * max(1, hull diagonal).
     double bound = 0;
 };

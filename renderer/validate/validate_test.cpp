@@ -53,8 +53,7 @@ void RequireValid(const nurbs::Surface& s, const char* what) {
 
 }  // namespace
 
-TEST_CASE("validate: teapot and teacup match OpenSubdiv's limit surface to 1e-12",
-          "[validate]") {
+TEST_CASE("validate: teapot and teacup match OpenSubdiv's limit surface to 1e-12", "[validate]") {
     for (const char* file : {"teaset/teapot.txt", "teaset/teacup.txt"}) {
         const auto set = nurbs::testing::LoadTeaset(nurbs::testing::TestData(file));
         REQUIRE(set.size() >= 26);

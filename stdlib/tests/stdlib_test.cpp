@@ -41,8 +41,7 @@ Evaluated Run(const std::string& text) {
     options.useEnvironmentIncludePath = false;
     Evaluated e;
     const lang::Result r = lang::EvaluateString(
-        text, "stdlib_test.pov", options,
-        [&](const lang::Diagnostic& d) { e.messages += d.text; });
+        text, "stdlib_test.pov", options, [&](const lang::Diagnostic& d) { e.messages += d.text; });
     e.errors = r.errors;
     if (r.scene)
         for (const auto& o : r.scene->objects) Collect(o, e);
@@ -79,9 +78,10 @@ double WorstOver(const nurbs::Surface& s, int n, F f) {
 
 TEST_CASE("stdlib: NURBS_Sphere and NURBS_Torus are exact and equal the C++ primitives",
           "[stdlib]") {
-    const Evaluated e = Run("#include \"nurbs_shapes.inc\"\n"
-                            "object { NURBS_Sphere(<0.5, -2, 3>, 1.5) }\n"
-                            "NURBS_Torus(3, 0.8)\n");
+    const Evaluated e =
+        Run("#include \"nurbs_shapes.inc\"\n"
+            "object { NURBS_Sphere(<0.5, -2, 3>, 1.5) }\n"
+            "NURBS_Torus(3, 0.8)\n");
     INFO(e.messages);
     REQUIRE(e.errors == 0);
     REQUIRE(e.surfaces.size() == 2);
@@ -103,11 +103,12 @@ TEST_CASE("stdlib: NURBS_Sphere and NURBS_Torus are exact and equal the C++ prim
 }
 
 TEST_CASE("stdlib: cone, cylinder and disk are exact", "[stdlib]") {
-    const Evaluated e = Run("#include \"nurbs_shapes.inc\"\n"
-                            "NURBS_Cone(<1, 2, 3>, 0.7, <-1, 0.5, 4>, 0.2)\n"
-                            "NURBS_Cylinder(<0, 0, 0>, <0, 2, 0>, 1)\n"
-                            "NURBS_Disk(<1, 1, 1>, <0.3, 1, -2>, 2)\n"
-                            "NURBS_Capped_Cylinder(<0, 0, 0>, <0, 1, 0>, 0.5)\n");
+    const Evaluated e =
+        Run("#include \"nurbs_shapes.inc\"\n"
+            "NURBS_Cone(<1, 2, 3>, 0.7, <-1, 0.5, 4>, 0.2)\n"
+            "NURBS_Cylinder(<0, 0, 0>, <0, 2, 0>, 1)\n"
+            "NURBS_Disk(<1, 1, 1>, <0.3, 1, -2>, 2)\n"
+            "NURBS_Capped_Cylinder(<0, 0, 0>, <0, 1, 0>, 0.5)\n");
     INFO(e.messages);
     REQUIRE(e.errors == 0);
     REQUIRE(e.surfaces.size() == 6);
@@ -164,8 +165,8 @@ NURBS_Loft(3, 4, CK, 4, LC, 4)
     REQUIRE(e.errors == 0);
     REQUIRE(e.surfaces.size() == 4);
     // Revolve: each v-column is the profile turned about +y.
-    std::vector<glm::dvec4> prof{{0.2, 0, 0, 1}, {1, 0.5, 0, 2}, {0.4, 1, 0, 0.5}, {0.9, 1.5, 0, 1},
-                                 {0.3, 2, 0, 1}};
+    std::vector<glm::dvec4> prof{
+        {0.2, 0, 0, 1}, {1, 0.5, 0, 2}, {0.4, 1, 0, 0.5}, {0.9, 1.5, 0, 1}, {0.3, 2, 0, 1}};
     nurbs::ProfileCurve pc{4, {0, 0, 0, 0, 0.4, 1, 1, 1, 1}, prof};
     REQUIRE(NetDistance(e.surfaces[0], nurbs::Revolve(pc)) <= 1e-15);
     // Curves as surfaces (v linear, both rows the curve) to evaluate them with the kernel.
@@ -216,17 +217,19 @@ NURBS_Loft(3, 4, CK, 4, LC, 4)
 }
 
 TEST_CASE("stdlib: builder misuse is reported at the call", "[stdlib]") {
-    const Evaluated e = Run("#include \"nurbs_shapes.inc\"\n"
-                            "NURBS_Cone(<1, 2, 3>, 1, <1, 2, 3>, 1)\n");
+    const Evaluated e =
+        Run("#include \"nurbs_shapes.inc\"\n"
+            "NURBS_Cone(<1, 2, 3>, 1, <1, 2, 3>, 1)\n");
     REQUIRE(e.errors > 0);
     REQUIRE_THAT(e.messages, Catch::Contains("NURBS_Cone: base and cap coincide"));
 }
 
 TEST_CASE("stdlib: teapot.inc and teacup.inc are the Newell data, exact and OpenSubdiv-valid",
           "[stdlib]") {
-    const Evaluated e = Run("#include \"teapot.inc\"\n#include \"teacup.inc\"\n"
-                            "object { Teapot }\nobject { Teacup }\n"
-                            "object { Teapot_Lid }\n");
+    const Evaluated e =
+        Run("#include \"teapot.inc\"\n#include \"teacup.inc\"\n"
+            "object { Teapot }\nobject { Teacup }\n"
+            "object { Teapot_Lid }\n");
     INFO(e.messages);
     REQUIRE(e.errors == 0);
     REQUIRE(e.surfaces.size() == 32 + 26 + 8);

@@ -41,8 +41,8 @@
 
 #include "lang/lang.h"
 #include "renderer/accel/bvh.h"
-#include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/methods/nurbs_method.h"
+#include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/nurbs/test_support.h"
 
 using namespace nsc;
@@ -102,7 +102,8 @@ struct Bench {
         lang::Result result = lang::EvaluateFile(path, options, [&](const lang::Diagnostic& d) {
             if (d.severity == lang::Diagnostic::Severity::Error) messages += d.text;
         });
-        if (!result.scene) throw std::runtime_error(messages.empty() ? path + ": cannot read" : messages);
+        if (!result.scene)
+            throw std::runtime_error(messages.empty() ? path + ": cannot read" : messages);
         const scene::Description& desc = *result.scene;
         camera = desc.camera;
         std::vector<std::pair<const scene::Object*, int>> top;
@@ -121,7 +122,8 @@ struct Bench {
         Place(placement, objectIndex);
         const std::size_t slash = path.find_last_of('/');
         label = path.substr(slash == std::string::npos ? 0 : slash + 1);
-        if (label.size() > 4 && label.compare(label.size() - 4, 4, ".nsc") == 0) label.resize(label.size() - 4);
+        if (label.size() > 4 && label.compare(label.size() - 4, 4, ".nsc") == 0)
+            label.resize(label.size() - 4);
     }
 
     /// As the renderer decides what is top level (render/scene_geometry.cpp): a union that is
@@ -150,8 +152,9 @@ struct Bench {
             const nurbs::Bounds3 b = surfaces[i].HullBounds();
             math::Bounds3 w;
             for (int c = 0; c < 8; ++c)
-                w.Extend(glm::dvec3(m * glm::dvec4((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y,
-                                                   (c & 4) ? b.hi.z : b.lo.z, 1.0)));
+                w.Extend(
+                    glm::dvec3(m * glm::dvec4((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y,
+                                              (c & 4) ? b.hi.z : b.lo.z, 1.0)));
             worldBoxes.push_back(w);
         }
         top.Build(worldBoxes, 1);
@@ -177,14 +180,15 @@ struct Bench {
                     bool found = false;
                     if (cam) {
                         int inst = -1;
-                        found = cam->IntersectCamera(px, py, ray, 1e-9, HUGE_VAL, &inst, &h, r.counters);
+                        found = cam->IntersectCamera(px, py, ray, 1e-9, HUGE_VAL, &inst, &h,
+                                                     r.counters);
                     } else {
                         double tMax = HUGE_VAL;
                         found = top.Traverse(math::Ray{ray.origin, ray.direction}, 1e-9, tMax,
                                              [&](std::uint32_t i, double& tFar) {
                                                  NurbsHit hh;
-                                                 if (!method.Intersect(instances[i], ray, 1e-9, tFar, &hh,
-                                                                       r.counters))
+                                                 if (!method.Intersect(instances[i], ray, 1e-9,
+                                                                       tFar, &hh, r.counters))
                                                      return false;
                                                  tFar = hh.t;
                                                  h = hh;
@@ -215,7 +219,9 @@ struct Bench {
     }
 };
 
-scene::NurbsMethod KindOf(const std::string& n) { return scene::NurbsMethodNamed(n); }
+scene::NurbsMethod KindOf(const std::string& n) {
+    return scene::NurbsMethodNamed(n);
+}
 
 }  // namespace
 
@@ -229,47 +235,67 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : ""; };
-        if (a == "--size") bench.size = std::max(8, std::atoi(next()));
-        else if (a == "--only") only = next();
-        else if (a == "--methods") methodList = std::string(",") + next() + ",";
-        else if (a == "--scene") scenePath = next();
-        else if (a == "-I") includes.push_back(next());
-        else if (a == "--threads") onlyThreads = std::max(1, std::atoi(next()));
-        else if (a == "--clip-stride") clipStride = std::max(1, std::atoi(next()));
-        else if (a == "--martin-c") params.martinFlatness = std::atof(next());
-        else if (a == "--repeat") bench.repeat = std::max(1, std::atoi(next()));
-        else if (a == "--no-batch") params.batchCounters = false;
-        else if (a == "--mesh-n") params.meshSegmentsPerSpan = std::max(1, std::atoi(next()));
+        if (a == "--size")
+            bench.size = std::max(8, std::atoi(next()));
+        else if (a == "--only")
+            only = next();
+        else if (a == "--methods")
+            methodList = std::string(",") + next() + ",";
+        else if (a == "--scene")
+            scenePath = next();
+        else if (a == "-I")
+            includes.push_back(next());
+        else if (a == "--threads")
+            onlyThreads = std::max(1, std::atoi(next()));
+        else if (a == "--clip-stride")
+            clipStride = std::max(1, std::atoi(next()));
+        else if (a == "--martin-c")
+            params.martinFlatness = std::atof(next());
+        else if (a == "--repeat")
+            bench.repeat = std::max(1, std::atoi(next()));
+        else if (a == "--no-batch")
+            params.batchCounters = false;
+        else if (a == "--mesh-n")
+            params.meshSegmentsPerSpan = std::max(1, std::atoi(next()));
         else {
-            std::fprintf(stderr, "usage: %s [--size N] [--only seedmap|martin|clip|mesh] [--threads T] "
-                                 "[--methods A,B] [--clip-stride S] [--martin-c C] [--mesh-n N] [--no-batch] "
-                                 "[--repeat R] [--scene FILE.nsc [-I DIR]...]\n", argv[0]);
+            std::fprintf(
+                stderr,
+                "usage: %s [--size N] [--only seedmap|martin|clip|mesh] [--threads T] "
+                "[--methods A,B] [--clip-stride S] [--martin-c C] [--mesh-n N] [--no-batch] "
+                "[--repeat R] [--scene FILE.nsc [-I DIR]...]\n",
+                argv[0]);
             return 2;
         }
     }
     try {
-        if (scenePath.empty()) bench.Load();
-        else bench.LoadScene(scenePath, includes);
+        if (scenePath.empty())
+            bench.Load();
+        else
+            bench.LoadScene(scenePath, includes);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "nsc_methods_bench: %s\n", e.what());
         return 1;
     }
-    std::printf("%s, %d patches, %dx%d camera rays, one per pixel, image traced %d times per "
-                "timing; hardware threads %u\n",
-                bench.label.c_str(), int(bench.instances.size()), bench.size, bench.size, bench.repeat,
-                std::thread::hardware_concurrency());
-    std::printf("martin C = %g, mesh N = %d per span; clip every %d-th pixel in x and y; counters %s\n",
-                params.martinFlatness, params.meshSegmentsPerSpan, clipStride,
-                params.batchCounters ? "batched per thread" : "per ray into the map");
+    std::printf(
+        "%s, %d patches, %dx%d camera rays, one per pixel, image traced %d times per "
+        "timing; hardware threads %u\n",
+        bench.label.c_str(), int(bench.instances.size()), bench.size, bench.size, bench.repeat,
+        std::thread::hardware_concurrency());
+    std::printf(
+        "martin C = %g, mesh N = %d per span; clip every %d-th pixel in x and y; counters %s\n",
+        params.martinFlatness, params.meshSegmentsPerSpan, clipStride,
+        params.batchCounters ? "batched per thread" : "per ray into the map");
     std::printf("%-8s %3s %9s %9s %9s %9s %11s %13s %13s\n", "method", "thr", "build s", "wall s",
                 "cpu s", "rays", "nurbs hits", "hits/s/core", "hits/cpu-s");
     const char* names[] = {"seedmap", "martin", "clip", "mesh"};
     double wall1[4] = {}, wall2[4] = {}, cpu1[4] = {}, cpu2[4] = {};
     for (int m = 0; m < 4; ++m) {
         if (!only.empty() && only != names[m]) continue;
-        if (!methodList.empty() && methodList.find(std::string(",") + names[m] + ",") == std::string::npos)
+        if (!methodList.empty() &&
+            methodList.find(std::string(",") + names[m] + ",") == std::string::npos)
             continue;
-        auto method = CreateNurbsMethod(KindOf(names[m]), std::string(names[m]) == "seedmap", params);
+        auto method =
+            CreateNurbsMethod(KindOf(names[m]), std::string(names[m]) == "seedmap", params);
         if (!method) {
             std::printf("%-8s unavailable\n", names[m]);
             continue;
@@ -278,7 +304,8 @@ int main(int argc, char** argv) {
         method->Build(bench.instances);
         if (auto* cam = dynamic_cast<CameraNurbsMethod*>(method.get()))
             cam->BuildForCamera(bench.camera, bench.size, bench.size);
-        const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();
+        const double build =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count();
         // The seed map's one-time OpenGL start-up (library load, context), part of `build`.
         std::map<std::string, double> timings;
         method->ReportTimings(timings);
@@ -292,25 +319,28 @@ int main(int argc, char** argv) {
             CALLGRIND_TOGGLE_COLLECT;
             (threads == 1 ? wall1 : wall2)[m] = r.wall / std::max<std::uint64_t>(r.rays, 1);
             (threads == 1 ? cpu1 : cpu2)[m] = r.cpu / std::max<std::uint64_t>(r.rays, 1);
-            std::printf("%-8s %3d %9.3f %9.3f %9.3f %9llu %11llu %13.3g %13.3g\n", names[m], threads,
-                        build, r.wall, r.cpu, (unsigned long long)r.rays, (unsigned long long)r.hits,
-                        r.hits / r.wall / threads, r.hits / r.cpu);
-            std::printf("RESULT scene=%s method=%s threads=%d patches=%d size=%d repeat=%d build_s=%.6f "
-                        "gl_once_s=%.6f wall_s=%.6f cpu_s=%.6f rays=%llu hits=%llu\n",
-                        bench.label.c_str(), names[m], threads, int(bench.instances.size()), bench.size,
-                        bench.repeat, build, glOnce, r.wall, r.cpu, (unsigned long long)r.rays,
-                        (unsigned long long)r.hits);
+            std::printf("%-8s %3d %9.3f %9.3f %9.3f %9llu %11llu %13.3g %13.3g\n", names[m],
+                        threads, build, r.wall, r.cpu, (unsigned long long)r.rays,
+                        (unsigned long long)r.hits, r.hits / r.wall / threads, r.hits / r.cpu);
+            std::printf(
+                "RESULT scene=%s method=%s threads=%d patches=%d size=%d repeat=%d build_s=%.6f "
+                "gl_once_s=%.6f wall_s=%.6f cpu_s=%.6f rays=%llu hits=%llu\n",
+                bench.label.c_str(), names[m], threads, int(bench.instances.size()), bench.size,
+                bench.repeat, build, glOnce, r.wall, r.cpu, (unsigned long long)r.rays,
+                (unsigned long long)r.hits);
             if (threads == 1 || onlyThreads) {
                 std::printf("          counters:");
-                for (const auto& [k, v] : r.counters) std::printf(" %s=%llu", k.c_str(), (unsigned long long)v);
+                for (const auto& [k, v] : r.counters)
+                    std::printf(" %s=%llu", k.c_str(), (unsigned long long)v);
                 std::printf("\n");
             }
         }
     }
     auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
     std::printf("\nper-ray time ratios (same run):\n");
-    std::printf("  seedmap/martin, 1 thread: wall %.3f  cpu %.3f   (target <= 0.5; paper 0.79-0.87)\n",
-                ratio(wall1[0], wall1[1]), ratio(cpu1[0], cpu1[1]));
+    std::printf(
+        "  seedmap/martin, 1 thread: wall %.3f  cpu %.3f   (target <= 0.5; paper 0.79-0.87)\n",
+        ratio(wall1[0], wall1[1]), ratio(cpu1[0], cpu1[1]));
     if (wall2[0] > 0 && wall2[1] > 0)
         std::printf("  seedmap/martin, 2 threads: wall %.3f  cpu %.3f\n", ratio(wall2[0], wall2[1]),
                     ratio(cpu2[0], cpu2[1]));

@@ -28,8 +28,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/methods/clip_method.h"
+#include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/methods/seedmap/seedmap_method.h"
 #include "renderer/nurbs/surface.h"
 #include "renderer/nurbs/test_support.h"
@@ -182,9 +182,11 @@ void BM_NewtonFromSeed(benchmark::State& state) {
     const double rate = double(converged) / double(state.iterations());
     state.SetItemsProcessed(state.iterations());
     state.counters["converged"] = rate;
-    state.counters["iter/solve"] = double(counts.iterations) / double(std::max<std::int64_t>(converged, 1));
+    state.counters["iter/solve"] =
+        double(counts.iterations) / double(std::max<std::int64_t>(converged, 1));
     // Good seeds on smooth surfaces: nearly every solve converges (a few rays graze).
-    if (rate < 0.95) Fail(state, "Newton converged on only " + std::to_string(rate) + " of good seeds");
+    if (rate < 0.95)
+        Fail(state, "Newton converged on only " + std::to_string(rate) + " of good seeds");
 }
 BENCHMARK(BM_NewtonFromSeed)->DenseRange(0, 2);
 
@@ -253,13 +255,15 @@ void BM_SeedMapBuild(benchmark::State& state) {
     SeedMapMethod method;
     const auto p0 = std::chrono::steady_clock::now();
     method.Build(grid.instances);  // Bézier pieces per patch: once per scene, not per camera
-    const double pieces = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+    const double pieces =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
     method.BuildForCamera(grid.camera, 512, 512);  // loads GL and creates the context once
     std::map<std::string, double> once;
     method.ReportTimings(once);
     if (!method.BuildStats().haveMap) {
         Fail(state, "no seed map: " + method.Warning());
-        for (auto _ : state) {}
+        for (auto _ : state) {
+        }
         return;
     }
     double tess = 0, raster = 0, total = 0;
@@ -278,14 +282,15 @@ void BM_SeedMapBuild(benchmark::State& state) {
     state.counters["triangles"] = double(method.BuildStats().triangles);
     // Every patch is in view and covers pixels: the map must name all of them.
     if (method.BuildStats().instancesInView != std::size_t(n))
-        Fail(state, std::to_string(method.BuildStats().instancesInView) + " of " + std::to_string(n) +
-                        " patches in view");
+        Fail(state, std::to_string(method.BuildStats().instancesInView) + " of " +
+                        std::to_string(n) + " patches in view");
     std::vector<bool> seen(n + 1, false);
     for (std::uint32_t id : method.Map().ids)
         if (id <= std::uint32_t(n)) seen[id] = true;
     int covered = 0;
     for (int k = 1; k <= n; ++k) covered += seen[k];
-    if (covered != n) Fail(state, std::to_string(covered) + " of " + std::to_string(n) + " patches in the map");
+    if (covered != n)
+        Fail(state, std::to_string(covered) + " of " + std::to_string(n) + " patches in the map");
 }
 BENCHMARK(BM_SeedMapBuild)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 

@@ -33,7 +33,8 @@ const Folders& MakeFolders() {
         Folders f{root / "scene", root / "outside"};
         fs::create_directories(f.scene / "sub");
         fs::create_directories(f.outside);
-        std::ofstream(f.outside / "out.inc") << "#declare " << kSecret << " = 1;\n" << kSecret << "\n";
+        std::ofstream(f.outside / "out.inc") << "#declare " << kSecret << " = 1;\n"
+                                             << kSecret << "\n";
         std::error_code ec;
         fs::create_symlink(f.outside / "out.inc", f.scene / "link.inc", ec);
         return f;
@@ -53,7 +54,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     int part = 0;
     for (std::size_t at = 0; at <= input.size();) {
         std::size_t nl = input.find('\n', at);
-        std::string line = input.substr(at, nl == std::string::npos ? std::string::npos : nl - at + 1);
+        std::string line =
+            input.substr(at, nl == std::string::npos ? std::string::npos : nl - at + 1);
         if (line.rfind("#@", 0) == 0 && part < 3) {
             ++part;
         } else {
@@ -64,10 +66,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     for (int i = 0; i < 4; ++i) std::ofstream(f.scene / names[i], std::ios::binary) << parts[i];
     bool leaked = false;
-    nsc::lang::Result r = nsc::lang::EvaluateFile(
-        (f.scene / "scene.nsc").string(), options, [&](const nsc::lang::Diagnostic& d) {
-            if (d.text.find(kSecret) != std::string::npos) leaked = true;
-        });
+    nsc::lang::Result r = nsc::lang::EvaluateFile((f.scene / "scene.nsc").string(), options,
+                                                  [&](const nsc::lang::Diagnostic& d) {
+                                                      if (d.text.find(kSecret) != std::string::npos)
+                                                          leaked = true;
+                                                  });
     for (const std::string& read : r.filesRead)
         if (read.find("outside") != std::string::npos || read.find("link.inc") != std::string::npos)
             leaked = true;

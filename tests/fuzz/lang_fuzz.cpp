@@ -3,7 +3,8 @@
 //
 // Design note. The input bytes are a scene file, evaluated with the fuzz targets' small limits
 // (fuzz_options.h). Includes can only reach the stdlib (no -I paths, no NSC_INCLUDE_PATH).
-// Diagnostics are formatted (that code is fuzzed too) and dropped. A successful scene is also dumped, which walks every object.
+// Diagnostics are formatted (that code is fuzzed too) and dropped. A successful scene is also
+// dumped, which walks every object.
 #include <cstddef>
 #include <cstdint>
 #include <string>

@@ -14,31 +14,40 @@ int main(int argc, char** argv) {
     bool dump = false, json = false, time = false;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
-        if (a == "-I" && i + 1 < argc) options.includePaths.push_back(argv[++i]);
+        if (a == "-I" && i + 1 < argc)
+            options.includePaths.push_back(argv[++i]);
         else if (a == "-D" && i + 1 < argc) {
             std::string d = argv[++i];
             auto eq = d.find('=');
-            options.defines.emplace_back(d.substr(0, eq), eq == std::string::npos ? "1" : d.substr(eq + 1));
-        } else if (a == "--dump") dump = true;
-        else if (a == "--json") json = true;
-        else if (a == "--time") time = true;
-        else if (a == "--no-warn-unused") options.warnUnused = false;
-        else if (a == "--clock" && i + 1 < argc) options.clock = std::atof(argv[++i]);
-        else if (a == "--max-loop-iterations" && i + 1 < argc) options.limits.maxLoopIterations = std::atoll(argv[++i]);
+            options.defines.emplace_back(d.substr(0, eq),
+                                         eq == std::string::npos ? "1" : d.substr(eq + 1));
+        } else if (a == "--dump")
+            dump = true;
+        else if (a == "--json")
+            json = true;
+        else if (a == "--time")
+            time = true;
+        else if (a == "--no-warn-unused")
+            options.warnUnused = false;
+        else if (a == "--clock" && i + 1 < argc)
+            options.clock = std::atof(argv[++i]);
+        else if (a == "--max-loop-iterations" && i + 1 < argc)
+            options.limits.maxLoopIterations = std::atoll(argv[++i]);
         else if (a == "--max-include-depth" && i + 1 < argc)
             options.limits.maxIncludeDepth = std::atoi(argv[++i]);
         else if (a == "--max-macro-depth" && i + 1 < argc)
             options.limits.maxMacroDepth = std::atoi(argv[++i]);
-        else file = a;
+        else
+            file = a;
     }
     if (file.empty()) {
-        std::fprintf(stderr, "usage: nsc_lang_check SCENE [-I DIR] [-D NAME=VALUE] [--dump [--json]]\n");
+        std::fprintf(stderr,
+                     "usage: nsc_lang_check SCENE [-I DIR] [-D NAME=VALUE] [--dump [--json]]\n");
         return 64;
     }
     auto t0 = std::chrono::steady_clock::now();
-    nsc::lang::Result r = nsc::lang::EvaluateFile(file, options, [](const nsc::lang::Diagnostic& d) {
-        std::fputs(d.text.c_str(), stderr);
-    });
+    nsc::lang::Result r = nsc::lang::EvaluateFile(
+        file, options, [](const nsc::lang::Diagnostic& d) { std::fputs(d.text.c_str(), stderr); });
     double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (time)
         std::fprintf(stderr, "time: %.4f s (parse %.4f s, evaluate %.4f s), %zu objects\n", s,

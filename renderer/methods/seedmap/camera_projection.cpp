@@ -7,8 +7,11 @@
 namespace nsc::render {
 
 CameraProjection::CameraProjection(const scene::Camera& camera)
-    : location_(camera.location), direction_(camera.direction), right_(camera.right),
-      up_(camera.up), ortho_(camera.kind == scene::Camera::Kind::Orthographic) {
+    : location_(camera.location),
+      direction_(camera.direction),
+      right_(camera.right),
+      up_(camera.up),
+      ortho_(camera.kind == scene::Camera::Kind::Orthographic) {
     glm::dmat3 m(right_, up_, direction_);  // columns
     double det = glm::determinant(m);
     double scale = glm::length(right_) * glm::length(up_) * glm::length(direction_);

@@ -29,7 +29,9 @@ class CameraProjection {
     bool Orthographic() const { return ortho_; }
 
     /// Camera coordinates q of a world point (see the design note).
-    glm::dvec3 ToCamera(const glm::dvec3& world) const { return cameraFromWorld_ * (world - location_); }
+    glm::dvec3 ToCamera(const glm::dvec3& world) const {
+        return cameraFromWorld_ * (world - location_);
+    }
 
     /// Image position (continuous pixels, (0,0) the top-left corner) of camera coordinates q;
     /// q.z must be > 0 for a perspective camera.

@@ -91,8 +91,7 @@ void DoLoad() {
     NSC_SYM(VertexAttribIPointer, "glVertexAttribIPointer");
     NSC_SYM(DrawElements, "glDrawElements");
 #undef NSC_SYM
-    gLoadSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    gLoadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!ok) {
         gError = "libOSMesa lacks entry points: " + missing;
         return;
@@ -112,6 +111,8 @@ const Api* Load(std::string* error) {
     return &gApi;
 }
 
-double LoadSeconds() { return gLoadSeconds; }
+double LoadSeconds() {
+    return gLoadSeconds;
+}
 
 }  // namespace nsc::render::gl

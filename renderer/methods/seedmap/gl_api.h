@@ -2,9 +2,9 @@
 //
 // Design note. libOSMesa (with llvmpipe and LLVM behind it) costs tens of milliseconds just to
 // load, so nsc does not link it: the first seed map dlopen()s libOSMesa.so.8 and looks up the few
-// entry points below (libOSMesa exports every gl* symbol itself; docs/dependencies.md). Scenes without
-// NURBS in view never pay for it, and a machine without OSMesa renders with `clip` instead of
-// failing to start. Never link libGL alongside: calls would go to libGL's dispatcher.
+// entry points below (libOSMesa exports every gl* symbol itself; docs/dependencies.md). Scenes
+// without NURBS in view never pay for it, and a machine without OSMesa renders with `clip` instead
+// of failing to start. Never link libGL alongside: calls would go to libGL's dispatcher.
 #pragma once
 
 #include <string>

@@ -53,7 +53,8 @@ void PixelInstanceLists::Build(const std::vector<std::pair<int, std::array<int, 
         last.assign(n, -1);
         for (const auto& [k, r] : rects)
             for (int y = std::clamp(r[1], 0, height - 1); y <= std::clamp(r[3], 0, height - 1); ++y)
-                for (int x = std::clamp(r[0], 0, width - 1); x <= std::clamp(r[2], 0, width - 1); ++x) {
+                for (int x = std::clamp(r[0], 0, width - 1); x <= std::clamp(r[2], 0, width - 1);
+                     ++x) {
                     const std::size_t p = std::size_t(y) * width + x;
                     if (last[p] == k) continue;
                     last[p] = k;

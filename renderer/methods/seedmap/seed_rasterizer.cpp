@@ -143,8 +143,17 @@ std::unique_ptr<SeedRasterizer> SeedRasterizer::Create(std::string* error) {
     r->impl_ = std::make_unique<Impl>();
     Impl& im = *r->impl_;
     im.gl = api;
-    const int attribs[] = {kOsmesaFormat, GL_RGBA, kOsmesaDepthBits, 24, kOsmesaProfile,
-                           kOsmesaCoreProfile, kOsmesaMajor, 3, kOsmesaMinor, 3, 0};
+    const int attribs[] = {kOsmesaFormat,
+                           GL_RGBA,
+                           kOsmesaDepthBits,
+                           24,
+                           kOsmesaProfile,
+                           kOsmesaCoreProfile,
+                           kOsmesaMajor,
+                           3,
+                           kOsmesaMinor,
+                           3,
+                           0};
     im.context = api->CreateContextAttribs(attribs, nullptr);
     if (!im.context) {
         *error = "OSMesa could not create an OpenGL 3.3 core context";

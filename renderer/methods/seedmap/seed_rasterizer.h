@@ -45,11 +45,14 @@ struct PixelRect {
 /// the pixels of `rect` only (the caller's bound on where the mesh can project); every pixel
 /// outside it shows no surface.
 struct SeedMap {
-    int width = 0, height = 0;       ///< the image's size
-    PixelRect rect;                  ///< the pixels held
-    std::vector<std::uint32_t> ids;  ///< per held pixel, rows of rect; instance index + 1, 0 for none
-    std::vector<float> params;       ///< 4 per held pixel: u, v, depth (= camera-ray t), coverage
-    bool Holds(int x, int y) const { return x >= rect.x0 && y >= rect.y0 && x < rect.x1 && y < rect.y1; }
+    int width = 0, height = 0;  ///< the image's size
+    PixelRect rect;             ///< the pixels held
+    std::vector<std::uint32_t>
+        ids;                    ///< per held pixel, rows of rect; instance index + 1, 0 for none
+    std::vector<float> params;  ///< 4 per held pixel: u, v, depth (= camera-ray t), coverage
+    bool Holds(int x, int y) const {
+        return x >= rect.x0 && y >= rect.y0 && x < rect.x1 && y < rect.y1;
+    }
     /// Index of a held pixel (x, y are image coordinates).
     std::size_t Index(int x, int y) const {
         return std::size_t(y - rect.y0) * std::size_t(rect.Width()) + std::size_t(x - rect.x0);

@@ -31,7 +31,8 @@ SeedMesh Quad(const CameraProjection& proj, double zNear, double zFar, std::uint
             const glm::dvec3 q = proj.ToCamera({xs[i], ys[j], 4.0});
             const glm::dvec4 c = proj.ClipOf(q, zNear, zFar);
             SeedVertex v{{float(c.x), float(c.y), float(c.z), float(c.w)},
-                         {float(i), float(j), float(q.z), 1.0f}, id};
+                         {float(i), float(j), float(q.z), 1.0f},
+                         id};
             m.vertices.push_back(v);
         }
     m.indices = {0, 1, 3, 0, 3, 2};
@@ -68,8 +69,8 @@ void CheckQuadMap(const scene::Camera& camera, int W, int H, std::uint32_t id) {
                     continue;
                 }
                 const float* s = map.Params(x, y);
-                worstUv = std::max({worstUv, std::abs(s[0] - (p.x + 1) / 2),
-                                    std::abs(s[1] - (p.y + 1) / 2)});
+                worstUv = std::max(
+                    {worstUv, std::abs(s[0] - (p.x + 1) / 2), std::abs(s[1] - (p.y + 1) / 2)});
                 CHECK(s[2] == Approx(proj.ToCamera(p).z).epsilon(1e-5));
             } else if (border < -0.02) {
                 ++outside;
@@ -109,7 +110,9 @@ TEST_CASE("camera projection inverts the ray convention", "[methods][seedmap]") 
 }
 
 TEST_CASE("seed map of a quad: ids and exact (u,v) under each pixel's ray", "[methods][seedmap]") {
-    SECTION("perspective") { CheckQuadMap(PerspectiveCamera(), 96, 72, 1); }
+    SECTION("perspective") {
+        CheckQuadMap(PerspectiveCamera(), 96, 72, 1);
+    }
     SECTION("orthographic") {
         scene::Camera c = PerspectiveCamera();
         c.kind = scene::Camera::Kind::Orthographic;
@@ -117,7 +120,9 @@ TEST_CASE("seed map of a quad: ids and exact (u,v) under each pixel's ray", "[me
         c.up = {0, 2.5, 0};
         CheckQuadMap(c, 80, 64, 1);
     }
-    SECTION("ids above 2^24 survive") { CheckQuadMap(PerspectiveCamera(), 40, 30, 0x1234567u); }
+    SECTION("ids above 2^24 survive") {
+        CheckQuadMap(PerspectiveCamera(), 40, 30, 0x1234567u);
+    }
 }
 
 TEST_CASE("seed map keeps the nearest surface", "[methods][seedmap]") {
@@ -133,7 +138,8 @@ TEST_CASE("seed map keeps the nearest surface", "[methods][seedmap]") {
         const glm::dvec3 qn = 0.5 * q;  // same image position, half the depth
         const glm::dvec4 c = proj.ClipOf(qn, 0.5, 20);
         nearQuad.vertices.push_back({{float(c.x), float(c.y), float(c.z), float(c.w)},
-                                     {v.params[0], v.params[1], float(qn.z), 1.0f}, 3});
+                                     {v.params[0], v.params[1], float(qn.z), 1.0f},
+                                     3});
     }
     SeedMesh both = far;
     for (auto v : nearQuad.vertices) both.vertices.push_back(v);
@@ -154,7 +160,8 @@ TEST_CASE("seed map keeps the nearest surface", "[methods][seedmap]") {
     CHECK_FALSE(r->Render(both, r->MaxSize() + 1, 24, &map, &error));
 }
 
-TEST_CASE("a rectangle of the seed map holds what the whole map shows there", "[methods][seedmap]") {
+TEST_CASE("a rectangle of the seed map holds what the whole map shows there",
+          "[methods][seedmap]") {
     std::string error;
     auto r = SeedRasterizer::Create(&error);
     INFO(error);
@@ -167,8 +174,8 @@ TEST_CASE("a rectangle of the seed map holds what the whole map shows there", "[
     REQUIRE(whole.ids.size() == std::size_t(W) * H);
     // Inside the image, across its corner (clamped), and after a larger map (the framebuffer is
     // kept and used in its corner).
-    for (PixelRect rect : {PixelRect{20, 10, 71, 50}, PixelRect{-5, -7, 40, 30}, PixelRect{50, 35, 200, 100},
-                           PixelRect{0, 0, W, H}}) {
+    for (PixelRect rect : {PixelRect{20, 10, 71, 50}, PixelRect{-5, -7, 40, 30},
+                           PixelRect{50, 35, 200, 100}, PixelRect{0, 0, W, H}}) {
         SeedMap part;
         REQUIRE(r->Render(quad, W, H, rect, &part, &error));
         const PixelRect held{std::max(rect.x0, 0), std::max(rect.y0, 0), std::min(rect.x1, W),
@@ -190,8 +197,9 @@ TEST_CASE("a rectangle of the seed map holds what the whole map shows there", "[
                 if (whole.Id(x, y) == 0) continue;
                 ++drawn;
                 for (int c = 0; c < 3; ++c)
-                    worst = std::max(worst, double(std::abs(part.Params(x, y)[c] - whole.Params(x, y)[c])) /
-                                                std::max(1.0, double(std::abs(whole.Params(x, y)[c]))));
+                    worst = std::max(
+                        worst, double(std::abs(part.Params(x, y)[c] - whole.Params(x, y)[c])) /
+                                   std::max(1.0, double(std::abs(whole.Params(x, y)[c]))));
             }
         CHECK(drawn > 50);
         CHECK(differ == 0);

@@ -7,8 +7,8 @@
 #include <glm/common.hpp>
 
 #include "renderer/methods/counter_batch.h"
-#include "renderer/methods/seedmap/gl_api.h"
 #include "renderer/methods/newton_trace.h"
+#include "renderer/methods/seedmap/gl_api.h"
 
 namespace nsc::render {
 namespace {
@@ -18,14 +18,28 @@ double Since(std::chrono::steady_clock::time_point t0) {
 }
 
 // Counter keys are built once: a std::string from a literal per increment would allocate.
-enum CountIndex { kSeeds, kIterations, kHandovers, kClamps, kPerturbations, kFailures,
-                  kNeighbourSeeds, kSilhouetteMisses, kVerifications, kChecks, kBorderChecks,
-                  kFallbacks, kFallbackHits, kCountN };
+enum CountIndex {
+    kSeeds,
+    kIterations,
+    kHandovers,
+    kClamps,
+    kPerturbations,
+    kFailures,
+    kNeighbourSeeds,
+    kSilhouetteMisses,
+    kVerifications,
+    kChecks,
+    kBorderChecks,
+    kFallbacks,
+    kFallbackHits,
+    kCountN
+};
 const std::string kCountNames[kCountN] = {
-    "seedmap.seeds",         "seedmap.iterations",      "seedmap.handovers",
-    "seedmap.clamps",        "seedmap.perturbations",   "seedmap.failures",
+    "seedmap.seeds",           "seedmap.iterations",        "seedmap.handovers",
+    "seedmap.clamps",          "seedmap.perturbations",     "seedmap.failures",
     "seedmap.neighbour_seeds", "seedmap.silhouette_misses", "seedmap.verifications",
-    "seedmap.checks", "seedmap.border_checks", "seedmap.fallbacks", "seedmap.fallback_hits"};
+    "seedmap.checks",          "seedmap.border_checks",     "seedmap.fallbacks",
+    "seedmap.fallback_hits"};
 
 // nsc probe's trace (newton_trace.h): only called when a trace is set.
 void TraceSeed(NewtonTrace* tr, int px, int py, bool neighbour, int object, const float* p) {
@@ -57,7 +71,8 @@ double RootCosine(const RayPlanes& planes, const nurbs::BezierPatch& piece, doub
     const double w = z.g.y;
     if (!(std::abs(w) > 0)) return 0;
     const double f3 = z.g.x / w;
-    const glm::dvec3 a(e.gs.x, e.gs.y, z.gs.x - f3 * z.gs.y), b(e.gr.x, e.gr.y, z.gr.x - f3 * z.gr.y);
+    const glm::dvec3 a(e.gs.x, e.gs.y, z.gs.x - f3 * z.gs.y),
+        b(e.gr.x, e.gr.y, z.gr.x - f3 * z.gr.y);
     const glm::dvec3 n = glm::cross(a, b);  // the common factor 1/W² cancels
     const double len = glm::length(n);
     return len > 0 ? std::abs(n.z) / len : 0;
@@ -72,7 +87,8 @@ nurbs::Bounds3 TransformBox(const nurbs::Bounds3& b, const glm::dmat4& m) {
     nurbs::Bounds3 out;
     if (b.Empty()) return out;
     for (int c = 0; c < 8; ++c) {
-        glm::dvec3 p((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y, (c & 4) ? b.hi.z : b.lo.z);
+        glm::dvec3 p((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y,
+                     (c & 4) ? b.hi.z : b.lo.z);
         out.Extend(glm::dvec3(m * glm::dvec4(p, 1.0)));
     }
     return out;
@@ -82,7 +98,9 @@ nurbs::Bounds3 TransformBox(const nurbs::Bounds3& b, const glm::dmat4& m) {
 
 SeedMapMethod::SeedMapMethod(SeedMapOptions options)
     : options_(options), clip_(options.clip, options.batchCounters) {}
-SeedMapMethod::~SeedMapMethod() { TallyBatch<kCountN>::Discard(CounterKey()); }
+SeedMapMethod::~SeedMapMethod() {
+    TallyBatch<kCountN>::Discard(CounterKey());
+}
 
 void SeedMapMethod::Build(std::span<const NurbsInstance> instances) {
     clip_.Build(instances);
@@ -101,9 +119,9 @@ void SeedMapMethod::Build(std::span<const NurbsInstance> instances) {
 }
 
 void SeedMapMethod::BuildTouching() {
-    // The instances whose boxes (widened by ForEachBorderNeighbour's margin) overlap each instance's
-    // box: a point on instance k's edge lies in k's box, so only these can hold it. Sort and
-    // sweep along x; a scan of all instances per edge was 64 % of a 10,000-patch render.
+    // The instances whose boxes (widened by ForEachBorderNeighbour's margin) overlap each
+    // instance's box: a point on instance k's edge lies in k's box, so only these can hold it. Sort
+    // and sweep along x; a scan of all instances per edge was 64 % of a 10,000-patch render.
     const double margin = 1e-6 * sceneDiagonal_;
     const int n = int(instances_.size());
     touching_.assign(std::size_t(n), {});
@@ -152,7 +170,8 @@ void SeedMapMethod::Record(const Counts& c, MethodCounters& counters) const {
     t.v[kSeeds] = c.seeds, t.v[kIterations] = c.iterations, t.v[kHandovers] = c.handovers;
     t.v[kClamps] = c.clamps, t.v[kPerturbations] = c.perturbations, t.v[kFailures] = c.failures;
     t.v[kNeighbourSeeds] = c.neighbourSeeds, t.v[kSilhouetteMisses] = c.silhouetteMisses;
-    t.v[kVerifications] = c.verifications, t.v[kChecks] = c.checks, t.v[kBorderChecks] = c.borderChecks;
+    t.v[kVerifications] = c.verifications, t.v[kChecks] = c.checks,
+    t.v[kBorderChecks] = c.borderChecks;
     t.v[kFallbacks] = c.fallbacks, t.v[kFallbackHits] = c.fallbackHits;
     TallyBatch<kCountN>::Record(CounterKey(), options_.batchCounters, t, kCountNames, counters);
 }
@@ -222,12 +241,15 @@ namespace {
 
 // A pixel coordinate clamped in double first: a box just in front of the camera plane projects
 // to coordinates beyond int's range.
-int ClampedPixel(double v, int size) { return int(std::floor(std::clamp(v, -2.0, size + 1.0))); }
+int ClampedPixel(double v, int size) {
+    return int(std::floor(std::clamp(v, -2.0, size + 1.0)));
+}
 
 }  // namespace
 
 void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar, int width,
-                                  int height, SeedMesh& mesh, std::vector<CheckedBox>& checked) const {
+                                  int height, SeedMesh& mesh,
+                                  std::vector<CheckedBox>& checked) const {
     const bool ortho = projection_.Orthographic();
     const InstanceData& d = instances_[vis.k];
     const nurbs::Surface& surface = d.pieces->Surface();
@@ -241,7 +263,8 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
     if (vis.boxed) {
         // Tiny on screen, or tessellated too coarsely to be trusted (ChooseResolution meets
         // its tolerance unless a direction hit the cap; only then is the grid measured).
-        const bool capped = res.perSpanU >= options_.maxPerSpan || res.perSpanV >= options_.maxPerSpan;
+        const bool capped =
+            res.perSpanU >= options_.maxPerSpan || res.perSpanV >= options_.maxPerSpan;
         const double wPx = vis.x1 - vis.x0, hPx = vis.y1 - vis.y0;
         bool check = wPx < options_.tinyPixels && hPx < options_.tinyPixels;
         bool thin = false;
@@ -259,18 +282,22 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
         // grid is within seedTolerancePixels of the surface, so its triangles say where it is.
         perTriangle = thin && !capped;
         if (check && !perTriangle)
-            checked.push_back({vis.k, {ClampedPixel(vis.x0, width) - 1, ClampedPixel(vis.y0, height) - 1,
-                                       ClampedPixel(vis.x1, width) + 1, ClampedPixel(vis.y1, height) + 1}});
+            checked.push_back(
+                {vis.k,
+                 {ClampedPixel(vis.x0, width) - 1, ClampedPixel(vis.y0, height) - 1,
+                  ClampedPixel(vis.x1, width) + 1, ClampedPixel(vis.y1, height) + 1}});
     }
     const std::uint32_t base = std::uint32_t(mesh.vertices.size());
     std::vector<glm::dvec2> image;  // vertex positions in pixels, for perTriangle only
     if (perTriangle) image.reserve(tess.points.size());
     for (std::size_t i = 0; i < tess.points.size(); ++i) {
-        const glm::dvec3 w = glm::dvec3(d.instance.worldFromObject * glm::dvec4(tess.points[i], 1.0));
+        const glm::dvec3 w =
+            glm::dvec3(d.instance.worldFromObject * glm::dvec4(tess.points[i], 1.0));
         const glm::dvec3 q = projection_.ToCamera(w);
         const glm::dvec4 c = projection_.ClipOf(q, zNear, zFar);
         SeedVertex v;
-        v.clip[0] = float(c.x), v.clip[1] = float(c.y), v.clip[2] = float(c.z), v.clip[3] = float(c.w);
+        v.clip[0] = float(c.x), v.clip[1] = float(c.y), v.clip[2] = float(c.z),
+        v.clip[3] = float(c.w);
         v.params[0] = float(tess.uv[i].x), v.params[1] = float(tess.uv[i].y);
         v.params[2] = float(q.z), v.params[3] = 1.0f;
         v.id = std::uint32_t(vis.k) + 1;
@@ -284,8 +311,10 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
             const glm::dvec2 a = image[tess.indices[t]], b = image[tess.indices[t + 1]],
                              c = image[tess.indices[t + 2]];
             const glm::dvec2 lo = glm::min(a, glm::min(b, c)), hi = glm::max(a, glm::max(b, c));
-            checked.push_back({vis.k, {ClampedPixel(lo.x - grow, width), ClampedPixel(lo.y - grow, height),
-                                       ClampedPixel(hi.x + grow, width), ClampedPixel(hi.y + grow, height)}});
+            checked.push_back(
+                {vis.k,
+                 {ClampedPixel(lo.x - grow, width), ClampedPixel(lo.y - grow, height),
+                  ClampedPixel(hi.x + grow, width), ClampedPixel(hi.y + grow, height)}});
         }
     }
     for (std::uint32_t idx : tess.indices) mesh.indices.push_back(base + idx);
@@ -311,12 +340,17 @@ PixelRect SeedMapMethod::MapRect(const std::vector<Visible>& visible, int width,
     if (!std::all_of(visible.begin(), visible.end(), [](const Visible& v) { return v.boxed; }))
         return rect;
     constexpr int kMargin = 3;
-    auto lo = [](double v, int size) { return int(std::floor(std::clamp(v, -8.0, size + 8.0))) - kMargin; };
-    auto hi = [](double v, int size) { return int(std::floor(std::clamp(v, -8.0, size + 8.0))) + 1 + kMargin; };
+    auto lo = [](double v, int size) {
+        return int(std::floor(std::clamp(v, -8.0, size + 8.0))) - kMargin;
+    };
+    auto hi = [](double v, int size) {
+        return int(std::floor(std::clamp(v, -8.0, size + 8.0))) + 1 + kMargin;
+    };
     rect = {width, height, 0, 0};
     for (const Visible& v : visible) {
         rect.x0 = std::min(rect.x0, lo(v.x0, width)), rect.x1 = std::max(rect.x1, hi(v.x1, width));
-        rect.y0 = std::min(rect.y0, lo(v.y0, height)), rect.y1 = std::max(rect.y1, hi(v.y1, height));
+        rect.y0 = std::min(rect.y0, lo(v.y0, height)),
+        rect.y1 = std::max(rect.y1, hi(v.y1, height));
     }
     return rect;
 }
@@ -358,15 +392,16 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
     const auto tTess = std::chrono::steady_clock::now();
     SeedMesh mesh;
     std::vector<CheckedBox> checked;
-    for (const Visible& vis : visible) AddToSeedMesh(vis, zNear, zFar, width, height, mesh, checked);
+    for (const Visible& vis : visible)
+        AddToSeedMesh(vis, zNear, zFar, width, height, mesh, checked);
     buildStats_.tessellateSeconds = Since(tTess);
     buildStats_.vertices = mesh.vertices.size();
     buildStats_.triangles = mesh.indices.size() / 3;
 
     std::string error;
     if (!EnsureRasterizer(&error)) {
-        warning_ = "seedmap: no OpenGL seed map (" + (error.empty() ? std::string("unavailable") : error) +
-                   "); camera rays use clip";
+        warning_ = "seedmap: no OpenGL seed map (" +
+                   (error.empty() ? std::string("unavailable") : error) + "); camera rays use clip";
         buildStats_.totalSeconds = Since(t0);
         return;
     }
@@ -493,7 +528,8 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
     double seedDet = 0;
     if (tr) {
         TraceEvent& ev = tr->Add(TraceKind::Start);
-        ev.object = d.instance.objectIndex, ev.piece = pk, ev.u = u, ev.v = v, ev.tolerance = tolObject;
+        ev.object = d.instance.objectIndex, ev.piece = pk, ev.u = u, ev.v = v,
+        ev.tolerance = tolObject;
     }
     for (int it = 0;; ++it) {
         const double du = piece->u1 - piece->u0, dv = piece->v1 - piece->v0;
@@ -516,7 +552,8 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
             if (tr) {
                 TraceEvent& ev = tr->Add(TraceKind::End);
                 ev.end = t > tMin && t < tMax ? TraceEnd::Converged : TraceEnd::OutOfRange;
-                ev.u = u, ev.v = v, ev.f = e.g / wMin, ev.residual = g / wMin, ev.t = t, ev.count = iterations;
+                ev.u = u, ev.v = v, ev.f = e.g / wMin, ev.residual = g / wMin, ev.t = t,
+                ev.count = iterations;
             }
             if (!(t > tMin && t < tMax)) break;
             hit->t = t;
@@ -555,7 +592,8 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
             TraceEvent& ev = tr->Add(newton ? TraceKind::Iteration : TraceKind::Perturbation);
             ev.u = u, ev.v = v, ev.f = e.g / wMin, ev.residual = g / wMin, ev.det = det;
             ev.step = {nu - u, nv - v};
-            if (!std::isfinite(nu) || !std::isfinite(nv)) TraceStop(tr, TraceEnd::Singular, u, v, e.g / wMin);
+            if (!std::isfinite(nu) || !std::isfinite(nv))
+                TraceStop(tr, TraceEnd::Singular, u, v, e.g / wMin);
         }
         if (!std::isfinite(nu) || !std::isfinite(nv)) break;
         // Across the seam of a closed surface Newton continues on the other side.
@@ -613,7 +651,8 @@ bool SeedMapMethod::ClipAll(const WorldRay& ray, double tMin, double tMax, int* 
     const glm::dvec3 invD(1.0 / ray.direction.x, 1.0 / ray.direction.y, 1.0 / ray.direction.z);
     for (int k = 0; k < int(instances_.size()); ++k) {
         const InstanceData& d = instances_[k];
-        if (!d.pieces || PieceSet::BoxEntry(d.worldBounds, ray.origin, invD, tMin, best) == HUGE_VAL)
+        if (!d.pieces ||
+            PieceSet::BoxEntry(d.worldBounds, ray.origin, invD, tMin, best) == HUGE_VAL)
             continue;
         NurbsHit h;
         if (clip_.Intersect(d.instance, ray, tMin, best, &h, counters)) {
@@ -637,11 +676,13 @@ bool SeedMapMethod::DepthSuspect(const WorldRay& ray, const NurbsHit& hit, doubl
 
 double SeedMapMethod::FootprintDepth(double depth) const {
     // A pixel's width in world units, expressed in camera depth units (|direction|).
-    const double footprint = projection_.Orthographic() ? pixelAngle_ : pixelAngle_ * std::max(depth, 0.0);
+    const double footprint =
+        projection_.Orthographic() ? pixelAngle_ : pixelAngle_ * std::max(depth, 0.0);
     return footprint / depthUnit_;
 }
 
-bool SeedMapMethod::DeeperThanSeed(const WorldRay& ray, const NurbsHit& hit, double seedDepth) const {
+bool SeedMapMethod::DeeperThanSeed(const WorldRay& ray, const NurbsHit& hit,
+                                   double seedDepth) const {
     const double depth = projection_.ToCamera(ray.origin + hit.t * ray.direction).z;
     return depth > seedDepth + options_.verifyDepthPixels * FootprintDepth(seedDepth);
 }
@@ -653,14 +694,15 @@ void SeedMapMethod::ForEachBorderNeighbour(int k, glm::dvec2 uv, F&& f) const {
     // need not show in this pixel's neighbourhood when it is at a silhouette. The candidates
     // are the other instances whose box holds that edge point (with a margin of the tolerance).
     const InstanceData& d = instances_[k];
-    const glm::dvec3 edge =
-        glm::dvec3(d.instance.worldFromObject * glm::dvec4(d.pieces->Surface().Evaluate(uv.x, uv.y), 1.0));
+    const glm::dvec3 edge = glm::dvec3(d.instance.worldFromObject *
+                                       glm::dvec4(d.pieces->Surface().Evaluate(uv.x, uv.y), 1.0));
     const double margin = 1e-6 * sceneDiagonal_;
     for (int j : touching_[std::size_t(k)]) {
         if (j == k || !instances_[j].pieces) continue;
         const nurbs::Bounds3& b = instances_[j].worldBounds;
-        if (b.Empty() || edge.x < b.lo.x - margin || edge.y < b.lo.y - margin || edge.z < b.lo.z - margin ||
-            edge.x > b.hi.x + margin || edge.y > b.hi.y + margin || edge.z > b.hi.z + margin)
+        if (b.Empty() || edge.x < b.lo.x - margin || edge.y < b.lo.y - margin ||
+            edge.z < b.lo.z - margin || edge.x > b.hi.x + margin || edge.y > b.hi.y + margin ||
+            edge.z > b.hi.z + margin)
             continue;
         f(j);
     }
@@ -675,7 +717,14 @@ struct SeedMapMethod::CameraRay {
     // until written (zeroing them would cost every ray half a kilobyte of stores).
     CameraRay(const SeedMapMethod& method, double x_, double y_, const WorldRay& ray_, double tMin_,
               double tMax_, MethodCounters& counters_, NewtonTrace* tr_)
-        : m(method), x(x_), y(y_), ray(ray_), tMin(tMin_), tMax(tMax_), counters(counters_), tr(tr_) {}
+        : m(method),
+          x(x_),
+          y(y_),
+          ray(ray_),
+          tMin(tMin_),
+          tMax(tMax_),
+          counters(counters_),
+          tr(tr_) {}
 
     const SeedMapMethod& m;
     const double x, y;
@@ -692,13 +741,21 @@ struct SeedMapMethod::CameraRay {
     NurbsHit best;
     int bestK = -1;
     double bestDepth = HUGE_VAL;
-    struct Edge { int k; glm::dvec2 uv; double seedDepth; };
+    struct Edge {
+        int k;
+        glm::dvec2 uv;
+        double seedDepth;
+    };
     Edge edges[10];  // seeds whose Newton ran off their instance's edge, and where
     int nEdges = 0;
 
     // Each distinct id of the neighbourhood, seeded from its pixel nearest (x, y), plus the
     // seeds of same-id neighbours across a depth jump.
-    struct Candidate { std::uint32_t id; int qx, qy; double dist; };
+    struct Candidate {
+        std::uint32_t id;
+        int qx, qy;
+        double dist;
+    };
     Candidate cand[9];
     int nc = 0;
     bool failed[9] = {};
@@ -708,7 +765,8 @@ struct SeedMapMethod::CameraRay {
     // Clip on instance k in front of `limit`: every answer that does not come from Newton.
     bool ClipNearer(int k, double limit) {
         NurbsHit h;
-        if (!m.clip_.Intersect(m.instances_[k].instance, ray, tMin, limit, &h, counters)) return false;
+        if (!m.clip_.Intersect(m.instances_[k].instance, ray, tMin, limit, &h, counters))
+            return false;
         best = h;
         best.method = kSeedMapFellBackToClip;
         found = true;
@@ -770,11 +828,14 @@ struct SeedMapMethod::CameraRay {
                 const double ex = qx + 0.5 - x, ey = qy + 0.5 - y, dist = ex * ex + ey * ey;
                 const float dq = m.map_.Params(qx, qy)[2];
                 int j = 0;
-                while (j < nc && !(cand[j].id == id &&
-                                   std::abs(m.map_.Params(cand[j].qx, cand[j].qy)[2] - dq) <= 0.02f * dq))
+                while (j < nc &&
+                       !(cand[j].id == id &&
+                         std::abs(m.map_.Params(cand[j].qx, cand[j].qy)[2] - dq) <= 0.02f * dq))
                     ++j;
-                if (j == nc) cand[nc++] = {id, qx, qy, dist};
-                else if (dist < cand[j].dist) cand[j] = {id, qx, qy, dist};
+                if (j == nc)
+                    cand[nc++] = {id, qx, qy, dist};
+                else if (dist < cand[j].dist)
+                    cand[j] = {id, qx, qy, dist};
             }
     }
 
@@ -787,8 +848,9 @@ struct SeedMapMethod::CameraRay {
             }
             const float* p = m.map_.Params(cand[j].qx, cand[j].qy);
             if (cand[j].qx != px || cand[j].qy != py) ++c.neighbourSeeds;
-            if (tr) TraceSeed(tr, cand[j].qx, cand[j].qy, cand[j].qx != px || cand[j].qy != py,
-                              m.instances_[int(cand[j].id) - 1].instance.objectIndex, p);
+            if (tr)
+                TraceSeed(tr, cand[j].qx, cand[j].qy, cand[j].qx != px || cand[j].qy != py,
+                          m.instances_[int(cand[j].id) - 1].instance.objectIndex, p);
             NurbsHit h;
             NewtonDetail nd;
             nd.wantCosine = true;  // the grazing test below
@@ -813,7 +875,8 @@ struct SeedMapMethod::CameraRay {
                 bestK = int(cand[j].id) - 1;
                 bestDepth = m.projection_.ToCamera(ray.origin + h.t * ray.direction).z;
             } else {
-                if (tr && h.method == IdOf(scene::NurbsMethod::SeedMap)) tr->Add(TraceKind::Rejected).t = h.t;
+                if (tr && h.method == IdOf(scene::NurbsMethod::SeedMap))
+                    tr->Add(TraceKind::Rejected).t = h.t;
                 failed[j] = true;
                 suspect[j] = converged;
                 if (nd.leftDomain) edges[nEdges++] = {int(cand[j].id) - 1, nd.edgeUv, double(p[2])};
@@ -903,7 +966,8 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
     // Background with background all around and no instance to check here: a miss, counted as
     // nothing (most pixels of most images).
     if (uniform && id0 == 0 &&
-        (checks_.Empty() || checks_.Begin(std::size_t(py) * W + px) == checks_.End(std::size_t(py) * W + px)))
+        (checks_.Empty() ||
+         checks_.Begin(std::size_t(py) * W + px) == checks_.End(std::size_t(py) * W + px)))
         return false;
     CameraRay q(*this, x, y, ray, tMin, tMax, counters, tr);
     q.px = px, q.py = py, q.id0 = id0, q.uniform = uniform;

@@ -41,11 +41,11 @@
 #include <utility>
 #include <vector>
 
-#include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/methods/clip_method.h"
 #include "renderer/methods/nurbs_method.h"
-#include "renderer/methods/seedmap/seed_rasterizer.h"
+#include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/methods/seedmap/seed_map_checks.h"
+#include "renderer/methods/seedmap/seed_rasterizer.h"
 
 namespace nsc::render {
 
@@ -53,13 +53,13 @@ struct SeedMapOptions {
     double seedTolerancePixels = 1.0;  ///< chordal error of the seed tessellation, in pixels
     int maxPerSpan = 48;               ///< tessellation cap, segments per knot span
     int maxIterations = 10;
-    double footprintFraction = 1e-5;   ///< of the pixel footprint at the hit's depth
+    double footprintFraction = 1e-5;  ///< of the pixel footprint at the hit's depth
     /// of the NURBS instances' world bounding-box diagonal. 1e-9, not just below issue 5's 1e-6
     /// bound: Newton converges quadratically, so the last factor of 100 costs at most one step,
     /// and at 1e-7 a few hits in ten thousand still missed 1e-6 (docs/evaluation.md, the
     /// tolerance sweep: same camera cost, every hit within 1e-6 at 1e-9).
     double relativeTolerance = 1e-9;
-    bool fallback = true;              ///< send what Newton cannot solve to clip
+    bool fallback = true;  ///< send what Newton cannot solve to clip
     /// Also for pixels without a seed of their own whose neighbours' seeds failed (rays just
     /// outside a tessellated silhouette, nearly all misses): exact at silhouettes, but slow.
     bool fallbackWithoutOwnSeed = false;
@@ -89,7 +89,8 @@ struct SeedMapBuildStats {
            totalSeconds = 0;
     std::size_t instancesInView = 0, triangles = 0, vertices = 0;
     std::size_t checkedInstances = 0;  ///< tiny or untrusted instances clip also answers for
-    std::size_t heldPixels = 0;  ///< pixels the map holds (the rectangle the visible boxes project to)
+    std::size_t heldPixels =
+        0;  ///< pixels the map holds (the rectangle the visible boxes project to)
     bool haveMap = false;
 };
 
@@ -127,10 +128,10 @@ class SeedMapMethod final : public CameraNurbsMethod {
     };
     /// What a Newton run learnt beyond its hit, for the caller's checks.
     struct NewtonDetail {
-        bool wantCosine = false; ///< in: compute `cosine` (a second net projection per root)
-        bool flipped = false;    ///< the root faces the ray the other way than the seed did
-        double cosine = 1;       ///< |cos| between the ray and the normal at the root, if wanted
-        bool leftDomain = false; ///< gave up leaving the instance's domain, at edgeUv
+        bool wantCosine = false;  ///< in: compute `cosine` (a second net projection per root)
+        bool flipped = false;     ///< the root faces the ray the other way than the seed did
+        double cosine = 1;        ///< |cos| between the ray and the normal at the root, if wanted
+        bool leftDomain = false;  ///< gave up leaving the instance's domain, at edgeUv
         glm::dvec2 edgeUv{0};
     };
     bool NewtonFromSeed(int k, const WorldRay& ray, double u0, double v0, double seedDepth,
@@ -180,7 +181,8 @@ class SeedMapMethod final : public CameraNurbsMethod {
     SeedMapOptions options_;
     ClipMethod clip_;
     std::vector<InstanceData> instances_;
-    /// Per instance, the others whose (widened) boxes overlap its box: ForEachBorderNeighbour's candidates.
+    /// Per instance, the others whose (widened) boxes overlap its box: ForEachBorderNeighbour's
+    /// candidates.
     std::vector<std::vector<int>> touching_;
     void BuildTouching();
     double sceneDiagonal_ = 1;
@@ -191,7 +193,8 @@ class SeedMapMethod final : public CameraNurbsMethod {
     double pixelAngle_ = 0;  ///< footprint per unit depth (perspective) or per pixel (ortho)
     double depthUnit_ = 1;   ///< |camera direction|: the map's depths are in this unit
     SeedMap map_;
-    std::vector<std::uint8_t> uniform_;  ///< per held pixel (map_.Index): 3x3 neighbourhood of one id and depth
+    std::vector<std::uint8_t>
+        uniform_;  ///< per held pixel (map_.Index): 3x3 neighbourhood of one id and depth
     PixelInstanceLists checks_;  ///< per pixel, the tiny or untrusted instances clip answers for
     SeedMapBuildStats buildStats_;
     std::string warning_;

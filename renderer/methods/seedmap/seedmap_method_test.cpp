@@ -2,8 +2,8 @@
 // ctest-requires: gl
 #include <catch2/catch.hpp>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <random>
 
@@ -93,9 +93,9 @@ Comparison CompareImage(Scene& scene, const scene::Camera& camera, int W, int H,
     for (const auto& in : scene.instances) {
         const nurbs::Bounds3 b = ref.Pieces(in.surface)->Bounds();
         for (int c = 0; c < 8; ++c)
-            all.Extend(glm::dvec3(in.worldFromObject *
-                                  glm::dvec4((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y,
-                                             (c & 4) ? b.hi.z : b.lo.z, 1.0)));
+            all.Extend(glm::dvec3(in.worldFromObject * glm::dvec4((c & 1) ? b.hi.x : b.lo.x,
+                                                                  (c & 2) ? b.hi.y : b.lo.y,
+                                                                  (c & 4) ? b.hi.z : b.lo.z, 1.0)));
     }
     const double diag = glm::length(all.Diagonal());
     std::vector<Reference> refs(std::size_t(W) * H);
@@ -132,16 +132,17 @@ Comparison CompareImage(Scene& scene, const scene::Camera& camera, int W, int H,
             const glm::dvec3 p = ray.origin + h.t * ray.direction;
             const glm::dvec3 pr = ray.origin + r.h.t * ray.direction;
             const NurbsInstance& in = scene.instances[inst];
-            const glm::dvec3 fromUv =
-                glm::dvec3(in.worldFromObject * glm::dvec4(in.surface->Evaluate(h.uv.x, h.uv.y), 1));
+            const glm::dvec3 fromUv = glm::dvec3(
+                in.worldFromObject * glm::dvec4(in.surface->Evaluate(h.uv.x, h.uv.y), 1));
             const double err = std::max(glm::length(p - pr), glm::length(p - fromUv));
             if (err > 1e-6 * diag) {
                 ++out.pointBad;
                 if (!sil) ++out.pointBadAway;
                 if (std::getenv("NSC_DEBUG_SEEDMAP"))
-                    WARN("bad " << x << "," << y << " inst " << inst << " t " << h.t << " ref " << r.h.t
-                         << " uv " << h.uv.x << "," << h.uv.y << " refuv " << r.h.uv.x << "," << r.h.uv.y
-                         << " method " << int(h.method) << " it " << h.iterations << " sil " << sil);
+                    WARN("bad " << x << "," << y << " inst " << inst << " t " << h.t << " ref "
+                                << r.h.t << " uv " << h.uv.x << "," << h.uv.y << " refuv "
+                                << r.h.uv.x << "," << r.h.uv.y << " method " << int(h.method)
+                                << " it " << h.iterations << " sil " << sil);
             }
             if (!sil) out.worstAway = std::max(out.worstAway, err / diag);
         }
@@ -150,7 +151,8 @@ Comparison CompareImage(Scene& scene, const scene::Camera& camera, int W, int H,
 
 }  // namespace
 
-TEST_CASE("seedmap agrees with clip on an image of exact and random surfaces", "[methods][seedmap]") {
+TEST_CASE("seedmap agrees with clip on an image of exact and random surfaces",
+          "[methods][seedmap]") {
     Scene scene;
     scene.Add(nurbs::MakeSphere(1.0));
     scene.Add(nurbs::MakeTorus(1.2, 0.35));
@@ -188,7 +190,8 @@ TEST_CASE("seedmap agrees with clip on an image of exact and random surfaces", "
     CHECK(counters["seedmap.fallbacks"] < counters["seedmap.seeds"] / 3);
 }
 
-TEST_CASE("seedmap: the map holds only the pixels its visible boxes project to", "[methods][seedmap]") {
+TEST_CASE("seedmap: the map holds only the pixels its visible boxes project to",
+          "[methods][seedmap]") {
     // Outside the held rectangle no pixel may show a surface, and the rectangle keeps a margin
     // of background for the 3x3 neighbourhood: a pixel outside then reads as the whole map has it.
     Scene scene;
@@ -220,7 +223,8 @@ TEST_CASE("seedmap: the map holds only the pixels its visible boxes project to",
     NurbsHit hit;
     int inst = -1;
     const CameraProjection proj(LookAt({0, 0, -8}, {0, 0, 0}));
-    CHECK_FALSE(seed.IntersectCamera(5.5, 5.5, proj.RayThrough(5.5, 5.5, W, H), 0, HUGE_VAL, &inst, &hit, c));
+    CHECK_FALSE(seed.IntersectCamera(5.5, 5.5, proj.RayThrough(5.5, 5.5, W, H), 0, HUGE_VAL, &inst,
+                                     &hit, c));
     const double cx = 0.5 * (r.x0 + r.x1), cy = 0.5 * (r.y0 + r.y1);
     CHECK(seed.IntersectCamera(cx, cy, proj.RayThrough(cx, cy, W, H), 0, HUGE_VAL, &inst, &hit, c));
 
@@ -235,7 +239,8 @@ TEST_CASE("seedmap: the map holds only the pixels its visible boxes project to",
     CHECK(inside.BuildStats().heldPixels == std::size_t(W) * H);
 }
 
-TEST_CASE("seedmap: a held rectangle at the image's edge, orthographic, answers as clip does", "[methods][seedmap]") {
+TEST_CASE("seedmap: a held rectangle at the image's edge, orthographic, answers as clip does",
+          "[methods][seedmap]") {
     // A sphere cut by the image's right edge, seen by an orthographic camera: the rectangle is
     // clamped there, and every pixel's camera ray, held or not, gets clip's nearest root.
     Scene scene;
@@ -269,7 +274,8 @@ TEST_CASE("seedmap: a held rectangle at the image's edge, orthographic, answers 
             int inst = -1;
             const bool got = seed.IntersectCamera(px, py, ray, 0, HUGE_VAL, &inst, &h, c);
             hits += got;
-            if (got != ref.hit || (got && std::abs(h.t - ref.h.t) > 1e-7 * (1 + ref.h.t))) ++disagree;
+            if (got != ref.hit || (got && std::abs(h.t - ref.h.t) > 1e-7 * (1 + ref.h.t)))
+                ++disagree;
         }
     INFO("hits " << hits);
     CHECK(hits > 300);
@@ -278,15 +284,16 @@ TEST_CASE("seedmap: a held rectangle at the image's edge, orthographic, answers 
 
 TEST_CASE("seedmap: the teapot's patch borders and collapsed lid", "[methods][seedmap]") {
     Scene scene;
-    for (auto& s : nurbs::testing::LoadTeaset(nurbs::testing::TestData("teaset/teapot.txt"))) scene.Add(std::move(s));
+    for (auto& s : nurbs::testing::LoadTeaset(nurbs::testing::TestData("teaset/teapot.txt")))
+        scene.Add(std::move(s));
     // Newell's teapot is z-up: rotate to y-up.
     glm::dmat4 m(1.0);
     m[1] = glm::dvec4(0, 0, 1, 0);
     m[2] = glm::dvec4(0, 1, 0, 0);
     for (int i = 0; i < int(scene.surfaces.size()); ++i) scene.Place(i, m);
     MethodCounters counters;
-    const Comparison c = CompareImage(scene, LookAt({1.5, 5.0, -7.0}, {0, 1.2, 0}, 0.8), 128, 96,
-                                      &counters);
+    const Comparison c =
+        CompareImage(scene, LookAt({1.5, 5.0, -7.0}, {0, 1.2, 0}, 0.8), 128, 96, &counters);
     INFO("hits " << c.hits << " silhouette pixels " << c.silhouette << " disagreements away "
                  << c.disagreeAway << " at silhouettes " << c.disagreeSilhouette << " bad points "
                  << c.pointBad << " worst " << c.worstAway << " fallbacks "
@@ -317,7 +324,8 @@ TEST_CASE("seedmap: looking down a sphere's pole", "[methods][seedmap]") {
         const double x = 16.5 + d, y = 16.5 - d;
         NurbsHit hit;
         int inst = -1;
-        REQUIRE(seed.IntersectCamera(x, y, proj.RayThrough(x, y, 33, 33), 1e-9, HUGE_VAL, &inst, &hit, c));
+        REQUIRE(seed.IntersectCamera(x, y, proj.RayThrough(x, y, 33, 33), 1e-9, HUGE_VAL, &inst,
+                                     &hit, c));
         const WorldRay ray = proj.RayThrough(x, y, 33, 33);
         const glm::dvec3 p = ray.origin + hit.t * ray.direction;
         CHECK(std::abs(glm::length(p) - 1.0) < 1e-9);
@@ -325,7 +333,8 @@ TEST_CASE("seedmap: looking down a sphere's pole", "[methods][seedmap]") {
     }
 }
 
-TEST_CASE("seedmap: folded patch seen twice along a ray gives the nearest root", "[methods][seedmap]") {
+TEST_CASE("seedmap: folded patch seen twice along a ray gives the nearest root",
+          "[methods][seedmap]") {
     std::vector<glm::dvec4> pts;
     const glm::dvec2 profile[4] = {{0, 1}, {3, -1.5}, {-3, -1.5}, {0.5, 1}};
     for (int j = 0; j < 2; ++j)
@@ -335,8 +344,8 @@ TEST_CASE("seedmap: folded patch seen twice along a ray gives the nearest root",
     scene.Place(0, glm::dmat4(1.0));
     MethodCounters counters;
     for (double side : {-1.0, 1.0}) {
-        const Comparison c = CompareImage(scene, LookAt({6.0 * side, 0.5, -0.3}, {0, 0.5, -0.3}),
-                                          64, 48, &counters);
+        const Comparison c =
+            CompareImage(scene, LookAt({6.0 * side, 0.5, -0.3}, {0, 0.5, -0.3}), 64, 48, &counters);
         INFO("side " << side << " hits " << c.hits << " away " << c.disagreeAway);
         CHECK(c.hits > 100);
         CHECK(c.disagreeAway == 0);
@@ -344,7 +353,9 @@ TEST_CASE("seedmap: folded patch seen twice along a ray gives the nearest root",
     }
 }
 
-TEST_CASE("seedmap: spheres of 0.1-1.5 pixels and a thin tube are neither missed nor seen from behind", "[methods][seedmap]") {
+TEST_CASE(
+    "seedmap: spheres of 0.1-1.5 pixels and a thin tube are neither missed nor seen from behind",
+    "[methods][seedmap]") {
     // The rasteriser can miss a sphere between its pixel samples, and on objects of about a
     // pixel the far side lies within any depth allowance: the map marks such instances and
     // clip answers for them (stability suite, subpixel_slivers).
@@ -374,7 +385,8 @@ TEST_CASE("seedmap: spheres of 0.1-1.5 pixels and a thin tube are neither missed
     CHECK(counters["seedmap.checks"] > 0);
 }
 
-TEST_CASE("seedmap: nothing in view needs no OpenGL; secondary rays go to clip", "[methods][seedmap]") {
+TEST_CASE("seedmap: nothing in view needs no OpenGL; secondary rays go to clip",
+          "[methods][seedmap]") {
     Scene scene;
     scene.Add(nurbs::MakeSphere(1.0));
     scene.Place(0, glm::dmat4(1.0));
@@ -391,7 +403,8 @@ TEST_CASE("seedmap: nothing in view needs no OpenGL; secondary rays go to clip",
     NurbsHit hit;
     int inst = -1;
     const CameraProjection proj(away);
-    CHECK_FALSE(seed.IntersectCamera(10, 10, proj.RayThrough(10, 10, 20, 20), 0, HUGE_VAL, &inst, &hit, c));
+    CHECK_FALSE(
+        seed.IntersectCamera(10, 10, proj.RayThrough(10, 10, 20, 20), 0, HUGE_VAL, &inst, &hit, c));
     REQUIRE(seed.Intersect(scene.instances[0], {{0, 0, -5}, {0, 0, 1}}, 1e-9, HUGE_VAL, &hit, c));
     CHECK(hit.t == Approx(4.0).epsilon(1e-12));
     CHECK(hit.method == IdOf(scene::NurbsMethod::Clip));
@@ -415,8 +428,9 @@ TEST_CASE("seedmap: results do not depend on thread count", "[methods][seedmap]"
             for (int x = 0; x < 96; ++x) {
                 NurbsHit h;
                 int inst = -1;
-                if (seed.IntersectCamera(x + 0.5, y + 0.5, proj.RayThrough(x + 0.5, y + 0.5, 96, 72),
-                                         1e-9, HUGE_VAL, &inst, &h, c))
+                if (seed.IntersectCamera(x + 0.5, y + 0.5,
+                                         proj.RayThrough(x + 0.5, y + 0.5, 96, 72), 1e-9, HUGE_VAL,
+                                         &inst, &h, c))
                     t[x + y * 96] = h.t;
             }
         }
@@ -456,7 +470,8 @@ TEST_CASE("seedmap: an image beyond OpenGL's limits falls back to clip", "[metho
                                        HUGE_VAL, &inst, &hit, c));
 }
 
-TEST_CASE("seedmap: a surface behind the caller's nearer hit needs no fallback", "[methods][seedmap]") {
+TEST_CASE("seedmap: a surface behind the caller's nearer hit needs no fallback",
+          "[methods][seedmap]") {
     Scene scene;
     scene.Add(nurbs::MakeSphere(1.0));
     scene.Place(0, glm::dmat4(1.0));
