@@ -64,10 +64,10 @@ class BlockReader {
         if (v.kind != ValueKind::Float)
             ev_.Fail(at, std::string(what_) + ": " + std::string(field) + " must be a float, got " +
                              KindName(v.kind));
-        if (!std::isfinite(v.v[0]))
+        if (!std::isfinite(v.num[0]))
             ev_.Fail(at,
                      std::string(what_) + ": " + std::string(field) + " is not a finite number");
-        return v.v[0];
+        return v.num[0];
     }
     /// A float that the shading multiplies (a finish's or a light's): within kMaxMagnitude,
     /// as colours are, so that a pixel never overflows to infinity or NaN.
@@ -98,7 +98,7 @@ class BlockReader {
         if (!v.IsNumeric())
             ev_.Fail(at, std::string(what_) + ": " + std::string(field) +
                              " must be a 2-D vector, got " + KindName(v.kind));
-        glm::dvec2 r = v.n == 1 ? glm::dvec2(v.v[0]) : glm::dvec2(v.v[0], v.v[1]);
+        glm::dvec2 r = v.n == 1 ? glm::dvec2(v.num[0]) : glm::dvec2(v.num[0], v.num[1]);
         return r;
     }
     scene::Color NextColor(std::string_view field) {

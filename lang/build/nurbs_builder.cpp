@@ -38,12 +38,12 @@ void ReadKnots(Evaluator& ev, BlockReader& r, std::vector<double>& knots, const 
                             KindName(e.kind));
         // Non-finite values are reported by ValidateKnots. Within the limit a knot span (a
         // difference of two knots) is finite and so is its square.
-        if (std::isfinite(e.v[0]) && std::fabs(e.v[0]) > kMaxMagnitude)
+        if (std::isfinite(e.num[0]) && std::fabs(e.num[0]) > kMaxMagnitude)
             FailTooLarge(
                 ev, at,
                 std::string("nurbs_patch: ") + field + " value " + std::to_string(knots.size() + 1),
-                e.v[0]);
-        knots.push_back(e.v[0]);
+                e.num[0]);
+        knots.push_back(e.num[0]);
     }
 }
 
@@ -96,7 +96,7 @@ glm::dvec4 PointOf(Evaluator& ev, const Value& e, SourceLoc at, std::size_t inde
                         " must be <x, y, z> or <x, y, z, w>, got " +
                         (e.kind == ValueKind::Vector ? std::to_string(e.n) + "-component vector"
                                                      : std::string(KindName(e.kind))));
-    glm::dvec4 p(e.v[0], e.v[1], e.v[2], e.n == 4 ? e.v[3] : 1.0);
+    glm::dvec4 p(e.num[0], e.num[1], e.num[2], e.n == 4 ? e.num[3] : 1.0);
     for (int c = 0; c < 4; ++c)
         if (!std::isfinite(p[c]))
             ev.Fail(at, "nurbs_patch: point " + std::to_string(index + 1) + " is not finite");

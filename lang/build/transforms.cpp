@@ -73,9 +73,9 @@ bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m) {
         m = glm::dmat4(1.0);
         for (int c = 0; c < 4; ++c)
             for (int row = 0; row < 3; ++row)
-                m[c][row] = e[static_cast<std::size_t>(c * 3 + row)].v[0];
+                m[c][row] = e[static_cast<std::size_t>(c * 3 + row)].num[0];
         for (const Value& x : e)
-            if (!std::isfinite(x.v[0])) ev.Fail(at, "matrix has a value that is not finite");
+            if (!std::isfinite(x.num[0])) ev.Fail(at, "matrix has a value that is not finite");
         if (std::fabs(glm::determinant(m)) < 1e-300) ev.Fail(at, "matrix is singular");
     } else if (kw == "transform") {
         r.Next();

@@ -304,7 +304,7 @@ Value Evaluator::EvalStringBuiltin(const Expr& e) {
             std::string out;
             for (int i = 0; i < n; ++i) {
                 // POV-Ray quirk: a float is not promoted here, vstr(3, 7, ...) prints 7,0,0.
-                double c = i < vec.n ? vec.v[i] : 0.0;
+                double c = i < vec.n ? vec.num[i] : 0.0;
                 if (i) out += sep;
                 out += FormatPovFloat(c, w, p);
             }

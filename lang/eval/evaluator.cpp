@@ -317,8 +317,8 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
             return RunFor(item, out);
         case Item::Kind::If: {
             for (std::size_t i = 0; i < item.exprs.size(); ++i)
-                if (IsTrue(EvalFloat(*item.exprs[i]))) return Expand(item.x->bodies[i], out);
-            if (item.hasElse) return Expand(item.x->bodies.back(), out);
+                if (IsTrue(EvalFloat(*item.exprs[i]))) return Expand(item.extra->bodies[i], out);
+            if (item.hasElse) return Expand(item.extra->bodies.back(), out);
             return Flow::Normal;
         }
         case Item::Kind::Ifdef: {
@@ -344,8 +344,8 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
                         ok && arr.elems[static_cast<std::size_t>(flat)].kind != ValueKind::None;
                 }
             }
-            if (defined != item.negate) return Expand(item.x->bodies[0], out);
-            if (item.hasElse) return Expand(item.x->bodies[1], out);
+            if (defined != item.negate) return Expand(item.extra->bodies[0], out);
+            if (item.hasElse) return Expand(item.extra->bodies[1], out);
             return Flow::Normal;
         }
         case Item::Kind::Switch:
@@ -372,9 +372,10 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
         }
         case Item::Kind::Unparsed: {
             // A branch that did not parse is now taken: its syntax errors are real.
-            for (std::size_t i = 0; i + 1 < item.x->deferredErrors.size(); ++i)
-                diags_.Error(item.x->deferredErrors[i].first, item.x->deferredErrors[i].second);
-            Fail(item.x->deferredErrors.back().first, item.x->deferredErrors.back().second);
+            for (std::size_t i = 0; i + 1 < item.extra->deferredErrors.size(); ++i)
+                diags_.Error(item.extra->deferredErrors[i].first,
+                             item.extra->deferredErrors[i].second);
+            Fail(item.extra->deferredErrors.back().first, item.extra->deferredErrors.back().second);
         }
     }
     return Flow::Normal;
@@ -383,7 +384,7 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
 void Evaluator::Declare(const Item& item) {
     Value v = Eval(*item.expr);
     if (v.kind == ValueKind::None && item.expr->kind == Expr::Kind::Block &&
-        ClassifyBlock(item.expr->x->block->sym) == BlockClass::Ignored)
+        ClassifyBlock(item.expr->extra->block->sym) == BlockClass::Ignored)
         v.kind = ValueKind::Ignored;  // `#declare N = normal { ... }` as in textures.inc
     if (v.kind == ValueKind::None)
         Fail(item.expr->loc, "the right side of #declare gives no value");
@@ -456,7 +457,7 @@ Evaluator::Flow Evaluator::RunFor(const Item& item, std::vector<Elem>* out) {
         Value* var = Lookup(item.sym);
         if (!var || var->kind != ValueKind::Float)
             Fail(item.loc, "#for loop variable '" + Name(item.sym) + "' is no longer a float");
-        double i = var->v[0];
+        double i = var->num[0];
         if (step > 0 ? !(i <= end + kEpsilon) : !(i >= end - kEpsilon)) break;
         StepMemory(item.loc, "in this #for loop");
         if (++n > options_.limits.maxLoopIterations)
@@ -468,7 +469,7 @@ Evaluator::Flow Evaluator::RunFor(const Item& item, std::vector<Elem>* out) {
         var = Lookup(item.sym);
         if (!var || var->kind != ValueKind::Float)
             Fail(item.loc, "#for loop variable '" + Name(item.sym) + "' is no longer a float");
-        var->v[0] += step;
+        var->num[0] += step;
     }
     return Flow::Normal;
 }
@@ -476,7 +477,7 @@ Evaluator::Flow Evaluator::RunFor(const Item& item, std::vector<Elem>* out) {
 Evaluator::Flow Evaluator::RunSwitch(const Item& item, std::vector<Elem>* out) {
     double v = EvalFloat(*item.expr);
     bool running = false;
-    for (const SwitchCase& c : item.x->cases) {
+    for (const SwitchCase& c : item.extra->cases) {
         if (!running) {
             if (c.isElse) {
                 running = true;
@@ -498,9 +499,9 @@ void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
     if (mv->kind != ValueKind::Macro)
         Fail(call.loc, "'" + Name(call.sym) + "' is " + KindName(mv->kind) + ", not a macro");
     const Item& macro = *std::get<const Item*>(mv->ref);
-    if (macro.x->params.size() != call.args.size())
+    if (macro.extra->params.size() != call.args.size())
         Fail(call.loc, "macro '" + Name(call.sym) + "' takes " +
-                           std::to_string(macro.x->params.size()) + " argument(s), " +
+                           std::to_string(macro.extra->params.size()) + " argument(s), " +
                            std::to_string(call.args.size()) + " given");
     CheckStack(call.loc, "macro calls", callStack_.size());
     StepMemory(call.loc, "in macro calls");
@@ -515,8 +516,8 @@ void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
         Value arg = Eval(*call.args[i]);
         if (arg.kind == ValueKind::None) Fail(call.args[i]->loc, "macro argument gives no value");
         if (call.args[i]->kind == Expr::Kind::Ident && !call.args[i]->parens)
-            byReference.emplace_back(macro.x->params[i], call.args[i]->sym);
-        scope.vars[macro.x->params[i]] = std::move(arg);
+            byReference.emplace_back(macro.extra->params[i], call.args[i]->sym);
+        scope.vars[macro.extra->params[i]] = std::move(arg);
     }
     scopes_.push_back(std::move(scope));
     callStack_.push_back(CallFrame{Name(call.sym), call.loc});

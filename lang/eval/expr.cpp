@@ -13,9 +13,9 @@ namespace {
 // POV-Ray promotes a float to every component; a shorter vector is padded with zeros.
 void Promote(const Value& a, int n, double* out) {
     if (a.n == 1) {
-        for (int i = 0; i < n; ++i) out[i] = a.v[0];
+        for (int i = 0; i < n; ++i) out[i] = a.num[0];
     } else {
-        for (int i = 0; i < n; ++i) out[i] = i < a.n ? a.v[i] : 0.0;
+        for (int i = 0; i < n; ++i) out[i] = i < a.n ? a.num[i] : 0.0;
     }
 }
 
@@ -38,7 +38,7 @@ int MemberIndex(const std::string& m) {
 }  // namespace
 
 double Evaluator::ToFloat(const Value& v, SourceLoc loc, const char* what) {
-    if (v.kind == ValueKind::Float) return v.v[0];
+    if (v.kind == ValueKind::Float) return v.num[0];
     Fail(loc, std::string("expected ") + what + ", got " + KindName(v.kind));
 }
 
@@ -47,7 +47,7 @@ double Evaluator::EvalFloat(const Expr& e) {
 }
 
 glm::dvec3 Evaluator::ToVec3(const Value& v, SourceLoc loc, const char* what) {
-    if (v.kind == ValueKind::Float) return glm::dvec3(v.v[0]);
+    if (v.kind == ValueKind::Float) return glm::dvec3(v.num[0]);
     if (v.kind == ValueKind::Vector || v.kind == ValueKind::Color) {
         double c[3];
         Promote(v, 3, c);
@@ -59,7 +59,7 @@ glm::dvec3 Evaluator::ToVec3(const Value& v, SourceLoc loc, const char* what) {
 scene::Color Evaluator::ToColor(const Value& v, SourceLoc loc) {
     double c[5] = {0, 0, 0, 0, 0};
     if (v.kind == ValueKind::Float) {
-        for (double& x : c) x = v.v[0];
+        for (double& x : c) x = v.num[0];
     } else if (v.kind == ValueKind::Vector || v.kind == ValueKind::Color) {
         Promote(v, 5, c);
     } else {
@@ -88,29 +88,29 @@ Value Evaluator::EvalColor(const Expr& e) {
         Value base = Eval(*e.args[0]);
         if (!base.IsNumeric())
             Fail(e.args[0]->loc, std::string("expected a colour, got ") + KindName(base.kind));
-        if (e.x->colorKind == 0) {
+        if (e.extra->colorKind == 0) {
             Promote(base, 5, c);  // `color 0.5` sets all five components, as in POV-Ray
         } else if (base.n == 1) {
-            double f = base.v[0];
+            double f = base.num[0];
             c[0] = c[1] = c[2] = f;
-            if (e.x->colorKind == 2) c[3] = f;
-            if (e.x->colorKind == 3) c[4] = f;
-            if (e.x->colorKind == 4) c[3] = c[4] = f;
+            if (e.extra->colorKind == 2) c[3] = f;
+            if (e.extra->colorKind == 3) c[4] = f;
+            if (e.extra->colorKind == 4) c[3] = c[4] = f;
         } else {
             double w[5];
             Promote(base, 5, w);
             c[0] = w[0];
             c[1] = w[1];
             c[2] = w[2];
-            if (e.x->colorKind == 2) c[3] = w[3];
-            if (e.x->colorKind == 3) c[4] = w[3];
-            if (e.x->colorKind == 4) {
+            if (e.extra->colorKind == 2) c[3] = w[3];
+            if (e.extra->colorKind == 3) c[4] = w[3];
+            if (e.extra->colorKind == 4) {
                 c[3] = w[3];
                 c[4] = w[4];
             }
         }
     }
-    for (const auto& [comp, valueExpr] : e.x->mods) c[comp] = EvalFloat(*valueExpr);
+    for (const auto& [comp, valueExpr] : e.extra->mods) c[comp] = EvalFloat(*valueExpr);
     return Value::Color(c);
 }
 
@@ -135,7 +135,7 @@ Value Evaluator::EvalArrayDecl(const Expr& e) {
     CheckMemory(e.loc, "an array of " + std::to_string(total) + " elements",
                 static_cast<std::size_t>(total) * sizeof(Value));
     arr->elems.resize(static_cast<std::size_t>(total));
-    if (e.x && e.x->init) {
+    if (e.extra && e.extra->init) {
         // Walk the nested initialiser: each level must match its dimension exactly.
         std::size_t next = 0;
         std::function<void(const Expr&, std::size_t)> fill = [&](const Expr& list,
@@ -160,7 +160,7 @@ Value Evaluator::EvalArrayDecl(const Expr& e) {
                 }
             }
         };
-        fill(*e.x->init, 0);
+        fill(*e.extra->init, 0);
     }
     Value v;
     v.kind = ValueKind::Array;
@@ -177,7 +177,7 @@ Value Evaluator::Eval(const Expr& e) {
         case Expr::Kind::Number:
             return Value::Float(e.number);
         case Expr::Kind::String:
-            return Value::String(e.x->text);
+            return Value::String(e.extra->text);
         case Expr::Kind::Ident: {  // the commonest expression: kept inline
             Value* v = Lookup(e.sym);
             if (!v) Fail(e.loc, "undefined identifier '" + Name(e.sym) + "'");
@@ -205,7 +205,7 @@ Value Evaluator::Eval(const Expr& e) {
         case Expr::Kind::Color:
             return EvalColor(e);
         case Expr::Kind::Block:
-            return EvalBlock(*e.x->block);
+            return EvalBlock(*e.extra->block);
         case Expr::Kind::ArrayDecl:
             return EvalArrayDecl(e);
         case Expr::Kind::List:
@@ -223,11 +223,11 @@ Value Evaluator::EvalUnary(const Expr& e) {
     if (!a.IsNumeric())
         Fail(e.loc, "operator '" + PunctText(e.op) + "' needs a number, got " + KindName(a.kind));
     if (e.op == '-') {
-        for (int i = 0; i < a.n; ++i) a.v[i] = -a.v[i];
+        for (int i = 0; i < a.n; ++i) a.num[i] = -a.num[i];
     } else if (e.op == '!') {
         if (a.kind != ValueKind::Float)
             Fail(e.loc, std::string("operator '!' needs a float, got ") + KindName(a.kind));
-        a.v[0] = IsTrue(a.v[0]) ? 0 : 1;
+        a.num[0] = IsTrue(a.num[0]) ? 0 : 1;
     }
     return a;
 }
@@ -253,7 +253,7 @@ Value Evaluator::EvalBinary(const Expr& e) {
         if (a.kind != ValueKind::Float || b.kind != ValueKind::Float)
             Fail(e.loc, "comparison '" + PunctText(e.op) + "' needs floats, got " +
                             KindName(a.kind == ValueKind::Float ? b.kind : a.kind));
-        double x = a.v[0], y = b.v[0];
+        double x = a.num[0], y = b.num[0];
         // As POV-Ray: `=` within 1e-10, `<=`/`>=` with the same tolerance, `<`/`>`
         // exact.
         bool r = op == '<'   ? x < y
@@ -265,7 +265,7 @@ Value Evaluator::EvalBinary(const Expr& e) {
         return Value::Float(r ? 1 : 0);
     }
     if (a.kind == ValueKind::Float && b.kind == ValueKind::Float) {
-        double x = a.v[0], y = b.v[0];
+        double x = a.num[0], y = b.num[0];
         switch (op) {
             case '+':
                 return Value::Float(x + y);
@@ -295,17 +295,17 @@ Value Evaluator::EvalBinary(const Expr& e) {
     for (int i = 0; i < n; ++i) {
         switch (op) {
             case '+':
-                r.v[i] = x[i] + y[i];
+                r.num[i] = x[i] + y[i];
                 break;
             case '-':
-                r.v[i] = x[i] - y[i];
+                r.num[i] = x[i] - y[i];
                 break;
             case '*':
-                r.v[i] = x[i] * y[i];
+                r.num[i] = x[i] * y[i];
                 break;
             case '/':
                 if (y[i] == 0) Warn(e.loc, "division by zero");
-                r.v[i] = y[i] == 0 ? kDivisionByZero : x[i] / y[i];
+                r.num[i] = y[i] == 0 ? kDivisionByZero : x[i] / y[i];
                 break;
         }
     }
@@ -337,7 +337,7 @@ Value Evaluator::EvalVector(const Expr& e) {
         if (a.kind != ValueKind::Float)
             Fail(e.args[i]->loc,
                  std::string("vector components must be floats, got ") + KindName(a.kind));
-        c[i] = a.v[0];
+        c[i] = a.num[0];
     }
     if (spliced) return EvalSplicedVector(e);
     if (n == 1) return Value::Float(c[0]);
@@ -361,7 +361,7 @@ Value Evaluator::EvalMember(const Expr& e) {
         Fail(e.loc, "'." + m + "' needs a vector or colour, got " + KindName(a.kind));
     if (idx >= a.n)
         Fail(e.loc, "a " + std::to_string(a.n) + "-component vector has no '." + m + "' component");
-    return Value::Float(a.v[idx]);
+    return Value::Float(a.num[idx]);
 }
 
 Value Evaluator::EvalIndex(const Expr& e) {
@@ -446,7 +446,7 @@ void Evaluator::CheckMacroSplice(const Expr& e) {
 
 std::vector<Value> Evaluator::EvalDirectives(const Expr& e) {
     std::vector<Elem> elems;
-    Expand(e.x->items, &elems);  // a #break here has nothing to leave: the values stand
+    Expand(e.extra->items, &elems);  // a #break here has nothing to leave: the values stand
     std::vector<Value> values;
     for (Elem& el : elems) {
         if (el.isKeyword)
@@ -496,7 +496,7 @@ Value Evaluator::EvalSplicedVector(const Expr& e) {
         return v;
     }
     double c[5];
-    for (std::size_t i = 0; i < comps.size(); ++i) c[i] = comps[i].first.v[0];
+    for (std::size_t i = 0; i < comps.size(); ++i) c[i] = comps[i].first.num[0];
     if (comps.size() == 1) return Value::Float(c[0]);
     return Value::Vector(static_cast<int>(comps.size()), c);
 }

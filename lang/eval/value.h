@@ -74,7 +74,7 @@ struct CameraValue {
 struct Value {
     ValueKind kind = ValueKind::None;
     int n = 0;  ///< components of a Float (1), Vector (2..5) or Color (5)
-    double v[5] = {0, 0, 0, 0, 0};
+    double num[5] = {0, 0, 0, 0, 0};
     std::variant<std::monostate, std::shared_ptr<const std::string>, std::shared_ptr<ArrayValue>,
                  std::shared_ptr<const ObjNode>, std::shared_ptr<const scene::Pigment>,
                  std::shared_ptr<const scene::Finish>, std::shared_ptr<const scene::Texture>,
@@ -86,14 +86,14 @@ struct Value {
         Value r;
         r.kind = ValueKind::Float;
         r.n = 1;
-        r.v[0] = f;
+        r.num[0] = f;
         return r;
     }
     static Value Vector(int n, const double* c) {
         Value r;
         r.kind = ValueKind::Vector;
         r.n = n;
-        for (int i = 0; i < n; ++i) r.v[i] = c[i];
+        for (int i = 0; i < n; ++i) r.num[i] = c[i];
         return r;
     }
     static Value Vec3(glm::dvec3 p) {
@@ -104,7 +104,7 @@ struct Value {
         Value r;
         r.kind = ValueKind::Color;
         r.n = 5;
-        for (int i = 0; i < 5; ++i) r.v[i] = c[i];
+        for (int i = 0; i < 5; ++i) r.num[i] = c[i];
         return r;
     }
     static Value String(std::string s) {
@@ -121,7 +121,7 @@ struct Value {
         return std::get<std::shared_ptr<ArrayValue>>(ref);
     }
     const ObjNode& Obj() const { return *std::get<std::shared_ptr<const ObjNode>>(ref); }
-    glm::dvec3 AsVec3() const { return {v[0], v[1], v[2]}; }
+    glm::dvec3 AsVec3() const { return {num[0], num[1], num[2]}; }
 };
 
 }  // namespace nsc::lang

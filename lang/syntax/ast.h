@@ -183,7 +183,7 @@ struct Expr {
     SourceLoc loc{};
     double number = 0;
     std::vector<ExprPtr> args;
-    std::unique_ptr<ExprExtra> x;  ///< String, Color, Block, ArrayDecl, Directives only
+    std::unique_ptr<ExprExtra> extra;  ///< String, Color, Block, ArrayDecl, Directives only
 };
 
 struct SwitchCase {
@@ -227,10 +227,10 @@ struct Item {
     bool hasElse = false;    ///< #if, #ifdef
     Sym sym = 0;             ///< keyword, block keyword, declared/undef'd/macro/loop name
     SourceLoc loc{};
-    ExprPtr expr;                  ///< value, condition, include name, message
-    std::vector<ExprPtr> exprs;    ///< #declare indices; #for start,end,step; #if conditions
-    ItemList body;                 ///< block content, loop and macro bodies
-    std::unique_ptr<ItemExtra> x;  ///< MacroDef, If, Ifdef, Switch, Unparsed only
+    ExprPtr expr;                      ///< value, condition, include name, message
+    std::vector<ExprPtr> exprs;        ///< #declare indices; #for start,end,step; #if conditions
+    ItemList body;                     ///< block content, loop and macro bodies
+    std::unique_ptr<ItemExtra> extra;  ///< MacroDef, If, Ifdef, Switch, Unparsed only
 };
 
 struct ItemExtra {

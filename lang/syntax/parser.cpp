@@ -597,7 +597,7 @@ class Parser {
         item->loc = loc;
         if (kind == Item::Kind::MacroDef || kind == Item::Kind::If || kind == Item::Kind::Ifdef ||
             kind == Item::Kind::Switch || kind == Item::Kind::Unparsed)
-            item->x = std::make_unique<ItemExtra>();
+            item->extra = std::make_unique<ItemExtra>();
         return item;
     }
 
@@ -701,7 +701,8 @@ class Parser {
         unbalancedMacros_.push_back({macro.sym, macro.loc, balance});
         // A call that reaches the broken body reports its deferred error: say why there too.
         if (macro.body.size() == 1 && macro.body[0]->kind == Item::Kind::Unparsed)
-            macro.body[0]->x->deferredErrors.back().second += MacroHint(unbalancedMacros_.back());
+            macro.body[0]->extra->deferredErrors.back().second +=
+                MacroHint(unbalancedMacros_.back());
     }
     std::string MacroHint(const UnbalancedMacro& m) const {
         return std::string(" (macro '") + names_.Name(m.name) + "' (" + diags_.Where(m.loc) + ") " +
@@ -747,7 +748,7 @@ class Parser {
         pos_ = start;
         SkipToBodyEnd();
         auto item = MakeItem(Item::Kind::Unparsed, ts_->At(start).loc);
-        item->x->deferredErrors = std::move(captured);
+        item->extra->deferredErrors = std::move(captured);
         body.push_back(std::move(item));
     }
 
@@ -870,7 +871,7 @@ class Parser {
         Expect("(", "after the macro name");
         if (!IsPunct(")")) {
             do {
-                item->x->params.push_back(ExpectIdent("as a macro parameter"));
+                item->extra->params.push_back(ExpectIdent("as a macro parameter"));
             } while (Accept(","));
         }
         Expect(")", "after macro parameters");
@@ -913,19 +914,19 @@ class Parser {
     ItemPtr ParseIf(const Token& d) {
         auto item = MakeItem(Item::Kind::If, d.loc);
         item->exprs.push_back(ParseExpr());
-        item->x->bodies.emplace_back();
-        ParseConditionalBody(item->x->bodies.back());
+        item->extra->bodies.emplace_back();
+        ParseConditionalBody(item->extra->bodies.back());
         while (Peek().kind == TokenKind::Directive) {
             if (Peek().text == "elseif") {
                 Next();
                 item->exprs.push_back(ParseExpr());
-                item->x->bodies.emplace_back();
-                ParseConditionalBody(item->x->bodies.back());
+                item->extra->bodies.emplace_back();
+                ParseConditionalBody(item->extra->bodies.back());
             } else if (Peek().text == "else" && !item->hasElse) {
                 Next();
                 item->hasElse = true;
-                item->x->bodies.emplace_back();
-                ParseConditionalBody(item->x->bodies.back());
+                item->extra->bodies.emplace_back();
+                ParseConditionalBody(item->extra->bodies.back());
             } else {
                 break;
             }
@@ -946,13 +947,13 @@ class Parser {
             Expect("]", "after array index");
         }
         Expect(")", ("to close #" + name).c_str());
-        item->x->bodies.emplace_back();
-        ParseConditionalBody(item->x->bodies.back());
+        item->extra->bodies.emplace_back();
+        ParseConditionalBody(item->extra->bodies.back());
         if (Peek().kind == TokenKind::Directive && Peek().text == "else") {
             Next();
             item->hasElse = true;
-            item->x->bodies.emplace_back();
-            ParseConditionalBody(item->x->bodies.back());
+            item->extra->bodies.emplace_back();
+            ParseConditionalBody(item->extra->bodies.back());
         }
         ExpectEnd(d);
         return item;
@@ -980,7 +981,7 @@ class Parser {
                 sc.isElse = true;
             }
             ParseConditionalBody(sc.body);
-            item->x->cases.push_back(std::move(sc));
+            item->extra->cases.push_back(std::move(sc));
         }
         ExpectEnd(d);
         return item;
@@ -1016,12 +1017,12 @@ class Parser {
         if (Accept("(")) {
             if (!IsPunct(")")) {
                 do {
-                    item->x->params.push_back(ExpectIdent("as a function parameter"));
+                    item->extra->params.push_back(ExpectIdent("as a function parameter"));
                 } while (Accept(","));
             }
             Expect(")", "after function parameters");
         } else {
-            for (const char* p : {"x", "y", "z"}) item->x->params.push_back(names_.Intern(p));
+            for (const char* p : {"x", "y", "z"}) item->extra->params.push_back(names_.Intern(p));
         }
         const Token open = Peek();
         Expect("{", "to open the function body");
@@ -1031,7 +1032,7 @@ class Parser {
         auto* savedCapture = capture_;
         capture_ = &captured;
         std::vector<Sym> savedParams = functionParams_;
-        for (Sym p : item->x->params) functionParams_.push_back(p);
+        for (Sym p : item->extra->params) functionParams_.push_back(p);
         bool savedRel = relationalOk_;
         relationalOk_ = true;
         try {
@@ -1056,7 +1057,7 @@ class Parser {
                 Next();
             }
             auto bad = MakeItem(Item::Kind::Unparsed, open.loc);
-            bad->x->deferredErrors = std::move(captured);
+            bad->extra->deferredErrors = std::move(captured);
             item->body.push_back(std::move(bad));
         }
         if (!Accept("}")) Fail(open, "'function {' is never closed (missing '}')");
@@ -1069,8 +1070,8 @@ class Parser {
         if (tok.kind == TokenKind::Identifier && tok.text == "array") return ParseArrayDecl();
         if (tok.kind == TokenKind::Identifier && IsPunct("{", 1)) {
             auto e = MakeExpr(Expr::Kind::Block, tok.loc);
-            e->x = std::make_unique<ExprExtra>();
-            e->x->block = ParseBlock();
+            e->extra = std::make_unique<ExprExtra>();
+            e->extra->block = ParseBlock();
             if (tok.text == "texture") {
                 // A layered texture (`texture {...} texture {...}`, as in textures.inc): nsc
                 // has no layering and keeps the bottom layer.
@@ -1097,8 +1098,8 @@ class Parser {
         }
         if (e->args.empty()) Fail(Peek(), "expected '[' size ']' after 'array'");
         if (IsPunct("{")) {
-            e->x = std::make_unique<ExprExtra>();
-            e->x->init = ParseInitList();
+            e->extra = std::make_unique<ExprExtra>();
+            e->extra->init = ParseInitList();
         }
         return e;
     }
@@ -1114,8 +1115,8 @@ class Parser {
                 e->args.push_back(ParseArrayDecl());  // an array of arrays
             } else if (Peek().kind == TokenKind::Identifier && IsPunct("{", 1)) {
                 auto b = MakeExpr(Expr::Kind::Block, Peek().loc);
-                b->x = std::make_unique<ExprExtra>();
-                b->x->block = ParseBlock();
+                b->extra = std::make_unique<ExprExtra>();
+                b->extra->block = ParseBlock();
                 e->args.push_back(std::move(b));
             } else {
                 e->args.push_back(ParseExpr());
@@ -1149,8 +1150,8 @@ class Parser {
         int d = 0;
         for (const ExprPtr& a : e.args)
             if (a) d = std::max(d, int(a->depth));
-        if (e.x)
-            for (const auto& m : e.x->mods) d = std::max(d, int(m.second->depth));
+        if (e.extra)
+            for (const auto& m : e.extra->mods) d = std::max(d, int(m.second->depth));
         if (d + 1 > kMaxExprDepth) {
             Report(e.loc, "expression too long or nested too deeply (limit " +
                               std::to_string(kMaxExprDepth) + " levels)");
@@ -1278,14 +1279,14 @@ class Parser {
 
     ExprPtr ParseColor(const Token& kw, int colorKind) {
         auto e = MakeExpr(Expr::Kind::Color, kw.loc);
-        e->x = std::make_unique<ExprExtra>();
-        e->x->colorKind = colorKind;
+        e->extra = std::make_unique<ExprExtra>();
+        e->extra->colorKind = colorKind;
         if (colorKind == 0) {
             // `color` may be followed by rgb..., by component keywords, or by a value.
             const WordInfo* w = PeekWord();
             if (w && w->colorKind > 0) {
                 Next();
-                e->x->colorKind = w->colorKind;
+                e->extra->colorKind = w->colorKind;
                 e->args.push_back(ParseExpr());
             } else if (w && w->component >= 0) {
                 e->args.push_back(nullptr);
@@ -1298,7 +1299,7 @@ class Parser {
         while (PeekWord() && PeekWord()->component >= 0) {
             int comp = PeekWord()->component;
             Next();
-            e->x->mods.emplace_back(comp, ParseExpr());
+            e->extra->mods.emplace_back(comp, ParseExpr());
         }
         SetDepth(*e);
         return e;
@@ -1316,8 +1317,8 @@ class Parser {
             case TokenKind::String: {
                 Next();
                 auto e = MakeExpr(Expr::Kind::String, tok.loc);
-                e->x = std::make_unique<ExprExtra>();
-                e->x->text = tok.text;
+                e->extra = std::make_unique<ExprExtra>();
+                e->extra->text = tok.text;
                 return e;
             }
             case TokenKind::Error:
@@ -1392,7 +1393,7 @@ class Parser {
     ExprPtr ParseDirectiveOperand() {
         DepthGuard guard(*this);
         auto e = MakeExpr(Expr::Kind::Directives, Peek().loc);
-        e->x = std::make_unique<ExprExtra>();
+        e->extra = std::make_unique<ExprExtra>();
         bool producesValues = false;
         while (Peek().kind == TokenKind::Directive && !IsBodyTerminator(Peek().text) &&
                Peek().text != "break") {
@@ -1408,7 +1409,7 @@ class Parser {
             ItemPtr item = ParseDirective();
             inVector_ = savedVec;
             relationalOk_ = savedRel;
-            if (item) e->x->items.push_back(std::move(item));
+            if (item) e->extra->items.push_back(std::move(item));
             if (producesValues) break;
         }
         // A value may follow the directives, as a token would in POV-Ray: after declarations
@@ -1418,7 +1419,7 @@ class Parser {
         if (!producesValues || StartsOperand()) {
             auto value = MakeItem(Item::Kind::Expr, Peek().loc);
             value->expr = ParseUnary();
-            e->x->items.push_back(std::move(value));
+            e->extra->items.push_back(std::move(value));
         }
         return e;
     }
