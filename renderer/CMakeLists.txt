@@ -3,20 +3,31 @@ add_library(nsc_scene INTERFACE)
 target_include_directories(nsc_scene INTERFACE ${NSC_ROOT})
 target_link_libraries(nsc_scene INTERFACE glm::glm)
 
-# Image files. PNG and EXR writers are linked into nsc directly (zlib and OpenEXR load in
-# milliseconds); OpenImageIO (hundreds of libraries, ~0.3 s before main) lives in a module
-# that is loaded only for comparisons and other formats.
+# Image files. The PNG writer is linked into nsc (zlib loads in a millisecond); OpenEXR and
+# OpenImageIO (hundreds of libraries, ~0.3 s before main) live in modules, loaded on the first
+# .exr write (nsc_exr.so) and for comparisons and other formats (nsc_oiio.so).
+include(InterfaceStamp)
+nsc_interface_stamp(NSC_EXR_STAMP ${CMAKE_CURRENT_SOURCE_DIR}/image/exr_writer.h
+                    ${CMAKE_CURRENT_SOURCE_DIR}/image/image_data.h)
 add_library(nsc_image STATIC
             image/atomic_file.cpp
             image/executable_folder.cpp
-            image/exr_writer.cpp
+            image/exr_loader.cpp
             image/image_data.cpp
             image/image_io.cpp
+            image/module_loader.cpp
             image/oiio_loader.cpp
             image/png_writer.cpp)
 target_include_directories(nsc_image PUBLIC ${NSC_ROOT})
-target_link_libraries(nsc_image PUBLIC nsc_warnings PRIVATE ZLIB::ZLIB PkgConfig::OPENEXR Threads::Threads ${CMAKE_DL_LIBS})
-target_compile_definitions(nsc_image PRIVATE NSC_MODULE_FROM_BIN="${NSC_MODULE_FROM_BIN}")
+target_link_libraries(nsc_image PUBLIC nsc_warnings PRIVATE ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(nsc_image PRIVATE NSC_MODULE_FROM_BIN="${NSC_MODULE_FROM_BIN}"
+                           NSC_BUILD_ID="${NSC_EXR_STAMP}")
+
+add_library(nsc_exr MODULE image/exr_module.cpp)
+target_include_directories(nsc_exr PRIVATE ${NSC_ROOT})
+target_link_libraries(nsc_exr PRIVATE nsc_warnings PkgConfig::OPENEXR)
+target_compile_definitions(nsc_exr PRIVATE NSC_BUILD_ID="${NSC_EXR_STAMP}")
+set_target_properties(nsc_exr PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_library(nsc_oiio MODULE image/oiio_module.cpp)
 target_include_directories(nsc_oiio PRIVATE ${NSC_ROOT})
@@ -70,11 +81,26 @@ target_link_libraries(nsc_render PUBLIC nsc_scene nsc_warnings Threads::Threads 
 target_compile_definitions(nsc_render PUBLIC GLM_ENABLE_EXPERIMENTAL)
 
 # OpenSubdiv validation (renderer/validate/): our evaluation against OpenSubdiv's limit surface,
-# and limit-projected reference meshes for `nsc validate`. Kept out of nsc_render so only the
-# tools and tests that validate pay for libosdCPU.
+# and limit-projected reference meshes for `nsc validate`. The tests link nsc_validate; the
+# executable loads it as the module nsc_osd.so (osd_module.h), so no other command maps
+# libosdCPU and its OpenMP runtime.
+nsc_interface_stamp(NSC_OSD_STAMP ${CMAKE_CURRENT_SOURCE_DIR}/validate/osd_module.h
+                    ${CMAKE_CURRENT_SOURCE_DIR}/validate/validate.h
+                    ${CMAKE_CURRENT_SOURCE_DIR}/validate/osd_net.h
+                    ${CMAKE_CURRENT_SOURCE_DIR}/nurbs/surface.h)
 add_library(nsc_validate STATIC validate/osd_net.cpp validate/validate.cpp)
 target_include_directories(nsc_validate PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_validate PUBLIC nsc_render PRIVATE nsc_warnings OpenSubdiv::osdCPU)
+
+add_library(nsc_osd MODULE validate/osd_module.cpp)
+target_link_libraries(nsc_osd PRIVATE nsc_validate nsc_warnings)
+target_compile_definitions(nsc_osd PRIVATE NSC_BUILD_ID="${NSC_OSD_STAMP}")
+set_target_properties(nsc_osd PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_library(nsc_osd_loader STATIC validate/osd_loader.cpp)
+target_include_directories(nsc_osd_loader PUBLIC ${NSC_ROOT})
+target_link_libraries(nsc_osd_loader PUBLIC nsc_render PRIVATE nsc_image nsc_warnings ${CMAKE_DL_LIBS})
+target_compile_definitions(nsc_osd_loader PRIVATE NSC_BUILD_ID="${NSC_OSD_STAMP}")
 
 # Accuracy measurement (renderer/accuracy/): renders with per-pixel hits, the polished clip
 # reference, and the comparison `nsc bench` and the stability suite report. Built on the public

@@ -16,10 +16,10 @@ add_executable(nsc
                scene_options.cpp
                test_command.cpp
                validate_command.cpp)
-target_link_libraries(nsc PRIVATE nsc_lang nsc_render nsc_validate nsc_accuracy nsc_image
+target_link_libraries(nsc PRIVATE nsc_lang nsc_render nsc_osd_loader nsc_accuracy nsc_image
                       nsc_warnings)
 target_compile_definitions(nsc PRIVATE NSC_VERSION="${PROJECT_VERSION}"
                            NSC_STDLIB_FROM_BIN="${NSC_STDLIB_FROM_BIN}"
                            NSC_SOURCE_STDLIB_DIR="${NSC_SOURCE_STDLIB_DIR}")
 set_target_properties(nsc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-add_dependencies(nsc nsc_oiio)
+add_dependencies(nsc nsc_oiio nsc_osd nsc_exr)

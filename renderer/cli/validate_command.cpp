@@ -11,7 +11,7 @@
 #include "renderer/image/image_data.h"
 #include "renderer/nurbs/surface.h"
 #include "renderer/render/render.h"
-#include "renderer/validate/validate.h"
+#include "renderer/validate/osd_module.h"
 
 namespace nsc::cli {
 namespace {
@@ -82,6 +82,11 @@ int RunValidate(const Words& words) {
         return UsageFailure("validate", e.message);
     }
 
+    const validate::OsdModule& osd = validate::LoadOsdModule();
+    if (!osd.Loaded()) {
+        std::fprintf(stderr, "nsc: error: %s\n", osd.error.c_str());
+        return kExitInternal;
+    }
     // 1. Surfaces against OpenSubdiv's limit evaluation and limit-projected meshes.
     scene::Description reference = *scene;
     int eligible = 0, ineligible = 0, failed = 0;
@@ -92,18 +97,18 @@ int RunValidate(const Words& words) {
     ForEachPatch(reference.objects, "", [&](scene::Object& object, const std::string& label) {
         const auto& patch = std::get<scene::NurbsPatch>(object.shape);
         nurbs::Surface surface(patch);
-        validate::ValidationReport rep = validate::ValidateSurface(surface, vo);
+        validate::ValidationReport rep = osd.api->validateSurface(surface, vo);
         if (!rep.eligible) {
             ++ineligible;
             std::printf("%-10s %-16s %5s %8s %12s %12s %10s  skipped: %s\n", label.c_str(),
-                        validate::EligibilityName(rep.eligibility), "-", "-", "-", "-", "-",
+                        osd.api->eligibilityName(rep.eligibility), "-", "-", "-", "-", "-",
                         rep.reason.c_str());
             return;
         }
         ++eligible;
         if (!rep.passed) ++failed;
         std::printf("%-10s %-16s %5d %8zu %12.3e %12.3e %10.1e  %s\n", label.c_str(),
-                    validate::EligibilityName(rep.eligibility), rep.nets, rep.samples,
+                    osd.api->eligibilityName(rep.eligibility), rep.nets, rep.samples,
                     rep.maxEvalDeviation, rep.maxMeshDeviation, rep.bound,
                     rep.passed ? "PASS" : "FAIL");
         object.shape = ToSceneMesh(rep.mesh);

@@ -1,4 +1,9 @@
 // OpenEXR output: linear float channels, every channel of the view (R G B A and AOVs).
+//
+// Design note. OpenEXR (with Imath, Iex and IlmThread) lives in the module nsc_exr.so, loaded on
+// the first .exr write, so a render to PNG or a `nsc check` maps none of it. Like nsc_osd.so the
+// module passes C++ types (ImageView, IoStatus), built from the same sources in the same build;
+// the handshake compares a stamp of that interface (NSC_BUILD_ID) and refuses another.
 #pragma once
 
 #include <string>
@@ -7,7 +12,14 @@
 
 namespace nsc::image {
 
-/// Writes all channels of `view` as 32-bit float, ZIP-compressed scanlines.
+/// Writes all channels of `view` as 32-bit float, ZIP-compressed scanlines (through the module).
 IoStatus WriteExr(const std::string& path, const ImageView& view);
+
+/// What nsc_exr.so exports through its one entry point, "nsc_exr_module" (extern "C").
+struct ExrModuleApi {
+    const char* buildId;
+    IoStatus (*write)(const std::string& path, const ImageView& view);
+};
+using ExrModuleEntryFn = const ExrModuleApi* (*)();
 
 }  // namespace nsc::image

@@ -1,34 +1,16 @@
 #include "renderer/image/oiio_loader.h"
 
-#include "renderer/image/executable_folder.h"
-
 #include <dlfcn.h>
-#include <unistd.h>
 
-#include <cstdlib>
-#include <filesystem>
-#include <vector>
+#include "renderer/image/module_loader.h"
 
 namespace nsc::image {
 namespace {
 
 OiioModule Load() {
     OiioModule m;
-    std::vector<std::string> candidates;
-    if (const char* env = std::getenv("NSC_OIIO_MODULE"); env && *env) candidates.push_back(env);
-    if (std::string dir = ExecutableFolder(); !dir.empty()) {
-        candidates.push_back(dir + "/nsc_oiio.so");
-        candidates.push_back(dir + "/../nsc_oiio.so");  // test binaries sit one folder down
-        candidates.push_back(dir + "/" NSC_MODULE_FROM_BIN "/nsc_oiio.so");  // installed
-    }
-    candidates.push_back("nsc_oiio.so");
-    void* handle = nullptr;
     std::string tried;
-    for (const std::string& path : candidates) {
-        handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-        if (handle) break;
-        tried += "\n  " + path + ": " + dlerror();
-    }
+    void* handle = OpenModule("nsc_oiio.so", "NSC_OIIO_MODULE", &tried);
     if (!handle) {
         m.error = "cannot load the OpenImageIO module (nsc_oiio.so):" + tried;
         return m;

@@ -14,8 +14,9 @@ for f in bin/nsc share/nsc/stdlib/teapot.inc share/nsc/stdlib/nurbs.inc \
          share/doc/nsc/examples/teapot.nsc; do
   [ -e "$tmp/prefix/$f" ] || fail "not installed: $f"
 done
-module=$(find "$tmp/prefix/lib" -name nsc_oiio.so | head -n 1)
-[ -n "$module" ] || fail "nsc_oiio.so not installed under lib/"
+for m in nsc_oiio.so nsc_osd.so nsc_exr.so; do
+  [ -n "$(find "$tmp/prefix/lib" -name $m | head -n 1)" ] || fail "$m not installed under lib/"
+done
 [ ! -e "$tmp/prefix/share/nsc/stdlib/tests" ] || fail "stdlib/tests installed"
 [ ! -e "$tmp/prefix/share/nsc/stdlib/tools" ] || fail "stdlib/tools installed"
 
@@ -31,7 +32,7 @@ printf '#include "mine.inc"\n#include "teapot.inc"\nobject { Teapot pigment { co
   >"$tmp/scenes/uses_mine.nsc"
 echo '#include "no_such_file.inc"' >"$tmp/scenes/missing.nsc"
 
-run() { (cd "$tmp/elsewhere" && env -u NSC_INCLUDE_PATH -u NSC_OIIO_MODULE "$@"); }
+run() { (cd "$tmp/elsewhere" && env -u NSC_INCLUDE_PATH -u NSC_OIIO_MODULE -u NSC_OSD_MODULE -u NSC_EXR_MODULE "$@"); }
 check_installed() {  # check_installed PREFIX
   local p=$1 out
   run "$p/bin/nsc" render "$tmp/scenes/pot.nsc" -o "$tmp/pot.png" --width 64 --height 48 --quiet ||
@@ -40,6 +41,12 @@ check_installed() {  # check_installed PREFIX
   # Other formats go through the module, found beside the installed executable.
   run "$p/bin/nsc" render "$tmp/scenes/pot.nsc" -o "$tmp/pot.tif" --width 32 --height 24 --quiet ||
     fail "$p: render to .tif through the installed OpenImageIO module"
+  run "$p/bin/nsc" render "$tmp/scenes/pot.nsc" -o "$tmp/pot.exr" --width 32 --height 24 --quiet ||
+    fail "$p: render to .exr through the installed OpenEXR module"
+  # validate loads the installed OpenSubdiv module: the teapot's 32 patches are eligible.
+  out=$(run "$p/bin/nsc" validate "$tmp/scenes/pot.nsc" --width 32 --height 24 2>&1) ||
+    fail "$p: validate through the installed OpenSubdiv module: $out"
+  grep -q "32 eligible surfaces" <<<"$out" || fail "$p: validate: $out"
   # The installed model library is searched, not the source tree's.
   out=$(run "$p/bin/nsc" check "$tmp/scenes/missing.nsc" 2>&1) && fail "$p: missing include accepted"
   grep -q "$p/share/nsc/stdlib" <<<"$out" || fail "$p: stdlib not searched: $out"

@@ -23,7 +23,9 @@ for f in ./usr/bin/nsc ./usr/share/nsc/stdlib/teapot.inc ./usr/share/man/man1/ns
          ./usr/share/doc/nsc/README.md; do
   grep -q " $f\$" <<<"$files" || fail "the package lacks $f"
 done
-grep -q "/nsc/nsc_oiio.so\$" <<<"$files" || fail "the package lacks nsc_oiio.so"
+for m in nsc_oiio.so nsc_osd.so nsc_exr.so; do
+  grep -q "/nsc/$m\$" <<<"$files" || fail "the package lacks $m"
+done
 apt-get install -s -qq "$deb" >"$tmp/apt.log" 2>&1 ||
   { cat "$tmp/apt.log"; fail "apt cannot resolve the Depends"; }
 dpkg-deb -x "$deb" "$tmp/root"

@@ -1,3 +1,4 @@
+// nsc_exr.so: the OpenEXR writer, behind exr_writer.h's module entry point.
 #include "renderer/image/exr_writer.h"
 
 #include <ImfChannelList.h>
@@ -8,8 +9,9 @@
 #include <exception>
 
 namespace nsc::image {
+namespace {
 
-IoStatus WriteExr(const std::string& path, const ImageView& view) {
+IoStatus WriteExrFile(const std::string& path, const ImageView& view) {
     try {
         Imf::Header header(view.width, view.height);
         header.compression() = Imf::ZIP_COMPRESSION;
@@ -31,4 +33,10 @@ IoStatus WriteExr(const std::string& path, const ImageView& view) {
     return IoStatus::Ok();
 }
 
+}  // namespace
 }  // namespace nsc::image
+
+extern "C" __attribute__((visibility("default"))) const nsc::image::ExrModuleApi* nsc_exr_module() {
+    static const nsc::image::ExrModuleApi api{NSC_BUILD_ID, &nsc::image::WriteExrFile};
+    return &api;
+}

@@ -1,0 +1,43 @@
+// WriteExr: loads nsc_exr.so (exr_writer.h) on the first .exr write.
+#include <dlfcn.h>
+
+#include <cstring>
+
+#include "renderer/image/exr_writer.h"
+#include "renderer/image/module_loader.h"
+
+namespace nsc::image {
+namespace {
+
+struct ExrModule {
+    const ExrModuleApi* api = nullptr;
+    std::string error;
+};
+
+ExrModule Load() {
+    ExrModule m;
+    std::string tried;
+    void* handle = OpenModule("nsc_exr.so", "NSC_EXR_MODULE", &tried);
+    if (!handle) {
+        m.error = "cannot load the OpenEXR module (nsc_exr.so):" + tried;
+        return m;
+    }
+    auto entry = reinterpret_cast<ExrModuleEntryFn>(dlsym(handle, "nsc_exr_module"));
+    const ExrModuleApi* api = entry ? entry() : nullptr;
+    if (!api || std::strcmp(api->buildId, NSC_BUILD_ID) != 0) {
+        m.error = "the OpenEXR module nsc_exr.so is not from this nsc build";
+        return m;
+    }
+    m.api = api;
+    return m;
+}
+
+}  // namespace
+
+IoStatus WriteExr(const std::string& path, const ImageView& view) {
+    static const ExrModule module = Load();
+    if (!module.api) return IoStatus::Error("cannot write '" + path + "': " + module.error);
+    return module.api->write(path, view);
+}
+
+}  // namespace nsc::image
