@@ -87,7 +87,7 @@ struct BuiltinCall {
 
 }  // namespace
 
-// Built-ins on numbers: arithmetic, trigonometry, rounding, min/max, bitwise, rand and seed.
+// Built-ins on one or two numbers: powers, logarithms, trigonometry, angles, rounding.
 Value Evaluator::EvalMathBuiltin(const Expr& e) {
     BuiltinCall call{*this, e};
     switch (e.builtin) {
@@ -180,6 +180,16 @@ Value Evaluator::EvalMathBuiltin(const Expr& e) {
             return Value::Float(std::floor(call.F(0)));
         case Builtin::Ceil:
             return Value::Float(std::ceil(call.F(0)));
+        default:
+            break;
+    }
+    Fail(e.loc, "internal error: a built-in of another family");
+}
+
+// Built-ins on several numbers or a stream: mod, div, min, max, select, bitwise, rand and seed.
+Value Evaluator::EvalArithmeticBuiltin(const Expr& e) {
+    BuiltinCall call{*this, e};
+    switch (e.builtin) {
         // Their remainder or quotient by 0 has no value (POV-Ray prints -nan and -2147483648).
         case Builtin::Mod: {
             double a = call.F(0), b = call.F(1);
@@ -516,7 +526,8 @@ Value Evaluator::EvalConstantBuiltin(const Expr& e) {
 
 Value Evaluator::EvalBuiltin(const Expr& e) {
     const Builtin b = e.builtin;
-    if (b <= Builtin::LastNumber) return EvalMathBuiltin(e);
+    if (b <= Builtin::LastMath) return EvalMathBuiltin(e);
+    if (b <= Builtin::LastNumber) return EvalArithmeticBuiltin(e);
     if (b <= Builtin::LastVector) return EvalVectorBuiltin(e);
     if (b <= Builtin::LastString) return EvalStringBuiltin(e);
     if (b <= Builtin::LastQuery) return EvalQueryBuiltin(e);

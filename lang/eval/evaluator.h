@@ -99,6 +99,7 @@ class Evaluator {
     Value EvalBuiltin(const Expr& e);
     // EvalBuiltin's families (builtins.cpp), by the ranges of the Builtin enum (ast.h).
     Value EvalMathBuiltin(const Expr& e);
+    Value EvalArithmeticBuiltin(const Expr& e);
     Value EvalVectorBuiltin(const Expr& e);
     Value EvalStringBuiltin(const Expr& e);
     Value EvalQueryBuiltin(const Expr& e);

@@ -77,158 +77,174 @@ void MarkPareto(std::vector<BenchRow>& rows) {
     }
 }
 
+namespace {
+
+/// A gnuplot script and the chart it draws.
+struct Chart {
+    std::string script, png;
+};
+
+// Per scene: camera-ray cost against error, one curve per method and parameter, with the
+// Pareto front; the data files and the script.
+Chart WriteSceneChart(const std::string& dir, const fs::path& charts, const std::string& scene,
+                      const std::vector<BenchRow>& rows, const std::string& subtitle) {
+    std::vector<std::pair<std::string, std::string>> series;  // (title, data file)
+    std::set<std::pair<std::string, std::string>> seen;
+    for (const BenchRow& r : rows)
+        if (r.scene == scene && r.haveAccuracy) seen.insert({r.method, r.parameter});
+    for (const BenchRow& r : rows) {
+        if (r.scene != scene || !r.haveAccuracy || !seen.count({r.method, r.parameter})) continue;
+        seen.erase({r.method, r.parameter});
+        const std::string file = scene + "_" + r.method + "_" + r.parameter + ".dat";
+        // The method's default row (measured once) lies on every one of its parameters'
+        // curves; each curve is drawn in order of cost.
+        std::vector<const BenchRow*> points;
+        for (const BenchRow& q : rows)
+            if (q.scene == scene && q.haveAccuracy && q.method == r.method &&
+                (q.parameter == r.parameter || q.isDefault))
+                points.push_back(&q);
+        std::sort(points.begin(), points.end(), [](const BenchRow* a, const BenchRow* b) {
+            return a->CameraCost() < b->CameraCost();
+        });
+        image::TextOutput f((charts / file).string());
+        f << "# camera_cost_s pixel_error_p99 failure_rate " << r.parameter << " (" << r.method
+          << "; the default row has its own parameter's value)\n";
+        for (const BenchRow* q : points)
+            f << q->CameraCost() << " " << ErrorOf(*q) << " " << RateOf(*q) << " " << q->value
+              << "\n";
+        series.push_back({r.method + " " + r.parameter, file});
+        Commit(f);
+    }
+    const std::string front = scene + "_pareto.dat";
+    {
+        std::vector<const BenchRow*> p;
+        for (const BenchRow& r : rows)
+            if (r.scene == scene && r.pareto) p.push_back(&r);
+        std::sort(p.begin(), p.end(), [](const BenchRow* a, const BenchRow* b) {
+            return a->CameraCost() < b->CameraCost();
+        });
+        image::TextOutput f((charts / front).string());
+        f << "# the Pareto front: camera_cost_s pixel_error_p99 failure_rate method parameter "
+             "value\n";
+        for (const BenchRow* r : p)
+            f << r->CameraCost() << " " << ErrorOf(*r) << " " << RateOf(*r) << " " << r->method
+              << " " << r->parameter << " " << r->value << "\n";
+        Commit(f);
+    }
+    const std::string png = (fs::path(dir) / (scene + "_pareto.png")).string();
+    const std::string gp = (charts / (scene + "_pareto.gp")).string();
+    image::TextOutput g(gp);
+    g << "# " << scene << ": camera-ray cost against error (made by nsc bench)\n"
+      << "set terminal pngcairo size 900,900 font 'sans,10'\nset output " << Quote(png) << "\n"
+      << "cd " << Quote(charts.string()) << "\n"
+      << "set multiplot layout 2,1 title "
+      << DQuote(scene + ": camera-ray cost against error\\n" + subtitle) << "\n"
+      << "set logscale xy\nset grid\nset key outside right top\nset format y '10^{%L}'\n"
+      << "set xlabel 'camera-ray cost, s (method build + camera rays; median of runs)'\n"
+      << "set ylabel 'pixel error p99 / diagonal (failure = 1)'\n"
+      << "plot " << Quote(front)
+      << " using 1:2 with steps lw 2 lc rgb 'black' title 'Pareto front', \\\n"
+      << "     " << Quote(front) << " using 1:2 with points pt 6 ps 2.5 lc rgb 'black' notitle";
+    for (size_t i = 0; i < series.size(); ++i)
+        g << ", \\\n     " << Quote(series[i].second) << " using 1:2 with linespoints lc " << i + 1
+          << " pt " << i + 1 << " title " << Quote(series[i].first);
+    g << "\nset ylabel 'failure rate (holes + false hits + wrong roots)'\n"
+      << "set format y '10^{%L}'\n"
+      << "plot " << Quote(front)
+      << " using 1:3 with points pt 6 ps 2.5 lc rgb 'black' title 'Pareto front'";
+    for (size_t i = 0; i < series.size(); ++i)
+        g << ", \\\n     " << Quote(series[i].second) << " using 1:3 with linespoints lc " << i + 1
+          << " pt " << i + 1 << " title " << Quote(series[i].first);
+    g << "\nunset multiplot\n";
+    Commit(g);
+    return {gp, png};
+}
+
+// The paper's comparison: seedmap / martin at their defaults, per scene (nothing when no
+// scene has both).
+void WritePaperComparison(const std::string& dir, const fs::path& charts,
+                          const std::vector<std::string>& scenes, const std::vector<BenchRow>& rows,
+                          const std::string& subtitle, std::vector<Chart>& out) {
+    image::TextOutput f((charts / "paper_comparison.dat").string());
+    f << "# scene trace_ratio camera_cost_ratio total_ratio paper_ratio (seedmap / martin)\n";
+    bool any = false, anyPaper = false;
+    for (const std::string& scene : scenes) {
+        const BenchRow *s = nullptr, *m = nullptr;
+        for (const BenchRow& r : rows)
+            if (r.scene == scene && r.isDefault) {
+                if (r.method == "seedmap") s = &r;
+                if (r.method == "martin") m = &r;
+            }
+        if (!s || !m || m->trace.median <= 0) continue;
+        double paper = NAN;
+        for (const PaperRow& p : kPaper)
+            if (scene == p.scene) paper = p.proposed / p.martin;
+        f << scene << " " << s->trace.median / m->trace.median << " "
+          << s->CameraCost() / std::max(m->CameraCost(), 1e-12) << " "
+          << s->total.median / std::max(m->total.median, 1e-12) << " ";
+        if (std::isnan(paper))
+            f << "NaN\n";
+        else
+            f << paper << "\n", anyPaper = true;
+        any = true;
+    }
+    if (any) {
+        const std::string png = (fs::path(dir) / "paper_comparison.png").string();
+        const std::string gp = (charts / "paper_comparison.gp").string();
+        image::TextOutput g(gp);
+        g << "# seedmap / martin per scene beside the paper's Table 2 (made by nsc bench)\n"
+          << "set terminal pngcairo size 900,500 font 'sans,10'\nset output " << Quote(png) << "\n"
+          << "cd " << Quote(charts.string()) << "\n"
+          << "set title "
+          << DQuote("seedmap time / martin time (below 1: seedmap faster)\\n" + subtitle) << "\n"
+          << "set style data histograms\nset style histogram clustered gap 1\n"
+          << "set style fill solid 0.8 border -1\nset boxwidth 0.9\nset yrange [0:*]\n"
+          << "set grid y\nset key outside right top\nset ylabel 'ratio'\n"
+          << "plot 'paper_comparison.dat' using 2:xtic(1) title 'camera rays (trace)', \\\n"
+          << "     '' using 3 title 'camera rays + method build', \\\n"
+          << "     '' using 4 title 'whole render', \\\n";
+        if (anyPaper) g << "     '' using 5 title 'paper Table 2 (render)', \\\n";
+        g << "     1 with lines lc rgb 'black' dt 2 notitle\n";
+        Commit(g);
+        out.push_back({gp, png});
+    }
+    Commit(f);
+}
+
+// Runs gnuplot on each script; the charts it made.
+std::vector<std::string> RunGnuplot(const std::vector<Chart>& charts) {
+    std::vector<std::string> made;
+    for (const Chart& c : charts) {
+        const std::string cmd = "gnuplot " + Quote(c.script) + " 2>" + Quote(c.script + ".log");
+        if (std::system(cmd.c_str()) == 0 && fs::exists(c.png))
+            made.push_back(c.png);
+        else
+            std::fprintf(stderr, "bench: gnuplot failed on %s (see %s.log)\n", c.script.c_str(),
+                         c.script.c_str());
+    }
+    return made;
+}
+
+}  // namespace
+
 std::vector<std::string> WriteCharts(const std::string& dir, const std::vector<BenchRow>& rows,
                                      const Machine& machine, bool* skipped) {
     const fs::path charts = fs::path(dir) / "charts";
     std::error_code ec;
     fs::create_directories(charts, ec);
-    std::vector<std::string> scripts, pngs;
     std::vector<std::string> scenes;
     for (const BenchRow& r : rows)
         if (std::find(scenes.begin(), scenes.end(), r.scene) == scenes.end())
             scenes.push_back(r.scene);
     const std::string subtitle =
         machine.cpu + ", " + std::to_string(machine.nproc) + " cores, " + machine.date;
-
-    // 1. Per scene: camera-ray cost against error, one curve per method and parameter.
-    for (const std::string& scene : scenes) {
-        std::vector<std::pair<std::string, std::string>> series;  // (title, data file)
-        std::set<std::pair<std::string, std::string>> seen;
-        for (const BenchRow& r : rows)
-            if (r.scene == scene && r.haveAccuracy) seen.insert({r.method, r.parameter});
-        for (const BenchRow& r : rows) {
-            if (r.scene != scene || !r.haveAccuracy || !seen.count({r.method, r.parameter}))
-                continue;
-            seen.erase({r.method, r.parameter});
-            const std::string file = scene + "_" + r.method + "_" + r.parameter + ".dat";
-            // The method's default row (measured once) lies on every one of its parameters'
-            // curves; each curve is drawn in order of cost.
-            std::vector<const BenchRow*> points;
-            for (const BenchRow& q : rows)
-                if (q.scene == scene && q.haveAccuracy && q.method == r.method &&
-                    (q.parameter == r.parameter || q.isDefault))
-                    points.push_back(&q);
-            std::sort(points.begin(), points.end(), [](const BenchRow* a, const BenchRow* b) {
-                return a->CameraCost() < b->CameraCost();
-            });
-            image::TextOutput f((charts / file).string());
-            f << "# camera_cost_s pixel_error_p99 failure_rate " << r.parameter << " (" << r.method
-              << "; the default row has its own parameter's value)\n";
-            for (const BenchRow* q : points)
-                f << q->CameraCost() << " " << ErrorOf(*q) << " " << RateOf(*q) << " " << q->value
-                  << "\n";
-            series.push_back({r.method + " " + r.parameter, file});
-            Commit(f);
-        }
-        const std::string front = scene + "_pareto.dat";
-        {
-            std::vector<const BenchRow*> p;
-            for (const BenchRow& r : rows)
-                if (r.scene == scene && r.pareto) p.push_back(&r);
-            std::sort(p.begin(), p.end(), [](const BenchRow* a, const BenchRow* b) {
-                return a->CameraCost() < b->CameraCost();
-            });
-            image::TextOutput f((charts / front).string());
-            f << "# the Pareto front: camera_cost_s pixel_error_p99 failure_rate method parameter "
-                 "value\n";
-            for (const BenchRow* r : p)
-                f << r->CameraCost() << " " << ErrorOf(*r) << " " << RateOf(*r) << " " << r->method
-                  << " " << r->parameter << " " << r->value << "\n";
-            Commit(f);
-        }
-        const std::string png = (fs::path(dir) / (scene + "_pareto.png")).string();
-        const std::string gp = (charts / (scene + "_pareto.gp")).string();
-        image::TextOutput g(gp);
-        g << "# " << scene << ": camera-ray cost against error (made by nsc bench)\n"
-          << "set terminal pngcairo size 900,900 font 'sans,10'\nset output " << Quote(png) << "\n"
-          << "cd " << Quote(charts.string()) << "\n"
-          << "set multiplot layout 2,1 title "
-          << DQuote(scene + ": camera-ray cost against error\\n" + subtitle) << "\n"
-          << "set logscale xy\nset grid\nset key outside right top\nset format y '10^{%L}'\n"
-          << "set xlabel 'camera-ray cost, s (method build + camera rays; median of runs)'\n"
-          << "set ylabel 'pixel error p99 / diagonal (failure = 1)'\n"
-          << "plot " << Quote(front)
-          << " using 1:2 with steps lw 2 lc rgb 'black' title 'Pareto front', \\\n"
-          << "     " << Quote(front) << " using 1:2 with points pt 6 ps 2.5 lc rgb 'black' notitle";
-        for (size_t i = 0; i < series.size(); ++i)
-            g << ", \\\n     " << Quote(series[i].second) << " using 1:2 with linespoints lc "
-              << i + 1 << " pt " << i + 1 << " title " << Quote(series[i].first);
-        g << "\nset ylabel 'failure rate (holes + false hits + wrong roots)'\n"
-          << "set format y '10^{%L}'\n"
-          << "plot " << Quote(front)
-          << " using 1:3 with points pt 6 ps 2.5 lc rgb 'black' title 'Pareto front'";
-        for (size_t i = 0; i < series.size(); ++i)
-            g << ", \\\n     " << Quote(series[i].second) << " using 1:3 with linespoints lc "
-              << i + 1 << " pt " << i + 1 << " title " << Quote(series[i].first);
-        g << "\nunset multiplot\n";
-        Commit(g);
-        scripts.push_back(gp);
-        pngs.push_back(png);
-    }
-
-    // 2. The paper's comparison: seedmap / martin at their defaults, per scene.
-    {
-        image::TextOutput f((charts / "paper_comparison.dat").string());
-        f << "# scene trace_ratio camera_cost_ratio total_ratio paper_ratio (seedmap / martin)\n";
-        bool any = false, anyPaper = false;
-        for (const std::string& scene : scenes) {
-            const BenchRow *s = nullptr, *m = nullptr;
-            for (const BenchRow& r : rows)
-                if (r.scene == scene && r.isDefault) {
-                    if (r.method == "seedmap") s = &r;
-                    if (r.method == "martin") m = &r;
-                }
-            if (!s || !m || m->trace.median <= 0) continue;
-            double paper = NAN;
-            for (const PaperRow& p : kPaper)
-                if (scene == p.scene) paper = p.proposed / p.martin;
-            f << scene << " " << s->trace.median / m->trace.median << " "
-              << s->CameraCost() / std::max(m->CameraCost(), 1e-12) << " "
-              << s->total.median / std::max(m->total.median, 1e-12) << " ";
-            if (std::isnan(paper))
-                f << "NaN\n";
-            else
-                f << paper << "\n", anyPaper = true;
-            any = true;
-        }
-        if (any) {
-            const std::string png = (fs::path(dir) / "paper_comparison.png").string();
-            const std::string gp = (charts / "paper_comparison.gp").string();
-            image::TextOutput g(gp);
-            g << "# seedmap / martin per scene beside the paper's Table 2 (made by nsc bench)\n"
-              << "set terminal pngcairo size 900,500 font 'sans,10'\nset output " << Quote(png)
-              << "\n"
-              << "cd " << Quote(charts.string()) << "\n"
-              << "set title "
-              << DQuote("seedmap time / martin time (below 1: seedmap faster)\\n" + subtitle)
-              << "\n"
-              << "set style data histograms\nset style histogram clustered gap 1\n"
-              << "set style fill solid 0.8 border -1\nset boxwidth 0.9\nset yrange [0:*]\n"
-              << "set grid y\nset key outside right top\nset ylabel 'ratio'\n"
-              << "plot 'paper_comparison.dat' using 2:xtic(1) title 'camera rays (trace)', \\\n"
-              << "     '' using 3 title 'camera rays + method build', \\\n"
-              << "     '' using 4 title 'whole render', \\\n";
-            if (anyPaper) g << "     '' using 5 title 'paper Table 2 (render)', \\\n";
-            g << "     1 with lines lc rgb 'black' dt 2 notitle\n";
-            Commit(g);
-            scripts.push_back(gp);
-            pngs.push_back(png);
-        }
-        Commit(f);
-    }
-
+    std::vector<Chart> made;
+    for (const std::string& scene : scenes)
+        made.push_back(WriteSceneChart(dir, charts, scene, rows, subtitle));
+    WritePaperComparison(dir, charts, scenes, rows, subtitle, made);
     *skipped = !HaveGnuplot();
     if (*skipped) return {};
-    std::vector<std::string> made;
-    for (size_t i = 0; i < scripts.size(); ++i) {
-        const std::string cmd = "gnuplot " + Quote(scripts[i]) + " 2>" + Quote(scripts[i] + ".log");
-        if (std::system(cmd.c_str()) == 0 && fs::exists(pngs[i]))
-            made.push_back(pngs[i]);
-        else
-            std::fprintf(stderr, "bench: gnuplot failed on %s (see %s.log)\n", scripts[i].c_str(),
-                         scripts[i].c_str());
-    }
-    return made;
+    return RunGnuplot(made);
 }
 
 }  // namespace nsc::cli
