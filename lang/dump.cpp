@@ -115,11 +115,10 @@ struct Writer {
 
     std::string Material(const scene::Object& o) {
         const scene::Pigment& pg = o.texture.pigment;
-        std::vector<std::string> pig = {
-            KV("kind", json ? Q(pg.kind == scene::Pigment::Kind::Solid ? "solid" : "checker")
-                            : (pg.kind == scene::Pigment::Kind::Solid ? "solid" : "checker")),
-            KV("color1", C(pg.color1))};
-        if (pg.kind == scene::Pigment::Kind::Checker) pig.push_back(KV("color2", C(pg.color2)));
+        const std::string kind = scene::NameOf(pg.kind);
+        std::vector<std::string> pig = {KV("kind", json ? Q(kind) : kind),
+                                        KV("color1", C(pg.color1))};
+        if (pg.kind != scene::Pigment::Kind::Solid) pig.push_back(KV("color2", C(pg.color2)));
         pig.push_back(KV("pattern_from_world", M(pg.patternFromWorld)));
         const scene::Finish& f = o.texture.finish;
         std::vector<std::string> fin = {

@@ -50,6 +50,8 @@ add_library(nsc_render STATIC
             shapes/sphere.cpp
             shapes/torus.cpp
             shapes/triangle.cpp
+            texture/pattern.cpp
+            texture/patterns/checker.cpp
             accel/bvh.cpp
             nurbs/basis.cpp
             nurbs/bezier.cpp

@@ -8,6 +8,19 @@
 
 namespace nsc::lang {
 
+namespace {
+
+// The block pattern (scene::kPigmentPatterns) whose keyword is next, or null.
+const scene::PigmentPatternName* PeekBlockPattern(Evaluator& ev, BlockReader& r) {
+    if (r.AtEnd() || !r.Peek().isKeyword) return nullptr;
+    const std::string& word = ev.Name(r.Peek().sym);
+    for (const scene::PigmentPatternName& pattern : scene::kPigmentPatterns)
+        if (word == pattern.name) return &pattern;
+    return nullptr;
+}
+
+}  // namespace
+
 Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
     BlockReader r(*this, elems, loc, "pigment");
     scene::Pigment p;
@@ -17,14 +30,15 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
         glm::dmat4 m;
         if (ReadTransform(*this, r, m)) {
             p.patternFromWorld = p.patternFromWorld * glm::inverse(m);
-        } else if (r.AcceptKeyword("checker")) {
-            p.kind = scene::Pigment::Kind::Checker;
-            // POV-Ray's default checker colours are blue and green.
-            p.color1 = scene::Color{0, 0, 1};
-            p.color2 = scene::Color{0, 1, 0};
+        } else if (const scene::PigmentPatternName* pattern = PeekBlockPattern(*this, r)) {
+            r.Next();
+            p.kind = pattern->kind;
+            p.color1 = pattern->defaultColor1;
+            p.color2 = pattern->defaultColor2;
+            const std::string name = pattern->name;
             if (r.PeekNumeric()) {
-                p.color1 = r.NextColor("the first checker colour");
-                if (r.PeekNumeric()) p.color2 = r.NextColor("the second checker colour");
+                p.color1 = r.NextColor("the first " + name + " colour");
+                if (r.PeekNumeric()) p.color2 = r.NextColor("the second " + name + " colour");
             }
         } else if (r.PeekNumeric()) {
             p.kind = scene::Pigment::Kind::Solid;

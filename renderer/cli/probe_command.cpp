@@ -1,6 +1,7 @@
 // nsc probe: what the camera ray through one pixel's centre hits, and how it was found.
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 
 #include "renderer/cli/commands.h"
@@ -147,11 +148,21 @@ std::string Num(double v) {
     return buf;
 }
 
+// "[a, b, ...]". Appended, not `"[" + ...`: GCC 12's -Wrestrict misreads that (bug 105329).
+std::string List(std::initializer_list<double> values) {
+    std::string s(1, '[');
+    for (double v : values) {
+        if (s.size() > 1) s += ", ";
+        s += Num(v);
+    }
+    s += ']';
+    return s;
+}
 std::string Vec(double a, double b) {
-    return "[" + Num(a) + ", " + Num(b) + "]";
+    return List({a, b});
 }
 std::string Vec(const glm::dvec3& v) {
-    return "[" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + "]";
+    return List({v.x, v.y, v.z});
 }
 
 // Every field of every event is written, whatever its kind: a reader needs no schema per kind.

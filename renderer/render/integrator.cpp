@@ -1,4 +1,5 @@
 #include "renderer/render/integrator.h"
+#include "renderer/texture/pattern.h"
 
 #include <algorithm>
 #include <cmath>
@@ -108,7 +109,8 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
         shadow, tMin, tMax,
         [](const shapes::SurfaceHit& h) {
             if (!h.material || h.material->noShadow) return false;
-            const Rgb through = TransmittedColor(EvaluatePigment(h.material->texture.pigment, h.p));
+            const Rgb through =
+                TransmittedColor(texture::EvaluatePigment(h.material->texture.pigment, h.p));
             return through.x == 0.0 && through.y == 0.0 && through.z == 0.0;
         },
         &start);
@@ -135,7 +137,7 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
             from = std::max(hit.t + step, std::nextafter(hit.t, math::kInfinity));
         }
         if (!found) return color;
-        scene::Color pig = EvaluatePigment(hit.material->texture.pigment, hit.p);
+        scene::Color pig = texture::EvaluatePigment(hit.material->texture.pigment, hit.p);
         color *= TransmittedColor(pig);
         if (MaxComponent(color) < kEpsilon) return Rgb(0.0);
         // Continue from just past this surface.
@@ -160,7 +162,7 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     if (glm::dot(n, d) > 0.0) n = -n;
     const glm::dvec3 p = hit.p;
 
-    scene::Color pig = EvaluatePigment(material->texture.pigment, p);
+    scene::Color pig = texture::EvaluatePigment(material->texture.pigment, p);
     Rgb layer = ToRgb(pig);
     double att = Opacity(pig);
 

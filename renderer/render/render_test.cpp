@@ -9,6 +9,7 @@
 #include "renderer/render/render.h"
 #include "renderer/render/sampler.h"
 #include "renderer/render/shading.h"
+#include "renderer/texture/pattern.h"
 
 using namespace nsc;
 using namespace nsc::render;
@@ -222,16 +223,16 @@ TEST_CASE("Checker pigment: floor parity with POV-Ray's offset, in pattern space
     p.kind = scene::Pigment::Kind::Checker;
     p.color1 = {1, 0, 0};
     p.color2 = {0, 0, 1};
-    REQUIRE(EvaluatePigment(p, {0.5, 0.5, 0.5}).r == 1);
-    REQUIRE(EvaluatePigment(p, {1.5, 0.5, 0.5}).b == 1);
-    REQUIRE(EvaluatePigment(p, {-0.5, 0.5, 0.5}).b == 1);
-    REQUIRE(EvaluatePigment(p, {-0.5, -0.5, 0.5}).r == 1);
+    REQUIRE(texture::EvaluatePigment(p, {0.5, 0.5, 0.5}).r == 1);
+    REQUIRE(texture::EvaluatePigment(p, {1.5, 0.5, 0.5}).b == 1);
+    REQUIRE(texture::EvaluatePigment(p, {-0.5, 0.5, 0.5}).b == 1);
+    REQUIRE(texture::EvaluatePigment(p, {-0.5, -0.5, 0.5}).r == 1);
     // On a plane at y = 0 the offset keeps y in cell 0 (not -1) despite rounding below zero,
     // but it is tiny: 1e-9 below is the next cell (as POV-Ray 3.7 renders it).
-    REQUIRE(EvaluatePigment(p, {0.5, -1e-12, 0.5}).r == 1);
-    REQUIRE(EvaluatePigment(p, {0.5, -1e-9, 0.5}).b == 1);
+    REQUIRE(texture::EvaluatePigment(p, {0.5, -1e-12, 0.5}).r == 1);
+    REQUIRE(texture::EvaluatePigment(p, {0.5, -1e-9, 0.5}).b == 1);
     p.patternFromWorld = glm::scale(glm::dmat4(1.0), glm::dvec3(0.5));
-    REQUIRE(EvaluatePigment(p, {1.5, 0.5, 0.5}).r == 1);  // scaled by 2: still cell 0
+    REQUIRE(texture::EvaluatePigment(p, {1.5, 0.5, 0.5}).r == 1);  // scaled by 2: still cell 0
 }
 
 TEST_CASE("Pixel samples are stratified and deterministic", "[render]") {

@@ -8,13 +8,6 @@
 
 namespace nsc::render {
 
-namespace {
-// POV-Ray 3.7 nudges pattern coordinates up by EPSILON before the checker's floor(), so a
-// plane exactly on a cell boundary does not flicker. Measured against povray 3.7.0.10: planes
-// 5e-5 .. 5e-11 below an integer match only with 1e-10 (not the 1e-3 of older versions).
-constexpr double kSmallTolerance = 1e-10;
-}  // namespace
-
 Rgb TransmittedColor(const scene::Color& c) {
     return Rgb(c.filter * c.r + c.transmit, c.filter * c.g + c.transmit,
                c.filter * c.b + c.transmit);
@@ -90,16 +83,6 @@ double FadeAttenuation(const scene::Light& light, double distance) {
     if (light.fadePower > 0.0 && std::abs(light.fadeDistance) > 1e-10)
         return 2.0 / (1.0 + std::pow(distance / light.fadeDistance, light.fadePower));
     return 1.0;
-}
-
-scene::Color EvaluatePigment(const scene::Pigment& pigment, const glm::dvec3& worldPoint) {
-    if (pigment.kind == scene::Pigment::Kind::Solid) return pigment.color1;
-    glm::dvec3 p = glm::dvec3(pigment.patternFromWorld * glm::dvec4(worldPoint, 1.0));
-    double sum = std::floor(p.x + kSmallTolerance) + std::floor(p.y + kSmallTolerance) +
-                 std::floor(p.z + kSmallTolerance);
-    if (!std::isfinite(sum)) return pigment.color1;
-    auto value = static_cast<long long>(std::fmod(sum, 2.0));
-    return (value & 1) ? pigment.color2 : pigment.color1;
 }
 
 }  // namespace nsc::render

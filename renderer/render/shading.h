@@ -4,7 +4,7 @@
 // brilliance, phong (reflected view direction against the light), specular (half vector with
 // exponent 1/roughness), the metallic tint of highlights (POV-Ray's empirical Fresnel curve),
 // spotlight cone (tightness power times a cubic spline between falloff and radius), distance
-// fade 2/(1 + (d/fade_distance)^fade_power), checker pattern with POV-Ray's small offset.
+// fade 2/(1 + (d/fade_distance)^fade_power). Pigments are renderer/texture's.
 // Shadowless lights are fill lights: diffuse only, no highlights (handled by the integrator).
 // Colours are linear RGB in glm::dvec3.
 #pragma once
@@ -47,8 +47,5 @@ Rgb HighlightColor(const Rgb& light, const Rgb& surface, double metallic, double
 double SpotAttenuation(const scene::Light& light, const glm::dvec3& lightToPoint);
 /// Distance fade; 1 when fading is off.
 double FadeAttenuation(const scene::Light& light, double distance);
-
-/// The pigment colour at a world point (solid or checker in pattern space).
-scene::Color EvaluatePigment(const scene::Pigment& pigment, const glm::dvec3& worldPoint);
 
 }  // namespace nsc::render

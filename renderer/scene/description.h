@@ -36,14 +36,34 @@ struct Color {
 };
 
 struct Pigment {
+    /// Solid, or a block pattern (kPigmentPatterns): each point takes one of its colours.
     enum class Kind { Solid, Checker };
     Kind kind = Kind::Solid;
-    Color color1{};         ///< the solid colour, or the checker's first colour
-    Color color2{1, 1, 1};  ///< the checker's second colour
+    Color color1{};         ///< the solid colour, or the pattern's first colour
+    Color color2{1, 1, 1};  ///< the pattern's second colour
     /// Maps world space to pattern space (the inverse of every transform applied to the
     /// texture, including those of the object that carries it).
     glm::dmat4 patternFromWorld{1.0};
 };
+
+/// \brief The block patterns by name: the one list the language (pigment { NAME c1 c2 }), dump
+/// and the renderer's pattern table (renderer/texture/pattern.cpp) read. A new pattern is a
+/// Pigment::Kind, a row here, its file in renderer/texture/patterns/ and its row there.
+struct PigmentPatternName {
+    Pigment::Kind kind;
+    const char* name;
+    Color defaultColor1, defaultColor2;  ///< POV-Ray's colours when the scene gives none
+};
+inline constexpr PigmentPatternName kPigmentPatterns[] = {
+    {Pigment::Kind::Checker, "checker", {0, 0, 1}, {0, 1, 0}},  // blue and green
+};
+
+/// "checker", ...; "solid" for Solid.
+inline const char* NameOf(Pigment::Kind kind) {
+    for (const PigmentPatternName& p : kPigmentPatterns)
+        if (p.kind == kind) return p.name;
+    return "solid";
+}
 
 /// \brief POV-Ray 3.7's finish block; defaults are POV-Ray's.
 struct Finish {
