@@ -58,6 +58,22 @@ void CheckPoint(Evaluator& ev, SourceLoc at, std::string_view prefix, std::strin
     }
 }
 
+glm::dvec3 ReadCheckedPoint(Evaluator& ev, BlockReader& r, std::string_view field,
+                            std::string_view prefix, std::string_view noun) {
+    const SourceLoc at = r.HereLoc();
+    const glm::dvec3 v = r.NextVec3(field);
+    CheckPoint(ev, at, prefix, noun, v);
+    return v;
+}
+
+double ReadCheckedFloat(Evaluator& ev, BlockReader& r, std::string_view field,
+                        std::string_view subject) {
+    const SourceLoc at = r.HereLoc();
+    const double v = r.NextFloat(field);
+    CheckMagnitude(ev, at, subject, v);
+    return v;
+}
+
 void CheckPlaced(Evaluator& ev, const ObjNode& node, SourceLoc at, const std::string& what,
                  const std::string& how) {
     auto after = [&] { return what + ": after this " + how + ", "; };  // built only to fail

@@ -25,9 +25,8 @@ void CopyObject(Evaluator& ev, BlockReader& r, SourceLoc loc, ObjNode& node) {
 void ReadLightSource(Evaluator& ev, BlockReader& r, ObjNode& node) {
     node.isLight = true;
     node.light.source = node.obj.source;
-    SourceLoc at = r.HereLoc();
-    node.light.position = r.NextVec3("the light position");
-    CheckPoint(ev, at, "light_source: ", "the light position", node.light.position);
+    node.light.position =
+        ReadCheckedPoint(ev, r, "the light position", "light_source: ", "the light position");
     node.light.color = r.NextColor("the light colour");
 }
 
@@ -93,9 +92,7 @@ bool ReadLightModifier(Evaluator& ev, BlockReader& r, const std::string& mod, sc
     }
     if (mod == "point_at") {
         r.Next();
-        SourceLoc at = r.HereLoc();
-        L.pointAt = r.NextVec3("the point_at vector");
-        CheckPoint(ev, at, "light_source: ", "point_at", L.pointAt);
+        L.pointAt = ReadCheckedPoint(ev, r, "the point_at vector", "light_source: ", "point_at");
         return true;
     }
     if (mod == "radius") return shading(L.radius, "the spotlight radius");

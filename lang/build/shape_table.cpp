@@ -15,23 +15,15 @@ namespace {
 
 scene::Shape BuildSphere(Evaluator& ev, BlockReader& r, SourceLoc) {
     scene::Sphere s;
-    SourceLoc at = r.HereLoc();
-    s.center = r.NextVec3("the sphere centre");
-    CheckPoint(ev, at, "sphere: ", "the centre", s.center);
-    at = r.HereLoc();
-    s.radius = r.NextFloat("the sphere radius");
-    CheckMagnitude(ev, at, "sphere: the radius", s.radius);
+    s.center = ReadCheckedPoint(ev, r, "the sphere centre", "sphere: ", "the centre");
+    s.radius = ReadCheckedFloat(ev, r, "the sphere radius", "sphere: the radius");
     return s;
 }
 
 scene::Shape BuildBox(Evaluator& ev, BlockReader& r, SourceLoc) {
     scene::Box b;
-    SourceLoc at = r.HereLoc();
-    b.corner1 = r.NextVec3("the first box corner");
-    CheckPoint(ev, at, "box: ", "the first corner", b.corner1);
-    at = r.HereLoc();
-    b.corner2 = r.NextVec3("the second box corner");
-    CheckPoint(ev, at, "box: ", "the second corner", b.corner2);
+    b.corner1 = ReadCheckedPoint(ev, r, "the first box corner", "box: ", "the first corner");
+    b.corner2 = ReadCheckedPoint(ev, r, "the second box corner", "box: ", "the second corner");
     return b;
 }
 
@@ -43,23 +35,15 @@ scene::Shape BuildPlane(Evaluator& ev, BlockReader& r, SourceLoc) {
     double len = glm::length(n);
     if (len < 1e-10) ev.Fail(at, "plane: degenerate (zero-length) normal");
     p.normal = n / len;
-    at = r.HereLoc();
-    p.distance = r.NextFloat("the plane distance");
-    CheckMagnitude(ev, at, "plane: the distance", p.distance);
+    p.distance = ReadCheckedFloat(ev, r, "the plane distance", "plane: the distance");
     return p;
 }
 
 scene::Shape BuildCylinder(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     scene::Cylinder c;
-    SourceLoc at = r.HereLoc();
-    c.base = r.NextVec3("the cylinder base point");
-    CheckPoint(ev, at, "cylinder: ", "the base point", c.base);
-    at = r.HereLoc();
-    c.cap = r.NextVec3("the cylinder cap point");
-    CheckPoint(ev, at, "cylinder: ", "the cap point", c.cap);
-    at = r.HereLoc();
-    c.radius = r.NextFloat("the cylinder radius");
-    CheckMagnitude(ev, at, "cylinder: the radius", c.radius);
+    c.base = ReadCheckedPoint(ev, r, "the cylinder base point", "cylinder: ", "the base point");
+    c.cap = ReadCheckedPoint(ev, r, "the cylinder cap point", "cylinder: ", "the cap point");
+    c.radius = ReadCheckedFloat(ev, r, "the cylinder radius", "cylinder: the radius");
     if (glm::length(c.cap - c.base) < 1e-10)
         ev.Fail(loc, "cylinder: base and cap are the same point");
     c.open = r.AcceptKeyword("open");
@@ -68,18 +52,10 @@ scene::Shape BuildCylinder(Evaluator& ev, BlockReader& r, SourceLoc loc) {
 
 scene::Shape BuildCone(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     scene::Cone c;
-    SourceLoc at = r.HereLoc();
-    c.base = r.NextVec3("the cone base point");
-    CheckPoint(ev, at, "cone: ", "the base point", c.base);
-    at = r.HereLoc();
-    c.baseRadius = r.NextFloat("the cone base radius");
-    CheckMagnitude(ev, at, "cone: the base radius", c.baseRadius);
-    at = r.HereLoc();
-    c.cap = r.NextVec3("the cone cap point");
-    CheckPoint(ev, at, "cone: ", "the cap point", c.cap);
-    at = r.HereLoc();
-    c.capRadius = r.NextFloat("the cone cap radius");
-    CheckMagnitude(ev, at, "cone: the cap radius", c.capRadius);
+    c.base = ReadCheckedPoint(ev, r, "the cone base point", "cone: ", "the base point");
+    c.baseRadius = ReadCheckedFloat(ev, r, "the cone base radius", "cone: the base radius");
+    c.cap = ReadCheckedPoint(ev, r, "the cone cap point", "cone: ", "the cap point");
+    c.capRadius = ReadCheckedFloat(ev, r, "the cone cap radius", "cone: the cap radius");
     if (glm::length(c.cap - c.base) < 1e-10) ev.Fail(loc, "cone: base and cap are the same point");
     c.open = r.AcceptKeyword("open");
     return c;
@@ -87,12 +63,8 @@ scene::Shape BuildCone(Evaluator& ev, BlockReader& r, SourceLoc loc) {
 
 scene::Shape BuildTorus(Evaluator& ev, BlockReader& r, SourceLoc) {
     scene::Torus t;
-    SourceLoc at = r.HereLoc();
-    t.major = r.NextFloat("the torus major radius");
-    CheckMagnitude(ev, at, "torus: the major radius", t.major);
-    at = r.HereLoc();
-    t.minor = r.NextFloat("the torus minor radius");
-    CheckMagnitude(ev, at, "torus: the minor radius", t.minor);
+    t.major = ReadCheckedFloat(ev, r, "the torus major radius", "torus: the major radius");
+    t.minor = ReadCheckedFloat(ev, r, "the torus minor radius", "torus: the minor radius");
     r.AcceptKeyword("sturm");
     return t;
 }
@@ -157,18 +129,13 @@ scene::Shape BuildMesh(Evaluator& ev, BlockReader& r, SourceLoc loc) {
 }
 scene::Shape BuildQuadric(Evaluator& ev, BlockReader& r, SourceLoc) {
     scene::Quadric q;
-    SourceLoc at = r.HereLoc();
-    q.square = r.NextVec3("the quadric's <A, B, C> (x^2, y^2, z^2)");
-    CheckPoint(ev, at, "quadric: ", "<A, B, C>", q.square);
-    at = r.HereLoc();
-    q.mixed = r.NextVec3("the quadric's <D, E, F> (xy, xz, yz)");
-    CheckPoint(ev, at, "quadric: ", "<D, E, F>", q.mixed);
-    at = r.HereLoc();
-    q.linear = r.NextVec3("the quadric's <G, H, I> (x, y, z)");
-    CheckPoint(ev, at, "quadric: ", "<G, H, I>", q.linear);
-    at = r.HereLoc();
-    q.constant = r.NextFloat("the quadric's constant J");
-    CheckMagnitude(ev, at, "quadric: the constant J", q.constant);
+    q.square = ReadCheckedPoint(ev, r, "the quadric's <A, B, C> (x^2, y^2, z^2)",
+                                "quadric: ", "<A, B, C>");
+    q.mixed =
+        ReadCheckedPoint(ev, r, "the quadric's <D, E, F> (xy, xz, yz)", "quadric: ", "<D, E, F>");
+    q.linear =
+        ReadCheckedPoint(ev, r, "the quadric's <G, H, I> (x, y, z)", "quadric: ", "<G, H, I>");
+    q.constant = ReadCheckedFloat(ev, r, "the quadric's constant J", "quadric: the constant J");
     return q;
 }
 

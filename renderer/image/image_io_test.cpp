@@ -187,7 +187,9 @@ TEST_CASE("PNG in strips: the same file on any thread count, read back exactly",
         w, h, {{"R", rgba.data(), 4}, {"G", rgba.data() + 1, 4}, {"B", rgba.data() + 2, 4}}};
     std::string first;
     for (int threads : {1, 2, 3, 8}) {
-        const fs::path png = dir.path / ("t" + std::to_string(threads) + ".png");
+        // Appended, not `"t" + ...`: GCC 12's -Wrestrict misreads that (bug 105329).
+        const fs::path png =
+            dir.path / std::string("t").append(std::to_string(threads)).append(".png");
         REQUIRE(WriteImage(png.string(), view, threads).ok);
         const std::string bytes = ReadAll(png);
         if (first.empty()) first = bytes;

@@ -31,6 +31,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "renderer/render/render.h"
+#include "renderer/shapes/shape_test_support.h"
 
 using namespace nsc;
 using namespace nsc::render;
@@ -154,8 +155,8 @@ glm::dmat4 Rotated(double angle, glm::dvec3 axis, glm::dvec3 translation) {
     return m;
 }
 
-Pair BasicScene() {
-    Pair p;
+// A dusky sky, a key and a fill light, a checker floor at y = -1.
+void AddStage(Pair& p) {
     Header(p, Camera(), {0.1, 0.15, 0.3});
     scene::Light l;
     l.position = {5, 8, -6};
@@ -167,6 +168,11 @@ Pair BasicScene() {
     plane.texture.pigment.kind = scene::Pigment::Kind::Checker;
     plane.texture.pigment.color2 = {0.2, 0.3, 0.2};
     Add(p, plane, "plane { <0,1,0>, -1");
+}
+
+Pair BasicScene() {
+    Pair p;
+    AddStage(p);
     auto s1 = Obj(scene::Sphere{{-1.3, 0, 0}, 1}, {0.9, 0.3, 0.2});
     s1.texture.finish.phong = 0.8;
     s1.texture.finish.phongSize = 30;
@@ -305,32 +311,11 @@ std::string QuadricText(const scene::Quadric& q) {
     return s.str();
 }
 
-// The quadric of x^T diag(d) x + k = 0 turned by R and moved to t: mixed and linear terms.
-scene::Quadric PlacedQuadric(glm::dvec3 d, double k, const glm::dmat3& R, glm::dvec3 t) {
-    const glm::dmat3 M = R * glm::dmat3(d.x, 0, 0, 0, d.y, 0, 0, 0, d.z) * glm::transpose(R);
-    scene::Quadric q;
-    q.square = {M[0][0], M[1][1], M[2][2]};
-    q.mixed = {2 * M[1][0], 2 * M[2][0], 2 * M[2][1]};
-    q.linear = -2.0 * (M * t);
-    q.constant = glm::dot(t, M * t) + k;
-    return q;
-}
-
 // Quadrics, unbounded shapes: an ellipsoid placed by a matrix, a hyperboloid of one sheet with
 // mixed and linear terms cut by a box, and a paraboloid cut by a box (CSG intersections).
 Pair QuadricScene() {
     Pair p;
-    Header(p, Camera(), {0.1, 0.15, 0.3});
-    scene::Light l;
-    l.position = {5, 8, -6};
-    AddLight(p, l);
-    l.position = {-6, 4, -2};
-    l.color = {0.3, 0.3, 0.4};
-    AddLight(p, l);
-    auto plane = Obj(scene::Plane{{0, 1, 0}, -1}, {1, 1, 1});
-    plane.texture.pigment.kind = scene::Pigment::Kind::Checker;
-    plane.texture.pigment.color2 = {0.2, 0.3, 0.2};
-    Add(p, plane, "plane { <0,1,0>, -1");
+    AddStage(p);
 
     scene::Quadric ellipsoid;
     ellipsoid.square = {1, 1 / 0.36, 1 / 0.64};
@@ -353,8 +338,8 @@ Pair QuadricScene() {
         p.scene.objects.push_back(o);
     };
     const glm::dmat3 R(glm::rotate(glm::dmat4(1.0), 0.5, glm::normalize(glm::dvec3(1, 0.3, 0.2))));
-    cut(PlacedQuadric({4, -1, 4}, -1, R, {0.3, 0.3, 0.6}), {-0.6, -0.99, -0.3}, {1.2, 1.4, 1.5},
-        {0.3, 0.7, 0.9});
+    cut(shapes::testing::PlacedQuadric({4, -1, 4}, -1, R, {0.3, 0.3, 0.6}), {-0.6, -0.99, -0.3},
+        {1.2, 1.4, 1.5}, {0.3, 0.7, 0.9});
     scene::Quadric paraboloid;  // y = 1.5 (x - 2)^2 + 1.5 (z + 0.5)^2 - 1
     paraboloid.square = {1.5, 0, 1.5};
     paraboloid.linear = {-6, -1, 1.5};

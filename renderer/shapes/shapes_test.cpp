@@ -12,6 +12,7 @@
 #include "renderer/shapes/mesh.h"
 #include "renderer/shapes/plane.h"
 #include "renderer/shapes/quadric.h"
+#include "renderer/shapes/shape_test_support.h"
 #include "renderer/shapes/sphere.h"
 #include "renderer/shapes/torus.h"
 #include "renderer/shapes/triangle.h"
@@ -267,22 +268,6 @@ TEST_CASE("Inverse flips inside and normals", "[shapes]") {
     REQUIRE_FALSE(sphere.SolidBounds().Finite());
 }
 
-namespace {
-
-// The quadric f(p) = g(R^T (p - t)) of the axis-aligned g(x) = x^T diag(d) x + k, written in
-// POV-Ray's ten coefficients: a rotated, moved quadric has mixed and linear terms.
-scene::Quadric PlacedQuadric(glm::dvec3 d, double k, const glm::dmat3& R, glm::dvec3 t) {
-    const glm::dmat3 M = R * glm::dmat3(d.x, 0, 0, 0, d.y, 0, 0, 0, d.z) * glm::transpose(R);
-    scene::Quadric q;
-    q.square = {M[0][0], M[1][1], M[2][2]};
-    q.mixed = {2 * M[1][0], 2 * M[2][0], 2 * M[2][1]};
-    q.linear = -2.0 * (M * t);
-    q.constant = glm::dot(t, M * t) + k;
-    return q;
-}
-
-}  // namespace
-
 TEST_CASE("Quadric: an ellipsoid's sampled surface points are hit with its normals", "[shapes]") {
     const glm::dvec3 radii(1.5, 0.7, 1.1);
     const glm::dvec3 d(1 / (radii.x * radii.x), 1 / (radii.y * radii.y), 1 / (radii.z * radii.z));
@@ -303,7 +288,7 @@ TEST_CASE("Quadric: a rotated hyperboloid (mixed and linear terms) is hit where 
     // x^2 + y^2 - z^2 - 1 = 0 (one sheet), turned and moved.
     const glm::dmat3 R(glm::rotate(glm::dmat4(1.0), 0.7, glm::normalize(glm::dvec3(1, 2, -0.5))));
     const glm::dvec3 t(0.4, -0.3, 1.2);
-    const scene::Quadric q = PlacedQuadric({1, 1, -1}, -1, R, t);
+    const scene::Quadric q = shapes::testing::PlacedQuadric({1, 1, -1}, -1, R, t);
     QuadricShape shape(q);
     CheckShape([&](Rng&) { return QuadricShape::Create(q); },
                [&](Rng& rng) {
