@@ -22,6 +22,12 @@ list(TRANSFORM NSC_E2E_ENV REPLACE "detect_leaks=1" "detect_leaks=0")
 add_executable(nsc_gl_check support/gl_check.cpp)
 target_link_libraries(nsc_gl_check PRIVATE nsc_render nsc_warnings)
 # A libOSMesa.so.8 with no entry points, in a folder of its own: "no OpenGL" on demand.
+# An nsc_exr.so of "another build", which nsc must refuse (tests/cli/cli_test.sh).
+add_library(nsc_stale_exr_module MODULE support/stale_exr_module.cpp)
+target_include_directories(nsc_stale_exr_module PRIVATE ${NSC_ROOT})
+target_link_libraries(nsc_stale_exr_module PRIVATE nsc_warnings)
+set_target_properties(nsc_stale_exr_module PROPERTIES PREFIX "")
+
 add_library(nsc_fake_osmesa SHARED support/fake_osmesa.c)
 set_target_properties(nsc_fake_osmesa PROPERTIES OUTPUT_NAME OSMesa VERSION 8 SOVERSION 8
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fake_osmesa)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Behaviour of the nsc command line: help, usage errors, scene errors, I/O errors, outputs.
 set -u
-nsc=$1; root=$2
+nsc=$1; root=$2; stale_exr=${3:-}
 here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d); trap 'chmod -R u+w "$tmp"; rm -rf "$tmp"' EXIT
 failures=0; passes=0
@@ -110,6 +110,21 @@ check "probe no pixel" expect_code 2 "$nsc" probe "$here/simple.nsc"
 check "validate teapot" expect_code 0 "$nsc" validate "$root/examples/teapot.nsc" --width 64 --height 48
 check "validate eligible" grep -q "32 eligible surfaces (0 over their bound)" "$tmp/out"
 check "validate no nurbs" expect_code 0 "$nsc" validate "$here/simple.nsc" --width 32 --height 24
+
+# The OpenEXR and OpenSubdiv modules pass C++ types: one that is not of this build (here, the
+# other module in its place) is refused with a message, and nothing is written.
+modules=$(dirname "$nsc")
+check "exr through the module" expect_code 0 "$nsc" render "$here/simple.nsc" -o "$tmp/m.exr" \
+      --width 16 --height 12 --quiet
+for module in "$stale_exr" "$modules/nsc_osd.so"; do  # the right entry with another stamp; none
+    check "exr module $(basename "$module") refused" expect_code 74 env NSC_EXR_MODULE="$module" \
+          "$nsc" render "$here/simple.nsc" -o "$tmp/m2.exr" --width 16 --height 12 --quiet
+    check "exr refusal says why" grep -q "nsc_exr.so is not from this nsc build" "$tmp/err"
+    check "exr refusal writes nothing" test ! -e "$tmp/m2.exr"
+done
+check "osd module of another build refused" expect_code 70 env NSC_OSD_MODULE="$modules/nsc_exr.so" \
+      "$nsc" validate "$root/examples/teapot.nsc" --width 16 --height 12
+check "osd refusal says why" grep -q "nsc_osd.so is not from this nsc build" "$tmp/err"
 
 # POV-Ray's own teapot scene (Debian povray-examples, installed by make test) reads unchanged.
 teapot_pov=/usr/share/doc/povray/examples/advanced/teapot/teapot.pov
