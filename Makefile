@@ -7,7 +7,7 @@ DEMO       ?= examples/default.nsc
 DEMO_OUT   := out/$(basename $(notdir $(DEMO))).png
 export BUILD ASAN_BUILD JOBS
 
-.PHONY: all deps test-deps build demo test test-release test-asan install package evaluation clean
+.PHONY: all deps test-deps build demo test test-release test-asan install package evaluation corpus clean
 
 all: build
 
@@ -53,6 +53,11 @@ package: build
 # stability; about 15 minutes here). Needs gnuplot for the charts (make test-deps installs it).
 evaluation: test-deps build
 	sh tests/bench/evaluate.sh $(BUILD)
+
+# POV-Ray's example scenes through nsc: rewrites docs/compatibility.md's tables.
+corpus: test-deps build
+	python3 tests/corpus/check_corpus.py --nsc $(BUILD)/nsc --expect tests/corpus/parse_expected.txt \
+	  --report docs/compatibility.md
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) out
