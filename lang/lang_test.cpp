@@ -627,3 +627,37 @@ TEST_CASE("transforms that cannot be undone in doubles are located errors", "[la
     CHECK(zero.errors.empty());
     CHECK(zero.warnings.find("scale by 0 changed to 1") != std::string::npos);
 }
+
+TEST_CASE("#default sets what later textures and objects start from, as POV-Ray", "[lang]") {
+    Run r = Eval(
+        "sphere { 0, 1 }\n"
+        "#default { finish { ambient 0.3 } }\n"
+        "#default { pigment { rgb <1, 0, 0> } }\n"
+        "sphere { 0, 1 }\n"
+        "sphere { 0, 1 pigment { rgb <0, 0, 1> } }\n"
+        "#default { texture { pigment { rgb <0, 1, 0> } } normal { bumps 0.5 } }\n"
+        "sphere { 0, 1 }\n"
+        "sphere { 0, 1 finish { diffuse 0.9 } }\n");
+    REQUIRE(r.errors.empty());
+    const auto& objects = r.Scene().objects;
+    REQUIRE(objects.size() == 5);
+    auto colour = [&](std::size_t i) {
+        const scene::Color& c = objects[i].texture.pigment.color1;
+        return glm::dvec3(c.r, c.g, c.b);
+    };
+    // Before any #default: POV-Ray's black pigment and finish.
+    CheckVec(colour(0), {0, 0, 0});
+    CHECK(objects[0].texture.finish.ambient.r == Approx(0.1));
+    // The default pigment and finish; an object's own pigment keeps the default finish.
+    CheckVec(colour(1), {1, 0, 0});
+    CHECK(objects[1].texture.finish.ambient.r == Approx(0.3));
+    CheckVec(colour(2), {0, 0, 1});
+    CHECK(objects[2].texture.finish.ambient.r == Approx(0.3));
+    // A default texture starts from the default before it (its finish stays); a finish of the
+    // object's own starts from the default finish.
+    CheckVec(colour(3), {0, 1, 0});
+    CHECK(objects[3].texture.finish.ambient.r == Approx(0.3));
+    CHECK(objects[4].texture.finish.ambient.r == Approx(0.3));
+    CHECK(objects[4].texture.finish.diffuse == Approx(0.9));
+    CHECK(r.warnings.find("normal") != std::string::npos);  // ignored, and said so
+}

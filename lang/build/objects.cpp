@@ -169,6 +169,7 @@ Value Evaluator::BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc lo
     const std::string& kw = Name(keyword);
     BlockReader r(*this, elems, loc, kw == "light_source" ? "light_source" : "object");
     auto node = std::make_shared<ObjNode>();
+    node->obj.texture = defaultTexture_;  // the #default texture, until the object gives its own
     node->obj.source =
         scene::SourceRef{loc.file >= 0 ? sources_.File(loc.file).name : "", loc.line, loc.column};
     if (++objectCount_ > options_.limits.maxObjects)

@@ -23,7 +23,7 @@ const scene::PigmentPatternName* PeekBlockPattern(Evaluator& ev, BlockReader& r)
 
 Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
     BlockReader r(*this, elems, loc, "pigment");
-    scene::Pigment p;
+    scene::Pigment p = defaultTexture_.pigment;
     if (r.PeekValue(ValueKind::Pigment))
         p = *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
     while (!r.AtEnd()) {
@@ -68,7 +68,7 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
 
 Value Evaluator::BuildFinish(std::vector<Elem>& elems, SourceLoc loc) {
     BlockReader r(*this, elems, loc, "finish");
-    scene::Finish f;
+    scene::Finish f = defaultTexture_.finish;
     if (r.PeekValue(ValueKind::Finish))
         f = *std::get<std::shared_ptr<const scene::Finish>>(r.Next().value.ref);
     while (!r.AtEnd()) {
@@ -115,7 +115,7 @@ Value Evaluator::BuildFinish(std::vector<Elem>& elems, SourceLoc loc) {
 
 Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
     BlockReader r(*this, elems, loc, "texture");
-    scene::Texture t;
+    scene::Texture t = defaultTexture_;  // POV-Ray starts every texture from the #default one
     if (r.PeekValue(ValueKind::Texture))
         t = *std::get<std::shared_ptr<const scene::Texture>>(r.Next().value.ref);
     while (!r.AtEnd()) {
@@ -155,6 +155,26 @@ Value Evaluator::BuildInterior(std::vector<Elem>& elems, SourceLoc loc) {
     v.kind = ValueKind::Interior;
     v.ref = std::make_shared<const scene::Interior>(in);
     return v;
+}
+
+void Evaluator::RunDefault(const Item& item) {
+    std::vector<Elem> elems;
+    Expand(item.body, &elems);
+    BlockReader r(*this, elems, item.loc, "#default");
+    while (!r.AtEnd()) {
+        const Elem& el = r.Peek();
+        if (el.isKeyword) r.Unexpected();
+        const Value& v = el.value;
+        if (v.kind == ValueKind::Texture)
+            defaultTexture_ = *std::get<std::shared_ptr<const scene::Texture>>(v.ref);
+        else if (v.kind == ValueKind::Pigment)
+            defaultTexture_.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(v.ref);
+        else if (v.kind == ValueKind::Finish)
+            defaultTexture_.finish = *std::get<std::shared_ptr<const scene::Finish>>(v.ref);
+        else if (v.kind != ValueKind::None)  // None: an ignored block (normal { }), warned
+            r.Unexpected();
+        r.Next();
+    }
 }
 
 }  // namespace nsc::lang

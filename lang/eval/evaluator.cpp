@@ -352,6 +352,9 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
             return RunSwitch(item, out);
         case Item::Kind::Break:
             return Flow::Break;
+        case Item::Kind::Default:
+            RunDefault(item);
+            return Flow::Normal;
         case Item::Kind::Version: {
             languageVersion_ = EvalFloat(*item.expr);
             return Flow::Normal;

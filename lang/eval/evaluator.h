@@ -128,6 +128,9 @@ class Evaluator {
     Value BuildList(std::vector<Elem>& elems, SourceLoc loc);
     void BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc);
     void BuildBackground(std::vector<Elem>& elems, SourceLoc loc);
+    /// #default: the texture, pigment or finish later textures and objects start from.
+    void RunDefault(const Item& item);
+    scene::Texture defaultTexture_;
     bool IsIgnoredBlock(const std::string& keyword) const;
     enum class BlockClass : std::uint8_t {
         Unknown,

@@ -148,6 +148,7 @@ struct Item {
         Switch,
         Break,
         Version,
+        Default,  ///< #default { texture/pigment/finish ... }: body holds them
         Debug,
         Warning,
         Error,

@@ -627,8 +627,9 @@ class Parser {
             {"for", &Parser::ParseFor, true},          {"if", &Parser::ParseIf, true},
             {"ifdef", &Parser::ParseIfdef, true},      {"ifndef", &Parser::ParseIfdef, true},
             {"switch", &Parser::ParseSwitch, true},    {"break", &Parser::ParseBreak, false},
-            {"version", &Parser::ParseVersion, false}, {"debug", &Parser::ParseMessage, false},
-            {"warning", &Parser::ParseMessage, false}, {"error", &Parser::ParseMessage, false},
+            {"version", &Parser::ParseVersion, false}, {"default", &Parser::ParseDefault, false},
+            {"debug", &Parser::ParseMessage, false},   {"warning", &Parser::ParseMessage, false},
+            {"error", &Parser::ParseMessage, false},
         };
         return kRows;
     }
@@ -641,8 +642,8 @@ class Parser {
     }
     /// POV-Ray's directives that nsc does not run (an error that says so, not "unknown").
     static bool IsUnsupportedDirective(std::string_view name) {
-        static constexpr std::string_view kNames[] = {"fopen",   "fclose", "read",      "write",
-                                                      "default", "render", "statistics"};
+        static constexpr std::string_view kNames[] = {"fopen", "fclose", "read",
+                                                      "write", "render", "statistics"};
         return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
     }
 
@@ -833,6 +834,27 @@ class Parser {
     }
 
     ItemPtr ParseBreak(const Token& d) { return MakeItem(Item::Kind::Break, d.loc); }
+
+    // #default { texture { ... } pigment { ... } finish { ... } }: a body of block items.
+    ItemPtr ParseDefault(const Token& d) {
+        auto item = MakeItem(Item::Kind::Default, d.loc);
+        const Token open = Peek();
+        Expect("{", "after #default");
+        struct BlockDepth {
+            int& depth;
+            explicit BlockDepth(int& d) : depth(d) { ++depth; }
+            ~BlockDepth() { --depth; }
+        };
+        {
+            BlockDepth inBlock(blockDepth_);
+            ParseItemsUntilTerminator(item->body, true);
+        }
+        if (!Accept("}")) {
+            if (AtEnd()) Fail(open, "'#default {' is never closed (missing '}')");
+            Fail(Peek(), "expected '}' to close '#default', found '" + Describe(Peek()) + "'");
+        }
+        return item;
+    }
 
     // `#declare F = function (a, b) { expr }` becomes a macro whose body is the expression,
     // so F(1, 2) evaluates it (default parameters x, y, z, as in POV-Ray). A body that is not
