@@ -661,3 +661,24 @@ TEST_CASE("#default sets what later textures and objects start from, as POV-Ray"
     CHECK(objects[4].texture.finish.diffuse == Approx(0.9));
     CHECK(r.warnings.find("normal") != std::string::npos);  // ignored, and said so
 }
+
+TEST_CASE("#declare deprecated warns at each use, or at the first with once", "[lang]") {
+    Run r = Eval(
+        "#declare deprecated once \"use New\" Old = 1;\n"
+        "#declare deprecated \"loud\" Loud = 2;\n"
+        "#declare A = Old + Old + Old;\n"
+        "#declare B = Loud + Loud;\n"
+        "#declare Old = 5;\n"  // declared again without the mark: no more warnings
+        "#declare C = Old;\n");
+    REQUIRE(r.errors.empty());
+    auto count = [&](const std::string& what) {
+        std::size_t n = 0;
+        for (std::size_t at = r.warnings.find(what); at != std::string::npos;
+             at = r.warnings.find(what, at + 1))
+            ++n;
+        return n;
+    };
+    CHECK(count("use New") == 1);
+    CHECK(count("loud") == 2);
+    CHECK(r.warnings.find("test.nsc:3:") != std::string::npos);  // located at the use
+}

@@ -384,6 +384,23 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
     return Flow::Normal;
 }
 
+void Evaluator::NoteDeprecation(const Item& item) {
+    if (item.extra && item.extra->deprecation) {
+        const Expr& message = *item.extra->deprecation;
+        deprecated_[item.sym] = {ToStr(Eval(message), message.loc), item.extra->deprecationOnce,
+                                 false};
+    } else if (!deprecated_.empty()) {
+        deprecated_.erase(item.sym);  // declared again without the mark
+    }
+}
+
+void Evaluator::WarnIfDeprecated(Sym s, SourceLoc at) {
+    auto it = deprecated_.find(s);
+    if (it == deprecated_.end() || (it->second.once && it->second.warned)) return;
+    it->second.warned = true;
+    Warn(at, it->second.message);
+}
+
 void Evaluator::Declare(const Item& item) {
     Value v = Eval(*item.expr);
     if (v.kind == ValueKind::None && item.expr->kind == Expr::Kind::Block &&
@@ -397,6 +414,7 @@ void Evaluator::Declare(const Item& item) {
              "(required since language version 3.5)");
     if (item.exprs.empty()) {
         Assign(item.sym, std::move(v), item.isLocal, item.loc);
+        NoteDeprecation(item);
         return;
     }
     Value* a = Lookup(item.sym);

@@ -82,10 +82,18 @@ class Evaluator {
 
     // symbols
     Value* Lookup(Sym s);
+    /// `#declare deprecated [once] "message" N`: uses of N warn (the first only, with once).
+    struct Deprecation {
+        std::string message;
+        bool once = false, warned = false;
+    };
+    std::unordered_map<Sym, Deprecation> deprecated_;
+    void NoteDeprecation(const Item& item);
     void Assign(Sym s, Value v, bool local, SourceLoc loc);
     void CheckUnused(Scope& scope);
 
   public:
+    void WarnIfDeprecated(Sym s, SourceLoc at);
     // expressions
     Value Eval(const Expr& e);
     // Eval's cases with more than a line each (expr.cpp).

@@ -183,6 +183,7 @@ Value Evaluator::Eval(const Expr& e) {
             if (!v) Fail(e.loc, "undefined identifier '" + Name(e.sym) + "'");
             if (v->kind == ValueKind::Macro)
                 Fail(e.loc, "macro '" + Name(e.sym) + "' used without an argument list '()'");
+            if (!deprecated_.empty()) WarnIfDeprecated(e.sym, e.loc);
             return *v;
         }
         case Expr::Kind::Unary:

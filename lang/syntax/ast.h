@@ -129,8 +129,8 @@ struct SwitchCase {
 
 struct ItemExtra;
 
-/// Fields of #macro, #if, #ifdef, #switch and unparsed bodies, kept out of line so the common
-/// items (values, keywords, blocks, declarations) stay small.
+/// Fields of #macro, #if, #ifdef, #switch, unparsed bodies and deprecated declarations, kept out of
+/// line so the common items (values, keywords, blocks, declarations) stay small.
 struct Item {
     NSC_POOLED_NODE
     enum class Kind : std::uint8_t {
@@ -173,6 +173,9 @@ struct ItemExtra {
     std::vector<ItemList> bodies;  ///< #if branches (+ else), #ifdef then/else
     std::vector<SwitchCase> cases;
     std::vector<std::pair<SourceLoc, std::string>> deferredErrors;  ///< Unparsed
+    /// #declare deprecated [once] "message" N = ...: the message a use of N warns with.
+    ExprPtr deprecation;
+    bool deprecationOnce = false;
 };
 
 /// One parsed file.

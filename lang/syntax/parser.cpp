@@ -661,6 +661,16 @@ class Parser {
         const std::string name(d.text);
         auto item = MakeItem(Item::Kind::Declare, d.loc);
         item->isLocal = name == "local";
+        // POV-Ray's `#declare deprecated [once] "message" N = ...` (glass_old.inc).
+        if (IsIdent("deprecated") && Peek(1).kind != TokenKind::Punct) {
+            Next();
+            item->extra = std::make_unique<ItemExtra>();
+            if (IsIdent("once")) {
+                Next();
+                item->extra->deprecationOnce = true;
+            }
+            item->extra->deprecation = ParsePrimary();
+        }
         // The NURBS method names are not keywords (the word after nurbs_method is read as a
         // name, methodWordNext_): math.inc declares `clip`.
         if (Peek().kind == TokenKind::Identifier && IsReservedWord(Peek().text))
