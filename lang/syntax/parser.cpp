@@ -981,7 +981,11 @@ class Parser {
             } else {
                 e->args.push_back(ParseExpr());
             }
-            if (!Accept(",")) break;
+            // Commas between the entries are optional and one may trail, as in POV-Ray.
+            if (Accept(",")) continue;
+            if (!StartsOperand() && !IsPunct("{") &&
+                !(Peek().kind == TokenKind::Identifier && IsPunct("{", 1)))
+                break;
         }
         Expect("}", "to close the array initialiser");
         return e;
@@ -1227,9 +1231,11 @@ class Parser {
             e->args.reserve(3);
             bool saved = inVector_;
             inVector_ = true;
+            // As in POV-Ray, the commas between components are optional (`<1 0 0>`; a sign
+            // joins the component before it, so `<1 -1 0>` is <0, 0>) and one may trail.
             do {
                 e->args.push_back(ParseExpr());
-            } while (Accept(","));
+            } while ((Accept(",") && !IsPunct(">")) || StartsOperand());
             inVector_ = saved;
             if (!Accept(">"))
                 Fail(Peek(), "expected '>' to close the vector started at " +
@@ -1387,7 +1393,9 @@ class Parser {
                     } else {
                         e->args.push_back(ParseExpr());
                     }
-                } while (Accept(","));
+                    // POV-Ray reads `M(1 2)` as two arguments: the commas are optional.
+                } while (Accept(",") || StartsOperand() ||
+                         (Peek().kind == TokenKind::Identifier && IsPunct("{", 1)));
                 --parenDepth_;
             }
             inVector_ = saved;
