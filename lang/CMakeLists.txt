@@ -17,7 +17,9 @@ add_library(nsc_lang STATIC
             eval/builtins.cpp
             eval/evaluator.cpp
             eval/expr.cpp
+            eval/file_directives.cpp
             io/file_access.cpp
+            io/scene_file.cpp
             lang.cpp
             memory_budget.cpp
             stack_guard.cpp

@@ -38,6 +38,10 @@ struct Options {
     /// Folders a scene may read besides its own folder, the include path and the model library
     /// (--allow-read; POV-Ray's I/O restrictions).
     std::vector<std::string> allowRead;
+    /// Folders a scene may write (#fopen ... write) besides its own folder: the output image's
+    /// folder (set by the command) and those allowed with --allow-write.
+    std::vector<std::string> writeFolders;
+    std::vector<std::string> allowWrite;
     std::vector<std::pair<std::string, std::string>> defines;  ///< -D NAME=VALUE, in order
     int imageWidth = 800, imageHeight = 600;
     double clock = 0.0, clockDelta = 0.0;

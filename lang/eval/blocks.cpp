@@ -9,11 +9,17 @@ namespace nsc::lang {
 
 bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
     static const std::set<std::string> ignored = {
-        "normal",   "photons",    "media",      "radiosity",   "fog",        "sky_sphere",
-        "rainbow",  "bounded_by", "clipped_by", "looks_like",  "subsurface", "interior_texture",
-        "material", "color_map",  "colour_map", "pigment_map", "warp",       "mm_per_unit",
+        "normal",     "photons",       "media",           "radiosity",
+        "fog",        "sky_sphere",    "rainbow",         "bounded_by",
+        "clipped_by", "looks_like",    "subsurface",      "interior_texture",
+        "material",   "color_map",     "colour_map",      "pigment_map",
+        "warp",       "mm_per_unit",   "texture_map",     "normal_map",
+        "slope_map",  "density_map",   "material_map",    "image_map",
+        "bump_map",   "image_pattern", "density",         "irid",
+        "slope",      "tiles",         "pigment_pattern", "interior_texture",
+        "spline",     "tiling",        "pavement",
     };
-    return ignored.count(kw) > 0;
+    return ignored.count(kw) > 0 || kw == kMapEntry;
 }
 
 Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {

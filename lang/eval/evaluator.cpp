@@ -54,6 +54,8 @@ const char* KindName(ValueKind kind) {
             return "a macro";
         case ValueKind::Ignored:
             return "an ignored block";
+        case ValueKind::File:
+            return "a file";
     }
     return "a value";
 }
@@ -94,6 +96,14 @@ Value* Evaluator::Lookup(Sym s) {
         }
     }
     return nullptr;
+}
+
+void Evaluator::Undefine(Sym s) {
+    for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
+        if (it->vars.erase(s)) {
+            it->declaredAt.erase(s);
+            return;
+        }
 }
 
 void Evaluator::Assign(Sym s, Value v, bool local, SourceLoc loc) {
@@ -164,6 +174,7 @@ std::size_t Evaluator::MaxFileBytes() const {
 void Evaluator::RunFile(int file) {
     stack_ = StackGuard();
     if (!files_) files_.emplace(options_, FolderOf(file));
+    if (!writes_) writes_.emplace(options_, FolderOf(file));
     auto t0 = std::chrono::steady_clock::now();
     int before = diags_.ErrorCount();
     std::unique_ptr<Program> program;
@@ -293,14 +304,21 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
         case Item::Kind::Declare:
             Declare(item);
             return Flow::Normal;
-        case Item::Kind::Undef: {
-            for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
-                if (it->vars.erase(item.sym)) {
-                    it->declaredAt.erase(item.sym);
-                    break;
-                }
+        case Item::Kind::Undef:
+            Undefine(item.sym);
             return Flow::Normal;
-        }
+        case Item::Kind::Fopen:
+            RunFopen(item);
+            return Flow::Normal;
+        case Item::Kind::Fclose:
+            RunFclose(item);
+            return Flow::Normal;
+        case Item::Kind::Read:
+            RunRead(item);
+            return Flow::Normal;
+        case Item::Kind::Write:
+            RunWrite(item);
+            return Flow::Normal;
         case Item::Kind::Include:
             Include(item, out);
             return Flow::Normal;

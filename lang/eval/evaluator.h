@@ -22,6 +22,7 @@
 #include "lang/diagnostics.h"
 #include "lang/eval/value.h"
 #include "lang/io/file_access.h"
+#include "lang/io/scene_file.h"
 #include "lang/lang.h"
 #include "lang/memory_budget.h"
 #include "lang/stack_guard.h"
@@ -138,6 +139,15 @@ class Evaluator {
     void BuildBackground(std::vector<Elem>& elems, SourceLoc loc);
     /// #default: the texture, pigment or finish later textures and objects start from.
     void RunDefault(const Item& item);
+    // ---- #fopen, #fclose, #read, #write (file_directives.cpp) ----
+    void RunFopen(const Item& item);
+    void RunFclose(const Item& item);
+    void RunRead(const Item& item);
+    void RunWrite(const Item& item);
+    /// The file #read or #write names, open in the right direction, else an error.
+    std::shared_ptr<SceneFile> OpenFile(const Item& item, SceneFile::Mode mode);
+    /// Removes `s` from the innermost scope that has it (#undef, a file read to its end).
+    void Undefine(Sym s);
     scene::Texture defaultTexture_;
     bool IsIgnoredBlock(const std::string& keyword) const;
     enum class BlockClass : std::uint8_t {
@@ -176,7 +186,8 @@ class Evaluator {
     std::vector<std::string> includeCanonical_;  ///< their canonical paths ("" for text)
     StackGuard stack_;                           ///< from where RunFile started
     void CheckStack(SourceLoc loc, const char* what, std::size_t depth);
-    std::optional<FileAccess> files_;  ///< set by the first RunFile, from the scene's folder
+    std::optional<FileAccess> files_;    ///< set by the first RunFile, from the scene's folder
+    std::optional<WriteAccess> writes_;  ///< likewise: the folders #fopen may write
     MemoryBudget memory_{0};
     std::unordered_set<std::string> warnedOnce_;
 

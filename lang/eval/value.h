@@ -32,6 +32,7 @@ enum class ValueKind {
     Transform,
     Macro,
     Ignored,  ///< a declared block nsc ignores (normal, color_map, ...): using it does nothing
+    File,     ///< a file opened by #fopen
 };
 
 const char* KindName(ValueKind kind);
@@ -43,6 +44,7 @@ inline bool IsTrue(double x) {
 }
 
 struct Value;
+class SceneFile;
 
 struct ArrayValue {
     std::vector<std::int64_t> dims;
@@ -79,7 +81,7 @@ struct Value {
                  std::shared_ptr<const ObjNode>, std::shared_ptr<const scene::Pigment>,
                  std::shared_ptr<const scene::Finish>, std::shared_ptr<const scene::Texture>,
                  std::shared_ptr<const scene::Interior>, std::shared_ptr<const CameraValue>,
-                 std::shared_ptr<const glm::dmat4>, const Item*>
+                 std::shared_ptr<const glm::dmat4>, const Item*, std::shared_ptr<SceneFile>>
         ref;
 
     static Value Float(double f) {

@@ -46,6 +46,10 @@ using ExprPtr = std::unique_ptr<Expr>;
 using ItemPtr = std::unique_ptr<Item>;
 using ItemList = std::vector<ItemPtr>;
 
+/// The keyword of a map entry's block: `[0.5 color Red]` in a color_map is a Block item with
+/// this keyword (not a word a scene can write, so no name collides with it).
+inline constexpr std::string_view kMapEntry = "[map entry]";
+
 /// Built-in functions and constants, resolved by the parser. Each family is contiguous, ending
 /// at its Last* alias: EvalBuiltin dispatches by range. (A table, kept dense.)
 // clang-format off
@@ -153,13 +157,18 @@ struct Item {
         Warning,
         Error,
         Unparsed,  ///< a conditional body that did not parse: its errors count only if it runs
+        Fopen,     ///< #fopen sym expr (name) fileMode
+        Fclose,    ///< #fclose sym
+        Read,      ///< #read (sym, exprs: the identifiers it declares)
+        Write,     ///< #write (sym, exprs: the values)
     };
     Kind kind = Kind::Expr;
-    bool isLocal = false;    ///< #local
-    bool negate = false;     ///< #ifndef
-    bool semicolon = false;  ///< #declare ... ; (required for float/vector/colour)
-    bool hasElse = false;    ///< #if, #ifdef
-    Sym sym = 0;             ///< keyword, block keyword, declared/undef'd/macro/loop name
+    bool isLocal = false;       ///< #local
+    bool negate = false;        ///< #ifndef
+    bool semicolon = false;     ///< #declare ... ; (required for float/vector/colour)
+    bool hasElse = false;       ///< #if, #ifdef
+    std::uint8_t fileMode = 0;  ///< #fopen: 0 read, 1 write, 2 append
+    Sym sym = 0;                ///< keyword, block keyword, declared/undef'd/macro/loop name
     SourceLoc loc{};
     ExprPtr expr;                      ///< value, condition, include name, message
     std::vector<ExprPtr> exprs;        ///< #declare indices; #for start,end,step; #if conditions

@@ -387,14 +387,16 @@ class Parser {
     }
 
     // ---- items ----
-    // Parses items until '}' (inBlock), a body-terminating directive, or end of file.
-    void ParseItemsUntilTerminator(ItemList& out, bool inBlock) {
+    // Parses items until `closer` ('}' of a block, ']' of a map entry; none at top level), a
+    // body-terminating directive, or end of file.
+    void ParseItemsUntilTerminator(ItemList& out, std::string_view closer) {
         while (!AtEnd()) {
             if (diags_.ErrorCount() >= diags_.maxErrors) {
                 while (!AtEnd()) Next();
                 return;
             }
-            if (inBlock && IsPunct("}")) return;
+            if (!closer.empty() && IsPunct(closer)) return;
+            if (closer == "]" && IsPunct("}")) return;  // the entry's caller reports it
             if (Peek().kind == TokenKind::Directive && IsBodyTerminator(Peek().text)) return;
             ParseItemInto(out);
         }
@@ -458,24 +460,32 @@ class Parser {
             }
         }
         methodWordNext_ = false;
-        if (tok.kind == TokenKind::Punct && tok.text == "[" && blockDepth_ > 0) {
-            // A map entry `[0.5 color Red]` (color_map, pigment_map, ...): nsc ignores maps,
-            // so the entry is skipped with its brackets balanced.
-            int depth = 0;
-            do {
-                if (IsPunct("[")) ++depth;
-                if (IsPunct("]")) --depth;
-                if (IsPunct("}") && depth > 0) Fail(Peek(), "'[' map entry is never closed");
-                Next();
-            } while (depth > 0 && !AtEnd());
-            return nullptr;
-        }
+        if (tok.kind == TokenKind::Punct && tok.text == "[" && blockDepth_ > 0)
+            return ParseMapEntry();
         if (tok.kind == TokenKind::Punct && tok.text == "{")
             Fail(tok, "unexpected '{' (a block needs a keyword before it)");
         if (tok.kind == TokenKind::Punct && tok.text == "}")
             Fail(tok, "unbalanced '}'" + BraceHint(+1));
         auto item = MakeItem(Item::Kind::Expr, tok.loc);
         item->expr = ParseExpr();
+        return item;
+    }
+
+    // A map entry `[0.5 color Red]`, `[0.2 pigment {Jade} finish {ambient .2}]` (color_map,
+    // pigment_map, texture_map ...): a block whose keyword is kMapEntry and whose items are
+    // the entry's value(s) and its content, read like any block's.
+    ItemPtr ParseMapEntry() {
+        const Token open = Next();  // '['
+        auto item = MakeItem(Item::Kind::Block, open.loc);
+        item->sym = names_.Intern(kMapEntry);
+        ParseItemsUntilTerminator(item->body, "]");
+        methodWordNext_ = false;
+        if (!Accept("]")) {
+            if (AtEnd()) Fail(open, "'[' map entry is never closed (missing ']')");
+            Fail(Peek(), "expected ']' to close the map entry started at " +
+                             std::to_string(open.loc.line) + ":" + std::to_string(open.loc.column) +
+                             ", found '" + Describe(Peek()) + "'");
+        }
         return item;
     }
 
@@ -491,7 +501,7 @@ class Parser {
         };
         {
             BlockDepth inBlock(blockDepth_);
-            ParseItemsUntilTerminator(item->body, true);
+            ParseItemsUntilTerminator(item->body, "}");
         }
         methodWordNext_ = false;
         if (!Accept("}")) {
@@ -553,7 +563,7 @@ class Parser {
     }
 
     // ---- directives ----
-    void ParseBodyUntil(ItemList& body) { ParseItemsUntilTerminator(body, false); }
+    void ParseBodyUntil(ItemList& body) { ParseItemsUntilTerminator(body, {}); }
 
     // A body that runs only if a condition holds (#if branches, #ifdef, #switch cases,
     // #while). If it does not parse, it becomes one Unparsed item holding the errors, which the
@@ -629,7 +639,9 @@ class Parser {
             {"switch", &Parser::ParseSwitch, true},    {"break", &Parser::ParseBreak, false},
             {"version", &Parser::ParseVersion, false}, {"default", &Parser::ParseDefault, false},
             {"debug", &Parser::ParseMessage, false},   {"warning", &Parser::ParseMessage, false},
-            {"error", &Parser::ParseMessage, false},
+            {"error", &Parser::ParseMessage, false},   {"fopen", &Parser::ParseFopen, false},
+            {"fclose", &Parser::ParseFclose, false},   {"read", &Parser::ParseReadWrite, false},
+            {"write", &Parser::ParseReadWrite, false},
         };
         return kRows;
     }
@@ -642,8 +654,7 @@ class Parser {
     }
     /// POV-Ray's directives that nsc does not run (an error that says so, not "unknown").
     static bool IsUnsupportedDirective(std::string_view name) {
-        static constexpr std::string_view kNames[] = {"fopen", "fclose", "read",
-                                                      "write", "render", "statistics"};
+        static constexpr std::string_view kNames[] = {"render", "statistics"};
         return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
     }
 
@@ -845,6 +856,51 @@ class Parser {
 
     ItemPtr ParseBreak(const Token& d) { return MakeItem(Item::Kind::Break, d.loc); }
 
+    // #fopen ID "name" read|write|append
+    ItemPtr ParseFopen(const Token& d) {
+        auto item = MakeItem(Item::Kind::Fopen, d.loc);
+        item->sym = ExpectIdent("after #fopen (the file's identifier)");
+        item->expr = ParseExpr();
+        const Token mode = Peek();
+        if (mode.kind == TokenKind::Identifier &&
+            (mode.text == "read" || mode.text == "write" || mode.text == "append")) {
+            Next();
+            item->fileMode = mode.text == "read" ? 0 : mode.text == "write" ? 1 : 2;
+        } else {
+            Fail(mode, "expected read, write or append after the file name of #fopen, found '" +
+                           Describe(mode) + "'");
+        }
+        return item;
+    }
+
+    // #fclose ID
+    ItemPtr ParseFclose(const Token& d) {
+        auto item = MakeItem(Item::Kind::Fclose, d.loc);
+        item->sym = ExpectIdent("after #fclose (the file's identifier)");
+        return item;
+    }
+
+    // #read (ID, A, B, ...) declares A, B ... from the file; #write (ID, V, ...) writes the
+    // values. The identifiers of #read are exprs of kind Ident.
+    ItemPtr ParseReadWrite(const Token& d) {
+        const bool read = d.text == "read";
+        auto item = MakeItem(read ? Item::Kind::Read : Item::Kind::Write, d.loc);
+        Expect("(", read ? "after #read" : "after #write");
+        item->sym = ExpectIdent("as the file's identifier");
+        // As elsewhere in POV-Ray, the commas are optional: `#write (F Header)`.
+        while (Accept(","), !IsPunct(")") && !AtEnd()) {
+            if (read) {
+                auto target = MakeExpr(Expr::Kind::Ident, Peek().loc);
+                target->sym = ExpectIdent("as an identifier #read declares");
+                item->exprs.push_back(std::move(target));
+            } else {
+                item->exprs.push_back(ParseExpr());
+            }
+        }
+        Expect(")", read ? "to close #read (" : "to close #write (");
+        return item;
+    }
+
     // #default { texture { ... } pigment { ... } finish { ... } }: a body of block items.
     ItemPtr ParseDefault(const Token& d) {
         auto item = MakeItem(Item::Kind::Default, d.loc);
@@ -857,7 +913,7 @@ class Parser {
         };
         {
             BlockDepth inBlock(blockDepth_);
-            ParseItemsUntilTerminator(item->body, true);
+            ParseItemsUntilTerminator(item->body, "}");
         }
         if (!Accept("}")) {
             if (AtEnd()) Fail(open, "'#default {' is never closed (missing '}')");
@@ -1265,7 +1321,8 @@ class Parser {
                Peek().text != "break") {
             std::string_view d = Peek().text;
             if (d != "declare" && d != "local" && d != "undef" && d != "debug" && d != "warning" &&
-                d != "version" && d != "macro")
+                d != "version" && d != "macro" && d != "fopen" && d != "fclose" && d != "read" &&
+                d != "write")
                 producesValues = true;
             // The directive is parsed in statement context (its own rules for `;` and
             // comparisons), then the expression context is restored.

@@ -29,6 +29,8 @@ void CheckManifestLine(const fs::path& dir, const std::string& where, const Gold
         const std::string& a = c.args[i];
         if (a == "--allow-read")
             throw UsageError{where + ": a manifest may not let scenes read more (--allow-read)"};
+        if (a == "--allow-write")
+            throw UsageError{where + ": a manifest may not let scenes write more (--allow-write)"};
         if ((a == "-I" || a == "--include-path") && i + 1 < c.args.size() &&
             !Inside(dir, c.args[i + 1]))
             throw UsageError{where + ": include folder '" + c.args[i + 1] + "' is outside '" +

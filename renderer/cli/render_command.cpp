@@ -183,6 +183,11 @@ int RunRender(const Words& words) {
         req.quiet = args.Has("--quiet");
         req.frames = FramePlanFrom(args);
         langOptions = LangOptionsFrom(args, req.options.width, req.options.height);
+        // A scene may write its data files (#fopen) beside the image too, as POV-Ray lets it.
+        langOptions.writeFolders.push_back(
+            std::filesystem::path(req.output).parent_path().empty()
+                ? std::string(".")
+                : std::filesystem::path(req.output).parent_path().string());
         RejectSharedFiles(req);
     } catch (const UsageError& e) {
         return UsageFailure("render", e.message);

@@ -70,13 +70,21 @@ double ToDouble(const std::string& option, const std::string& s) {
 }  // namespace
 
 std::vector<std::string> SceneValuedOptions() {
-    return {"--include-path",    "--allow-read",
-            "--max-memory",      "--define",
-            "--width",           "--height",
-            "--frames",          "--frame",
-            "--clock",           "--max-loop-iterations",
-            "--max-macro-depth", "--max-include-depth",
-            "--max-array-size",  "--max-string-length"};
+    return {"--include-path",
+            "--allow-read",
+            "--allow-write",
+            "--max-memory",
+            "--define",
+            "--width",
+            "--height",
+            "--frames",
+            "--frame",
+            "--clock",
+            "--max-loop-iterations",
+            "--max-macro-depth",
+            "--max-include-depth",
+            "--max-array-size",
+            "--max-string-length"};
 }
 
 std::map<std::string, std::string> SceneAliases() {
@@ -144,6 +152,7 @@ lang::Options LangOptionsFrom(const Arguments& args, int width, int height) {
     static const std::string stdlib = StdlibFolder();
     o.stdlibDir = stdlib;
     o.allowRead = args.Values("--allow-read");
+    o.allowWrite = args.Values("--allow-write");
     if (auto v = args.Value("--max-memory")) {
         auto bytes = ParseByteSize(*v);
         if (!bytes)

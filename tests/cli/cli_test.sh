@@ -133,6 +133,24 @@ check "povray teapot.pov evaluates" expect_code 0 "$nsc" check -I /usr/share/pov
 check "povray teapot.pov renders" expect_code 0 "$nsc" render -I /usr/share/povray-3.7/include \
       "$teapot_pov" -o "$tmp/pov_teapot.png" --width 64 --height 48 --quiet
 
+# #fopen ... write: a scene writes beside itself, again on a later run (nsc created the file),
+# never over a file nsc did not create, and outside its folders only with --allow-write.
+mkdir -p "$tmp/io/scene" "$tmp/io/other"
+printf '#fopen F "data.txt" write\n#write (F, 42, "\\n")\n#fclose F\n' >"$tmp/io/scene/w.nsc"
+check "scene writes its data file" expect_code 0 "$nsc" check "$tmp/io/scene/w.nsc"
+check "data written" grep -qx 42 "$tmp/io/scene/data.txt"
+check "written again on a later run" expect_code 0 "$nsc" check "$tmp/io/scene/w.nsc"
+echo mine >"$tmp/io/scene/mine.txt"
+printf '#fopen F "mine.txt" write\n' >"$tmp/io/scene/clobber.nsc"
+check "a user's file is not clobbered" expect_code 65 "$nsc" check "$tmp/io/scene/clobber.nsc"
+check "the user's file is intact" grep -qx mine "$tmp/io/scene/mine.txt"
+printf '#fopen F "%s/io/other/out.txt" write\n#fclose F\n' "$tmp" >"$tmp/io/scene/outside.nsc"
+check "outside needs --allow-write" expect_code 65 "$nsc" check "$tmp/io/scene/outside.nsc"
+check "allowed with --allow-write" expect_code 0 "$nsc" check "$tmp/io/scene/outside.nsc" \
+      --allow-write "$tmp/io/other"
+check "render may write beside its output" expect_code 0 "$nsc" render \
+      "$tmp/io/scene/outside.nsc" -o "$tmp/io/other/image.png" --width 8 --height 8 --quiet
+
 # Progress goes nowhere when stderr is not a terminal.
 "$nsc" render "$here/simple.nsc" -o "$tmp/d.png" --width 32 --height 24 2>"$tmp/err"
 check "no progress when not a tty" bash -c "! grep -q '%' '$tmp/err'"

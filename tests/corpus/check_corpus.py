@@ -18,7 +18,9 @@ import collections
 import concurrent.futures
 import os
 import re
+import shutil
 import subprocess
+import tempfile
 import sys
 
 DEFAULT_EXAMPLES = "/usr/share/doc/povray/examples"
@@ -62,12 +64,18 @@ def main():
         print("SKIPPED: POV-Ray's examples or include files are not installed "
               "(Debian: povray-examples, povray-includes)")
         return 77
-    scenes = sorted(os.path.join(d, f) for d, _, files in os.walk(a.examples)
-                    for f in files if f.endswith(".pov"))
-    with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-        results = list(pool.map(lambda s: check_one(a.nsc, s, a.include), scenes))
+    # Scenes write data files (#fopen ... write) beside themselves: they run in a copy of the
+    # examples, so the installed ones stay as Debian installed them (and a later run finds no
+    # file it did not create).
+    with tempfile.TemporaryDirectory(prefix="nsc-corpus-") as work:
+        examples = os.path.join(work, "examples")
+        shutil.copytree(a.examples, examples, symlinks=True)
+        scenes = sorted(os.path.join(d, f) for d, _, files in os.walk(examples)
+                        for f in files if f.endswith(".pov"))
+        with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+            results = list(pool.map(lambda s: check_one(a.nsc, s, a.include), scenes))
 
-    rel = lambda s: os.path.relpath(s, a.examples)
+    rel = lambda s: os.path.relpath(s, examples)
     passed = {rel(s) for s, code, _, _ in results if code == 0}
     broken = [(rel(s), code, err) for s, code, err, _ in results if code not in (0, 65)]
     print("corpus: %d of %d example scenes parse" % (len(passed), len(results)))

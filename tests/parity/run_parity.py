@@ -106,11 +106,18 @@ def strip_diagnostics(stderr):
 
 def nsc_debug(nsc, script):
     """(debug text, error, diagnostics) for one script run through `nsc check`."""
-    cmd = [nsc, "check", script, "--width", str(WIDTH), "--height", str(HEIGHT)]
-    try:
-        run = subprocess.run(cmd, stdin=subprocess.DEVNULL, capture_output=True, timeout=60)
-    except subprocess.TimeoutExpired:
-        return None, "nsc check timed out", []
+    # As POV-Ray runs in a fresh folder, so does nsc: a script that writes files (#fopen)
+    # writes them beside its copy there, never into the source tree; its includes are found
+    # through -I.
+    with tempfile.TemporaryDirectory(prefix="nsc-parity-") as work:
+        copy = os.path.join(work, os.path.basename(script))
+        shutil.copyfile(script, copy)
+        cmd = [nsc, "check", copy, "-I", os.path.dirname(os.path.abspath(script)),
+               "--width", str(WIDTH), "--height", str(HEIGHT)]
+        try:
+            run = subprocess.run(cmd, stdin=subprocess.DEVNULL, capture_output=True, timeout=60)
+        except subprocess.TimeoutExpired:
+            return None, "nsc check timed out", []
     text, diags = strip_diagnostics(run.stderr)
     if run.returncode != 0:
         return text, "nsc check exited with %d" % run.returncode, diags
