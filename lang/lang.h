@@ -49,6 +49,8 @@ struct Options {
     double initialClock = 0.0, finalClock = 0.0;
     Limits limits{};
     bool warnUnused = true;
+    /// --strict: a construct nsc reads but does not draw is an error, not a warning.
+    bool strict = false;
 };
 
 /// \brief One message for the user, already formatted as

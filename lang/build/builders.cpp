@@ -10,8 +10,7 @@ bool SkipIgnored(Evaluator& ev, BlockReader& r, std::initializer_list<const char
         if (kw == w) {
             SourceLoc at = r.Peek().loc;
             r.Next();
-            if (ev.FirstTime(kw))
-                ev.Warn(at, "'" + kw + "' is not supported by nsc and is ignored");
+            ev.Unsupported(at, kw, "'" + kw + "' is not supported by nsc and is ignored");
             if (r.PeekNumeric()) r.Next();
             return true;
         }

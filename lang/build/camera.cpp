@@ -14,6 +14,7 @@ namespace nsc::lang {
 Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
     BlockReader r(*this, elems, loc, "camera");
     CameraValue cam;
+    bool otherProjection = false;  ///< a type nsc reads but draws as perspective
     if (r.PeekValue(ValueKind::Camera))
         cam = *std::get<std::shared_ptr<const CameraValue>>(r.Next().value.ref);
     scene::Camera& c = cam.camera;
@@ -23,8 +24,22 @@ Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
         c.kind = scene::Camera::Kind::Orthographic;
     } else if (r.PeekKeyword("fisheye") || r.PeekKeyword("ultra_wide_angle") ||
                r.PeekKeyword("panoramic") || r.PeekKeyword("omnimax") ||
-               r.PeekKeyword("spherical")) {
-        Fail(r.HereLoc(), "camera type '" + Name(r.Peek().sym) + "' is not supported by nsc");
+               r.PeekKeyword("spherical") || r.PeekKeyword("cylinder") ||
+               r.PeekKeyword("mesh_camera")) {
+        // POV-Ray's other projections: read, and drawn as a perspective camera until the
+        // renderer has them (issue 19), with a warning that says so.
+        const Elem& kw = r.Next();
+        const std::string type = Name(kw.sym);
+        if (type == "cylinder") {
+            const double n = r.NextFloat("the cylinder camera's type (1 to 4)");
+            if (n < 1 || n > 4 || n != std::floor(n))
+                Fail(kw.loc, "camera: cylinder type must be 1, 2, 3 or 4, not " + Num(n));
+        }
+        Unsupported(kw.loc, "camera " + type,
+                    "camera type '" + type +
+                        "' is not supported by nsc yet: the scene is drawn with a "
+                        "perspective camera");
+        otherProjection = true;
     }
     bool hadUp = false, hadRight = false, hadAngle = false, hadLookAt = false;
     double angle = 0;
@@ -69,6 +84,8 @@ Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
                 angle = 0;
             } else {
                 angle = r.NextFloat("the camera angle");
+                // The spherical camera's vertical angle (`angle H V`).
+                if (otherProjection && r.PeekNumeric()) r.Next();
             }
             if (angle < 0) Fail(at, "camera: negative viewing angle");
             hadAngle = true;
@@ -84,6 +101,9 @@ Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
     c.up = up;
     c.right = right;
     if (hadAngle) {
+        // A fisheye or spherical camera may see 180 degrees and more; its perspective stand-in
+        // cannot, and shows the widest view it can instead.
+        if (otherProjection) angle = std::min(angle, 160.0);
         if (angle >= 180) Fail(loc, "camera: viewing angle has to be smaller than 180 degrees");
         if (angle > 0) {
             double dl = glm::length(c.direction);

@@ -108,8 +108,8 @@ bool ReadLightModifier(Evaluator& ev, BlockReader& r, const std::string& mod, sc
     if (mod == "area_light") {
         SourceLoc at = r.Peek().loc;
         r.Next();
-        if (ev.FirstTime("area_light"))
-            ev.Warn(at, "'area_light' is not supported by nsc: the light is a point light");
+        ev.Unsupported(at, "area_light",
+                       "'area_light' is not supported by nsc: the light is a point light");
         for (int i = 0; i < 4 && r.PeekNumeric(); ++i) r.Next();
         return true;
     }

@@ -9,15 +9,44 @@ namespace nsc::lang {
 
 bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
     static const std::set<std::string> ignored = {
-        "normal",     "photons",       "media",           "radiosity",
-        "fog",        "sky_sphere",    "rainbow",         "bounded_by",
-        "clipped_by", "looks_like",    "subsurface",      "interior_texture",
-        "material",   "color_map",     "colour_map",      "pigment_map",
-        "warp",       "mm_per_unit",   "texture_map",     "normal_map",
-        "slope_map",  "density_map",   "material_map",    "image_map",
-        "bump_map",   "image_pattern", "density",         "irid",
-        "slope",      "tiles",         "pigment_pattern", "interior_texture",
-        "spline",     "tiling",        "pavement",
+        "normal",
+        "photons",
+        "media",
+        "radiosity",
+        "fog",
+        "sky_sphere",
+        "rainbow",
+        "bounded_by",
+        "clipped_by",
+        "looks_like",
+        "subsurface",
+        "interior_texture",
+        "material",
+        "color_map",
+        "colour_map",
+        "pigment_map",
+        "warp",
+        "mm_per_unit",
+        "texture_map",
+        "normal_map",
+        "slope_map",
+        "density_map",
+        "material_map",
+        "image_map",
+        "bump_map",
+        "image_pattern",
+        "density",
+        "irid",
+        "slope",
+        "tiles",
+        "pigment_pattern",
+        "interior_texture",
+        "spline",
+        "tiling",
+        "pavement",
+        "function",
+        "projected_through",
+        "light_group",
     };
     return ignored.count(kw) > 0 || kw == kMapEntry;
 }
@@ -36,6 +65,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
     };
     const std::string& kw = Name(keyword);
     c = IsIgnoredBlock(kw)        ? BlockClass::Ignored
+        : kw == "mesh_camera"     ? BlockClass::KeywordOnly
         : IsUnsupportedShape(kw)  ? BlockClass::Unsupported
         : kw == "pigment"         ? BlockClass::Pigment
         : kw == "finish"          ? BlockClass::Finish
@@ -56,8 +86,8 @@ Value Evaluator::EvalBlock(const Item& block) {
     BlockClass c = ClassifyBlock(block.sym);
     if (c == BlockClass::Ignored) {
         const std::string& kw = Name(block.sym);
-        if (FirstTime(kw + "{}"))
-            Warn(block.loc, "'" + kw + " { ... }' is not supported by nsc and is ignored");
+        Unsupported(block.loc, kw + "{}",
+                    "'" + kw + " { ... }' is not supported by nsc and is ignored");
         return Value{};
     }
     if (c == BlockClass::Unsupported) {
@@ -108,10 +138,24 @@ Value Evaluator::EvalBlock(const Item& block) {
 Value Evaluator::BuildList(std::vector<Elem>& elems, SourceLoc loc) {
     auto arr = std::make_shared<ArrayValue>();
     arr->isList = true;
+    bool skipValue = false;  ///< the value after an ignored keyword
     for (Elem& el : elems) {
         if (el.isKeyword) {
-            if (Name(el.sym) == "metallic" || Name(el.sym) == "fresnel") continue;
-            Fail(el.loc, "unexpected keyword '" + Name(el.sym) + "' in a list");
+            const std::string& kw = Name(el.sym);
+            if (kw == "metallic" || kw == "fresnel") continue;
+            if (kw == "falloff" || kw == "exponent") {
+                // reflection { min, max falloff F exponent E }: read, not drawn.
+                Unsupported(
+                    el.loc, "reflection " + kw,
+                    "'" + kw + "' in reflection { } is not supported by nsc and is ignored");
+                skipValue = true;
+                continue;
+            }
+            Fail(el.loc, "unexpected keyword '" + kw + "' in a list");
+        }
+        if (skipValue) {
+            skipValue = false;
+            continue;
         }
         arr->elems.push_back(el.value);
     }

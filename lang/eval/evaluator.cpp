@@ -98,6 +98,11 @@ Value* Evaluator::Lookup(Sym s) {
     return nullptr;
 }
 
+void Evaluator::Unsupported(SourceLoc loc, const std::string& key, const std::string& message) {
+    if (options_.strict) Fail(loc, message + " (an error under --strict)");
+    if (FirstTime(key)) Warn(loc, message);
+}
+
 void Evaluator::Undefine(Sym s) {
     for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
         if (it->vars.erase(s)) {
@@ -286,7 +291,18 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
             return Flow::Normal;
         }
         case Item::Kind::Block: {
-            if (ClassifyBlock(item.sym) == BlockClass::List) {
+            const BlockClass c = ClassifyBlock(item.sym);
+            if (c == BlockClass::KeywordOnly) {
+                // camera { mesh_camera { ... } }: the camera type is the keyword its builder
+                // reads (the block's mesh is not used while the type is not drawn).
+                Elem key;
+                key.isKeyword = true;
+                key.sym = item.sym;
+                key.loc = item.loc;
+                out->push_back(std::move(key));
+                return Flow::Normal;
+            }
+            if (c == BlockClass::List) {
                 // A list block reads as its keyword followed by the list, so `points Array`
                 // and `points { ... }` look the same to the builder.
                 Elem key;

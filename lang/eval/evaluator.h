@@ -58,6 +58,9 @@ class Evaluator {
     /// True the first time `key` is asked for in this evaluation: warnings given once per
     /// scene (an ignored keyword is named once, however often the scene uses it).
     bool FirstTime(const std::string& key) { return warnedOnce_.insert(key).second; }
+    /// A construct POV-Ray has that nsc reads but does not draw: one warning per `key` per
+    /// scene, naming it and the place; an error under --strict (Options::strict).
+    void Unsupported(SourceLoc loc, const std::string& key, const std::string& message);
     const std::string& Name(Sym s) const { return names_.Name(s); }
 
   private:
@@ -153,6 +156,7 @@ class Evaluator {
     enum class BlockClass : std::uint8_t {
         Unknown,
         Ignored,
+        KeywordOnly,  ///< read as its keyword alone, the content unused (mesh_camera { })
         Unsupported,
         Pigment,
         Finish,

@@ -49,8 +49,17 @@ class TokenStream::Lexer {
     /// `out`; returns false once the End token has been appended.
     template <typename Out>
     bool LexOne(Out& out) {
-        {
+        for (;;) {
             SkipSpaceAndComments(out);
+            // POV-Ray passes over a '#' that no name follows (`look_at <0,2,0>#` before a
+            // '}' in its image_size.pov): no token.
+            if (pos_ < s_.size() && s_[pos_] == '#' && LoneHash()) {
+                Advance();
+                continue;
+            }
+            break;
+        }
+        {
             Token& t = out.emplace_back().token;
             t.loc = Loc();
             if (pos_ >= s_.size()) {
@@ -87,6 +96,13 @@ class TokenStream::Lexer {
     }
 
   private:
+    /// At a '#': true when no directive name follows it on its line.
+    bool LoneHash() const {
+        std::size_t p = pos_ + 1;
+        while (p < s_.size() && (s_[p] == ' ' || s_[p] == '\t')) ++p;
+        return p >= s_.size() || s_[p] == '\n' || s_[p] == '\r' || s_[p] == '}';
+    }
+
     // The column is derived from where the current line starts, so scanning a run of
     // characters that cannot contain a newline is a plain index increment.
     SourceLoc Loc() const {

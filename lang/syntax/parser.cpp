@@ -449,8 +449,16 @@ class Parser {
                 item->sym = PrevSym();
                 return item;
             }
+            if (blockDepth_ > 0 && tok.text == "function" && !IsPunct("(", 1))
+                return ParseFunctionInBlock();
             if (IsPunct("{", 1)) return ParseBlock();
             const WordInfo& w = Word(SymAt());
+            if (w.component >= 0 && blockDepth_ > 0) {
+                // `pigment { red 0.7 green 0.7 blue 1 }`: a colour of components alone.
+                auto item = MakeItem(Item::Kind::Expr, tok.loc);
+                item->expr = ParseColorModifiers(nullptr, tok.loc);
+                return item;
+            }
             if (w.itemKeyword && w.colorKind < 0) {
                 Next();
                 auto item = MakeItem(Item::Kind::Keyword, tok.loc);
@@ -468,6 +476,10 @@ class Parser {
             Fail(tok, "unbalanced '}'" + BraceHint(+1));
         auto item = MakeItem(Item::Kind::Expr, tok.loc);
         item->expr = ParseExpr();
+        // `pigment { White filter 0.9 }`, `Orange*0.8 filter 0.6`: as in POV-Ray, component
+        // keywords after a value where a colour is read modify it.
+        if (blockDepth_ > 0 && PeekWord() && PeekWord()->component >= 0)
+            item->expr = ParseColorModifiers(std::move(item->expr), tok.loc);
         return item;
     }
 
@@ -486,6 +498,31 @@ class Parser {
                              std::to_string(open.loc.line) + ":" + std::to_string(open.loc.column) +
                              ", found '" + Describe(Peek()) + "'");
         }
+        return item;
+    }
+
+    // A function inside a block: a pattern `pigment { function { x*x + y } }` or the image of
+    // `height_field { function 300, 300 { ... } }`. Its body is kept unparsed (it is function
+    // syntax, where comparisons stand outside parentheses); the sizes before it are items.
+    ItemPtr ParseFunctionInBlock() {
+        const Token kw = Next();
+        auto item = MakeItem(Item::Kind::Block, kw.loc);
+        item->sym = PrevSym();
+        while (!IsPunct("{") && !AtEnd()) {
+            if (Accept(",")) continue;
+            auto size = MakeItem(Item::Kind::Expr, Peek().loc);
+            size->expr = ParseExpr();
+            item->body.push_back(std::move(size));
+        }
+        const Token open = Peek();
+        Expect("{", "to open the function body");
+        int depth = 0;
+        while (!AtEnd() && !(depth == 0 && IsPunct("}"))) {
+            if (IsPunct("{")) ++depth;
+            if (IsPunct("}")) --depth;
+            Next();
+        }
+        if (!Accept("}")) Fail(open, "'function {' is never closed (missing '}')");
         return item;
     }
 
@@ -1195,6 +1232,21 @@ class Parser {
                 return e;
             }
         }
+    }
+
+    /// A plain colour (`color` kind 0) of `base` (null: black) and the component keywords next.
+    ExprPtr ParseColorModifiers(ExprPtr base, SourceLoc loc) {
+        auto e = MakeExpr(Expr::Kind::Color, loc);
+        e->extra = std::make_unique<ExprExtra>();
+        e->extra->colorKind = 0;
+        e->args.push_back(std::move(base));
+        while (PeekWord() && PeekWord()->component >= 0) {
+            int comp = PeekWord()->component;
+            Next();
+            e->extra->mods.emplace_back(comp, ParseExpr());
+        }
+        SetDepth(*e);
+        return e;
     }
 
     ExprPtr ParseColor(const Token& kw, int colorKind) {

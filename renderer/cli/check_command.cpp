@@ -14,7 +14,7 @@ struct Loaded {
 };
 
 Loaded LoadFromWords(const Words& words, bool* json) {
-    std::vector<std::string> flags = {"--help"};
+    std::vector<std::string> flags = {"--help", "--strict"};
     if (json) flags.push_back("--json");
     Arguments args(words, SceneValuedOptions(), flags, SceneAliases());
     if (args.Positionals().size() != 1)

@@ -114,6 +114,7 @@ void PrintHelp() {
         "  -W N, -H N                   image size, as --width and --height\n"
         "  --allow-read DIR             let the scene read files under DIR too\n"
         "  --allow-write DIR            let the scene write files (#fopen) under DIR too\n"
+        "  --strict                     a construct nsc reads but does not draw is an error\n"
         "  --max-memory SIZE            memory budget, e.g. 2G (default: 3/4 of RAM or ulimit -v)\n"
         "  --max-loop-iterations N, --max-macro-depth N, --max-include-depth N,\n"
         "  --max-array-size N, --max-string-length N   limits on runaway scenes\n"

@@ -154,7 +154,7 @@ int RunRender(const Words& words) {
         std::vector<std::string> valued = SceneValuedOptions();
         valued.insert(valued.end(), {"--output", "--threads", "--spp", "--stats", "--aov",
                                      "--nurbs-method", "--secondary-method"});
-        Arguments args(words, valued, {"--quiet", "--help"}, SceneAliases());
+        Arguments args(words, valued, {"--quiet", "--help", "--strict"}, SceneAliases());
         if (args.Has("--help")) {
             for (const Command& c : AllCommands())
                 if (std::string(c.name) == "render") std::printf("usage: nsc %s\n", c.usage);

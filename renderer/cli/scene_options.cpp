@@ -69,6 +69,10 @@ double ToDouble(const std::string& option, const std::string& s) {
 
 }  // namespace
 
+std::vector<std::string> SceneFlagOptions() {
+    return {"--strict"};
+}
+
 std::vector<std::string> SceneValuedOptions() {
     return {"--include-path",
             "--allow-read",
@@ -153,6 +157,7 @@ lang::Options LangOptionsFrom(const Arguments& args, int width, int height) {
     o.stdlibDir = stdlib;
     o.allowRead = args.Values("--allow-read");
     o.allowWrite = args.Values("--allow-write");
+    o.strict = args.Has("--strict");
     if (auto v = args.Value("--max-memory")) {
         auto bytes = ParseByteSize(*v);
         if (!bytes)

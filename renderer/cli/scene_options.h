@@ -14,6 +14,8 @@ namespace nsc::cli {
 
 /// Options with values that every scene command accepts.
 std::vector<std::string> SceneValuedOptions();
+/// The flags every command that reads a scene takes (--strict).
+std::vector<std::string> SceneFlagOptions();
 /// Aliases: -I for --include-path, -D for --define, -o for --output, -h for --help.
 std::map<std::string, std::string> SceneAliases();
 

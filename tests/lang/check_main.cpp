@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
             json = true;
         else if (a == "--time")
             time = true;
+        else if (a == "--strict")
+            options.strict = true;
         else if (a == "--no-warn-unused")
             options.warnUnused = false;
         else if (a == "--clock" && i + 1 < argc)
