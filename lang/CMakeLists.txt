@@ -18,6 +18,7 @@ add_library(nsc_lang STATIC
             eval/evaluator.cpp
             eval/expr.cpp
             eval/file_directives.cpp
+            eval/scene_queries.cpp
             io/file_access.cpp
             io/scene_file.cpp
             lang.cpp
@@ -25,6 +26,7 @@ add_library(nsc_lang STATIC
             stack_guard.cpp
             syntax/lexer.cpp
             syntax/node_pool.cpp
-            syntax/parser.cpp)
+            syntax/parser.cpp
+            syntax/reserved_words.cpp)
 target_include_directories(nsc_lang PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_lang PUBLIC nsc_scene nsc_warnings)

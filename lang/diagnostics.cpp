@@ -143,7 +143,8 @@ void Diagnostics::UserWarning(SourceLoc loc, const std::string& message) {
 void Diagnostics::Debug(std::string_view text) {
     // POV-Ray's console wraps at 80 columns. When a character would be the 81st, it breaks at
     // the last space of this message's part of the line counting that character (the space
-    // starts the next line; a space that begins the message does not count), else hard at 80.
+    // starts the next line; a space that begins the message does not count) when that space
+    // stands past column 60 (within the last 19 columns), else hard at 80.
     std::string out, line;
     std::size_t col0 = static_cast<std::size_t>(debugColumn_);
     for (char c : text) {
@@ -157,7 +158,7 @@ void Diagnostics::Debug(std::string_view text) {
         if (col0 + line.size() >= 80) {
             line += c;
             std::size_t sp = line.rfind(' ');
-            if (sp != std::string::npos && sp > 0) {
+            if (sp != std::string::npos && sp > 0 && col0 + sp > 60) {
                 out.append(line, 0, sp);
                 line.erase(0, sp);
             } else {

@@ -8,12 +8,14 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "renderer/scene/description.h"
+#include "renderer/scene/queries.h"
 
 namespace nsc::lang {
 
@@ -51,6 +53,10 @@ struct Options {
     bool warnUnused = true;
     /// --strict: a construct nsc reads but does not draw is an error, not a warning.
     bool strict = false;
+    /// Makes what answers trace(), inside(), min_extent() and max_extent() (the renderer's
+    /// geometry, scene/queries.h); called at the first such call. Empty: those calls are an
+    /// error that says so (a front end without the renderer).
+    std::function<std::unique_ptr<scene::SceneQueries>()> sceneQueries;
 };
 
 /// \brief One message for the user, already formatted as

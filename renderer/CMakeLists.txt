@@ -77,6 +77,7 @@ add_library(nsc_render STATIC
             render/resident_memory.cpp
             render/sampler.cpp
             render/scene_geometry.cpp
+            render/scene_queries.cpp
             render/shading.cpp)
 target_include_directories(nsc_render PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_render PUBLIC nsc_scene nsc_warnings Threads::Threads ${CMAKE_DL_LIBS})

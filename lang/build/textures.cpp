@@ -1,5 +1,7 @@
 // Textures: pigment, finish, texture and interior blocks, with POV-Ray's defaults.
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string_view>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -17,6 +19,124 @@ const scene::PigmentPatternName* PeekBlockPattern(Evaluator& ev, BlockReader& r)
     for (const scene::PigmentPatternName& pattern : scene::kPigmentPatterns)
         if (word == pattern.name) return &pattern;
     return nullptr;
+}
+
+// POV-Ray's pattern vocabulary: the patterns nsc does not draw yet (issue 18) and the words
+// that modify a pattern. In a pigment or texture each is read with the values after it (a
+// pattern's parameters and colours) and ignored with one warning per word.
+constexpr std::string_view kPatternWords[] = {
+    // patterns
+    "agate",
+    "aoi",
+    "average",
+    "boxed",
+    "bozo",
+    "brick",
+    "bumps",
+    "cells",
+    "crackle",
+    "cubic",
+    "cylindrical",
+    "density_file",
+    "dents",
+    "facets",
+    "gradient",
+    "granite",
+    "hexagon",
+    "julia",
+    "leopard",
+    "magnet",
+    "mandel",
+    "marble",
+    "onion",
+    "pavement",
+    "planar",
+    "quilted",
+    "radial",
+    "ripples",
+    "spherical",
+    "spiral1",
+    "spiral2",
+    "spotted",
+    "square",
+    "tiling",
+    "triangular",
+    "waves",
+    "wood",
+    "wrinkles",
+    // their modifiers
+    "accuracy",
+    "agate_turb",
+    "altitude",
+    "brick_size",
+    "bump_size",
+    "control0",
+    "control1",
+    "coords",
+    "cubic_wave",
+    "exponent",
+    "exterior",
+    "form",
+    "frequency",
+    "interior",
+    "interpolate",
+    "lambda",
+    "map_type",
+    "metric",
+    "mortar",
+    "no_bump_scale",
+    "noise_generator",
+    "number_of_sides",
+    "number_of_tiles",
+    "octaves",
+    "offset",
+    "omega",
+    "once",
+    "pattern",
+    "phase",
+    "poly_wave",
+    "quaternion",
+    "quick_color",
+    "quick_colour",
+    "ramp_wave",
+    "scallop_wave",
+    "sine_wave",
+    "size",
+    "solid",
+    "triangle_wave",
+    "turb_depth",
+    "turbulence",
+    "use_alpha",
+    "use_color",
+    "use_colour",
+    "use_index",
+    "uv_mapping",
+    "water_level",
+    "magnet",
+    "max_iteration",
+    "precision",
+    "slice",
+    "type",
+};
+
+/// Skips a pattern word and the values after it (numbers and colours, and values of kind
+/// `alsoKind`: the pigments or textures of `checker pigment {...} pigment {...}`), warning once.
+bool SkipPatternWord(Evaluator& ev, BlockReader& r, ValueKind alsoKind) {
+    if (r.AtEnd() || !r.Peek().isKeyword) return false;
+    const std::string& word = ev.Name(r.Peek().sym);
+    if (std::find(std::begin(kPatternWords), std::end(kPatternWords), word) ==
+        std::end(kPatternWords))
+        return false;
+    const SourceLoc at = r.Next().loc;
+    ev.Unsupported(at, word,
+                   "'" + word +
+                       "' (a pattern or one of its modifiers) is not drawn "
+                       "by nsc yet and is ignored");
+    while (!r.AtEnd() && !r.Peek().isKeyword &&
+           (r.Peek().value.IsNumeric() || r.Peek().value.kind == alsoKind ||
+            r.Peek().value.kind == ValueKind::Object))
+        r.Next();
+    return true;
 }
 
 }  // namespace
@@ -43,17 +163,7 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
         } else if (r.PeekNumeric()) {
             p.kind = scene::Pigment::Kind::Solid;
             p.color1 = r.NextColor("the pigment colour");
-        } else if (SkipIgnored(*this, r,
-                               {"turbulence", "octaves", "omega", "lambda", "frequency", "phase",
-                                "quaternion"})) {
-        } else if (SkipIgnored(
-                       *this, r,
-                       {"brick",      "hexagon",   "gradient",  "bozo",          "agate",
-                        "marble",     "wood",      "granite",   "spotted",       "leopard",
-                        "onion",      "ripples",   "waves",     "wrinkles",      "dents",
-                        "bumps",      "radial",    "spiral1",   "spiral2",       "crackle",
-                        "cells",      "ramp_wave", "sine_wave", "triangle_wave", "scallop_wave",
-                        "cubic_wave", "poly_wave", "mortar",    "brick_size"})) {
+        } else if (SkipPatternWord(*this, r, ValueKind::Pigment)) {
             // A pattern pigment keeps its solid colour (black unless one is given); its
             // color_map is ignored. POV-Ray would show the pattern.
         } else {
@@ -126,6 +236,15 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
             t.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
         } else if (r.PeekValue(ValueKind::Finish)) {
             t.finish = *std::get<std::shared_ptr<const scene::Finish>>(r.Next().value.ref);
+        } else if (r.PeekKeyword("checker")) {
+            // texture { checker texture {...} texture {...} }: a pattern of textures.
+            const SourceLoc at = r.Next().loc;
+            Unsupported(at, "checker of textures",
+                        "'checker' of textures is not drawn by nsc yet: the texture is used "
+                        "without it");
+            while (!r.AtEnd() && !r.Peek().isKeyword && r.Peek().value.kind == ValueKind::Texture)
+                r.Next();
+        } else if (SkipPatternWord(*this, r, ValueKind::Texture)) {
         } else {
             r.Unexpected();
         }

@@ -453,6 +453,11 @@ Value Evaluator::EvalQueryBuiltin(const Expr& e) {
             return Value::Float(
                 r.status == FileRead::Status::Ok || r.status == FileRead::Status::TooLarge ? 1 : 0);
         }
+        case Builtin::Trace:
+        case Builtin::Inside:
+        case Builtin::MinExtent:
+        case Builtin::MaxExtent:
+            return EvalSceneQuery(e);
         default:
             break;
     }

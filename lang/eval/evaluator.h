@@ -151,6 +151,10 @@ class Evaluator {
     std::shared_ptr<SceneFile> OpenFile(const Item& item, SceneFile::Mode mode);
     /// Removes `s` from the innermost scope that has it (#undef, a file read to its end).
     void Undefine(Sym s);
+    // ---- trace(), inside(), min_extent(), max_extent() (scene_queries.cpp) ----
+    Value EvalSceneQuery(const Expr& e);
+    /// The renderer's handle of the object `arg` gives, added at its first query.
+    scene::SceneQueries::Handle QueryObject(const Expr& arg, const std::string& function);
     scene::Texture defaultTexture_;
     bool IsIgnoredBlock(const std::string& keyword) const;
     enum class BlockClass : std::uint8_t {
@@ -192,6 +196,11 @@ class Evaluator {
     void CheckStack(SourceLoc loc, const char* what, std::size_t depth);
     std::optional<FileAccess> files_;    ///< set by the first RunFile, from the scene's folder
     std::optional<WriteAccess> writes_;  ///< likewise: the folders #fopen may write
+    std::unique_ptr<scene::SceneQueries> queries_;  ///< made at the first trace() and the like
+    /// Objects already handed to queries_, kept alive so that their address stays theirs.
+    std::unordered_map<const ObjNode*,
+                       std::pair<std::shared_ptr<const ObjNode>, scene::SceneQueries::Handle>>
+        queried_;
     MemoryBudget memory_{0};
     std::unordered_set<std::string> warnedOnce_;
 

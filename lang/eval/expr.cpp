@@ -246,11 +246,27 @@ Value Evaluator::EvalBinary(const Expr& e) {
         CheckMacroSplice(e);
     Value a = Eval(*e.args[0]);
     Value b = Eval(*e.args[1]);
+    const bool comparison =
+        op == '<' || op == kLe || op == '>' || op == kGe || op == '=' || op == kNe;
+    if (comparison && a.kind == ValueKind::String) {
+        // POV-Ray 3.7 compares strings byte by byte, case-sensitively (strcmp).
+        if (b.kind != ValueKind::String)
+            Fail(e.loc, "comparison '" + PunctText(e.op) + "' of a string needs a string, got " +
+                            KindName(b.kind));
+        const int c = a.Str().compare(b.Str());
+        bool r = op == '<'   ? c < 0
+                 : op == kLe ? c <= 0
+                 : op == '>' ? c > 0
+                 : op == kGe ? c >= 0
+                 : op == '=' ? c == 0
+                             : c != 0;
+        return Value::Float(r ? 1 : 0);
+    }
     if (!a.IsNumeric() || !b.IsNumeric()) {
         const Value& bad = a.IsNumeric() ? b : a;
         Fail(e.loc, "operator '" + PunctText(e.op) + "' needs numbers, got " + KindName(bad.kind));
     }
-    if (op == '<' || op == kLe || op == '>' || op == kGe || op == '=' || op == kNe) {
+    if (comparison) {
         if (a.kind != ValueKind::Float || b.kind != ValueKind::Float)
             Fail(e.loc, "comparison '" + PunctText(e.op) + "' needs floats, got " +
                             KindName(a.kind == ValueKind::Float ? b.kind : a.kind));

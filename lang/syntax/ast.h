@@ -69,8 +69,8 @@ enum class Builtin : std::int16_t {
     Str, Vstr, Concat, Chr, Strlen, Substr, Strupr, Strlwr, Val, Asc, Strcmp,
     LastString = Strcmp,
     // what the scene has
-    Defined, DimensionSize, Dimensions, FileExists,
-    LastQuery = FileExists,
+    Defined, DimensionSize, Dimensions, FileExists, Trace, Inside, MinExtent, MaxExtent,
+    LastQuery = MaxExtent,
     // constants
     Pi, True, False, On, Off, Yes, No, X, Y, Z, T, U, V, Clock, ClockDelta, ClockOn,
     FrameNumber, InitialFrame, FinalFrame, InitialClock, FinalClock, ImageWidth, ImageHeight,

@@ -1,4 +1,5 @@
 #include "lang/syntax/parser.h"
+#include "lang/syntax/reserved_words.h"
 
 #include <algorithm>
 #include <iterator>
@@ -78,6 +79,10 @@ const BuiltinInfo kBuiltins[] = {
     {"dimension_size", Builtin::DimensionSize, 2, 2},
     {"dimensions", Builtin::Dimensions, 1, 1},
     {"file_exists", Builtin::FileExists, 1, 1},
+    {"trace", Builtin::Trace, 3, 4},
+    {"inside", Builtin::Inside, 2, 2},
+    {"min_extent", Builtin::MinExtent, 1, 1},
+    {"max_extent", Builtin::MaxExtent, 1, 1},
     {"bitwise_and", Builtin::Bitwise_And, 2, 1000},
     {"bitwise_or", Builtin::Bitwise_Or, 2, 1000},
     {"bitwise_xor", Builtin::Bitwise_Xor, 2, 1000},
@@ -275,12 +280,15 @@ class Parser {
         if (!w.computed) {
             std::string_view name = names_.Name(s);
             w.computed = true;
-            w.itemKeyword = ItemKeywords().count(name) > 0;
             auto ck = ColorKeywords().find(name);
             if (ck != ColorKeywords().end()) w.colorKind = static_cast<std::int8_t>(ck->second);
             w.component = static_cast<std::int8_t>(ComponentIndex(name));
             auto bi = BuiltinTable().find(name);
             if (bi != BuiltinTable().end()) w.builtin = bi->second;
+            // POV-Ray's other reserved words are block vocabulary too (built-ins and colour
+            // keywords keep their own meaning).
+            w.itemKeyword = ItemKeywords().count(name) > 0 ||
+                            (IsPovrayBlockWord(name) && !w.builtin && w.colorKind < 0);
         }
         return w;
     }
@@ -1553,7 +1561,7 @@ std::vector<std::string_view> DirectiveNames() {
 
 bool IsReservedWord(std::string_view word) {
     return ItemKeywords().count(word) || BuiltinTable().count(word) ||
-           ColorKeywords().count(word) || word == "array";
+           ColorKeywords().count(word) || IsPovrayBlockWord(word) || word == "array";
 }
 
 std::unique_ptr<Program> Parse(TokenStream& tokens, int file, Interner& names, Diagnostics& diags,

@@ -1,4 +1,5 @@
 #include "renderer/cli/scene_options.h"
+#include "renderer/render/scene_queries.h"
 
 #include <algorithm>
 #include <cctype>
@@ -158,6 +159,7 @@ lang::Options LangOptionsFrom(const Arguments& args, int width, int height) {
     o.allowRead = args.Values("--allow-read");
     o.allowWrite = args.Values("--allow-write");
     o.strict = args.Has("--strict");
+    o.sceneQueries = [] { return render::MakeSceneQueries(); };
     if (auto v = args.Value("--max-memory")) {
         auto bytes = ParseByteSize(*v);
         if (!bytes)

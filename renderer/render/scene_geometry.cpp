@@ -474,4 +474,16 @@ const char* SceneGeometry::CameraMethodName() const {
     return cameraOwner_ ? cameraOwner_->Name() : "none";
 }
 
+math::Bounds3 SceneGeometry::WorldBounds() const {
+    math::Bounds3 all;
+    for (const auto& p : primitives_) all.Extend(p->WorldBounds());
+    return all;
+}
+
+bool SceneGeometry::Inside(const glm::dvec3& p) const {
+    for (const auto& prim : primitives_)
+        if (prim->Inside(p)) return true;
+    return false;
+}
+
 }  // namespace nsc::render

@@ -143,6 +143,10 @@ class SceneGeometry {
     const std::map<std::string, double>& BuildTimings() const { return timings_; }
     /// Messages for the user from building (e.g. no seed map: camera rays fall back to clip).
     const std::vector<std::string>& Warnings() const { return warnings_; }
+    /// The union of the top-level objects' world boxes (infinite where one is unbounded).
+    math::Bounds3 WorldBounds() const;
+    /// True when `p` lies inside some top-level object.
+    bool Inside(const glm::dvec3& p) const;
 
   private:
     std::unique_ptr<shapes::Primitive> MakePrimitive(

@@ -32,8 +32,9 @@ MeshShape::MeshShape(std::vector<glm::dvec3> vertices, std::vector<glm::dvec3> n
 
 LocalHit MeshShape::MakeHit(std::uint32_t tri, double t, double b1, double b2) const {
     const std::uint32_t* idx = &tris_[3 * tri];
+    // POV-Ray's orientation, as for a lone triangle (triangle.cpp).
     glm::dvec3 ng =
-        glm::cross(vertices_[idx[1]] - vertices_[idx[0]], vertices_[idx[2]] - vertices_[idx[0]]);
+        glm::cross(vertices_[idx[2]] - vertices_[idx[0]], vertices_[idx[1]] - vertices_[idx[0]]);
     glm::dvec3 ns(0.0);
     if (!normals_.empty()) {
         glm::dvec3 n[3] = {normals_[idx[0]], normals_[idx[1]], normals_[idx[2]]};

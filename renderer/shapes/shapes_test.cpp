@@ -196,7 +196,8 @@ TEST_CASE("Torus: sampled points, four crossings and inside", "[shapes]") {
 
 TEST_CASE("Triangles and meshes", "[shapes]") {
     glm::dvec3 a(0, 0, 0), b(2, 0, 0.5), c(0.3, 1.5, -0.2);
-    glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+    // POV-Ray's orientation of a triangle's normal: (a - b) x (c - b), i.e. (c - a) x (b - a).
+    glm::dvec3 n = glm::normalize(glm::cross(c - a, b - a));
     auto sampler = [&](Rng& rng) {
         double u = rng.Uniform(), v = rng.Uniform();
         if (u + v > 1) {

@@ -60,7 +60,8 @@ int TriangleShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out,
     double t, b1, b2;
     if (maxHits < 1 || !IntersectTriangle(ray, p_[0], p_[1], p_[2], tMin, tMax, &t, &b1, &b2))
         return 0;
-    glm::dvec3 ng = glm::cross(p_[1] - p_[0], p_[2] - p_[0]);
+    // POV-Ray's orientation, (p0 - p1) x (p2 - p1), which its trace() reports.
+    glm::dvec3 ng = glm::cross(p_[2] - p_[0], p_[1] - p_[0]);
     out[0] =
         LocalHit{t,
                  ng,
