@@ -23,6 +23,13 @@ void CopyObject(Evaluator& ev, BlockReader& r, SourceLoc loc, ObjNode& node) {
 }
 
 void ReadLightSource(Evaluator& ev, BlockReader& r, ObjNode& node) {
+    if (r.PeekValue(ValueKind::Object) && r.Peek().value.Obj().isLight) {
+        // `light_source { L translate ... }`: a copy of the declared light L, as in POV-Ray.
+        const scene::SourceRef source = node.obj.source;
+        node = r.Next().value.Obj();
+        node.light.source = source;
+        return;
+    }
     node.isLight = true;
     node.light.source = node.obj.source;
     node.light.position =
@@ -46,8 +53,9 @@ void ReadCsg(Evaluator& ev, const std::string& kw, BlockReader& r, SourceLoc loc
         node.parts += child.parts;
         node.children.push_back(child);
     }
+    // As POV-Ray, an empty CSG (a loop that placed nothing) is allowed and draws nothing.
     if (node.children.empty() && !ev.placeholderObject_)
-        ev.Fail(loc, kw + ": needs at least one object");
+        ev.Warn(loc, kw + ": holds no object and draws nothing");
     --ev.objectCount_;
     node.obj.shape = std::move(csg);
 }
@@ -128,6 +136,13 @@ bool ReadObjectFlag(Evaluator& ev, BlockReader& r, const std::string& mod, ObjNo
     if (mod == "no_shadow") {
         r.Next();
         node.obj.noShadow = true;
+        return true;
+    }
+    if (mod == "uv_vectors") {
+        // A triangle's texture coordinates, `uv_vectors UV1, UV2, UV3`: read, not used yet.
+        const SourceLoc at = r.Next().loc;
+        ev.Unsupported(at, mod, "'uv_vectors' is not supported by nsc and is ignored");
+        for (int i = 0; i < 3 && r.PeekNumeric(); ++i) r.Next();
         return true;
     }
     return SkipIgnored(ev, r,

@@ -24,103 +24,30 @@ const scene::PigmentPatternName* PeekBlockPattern(Evaluator& ev, BlockReader& r)
 // POV-Ray's pattern vocabulary: the patterns nsc does not draw yet (issue 18) and the words
 // that modify a pattern. In a pigment or texture each is read with the values after it (a
 // pattern's parameters and colours) and ignored with one warning per word.
+// A table, kept dense.
+// clang-format off
 constexpr std::string_view kPatternWords[] = {
     // patterns
-    "agate",
-    "aoi",
-    "average",
-    "boxed",
-    "bozo",
-    "brick",
-    "bumps",
-    "cells",
-    "crackle",
-    "cubic",
-    "cylindrical",
-    "density_file",
-    "dents",
-    "facets",
-    "gradient",
-    "granite",
-    "hexagon",
-    "julia",
-    "leopard",
-    "magnet",
-    "mandel",
-    "marble",
-    "onion",
-    "pavement",
-    "planar",
-    "quilted",
-    "radial",
-    "ripples",
-    "spherical",
-    "spiral1",
-    "spiral2",
-    "spotted",
-    "square",
-    "tiling",
-    "triangular",
-    "waves",
-    "wood",
-    "wrinkles",
+    "agate", "aoi", "average", "boxed", "bozo", "brick", "bumps", "cells", "crackle", "cubic",
+    "cylindrical", "density_file", "dents", "facets", "gradient", "granite", "hexagon", "julia",
+    "leopard", "magnet", "mandel", "marble", "onion", "pavement", "planar", "quilted", "radial",
+    "ripples", "spherical", "spiral1", "spiral2", "spotted", "square", "tiling", "triangular",
+    "waves", "wood", "wrinkles",
     // their modifiers
-    "accuracy",
-    "agate_turb",
-    "altitude",
-    "brick_size",
-    "bump_size",
-    "control0",
-    "control1",
-    "coords",
-    "cubic_wave",
-    "exponent",
-    "exterior",
-    "form",
-    "frequency",
-    "interior",
-    "interpolate",
-    "lambda",
-    "map_type",
-    "metric",
-    "mortar",
-    "no_bump_scale",
-    "noise_generator",
-    "number_of_sides",
-    "number_of_tiles",
-    "octaves",
-    "offset",
-    "omega",
-    "once",
-    "pattern",
-    "phase",
-    "poly_wave",
-    "quaternion",
-    "quick_color",
-    "quick_colour",
-    "ramp_wave",
-    "scallop_wave",
-    "sine_wave",
-    "size",
-    "solid",
-    "triangle_wave",
-    "turb_depth",
-    "turbulence",
-    "use_alpha",
-    "use_color",
-    "use_colour",
-    "use_index",
-    "uv_mapping",
-    "water_level",
-    "magnet",
-    "max_iteration",
-    "precision",
-    "slice",
-    "type",
+    "accuracy", "agate_turb", "altitude", "brick_size", "bump_size", "control0", "control1",
+    "coords", "cubic_wave", "df3", "exponent", "exterior", "form", "frequency", "interior",
+    "interpolate", "lambda", "magnet", "map_type", "max_iteration", "metric", "mortar",
+    "no_bump_scale", "noise_generator", "number_of_sides", "number_of_tiles", "octaves", "offset",
+    "omega", "once", "pattern", "phase", "poly_wave", "precision", "quaternion", "quick_color",
+    "quick_colour", "ramp_wave", "scallop_wave", "sine_wave", "size", "slice", "solid",
+    "triangle_wave", "turb_depth", "turbulence", "type", "use_alpha", "use_color", "use_colour",
+    "use_index", "uv_mapping", "water_level",
 };
+// clang-format on
 
-/// Skips a pattern word and the values after it (numbers and colours, and values of kind
-/// `alsoKind`: the pigments or textures of `checker pigment {...} pigment {...}`), warning once.
+/// Skips a pattern word and the values after it (numbers, colours, file names, objects, and
+/// values of kind `alsoKind`: the pigments or textures of `checker pigment {...} pigment {...}`),
+/// warning once.
 bool SkipPatternWord(Evaluator& ev, BlockReader& r, ValueKind alsoKind) {
     if (r.AtEnd() || !r.Peek().isKeyword) return false;
     const std::string& word = ev.Name(r.Peek().sym);
@@ -134,7 +61,7 @@ bool SkipPatternWord(Evaluator& ev, BlockReader& r, ValueKind alsoKind) {
                        "by nsc yet and is ignored");
     while (!r.AtEnd() && !r.Peek().isKeyword &&
            (r.Peek().value.IsNumeric() || r.Peek().value.kind == alsoKind ||
-            r.Peek().value.kind == ValueKind::Object))
+            r.Peek().value.kind == ValueKind::Object || r.Peek().value.kind == ValueKind::String))
         r.Next();
     return true;
 }
@@ -156,13 +83,32 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
             p.color1 = pattern->defaultColor1;
             p.color2 = pattern->defaultColor2;
             const std::string name = pattern->name;
-            if (r.PeekNumeric()) {
-                p.color1 = r.NextColor("the first " + name + " colour");
-                if (r.PeekNumeric()) p.color2 = r.NextColor("the second " + name + " colour");
+            scene::Color* colors[] = {&p.color1, &p.color2};
+            for (scene::Color* c : colors) {
+                if (r.PeekNumeric()) {
+                    *c = r.NextColor("a " + name + " colour");
+                } else if (r.PeekValue(ValueKind::Pigment)) {
+                    // `checker pigment {...} pigment {...}`: a pattern of pigments. A solid one
+                    // gives its colour; a patterned one is drawn by its first colour.
+                    const SourceLoc at = r.Peek().loc;
+                    const auto& sub =
+                        *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
+                    if (sub.kind != scene::Pigment::Kind::Solid)
+                        Unsupported(at, name + " of patterned pigments",
+                                    "a patterned pigment inside '" + name +
+                                        "' is drawn by its first colour");
+                    *c = sub.color1;
+                } else {
+                    break;
+                }
             }
         } else if (r.PeekNumeric()) {
             p.kind = scene::Pigment::Kind::Solid;
             p.color1 = r.NextColor("the pigment colour");
+        } else if (r.PeekValue(ValueKind::Object)) {
+            // The object pattern: `object { OBJECT pigment {...}, pigment {...} }`.
+            Unsupported(r.Next().loc, "object pattern",
+                        "the object pattern is not drawn by nsc yet and is ignored");
         } else if (SkipPatternWord(*this, r, ValueKind::Pigment)) {
             // A pattern pigment keeps its solid colour (black unless one is given); its
             // color_map is ignored. POV-Ray would show the pattern.
@@ -244,6 +190,9 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
                         "without it");
             while (!r.AtEnd() && !r.Peek().isKeyword && r.Peek().value.kind == ValueKind::Texture)
                 r.Next();
+        } else if (r.PeekValue(ValueKind::Object)) {
+            Unsupported(r.Next().loc, "object pattern",
+                        "the object pattern is not drawn by nsc yet and is ignored");
         } else if (SkipPatternWord(*this, r, ValueKind::Texture)) {
         } else {
             r.Unexpected();

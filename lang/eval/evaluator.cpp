@@ -442,7 +442,11 @@ void Evaluator::Declare(const Item& item) {
         v.kind = ValueKind::Ignored;  // `#declare N = normal { ... }` as in textures.inc
     if (v.kind == ValueKind::None)
         Fail(item.expr->loc, "the right side of #declare gives no value");
-    if (!item.semicolon && v.IsNumeric() && languageVersion_ >= 3.5)
+    // A macro's value may end with its own `;` (`#local V = F(1)` with F's body ending in
+    // `Q;`, as POV-Ray splices it): a value from a macro call is not held to the rule.
+    const bool fromMacro =
+        item.expr->kind == Expr::Kind::Call && item.expr->builtin == Builtin::None;
+    if (!item.semicolon && v.IsNumeric() && languageVersion_ >= 3.5 && !fromMacro)
         Fail(item.expr->loc,
              "a #declare of a float, vector or colour needs a ';' at its end "
              "(required since language version 3.5)");

@@ -459,6 +459,11 @@ class Parser {
             }
             if (blockDepth_ > 0 && tok.text == "function" && !IsPunct("(", 1))
                 return ParseFunctionInBlock();
+            if (tok.text == "default" && IsPunct("{", 1)) {
+                // POV-Ray's older `default { ... }`, the same as #default.
+                Next();
+                return ParseDefault(tok);
+            }
             if (IsPunct("{", 1)) return ParseBlock();
             const WordInfo& w = Word(SymAt());
             if (w.component >= 0 && blockDepth_ > 0) {
@@ -1413,6 +1418,7 @@ class Parser {
             case TokenKind::String:
                 return true;
             case TokenKind::Identifier: {
+                if (IsPunct("{", 1)) return false;  // a block (`default { ... }`), not a value
                 const WordInfo& w = Word(SymAt());
                 return !w.itemKeyword || w.colorKind >= 0;
             }
