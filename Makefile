@@ -7,7 +7,7 @@ DEMO       ?= examples/default.nsc
 DEMO_OUT   := out/$(basename $(notdir $(DEMO))).png
 export BUILD ASAN_BUILD JOBS
 
-.PHONY: all deps test-deps build demo test test-release test-asan install package evaluation corpus reserved-words clean
+.PHONY: all deps test-deps build demo test test-release test-asan install package evaluation corpus corpus-render reserved-words clean
 
 all: build
 
@@ -58,6 +58,10 @@ evaluation: test-deps build
 corpus: test-deps build
 	python3 tests/corpus/check_corpus.py --nsc $(BUILD)/nsc --expect tests/corpus/parse_expected.txt \
 	  --report docs/compatibility.md
+
+# POV-Ray's example scenes rendered by povray and nsc and compared (tens of minutes).
+corpus-render: test-deps build
+	python3 tests/corpus/render_corpus.py --nsc $(BUILD)/nsc --report docs/compatibility.md
 
 # lang/syntax/reserved_words.cpp against povray itself (minutes: one povray run per word).
 reserved-words: test-deps

@@ -290,6 +290,16 @@ Value Evaluator::EvalVectorBuiltin(const Expr& e) {
             glm::dmat4 m = glm::rotate(glm::dmat4(1.0), deg * M_PI / 180.0, axis / axisLength);
             return Value::Vec3(glm::dvec3(m * glm::dvec4(a, 1.0)));
         }
+        case Builtin::TransformPoint: {
+            // A transform function, as transforms.inc's vtransform() declares one.
+            const Value t = Eval(*e.args[0]);
+            if (t.kind != ValueKind::Transform)
+                Fail(e.args[0]->loc, std::string("a transform function needs a transform, got ") +
+                                         KindName(t.kind));
+            const glm::dmat4& m = *std::get<std::shared_ptr<const glm::dmat4>>(t.ref);
+            const glm::dvec3 p(call.F(1), call.F(2), call.F(3));
+            return Value::Vec3(glm::dvec3(m * glm::dvec4(p, 1.0)));
+        }
         default:
             break;
     }

@@ -157,7 +157,7 @@ void Evaluator::RunWrite(const Item& item) {
                                  KindName(v.kind));
         }
     }
-    std::string why = f.Write(text);
+    std::string why = f.Write(text, MaxFileBytes());
     if (!why.empty()) Fail(item.loc, "#write: cannot write file '" + f.path() + "': " + why);
 }
 

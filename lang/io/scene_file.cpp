@@ -107,7 +107,11 @@ void SceneFile::SetReadText(std::string_view text, int fileIndex, std::string pa
     pos_ = 0;
 }
 
-std::string SceneFile::Write(std::string_view text) {
+std::string SceneFile::Write(std::string_view text, std::size_t maxBytes) {
+    if (text.size() > maxBytes - std::min(written_, maxBytes))
+        return "it would grow past " + std::to_string(maxBytes) +
+               " bytes, the largest file a scene may read or write (Limits::maxFileBytes)";
+    written_ += text.size();
     while (!text.empty()) {
         ssize_t n = ::write(fd_, text.data(), text.size());
         if (n < 0 && errno == EINTR) continue;

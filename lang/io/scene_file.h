@@ -59,8 +59,9 @@ class SceneFile {
     Mode mode() const { return mode_; }
     const std::string& path() const { return path_; }
 
-    /// Appends text to a file open for writing. Empty error on success.
-    std::string Write(std::string_view text);
+    /// Appends text to a file open for writing, at most `maxBytes` in all (what this scene
+    /// wrote to it): a scene cannot fill the disk. Empty error on success.
+    std::string Write(std::string_view text, std::size_t maxBytes);
     void Close();
 
     /// Reading: the next token of the file (End at its end) and a step past it.
@@ -73,6 +74,7 @@ class SceneFile {
     Mode mode_ = Mode::Read;
     std::string path_;
     int fd_ = -1;
+    std::size_t written_ = 0;  ///< bytes this scene wrote to the file
     Tokens tokens_;
     std::size_t pos_ = 0;
 };

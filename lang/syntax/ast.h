@@ -64,7 +64,8 @@ enum class Builtin : std::int16_t {
     LastNumber = Seed,
     // vectors
     Vlength, Vnormalize, Vdot, Vcross, Vrotate, VaxisRotate,
-    LastVector = VaxisRotate,
+    TransformPoint,  ///< the body of `function { transform { ... } }`: (block, x, y, z)
+    LastVector = TransformPoint,
     // strings
     Str, Vstr, Concat, Chr, Strlen, Substr, Strupr, Strlwr, Val, Asc, Strcmp,
     LastString = Strcmp,

@@ -1003,7 +1003,10 @@ class Parser {
         relationalOk_ = true;
         try {
             auto body = MakeItem(Item::Kind::Expr, Peek().loc);
-            body->expr = ParseExpr();
+            if (IsIdent("transform") && IsPunct("{", 1) && item->extra->params.size() == 3)
+                body->expr = ParseTransformFunctionBody(item->extra->params);
+            else
+                body->expr = ParseExpr();
             if (!IsPunct("}"))
                 Fail(Peek(), "nsc supports only a plain expression as a function body, found '" +
                                  Describe(Peek()) + "'");
@@ -1029,6 +1032,24 @@ class Parser {
         if (!Accept("}")) Fail(open, "'function {' is never closed (missing '}')");
         Accept(";");
         return item;
+    }
+
+    // `function { transform { ... } }`: the point (x, y, z) moved by the transform.
+    ExprPtr ParseTransformFunctionBody(const std::vector<Sym>& params) {
+        auto e = MakeExpr(Expr::Kind::Call, Peek().loc);
+        e->builtin = Builtin::TransformPoint;
+        e->sym = names_.Intern("function");
+        auto block = MakeExpr(Expr::Kind::Block, Peek().loc);
+        block->extra = std::make_unique<ExprExtra>();
+        block->extra->block = ParseBlock();
+        e->args.push_back(std::move(block));
+        for (Sym p : params) {
+            auto id = MakeExpr(Expr::Kind::Ident, e->loc);
+            id->sym = p;
+            e->args.push_back(std::move(id));
+        }
+        SetDepth(*e);
+        return e;
     }
 
     ExprPtr ParseDeclValue() {

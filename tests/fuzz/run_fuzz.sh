@@ -46,8 +46,12 @@ fi
 echo "run_fuzz: $n seed files, corpus $(ls "$corpus" | wc -l) files, $duration s" >&2
 
 # The fuzz target cannot include files beside it; run it in an empty folder so relative
-# #include names resolve to nothing the fuzzer can grow into.
-cd "$artifacts"
+# #include names resolve to nothing the fuzzer can grow into, and the data files its scenes
+# write (#fopen ... write, within the file size limit) land there and are removed after.
+scratch=$build/fuzz-scratch-$target
+rm -rf "$scratch" && mkdir -p "$scratch"
+trap 'rm -rf "$scratch"' EXIT
+cd "$scratch"
 set +e
 "$build/$target" -max_total_time="$duration" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
     -dict="$root/tests/fuzz/lang.dict" -artifact_prefix="$artifacts/" -print_final_stats=1 \

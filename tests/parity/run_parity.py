@@ -27,6 +27,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 # Both programs see the same image size, so image_width/image_height can be compared too.
 WIDTH, HEIGHT = 64, 48
+POVRAY_INCLUDE = "/usr/share/povray-3.7/include"
 
 # A diagnostic from nsc: `file:line:col: error|warning|note: message`, then (when it has a
 # location) the quoted source line and the caret line, both indented by two spaces.
@@ -114,6 +115,8 @@ def nsc_debug(nsc, script):
         shutil.copyfile(script, copy)
         cmd = [nsc, "check", copy, "-I", os.path.dirname(os.path.abspath(script)),
                "--width", str(WIDTH), "--height", str(HEIGHT)]
+        if os.path.isdir(POVRAY_INCLUDE):  # POV-Ray's own library path (transforms.inc ...)
+            cmd += ["-I", POVRAY_INCLUDE]
         try:
             run = subprocess.run(cmd, stdin=subprocess.DEVNULL, capture_output=True, timeout=60)
         except subprocess.TimeoutExpired:

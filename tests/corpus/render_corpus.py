@@ -1,0 +1,252 @@
+#!/usr/bin/env python3
+"""The POV-Ray example corpus, render stage: every installed example scene rendered by
+`povray` and by `nsc render` at the same small size, and the two images compared.
+
+  render_corpus.py --nsc NSC [--povray povray] [--examples DIR] [--include DIR]
+                   [--width 160 --height 120] [--jobs N] [--timeout S] [--report FILE]
+                   [--only SUBSTRING] [--keep DIR]
+
+Both programs see the scene as a user would run it from its folder: its `.ini` of the same
+name when there is one (for the frame settings; POV-Ray reads it, nsc gets its first frame
+number), no anti-aliasing, the same width and height. A pixel matches when every channel is
+within 4/255. A scene matches when 99 % of its pixels do. The report (between the
+<!-- corpus:render begin/end --> markers of docs/compatibility.md) gives per folder the scenes
+both programs rendered, their mean fraction of matching pixels and the scenes that match,
+and per scene the figures and, for a scene nsc does not draw, why (its first error, or the
+first of its warnings about what it ignores).
+
+This takes tens of minutes (POV-Ray's radiosity and media scenes are slow), so it is a make
+target (`make corpus-render`), not part of `make test`. Exit 77 without povray or the examples.
+"""
+import argparse
+import collections
+import concurrent.futures
+import os
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+import zlib
+
+DEFAULT_EXAMPLES = "/usr/share/doc/povray/examples"
+DEFAULT_INCLUDE = "/usr/share/povray-3.7/include"
+TOLERANCE = 4  # of 255, per channel
+MATCH = 0.99   # of the pixels, for a scene to match
+
+
+def read_png(path):
+    """(width, height, rows of (r, g, b) bytes) of an 8- or 16-bit RGB(A) or grey PNG."""
+    data = open(path, "rb").read()
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        raise ValueError("not a PNG")
+    pos, idat, header = 8, b"", None
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            header = struct.unpack(">IIBBBBB", body)
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    width, height, depth, colour, _, _, interlace = header
+    if interlace:
+        raise ValueError("interlaced PNG")
+    channels = {0: 1, 2: 3, 4: 2, 6: 4}[colour]
+    bpp = channels * depth // 8
+    stride = width * bpp
+    raw = zlib.decompress(idat)
+    rows, prev = [], bytearray(stride)
+    for y in range(height):
+        f = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b = prev[i]
+            c = prev[i - bpp] if i >= bpp else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        prev = line
+        step = depth // 8
+        pixels = []
+        for x in range(width):
+            px = line[x * bpp:(x + 1) * bpp:step]  # the high byte of 16-bit samples
+            pixels.append((px[0], px[0], px[0]) if channels <= 2 else tuple(px[:3]))
+        rows.append(pixels)
+    return width, height, rows
+
+
+def matching_fraction(a, b):
+    (wa, ha, ra), (wb, hb, rb) = a, b
+    if (wa, ha) != (wb, hb):
+        return 0.0
+    good = sum(1 for y in range(ha) for p, q in zip(ra[y], rb[y])
+               if all(abs(u - v) <= TOLERANCE for u, v in zip(p, q)))
+    return good / float(wa * ha)
+
+
+def ini_frame(ini):
+    """The first frame an INI file asks for (Initial_Frame / +KFI / Subset_Start_Frame)."""
+    first = None
+    for line in open(ini, errors="replace"):
+        line = line.split(";")[0].strip()
+        m = re.match(r"(?i)(initial_frame|subset_start_frame)\s*=\s*(-?\d+)", line) or \
+            re.match(r"(?i)\+(kfi|sf)(-?\d+)$", line)
+        if m:
+            first = int(m.group(2))
+    return first
+
+
+def run(cmd, cwd, timeout):
+    t0 = time.time()
+    try:
+        p = subprocess.run(cmd, cwd=cwd, capture_output=True, timeout=timeout,
+                           stdin=subprocess.DEVNULL, env=dict(os.environ, HOME=cwd))
+    except subprocess.TimeoutExpired:
+        return None, "timed out after %d s" % timeout, time.time() - t0
+    return p.returncode, (p.stdout + p.stderr).decode("utf-8", "replace"), time.time() - t0
+
+
+def render_one(a, examples, scene):
+    folder = os.path.dirname(scene)
+    base = os.path.splitext(os.path.basename(scene))[0]
+    ini = os.path.join(folder, base + ".ini")
+    frame = ini_frame(ini) if os.path.exists(ini) else None
+    with tempfile.TemporaryDirectory(prefix="nsc-render-") as work:
+        pov_png, nsc_png = os.path.join(work, "povray.png"), os.path.join(work, "nsc.png")
+        pov = [a.povray] + ([ini] if os.path.exists(ini) else []) + [
+            "+I" + scene, "+O" + pov_png, "+L" + folder, "+L" + a.include, "+W%d" % a.width,
+            "+H%d" % a.height, "-A", "+FN8", "-D", "-V", "-GR", "-GS", "+WT1"]
+        if frame is not None:  # one frame of an animation
+            pov += ["+SF%d" % frame, "+EF%d" % frame]
+        code, text, pov_s = run(pov, folder, a.timeout)
+        # POV-Ray numbers an animation's frames: pick the one it wrote.
+        written = [f for f in os.listdir(work) if f.startswith("povray") and f.endswith(".png")]
+        pov_ok = code == 0 and written
+        pov_why = "" if pov_ok else (text.strip().splitlines() or ["exit %s" % code])[-1][:100]
+        if written:
+            pov_png = os.path.join(work, sorted(written)[0])
+        nsc = [a.nsc, "render", scene, "-o", nsc_png, "-I", folder, "-I", a.include,
+               "--width", str(a.width), "--height", str(a.height), "--threads", "1", "--quiet"]
+        if frame is not None:
+            nsc += ["--frame", str(frame)]
+        code, text, nsc_s = run(nsc, work, a.timeout)
+        errors = [l for l in text.splitlines() if ": error: " in l]
+        warnings = [l for l in text.splitlines() if ": warning: " in l and "never used" not in l]
+        nsc_ok = code == 0 and os.path.exists(nsc_png)
+        nsc_why = (errors[0] if errors else text.strip().splitlines()[-1] if not nsc_ok and text.strip()
+                   else warnings[0] if warnings else "")
+        nsc_why = re.sub(r"^.*?: (error|warning): ", "", nsc_why)[:110]
+        fraction = None
+        if pov_ok and nsc_ok:
+            try:
+                fraction = matching_fraction(read_png(pov_png), read_png(nsc_png))
+            except (ValueError, KeyError, zlib.error) as e:
+                nsc_why = "image not compared: %s" % e
+        if a.keep and pov_ok and nsc_ok:
+            stem = os.path.relpath(scene, examples).replace(os.sep, "__")[:-4]
+            shutil.copyfile(pov_png, os.path.join(a.keep, stem + ".povray.png"))
+            shutil.copyfile(nsc_png, os.path.join(a.keep, stem + ".nsc.png"))
+    return dict(scene=os.path.relpath(scene, examples), pov_ok=pov_ok, pov_why=pov_why,
+                nsc_ok=nsc_ok, why=nsc_why, fraction=fraction, warnings=len(warnings),
+                pov_s=pov_s, nsc_s=nsc_s)
+
+
+def write_report(path, results, a):
+    folders = collections.defaultdict(list)
+    for r in results:
+        folders[r["scene"].split(os.sep)[0]].append(r)
+    both = [r for r in results if r["fraction"] is not None]
+    matched = [r for r in both if r["fraction"] >= MATCH]
+    out = ["## Rendering POV-Ray's example scenes\n",
+           "`make corpus-render` (tests/corpus/render_corpus.py): each scene rendered by `povray` "
+           "and by `nsc render` at %dx%d without anti-aliasing (the first frame of an animation, "
+           "from the scene's `.ini`), compared pixel by pixel: a pixel matches when every channel "
+           "is within %d/255, a scene when %d %% of its pixels do.\n"
+           % (a.width, a.height, TOLERANCE, MATCH * 100),
+           "**%d of %d scenes rendered by both programs; %d of them match.** POV-Ray itself "
+           "rendered %d; nsc %d.\n" % (len(both), len(results), len(matched),
+                                        sum(r["pov_ok"] for r in results),
+                                        sum(r["nsc_ok"] for r in results)),
+           "| folder | scenes | both rendered | mean matching pixels | scenes that match |",
+           "|---|---|---|---|---|"]
+    for top in sorted(folders):
+        rs = folders[top]
+        fs = [r["fraction"] for r in rs if r["fraction"] is not None]
+        mean = "%.1f %%" % (100 * sum(fs) / len(fs)) if fs else "-"
+        out.append("| `%s` | %d | %d | %s | %d |" % (top, len(rs), len(fs), mean,
+                                                   sum(1 for f in fs if f >= MATCH)))
+    out += ["\n<details><summary>Per scene: matching pixels, and why nsc differs</summary>\n",
+            "| scene | matching pixels | povray s | nsc s | what nsc does not draw (first) |",
+            "|---|---|---|---|---|"]
+    for r in sorted(results, key=lambda r: r["scene"]):
+        f = ("%.1f %%" % (100 * r["fraction"])) if r["fraction"] is not None else \
+            ("povray failed: " + r["pov_why"] if not r["pov_ok"] else "nsc failed")
+        why = r["why"].replace("|", "\\|")
+        out.append("| `%s` | %s | %.1f | %.1f | %s |" % (r["scene"], f.replace("|", "\\|"),
+                                                        r["pov_s"], r["nsc_s"], why))
+    out.append("\n</details>\n")
+    section = "\n".join(out) + "\n"
+    begin, end = "<!-- corpus:render begin -->\n", "<!-- corpus:render end -->\n"
+    text = open(path).read() if os.path.exists(path) else ""
+    if begin in text and end in text:
+        text = text[:text.index(begin) + len(begin)] + section + text[text.index(end):]
+    else:
+        text = text + "\n" + begin + section + end
+    with open(path, "w") as f:
+        f.write(text)
+    print("wrote %s" % path)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--nsc", required=True)
+    ap.add_argument("--povray", default=shutil.which("povray"))
+    ap.add_argument("--examples", default=DEFAULT_EXAMPLES)
+    ap.add_argument("--include", default=DEFAULT_INCLUDE)
+    ap.add_argument("--width", type=int, default=160)
+    ap.add_argument("--height", type=int, default=120)
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    ap.add_argument("--timeout", type=int, default=120)
+    ap.add_argument("--report")
+    ap.add_argument("--only", default="")
+    ap.add_argument("--keep")
+    a = ap.parse_args()
+    if not a.povray or not os.path.isdir(a.examples):
+        print("SKIPPED: POV-Ray 3.7 or its examples are not installed (Debian: povray, "
+              "povray-examples)")
+        return 77
+    a.nsc = os.path.abspath(a.nsc)
+    if a.keep:
+        os.makedirs(a.keep, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="nsc-corpus-") as work:
+        # Scenes write data files beside themselves: they run in a copy of the examples.
+        examples = os.path.join(work, "examples")
+        shutil.copytree(a.examples, examples, symlinks=True)
+        scenes = sorted(os.path.join(d, f) for d, _, files in os.walk(examples)
+                        for f in files if f.endswith(".pov") and a.only in os.path.join(d, f))
+        with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+            results = list(pool.map(lambda s: render_one(a, examples, s), scenes))
+    for r in results:
+        f = "%.1f%%" % (100 * r["fraction"]) if r["fraction"] is not None else "-"
+        print("%-60s %7s %s" % (r["scene"], f, r["why"][:60]))
+    both = [r for r in results if r["fraction"] is not None]
+    print("corpus: %d of %d scenes rendered by both, %d match"
+          % (len(both), len(results), sum(r["fraction"] >= MATCH for r in both)))
+    if a.report:
+        write_report(a.report, results, a)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
