@@ -68,6 +68,8 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/shapes/shapes_test.cpp
     ${NSC_ROOT}/renderer/validate/validate_test.cpp)
 set(NSC_STDLIB_TESTS ${NSC_ROOT}/stdlib/tests/stdlib_test.cpp)
+set(NSC_CLI_TESTS ${NSC_ROOT}/renderer/cli/povray_options_test.cpp
+    ${NSC_ROOT}/renderer/cli/povray_examples_test.cpp)
 
 add_executable(nsc_lang_tests ${NSC_LANG_TESTS})
 target_link_libraries(nsc_lang_tests PRIVATE nsc_lang Catch2::Catch2WithMain)
@@ -83,6 +85,13 @@ add_dependencies(nsc_render_tests nsc_oiio)
 target_compile_definitions(nsc_render_tests PRIVATE NSC_SOURCE_DIR="${NSC_ROOT}"
                            NSC_TEST_DATA_DIR="${NSC_ROOT}/tests/data")
 nsc_add_catch_tests(nsc_render_tests unit.render SOURCES ${NSC_RENDER_TESTS} LABELS unit
+                    ENVIRONMENT "${NSC_TEST_ENV}")
+
+# The command line's words: POV-Ray's switches and INI files translated into nsc's options.
+add_executable(nsc_cli_tests ${NSC_CLI_TESTS})
+target_link_libraries(nsc_cli_tests PRIVATE nsc_cli_options nsc_warnings Catch2::Catch2WithMain)
+target_compile_definitions(nsc_cli_tests PRIVATE NSC_SOURCE_DIR="${NSC_ROOT}")
+nsc_add_catch_tests(nsc_cli_tests unit.cli SOURCES ${NSC_CLI_TESTS} LABELS unit
                     ENVIRONMENT "${NSC_TEST_ENV}")
 
 # The stdlib's macros and models evaluated by nsc's own language front end and checked with the

@@ -1,6 +1,11 @@
+# The command-line words alone (nsc's own and POV-Ray's), without lang or the renderer, so the
+# unit tests link them by themselves.
+add_library(nsc_cli_options STATIC arguments.cpp povray_options.cpp)
+target_include_directories(nsc_cli_options PUBLIC ${NSC_ROOT})
+target_link_libraries(nsc_cli_options PRIVATE nsc_warnings)
+
 # The nsc executable: the only place that sees both lang and the renderer.
 add_executable(nsc
-               arguments.cpp
                bench_charts.cpp
                bench_command.cpp
                bench_stability.cpp
@@ -16,7 +21,7 @@ add_executable(nsc
                scene_options.cpp
                test_command.cpp
                validate_command.cpp)
-target_link_libraries(nsc PRIVATE nsc_lang nsc_render nsc_osd_loader nsc_accuracy nsc_image
+target_link_libraries(nsc PRIVATE nsc_cli_options nsc_lang nsc_render nsc_osd_loader nsc_accuracy nsc_image
                       nsc_warnings)
 target_compile_definitions(nsc PRIVATE NSC_VERSION="${PROJECT_VERSION}"
                            NSC_STDLIB_FROM_BIN="${NSC_STDLIB_FROM_BIN}"

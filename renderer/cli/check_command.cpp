@@ -13,10 +13,14 @@ struct Loaded {
     std::optional<scene::Description> scene;
 };
 
-Loaded LoadFromWords(const Words& words, bool* json) {
-    std::vector<std::string> flags = {"--help", "--strict"};
-    if (json) flags.push_back("--json");
-    Arguments args(words, SceneValuedOptions(), flags, SceneAliases());
+// check and dump read INI files and POV-Ray's switches too; the keys only rendering uses get
+// their notes (nsc check does not take --output).
+Loaded LoadFromWords(const Words& given, bool* json) {
+    CommandOptions command{
+        json ? "dump" : "check", SceneValuedOptions(), {"--help", "--strict"}, SceneAliases()};
+    if (json) command.flags.push_back("--json");
+    const Words words = TranslatedWords(given, command, CommandLine::kNsc);
+    Arguments args(words, command.valued, command.flags, command.aliases);
     if (args.Positionals().size() != 1)
         throw UsageError{args.Positionals().empty() ? "no scene file given"
                                                     : "more than one scene file given"};
@@ -32,6 +36,11 @@ Loaded LoadFromWords(const Words& words, bool* json) {
     return l;
 }
 
+int ReportIniError(const IniReadError& e) {
+    std::fprintf(stderr, "nsc: error: %s\n", e.message.c_str());
+    return kExitIo;
+}
+
 }  // namespace
 
 int RunCheck(const Words& words) {
@@ -39,6 +48,8 @@ int RunCheck(const Words& words) {
         return LoadFromWords(words, nullptr).code;
     } catch (const UsageError& e) {
         return UsageFailure("check", e.message);
+    } catch (const IniReadError& e) {
+        return ReportIniError(e);
     }
 }
 
@@ -51,6 +62,8 @@ int RunDump(const Words& words) {
         return kExitOk;
     } catch (const UsageError& e) {
         return UsageFailure("dump", e.message);
+    } catch (const IniReadError& e) {
+        return ReportIniError(e);
     }
 }
 

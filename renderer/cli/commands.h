@@ -14,6 +14,8 @@ int RunDump(const Words& args);
 int RunTest(const Words& args);
 int RunValidate(const Words& args);
 int RunProbe(const Words& args);
+/// POV-Ray's command line (`nsc +Iscene.pov +Oout.png +W800 file.ini`), rendered as by render.
+int RunPovray(const Words& args);
 
 /// \brief A subcommand for the dispatcher and for `nsc --help`.
 struct Command {
@@ -25,7 +27,11 @@ struct Command {
 
 const std::vector<Command>& AllCommands();
 
-/// Prints "nsc: error: MESSAGE" and the command's usage; returns kExitUsage.
+/// The usage line of POV-Ray's command line, after "nsc ".
+const char* PovrayUsage();
+
+/// Prints "nsc: error: MESSAGE" and the command's usage ("povray": POV-Ray's command line);
+/// returns kExitUsage.
 int UsageFailure(const std::string& command, const std::string& message);
 
 }  // namespace nsc::cli

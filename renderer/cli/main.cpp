@@ -13,6 +13,7 @@
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
 #include "renderer/cli/install_paths.h"
+#include "renderer/cli/povray_options.h"
 #include "renderer/image/image_io.h"
 
 namespace nsc::cli {
@@ -25,7 +26,7 @@ const std::vector<Command>& AllCommands() {
          "render SCENE -o OUT [--width N] [--height N] [--threads N] [--spp N] [--quiet]\n"
          "              [--stats FILE.json] [--aov FILE.exr] [--nurbs-method M]\n"
          "              [--secondary-method M] [-I DIR] [-D NAME=VALUE]\n"
-         "              [--frames FIRST:LAST] [--frame N] [--clock START:END]",
+         "              [--frames FIRST:LAST] [--frame N[:M]] [--clock START:END]",
          "render a scene to an image (.png, .exr, or any format OpenImageIO writes)", RunRender},
         {"check", "check SCENE [-I DIR] [-D NAME=VALUE]",
          "parse and evaluate a scene; report errors (exit 65) or nothing (exit 0)", RunCheck},
@@ -55,8 +56,14 @@ const std::vector<Command>& AllCommands() {
     return commands;
 }
 
+const char* PovrayUsage() {
+    return "+ISCENE [+OOUT] [+Wn +Hn] [+A[n.n] +Rn] [+KFIn +KFFn] [SWITCH...] [KEY=VALUE...]\n"
+           "              [FILE.ini[SECTION]...]";
+}
+
 int UsageFailure(const std::string& command, const std::string& message) {
     std::fprintf(stderr, "nsc: error: %s\n", message.c_str());
+    if (command == "povray") std::fprintf(stderr, "usage: nsc %s\n", PovrayUsage());
     for (const Command& c : AllCommands())
         if (command == c.name) std::fprintf(stderr, "usage: nsc %s\n", c.usage);
     if (command.empty()) std::fprintf(stderr, "usage: nsc COMMAND [ARGS...]; see nsc --help\n");
@@ -107,6 +114,12 @@ void PrintHelp() {
     for (const Command& c : AllCommands()) std::printf("  %-8s %s\n", c.name, c.summary);
     std::printf("\n");
     for (const Command& c : AllCommands()) std::printf("  nsc %s\n", c.usage);
+    std::printf("  nsc %s\n", PovrayUsage());
+    std::printf(
+        "\nPOV-Ray's command line: a first word that is a POV-Ray switch (+W800, -D), an INI file\n"
+        "(name.ini, name.ini[Section]) or a .pov scene renders as nsc render does. render, check\n"
+        "and dump also read INI files and POV-Ray switches among their own options; a key nsc\n"
+        "cannot honour gets a note (docs/cli.md has the table).\n");
     std::printf(
         "\nscene options (every command that reads a scene):\n"
         "  -I DIR, --include-path DIR   search DIR for #include files (also NSC_INCLUDE_PATH)\n"
@@ -158,6 +171,19 @@ int Finish(int code) {
 #endif
 }
 
+// Runs a command; what it did not catch is nsc's own failure.
+int Run(int (*command)(const Words&), const Words& args) {
+    try {
+        return Finish(command(args));
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "nsc: error: out of memory\n");
+        return kExitInternal;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "nsc: internal error: %s\n", e.what());
+        return kExitInternal;
+    }
+}
+
 }  // namespace
 }  // namespace nsc::cli
 
@@ -179,18 +205,10 @@ int main(int argc, char** argv) {
         std::printf("nsc %s\n", NSC_VERSION);
         return kExitOk;
     }
+    // POV-Ray's command line has no command word: all of it is the render's.
+    if (IsPovrayCommandLine(first)) return Run(RunPovray, Words(argv + 1, argv + argc));
     Words rest(argv + 2, argv + argc);
-    for (const Command& c : AllCommands()) {
-        if (first != c.name) continue;
-        try {
-            return Finish(c.run(rest));
-        } catch (const std::bad_alloc&) {
-            std::fprintf(stderr, "nsc: error: out of memory\n");
-            return kExitInternal;
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "nsc: internal error: %s\n", e.what());
-            return kExitInternal;
-        }
-    }
+    for (const Command& c : AllCommands())
+        if (first == c.name) return Run(c.run, rest);
     return UsageFailure("", "unknown command '" + first + "'");
 }

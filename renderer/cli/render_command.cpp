@@ -8,6 +8,7 @@
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
 #include "renderer/cli/frame_output.h"
+#include "renderer/cli/povray_options.h"
 #include "renderer/cli/progress.h"
 #include "renderer/cli/scene_options.h"
 #include "renderer/image/atomic_file.h"
@@ -145,52 +146,69 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
     return kExitOk;
 }
 
-}  // namespace
+// nsc render's options, for Arguments and for the POV-Ray translator.
+CommandOptions RenderOptions() {
+    CommandOptions o{
+        "render", SceneValuedOptions(), {"--quiet", "--help", "--strict"}, SceneAliases()};
+    o.valued.insert(o.valued.end(), {"--output", "--threads", "--spp", "--stats", "--aov",
+                                     "--nurbs-method", "--secondary-method"});
+    return o;
+}
 
-int RunRender(const Words& words) {
+// The request the options make (throws UsageError).
+void ReadRequest(const Arguments& args, RenderRequest& req, lang::Options& langOptions) {
+    if (args.Positionals().size() != 1)
+        throw UsageError{args.Positionals().empty() ? "no scene file given"
+                                                    : "more than one scene file given"};
+    req.scene = args.Positionals()[0];
+    auto out = args.Value("--output");
+    if (!out || out->empty()) throw UsageError{"no output file given (-o FILE)"};
+    req.output = *out;
+    req.options.width = args.Int("--width", 1, 16384).value_or(800);
+    req.options.height = args.Int("--height", 1, 16384).value_or(600);
+    req.options.threads = args.Int("--threads", 1, 1024).value_or(0);
+    req.options.samplesPerPixel = args.Int("--spp", 1, 4096).value_or(1);
+    if (auto m = args.Value("--nurbs-method"))
+        req.options.cameraMethod = ParseMethod("--nurbs-method", *m);
+    if (auto m = args.Value("--secondary-method"))
+        req.options.secondaryMethod = ParseMethod("--secondary-method", *m);
+    req.stats = args.Value("--stats").value_or("");
+    req.aov = args.Value("--aov").value_or("");
+    const image::BuiltinFormat* aovFormat = image::BuiltinFormatOf(req.aov);
+    if (!req.aov.empty() && !(aovFormat && aovFormat->allChannels))
+        throw UsageError{"option --aov needs a .exr file, not '" + req.aov + "'"};
+    req.quiet = args.Has("--quiet");
+    req.frames = FramePlanFrom(args);
+    langOptions = LangOptionsFrom(args, req.options.width, req.options.height);
+    // A scene may write its data files (#fopen) beside the image too, as POV-Ray lets it.
+    langOptions.writeFolders.push_back(
+        std::filesystem::path(req.output).parent_path().empty()
+            ? std::string(".")
+            : std::filesystem::path(req.output).parent_path().string());
+    RejectSharedFiles(req);
+}
+
+// nsc render's words, or POV-Ray's command line (`nsc +Iscene.pov ...`), which is rendered the
+// same way once translated; usage errors show that command line's usage.
+int RenderWith(const Words& given, CommandLine line) {
+    const std::string usage = line == CommandLine::kPovray ? "povray" : "render";
     RenderRequest req;
     lang::Options langOptions;
     try {
-        std::vector<std::string> valued = SceneValuedOptions();
-        valued.insert(valued.end(), {"--output", "--threads", "--spp", "--stats", "--aov",
-                                     "--nurbs-method", "--secondary-method"});
-        Arguments args(words, valued, {"--quiet", "--help", "--strict"}, SceneAliases());
+        const CommandOptions command = RenderOptions();
+        const Words words = TranslatedWords(given, command, line);
+        Arguments args(words, command.valued, command.flags, command.aliases);
         if (args.Has("--help")) {
             for (const Command& c : AllCommands())
                 if (std::string(c.name) == "render") std::printf("usage: nsc %s\n", c.usage);
             return kExitOk;
         }
-        if (args.Positionals().size() != 1)
-            throw UsageError{args.Positionals().empty() ? "no scene file given"
-                                                        : "more than one scene file given"};
-        req.scene = args.Positionals()[0];
-        auto out = args.Value("--output");
-        if (!out || out->empty()) throw UsageError{"no output file given (-o FILE)"};
-        req.output = *out;
-        req.options.width = args.Int("--width", 1, 16384).value_or(800);
-        req.options.height = args.Int("--height", 1, 16384).value_or(600);
-        req.options.threads = args.Int("--threads", 1, 1024).value_or(0);
-        req.options.samplesPerPixel = args.Int("--spp", 1, 4096).value_or(1);
-        if (auto m = args.Value("--nurbs-method"))
-            req.options.cameraMethod = ParseMethod("--nurbs-method", *m);
-        if (auto m = args.Value("--secondary-method"))
-            req.options.secondaryMethod = ParseMethod("--secondary-method", *m);
-        req.stats = args.Value("--stats").value_or("");
-        req.aov = args.Value("--aov").value_or("");
-        const image::BuiltinFormat* aovFormat = image::BuiltinFormatOf(req.aov);
-        if (!req.aov.empty() && !(aovFormat && aovFormat->allChannels))
-            throw UsageError{"option --aov needs a .exr file, not '" + req.aov + "'"};
-        req.quiet = args.Has("--quiet");
-        req.frames = FramePlanFrom(args);
-        langOptions = LangOptionsFrom(args, req.options.width, req.options.height);
-        // A scene may write its data files (#fopen) beside the image too, as POV-Ray lets it.
-        langOptions.writeFolders.push_back(
-            std::filesystem::path(req.output).parent_path().empty()
-                ? std::string(".")
-                : std::filesystem::path(req.output).parent_path().string());
-        RejectSharedFiles(req);
+        ReadRequest(args, req, langOptions);
     } catch (const UsageError& e) {
-        return UsageFailure("render", e.message);
+        return UsageFailure(usage, e.message);
+    } catch (const IniReadError& e) {
+        std::fprintf(stderr, "nsc: error: %s\n", e.message.c_str());
+        return kExitIo;
     }
     image::InstallInterruptCleanup();
     image::ProtectInput(req.scene, "the scene file");
@@ -199,6 +217,16 @@ int RunRender(const Words& words) {
     for (int frame = req.frames.firstFrame; frame <= req.frames.lastFrame; ++frame)
         if (int code = RenderFrame(req, langOptions, frame); code != kExitOk) return code;
     return kExitOk;
+}
+
+}  // namespace
+
+int RunRender(const Words& words) {
+    return RenderWith(words, CommandLine::kNsc);
+}
+
+int RunPovray(const Words& words) {
+    return RenderWith(words, CommandLine::kPovray);
 }
 
 }  // namespace nsc::cli

@@ -96,6 +96,12 @@ std::map<std::string, std::string> SceneAliases() {
             {"-h", "--help"},         {"-W", "--width"},  {"-H", "--height"}};
 }
 
+Words TranslatedWords(const Words& words, const CommandOptions& command, CommandLine line) {
+    Translation t = TranslatePovray(words, command, line);
+    for (const std::string& note : t.notes) std::fprintf(stderr, "nsc: note: %s\n", note.c_str());
+    return std::move(t.words);
+}
+
 double FramePlan::ClockOf(int frame) const {
     if (finalFrame == initialFrame) return initialClock;
     return initialClock +
@@ -128,14 +134,29 @@ FramePlan FramePlanFrom(const Arguments& args) {
     plan.firstFrame = plan.initialFrame;
     plan.lastFrame = plan.finalFrame;
     if (auto v = args.Value("--frame")) {
-        int f = ToInt("--frame", *v);
+        // N, or FIRST:LAST of the shot (POV-Ray's subset, +SF/+EF).
+        int first = 0, last = 0;
+        if (v->find(':') == std::string::npos) {
+            first = last = ToInt("--frame", *v);
+        } else {
+            auto [a, b] = SplitPair("--frame", *v, ':');
+            first = ToInt("--frame", a);
+            last = ToInt("--frame", b);
+            if (!args.Has("--frames"))
+                throw UsageError{"option --frame FIRST:LAST needs --frames, not '" + *v +
+                                 "' alone"};
+            if (last < first)
+                throw UsageError{"option --frame needs FIRST:LAST with FIRST <= LAST, not '" + *v +
+                                 "'"};
+        }
         if (!args.Has("--frames")) {
-            plan.initialFrame = plan.finalFrame = f;
-        } else if (f < plan.initialFrame || f > plan.finalFrame) {
+            plan.initialFrame = plan.finalFrame = first;
+        } else if (first < plan.initialFrame || last > plan.finalFrame) {
             throw UsageError{"option --frame " + *v + " is outside --frames " +
                              *args.Value("--frames")};
         }
-        plan.firstFrame = plan.lastFrame = f;
+        plan.firstFrame = first;
+        plan.lastFrame = last;
         plan.animated = true;
     }
     if (auto v = args.Value("--clock")) {

@@ -8,6 +8,7 @@
 
 #include "lang/lang.h"
 #include "renderer/cli/arguments.h"
+#include "renderer/cli/povray_options.h"
 #include "renderer/render/render.h"
 
 namespace nsc::cli {
@@ -18,6 +19,11 @@ std::vector<std::string> SceneValuedOptions();
 std::vector<std::string> SceneFlagOptions();
 /// Aliases: -I for --include-path, -D for --define, -o for --output, -h for --help.
 std::map<std::string, std::string> SceneAliases();
+
+/// The command's words with POV-Ray's switches, INI keys and INI files among them translated into
+/// nsc's options (povray_options.h); prints a note on stderr for each key nsc ignores. Throws
+/// UsageError and IniReadError.
+Words TranslatedWords(const Words& words, const CommandOptions& command, CommandLine line);
 
 /// \brief Frames to render, POV-Ray's +KFI/+KFF (initial/final) and +SF/+EF (subset).
 struct FramePlan {

@@ -42,8 +42,16 @@ __attribute__((visibility("default"))) int nsc_oiio_write(const char* path, int 
         return 1;
     }
     const bool floatFormat = IsFloatFormat(path);
-    ImageSpec spec(width, height, channels, floatFormat ? TypeDesc::FLOAT : TypeDesc::UINT8);
     std::vector<float> data(pixels, pixels + static_cast<size_t>(width) * height * channels);
+    // Formats without alpha (PPM, HDR: POV-Ray's +FP and +FH) refuse four channels: they get
+    // the colour alone.
+    if (channels == 4 && !out->supports("alpha")) {
+        for (size_t p = 0; p < static_cast<size_t>(width) * height; ++p)
+            for (int c = 0; c < 3; ++c) data[p * 3 + c] = pixels[p * 4 + c];
+        data.resize(static_cast<size_t>(width) * height * 3);
+        channels = 3;
+    }
+    ImageSpec spec(width, height, channels, floatFormat ? TypeDesc::FLOAT : TypeDesc::UINT8);
     if (!floatFormat && linear) {
         // Encode colour channels (not alpha) to sRGB for 8-bit formats.
         for (size_t i = 0; i < data.size(); ++i) {

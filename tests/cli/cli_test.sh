@@ -72,6 +72,10 @@ check "aov needs exr" expect_code 2 "$nsc" render "$here/simple.nsc" -o "$tmp/c.
 check "frames" expect_code 0 "$nsc" render "$here/simple.nsc" -o "$tmp/anim.png" \
       --frames 1:3 --frame 2 --width 16 --height 12 --quiet
 check "frame file named" test -f "$tmp/anim2.png"
+check "frame range" expect_code 0 "$nsc" render "$here/simple.nsc" -o "$tmp/range.png" \
+      --frames 1:12 --frame 10:11 --width 8 --height 6 --quiet
+check "frame range files" test -f "$tmp/range10.png" -a -f "$tmp/range11.png" -a ! -e "$tmp/range12.png"
+check "frame range needs --frames" expect_code 2 "$nsc" render "$here/simple.nsc" -o "$tmp/range.png" --frame 2:3
 
 # probe: what one pixel's ray hits; a pixel outside the image is a usage error.
 check "probe sky" expect_code 0 "$nsc" probe "$here/simple.nsc" --pixel 0,0 --width 64 --height 48
@@ -150,6 +154,59 @@ check "allowed with --allow-write" expect_code 0 "$nsc" check "$tmp/io/scene/out
       --allow-write "$tmp/io/other"
 check "render may write beside its output" expect_code 0 "$nsc" render \
       "$tmp/io/scene/outside.nsc" -o "$tmp/io/other/image.png" --width 8 --height 8 --quiet
+
+# POV-Ray's command line: switches, INI files, notes for what nsc ignores (docs/cli.md).
+mkdir -p "$tmp/pov/scenes" "$tmp/pov/out"
+cp "$here/simple.nsc" "$tmp/pov/scenes/simple.nsc"
+png_size() {  # png_size FILE: "WIDTHxHEIGHT" from the IHDR chunk
+    python3 -c 'import struct, sys; d = open(sys.argv[1], "rb").read(24); print("%dx%d" % struct.unpack(">II", d[16:24]))' "$1"
+}
+check "povray switches" expect_code 0 "$nsc" "+I$here/simple.nsc" "+O$tmp/pov/sw.png" +W32 +H24 -D
+check "povray switches: the image" test "$(png_size "$tmp/pov/sw.png")" = 32x24
+check "povray -D is no define" bash -c "! grep -q 'define' '$tmp/err'"
+check "povray output gets .png" bash -c "cd '$tmp/pov/out' && '$nsc' +I../scenes/simple.nsc +Oplain +W8 +H8 +A +R2 2>/dev/null && test -f plain.png"
+check "povray output beside the scene" expect_code 0 "$nsc" "+I$tmp/pov/scenes/simple.nsc" +W8 +H8 +FE
+check "povray default output" test -f "$tmp/pov/scenes/simple.exr"
+check "povray ignored key" expect_code 0 "$nsc" "+I$here/simple.nsc" "+O$tmp/pov/p.png" +W8 +H8 +P +A0.3
+check "povray ignored key: one note" grep -q "^nsc: note: INI key 'Pause_When_Done' (+P, command line) is ignored: " "$tmp/err"
+check "povray threshold note" grep -q "^nsc: note: INI key 'Antialias_Threshold' (+A0.3, command line) is ignored" "$tmp/err"
+check "povray unknown switch" expect_code 2 "$nsc" "+I$here/simple.nsc" "+O$tmp/pov/u.png" +Zap
+check "povray unknown switch named" grep -q "unknown POV-Ray switch '+Zap'" "$tmp/err"
+check "povray usage shown" grep -q "^usage: nsc +ISCENE" "$tmp/err"
+check "povray unknown key" expect_code 2 "$nsc" "+I$here/simple.nsc" Frobnicate=1
+check "povray unknown key named" grep -q "unknown INI key 'Frobnicate'" "$tmp/err"
+check "povray missing ini" expect_code 74 "$nsc" "$tmp/pov/none.ini"
+# An INI file with frames: relative Input_File_Name against the INI's folder, Output_File_Name
+# against the current one, frame numbers padded to the final frame's digits, a subset, a section.
+cat >"$tmp/pov/scenes/anim.ini" <<'EOF'
+; three frames of the CLI scene
+Input_File_Name=simple.nsc
+Output_File_Name=frame
++w16 +h12
+Initial_Frame=1
+Final_Frame=3
+Antialias=Off
+Pause_When_Done=On   ; nsc does not pause: a note
+[Long]
+Final_Frame=10
+Subset_Start_Frame=9
+EOF
+check "ini with frames" bash -c "cd '$tmp/pov/out' && '$nsc' ../scenes/anim.ini 2>'$tmp/err'"
+check "ini frames written" test -f "$tmp/pov/out/frame1.png" -a -f "$tmp/pov/out/frame3.png" -a ! -e "$tmp/pov/out/frame4.png"
+check "ini frame size" test "$(png_size "$tmp/pov/out/frame2.png")" = 16x12
+check "ini note names file:line" grep -q "INI key 'Pause_When_Done' (../scenes/anim.ini:8) is ignored" "$tmp/err"
+check "ini section and subset" bash -c "cd '$tmp/pov/out' && '$nsc' '../scenes/anim.ini[long]' 2>/dev/null"
+check "ini subset numbered as the shot" test -f "$tmp/pov/out/frame09.png" -a -f "$tmp/pov/out/frame10.png" -a ! -e "$tmp/pov/out/frame08.png"
+printf 'Width=8\nHeight=6\nTest_Abort=on\n' >"$tmp/pov/size.ini"
+check "render takes an ini" expect_code 0 "$nsc" render "$here/simple.nsc" "$tmp/pov/size.ini" -o "$tmp/pov/r.png" --quiet
+check "render's ini size" test "$(png_size "$tmp/pov/r.png")" = 8x6
+check "render's ini note" grep -q "INI key 'Test_Abort' ($tmp/pov/size.ini:3) is ignored" "$tmp/err"
+check "render's options win" expect_code 0 "$nsc" render "$here/simple.nsc" "$tmp/pov/size.ini" +W4 -W 10 -o "$tmp/pov/r2.png" --quiet
+check "render's -W over +W" test "$(png_size "$tmp/pov/r2.png")" = 10x6
+check "check takes an ini" expect_code 0 "$nsc" check "$tmp/pov/scenes/anim.ini"
+check "check notes the output" grep -q "nsc check does not take --output" "$tmp/err"
+check "check unknown switch" expect_code 2 "$nsc" check "$here/simple.nsc" +Zap
+check "check usage shown" grep -q "usage: nsc check" "$tmp/err"
 
 # Progress goes nowhere when stderr is not a terminal.
 "$nsc" render "$here/simple.nsc" -o "$tmp/d.png" --width 32 --height 24 2>"$tmp/err"
