@@ -100,6 +100,38 @@ scene::Shape BuildMesh(Evaluator& ev, BlockReader& r, SourceLoc loc) {
         SourceLoc at = r.HereLoc();
         const ObjNode& tri = r.Next().value.Obj();
         glm::dvec3 p[3], n[3];
+        if (auto* inner = std::get_if<scene::Mesh>(&tri.obj.shape)) {
+            // `mesh { M ... }` with a declared mesh M (the mesh_camera demos): its triangles.
+            const bool innerSmooth = inner->normals.size() == inner->vertices.size();
+            const glm::dmat3 normalFrom =
+                glm::transpose(glm::inverse(glm::dmat3(tri.obj.worldFromObject)));
+            for (std::size_t k = 0; k + 2 < inner->indices.size(); k += 3) {
+                glm::dvec3 q[3], qn[3];
+                bool valid = true;
+                for (int i = 0; i < 3; ++i) {
+                    const std::uint32_t index = inner->indices[k + i];
+                    valid = valid && index < inner->vertices.size();
+                    if (!valid) break;
+                    q[i] = glm::dvec3(tri.obj.worldFromObject *
+                                      glm::dvec4(inner->vertices[index], 1.0));
+                    if (innerSmooth) qn[i] = normalFrom * inner->normals[index];
+                }
+                if (!valid) continue;
+                if (!innerSmooth) {  // flat: the face's normal at its three corners
+                    const glm::dvec3 fn = glm::cross(q[1] - q[0], q[2] - q[0]);
+                    const double l = glm::length(fn);
+                    qn[0] = qn[1] = qn[2] = l > 0 ? fn / l : glm::dvec3(0, 1, 0);
+                }
+                for (int i = 0; i < 3; ++i) {
+                    m.indices.push_back(static_cast<std::uint32_t>(m.vertices.size()));
+                    m.vertices.push_back(q[i]);
+                    normals.push_back(qn[i]);
+                }
+            }
+            smooth = smooth || innerSmooth;
+            --ev.objectCount_;
+            continue;
+        }
         if (auto* t = std::get_if<scene::Triangle>(&tri.obj.shape)) {
             for (int i = 0; i < 3; ++i) p[i] = t->p[i];
             glm::dvec3 fn = glm::cross(p[1] - p[0], p[2] - p[0]);

@@ -83,9 +83,13 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
 }
 
 Value Evaluator::EvalBlock(const Item& block) {
-    BlockClass c = ClassifyBlock(block.sym);
+    // A keyword a condition chooses (`#if (C) merge { #else union { #end ... }`).
+    const Sym keyword = block.exprs.empty() || IsTrue(EvalFloat(*block.exprs[0]))
+                            ? block.sym
+                            : block.extra->elseKeyword;
+    BlockClass c = ClassifyBlock(keyword);
     if (c == BlockClass::Ignored) {
-        const std::string& kw = Name(block.sym);
+        const std::string& kw = Name(keyword);
         Unsupported(block.loc, kw + "{}",
                     "'" + kw + " { ... }' is not supported by nsc and is ignored");
         return Value{};
@@ -94,7 +98,7 @@ Value Evaluator::EvalBlock(const Item& block) {
         // POV-Ray's include files declare many such shapes (shapes.inc, shapes_old.inc); a
         // scene that only includes them must still run. The object is an empty union that
         // renders nothing, and the user is told once per kind.
-        const std::string& kw = Name(block.sym);
+        const std::string& kw = Name(keyword);
         if (FirstTime(kw + "{obj}"))
             Warn(block.loc, "the object '" + kw +
                                 "' is not supported by nsc and renders "
@@ -105,7 +109,7 @@ Value Evaluator::EvalBlock(const Item& block) {
         placeholderObject_ = false;
         return v;
     }
-    if (c == BlockClass::Bad) Fail(block.loc, "unknown block '" + Name(block.sym) + " { ... }'");
+    if (c == BlockClass::Bad) Fail(block.loc, "unknown block '" + Name(keyword) + " { ... }'");
     std::vector<Elem> elems;
     elems.reserve(block.body.size() + 4);
     Expand(block.body, &elems);
@@ -131,7 +135,7 @@ Value Evaluator::EvalBlock(const Item& block) {
         case BlockClass::List:
             return BuildList(elems, block.loc);
         default:
-            return BuildObject(block.sym, elems, block.loc);
+            return BuildObject(keyword, elems, block.loc);
     }
 }
 

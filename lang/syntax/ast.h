@@ -171,8 +171,9 @@ struct Item {
     std::uint8_t fileMode = 0;  ///< #fopen: 0 read, 1 write, 2 append
     Sym sym = 0;                ///< keyword, block keyword, declared/undef'd/macro/loop name
     SourceLoc loc{};
-    ExprPtr expr;                      ///< value, condition, include name, message
-    std::vector<ExprPtr> exprs;        ///< #declare indices; #for start,end,step; #if conditions
+    ExprPtr expr;  ///< value, condition, include name, message
+    /// #declare indices; #for start,end,step; #if conditions; a Block's keyword condition
+    std::vector<ExprPtr> exprs;
     ItemList body;                     ///< block content, loop and macro bodies
     std::unique_ptr<ItemExtra> extra;  ///< MacroDef, If, Ifdef, Switch, Unparsed only
 };
@@ -186,6 +187,9 @@ struct ItemExtra {
     /// #declare deprecated [once] "message" N = ...: the message a use of N warns with.
     ExprPtr deprecation;
     bool deprecationOnce = false;
+    /// A block whose keyword a condition chooses (`#if (C) merge { #else union { #end ... }`,
+    /// as shapes.inc writes it): the keyword when exprs[0] is false.
+    Sym elseKeyword = 0;
 };
 
 /// One parsed file.

@@ -811,7 +811,55 @@ class Parser {
         return item;
     }
 
+    // `#if (C) merge { #else union { #end ITEMS }`: POV-Ray splices tokens, so a condition may
+    // choose a block's keyword, as shapes.inc's Round_Box and Bevelled_Text do. nsc reads the
+    // whole as one block whose keyword the condition picks when it runs.
+    ItemPtr TryParseChosenBlock(const Token& d) {
+        if (!IsPunct("(")) return nullptr;
+        std::size_t k = 0;  // tokens ahead: past the condition's parentheses
+        for (int depth = 0;; ++k) {
+            const Token& t = Peek(k);
+            if (t.kind == TokenKind::End) return nullptr;
+            if (t.kind == TokenKind::Punct) depth += t.punct == '(' ? 1 : t.punct == ')' ? -1 : 0;
+            if (depth == 0) break;
+        }
+        ++k;
+        auto isDirective = [&](std::size_t at, std::string_view name) {
+            return Peek(at).kind == TokenKind::Directive && Peek(at).text == name;
+        };
+        if (Peek(k).kind != TokenKind::Identifier || !IsPunct("{", k + 1) ||
+            !isDirective(k + 2, "else") || Peek(k + 3).kind != TokenKind::Identifier ||
+            !IsPunct("{", k + 4) || !isDirective(k + 5, "end"))
+            return nullptr;
+        ExprPtr condition = ParseExpr();
+        const Token kw = Next();
+        auto item = MakeItem(Item::Kind::Block, kw.loc);
+        item->sym = PrevSym();
+        item->exprs.push_back(std::move(condition));
+        item->extra = std::make_unique<ItemExtra>();
+        const Token open = Next();  // '{'
+        Next();                     // #else
+        Next();
+        item->extra->elseKeyword = PrevSym();
+        Next();  // '{'
+        Next();  // #end
+        {
+            struct BlockDepth {
+                int& depth;
+                explicit BlockDepth(int& b) : depth(b) { ++depth; }
+                ~BlockDepth() { --depth; }
+            } inBlock(blockDepth_);
+            ParseItemsUntilTerminator(item->body, "}");
+        }
+        if (!Accept("}"))
+            Fail(AtEnd() ? open : Peek(),
+                 "'" + Text(kw) + " {' chosen by #if at " + std::to_string(d.loc.line) + ":" +
+                     std::to_string(d.loc.column) + " is never closed (missing '}')");
+        return item;
+    }
+
     ItemPtr ParseIf(const Token& d) {
+        if (ItemPtr chosen = TryParseChosenBlock(d)) return chosen;
         auto item = MakeItem(Item::Kind::If, d.loc);
         item->exprs.push_back(ParseExpr());
         item->extra->bodies.emplace_back();

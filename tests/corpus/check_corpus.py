@@ -4,7 +4,8 @@
   check_corpus.py --nsc NSC [--examples DIR] [--include DIR] [--expect FILE] [--update]
                   [--report FILE] [--jobs N]
 
-Every scene is checked as a POV-Ray user would: `nsc check SCENE -I SCENE_DIR -I INCLUDE`.
+Every scene is checked as a POV-Ray user would: `nsc check SCENE [SCENE.ini] -I SCENE_DIR
+-I INCLUDE`, with the scene's INI file of the same name when it has one.
 A scene passes when nsc exits 0. The run fails (exit 1) when
   - a scene listed in the expectations file (the scenes that parsed before) no longer parses,
   - or nsc ends in anything but 0 or 65 (a crash, a signal, a hang past the timeout).
@@ -30,6 +31,11 @@ TIMEOUT_S = 30
 
 def check_one(nsc, scene, include):
     cmd = [nsc, "check", scene, "-I", os.path.dirname(scene), "-I", include]
+    # A scene's .ini of the same name holds its frame settings (portfolio/*.pov index arrays
+    # by frame_number): as a POV-Ray user runs it, nsc reads it too.
+    ini = os.path.splitext(scene)[0] + ".ini"
+    if os.path.exists(ini):
+        cmd.insert(3, ini)
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, errors="replace", timeout=TIMEOUT_S)
     except subprocess.TimeoutExpired:
@@ -124,7 +130,7 @@ def write_report(path, results, rel):
     clean = sum(1 for _, c, _, w in results if c == 0 and w == 0)
     out = []
     out.append("## Parsing POV-Ray's example scenes\n")
-    out.append("`nsc check SCENE -I SCENE_DIR -I /usr/share/povray-3.7/include` on the %d scenes "
+    out.append("`nsc check SCENE [SCENE.ini] -I SCENE_DIR -I /usr/share/povray-3.7/include` on the %d scenes "
                "Debian's `povray-examples` installs (`make corpus`, tests/corpus/check_corpus.py; "
                "the ctest `corpus.parse` fails when a scene that parsed no longer does).\n" % total)
     out.append("**%d of %d parse** (%d of them without a warning about an ignored construct).\n"

@@ -136,9 +136,10 @@ def render_one(a, examples, scene):
         pov_why = "" if pov_ok else (text.strip().splitlines() or ["exit %s" % code])[-1][:100]
         if written:
             pov_png = os.path.join(work, sorted(written)[0])
-        nsc = [a.nsc, "render", scene, "-o", nsc_png, "-I", folder, "-I", a.include,
-               "--width", str(a.width), "--height", str(a.height), "--threads", "1", "--quiet"]
-        if frame is not None:
+        nsc = [a.nsc, "render", scene] + ([ini] if os.path.exists(ini) else []) + [
+            "-o", nsc_png, "-I", folder, "-I", a.include, "--width", str(a.width), "--height",
+            str(a.height), "--threads", "1", "--quiet"]
+        if frame is not None:  # one frame of an animation, as POV-Ray's +SF +EF above
             nsc += ["--frame", str(frame)]
         code, text, nsc_s = run(nsc, work, a.timeout)
         errors = [l for l in text.splitlines() if ": error: " in l]
