@@ -19,6 +19,7 @@ add_library(nsc_lang STATIC
             eval/expr.cpp
             eval/file_directives.cpp
             eval/scene_queries.cpp
+            eval/splines.cpp
             io/file_access.cpp
             io/scene_file.cpp
             lang.cpp

@@ -9,43 +9,15 @@ namespace nsc::lang {
 
 bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
     static const std::set<std::string> ignored = {
-        "normal",
-        "photons",
-        "media",
-        "radiosity",
-        "fog",
-        "sky_sphere",
-        "rainbow",
-        "bounded_by",
-        "clipped_by",
-        "looks_like",
-        "subsurface",
-        "interior_texture",
-        "material",
-        "color_map",
-        "colour_map",
-        "pigment_map",
-        "warp",
-        "mm_per_unit",
-        "texture_map",
-        "normal_map",
-        "slope_map",
-        "density_map",
-        "material_map",
-        "image_map",
-        "bump_map",
-        "image_pattern",
-        "density",
-        "irid",
-        "slope",
-        "tiles",
-        "pigment_pattern",
-        "interior_texture",
-        "spline",
-        "tiling",
-        "pavement",
-        "function",
-        "projected_through",
+        "normal",      "photons",       "media",           "radiosity",
+        "fog",         "sky_sphere",    "rainbow",         "bounded_by",
+        "clipped_by",  "looks_like",    "subsurface",      "interior_texture",
+        "material",    "color_map",     "colour_map",      "pigment_map",
+        "warp",        "mm_per_unit",   "texture_map",     "normal_map",
+        "slope_map",   "density_map",   "material_map",    "image_map",
+        "bump_map",    "image_pattern", "density",         "irid",
+        "slope",       "tiles",         "pigment_pattern", "interior_texture",
+        "tiling",      "pavement",      "function",        "projected_through",
         "light_group",
     };
     return ignored.count(kw) > 0 || kw == kMapEntry;
@@ -66,6 +38,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
     const std::string& kw = Name(keyword);
     c = IsIgnoredBlock(kw)        ? BlockClass::Ignored
         : kw == "mesh_camera"     ? BlockClass::KeywordOnly
+        : kw == "spline"          ? BlockClass::Spline
         : IsUnsupportedShape(kw)  ? BlockClass::Unsupported
         : kw == "pigment"         ? BlockClass::Pigment
         : kw == "finish"          ? BlockClass::Finish
@@ -134,6 +107,8 @@ Value Evaluator::EvalBlock(const Item& block) {
             return Value{};
         case BlockClass::List:
             return BuildList(elems, block.loc);
+        case BlockClass::Spline:
+            return BuildSpline(elems, block.loc);
         default:
             return BuildObject(keyword, elems, block.loc);
     }

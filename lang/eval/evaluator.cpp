@@ -56,6 +56,8 @@ const char* KindName(ValueKind kind) {
             return "an ignored block";
         case ValueKind::File:
             return "a file";
+        case ValueKind::Spline:
+            return "a spline";
     }
     return "a value";
 }
@@ -555,6 +557,13 @@ Evaluator::Flow Evaluator::RunSwitch(const Item& item, std::vector<Elem>* out) {
 void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
     Value* mv = Lookup(call.sym);
     if (!mv) Fail(call.loc, "undefined macro '" + Name(call.sym) + "'");
+    if (mv->kind == ValueKind::Spline) {
+        Elem el;
+        el.loc = call.loc;
+        el.value = CallSpline(call, *std::get<std::shared_ptr<const SplineValue>>(mv->ref));
+        out->push_back(std::move(el));
+        return;
+    }
     if (mv->kind != ValueKind::Macro)
         Fail(call.loc, "'" + Name(call.sym) + "' is " + KindName(mv->kind) + ", not a macro");
     const Item& macro = *std::get<const Item*>(mv->ref);

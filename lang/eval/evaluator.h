@@ -151,6 +151,9 @@ class Evaluator {
     std::shared_ptr<SceneFile> OpenFile(const Item& item, SceneFile::Mode mode);
     /// Removes `s` from the innermost scope that has it (#undef, a file read to its end).
     void Undefine(Sym s);
+    // ---- spline { } and S(t) (splines.cpp) ----
+    Value BuildSpline(std::vector<Elem>& elems, SourceLoc loc);
+    Value CallSpline(const Expr& call, const SplineValue& spline);
     // ---- trace(), inside(), min_extent(), max_extent() (scene_queries.cpp) ----
     Value EvalSceneQuery(const Expr& e);
     /// The renderer's handle of the object `arg` gives, added at its first query.
@@ -161,6 +164,7 @@ class Evaluator {
         Unknown,
         Ignored,
         KeywordOnly,  ///< read as its keyword alone, the content unused (mesh_camera { })
+        Spline,
         Unsupported,
         Pigment,
         Finish,

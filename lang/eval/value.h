@@ -33,6 +33,7 @@ enum class ValueKind {
     Macro,
     Ignored,  ///< a declared block nsc ignores (normal, color_map, ...): using it does nothing
     File,     ///< a file opened by #fopen
+    Spline,   ///< spline { ... }, called as S(t)
 };
 
 const char* KindName(ValueKind kind);
@@ -45,6 +46,19 @@ inline bool IsTrue(double x) {
 
 struct Value;
 class SceneFile;
+
+/// \brief A spline { } as POV-Ray 3.7 keeps it: (time, 5-D point) entries sorted by time, a
+/// time given twice keeping its last point; `terms` is the widest point's component count.
+struct SplineValue {
+    enum class Type { Linear, Quadratic, Cubic, Natural };
+    Type type = Type::Linear;
+    struct Entry {
+        double time = 0;
+        double point[5] = {0, 0, 0, 0, 0};
+    };
+    std::vector<Entry> entries;
+    int terms = 2;
+};
 
 struct ArrayValue {
     std::vector<std::int64_t> dims;
@@ -81,7 +95,8 @@ struct Value {
                  std::shared_ptr<const ObjNode>, std::shared_ptr<const scene::Pigment>,
                  std::shared_ptr<const scene::Finish>, std::shared_ptr<const scene::Texture>,
                  std::shared_ptr<const scene::Interior>, std::shared_ptr<const CameraValue>,
-                 std::shared_ptr<const glm::dmat4>, const Item*, std::shared_ptr<SceneFile>>
+                 std::shared_ptr<const glm::dmat4>, const Item*, std::shared_ptr<SceneFile>,
+                 std::shared_ptr<const SplineValue>>
         ref;
 
     static Value Float(double f) {

@@ -1026,6 +1026,18 @@ class Parser {
     // unparsed and is an error only if F is called.
     ItemPtr ParseFunction(ItemPtr decl) {
         Next();  // function
+        if (IsPunct("{") && Peek(1).kind == TokenKind::Identifier && Peek(1).text == "spline" &&
+            IsPunct("{", 2)) {
+            // `function { spline { ... } }`: a function of one time, the spline itself.
+            const Token open = Next();
+            auto e = MakeExpr(Expr::Kind::Block, Peek().loc);
+            e->extra = std::make_unique<ExprExtra>();
+            e->extra->block = ParseBlock();
+            decl->expr = std::move(e);
+            if (!Accept("}")) Fail(open, "'function {' is never closed (missing '}')");
+            decl->semicolon = Accept(";");
+            return decl;
+        }
         auto item = MakeItem(Item::Kind::MacroDef, decl->loc);
         item->sym = decl->sym;
         if (Accept("(")) {
@@ -1480,6 +1492,12 @@ class Parser {
         }
         return e;
     }
+    bool IsSplineTypeWord() const {
+        if (Peek().kind != TokenKind::Identifier) return false;
+        const std::string_view w = Peek().text;
+        return w == "linear_spline" || w == "quadratic_spline" || w == "cubic_spline" ||
+               w == "natural_spline";
+    }
     bool StartsOperand() {
         const Token tok = Peek();
         switch (tok.kind) {
@@ -1582,6 +1600,12 @@ class Parser {
                     if (Peek().kind == TokenKind::Identifier && Peek().text != "array" &&
                         IsPunct("{", 1)) {
                         e->args.push_back(ParseDeclValue());
+                    } else if (IsSplineTypeWord()) {
+                        // S(T, linear_spline): a spline called with another type.
+                        auto type = MakeExpr(Expr::Kind::Ident, Peek().loc);
+                        Next();
+                        type->sym = PrevSym();
+                        e->args.push_back(std::move(type));
                     } else {
                         e->args.push_back(ParseExpr());
                     }

@@ -21,6 +21,7 @@ target (`make corpus-render`), not part of `make test`. Exit 77 without povray o
 import argparse
 import collections
 import concurrent.futures
+import json
 import os
 import re
 import shutil
@@ -132,7 +133,7 @@ def render_one(a, examples, scene):
         code, text, pov_s = run(pov, folder, a.timeout)
         # POV-Ray numbers an animation's frames: pick the one it wrote.
         written = [f for f in os.listdir(work) if f.startswith("povray") and f.endswith(".png")]
-        pov_ok = code == 0 and written
+        pov_ok = code == 0 and bool(written)
         pov_why = "" if pov_ok else (text.strip().splitlines() or ["exit %s" % code])[-1][:100]
         if written:
             pov_png = os.path.join(work, sorted(written)[0])
@@ -222,7 +223,14 @@ def main():
     ap.add_argument("--report")
     ap.add_argument("--only", default="")
     ap.add_argument("--keep")
+    ap.add_argument("--results", help="JSON of every scene's figures: written after a run, "
+                    "or with --report-only read to rewrite the report without rendering")
+    ap.add_argument("--report-only", action="store_true")
     a = ap.parse_args()
+    if a.report_only:
+        results = json.load(open(a.results))
+        write_report(a.report, results, a)
+        return 0
     if not a.povray or not os.path.isdir(a.examples):
         print("SKIPPED: POV-Ray 3.7 or its examples are not installed (Debian: povray, "
               "povray-examples)")
@@ -244,6 +252,9 @@ def main():
     both = [r for r in results if r["fraction"] is not None]
     print("corpus: %d of %d scenes rendered by both, %d match"
           % (len(both), len(results), sum(r["fraction"] >= MATCH for r in both)))
+    if a.results:
+        with open(a.results, "w") as f:
+            json.dump(results, f, indent=1)
     if a.report:
         write_report(a.report, results, a)
     return 0
