@@ -118,8 +118,13 @@ def run(cmd, cwd, timeout):
     return p.returncode, (p.stdout + p.stderr).decode("utf-8", "replace"), time.time() - t0
 
 
-def render_one(a, examples, scene):
+def render_one(a, examples, scene, nsc_examples):
     folder = os.path.dirname(scene)
+    # nsc runs in a copy of its own: POV-Ray's data files (#fopen ... write) are not nsc's to
+    # overwrite, and nsc never clobbers a file it did not create.
+    nsc_scene = os.path.join(nsc_examples, os.path.relpath(scene, examples))
+    nsc_folder = os.path.dirname(nsc_scene)
+    nsc_ini = os.path.splitext(nsc_scene)[0] + ".ini"
     base = os.path.splitext(os.path.basename(scene))[0]
     ini = os.path.join(folder, base + ".ini")
     frame = ini_frame(ini) if os.path.exists(ini) else None
@@ -137,17 +142,22 @@ def render_one(a, examples, scene):
         pov_why = "" if pov_ok else (text.strip().splitlines() or ["exit %s" % code])[-1][:100]
         if written:
             pov_png = os.path.join(work, sorted(written)[0])
-        nsc = [a.nsc, "render", scene] + ([ini] if os.path.exists(ini) else []) + [
-            "-o", nsc_png, "-I", folder, "-I", a.include, "--width", str(a.width), "--height",
-            str(a.height), "--threads", "1", "--quiet"]
+        nsc = [a.nsc, "render", nsc_scene] + ([nsc_ini] if os.path.exists(nsc_ini) else []) + [
+            "-o", nsc_png, "-I", nsc_folder, "-I", a.include, "--width", str(a.width),
+            "--height", str(a.height), "--spp", "1", "--threads", "1", "--quiet"]
         if frame is not None:  # one frame of an animation, as POV-Ray's +SF +EF above
             nsc += ["--frame", str(frame)]
         code, text, nsc_s = run(nsc, work, a.timeout)
+        # An animation's frame is numbered (nsc01.png), as POV-Ray numbers its own.
+        numbered = sorted(f for f in os.listdir(work) if f.startswith("nsc") and f.endswith(".png"))
+        if numbered:
+            nsc_png = os.path.join(work, numbered[0])
         errors = [l for l in text.splitlines() if ": error: " in l]
         warnings = [l for l in text.splitlines() if ": warning: " in l and "never used" not in l]
         nsc_ok = code == 0 and os.path.exists(nsc_png)
-        nsc_why = (errors[0] if errors else text.strip().splitlines()[-1] if not nsc_ok and text.strip()
-                   else warnings[0] if warnings else "")
+        nsc_why = (errors[0] if errors else
+                   (text.strip().splitlines() or [""])[-1] if not nsc_ok else
+                   warnings[0] if warnings else "")
         nsc_why = re.sub(r"^.*?: (error|warning): ", "", nsc_why)[:110]
         fraction = None
         if pov_ok and nsc_ok:
@@ -241,11 +251,13 @@ def main():
     with tempfile.TemporaryDirectory(prefix="nsc-corpus-") as work:
         # Scenes write data files beside themselves: they run in a copy of the examples.
         examples = os.path.join(work, "examples")
+        nsc_examples = os.path.join(work, "examples-nsc")
         shutil.copytree(a.examples, examples, symlinks=True)
+        shutil.copytree(a.examples, nsc_examples, symlinks=True)
         scenes = sorted(os.path.join(d, f) for d, _, files in os.walk(examples)
                         for f in files if f.endswith(".pov") and a.only in os.path.join(d, f))
         with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-            results = list(pool.map(lambda s: render_one(a, examples, s), scenes))
+            results = list(pool.map(lambda s: render_one(a, examples, s, nsc_examples), scenes))
     for r in results:
         f = "%.1f%%" % (100 * r["fraction"]) if r["fraction"] is not None else "-"
         print("%-60s %7s %s" % (r["scene"], f, r["why"][:60]))
