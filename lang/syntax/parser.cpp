@@ -745,7 +745,10 @@ class Parser {
         if (IsIdent("function") && item->exprs.empty()) return ParseFunction(std::move(item));
         item->expr = ParseDeclValue();
         item->semicolon = Accept(";");
-        if (!item->semicolon && Peek().kind == TokenKind::Punct && Peek().text != "}")
+        // After a block (`#local TO = text { ... }`) the next item may start with any token:
+        // shapes.inc's Text_Width follows one with its value, `(max_extent(TO).x - ...)`.
+        if (!item->semicolon && item->expr->kind != Expr::Kind::Block &&
+            Peek().kind == TokenKind::Punct && Peek().text != "}")
             Fail(Peek(), "expected ';' at the end of #declare, found '" + Text(Peek()) +
                              "' (comparisons, & | and ?: need parentheses)");
         return item;
