@@ -65,6 +65,7 @@ Value Evaluator::EvalBlock(const Item& block) {
         const std::string& kw = Name(keyword);
         Unsupported(block.loc, kw + "{}",
                     "'" + kw + " { ... }' is not supported by nsc and is ignored");
+        MarkUsed(block.body);
         return Value{};
     }
     if (c == BlockClass::Unsupported) {
@@ -76,6 +77,7 @@ Value Evaluator::EvalBlock(const Item& block) {
             Warn(block.loc, "the object '" + kw +
                                 "' is not supported by nsc and renders "
                                 "nothing");
+        MarkUsed(block.body);
         std::vector<Elem> none;
         placeholderObject_ = true;
         Value v = BuildObject(names_.Intern("union"), none, block.loc);
@@ -111,6 +113,30 @@ Value Evaluator::EvalBlock(const Item& block) {
             return BuildSpline(elems, block.loc);
         default:
             return BuildObject(keyword, elems, block.loc);
+    }
+}
+
+// The identifiers of a block nsc does not run count as used: `text { ttf Font ... }` uses Font
+// even where nsc draws no text, so "declared but never used" must not be said of it.
+void Evaluator::MarkUsed(const ItemList& items) {
+    for (const ItemPtr& item : items) {
+        if (!item) continue;
+        if (item->expr) MarkUsed(*item->expr);
+        for (const ExprPtr& e : item->exprs)
+            if (e) MarkUsed(*e);
+        MarkUsed(item->body);
+    }
+}
+
+void Evaluator::MarkUsed(const Expr& e) {
+    if (e.kind == Expr::Kind::Ident || e.kind == Expr::Kind::Call) Lookup(e.sym);
+    for (const ExprPtr& a : e.args)
+        if (a) MarkUsed(*a);
+    if (e.extra) {
+        for (const auto& m : e.extra->mods) MarkUsed(*m.second);
+        if (e.extra->block) MarkUsed(e.extra->block->body);
+        MarkUsed(e.extra->items);
+        if (e.extra->init) MarkUsed(*e.extra->init);
     }
 }
 

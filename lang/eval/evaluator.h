@@ -153,6 +153,9 @@ class Evaluator {
     void Undefine(Sym s);
     // ---- spline { } and S(t) (splines.cpp) ----
     Value BuildSpline(std::vector<Elem>& elems, SourceLoc loc);
+    /// Marks the identifiers of items nsc does not run as used (blocks.cpp).
+    void MarkUsed(const ItemList& items);
+    void MarkUsed(const Expr& e);
     Value CallSpline(const Expr& call, const SplineValue& spline);
     // ---- trace(), inside(), min_extent(), max_extent() (scene_queries.cpp) ----
     Value EvalSceneQuery(const Expr& e);

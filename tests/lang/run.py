@@ -4,6 +4,7 @@
   // expect: TEXT         one line of #debug output, in order (all of stderr's debug lines)
   // error: L:C: TEXT     a diagnostic "FILE:L:C: error: ...TEXT..." must appear
   // warning: TEXT        a warning containing TEXT must appear
+  // no-warning: TEXT     no warning containing TEXT may appear
   // exit: N              expected exit status (default 0, or 65 when an error is expected)
   // args: ...            extra command-line arguments (e.g. -D NAME=VALUE)
 
@@ -24,6 +25,7 @@ DIAG = re.compile(r"^(\S+):(\d+):(\d+): (error|warning|note): (.*)$")
 def run_one(cmd, path):
     text = open(path, encoding="utf-8", errors="replace").read()
     expects, errors, warnings, exit_code, args = [], [], [], None, []
+    absent = []
     for line in text.splitlines():
         m = re.search(r"//\s*expect:\s?(.*)$", line)
         if m:
@@ -32,8 +34,11 @@ def run_one(cmd, path):
         if m:
             errors.append((int(m.group(1)), int(m.group(2)), m.group(3).strip()))
         m = re.search(r"//\s*warning:\s*(.*)$", line)
-        if m:
+        if m and not re.search(r"//\s*no-warning:", line):
             warnings.append(m.group(1).strip())
+        m = re.search(r"//\s*no-warning:\s*(.*)$", line)
+        if m:
+            absent.append(m.group(1).strip())
         m = re.search(r"//\s*exit:\s*(\d+)", line)
         if m:
             exit_code = int(m.group(1))
@@ -83,6 +88,9 @@ def run_one(cmd, path):
     for w in warnings:
         if w not in err:
             problems.append("missing warning containing %r" % w)
+    for w in absent:
+        if any(d and d.group(4) == "warning" and w in d.group(5) for d in diags):
+            problems.append("unexpected warning containing %r" % w)
     if not errors_allowed and any(d and d.group(4) == "error" for d in diags):
         problems.append("unexpected error: " + next(d.group(0) for d in diags if d and d.group(4) == "error"))
     if problems:
