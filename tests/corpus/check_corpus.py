@@ -42,7 +42,10 @@ def check_one(nsc, scene, include):
         return scene, None, "timed out after %d s" % TIMEOUT_S, 0
     lines = p.stderr.splitlines()
     first_error = next((l for l in lines if ": error: " in l), "")
-    warnings = sum(1 for l in lines if ": warning: " in l)
+    # What the scene uses that nsc reads but does not draw: each warning's text (not its place)
+    # once per scene. A scene's own #warning messages and unused identifiers are not that.
+    warnings = sorted({re.sub(r"^.*?: warning: ", "", l) for l in lines
+                       if ": warning: " in l and "declared but never used" not in l})
     return scene, p.returncode, first_error, warnings
 
 
@@ -117,17 +120,20 @@ def main():
 def write_report(path, results, rel):
     folders = collections.defaultdict(lambda: [0, 0, 0])  # parse, total, warnings of passing
     causes = collections.Counter()
+    features = collections.Counter()
     for s, code, err, warnings in results:
+        if code == 0:
+            features.update(warnings)
         top = rel(s).split(os.sep)[0]
         folders[top][1] += 1
         if code == 0:
             folders[top][0] += 1
-            folders[top][2] += warnings
+            folders[top][2] += len(warnings)
         else:
             causes[cause_of(err)] += 1
     total = len(results)
     ok = sum(1 for _, c, _, _ in results if c == 0)
-    clean = sum(1 for _, c, _, w in results if c == 0 and w == 0)
+    clean = sum(1 for _, c, _, w in results if c == 0 and not w)
     out = []
     out.append("## Parsing POV-Ray's example scenes\n")
     out.append("`nsc check SCENE [SCENE.ini] -I SCENE_DIR -I /usr/share/povray-3.7/include` on the %d scenes "
@@ -135,11 +141,17 @@ def write_report(path, results, rel):
                "the ctest `corpus.parse` fails when a scene that parsed no longer does).\n" % total)
     out.append("**%d of %d parse** (%d of them without a warning about an ignored construct).\n"
                % (ok, total, clean))
-    out.append("| folder | parse | scenes | warnings in the scenes that parse |")
+    out.append("| folder | parse | scenes | warnings (distinct per scene) in the scenes that parse |")
     out.append("|---|---|---|---|")
     for top in sorted(folders):
         p, t, w = folders[top]
         out.append("| `%s` | %d | %d | %d |" % (top, p, t, w))
+    out.append("\nWhat the scenes that parse use and nsc reads but does not draw yet, by the number "
+               "of scenes that warn of it (the 30 most common; issues 18 and 19 draw them):\n")
+    out.append("| scenes | warning |")
+    out.append("|---|---|")
+    for text, n in features.most_common(30):
+        out.append("| %d | %s |" % (n, text.replace("|", "\\|")))
     out.append("\nThe first error of the scenes that do not parse, by cause:\n")
     out.append("| scenes | first error |")
     out.append("|---|---|")
