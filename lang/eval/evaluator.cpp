@@ -581,7 +581,11 @@ void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
     scope.isMacro = true;
     std::vector<std::pair<Sym, Sym>> byReference;  // parameter -> caller identifier
     for (std::size_t i = 0; i < call.args.size(); ++i) {
-        Value arg = Eval(*call.args[i]);
+        // A function (or macro) passed by name, `fn_Gradient(fn_test)`, as POV-Ray allows:
+        // the parameter then names it, and the body calls it.
+        const Expr& a = *call.args[i];
+        const Value* named = a.kind == Expr::Kind::Ident && !a.parens ? Lookup(a.sym) : nullptr;
+        Value arg = named && named->kind == ValueKind::Macro ? *named : Eval(a);
         if (arg.kind == ValueKind::None) Fail(call.args[i]->loc, "macro argument gives no value");
         if (call.args[i]->kind == Expr::Kind::Ident && !call.args[i]->parens)
             byReference.emplace_back(macro.extra->params[i], call.args[i]->sym);

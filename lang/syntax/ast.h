@@ -111,6 +111,7 @@ struct Expr {
         ArrayDecl,   ///< array[N]...[M] { initialiser }
         List,        ///< a `{ a, b, ... }` initialiser
         Directives,  ///< directives where a value is expected: `<1, #if (B) 2 #else 3 #end>`
+        Function,    ///< an anonymous `function (x) { ... }` (a macro argument): extra->block
     };
     Kind kind = Kind::Number;
     bool parens = false;  ///< written inside ( ): `M((A))` passes A by value

@@ -1600,8 +1600,16 @@ class Parser {
                 ++parenDepth_;
                 do {
                     // A macro argument may be a block: M(transform { ... }) as in POV-Ray.
-                    if (Peek().kind == TokenKind::Identifier && Peek().text != "array" &&
-                        IsPunct("{", 1)) {
+                    if (IsIdent("function") && (IsPunct("(", 1) || IsPunct("{", 1))) {
+                        // Graph(function (x) { sgn(x) }, 300, Red): an anonymous function.
+                        auto f = MakeExpr(Expr::Kind::Function, Peek().loc);
+                        auto decl = MakeItem(Item::Kind::Declare, Peek().loc);
+                        decl->sym = names_.Intern("function");
+                        f->extra = std::make_unique<ExprExtra>();
+                        f->extra->block = ParseFunction(std::move(decl));
+                        e->args.push_back(std::move(f));
+                    } else if (Peek().kind == TokenKind::Identifier && Peek().text != "array" &&
+                               IsPunct("{", 1)) {
                         e->args.push_back(ParseDeclValue());
                     } else if (IsSplineTypeWord()) {
                         // S(T, linear_spline): a spline called with another type.
