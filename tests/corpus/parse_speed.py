@@ -5,8 +5,9 @@ the time POV-Ray itself reports for its parse phase of the same scenes.
   parse_speed.py --nsc NSC [--povray povray] [--examples DIR] [--include DIR] [--jobs N]
 
 nsc: the user+system CPU of `nsc check` per scene (process start-up included), as the corpus
-check runs it. POV-Ray: the "Parse Time" its statistics print for a 1x1 render (its start-up,
-INI reading and rendering excluded, which favours POV-Ray). Only the scenes both programs
+check runs it. POV-Ray: the "Parse Time" its statistics print (its start-up, INI reading and rendering
+excluded, which favours POV-Ray; +Q0 keeps its render short). Both at 160x120, since scenes build what the image size asks
+for. Only the scenes both programs
 parse count. Prints both sums and their ratio; a benchmark, not a test: it always exits 0
 (77 without povray or the examples).
 """
@@ -24,10 +25,16 @@ DEFAULT_EXAMPLES = "/usr/share/doc/povray/examples"
 DEFAULT_INCLUDE = "/usr/share/povray-3.7/include"
 
 
+# Both programs see the same image size: scenes build what image_width and image_height ask for
+# (the mesh_camera demos build a mesh of one camera ray per pixel).
+WIDTH, HEIGHT = 160, 120
+
+
 def nsc_cpu(nsc, scene, include):
     ini = os.path.splitext(scene)[0] + ".ini"
     cmd = [nsc, "check", scene] + ([ini] if os.path.exists(ini) else []) + [
-        "-I", os.path.dirname(scene), "-I", include]
+        "-I", os.path.dirname(scene), "-I", include, "--width", str(WIDTH), "--height",
+        str(HEIGHT)]
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     p = subprocess.run(cmd, capture_output=True, stdin=subprocess.DEVNULL, timeout=120)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -40,12 +47,15 @@ def povray_parse(povray, scene, include):
     ini = os.path.splitext(scene)[0] + ".ini"
     with tempfile.TemporaryDirectory(prefix="nsc-speed-") as work:
         cmd = [povray] + ([ini] if os.path.exists(ini) else []) + [
-            "+I" + scene, "+L" + folder, "+L" + include, "+W1", "+H1", "-A", "-D", "-F",
-            "+WT1", "+SF1", "+EF1"] if os.path.exists(ini) else [
-            povray, "+I" + scene, "+L" + folder, "+L" + include, "+W1", "+H1", "-A", "-D",
-            "-F", "+WT1"]
-        p = subprocess.run(cmd, cwd=folder, capture_output=True, stdin=subprocess.DEVNULL,
-                           timeout=300, env=dict(os.environ, HOME=work))
+            "+I" + scene, "+L" + folder, "+L" + include, "+W%d" % WIDTH, "+H%d" % HEIGHT, "-A",
+            "+Q0", "-D", "-F", "+WT1", "+SF1", "+EF1"] if os.path.exists(ini) else [
+            povray, "+I" + scene, "+L" + folder, "+L" + include, "+W%d" % WIDTH,
+            "+H%d" % HEIGHT, "-A", "+Q0", "-D", "-F", "+WT1"]
+        try:
+            p = subprocess.run(cmd, cwd=folder, capture_output=True, stdin=subprocess.DEVNULL,
+                               timeout=300, env=dict(os.environ, HOME=work))
+        except subprocess.TimeoutExpired:
+            return False, 0.0
     text = (p.stdout + p.stderr).decode("utf-8", "replace")
     m = re.search(r"Parse Time:.*\(([\d.]+) seconds\)", text)
     return p.returncode == 0 and m is not None, float(m.group(1)) if m else 0.0
