@@ -5,7 +5,8 @@
                   [--report FILE] [--jobs N]
 
 Every scene is checked as a POV-Ray user would: `nsc check SCENE [SCENE.ini] -I SCENE_DIR
--I INCLUDE`, with the scene's INI file of the same name when it has one.
+-I INCLUDE --width 160 --height 120`, with the scene's INI file of the same name when it has
+one, at the render stage's image size.
 A scene passes when nsc exits 0. The run fails (exit 1) when
   - a scene listed in the expectations file (the scenes that parsed before) no longer parses,
   - or nsc ends in anything but 0 or 65 (a crash, a signal, a hang past the timeout).
@@ -30,7 +31,10 @@ TIMEOUT_S = 30
 
 
 def check_one(nsc, scene, include):
-    cmd = [nsc, "check", scene, "-I", os.path.dirname(scene), "-I", include]
+    # At 160x120, as the render stage renders: some scenes build what the image size asks for
+    # (the mesh_camera demos a mesh of one traced ray per pixel: 960,000 triangles at 800x600).
+    cmd = [nsc, "check", scene, "-I", os.path.dirname(scene), "-I", include, "--width", "160",
+           "--height", "120"]
     # A scene's .ini of the same name holds its frame settings (portfolio/*.pov index arrays
     # by frame_number): as a POV-Ray user runs it, nsc reads it too.
     ini = os.path.splitext(scene)[0] + ".ini"
@@ -136,7 +140,7 @@ def write_report(path, results, rel):
     clean = sum(1 for _, c, _, w in results if c == 0 and not w)
     out = []
     out.append("## Parsing POV-Ray's example scenes\n")
-    out.append("`nsc check SCENE [SCENE.ini] -I SCENE_DIR -I /usr/share/povray-3.7/include` on the %d scenes "
+    out.append("`nsc check SCENE [SCENE.ini] -I SCENE_DIR -I /usr/share/povray-3.7/include --width 160 --height 120` on the %d scenes "
                "Debian's `povray-examples` installs (`make corpus`, tests/corpus/check_corpus.py; "
                "the ctest `corpus.parse` fails when a scene that parsed no longer does).\n" % total)
     out.append("**%d of %d parse** (%d of them without a warning about an ignored construct).\n"
