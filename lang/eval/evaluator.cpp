@@ -294,24 +294,17 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
         }
         case Item::Kind::Block: {
             const BlockClass c = ClassifyBlock(item.sym);
-            if (c == BlockClass::KeywordOnly) {
-                // camera { mesh_camera { ... } }: the camera type is the keyword its builder
-                // reads (the block's mesh is not used while the type is not drawn).
+            // A list block reads as its keyword followed by the list, so `points Array` and
+            // `points { ... }` look the same to the builder. A keyword-only block is its keyword
+            // alone: `camera { mesh_camera { ... } }` names the camera type (its mesh is not
+            // used while the type is not drawn).
+            if (c == BlockClass::List || c == BlockClass::KeywordOnly) {
                 Elem key;
                 key.isKeyword = true;
                 key.sym = item.sym;
                 key.loc = item.loc;
                 out->push_back(std::move(key));
-                return Flow::Normal;
-            }
-            if (c == BlockClass::List) {
-                // A list block reads as its keyword followed by the list, so `points Array`
-                // and `points { ... }` look the same to the builder.
-                Elem key;
-                key.isKeyword = true;
-                key.sym = item.sym;
-                key.loc = item.loc;
-                out->push_back(std::move(key));
+                if (c == BlockClass::KeywordOnly) return Flow::Normal;
             }
             Elem el;
             el.loc = item.loc;

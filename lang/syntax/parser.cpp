@@ -514,6 +514,17 @@ class Parser {
         return item;
     }
 
+    /// Skips tokens, nested braces balanced, up to the '}' that closes the braces already open
+    /// (left next), or to the end of the file.
+    void SkipToClosingBrace() {
+        int depth = 0;
+        while (!AtEnd() && !(depth == 0 && IsPunct("}"))) {
+            if (IsPunct("{")) ++depth;
+            if (IsPunct("}")) --depth;
+            Next();
+        }
+    }
+
     // A function inside a block: a pattern `pigment { function { x*x + y } }` or the image of
     // `height_field { function 300, 300 { ... } }`. Its body is kept unparsed (it is function
     // syntax, where comparisons stand outside parentheses); the sizes before it are items.
@@ -529,12 +540,7 @@ class Parser {
         }
         const Token open = Peek();
         Expect("{", "to open the function body");
-        int depth = 0;
-        while (!AtEnd() && !(depth == 0 && IsPunct("}"))) {
-            if (IsPunct("{")) ++depth;
-            if (IsPunct("}")) --depth;
-            Next();
-        }
+        SkipToClosingBrace();
         if (!Accept("}")) Fail(open, "'function {' is never closed (missing '}')");
         return item;
     }
@@ -544,11 +550,6 @@ class Parser {
         auto item = MakeItem(Item::Kind::Block, kw.loc);
         item->sym = PrevSym();
         const Token open = Next();  // '{'
-        struct BlockDepth {
-            int& d;
-            explicit BlockDepth(int& depth) : d(depth) { ++d; }
-            ~BlockDepth() { --d; }
-        };
         {
             BlockDepth inBlock(blockDepth_);
             ParseItemsUntilTerminator(item->body, "}");
@@ -847,11 +848,7 @@ class Parser {
         Next();  // '{'
         Next();  // #end
         {
-            struct BlockDepth {
-                int& depth;
-                explicit BlockDepth(int& b) : depth(b) { ++depth; }
-                ~BlockDepth() { --depth; }
-            } inBlock(blockDepth_);
+            BlockDepth inBlock(blockDepth_);
             ParseItemsUntilTerminator(item->body, "}");
         }
         if (!Accept("}"))
@@ -1007,11 +1004,6 @@ class Parser {
         auto item = MakeItem(Item::Kind::Default, d.loc);
         const Token open = Peek();
         Expect("{", "after #default");
-        struct BlockDepth {
-            int& depth;
-            explicit BlockDepth(int& d) : depth(d) { ++depth; }
-            ~BlockDepth() { --depth; }
-        };
         {
             BlockDepth inBlock(blockDepth_);
             ParseItemsUntilTerminator(item->body, "}");
@@ -1082,12 +1074,7 @@ class Parser {
         if (!captured.empty()) {
             item->body.clear();
             pos_ = start;
-            int depth = 0;
-            while (!AtEnd() && !(depth == 0 && IsPunct("}"))) {
-                if (IsPunct("{")) ++depth;
-                if (IsPunct("}")) --depth;
-                Next();
-            }
+            SkipToClosingBrace();
             auto bad = MakeItem(Item::Kind::Unparsed, open.loc);
             bad->extra->deferredErrors = std::move(captured);
             item->body.push_back(std::move(bad));
@@ -1213,6 +1200,13 @@ class Parser {
         }
         e.depth = static_cast<std::uint16_t>(d + 1);
     }
+
+    /// Counts a `keyword { ... }` block being parsed (blockDepth_) while it lives.
+    struct BlockDepth {
+        int& depth;
+        explicit BlockDepth(int& d) : depth(d) { ++depth; }
+        ~BlockDepth() { --depth; }
+    };
 
     struct DepthGuard {
         Parser& p;
