@@ -30,4 +30,5 @@ add_library(nsc_lang STATIC
             syntax/parser.cpp
             syntax/reserved_words.cpp)
 target_include_directories(nsc_lang PUBLIC ${NSC_ROOT})
-target_link_libraries(nsc_lang PUBLIC nsc_scene nsc_warnings)
+# nsc_function: the interpreter of compiled functions, which a scene runs while it is read.
+target_link_libraries(nsc_lang PUBLIC nsc_scene nsc_function nsc_warnings)

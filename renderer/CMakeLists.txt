@@ -3,6 +3,17 @@ add_library(nsc_scene INTERFACE)
 target_include_directories(nsc_scene INTERFACE ${NSC_ROOT})
 target_link_libraries(nsc_scene INTERFACE glm::glm)
 
+# User functions (function/): the interpreter of compiled function programs and POV-Ray's
+# internal functions. Below both `lang` (which runs functions while parsing, as POV-Ray's
+# parser does) and the renderer (isosurfaces, function patterns): pure math on the scene
+# description, so linking it joins neither to the other.
+add_library(nsc_function STATIC
+            function/internal/coordinates.cpp
+            function/internal_functions.cpp
+            function/vm.cpp)
+target_include_directories(nsc_function PUBLIC ${NSC_ROOT})
+target_link_libraries(nsc_function PUBLIC nsc_scene PRIVATE nsc_warnings)
+
 # Image files. The PNG writer is linked into nsc (zlib loads in a millisecond); OpenEXR and
 # OpenImageIO (hundreds of libraries, ~0.3 s before main) live in modules, loaded on the first
 # .exr write (nsc_exr.so) and for comparisons and other formats (nsc_oiio.so).
@@ -80,7 +91,7 @@ add_library(nsc_render STATIC
             render/scene_queries.cpp
             render/shading.cpp)
 target_include_directories(nsc_render PUBLIC ${NSC_ROOT})
-target_link_libraries(nsc_render PUBLIC nsc_scene nsc_warnings Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(nsc_render PUBLIC nsc_scene nsc_function nsc_warnings Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(nsc_render PUBLIC GLM_ENABLE_EXPERIMENTAL)
 
 # OpenSubdiv validation (renderer/validate/): our evaluation against OpenSubdiv's limit surface,

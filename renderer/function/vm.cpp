@@ -1,0 +1,206 @@
+#include "renderer/function/vm.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "renderer/function/internal_functions.h"
+
+namespace nsc::function {
+
+using scene::FunctionProgram;
+using scene::MathFunction;
+
+namespace {
+
+constexpr double kDegreesPerRadian = 57.29577951308232;
+
+// POV-Ray's int(): toward zero.
+double Truncate(double x) {
+    return x < 0 ? std::ceil(x) : std::floor(x);
+}
+
+// select(a, b, c): b when a < 0, else c; select(a, b, c, d): b, c or d as a is <, =, > 0.
+double Select(const double* args, int count) {
+    if (args[0] < 0) return args[1];
+    if (count == 3) return args[2];
+    return args[0] == 0 ? args[2] : args[3];
+}
+
+constexpr int kFixedStack = 64;
+
+}  // namespace
+
+double EvaluateMath(MathFunction function, const double* args, int count) {
+    const double a = args[0];
+    switch (function) {
+        case MathFunction::Abs:
+            return std::fabs(a);
+        case MathFunction::Acos:
+            return std::acos(a);
+        case MathFunction::Acosh:
+            return std::acosh(a);
+        case MathFunction::Asin:
+            return std::asin(a);
+        case MathFunction::Asinh:
+            return std::asinh(a);
+        case MathFunction::Atan:
+            return std::atan(a);
+        case MathFunction::Atan2:
+            return std::atan2(a, args[1]);
+        case MathFunction::Atanh:
+            return std::atanh(a);
+        case MathFunction::Ceil:
+            return std::ceil(a);
+        case MathFunction::Cos:
+            return std::cos(a);
+        case MathFunction::Cosh:
+            return std::cosh(a);
+        case MathFunction::Degrees:
+            return a * kDegreesPerRadian;
+        case MathFunction::Div:
+            return Truncate(a / args[1]);
+        case MathFunction::Exp:
+            return std::exp(a);
+        case MathFunction::Floor:
+            return std::floor(a);
+        case MathFunction::Int:
+            return Truncate(a);
+        case MathFunction::Ln:
+            return std::log(a);
+        case MathFunction::Log:
+            return std::log10(a);
+        case MathFunction::Max:
+            return *std::max_element(args, args + count);
+        case MathFunction::Min:
+            return *std::min_element(args, args + count);
+        case MathFunction::Mod:
+            return std::fmod(a, args[1]);
+        case MathFunction::Pow:
+            return std::pow(a, args[1]);
+        case MathFunction::Radians:
+            return a / kDegreesPerRadian;
+        case MathFunction::Select:
+            return Select(args, count);
+        case MathFunction::Sin:
+            return std::sin(a);
+        case MathFunction::Sinh:
+            return std::sinh(a);
+        case MathFunction::Sqr:
+            return a * a;
+        case MathFunction::Sqrt:
+            return std::sqrt(a);
+        case MathFunction::Tan:
+            return std::tan(a);
+        case MathFunction::Tanh:
+            return std::tanh(a);
+    }
+    return 0;
+}
+
+double Run(const FunctionProgram& program, const double* args, const Context& context) {
+    double fixed[kFixedStack];
+    std::vector<double> grown;
+    double* stack = fixed;
+    if (program.maxStack > kFixedStack) {
+        grown.resize(static_cast<std::size_t>(program.maxStack));
+        stack = grown.data();
+    }
+    int top = 0;  // operands on the stack
+    const auto& code = program.code;
+    for (std::size_t pc = 0; pc < code.size(); ++pc) {
+        const FunctionProgram::Instruction& in = code[pc];
+        switch (in.op) {
+            case FunctionProgram::Op::Constant:
+                stack[top++] = program.constants[static_cast<std::size_t>(in.a)];
+                break;
+            case FunctionProgram::Op::Parameter:
+                stack[top++] = args[in.a];
+                break;
+            case FunctionProgram::Op::Add:
+                --top;
+                stack[top - 1] += stack[top];
+                break;
+            case FunctionProgram::Op::Subtract:
+                --top;
+                stack[top - 1] -= stack[top];
+                break;
+            case FunctionProgram::Op::Multiply:
+                --top;
+                stack[top - 1] *= stack[top];
+                break;
+            case FunctionProgram::Op::Divide:
+                --top;
+                stack[top - 1] /= stack[top];
+                break;
+            case FunctionProgram::Op::Negate:
+                stack[top - 1] = -stack[top - 1];
+                break;
+            case FunctionProgram::Op::Not:
+                stack[top - 1] = stack[top - 1] == 0 ? 1 : 0;
+                break;
+            case FunctionProgram::Op::Less:
+                --top;
+                stack[top - 1] = stack[top - 1] < stack[top] ? 1 : 0;
+                break;
+            case FunctionProgram::Op::LessEqual:
+                --top;
+                stack[top - 1] = stack[top - 1] <= stack[top] ? 1 : 0;
+                break;
+            case FunctionProgram::Op::Greater:
+                --top;
+                stack[top - 1] = stack[top - 1] > stack[top] ? 1 : 0;
+                break;
+            case FunctionProgram::Op::GreaterEqual:
+                --top;
+                stack[top - 1] = stack[top - 1] >= stack[top] ? 1 : 0;
+                break;
+            case FunctionProgram::Op::Equal:
+                --top;
+                stack[top - 1] = stack[top - 1] == stack[top] ? 1 : 0;
+                break;
+            case FunctionProgram::Op::NotEqual:
+                --top;
+                stack[top - 1] = stack[top - 1] != stack[top] ? 1 : 0;
+                break;
+            case FunctionProgram::Op::And:
+                --top;
+                stack[top - 1] = stack[top - 1] != 0 && stack[top] != 0 ? 1 : 0;
+                break;
+            case FunctionProgram::Op::Or:
+                --top;
+                stack[top - 1] = stack[top - 1] != 0 || stack[top] != 0 ? 1 : 0;
+                break;
+            case FunctionProgram::Op::Math:
+                top -= in.b;
+                stack[top] = EvaluateMath(static_cast<MathFunction>(in.a), stack + top, in.b);
+                ++top;
+                break;
+            case FunctionProgram::Op::Internal: {
+                top -= in.b;
+                const InternalFunction* f = FindInternalFunction(in.a);
+                // The compiler emits Internal only for functions the table has.
+                stack[top] = f ? f->evaluate(stack + top, context) : 0.0;
+                ++top;
+                break;
+            }
+            case FunctionProgram::Op::Call: {
+                const FunctionProgram& callee = *program.callees[static_cast<std::size_t>(in.a)];
+                top -= callee.parameterCount;
+                stack[top] = Run(callee, stack + top, context);
+                ++top;
+                break;
+            }
+            case FunctionProgram::Op::JumpIfFalse:
+                --top;
+                if (stack[top] == 0) pc = static_cast<std::size_t>(in.a) - 1;
+                break;
+            case FunctionProgram::Op::Jump:
+                pc = static_cast<std::size_t>(in.a) - 1;
+                break;
+        }
+    }
+    return top > 0 ? stack[top - 1] : 0.0;
+}
+
+}  // namespace nsc::function

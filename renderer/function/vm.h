@@ -1,0 +1,25 @@
+// The interpreter of compiled user functions (renderer/scene/function.h), run while a scene is
+// parsed (F(1, 2, 3) in a #declare) and while it renders (isosurfaces, function patterns).
+//
+// Design note. One small library below both `lang` and the renderer: the language calls it to
+// evaluate functions as POV-Ray's parser does, the renderer to shade and intersect, so a
+// function gives the same value in both places. It depends on the scene description and the
+// noise only; it allocates nothing per call when the program's stack fits the fixed buffer.
+#pragma once
+
+#include "renderer/scene/function.h"
+
+namespace nsc::function {
+
+/// What a program may read besides its arguments: global_settings the internal functions use.
+struct Context {
+    int noiseGenerator = 2;  ///< global_settings { noise_generator N } (POV-Ray's default 2)
+};
+
+/// The value of `program` for `args` (program.parameterCount of them).
+double Run(const scene::FunctionProgram& program, const double* args, const Context& context);
+
+/// The value of a MathFunction for its `count` arguments, as the scene language computes it.
+double EvaluateMath(scene::MathFunction function, const double* args, int count);
+
+}  // namespace nsc::function

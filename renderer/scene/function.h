@@ -1,0 +1,66 @@
+// User functions as data: `function { ... }` compiled to a program for a small stack machine.
+//
+// Design note. POV-Ray compiles every function once, when it is declared, into code for its
+// own virtual machine, and runs that code both while parsing (F(1, 2, 3) in a #declare) and
+// while rendering (isosurfaces, function patterns). nsc does the same: the language compiles
+// a function body into a FunctionProgram (lang/functions/), and the one interpreter both
+// sides run (renderer/function/vm.h) executes it. A program holds everything it needs: its
+// constants (identifiers of the scene are read when the function is declared, as POV-Ray
+// reads them), the programs it calls (shared, never copied) and the internal functions of
+// functions.inc by number. Programs form a DAG: a function can only call functions declared
+// before it, so no call cycle exists and `depth` bounds how deep a call can nest.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace nsc::scene {
+
+/// The built-in functions a function body may call, as in POV-Ray's function syntax.
+enum class MathFunction : std::uint8_t {
+    Abs, Acos, Acosh, Asin, Asinh, Atan, Atan2, Atanh, Ceil, Cos, Cosh, Degrees, Div, Exp,
+    Floor, Int, Ln, Log, Max, Min, Mod, Pow, Radians, Select, Sin, Sinh, Sqr, Sqrt, Tan, Tanh,
+};
+
+struct FunctionProgram {
+    enum class Op : std::uint8_t {
+        Constant,   ///< push constants[a]
+        Parameter,  ///< push argument a
+        Add,
+        Subtract,
+        Multiply,
+        Divide,
+        Negate,
+        Not,  ///< 1 when the operand is 0, else 0
+        Less,
+        LessEqual,
+        Greater,
+        GreaterEqual,
+        Equal,
+        NotEqual,
+        And,
+        Or,
+        Math,         ///< a: MathFunction; pops b arguments (the last on top), pushes the result
+        Internal,     ///< a: internal function number (internal(N)); pops b arguments
+        Call,         ///< a: index into callees; pops that program's parameterCount arguments
+        JumpIfFalse,  ///< pops; when it is 0 continues at instruction a
+        Jump,         ///< continues at instruction a
+    };
+    struct Instruction {
+        Op op = Op::Constant;
+        std::int32_t a = 0;
+        std::int32_t b = 0;
+    };
+
+    std::string name;        ///< for messages: the declared name, or "function"
+    int parameterCount = 3;  ///< x, y, z unless the declaration names its own
+    std::vector<Instruction> code;
+    std::vector<double> constants;
+    std::vector<std::shared_ptr<const FunctionProgram>> callees;
+    int maxStack = 0;  ///< the deepest the operand stack gets while it runs
+    int depth = 1;     ///< 1 + the deepest callee's depth: how deeply its calls nest
+};
+
+}  // namespace nsc::scene
