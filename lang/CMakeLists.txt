@@ -18,8 +18,10 @@ add_library(nsc_lang STATIC
             eval/evaluator.cpp
             eval/expr.cpp
             eval/file_directives.cpp
+            eval/functions.cpp
             eval/scene_queries.cpp
             eval/splines.cpp
+            functions/function_compiler.cpp
             io/file_access.cpp
             io/scene_file.cpp
             lang.cpp

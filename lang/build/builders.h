@@ -29,7 +29,9 @@ constexpr double kMaxMagnitude = 1e30;
 class BlockReader {
   public:
     BlockReader(Evaluator& ev, std::vector<Elem>& elems, SourceLoc loc, const char* what)
-        : ev_(ev), elems_(elems), loc_(loc), what_(what) {}
+        : ev_(ev), elems_(elems), loc_(loc), what_(what) {
+        DropFunctionPatterns();
+    }
 
     bool AtEnd() const { return i_ >= elems_.size(); }
     Elem& Peek() { return elems_[i_]; }
@@ -117,6 +119,21 @@ class BlockReader {
     SourceLoc Loc() const { return loc_; }
 
   private:
+    // A macro whose body is `function { ... }` gives a function value; spliced into a block
+    // (`pigment { StripedPigment(C) }`, as gamma_showcase.pov writes it) that value is the
+    // block's function pattern, which nsc does not draw yet: warned about like the keyword.
+    void DropFunctionPatterns() {
+        for (std::size_t i = 0; i < elems_.size();) {
+            if (!elems_[i].isKeyword && elems_[i].value.kind == ValueKind::Function) {
+                ev_.Unsupported(elems_[i].loc, "function{}",
+                                "'function { ... }' is not supported by nsc and is ignored");
+                elems_.erase(elems_.begin() + static_cast<std::ptrdiff_t>(i));
+            } else {
+                ++i;
+            }
+        }
+    }
+
     Evaluator& ev_;
     std::vector<Elem>& elems_;
     std::size_t i_ = 0;

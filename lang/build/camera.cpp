@@ -197,6 +197,11 @@ void Evaluator::BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc) {
             if (f < 1 || f > 256)
                 Fail(r.Loc(), "global_settings: max_trace_level must be 1 to 256");
             s.maxTraceLevel = static_cast<int>(f);
+        } else if (r.AcceptKeyword("noise_generator")) {
+            double f = r.NextFloat("the noise_generator number");
+            if (f != 1 && f != 2 && f != 3)
+                Fail(r.Loc(), "global_settings: noise_generator must be 1, 2 or 3");
+            s.noiseGenerator = static_cast<int>(f);
         } else if (r.AcceptKeyword("ambient_light")) {
             s.ambientLight = r.NextColor("the ambient_light colour");
         } else if (r.AcceptKeyword("nurbs_method")) {
@@ -209,10 +214,9 @@ void Evaluator::BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc) {
                 r.Next();
             else if (!r.AtEnd())
                 r.Next();
-        } else if (SkipIgnored(
-                       *this, r,
-                       {"adc_bailout", "max_intersections", "number_of_waves", "noise_generator",
-                        "hf_gray_16", "irid_wavelength", "mm_per_unit"})) {
+        } else if (SkipIgnored(*this, r,
+                               {"adc_bailout", "max_intersections", "number_of_waves", "hf_gray_16",
+                                "irid_wavelength", "mm_per_unit"})) {
         } else {
             r.Unexpected();
         }

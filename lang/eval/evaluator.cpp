@@ -58,6 +58,8 @@ const char* KindName(ValueKind kind) {
             return "a file";
         case ValueKind::Spline:
             return "a spline";
+        case ValueKind::Function:
+            return "a function";
     }
     return "a value";
 }
@@ -333,13 +335,16 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
         case Item::Kind::Include:
             Include(item, out);
             return Flow::Normal;
-        case Item::Kind::MacroDef: {
-            Value m;
-            m.kind = ValueKind::Macro;
-            m.ref = &item;
-            Assign(item.sym, std::move(m), false, item.loc);
+        case Item::Kind::MacroDef:
+            if (item.extra->isFunction) {
+                Assign(item.sym, FunctionValue(item, Name(item.sym)), item.isLocal, item.loc);
+            } else {
+                Value m;
+                m.kind = ValueKind::Macro;
+                m.ref = &item;
+                Assign(item.sym, std::move(m), false, item.loc);
+            }
             return Flow::Normal;
-        }
         case Item::Kind::While:
             return RunWhile(item, out);
         case Item::Kind::For:
@@ -557,6 +562,14 @@ void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
         out->push_back(std::move(el));
         return;
     }
+    if (mv->kind == ValueKind::Function) {
+        Elem el;
+        el.loc = call.loc;
+        el.value =
+            CallFunction(call, *std::get<std::shared_ptr<const scene::FunctionProgram>>(mv->ref));
+        out->push_back(std::move(el));
+        return;
+    }
     if (mv->kind != ValueKind::Macro)
         Fail(call.loc, "'" + Name(call.sym) + "' is " + KindName(mv->kind) + ", not a macro");
     const Item& macro = *std::get<const Item*>(mv->ref);
@@ -578,7 +591,9 @@ void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
         // the parameter then names it, and the body calls it.
         const Expr& a = *call.args[i];
         const Value* named = a.kind == Expr::Kind::Ident && !a.parens ? Lookup(a.sym) : nullptr;
-        Value arg = named && named->kind == ValueKind::Macro ? *named : Eval(a);
+        Value arg = named && (named->kind == ValueKind::Macro || named->kind == ValueKind::Function)
+                        ? *named
+                        : Eval(a);
         if (arg.kind == ValueKind::None) Fail(call.args[i]->loc, "macro argument gives no value");
         if (call.args[i]->kind == Expr::Kind::Ident && !call.args[i]->parens)
             byReference.emplace_back(macro.extra->params[i], call.args[i]->sym);

@@ -157,6 +157,14 @@ class Evaluator {
     void MarkUsed(const ItemList& items);
     void MarkUsed(const Expr& e);
     Value CallSpline(const Expr& call, const SplineValue& spline);
+    // ---- function { } (functions.cpp) ----
+    /// The value a function declaration gives: its compiled program, or (for the bodies nsc
+    /// keeps as macros: transform functions, bodies that did not parse) the macro itself.
+    Value FunctionValue(const Item& definition, const std::string& name);
+    /// F(a, b, c) of a compiled function, run now.
+    Value CallFunction(const Expr& call, const scene::FunctionProgram& program);
+    /// An identifier as a function body names it (the compiler's view of the symbol table).
+    const Value* LookupForFunction(Sym s) { return Lookup(s); }
     // ---- trace(), inside(), min_extent(), max_extent() (scene_queries.cpp) ----
     Value EvalSceneQuery(const Expr& e);
     /// The renderer's handle of the object `arg` gives, added at its first query.

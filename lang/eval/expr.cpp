@@ -186,16 +186,12 @@ Value Evaluator::Eval(const Expr& e) {
             if (!deprecated_.empty()) WarnIfDeprecated(e.sym, e.loc);
             return *v;
         }
-        case Expr::Kind::Function: {
+        case Expr::Kind::Function:
             if (e.extra->block->kind != Item::Kind::MacroDef)
                 Fail(e.loc,
                      "a spline function cannot be passed as a macro argument; declare "
                      "it and pass its name");
-            Value f;
-            f.kind = ValueKind::Macro;
-            f.ref = static_cast<const Item*>(e.extra->block.get());
-            return f;
-        }
+            return FunctionValue(*e.extra->block, "function");
         case Expr::Kind::Unary:
             return EvalUnary(e);
         case Expr::Kind::Binary:

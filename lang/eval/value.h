@@ -13,6 +13,7 @@
 
 #include "lang/syntax/ast.h"
 #include "renderer/scene/description.h"
+#include "renderer/scene/function.h"
 
 namespace nsc::lang {
 
@@ -31,9 +32,10 @@ enum class ValueKind {
     Camera,
     Transform,
     Macro,
-    Ignored,  ///< a declared block nsc ignores (normal, color_map, ...): using it does nothing
-    File,     ///< a file opened by #fopen
-    Spline,   ///< spline { ... }, called as S(t)
+    Ignored,   ///< a declared block nsc ignores (normal, color_map, ...): using it does nothing
+    File,      ///< a file opened by #fopen
+    Spline,    ///< spline { ... }, called as S(t)
+    Function,  ///< function { ... } compiled: a scene::FunctionProgram, called as F(x, y, z)
 };
 
 const char* KindName(ValueKind kind);
@@ -96,7 +98,7 @@ struct Value {
                  std::shared_ptr<const scene::Finish>, std::shared_ptr<const scene::Texture>,
                  std::shared_ptr<const scene::Interior>, std::shared_ptr<const CameraValue>,
                  std::shared_ptr<const glm::dmat4>, const Item*, std::shared_ptr<SceneFile>,
-                 std::shared_ptr<const SplineValue>>
+                 std::shared_ptr<const SplineValue>, std::shared_ptr<const scene::FunctionProgram>>
         ref;
 
     static Value Float(double f) {

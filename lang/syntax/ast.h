@@ -191,6 +191,8 @@ struct ItemExtra {
     /// A block whose keyword a condition chooses (`#if (C) merge { #else union { #end ... }`,
     /// as shapes.inc writes it): the keyword when exprs[0] is false.
     Sym elseKeyword = 0;
+    /// A MacroDef made by `function [(params)] { body }`: its value is a compiled function.
+    bool isFunction = false;
 };
 
 /// One parsed file.

@@ -459,6 +459,12 @@ class Parser {
             }
             if (blockDepth_ > 0 && tok.text == "function" && !IsPunct("(", 1))
                 return ParseFunctionInBlock();
+            if (tok.text == "function" && (IsPunct("{", 1) || IsPunct("(", 1))) {
+                // A macro body that is a function (math.inc's fn_Gradient): its value.
+                auto item = MakeItem(Item::Kind::Expr, tok.loc);
+                item->expr = ParseAnonymousFunction();
+                return item;
+            }
             if (tok.text == "default" && IsPunct("{", 1)) {
                 // POV-Ray's older `default { ... }`, the same as #default.
                 Next();
@@ -1015,6 +1021,16 @@ class Parser {
         return item;
     }
 
+    // `function (x) { ... }` where a value is expected: a macro argument or a macro's value.
+    ExprPtr ParseAnonymousFunction() {
+        auto f = MakeExpr(Expr::Kind::Function, Peek().loc);
+        auto decl = MakeItem(Item::Kind::Declare, Peek().loc);
+        decl->sym = names_.Intern("function");
+        f->extra = std::make_unique<ExprExtra>();
+        f->extra->block = ParseFunction(std::move(decl));
+        return f;
+    }
+
     // `#declare F = function (a, b) { expr }` becomes a macro whose body is the expression,
     // so F(1, 2) evaluates it (default parameters x, y, z, as in POV-Ray). A body that is not
     // a plain expression (pattern functions, internal f_* functions' special syntax) is kept
@@ -1035,6 +1051,8 @@ class Parser {
         }
         auto item = MakeItem(Item::Kind::MacroDef, decl->loc);
         item->sym = decl->sym;
+        item->isLocal = decl->isLocal;
+        item->extra->isFunction = true;
         if (Accept("(")) {
             if (!IsPunct(")")) {
                 do {
@@ -1596,12 +1614,7 @@ class Parser {
                     // A macro argument may be a block: M(transform { ... }) as in POV-Ray.
                     if (IsIdent("function") && (IsPunct("(", 1) || IsPunct("{", 1))) {
                         // Graph(function (x) { sgn(x) }, 300, Red): an anonymous function.
-                        auto f = MakeExpr(Expr::Kind::Function, Peek().loc);
-                        auto decl = MakeItem(Item::Kind::Declare, Peek().loc);
-                        decl->sym = names_.Intern("function");
-                        f->extra = std::make_unique<ExprExtra>();
-                        f->extra->block = ParseFunction(std::move(decl));
-                        e->args.push_back(std::move(f));
+                        e->args.push_back(ParseAnonymousFunction());
                     } else if (Peek().kind == TokenKind::Identifier && Peek().text != "array" &&
                                IsPunct("{", 1)) {
                         e->args.push_back(ParseDeclValue());

@@ -13,8 +13,6 @@ using scene::MathFunction;
 
 namespace {
 
-constexpr double kDegreesPerRadian = 57.29577951308232;
-
 // POV-Ray's int(): toward zero.
 double Truncate(double x) {
     return x < 0 ? std::ceil(x) : std::floor(x);
@@ -57,7 +55,7 @@ double EvaluateMath(MathFunction function, const double* args, int count) {
         case MathFunction::Cosh:
             return std::cosh(a);
         case MathFunction::Degrees:
-            return a * kDegreesPerRadian;
+            return a * 180.0 / M_PI;  // as the scene language computes them
         case MathFunction::Div:
             return Truncate(a / args[1]);
         case MathFunction::Exp:
@@ -79,7 +77,7 @@ double EvaluateMath(MathFunction function, const double* args, int count) {
         case MathFunction::Pow:
             return std::pow(a, args[1]);
         case MathFunction::Radians:
-            return a / kDegreesPerRadian;
+            return a * (M_PI / 180.0);
         case MathFunction::Select:
             return Select(args, count);
         case MathFunction::Sin:

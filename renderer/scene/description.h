@@ -249,6 +249,8 @@ struct Settings {
     double assumedGamma = 1.0;
     bool assumedGammaSet = false;
     int maxTraceLevel = 5;
+    int noiseGenerator =
+        2;  ///< POV-Ray's noise: 1 original, 2 range-corrected, 3 Perlin's improved
     Color ambientLight{1, 1, 1};
     Color background{0, 0, 0};
     NurbsMethod nurbsMethod = NurbsMethod::Default;      ///< camera rays

@@ -19,10 +19,12 @@
 namespace nsc::scene {
 
 /// The built-in functions a function body may call, as in POV-Ray's function syntax.
+// clang-format off
 enum class MathFunction : std::uint8_t {
-    Abs, Acos, Acosh, Asin, Asinh, Atan, Atan2, Atanh, Ceil, Cos, Cosh, Degrees, Div, Exp,
-    Floor, Int, Ln, Log, Max, Min, Mod, Pow, Radians, Select, Sin, Sinh, Sqr, Sqrt, Tan, Tanh,
+    Abs, Acos, Acosh, Asin, Asinh, Atan, Atan2, Atanh, Ceil, Cos, Cosh, Degrees, Div, Exp, Floor,
+    Int, Ln, Log, Max, Min, Mod, Pow, Radians, Select, Sin, Sinh, Sqr, Sqrt, Tan, Tanh,
 };
+// clang-format on
 
 struct FunctionProgram {
     enum class Op : std::uint8_t {
@@ -61,6 +63,9 @@ struct FunctionProgram {
     std::vector<std::shared_ptr<const FunctionProgram>> callees;
     int maxStack = 0;  ///< the deepest the operand stack gets while it runs
     int depth = 1;     ///< 1 + the deepest callee's depth: how deeply its calls nest
+    /// Not empty: the function cannot run (an internal function nsc lacks), and this says why.
+    /// Declaring it is no error (functions.inc declares them all); calling it is.
+    std::string unavailable;
 };
 
 }  // namespace nsc::scene
