@@ -8,7 +8,15 @@ target_link_libraries(nsc_scene INTERFACE glm::glm)
 # parser does) and the renderer (isosurfaces, function patterns): pure math on the scene
 # description, so linking it joins neither to the other.
 add_library(nsc_function STATIC
+            function/internal/algebraic_surfaces.cpp
+            function/internal/blobs.cpp
             function/internal/coordinates.cpp
+            function/internal/helices.cpp
+            function/internal/pattern.cpp
+            function/internal/periodic.cpp
+            function/internal/plane_curves.cpp
+            function/internal/solids.cpp
+            function/internal/tori.cpp
             function/internal_functions.cpp
             function/vm.cpp)
 target_include_directories(nsc_function PUBLIC ${NSC_ROOT})
