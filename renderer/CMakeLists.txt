@@ -34,6 +34,14 @@ target_include_directories(nsc_oiio PRIVATE ${NSC_ROOT})
 target_link_libraries(nsc_oiio PRIVATE nsc_warnings PkgConfig::OIIO)
 set_target_properties(nsc_oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# POV-Ray's noise and turbulence (texture/noise.cpp): pure math on GLM, a library of its own
+# because the language links it too (vturbulence() is evaluated while parsing, as in POV-Ray).
+# No FMA contraction: its values match POV-Ray's only with every product and sum rounded apart.
+add_library(nsc_noise STATIC texture/noise.cpp)
+target_include_directories(nsc_noise PUBLIC ${NSC_ROOT})
+target_link_libraries(nsc_noise PUBLIC glm::glm PRIVATE nsc_warnings)
+target_compile_options(nsc_noise PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+
 # The renderer proper: geometry, NURBS kernel, acceleration, intersection methods, shading.
 add_library(nsc_render STATIC
             math/roots.cpp
@@ -80,7 +88,8 @@ add_library(nsc_render STATIC
             render/scene_queries.cpp
             render/shading.cpp)
 target_include_directories(nsc_render PUBLIC ${NSC_ROOT})
-target_link_libraries(nsc_render PUBLIC nsc_scene nsc_warnings Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(nsc_render PUBLIC nsc_scene nsc_noise nsc_warnings Threads::Threads
+                      ${CMAKE_DL_LIBS})
 target_compile_definitions(nsc_render PUBLIC GLM_ENABLE_EXPERIMENTAL)
 
 # OpenSubdiv validation (renderer/validate/): our evaluation against OpenSubdiv's limit surface,
