@@ -1,7 +1,8 @@
 # The scene language, by phase: syntax/ (lexer, parser, AST), eval/ (evaluator, expressions,
 # built-ins, blocks), io/ (the files a scene may read), build/ (values to the scene
 # description: objects and the shape table, textures, transforms, camera and settings).
-# Depends on the scene description only.
+# Depends on the scene description, and on nsc_noise: the language needs POV-Ray's noise while
+# parsing, as POV-Ray's parser does (vturbulence()).
 add_library(nsc_lang STATIC
             build/builders.cpp
             build/camera.cpp
@@ -30,4 +31,4 @@ add_library(nsc_lang STATIC
             syntax/parser.cpp
             syntax/reserved_words.cpp)
 target_include_directories(nsc_lang PUBLIC ${NSC_ROOT})
-target_link_libraries(nsc_lang PUBLIC nsc_scene nsc_warnings)
+target_link_libraries(nsc_lang PUBLIC nsc_scene nsc_warnings PRIVATE nsc_noise)

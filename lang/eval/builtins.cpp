@@ -1,5 +1,7 @@
 // Built-in functions and constants, with POV-Ray 3.7's exact semantics where output depends
 // on them (str() formatting, the rand()/seed() generator, vrotate's rotation order).
+#include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +11,7 @@
 
 #include "lang/build/builders.h"
 #include "lang/eval/evaluator.h"
+#include "renderer/texture/noise.h"
 
 namespace nsc::lang {
 
@@ -19,6 +22,11 @@ double Clamp(double f, double lo, double hi) {
 }
 int ToInt(double f) {
     return std::isfinite(f) ? static_cast<int>(Clamp(f, -2e9, 2e9)) : 0;
+}
+// POV-Ray's (int) cast as its x86-64 build performs it: truncation, and INT_MIN for NaN and
+// beyond int's range (so vturbulence's Octaves 1e10 is INT_MIN there, then held to 1).
+int PovrayIntCast(double f) {
+    return f > -2147483649.0 && f < 2147483648.0 ? static_cast<int>(f) : INT_MIN;
 }
 
 // |v| without overflow: the plain formula first (bit for bit what it always gave), and only
@@ -289,6 +297,21 @@ Value Evaluator::EvalVectorBuiltin(const Expr& e) {
             if (axisLength == 0) Fail(e.args[1]->loc, "vaxis_rotate: zero-length axis");
             glm::dmat4 m = glm::rotate(glm::dmat4(1.0), deg * M_PI / 180.0, axis / axisLength);
             return Value::Vec3(glm::dvec3(m * glm::dvec4(a, 1.0)));
+        }
+        case Builtin::Vturbulence: {
+            // vturbulence(Lambda, Omega, Octaves, A): POV-Ray's DTurbulence at A. It ignores
+            // global_settings' noise_generator (POV-Ray's vector noise has the original lattice
+            // only), and holds Octaves, truncated, to 1..10 without a word, as POV-Ray does.
+            const double lambda = call.F(0), omega = call.F(1);
+            const int octaves = std::clamp(PovrayIntCast(call.F(2)), 1, 10);
+            const glm::dvec3 a = call.V(3);
+            const glm::dvec3 turbulence = texture::VectorTurbulence(a, octaves, lambda, omega);
+            if (!std::isfinite(turbulence.x) || !std::isfinite(turbulence.y) ||
+                !std::isfinite(turbulence.z))
+                call.OutOfDomain(
+                    "the turbulence is not finite: A, or its last octave's point A * " +
+                    ("Lambda^" + std::to_string(octaves - 1)) + ", is not");
+            return Value::Vec3(turbulence);
         }
         case Builtin::TransformPoint: {
             // A transform function, as transforms.inc's vtransform() declares one.

@@ -63,7 +63,7 @@ enum class Builtin : std::int16_t {
     Mod, Div, Min, Max, Select, Bitwise_And, Bitwise_Or, Bitwise_Xor, Rand, Seed,
     LastNumber = Seed,
     // vectors
-    Vlength, Vnormalize, Vdot, Vcross, Vrotate, VaxisRotate,
+    Vlength, Vnormalize, Vdot, Vcross, Vrotate, VaxisRotate, Vturbulence,
     TransformPoint,  ///< the body of `function { transform { ... } }`: (block, x, y, z)
     LastVector = TransformPoint,
     // strings

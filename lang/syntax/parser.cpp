@@ -24,6 +24,9 @@ struct BuiltinInfo {
     const char* name;
     Builtin id;
     int minArgs, maxArgs;  ///< -1,-1: a constant (no parentheses)
+    /// POV-Ray reads this one's arguments with its optional comma: any comma between them may
+    /// be left out, and one may trail the last. The others need their commas.
+    bool optionalCommas = false;
 };
 
 const BuiltinInfo kBuiltins[] = {
@@ -64,6 +67,7 @@ const BuiltinInfo kBuiltins[] = {
     {"vcross", Builtin::Vcross, 2, 2},
     {"vrotate", Builtin::Vrotate, 2, 2},
     {"vaxis_rotate", Builtin::VaxisRotate, 3, 3},
+    {"vturbulence", Builtin::Vturbulence, 4, 4, true},
     {"str", Builtin::Str, 3, 3},
     {"vstr", Builtin::Vstr, 5, 5},
     {"concat", Builtin::Concat, 1, 100000},
@@ -1560,9 +1564,13 @@ class Parser {
                 }
             } else if (!IsPunct(")")) {
                 ++parenDepth_;
+                const auto another = [&] {
+                    if (!info.optionalCommas) return Accept(",");
+                    return (Accept(",") && !IsPunct(")")) || StartsOperand();
+                };
                 do {
                     e->args.push_back(ParseExpr());
-                } while (Accept(","));
+                } while (another());
                 --parenDepth_;
             }
             inVector_ = saved;

@@ -81,14 +81,14 @@ constexpr std::string_view kReserved[] = {
 // Reserved words that are not block vocabulary: the parser reads them by name elsewhere
 // (directives, `#fopen` modes, built-ins and colour keywords are in their own tables), or they
 // belong to expressions and function bodies (`sqr`, `sum`, `internal`), or to colour forms
-// and noise functions that are their own pieces of work (`srgb`, `vturbulence`).
+// that are their own piece of work (`srgb`).
 constexpr std::string_view kNotBlockWords[] = {
-    "append",   "array",      "break",    "case",        "datetime", "debug",  "declare",
-    "default",  "deprecated", "else",     "elseif",      "end",      "error",  "fclose",
-    "fopen",    "for",        "function", "if",          "ifdef",    "ifndef", "include",
-    "internal", "local",      "macro",    "now",         "prod",     "range",  "read",
-    "render",   "sqr",        "srgb",     "srgbf",       "srgbft",   "srgbt",  "statistics",
-    "sum",      "switch",     "undef",    "vturbulence", "warning",  "while",  "write",
+    "append",   "array",      "break",    "case",    "datetime", "debug",  "declare",
+    "default",  "deprecated", "else",     "elseif",  "end",      "error",  "fclose",
+    "fopen",    "for",        "function", "if",      "ifdef",    "ifndef", "include",
+    "internal", "local",      "macro",    "now",     "prod",     "range",  "read",
+    "render",   "sqr",        "srgb",     "srgbf",   "srgbft",   "srgbt",  "statistics",
+    "sum",      "switch",     "undef",    "warning", "while",    "write",
 };
 
 }  // namespace
