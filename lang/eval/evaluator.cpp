@@ -573,10 +573,14 @@ void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
     if (mv->kind != ValueKind::Macro)
         Fail(call.loc, "'" + Name(call.sym) + "' is " + KindName(mv->kind) + ", not a macro");
     const Item& macro = *std::get<const Item*>(mv->ref);
-    if (macro.extra->params.size() != call.args.size())
-        Fail(call.loc, "macro '" + Name(call.sym) + "' takes " +
-                           std::to_string(macro.extra->params.size()) + " argument(s), " +
-                           std::to_string(call.args.size()) + " given");
+    std::vector<std::pair<const Expr*, Value>> split;  // arguments the count made us re-read
+    if (macro.extra->params.size() != call.args.size()) {
+        split = SplitMacroArguments(call, macro.extra->params.size());
+        if (split.size() != macro.extra->params.size())
+            Fail(call.loc, "macro '" + Name(call.sym) + "' takes " +
+                               std::to_string(macro.extra->params.size()) + " argument(s), " +
+                               std::to_string(call.args.size()) + " given");
+    }
     CheckStack(call.loc, "macro calls", callStack_.size());
     StepMemory(call.loc, "in macro calls");
     if (static_cast<int>(callStack_.size()) >= options_.limits.maxMacroDepth)
@@ -586,14 +590,14 @@ void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
     Scope scope;
     scope.isMacro = true;
     std::vector<std::pair<Sym, Sym>> byReference;  // parameter -> caller identifier
-    for (std::size_t i = 0; i < call.args.size(); ++i) {
-        // A function (or macro) passed by name, `fn_Gradient(fn_test)`, as POV-Ray allows:
-        // the parameter then names it, and the body calls it.
-        const Expr& a = *call.args[i];
-        const Value* named = a.kind == Expr::Kind::Ident && !a.parens ? Lookup(a.sym) : nullptr;
-        Value arg = named && (named->kind == ValueKind::Macro || named->kind == ValueKind::Function)
-                        ? *named
-                        : Eval(a);
+    for (std::size_t i = 0; i < split.size(); ++i) {
+        const Expr& a = *split[i].first;
+        if (a.kind == Expr::Kind::Ident && !a.parens)
+            byReference.emplace_back(macro.extra->params[i], a.sym);
+        scope.vars[macro.extra->params[i]] = std::move(split[i].second);
+    }
+    for (std::size_t i = 0; split.empty() && i < call.args.size(); ++i) {
+        Value arg = EvalMacroArgument(*call.args[i]);
         if (arg.kind == ValueKind::None) Fail(call.args[i]->loc, "macro argument gives no value");
         if (call.args[i]->kind == Expr::Kind::Ident && !call.args[i]->parens)
             byReference.emplace_back(macro.extra->params[i], call.args[i]->sym);
@@ -612,6 +616,49 @@ void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
     scopes_.pop_back();
     for (auto& [sym, value] : results)
         if (Value* target = Lookup(sym)) *target = std::move(value);
+}
+
+Value Evaluator::EvalMacroArgument(const Expr& a) {
+    // A function (or macro) passed by name, `fn_Gradient(fn_test)`, as POV-Ray allows: the
+    // parameter then names it, and the body calls it.
+    const Value* named = a.kind == Expr::Kind::Ident && !a.parens ? Lookup(a.sym) : nullptr;
+    if (named && (named->kind == ValueKind::Macro || named->kind == ValueKind::Function))
+        return *named;
+    return Eval(a);
+}
+
+// POV-Ray reads a macro argument by the type of its value: in `Align_Object(Center_Object(O,
+// x) -y, <0, 0, 0>)` (incdemo/shapes.pov) the object ends the first argument, and `-y` is the
+// second, though the commas are optional. nsc's parser cannot know the type, so `M(...) -y`
+// becomes one subtraction; when a call has too few arguments, such a subtraction (or sum)
+// whose left side gives no number is read as two. Every argument is evaluated once, in order.
+std::vector<std::pair<const Expr*, Value>> Evaluator::SplitMacroArguments(const Expr& call,
+                                                                          std::size_t wanted) {
+    std::vector<std::pair<const Expr*, Value>> args;
+    std::size_t missing = wanted > call.args.size() ? wanted - call.args.size() : 0;
+    for (const ExprPtr& a : call.args) {
+        const bool candidate = missing > 0 && a->kind == Expr::Kind::Binary && !a->parens &&
+                               (a->op == '-' || a->op == '+') &&
+                               a->args[0]->kind == Expr::Kind::Call &&
+                               a->args[0]->builtin == Builtin::None;
+        if (!candidate) {
+            args.emplace_back(a.get(), EvalMacroArgument(*a));
+            continue;
+        }
+        Value left = Eval(*a->args[0]);
+        if (left.IsNumeric() || left.kind == ValueKind::None) return {};  // a real subtraction
+        Value right = Eval(*a->args[1]);
+        if (a->op == '-') {
+            if (!right.IsNumeric())
+                Fail(a->args[1]->loc,
+                     std::string("operator '-' needs a number, got ") + KindName(right.kind));
+            for (int i = 0; i < right.n; ++i) right.num[i] = -right.num[i];
+        }
+        args.emplace_back(a->args[0].get(), std::move(left));
+        args.emplace_back(a->args[1].get(), std::move(right));
+        --missing;
+    }
+    return args;
 }
 
 Value Evaluator::EvalMacroValue(const Expr& e) {

@@ -83,6 +83,9 @@ class Evaluator {
     Flow RunWhile(const Item& item, std::vector<Elem>* out);
     Flow RunSwitch(const Item& item, std::vector<Elem>* out);
     void CallMacro(const Expr& call, std::vector<Elem>* out);
+    Value EvalMacroArgument(const Expr& a);
+    std::vector<std::pair<const Expr*, Value>> SplitMacroArguments(const Expr& call,
+                                                                   std::size_t wanted);
 
     // symbols
     Value* Lookup(Sym s);

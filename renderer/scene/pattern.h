@@ -1,0 +1,72 @@
+// Patterns as data: what `pattern { gradient x scale 2 turbulence 0.3 }` says, resolved.
+//
+// Design note. A pattern maps a point to a number in [0, 1]; pigments, normals, maps and
+// `function { pattern { ... } }` all read it through the one evaluator
+// (renderer/texture/pattern_value.h), so a pattern's value is the same wherever a scene uses
+// it, and equal to POV-Ray's. Everything is resolved here: the transforms are one matrix, the
+// turbulence is its numbers, the wave shape is an enum; the evaluator keeps no state.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace nsc::scene {
+
+struct Pattern {
+    /// POV-Ray's continuous patterns (and the block patterns' values: checker 0/1, hexagon
+    /// 0/0.5/1, brick 0/1), by their keyword.
+    enum class Kind {
+        Agate,
+        Boxed,
+        Bozo,
+        Brick,
+        Bumps,
+        Checker,
+        Cylindrical,
+        Dents,
+        Gradient,
+        Granite,
+        Hexagon,
+        Leopard,
+        Marble,
+        Onion,
+        Planar,
+        Radial,
+        Ripples,
+        Spherical,
+        Spiral1,
+        Spiral2,
+        Spotted,
+        Waves,
+        Wood,
+        Wrinkles,
+    };
+    /// How the value is shaped after the pattern computes it (POV-Ray's wave types).
+    enum class Wave { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
+
+    Kind kind = Kind::Bozo;
+    glm::dvec3 gradient{1, 0, 0};  ///< gradient's direction
+    double agateTurbulence = 1.0;  ///< agate_turb
+    int arms = 0;                  ///< spiral1 / spiral2: the number of arms
+    glm::dvec3 brickSize{8, 3, 4.5};
+    double mortar = 0.5;
+
+    // Turbulence (POV-Ray's classic turbulence warp, or the patterns that use it inside).
+    bool hasTurbulence = false;
+    glm::dvec3 turbulence{0, 0, 0};
+    int octaves = 6;
+    double omega = 0.5;
+    double lambda = 2.0;
+
+    double frequency = 1.0;
+    double phase = 0.0;
+    Wave wave = Wave::Ramp;
+    double waveExponent = 1.0;  ///< poly_wave's exponent
+
+    /// 0: global_settings' noise_generator; else the pattern's own (1, 2 or 3).
+    int noiseGenerator = 0;
+    /// Maps the point asked about to pattern space (the inverse of the pattern's transforms).
+    glm::dmat4 patternFromPoint{1.0};
+};
+
+}  // namespace nsc::scene

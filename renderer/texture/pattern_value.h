@@ -1,0 +1,18 @@
+// The value of a pattern at a point, as POV-Ray computes it: the one place pigments, normals,
+// maps and `function { pattern { ... } }` ask (renderer/scene/pattern.h says what a pattern
+// holds). Pure and thread-safe; built into nsc_patterns, which the function interpreter links.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "renderer/scene/pattern.h"
+
+namespace nsc::texture {
+
+/// The pattern's value in [0, 1] at `point` (before patternFromPoint), with the wave shape,
+/// frequency and phase applied; `globalNoiseGenerator` is global_settings' noise_generator,
+/// used when the pattern names none.
+double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
+                    int globalNoiseGenerator);
+
+}  // namespace nsc::texture
