@@ -141,41 +141,26 @@ void Diagnostics::UserWarning(SourceLoc loc, const std::string& message) {
 }
 
 void Diagnostics::Debug(std::string_view text) {
-    // POV-Ray's console wraps at 80 columns. When a character would be the 81st, it breaks at
-    // the last space of this message's part of the line counting that character (the space
-    // starts the next line; a space that begins the message does not count) when that space
-    // stands past column 60 (within the last 19 columns), else hard at 80.
-    std::string out, line;
-    std::size_t col0 = static_cast<std::size_t>(debugColumn_);
+    // POV-Ray's console wraps at 80 columns. When a character would be the 81st, the line
+    // breaks at its last space (the space starts the next line), whichever #debug wrote it,
+    // when that space stands past column 60 (within the last 19 columns); else hard at 80.
+    // pendingDebug_ holds the line being written (POV-Ray's debug stream prints whole lines
+    // only: a partial line waits for its newline, and one still open when parsing ends is lost).
     for (char c : text) {
         if (c == '\n' || c == '\r') {
-            out += line;
-            out += '\n';
-            line.clear();
-            col0 = 0;
+            pendingDebug_ += '\n';
             continue;
         }
-        if (col0 + line.size() >= 80) {
-            line += c;
-            std::size_t sp = line.rfind(' ');
-            if (sp != std::string::npos && sp > 0 && col0 + sp > 60) {
-                out.append(line, 0, sp);
-                line.erase(0, sp);
-            } else {
-                out.append(line, 0, line.size() - 1);
-                line.erase(0, line.size() - 1);
-            }
-            out += '\n';
-            col0 = 0;
-            continue;
+        const std::size_t lineStart = pendingDebug_.rfind('\n') + 1;  // npos + 1 == 0
+        if (pendingDebug_.size() - lineStart >= 80) {
+            const std::size_t sp = pendingDebug_.rfind(' ');
+            if (sp != std::string::npos && sp > lineStart && sp - lineStart > 60)
+                pendingDebug_.insert(sp, 1, '\n');
+            else
+                pendingDebug_ += '\n';
         }
-        line += c;
+        pendingDebug_ += c;
     }
-    out += line;
-    debugColumn_ = static_cast<int>(col0 + line.size());
-    // POV-Ray's debug stream prints whole lines only: a partial line waits for its newline
-    // (messages of other kinds go out before it) and one still open when parsing ends is lost.
-    pendingDebug_ += out;
     std::size_t lastNewline = pendingDebug_.rfind('\n');
     if (lastNewline == std::string::npos) return;
     sink_(Diagnostic{Diagnostic::Severity::Debug, pendingDebug_.substr(0, lastNewline + 1)});
@@ -184,7 +169,6 @@ void Diagnostics::Debug(std::string_view text) {
 
 void Diagnostics::DropPartialDebugLine() {
     pendingDebug_.clear();
-    debugColumn_ = 0;
 }
 
 }  // namespace nsc::lang

@@ -86,7 +86,6 @@ class Diagnostics {
     const SourceManager& sources_;
     const DiagnosticSink& sink_;
     int errors_ = 0, warnings_ = 0;
-    int debugColumn_ = 0;
     std::string pendingDebug_;  ///< #debug text after the last newline, not yet printed
 };
 

@@ -20,7 +20,7 @@ add_library(nsc_function STATIC
             function/internal_functions.cpp
             function/vm.cpp)
 target_include_directories(nsc_function PUBLIC ${NSC_ROOT})
-target_link_libraries(nsc_function PUBLIC nsc_scene PRIVATE nsc_noise nsc_warnings)
+target_link_libraries(nsc_function PUBLIC nsc_scene PRIVATE nsc_noise nsc_patterns nsc_warnings)
 
 # Image files. The PNG writer is linked into nsc (zlib loads in a millisecond); OpenEXR and
 # OpenImageIO (hundreds of libraries, ~0.3 s before main) live in modules, loaded on the first
@@ -60,6 +60,14 @@ add_library(nsc_noise STATIC texture/noise.cpp)
 target_include_directories(nsc_noise PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_noise PUBLIC glm::glm PRIVATE nsc_warnings)
 target_compile_options(nsc_noise PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+
+# Pattern values (texture/pattern_value.cpp, texture/patterns/): what every pattern computes at
+# a point, pure math on the description and the noise; the function interpreter asks it for
+# `function { pattern { } }`, so it sits below both lang and the renderer.
+add_library(nsc_patterns STATIC texture/pattern_value.cpp)
+target_include_directories(nsc_patterns PUBLIC ${NSC_ROOT})
+target_link_libraries(nsc_patterns PUBLIC nsc_scene PRIVATE nsc_noise nsc_warnings)
+target_compile_options(nsc_patterns PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 
 # The renderer proper: geometry, NURBS kernel, acceleration, intersection methods, shading.
 add_library(nsc_render STATIC

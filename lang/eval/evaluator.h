@@ -141,6 +141,9 @@ class Evaluator {
     Value BuildCamera(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildTransform(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildList(std::vector<Elem>& elems, SourceLoc loc);
+    /// pattern { } (patterns.cpp). What nsc cannot compute yet (a pattern or modifier) is named
+    /// in `unevaluated`; the function then gives 0, with a warning where it is called.
+    scene::Pattern BuildPattern(std::vector<Elem>& elems, SourceLoc loc, std::string* unevaluated);
     void BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc);
     void BuildBackground(std::vector<Elem>& elems, SourceLoc loc);
     /// #default: the texture, pigment or finish later textures and objects start from.
@@ -164,6 +167,8 @@ class Evaluator {
     /// The value a function declaration gives: its compiled program, or (for the bodies nsc
     /// keeps as macros: transform functions, bodies that did not parse) the macro itself.
     Value FunctionValue(const Item& definition, const std::string& name);
+    std::shared_ptr<const scene::FunctionProgram> PatternFunction(const Item& block,
+                                                                  const std::string& name);
     /// F(a, b, c) of a compiled function, run now.
     Value CallFunction(const Expr& call, const scene::FunctionProgram& program);
     /// An identifier as a function body names it (the compiler's view of the symbol table).

@@ -22,12 +22,45 @@ Value Evaluator::FunctionValue(const Item& definition, const std::string& name) 
         return v;
     }
     v.kind = ValueKind::Function;
+    if (body.expr->kind == Expr::Kind::Block) {
+        v.ref = PatternFunction(*body.expr->extra->block, name);
+        return v;
+    }
     v.ref = CompileFunction(*this, definition, name);
     return v;
 }
 
+// function { pattern { ... } }: x, y, z to the pattern's value (0 for a pattern nsc lacks).
+std::shared_ptr<const scene::FunctionProgram> Evaluator::PatternFunction(const Item& block,
+                                                                         const std::string& name) {
+    using Op = scene::FunctionProgram::Op;
+    std::vector<Elem> elems;
+    Expand(block.body, &elems);
+    std::string unevaluated;
+    scene::Pattern pattern = BuildPattern(elems, block.loc, &unevaluated);
+    auto program = std::make_shared<scene::FunctionProgram>();
+    program->name = name;
+    program->parameterCount = 3;
+    if (!unevaluated.empty()) {
+        program->unevaluated = unevaluated;
+        program->constants.push_back(0.0);
+        program->code.push_back({Op::Constant, 0, 0});
+        program->maxStack = 1;
+        return program;
+    }
+    program->patterns.push_back(std::make_shared<const scene::Pattern>(pattern));
+    for (int i = 0; i < 3; ++i) program->code.push_back({Op::Parameter, i, 0});
+    program->code.push_back({Op::Pattern, 0, 0});
+    program->maxStack = 3;
+    return program;
+}
+
 Value Evaluator::CallFunction(const Expr& call, const scene::FunctionProgram& program) {
     if (!program.unavailable.empty()) Fail(call.loc, program.unavailable);
+    if (!program.unevaluated.empty())
+        Unsupported(call.loc, program.unevaluated + "{function}",
+                    program.unevaluated + " is not evaluated by nsc yet: function '" +
+                        Name(call.sym) + "' gives 0");
     const int n = static_cast<int>(call.args.size());
     if (n != program.parameterCount)
         Fail(call.loc, "function '" + Name(call.sym) + "' takes " +

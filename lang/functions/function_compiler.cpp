@@ -280,6 +280,7 @@ class Compiler {
             Constant(0);
             return;
         }
+        if (program_.unevaluated.empty()) program_.unevaluated = callee->unevaluated;
         if (n != callee->parameterCount)
             ev_.Fail(e.loc, "function '" + name + "' takes " +
                                 std::to_string(callee->parameterCount) + " argument(s), " +

@@ -1057,6 +1057,20 @@ class Parser {
         item->sym = decl->sym;
         item->isLocal = decl->isLocal;
         item->extra->isFunction = true;
+        if (IsPunct("{") && Peek(1).kind == TokenKind::Identifier && Peek(1).text == "pattern" &&
+            IsPunct("{", 2)) {
+            // `function { pattern { agate scale 2 } }`: the pattern's value at (x, y, z).
+            const Token open = Next();
+            for (const char* p : {"x", "y", "z"}) item->extra->params.push_back(names_.Intern(p));
+            auto body = MakeItem(Item::Kind::Expr, Peek().loc);
+            body->expr = MakeExpr(Expr::Kind::Block, Peek().loc);
+            body->expr->extra = std::make_unique<ExprExtra>();
+            body->expr->extra->block = ParseBlock();
+            item->body.push_back(std::move(body));
+            if (!Accept("}")) Fail(open, "'function {' is never closed (missing '}')");
+            Accept(";");
+            return item;
+        }
         if (Accept("(")) {
             if (!IsPunct(")")) {
                 do {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "renderer/function/internal_functions.h"
+#include "renderer/texture/pattern_value.h"
 
 namespace nsc::function {
 
@@ -94,6 +95,10 @@ double EvaluateMath(MathFunction function, const double* args, int count) {
             return std::tanh(a);
     }
     return 0;
+}
+
+bool PatternEvaluated(scene::Pattern::Kind kind) {
+    return texture::PatternKindEvaluated(kind);
 }
 
 double Run(const FunctionProgram& program, const double* args, const Context& context) {
@@ -186,6 +191,15 @@ double Run(const FunctionProgram& program, const double* args, const Context& co
                 const FunctionProgram& callee = *program.callees[static_cast<std::size_t>(in.a)];
                 top -= callee.parameterCount;
                 stack[top] = Run(callee, stack + top, context);
+                ++top;
+                break;
+            }
+            case FunctionProgram::Op::Pattern: {
+                top -= 3;
+                const glm::dvec3 point(stack[top], stack[top + 1], stack[top + 2]);
+                stack[top] =
+                    texture::PatternValue(*program.patterns[static_cast<std::size_t>(in.a)], point,
+                                          context.noiseGenerator);
                 ++top;
                 break;
             }

@@ -19,6 +19,10 @@ struct Context {
 /// The value of `program` for `args` (program.parameterCount of them).
 double Run(const scene::FunctionProgram& program, const double* args, const Context& context);
 
+/// Whether the interpreter computes patterns of `kind` (`function { pattern { } }`); one it
+/// does not gives 0.
+bool PatternEvaluated(scene::Pattern::Kind kind);
+
 /// The value of a MathFunction for its `count` arguments, as the scene language computes it.
 double EvaluateMath(scene::MathFunction function, const double* args, int count);
 

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "renderer/scene/pattern.h"
+
 namespace nsc::scene {
 
 /// The built-in functions a function body may call, as in POV-Ray's function syntax.
@@ -47,6 +49,7 @@ struct FunctionProgram {
         Math,         ///< a: MathFunction; pops b arguments (the last on top), pushes the result
         Internal,     ///< a: internal function number (internal(N)); pops b arguments
         Call,         ///< a: index into callees; pops that program's parameterCount arguments
+        Pattern,      ///< a: index into patterns; pops z, y, x; pushes the pattern's value
         JumpIfFalse,  ///< pops; when it is 0 continues at instruction a
         Jump,         ///< continues at instruction a
     };
@@ -61,11 +64,15 @@ struct FunctionProgram {
     std::vector<Instruction> code;
     std::vector<double> constants;
     std::vector<std::shared_ptr<const FunctionProgram>> callees;
+    std::vector<std::shared_ptr<const Pattern>> patterns;  ///< of `function { pattern { } }`
     int maxStack = 0;  ///< the deepest the operand stack gets while it runs
     int depth = 1;     ///< 1 + the deepest callee's depth: how deeply its calls nest
     /// Not empty: the function cannot run (an internal function nsc lacks), and this says why.
     /// Declaring it is no error (functions.inc declares them all); calling it is.
     std::string unavailable;
+    /// Not empty: a part nsc does not compute yet (a pattern it lacks), named; the program
+    /// gives 0 for it, and every use of the function is warned about.
+    std::string unevaluated;
 };
 
 }  // namespace nsc::scene

@@ -69,4 +69,26 @@ struct Pattern {
     glm::dmat4 patternFromPoint{1.0};
 };
 
+/// The patterns by keyword: the one list the language and the evaluator's table read.
+struct PatternName {
+    Pattern::Kind kind;
+    const char* name;
+};
+// clang-format off
+inline constexpr PatternName kPatternNames[] = {
+    {Pattern::Kind::Agate, "agate"},        {Pattern::Kind::Boxed, "boxed"},
+    {Pattern::Kind::Bozo, "bozo"},          {Pattern::Kind::Brick, "brick"},
+    {Pattern::Kind::Bumps, "bumps"},        {Pattern::Kind::Checker, "checker"},
+    {Pattern::Kind::Cylindrical, "cylindrical"}, {Pattern::Kind::Dents, "dents"},
+    {Pattern::Kind::Gradient, "gradient"},  {Pattern::Kind::Granite, "granite"},
+    {Pattern::Kind::Hexagon, "hexagon"},    {Pattern::Kind::Leopard, "leopard"},
+    {Pattern::Kind::Marble, "marble"},      {Pattern::Kind::Onion, "onion"},
+    {Pattern::Kind::Planar, "planar"},      {Pattern::Kind::Radial, "radial"},
+    {Pattern::Kind::Ripples, "ripples"},    {Pattern::Kind::Spherical, "spherical"},
+    {Pattern::Kind::Spiral1, "spiral1"},    {Pattern::Kind::Spiral2, "spiral2"},
+    {Pattern::Kind::Spotted, "spotted"},    {Pattern::Kind::Waves, "waves"},
+    {Pattern::Kind::Wood, "wood"},          {Pattern::Kind::Wrinkles, "wrinkles"},
+};
+// clang-format on
+
 }  // namespace nsc::scene

@@ -15,4 +15,8 @@ namespace nsc::texture {
 double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
                     int globalNoiseGenerator);
 
+/// Whether PatternValue computes `kind` (a kind not yet written gives 0, and the language
+/// warns where a scene uses it).
+bool PatternKindEvaluated(scene::Pattern::Kind kind);
+
 }  // namespace nsc::texture

@@ -1,0 +1,133 @@
+// pattern { }: a pattern and its modifiers read into a scene::Pattern, as
+// `function { pattern { agate scale 2 } }` gives it.
+#include <cmath>
+#include <string>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "lang/build/builders.h"
+#include "renderer/function/vm.h"
+
+namespace nsc::lang {
+
+namespace {
+
+using Wave = scene::Pattern::Wave;
+
+struct WaveWord {
+    const char* name;
+    Wave wave;
+};
+constexpr WaveWord kWaveWords[] = {
+    {"ramp_wave", Wave::Ramp},       {"triangle_wave", Wave::Triangle}, {"sine_wave", Wave::Sine},
+    {"scallop_wave", Wave::Scallop}, {"cubic_wave", Wave::Cubic},       {"poly_wave", Wave::Poly},
+};
+
+const scene::PatternName* PeekPatternName(Evaluator& ev, BlockReader& r) {
+    if (r.AtEnd() || !r.Peek().isKeyword) return nullptr;
+    const std::string& word = ev.Name(r.Peek().sym);
+    for (const scene::PatternName& p : scene::kPatternNames)
+        if (word == p.name) return &p;
+    return nullptr;
+}
+
+// The pattern keyword's own values: gradient's direction, spiral arms, brick colours.
+void ReadPatternArguments(Evaluator& ev, BlockReader& r, scene::Pattern& p) {
+    using Kind = scene::Pattern::Kind;
+    switch (p.kind) {
+        case Kind::Gradient:
+            p.gradient = r.NextVec3("the gradient direction");
+            break;
+        case Kind::Spiral1:
+        case Kind::Spiral2:
+            p.arms = static_cast<int>(r.NextFloat("the number of arms"));
+            break;
+        case Kind::Checker:
+        case Kind::Hexagon:
+        case Kind::Brick:
+            // Colours given to a block pattern in a pattern { } mean nothing: its value is
+            // the index of the block.
+            while (!r.AtEnd() && !r.Peek().isKeyword && r.Peek().value.IsNumeric()) r.Next();
+            break;
+        default:
+            break;
+    }
+    (void)ev;
+}
+
+}  // namespace
+
+scene::Pattern Evaluator::BuildPattern(std::vector<Elem>& elems, SourceLoc loc,
+                                       std::string* unevaluated) {
+    BlockReader r(*this, elems, loc, "pattern");
+    scene::Pattern p;
+    bool named = false;
+    glm::dmat4 pointFromPattern(1.0);
+    while (!r.AtEnd()) {
+        glm::dmat4 m;
+        if (ReadTransform(*this, r, m)) {
+            pointFromPattern = m * pointFromPattern;
+        } else if (const scene::PatternName* name = PeekPatternName(*this, r)) {
+            r.Next();
+            p.kind = name->kind;
+            named = true;
+            if (!function::PatternEvaluated(p.kind) && unevaluated->empty())
+                *unevaluated = std::string("the pattern '") + name->name + "'";
+            ReadPatternArguments(*this, r, p);
+        } else if (r.AcceptKeyword("agate_turb")) {
+            p.agateTurbulence = r.NextFloat("the agate_turb value");
+        } else if (r.AcceptKeyword("turbulence")) {
+            SourceLoc at = r.HereLoc();
+            const Value& v = r.NextValue("the turbulence");
+            if (!v.IsNumeric()) Fail(at, "pattern: turbulence needs a float or a vector");
+            p.turbulence = v.n == 1 ? glm::dvec3(v.num[0]) : v.AsVec3();
+            p.hasTurbulence = true;
+        } else if (r.AcceptKeyword("octaves")) {
+            p.octaves = static_cast<int>(r.NextFloat("the octaves value"));
+        } else if (r.AcceptKeyword("omega")) {
+            p.omega = r.NextFloat("the omega value");
+        } else if (r.AcceptKeyword("lambda")) {
+            p.lambda = r.NextFloat("the lambda value");
+        } else if (r.AcceptKeyword("frequency")) {
+            p.frequency = r.NextFloat("the frequency");
+        } else if (r.AcceptKeyword("phase")) {
+            p.phase = r.NextFloat("the phase");
+        } else if (r.AcceptKeyword("noise_generator")) {
+            double f = r.NextFloat("the noise_generator number");
+            if (f != 1 && f != 2 && f != 3)
+                Fail(r.Loc(), "pattern: noise_generator must be 1, 2 or 3");
+            p.noiseGenerator = static_cast<int>(f);
+        } else if (r.AcceptKeyword("brick_size")) {
+            p.brickSize = r.NextVec3("the brick_size");
+        } else if (r.AcceptKeyword("mortar")) {
+            p.mortar = r.NextFloat("the mortar width");
+        } else {
+            bool wave = false;
+            for (const WaveWord& w : kWaveWords) {
+                if (r.AcceptKeyword(w.name)) {
+                    p.wave = w.wave;
+                    if (w.wave == Wave::Poly && r.PeekNumeric())
+                        p.waveExponent = r.NextFloat("the poly_wave exponent");
+                    wave = true;
+                    break;
+                }
+            }
+            if (wave) continue;
+            if (!r.AtEnd() && r.Peek().isKeyword) {
+                // A pattern nsc does not know yet (crackle, mandel, ...) or a modifier.
+                const std::string& word = Name(r.Next().sym);
+                if (unevaluated->empty()) *unevaluated = "'" + word + "' in a pattern";
+                named = true;
+                while (!r.AtEnd() && !r.Peek().isKeyword && r.Peek().value.IsNumeric()) r.Next();
+                continue;
+            }
+            r.Unexpected();
+        }
+    }
+    // Its pattern may have been a block nsc ignores (pigment_pattern { }, warned about).
+    if (!named && unevaluated->empty()) *unevaluated = "a pattern { } without a pattern nsc knows";
+    p.patternFromPoint = glm::inverse(pointFromPattern);
+    return p;
+}
+
+}  // namespace nsc::lang
