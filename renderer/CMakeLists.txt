@@ -12,6 +12,7 @@ add_library(nsc_function STATIC
             function/internal/blobs.cpp
             function/internal/coordinates.cpp
             function/internal/helices.cpp
+            function/internal/noise_functions.cpp
             function/internal/pattern.cpp
             function/internal/periodic.cpp
             function/internal/plane_curves.cpp
@@ -21,6 +22,9 @@ add_library(nsc_function STATIC
             function/vm.cpp)
 target_include_directories(nsc_function PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_function PUBLIC nsc_scene PRIVATE nsc_noise nsc_warnings)
+# The noise functions sum octaves of noise as POV-Ray does, each product and sum rounded apart.
+set_source_files_properties(function/internal/noise_functions.cpp PROPERTIES COMPILE_OPTIONS
+                            $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 
 # Image files. The PNG writer is linked into nsc (zlib loads in a millisecond); OpenEXR and
 # OpenImageIO (hundreds of libraries, ~0.3 s before main) live in modules, loaded on the first

@@ -109,6 +109,7 @@ class Compiler {
             return;
         }
         program_.parameterCount = f->parameterCount;
+        if (f->remembersFirstCall) program_.firstCall = std::make_shared<scene::FirstCallMemory>();
         for (int i = 0; i < f->parameterCount; ++i) Push(Op::Parameter, i);
         Pop(f->parameterCount);
         Push(Op::Internal, number, f->parameterCount);

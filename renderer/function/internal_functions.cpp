@@ -12,8 +12,7 @@ using namespace internal;
 
 // Every internal function POV-Ray 3.7 has, by number (functions.inc's), one entry per number:
 // the index is the number. The parameter count is POV-Ray's: x, y, z and the extra parameters
-// functions.inc documents. A null evaluator is a function nsc lacks (the ones built on
-// POV-Ray's noise; see docs/language.md, "Internal functions").
+// functions.inc documents. A null evaluator would be a function nsc lacks; none is missing now.
 constexpr InternalFunction kInternalFunctions[] = {
     {0, "f_algbr_cyl1", 8, AlgebraicCylinder1},
     {1, "f_algbr_cyl2", 8, AlgebraicCylinder2},
@@ -44,7 +43,7 @@ constexpr InternalFunction kInternalFunctions[] = {
     {26, "f_helix2", 10, Helix2},
     {27, "f_hex_x", 4, HexX},
     {28, "f_hex_y", 4, HexY},
-    {29, "f_hetero_mf", 9, nullptr},  // noise
+    {29, "f_hetero_mf", 9, HeteroMultifractal},
     {30, "f_hunt_surface", 4, HuntSurface},
     {31, "f_hyperbolic_torus", 6, HyperbolicTorus},
     {32, "f_isect_ellipsoids", 7, IsectEllipsoids},
@@ -73,8 +72,8 @@ constexpr InternalFunction kInternalFunctions[] = {
     {55, "f_quartic_saddle", 4, QuarticSaddle},
     {56, "f_quartic_cylinder", 6, QuarticCylinder},
     {57, "f_r", 3, Radius},
-    {58, "f_ridge", 9, nullptr},      // noise
-    {59, "f_ridged_mf", 9, nullptr},  // noise
+    {58, "f_ridge", 9, Ridge},
+    {59, "f_ridged_mf", 9, RidgedMultifractal, true},
     {60, "f_rounded_box", 7, RoundedBox},
     {61, "f_sphere", 4, Sphere},
     {62, "f_spikes", 8, Spikes},
@@ -91,11 +90,11 @@ constexpr InternalFunction kInternalFunctions[] = {
     {73, "f_umbrella", 4, Umbrella},
     {74, "f_witch_of_agnesi", 5, WitchOfAgnesi},
     {75, "f_witch_of_agnesi_2d", 9, WitchOfAgnesi2d},
-    {76, "f_noise3d", 3, nullptr},  // noise
+    {76, "f_noise3d", 3, Noise3d},
     // functions.inc binds no name to 77: it is POV-Ray's evaluator of pattern functions
     // (internal/pattern.cpp).
     {77, "internal(77)", 3, BarePattern},
-    {78, "f_noise_generator", 4, nullptr},  // noise
+    {78, "f_noise_generator", 4, NoiseWithGenerator},
 };
 
 constexpr int kCount = static_cast<int>(std::size(kInternalFunctions));

@@ -16,6 +16,9 @@ struct InternalFunction {
     const char* name;    ///< functions.inc's name, for messages: "f_sphere"
     int parameterCount;  ///< x, y, z and the extra parameters
     double (*evaluate)(const double* args, const Context& context);
+    /// It keeps something from its program's first call (scene::FirstCallMemory), as POV-Ray's
+    /// f_ridged_mf does: a program of this function needs a FunctionProgram::firstCall.
+    bool remembersFirstCall = false;
 };
 
 /// The internal function `number`; null when POV-Ray has none of that number or nsc does not

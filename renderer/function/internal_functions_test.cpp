@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <set>
+#include <memory>
 #include <vector>
 
 #include "renderer/function/internal_functions.h"
@@ -18,6 +18,7 @@ struct Measured {
     int number;
     std::vector<double> args;  // x, y, z, then the extra parameters
     double value;              // POV-Ray 3.7.0.10's
+    int generator = 2;         // global_settings { noise_generator N } (f_noise3d reads it)
 };
 
 // The values POV-Ray 3.7.0.10 gives, measured by
@@ -28,7 +29,12 @@ struct Measured {
 // run as `povray +Imeasure.pov -D +W8 +H8` (the #debug text is on stderr). Each function has
 // at least two points, and more where a special case triggers: the SOR switch and angle of the
 // plane curves, the clamps, the moved points on the y axis, each cross-section type, the
-// folded cells, NaN products (which the clamp turns into its upper limit).
+// folded cells, NaN products (which the clamp turns into its upper limit). The noise functions
+// are measured at fractional, negative, far (1e5, 3e9), lattice and just-below-lattice points,
+// f_noise3d under each noise_generator (a row's last number), the others with every reading of
+// their "noise" parameter (int(n) & 3) and varied octaves (fractional, one, less than one),
+// offsets, H, lacunarity and powers; f_ridged_mf each time as a function called for the first
+// time (see the program test below for the calls after).
 // clang-format off
 const Measured kMeasured[] = {
     {0, {0.3, 0.4, -0.2, 1, 10, 0, 0, 0}, 9.7000000000000028e-2},  // f_algbr_cyl1
@@ -117,6 +123,21 @@ const Measured kMeasured[] = {
     {28, {-2.5, -4.1, 0.3, 0}, 1.1506350946109698e-1},  // f_hex_y
     {28, {0.8, 0.1, 0, 0}, 1.0000000000000009e-1},  // f_hex_y
     {28, {0.1, 1.4, 0, 0}, 1.0000000000000009e-1},  // f_hex_y
+    {29, {0.3, 0.4, 0.5, 0.5, 2, 6, 1, 1, 2}, 4.9916456552477637e0},  // f_hetero_mf
+    {29, {0.3, 0.4, 0.5, 0.5, 2, 6, 1, 0, 2}, 3.0533484451576447e0},  // f_hetero_mf
+    {29, {0.3, 0.4, 0.5, 0.5, 2, 6, 0.3, 2, 2}, 3.0140645608351129e-1},  // f_hetero_mf
+    {29, {0.3, 0.4, 0.5, 0.8, 2.5, 4.5, 1, 1, 1}, 2.0534634360313975e0},  // f_hetero_mf
+    {29, {-1.7, 2.25, -3.1, 0.5, 2, 6, 1, 3.7, 3}, 1.3147944296944170e15},  // f_hetero_mf
+    {29, {-1.7, 2.25, -3.1, -0.3, 1.7, 3.25, 0.5, 1, 2}, 3.0155606325089623e0},  // f_hetero_mf
+    {29, {1234.5, -987.25, 4096.75, 0.25, 2.1, 5, 0.8, 1, 2}, 1.9886002874293121e0},  // f_hetero_mf
+    {29, {-99999.7, 200000.125, 7.5, 0.5, 0.5, 3, 1, 1, -1}, 1.0119465795568814e1},  // f_hetero_mf
+    {29, {0.3, 0.4, 0.5, 0.5, 2, 1, 1, 1, 2}, 9.5174253386677368e-1},  // f_hetero_mf
+    {29, {0.3, 0.4, 0.5, 0.5, 2, 0.5, 1, 1, 2}, 1.3657413749759504e0},  // f_hetero_mf
+    {29, {0.3, 0.4, 0.5, 0.5, 2, 4, 1.3, 5, 2}, 2.7680772582137640e15},  // f_hetero_mf
+    {29, {0.3, 0.4, 0.5, 0.5, 2, 6, 0.3, 3000000, 2}, 2.5174253386677363e-1},  // f_hetero_mf
+    {29, {-1.7, 2.25, -3.1, 0.5, 2, 5, 0.2, 2000001, 3}, 4.8266282831212086e-1},  // f_hetero_mf
+    {29, {-1.7, 2.25, -3.1, 0.5, 2, 5, -0.4, 2000000, 3}, -1.1733717168787916e-1},  // f_hetero_mf
+    {29, {0.3, 0.4, 0.5, 0.5, 2, 6, 1, 1e10, 0}, 2.9743810881058854e0},  // f_hetero_mf
     {30, {0.3, 0.4, -0.2, 0.01}, 1.0000000000000000e1},  // f_hunt_surface
     {30, {2, -1.5, 1.2, 0.05}, 1.0000000000000000e1},  // f_hunt_surface
     {30, {0.3, 0.4, -0.2, 1}, 1.0000000000000000e1},  // f_hunt_surface
@@ -182,6 +203,24 @@ const Measured kMeasured[] = {
     {56, {-0.6, 1.4, 0.3, 2, 0.7, 0.4}, -1.7511999999999994e0},  // f_quartic_cylinder
     {57, {0.3, 0.4, -0.2}, 5.3851648071345046e-1},  // f_r
     {57, {-1.5, 2.5, 0.25}, 2.9261749776799064e0},  // f_r
+    {58, {0.3, 0.4, 0.5, 2, 6, 0.5, 0.5, 0.5, 2}, -7.0049053429736823e-1},  // f_ridge
+    {58, {0.3, 0.4, 0.5, 2, 3.3, 0.5, 0.2, 0.7, 2}, 5.3729329558998442e-2},  // f_ridge
+    {58, {-1.7, 2.25, -3.1, 2.5, 5, 0.6, 0.1, 0.3, 1}, 5.1359627828532304e-1},  // f_ridge
+    {58, {-1.7, 2.25, -3.1, 1.9, 4, 0.45, 0.5, 0.5, 3}, -5.4267086814650112e-1},  // f_ridge
+    {58, {1234.5, -987.25, 4096.75, 2, 6, 0.5, 0.5, 0.5, 2}, -4.0888925034821089e-1},  // f_ridge
+    {58, {-99999.7, 200000.125, 7.5, 3, 2.5, 0.4, 0.6, 0.2, 1}, -3.3382080390755577e-1},  // f_ridge
+    {58, {0.3, 0.4, 0.5, 2, 1, 0.5, 0.5, 0.5, 2}, -9.0348506773354718e-1},  // f_ridge
+    {58, {0.3, 0.4, 0.5, 2, 0.5, 0.5, 0.5, 0.5, 2}, -8.3065262463983931e-1},  // f_ridge
+    {58, {0.3, 0.4, 0.5, 2, 6, 0.5, 0.5, 0.5, -1}, -3.7644820558601126e-1},  // f_ridge
+    {59, {0.3, 0.4, 0.5, 0.5, 2, 6, 1, 2, 2}, 1.9275039156625493e0},  // f_ridged_mf
+    {59, {0.3, 0.4, 0.5, 0.9, 3, 6, 1, 2, 2}, 1.3619517815909188e0},  // f_ridged_mf
+    {59, {0.3, 0.4, 0.5, 0.7, 2.5, 4.5, 0.8, 0.5, 1}, 4.5043930291094654e-1},  // f_ridged_mf
+    {59, {-1.7, 2.25, -3.1, 0.5, 2, 6, 1, 2, 3}, 1.2739467653044276e0},  // f_ridged_mf
+    {59, {-1.7, 2.25, -3.1, 1.2, 1.9, 7, 1.1, 3, 2}, 1.6360498566560984e0},  // f_ridged_mf
+    {59, {1234.5, -987.25, 4096.75, 0.5, 2, 6, 1, 2, 2}, 1.3664034634731324e0},  // f_ridged_mf
+    {59, {-99999.7, 200000.125, 7.5, 0.25, 2.2, 5, 0.9, 1.5, -1}, 1.0423742465034125e0},  // f_ridged_mf
+    {59, {0.3, 0.4, 0.5, 0.5, 2, 1, 1, 2, 2}, 9.0581385077114671e-1},  // f_ridged_mf
+    {59, {0.3, 0.4, 0.5, 0.5, 2, 6, 0.2, 0, 2}, 2.3025796584308953e-2},  // f_ridged_mf
     {60, {0.3, 0.4, -0.2, 0.1, 1, 1, 1}, -1.0000100000000001e-1},  // f_rounded_box
     {60, {1.3, -0.4, 0.2, 0.2, 1, 0.5, 0.3}, 3.1961424227066324e-1},  // f_rounded_box
     {60, {1.3, -1.4, -2.2, 0.2, 1, 0.5, 0.3}, 2.2228072879171430e0},  // f_rounded_box
@@ -221,8 +260,42 @@ const Measured kMeasured[] = {
     {75, {0.3, 0.4, -0.2, 1, 0.5, 0.3, 0, 0, 0}, 1.6399999999999997e-1},  // f_witch_of_agnesi_2d
     {75, {-1.3, 0.4, 0.5, 2, 0.1, 0.2, 1, 0.3, 0}, -5.6343736269516249e-1},  // f_witch_of_agnesi_2d
     {75, {-1.3, 0.4, 0.5, 2, 0.1, 0.2, 1, 0.3, 45}, -1.2782529590294145e-1},  // f_witch_of_agnesi_2d
+    {76, {0.3, 0.4, 0.5}, 4.7587126693338684e-1},  // f_noise3d
+    {76, {-1.7, 2.25, -3.1}, 5.9008592572259699e-1},  // f_noise3d
+    {76, {1234.5, -987.25, 4096.75}, 3.5913927365765175e-1},  // f_noise3d
+    {76, {-99999.7, 200000.125, 7.5}, 5.2766477816127653e-1},  // f_noise3d
+    {76, {2, 3, -4}, 7.4391292798942992e-1},  // f_noise3d
+    {76, {-2.00000000001, 0.5, -3}, 6.1705949745138300e-1},  // f_noise3d
+    {76, {3e9, -0.25, 1}, 0},  // f_noise3d
+    {76, {0.3, 0.4, 0.5}, 4.1903169558950397e-1, 1},  // f_noise3d
+    {76, {-1.7, 2.25, -3.1}, 6.5219144204145003e-1, 1},  // f_noise3d
+    {76, {1234.5, -987.25, 4096.75}, 1.8073301971435551e-1, 1},  // f_noise3d
+    {76, {-99999.7, 200000.125, 7.5}, 5.2476385005873070e-1, 1},  // f_noise3d
+    {76, {2, 3, -4}, 9.6621649999999999e-1, 1},  // f_noise3d
+    {76, {-2.00000000001, 0.5, -3}, 7.0725575000207828e-1, 1},  // f_noise3d
+    {76, {3e9, -0.25, 1}, 0, 1},  // f_noise3d
+    {76, {0.3, 0.4, 0.5}, 6.7807530508139955e-1, 3},  // f_noise3d
+    {76, {-1.7, 2.25, -3.1}, 6.4133141415606039e-1, 3},  // f_noise3d
+    {76, {1234.5, -987.25, 4096.75}, 6.0202351644463610e-1, 3},  // f_noise3d
+    {76, {-99999.7, 200000.125, 7.5}, 5.8945929252065881e-1, 3},  // f_noise3d
+    {76, {2, 3, -4}, 4.7874669269671086e-1, 3},  // f_noise3d
+    {76, {-2.00000000001, 0.5, -3}, 5.7005347381588587e-1, 3},  // f_noise3d
+    {76, {3e9, -0.25, 1}, 1.0000000000000000e0, 3},  // f_noise3d
     {77, {0.3, 0.4, -0.2}, 0},  // internal(77)
     {77, {-1.3, 0.4, 0.5}, 0},  // internal(77)
+    {78, {0.3, 0.4, 0.5, 0}, 4.1903169558950397e-1},  // f_noise_generator
+    {78, {0.3, 0.4, 0.5, 1}, 4.1903169558950397e-1},  // f_noise_generator
+    {78, {0.3, 0.4, 0.5, 2}, 4.7587126693338684e-1},  // f_noise_generator
+    {78, {0.3, 0.4, 0.5, 3}, 6.7807530508139955e-1},  // f_noise_generator
+    {78, {0.3, 0.4, 0.5, -1}, 6.7807530508139955e-1},  // f_noise_generator
+    {78, {0.3, 0.4, 0.5, -2}, 4.7587126693338684e-1},  // f_noise_generator
+    {78, {0.3, 0.4, 0.5, 5}, 4.1903169558950397e-1},  // f_noise_generator
+    {78, {0.3, 0.4, 0.5, 2.9}, 4.7587126693338684e-1},  // f_noise_generator
+    {78, {0.3, 0.4, 0.5, 1e10}, 4.1903169558950397e-1},  // f_noise_generator
+    {78, {-1.7, 2.25, -3.1, 1}, 6.5219144204145003e-1},  // f_noise_generator
+    {78, {-1.7, 2.25, -3.1, 2}, 5.9008592572259699e-1},  // f_noise_generator
+    {78, {-1.7, 2.25, -3.1, 3}, 6.4133141415606039e-1},  // f_noise_generator
+    {78, {-99999.7, 200000.125, 7.5, 3}, 5.8945929252065881e-1},  // f_noise_generator
 };
 // clang-format on
 
@@ -231,9 +304,6 @@ double Deviation(double got, double want) {
     if (got == want) return 0;
     return std::fabs(got - want) / std::max(std::fabs(got), std::fabs(want));
 }
-
-// The numbers POV-Ray 3.7 has and nsc lacks: the ones built on POV-Ray's noise.
-const std::set<int> kNoiseBased = {29, 58, 59, 76, 78};
 
 struct Documented {
     int number;
@@ -328,9 +398,10 @@ const Documented kDocumented[] = {
 }  // namespace
 
 TEST_CASE("Internal functions give POV-Ray's values", "[function]") {
-    const Context context;
     double worst = 0;
     for (const Measured& m : kMeasured) {
+        Context context;
+        context.noiseGenerator = m.generator;
         const InternalFunction* f = FindInternalFunction(m.number);
         INFO("internal(" << m.number << ")");
         REQUIRE(f != nullptr);
@@ -355,24 +426,20 @@ TEST_CASE("Every implemented internal function is measured at two points or more
     }
 }
 
-TEST_CASE("Every internal number is implemented or named as missing", "[function]") {
+TEST_CASE("Every internal number is implemented", "[function]") {
     for (int n = 0; n <= 78; ++n) {
         INFO("internal(" << n << ")");
         const InternalFunction* f = FindInternalFunction(n);
-        const char* missing = UnimplementedInternalName(n);
-        CHECK((f == nullptr) != (missing == nullptr));
-        CHECK((f == nullptr) == (kNoiseBased.count(n) == 1));
-        if (f) CHECK(f->number == n);
+        REQUIRE(f != nullptr);
+        CHECK(f->number == n);
+        CHECK(UnimplementedInternalName(n) == nullptr);
+        // Only f_ridged_mf keeps something from its first call.
+        CHECK(f->remembersFirstCall == (n == 59));
     }
     for (int n : {-1, 79, 1000}) {
         CHECK(FindInternalFunction(n) == nullptr);
         CHECK(UnimplementedInternalName(n) == nullptr);
     }
-    CHECK(std::strcmp(UnimplementedInternalName(29), "f_hetero_mf") == 0);
-    CHECK(std::strcmp(UnimplementedInternalName(58), "f_ridge") == 0);
-    CHECK(std::strcmp(UnimplementedInternalName(59), "f_ridged_mf") == 0);
-    CHECK(std::strcmp(UnimplementedInternalName(76), "f_noise3d") == 0);
-    CHECK(std::strcmp(UnimplementedInternalName(78), "f_noise_generator") == 0);
 }
 
 TEST_CASE("Internal functions have functions.inc's names and parameter counts", "[function]") {
@@ -400,4 +467,60 @@ TEST_CASE("A program's Internal instruction runs the table's evaluator", "[funct
     program.maxStack = 5;
     const double args[] = {0.3, 0.2, -0.5, 1, 0.25};
     CHECK(Deviation(Run(program, args, Context{}), 2.1239552444951276e-1) <= 1e-9);
+}
+
+namespace {
+
+// A program `function { internal(N) }` as the compiler makes it, with its first-call memory.
+nsc::scene::FunctionProgram InternalProgram(int number) {
+    const InternalFunction* f = FindInternalFunction(number);
+    nsc::scene::FunctionProgram program;
+    program.name = f->name;
+    program.parameterCount = f->parameterCount;
+    using Op = nsc::scene::FunctionProgram::Op;
+    for (int i = 0; i < f->parameterCount; ++i) program.code.push_back({Op::Parameter, i, 0});
+    program.code.push_back({Op::Internal, number, f->parameterCount});
+    program.maxStack = f->parameterCount;
+    if (f->remembersFirstCall) program.firstCall = std::make_shared<nsc::scene::FirstCallMemory>();
+    return program;
+}
+
+}  // namespace
+
+TEST_CASE("f_ridged_mf keeps its first call's octave weights, as in POV-Ray", "[function]") {
+    // Measured with povray 3.7.0.10: one function called twice, then a copy of another.
+    //   #declare R = function { internal(59) }
+    //   R(0.3, 0.4, 0.5, 0.5, 2, 6, 1, 2, 2)  1.9275039156625493  (its own weights)
+    //   R(0.3, 0.4, 0.5, 0.9, 3, 6, 1, 2, 2)  2.4665517301343218  (H 0.5, lacunarity 2's)
+    // (afresh the second call gives 1.3619517815909188: kMeasured). A first call with 2.5
+    // octaves makes three weights; a later call with 3.5 octaves finds none for its fourth
+    // octave (POV-Ray reads past its array, and finds 0 there), so it adds nothing:
+    //   R(0.3, 0.4, 0.5, 0.5, 2, 2.5, 1, 2, 2)  1.6352294769925388
+    //   R(0.3, 0.4, 0.5, 0.5, 2, 3.5, 1, 2, 2)  1.6352294769925388
+    const nsc::scene::FunctionProgram program = InternalProgram(59);
+    const double first[] = {0.3, 0.4, 0.5, 0.5, 2, 6, 1, 2, 2};
+    const double second[] = {0.3, 0.4, 0.5, 0.9, 3, 6, 1, 2, 2};
+    CHECK(Deviation(Run(program, first, Context{}), 1.9275039156625493) <= 1e-9);
+    CHECK(Deviation(Run(program, second, Context{}), 2.4665517301343218) <= 1e-9);
+    CHECK(Deviation(Run(program, first, Context{}), 1.9275039156625493) <= 1e-9);
+    // A copy shares the memory, as a copied POV-Ray function shares its function's.
+    const nsc::scene::FunctionProgram copy = program;
+    CHECK(Deviation(Run(copy, second, Context{}), 2.4665517301343218) <= 1e-9);
+
+    const nsc::scene::FunctionProgram fewer = InternalProgram(59);
+    const double twoAndHalf[] = {0.3, 0.4, 0.5, 0.5, 2, 2.5, 1, 2, 2};
+    const double threeAndHalf[] = {0.3, 0.4, 0.5, 0.5, 2, 3.5, 1, 2, 2};
+    CHECK(Deviation(Run(fewer, twoAndHalf, Context{}), 1.6352294769925388) <= 1e-9);
+    CHECK(Deviation(Run(fewer, threeAndHalf, Context{}), 1.6352294769925388) <= 1e-9);
+}
+
+TEST_CASE("f_noise3d reads the context's noise generator through a program", "[function]") {
+    const nsc::scene::FunctionProgram program = InternalProgram(76);
+    const double p[] = {0.3, 0.4, 0.5};
+    const double want[] = {4.1903169558950397e-1, 4.7587126693338684e-1, 6.7807530508139955e-1};
+    for (int generator = 1; generator <= 3; ++generator) {
+        Context context;
+        context.noiseGenerator = generator;
+        CHECK(Deviation(Run(program, p, context), want[generator - 1]) <= 1e-9);
+    }
 }

@@ -8,6 +8,11 @@ renderer/function/internal_functions_test.cpp, evaluates internal(N) at each row
 with POV-Ray (a scene that #includes functions.inc and prints every value with #debug, run as
 `povray +Imeasure.pov -D +W8 +H8` in a temporary folder), and prints the rows with POV-Ray's
 values. With --write it puts those values into the test file.
+
+A row may end with a noise generator, `{N, {...}, value, G},`: it is measured after
+`global_settings { noise_generator G }` (the others under POV-Ray's default, 2). f_ridged_mf
+keeps what its first call passes (see internal/noise_functions.cpp), so each of its rows is
+measured with a function of its own, `function { internal(59) }`, as the test calls it afresh.
 """
 import os
 import re
@@ -17,7 +22,7 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TEST = os.path.join(HERE, 'internal_functions_test.cpp')
-ROW = re.compile(r'^(\s*\{(\d+), \{([^}]*)\}, )([^}]+)(\},\s*// (\S+))$', re.M)
+ROW = re.compile(r'^(\s*\{(\d+), \{([^}]*)\}, )([^},]+)((?:, (\d))?\},\s*// (\S+))$', re.M)
 
 # One value per line, as mantissa and exponent: POV-Ray's str() has no exponent form, and
 # 17 significant digits keep the comparison at the last bit or two.
@@ -39,8 +44,18 @@ def main():
     text = open(TEST).read()
     rows = ROW.findall(text)
     lines = [SCENE_HEAD]
-    for _, number, args, _, _, name in rows:
+    generator = '2'
+    fresh = 0
+    for _, number, args, _, _, row_generator, name in rows:
+        row_generator = row_generator or '2'
+        if row_generator != generator:
+            generator = row_generator
+            lines.append('global_settings { noise_generator %s }\n' % generator)
         function = 'F_internal_77' if number == '77' else name
+        if number == '59':
+            fresh += 1
+            function = 'F_fresh_%d' % fresh
+            lines.append('#declare %s = function { internal(59) }\n' % function)
         lines.append('Show(%s(%s))\n' % (function, args))
     with tempfile.TemporaryDirectory() as folder:
         open(os.path.join(folder, 'measure.pov'), 'w').write(''.join(lines))

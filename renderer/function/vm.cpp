@@ -178,7 +178,9 @@ double Run(const FunctionProgram& program, const double* args, const Context& co
                 top -= in.b;
                 const InternalFunction* f = FindInternalFunction(in.a);
                 // The compiler emits Internal only for functions the table has.
-                stack[top] = f ? f->evaluate(stack + top, context) : 0.0;
+                Context own = context;
+                own.firstCall = program.firstCall.get();
+                stack[top] = f ? f->evaluate(stack + top, own) : 0.0;
                 ++top;
                 break;
             }

@@ -14,6 +14,10 @@ namespace nsc::function {
 /// What a program may read besides its arguments: global_settings the internal functions use.
 struct Context {
     int noiseGenerator = 2;  ///< global_settings { noise_generator N } (POV-Ray's default 2)
+    /// While an internal function runs: its program's FunctionProgram::firstCall (Run sets it;
+    /// null when the program has none, or when the evaluator is called directly, which then
+    /// behaves as a function called for the first time).
+    scene::FirstCallMemory* firstCall = nullptr;
 };
 
 /// The value of `program` for `args` (program.parameterCount of them).

@@ -11,8 +11,10 @@
 // before it, so no call cycle exists and `depth` bounds how deep a call can nest.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,16 @@ enum class MathFunction : std::uint8_t {
     Int, Ln, Log, Max, Min, Mod, Pow, Radians, Select, Sin, Sinh, Sqr, Sqrt, Tan, Tanh,
 };
 // clang-format on
+
+/// What an internal function keeps from the first call of its program for the calls after, as
+/// POV-Ray keeps it with the function (f_ridged_mf's octave weights: see
+/// renderer/function/internal/noise_functions.cpp). Every copy of the program shares it, as
+/// every copy of a POV-Ray function shares its function's; the first call, from whichever thread,
+/// fills it once.
+struct FirstCallMemory {
+    std::once_flag filled;
+    std::array<double, 3> values{};  ///< what the internal function keeps; it says which
+};
 
 struct FunctionProgram {
     enum class Op : std::uint8_t {
@@ -66,6 +78,9 @@ struct FunctionProgram {
     /// Not empty: the function cannot run (an internal function nsc lacks), and this says why.
     /// Declaring it is no error (functions.inc declares them all); calling it is.
     std::string unavailable;
+    /// The memory of an internal function that keeps something from its first call (POV-Ray's
+    /// f_ridged_mf); null for every other program.
+    std::shared_ptr<FirstCallMemory> firstCall;
 };
 
 }  // namespace nsc::scene

@@ -99,6 +99,13 @@ double HexY(const double* args, const Context& context);
 double Mesh1(const double* args, const Context& context);
 double Spikes2d(const double* args, const Context& context);
 
+// noise_functions.cpp: POV-Ray's noise (renderer/texture/noise.h) and the fractals summed from it
+double Noise3d(const double* args, const Context& context);
+double NoiseWithGenerator(const double* args, const Context& context);
+double HeteroMultifractal(const double* args, const Context& context);
+double Ridge(const double* args, const Context& context);
+double RidgedMultifractal(const double* args, const Context& context);
+
 // pattern.cpp: internal(77), the evaluator POV-Ray's `function { pattern { ... } }` calls
 double BarePattern(const double* args, const Context& context);
 

@@ -1,8 +1,10 @@
-// Pieces the internal functions' formulas share: POV-Ray's constants, the clamp most algebraic
+// Pieces the internal functions' formulas share: POV-Ray's constants, its conversion to int, the
+// clamp most algebraic
 // surfaces apply, and the sweep of a plane curve that the "2d" functions offer.
 #pragma once
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <numbers>
 
@@ -11,6 +13,13 @@ namespace nsc::function::internal {
 inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kTwoPi = 2 * std::numbers::pi;
 inline constexpr double kRadiansPerDegree = std::numbers::pi / 180;
+
+/// A double to int as POV-Ray's x86-64 build converts it (`(int)d`, the cvttsd2si instruction):
+/// toward zero, and INT_MIN for NaN and anything beyond int's range (where C++ says nothing).
+inline int TruncatedToInt(double d) {
+    if (!(d > -2147483649.0 && d < 2147483648.0)) return INT_MIN;
+    return static_cast<int>(d);
+}
 
 /// `strength * value` kept within [-limit, limit]. The algebraic surfaces scale their polynomial
 /// by a "field strength" and clamp it to ±10 so an isosurface's gradient stays bounded. The
