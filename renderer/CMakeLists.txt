@@ -20,7 +20,7 @@ add_library(nsc_function STATIC
             function/internal_functions.cpp
             function/vm.cpp)
 target_include_directories(nsc_function PUBLIC ${NSC_ROOT})
-target_link_libraries(nsc_function PUBLIC nsc_scene PRIVATE nsc_noise nsc_warnings)
+target_link_libraries(nsc_function PUBLIC nsc_scene PRIVATE nsc_noise nsc_patterns nsc_warnings)
 
 # Image files. The PNG writer is linked into nsc (zlib loads in a millisecond); OpenEXR and
 # OpenImageIO (hundreds of libraries, ~0.3 s before main) live in modules, loaded on the first
@@ -60,6 +60,38 @@ add_library(nsc_noise STATIC texture/noise.cpp)
 target_include_directories(nsc_noise PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_noise PUBLIC glm::glm PRIVATE nsc_warnings)
 target_compile_options(nsc_noise PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+
+# Pattern values (texture/pattern_value.cpp, texture/patterns/): POV-Ray's patterns as numbers,
+# the one evaluator pigments, normals and `function { pattern { ... } }` share. Below the
+# function interpreter, which calls it; compiled without FMA contraction, like the noise, so
+# the values round as POV-Ray's do.
+add_library(nsc_patterns STATIC
+            texture/pattern_value.cpp
+            texture/patterns/agate.cpp
+            texture/patterns/boxed.cpp
+            texture/patterns/bozo.cpp
+            texture/patterns/brick.cpp
+            texture/patterns/bumps.cpp
+            texture/patterns/checker_value.cpp
+            texture/patterns/cylindrical.cpp
+            texture/patterns/dents.cpp
+            texture/patterns/gradient.cpp
+            texture/patterns/granite.cpp
+            texture/patterns/hexagon.cpp
+            texture/patterns/leopard.cpp
+            texture/patterns/marble.cpp
+            texture/patterns/noise_patterns.cpp
+            texture/patterns/onion.cpp
+            texture/patterns/planar.cpp
+            texture/patterns/radial.cpp
+            texture/patterns/spherical.cpp
+            texture/patterns/spiral.cpp
+            texture/patterns/spotted.cpp
+            texture/patterns/wood.cpp
+            texture/patterns/wrinkles.cpp)
+target_include_directories(nsc_patterns PUBLIC ${NSC_ROOT})
+target_link_libraries(nsc_patterns PUBLIC nsc_scene PRIVATE nsc_noise nsc_warnings)
+target_compile_options(nsc_patterns PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 
 # The renderer proper: geometry, NURBS kernel, acceleration, intersection methods, shading.
 add_library(nsc_render STATIC

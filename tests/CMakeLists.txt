@@ -68,6 +68,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/shapes/csg_test.cpp
     ${NSC_ROOT}/renderer/shapes/shapes_test.cpp
     ${NSC_ROOT}/renderer/texture/noise_test.cpp
+    ${NSC_ROOT}/renderer/texture/pattern_value_test.cpp
     ${NSC_ROOT}/renderer/validate/validate_test.cpp)
 set(NSC_STDLIB_TESTS ${NSC_ROOT}/stdlib/tests/stdlib_test.cpp)
 set(NSC_CLI_TESTS ${NSC_ROOT}/renderer/cli/povray_options_test.cpp
@@ -81,7 +82,7 @@ nsc_add_catch_tests(nsc_lang_tests unit.lang SOURCES ${NSC_LANG_TESTS} LABELS un
 add_executable(nsc_render_tests ${NSC_RENDER_TESTS})
 # libpng: the POV-Ray parity test reads POV-Ray's PNGs (nsc writes its own with zlib, which
 # the image test uses to check the files' structure).
-target_link_libraries(nsc_render_tests PRIVATE nsc_render nsc_image nsc_validate nsc_accuracy
+target_link_libraries(nsc_render_tests PRIVATE nsc_render nsc_patterns nsc_image nsc_validate nsc_accuracy
                       PNG::PNG ZLIB::ZLIB OpenMP::OpenMP_CXX Catch2::Catch2WithMain)
 add_dependencies(nsc_render_tests nsc_oiio)
 target_compile_definitions(nsc_render_tests PRIVATE NSC_SOURCE_DIR="${NSC_ROOT}"

@@ -1,0 +1,140 @@
+// The one pattern evaluator: POV-Ray 3.7's steps around each pattern's formula
+// (renderer/texture/patterns/), in POV-Ray's order (docs/patterns.md):
+//   1. the point is taken to pattern space (patternFromPoint, POV-Ray's inverse transform);
+//   2. the turbulence displaces it — p + VectorTurbulence(p) * turbulence — except for marble
+//      and wood, which fold their turbulence into their own formula instead;
+//   3. each coordinate is held to +-1e17 (POV-Ray's COORDINATE_LIMIT);
+//   4. the pattern's raw value;
+//   5. for the continuous patterns: value * frequency + phase, wrapped by fmod(.., 1.00001)
+//      (POV-Ray's constant) unless the frequency is 0, negatives lifted into [0, 1) by
+//      subtracting their floor, then the wave shape. POV-Ray 3.7.0 does this for the block
+//      patterns too (checker, brick, hexagon), but their frequency defaults to 0 (the parser
+//      resolves that), so by default they keep 0/1 and 0/1/2 and ignore phase and wave... as
+//      far as a wave leaves 0, 1 and 2 alone (triangle_wave turns 1 and 2 into 0);
+//      `checker frequency 3` gives fmod(3, 1.00001) = 0.99998 in the odd cubes.
+// Ripples and waves are not implemented: they need POV-Ray's random wave sources, which the
+// description does not carry; they give 0.
+#include "renderer/texture/pattern_value.h"
+
+#include <cmath>
+
+#include "renderer/texture/noise.h"
+#include "renderer/texture/patterns/values.h"
+
+namespace nsc::texture {
+
+namespace {
+
+using Kind = scene::Pattern::Kind;
+using Wave = scene::Pattern::Wave;
+namespace pv = patterns;
+
+constexpr double kCoordinateLimit = 1.0e17;
+
+bool FoldsTurbulenceIn(Kind kind) {
+    return kind == Kind::Marble || kind == Kind::Wood;
+}
+
+double Limit(double v) {
+    if (v > kCoordinateLimit) return kCoordinateLimit;
+    if (v < -kCoordinateLimit) return -kCoordinateLimit;
+    return v;
+}
+
+double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generator) {
+    switch (pattern.kind) {
+        case Kind::Agate:
+            return pv::AgateValue(p, pattern, generator);
+        case Kind::Boxed:
+            return pv::BoxedValue(p);
+        case Kind::Bozo:
+            return pv::BozoValue(p, generator);
+        case Kind::Brick:
+            return pv::BrickValue(p, pattern);
+        case Kind::Bumps:
+            return pv::BumpsValue(p, generator);
+        case Kind::Checker:
+            return pv::CheckerValue(p);
+        case Kind::Cylindrical:
+            return pv::CylindricalValue(p);
+        case Kind::Dents:
+            return pv::DentsValue(p, generator);
+        case Kind::Gradient:
+            return pv::GradientValue(p, pattern);
+        case Kind::Granite:
+            return pv::GraniteValue(p, generator);
+        case Kind::Hexagon:
+            return pv::HexagonValue(p);
+        case Kind::Leopard:
+            return pv::LeopardValue(p);
+        case Kind::Marble:
+            return pv::MarbleValue(p, pattern, generator);
+        case Kind::Onion:
+            return pv::OnionValue(p);
+        case Kind::Planar:
+            return pv::PlanarValue(p);
+        case Kind::Radial:
+            return pv::RadialValue(p);
+        case Kind::Ripples:
+            return 0.0;  // not implemented (see above)
+        case Kind::Spherical:
+            return pv::SphericalValue(p);
+        case Kind::Spiral1:
+            return pv::Spiral1Value(p, pattern, generator);
+        case Kind::Spiral2:
+            return pv::Spiral2Value(p, pattern, generator);
+        case Kind::Spotted:
+            return pv::SpottedValue(p, generator);
+        case Kind::Waves:
+            return 0.0;  // not implemented (see above)
+        case Kind::Wood:
+            return pv::WoodValue(p, pattern);
+        case Kind::Wrinkles:
+            return pv::WrinklesValue(p, generator);
+    }
+    return 0.0;
+}
+
+double Shape(const scene::Pattern& pattern, double value) {
+    // POV-Ray 3.7 keeps the frequency, phase and poly_wave exponent in single precision.
+    const double frequency = static_cast<float>(pattern.frequency);
+    const double phase = static_cast<float>(pattern.phase);
+    if (frequency != 0.0) value = std::fmod(value * frequency + phase, 1.00001);
+    if (value < 0.0) value -= std::floor(value);
+    switch (pattern.wave) {
+        case Wave::Ramp:
+            return value;
+        case Wave::Sine:
+            return (1.0 + pv::Cycloidal(value)) * 0.5;
+        case Wave::Triangle:
+            return pv::TriangleWave(value);
+        case Wave::Scallop:
+            return std::fabs(pv::Cycloidal(value * 0.5));
+        case Wave::Cubic:
+            return value * value * ((-2.0 * value) + 3.0);
+        case Wave::Poly:
+            return std::pow(value, static_cast<double>(static_cast<float>(pattern.waveExponent)));
+    }
+    return value;
+}
+
+}  // namespace
+
+double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
+                    int globalNoiseGenerator) {
+    const int generator =
+        pattern.noiseGenerator != 0 ? pattern.noiseGenerator : globalNoiseGenerator;
+    const glm::dmat4& m = pattern.patternFromPoint;
+    glm::dvec3 p{m[0][0] * point.x + m[1][0] * point.y + m[2][0] * point.z + m[3][0],
+                 m[0][1] * point.x + m[1][1] * point.y + m[2][1] * point.z + m[3][1],
+                 m[0][2] * point.x + m[1][2] * point.y + m[2][2] * point.z + m[3][2]};
+    if (pattern.hasTurbulence && !FoldsTurbulenceIn(pattern.kind)) {
+        const glm::dvec3 d = VectorTurbulence(p, pattern.octaves, pattern.lambda, pattern.omega);
+        p += d * pattern.turbulence;
+    }
+    p = {Limit(p.x), Limit(p.y), Limit(p.z)};
+    const double raw = RawValue(pattern, p, generator);
+    return Shape(pattern, raw);
+}
+
+}  // namespace nsc::texture

@@ -1,0 +1,65 @@
+// The raw values of POV-Ray 3.7's patterns, one function each (one file each), before the wave
+// shape, frequency and phase; renderer/texture/pattern_value.cpp picks one by the pattern's kind
+// and applies the steps all share (docs/patterns.md says what each computes).
+//
+// Each takes the point in pattern space (already transformed, and displaced by the turbulence
+// warp for the patterns POV-Ray displaces), the pattern (for its own parameters and, for
+// agate, marble, wood and the spirals, the turbulence they fold into their formula) and the
+// resolved noise generator number (1, 2 or 3, as global_settings or the pattern names it).
+#pragma once
+
+#include <cmath>
+
+#include <glm/vec3.hpp>
+
+#include "renderer/scene/pattern.h"
+
+namespace nsc::texture::patterns {
+
+/// POV-Ray's cycloidal(): the sine of a value taken as a fraction of a full turn.
+inline double Cycloidal(double v) {
+    return std::sin(v * 6.283185307179586476925286766559);
+}
+
+/// POV-Ray's Triangle_Wave(): 0 at the integers, 1 halfway between, linear in between.
+inline double TriangleWave(double v) {
+    const double offset = v >= 0.0 ? v - std::floor(v) : v + 1.0 + std::floor(std::fabs(v));
+    return offset >= 0.5 ? 2.0 * (1.0 - offset) : 2.0 * offset;
+}
+
+double AgateValue(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
+double BoxedValue(const glm::dvec3& p);
+double BozoValue(const glm::dvec3& p, int generator);
+double BrickValue(const glm::dvec3& p, const scene::Pattern& pattern);
+double BumpsValue(const glm::dvec3& p, int generator);
+double CheckerValue(const glm::dvec3& p);
+double CylindricalValue(const glm::dvec3& p);
+double DentsValue(const glm::dvec3& p, int generator);
+double GradientValue(const glm::dvec3& p, const scene::Pattern& pattern);
+double GraniteValue(const glm::dvec3& p, int generator);
+double HexagonValue(const glm::dvec3& p);
+double LeopardValue(const glm::dvec3& p);
+double MarbleValue(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
+double OnionValue(const glm::dvec3& p);
+double PlanarValue(const glm::dvec3& p);
+double RadialValue(const glm::dvec3& p);
+double SphericalValue(const glm::dvec3& p);
+double Spiral1Value(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
+double Spiral2Value(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
+double SpottedValue(const glm::dvec3& p, int generator);
+double WoodValue(const glm::dvec3& p, const scene::Pattern& pattern);
+double WrinklesValue(const glm::dvec3& p, int generator);
+
+/// The scalar turbulence agate, marble and the spirals add (POV-Ray's Turbulence() with the
+/// pattern's octaves, lambda and omega).
+double PatternTurbulence(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
+
+/// The density clip of spherical, cylindrical, boxed and planar: 1 - d inside the unit
+/// distance, 0 beyond it (and 1 for a negative d, which cannot occur).
+inline double ClipDensity(double d) {
+    if (d < 0.0) return 1.0;
+    if (d > 1.0) return 0.0;
+    return 1.0 - d;
+}
+
+}  // namespace nsc::texture::patterns
