@@ -84,6 +84,7 @@ add_library(nsc_patterns STATIC
             texture/patterns/onion.cpp
             texture/patterns/planar.cpp
             texture/patterns/radial.cpp
+            texture/patterns/ripples.cpp
             texture/patterns/spherical.cpp
             texture/patterns/spiral.cpp
             texture/patterns/spotted.cpp

@@ -12,8 +12,9 @@
 //      resolves that), so by default they keep 0/1 and 0/1/2 and ignore phase and wave... as
 //      far as a wave leaves 0, 1 and 2 alone (triangle_wave turns 1 and 2 into 0);
 //      `checker frequency 3` gives fmod(3, 1.00001) = 0.99998 in the odd cubes.
-// Ripples and waves are not implemented: they need POV-Ray's random wave sources, which the
-// description does not carry; they give 0.
+// Ripples and waves use the frequency and phase twice, as POV-Ray does: inside their formula
+// and again in step 5. Their ten wave sources are POV-Ray's default number_of_waves (the
+// description has no field for global_settings' number_of_waves).
 #include "renderer/texture/pattern_value.h"
 
 #include <cmath>
@@ -39,6 +40,11 @@ double Limit(double v) {
     if (v > kCoordinateLimit) return kCoordinateLimit;
     if (v < -kCoordinateLimit) return -kCoordinateLimit;
     return v;
+}
+
+// POV-Ray 3.7 keeps the frequency, phase and poly_wave exponent in single precision.
+double Single(double v) {
+    return static_cast<double>(static_cast<float>(v));
 }
 
 double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generator) {
@@ -76,7 +82,7 @@ double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generato
         case Kind::Radial:
             return pv::RadialValue(p);
         case Kind::Ripples:
-            return 0.0;  // not implemented (see above)
+            return pv::RipplesValue(p, Single(pattern.frequency), Single(pattern.phase));
         case Kind::Spherical:
             return pv::SphericalValue(p);
         case Kind::Spiral1:
@@ -86,7 +92,7 @@ double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generato
         case Kind::Spotted:
             return pv::SpottedValue(p, generator);
         case Kind::Waves:
-            return 0.0;  // not implemented (see above)
+            return pv::WavesValue(p, Single(pattern.frequency), Single(pattern.phase));
         case Kind::Wood:
             return pv::WoodValue(p, pattern);
         case Kind::Wrinkles:

@@ -21,9 +21,10 @@ namespace {
 using K = Pattern::Kind;
 using W = Pattern::Wave;
 
-// POV-Ray prints 17 significant decimals; agreement to 1e-12 (relative) is demanded.
+// POV-Ray prints 17 significant decimals. All but one value agree to 1e-14 (relative); a
+// ripples value under frequency 2.5 differs by 3e-14 (its ten sines sum in another order).
 Approx Measured(double v) {
-    return Approx(v).epsilon(1e-12).margin(1e-15);
+    return Approx(v).epsilon(1e-13).margin(1e-16);
 }
 
 // `scale s` as POV-Ray stores it: the inverse transform is the division by s.
@@ -345,6 +346,28 @@ const std::vector<Case> kCases = {
          p.frequency = 6;
      },
      {0.61400622354384904, 0.42846922968018797, 0.14852211595246434, 0.03497548281753859}},
+    {"ripples",  // ripples
+     [](Pattern& p) { p.kind = K::Ripples; },
+     {0.45261197383823704, 0.45268408899769674, 0.55908557873986064, 0.32187454985760039}},
+    {"ripples_freq",  // ripples frequency 2.5 phase 0.3 scale 0.4
+     [](Pattern& p) {
+         p.kind = K::Ripples;
+         p.frequency = 2.5;
+         p.phase = 0.3;
+         Scale(p, {0.4, 0.4, 0.4});
+     },
+     {0.90225171239344926, 0.41885726531153322, 0.49581269488674629, 0.18756930647560122}},
+    {"waves",  // waves
+     [](Pattern& p) { p.kind = K::Waves; },
+     {0.44816595431682443, 0.43574449270710303, 0.33179115490661015, 0.60644091413480783}},
+    {"waves_freq",  // waves frequency 1.7 phase 0.6 triangle_wave
+     [](Pattern& p) {
+         p.kind = K::Waves;
+         p.frequency = 1.7;
+         p.phase = 0.6;
+         p.wave = W::Triangle;
+     },
+     {0.41711898571177652, 0.39475705162194963, 0.28200290078771673, 0.86759767685855582}},
     {"checker",  // checker
      [](Pattern& p) {
          p.kind = K::Checker;
@@ -456,12 +479,4 @@ TEST_CASE("Pattern values use the global noise generator unless the pattern name
     const glm::dvec3 q{0.3, -1.2, 2.5};
     CHECK(PatternValue(global, q, 3) == PatternValue(named, q, 1));
     CHECK(PatternValue(global, q, 1) != PatternValue(global, q, 2));
-}
-
-TEST_CASE("Ripples and waves are not implemented and give 0", "[pattern_value]") {
-    Pattern p;
-    p.kind = K::Ripples;
-    CHECK(PatternValue(p, {0.3, 0.2, 0.1}, 2) == 0.0);
-    p.kind = K::Waves;
-    CHECK(PatternValue(p, {0.3, 0.2, 0.1}, 2) == 0.0);
 }

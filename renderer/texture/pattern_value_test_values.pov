@@ -152,6 +152,18 @@
 #declare F = function { pattern { radial frequency 6 } }
 #for (I, 0, 3) #debug concat("radial_freq ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
 #undef F
+#declare F = function { pattern { ripples } }
+#for (I, 0, 3) #debug concat("ripples ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { ripples frequency 2.5 phase 0.3 scale 0.4 } }
+#for (I, 0, 3) #debug concat("ripples_freq ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { waves } }
+#for (I, 0, 3) #debug concat("waves ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { waves frequency 1.7 phase 0.6 triangle_wave } }
+#for (I, 0, 3) #debug concat("waves_freq ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
 #declare F = function { pattern { checker } }
 #for (I, 0, 3) #debug concat("checker ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
 #undef F

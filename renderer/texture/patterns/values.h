@@ -43,6 +43,9 @@ double MarbleValue(const glm::dvec3& p, const scene::Pattern& pattern, int gener
 double OnionValue(const glm::dvec3& p);
 double PlanarValue(const glm::dvec3& p);
 double RadialValue(const glm::dvec3& p);
+/// ripples and waves take the (single-precision) frequency and phase, which they use inside.
+double RipplesValue(const glm::dvec3& p, double frequency, double phase);
+double WavesValue(const glm::dvec3& p, double frequency, double phase);
 double SphericalValue(const glm::dvec3& p);
 double Spiral1Value(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
 double Spiral2Value(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
