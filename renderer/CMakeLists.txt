@@ -65,10 +65,35 @@ target_include_directories(nsc_noise PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_noise PUBLIC glm::glm PRIVATE nsc_warnings)
 target_compile_options(nsc_noise PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 
-# Pattern values (texture/pattern_value.cpp, texture/patterns/): what every pattern computes at
-# a point, pure math on the description and the noise; the function interpreter asks it for
-# `function { pattern { } }`, so it sits below both lang and the renderer.
-add_library(nsc_patterns STATIC texture/pattern_value.cpp)
+# Pattern values (texture/pattern_value.cpp, texture/patterns/): POV-Ray's patterns as numbers,
+# the one evaluator pigments, normals and `function { pattern { ... } }` share. Below the
+# function interpreter, which calls it; compiled without FMA contraction, like the noise, so
+# the values round as POV-Ray's do.
+add_library(nsc_patterns STATIC
+            texture/pattern_value.cpp
+            texture/patterns/agate.cpp
+            texture/patterns/boxed.cpp
+            texture/patterns/bozo.cpp
+            texture/patterns/brick.cpp
+            texture/patterns/bumps.cpp
+            texture/patterns/checker_value.cpp
+            texture/patterns/cylindrical.cpp
+            texture/patterns/dents.cpp
+            texture/patterns/gradient.cpp
+            texture/patterns/granite.cpp
+            texture/patterns/hexagon.cpp
+            texture/patterns/leopard.cpp
+            texture/patterns/marble.cpp
+            texture/patterns/noise_patterns.cpp
+            texture/patterns/onion.cpp
+            texture/patterns/planar.cpp
+            texture/patterns/radial.cpp
+            texture/patterns/ripples.cpp
+            texture/patterns/spherical.cpp
+            texture/patterns/spiral.cpp
+            texture/patterns/spotted.cpp
+            texture/patterns/wood.cpp
+            texture/patterns/wrinkles.cpp)
 target_include_directories(nsc_patterns PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_patterns PUBLIC nsc_scene PRIVATE nsc_noise nsc_warnings)
 target_compile_options(nsc_patterns PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)

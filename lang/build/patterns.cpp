@@ -6,7 +6,6 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "lang/build/builders.h"
-#include "renderer/function/vm.h"
 
 namespace nsc::lang {
 
@@ -71,8 +70,17 @@ scene::Pattern Evaluator::BuildPattern(std::vector<Elem>& elems, SourceLoc loc,
             r.Next();
             p.kind = name->kind;
             named = true;
-            if (!function::PatternEvaluated(p.kind) && unevaluated->empty())
-                *unevaluated = std::string("the pattern '") + name->name + "'";
+            // POV-Ray's defaults, set by the pattern keyword (a later modifier overrides them):
+            // the block patterns are not wrapped by a frequency, and marble, wood and the
+            // spirals are triangle waves.
+            const bool block = p.kind == scene::Pattern::Kind::Checker ||
+                               p.kind == scene::Pattern::Kind::Brick ||
+                               p.kind == scene::Pattern::Kind::Hexagon;
+            p.frequency = block ? 0.0 : 1.0;
+            const bool triangle =
+                p.kind == scene::Pattern::Kind::Marble || p.kind == scene::Pattern::Kind::Wood ||
+                p.kind == scene::Pattern::Kind::Spiral1 || p.kind == scene::Pattern::Kind::Spiral2;
+            p.wave = triangle ? Wave::Triangle : Wave::Ramp;
             ReadPatternArguments(*this, r, p);
         } else if (r.AcceptKeyword("agate_turb")) {
             p.agateTurbulence = r.NextFloat("the agate_turb value");

@@ -97,10 +97,6 @@ double EvaluateMath(MathFunction function, const double* args, int count) {
     return 0;
 }
 
-bool PatternEvaluated(scene::Pattern::Kind kind) {
-    return texture::PatternKindEvaluated(kind);
-}
-
 double Run(const FunctionProgram& program, const double* args, const Context& context) {
     double fixed[kFixedStack];
     std::vector<double> grown;

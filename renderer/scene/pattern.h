@@ -14,7 +14,7 @@ namespace nsc::scene {
 
 struct Pattern {
     /// POV-Ray's continuous patterns (and the block patterns' values: checker 0/1, hexagon
-    /// 0/0.5/1, brick 0/1), by their keyword.
+    /// 0/1/2, brick 0/1), by their keyword.
     enum class Kind {
         Agate,
         Boxed,
@@ -58,9 +58,9 @@ struct Pattern {
     double omega = 0.5;
     double lambda = 2.0;
 
-    double frequency = 1.0;
+    double frequency = 1.0;  ///< 0: no wrapping (POV-Ray's default for checker, brick, hexagon)
     double phase = 0.0;
-    Wave wave = Wave::Ramp;
+    Wave wave = Wave::Ramp;     ///< POV-Ray's default for marble, wood, spiral1/2: Triangle
     double waveExponent = 1.0;  ///< poly_wave's exponent
 
     /// 0: global_settings' noise_generator; else the pattern's own (1, 2 or 3).
