@@ -82,35 +82,68 @@ std::string Evaluator::ToStr(const Value& v, SourceLoc loc) {
     Fail(loc, std::string("expected a string, got ") + KindName(v.kind));
 }
 
+namespace {
+
+// The sRGB transfer function's inverse, an sRGB-encoded component to its linear value, as
+// POV-Ray 3.7 computes it: in single precision, the threshold the encoding's 0.0031308 * 12.92
+// (so 0.04045 itself takes the power branch; measured, tests/parity/84_srgb_colours.pov).
+float DecodeSrgb(float c) {
+    return c <= 0.0031308f * 12.92f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+}  // namespace
+
 Value Evaluator::EvalColor(const Expr& e) {
     double c[5] = {0, 0, 0, 0, 0};
+    const bool srgb = e.extra->colorKind >= 5;
+    const int kind = srgb ? e.extra->colorKind - 4 : e.extra->colorKind;
+    if (srgb && !scene_.settings.assumedGammaSet)
+        Fail(e.loc,
+             "an sRGB colour (srgb...) needs assumed_gamma to be set before it, in "
+             "global_settings (POV-Ray stops here too)");
     if (e.args[0]) {
         Value base = Eval(*e.args[0]);
         if (!base.IsNumeric())
             Fail(e.args[0]->loc, std::string("expected a colour, got ") + KindName(base.kind));
-        if (e.extra->colorKind == 0) {
+        if (kind == 0) {
             Promote(base, 5, c);  // `color 0.5` sets all five components, as in POV-Ray
         } else if (base.n == 1) {
             double f = base.num[0];
             c[0] = c[1] = c[2] = f;
-            if (e.extra->colorKind == 2) c[3] = f;
-            if (e.extra->colorKind == 3) c[4] = f;
-            if (e.extra->colorKind == 4) c[3] = c[4] = f;
+            if (kind == 2) c[3] = f;
+            if (kind == 3) c[4] = f;
+            if (kind == 4) c[3] = c[4] = f;
         } else {
             double w[5];
             Promote(base, 5, w);
             c[0] = w[0];
             c[1] = w[1];
             c[2] = w[2];
-            if (e.extra->colorKind == 2) c[3] = w[3];
-            if (e.extra->colorKind == 3) c[4] = w[3];
-            if (e.extra->colorKind == 4) {
+            if (kind == 2) c[3] = w[3];
+            if (kind == 3) c[4] = w[3];
+            if (kind == 4) {
                 c[3] = w[3];
                 c[4] = w[4];
             }
         }
     }
+    if (srgb) {
+        // As POV-Ray: decoded to linear light, then encoded for the scene's assumed_gamma.
+        // POV-Ray keeps the gamma and its reciprocal in single precision too (measured).
+        const float inverseGamma = 1.0f / static_cast<float>(scene_.settings.assumedGamma);
+        for (int i = 0; i < 3; ++i) {
+            const float linear = DecodeSrgb(static_cast<float>(c[i]));
+            const double encoded = std::pow(double{linear}, double{inverseGamma});
+            // A negative component to a fractional power has no value: POV-Ray gives 0.
+            c[i] = std::isnan(encoded) ? 0.0 : static_cast<float>(encoded);
+        }
+    }
     for (const auto& [comp, valueExpr] : e.extra->mods) c[comp] = EvalFloat(*valueExpr);
+    // POV-Ray keeps a colour's components in single precision (`srgbt 0.35` has a transmit of
+    // 0.349999994). nsc keeps other colours in double: their printed digits past the 7th
+    // differ from POV-Ray's [diff].
+    if (srgb)
+        for (double& component : c) component = static_cast<float>(component);
     return Value::Color(c);
 }
 

@@ -83,7 +83,8 @@ enum class Builtin : std::int16_t {
 /// (numbers, names, operators) stay small: an Expr is 64 bytes.
 struct ExprExtra {
     NSC_POOLED_NODE
-    /// Color: 0 = plain colour keyword, 1 rgb, 2 rgbf, 3 rgbt, 4 rgbft; args[0] (may be null)
+    /// Color: 0 = plain colour keyword, 1 rgb, 2 rgbf, 3 rgbt, 4 rgbft, 5..8 the same with
+    /// srgb (the red, green and blue are sRGB-encoded); args[0] (may be null)
     /// is the base; mods are (component 0..4, value).
     int colorKind = 0;
     std::vector<std::pair<int, ExprPtr>> mods;

@@ -172,7 +172,8 @@ const std::unordered_set<std::string_view>& ItemKeywords() {
 
 const std::unordered_map<std::string_view, int>& ColorKeywords() {
     static const std::unordered_map<std::string_view, int> k = {
-        {"color", 0}, {"colour", 0}, {"rgb", 1}, {"rgbf", 2}, {"rgbt", 3}, {"rgbft", 4},
+        {"color", 0}, {"colour", 0}, {"rgb", 1},   {"rgbf", 2},  {"rgbt", 3},
+        {"rgbft", 4}, {"srgb", 5},   {"srgbf", 6}, {"srgbt", 7}, {"srgbft", 8},
     };
     return k;
 }
