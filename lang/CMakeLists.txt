@@ -22,6 +22,7 @@ add_library(nsc_lang STATIC
             eval/file_directives.cpp
             eval/functions.cpp
             eval/scene_queries.cpp
+            eval/spliced_macros.cpp
             eval/splines.cpp
             functions/function_compiler.cpp
             io/file_access.cpp
@@ -30,6 +31,7 @@ add_library(nsc_lang STATIC
             memory_budget.cpp
             stack_guard.cpp
             syntax/lexer.cpp
+            syntax/macro_tokens.cpp
             syntax/node_pool.cpp
             syntax/parser.cpp
             syntax/reserved_words.cpp)

@@ -605,7 +605,11 @@ void Evaluator::CallMacro(const Expr& call, std::vector<Elem>* out) {
     }
     scopes_.push_back(std::move(scope));
     callStack_.push_back(CallFrame{Name(call.sym), call.loc});
-    Expand(macro.body, out);
+    if (macro.extra->tokens) {
+        ExpandSplicedMacro(macro, out);
+    } else {
+        Expand(macro.body, out);
+    }
     callStack_.pop_back();
     // POV-Ray passes identifiers by reference: a #declare to the parameter reaches the caller.
     std::vector<std::pair<Sym, Value>> results;

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +28,7 @@
 #include "lang/memory_budget.h"
 #include "lang/stack_guard.h"
 #include "lang/syntax/ast.h"
+#include "lang/syntax/lexer.h"
 
 namespace nsc::lang {
 
@@ -83,6 +85,13 @@ class Evaluator {
     Flow RunWhile(const Item& item, std::vector<Elem>* out);
     Flow RunSwitch(const Item& item, std::vector<Elem>* out);
     void CallMacro(const Expr& call, std::vector<Elem>* out);
+    // ---- a macro body kept as tokens, spliced per call (spliced_macros.cpp) ----
+    void ExpandSplicedMacro(const Item& macro, std::vector<Elem>* out);
+    void SpliceTokens(const MacroTokens& body, std::size_t begin, std::size_t end,
+                      std::vector<Token>* out, std::string* choices);
+    bool SpliceCondition(const MacroTokens& body, std::size_t begin, std::size_t end,
+                         bool definedTest);
+    std::map<std::pair<const Item*, std::string>, std::unique_ptr<Program>> splicedMacros_;
     Value EvalMacroArgument(const Expr& a);
     std::vector<std::pair<const Expr*, Value>> SplitMacroArguments(const Expr& call,
                                                                    std::size_t wanted);

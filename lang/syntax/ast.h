@@ -135,6 +135,7 @@ struct SwitchCase {
 };
 
 struct ItemExtra;
+struct MacroTokens;
 
 /// Fields of #macro, #if, #ifdef, #switch, unparsed bodies and deprecated declarations, kept out of
 /// line so the common items (values, keywords, blocks, declarations) stay small.
@@ -194,6 +195,9 @@ struct ItemExtra {
     Sym elseKeyword = 0;
     /// A MacroDef made by `function [(params)] { body }`: its value is a compiled function.
     bool isFunction = false;
+    /// A #macro whose body parses only with its #if branches chosen: its tokens
+    /// (lang/syntax/macro_tokens.h), spliced at each call.
+    std::shared_ptr<const MacroTokens> tokens;
 };
 
 /// One parsed file.

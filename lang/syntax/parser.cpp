@@ -1,4 +1,6 @@
 #include "lang/syntax/parser.h"
+
+#include "lang/syntax/macro_tokens.h"
 #include "lang/syntax/reserved_words.h"
 
 #include <algorithm>
@@ -650,6 +652,7 @@ class Parser {
         auto item = MakeItem(Item::Kind::Unparsed, ts_->At(start).loc);
         item->extra->deferredErrors = std::move(captured);
         body.push_back(std::move(item));
+        ++unparsedBodies_;
     }
 
     // Skips to the #end/#else/#elseif/#case/#range/#break-free terminator at nesting 0.
@@ -795,12 +798,32 @@ class Parser {
         // a call actually reaches the broken part: the body is deferred like a branch.
         Pin pin(*this);  // NoteMacroBalance reads the body's tokens again
         std::size_t bodyStart = pos_;
+        const std::size_t unparsedBefore = unparsedBodies_;
         ++macroBodyDepth_;
         ParseConditionalBody(item->body);
         --macroBodyDepth_;
         NoteMacroBalance(*item, bodyStart, pos_);
+        if (unparsedBodies_ > unparsedBefore) {
+            // Some part did not parse: if an #if branch opens or closes a block, POV-Ray
+            // splices it at the call, and so does nsc (lang/eval/spliced_macros.cpp).
+            auto kept = KeepTokens(bodyStart, pos_);
+            if (HasUnbalancedGroup(kept->tokens)) item->extra->tokens = std::move(kept);
+        }
         ExpectEnd(d);
         return item;
+    }
+
+    // A copy of tokens [begin, end), owning the decoded strings they view.
+    std::shared_ptr<const MacroTokens> KeepTokens(std::size_t begin, std::size_t end) {
+        auto kept = std::make_shared<MacroTokens>();
+        kept->file = file_;
+        for (std::size_t i = begin; i < end; ++i) {
+            Token t = ts_->At(i);
+            if (t.kind == TokenKind::String || t.kind == TokenKind::Error)
+                t.text = kept->strings.emplace_back(t.text);
+            kept->tokens.push_back(t);
+        }
+        return kept;
     }
 
     ItemPtr ParseWhile(const Token& d) {
@@ -1672,8 +1695,9 @@ class Parser {
     int file_;
     bool included_;                                  ///< an #include'd file, not the scene itself
     std::vector<UnbalancedMacro> unbalancedMacros_;  ///< see NoteMacroBalance
-    bool sawInclude_ = false;  ///< an #include came before: a brace error may be its doing
-    int macroBodyDepth_ = 0;   ///< parsing a #macro body
+    bool sawInclude_ = false;         ///< an #include came before: a brace error may be its doing
+    int macroBodyDepth_ = 0;          ///< parsing a #macro body
+    std::size_t unparsedBodies_ = 0;  ///< Unparsed items made so far
     Interner& names_;
     Diagnostics& diags_;
     std::vector<std::pair<SourceLoc, std::string>>* capture_ = nullptr;
@@ -1697,6 +1721,12 @@ std::vector<std::string_view> DirectiveNames() {
     std::vector<std::string_view> names;
     for (const auto& row : Parser::Directives()) names.push_back(row.name);
     return names;
+}
+
+bool DirectiveOpensBody(std::string_view name) {
+    for (const auto& row : Parser::Directives())
+        if (row.name == name) return row.opensBody;
+    return false;
 }
 
 bool IsReservedWord(std::string_view word) {

@@ -33,6 +33,9 @@ ExprPtr ParseExpression(const std::vector<Token>& tokens, Interner& names, Diagn
 /// The directives the language runs, without their '#', in the parser's table order.
 std::vector<std::string_view> DirectiveNames();
 
+/// True for a directive closed by #end (#if, #while, #macro, ...).
+bool DirectiveOpensBody(std::string_view name);
+
 /// True for words the language reserves as keywords (not usable as identifiers).
 bool IsReservedWord(std::string_view word);
 
