@@ -5,6 +5,7 @@ find_package(OpenMP REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)  # PNG output (png_writer.cpp)
 find_package(PNG REQUIRED)   # reading POV-Ray's PNGs in the parity test
+find_package(Freetype REQUIRED)  # the fonts of text objects (lang/build/text_font.cpp)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 # OpenImageIO through pkg-config: Debian's CMake config names /usr/include/opencv4, which does

@@ -11,7 +11,7 @@ set -euo pipefail
 
 packages=(cmake g++ ninja-build pkg-config make
           libglm-dev libosmesa6-dev libosd-dev zlib1g-dev libpng-dev libopenexr-dev
-          libopenimageio-dev catch2 python3)
+          libopenimageio-dev libfreetype-dev catch2 python3)
 case "${1:-}" in
   --test) packages+=(povray povray-includes povray-examples gnuplot-nox libbenchmark-dev time
                    dpkg-dev file man-db clang-format) ;;

@@ -11,6 +11,7 @@ add_library(nsc_lang STATIC
             build/objects.cpp
             build/patterns.cpp
             build/shape_table.cpp
+            build/text_font.cpp
             build/textures.cpp
             build/transforms.cpp
             diagnostics.cpp
@@ -35,4 +36,7 @@ add_library(nsc_lang STATIC
             syntax/reserved_words.cpp)
 target_include_directories(nsc_lang PUBLIC ${NSC_ROOT})
 # nsc_function: the interpreter of compiled functions, which a scene runs while it is read.
-target_link_libraries(nsc_lang PUBLIC nsc_scene nsc_function nsc_warnings PRIVATE nsc_noise)
+# FreeType reads the fonts of `text` objects (build/text_font.cpp); only the language links it:
+# the scene description carries the finished outlines.
+target_link_libraries(nsc_lang PUBLIC nsc_scene nsc_function nsc_warnings PRIVATE nsc_noise
+                      Freetype::Freetype)

@@ -83,6 +83,7 @@ add_library(nsc_render STATIC
             shapes/shape.cpp
             shapes/shape_factory.cpp
             shapes/sphere.cpp
+            shapes/text.cpp
             shapes/torus.cpp
             shapes/triangle.cpp
             texture/pattern.cpp

@@ -194,9 +194,14 @@ Value Evaluator::BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc lo
         CopyObject(*this, r, loc, *node);
     else if (kw == "light_source")
         ReadLightSource(*this, r, *node);
-    else if (const ShapeKind* shape = FindShapeKind(kw))
+    else if (const ShapeKind* shape = FindShapeKind(kw)) {
         node->obj.shape = shape->build(*this, r, loc);
-    else
+        // POV-Ray turns every text object by <0.001, 0.001, 0.001> degrees before its
+        // modifiers ("to fix cracks in text that lies along an axis"): its bounding box, and so
+        // min_extent and max_extent, show it, and the glyphs are where POV-Ray draws them.
+        if (std::holds_alternative<scene::Text>(node->obj.shape))
+            node->obj.worldFromObject = PovRotation(glm::dvec3(0.001));
+    } else
         ReadCsg(*this, kw, r, loc, *node);
     ReadModifiers(*this, kw, r, *node);
     Value v;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "lang/build/geometry_limits.h"
+#include "lang/build/text_font.h"
 
 namespace nsc::lang {
 
@@ -171,6 +172,41 @@ scene::Shape BuildQuadric(Evaluator& ev, BlockReader& r, SourceLoc) {
     return q;
 }
 
+// text { ttf FONT STRING THICKNESS, OFFSET }: the font is found as an #include file is (and
+// may lie in the system's font folders).
+scene::Shape BuildText(Evaluator& ev, BlockReader& r, SourceLoc loc) {
+    if (r.PeekKeyword("internal"))
+        ev.Fail(r.HereLoc(),
+                "text: POV-Ray 3.8's internal fonts are not supported; name a TrueType font "
+                "file with ttf \"FILE.ttf\" (POV-Ray's own are timrom.ttf, cyrvetic.ttf, "
+                "crystal.ttf and povlogo.ttf)");
+    if (!r.AcceptKeyword("ttf")) ev.Fail(r.HereLoc(), "text: expected ttf \"FONT.ttf\" first");
+    auto readString = [&](const char* field) {
+        const SourceLoc at = r.HereLoc();
+        const Value& v = r.NextValue(field);
+        if (v.kind != ValueKind::String)
+            ev.Fail(at,
+                    std::string("text: ") + field + " must be a string, got " + KindName(v.kind));
+        return std::make_pair(v.Str(), at);
+    };
+    const auto [name, nameAt] = readString("the font file name");
+    const auto [string, stringAt] = readString("the text string");
+    (void)stringAt;
+    const double thickness = ReadCheckedFloat(ev, r, "the text thickness", "text: the thickness");
+    glm::dvec3 offset(0);
+    if (r.PeekNumeric())
+        offset = ReadCheckedPoint(ev, r, "the text offset", "text: ", "the offset");
+    const FileRead font = ev.Files().FindFont(name, ev.FolderOf(nameAt.file), ev.MaxFileBytes());
+    if (font.status != FileRead::Status::Ok)
+        ev.Fail(nameAt, "text: " + FileReadMessage(font, "font file", name, ev.Files()));
+    scene::Text text;
+    std::string error;
+    if (!LayOutText(font.text, TextCodes(string), thickness, offset, text, error))
+        ev.Fail(nameAt, "text: font file \"" + font.path + "\": " + error);
+    (void)loc;
+    return text;
+}
+
 // ---- object-space boxes (one overload per scene shape) ----
 
 struct Box {
@@ -206,6 +242,14 @@ struct BoxOf {
     Box operator()(const scene::NurbsPatch& s) const {
         Box b;
         for (const glm::dvec4& p : s.points) b.Add(glm::dvec3(p));
+        return b;
+    }
+    Box operator()(const scene::Text& s) const {
+        Box b;
+        for (const scene::Text::Glyph& g : s.glyphs) {
+            b.Add(glm::dvec3(g.boxMin, 0));
+            b.Add(glm::dvec3(g.boxMax, s.thickness));
+        }
         return b;
     }
     Box operator()(const scene::Csg&) const { return Box{}; }
@@ -283,6 +327,12 @@ struct Describe {
                            {"v_range", s.vRange},
                            {"points", &s.points}});
     }
+    void operator()(const scene::Text& s) const {
+        std::size_t segments = 0;
+        for (const scene::Text::Glyph& g : s.glyphs) segments += g.segments.size();
+        Is("text",
+           {{"glyphs", s.glyphs.size()}, {"segments", segments}, {"thickness", s.thickness}});
+    }
     void operator()(const scene::Csg& s) const {
         static constexpr const char* kOps[] = {"union", "merge", "intersection", "difference"};
         Is(kOps[static_cast<int>(s.op)], {{"children", s.children.size()}});
@@ -309,13 +359,14 @@ constexpr ShapeKind kShapeKinds[] = {
     {"mesh", BuildMesh},
     {"bicubic_patch", BuildBicubic},
     {"nurbs_patch", BuildNurbs},
+    {"text", BuildText},
 };
 
 // POV-Ray 3.7's shapes that nsc does not build yet.
 constexpr std::string_view kUnsupportedShapes[] = {
-    "mesh2",         "lathe",          "sor",          "prism", "blob",  "isosurface", "text",
-    "height_field",  "superellipsoid", "polygon",      "disc",  "cubic", "quartic",    "poly",
-    "julia_fractal", "parametric",     "sphere_sweep", "ovus",  "lemon",
+    "mesh2",        "lathe",          "sor",        "prism",        "blob",  "isosurface",
+    "height_field", "superellipsoid", "polygon",    "disc",         "cubic", "quartic",
+    "poly",         "julia_fractal",  "parametric", "sphere_sweep", "ovus",  "lemon",
 };
 
 }  // namespace

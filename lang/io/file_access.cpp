@@ -202,6 +202,31 @@ std::string FileAccess::ReadableFolders() const {
 
 FileRead FileAccess::Find(const std::string& name, const std::string& includingFolder,
                           std::size_t maxBytes) const {
+    return FindWith(name, includingFolder, maxBytes,
+                    [this](const fs::path& p) { return MayRead(p); });
+}
+
+bool FileAccess::MayReadFont(const fs::path& path) const {
+    if (MayRead(path)) return true;
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(fs::absolute(path, ec), ec);
+    if (ec) return false;
+    for (const fs::path root : {"/usr/share/fonts", "/usr/local/share/fonts"}) {
+        auto [r, c] = std::mismatch(root.begin(), root.end(), canonical.begin(), canonical.end());
+        if (r == root.end()) return true;
+    }
+    return false;
+}
+
+FileRead FileAccess::FindFont(const std::string& name, const std::string& includingFolder,
+                              std::size_t maxBytes) const {
+    return FindWith(name, includingFolder, maxBytes,
+                    [this](const fs::path& p) { return MayReadFont(p); });
+}
+
+FileRead FileAccess::FindWith(const std::string& name, const std::string& includingFolder,
+                              std::size_t maxBytes,
+                              const std::function<bool(const fs::path&)>& mayRead) const {
     // A NUL ends a name where the system reads it: "a.inc\0x" would open a.inc.
     if (name.find('\0') != std::string::npos)
         return Failed(FileRead::Status::Unreadable, name, "the name contains a NUL byte");
@@ -216,7 +241,7 @@ FileRead FileAccess::Find(const std::string& name, const std::string& includingF
     // not tell the scene what exists outside its folders.
     FileRead refused;
     for (const std::string& candidate : candidates) {
-        if (!MayRead(candidate)) {
+        if (!mayRead(candidate)) {
             if (refused.status != FileRead::Status::Refused)
                 refused = Failed(FileRead::Status::Refused, candidate, "");
             continue;
@@ -224,8 +249,7 @@ FileRead FileAccess::Find(const std::string& name, const std::string& includingF
         std::error_code ec;
         if (!fs::exists(fs::symlink_status(candidate, ec)) || ec) continue;
         if (!fs::exists(candidate, ec) && !ec) continue;  // a dangling link (a loop: opened)
-        FileRead r = ReadRegularFile(candidate, maxBytes,
-                                     [this](const fs::path& opened) { return MayRead(opened); });
+        FileRead r = ReadRegularFile(candidate, maxBytes, mayRead);
         r.path = candidate;
         return r;
     }

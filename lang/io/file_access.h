@@ -56,13 +56,25 @@ class FileAccess {
     FileRead Find(const std::string& name, const std::string& includingFolder,
                   std::size_t maxBytes) const;
 
+    /// Find for the font of a `text` object: besides the readable folders, a font may lie in
+    /// the system's font folders (/usr/share/fonts, /usr/local/share/fonts), where Debian's
+    /// povray-includes links timrom.ttf and the other POV-Ray fonts from the include folder.
+    FileRead FindFont(const std::string& name, const std::string& includingFolder,
+                      std::size_t maxBytes) const;
+
     /// True when `path` (which need not exist) lies under a folder a scene may read.
     bool MayRead(const std::filesystem::path& path) const;
+    /// MayRead, or under a system font folder.
+    bool MayReadFont(const std::filesystem::path& path) const;
 
     /// The folders a scene may read, for messages.
     std::string ReadableFolders() const;
 
   private:
+    FileRead FindWith(const std::string& name, const std::string& includingFolder,
+                      std::size_t maxBytes,
+                      const std::function<bool(const std::filesystem::path&)>& mayRead) const;
+
     std::vector<std::string> includePath_;              ///< -I, NSC_INCLUDE_PATH, stdlib
     std::vector<std::filesystem::path> readableRoots_;  ///< canonical
 };

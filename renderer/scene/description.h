@@ -152,6 +152,28 @@ struct NurbsPatch {
     glm::dvec2 uRange{0, 1}, vRange{0, 1};
 };
 
+/// \brief POV-Ray's `text`: glyph outlines of a TrueType font, laid out by the language (in
+/// text units: one unit per em, the first glyph's left edge at x = 0, the baseline at y = 0)
+/// and extruded along +z from 0 to `thickness`.
+///
+/// Each glyph is a closed set of contours given as segments (lines and quadratic Béziers);
+/// a point is inside a glyph when a ray from it crosses the glyph's segments an odd number of
+/// times (POV-Ray's rule), inside the text when it is inside any glyph.
+struct Text {
+    struct Segment {
+        glm::dvec2 from{0}, control{0}, to{0};  ///< `control` only when curved
+        bool curved = false;
+    };
+    struct Glyph {
+        std::vector<Segment> segments;
+        /// POV-Ray's box of the glyph (the font's glyph header, laid out): min_extent and
+        /// max_extent report the union of these, from z = -1e-6 to thickness + 1e-6.
+        glm::dvec2 boxMin{0}, boxMax{0};
+    };
+    std::vector<Glyph> glyphs;
+    double thickness = 1;
+};
+
 struct Object;
 
 /// CSG keeps its children; each child carries its own transform (relative to the world).
@@ -162,7 +184,7 @@ struct Csg {
 };
 
 using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Triangle,
-                           SmoothTriangle, Mesh, NurbsPatch, Csg>;
+                           SmoothTriangle, Mesh, NurbsPatch, Text, Csg>;
 
 /// \brief One object: its geometry, where it is, what it looks like.
 struct Object {

@@ -8,6 +8,7 @@
 #include "renderer/shapes/plane.h"
 #include "renderer/shapes/quadric.h"
 #include "renderer/shapes/sphere.h"
+#include "renderer/shapes/text.h"
 #include "renderer/shapes/torus.h"
 #include "renderer/shapes/triangle.h"
 
@@ -37,6 +38,7 @@ struct ShapeFactory {
     }
     std::unique_ptr<Shape> operator()(const scene::Mesh& s) const { return MeshShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::NurbsPatch&) const { return nullptr; }
+    std::unique_ptr<Shape> operator()(const scene::Text& s) const { return TextShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::Csg&) const { return nullptr; }
 };
 
