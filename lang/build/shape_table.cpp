@@ -175,11 +175,6 @@ scene::Shape BuildQuadric(Evaluator& ev, BlockReader& r, SourceLoc) {
 // text { ttf FONT STRING THICKNESS, OFFSET }: the font is found as an #include file is (and
 // may lie in the system's font folders).
 scene::Shape BuildText(Evaluator& ev, BlockReader& r, SourceLoc loc) {
-    if (r.PeekKeyword("internal"))
-        ev.Fail(r.HereLoc(),
-                "text: POV-Ray 3.8's internal fonts are not supported; name a TrueType font "
-                "file with ttf \"FILE.ttf\" (POV-Ray's own are timrom.ttf, cyrvetic.ttf, "
-                "crystal.ttf and povlogo.ttf)");
     if (!r.AcceptKeyword("ttf")) ev.Fail(r.HereLoc(), "text: expected ttf \"FONT.ttf\" first");
     auto readString = [&](const char* field) {
         const SourceLoc at = r.HereLoc();

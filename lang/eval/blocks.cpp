@@ -116,8 +116,8 @@ Value Evaluator::EvalBlock(const Item& block) {
     }
 }
 
-// The identifiers of a block nsc does not run count as used: `text { ttf Font ... }` uses Font
-// even where nsc draws no text, so "declared but never used" must not be said of it.
+// The identifiers of a block nsc does not run count as used: `height_field { png Image }` uses
+// Image even where nsc draws no height field, so "declared but never used" must not be said.
 void Evaluator::MarkUsed(const ItemList& items) {
     for (const ItemPtr& item : items) {
         if (!item) continue;

@@ -14,6 +14,7 @@
 #include "renderer/shapes/quadric.h"
 #include "renderer/shapes/shape_test_support.h"
 #include "renderer/shapes/sphere.h"
+#include "renderer/shapes/text.h"
 #include "renderer/shapes/torus.h"
 #include "renderer/shapes/triangle.h"
 
@@ -349,4 +350,92 @@ TEST_CASE("Quadric: the linear case, a tangent ray, and the apex of a cone", "[s
     }
     CHECK(c.Hits(math::Ray{{0, 0, -2}, {0, 0, 1}}, 0, math::kInfinity, hits, Shape::kMaxHits) == 0);
     CHECK(c.Gradient({0, 0, 0}) == glm::dvec3(0.0));
+}
+
+namespace {
+
+// One glyph: a ring whose outside is four quadratic arcs through (±1, 0) and (0, ±1) (control
+// points at the corners, clockwise as TrueType draws outer contours) and whose hole is the
+// square |x|, |y| < 0.3 (counter-clockwise lines); extruded to z = 0.4.
+scene::Text RingGlyph() {
+    scene::Text t;
+    t.thickness = 0.4;
+    scene::Text::Glyph g;
+    const glm::dvec2 on[4] = {{0, 1}, {1, 0}, {0, -1}, {-1, 0}};
+    const glm::dvec2 control[4] = {{1, 1}, {1, -1}, {-1, -1}, {-1, 1}};
+    for (int i = 0; i < 4; ++i) g.segments.push_back({on[i], control[i], on[(i + 1) % 4], true});
+    const glm::dvec2 hole[4] = {{-0.3, -0.3}, {0.3, -0.3}, {0.3, 0.3}, {-0.3, 0.3}};
+    for (int i = 0; i < 4; ++i)
+        g.segments.push_back({hole[i], glm::dvec2(0), hole[(i + 1) % 4], false});
+    g.boxMin = glm::dvec2(-1);
+    g.boxMax = glm::dvec2(1);
+    t.glyphs.push_back(g);
+    return t;
+}
+
+}  // namespace
+
+TEST_CASE("Text: caps, curved and straight walls hit with outward normals", "[shapes]") {
+    const scene::Text ring = RingGlyph();
+    CheckShape(
+        [&](Rng&) { return TextShape::Create(ring); },
+        [&](Rng& rng) {
+            const double which = rng.Uniform();
+            const double z = ring.thickness * (0.02 + 0.96 * rng.Uniform());
+            if (which < 0.3) {  // a cap, between the hole and the outside
+                const double phi = rng.Uniform() * 2 * M_PI;
+                const double r = 0.45 + 0.5 * rng.Uniform();
+                const bool top = rng.Uniform() < 0.5;
+                return SurfaceSample{
+                    glm::dvec3(r * std::cos(phi), r * std::sin(phi), top ? 0.4 : 0.0),
+                    glm::dvec3(0, 0, top ? 1 : -1)};
+            }
+            const double s = 0.05 + 0.9 * rng.Uniform();
+            const int k = static_cast<int>(rng.Uniform() * 4) % 4;
+            const scene::Text::Segment& seg = ring.glyphs[0].segments[which < 0.7 ? k : 4 + k];
+            glm::dvec2 p, tangent;
+            if (seg.curved) {
+                p = (1 - s) * (1 - s) * seg.from + 2 * s * (1 - s) * seg.control + s * s * seg.to;
+                tangent = 2 * (1 - s) * (seg.control - seg.from) + 2 * s * (seg.to - seg.control);
+            } else {
+                p = seg.from + s * (seg.to - seg.from);
+                tangent = seg.to - seg.from;
+            }
+            glm::dvec2 n = glm::normalize(glm::dvec2(tangent.y, -tangent.x));
+            // Outward: away from the centre on the outside, toward it in the hole.
+            if ((glm::dot(n, p) > 0) != seg.curved) n = -n;
+            return SurfaceSample{glm::dvec3(p, z), glm::dvec3(n, 0)};
+        },
+        false, true);
+}
+
+TEST_CASE("Text: rays along z, inside, the box and more crossings than room", "[shapes]") {
+    const scene::Text ring = RingGlyph();
+    TextShape shape(ring);
+    LocalHit hit;
+    // Along z through the solid: the two caps only.
+    REQUIRE(shape.Nearest(Ray{glm::dvec3(0.6, 0.1, -1), glm::dvec3(0, 0, 1)}, 0, 10, &hit));
+    REQUIRE(hit.t == Approx(1.0));
+    REQUIRE(hit.n.z < 0);
+    LocalHit hits[8];
+    REQUIRE(shape.Hits(Ray{glm::dvec3(0.6, 0.1, -1), glm::dvec3(0, 0, 1)}, 0, 10, hits, 8) == 2);
+    // Along z through the hole, and outside: nothing.
+    REQUIRE_FALSE(shape.Nearest(Ray{glm::dvec3(0, 0, -1), glm::dvec3(0, 0, 1)}, 0, 10, &hit));
+    REQUIRE_FALSE(shape.Nearest(Ray{glm::dvec3(1.2, 0, -1), glm::dvec3(0, 0, 1)}, 0, 10, &hit));
+    // Along x in the middle of the thickness: out wall, hole, hole, out wall.
+    REQUIRE(shape.Hits(Ray{glm::dvec3(-3, 0.05, 0.2), glm::dvec3(1, 0, 0)}, 0, 10, hits, 8) == 4);
+    REQUIRE(shape.Nearest(Ray{glm::dvec3(-3, 0.05, 0.2), glm::dvec3(1, 0, 0)}, 0, 10, &hit));
+    REQUIRE(hit.t == Approx(2.0).margin(1e-3));
+    REQUIRE(hit.n.x < 0);
+    // With room for one crossing, the nearest is kept.
+    REQUIRE(shape.Hits(Ray{glm::dvec3(-3, 0.05, 0.2), glm::dvec3(1, 0, 0)}, 0, 10, hits, 1) == 1);
+    REQUIRE(hits[0].t == Approx(hit.t));
+    REQUIRE(shape.Inside(glm::dvec3(0.6, 0, 0.2)));
+    REQUIRE_FALSE(shape.Inside(glm::dvec3(0, 0, 0.2)));    // the hole
+    REQUIRE_FALSE(shape.Inside(glm::dvec3(0.6, 0, 0.5)));  // above the top cap
+    REQUIRE_FALSE(shape.Inside(glm::dvec3(1.1, 0, 0.2)));
+    const Bounds3 b = shape.ObjectBounds();
+    REQUIRE(b.min.z == Approx(-1e-6));
+    REQUIRE(b.max.z == Approx(0.4 + 1e-6));
+    REQUIRE(b.max.x == 1);
 }

@@ -7,6 +7,7 @@
   // no-warning: TEXT     no warning containing TEXT may appear
   // exit: N              expected exit status (default 0, or 65 when an error is expected)
   // args: ...            extra command-line arguments (e.g. -D NAME=VALUE)
+  // only: nsc            run with --nsc only (the scene asks the renderer: min_extent(), trace())
 
 Usage: run.py (--check PATH_TO_nsc_lang_check | --nsc PATH_TO_nsc) TESTS_DIR
 Debug output and diagnostics both come on stderr; lines that are diagnostics (file:line:col:
@@ -22,8 +23,10 @@ import sys
 DIAG = re.compile(r"^(\S+):(\d+):(\d+): (error|warning|note): (.*)$")
 
 
-def run_one(cmd, path):
+def run_one(cmd, path, lang_only=False):
     text = open(path, encoding="utf-8", errors="replace").read()
+    if lang_only and re.search(r"//\s*only:\s*nsc\b", text):
+        return []
     expects, errors, warnings, exit_code, args = [], [], [], None, []
     absent = []
     for line in text.splitlines():
@@ -114,7 +117,7 @@ def main():
     files.sort()
     failed = 0
     for f in files:
-        problems = run_one(cmd, os.path.abspath(f))
+        problems = run_one(cmd, os.path.abspath(f), sys.argv[1] == "--check")
         rel = os.path.relpath(f, root)
         if problems:
             failed += 1
