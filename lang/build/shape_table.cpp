@@ -191,7 +191,13 @@ scene::Shape BuildText(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     glm::dvec3 offset(0);
     if (r.PeekNumeric())
         offset = ReadCheckedPoint(ev, r, "the text offset", "text: ", "the offset");
-    const FileRead font = ev.Files().FindFont(name, ev.FolderOf(nameAt.file), ev.MaxFileBytes());
+    FileRead font = ev.Files().FindFont(name, ev.FolderOf(nameAt.file), ev.MaxFileBytes());
+    // As POV-Ray: a name not found is tried with ".ttf" appended ("cyrvetic").
+    if (font.status == FileRead::Status::NotFound)
+        if (FileRead withType =
+                ev.Files().FindFont(name + ".ttf", ev.FolderOf(nameAt.file), ev.MaxFileBytes());
+            withType.status != FileRead::Status::NotFound)
+            font = std::move(withType);
     if (font.status != FileRead::Status::Ok)
         ev.Fail(nameAt, "text: " + FileReadMessage(font, "font file", name, ev.Files()));
     scene::Text text;
