@@ -171,6 +171,59 @@ scene::Shape BuildQuadric(Evaluator& ev, BlockReader& r, SourceLoc) {
     return q;
 }
 
+scene::Shape BuildLathe(Evaluator& ev, BlockReader& r, SourceLoc loc) {
+    using Spline = scene::Lathe::Spline;
+    static constexpr struct {
+        const char* keyword;
+        Spline spline;
+        int fewest;
+        const char* fewestText;
+    } kSplines[] = {{"linear_spline", Spline::Linear, 2, "two"},
+                    {"quadratic_spline", Spline::Quadratic, 3, "three"},
+                    {"cubic_spline", Spline::Cubic, 4, "four"},
+                    {"bezier_spline", Spline::Bezier, 4, "four"}};
+    scene::Lathe l;
+    const char* name = "linear_spline";
+    int fewest = 2;
+    const char* fewestText = "two";
+    for (bool more = true; more;) {  // POV-Ray takes the last spline keyword given
+        more = false;
+        for (const auto& s : kSplines)
+            if (r.AcceptKeyword(s.keyword)) {
+                l.spline = s.spline;
+                name = s.keyword;
+                fewest = s.fewest;
+                fewestText = s.fewestText;
+                more = true;
+            }
+    }
+    SourceLoc at = r.HereLoc();
+    const double count = r.NextFloat("the number of lathe points");
+    if (!(std::fabs(count) <= 1e6)) ev.Fail(at, "lathe: the number of points is too large");
+    const int n = static_cast<int>(count);  // POV-Ray truncates it
+    if (l.spline == Spline::Bezier ? (n < 4 || n % 4 != 0) : n < fewest)
+        ev.Fail(at, l.spline == Spline::Bezier
+                        ? "lathe: a bezier_spline needs four points per segment, got " +
+                              std::to_string(n)
+                        : std::string("lathe: a ") + name + " needs at least " + fewestText +
+                              " points, got " + std::to_string(n));
+    for (int i = 0; i < n; ++i) {
+        at = r.HereLoc();
+        if (r.AtEnd() || !r.PeekNumeric())
+            ev.Fail(r.AtEnd() ? loc : at,
+                    "lathe: expected " + std::to_string(n) + " points, got " + std::to_string(i));
+        const glm::dvec2 p = r.NextVec2("lathe point " + std::to_string(i + 1));
+        CheckPoint(ev, at, "lathe: ", "point", glm::dvec3(p, 0.0), static_cast<std::size_t>(i + 1));
+        // POV-Ray 3.7 rejects a negative radius except at the two ends.
+        if (i > 0 && i < n - 1 && p.x < 0)
+            ev.Fail(at, "lathe: point " + std::to_string(i + 1) + " has a negative radius " +
+                            Num(p.x) + " (only the first and last point may)");
+        l.points.push_back(p);
+    }
+    l.sturm = r.AcceptKeyword("sturm");
+    return l;
+}
+
 // ---- object-space boxes (one overload per scene shape) ----
 
 struct Box {
@@ -198,6 +251,15 @@ struct BoxOf {
     }
     // Unbounded, and no one point stands for where it reaches: only the transform is checked.
     Box operator()(const scene::Quadric&) const { return Box{}; }
+    // The points' box turned about the axis (the limits' check: splines stay near their points).
+    Box operator()(const scene::Lathe& s) const {
+        Box b;
+        for (const glm::dvec2& p : s.points) {
+            b.Add(glm::dvec3(p.x, p.y, p.x));
+            b.Add(glm::dvec3(-p.x, p.y, -p.x));
+        }
+        return b;
+    }
     Box operator()(const scene::Triangle& s) const { return Points(s.p, 3); }
     Box operator()(const scene::SmoothTriangle& s) const { return Points(s.p, 3); }
     Box operator()(const scene::Mesh& s) const {
@@ -258,6 +320,16 @@ struct Describe {
                        {"linear", s.linear},
                        {"constant", s.constant}});
     }
+    void operator()(const scene::Lathe& s) const {
+        using Spline = scene::Lathe::Spline;
+        const std::size_t degree = s.spline == Spline::Linear      ? 1
+                                   : s.spline == Spline::Quadratic ? 2
+                                                                   : 3;
+        Is("lathe", {{"points", s.points.size()},
+                     {"spline_degree", degree},
+                     {"bezier", s.spline == Spline::Bezier},
+                     {"sturm", s.sturm}});
+    }
     void operator()(const scene::Triangle& s) const {
         Is("triangle", {{"p0", s.p[0]}, {"p1", s.p[1]}, {"p2", s.p[2]}});
     }
@@ -297,25 +369,20 @@ struct Describe {
 // ---- the table ----
 
 constexpr ShapeKind kShapeKinds[] = {
-    {"sphere", BuildSphere},
-    {"box", BuildBox},
-    {"plane", BuildPlane},
-    {"cylinder", BuildCylinder},
-    {"cone", BuildCone},
-    {"torus", BuildTorus},
-    {"quadric", BuildQuadric},
-    {"triangle", BuildTriangle},
-    {"smooth_triangle", BuildSmoothTriangle},
-    {"mesh", BuildMesh},
-    {"bicubic_patch", BuildBicubic},
+    {"sphere", BuildSphere},     {"box", BuildBox},
+    {"plane", BuildPlane},       {"cylinder", BuildCylinder},
+    {"cone", BuildCone},         {"torus", BuildTorus},
+    {"quadric", BuildQuadric},   {"lathe", BuildLathe},
+    {"triangle", BuildTriangle}, {"smooth_triangle", BuildSmoothTriangle},
+    {"mesh", BuildMesh},         {"bicubic_patch", BuildBicubic},
     {"nurbs_patch", BuildNurbs},
 };
 
 // POV-Ray 3.7's shapes that nsc does not build yet.
 constexpr std::string_view kUnsupportedShapes[] = {
-    "mesh2",         "lathe",          "sor",          "prism", "blob",  "isosurface", "text",
-    "height_field",  "superellipsoid", "polygon",      "disc",  "cubic", "quartic",    "poly",
-    "julia_fractal", "parametric",     "sphere_sweep", "ovus",  "lemon",
+    "mesh2",          "sor",          "prism", "blob",  "isosurface", "text", "height_field",
+    "superellipsoid", "polygon",      "disc",  "cubic", "quartic",    "poly", "julia_fractal",
+    "parametric",     "sphere_sweep", "ovus",  "lemon",
 };
 
 }  // namespace

@@ -80,14 +80,14 @@ int SolvePolynomial(std::span<const double> coeffsIn, double lo, double hi, doub
         if (k == 2 && t1 >= lo && t1 <= hi && (count == 0 || t1 != roots[0])) roots[count++] = t1;
         return count;
     }
-    if (degree > 4) return 0;
-    double dc[4];
+    if (degree > kMaxPolynomialDegree) return 0;
+    double dc[kMaxPolynomialDegree];
     for (int i = 1; i <= degree; ++i) dc[i - 1] = i * c[i];
     std::span<const double> dspan(dc, degree);
-    double crit[4];
+    double crit[kMaxPolynomialDegree];
     int nc = SolvePolynomial(dspan, lo, hi, crit);
     // Monotone pieces between lo, the critical points and hi.
-    double edges[6];
+    double edges[kMaxPolynomialDegree + 2];
     int ne = 0;
     edges[ne++] = lo;
     for (int i = 0; i < nc; ++i) edges[ne++] = crit[i];

@@ -122,6 +122,17 @@ struct Quadric {
     glm::dvec3 square{1}, mixed{0}, linear{0};
     double constant = 1;
 };
+/// POV-Ray's lathe: a 2-D spline in the (r, y) plane (points[i].x the radius, .y the
+/// height) turned about the y axis. Linear splines interpolate every point; quadratic ones
+/// use points[0] only for the first slope, cubic (Catmull-Rom) ones points[0] and the last
+/// point for the end slopes; Bezier splines take four points a segment (ends and two
+/// control points). The evaluator checks the counts.
+struct Lathe {
+    enum class Spline { Linear, Quadratic, Cubic, Bezier };
+    Spline spline = Spline::Linear;
+    std::vector<glm::dvec2> points;
+    bool sturm = false;  ///< accepted; nsc's root isolation needs no Sturm sequences
+};
 struct Triangle {
     glm::dvec3 p[3];
 };
@@ -161,7 +172,7 @@ struct Csg {
     std::vector<Object> children;
 };
 
-using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Triangle,
+using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Lathe, Triangle,
                            SmoothTriangle, Mesh, NurbsPatch, Csg>;
 
 /// \brief One object: its geometry, where it is, what it looks like.

@@ -4,6 +4,7 @@
 
 #include "renderer/shapes/box.h"
 #include "renderer/shapes/cone.h"
+#include "renderer/shapes/lathe.h"
 #include "renderer/shapes/mesh.h"
 #include "renderer/shapes/plane.h"
 #include "renderer/shapes/quadric.h"
@@ -29,6 +30,7 @@ struct ShapeFactory {
     std::unique_ptr<Shape> operator()(const scene::Quadric& s) const {
         return QuadricShape::Create(s);
     }
+    std::unique_ptr<Shape> operator()(const scene::Lathe& s) const { return LatheShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::Triangle& s) const {
         return TriangleShape::Create(s);
     }
