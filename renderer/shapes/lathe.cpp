@@ -134,10 +134,12 @@ std::unique_ptr<Shape> LatheShape::Create(const scene::Lathe& s) {
 LatheShape::LatheShape(std::vector<LatheSegment> segments, int degree)
     : segments_(std::move(segments)), degree_(degree) {
     radius_ = rAbs_ = -math::kInfinity;
+    rMin_ = math::kInfinity;
     yMin_ = math::kInfinity;
     yMax_ = -math::kInfinity;
     for (const LatheSegment& s : segments_) {
         radius_ = std::max(radius_, s.rMax);
+        rMin_ = std::min(rMin_, s.rMin);
         rAbs_ = std::max({rAbs_, s.rMax, -s.rMin});
         yMin_ = std::min(yMin_, s.yMin);
         yMax_ = std::max(yMax_, s.yMax);
@@ -263,10 +265,11 @@ bool LatheShape::Nearest(const Ray& ray, double tMin, double tMax, LocalHit* hit
 }
 
 bool LatheShape::Inside(const glm::dvec3& p) const {
-    // POV-Ray's test: an odd number of profile crossings at p's height beyond its radius.
+    // POV-Ray's test: an odd number of profile crossings at p's height beyond its radius,
+    // within the annulus of the profile's radii (an open profile holds nothing nearer the axis).
     if (segments_.empty() || p.y < yMin_ || p.y > yMax_) return false;
     const double r = std::sqrt(p.x * p.x + p.z * p.z);
-    if (r > radius_) return false;
+    if (r < rMin_ || r > radius_) return false;
     int crossings = 0;
     for (const LatheSegment& s : segments_) {
         if (p.y < s.yMin - 1e-10 || p.y > s.yMax + 1e-10) continue;

@@ -46,6 +46,7 @@ class LatheShape : public Shape {
     std::vector<LatheSegment> segments_;
     int degree_;     ///< of the segments' polynomials: 1, 2 or 3
     double radius_;  ///< POV-Ray's Radius2: the largest r of any segment's bound
+    double rMin_;    ///< POV-Ray's Radius1: the smallest r of any segment's bound
     double rAbs_;    ///< the largest |r| (the surface turns |r| about the axis)
     double yMin_, yMax_;
 };
