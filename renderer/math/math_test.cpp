@@ -75,6 +75,28 @@ TEST_CASE("Polynomial roots of random quartics with known roots", "[math]") {
     }
 }
 
+TEST_CASE("SolvePolynomial isolates the six roots of a sextic (the cubic lathe's degree)",
+          "[math]") {
+    // Roots in [0, 1], two of them 1e-6 apart, with a scale factor: (t - r0) ... (t - r5) * 3.
+    const double r[6] = {0.05, 0.2, 0.4, 0.400001, 0.75, 0.99};
+    double poly[7] = {3, 0, 0, 0, 0, 0, 0};
+    for (int deg = 0; deg < 6; ++deg) {
+        double next[7] = {0, 0, 0, 0, 0, 0, 0};
+        for (int i = 0; i <= deg; ++i) {
+            next[i + 1] += poly[i];
+            next[i] -= r[deg] * poly[i];
+        }
+        std::copy(next, next + 7, poly);
+    }
+    double found[8];
+    REQUIRE(SolvePolynomial(poly, 0, 1, found) == 6);
+    for (int i = 0; i < 6; ++i) REQUIRE(found[i] == Approx(r[i]).margin(1e-9));
+    REQUIRE(SolvePolynomial(poly, 0.3, 0.8, found) == 3);
+    // Beyond the supported degree: no roots rather than a wrong answer.
+    const double nine[10] = {-1, 0, 0, 0, 0, 0, 0, 0, 0, 1};
+    REQUIRE(SolvePolynomial(nine, 0, 2, found) == 0);
+}
+
 TEST_CASE("Transform moves points, vectors and normals consistently", "[math]") {
     glm::dmat4 m = glm::translate(glm::dmat4(1.0), glm::dvec3(1, 2, 3)) *
                    glm::rotate(glm::dmat4(1.0), 0.7, glm::dvec3(0.3, 1, 0.2)) *

@@ -9,6 +9,7 @@
 #include "renderer/math/rng.h"
 #include "renderer/shapes/box.h"
 #include "renderer/shapes/cone.h"
+#include "renderer/shapes/lathe.h"
 #include "renderer/shapes/mesh.h"
 #include "renderer/shapes/plane.h"
 #include "renderer/shapes/quadric.h"
@@ -192,6 +193,88 @@ TEST_CASE("Torus: sampled points, four crossings and inside", "[shapes]") {
     REQUIRE(tmin == Approx(1e6 - 2.5).epsilon(1e-12));
     REQUIRE(torus.Hits(math::Ray{{0, 5, 0}, {0, -1, 0}}, 0, math::kInfinity, hits, 8) ==
             0);  // the hole
+}
+
+TEST_CASE("Lathe: every spline type's sampled surface points, normals and inside", "[shapes]") {
+    using Spline = scene::Lathe::Spline;
+    // Closed profiles from the axis back to it, counter-clockwise in (r, y): normals point out.
+    const scene::Lathe profiles[] = {
+        {Spline::Linear, {{0, 0}, {1.5, 0.2}, {1, 2}, {0.4, 3}, {0, 3}}, false},
+        {Spline::Quadratic, {{0.3, -1}, {0, 0}, {1, 0.3}, {1.2, 1.2}, {0.5, 2}, {0, 3.1}}, true},
+        {Spline::Cubic,
+         {{0, -1}, {0, 0}, {1, 0.1}, {1.2, 1}, {0.5, 2}, {0.8, 3}, {0, 3.5}, {-0.3, 4}},
+         false},
+        {Spline::Bezier,
+         {{0, 0}, {1, 0}, {1.5, 1}, {1, 2}, {1, 2}, {0.5, 2.5}, {0.8, 3.5}, {0, 4}},
+         false},
+    };
+    for (const scene::Lathe& lathe : profiles) {
+        const std::vector<LatheSegment> segments = LatheSegments(lathe);
+        REQUIRE(!segments.empty());
+        CheckShape([&](Rng&) { return LatheShape::Create(lathe); },
+                   [&](Rng& rng) {
+                       const LatheSegment& g =
+                           segments[static_cast<std::size_t>(rng.Uniform() * segments.size())];
+                       const double u = 0.02 + 0.96 * rng.Uniform();
+                       const double theta = rng.Uniform() * 2 * M_PI;
+                       const glm::dvec2 at = g.At(u), slope = g.Slope(u);
+                       const glm::dvec3 radial(std::cos(theta), 0, std::sin(theta));
+                       return SurfaceSample{
+                           radial * at.x + glm::dvec3(0, at.y, 0),
+                           glm::normalize(radial * slope.y - glm::dvec3(0, slope.x, 0))};
+                   },
+                   false, true, 600);
+    }
+}
+
+TEST_CASE("Lathe: rays along the axis, horizontal rays and a grazed rim", "[shapes]") {
+    using Spline = scene::Lathe::Spline;
+    const auto lathe =
+        LatheShape::Create({Spline::Linear, {{0, 0}, {1.5, 0.2}, {1, 2}, {0.4, 3}, {0, 3}}, false});
+    LocalHit hits[Shape::kMaxHits];
+    // Up the axis: the bottom pole (t = 5) and the flat top (t = 8), both with normal +y.
+    int n = lathe->Hits(math::Ray{{0, -5, 0}, {0, 1, 0}}, 0, math::kInfinity, hits, 8);
+    std::vector<double> ts;
+    for (int i = 0; i < n; ++i) ts.push_back(hits[i].t);
+    std::sort(ts.begin(), ts.end());
+    ts.erase(std::unique(ts.begin(), ts.end(),
+                         [](double a, double b) { return std::abs(a - b) < 1e-9; }),
+             ts.end());
+    REQUIRE(ts.size() == 2);
+    REQUIRE(ts[0] == Approx(5));
+    REQUIRE(ts[1] == Approx(8));
+    LocalHit nearest;
+    REQUIRE(lathe->Nearest(math::Ray{{0, 10, 0}, {0, -2, 0}}, 0, math::kInfinity, &nearest));
+    REQUIRE(nearest.t == Approx(3.5));
+    REQUIRE(glm::normalize(nearest.n).y == Approx(1));
+    // Parallel to the axis off it, through the slanted top: r = 0.2 at y = 3.
+    REQUIRE(lathe->Nearest(math::Ray{{0.2, 10, 0}, {0, -1, 0}}, 0, math::kInfinity, &nearest));
+    REQUIRE(nearest.t == Approx(7));
+    // Horizontal through the middle: r(y = 1) on the slanted side, both ways.
+    REQUIRE(lathe->Nearest(math::Ray{{-5, 1.1, 0}, {1, 0, 0}}, 0, math::kInfinity, &nearest));
+    const double r = 1.5 - 0.5 * (1.1 - 0.2) / 1.8;
+    REQUIRE(nearest.t == Approx(5 - r).epsilon(1e-12));
+    REQUIRE(lathe->Hits(math::Ray{{-5, 1.1, 0}, {1, 0, 0}}, 0, math::kInfinity, hits, 8) == 2);
+
+    // A cusp: the rim r = 1 at y = 1 between two cones. Rays tangent to the rim touch it only
+    // there; just inside they cross twice, just outside not at all.
+    const auto rim = LatheShape::Create({Spline::Linear, {{0, 0}, {1, 1}, {0, 2}}, false});
+    n = rim->Hits(math::Ray{{1, 1, -5}, {0, 0, 1}}, 0, math::kInfinity, hits, 8);
+    for (int i = 0; i < n; ++i) REQUIRE(hits[i].t == Approx(5).margin(1e-6));
+    n = rim->Hits(math::Ray{{0.999, 1, -5}, {0, 0, 1}}, 0, math::kInfinity, hits, 8);
+    REQUIRE(n >= 2);
+    for (int i = 0; i < n; ++i)
+        REQUIRE(std::abs(hits[i].t - 5) == Approx(std::sqrt(1 - 0.999 * 0.999)));
+    REQUIRE(rim->Hits(math::Ray{{1.001, 1, -5}, {0, 0, 1}}, 0, math::kInfinity, hits, 8) == 0);
+    // Tilted through the rim point: a crossing there.
+    REQUIRE(rim->Nearest(math::Ray{{1, 1, 0}, {0.7, -0.2, 0.1}}, -10, math::kInfinity, &nearest));
+    REQUIRE(rim->Inside({0.5, 0.9, 0}));
+    REQUIRE_FALSE(rim->Inside({0.5, 1.6, 0}));
+    REQUIRE_FALSE(rim->Inside({1.01, 1, 0}));
+    // POV-Ray's box: the largest radius all round, the profile's heights.
+    const Bounds3 b = rim->ObjectBounds();
+    REQUIRE(b.min == glm::dvec3(-1, 0, -1));
+    REQUIRE(b.max == glm::dvec3(1, 2, 1));
 }
 
 TEST_CASE("Triangles and meshes", "[shapes]") {
