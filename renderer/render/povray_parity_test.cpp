@@ -311,6 +311,56 @@ std::string QuadricText(const scene::Quadric& q) {
     return s.str();
 }
 
+std::string LatheText(const scene::Lathe& l) {
+    static constexpr const char* kSplines[] = {"linear_spline", "quadratic_spline", "cubic_spline",
+                                               "bezier_spline"};
+    std::ostringstream s;
+    s.precision(17);
+    s << "lathe { " << kSplines[static_cast<int>(l.spline)] << " " << l.points.size();
+    for (const glm::dvec2& q : l.points) s << ", <" << q.x << "," << q.y << ">";
+    return s.str();
+}
+
+// Lathes of the four spline types standing on the floor: a linear cup, a quadratic bulb, a
+// turned cubic vase (its profile open at the top: the inside shows) and a Bezier bottle.
+Pair LatheScene() {
+    Pair p;
+    AddStage(p);
+    using Spline = scene::Lathe::Spline;
+    const auto add = [&](const scene::Lathe& l, scene::Color color, const glm::dmat4& m) {
+        auto o = Obj(l, color);
+        o.worldFromObject = m;
+        o.texture.finish.phong = 0.6;
+        Add(p, o, LatheText(l));
+    };
+    add({Spline::Linear,
+         {{0, 0},
+          {0.6, 0},
+          {0.6, 0.1},
+          {0.2, 0.3},
+          {0.5, 1.2},
+          {0.45, 1.2},
+          {0.15, 0.35},
+          {0, 0.35}}},
+        {0.9, 0.3, 0.2}, Rotated(0.3, {1, 0, 0}, {-2.2, -1, 0.5}));
+    add({Spline::Quadratic, {{0.2, -0.5}, {0, 0}, {0.5, 0.2}, {0.6, 0.8}, {0.2, 1.3}, {0, 1.6}}},
+        {0.2, 0.5, 0.9}, Rotated(0, {0, 1, 0}, {-0.8, -1, -0.5}));
+    add({Spline::Cubic,
+         {{0, -0.5}, {0, 0}, {0.5, 0.05}, {0.6, 0.6}, {0.25, 1.2}, {0.4, 1.9}, {0.5, 2.2}}},
+        {0.9, 0.8, 0.2}, Rotated(-0.35, {0, 0, 1}, {0.7, -1, 0.2}));
+    add({Spline::Bezier,
+         {{0, 0},
+          {0.9, 0},
+          {0.9, 0.9},
+          {0.25, 1.1},
+          {0.25, 1.1},
+          {0.1, 1.2},
+          {0.3, 1.8},
+          {0, 1.9}}},
+        {0.3, 0.9, 0.4}, Rotated(0.2, {0, 1, 0}, {2.1, -1, 1}));
+    return p;
+}
+
 // Quadrics, unbounded shapes: an ellipsoid placed by a matrix, a hyperboloid of one sheet with
 // mixed and linear terms cut by a box, and a paraboloid cut by a box (CSG intersections).
 Pair QuadricScene() {
@@ -667,7 +717,8 @@ TEST_CASE("nsc matches POV-Ray 3.7 on shared scenes (>= 99% of pixels within 4/2
     std::vector<Named> scenes = {{"basic", BasicScene, 0.5},
                                  {"glass", GlassScene, 0.5},
                                  {"csg_lights", CsgLightsScene, 0.5},
-                                 {"quadrics", QuadricScene, 0.5}};
+                                 {"quadrics", QuadricScene, 0.5},
+                                 {"lathes", LatheScene, 0.5}};
     // NURBS scenes that meet the aim (docs/methods.md has the figures of all of them).
     scenes.insert(scenes.end(), {{"teapot", TeapotScene, 0.1},
                                  {"teapot_floor", TeapotFloorScene, 0.5},
