@@ -175,7 +175,23 @@ scene::Shape BuildQuadric(Evaluator& ev, BlockReader& r, SourceLoc) {
 // text { ttf FONT STRING THICKNESS, OFFSET }: the font is found as an #include file is (and
 // may lie in the system's font folders).
 scene::Shape BuildText(Evaluator& ev, BlockReader& r, SourceLoc loc) {
-    if (!r.AcceptKeyword("ttf")) ev.Fail(r.HereLoc(), "text: expected ttf \"FONT.ttf\" first");
+    // POV-Ray's built-in fonts, `internal N`: the four fonts povray-includes installs.
+    static constexpr const char* kInternalFonts[] = {"povlogo.ttf", "timrom.ttf", "cyrvetic.ttf",
+                                                     "crystal.ttf"};
+    std::string internalFont;
+    SourceLoc internalAt{};
+    if (r.PeekKeyword("internal")) {
+        internalAt = r.Next().loc;
+        const double n = r.NextFloat("the internal font number");
+        if (!(n >= 0 && n < 4))
+            ev.Fail(internalAt,
+                    "text: internal fonts are 0 (povlogo), 1 (timrom), 2 (cyrvetic) "
+                    "and 3 (crystal), got " +
+                        Num(n));
+        internalFont = kInternalFonts[static_cast<int>(n)];
+    } else if (!r.AcceptKeyword("ttf")) {
+        ev.Fail(r.HereLoc(), "text: expected ttf \"FONT.ttf\" or internal N first");
+    }
     auto readString = [&](const char* field) {
         const SourceLoc at = r.HereLoc();
         const Value& v = r.NextValue(field);
@@ -184,7 +200,8 @@ scene::Shape BuildText(Evaluator& ev, BlockReader& r, SourceLoc loc) {
                     std::string("text: ") + field + " must be a string, got " + KindName(v.kind));
         return std::make_pair(v.Str(), at);
     };
-    const auto [name, nameAt] = readString("the font file name");
+    const auto [name, nameAt] = internalFont.empty() ? readString("the font file name")
+                                                     : std::make_pair(internalFont, internalAt);
     const auto [string, stringAt] = readString("the text string");
     (void)stringAt;
     const double thickness = ReadCheckedFloat(ev, r, "the text thickness", "text: the thickness");

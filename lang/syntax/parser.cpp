@@ -466,6 +466,14 @@ class Parser {
             }
             if (blockDepth_ > 0 && tok.text == "function" && !IsPunct("(", 1))
                 return ParseFunctionInBlock();
+            if (blockDepth_ > 0 && tok.text == "internal" && !IsPunct("(", 1)) {
+                // `text { internal 1 ... }`: one of POV-Ray's built-in fonts (not the
+                // internal(N) of a function body).
+                Next();
+                auto item = MakeItem(Item::Kind::Keyword, tok.loc);
+                item->sym = PrevSym();
+                return item;
+            }
             if (tok.text == "function" && (IsPunct("{", 1) || IsPunct("(", 1))) {
                 // A macro body that is a function (math.inc's fn_Gradient): its value.
                 auto item = MakeItem(Item::Kind::Expr, tok.loc);
