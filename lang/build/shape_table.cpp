@@ -203,7 +203,6 @@ scene::Shape BuildText(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     const auto [name, nameAt] = internalFont.empty() ? readString("the font file name")
                                                      : std::make_pair(internalFont, internalAt);
     const auto [string, stringAt] = readString("the text string");
-    (void)stringAt;
     const double thickness = ReadCheckedFloat(ev, r, "the text thickness", "text: the thickness");
     glm::dvec3 offset(0);
     if (r.PeekNumeric())
@@ -219,7 +218,13 @@ scene::Shape BuildText(Evaluator& ev, BlockReader& r, SourceLoc loc) {
         ev.Fail(nameAt, "text: " + FileReadMessage(font, "font file", name, ev.Files()));
     scene::Text text;
     std::string error;
-    if (!LayOutText(font.text, TextCodes(string), thickness, offset, text, error))
+    const std::vector<std::uint32_t> codes = TextCodes(string);
+    // Each character gets its laid-out outline (and the renderer its crossings): some 13 KB a
+    // glyph measured on timrom's W, so a huge string is a located error, not an exhausted machine.
+    ev.CheckMemory(stringAt,
+                   "the outlines of a text of " + std::to_string(codes.size()) + " characters",
+                   codes.size() * 16384);
+    if (!LayOutText(font.text, codes, thickness, offset, text, error))
         ev.Fail(nameAt, "text: font file \"" + font.path + "\": " + error);
     (void)loc;
     return text;
