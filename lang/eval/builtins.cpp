@@ -1,10 +1,13 @@
 // Built-in functions and constants, with POV-Ray 3.7's exact semantics where output depends
 // on them (str() formatting, the rand()/seed() generator, vrotate's rotation order).
 #include <algorithm>
+#include <chrono>
 #include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -14,6 +17,13 @@
 #include "renderer/texture/noise.h"
 
 namespace nsc::lang {
+
+namespace {
+
+// 2000-01-01 00:00:00 UTC in Unix seconds: the origin of POV-Ray's now and datetime().
+constexpr double kEpoch2000 = 946684800.0;
+
+}  // namespace
 
 namespace {
 
@@ -410,6 +420,23 @@ Value Evaluator::EvalStringBuiltin(const Expr& e) {
             std::string s = call.S(0);
             return Value::Float(s.empty() ? 0.0 : static_cast<unsigned char>(s[0]));
         }
+        case Builtin::Datetime: {
+            // POV-Ray's datetime(T [, FORMAT]): T days after 2000-01-01 00:00:00 UTC, through
+            // strftime (default "%Y-%m-%d %H:%M:%SZ").
+            const double days = call.F(0);
+            const std::string format = e.args.size() > 1 ? call.S(1) : "%Y-%m-%d %H:%M:%SZ";
+            if (!(std::fabs(days) < 1e8))
+                Fail(e.args[0]->loc, "datetime(): " + Num(days) + " days is outside the calendar");
+            const std::time_t t = static_cast<std::time_t>(std::llround(kEpoch2000 + days * 86400.0));
+            std::tm utc{};
+            gmtime_r(&t, &utc);
+            char text[512];
+            const std::size_t n =
+                format.empty() ? 0 : std::strftime(text, sizeof text, format.c_str(), &utc);
+            if (n == 0 && !format.empty())
+                Fail(e.args[1]->loc, "datetime(): the format gives no text or more than 511 bytes");
+            return Value::String(std::string(text, n));
+        }
         case Builtin::Strcmp: {
             // POV-Ray returns C strcmp()'s value, which glibc makes the difference of the
             // first differing bytes (strcmp("abc", "abzz") is -23); scripts see that number.
@@ -536,6 +563,12 @@ Value Evaluator::EvalConstantBuiltin(const Expr& e) {
         }
         case Builtin::Clock:
             return Value::Float(options_.clock);
+        case Builtin::Now: {
+            // POV-Ray's time: days (and their fraction) since 2000-01-01 00:00:00 UTC.
+            const auto since = std::chrono::system_clock::now().time_since_epoch();
+            const double seconds = std::chrono::duration<double>(since).count();
+            return Value::Float((seconds - kEpoch2000) / 86400.0);
+        }
         case Builtin::ClockDelta:
             return Value::Float(options_.clockDelta);
         case Builtin::ClockOn:

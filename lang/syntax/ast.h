@@ -67,15 +67,15 @@ enum class Builtin : std::int16_t {
     TransformPoint,  ///< the body of `function { transform { ... } }`: (block, x, y, z)
     LastVector = TransformPoint,
     // strings
-    Str, Vstr, Concat, Chr, Strlen, Substr, Strupr, Strlwr, Val, Asc, Strcmp,
-    LastString = Strcmp,
+    Str, Vstr, Concat, Chr, Strlen, Substr, Strupr, Strlwr, Val, Asc, Strcmp, Datetime,
+    LastString = Datetime,
     // what the scene has
     Defined, DimensionSize, Dimensions, FileExists, Trace, Inside, MinExtent, MaxExtent,
     LastQuery = MaxExtent,
     // constants
     Pi, True, False, On, Off, Yes, No, X, Y, Z, T, U, V, Clock, ClockDelta, ClockOn,
     FrameNumber, InitialFrame, FinalFrame, InitialClock, FinalClock, ImageWidth, ImageHeight,
-    Version,
+    Version, Now,
 };
 // clang-format on
 
