@@ -427,7 +427,8 @@ Value Evaluator::EvalStringBuiltin(const Expr& e) {
             const std::string format = e.args.size() > 1 ? call.S(1) : "%Y-%m-%d %H:%M:%SZ";
             if (!(std::fabs(days) < 1e8))
                 Fail(e.args[0]->loc, "datetime(): " + Num(days) + " days is outside the calendar");
-            const std::time_t t = static_cast<std::time_t>(std::llround(kEpoch2000 + days * 86400.0));
+            const std::time_t t =
+                static_cast<std::time_t>(std::llround(kEpoch2000 + days * 86400.0));
             std::tm utc{};
             gmtime_r(&t, &utc);
             char text[512];
