@@ -266,6 +266,10 @@ class Compiler {
     void EmitCall(const Expr& e) {
         const std::string& name = ev_.Name(e.sym);
         if (name == "internal") ev_.Fail(e.loc, "internal(N) must be the whole body of a function");
+        if ((name == "sum" || name == "prod") && !ev_.LookupForFunction(e.sym))
+            ev_.Fail(e.loc,
+                     "POV-Ray's " + name +
+                         "(I, FROM, TO, EXPR) in a function body is not supported by nsc yet");
         if (ParameterIndex(e.sym) >= 0)
             ev_.Fail(e.loc, "'" + name + "' is a parameter of this function, not a function");
         const Value* v = ev_.LookupForFunction(e.sym);
