@@ -116,9 +116,25 @@ struct Writer {
     std::string Material(const scene::Object& o) {
         const scene::Pigment& pg = o.texture.pigment;
         const std::string kind = scene::NameOf(pg.kind);
-        std::vector<std::string> pig = {KV("kind", json ? Q(kind) : kind),
-                                        KV("color1", C(pg.color1))};
-        if (pg.kind != scene::Pigment::Kind::Solid) pig.push_back(KV("color2", C(pg.color2)));
+        std::vector<std::string> pig = {KV("kind", json ? Q(kind) : kind)};
+        if (pg.kind == scene::Pigment::Kind::Pattern) {
+            std::string pattern = "?";
+            for (const scene::PatternName& n : scene::kPatternNames)
+                if (n.kind == pg.pattern.kind) pattern = n.name;
+            pig.push_back(KV("pattern", json ? Q(pattern) : pattern));
+            std::vector<std::string> entries;
+            for (const scene::ColorMapEntry& e : pg.colorMap)
+                entries.push_back(json ? "[" + N(e.value) + ", " + C(e.color) + "]"
+                                       : "[" + N(e.value) + " " + C(e.color) + "]");
+            std::string list;
+            for (std::size_t i = 0; i < entries.size(); ++i)
+                list += (i ? (json ? ", " : " ") : "") + entries[i];
+            pig.push_back(KV("color_map", entries.empty() ? (json ? Q("default") : "default")
+                                                          : (json ? "[" + list + "]" : list)));
+        } else {
+            pig.push_back(KV("color1", C(pg.color1)));
+            if (pg.kind != scene::Pigment::Kind::Solid) pig.push_back(KV("color2", C(pg.color2)));
+        }
         pig.push_back(KV("pattern_from_world", M(pg.patternFromWorld)));
         const scene::Finish& f = o.texture.finish;
         std::vector<std::string> fin = {

@@ -144,7 +144,7 @@ add_library(nsc_render STATIC
             render/scene_queries.cpp
             render/shading.cpp)
 target_include_directories(nsc_render PUBLIC ${NSC_ROOT})
-target_link_libraries(nsc_render PUBLIC nsc_scene nsc_function nsc_noise nsc_warnings
+target_link_libraries(nsc_render PUBLIC nsc_scene nsc_function nsc_noise nsc_patterns nsc_warnings
                       Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(nsc_render PUBLIC GLM_ENABLE_EXPERIMENTAL)
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdio>
+#include <functional>
 #include <initializer_list>
 #include <set>
 #include <string>
@@ -146,6 +147,17 @@ bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m);
 /// Skips a keyword POV-Ray accepts and nsc ignores (warning once), with one value after it.
 bool SkipIgnored(Evaluator& ev, BlockReader& r, std::initializer_list<const char*> words);
 void TransformTexture(scene::Texture& t, const glm::dmat4& m);
+/// The pattern keyword (scene::kPatternNames) next in `r`, or null.
+const scene::PatternName* PeekPatternName(Evaluator& ev, BlockReader& r);
+/// checker, hexagon and brick: patterns whose value is the index of a block.
+bool IsBlockPattern(scene::Pattern::Kind kind);
+/// Reads a pattern keyword with its own values, or one pattern modifier (turbulence, octaves,
+/// omega, lambda, frequency, phase, the wave types, noise_generator, agate_turb, brick_size,
+/// mortar), into `p`: the one reader of `pattern { }` and of pattern pigments. A block
+/// pattern's colour list is read by `readBlockColors` (null: skipped). False when the next
+/// element is neither.
+bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
+                     const std::function<void(scene::Pattern::Kind)>& readBlockColors);
 void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture);
 void PropagateTexture(ObjNode& node);
 glm::dmat4 PovRotation(glm::dvec3 degrees);

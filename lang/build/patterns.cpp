@@ -1,6 +1,8 @@
 // pattern { }: a pattern and its modifiers read into a scene::Pattern, as
-// `function { pattern { agate scale 2 } }` gives it.
+// `function { pattern { agate scale 2 } }` gives it; pigments read theirs with the same
+// reader (ReadPatternPart), so a pattern means one thing wherever it is written.
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -22,6 +24,8 @@ constexpr WaveWord kWaveWords[] = {
     {"scallop_wave", Wave::Scallop}, {"cubic_wave", Wave::Cubic},       {"poly_wave", Wave::Poly},
 };
 
+}  // namespace
+
 const scene::PatternName* PeekPatternName(Evaluator& ev, BlockReader& r) {
     if (r.AtEnd() || !r.Peek().isKeyword) return nullptr;
     const std::string& word = ev.Name(r.Peek().sym);
@@ -30,31 +34,91 @@ const scene::PatternName* PeekPatternName(Evaluator& ev, BlockReader& r) {
     return nullptr;
 }
 
-// The pattern keyword's own values: gradient's direction, spiral arms, brick colours.
-void ReadPatternArguments(Evaluator& ev, BlockReader& r, scene::Pattern& p) {
-    using Kind = scene::Pattern::Kind;
-    switch (p.kind) {
-        case Kind::Gradient:
-            p.gradient = r.NextVec3("the gradient direction");
-            break;
-        case Kind::Spiral1:
-        case Kind::Spiral2:
-            p.arms = static_cast<int>(r.NextFloat("the number of arms"));
-            break;
-        case Kind::Checker:
-        case Kind::Hexagon:
-        case Kind::Brick:
-            // Colours given to a block pattern in a pattern { } mean nothing: its value is
-            // the index of the block.
-            while (!r.AtEnd() && !r.Peek().isKeyword && r.Peek().value.IsNumeric()) r.Next();
-            break;
-        default:
-            break;
-    }
-    (void)ev;
+bool IsBlockPattern(scene::Pattern::Kind kind) {
+    return kind == scene::Pattern::Kind::Checker || kind == scene::Pattern::Kind::Brick ||
+           kind == scene::Pattern::Kind::Hexagon;
 }
 
-}  // namespace
+bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
+                     const std::function<void(scene::Pattern::Kind)>& readBlockColors) {
+    using Kind = scene::Pattern::Kind;
+    if (const scene::PatternName* name = PeekPatternName(ev, r)) {
+        r.Next();
+        p.kind = name->kind;
+        // POV-Ray's defaults, set by the pattern keyword (a later modifier overrides them):
+        // the block patterns are not wrapped by a frequency, and marble, wood and the
+        // spirals are triangle waves.
+        p.frequency = IsBlockPattern(p.kind) ? 0.0 : 1.0;
+        const bool triangle = p.kind == Kind::Marble || p.kind == Kind::Wood ||
+                              p.kind == Kind::Spiral1 || p.kind == Kind::Spiral2;
+        p.wave = triangle ? Wave::Triangle : Wave::Ramp;
+        // The pattern keyword's own values: gradient's direction, spiral arms, block colours.
+        switch (p.kind) {
+            case Kind::Gradient:
+                p.gradient = r.NextVec3("the gradient direction");
+                break;
+            case Kind::Spiral1:
+            case Kind::Spiral2:
+                p.arms = static_cast<int>(r.NextFloat("the number of arms"));
+                break;
+            case Kind::Checker:
+            case Kind::Hexagon:
+            case Kind::Brick:
+                if (readBlockColors) {
+                    readBlockColors(p.kind);
+                } else {
+                    // Colours given to a block pattern in a pattern { } mean nothing: its
+                    // value is the index of the block.
+                    while (!r.AtEnd() && !r.Peek().isKeyword && r.Peek().value.IsNumeric())
+                        r.Next();
+                }
+                break;
+            default:
+                break;
+        }
+        return true;
+    }
+    if (r.AcceptKeyword("agate_turb")) {
+        // POV-Ray keeps agate_turb in single precision.
+        p.agateTurbulence = static_cast<float>(r.NextFloat("the agate_turb value"));
+    } else if (r.AcceptKeyword("turbulence")) {
+        SourceLoc at = r.HereLoc();
+        const Value& v = r.NextValue("the turbulence");
+        if (!v.IsNumeric()) ev.Fail(at, "pattern: turbulence needs a float or a vector");
+        p.turbulence = v.n == 1 ? glm::dvec3(v.num[0]) : v.AsVec3();
+        p.hasTurbulence = true;
+    } else if (r.AcceptKeyword("octaves")) {
+        p.octaves = static_cast<int>(r.NextFloat("the octaves value"));
+    } else if (r.AcceptKeyword("omega")) {
+        p.omega = r.NextFloat("the omega value");
+    } else if (r.AcceptKeyword("lambda")) {
+        p.lambda = r.NextFloat("the lambda value");
+    } else if (r.AcceptKeyword("frequency")) {
+        p.frequency = r.NextFloat("the frequency");
+    } else if (r.AcceptKeyword("phase")) {
+        p.phase = r.NextFloat("the phase");
+    } else if (r.AcceptKeyword("noise_generator")) {
+        double f = r.NextFloat("the noise_generator number");
+        if (f != 1 && f != 2 && f != 3)
+            ev.Fail(r.Loc(), "pattern: noise_generator must be 1, 2 or 3");
+        p.noiseGenerator = static_cast<int>(f);
+    } else if (r.AcceptKeyword("brick_size")) {
+        p.brickSize = r.NextVec3("the brick_size");
+    } else if (r.AcceptKeyword("mortar")) {
+        p.mortar = r.NextFloat("the mortar width");
+    } else {
+        for (const WaveWord& w : kWaveWords) {
+            if (r.AcceptKeyword(w.name)) {
+                p.wave = w.wave;
+                if (w.wave == Wave::Poly && r.PeekNumeric())
+                    p.waveExponent = r.NextFloat("the poly_wave exponent");
+                return true;
+            }
+        }
+        return false;
+    }
+    return true;
+}
 
 scene::Pattern Evaluator::BuildPattern(std::vector<Elem>& elems, SourceLoc loc,
                                        std::string* unevaluated) {
@@ -66,69 +130,17 @@ scene::Pattern Evaluator::BuildPattern(std::vector<Elem>& elems, SourceLoc loc,
         glm::dmat4 m;
         if (ReadTransform(*this, r, m)) {
             pointFromPattern = m * pointFromPattern;
-        } else if (const scene::PatternName* name = PeekPatternName(*this, r)) {
-            r.Next();
-            p.kind = name->kind;
+        } else if (PeekPatternName(*this, r)) {
+            ReadPatternPart(*this, r, p, nullptr);
             named = true;
-            // POV-Ray's defaults, set by the pattern keyword (a later modifier overrides them):
-            // the block patterns are not wrapped by a frequency, and marble, wood and the
-            // spirals are triangle waves.
-            const bool block = p.kind == scene::Pattern::Kind::Checker ||
-                               p.kind == scene::Pattern::Kind::Brick ||
-                               p.kind == scene::Pattern::Kind::Hexagon;
-            p.frequency = block ? 0.0 : 1.0;
-            const bool triangle =
-                p.kind == scene::Pattern::Kind::Marble || p.kind == scene::Pattern::Kind::Wood ||
-                p.kind == scene::Pattern::Kind::Spiral1 || p.kind == scene::Pattern::Kind::Spiral2;
-            p.wave = triangle ? Wave::Triangle : Wave::Ramp;
-            ReadPatternArguments(*this, r, p);
-        } else if (r.AcceptKeyword("agate_turb")) {
-            p.agateTurbulence = r.NextFloat("the agate_turb value");
-        } else if (r.AcceptKeyword("turbulence")) {
-            SourceLoc at = r.HereLoc();
-            const Value& v = r.NextValue("the turbulence");
-            if (!v.IsNumeric()) Fail(at, "pattern: turbulence needs a float or a vector");
-            p.turbulence = v.n == 1 ? glm::dvec3(v.num[0]) : v.AsVec3();
-            p.hasTurbulence = true;
-        } else if (r.AcceptKeyword("octaves")) {
-            p.octaves = static_cast<int>(r.NextFloat("the octaves value"));
-        } else if (r.AcceptKeyword("omega")) {
-            p.omega = r.NextFloat("the omega value");
-        } else if (r.AcceptKeyword("lambda")) {
-            p.lambda = r.NextFloat("the lambda value");
-        } else if (r.AcceptKeyword("frequency")) {
-            p.frequency = r.NextFloat("the frequency");
-        } else if (r.AcceptKeyword("phase")) {
-            p.phase = r.NextFloat("the phase");
-        } else if (r.AcceptKeyword("noise_generator")) {
-            double f = r.NextFloat("the noise_generator number");
-            if (f != 1 && f != 2 && f != 3)
-                Fail(r.Loc(), "pattern: noise_generator must be 1, 2 or 3");
-            p.noiseGenerator = static_cast<int>(f);
-        } else if (r.AcceptKeyword("brick_size")) {
-            p.brickSize = r.NextVec3("the brick_size");
-        } else if (r.AcceptKeyword("mortar")) {
-            p.mortar = r.NextFloat("the mortar width");
+        } else if (ReadPatternPart(*this, r, p, nullptr)) {
+        } else if (!r.AtEnd() && r.Peek().isKeyword) {
+            // A pattern nsc does not know yet (crackle, mandel, ...) or a modifier.
+            const std::string& word = Name(r.Next().sym);
+            if (unevaluated->empty()) *unevaluated = "'" + word + "' in a pattern";
+            named = true;
+            while (!r.AtEnd() && !r.Peek().isKeyword && r.Peek().value.IsNumeric()) r.Next();
         } else {
-            bool wave = false;
-            for (const WaveWord& w : kWaveWords) {
-                if (r.AcceptKeyword(w.name)) {
-                    p.wave = w.wave;
-                    if (w.wave == Wave::Poly && r.PeekNumeric())
-                        p.waveExponent = r.NextFloat("the poly_wave exponent");
-                    wave = true;
-                    break;
-                }
-            }
-            if (wave) continue;
-            if (!r.AtEnd() && r.Peek().isKeyword) {
-                // A pattern nsc does not know yet (crackle, mandel, ...) or a modifier.
-                const std::string& word = Name(r.Next().sym);
-                if (unevaluated->empty()) *unevaluated = "'" + word + "' in a pattern";
-                named = true;
-                while (!r.AtEnd() && !r.Peek().isKeyword && r.Peek().value.IsNumeric()) r.Next();
-                continue;
-            }
             r.Unexpected();
         }
     }

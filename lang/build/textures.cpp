@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <span>
 #include <string_view>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -12,18 +13,11 @@ namespace nsc::lang {
 
 namespace {
 
-// The block pattern (scene::kPigmentPatterns) whose keyword is next, or null.
-const scene::PigmentPatternName* PeekBlockPattern(Evaluator& ev, BlockReader& r) {
-    if (r.AtEnd() || !r.Peek().isKeyword) return nullptr;
-    const std::string& word = ev.Name(r.Peek().sym);
-    for (const scene::PigmentPatternName& pattern : scene::kPigmentPatterns)
-        if (word == pattern.name) return &pattern;
-    return nullptr;
-}
-
-// POV-Ray's pattern vocabulary: the patterns nsc does not draw yet (issue 18) and the words
-// that modify a pattern. In a pigment or texture each is read with the values after it (a
-// pattern's parameters and colours) and ignored with one warning per word.
+// POV-Ray's pattern vocabulary: the patterns and their modifiers. A pigment reads the patterns
+// of scene::kPatternNames and their modifiers (ReadPatternPart) before it gets here; the rest
+// (crackle, ..., and every pattern of a texture, whose texture_map nsc does not draw) is read
+// with the values after it (a pattern's parameters and colours) and ignored with one warning
+// per word.
 // A table, kept dense.
 // clang-format off
 constexpr std::string_view kPatternWords[] = {
@@ -69,39 +63,73 @@ bool SkipPatternWord(Evaluator& ev, BlockReader& r, ValueKind alsoKind) {
 }  // namespace
 
 Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
+    using PatternKind = scene::Pattern::Kind;
     BlockReader r(*this, elems, loc, "pigment");
     scene::Pigment p = defaultTexture_.pigment;
     if (r.PeekValue(ValueKind::Pigment))
         p = *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
+    // A checker that a modifier or a colour map changes is drawn as the pattern it is.
+    auto checkerAsPattern = [&p] {
+        if (p.kind != scene::Pigment::Kind::Checker) return;
+        p.kind = scene::Pigment::Kind::Pattern;
+        p.colorMap = {{0.0, p.color1}, {1.0, p.color2}};
+    };
+    // A block pattern's colours: `checker c1 c2`, `hexagon c1 c2 c3`, `brick c1 c2`, each a
+    // colour or a pigment; the ones not given keep POV-Ray's default colours.
+    std::vector<scene::Color> blockColors;
+    auto readBlockColors = [&](PatternKind kind) {
+        const std::string name = kind == PatternKind::Checker   ? "checker"
+                                 : kind == PatternKind::Hexagon ? "hexagon"
+                                                                : "brick";
+        const std::span<const scene::ColorMapEntry> defaults = scene::DefaultColorMap(kind);
+        blockColors.clear();
+        for (const scene::ColorMapEntry& e : defaults) blockColors.push_back(e.color);
+        for (scene::Color& c : blockColors) {
+            if (r.PeekNumeric()) {
+                c = r.NextColor("a " + name + " colour");
+            } else if (r.PeekValue(ValueKind::Pigment)) {
+                // `checker pigment {...} pigment {...}`: a pattern of pigments. A solid one
+                // gives its colour; a patterned one is drawn by its first colour.
+                const SourceLoc at = r.Peek().loc;
+                const auto& sub =
+                    *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
+                if (sub.kind != scene::Pigment::Kind::Solid)
+                    Unsupported(
+                        at, name + " of patterned pigments",
+                        "a patterned pigment inside '" + name + "' is drawn by its first colour");
+                c = sub.kind == scene::Pigment::Kind::Pattern && !sub.colorMap.empty()
+                        ? sub.colorMap.front().color
+                        : sub.color1;
+            } else {
+                break;
+            }
+        }
+    };
     while (!r.AtEnd()) {
         glm::dmat4 m;
         if (ReadTransform(*this, r, m)) {
             p.patternFromWorld = p.patternFromWorld * glm::inverse(m);
-        } else if (const scene::PigmentPatternName* pattern = PeekBlockPattern(*this, r)) {
-            r.Next();
-            p.kind = pattern->kind;
-            p.color1 = pattern->defaultColor1;
-            p.color2 = pattern->defaultColor2;
-            const std::string name = pattern->name;
-            scene::Color* colors[] = {&p.color1, &p.color2};
-            for (scene::Color* c : colors) {
-                if (r.PeekNumeric()) {
-                    *c = r.NextColor("a " + name + " colour");
-                } else if (r.PeekValue(ValueKind::Pigment)) {
-                    // `checker pigment {...} pigment {...}`: a pattern of pigments. A solid one
-                    // gives its colour; a patterned one is drawn by its first colour.
-                    const SourceLoc at = r.Peek().loc;
-                    const auto& sub =
-                        *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
-                    if (sub.kind != scene::Pigment::Kind::Solid)
-                        Unsupported(at, name + " of patterned pigments",
-                                    "a patterned pigment inside '" + name +
-                                        "' is drawn by its first colour");
-                    *c = sub.color1;
-                } else {
-                    break;
+        } else if (PeekPatternName(*this, r)) {
+            blockColors.clear();
+            ReadPatternPart(*this, r, p.pattern, readBlockColors);
+            if (p.pattern.kind == PatternKind::Checker) {
+                p.kind = scene::Pigment::Kind::Checker;
+                p.color1 = blockColors[0];
+                p.color2 = blockColors[1];
+            } else {
+                p.kind = scene::Pigment::Kind::Pattern;
+                if (IsBlockPattern(p.pattern.kind)) {
+                    p.colorMap.clear();
+                    for (std::size_t i = 0; i < blockColors.size(); ++i)
+                        p.colorMap.push_back({static_cast<double>(i), blockColors[i]});
                 }
             }
+        } else if (r.PeekValue(ValueKind::ColorMap)) {
+            checkerAsPattern();
+            p.colorMap = *std::get<std::shared_ptr<const std::vector<scene::ColorMapEntry>>>(
+                r.Next().value.ref);
+        } else if (ReadPatternPart(*this, r, p.pattern, nullptr)) {
+            checkerAsPattern();
         } else if (r.PeekNumeric()) {
             p.kind = scene::Pigment::Kind::Solid;
             p.color1 = r.NextColor("the pigment colour");
@@ -110,8 +138,7 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
             Unsupported(r.Next().loc, "object pattern",
                         "the object pattern is not drawn by nsc yet and is ignored");
         } else if (SkipPatternWord(*this, r, ValueKind::Pigment)) {
-            // A pattern pigment keeps its solid colour (black unless one is given); its
-            // color_map is ignored. POV-Ray would show the pattern.
+            // A pattern nsc lacks (crackle, ...): the pigment keeps what it had.
         } else {
             r.Unexpected();
         }
@@ -119,6 +146,51 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
     Value v;
     v.kind = ValueKind::Pigment;
     v.ref = std::make_shared<const scene::Pigment>(p);
+    return v;
+}
+
+// color_map { [value colour] ... }, as POV-Ray's Parse_Colour_Map reads it: the entries kept in
+// the order given (neither sorted nor checked: a value out of order or outside [0, 1] is used
+// as it is), the old form [value1 value2 colour1 colour2] as two entries, a declared map alone.
+Value Evaluator::BuildColorMap(std::vector<Elem>& elems, SourceLoc loc) {
+    using Entries = std::vector<scene::ColorMapEntry>;
+    BlockReader r(*this, elems, loc, "color_map");
+    auto map = std::make_shared<Entries>();
+    if (r.PeekValue(ValueKind::ColorMap)) {
+        *map = *std::get<std::shared_ptr<const Entries>>(r.Next().value.ref);
+        if (!r.AtEnd()) r.Unexpected();
+    }
+    while (!r.AtEnd()) {
+        if (!r.PeekValue(ValueKind::Array)) r.Unexpected();
+        const Elem& el = r.Next();
+        const std::vector<Value>& items = el.value.Arr()->elems;
+        // A colour, as POV-Ray wants it here: `rgb <...>`, `color ...` or a colour identifier
+        // (a bare vector is its "Expected 'color'" error).
+        auto isColor = [](const Value& v) { return v.kind == ValueKind::Color; };
+        if (items.empty() || items[0].kind != ValueKind::Float)
+            Fail(el.loc, "color_map: an entry starts with its value, a float: [value colour]");
+        if (items.size() == 2 && isColor(items[1])) {
+            map->push_back({items[0].num[0], ToColor(items[1], el.loc)});
+        } else if (items.size() == 4 && items[1].kind == ValueKind::Float && isColor(items[2]) &&
+                   isColor(items[3])) {
+            // The old form: from value1 colour1 to value2 colour2.
+            map->push_back({items[0].num[0], ToColor(items[2], el.loc)});
+            map->push_back({items[1].num[0], ToColor(items[3], el.loc)});
+        } else {
+            Fail(el.loc,
+                 "color_map: an entry is [value colour] or [value1 value2 colour1 colour2] "
+                 "(POV-Ray: \"Illegal expression syntax in color_map.\")");
+        }
+        if (map->size() > scene::kMaxColorMapEntries)
+            Fail(el.loc, "color_map: more than " + std::to_string(scene::kMaxColorMapEntries) +
+                             " entries (POV-Ray's limit: \"Blend_Map too long.\")");
+    }
+    if (map->empty())
+        Fail(loc,
+             "color_map: no entries (POV-Ray: \"Must have at least one color in color map.\")");
+    Value v;
+    v.kind = ValueKind::ColorMap;
+    v.ref = std::shared_ptr<const Entries>(std::move(map));
     return v;
 }
 

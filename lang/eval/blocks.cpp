@@ -9,18 +9,43 @@ namespace nsc::lang {
 
 bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
     static const std::set<std::string> ignored = {
-        "normal",      "photons",       "media",           "radiosity",
-        "fog",         "sky_sphere",    "rainbow",         "bounded_by",
-        "clipped_by",  "looks_like",    "subsurface",      "interior_texture",
-        "material",    "color_map",     "colour_map",      "pigment_map",
-        "warp",        "mm_per_unit",   "texture_map",     "normal_map",
-        "slope_map",   "density_map",   "material_map",    "image_map",
-        "bump_map",    "image_pattern", "density",         "irid",
-        "slope",       "tiles",         "pigment_pattern", "interior_texture",
-        "tiling",      "pavement",      "function",        "projected_through",
+        "normal",
+        "photons",
+        "media",
+        "radiosity",
+        "fog",
+        "sky_sphere",
+        "rainbow",
+        "bounded_by",
+        "clipped_by",
+        "looks_like",
+        "subsurface",
+        "interior_texture",
+        "material",
+        "pigment_map",
+        "warp",
+        "mm_per_unit",
+        "texture_map",
+        "normal_map",
+        "slope_map",
+        "density_map",
+        "material_map",
+        "image_map",
+        "bump_map",
+        "image_pattern",
+        "density",
+        "irid",
+        "slope",
+        "tiles",
+        "pigment_pattern",
+        "interior_texture",
+        "tiling",
+        "pavement",
+        "function",
+        "projected_through",
         "light_group",
     };
-    return ignored.count(kw) > 0 || kw == kMapEntry;
+    return ignored.count(kw) > 0;
 }
 
 Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
@@ -36,18 +61,20 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         "union", "difference", "intersection", "merge", "object", "light_source",
     };
     const std::string& kw = Name(keyword);
-    c = IsIgnoredBlock(kw)        ? BlockClass::Ignored
-        : kw == "mesh_camera"     ? BlockClass::KeywordOnly
-        : kw == "spline"          ? BlockClass::Spline
-        : IsUnsupportedShape(kw)  ? BlockClass::Unsupported
-        : kw == "pigment"         ? BlockClass::Pigment
-        : kw == "finish"          ? BlockClass::Finish
-        : kw == "texture"         ? BlockClass::Texture
-        : kw == "interior"        ? BlockClass::Interior
-        : kw == "camera"          ? BlockClass::Camera
-        : kw == "transform"       ? BlockClass::Transform
-        : kw == "global_settings" ? BlockClass::GlobalSettings
-        : kw == "background"      ? BlockClass::Background
+    c = IsIgnoredBlock(kw)                          ? BlockClass::Ignored
+        : kw == "mesh_camera"                       ? BlockClass::KeywordOnly
+        : kw == "spline"                            ? BlockClass::Spline
+        : IsUnsupportedShape(kw)                    ? BlockClass::Unsupported
+        : kw == "pigment"                           ? BlockClass::Pigment
+        : (kw == "color_map" || kw == "colour_map") ? BlockClass::ColorMap
+        : kw == kMapEntry                           ? BlockClass::MapEntry
+        : kw == "finish"                            ? BlockClass::Finish
+        : kw == "texture"                           ? BlockClass::Texture
+        : kw == "interior"                          ? BlockClass::Interior
+        : kw == "camera"                            ? BlockClass::Camera
+        : kw == "transform"                         ? BlockClass::Transform
+        : kw == "global_settings"                   ? BlockClass::GlobalSettings
+        : kw == "background"                        ? BlockClass::Background
         : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection")
             ? BlockClass::List
         : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
@@ -91,6 +118,10 @@ Value Evaluator::EvalBlock(const Item& block) {
     switch (c) {
         case BlockClass::Pigment:
             return BuildPigment(elems, block.loc);
+        case BlockClass::ColorMap:
+            return BuildColorMap(elems, block.loc);
+        case BlockClass::MapEntry:
+            return BuildList(elems, block.loc);  // [value colour]: its values, in order
         case BlockClass::Finish:
             return BuildFinish(elems, block.loc);
         case BlockClass::Texture:

@@ -60,6 +60,8 @@ const char* KindName(ValueKind kind) {
             return "a spline";
         case ValueKind::Function:
             return "a function";
+        case ValueKind::ColorMap:
+            return "a color_map";
     }
     return "a value";
 }

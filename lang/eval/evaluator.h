@@ -135,6 +135,7 @@ class Evaluator {
     // builders (objects.cpp); each reads the expanded block content
     Value BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc loc);
     Value BuildPigment(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildColorMap(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildFinish(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildTexture(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildInterior(std::vector<Elem>& elems, SourceLoc loc);
@@ -169,6 +170,13 @@ class Evaluator {
     Value FunctionValue(const Item& definition, const std::string& name);
     std::shared_ptr<const scene::FunctionProgram> PatternFunction(const Item& block,
                                                                   const std::string& name);
+    std::shared_ptr<const scene::FunctionProgram> PigmentFunction(const Item& block,
+                                                                  const std::string& name);
+    /// F(x, y, z) of `function { pigment { } }`: the pigment's colour, from the renderer.
+    Value CallPigmentFunction(const Expr& call, const scene::FunctionProgram& program);
+    /// The renderer's answers (Options::sceneQueries), made at the first question; without
+    /// them, an error that says `asker` needs them.
+    scene::SceneQueries& Queries(SourceLoc at, const std::string& asker);
     /// F(a, b, c) of a compiled function, run now.
     Value CallFunction(const Expr& call, const scene::FunctionProgram& program);
     /// An identifier as a function body names it (the compiler's view of the symbol table).
@@ -186,6 +194,8 @@ class Evaluator {
         Spline,
         Unsupported,
         Pigment,
+        ColorMap,  ///< color_map / colour_map
+        MapEntry,  ///< `[0.5 color Red]` in a map: a list of its values
         Finish,
         Texture,
         Interior,

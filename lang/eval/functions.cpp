@@ -23,7 +23,9 @@ Value Evaluator::FunctionValue(const Item& definition, const std::string& name) 
     }
     v.kind = ValueKind::Function;
     if (body.expr->kind == Expr::Kind::Block) {
-        v.ref = PatternFunction(*body.expr->extra->block, name);
+        const Item& block = *body.expr->extra->block;
+        v.ref = Name(block.sym) == "pigment" ? PigmentFunction(block, name)
+                                             : PatternFunction(block, name);
         return v;
     }
     v.ref = CompileFunction(*this, definition, name);
@@ -55,6 +57,31 @@ std::shared_ptr<const scene::FunctionProgram> Evaluator::PatternFunction(const I
     return program;
 }
 
+// function { pigment { ... } }: x, y, z to the pigment's colour, which the renderer computes
+// (SceneQueries::EvalPigment) when the function is called.
+std::shared_ptr<const scene::FunctionProgram> Evaluator::PigmentFunction(const Item& block,
+                                                                         const std::string& name) {
+    const Value pigment = EvalBlock(block);
+    if (pigment.kind != ValueKind::Pigment)
+        Fail(block.loc, "function { pigment { } }: the block gives no pigment");
+    auto program = std::make_shared<scene::FunctionProgram>();
+    program->name = name;
+    program->parameterCount = 3;
+    program->pigment = std::get<std::shared_ptr<const scene::Pigment>>(pigment.ref);
+    return program;
+}
+
+Value Evaluator::CallPigmentFunction(const Expr& call, const scene::FunctionProgram& program) {
+    glm::dvec3 point;
+    for (int i = 0; i < 3; ++i) point[i] = EvalFloat(*call.args[static_cast<std::size_t>(i)]);
+    scene::Pigment pigment = *program.pigment;
+    if (pigment.pattern.noiseGenerator == 0)
+        pigment.pattern.noiseGenerator = scene_.settings.noiseGenerator;
+    const scene::Color c = Queries(call.loc, "a pigment function").EvalPigment(pigment, point);
+    const double components[5] = {c.r, c.g, c.b, c.filter, c.transmit};
+    return Value::Color(components);
+}
+
 Value Evaluator::CallFunction(const Expr& call, const scene::FunctionProgram& program) {
     if (!program.unavailable.empty()) Fail(call.loc, program.unavailable);
     if (!program.unevaluated.empty())
@@ -68,6 +95,7 @@ Value Evaluator::CallFunction(const Expr& call, const scene::FunctionProgram& pr
                            std::to_string(n) + " given");
     std::vector<double> args;
     args.reserve(static_cast<std::size_t>(n));
+    if (program.pigment) return CallPigmentFunction(call, program);
     for (const ExprPtr& a : call.args) args.push_back(EvalFloat(*a));
     function::Context context;
     context.noiseGenerator = scene_.settings.noiseGenerator;

@@ -8,6 +8,17 @@ namespace nsc::lang {
 
 void FlattenObject(const ObjNode& node, scene::Object& out);  // build/objects.cpp
 
+scene::SceneQueries& Evaluator::Queries(SourceLoc at, const std::string& asker) {
+    if (!queries_) {
+        if (!options_.sceneQueries)
+            Fail(at, asker +
+                         " needs the renderer's geometry and textures, which this program does "
+                         "not have (nsc check, render and dump answer it)");
+        queries_ = options_.sceneQueries();
+    }
+    return *queries_;
+}
+
 scene::SceneQueries::Handle Evaluator::QueryObject(const Expr& arg, const std::string& function) {
     Value v = Eval(arg);
     if (v.kind != ValueKind::Object || v.Obj().isLight)
@@ -16,13 +27,7 @@ scene::SceneQueries::Handle Evaluator::QueryObject(const Expr& arg, const std::s
                  (v.kind == ValueKind::Object ? std::string("a light") : KindName(v.kind)));
     const auto& node = std::get<std::shared_ptr<const ObjNode>>(v.ref);
     if (auto it = queried_.find(node.get()); it != queried_.end()) return it->second.second;
-    if (!queries_) {
-        if (!options_.sceneQueries)
-            Fail(arg.loc, function +
-                              "() needs the renderer's geometry, which this program does not "
-                              "have (nsc check, render and dump answer it)");
-        queries_ = options_.sceneQueries();
-    }
+    Queries(arg.loc, function + "()");
     CheckCopy(arg.loc, *node);
     scene::Object object;
     FlattenObject(*node, object);

@@ -36,6 +36,7 @@ enum class ValueKind {
     File,      ///< a file opened by #fopen
     Spline,    ///< spline { ... }, called as S(t)
     Function,  ///< function { ... } compiled: a scene::FunctionProgram, called as F(x, y, z)
+    ColorMap,  ///< color_map { ... }: its entries as given
 };
 
 const char* KindName(ValueKind kind);
@@ -98,7 +99,8 @@ struct Value {
                  std::shared_ptr<const scene::Finish>, std::shared_ptr<const scene::Texture>,
                  std::shared_ptr<const scene::Interior>, std::shared_ptr<const CameraValue>,
                  std::shared_ptr<const glm::dmat4>, const Item*, std::shared_ptr<SceneFile>,
-                 std::shared_ptr<const SplineValue>, std::shared_ptr<const scene::FunctionProgram>>
+                 std::shared_ptr<const SplineValue>, std::shared_ptr<const scene::FunctionProgram>,
+                 std::shared_ptr<const std::vector<scene::ColorMapEntry>>>
         ref;
 
     static Value Float(double f) {

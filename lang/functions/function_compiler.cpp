@@ -274,6 +274,10 @@ class Compiler {
             ev_.Fail(e.loc, "'" + name + "' is " + KindName(v->kind) +
                                 ", not a function a function body can call");
         auto callee = std::get<std::shared_ptr<const FunctionProgram>>(v->ref);
+        if (callee->pigment)
+            ev_.Fail(e.loc, "'" + name +
+                                "' is a pigment function, whose value is a colour: a function "
+                                "body (floats only) cannot call it in nsc");
         const int n = static_cast<int>(e.args.size());
         if (!callee->unavailable.empty()) {
             // Calling a function nsc lacks: this one cannot run either, and says why.

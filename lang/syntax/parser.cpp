@@ -513,6 +513,15 @@ class Parser {
         const Token open = Next();  // '['
         auto item = MakeItem(Item::Kind::Block, open.loc);
         item->sym = names_.Intern(kMapEntry);
+        if (Peek().kind == TokenKind::Number || IsPunct("-") || IsPunct("+") || IsPunct("(")) {
+            // A value written as a number is the entry's value alone: `[0.5 blue 0.4]` is 0.5
+            // and the colour `blue 0.4`, not 0.5 with its blue component set (as a value
+            // before `blue` elsewhere in a block).
+            auto value = MakeItem(Item::Kind::Expr, Peek().loc);
+            value->expr = ParseExpr();
+            item->body.push_back(std::move(value));
+            Accept(",");
+        }
         ParseItemsUntilTerminator(item->body, "]");
         methodWordNext_ = false;
         if (!Accept("]")) {
@@ -1057,9 +1066,10 @@ class Parser {
         item->sym = decl->sym;
         item->isLocal = decl->isLocal;
         item->extra->isFunction = true;
-        if (IsPunct("{") && Peek(1).kind == TokenKind::Identifier && Peek(1).text == "pattern" &&
-            IsPunct("{", 2)) {
-            // `function { pattern { agate scale 2 } }`: the pattern's value at (x, y, z).
+        if (IsPunct("{") && Peek(1).kind == TokenKind::Identifier &&
+            (Peek(1).text == "pattern" || Peek(1).text == "pigment") && IsPunct("{", 2)) {
+            // `function { pattern { agate scale 2 } }`: the pattern's value at (x, y, z);
+            // `function { pigment { ... } }`: the pigment's colour there.
             const Token open = Next();
             for (const char* p : {"x", "y", "z"}) item->extra->params.push_back(names_.Intern(p));
             auto body = MakeItem(Item::Kind::Expr, Peek().loc);

@@ -105,12 +105,13 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
     // Any-hit first: one opaque surface anywhere on the segment leaves no light (the walk
     // below would end on it with colour * 0), and an empty segment lets it all through. Only
     // segments with no_shadow or filtering surfaces and no opaque one need the ordered walk.
+    const int noiseGenerator = scene_.settings.noiseGenerator;
     const auto occlusion = geometry_.Occluded(
         shadow, tMin, tMax,
-        [](const shapes::SurfaceHit& h) {
+        [noiseGenerator](const shapes::SurfaceHit& h) {
             if (!h.material || h.material->noShadow) return false;
-            const Rgb through =
-                TransmittedColor(texture::EvaluatePigment(h.material->texture.pigment, h.p));
+            const Rgb through = TransmittedColor(
+                texture::EvaluatePigment(h.material->texture.pigment, h.p, noiseGenerator));
             return through.x == 0.0 && through.y == 0.0 && through.z == 0.0;
         },
         &start);
@@ -137,7 +138,8 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
             from = std::max(hit.t + step, std::nextafter(hit.t, math::kInfinity));
         }
         if (!found) return color;
-        scene::Color pig = texture::EvaluatePigment(hit.material->texture.pigment, hit.p);
+        scene::Color pig = texture::EvaluatePigment(hit.material->texture.pigment, hit.p,
+                                                    scene_.settings.noiseGenerator);
         color *= TransmittedColor(pig);
         if (MaxComponent(color) < kEpsilon) return Rgb(0.0);
         // Continue from just past this surface.
@@ -162,7 +164,8 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     if (glm::dot(n, d) > 0.0) n = -n;
     const glm::dvec3 p = hit.p;
 
-    scene::Color pig = texture::EvaluatePigment(material->texture.pigment, p);
+    scene::Color pig =
+        texture::EvaluatePigment(material->texture.pigment, p, scene_.settings.noiseGenerator);
     Rgb layer = ToRgb(pig);
     double att = Opacity(pig);
 

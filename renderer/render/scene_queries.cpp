@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "renderer/render/scene_geometry.h"
+#include "renderer/texture/pattern.h"
 
 namespace nsc::render {
 
@@ -54,6 +55,13 @@ class GeometryQueries final : public scene::SceneQueries {
         }
         *lo = glm::clamp(b.min, glm::dvec3(-kUnbounded), glm::dvec3(kUnbounded));
         *hi = glm::clamp(b.max, glm::dvec3(-kUnbounded), glm::dvec3(kUnbounded));
+    }
+
+    scene::Color EvalPigment(const scene::Pigment& pigment, const glm::dvec3& point) override {
+        // POV-Ray's colours are single precision: a function gives the float values.
+        const scene::Color c = texture::EvaluatePigment(pigment, point, 2);
+        auto f = [](double x) { return static_cast<double>(static_cast<float>(x)); };
+        return {f(c.r), f(c.g), f(c.b), f(c.filter), f(c.transmit)};
     }
 
   private:

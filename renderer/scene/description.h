@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <iterator>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -20,6 +21,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+
+#include "renderer/scene/pattern.h"
 
 namespace nsc::scene {
 
@@ -35,12 +38,77 @@ struct Color {
     double r = 0, g = 0, b = 0, filter = 0, transmit = 0;
 };
 
+/// \brief One entry of a color_map: from `value` on, the colour (POV-Ray keeps both in single
+/// precision; the evaluator rounds them as it does).
+struct ColorMapEntry {
+    double value = 0;
+    Color color{};
+};
+
+/// POV-Ray 3.7's colour maps for a pattern pigment that gives none (its Post_Pigment), entry
+/// for entry: bozo, wood, agate, marble, radial, brick, hexagon and checker have their own,
+/// the rest a black-to-white ramp. The block patterns' colour lists start from theirs.
+// clang-format off
+inline constexpr ColorMapEntry kGrayMap[] = {{0.0, {0, 0, 0}}, {1.0, {1, 1, 1}}};
+inline constexpr ColorMapEntry kBozoMap[] = {
+    {0.4, {1, 1, 1}}, {0.4, {0, 1, 0}}, {0.6, {0, 1, 0}},
+    {0.6, {0, 0, 1}}, {0.8, {0, 0, 1}}, {0.8, {1, 0, 0}},
+};
+inline constexpr ColorMapEntry kWoodMap[] = {{0.6, {0.666, 0.312, 0.2}}, {0.6, {0.4, 0.1333, 0.066}}};
+inline constexpr ColorMapEntry kAgateMap[] = {
+    {0.0, {1.0, 1.0, 1.0}}, {0.5, {0.95, 0.75, 0.5}}, {0.5, {0.9, 0.7, 0.5}},
+    {0.6, {0.9, 0.7, 0.4}}, {0.6, {1.0, 0.7, 0.4}},   {1.0, {0.6, 0.3, 0.0}},
+};
+inline constexpr ColorMapEntry kRadialMap[] = {
+    {0.0, {0, 1, 1}}, {0.333, {1, 1, 0}}, {0.666, {1, 0, 1}}, {1.0, {0, 1, 1}},
+};
+inline constexpr ColorMapEntry kMarbleMap[] = {
+    {0.0, {0.9, 0.8, 0.8}}, {0.9, {0.9, 0.08, 0.08}}, {0.9, {0.0, 0.0, 0.0}},
+};
+inline constexpr ColorMapEntry kBrickMap[] = {{0.0, {0.5, 0.5, 0.5}}, {1.0, {0.6, 0.15, 0.15}}};
+inline constexpr ColorMapEntry kHexagonMap[] = {{0.0, {0, 0, 1}}, {1.0, {0, 1, 0}}, {2.0, {1, 0, 0}}};
+// clang-format on
+
+inline std::span<const ColorMapEntry> DefaultColorMap(Pattern::Kind kind) {
+    switch (kind) {
+        case Pattern::Kind::Bozo:
+            return kBozoMap;
+        case Pattern::Kind::Wood:
+            return kWoodMap;
+        case Pattern::Kind::Agate:
+            return kAgateMap;
+        case Pattern::Kind::Radial:
+            return kRadialMap;
+        case Pattern::Kind::Marble:
+            return kMarbleMap;
+        case Pattern::Kind::Brick:
+            return kBrickMap;
+        case Pattern::Kind::Hexagon:
+            return kHexagonMap;
+        case Pattern::Kind::Checker:
+            return std::span<const ColorMapEntry>(kHexagonMap, 2);  // POV-Ray's Check_Default_Map
+        default:
+            return kGrayMap;
+    }
+}
+
+/// POV-Ray's limit on the entries of a map (MAX_BLEND_MAP_ENTRIES).
+inline constexpr std::size_t kMaxColorMapEntries = 256;
+
 struct Pigment {
-    /// Solid, or a block pattern (kPigmentPatterns): each point takes one of its colours.
-    enum class Kind { Solid, Checker };
+    /// Solid; checker with its two colours; or a pattern (any of scene::kPatternNames) whose
+    /// value picks a colour from the colour map.
+    enum class Kind { Solid, Checker, Pattern };
     Kind kind = Kind::Solid;
-    Color color1{};         ///< the solid colour, or the pattern's first colour
-    Color color2{1, 1, 1};  ///< the pattern's second colour
+    Color color1{};         ///< the solid colour, or the checker's first colour
+    Color color2{1, 1, 1};  ///< the checker's second colour
+    /// Kind::Pattern: the pattern and its modifiers. Its patternFromPoint stays the identity:
+    /// every transform of the pigment is in patternFromWorld.
+    Pattern pattern{};
+    /// Kind::Pattern: the entries as given (POV-Ray neither sorts nor checks them); empty means
+    /// POV-Ray's default map for the pattern (DefaultColorMap). A block pattern's
+    /// colour list (`hexagon c1 c2 c3`) is the entries 0, 1, 2.
+    std::vector<ColorMapEntry> colorMap;
     /// Maps world space to pattern space (the inverse of every transform applied to the
     /// texture, including those of the object that carries it).
     glm::dmat4 patternFromWorld{1.0};
@@ -62,7 +130,7 @@ inline constexpr PigmentPatternName kPigmentPatterns[] = {
 inline const char* NameOf(Pigment::Kind kind) {
     for (const PigmentPatternName& p : kPigmentPatterns)
         if (p.kind == kind) return p.name;
-    return "solid";
+    return kind == Pigment::Kind::Pattern ? "pattern" : "solid";
 }
 
 /// \brief POV-Ray 3.7's finish block; defaults are POV-Ray's.

@@ -40,6 +40,8 @@ struct FirstCallMemory {
     std::array<double, 3> values{};  ///< what the internal function keeps; it says which
 };
 
+struct Pigment;  // description.h
+
 struct FunctionProgram {
     enum class Op : std::uint8_t {
         Constant,   ///< push constants[a]
@@ -77,6 +79,10 @@ struct FunctionProgram {
     std::vector<double> constants;
     std::vector<std::shared_ptr<const FunctionProgram>> callees;
     std::vector<std::shared_ptr<const Pattern>> patterns;  ///< of `function { pattern { } }`
+    /// Not null: `function { pigment { ... } }`, a function of x, y, z whose value is the
+    /// pigment's colour there (no code). The scene calls it (functions.inc's eval_pigment);
+    /// a function body cannot, as its values are floats.
+    std::shared_ptr<const Pigment> pigment;
     int maxStack = 0;  ///< the deepest the operand stack gets while it runs
     int depth = 1;     ///< 1 + the deepest callee's depth: how deeply its calls nest
     /// Not empty: the function cannot run (an internal function nsc lacks), and this says why.

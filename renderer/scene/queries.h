@@ -1,5 +1,6 @@
-// What a scene asks of its own geometry while it is being read: POV-Ray's trace(), inside(),
-// min_extent() and max_extent().
+// What a scene asks of its own geometry and textures while it is being read: POV-Ray's
+// trace(), inside(), min_extent() and max_extent(), and the colour of a pigment function
+// (`function { pigment { ... } }`, as functions.inc's eval_pigment() calls it).
 //
 // Design note. The language cannot answer these itself (it has no intersection code), and it
 // must not depend on the renderer. So the question crosses back as the plain description: the
@@ -35,6 +36,9 @@ class SceneQueries {
     virtual bool Inside(Handle object, const glm::dvec3& point) = 0;
     /// The object's world bounding box as POV-Ray computes it (±1e10 where it is unbounded).
     virtual void Extent(Handle object, glm::dvec3* lo, glm::dvec3* hi) = 0;
+    /// The pigment's colour at a world point, as the renderer shades it. The language fills a
+    /// pattern's noise_generator 0 with global_settings' before asking.
+    virtual Color EvalPigment(const Pigment& pigment, const glm::dvec3& point) = 0;
 };
 
 }  // namespace nsc::scene

@@ -1,10 +1,13 @@
 // Patterns: where in pattern space each colour of a pigment goes.
 //
 // Design note. One table (pattern.cpp) maps every pattern kind of the scene description to its
-// evaluator, one file per pattern in patterns/, so that pigments (and, as POV-Ray has them,
-// normals and maps) ask the same place. Block patterns (checker, ...) answer which of their
-// colours a point takes; the continuous patterns with their maps are to join the same table.
+// evaluator, so that pigments (and, as POV-Ray has them, normals and maps) ask the same place.
+// Block patterns (checker with its two colours) answer which of their colours a point takes;
+// every other pattern pigment gives the value of its pattern (pattern_value.h, the evaluator
+// `function { pattern { } }` uses too) and reads its colour from the colour map.
 #pragma once
+
+#include <span>
 
 #include <glm/vec3.hpp>
 
@@ -15,10 +18,21 @@ namespace nsc::texture {
 /// Which colour (0, 1, ...) of a block pattern the pattern-space point p takes.
 using BlockPatternFn = int (*)(const glm::dvec3& p);
 
-/// The evaluator of `kind`; null for Solid.
+/// The evaluator of `kind`; null for Solid and Pattern.
 BlockPatternFn BlockPatternOf(scene::Pigment::Kind kind);
 
-/// The pigment's colour at a world point.
-scene::Color EvaluatePigment(const scene::Pigment& pigment, const glm::dvec3& worldPoint);
+/// The colour of `map` at `value`, as POV-Ray's Search_Blend_Map and Compute_Pigment find it:
+/// below the first entry the first colour, from the last on the last colour, between two
+/// entries the linear mix of their five components (two equal values make a step; the value
+/// equal to an entry's takes the first such entry). Entries are read in the order given,
+/// values and colours in single precision as POV-Ray stores them. `map` must not be empty (an empty
+/// pigment map is scene::DefaultColorMap).
+scene::Color MapColor(std::span<const scene::ColorMapEntry> map, double value);
+
+/// The pigment's colour at a world point; `globalNoiseGenerator` is global_settings'
+/// noise_generator (1, 2 or 3; POV-Ray's default 2), used by the patterns that name none.
+/// Pure and thread-safe.
+scene::Color EvaluatePigment(const scene::Pigment& pigment, const glm::dvec3& worldPoint,
+                             int globalNoiseGenerator = 2);
 
 }  // namespace nsc::texture
