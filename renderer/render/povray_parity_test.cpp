@@ -77,6 +77,34 @@ std::string Matrix(const glm::dmat4& m) {
     return s.str();
 }
 
+/// A pattern pigment in POV-Ray's words: the pattern, its modifiers, its map, and the
+/// pigment's own transform (patternFromWorld without the object's, which follows the texture).
+std::string PatternPigment(const scene::Pigment& pg, const glm::dmat4& worldFromObject) {
+    const scene::Pattern& pt = pg.pattern;
+    std::ostringstream s;
+    s.precision(17);
+    s << "pigment { ";
+    for (const scene::PatternName& n : scene::kPatternNames)
+        if (n.kind == pt.kind) s << n.name << " ";
+    if (pt.kind == scene::Pattern::Kind::Gradient) s << V(pt.gradient) << " ";
+    if (pt.hasTurbulence)
+        s << "turbulence " << V(pt.turbulence) << " octaves " << pt.octaves << " omega " << pt.omega
+          << " lambda " << pt.lambda << " ";
+    static const char* const kWaves[] = {"ramp_wave",    "triangle_wave", "sine_wave",
+                                         "scallop_wave", "cubic_wave",    "poly_wave"};
+    s << "frequency " << pt.frequency << " phase " << pt.phase << " "
+      << kWaves[static_cast<int>(pt.wave)] << " ";
+    if (pt.noiseGenerator != 0) s << "noise_generator " << pt.noiseGenerator << " ";
+    if (!pg.colorMap.empty()) {
+        s << "color_map { ";
+        for (const scene::ColorMapEntry& e : pg.colorMap)
+            s << "[" << e.value << " " << C(e.color) << "] ";
+        s << "} ";
+    }
+    s << Matrix(glm::inverse(pg.patternFromWorld * worldFromObject)) << " } ";
+    return s.str();
+}
+
 std::string Texture(const scene::Object& o) {
     const auto& t = o.texture;
     const auto& f = t.finish;
@@ -85,6 +113,8 @@ std::string Texture(const scene::Object& o) {
     if (t.pigment.kind == scene::Pigment::Kind::Checker)
         s << "pigment { checker color " << C(t.pigment.color1) << " color " << C(t.pigment.color2)
           << " } ";
+    else if (t.pigment.kind == scene::Pigment::Kind::Pattern)
+        s << PatternPigment(t.pigment, o.worldFromObject);
     else
         s << "pigment { color " << C(t.pigment.color1) << " } ";
     s << "finish { ambient rgb " << V({f.ambient.r, f.ambient.g, f.ambient.b}) << " diffuse "
@@ -190,6 +220,65 @@ Pair BasicScene() {
     torus.worldFromObject = Rotated(1.1, {1, 0.2, 0}, {0.2, 1.4, 1.5});
     torus.texture.finish.phong = 1;
     Add(p, torus, "torus { 0.5, 0.15");
+    return p;
+}
+
+// Pattern pigments with colour maps (and a default map): a gradient floor with a step in its
+// map, marble, wood, granite and bozo spheres, with turbulence and the pigments' own scales.
+scene::Pigment PatternPigmentOf(scene::Pattern::Kind kind, std::vector<scene::ColorMapEntry> map,
+                                double scale) {
+    scene::Pigment pg;
+    pg.kind = scene::Pigment::Kind::Pattern;
+    pg.pattern.kind = kind;
+    const bool triangle =
+        kind == scene::Pattern::Kind::Marble || kind == scene::Pattern::Kind::Wood;
+    pg.pattern.wave = triangle ? scene::Pattern::Wave::Triangle : scene::Pattern::Wave::Ramp;
+    pg.colorMap = std::move(map);
+    pg.patternFromWorld = glm::scale(glm::dmat4(1.0), glm::dvec3(1 / scale));
+    return pg;
+}
+
+Pair PatternScene() {
+    using Kind = scene::Pattern::Kind;
+    Pair p;
+    Header(p, Camera(), {0.1, 0.15, 0.3});
+    scene::Light l;
+    l.position = {5, 8, -6};
+    AddLight(p, l);
+    l.position = {-6, 4, -2};
+    l.color = {0.3, 0.3, 0.4};
+    AddLight(p, l);
+    auto plane = Obj(scene::Plane{{0, 1, 0}, -1}, {1, 1, 1});
+    plane.texture.pigment = PatternPigmentOf(Kind::Gradient,
+                                             {{0, {0.9, 0.9, 0.8}},
+                                              {0.5, {0.2, 0.4, 0.7}},
+                                              {0.5, {0.8, 0.3, 0.2}},
+                                              {1, {0.9, 0.9, 0.8}}},
+                                             1.5);
+    plane.texture.pigment.pattern.gradient = {1, 0, 0.5};
+    Add(p, plane, "plane { <0,1,0>, -1");
+    auto marble = Obj(scene::Sphere{{-1.3, 0, 0}, 1}, {1, 1, 1});
+    marble.texture.pigment = PatternPigmentOf(
+        Kind::Marble, {{0, {0.9, 0.9, 0.9}}, {0.7, {0.3, 0.3, 0.45}}, {1, {0.1, 0.1, 0.2}}}, 0.8);
+    marble.texture.pigment.pattern.hasTurbulence = true;
+    marble.texture.pigment.pattern.turbulence = glm::dvec3(0.7);
+    marble.texture.finish.phong = 0.6;
+    Add(p, marble, "sphere { <-1.3,0,0>, 1");
+    auto wood = Obj(scene::Sphere{{1.3, 0, 0.5}, 1}, {1, 1, 1});
+    wood.texture.pigment = PatternPigmentOf(
+        Kind::Wood, {{0, {0.7, 0.45, 0.2}}, {0.6, {0.5, 0.28, 0.1}}, {1, {0.35, 0.18, 0.05}}},
+        0.15);
+    wood.texture.pigment.pattern.hasTurbulence = true;
+    wood.texture.pigment.pattern.turbulence = {0.05, 0.05, 0.1};
+    wood.texture.pigment.pattern.octaves = 3;
+    Add(p, wood, "sphere { <1.3,0,0.5>, 1");
+    auto granite = Obj(scene::Sphere{{0, 1.4, 1.5}, 0.6}, {1, 1, 1});
+    granite.texture.pigment = PatternPigmentOf(
+        Kind::Granite, {{0, {0.1, 0.1, 0.1}}, {0.4, {0.6, 0.55, 0.5}}, {1, {1, 1, 1}}}, 1.2);
+    Add(p, granite, "sphere { <0,1.4,1.5>, 0.6");
+    auto bozo = Obj(scene::Sphere{{0, -0.55, -1.5}, 0.45}, {1, 1, 1});
+    bozo.texture.pigment = PatternPigmentOf(Kind::Bozo, {}, 0.3);  // POV-Ray's default map
+    Add(p, bozo, "sphere { <0,-0.55,-1.5>, 0.45");
     return p;
 }
 
@@ -667,7 +756,8 @@ TEST_CASE("nsc matches POV-Ray 3.7 on shared scenes (>= 99% of pixels within 4/2
     std::vector<Named> scenes = {{"basic", BasicScene, 0.5},
                                  {"glass", GlassScene, 0.5},
                                  {"csg_lights", CsgLightsScene, 0.5},
-                                 {"quadrics", QuadricScene, 0.5}};
+                                 {"quadrics", QuadricScene, 0.5},
+                                 {"patterns", PatternScene, 0.5}};
     // NURBS scenes that meet the aim (docs/methods.md has the figures of all of them).
     scenes.insert(scenes.end(), {{"teapot", TeapotScene, 0.1},
                                  {"teapot_floor", TeapotFloorScene, 0.5},

@@ -330,3 +330,66 @@ TEST_CASE("Probe reports what Render shows at a pixel centre", "[render]") {
     }
     REQUIRE(hits > 10);
 }
+
+TEST_CASE("Colour maps: ends, linear mix of all five components, steps, order as given",
+          "[render][shading]") {
+    const std::vector<scene::ColorMapEntry> map = {
+        {0.25, {1, 0, 0, 0, 0}}, {0.75, {0, 0, 1, 0.5, 1}}, {0.75, {0, 1, 0, 0, 0}}};
+    // Below the first entry and from the last on: the end colours.
+    REQUIRE(texture::MapColor(map, -3).r == 1);
+    REQUIRE(texture::MapColor(map, 0.25).r == 1);
+    REQUIRE(texture::MapColor(map, 0.9).g == 1);
+    // Between two entries: every component mixed linearly.
+    const scene::Color mid = texture::MapColor(map, 0.5);
+    REQUIRE(mid.r == Approx(0.5));
+    REQUIRE(mid.b == Approx(0.5));
+    REQUIRE(mid.filter == Approx(0.25));
+    REQUIRE(mid.transmit == Approx(0.5));
+    // From the last value on, the last entry, even where two share that value.
+    REQUIRE(texture::MapColor(map, 0.75).g == 1);
+    REQUIRE(texture::MapColor(map, 0.7499999).b > 0.999);
+    // Two equal values make a step: at the value the first, just above it the second.
+    const std::vector<scene::ColorMapEntry> step = {
+        {0, {1, 0, 0}}, {0.5, {1, 0, 0}}, {0.5, {0, 0, 1}}, {1, {0, 0, 1}}};
+    REQUIRE(texture::MapColor(step, 0.5).r == 1);
+    REQUIRE(texture::MapColor(step, 0.5000001).b == 1);
+    // One entry: its colour everywhere.
+    const std::vector<scene::ColorMapEntry> one = {{0.3, {0.2, 0.4, 0.6}}};
+    REQUIRE(texture::MapColor(one, 0.9).g == Approx(0.4));
+    // Entries out of order are searched as given (POV-Ray's Search_Blend_Map): from the last
+    // value on the last colour, below it the first entry above the value.
+    const std::vector<scene::ColorMapEntry> unordered = {{0.8, {1, 1, 1}}, {0.2, {1, 0, 0}}};
+    REQUIRE(texture::MapColor(unordered, 0.5).g == 0);  // 0.5 >= 0.2: the last, red
+    REQUIRE(texture::MapColor(unordered, 0.1).g == 1);
+    // Single precision, as POV-Ray stores colours: 0.3 is the float nearest it.
+    REQUIRE(texture::MapColor(one, 0).r == static_cast<double>(0.2f));
+}
+
+TEST_CASE("Pattern pigments: the pattern's value through the map, the default maps",
+          "[render][shading]") {
+    scene::Pigment p;
+    p.kind = scene::Pigment::Kind::Pattern;
+    p.pattern.kind = scene::Pattern::Kind::Gradient;
+    p.pattern.gradient = {1, 0, 0};
+    // No map: POV-Ray's black-to-white ramp for gradient.
+    REQUIRE(texture::EvaluatePigment(p, {0.25, 0, 0}).g == Approx(0.25));
+    p.colorMap = {{0, {1, 0, 0}}, {1, {0, 0, 1}}};
+    const scene::Color c = texture::EvaluatePigment(p, {0.25, 7, -3});
+    REQUIRE(c.r == Approx(0.75));
+    REQUIRE(c.b == Approx(0.25));
+    // The pigment's transforms: scaled by 2, x = 0.5 is the pattern's 0.25.
+    p.patternFromWorld = glm::scale(glm::dmat4(1.0), glm::dvec3(0.5));
+    REQUIRE(texture::EvaluatePigment(p, {0.5, 0, 0}).r == Approx(0.75));
+    // Wood's default map is two equal values: light below 0.6, dark above.
+    scene::Pigment wood;
+    wood.kind = scene::Pigment::Kind::Pattern;
+    wood.pattern.kind = scene::Pattern::Kind::Wood;
+    wood.pattern.wave = scene::Pattern::Wave::Triangle;
+    const scene::Color w = texture::EvaluatePigment(wood, {0.1, 0.2, 0.3});
+    REQUIRE((w.r == static_cast<double>(0.666f) || w.r == static_cast<double>(0.4f)));
+    // Deterministic: the same point gives the same colour.
+    const scene::Color w2 = texture::EvaluatePigment(wood, {0.1, 0.2, 0.3});
+    REQUIRE(w.r == w2.r);
+    REQUIRE(scene::DefaultColorMap(scene::Pattern::Kind::Bozo).size() == 6);
+    REQUIRE(scene::DefaultColorMap(scene::Pattern::Kind::Spotted).size() == 2);
+}
