@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -681,4 +682,86 @@ TEST_CASE("#declare deprecated warns at each use, or at the first with once", "[
     CHECK(count("use New") == 1);
     CHECK(count("loud") == 2);
     CHECK(r.warnings.find("test.nsc:3:") != std::string::npos);  // located at the use
+}
+
+TEST_CASE("pattern pigments: the pattern, its modifiers, its colour map and transforms", "[lang]") {
+    Run r = Eval(
+        "#declare M = colour_map { [0 rgb 1] [0.5 0.8 color red 1 color blue 0.4] }\n"
+        "sphere { 0, 1 pigment { marble turbulence 0.3 octaves 4 color_map { M } scale 2 }\n"
+        "  translate x }\n"
+        "sphere { 0, 1 pigment { hexagon rgb 1 rgb 0.5 } }\n"
+        "sphere { 0, 1 pigment { checker rgb 1 rgb 0 turbulence 0.2 } }\n"
+        "sphere { 0, 1 pigment { checker rgb <1, 0, 0> } }\n"
+        "sphere { 0, 1 pigment { bozo } }\n");
+    REQUIRE(r.errors.empty());
+    CHECK(r.warnings.empty());
+    const auto& objects = r.Scene().objects;
+    REQUIRE(objects.size() == 5);
+    const scene::Pigment& marble = objects[0].texture.pigment;
+    CHECK(marble.kind == scene::Pigment::Kind::Pattern);
+    CHECK(marble.pattern.kind == scene::Pattern::Kind::Marble);
+    CHECK(marble.pattern.wave == scene::Pattern::Wave::Triangle);
+    CHECK(marble.pattern.hasTurbulence);
+    CHECK(marble.pattern.turbulence.y == 0.3);
+    CHECK(marble.pattern.octaves == 4);
+    REQUIRE(marble.colorMap.size() == 3);
+    CHECK(marble.colorMap[1].value == 0.5);
+    CHECK(marble.colorMap[1].color.r == 1);
+    CHECK(marble.colorMap[2].value == 0.8);
+    CHECK(marble.colorMap[2].color.b == 0.4);
+    // Scaled by 2, then moved with the object: the point x = 3 is pattern space's 1.
+    CheckVec(glm::dvec3(marble.patternFromWorld * glm::dvec4(3, 0, 0, 1)), {1, 0, 0});
+    const scene::Pigment& hexagon = objects[1].texture.pigment;
+    CHECK(hexagon.kind == scene::Pigment::Kind::Pattern);
+    REQUIRE(hexagon.colorMap.size() == 3);  // the third is POV-Ray's default, red
+    CHECK(hexagon.colorMap[1].color.g == 0.5);
+    CHECK(hexagon.colorMap[2].color.r == 1);
+    CHECK(hexagon.colorMap[2].value == 2);
+    const scene::Pigment& turbulent = objects[2].texture.pigment;
+    CHECK(turbulent.kind == scene::Pigment::Kind::Pattern);
+    CHECK(turbulent.pattern.kind == scene::Pattern::Kind::Checker);
+    REQUIRE(turbulent.colorMap.size() == 2);
+    CHECK(turbulent.colorMap[1].color.r == 0);
+    const scene::Pigment& checker = objects[3].texture.pigment;
+    CHECK(checker.kind == scene::Pigment::Kind::Checker);
+    CHECK(checker.color2.g == 1);                        // the second colour: POV-Ray's green
+    CHECK(objects[4].texture.pigment.colorMap.empty());  // the default map, at render time
+}
+
+namespace {
+
+// A renderer stand-in: answers EvalPigment with the point it was asked about.
+class PigmentQueries final : public scene::SceneQueries {
+  public:
+    explicit PigmentQueries(int* noiseGenerator) : noiseGenerator_(noiseGenerator) {}
+    Handle Add(const scene::Object&) override { return 0; }
+    TraceHit Trace(Handle, const glm::dvec3&, const glm::dvec3&) override { return {}; }
+    bool Inside(Handle, const glm::dvec3&) override { return false; }
+    void Extent(Handle, glm::dvec3*, glm::dvec3*) override {}
+    scene::Color EvalPigment(const scene::Pigment& p, const glm::dvec3& at) override {
+        *noiseGenerator_ = p.pattern.noiseGenerator;
+        return {at.x, at.y, at.z, p.kind == scene::Pigment::Kind::Pattern ? 1.0 : 0.0, 0.5};
+    }
+
+  private:
+    int* noiseGenerator_;
+};
+
+}  // namespace
+
+TEST_CASE("function { pigment { } } is a colour function the renderer answers", "[lang]") {
+    const std::string text =
+        "global_settings { noise_generator 3 }\n"
+        "#declare F = function { pigment { bozo color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+        "#declare C = F(1, 2, 3);\n"
+        "#debug concat(vstr(5, C, \",\", 0, 1), \"\\n\")\n";
+    int noiseGenerator = -1;
+    lang::Options options;
+    options.sceneQueries = [&] { return std::make_unique<PigmentQueries>(&noiseGenerator); };
+    Run r = Eval(text, options);
+    REQUIRE(r.errors.empty());
+    CHECK(r.debug == "1.0,2.0,3.0,1.0,0.5\n");
+    CHECK(noiseGenerator == 3);  // global_settings' generator, filled in for the pattern
+    Run without = Eval(text);
+    CHECK(without.errors.find("a pigment function needs the renderer") != std::string::npos);
 }
