@@ -4,8 +4,9 @@
 // renderer types); the renderer builds its own acceleration structures from it. Everything here
 // is already resolved: transforms are composed matrices, camera vectors are final (look_at,
 // angle and sky applied), textures are flattened. Values are in double precision, in POV-Ray's
-// left-handed world (x right, y up, z into the screen). The only thing this header may include
-// is the standard library and GLM, so either side can be built and tested without the other.
+// left-handed world (x right, y up, z into the screen). The only things this header may include
+// are the standard library, GLM and scene/pattern.h (GLM alone), so either side can be built
+// and tested without the other.
 #pragma once
 
 #include <cstdint>
