@@ -153,9 +153,11 @@ void Diagnostics::Debug(std::string_view text) {
         }
         const std::size_t lineStart = pendingDebug_.rfind('\n') + 1;  // npos + 1 == 0
         if (pendingDebug_.size() - lineStart >= 80) {
-            const std::size_t sp = pendingDebug_.rfind(' ');
-            if (sp != std::string::npos && sp > lineStart && sp - lineStart > 60)
-                pendingDebug_.insert(sp, 1, '\n');
+            // The last space past column 60 of this line: only its last 19 columns are searched.
+            std::size_t sp = pendingDebug_.size();
+            while (sp > lineStart + 61 && pendingDebug_[sp - 1] != ' ') --sp;
+            if (sp > lineStart + 61)
+                pendingDebug_.insert(sp - 1, 1, '\n');
             else
                 pendingDebug_ += '\n';
         }
