@@ -83,7 +83,6 @@ Value Evaluator::CallPigmentFunction(const Expr& call, const scene::FunctionProg
 }
 
 Value Evaluator::CallFunction(const Expr& call, const scene::FunctionProgram& program) {
-    if (!program.unavailable.empty()) Fail(call.loc, program.unavailable);
     if (!program.unevaluated.empty())
         Unsupported(call.loc, program.unevaluated + "{function}",
                     program.unevaluated + " is not evaluated by nsc yet: function '" +

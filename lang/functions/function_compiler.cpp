@@ -97,17 +97,9 @@ class Compiler {
 
     void CompileInternalBody(const Expr& body, int number) {
         const function::InternalFunction* f = function::FindInternalFunction(number);
-        if (!f) {
-            const char* missing = function::UnimplementedInternalName(number);
-            if (!missing)
-                ev_.Fail(body.loc, "internal(" + std::to_string(number) +
-                                       "): POV-Ray 3.7 has no internal function of that number");
-            // Declaring it is fine (functions.inc declares them all); calling it is the error.
-            program_.parameterCount = 3;
-            program_.unavailable = std::string("internal function ") + missing + " (internal(" +
-                                   std::to_string(number) + ")) is not implemented by nsc";
-            return;
-        }
+        if (!f)
+            ev_.Fail(body.loc, "internal(" + std::to_string(number) +
+                                   "): POV-Ray 3.7 has no internal function of that number");
         program_.parameterCount = f->parameterCount;
         if (f->remembersFirstCall) program_.firstCall = std::make_shared<scene::FirstCallMemory>();
         for (int i = 0; i < f->parameterCount; ++i) Push(Op::Parameter, i);
@@ -283,12 +275,6 @@ class Compiler {
                                 "' is a pigment function, whose value is a colour: a function "
                                 "body (floats only) cannot call it in nsc");
         const int n = static_cast<int>(e.args.size());
-        if (!callee->unavailable.empty()) {
-            // Calling a function nsc lacks: this one cannot run either, and says why.
-            if (program_.unavailable.empty()) program_.unavailable = callee->unavailable;
-            Constant(0);
-            return;
-        }
         if (program_.unevaluated.empty()) program_.unevaluated = callee->unevaluated;
         if (n != callee->parameterCount)
             ev_.Fail(e.loc, "function '" + name + "' takes " +

@@ -12,7 +12,7 @@ using namespace internal;
 
 // Every internal function POV-Ray 3.7 has, by number (functions.inc's), one entry per number:
 // the index is the number. The parameter count is POV-Ray's: x, y, z and the extra parameters
-// functions.inc documents. A null evaluator would be a function nsc lacks; none is missing now.
+// functions.inc documents.
 constexpr InternalFunction kInternalFunctions[] = {
     {0, "f_algbr_cyl1", 8, AlgebraicCylinder1},
     {1, "f_algbr_cyl2", 8, AlgebraicCylinder2},
@@ -115,13 +115,7 @@ const InternalFunction* Entry(int number) {
 }  // namespace
 
 const InternalFunction* FindInternalFunction(int number) {
-    const InternalFunction* f = Entry(number);
-    return f && f->evaluate ? f : nullptr;
-}
-
-const char* UnimplementedInternalName(int number) {
-    const InternalFunction* f = Entry(number);
-    return f && !f->evaluate ? f->name : nullptr;
+    return Entry(number);
 }
 
 }  // namespace nsc::function

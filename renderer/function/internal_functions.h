@@ -21,11 +21,7 @@ struct InternalFunction {
     bool remembersFirstCall = false;
 };
 
-/// The internal function `number`; null when POV-Ray has none of that number or nsc does not
-/// implement it (see UnimplementedInternalName).
+/// The internal function `number`; null when POV-Ray has none of that number.
 const InternalFunction* FindInternalFunction(int number);
-
-/// POV-Ray's name of internal function `number` when it exists but nsc lacks it, else null.
-const char* UnimplementedInternalName(int number);
 
 }  // namespace nsc::function

@@ -432,13 +432,12 @@ TEST_CASE("Every internal number is implemented", "[function]") {
         const InternalFunction* f = FindInternalFunction(n);
         REQUIRE(f != nullptr);
         CHECK(f->number == n);
-        CHECK(UnimplementedInternalName(n) == nullptr);
+        CHECK(f->evaluate != nullptr);
         // Only f_ridged_mf keeps something from its first call.
         CHECK(f->remembersFirstCall == (n == 59));
     }
     for (int n : {-1, 79, 1000}) {
         CHECK(FindInternalFunction(n) == nullptr);
-        CHECK(UnimplementedInternalName(n) == nullptr);
     }
 }
 
@@ -447,12 +446,9 @@ TEST_CASE("Internal functions have functions.inc's names and parameter counts", 
     for (const Documented& d : kDocumented) {
         INFO(d.name);
         const InternalFunction* f = FindInternalFunction(d.number);
-        if (f) {
-            CHECK(std::strcmp(f->name, d.name) == 0);
-            CHECK(f->parameterCount == 3 + d.extraParameters);
-        } else {
-            CHECK(std::strcmp(UnimplementedInternalName(d.number), d.name) == 0);
-        }
+        REQUIRE(f != nullptr);
+        CHECK(std::strcmp(f->name, d.name) == 0);
+        CHECK(f->parameterCount == 3 + d.extraParameters);
     }
 }
 

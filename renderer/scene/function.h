@@ -85,9 +85,6 @@ struct FunctionProgram {
     std::shared_ptr<const Pigment> pigment;
     int maxStack = 0;  ///< the deepest the operand stack gets while it runs
     int depth = 1;     ///< 1 + the deepest callee's depth: how deeply its calls nest
-    /// Not empty: the function cannot run (an internal function nsc lacks), and this says why.
-    /// Declaring it is no error (functions.inc declares them all); calling it is.
-    std::string unavailable;
     /// Not empty: a part nsc does not compute yet (a pattern it lacks), named; the program
     /// gives 0 for it, and every use of the function is warned about.
     std::string unevaluated;
