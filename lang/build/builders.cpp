@@ -18,4 +18,12 @@ bool SkipIgnored(Evaluator& ev, BlockReader& r, std::initializer_list<const char
     return false;
 }
 
+int ReadNoiseGenerator(Evaluator& ev, BlockReader& r, int lowest, const char* where) {
+    const double f = r.NextFloat("the noise_generator number");
+    if (!(f >= lowest && f < 4))
+        ev.Fail(r.Loc(), std::string(where) + ": noise_generator must be " +
+                             (lowest == 0 ? "0, 1, 2 or 3" : "1, 2 or 3"));
+    return static_cast<int>(f);
+}
+
 }  // namespace nsc::lang

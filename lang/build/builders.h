@@ -146,6 +146,9 @@ class BlockReader {
 bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m);
 /// Skips a keyword POV-Ray accepts and nsc ignores (warning once), with one value after it.
 bool SkipIgnored(Evaluator& ev, BlockReader& r, std::initializer_list<const char*> words);
+/// The number after `noise_generator`, truncated as POV-Ray reads it: 1 to 3, or (a pattern's
+/// own, `lowest` 0) 0 for global_settings' choice; else an error naming `where`.
+int ReadNoiseGenerator(Evaluator& ev, BlockReader& r, int lowest, const char* where);
 void TransformTexture(scene::Texture& t, const glm::dmat4& m);
 /// The pattern keyword (scene::kPatternNames) next in `r`, or null.
 const scene::PatternName* PeekPatternName(Evaluator& ev, BlockReader& r);

@@ -198,11 +198,7 @@ void Evaluator::BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc) {
                 Fail(r.Loc(), "global_settings: max_trace_level must be 1 to 256");
             s.maxTraceLevel = static_cast<int>(f);
         } else if (r.AcceptKeyword("noise_generator")) {
-            // POV-Ray truncates the number, then wants 1, 2 or 3 (2.5 is 2).
-            double f = r.NextFloat("the noise_generator number");
-            if (!(f >= 1 && f < 4))
-                Fail(r.Loc(), "global_settings: noise_generator must be 1, 2 or 3");
-            s.noiseGenerator = static_cast<int>(f);
+            s.noiseGenerator = ReadNoiseGenerator(*this, r, 1, "global_settings");
         } else if (r.AcceptKeyword("ambient_light")) {
             s.ambientLight = r.NextColor("the ambient_light colour");
         } else if (r.AcceptKeyword("nurbs_method")) {

@@ -98,10 +98,7 @@ bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
     } else if (r.AcceptKeyword("phase")) {
         p.phase = r.NextFloat("the phase");
     } else if (r.AcceptKeyword("noise_generator")) {
-        double f = r.NextFloat("the noise_generator number");
-        if (f != 1 && f != 2 && f != 3)
-            ev.Fail(r.Loc(), "pattern: noise_generator must be 1, 2 or 3");
-        p.noiseGenerator = static_cast<int>(f);
+        p.noiseGenerator = ReadNoiseGenerator(ev, r, 0, "pattern");
     } else if (r.AcceptKeyword("brick_size")) {
         p.brickSize = r.NextVec3("the brick_size");
     } else if (r.AcceptKeyword("mortar")) {
