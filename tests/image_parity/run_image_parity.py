@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Images against POV-Ray 3.7: every scene of this folder rendered by `povray` and by
+`nsc render` at the same size without anti-aliasing, compared pixel by pixel.
+
+  run_image_parity.py --nsc NSC [--povray povray] [--only SUBSTRING] [--keep DIR] [-j N]
+
+A pixel matches when every channel is within 4/255, a scene when at least 99 % of its pixels
+do: the target of the texture and shape issues, the same rule as the corpus harness
+(tests/corpus/render_corpus.py, whose PNG reader this uses). A scene sets its size with a
+comment `// size: W H` (160 x 120 when it has none). Each scene is one feature (a pattern, a
+map, a normal, a finish, an atmosphere) so that a failure names what broke. POV-Ray is the
+oracle, run live: without it the test is Skipped (exit 77).
+"""
+import argparse
+import concurrent.futures
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "corpus"))
+from render_corpus import read_png, MATCH, TOLERANCE  # noqa: E402
+
+INCLUDE = "/usr/share/povray-3.7/include"
+
+
+def size_of(scene):
+    m = re.search(r"//\s*size:\s*(\d+)\s+(\d+)", open(scene, errors="replace").read())
+    return (int(m.group(1)), int(m.group(2))) if m else (160, 120)
+
+
+def compare(a, b):
+    """(fraction of matching pixels, largest channel difference)."""
+    (wa, ha, ra), (wb, hb, rb) = a, b
+    if (wa, ha) != (wb, hb):
+        return 0.0, 255
+    good, worst = 0, 0
+    for y in range(ha):
+        for p, q in zip(ra[y], rb[y]):
+            d = max(abs(u - v) for u, v in zip(p, q))
+            worst = max(worst, d)
+            good += d <= TOLERANCE
+    return good / float(wa * ha), worst
+
+
+def render(a, scene):
+    w, h = size_of(scene)
+    name = os.path.basename(scene)
+    with tempfile.TemporaryDirectory(prefix="nsc-image-parity-") as work:
+        pov_png, nsc_png = os.path.join(work, "povray.png"), os.path.join(work, "nsc.png")
+        pov = [a.povray, "+I" + scene, "+O" + pov_png, "+L" + HERE, "+L" + INCLUDE,
+               "+W%d" % w, "+H%d" % h, "-A", "+FN8", "-D", "-V", "-GR", "-GS", "+WT1"]
+        p = subprocess.run(pov, cwd=work, capture_output=True, timeout=300,
+                           stdin=subprocess.DEVNULL, env=dict(os.environ, HOME=work))
+        if p.returncode != 0 or not os.path.exists(pov_png):
+            return name, None, "povray failed: " + p.stderr.decode(errors="replace")[-300:]
+        nsc = [a.nsc, "render", scene, "-o", nsc_png, "-I", HERE, "-I", INCLUDE,
+               "--width", str(w), "--height", str(h), "--spp", "1", "--quiet"]
+        p = subprocess.run(nsc, cwd=work, capture_output=True, timeout=300,
+                           stdin=subprocess.DEVNULL)
+        if p.returncode != 0 or not os.path.exists(nsc_png):
+            return name, None, "nsc failed: " + p.stderr.decode(errors="replace")[-300:]
+        warnings = [l for l in p.stderr.decode(errors="replace").splitlines()
+                    if ": warning: " in l]
+        fraction, worst = compare(read_png(pov_png), read_png(nsc_png))
+        if a.keep:
+            stem = os.path.join(a.keep, name[:-4])
+            shutil.copyfile(pov_png, stem + ".povray.png")
+            shutil.copyfile(nsc_png, stem + ".nsc.png")
+        why = "largest difference %d/255" % worst
+        if warnings:
+            why += "; nsc warned: " + warnings[0]
+        return name, fraction, why
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--nsc", required=True)
+    ap.add_argument("--povray", default=shutil.which("povray"))
+    ap.add_argument("--only", default="")
+    ap.add_argument("--keep")
+    ap.add_argument("-j", "--jobs", type=int, default=2)
+    a = ap.parse_args()
+    if not a.povray or not os.path.isdir(INCLUDE):
+        print("SKIPPED: POV-Ray 3.7 or its include files are not installed "
+              "(Debian: povray, povray-includes)")
+        return 77
+    a.nsc = os.path.abspath(a.nsc)
+    if a.keep:
+        os.makedirs(a.keep, exist_ok=True)
+    scenes = sorted(os.path.join(HERE, f) for f in os.listdir(HERE)
+                    if f.endswith(".pov") and a.only in f)
+    with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+        results = list(pool.map(lambda s: render(a, s), scenes))
+    failed = 0
+    for name, fraction, why in results:
+        ok = fraction is not None and fraction >= MATCH
+        failed += not ok
+        shown = "%.2f%%" % (100 * fraction) if fraction is not None else "-"
+        print("%-4s %-40s %8s  %s" % ("ok" if ok else "FAIL", name, shown, why))
+    print("image parity: %d of %d scenes match POV-Ray (>= %d %% of pixels within %d/255)"
+          % (len(results) - failed, len(results), MATCH * 100, TOLERANCE))
+    return 1 if failed or not results else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
