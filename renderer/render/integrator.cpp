@@ -164,8 +164,13 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     if (glm::dot(n, d) > 0.0) n = -n;
     const glm::dvec3 p = hit.p;
 
-    scene::Color pig =
-        texture::EvaluatePigment(material->texture.pigment, p, scene_.settings.noiseGenerator);
+    texture::TexturePoint at;
+    at.world = p;
+    at.normal = n;
+    at.rayDirection = d;
+    at.uv = hit.uv;
+    at.noiseGenerator = scene_.settings.noiseGenerator;
+    scene::Color pig = texture::EvaluatePigment(material->texture.pigment, at);
     Rgb layer = ToRgb(pig);
     double att = Opacity(pig);
 

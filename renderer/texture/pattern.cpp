@@ -56,6 +56,15 @@ scene::Color MapColor(std::span<const scene::ColorMapEntry> map, double value) {
 
 scene::Color EvaluatePigment(const scene::Pigment& pigment, const glm::dvec3& worldPoint,
                              int globalNoiseGenerator) {
+    TexturePoint at;
+    at.world = worldPoint;
+    at.noiseGenerator = globalNoiseGenerator;
+    return EvaluatePigment(pigment, at);
+}
+
+scene::Color EvaluatePigment(const scene::Pigment& pigment, const TexturePoint& at) {
+    const glm::dvec3& worldPoint = at.world;
+    const int globalNoiseGenerator = at.noiseGenerator;
     if (pigment.kind == scene::Pigment::Kind::Solid) return pigment.color1;
     const glm::dvec3 p = glm::dvec3(pigment.patternFromWorld * glm::dvec4(worldPoint, 1.0));
     if (pigment.kind == scene::Pigment::Kind::Pattern) {

@@ -29,9 +29,24 @@ BlockPatternFn BlockPatternOf(scene::Pigment::Kind kind);
 /// pigment map is scene::DefaultColorMap).
 scene::Color MapColor(std::span<const scene::ColorMapEntry> map, double value);
 
-/// The pigment's colour at a world point; `globalNoiseGenerator` is global_settings'
-/// noise_generator (1, 2 or 3; POV-Ray's default 2), used by the patterns that name none.
-/// Pure and thread-safe.
+/// \brief Where a texture is evaluated: the point, and what the patterns and mappings that
+/// depend on more than the point read (aoi and slope the normal and the ray, uv_mapping and
+/// image maps the surface's (u,v)).
+struct TexturePoint {
+    glm::dvec3 world{0.0};                   ///< the world point
+    glm::dvec3 normal{0.0, 1.0, 0.0};        ///< the unperturbed shading normal, world space, unit
+    glm::dvec3 rayDirection{0.0, 0.0, 1.0};  ///< the incoming ray's direction, unit
+    glm::dvec2 uv{0.0};                      ///< the surface's (u,v): exact on NURBS
+    bool hasUv = false;                      ///< false where the shape has no (u,v)
+    /// global_settings' noise_generator (1, 2 or 3; POV-Ray's default 2), used by the
+    /// patterns that name none.
+    int noiseGenerator = 2;
+};
+
+/// The pigment's colour at `at`. Pure and thread-safe.
+scene::Color EvaluatePigment(const scene::Pigment& pigment, const TexturePoint& at);
+
+/// The pigment's colour at a world point alone (no normal, ray or (u,v)).
 scene::Color EvaluatePigment(const scene::Pigment& pigment, const glm::dvec3& worldPoint,
                              int globalNoiseGenerator = 2);
 
