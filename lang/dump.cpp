@@ -201,6 +201,7 @@ std::string DumpSceneHere(const scene::Description& scene, bool json) {
     std::vector<std::string> set = {
         w.KV("assumed_gamma", s.assumedGammaSet ? N(s.assumedGamma) : (json ? "null" : "unset")),
         w.KV("max_trace_level", std::to_string(s.maxTraceLevel)),
+        w.KV("adc_bailout", N(s.adcBailout)),
         w.KV("ambient_light", w.C(s.ambientLight)),
         w.KV("background", w.C(s.background)),
         w.KV("nurbs_method",

@@ -197,6 +197,8 @@ void Evaluator::BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc) {
             if (f < 1 || f > 256)
                 Fail(r.Loc(), "global_settings: max_trace_level must be 1 to 256");
             s.maxTraceLevel = static_cast<int>(f);
+        } else if (r.AcceptKeyword("adc_bailout")) {
+            s.adcBailout = r.NextFloat("the adc_bailout value");
         } else if (r.AcceptKeyword("noise_generator")) {
             s.noiseGenerator = ReadNoiseGenerator(*this, r, 1, "global_settings");
         } else if (r.AcceptKeyword("ambient_light")) {
@@ -212,7 +214,7 @@ void Evaluator::BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc) {
             else if (!r.AtEnd())
                 r.Next();
         } else if (SkipIgnored(*this, r,
-                               {"adc_bailout", "max_intersections", "number_of_waves", "hf_gray_16",
+                               {"max_intersections", "number_of_waves", "hf_gray_16",
                                 "irid_wavelength", "mm_per_unit"})) {
         } else {
             r.Unexpected();

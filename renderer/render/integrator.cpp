@@ -79,7 +79,7 @@ Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int contin
                       RayCounters& counters, const shapes::SurfaceHit* from, bool* hitOut) const {
     // POV-Ray: a ray asked for at the maximum trace level is black.
     if (level >= scene_.settings.maxTraceLevel) return Rgb(0.0);
-    if (weight < adcBailout_ || continued > kMaxContinued) return Rgb(0.0);
+    if (weight < scene_.settings.adcBailout || continued > kMaxContinued) return Rgb(0.0);
     shapes::SurfaceHit hit;
     const shapes::RayQuery start = from ? StartingAt(*from) : shapes::RayQuery{};
     if (!geometry_.Intersect(ray, 0.0, math::kInfinity, &hit, false, &start)) {
@@ -203,7 +203,7 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     Rgb filter = TransmittedColor(pig);
     double trans = std::min(1.0, std::abs(Greyscale(filter)));
     bool tir = false;
-    if (trans > adcBailout_) {
+    if (trans > scene_.settings.adcBailout) {
         double w1 = MaxComponent(filter);
         // Entering when the ray opposes the outward normal.
         bool entering = glm::dot(d, hit.ng) < 0.0;

@@ -58,7 +58,6 @@ class Integrator {
 
     const SceneGeometry& geometry_;
     const scene::Description& scene_;
-    double adcBailout_ = 1.0 / 255.0;
 };
 
 }  // namespace nsc::render

@@ -351,6 +351,9 @@ struct Settings {
     double assumedGamma = 1.0;
     bool assumedGammaSet = false;
     int maxTraceLevel = 5;
+    /// A secondary ray whose contribution to the pixel falls below this is not traced
+    /// (POV-Ray's adc_bailout; its default 1/255).
+    double adcBailout = 1.0 / 255.0;
     int noiseGenerator =
         2;  ///< POV-Ray's noise: 1 original, 2 range-corrected, 3 Perlin's improved
     Color ambientLight{1, 1, 1};
