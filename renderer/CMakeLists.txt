@@ -144,7 +144,8 @@ add_library(nsc_render STATIC
             render/sampler.cpp
             render/scene_geometry.cpp
             render/scene_queries.cpp
-            render/shading.cpp)
+            render/shading.cpp
+            render/texture_tree.cpp)
 target_include_directories(nsc_render PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_render PUBLIC nsc_scene nsc_function nsc_noise nsc_patterns nsc_warnings
                       Threads::Threads ${CMAKE_DL_LIBS})

@@ -150,6 +150,10 @@ bool SkipIgnored(Evaluator& ev, BlockReader& r, std::initializer_list<const char
 /// own, `lowest` 0) 0 for global_settings' choice; else an error naming `where`.
 int ReadNoiseGenerator(Evaluator& ev, BlockReader& r, int lowest, const char* where);
 void TransformTexture(scene::Texture& t, const glm::dmat4& m);
+/// Puts `top` on `stack` as POV-Ray layers `texture {stack} texture {top}` (texture_maps.cpp):
+/// top first, then its layers, then the stack's. A pattern of textures is no layer: one found
+/// among the layers is warned about and kept alone (on top) or dropped (below).
+void LayerTexture(Evaluator& ev, SourceLoc at, scene::Texture& stack, const scene::Texture& top);
 /// The pattern keyword (scene::kPatternNames) next in `r`, or null.
 const scene::PatternName* PeekPatternName(Evaluator& ev, BlockReader& r);
 /// checker, hexagon and brick: patterns whose value is the index of a block.

@@ -61,13 +61,28 @@ void ReadCsg(Evaluator& ev, const std::string& kw, BlockReader& r, SourceLoc loc
 }
 
 // A texture, pigment, finish or interior value among the modifiers.
-void ReadMaterialValue(BlockReader& r, ObjNode& node, bool isCsg) {
+void ReadMaterialValue(Evaluator& ev, BlockReader& r, ObjNode& node, bool isCsg) {
     const Value& v = r.Peek().value;
     bool textureChange = true;
     if (node.isLight) {
         r.Unexpected();
     } else if (v.kind == ValueKind::Texture) {
-        node.obj.texture = *std::get<std::shared_ptr<const scene::Texture>>(v.ref);
+        // A second texture on an object is a layer on top of the first (POV-Ray's
+        // Link_Textures), also over the texture of the object it copies.
+        const scene::Texture& t = *std::get<std::shared_ptr<const scene::Texture>>(v.ref);
+        if (node.textured && !node.inheritsTexture)
+            LayerTexture(ev, r.Peek().loc, node.obj.texture, t);
+        else
+            node.obj.texture = t;
+    } else if (v.kind == ValueKind::InteriorTexture) {
+        node.obj.interiorTexture = std::get<std::shared_ptr<const scene::Texture>>(v.ref);
+    } else if (v.kind == ValueKind::Material) {
+        // material { }: what it gives replaces the object's (a texture its texture, no layer).
+        const MaterialValue& mv = *std::get<std::shared_ptr<const MaterialValue>>(v.ref);
+        if (mv.texture) node.obj.texture = *mv.texture;
+        if (mv.interiorTexture) node.obj.interiorTexture = mv.interiorTexture;
+        if (mv.interior) node.obj.interior = *mv.interior;
+        textureChange = mv.texture || mv.interiorTexture;
     } else if (v.kind == ValueKind::Pigment) {
         node.obj.texture.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(v.ref);
     } else if (v.kind == ValueKind::Finish) {
@@ -167,7 +182,7 @@ void ReadModifiers(Evaluator& ev, const std::string& kw, BlockReader& r, ObjNode
             continue;
         }
         if (!el.isKeyword) {
-            ReadMaterialValue(r, node, isCsg);
+            ReadMaterialValue(ev, r, node, isCsg);
             continue;
         }
         const std::string& mod = ev.Name(el.sym);
@@ -215,6 +230,7 @@ void PropagateTexture(ObjNode& node) {
     for (ObjNode& c : node.children) {
         if (c.textured) continue;
         c.obj.texture = node.obj.texture;
+        c.obj.interiorTexture = node.obj.interiorTexture;
         c.inheritsTexture = true;
         PropagateTexture(c);
     }

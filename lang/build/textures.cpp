@@ -75,31 +75,34 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
         p.colorMap = {{0.0, p.color1}, {1.0, p.color2}};
     };
     // A block pattern's colours: `checker c1 c2`, `hexagon c1 c2 c3`, `brick c1 c2`, each a
-    // colour or a pigment; the ones not given keep POV-Ray's default colours.
+    // colour or a pigment; the ones not given keep POV-Ray's default colours. A pigment
+    // given makes the block a pattern of pigments (blockPigments, null for a colour).
     std::vector<scene::Color> blockColors;
+    std::vector<std::shared_ptr<const scene::Pigment>> blockPigments;
     auto readBlockColors = [&](PatternKind kind) {
         const std::string name = kind == PatternKind::Checker   ? "checker"
                                  : kind == PatternKind::Hexagon ? "hexagon"
                                                                 : "brick";
         const std::span<const scene::ColorMapEntry> defaults = scene::DefaultColorMap(kind);
         blockColors.clear();
+        blockPigments.clear();
         for (const scene::ColorMapEntry& e : defaults) blockColors.push_back(e.color);
-        for (scene::Color& c : blockColors) {
+        blockPigments.resize(blockColors.size());
+        bool colors = false, pigments = false;
+        for (std::size_t i = 0; i < blockColors.size(); ++i) {
+            const SourceLoc at = r.HereLoc();
+            if (r.PeekNumeric() ? pigments : (colors && r.PeekValue(ValueKind::Pigment)))
+                Fail(at, name +
+                             ": its entries are all colours or all pigments (POV-Ray: "
+                             "\"No matching } in 'pigment'\")");
             if (r.PeekNumeric()) {
-                c = r.NextColor("a " + name + " colour");
+                colors = true;
+                blockColors[i] = r.NextColor("a " + name + " colour");
             } else if (r.PeekValue(ValueKind::Pigment)) {
-                // `checker pigment {...} pigment {...}`: a pattern of pigments. A solid one
-                // gives its colour; a patterned one is drawn by its first colour.
-                const SourceLoc at = r.Peek().loc;
-                const auto& sub =
-                    *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
-                if (sub.kind != scene::Pigment::Kind::Solid)
-                    Unsupported(
-                        at, name + " of patterned pigments",
-                        "a patterned pigment inside '" + name + "' is drawn by its first colour");
-                c = sub.kind == scene::Pigment::Kind::Pattern && !sub.colorMap.empty()
-                        ? sub.colorMap.front().color
-                        : sub.color1;
+                pigments = true;
+                // `checker pigment {...} pigment {...}`: a pattern of pigments.
+                blockPigments[i] =
+                    std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
             } else {
                 break;
             }
@@ -111,8 +114,21 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
             p.patternFromWorld = p.patternFromWorld * glm::inverse(m);
         } else if (PeekPatternName(*this, r)) {
             blockColors.clear();
+            blockPigments.clear();
             ReadPatternPart(*this, r, p.pattern, readBlockColors);
-            if (p.pattern.kind == PatternKind::Checker) {
+            if (IsBlockPattern(p.pattern.kind)) p.pigmentMap.clear();
+            if (std::any_of(blockPigments.begin(), blockPigments.end(),
+                            [](const auto& sub) { return sub != nullptr; })) {
+                // The block's entries 0, 1, 2 are its pigments; the ones not given are black
+                // (POV-Ray's new pigment), not the pattern's default colours.
+                p.kind = scene::Pigment::Kind::Pattern;
+                p.colorMap.clear();
+                for (std::size_t i = 0; i < blockColors.size(); ++i) {
+                    std::shared_ptr<const scene::Pigment> sub = blockPigments[i];
+                    if (!sub) sub = std::make_shared<const scene::Pigment>(scene::Pigment{});
+                    p.pigmentMap.push_back({static_cast<double>(i), std::move(sub)});
+                }
+            } else if (p.pattern.kind == PatternKind::Checker) {
                 p.kind = scene::Pigment::Kind::Checker;
                 p.color1 = blockColors[0];
                 p.color2 = blockColors[1];
@@ -128,6 +144,13 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
             checkerAsPattern();
             p.colorMap = *std::get<std::shared_ptr<const std::vector<scene::ColorMapEntry>>>(
                 r.Next().value.ref);
+            p.pigmentMap.clear();
+        } else if (r.PeekValue(ValueKind::PigmentMap)) {
+            // One map per pigment, as POV-Ray: a pigment_map replaces a colour map.
+            checkerAsPattern();
+            p.pigmentMap = *std::get<std::shared_ptr<const std::vector<scene::PigmentMapEntry>>>(
+                r.Next().value.ref);
+            p.colorMap.clear();
         } else if (ReadPatternPart(*this, r, p.pattern, nullptr)) {
             checkerAsPattern();
         } else if (r.PeekNumeric()) {
@@ -137,6 +160,13 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
             // The object pattern: `object { OBJECT pigment {...}, pigment {...} }`.
             Unsupported(r.Next().loc, "object pattern",
                         "the object pattern is not drawn by nsc yet and is ignored");
+        } else if (r.AcceptKeyword("average")) {
+            // average pigment_map { [w P] ... }: the entries' weighted mean.
+            p.kind = scene::Pigment::Kind::Pattern;
+            p.average = true;
+        } else if (r.AcceptKeyword("quick_color") || r.AcceptKeyword("quick_colour")) {
+            // POV-Ray uses it only in low-quality renders (+Q5 and below): read, not drawn.
+            r.NextColor("the quick_color");
         } else if (SkipPatternWord(*this, r, ValueKind::Pigment)) {
             // A pattern nsc lacks (crackle, ...): the pigment keeps what it had.
         } else {
@@ -246,22 +276,60 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
     scene::Texture t = defaultTexture_;  // POV-Ray starts every texture from the #default one
     if (r.PeekValue(ValueKind::Texture))
         t = *std::get<std::shared_ptr<const scene::Texture>>(r.Next().value.ref);
+    // `checker texture {A} texture {B}` (hexagon three, brick two): the block's entries; the
+    // ones not given are the #default texture.
+    auto readBlockTextures = [&](scene::Pattern::Kind kind) {
+        const std::size_t count = kind == scene::Pattern::Kind::Hexagon ? 3 : 2;
+        t.textureMap.clear();
+        for (std::size_t i = 0; i < count; ++i) {
+            std::shared_ptr<const scene::Texture> sub;
+            if (r.PeekValue(ValueKind::Texture))
+                sub = std::get<std::shared_ptr<const scene::Texture>>(r.Next().value.ref);
+            else
+                sub = std::make_shared<const scene::Texture>(defaultTexture_);
+            t.textureMap.push_back({static_cast<double>(i), std::move(sub)});
+        }
+    };
+    bool patterned = !t.textureMap.empty();
     while (!r.AtEnd()) {
         glm::dmat4 m;
         if (ReadTransform(*this, r, m)) {
             TransformTexture(t, m);
+        } else if (PeekPatternName(*this, r)) {
+            // A pattern of textures: its map is a texture_map or the block's textures.
+            if (!patterned) {
+                t.pattern = scene::Pattern{};
+                t.patternFromWorld = glm::dmat4(1.0);
+                t.layersBelow.clear();
+            }
+            patterned = true;
+            ReadPatternPart(*this, r, t.pattern, readBlockTextures);
+        } else if (patterned && ReadPatternPart(*this, r, t.pattern, nullptr)) {
+        } else if (r.PeekValue(ValueKind::TextureMap)) {
+            t.textureMap = *std::get<std::shared_ptr<const std::vector<scene::TextureMapEntry>>>(
+                r.Next().value.ref);
+            if (!patterned) {
+                t.pattern = scene::Pattern{};
+                t.patternFromWorld = glm::dmat4(1.0);
+                t.layersBelow.clear();
+            }
+            patterned = true;
+        } else if (r.AcceptKeyword("average")) {
+            t.average = true;
+            patterned = true;
+        } else if (r.PeekValue(ValueKind::Texture)) {
+            // A texture after the first is a layer on top (`texture { texture {A} texture {B} }`,
+            // as the parser gives a declared layered texture).
+            const SourceLoc at = r.Peek().loc;
+            LayerTexture(*this, at, t,
+                         *std::get<std::shared_ptr<const scene::Texture>>(r.Next().value.ref));
         } else if (r.PeekValue(ValueKind::Pigment)) {
             t.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
         } else if (r.PeekValue(ValueKind::Finish)) {
             t.finish = *std::get<std::shared_ptr<const scene::Finish>>(r.Next().value.ref);
-        } else if (r.PeekKeyword("checker")) {
-            // texture { checker texture {...} texture {...} }: a pattern of textures.
-            const SourceLoc at = r.Next().loc;
-            Unsupported(at, "checker of textures",
-                        "'checker' of textures is not drawn by nsc yet: the texture is used "
-                        "without it");
-            while (!r.AtEnd() && !r.Peek().isKeyword && r.Peek().value.kind == ValueKind::Texture)
-                r.Next();
+        } else if (r.AcceptKeyword("quick_color") || r.AcceptKeyword("quick_colour")) {
+            // POV-Ray uses it only in low-quality renders (+Q5 and below): read, not drawn.
+            r.NextColor("the quick_color");
         } else if (r.PeekValue(ValueKind::Object)) {
             Unsupported(r.Next().loc, "object pattern",
                         "the object pattern is not drawn by nsc yet and is ignored");
@@ -270,6 +338,10 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
             r.Unexpected();
         }
     }
+    if (patterned && t.textureMap.empty())
+        Fail(loc,
+             "texture: a pattern of textures needs a texture_map (POV-Ray: \"Patterned "
+             "texture must have texture_map.\")");
     Value v;
     v.kind = ValueKind::Texture;
     v.ref = std::make_shared<const scene::Texture>(t);

@@ -100,12 +100,26 @@ bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m) {
 }
 
 void TransformTexture(scene::Texture& t, const glm::dmat4& m) {
+    // A pattern of textures moves its pattern alone: its entries are evaluated at the
+    // pattern-space point. A plain texture moves its pigment and every layer below.
+    if (!t.textureMap.empty()) {
+        t.patternFromWorld = t.patternFromWorld * glm::inverse(m);
+        return;
+    }
     t.pigment.patternFromWorld = t.pigment.patternFromWorld * glm::inverse(m);
+    for (scene::Texture& layer : t.layersBelow) TransformTexture(layer, m);
 }
 
 void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture) {
     node.obj.worldFromObject = m * node.obj.worldFromObject;
-    if (node.textured || node.inheritsTexture || hasTexture) TransformTexture(node.obj.texture, m);
+    if (node.textured || node.inheritsTexture || hasTexture) {
+        TransformTexture(node.obj.texture, m);
+        if (node.obj.interiorTexture) {
+            scene::Texture inside = *node.obj.interiorTexture;
+            TransformTexture(inside, m);
+            node.obj.interiorTexture = std::make_shared<const scene::Texture>(std::move(inside));
+        }
+    }
     if (node.isLight) {
         node.light.position = glm::dvec3(m * glm::dvec4(node.light.position, 1.0));
         node.light.pointAt = glm::dvec3(m * glm::dvec4(node.light.pointAt, 1.0));

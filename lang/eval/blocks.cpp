@@ -20,12 +20,8 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "clipped_by",
         "looks_like",
         "subsurface",
-        "interior_texture",
-        "material",
-        "pigment_map",
         "warp",
         "mm_per_unit",
-        "texture_map",
         "normal_map",
         "slope_map",
         "density_map",
@@ -38,7 +34,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "slope",
         "tiles",
         "pigment_pattern",
-        "interior_texture",
         "tiling",
         "pavement",
         "function",
@@ -67,6 +62,10 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : IsUnsupportedShape(kw)                    ? BlockClass::Unsupported
         : kw == "pigment"                           ? BlockClass::Pigment
         : (kw == "color_map" || kw == "colour_map") ? BlockClass::ColorMap
+        : kw == "pigment_map"                       ? BlockClass::PigmentMap
+        : kw == "texture_map"                       ? BlockClass::TextureMap
+        : kw == "interior_texture"                  ? BlockClass::InteriorTexture
+        : kw == "material"                          ? BlockClass::Material
         : kw == kMapEntry                           ? BlockClass::MapEntry
         : kw == "finish"                            ? BlockClass::Finish
         : kw == "texture"                           ? BlockClass::Texture
@@ -114,13 +113,30 @@ Value Evaluator::EvalBlock(const Item& block) {
     if (c == BlockClass::Bad) Fail(block.loc, "unknown block '" + Name(keyword) + " { ... }'");
     std::vector<Elem> elems;
     elems.reserve(block.body.size() + 4);
+    // The entries of a pigment_map or texture_map are bodies read as pigments or textures.
+    const BlockClass entryOf = mapEntryOf_;
+    mapEntryOf_ = c;
     Expand(block.body, &elems);
+    mapEntryOf_ = entryOf;
     switch (c) {
         case BlockClass::Pigment:
             return BuildPigment(elems, block.loc);
         case BlockClass::ColorMap:
             return BuildColorMap(elems, block.loc);
+        case BlockClass::PigmentMap:
+            return BuildBlendMap(elems, block.loc, false);
+        case BlockClass::TextureMap:
+            return BuildBlendMap(elems, block.loc, true);
+        case BlockClass::InteriorTexture: {
+            Value v = BuildTexture(elems, block.loc);
+            v.kind = ValueKind::InteriorTexture;
+            return v;
+        }
+        case BlockClass::Material:
+            return BuildMaterial(elems, block.loc);
         case BlockClass::MapEntry:
+            if (entryOf == BlockClass::PigmentMap || entryOf == BlockClass::TextureMap)
+                return BuildMapEntry(elems, block.loc, entryOf == BlockClass::TextureMap);
             return BuildList(elems, block.loc);  // [value colour]: its values, in order
         case BlockClass::Finish:
             return BuildFinish(elems, block.loc);

@@ -62,6 +62,14 @@ const char* KindName(ValueKind kind) {
             return "a function";
         case ValueKind::ColorMap:
             return "a color_map";
+        case ValueKind::PigmentMap:
+            return "a pigment_map";
+        case ValueKind::TextureMap:
+            return "a texture_map";
+        case ValueKind::InteriorTexture:
+            return "an interior_texture";
+        case ValueKind::Material:
+            return "a material";
     }
     return "a value";
 }

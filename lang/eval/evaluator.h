@@ -145,6 +145,12 @@ class Evaluator {
     Value BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc loc);
     Value BuildPigment(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildColorMap(std::vector<Elem>& elems, SourceLoc loc);
+    /// pigment_map and texture_map (lang/build/texture_maps.cpp): `isTexture` picks which.
+    Value BuildBlendMap(std::vector<Elem>& elems, SourceLoc loc, bool isTexture);
+    /// One `[value BODY]` of a pigment_map or texture_map: [value, pigment or texture].
+    Value BuildMapEntry(std::vector<Elem>& elems, SourceLoc loc, bool isTexture);
+    /// material { texture {...} interior_texture {...} interior {...} } (texture_maps.cpp).
+    Value BuildMaterial(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildFinish(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildTexture(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildInterior(std::vector<Elem>& elems, SourceLoc loc);
@@ -203,7 +209,11 @@ class Evaluator {
         Spline,
         Unsupported,
         Pigment,
-        ColorMap,  ///< color_map / colour_map
+        ColorMap,         ///< color_map / colour_map
+        PigmentMap,       ///< pigment_map: entries are pigment bodies
+        TextureMap,       ///< texture_map: entries are texture bodies
+        InteriorTexture,  ///< interior_texture: a texture block, for the inside
+        Material,
         MapEntry,  ///< `[0.5 color Red]` in a map: a list of its values
         Finish,
         Texture,
@@ -216,6 +226,9 @@ class Evaluator {
         Object,
         Bad,
     };
+    /// Which map the `[ ... ]` entries being expanded belong to: their bodies are read as
+    /// pigments or textures there, as lists of values elsewhere.
+    BlockClass mapEntryOf_{};
     BlockClass ClassifyBlock(Sym keyword);
     std::vector<BlockClass> blockClass_;  ///< by keyword Sym; Unknown until first classified
 

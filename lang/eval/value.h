@@ -32,11 +32,15 @@ enum class ValueKind {
     Camera,
     Transform,
     Macro,
-    Ignored,   ///< a declared block nsc ignores (normal, color_map, ...): using it does nothing
-    File,      ///< a file opened by #fopen
-    Spline,    ///< spline { ... }, called as S(t)
-    Function,  ///< function { ... } compiled: a scene::FunctionProgram, called as F(x, y, z)
-    ColorMap,  ///< color_map { ... }: its entries as given
+    Ignored,     ///< a declared block nsc ignores (normal, color_map, ...): using it does nothing
+    File,        ///< a file opened by #fopen
+    Spline,      ///< spline { ... }, called as S(t)
+    Function,    ///< function { ... } compiled: a scene::FunctionProgram, called as F(x, y, z)
+    ColorMap,    ///< color_map { ... }: its entries as given
+    PigmentMap,  ///< pigment_map { ... }: its entries as given
+    TextureMap,  ///< texture_map { ... }: its entries as given
+    InteriorTexture,  ///< interior_texture { ... }: the texture seen from inside
+    Material,         ///< material { ... }: a texture, an interior_texture and an interior
 };
 
 const char* KindName(ValueKind kind);
@@ -82,6 +86,14 @@ struct ObjNode {
     std::size_t parts = 1;    ///< objects in the tree, this one included
 };
 
+/// \brief A material: what of a texture, an interior_texture and an interior it gives (null:
+/// not given, the object keeps its own).
+struct MaterialValue {
+    std::shared_ptr<const scene::Texture> texture;
+    std::shared_ptr<const scene::Texture> interiorTexture;
+    std::shared_ptr<const scene::Interior> interior;
+};
+
 /// \brief A camera value: the resolved camera plus what a later `camera { C ... }` needs.
 struct CameraValue {
     scene::Camera camera;
@@ -100,7 +112,10 @@ struct Value {
                  std::shared_ptr<const scene::Interior>, std::shared_ptr<const CameraValue>,
                  std::shared_ptr<const glm::dmat4>, const Item*, std::shared_ptr<SceneFile>,
                  std::shared_ptr<const SplineValue>, std::shared_ptr<const scene::FunctionProgram>,
-                 std::shared_ptr<const std::vector<scene::ColorMapEntry>>>
+                 std::shared_ptr<const std::vector<scene::ColorMapEntry>>,
+                 std::shared_ptr<const std::vector<scene::PigmentMapEntry>>,
+                 std::shared_ptr<const std::vector<scene::TextureMapEntry>>,
+                 std::shared_ptr<const MaterialValue>>
         ref;
 
     static Value Float(double f) {

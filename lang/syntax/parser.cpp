@@ -1189,17 +1189,15 @@ class Parser {
             auto e = MakeExpr(Expr::Kind::Block, tok.loc);
             e->extra = std::make_unique<ExprExtra>();
             e->extra->block = ParseBlock();
-            if (tok.text == "texture") {
-                // A layered texture (`texture {...} texture {...}`, as in textures.inc): nsc
-                // has no layering and keeps the bottom layer.
-                while (IsIdent("texture") && IsPunct("{", 1)) {
-                    if (!capture_)
-                        diags_.Warning(Peek().loc,
-                                       "layered textures are not "
-                                       "supported by nsc: only the "
-                                       "first layer is used");
-                    ParseBlock();
-                }
+            if (tok.text == "texture" && IsIdent("texture") && IsPunct("{", 1)) {
+                // A layered texture (`texture {...} texture {...}`, as in textures.inc): one
+                // texture block holding the layers, bottom first, which the texture builder
+                // stacks (a texture value after the first is a layer on top).
+                auto layers = MakeItem(Item::Kind::Block, tok.loc);
+                layers->sym = e->extra->block->sym;
+                layers->body.push_back(std::move(e->extra->block));
+                while (IsIdent("texture") && IsPunct("{", 1)) layers->body.push_back(ParseBlock());
+                e->extra->block = std::move(layers);
             }
             return e;
         }

@@ -1,8 +1,12 @@
 #include "renderer/render/integrator.h"
-#include "renderer/texture/pattern.h"
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <vector>
+
+#include "renderer/render/texture_tree.h"
+#include "renderer/texture/pattern.h"
 
 namespace nsc::render {
 
@@ -14,6 +18,20 @@ constexpr double kRelativeOffset = 1e-9;
 
 double MaxComponent(const Rgb& c) {
     return std::max({std::abs(c.x), std::abs(c.y), std::abs(c.z)});
+}
+
+// What a shadow ray along `dir` keeps crossing the surface `h`: seen from inside (along the
+// raw normal) through the interior_texture, if any, as POV-Ray's ComputeShadowColour.
+Rgb ShadowThrough(const shapes::SurfaceHit& h, const glm::dvec3& dir, int noiseGenerator) {
+    const shapes::Material& m = *h.material;
+    const bool inside = m.interiorTexture && glm::dot(h.ns, dir) > 0.0;
+    texture::TexturePoint at;
+    at.world = h.p;
+    at.normal = inside ? -h.ns : h.ns;
+    at.rayDirection = dir;
+    at.uv = h.uv;
+    at.noiseGenerator = noiseGenerator;
+    return ShadowFilter(inside ? *m.interiorTexture : m.texture, at);
 }
 
 }  // namespace
@@ -108,10 +126,9 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
     const int noiseGenerator = scene_.settings.noiseGenerator;
     const auto occlusion = geometry_.Occluded(
         shadow, tMin, tMax,
-        [noiseGenerator](const shapes::SurfaceHit& h) {
+        [noiseGenerator, toLight](const shapes::SurfaceHit& h) {
             if (!h.material || h.material->noShadow) return false;
-            const Rgb through = TransmittedColor(
-                texture::EvaluatePigment(h.material->texture.pigment, h.p, noiseGenerator));
+            const Rgb through = ShadowThrough(h, toLight, noiseGenerator);
             return through.x == 0.0 && through.y == 0.0 && through.z == 0.0;
         },
         &start);
@@ -138,9 +155,7 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
             from = std::max(hit.t + step, std::nextafter(hit.t, math::kInfinity));
         }
         if (!found) return color;
-        scene::Color pig = texture::EvaluatePigment(hit.material->texture.pigment, hit.p,
-                                                    scene_.settings.noiseGenerator);
-        color *= TransmittedColor(pig);
+        color *= ShadowThrough(hit, toLight, scene_.settings.noiseGenerator);
         if (MaxComponent(color) < kEpsilon) return Rgb(0.0);
         // Continue from just past this surface.
         shadow.origin = OffsetOrigin(hit.p, hit.ng, toLight, hit.errorBound);
@@ -156,87 +171,155 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     const shapes::Material* material = hit.material;
     static const shapes::Material kDefault{};
     if (!material) material = &kDefault;
-    const scene::Finish& finish = material->texture.finish;
-    glm::dvec3 d = glm::normalize(ray.direction);
+    const glm::dvec3 d = glm::normalize(ray.direction);
+
+    // A ray running along the raw normal sees the inside: interior_texture, if given.
+    const bool inside = glm::dot(hit.ns, d) > 0.0;
+    const scene::Texture& texture =
+        inside && material->interiorTexture ? *material->interiorTexture : material->texture;
 
     // The shading normal faces the viewer (POV-Ray flips it the same way).
     glm::dvec3 n = hit.ns;
-    if (glm::dot(n, d) > 0.0) n = -n;
-    const glm::dvec3 p = hit.p;
+    if (inside) n = -n;
 
     texture::TexturePoint at;
-    at.world = p;
+    at.world = hit.p;
     at.normal = n;
     at.rayDirection = d;
     at.uv = hit.uv;
     at.noiseGenerator = scene_.settings.noiseGenerator;
-    scene::Color pig = texture::EvaluatePigment(material->texture.pigment, at);
-    Rgb layer = ToRgb(pig);
-    double att = Opacity(pig);
+    const SurfaceContext s{hit, *material, d, n, level, weight, continued, counters};
+    return ShadeTexture(texture, at, s);
+}
 
-    Rgb result = layer * ToRgb(finish.ambient) * ToRgb(scene_.settings.ambientLight) * att;
+Rgb Integrator::ShadeTexture(const scene::Texture& t, const texture::TexturePoint& at,
+                             const SurfaceContext& s) const {
+    if (t.textureMap.empty()) return ShadeLayers(t, at, s);
+    // Each entry shaded whole (its own layers, reflection and transmission), then mixed.
+    texture::TexturePoint entryPoint;
+    Rgb mixed(0.0);
+    for (const WeightedTexture& w : TextureMapEntries(t, at, &entryPoint))
+        mixed += w.weight * ShadeTexture(*w.texture, entryPoint, s);
+    return mixed;
+}
 
-    if (finish.diffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0) {
-        for (const scene::Light& light : scene_.lights) {
-            glm::dvec3 toLight = light.position - p;
-            double dist = glm::length(toLight);
-            if (!(dist > 0)) continue;
-            toLight /= dist;
-            double cosNL = glm::dot(n, toLight);
-            if (cosNL < kEpsilon) continue;  // light behind the surface
-            Rgb lightColor = LightArriving(light, hit, toLight, dist, level, counters);
-            if (MaxComponent(lightColor) < kEpsilon) continue;
-            result += DiffuseIntensity(cosNL, finish.brilliance) * finish.diffuse * att * layer *
-                      lightColor;
-            // POV-Ray treats shadowless lights as fill lights: they give no highlights.
-            if (light.shadowless) continue;
-            Rgb highlight = HighlightColor(lightColor, layer, finish.metallic, cosNL);
-            if (finish.phong > 0.0)
-                result += highlight * PhongIntensity(d, n, toLight, finish.phong, finish.phongSize);
-            if (finish.specular > 0.0)
-                result +=
-                    highlight * SpecularIntensity(d, n, toLight, finish.specular, finish.roughness);
-        }
+glm::dvec3 Integrator::LayerNormal(const scene::Texture& /*layer*/,
+                                   const texture::TexturePoint& /*at*/,
+                                   const glm::dvec3& rawNormal) const {
+    return rawNormal;
+}
+
+Rgb Integrator::LightLayer(const scene::Texture& layer, const scene::Color& pigment,
+                           const glm::dvec3& n, const SurfaceContext& s) const {
+    const scene::Finish& finish = layer.finish;
+    const Rgb color = ToRgb(pigment);
+    const double att = Opacity(pigment);
+    Rgb result = color * ToRgb(finish.ambient) * ToRgb(scene_.settings.ambientLight) * att;
+    if (finish.diffuse == 0.0 && finish.specular == 0.0 && finish.phong == 0.0) return result;
+    const glm::dvec3& p = s.hit.p;
+    for (const scene::Light& light : scene_.lights) {
+        glm::dvec3 toLight = light.position - p;
+        double dist = glm::length(toLight);
+        if (!(dist > 0)) continue;
+        toLight /= dist;
+        double cosNL = glm::dot(n, toLight);
+        if (cosNL < kEpsilon) continue;  // light behind the surface
+        Rgb lightColor = LightArriving(light, s.hit, toLight, dist, s.level, s.counters);
+        if (MaxComponent(lightColor) < kEpsilon) continue;
+        result +=
+            DiffuseIntensity(cosNL, finish.brilliance) * finish.diffuse * att * color * lightColor;
+        // POV-Ray treats shadowless lights as fill lights: they give no highlights.
+        if (light.shadowless) continue;
+        Rgb highlight = HighlightColor(lightColor, color, finish.metallic, cosNL);
+        if (finish.phong > 0.0)
+            result += highlight * PhongIntensity(s.d, n, toLight, finish.phong, finish.phongSize);
+        if (finish.specular > 0.0)
+            result +=
+                highlight * SpecularIntensity(s.d, n, toLight, finish.specular, finish.roughness);
+    }
+    return result;
+}
+
+Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoint& at,
+                            const SurfaceContext& s) const {
+    const shapes::SurfaceHit& hit = s.hit;
+    const glm::dvec3& d = s.d;
+    const glm::dvec3& p = hit.p;
+    const std::size_t count = 1 + top.layersBelow.size();
+    auto layerAt = [&top](std::size_t i) -> const scene::Texture& {
+        return i == 0 ? top : top.layersBelow[i - 1];
+    };
+    // Each layer's normal and share of the ray, for its reflection below.
+    struct Visited {
+        glm::dvec3 n;
+        double trans;
+    };
+    Visited few[4];
+    std::vector<Visited> many;
+    Visited* visited = few;
+    if (count > std::size(few)) {
+        many.resize(count);
+        visited = many.data();
     }
 
-    // Transmitted light, filtered by the surface.
-    Rgb filter = TransmittedColor(pig);
-    double trans = std::min(1.0, std::abs(Greyscale(filter)));
+    // POV-Ray's layer loop: a layer's own light is filtered by the layers above it (filCol,
+    // their filter * colour + transmit); a layer under nearly opaque ones is not visited.
+    Rgb result(0.0);
+    Rgb filter(1.0);
+    double trans = 1.0;
+    std::size_t layers = 0;
+    for (; layers < count && trans > adcBailout_; ++layers) {
+        const scene::Texture& layer = layerAt(layers);
+        const glm::dvec3 n = LayerNormal(layer, at, s.n);
+        visited[layers] = {n, trans};
+        const scene::Color pig = texture::EvaluatePigment(layer.pigment, at);
+        result += filter * LightLayer(layer, pig, n, s);
+        filter *= TransmittedColor(pig);
+        trans = std::min(1.0, std::abs(Greyscale(filter)));
+    }
+    const glm::dvec3 topNormal = visited[0].n;
+
+    // Transmitted light, filtered by every layer, refracted at the top layer's normal.
     bool tir = false;
     if (trans > adcBailout_) {
         double w1 = MaxComponent(filter);
         // Entering when the ray opposes the outward normal.
         bool entering = glm::dot(d, hit.ng) < 0.0;
-        double ior = material->interior.ior > 0 ? material->interior.ior : 1.0;
+        double ior = s.material.interior.ior > 0 ? s.material.interior.ior : 1.0;
         double ratio = entering ? 1.0 / ior : ior;
         Rgb transmitted(0.0);
         if (std::abs(ratio - 1.0) < kEpsilon) {
-            counters.refraction++;
+            s.counters.refraction++;
             math::Ray next{OffsetOrigin(p, hit.ng, d, hit.errorBound), d};
-            transmitted = Trace(next, level, weight * w1, continued + 1, counters, &hit);
+            transmitted = Trace(next, s.level, s.weight * w1, s.continued + 1, s.counters, &hit);
         } else {
+            const glm::dvec3& n = topNormal;
             double cosI = -glm::dot(d, n);
             double k = 1.0 + ratio * ratio * (cosI * cosI - 1.0);
             if (k < 0.0) {
                 tir = true;
-                counters.reflection++;
+                s.counters.reflection++;
                 glm::dvec3 r = glm::normalize(d + 2.0 * cosI * n);
                 math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
-                transmitted = Trace(next, level, weight * w1, 0, counters, &hit);
+                transmitted = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit);
             } else {
-                counters.refraction++;
+                s.counters.refraction++;
                 glm::dvec3 t = glm::normalize(ratio * d + (ratio * cosI - std::sqrt(k)) * n);
                 math::Ray next{OffsetOrigin(p, hit.ng, t, hit.errorBound), t};
-                transmitted = Trace(next, level, weight * w1, 0, counters, &hit);
+                transmitted = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit);
             }
         }
         result += tir ? transmitted : transmitted * filter;
     }
 
-    // Reflection (skipped after total internal reflection, which already traced it).
-    Rgb reflection = ToRgb(finish.reflection);
-    if (!tir && MaxComponent(reflection) > 0.0) {
-        counters.reflection++;
+    // Each visited layer's reflection, unfiltered by the layers above (POV-Ray adds them as
+    // they are); after total internal reflection, which already traced the top normal's.
+    for (std::size_t i = 0; i < layers; ++i) {
+        const glm::dvec3& n = visited[i].n;
+        if (tir && n == topNormal) continue;
+        Rgb reflection = ToRgb(layerAt(i).finish.reflection);
+        if (MaxComponent(reflection) <= 0.0) continue;
+        s.counters.reflection++;
         glm::dvec3 r = d - 2.0 * glm::dot(d, n) * n;
         // A shading normal can mirror the ray into the surface; POV-Ray then reflects about
         // the geometric normal instead.
@@ -244,8 +327,9 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
         if (glm::dot(r, ngv) < 0.0) r = d - 2.0 * glm::dot(d, ngv) * ngv;
         r = glm::normalize(r);
         math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
-        result +=
-            reflection * Trace(next, level, weight * MaxComponent(reflection), 0, counters, &hit);
+        result += reflection * Trace(next, s.level,
+                                     s.weight * visited[i].trans * MaxComponent(reflection), 0,
+                                     s.counters, &hit);
     }
     return result;
 }

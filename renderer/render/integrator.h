@@ -1,12 +1,15 @@
 // Whitted-style ray tracing with POV-Ray 3.7's finish model.
 //
-// Design note. Trace() follows POV-Ray's Trace::TraceRay / ComputeLightedTexture for a single
-// texture layer: ambient and lights scaled by the layer's opacity, highlights unscaled, then
-// the transmitted ray (straight through when the IOR does not change, which does not count as
-// a trace level, as in POV-Ray), filtered by filter*colour + transmit, then reflection. Shadow
-// rays pass through transparent objects and are coloured by every surface they cross. Secondary
-// rays start on the surface, moved off it along the geometric normal by an amount relative to
-// the hit's coordinates, so acne does not depend on the scene's scale.
+// Design note. Trace() follows POV-Ray's Trace::TraceRay / ComputeLightedTexture. Shade picks
+// the texture (interior_texture from inside) and walks its tree (ShadeTexture: a pattern of
+// textures mixes its entries' shaded colours, texture_tree.h); a plain texture's layers are
+// composed top to bottom (ShadeLayers): each layer lit by LightLayer — ambient and lights
+// scaled by the layer's opacity, highlights unscaled — and filtered by the layers above it
+// (their filter * colour + transmit), then the transmitted ray (straight through when the IOR does
+// not change, which does not count as a trace level, as in POV-Ray), filtered by filter*colour +
+// transmit, then reflection. Shadow rays pass through transparent objects and are coloured by every
+// surface they cross. Secondary rays start on the surface, moved off it along the geometric normal
+// by an amount relative to the hit's coordinates, so acne does not depend on the scene's scale.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +17,7 @@
 #include "renderer/math/ray.h"
 #include "renderer/render/scene_geometry.h"
 #include "renderer/render/shading.h"
+#include "renderer/texture/pattern.h"
 
 namespace nsc::render {
 
@@ -46,11 +50,39 @@ class Integrator {
     bool PrimaryHit(const math::Ray& ray, double x, double y, shapes::SurfaceHit* hit) const;
 
   private:
+    /// \brief What every layer of one hit shares: the hit, the ray, the raw normal (facing
+    /// the viewer) and the ray's trace state.
+    struct SurfaceContext {
+        const shapes::SurfaceHit& hit;
+        const shapes::Material& material;
+        glm::dvec3 d;  ///< the ray's unit direction
+        glm::dvec3 n;  ///< the unperturbed normal, turned to face the viewer
+        int level;
+        double weight;
+        int continued;
+        RayCounters& counters;
+    };
+
     /// `from` is the hit a secondary ray leaves (null for none).
     Rgb Trace(const math::Ray& ray, int level, double weight, int continued, RayCounters& counters,
               const shapes::SurfaceHit* from = nullptr, bool* hitOut = nullptr) const;
     Rgb Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int level, double weight,
               int continued, RayCounters& counters) const;
+    /// The colour the texture tree `t` gives the hit; `at` is where its pigments are read.
+    Rgb ShadeTexture(const scene::Texture& t, const texture::TexturePoint& at,
+                     const SurfaceContext& s) const;
+    /// A plain texture: its layers lit and composed top to bottom, then the ray transmitted
+    /// through all of them and each layer's reflection (POV-Ray's ComputeLightedTexture).
+    Rgb ShadeLayers(const scene::Texture& top, const texture::TexturePoint& at,
+                    const SurfaceContext& s) const;
+    /// One plain layer's own light at normal `n`: its ambient and every light's diffuse and
+    /// highlights, for its pigment colour `pigment` (before the layers above filter it).
+    Rgb LightLayer(const scene::Texture& layer, const scene::Color& pigment, const glm::dvec3& n,
+                   const SurfaceContext& s) const;
+    /// The layer's shading normal at `at` from the raw normal (no normal patterns yet: the
+    /// raw normal).
+    glm::dvec3 LayerNormal(const scene::Texture& layer, const texture::TexturePoint& at,
+                           const glm::dvec3& rawNormal) const;
     /// Light arriving at the hit point from `light`, after shadows (black when blocked).
     Rgb LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,
                       const glm::dvec3& toLight, double distance, int level,

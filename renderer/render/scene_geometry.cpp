@@ -110,6 +110,7 @@ SceneGeometry::~SceneGeometry() = default;
 const shapes::Material* SceneGeometry::AddMaterial(const scene::Object& object, bool noShadow) {
     auto m = std::make_unique<shapes::Material>();
     m->texture = object.texture;
+    m->interiorTexture = object.interiorTexture;
     m->interior = object.interior;
     m->noShadow = noShadow;
     materials_.push_back(std::move(m));

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <iterator>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -96,6 +97,16 @@ inline std::span<const ColorMapEntry> DefaultColorMap(Pattern::Kind kind) {
 /// POV-Ray's limit on the entries of a map (MAX_BLEND_MAP_ENTRIES).
 inline constexpr std::size_t kMaxColorMapEntries = 256;
 
+struct Pigment;
+
+/// \brief One entry of a pigment_map (or one pigment of a block pattern: `checker pigment {...}
+/// pigment {...}` is the entries 0 and 1): from `value` on, the pigment. Shared, as a declared
+/// pigment is in every map that names it.
+struct PigmentMapEntry {
+    double value = 0;
+    std::shared_ptr<const Pigment> pigment;
+};
+
 struct Pigment {
     /// Solid; checker with its two colours; or a pattern (any of scene::kPatternNames) whose
     /// value picks a colour from the colour map.
@@ -110,6 +121,15 @@ struct Pigment {
     /// POV-Ray's default map for the pattern (DefaultColorMap). A block pattern's
     /// colour list (`hexagon c1 c2 c3`) is the entries 0, 1, 2.
     std::vector<ColorMapEntry> colorMap;
+    /// Kind::Pattern: when not empty, the pattern picks among these pigments instead of
+    /// colorMap (pigment_map, or a block pattern of pigments). Each entry pigment is evaluated
+    /// at this pigment's pattern-space point (after its transforms and turbulence), as
+    /// POV-Ray's PigmentBlendMap hands it on; its own patternFromWorld holds only its own
+    /// transforms.
+    std::vector<PigmentMapEntry> pigmentMap;
+    /// With pigmentMap: `average`, the entries' weighted mean (their values are the weights)
+    /// instead of a pattern's pick.
+    bool average = false;
     /// Maps world space to pattern space (the inverse of every transform applied to the
     /// texture, including those of the object that carries it).
     glm::dmat4 patternFromWorld{1.0};
@@ -147,9 +167,31 @@ struct Finish {
     double metallic = 0.0;
 };
 
+struct Texture;
+
+/// \brief One entry of a texture_map (or one texture of a block pattern of textures).
+struct TextureMapEntry {
+    double value = 0;
+    std::shared_ptr<const Texture> texture;
+};
+
+/// \brief A texture: a plain layer (pigment and finish) with the layers below it, or a
+/// pattern of textures (texture_map, `checker texture {...} texture {...}`, average).
 struct Texture {
     Pigment pigment{};
     Finish finish{};
+    /// The layers under this one, top to bottom (`texture {A} texture {B}` is B with A
+    /// below it, as POV-Ray links them). Each is a plain layer (its own layersBelow and
+    /// textureMap empty); a transform of the texture moves them all.
+    std::vector<Texture> layersBelow;
+    /// When not empty, the texture is this pattern of textures and pigment, finish and
+    /// layersBelow are unused: `pattern` (identity patternFromPoint) at the point
+    /// patternFromWorld gives picks the entries, each evaluated at that pattern-space point.
+    std::vector<TextureMapEntry> textureMap;
+    Pattern pattern{};
+    glm::dmat4 patternFromWorld{1.0};
+    /// With textureMap: `average`, the entries' weighted mean (their values are the weights).
+    bool average = false;
 };
 
 struct Interior {
@@ -272,6 +314,9 @@ struct Object {
     /// Object space to world space (for CSG children: already composed with the parent's).
     glm::dmat4 worldFromObject{1.0};
     Texture texture{};
+    /// interior_texture: the texture seen from inside (a ray along the raw normal); null
+    /// means `texture` on both sides.
+    std::shared_ptr<const Texture> interiorTexture;
     Interior interior{};
     bool noShadow = false;
     bool inverse = false;  ///< POV-Ray's `inverse`: inside and outside swap (for CSG)

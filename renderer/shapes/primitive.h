@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -26,6 +27,8 @@ using math::Ray;
 /// \brief What shading needs from an object: its texture and interior, and shadow casting.
 struct Material {
     scene::Texture texture{};
+    /// interior_texture: seen where the ray runs along the raw normal (null: `texture`).
+    std::shared_ptr<const scene::Texture> interiorTexture;
     scene::Interior interior{};
     bool noShadow = false;
 };

@@ -2,6 +2,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "renderer/texture/blend_map.h"
 #include "renderer/texture/pattern_value.h"
 #include "renderer/texture/patterns/checker.h"
 
@@ -21,6 +22,45 @@ constexpr BlockPatternRow kBlockPatterns[] = {
 
 float F(double x) {
     return static_cast<float>(x);
+}
+
+// POV-Ray's Blend of two colours: weight * colour summed in its single-precision channels.
+scene::Color Blend(const scene::Color& a, double wa, const scene::Color& b, double wb) {
+    auto mix = [wa, wb](double x, double y) {
+        return static_cast<double>(F(F(x) * F(wa)) + F(F(y) * F(wb)));
+    };
+    return {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.filter, b.filter),
+            mix(a.transmit, b.transmit)};
+}
+
+// A pigment_map (or block pattern of pigments) at pattern-space point p: the entry pigments
+// at the warped point, mixed by the map (POV-Ray's PigmentBlendMap::Compute), or their
+// weighted mean for `average` (ComputeAverage: the weights summed in single precision).
+scene::Color EvaluatePigmentMap(const scene::Pigment& pigment, const glm::dvec3& p,
+                                const TexturePoint& at) {
+    const std::span<const scene::PigmentMapEntry> map(pigment.pigmentMap);
+    TexturePoint sub = at;
+    sub.world = PatternSpacePoint(pigment.pattern, p);
+    if (pigment.average) {
+        float total = 0.0f;
+        double sum[5] = {0, 0, 0, 0, 0};
+        for (const scene::PigmentMapEntry& e : map) {
+            const scene::Color c = EvaluatePigment(*e.pigment, sub);
+            const float w = F(e.value);
+            const double ch[5] = {c.r, c.g, c.b, c.filter, c.transmit};
+            for (int i = 0; i < 5; ++i) sum[i] = F(sum[i] + F(w * F(ch[i])));
+            total += w;
+        }
+        if (total == 0.0f) return {};  // weights summing to 0: black, never a NaN
+        for (double& v : sum) v = F(v / total);
+        return {sum[0], sum[1], sum[2], sum[3], sum[4]};
+    }
+    const double value = PatternValue(pigment.pattern, p, at.noiseGenerator);
+    const BlendPick pick = SearchBlendMap(map, value);
+    const scene::Color cur = EvaluatePigment(*map[pick.cur].pigment, sub);
+    if (pick.prev == pick.cur) return cur;
+    const scene::Color prev = EvaluatePigment(*map[pick.prev].pigment, sub);
+    return Blend(prev, pick.prevWeight, cur, pick.curWeight);
 }
 
 }  // namespace
@@ -67,6 +107,8 @@ scene::Color EvaluatePigment(const scene::Pigment& pigment, const TexturePoint& 
     const int globalNoiseGenerator = at.noiseGenerator;
     if (pigment.kind == scene::Pigment::Kind::Solid) return pigment.color1;
     const glm::dvec3 p = glm::dvec3(pigment.patternFromWorld * glm::dvec4(worldPoint, 1.0));
+    if (pigment.kind == scene::Pigment::Kind::Pattern && !pigment.pigmentMap.empty())
+        return EvaluatePigmentMap(pigment, p, at);
     if (pigment.kind == scene::Pigment::Kind::Pattern) {
         const double value = PatternValue(pigment.pattern, p, globalNoiseGenerator);
         return MapColor(pigment.colorMap.empty()

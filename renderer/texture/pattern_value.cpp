@@ -126,10 +126,7 @@ double Shape(const scene::Pattern& pattern, double value) {
 
 }  // namespace
 
-double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
-                    int globalNoiseGenerator) {
-    const int generator =
-        pattern.noiseGenerator != 0 ? pattern.noiseGenerator : globalNoiseGenerator;
+glm::dvec3 PatternSpacePoint(const scene::Pattern& pattern, const glm::dvec3& point) {
     const glm::dmat4& m = pattern.patternFromPoint;
     glm::dvec3 p{m[0][0] * point.x + m[1][0] * point.y + m[2][0] * point.z + m[3][0],
                  m[0][1] * point.x + m[1][1] * point.y + m[2][1] * point.z + m[3][1],
@@ -138,7 +135,14 @@ double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
         const glm::dvec3 d = VectorTurbulence(p, pattern.octaves, pattern.lambda, pattern.omega);
         p += d * pattern.turbulence;
     }
-    p = {Limit(p.x), Limit(p.y), Limit(p.z)};
+    return {Limit(p.x), Limit(p.y), Limit(p.z)};
+}
+
+double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
+                    int globalNoiseGenerator) {
+    const int generator =
+        pattern.noiseGenerator != 0 ? pattern.noiseGenerator : globalNoiseGenerator;
+    const glm::dvec3 p = PatternSpacePoint(pattern, point);
     const double raw = RawValue(pattern, p, generator);
     return Shape(pattern, raw);
 }

@@ -12,6 +12,12 @@ namespace nsc::texture {
 /// The pattern's value in [0, 1] at `point` (before patternFromPoint), with the wave shape,
 /// frequency and phase applied; `globalNoiseGenerator` is global_settings' noise_generator,
 /// used when the pattern names none.
+/// The point the pattern's formula reads: `point` taken through patternFromPoint, displaced
+/// by the turbulence (but for marble and wood, whose formula folds it in) and held to POV-Ray's
+/// coordinate limit. The entries of a pigment_map or texture_map are evaluated here, as
+/// POV-Ray hands them its warped point.
+glm::dvec3 PatternSpacePoint(const scene::Pattern& pattern, const glm::dvec3& point);
+
 double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
                     int globalNoiseGenerator);
 

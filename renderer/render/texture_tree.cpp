@@ -1,0 +1,50 @@
+#include "renderer/render/texture_tree.h"
+
+#include <span>
+
+#include <glm/mat4x4.hpp>
+
+#include "renderer/texture/blend_map.h"
+#include "renderer/texture/pattern_value.h"
+
+namespace nsc::render {
+
+std::vector<WeightedTexture> TextureMapEntries(const scene::Texture& t,
+                                               const texture::TexturePoint& at,
+                                               texture::TexturePoint* entryPoint) {
+    const std::span<const scene::TextureMapEntry> map(t.textureMap);
+    const glm::dvec3 p = glm::dvec3(t.patternFromWorld * glm::dvec4(at.world, 1.0));
+    *entryPoint = at;
+    entryPoint->world = texture::PatternSpacePoint(t.pattern, p);
+    std::vector<WeightedTexture> out;
+    if (t.average) {
+        // ComputeAverageTextureColours: each entry weighted by its value over their sum.
+        double total = 0.0;
+        for (const scene::TextureMapEntry& e : map) total += static_cast<float>(e.value);
+        if (total == 0.0) return out;
+        for (const scene::TextureMapEntry& e : map)
+            out.push_back({e.texture.get(), static_cast<float>(e.value) / total});
+        return out;
+    }
+    const double value = texture::PatternValue(t.pattern, p, at.noiseGenerator);
+    const texture::BlendPick pick = texture::SearchBlendMap(map, value);
+    out.push_back({map[pick.cur].texture.get(), pick.curWeight});
+    if (pick.prev != pick.cur) out.push_back({map[pick.prev].texture.get(), pick.prevWeight});
+    return out;
+}
+
+Rgb ShadowFilter(const scene::Texture& t, const texture::TexturePoint& at) {
+    if (!t.textureMap.empty()) {
+        texture::TexturePoint entryPoint;
+        Rgb mixed(0.0);
+        for (const WeightedTexture& w : TextureMapEntries(t, at, &entryPoint))
+            mixed += w.weight * ShadowFilter(*w.texture, entryPoint);
+        return mixed;
+    }
+    Rgb filter = TransmittedColor(texture::EvaluatePigment(t.pigment, at));
+    for (const scene::Texture& layer : t.layersBelow)
+        filter *= TransmittedColor(texture::EvaluatePigment(layer.pigment, at));
+    return filter;
+}
+
+}  // namespace nsc::render
