@@ -268,7 +268,7 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
     Rgb filter(1.0);
     double trans = 1.0;
     std::size_t layers = 0;
-    for (; layers < count && trans > adcBailout_; ++layers) {
+    for (; layers < count && trans > scene_.settings.adcBailout; ++layers) {
         const scene::Texture& layer = layerAt(layers);
         const glm::dvec3 n = LayerNormal(layer, at, s.n);
         visited[layers] = {n, trans};
