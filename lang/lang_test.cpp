@@ -660,7 +660,66 @@ TEST_CASE("#default sets what later textures and objects start from, as POV-Ray"
     CHECK(objects[3].texture.finish.ambient.r == Approx(0.3));
     CHECK(objects[4].texture.finish.ambient.r == Approx(0.3));
     CHECK(objects[4].texture.finish.diffuse == Approx(0.9));
-    CHECK(r.warnings.find("normal") != std::string::npos);  // ignored, and said so
+    // The default normal reaches the objects after it, not those before.
+    CHECK_FALSE(objects[2].texture.normal.has_value());
+    REQUIRE(objects[3].texture.normal.has_value());
+    CHECK(objects[3].texture.normal->kind == scene::Normal::Kind::Bumps);
+    CHECK(objects[4].texture.normal->amount == Approx(0.5));
+    CHECK(r.warnings.find("normal") == std::string::npos);
+}
+
+TEST_CASE("normal { } is read as POV-Ray reads it", "[lang]") {
+    using NK = scene::Normal::Kind;
+    Run r = Eval(
+        "#declare N = normal { bumps 0.3 scale 2 }\n"
+        "sphere { 0, 1 normal { N 0.7 } }\n"
+        "sphere { 0, 1 texture { normal { dents, 0.8 bump_size 0.25 } } }\n"
+        "sphere { 0, 1 normal { quilted control0 0.2 control1 0.9 } }\n"
+        "sphere { 0, 1 normal { gradient x 0.6 accuracy 0.01 slope_map { [0 <0, 1>] [1 1] } } }\n"
+        "sphere { 0, 1 normal { leopard normal_map { [0 N] [0.5 ripples 2 frequency 3] } "
+        "no_bump_scale } }\n"
+        "sphere { 0, 1 normal { checker normal { wrinkles } normal { waves 0.1 } } }\n"
+        "sphere { 0, 1 normal { granite scale 0.5 } scale 4 translate x }\n");
+    REQUIRE(r.errors.empty());
+    const auto& o = r.Scene().objects;
+    REQUIRE(o.size() == 7);
+    for (const auto& obj : o) REQUIRE(obj.texture.normal.has_value());
+    // A declared normal, its amount replaced by the number after it; its transform kept.
+    CHECK(o[0].texture.normal->kind == NK::Bumps);
+    CHECK(o[0].texture.normal->amount == Approx(0.7));
+    CHECK(o[0].texture.normal->patternFromWorld[0][0] == Approx(0.5));
+    // bump_size after the amount wins; single precision.
+    CHECK(o[1].texture.normal->kind == NK::Dents);
+    CHECK(o[1].texture.normal->amount == static_cast<float>(0.25));
+    CHECK(o[2].texture.normal->kind == NK::Quilted);
+    CHECK(o[2].texture.normal->control0 == Approx(0.2));
+    CHECK(o[2].texture.normal->control1 == Approx(0.9));
+    const scene::Normal& g = *o[3].texture.normal;
+    CHECK(g.kind == NK::Pattern);
+    CHECK(g.pattern.kind == scene::Pattern::Kind::Gradient);
+    CHECK(g.amount == static_cast<float>(0.6));
+    CHECK(g.accuracy == static_cast<float>(0.01));
+    REQUIRE(g.slopeMap.size() == 2);
+    CHECK(g.slopeMap[0].slope == Approx(1.0));
+    CHECK(g.slopeMap[1].height == Approx(1.0));  // a float is both height and slope
+    CHECK(g.slopeMap[1].slope == Approx(1.0));
+    // normal_map entries: a declared normal and a normal body; no_bump_scale goes to the first.
+    const scene::Normal& m = *o[4].texture.normal;
+    REQUIRE(m.normalMap.size() == 2);
+    CHECK(m.normalMap[0].normal->kind == NK::Bumps);
+    CHECK(m.normalMap[0].normal->noBumpScale);
+    CHECK(m.normalMap[1].value == Approx(0.5));
+    CHECK(m.normalMap[1].normal->kind == NK::Ripples);
+    CHECK(m.normalMap[1].normal->amount == Approx(2.0));
+    CHECK_FALSE(m.normalMap[1].normal->noBumpScale);
+    // A block pattern's list of normals is its map, entries 0 and 1.
+    const scene::Normal& c = *o[5].texture.normal;
+    REQUIRE(c.normalMap.size() == 2);
+    CHECK(c.normalMap[1].value == Approx(1.0));
+    CHECK(c.normalMap[1].normal->kind == NK::Waves);
+    // The object's transforms move its normal: world x = 1 + 4 * 0.5 * pattern x.
+    const glm::dvec3 p = glm::dvec3(o[6].texture.normal->patternFromWorld * glm::dvec4(3, 0, 0, 1));
+    CheckVec(p, {1, 0, 0});
 }
 
 TEST_CASE("#declare deprecated warns at each use, or at the first with once", "[lang]") {

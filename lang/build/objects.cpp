@@ -60,7 +60,7 @@ void ReadCsg(Evaluator& ev, const std::string& kw, BlockReader& r, SourceLoc loc
     node.obj.shape = std::move(csg);
 }
 
-// A texture, pigment, finish or interior value among the modifiers.
+// A texture, pigment, normal, finish or interior value among the modifiers.
 void ReadMaterialValue(BlockReader& r, ObjNode& node, bool isCsg) {
     const Value& v = r.Peek().value;
     bool textureChange = true;
@@ -72,6 +72,9 @@ void ReadMaterialValue(BlockReader& r, ObjNode& node, bool isCsg) {
         node.obj.texture.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(v.ref);
     } else if (v.kind == ValueKind::Finish) {
         node.obj.texture.finish = *std::get<std::shared_ptr<const scene::Finish>>(v.ref);
+    } else if (v.kind == ValueKind::Normal) {
+        if (const auto& n = std::get<std::shared_ptr<const scene::Normal>>(v.ref))
+            node.obj.texture.normal = *n;  // one nsc does not draw (warned) changes nothing
     } else if (v.kind == ValueKind::Interior) {
         node.obj.interior = *std::get<std::shared_ptr<const scene::Interior>>(v.ref);
         textureChange = false;

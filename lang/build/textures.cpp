@@ -254,6 +254,10 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
             t.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
         } else if (r.PeekValue(ValueKind::Finish)) {
             t.finish = *std::get<std::shared_ptr<const scene::Finish>>(r.Next().value.ref);
+        } else if (r.PeekValue(ValueKind::Normal)) {
+            // One nsc does not draw (warned) leaves the texture's normal as it was.
+            if (const auto& n = std::get<std::shared_ptr<const scene::Normal>>(r.Next().value.ref))
+                t.normal = *n;
         } else if (r.PeekKeyword("checker")) {
             // texture { checker texture {...} texture {...} }: a pattern of textures.
             const SourceLoc at = r.Next().loc;
@@ -311,7 +315,10 @@ void Evaluator::RunDefault(const Item& item) {
             defaultTexture_.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(v.ref);
         else if (v.kind == ValueKind::Finish)
             defaultTexture_.finish = *std::get<std::shared_ptr<const scene::Finish>>(v.ref);
-        else if (v.kind != ValueKind::None)  // None: an ignored block (normal { }), warned
+        else if (v.kind == ValueKind::Normal) {
+            if (const auto& n = std::get<std::shared_ptr<const scene::Normal>>(v.ref))
+                defaultTexture_.normal = *n;
+        } else if (v.kind != ValueKind::None)  // None: an ignored block, warned
             r.Unexpected();
         r.Next();
     }

@@ -101,6 +101,7 @@ bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m) {
 
 void TransformTexture(scene::Texture& t, const glm::dmat4& m) {
     t.pigment.patternFromWorld = t.pigment.patternFromWorld * glm::inverse(m);
+    if (t.normal) t.normal->patternFromWorld = t.normal->patternFromWorld * glm::inverse(m);
 }
 
 void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture) {

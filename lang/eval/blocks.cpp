@@ -9,7 +9,6 @@ namespace nsc::lang {
 
 bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
     static const std::set<std::string> ignored = {
-        "normal",
         "photons",
         "media",
         "radiosity",
@@ -26,8 +25,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "warp",
         "mm_per_unit",
         "texture_map",
-        "normal_map",
-        "slope_map",
         "density_map",
         "material_map",
         "image_map",
@@ -69,6 +66,9 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : (kw == "color_map" || kw == "colour_map") ? BlockClass::ColorMap
         : kw == kMapEntry                           ? BlockClass::MapEntry
         : kw == "finish"                            ? BlockClass::Finish
+        : kw == "normal"                            ? BlockClass::Normal
+        : kw == "slope_map"                         ? BlockClass::SlopeMap
+        : kw == "normal_map"                        ? BlockClass::NormalMap
         : kw == "texture"                           ? BlockClass::Texture
         : kw == "interior"                          ? BlockClass::Interior
         : kw == "camera"                            ? BlockClass::Camera
@@ -93,6 +93,13 @@ Value Evaluator::EvalBlock(const Item& block) {
         Unsupported(block.loc, kw + "{}",
                     "'" + kw + " { ... }' is not supported by nsc and is ignored");
         MarkUsed(block.body);
+        if (kw == "bump_map") {
+            // The pattern of a normal: the normal nsc does not draw (lang/build/normals.cpp).
+            Value v;
+            v.kind = ValueKind::Normal;
+            v.ref = std::shared_ptr<const scene::Normal>();
+            return v;
+        }
         return Value{};
     }
     if (c == BlockClass::Unsupported) {
@@ -114,7 +121,20 @@ Value Evaluator::EvalBlock(const Item& block) {
     if (c == BlockClass::Bad) Fail(block.loc, "unknown block '" + Name(keyword) + " { ... }'");
     std::vector<Elem> elems;
     elems.reserve(block.body.size() + 4);
-    Expand(block.body, &elems);
+    // A normal_map's entries hold normal bodies (`[0.5 bumps scale 2]`), not lists of values:
+    // its direct children know it by normalMapEntries_.
+    const bool normalMapEntry = c == BlockClass::MapEntry && normalMapEntries_;
+    {
+        const bool outer = normalMapEntries_;
+        normalMapEntries_ = c == BlockClass::NormalMap;
+        struct Restore {
+            bool& flag;
+            bool value;
+            ~Restore() { flag = value; }
+        } restore{normalMapEntries_, outer};
+        Expand(block.body, &elems);
+    }
+    if (normalMapEntry) return BuildNormalMapEntry(elems, block.loc);
     switch (c) {
         case BlockClass::Pigment:
             return BuildPigment(elems, block.loc);
@@ -124,6 +144,12 @@ Value Evaluator::EvalBlock(const Item& block) {
             return BuildList(elems, block.loc);  // [value colour]: its values, in order
         case BlockClass::Finish:
             return BuildFinish(elems, block.loc);
+        case BlockClass::Normal:
+            return BuildNormal(elems, block.loc);
+        case BlockClass::SlopeMap:
+            return BuildSlopeMap(elems, block.loc);
+        case BlockClass::NormalMap:
+            return BuildNormalMap(elems, block.loc);
         case BlockClass::Texture:
             return BuildTexture(elems, block.loc);
         case BlockClass::Interior:

@@ -62,6 +62,12 @@ const char* KindName(ValueKind kind) {
             return "a function";
         case ValueKind::ColorMap:
             return "a color_map";
+        case ValueKind::Normal:
+            return "a normal";
+        case ValueKind::SlopeMap:
+            return "a slope_map";
+        case ValueKind::NormalMap:
+            return "a normal_map";
     }
     return "a value";
 }

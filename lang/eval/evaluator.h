@@ -146,6 +146,13 @@ class Evaluator {
     Value BuildPigment(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildColorMap(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildFinish(std::vector<Elem>& elems, SourceLoc loc);
+    /// normal { }, slope_map { }, normal_map { } (normals.cpp).
+    Value BuildNormal(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildSlopeMap(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildNormalMap(std::vector<Elem>& elems, SourceLoc loc);
+    /// `[value normal body]` of a normal_map: a list of the value and the normal.
+    Value BuildNormalMapEntry(std::vector<Elem>& elems, SourceLoc loc);
+    bool normalMapEntries_ = false;  ///< expanding a normal_map's body
     Value BuildTexture(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildInterior(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildCamera(std::vector<Elem>& elems, SourceLoc loc);
@@ -206,6 +213,9 @@ class Evaluator {
         ColorMap,  ///< color_map / colour_map
         MapEntry,  ///< `[0.5 color Red]` in a map: a list of its values
         Finish,
+        Normal,
+        SlopeMap,
+        NormalMap,
         Texture,
         Interior,
         Camera,

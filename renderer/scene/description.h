@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <iterator>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -147,9 +148,52 @@ struct Finish {
     double metallic = 0.0;
 };
 
+struct Normal;
+
+/// \brief One entry of a slope_map: from `value` on, the height the pattern's value maps to
+/// and the slope there (POV-Ray joins two entries by a Hermite cubic).
+struct SlopeMapEntry {
+    double value = 0;
+    double height = 0;
+    double slope = 0;
+};
+
+/// \brief One entry of a normal_map: from `value` on, this normal.
+struct NormalMapEntry {
+    double value = 0;
+    std::shared_ptr<const Normal> normal;  ///< never null
+};
+
+/// \brief POV-Ray 3.7's `normal { }`: a pattern that tilts the shading normal.
+///
+/// Bumps, dents, ripples, waves, wrinkles, quilted and facets have POV-Ray's own perturbation
+/// (renderer/texture/normals/); every other pattern tilts the normal along the gradient of its
+/// value, sampled `accuracy` apart and shaped by the slope_map. A normal_map instead blends the
+/// normals of its entries by the pattern's value. Amount and accuracy are single precision, as
+/// POV-Ray keeps them.
+struct Normal {
+    /// Pattern: the generic path through `pattern`'s value; the others are POV-Ray's special
+    /// normals (Bumps ... Wrinkles also set `pattern` to their value pattern, for normal_map).
+    enum class Kind { Pattern, Bumps, Dents, Ripples, Waves, Wrinkles, Quilted, Facets };
+    Kind kind = Kind::Pattern;
+    /// Its patternFromPoint stays the identity: every transform is in patternFromWorld.
+    Pattern pattern{};
+    double amount = 0.5;     ///< bump_size, or the number after the pattern
+    double accuracy = 0.02;  ///< the generic path's sampling distance
+    bool noBumpScale = false;
+    double control0 = 1.0, control1 = 1.0;  ///< quilted
+    double facetsSize = 0.1, facetsCoords = 0.0, facetsMetric = 2.0;
+    std::vector<SlopeMapEntry> slopeMap;    ///< empty: the value itself
+    std::vector<NormalMapEntry> normalMap;  ///< empty: no normal_map
+    /// Maps the space the normal is asked about in (world space; for a normal_map entry, its
+    /// parent's pattern space) to pattern space.
+    glm::dmat4 patternFromWorld{1.0};
+};
+
 struct Texture {
     Pigment pigment{};
     Finish finish{};
+    std::optional<Normal> normal;  ///< absent: the surface's own normal
 };
 
 struct Interior {
