@@ -116,6 +116,14 @@ add_library(nsc_render STATIC
             shapes/text.cpp
             shapes/torus.cpp
             shapes/triangle.cpp
+            texture/normal.cpp
+            texture/normals/bumps.cpp
+            texture/normals/dents.cpp
+            texture/normals/generic.cpp
+            texture/normals/quilted.cpp
+            texture/normals/ripples.cpp
+            texture/normals/waves.cpp
+            texture/normals/wrinkles.cpp
             texture/pattern.cpp
             texture/patterns/checker.cpp
             accel/bvh.cpp

@@ -68,6 +68,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/shapes/csg_test.cpp
     ${NSC_ROOT}/renderer/shapes/shapes_test.cpp
     ${NSC_ROOT}/renderer/texture/noise_test.cpp
+    ${NSC_ROOT}/renderer/texture/normal_test.cpp
     ${NSC_ROOT}/renderer/texture/pattern_value_test.cpp
     ${NSC_ROOT}/renderer/validate/validate_test.cpp)
 set(NSC_STDLIB_TESTS ${NSC_ROOT}/stdlib/tests/stdlib_test.cpp)

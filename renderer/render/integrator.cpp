@@ -1,4 +1,5 @@
 #include "renderer/render/integrator.h"
+#include "renderer/texture/normal.h"
 #include "renderer/texture/pattern.h"
 
 #include <algorithm>
@@ -170,6 +171,10 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     at.rayDirection = d;
     at.uv = hit.uv;
     at.noiseGenerator = scene_.settings.noiseGenerator;
+    // The texture's normal tilts the shading normal before lighting, refraction and
+    // reflection (POV-Ray's Perturb_Normal); the pigment still sees the untilted one.
+    const glm::dvec3 rawNormal = n;
+    if (material->texture.normal) n = texture::PerturbNormal(*material->texture.normal, at, n);
     scene::Color pig = texture::EvaluatePigment(material->texture.pigment, at);
     Rgb layer = ToRgb(pig);
     double att = Opacity(pig);
@@ -238,6 +243,15 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     if (!tir && MaxComponent(reflection) > 0.0) {
         counters.reflection++;
         glm::dvec3 r = d - 2.0 * glm::dot(d, n) * n;
+        // A tilted normal can send the ray below the untilted surface; POV-Ray then reflects
+        // about the untilted normal (the ray met the tilt's far side) or mirrors the ray back
+        // above it.
+        if (glm::dot(r, rawNormal) < 0.0) {
+            if (glm::dot(r, n) < 0.0)
+                r = d - 2.0 * glm::dot(d, rawNormal) * rawNormal;
+            else
+                r -= 2.0 * glm::dot(r, rawNormal) * rawNormal;
+        }
         // A shading normal can mirror the ray into the surface; POV-Ray then reflects about
         // the geometric normal instead.
         glm::dvec3 ngv = glm::dot(hit.ng, d) > 0 ? -hit.ng : hit.ng;

@@ -13,8 +13,6 @@ namespace nsc::texture::patterns {
 
 namespace {
 
-constexpr int kWaveCount = 10;  // global_settings' number_of_waves, POV-Ray's default
-
 struct WaveSources {
     std::array<glm::dvec3, kWaveCount> centre;
     std::array<double, kWaveCount> frequency;
@@ -44,6 +42,14 @@ double Distance(const glm::dvec3& a, const glm::dvec3& b) {
 }
 
 }  // namespace
+
+const glm::dvec3& WaveSource(int i) {
+    return Sources().centre[static_cast<std::size_t>(i)];
+}
+
+double WaveFrequency(int i) {
+    return Sources().frequency[static_cast<std::size_t>(i)];
+}
 
 double RipplesValue(const glm::dvec3& p, double frequency, double phase) {
     const WaveSources& s = Sources();

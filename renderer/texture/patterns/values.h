@@ -43,6 +43,12 @@ double MarbleValue(const glm::dvec3& p, const scene::Pattern& pattern, int gener
 double OnionValue(const glm::dvec3& p);
 double PlanarValue(const glm::dvec3& p);
 double RadialValue(const glm::dvec3& p);
+/// POV-Ray's ten wave sources (global_settings' number_of_waves at its default), which the
+/// ripples and waves patterns and normals share: the centre of source i (0 to 9) and its own
+/// frequency (waves only).
+inline constexpr int kWaveCount = 10;
+const glm::dvec3& WaveSource(int i);
+double WaveFrequency(int i);
 /// ripples and waves take the (single-precision) frequency and phase, which they use inside.
 double RipplesValue(const glm::dvec3& p, double frequency, double phase);
 double WavesValue(const glm::dvec3& p, double frequency, double phase);

@@ -1,0 +1,153 @@
+// ctest: unit.render.normal. Properties of every normal perturbation (unit length, no tilt at
+// amount 0, the same answer twice), and numbers worked out by hand from POV-Ray's formulas:
+// the generic path on a gradient (a linear value tilts the normal by -5 * 0.02 * 4/3 times the
+// amount, whatever the accuracy, since the tetrahedron's corners sum to zero and their outer
+// products to 4/3 I), and the transforms' effect with and without no_bump_scale.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <memory>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "renderer/texture/normal.h"
+
+using nsc::scene::Normal;
+using nsc::scene::Pattern;
+using nsc::texture::PerturbNormal;
+using nsc::texture::TexturePoint;
+
+namespace {
+
+using NK = Normal::Kind;
+using PK = Pattern::Kind;
+
+Normal Make(NK kind, PK pattern, double amount) {
+    Normal n;
+    n.kind = kind;
+    n.pattern.kind = pattern;
+    n.amount = amount;
+    return n;
+}
+
+TexturePoint At(const glm::dvec3& p) {
+    TexturePoint t;
+    t.world = p;
+    return t;
+}
+
+const glm::dvec3 kUp{0, 1, 0};
+
+struct Case {
+    const char* name;
+    NK kind;
+    PK pattern;
+};
+constexpr Case kCases[] = {
+    {"bumps", NK::Bumps, PK::Bumps},          {"dents", NK::Dents, PK::Dents},
+    {"ripples", NK::Ripples, PK::Ripples},    {"waves", NK::Waves, PK::Waves},
+    {"wrinkles", NK::Wrinkles, PK::Wrinkles}, {"quilted", NK::Quilted, PK::Bozo},
+    {"granite", NK::Pattern, PK::Granite},    {"gradient", NK::Pattern, PK::Gradient},
+    {"marble", NK::Pattern, PK::Marble},      {"checker", NK::Pattern, PK::Checker},
+};
+
+const glm::dvec3 kPoints[] = {
+    {0.3, 0.0, 0.7}, {-1.25, 0.5, 2.0}, {4.1, -3.3, 0.05}, {0.0, 0.0, 0.0}, {10.5, 2.25, -7.75},
+};
+
+}  // namespace
+
+TEST_CASE("every normal keeps the normal unit, finite and repeatable", "[normal]") {
+    for (const Case& c : kCases) {
+        INFO(c.name);
+        const Normal n = Make(c.kind, c.pattern, 0.8);
+        bool anyTilt = false;
+        for (const glm::dvec3& p : kPoints) {
+            const glm::dvec3 a = PerturbNormal(n, At(p), kUp);
+            const glm::dvec3 b = PerturbNormal(n, At(p), kUp);
+            CHECK(std::isfinite(a.x));
+            CHECK(glm::length(a) == Approx(1.0).epsilon(1e-12));
+            CHECK(a == b);
+            if (glm::length(a - kUp) > 1e-6) anyTilt = true;
+        }
+        if (c.pattern != PK::Checker) CHECK(anyTilt);  // checker tilts only at its edges
+    }
+}
+
+TEST_CASE("a normal of amount 0 leaves the normal alone", "[normal]") {
+    for (const Case& c : kCases) {
+        INFO(c.name);
+        const Normal n = Make(c.kind, c.pattern, 0.0);
+        for (const glm::dvec3& p : kPoints) {
+            const glm::dvec3 a = PerturbNormal(n, At(p), glm::normalize(glm::dvec3(0.2, 1, -0.3)));
+            CHECK(glm::length(a - glm::normalize(glm::dvec3(0.2, 1, -0.3))) < 1e-12);
+        }
+    }
+}
+
+TEST_CASE("the generic normal of a linear value tilts by -5 * 0.02 * 4/3 * amount", "[normal]") {
+    Normal n = Make(NK::Pattern, PK::Gradient, 0.6);
+    n.pattern.gradient = {1, 0, 0};
+    for (double accuracy : {0.02, 0.005, 0.1}) {
+        n.accuracy = accuracy;
+        const glm::dvec3 got = PerturbNormal(n, At({0.4, 0.0, 0.3}), kUp);
+        const double tilt = static_cast<float>(0.6) * -5.0 * 0.02 * 4.0 / 3.0;
+        const glm::dvec3 want = glm::normalize(glm::dvec3(tilt, 1.0, 0.0));
+        CHECK(got.x == Approx(want.x).epsilon(1e-6));
+        CHECK(got.y == Approx(want.y).epsilon(1e-6));
+        CHECK(got.z == Approx(0.0).margin(1e-6));
+    }
+}
+
+TEST_CASE("a slope_map reshapes the generic normal", "[normal]") {
+    // A slope_map from height 0 to height 2 with slopes 2 at both ends is the line 2v: twice
+    // the tilt of the value itself.
+    Normal plain = Make(NK::Pattern, PK::Gradient, 0.5);
+    Normal mapped = plain;
+    mapped.slopeMap = {{0.0, 0.0, 2.0}, {1.0, 2.0, 2.0}};
+    const glm::dvec3 a = PerturbNormal(plain, At({0.4, 0.0, 0.3}), kUp);
+    const glm::dvec3 b = PerturbNormal(mapped, At({0.4, 0.0, 0.3}), kUp);
+    CHECK(b.x / b.y == Approx(2.0 * a.x / a.y).epsilon(1e-6));
+    // A flat map (height 0.5, slope 0 everywhere) tilts nothing (but for POV-Ray's corners,
+    // given to nine decimals, which sum to zero only as closely).
+    mapped.slopeMap = {{0.0, 0.5, 0.0}, {1.0, 0.5, 0.0}};
+    const glm::dvec3 c = PerturbNormal(mapped, At({0.4, 0.0, 0.3}), kUp);
+    CHECK(glm::length(c - kUp) < 1e-8);
+}
+
+TEST_CASE("a normal_map blends its entries by the pattern's value", "[normal]") {
+    // gradient x at x = 0.25 sits a quarter of the way from the entry at 0 (no tilt) to the
+    // one at 1 (bumps): the normal is the blend of the two, weighted 3:1.
+    Normal map = Make(NK::Pattern, PK::Gradient, 0.5);
+    auto flat = std::make_shared<Normal>(Make(NK::Bumps, PK::Bumps, 0.0));
+    auto bumps = std::make_shared<Normal>(Make(NK::Bumps, PK::Bumps, 1.0));
+    map.normalMap = {{0.0, flat}, {1.0, bumps}};
+    const glm::dvec3 p{0.25, 0.1, 0.7};
+    const glm::dvec3 full = PerturbNormal(*bumps, At(p), kUp);
+    const glm::dvec3 got = PerturbNormal(map, At(p), kUp);
+    const glm::dvec3 want = glm::normalize(0.75 * kUp + 0.25 * full);
+    CHECK(glm::length(got - want) < 1e-7);
+}
+
+TEST_CASE("bumps scale with the texture unless no_bump_scale", "[normal]") {
+    // Scaling the texture by 10 scales the bumps' width and height alike: the tilt is that of
+    // the unscaled bumps at the unscaled point. With no_bump_scale the height stays, so the
+    // tilt shrinks tenfold.
+    Normal unit = Make(NK::Bumps, PK::Bumps, 1.0);
+    Normal scaled = unit;
+    scaled.patternFromWorld = glm::scale(glm::dmat4(1.0), glm::dvec3(0.1));
+    const glm::dvec3 p{3.0, 0.0, 7.0};
+    const glm::dvec3 a = PerturbNormal(unit, At(p * 0.1), kUp);
+    const glm::dvec3 b = PerturbNormal(scaled, At(p), kUp);
+    CHECK(glm::length(a - b) < 1e-12);
+    // With no_bump_scale the normal, 10 long in pattern space, takes the same push: the
+    // bumps of a tenth of the amount.
+    scaled.noBumpScale = true;
+    const glm::dvec3 c = PerturbNormal(scaled, At(p), kUp);
+    Normal tenth = unit;
+    tenth.amount = 0.1;
+    const glm::dvec3 want = PerturbNormal(tenth, At(p * 0.1), kUp);
+    CHECK(glm::length(c - want) < 1e-7);
+    CHECK(glm::length(c - kUp) > 1e-3);
+}

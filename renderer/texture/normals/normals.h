@@ -1,0 +1,35 @@
+// POV-Ray 3.7's normal perturbations, one file each; normal.cpp's table picks one by the
+// normal's kind. Each adds its tilt to `n`, the normal in pattern space, at the pattern-space
+// point `p` (already transformed and displaced by the turbulence warp); `generator` is the
+// resolved noise generator (1, 2 or 3).
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "renderer/scene/description.h"
+
+namespace nsc::texture::normals {
+
+using PerturbFn = void (*)(const scene::Normal& normal, const glm::dvec3& p, int generator,
+                           glm::dvec3& n);
+
+void Bumps(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
+void Dents(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
+void Ripples(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
+void Waves(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
+void Wrinkles(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
+void Quilted(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
+/// Every other pattern: the pattern's value (through the slope_map) at four points `accuracy`
+/// from p, on the corners of a tetrahedron, pushes the normal away from where it is high.
+void Generic(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
+
+/// The pattern's value at a point already in pattern space and warped (no turbulence again,
+/// except what marble and wood fold into their own formula).
+double WarpedPatternValue(const scene::Pattern& pattern, const glm::dvec3& p, int generator);
+
+/// POV-Ray stores a normal's amount and accuracy in single precision.
+inline double Single(double v) {
+    return static_cast<double>(static_cast<float>(v));
+}
+
+}  // namespace nsc::texture::normals

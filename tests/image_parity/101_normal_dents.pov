@@ -1,0 +1,8 @@
+// normal { dents }: the vector noise scaled by the cube of the noise.
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 1.5, -4> look_at <0, 0.6, 0> }
+light_source { <-3, 5, -4> color rgb 1 }
+plane { y, 0 pigment { rgb <0.8, 0.8, 0.7> } normal { dents 1.5 scale 0.4 } }
+sphere { <0, 1, 0>, 1 pigment { rgb <0.6, 0.7, 0.9> } normal { dents 2 scale 0.3 }
+  finish { phong 0.6 } }
