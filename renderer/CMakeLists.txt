@@ -119,6 +119,7 @@ add_library(nsc_render STATIC
             texture/normal.cpp
             texture/normals/bumps.cpp
             texture/normals/dents.cpp
+            texture/normals/facets.cpp
             texture/normals/generic.cpp
             texture/normals/quilted.cpp
             texture/normals/ripples.cpp

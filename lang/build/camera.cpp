@@ -96,6 +96,12 @@ Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
         if (SkipIgnored(*this, r,
                         {"aperture", "blur_samples", "focal_point", "confidence", "variance"}))
             continue;
+        if (r.PeekValue(ValueKind::Normal)) {
+            // POV-Ray's camera normal tilts the camera's rays; nsc does not yet.
+            Unsupported(r.Next().loc, "camera normal",
+                        "a normal in the camera is not supported by nsc and is ignored");
+            continue;
+        }
         r.Unexpected();
     }
     c.up = up;

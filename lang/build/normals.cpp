@@ -86,12 +86,17 @@ Value NormalValue(std::shared_ptr<const scene::Normal> normal) {
 
 }  // namespace
 
-Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc) {
+Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool droppedBlock) {
+    // #default's normal { } is read now, not inside a texture read within it.
+    const bool forDefault = readingDefault_;
+    readingDefault_ = false;
     BlockReader r(*this, elems, loc, "normal");
     // POV-Ray starts a normal from the #default one, or from a declared one named first.
-    scene::Normal n = defaultTexture_.normal ? *defaultTexture_.normal : scene::Normal{};
+    scene::Normal n = defaultTexture_.normal   ? *defaultTexture_.normal
+                      : defaultNormalTemplate_ ? *defaultNormalTemplate_
+                                               : scene::Normal{};
     bool hasPattern = defaultTexture_.normal.has_value();
-    bool skipped = false;  ///< something nsc does not draw was dropped (and warned about)
+    bool skipped = droppedBlock;  ///< something nsc does not draw was dropped (and warned)
     if (r.PeekValue(ValueKind::Normal)) {
         if (const auto& declared = NormalPtr(r.Next().value)) {
             n = *declared;
@@ -181,7 +186,7 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc) {
                 r.Next().value.ref);
         } else if (ReadPatternPart(*this, r, n.pattern, nullptr)) {
         } else if (r.PeekValue(ValueKind::Normal) && !NormalPtr(r.Peek().value)) {
-            // bump_map { }, which nsc does not draw (warned where it stands).
+            // A declared normal nsc does not draw (warned where it was declared).
             r.Next();
             skipped = true;
             hasPattern = false;
@@ -211,12 +216,11 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc) {
     if (!hasPattern) {
         // What nsc cannot draw leaves the surface's own normal, as if no normal were given.
         if (skipped) return NormalValue(nullptr);
+        if (forDefault) {
+            defaultNormalTemplate_ = n;
+            return NormalValue(nullptr);
+        }
         Fail(loc, "normal: no pattern given (POV-Ray: \"No normal type given.\")");
-    }
-    if (n.kind == NormalKind::Facets) {
-        Unsupported(loc, "normal facets",
-                    "'facets' is not drawn by nsc yet: the normal is ignored");
-        return NormalValue(nullptr);
     }
     if ((n.kind == NormalKind::Quilted || n.kind == NormalKind::Facets) && !n.normalMap.empty()) {
         Unsupported(loc, "normal_map of quilted",
@@ -266,12 +270,13 @@ Value Evaluator::BuildSlopeMap(std::vector<Elem>& elems, SourceLoc loc) {
 }
 
 Value Evaluator::BuildNormalMapEntry(std::vector<Elem>& elems, SourceLoc loc) {
-    if (elems.empty() || elems.front().isKeyword || elems.front().value.kind != ValueKind::Float)
-        Fail(loc, "normal_map: an entry starts with its value, a float: [value normal body]");
+    // The value may be left out: the entries of `average` are weights, 1 unless given.
+    const bool hasValue =
+        !elems.empty() && !elems.front().isKeyword && elems.front().value.kind == ValueKind::Float;
     auto arr = std::make_shared<ArrayValue>();
     arr->isList = true;
-    arr->elems.push_back(elems.front().value);
-    std::vector<Elem> body(std::make_move_iterator(elems.begin() + 1),
+    arr->elems.push_back(hasValue ? elems.front().value : Value::Float(1.0));
+    std::vector<Elem> body(std::make_move_iterator(elems.begin() + (hasValue ? 1 : 0)),
                            std::make_move_iterator(elems.end()));
     arr->elems.push_back(NormalValue(EntryNormal(BuildNormal(body, loc))));
     arr->dims.push_back(2);

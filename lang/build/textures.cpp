@@ -303,7 +303,14 @@ Value Evaluator::BuildInterior(std::vector<Elem>& elems, SourceLoc loc) {
 
 void Evaluator::RunDefault(const Item& item) {
     std::vector<Elem> elems;
-    Expand(item.body, &elems);
+    {
+        readingDefault_ = true;
+        struct Restore {
+            bool& flag;
+            ~Restore() { flag = false; }
+        } restore{readingDefault_};
+        Expand(item.body, &elems);
+    }
     BlockReader r(*this, elems, item.loc, "#default");
     while (!r.AtEnd()) {
         const Elem& el = r.Peek();

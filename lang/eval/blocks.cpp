@@ -93,13 +93,6 @@ Value Evaluator::EvalBlock(const Item& block) {
         Unsupported(block.loc, kw + "{}",
                     "'" + kw + " { ... }' is not supported by nsc and is ignored");
         MarkUsed(block.body);
-        if (kw == "bump_map") {
-            // The pattern of a normal: the normal nsc does not draw (lang/build/normals.cpp).
-            Value v;
-            v.kind = ValueKind::Normal;
-            v.ref = std::shared_ptr<const scene::Normal>();
-            return v;
-        }
         return Value{};
     }
     if (c == BlockClass::Unsupported) {
@@ -144,8 +137,16 @@ Value Evaluator::EvalBlock(const Item& block) {
             return BuildList(elems, block.loc);  // [value colour]: its values, in order
         case BlockClass::Finish:
             return BuildFinish(elems, block.loc);
-        case BlockClass::Normal:
-            return BuildNormal(elems, block.loc);
+        case BlockClass::Normal: {
+            // A block nsc ignores inside (bump_map { }, pigment_pattern { }: warned) may have
+            // been its pattern.
+            bool dropped = false;
+            for (const ItemPtr& item : block.body)
+                if (item && item->kind == Item::Kind::Block &&
+                    ClassifyBlock(item->sym) == BlockClass::Ignored)
+                    dropped = true;
+            return BuildNormal(elems, block.loc, dropped);
+        }
         case BlockClass::SlopeMap:
             return BuildSlopeMap(elems, block.loc);
         case BlockClass::NormalMap:

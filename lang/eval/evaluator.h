@@ -146,13 +146,18 @@ class Evaluator {
     Value BuildPigment(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildColorMap(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildFinish(std::vector<Elem>& elems, SourceLoc loc);
-    /// normal { }, slope_map { }, normal_map { } (normals.cpp).
-    Value BuildNormal(std::vector<Elem>& elems, SourceLoc loc);
+    /// normal { }, slope_map { }, normal_map { } (normals.cpp). `droppedBlock`: the block held
+    /// one nsc ignores (it may have been the pattern).
+    Value BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool droppedBlock = false);
     Value BuildSlopeMap(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildNormalMap(std::vector<Elem>& elems, SourceLoc loc);
     /// `[value normal body]` of a normal_map: a list of the value and the normal.
     Value BuildNormalMapEntry(std::vector<Elem>& elems, SourceLoc loc);
     bool normalMapEntries_ = false;  ///< expanding a normal_map's body
+    bool readingDefault_ = false;    ///< expanding #default's body
+    /// `#default { normal { bump_size 2 } }`: a normal without a pattern, which later normals
+    /// start from (POV-Ray keeps it as the default texture's normal, unfinished).
+    std::optional<scene::Normal> defaultNormalTemplate_;
     Value BuildTexture(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildInterior(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildCamera(std::vector<Elem>& elems, SourceLoc loc);

@@ -410,4 +410,9 @@ glm::dvec3 VectorTurbulence(const glm::dvec3& p, int octaves, double lambda, dou
     return value;
 }
 
+int CellHash(int x, int y, int z) {
+    return kLatticeHash[(ColumnHash(x & kLatticeMask, y & kLatticeMask) ^ (z & kLatticeMask)) &
+                        kLatticeMask];
+}
+
 }  // namespace nsc::texture

@@ -41,6 +41,9 @@ glm::dvec3 VectorNoise(const glm::dvec3& p);
 double Turbulence(const glm::dvec3& p, int octaves, double lambda, double omega,
                   NoiseGenerator generator);
 
+/// POV-Ray's Hash3d: the lattice's hash of the cell (x, y, z), each number taken modulo 4096;
+/// 0 to 4095. Crackle-like patterns seed their points with it.
+int CellHash(int x, int y, int z);
 /// The same sum of VectorNoise layers: POV-Ray's DTurbulence, behind vturbulence().
 glm::dvec3 VectorTurbulence(const glm::dvec3& p, int octaves, double lambda, double omega);
 

@@ -25,7 +25,7 @@ constexpr NormalRow kNormals[] = {
     {Kind::Pattern, &normals::Generic}, {Kind::Bumps, &normals::Bumps},
     {Kind::Dents, &normals::Dents},     {Kind::Ripples, &normals::Ripples},
     {Kind::Waves, &normals::Waves},     {Kind::Wrinkles, &normals::Wrinkles},
-    {Kind::Quilted, &normals::Quilted},
+    {Kind::Quilted, &normals::Quilted}, {Kind::Facets, &normals::Facets},
 };
 
 normals::PerturbFn PerturbOf(Kind kind) {

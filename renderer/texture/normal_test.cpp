@@ -75,6 +75,20 @@ TEST_CASE("every normal keeps the normal unit, finite and repeatable", "[normal]
     }
 }
 
+TEST_CASE("facets snap the normal to the cell points around it", "[normal]") {
+    // Without coords the facet depends on the normal alone, not on the point; it is unit and
+    // tilted away from the normal by less than one cell (size 0.1 of a unit normal).
+    Normal f = Make(NK::Facets, PK::Bozo, 0.5);
+    const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, 1.0, -0.2));
+    const glm::dvec3 a = PerturbNormal(f, At({0.3, 0.0, 0.7}), n);
+    for (const glm::dvec3& p : kPoints) CHECK(PerturbNormal(f, At(p), n) == a);
+    CHECK(glm::length(a) == Approx(1.0).epsilon(1e-12));
+    CHECK(glm::dot(a, n) > 0.95);
+    // With coords the cells are laid in space: points far apart get different facets.
+    f.facetsCoords = 0.5;
+    CHECK(PerturbNormal(f, At({0.3, 0.0, 0.7}), n) != PerturbNormal(f, At({4.1, -3.3, 0.05}), n));
+}
+
 TEST_CASE("a normal of amount 0 leaves the normal alone", "[normal]") {
     for (const Case& c : kCases) {
         INFO(c.name);
