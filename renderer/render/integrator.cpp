@@ -175,6 +175,19 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     // reflection (POV-Ray's Perturb_Normal); the pigment still sees the untilted one.
     const glm::dvec3 rawNormal = n;
     if (material->texture.normal) n = texture::PerturbNormal(*material->texture.normal, at, n);
+    // The mirror direction about the shading normal. A tilted normal can send it below the
+    // untilted surface; POV-Ray then reflects about the untilted normal (the ray met the
+    // tilt's far side) or mirrors the ray back above it.
+    auto mirror = [&d, &n, &rawNormal] {
+        glm::dvec3 r = d - 2.0 * glm::dot(d, n) * n;
+        if (glm::dot(r, rawNormal) < 0.0) {
+            if (glm::dot(r, n) < 0.0)
+                r = d - 2.0 * glm::dot(d, rawNormal) * rawNormal;
+            else
+                r -= 2.0 * glm::dot(r, rawNormal) * rawNormal;
+        }
+        return r;
+    };
     scene::Color pig = texture::EvaluatePigment(material->texture.pigment, at);
     Rgb layer = ToRgb(pig);
     double att = Opacity(pig);
@@ -220,17 +233,20 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
             math::Ray next{OffsetOrigin(p, hit.ng, d, hit.errorBound), d};
             transmitted = Trace(next, level, weight * w1, continued + 1, counters, &hit);
         } else {
+            // A tilted normal may face away from the ray: POV-Ray refracts about its reverse.
             double cosI = -glm::dot(d, n);
+            const glm::dvec3 towards = cosI < 0.0 ? -n : n;
+            cosI = std::abs(cosI);
             double k = 1.0 + ratio * ratio * (cosI * cosI - 1.0);
             if (k < 0.0) {
                 tir = true;
                 counters.reflection++;
-                glm::dvec3 r = glm::normalize(d + 2.0 * cosI * n);
+                glm::dvec3 r = glm::normalize(mirror());
                 math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
                 transmitted = Trace(next, level, weight * w1, 0, counters, &hit);
             } else {
                 counters.refraction++;
-                glm::dvec3 t = glm::normalize(ratio * d + (ratio * cosI - std::sqrt(k)) * n);
+                glm::dvec3 t = glm::normalize(ratio * d + (ratio * cosI - std::sqrt(k)) * towards);
                 math::Ray next{OffsetOrigin(p, hit.ng, t, hit.errorBound), t};
                 transmitted = Trace(next, level, weight * w1, 0, counters, &hit);
             }
@@ -242,16 +258,7 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     Rgb reflection = ToRgb(finish.reflection);
     if (!tir && MaxComponent(reflection) > 0.0) {
         counters.reflection++;
-        glm::dvec3 r = d - 2.0 * glm::dot(d, n) * n;
-        // A tilted normal can send the ray below the untilted surface; POV-Ray then reflects
-        // about the untilted normal (the ray met the tilt's far side) or mirrors the ray back
-        // above it.
-        if (glm::dot(r, rawNormal) < 0.0) {
-            if (glm::dot(r, n) < 0.0)
-                r = d - 2.0 * glm::dot(d, rawNormal) * rawNormal;
-            else
-                r -= 2.0 * glm::dot(r, rawNormal) * rawNormal;
-        }
+        glm::dvec3 r = mirror();
         // A shading normal can mirror the ray into the surface; POV-Ray then reflects about
         // the geometric normal instead.
         glm::dvec3 ngv = glm::dot(hit.ng, d) > 0 ? -hit.ng : hit.ng;
