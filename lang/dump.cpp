@@ -143,10 +143,29 @@ struct Writer {
             KV("phong_size", N(f.phongSize)),  KV("specular", N(f.specular)),
             KV("roughness", N(f.roughness)),   KV("reflection", C(f.reflection)),
             KV("metallic", N(f.metallic))};
+        // The normal, when there is one: its kind (or pattern), amount and map sizes.
+        std::string normal;
+        if (const auto& nm = o.texture.normal) {
+            static constexpr const char* kKinds[] = {"pattern", "bumps",    "dents",   "ripples",
+                                                     "waves",   "wrinkles", "quilted", "facets"};
+            std::string kind = kKinds[static_cast<int>(nm->kind)];
+            if (nm->kind == scene::Normal::Kind::Pattern)
+                for (const scene::PatternName& n : scene::kPatternNames)
+                    if (n.kind == nm->pattern.kind) kind = n.name;
+            const std::vector<std::string> fields = {
+                KV("kind", json ? Q(kind) : kind),
+                KV("amount", N(nm->amount)),
+                KV("accuracy", N(nm->accuracy)),
+                KV("no_bump_scale", nm->noBumpScale ? "true" : "false"),
+                KV("slope_map", std::to_string(nm->slopeMap.size())),
+                KV("normal_map", std::to_string(nm->normalMap.size())),
+                KV("pattern_from_world", M(nm->patternFromWorld))};
+            normal = json ? ", " + KV("normal", Join(fields)) : " normal { " + Join(fields) + " }";
+        }
         if (json)
-            return KV("pigment", Join(pig)) + ", " + KV("finish", Join(fin)) + ", " +
+            return KV("pigment", Join(pig)) + normal + ", " + KV("finish", Join(fin)) + ", " +
                    KV("ior", N(o.interior.ior));
-        return "pigment { " + Join(pig) + " } finish { " + Join(fin) + " } ior " +
+        return "pigment { " + Join(pig) + " }" + normal + " finish { " + Join(fin) + " } ior " +
                N(o.interior.ior);
     }
 

@@ -722,6 +722,19 @@ TEST_CASE("normal { } is read as POV-Ray reads it", "[lang]") {
     CheckVec(p, {1, 0, 0});
 }
 
+TEST_CASE("dump shows a normal only where there is one", "[lang]") {
+    Run r = Eval(
+        "sphere { 0, 1 normal { granite 0.4 slope_map { [0 0] [1 1] } } }\n"
+        "sphere { 0, 1 }\n");
+    REQUIRE(r.errors.empty());
+    const std::string text = lang::DumpScene(r.Scene(), false);
+    CHECK(text.find("normal { kind granite amount 0.40000000596046448") != std::string::npos);
+    CHECK(text.find("slope_map 2") != std::string::npos);
+    CHECK(text.find("normal {") == text.rfind("normal {"));  // the second sphere has none
+    CHECK(lang::DumpScene(r.Scene(), true).find("\"normal\": {\"kind\": \"granite\"") !=
+          std::string::npos);
+}
+
 TEST_CASE("#declare deprecated warns at each use, or at the first with once", "[lang]") {
     Run r = Eval(
         "#declare deprecated once \"use New\" Old = 1;\n"
