@@ -33,6 +33,7 @@ constexpr std::string_view kMissingPatterns[] = {
 constexpr std::string_view kMissingModifiers[] = {
     "form", "offset", "solid", "repeat", "exponent", "exterior", "interior", "warp",
     "number_of_sides", "number_of_tiles", "pattern", "max_iteration", "precision", "slice",
+    "df3", "interpolate", "use_alpha", "use_color", "use_colour", "use_index",
 };
 // clang-format on
 
