@@ -330,6 +330,10 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
         } else if (r.AcceptKeyword("quick_color") || r.AcceptKeyword("quick_colour")) {
             // POV-Ray uses it only in low-quality renders (+Q5 and below): read, not drawn.
             r.NextColor("the quick_color");
+        } else if (r.PeekValue(ValueKind::Normal)) {
+            // One nsc does not draw (warned) leaves the texture's normal as it was.
+            if (const auto& n = std::get<std::shared_ptr<const scene::Normal>>(r.Next().value.ref))
+                t.normal = *n;
         } else if (r.PeekValue(ValueKind::Object)) {
             Unsupported(r.Next().loc, "object pattern",
                         "the object pattern is not drawn by nsc yet and is ignored");
@@ -371,7 +375,14 @@ Value Evaluator::BuildInterior(std::vector<Elem>& elems, SourceLoc loc) {
 
 void Evaluator::RunDefault(const Item& item) {
     std::vector<Elem> elems;
-    Expand(item.body, &elems);
+    {
+        readingDefault_ = true;
+        struct Restore {
+            bool& flag;
+            ~Restore() { flag = false; }
+        } restore{readingDefault_};
+        Expand(item.body, &elems);
+    }
     BlockReader r(*this, elems, item.loc, "#default");
     while (!r.AtEnd()) {
         const Elem& el = r.Peek();
@@ -383,7 +394,10 @@ void Evaluator::RunDefault(const Item& item) {
             defaultTexture_.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(v.ref);
         else if (v.kind == ValueKind::Finish)
             defaultTexture_.finish = *std::get<std::shared_ptr<const scene::Finish>>(v.ref);
-        else if (v.kind != ValueKind::None)  // None: an ignored block (normal { }), warned
+        else if (v.kind == ValueKind::Normal) {
+            if (const auto& n = std::get<std::shared_ptr<const scene::Normal>>(v.ref))
+                defaultTexture_.normal = *n;
+        } else if (v.kind != ValueKind::None)  // None: an ignored block, warned
             r.Unexpected();
         r.Next();
     }

@@ -108,6 +108,7 @@ void TransformTexture(scene::Texture& t, const glm::dmat4& m) {
     }
     t.pigment.patternFromWorld = t.pigment.patternFromWorld * glm::inverse(m);
     for (scene::Texture& layer : t.layersBelow) TransformTexture(layer, m);
+    if (t.normal) t.normal->patternFromWorld = t.normal->patternFromWorld * glm::inverse(m);
 }
 
 void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture) {

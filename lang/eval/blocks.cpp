@@ -9,35 +9,19 @@ namespace nsc::lang {
 
 bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
     static const std::set<std::string> ignored = {
-        "normal",
-        "photons",
-        "media",
-        "radiosity",
-        "fog",
-        "sky_sphere",
-        "rainbow",
-        "bounded_by",
-        "clipped_by",
-        "looks_like",
-        "subsurface",
-        "warp",
-        "mm_per_unit",
-        "normal_map",
-        "slope_map",
-        "density_map",
-        "material_map",
-        "image_map",
-        "bump_map",
-        "image_pattern",
-        "density",
-        "irid",
-        "slope",
-        "tiles",
-        "pigment_pattern",
-        "tiling",
-        "pavement",
-        "function",
-        "projected_through",
+        "photons",       "media",
+        "radiosity",     "fog",
+        "sky_sphere",    "rainbow",
+        "bounded_by",    "clipped_by",
+        "looks_like",    "subsurface",
+        "warp",          "mm_per_unit",
+        "density_map",   "material_map",
+        "image_map",     "bump_map",
+        "image_pattern", "density",
+        "irid",          "slope",
+        "tiles",         "pigment_pattern",
+        "tiling",        "pavement",
+        "function",      "projected_through",
         "light_group",
     };
     return ignored.count(kw) > 0;
@@ -68,6 +52,9 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "material"                          ? BlockClass::Material
         : kw == kMapEntry                           ? BlockClass::MapEntry
         : kw == "finish"                            ? BlockClass::Finish
+        : kw == "normal"                            ? BlockClass::Normal
+        : kw == "slope_map"                         ? BlockClass::SlopeMap
+        : kw == "normal_map"                        ? BlockClass::NormalMap
         : kw == "texture"                           ? BlockClass::Texture
         : kw == "interior"                          ? BlockClass::Interior
         : kw == "camera"                            ? BlockClass::Camera
@@ -113,11 +100,28 @@ Value Evaluator::EvalBlock(const Item& block) {
     if (c == BlockClass::Bad) Fail(block.loc, "unknown block '" + Name(keyword) + " { ... }'");
     std::vector<Elem> elems;
     elems.reserve(block.body.size() + 4);
-    // The entries of a pigment_map or texture_map are bodies read as pigments or textures.
+    // The entries of a pigment_map or texture_map are bodies read as pigments or textures;
+    // a normal_map's entries hold normal bodies (`[0.5 bumps scale 2]`), not lists of values:
+    // its direct children know it by normalMapEntries_.
+    const bool normalMapEntry = c == BlockClass::MapEntry && normalMapEntries_;
     const BlockClass entryOf = mapEntryOf_;
-    mapEntryOf_ = c;
-    Expand(block.body, &elems);
-    mapEntryOf_ = entryOf;
+    {
+        mapEntryOf_ = c;
+        const bool outer = normalMapEntries_;
+        normalMapEntries_ = c == BlockClass::NormalMap;
+        struct Restore {
+            bool& flag;
+            bool value;
+            BlockClass& of;
+            BlockClass ofValue;
+            ~Restore() {
+                flag = value;
+                of = ofValue;
+            }
+        } restore{normalMapEntries_, outer, mapEntryOf_, entryOf};
+        Expand(block.body, &elems);
+    }
+    if (normalMapEntry) return BuildNormalMapEntry(elems, block.loc);
     switch (c) {
         case BlockClass::Pigment:
             return BuildPigment(elems, block.loc);
@@ -140,6 +144,20 @@ Value Evaluator::EvalBlock(const Item& block) {
             return BuildList(elems, block.loc);  // [value colour]: its values, in order
         case BlockClass::Finish:
             return BuildFinish(elems, block.loc);
+        case BlockClass::Normal: {
+            // A block nsc ignores inside (bump_map { }, pigment_pattern { }: warned) may have
+            // been its pattern.
+            bool dropped = false;
+            for (const ItemPtr& item : block.body)
+                if (item && item->kind == Item::Kind::Block &&
+                    ClassifyBlock(item->sym) == BlockClass::Ignored)
+                    dropped = true;
+            return BuildNormal(elems, block.loc, dropped);
+        }
+        case BlockClass::SlopeMap:
+            return BuildSlopeMap(elems, block.loc);
+        case BlockClass::NormalMap:
+            return BuildNormalMap(elems, block.loc);
         case BlockClass::Texture:
             return BuildTexture(elems, block.loc);
         case BlockClass::Interior:

@@ -70,6 +70,12 @@ const char* KindName(ValueKind kind) {
             return "an interior_texture";
         case ValueKind::Material:
             return "a material";
+        case ValueKind::Normal:
+            return "a normal";
+        case ValueKind::SlopeMap:
+            return "a slope_map";
+        case ValueKind::NormalMap:
+            return "a normal_map";
     }
     return "a value";
 }

@@ -41,6 +41,9 @@ enum class ValueKind {
     TextureMap,  ///< texture_map { ... }: its entries as given
     InteriorTexture,  ///< interior_texture { ... }: the texture seen from inside
     Material,         ///< material { ... }: a texture, an interior_texture and an interior
+    Normal,           ///< normal { ... }
+    SlopeMap,         ///< slope_map { ... }: its entries as given
+    NormalMap,        ///< normal_map { ... }: its entries as given
 };
 
 const char* KindName(ValueKind kind);
@@ -115,7 +118,9 @@ struct Value {
                  std::shared_ptr<const std::vector<scene::ColorMapEntry>>,
                  std::shared_ptr<const std::vector<scene::PigmentMapEntry>>,
                  std::shared_ptr<const std::vector<scene::TextureMapEntry>>,
-                 std::shared_ptr<const MaterialValue>>
+                 std::shared_ptr<const MaterialValue>, std::shared_ptr<const scene::Normal>,
+                 std::shared_ptr<const std::vector<scene::SlopeMapEntry>>,
+                 std::shared_ptr<const std::vector<scene::NormalMapEntry>>>
         ref;
 
     static Value Float(double f) {

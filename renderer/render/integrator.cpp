@@ -1,4 +1,6 @@
 #include "renderer/render/integrator.h"
+#include "renderer/texture/normal.h"
+#include "renderer/texture/pattern.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +17,20 @@ namespace {
 constexpr double kEpsilon = 1e-10;  // POV-Ray's EPSILON
 constexpr int kMaxContinued = 64;   // straight-through rays do not add trace levels
 constexpr double kRelativeOffset = 1e-9;
+
+// The mirror direction of d about the shading normal n. A tilted normal can send it below
+// the untilted surface (normal `raw`); POV-Ray then reflects about the untilted normal (the
+// ray met the tilt's far side) or mirrors the ray back above it.
+glm::dvec3 Mirror(const glm::dvec3& d, const glm::dvec3& n, const glm::dvec3& raw) {
+    glm::dvec3 r = d - 2.0 * glm::dot(d, n) * n;
+    if (glm::dot(r, raw) < 0.0) {
+        if (glm::dot(r, n) < 0.0)
+            r = d - 2.0 * glm::dot(d, raw) * raw;
+        else
+            r -= 2.0 * glm::dot(r, raw) * raw;
+    }
+    return r;
+}
 
 double MaxComponent(const Rgb& c) {
     return std::max({std::abs(c.x), std::abs(c.y), std::abs(c.z)});
@@ -203,10 +219,11 @@ Rgb Integrator::ShadeTexture(const scene::Texture& t, const texture::TexturePoin
     return mixed;
 }
 
-glm::dvec3 Integrator::LayerNormal(const scene::Texture& /*layer*/,
-                                   const texture::TexturePoint& /*at*/,
+glm::dvec3 Integrator::LayerNormal(const scene::Texture& layer, const texture::TexturePoint& at,
                                    const glm::dvec3& rawNormal) const {
-    return rawNormal;
+    // The layer's normal tilts the shading normal before lighting, refraction and reflection
+    // (POV-Ray's Perturb_Normal); the pigment still sees the untilted one.
+    return layer.normal ? texture::PerturbNormal(*layer.normal, at, rawNormal) : rawNormal;
 }
 
 Rgb Integrator::LightLayer(const scene::Texture& layer, const scene::Color& pigment,
@@ -294,17 +311,20 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
             transmitted = Trace(next, s.level, s.weight * w1, s.continued + 1, s.counters, &hit);
         } else {
             const glm::dvec3& n = topNormal;
+            // A tilted normal may face away from the ray: POV-Ray refracts about its reverse.
             double cosI = -glm::dot(d, n);
+            const glm::dvec3 towards = cosI < 0.0 ? -n : n;
+            cosI = std::abs(cosI);
             double k = 1.0 + ratio * ratio * (cosI * cosI - 1.0);
             if (k < 0.0) {
                 tir = true;
                 s.counters.reflection++;
-                glm::dvec3 r = glm::normalize(d + 2.0 * cosI * n);
+                glm::dvec3 r = glm::normalize(Mirror(d, n, s.n));
                 math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
                 transmitted = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit);
             } else {
                 s.counters.refraction++;
-                glm::dvec3 t = glm::normalize(ratio * d + (ratio * cosI - std::sqrt(k)) * n);
+                glm::dvec3 t = glm::normalize(ratio * d + (ratio * cosI - std::sqrt(k)) * towards);
                 math::Ray next{OffsetOrigin(p, hit.ng, t, hit.errorBound), t};
                 transmitted = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit);
             }
@@ -320,7 +340,7 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
         Rgb reflection = ToRgb(layerAt(i).finish.reflection);
         if (MaxComponent(reflection) <= 0.0) continue;
         s.counters.reflection++;
-        glm::dvec3 r = d - 2.0 * glm::dot(d, n) * n;
+        glm::dvec3 r = Mirror(d, n, s.n);
         // A shading normal can mirror the ray into the surface; POV-Ray then reflects about
         // the geometric normal instead.
         glm::dvec3 ngv = glm::dot(hit.ng, d) > 0 ? -hit.ng : hit.ng;
