@@ -4,6 +4,7 @@
 # Depends on the scene description, and on nsc_noise: the language needs POV-Ray's noise while
 # parsing, as POV-Ray's parser does (vturbulence()).
 add_library(nsc_lang STATIC
+            build/atmosphere.cpp
             build/builders.cpp
             build/camera.cpp
             build/geometry_limits.cpp

@@ -13,9 +13,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "photons",
         "media",
         "radiosity",
-        "fog",
-        "sky_sphere",
-        "rainbow",
         "bounded_by",
         "clipped_by",
         "looks_like",
@@ -75,6 +72,9 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "transform"                         ? BlockClass::Transform
         : kw == "global_settings"                   ? BlockClass::GlobalSettings
         : kw == "background"                        ? BlockClass::Background
+        : kw == "sky_sphere"                        ? BlockClass::SkySphere
+        : kw == "fog"                               ? BlockClass::Fog
+        : kw == "rainbow"                           ? BlockClass::Rainbow
         : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection")
             ? BlockClass::List
         : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
@@ -138,6 +138,12 @@ Value Evaluator::EvalBlock(const Item& block) {
         case BlockClass::Background:
             BuildBackground(elems, block.loc);
             return Value{};
+        case BlockClass::SkySphere:
+            return BuildSkySphere(elems, block.loc);
+        case BlockClass::Fog:
+            return BuildFog(elems, block.loc);
+        case BlockClass::Rainbow:
+            return BuildRainbow(elems, block.loc);
         case BlockClass::List:
             return BuildList(elems, block.loc);
         case BlockClass::Spline:

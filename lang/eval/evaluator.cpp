@@ -62,6 +62,12 @@ const char* KindName(ValueKind kind) {
             return "a function";
         case ValueKind::ColorMap:
             return "a color_map";
+        case ValueKind::SkySphere:
+            return "a sky_sphere";
+        case ValueKind::Fog:
+            return "a fog";
+        case ValueKind::Rainbow:
+            return "a rainbow";
     }
     return "a value";
 }
@@ -260,6 +266,11 @@ void Evaluator::TopLevel(std::vector<Elem>& elems) {
                 cameraSet_ = true;
                 break;
             }
+            case ValueKind::SkySphere:
+            case ValueKind::Fog:
+            case ValueKind::Rainbow:
+                AddAtmosphere(el);
+                break;
             default:
                 Fail(el.loc, std::string(KindName(v.kind)) +
                                  " is not allowed at top level (expected an object, light, "

@@ -156,6 +156,12 @@ class Evaluator {
     scene::Pattern BuildPattern(std::vector<Elem>& elems, SourceLoc loc, std::string* unevaluated);
     void BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc);
     void BuildBackground(std::vector<Elem>& elems, SourceLoc loc);
+    // sky_sphere, fog and rainbow (lang/build/atmosphere.cpp); AddAtmosphere puts one, given
+    // at top level, into the scene.
+    Value BuildSkySphere(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildFog(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildRainbow(std::vector<Elem>& elems, SourceLoc loc);
+    void AddAtmosphere(const Elem& el);
     /// #default: the texture, pigment or finish later textures and objects start from.
     void RunDefault(const Item& item);
     // ---- #fopen, #fclose, #read, #write (file_directives.cpp) ----
@@ -212,6 +218,9 @@ class Evaluator {
         Transform,
         GlobalSettings,
         Background,
+        SkySphere,
+        Fog,
+        Rainbow,
         List,
         Object,
         Bad,

@@ -32,11 +32,14 @@ enum class ValueKind {
     Camera,
     Transform,
     Macro,
-    Ignored,   ///< a declared block nsc ignores (normal, color_map, ...): using it does nothing
-    File,      ///< a file opened by #fopen
-    Spline,    ///< spline { ... }, called as S(t)
-    Function,  ///< function { ... } compiled: a scene::FunctionProgram, called as F(x, y, z)
-    ColorMap,  ///< color_map { ... }: its entries as given
+    Ignored,    ///< a declared block nsc ignores (normal, color_map, ...): using it does nothing
+    File,       ///< a file opened by #fopen
+    Spline,     ///< spline { ... }, called as S(t)
+    Function,   ///< function { ... } compiled: a scene::FunctionProgram, called as F(x, y, z)
+    ColorMap,   ///< color_map { ... }: its entries as given
+    SkySphere,  ///< sky_sphere { ... } (lang/build/atmosphere.cpp)
+    Fog,        ///< fog { ... }
+    Rainbow,    ///< rainbow { ... }
 };
 
 const char* KindName(ValueKind kind);
@@ -100,7 +103,9 @@ struct Value {
                  std::shared_ptr<const scene::Interior>, std::shared_ptr<const CameraValue>,
                  std::shared_ptr<const glm::dmat4>, const Item*, std::shared_ptr<SceneFile>,
                  std::shared_ptr<const SplineValue>, std::shared_ptr<const scene::FunctionProgram>,
-                 std::shared_ptr<const std::vector<scene::ColorMapEntry>>>
+                 std::shared_ptr<const std::vector<scene::ColorMapEntry>>,
+                 std::shared_ptr<const scene::SkySphere>, std::shared_ptr<const scene::Fog>,
+                 std::shared_ptr<const scene::Rainbow>>
         ref;
 
     static Value Float(double f) {

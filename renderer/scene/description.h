@@ -359,12 +359,66 @@ struct Settings {
     NurbsMethod secondaryMethod = NurbsMethod::Default;  ///< shadow, reflection, refraction rays
 };
 
+// ---- the atmosphere: what a ray meets besides objects (renderer/atmosphere/) ----
+
+/// \brief POV-Ray's sky_sphere: the colour of a ray that misses every object, a function of its
+/// direction alone.
+struct SkySphere {
+    /// In the order given. POV-Ray composes them from the last to the first: the last one is
+    /// outermost, and what it lets through (filter, transmit) shows the ones before it, then
+    /// the background.
+    std::vector<Pigment> pigments;
+    Color emission{1, 1, 1};  ///< scales every pigment's colour
+    /// The inverse of the sky sphere's transforms: the unit ray direction, taken as a point,
+    /// is mapped by it before the pigments are evaluated (a translation moves that point too).
+    glm::dmat4 skyFromWorld{1.0};
+};
+
+/// \brief One of POV-Ray's fogs (they combine: attenuations multiply, colours add).
+struct Fog {
+    /// fog_type: 1 constant, 2 ground fog; POV-Ray warns of other numbers and draws them as
+    /// constant fog, so the number is kept as given.
+    int type = 1;
+    double distance = 0;     ///< the distance at which 1/e of the light is left; 0: no fog
+    Color color{};           ///< filter tints what passes through, transmit is the least left
+    double offset = 0;       ///< ground fog: fog_offset, the height below which it is dense
+    double altitude = 0;     ///< ground fog: fog_alt, how fast it thins above the offset
+    glm::dvec3 up{0, 1, 0};  ///< unit; the direction ground fog's heights are measured along
+    /// turbulence: the density varies with POV-Ray's Turbulence() at the middle of the ray,
+    /// scaled component-wise by `turbulence`.
+    bool turbulent = false;
+    glm::dvec3 turbulence{0};
+    double turbDepth = 0.5;
+    int octaves = 6;
+    double omega = 0.5, lambda = 2.0;
+};
+
+/// \brief One of POV-Ray's rainbows, resolved as its parser leaves it (angles in radians).
+struct Rainbow {
+    glm::dvec3 antisolar{0, 0, 1};  ///< unit: `direction`, away from the sun
+    glm::dvec3 up{0, 1, 0};         ///< unit, perpendicular to antisolar
+    glm::dvec3 right{1, 0, 0};      ///< unit, up x antisolar
+    double angle = 0;               ///< where the colour map starts: (angle - width/2), in radians
+    double width = 0;       ///< the angular width the colour map spans, radians; 0: no rainbow
+    double distance = 1e7;  ///< POV-Ray's MAX_DISTANCE by default; 0: no rainbow
+    double jitter = 0;
+    /// Half the arc's angle, and where its fading starts, in radians (POV-Ray's arc_angle
+    /// default is 180 taken as radians: a full circle).
+    double arcAngle = 180.0, falloffAngle = 180.0, falloffWidth = 0;
+    /// The colours across the band, index 0 at the inner edge; empty: no rainbow (POV-Ray
+    /// draws none without a color_map).
+    std::vector<ColorMapEntry> colorMap;
+};
+
 /// \brief Everything the renderer needs; produced by the evaluator.
 struct Description {
     Camera camera{};
     std::vector<Light> lights;
     std::vector<Object> objects;  ///< top level, in source order: the object index is the position
     Settings settings{};
+    std::optional<SkySphere> skySphere;  ///< the last sky_sphere of the scene
+    std::vector<Fog> fogs;               ///< in source order
+    std::vector<Rainbow> rainbows;       ///< in source order
 };
 
 }  // namespace nsc::scene
