@@ -136,6 +136,10 @@ add_library(nsc_render STATIC
             methods/seedmap/seed_rasterizer.cpp
             methods/seedmap/seedmap_method.cpp
             methods/start_root.cpp
+            atmosphere/atmosphere.cpp
+            atmosphere/fog.cpp
+            atmosphere/rainbow.cpp
+            atmosphere/sky_sphere.cpp
             render/camera.cpp
             render/integrator.cpp
             render/probe.cpp

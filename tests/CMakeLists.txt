@@ -42,6 +42,7 @@ set(NSC_LANG_TESTS ${NSC_ROOT}/lang/lang_test.cpp ${NSC_ROOT}/lang/io/scene_file
     ${NSC_ROOT}/lang/build/atmosphere_test.cpp)
 set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/accel/bvh_test.cpp
+    ${NSC_ROOT}/renderer/atmosphere/atmosphere_test.cpp
     ${NSC_ROOT}/renderer/accuracy/accuracy_test.cpp
     ${NSC_ROOT}/renderer/function/internal_functions_test.cpp
     ${NSC_ROOT}/renderer/image/image_io_test.cpp

@@ -1,4 +1,5 @@
 #include "renderer/render/integrator.h"
+#include "renderer/atmosphere/atmosphere.h"
 #include "renderer/texture/pattern.h"
 
 #include <algorithm>
@@ -52,8 +53,10 @@ PrimaryResult Integrator::TracePrimary(const math::Ray& ray, double x, double y,
     shapes::SurfaceHit hit;
     bool found = PrimaryHit(ray, x, y, &hit);
     if (!found) {
-        result.color = ToRgb(scene_.settings.background);
-        result.alpha = 0.0;
+        const atmosphere::RayColor c =
+            AtmosphereOf(ray, atmosphere::kMissDepth, MissColor(ray.direction));
+        result.color = c.rgb;
+        result.alpha = 1.0 - c.transmit;
         return result;
     }
     result.hit = true;
@@ -62,7 +65,25 @@ PrimaryResult Integrator::TracePrimary(const math::Ray& ray, double x, double y,
     // Level 0 is the camera ray; shading happens at level 1, as POV-Ray counts.
     if (scene_.settings.maxTraceLevel <= 0) return result;
     result.color = Shade(hit, ray, 1, 1.0, 0, counters);
+    if (atmosphere::HasAtmosphere(scene_)) {
+        const atmosphere::RayColor c = AtmosphereOf(ray, hit.t, {result.color, 0.0});
+        result.color = c.rgb;
+        result.alpha = 1.0 - c.transmit;
+    }
     return result;
+}
+
+atmosphere::RayColor Integrator::MissColor(const glm::dvec3& direction) const {
+    return atmosphere::MissColor(scene_, glm::normalize(direction));
+}
+
+atmosphere::RayColor Integrator::AtmosphereOf(const math::Ray& ray, double t,
+                                              atmosphere::RayColor color) const {
+    if (!atmosphere::HasAtmosphere(scene_)) return color;
+    // The atmosphere measures the ray in world units along a unit direction.
+    const double length = glm::length(ray.direction);
+    const double depth = t == atmosphere::kMissDepth ? t : t * length;
+    return atmosphere::ApplyAtmosphere(scene_, ray.origin, ray.direction / length, depth, color);
 }
 
 namespace {
@@ -84,10 +105,11 @@ Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int contin
     const shapes::RayQuery start = from ? StartingAt(*from) : shapes::RayQuery{};
     if (!geometry_.Intersect(ray, 0.0, math::kInfinity, &hit, false, &start)) {
         if (hitOut) *hitOut = false;
-        return ToRgb(scene_.settings.background);
+        return AtmosphereOf(ray, atmosphere::kMissDepth, MissColor(ray.direction)).rgb;
     }
     if (hitOut) *hitOut = true;
-    return Shade(hit, ray, continued > 0 ? level : level + 1, weight, continued, counters);
+    const Rgb c = Shade(hit, ray, continued > 0 ? level : level + 1, weight, continued, counters);
+    return AtmosphereOf(ray, hit.t, {c, 0.0}).rgb;
 }
 
 Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 
+#include "renderer/atmosphere/atmosphere.h"
 #include "renderer/math/ray.h"
 #include "renderer/render/scene_geometry.h"
 #include "renderer/render/shading.h"
@@ -55,6 +56,13 @@ class Integrator {
     Rgb LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,
                       const glm::dvec3& toLight, double distance, int level,
                       RayCounters& counters) const;
+
+    /// The colour of a ray that hits nothing: the sky sphere over the background.
+    atmosphere::RayColor MissColor(const glm::dvec3& direction) const;
+    /// `color` after the rainbows and fogs along `ray` up to its parameter `t`
+    /// (atmosphere::kMissDepth for a ray that hit nothing).
+    atmosphere::RayColor AtmosphereOf(const math::Ray& ray, double t,
+                                      atmosphere::RayColor color) const;
 
     const SceneGeometry& geometry_;
     const scene::Description& scene_;

@@ -1,0 +1,51 @@
+#include "renderer/atmosphere/sky_sphere.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/vec4.hpp>
+
+#include "renderer/texture/pattern.h"
+
+namespace nsc::atmosphere {
+
+namespace {
+
+glm::dvec3 Rgb(const scene::Color& c) {
+    return {c.r, c.g, c.b};
+}
+
+// POV-Ray's colour greyscale weights (colour.h).
+double Grey(const glm::dvec3& c) {
+    return 0.297 * c.x + 0.589 * c.y + 0.114 * c.z;
+}
+
+}  // namespace
+
+glm::dvec3 SkyPoint(const scene::SkySphere& sky, const glm::dvec3& direction) {
+    return glm::dvec3(sky.skyFromWorld * glm::dvec4(direction, 1.0));
+}
+
+RayColor SkyColor(const scene::SkySphere* sky, const scene::Color& background,
+                  const glm::dvec3& direction, int noiseGenerator) {
+    RayColor out;
+    // The background alone is all see-through (exactly: the greyscale weights of white add
+    // up to 1 only within rounding).
+    if (!sky) return {Rgb(background), 1.0};
+    glm::dvec3 through(1.0);  // what the layers so far let pass, per channel
+    {
+        const glm::dvec3 p = SkyPoint(*sky, direction);
+        const glm::dvec3 emission = Rgb(sky->emission);
+        for (auto it = sky->pigments.rbegin(); it != sky->pigments.rend(); ++it) {
+            const scene::Color c = texture::EvaluatePigment(*it, p, noiseGenerator);
+            const double opacity = 1.0 - c.filter - c.transmit;
+            out.rgb += Rgb(c) * opacity * through * emission;
+            through *= Rgb(c) * c.filter + glm::dvec3(c.transmit);
+        }
+    }
+    out.rgb += Rgb(background) * through;
+    out.transmit = std::min(1.0, std::fabs(Grey(through)));
+    return out;
+}
+
+}  // namespace nsc::atmosphere
