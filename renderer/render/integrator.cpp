@@ -103,13 +103,17 @@ Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int contin
     if (weight < adcBailout_ || continued > kMaxContinued) return Rgb(0.0);
     shapes::SurfaceHit hit;
     const shapes::RayQuery start = from ? StartingAt(*from) : shapes::RayQuery{};
+    // A ray that leaves a surface against its outward normal travels inside the object, which
+    // POV-Ray's objects (not hollow by default) keep free of atmosphere.
+    const bool inside = from && glm::dot(ray.direction, from->ng) < 0.0;
     if (!geometry_.Intersect(ray, 0.0, math::kInfinity, &hit, false, &start)) {
         if (hitOut) *hitOut = false;
-        return AtmosphereOf(ray, atmosphere::kMissDepth, MissColor(ray.direction)).rgb;
+        const atmosphere::RayColor sky = MissColor(ray.direction);
+        return inside ? sky.rgb : AtmosphereOf(ray, atmosphere::kMissDepth, sky).rgb;
     }
     if (hitOut) *hitOut = true;
     const Rgb c = Shade(hit, ray, continued > 0 ? level : level + 1, weight, continued, counters);
-    return AtmosphereOf(ray, hit.t, {c, 0.0}).rgb;
+    return inside ? c : AtmosphereOf(ray, hit.t, {c, 0.0}).rgb;
 }
 
 Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,
