@@ -33,7 +33,10 @@ Result RunHere(std::string text, const std::string& name, const std::string& pat
     result.warnings = diags.WarningCount();
     result.parseSeconds = ev.parseSeconds;
     result.evaluateSeconds = std::chrono::duration<double>(t1 - t0).count() - ev.parseSeconds;
-    if (result.errors == 0) result.scene = std::move(ev.Scene());
+    if (result.errors == 0) {
+        ev.FinishAtmosphere();
+        result.scene = std::move(ev.Scene());
+    }
     for (int i = 0; i < sources.Count(); ++i)
         if (!sources.File(i).path.empty()) result.filesRead.push_back(sources.File(i).path);
     return result;

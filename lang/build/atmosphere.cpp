@@ -212,4 +212,11 @@ void Evaluator::AddAtmosphere(const Elem& el) {
     }
 }
 
+void Evaluator::FinishAtmosphere() {
+    // POV-Ray picks the sky's composition by the language version in force when the scene
+    // ends (its scene data keeps the last #version; without any, it assumes 3.62).
+    if (scene_.skySphere)
+        scene_.skySphere->legacyLayers = !versionGiven_ || languageVersion_ < 3.7 - 1e-9;
+}
+
 }  // namespace nsc::lang

@@ -134,3 +134,12 @@ TEST_CASE("rainbow: resolved as POV-Ray's parser leaves it", "[lang][atmosphere]
     CHECK(e.rainbows.at(0).distance == 1e7);
     CHECK(e.rainbows.at(0).colorMap.empty());
 }
+
+TEST_CASE("sky_sphere: the scene's last #version picks the composition", "[lang][atmosphere]") {
+    CHECK_FALSE(Read("#version 3.7; sky_sphere { pigment { rgb 1 } }").skySphere->legacyLayers);
+    CHECK(Read("#version 3.6; sky_sphere { pigment { rgb 1 } }").skySphere->legacyLayers);
+    CHECK(Read("#version 3.7; sky_sphere { pigment { rgb 1 } } #version 3.5;")
+              .skySphere->legacyLayers);
+    // Without any #version POV-Ray assumes 3.62.
+    CHECK(Read("sky_sphere { pigment { rgb 1 } }").skySphere->legacyLayers);
+}

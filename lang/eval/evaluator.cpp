@@ -404,6 +404,7 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
             return Flow::Normal;
         case Item::Kind::Version: {
             languageVersion_ = EvalFloat(*item.expr);
+            versionGiven_ = true;
             return Flow::Normal;
         }
         case Item::Kind::Debug: {

@@ -52,6 +52,8 @@ class Evaluator {
     /// Declares NAME = VALUE (a float, vector or string expression) before the scene runs.
     bool Define(const std::string& name, const std::string& valueText);
     scene::Description& Scene() { return scene_; }
+    /// What the atmosphere takes from the whole scene once it is read (lang/build/atmosphere.cpp).
+    void FinishAtmosphere();
     double parseSeconds = 0;
 
     // ---- used by the builders (objects.cpp) and built-ins (builtins.cpp) ----
@@ -278,6 +280,7 @@ class Evaluator {
 
   private:
     double languageVersion_ = 3.7;
+    bool versionGiven_ = false;  ///< a #version was run (POV-Ray assumes 3.62 without one)
 
   public:
     // random streams (POV-Ray 3.7's generator)

@@ -233,3 +233,25 @@ TEST_CASE("rainbow: jitter is a function of the direction", "[atmosphere]") {
     CHECK(a.rgb.x == b.rgb.x);
     CHECK(a.rgb.x != Approx(0.5));  // moved off the middle
 }
+
+TEST_CASE("sky sphere: POV-Ray 3.6's composition for older scenes", "[atmosphere]") {
+    scene::SkySphere sky;
+    scene::Pigment under;
+    under.color1 = {0.2, 0.4, 0.6};
+    scene::Pigment over;
+    over.color1 = {1, 0.5, 0.0, 0.5, 0.25};
+    sky.pigments = {under, over};
+    sky.emission = {2, 1, 1};
+    sky.legacyLayers = true;
+    const scene::Color bg{0.9, 0.9, 0.9};
+    const RayColor c = SkyColor(&sky, bg, {0, 0, 1}, 2);
+    // over: opacity 0.25; then the opaque one, scaled by over's filter + transmit (0.75), not
+    // by its filtered colour; the background through the product (filter and transmit 0).
+    CHECK(c.rgb.x == Approx((1 * 0.25 + 0.2 * 0.75) * 2));
+    CHECK(c.rgb.y == Approx(0.5 * 0.25 + 0.4 * 0.75));
+    CHECK(c.rgb.z == Approx(0.6 * 0.75));
+    // A see-through layer alone: the background through filter * colour + transmit.
+    sky.pigments = {over};
+    const RayColor d = SkyColor(&sky, bg, {0, 0, 1}, 2);
+    CHECK(d.rgb.y == Approx(0.5 * 0.25 + 0.9 * (0.5 * 0.5 + 0.25)));
+}

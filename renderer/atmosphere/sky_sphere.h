@@ -22,4 +22,11 @@ glm::dvec3 SkyPoint(const scene::SkySphere& sky, const glm::dvec3& direction);
 RayColor SkyColor(const scene::SkySphere* sky, const scene::Color& background,
                   const glm::dvec3& direction, int noiseGenerator);
 
+/// The same for a scene of #version before 3.7 (sky.legacyLayers), as POV-Ray 3.7 keeps 3.6's
+/// composition for them: from the last pigment, each adds its colour times its opacity times
+/// the summed filter and transmit of the product of the layers above; emission scales the sum;
+/// the background shows through that product's filter * colour + transmit.
+RayColor LegacySkyColor(const scene::SkySphere& sky, const scene::Color& background,
+                        const glm::dvec3& direction, int noiseGenerator);
+
 }  // namespace nsc::atmosphere

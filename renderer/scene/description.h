@@ -372,6 +372,10 @@ struct SkySphere {
     /// The inverse of the sky sphere's transforms: the unit ray direction, taken as a point,
     /// is mapped by it before the pigments are evaluated (a translation moves that point too).
     glm::dmat4 skyFromWorld{1.0};
+    /// A scene of #version before 3.7: POV-Ray then composes the layers as 3.6 did (each
+    /// layer's opacity scaled by the summed filter and transmit of those above, the background
+    /// seen through their product) instead of as a layered texture.
+    bool legacyLayers = false;
 };
 
 /// \brief One of POV-Ray's fogs (they combine: attenuations multiply, colours add).
