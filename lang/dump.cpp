@@ -237,7 +237,45 @@ std::string DumpSceneHere(const scene::Description& scene, bool json) {
         if (json) w.out << (i ? ",\n  " : "\n  ");
         w.Object(scene.objects[i], std::to_string(i), 0);
     }
-    if (json) w.out << "]}\n";
+    // The atmosphere, when the scene has one (lang/build/atmosphere.cpp reads it).
+    std::vector<std::pair<std::string, std::vector<std::string>>> atmosphere;
+    if (scene.skySphere) {
+        const scene::SkySphere& k = *scene.skySphere;
+        atmosphere.push_back({"sky_sphere",
+                              {w.KV("pigments", std::to_string(k.pigments.size())),
+                               w.KV("emission", w.C(k.emission)),
+                               w.KV("legacy_layers", k.legacyLayers ? "true" : "false")}});
+    }
+    for (const scene::Fog& f : scene.fogs)
+        atmosphere.push_back(
+            {"fog",
+             {w.KV("type", std::to_string(f.type)), w.KV("distance", N(f.distance)),
+              w.KV("color", w.C(f.color)), w.KV("offset", N(f.offset)), w.KV("alt", N(f.altitude)),
+              w.KV("up", w.V3(f.up)),
+              w.KV("turbulence", f.turbulent ? w.V3(f.turbulence) : (json ? "null" : "none"))}});
+    for (const scene::Rainbow& r : scene.rainbows)
+        atmosphere.push_back(
+            {"rainbow",
+             {w.KV("direction", w.V3(r.antisolar)), w.KV("up", w.V3(r.up)),
+              w.KV("angle", N(r.angle)), w.KV("width", N(r.width)), w.KV("distance", N(r.distance)),
+              w.KV("jitter", N(r.jitter)), w.KV("arc_angle", N(r.arcAngle)),
+              w.KV("falloff_angle", N(r.falloffAngle)),
+              w.KV("colors", std::to_string(r.colorMap.size()))}});
+    if (json) {
+        w.out << "]";
+        if (!atmosphere.empty()) {
+            w.out << ",\n \"atmosphere\": [";
+            for (std::size_t i = 0; i < atmosphere.size(); ++i) {
+                std::vector<std::string> p = atmosphere[i].second;
+                p.insert(p.begin(), w.KV("kind", w.Q(atmosphere[i].first)));
+                w.out << (i ? ",\n  " : "\n  ") << w.Join(p);
+            }
+            w.out << "]";
+        }
+        w.out << "}\n";
+    } else {
+        for (const auto& [kind, p] : atmosphere) w.out << kind << " " << w.Join(p) << "\n";
+    }
     return w.out.str();
 }
 }  // namespace
