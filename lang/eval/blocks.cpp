@@ -9,20 +9,12 @@ namespace nsc::lang {
 
 bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
     static const std::set<std::string> ignored = {
-        "photons",       "media",
-        "radiosity",     "fog",
-        "sky_sphere",    "rainbow",
-        "bounded_by",    "clipped_by",
-        "looks_like",    "subsurface",
-        "warp",          "mm_per_unit",
-        "density_map",   "material_map",
-        "image_map",     "bump_map",
-        "image_pattern", "density",
-        "irid",          "slope",
-        "tiles",         "pigment_pattern",
-        "tiling",        "pavement",
-        "function",      "projected_through",
-        "light_group",
+        "photons",     "media",         "radiosity",         "bounded_by",
+        "clipped_by",  "looks_like",    "subsurface",        "warp",
+        "mm_per_unit", "density_map",   "material_map",      "image_map",
+        "bump_map",    "image_pattern", "density",           "irid",
+        "slope",       "tiles",         "pigment_pattern",   "tiling",
+        "pavement",    "function",      "projected_through", "light_group",
     };
     return ignored.count(kw) > 0;
 }
@@ -61,6 +53,9 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "transform"                         ? BlockClass::Transform
         : kw == "global_settings"                   ? BlockClass::GlobalSettings
         : kw == "background"                        ? BlockClass::Background
+        : kw == "sky_sphere"                        ? BlockClass::SkySphere
+        : kw == "fog"                               ? BlockClass::Fog
+        : kw == "rainbow"                           ? BlockClass::Rainbow
         : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection")
             ? BlockClass::List
         : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
@@ -172,6 +167,12 @@ Value Evaluator::EvalBlock(const Item& block) {
         case BlockClass::Background:
             BuildBackground(elems, block.loc);
             return Value{};
+        case BlockClass::SkySphere:
+            return BuildSkySphere(elems, block.loc);
+        case BlockClass::Fog:
+            return BuildFog(elems, block.loc);
+        case BlockClass::Rainbow:
+            return BuildRainbow(elems, block.loc);
         case BlockClass::List:
             return BuildList(elems, block.loc);
         case BlockClass::Spline:

@@ -76,6 +76,12 @@ const char* KindName(ValueKind kind) {
             return "a slope_map";
         case ValueKind::NormalMap:
             return "a normal_map";
+        case ValueKind::SkySphere:
+            return "a sky_sphere";
+        case ValueKind::Fog:
+            return "a fog";
+        case ValueKind::Rainbow:
+            return "a rainbow";
     }
     return "a value";
 }
@@ -274,6 +280,11 @@ void Evaluator::TopLevel(std::vector<Elem>& elems) {
                 cameraSet_ = true;
                 break;
             }
+            case ValueKind::SkySphere:
+            case ValueKind::Fog:
+            case ValueKind::Rainbow:
+                AddAtmosphere(el);
+                break;
             default:
                 Fail(el.loc, std::string(KindName(v.kind)) +
                                  " is not allowed at top level (expected an object, light, "
@@ -407,6 +418,7 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
             return Flow::Normal;
         case Item::Kind::Version: {
             languageVersion_ = EvalFloat(*item.expr);
+            versionGiven_ = true;
             return Flow::Normal;
         }
         case Item::Kind::Debug: {

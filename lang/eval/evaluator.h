@@ -52,6 +52,8 @@ class Evaluator {
     /// Declares NAME = VALUE (a float, vector or string expression) before the scene runs.
     bool Define(const std::string& name, const std::string& valueText);
     scene::Description& Scene() { return scene_; }
+    /// What the atmosphere takes from the whole scene once it is read (lang/build/atmosphere.cpp).
+    void FinishAtmosphere();
     double parseSeconds = 0;
 
     // ---- used by the builders (objects.cpp) and built-ins (builtins.cpp) ----
@@ -174,6 +176,12 @@ class Evaluator {
     scene::Pattern BuildPattern(std::vector<Elem>& elems, SourceLoc loc, std::string* unevaluated);
     void BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc);
     void BuildBackground(std::vector<Elem>& elems, SourceLoc loc);
+    // sky_sphere, fog and rainbow (lang/build/atmosphere.cpp); AddAtmosphere puts one, given
+    // at top level, into the scene.
+    Value BuildSkySphere(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildFog(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildRainbow(std::vector<Elem>& elems, SourceLoc loc);
+    void AddAtmosphere(const Elem& el);
     /// #default: the texture, pigment or finish later textures and objects start from.
     void RunDefault(const Item& item);
     // ---- #fopen, #fclose, #read, #write (file_directives.cpp) ----
@@ -237,6 +245,9 @@ class Evaluator {
         Transform,
         GlobalSettings,
         Background,
+        SkySphere,
+        Fog,
+        Rainbow,
         List,
         Object,
         Bad,
@@ -297,6 +308,7 @@ class Evaluator {
 
   private:
     double languageVersion_ = 3.7;
+    bool versionGiven_ = false;  ///< a #version was run (POV-Ray assumes 3.62 without one)
 
   public:
     // random streams (POV-Ray 3.7's generator)

@@ -44,6 +44,9 @@ enum class ValueKind {
     Normal,           ///< normal { ... }
     SlopeMap,         ///< slope_map { ... }: its entries as given
     NormalMap,        ///< normal_map { ... }: its entries as given
+    SkySphere,        ///< sky_sphere { ... } (lang/build/atmosphere.cpp)
+    Fog,              ///< fog { ... }
+    Rainbow,          ///< rainbow { ... }
 };
 
 const char* KindName(ValueKind kind);
@@ -120,7 +123,9 @@ struct Value {
                  std::shared_ptr<const std::vector<scene::TextureMapEntry>>,
                  std::shared_ptr<const MaterialValue>, std::shared_ptr<const scene::Normal>,
                  std::shared_ptr<const std::vector<scene::SlopeMapEntry>>,
-                 std::shared_ptr<const std::vector<scene::NormalMapEntry>>>
+                 std::shared_ptr<const std::vector<scene::NormalMapEntry>>,
+                 std::shared_ptr<const scene::SkySphere>, std::shared_ptr<const scene::Fog>,
+                 std::shared_ptr<const scene::Rainbow>>
         ref;
 
     static Value Float(double f) {
