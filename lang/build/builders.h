@@ -154,6 +154,10 @@ void TransformTexture(scene::Texture& t, const glm::dmat4& m);
 /// top first, then its layers, then the stack's. A pattern of textures is no layer: one found
 /// among the layers is warned about and kept alone (on top) or dropped (below).
 void LayerTexture(Evaluator& ev, SourceLoc at, scene::Texture& stack, const scene::Texture& top);
+/// The entries of the pigment's (texture's) map that left their value out: weight 1 in an
+/// average map, else the error POV-Ray gives, at `at` (texture_maps.cpp).
+void CheckMapValues(Evaluator& ev, scene::Pigment& p, SourceLoc at);
+void CheckMapValues(Evaluator& ev, scene::Texture& t, SourceLoc at);
 /// The pattern keyword (scene::kPatternNames) next in `r`, or null.
 const scene::PatternName* PeekPatternName(Evaluator& ev, BlockReader& r);
 /// checker, hexagon and brick: patterns whose value is the index of a block.

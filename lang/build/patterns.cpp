@@ -4,7 +4,9 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "lang/build/builders.h"
@@ -61,6 +63,25 @@ bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
             case Kind::Spiral2:
                 p.arms = static_cast<int>(r.NextFloat("the number of arms"));
                 break;
+            case Kind::Slope: {
+                // `slope <dir>` or `slope { <dir> [, low, high] }` (a list block).
+                const SourceLoc at = r.HereLoc();
+                const Value& v = r.NextValue("the slope direction");
+                const std::vector<Value> list =
+                    v.kind == ValueKind::Array ? v.Arr()->elems : std::vector<Value>{v};
+                if (list.empty() || !list[0].IsNumeric())
+                    ev.Fail(at, "slope: needs a direction vector: slope { <dir> [, low, high] }");
+                const glm::dvec3 dir =
+                    list[0].n == 1 ? glm::dvec3(list[0].num[0]) : list[0].AsVec3();
+                if (!(glm::length(dir) > 0.0))
+                    ev.Fail(at, "slope: the direction must not be the zero vector");
+                p.slopeDirection = glm::normalize(dir);
+                if (list.size() >= 3 && list[1].IsNumeric() && list[2].IsNumeric()) {
+                    p.slopeLow = list[1].num[0];
+                    p.slopeHigh = list[2].num[0];
+                }
+                break;
+            }
             case Kind::Checker:
             case Kind::Hexagon:
             case Kind::Brick:

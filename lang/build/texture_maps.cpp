@@ -1,5 +1,7 @@
 // pigment_map and texture_map: maps whose entries are pigments or textures, as POV-Ray's
 // Parse_Blend_Map reads them (entries kept in the order given, neither sorted nor checked).
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "lang/build/builders.h"
@@ -15,18 +17,18 @@ const char* MapName(bool isTexture) {
 }  // namespace
 
 // `[value BODY]`: the value, then a pigment's or a texture's body (`[0.3 Jade]`,
-// `[0.5 wood scale 0.2]`, `[0 pigment {P} finish {F}]` in a texture_map).
+// `[0.5 wood scale 0.2]`, `[0 pigment {P} finish {F}]` in a texture_map). The value may be left
+// out in an average map only (its weight is then 1); which map it is is known when a pigment or
+// texture takes it (CheckMapValues), so a missing value is kept as NaN until then.
 Value Evaluator::BuildMapEntry(std::vector<Elem>& elems, SourceLoc loc, bool isTexture) {
-    const std::string map = MapName(isTexture);
-    if (elems.empty() || elems[0].isKeyword || elems[0].value.kind != ValueKind::Float)
-        Fail(loc, map + ": an entry starts with its value, a float: [value " +
-                      (isTexture ? "TEXTURE" : "PIGMENT") +
-                      "_BODY] (POV-Ray: \"Expected 'numeric expression'\")");
-    std::vector<Elem> body(std::make_move_iterator(elems.begin() + 1),
+    const bool hasValue =
+        !elems.empty() && !elems[0].isKeyword && elems[0].value.kind == ValueKind::Float;
+    std::vector<Elem> body(std::make_move_iterator(elems.begin() + (hasValue ? 1 : 0)),
                            std::make_move_iterator(elems.end()));
     auto arr = std::make_shared<ArrayValue>();
     arr->isList = true;
-    arr->elems.push_back(elems[0].value);
+    arr->elems.push_back(hasValue ? elems[0].value
+                                  : Value::Float(std::numeric_limits<double>::quiet_NaN()));
     arr->elems.push_back(isTexture ? BuildTexture(body, loc) : BuildPigment(body, loc));
     arr->dims.push_back(2);
     Value v;
@@ -76,6 +78,28 @@ Value Evaluator::BuildBlendMap(std::vector<Elem>& elems, SourceLoc loc, bool isT
     else
         v.ref = std::make_shared<const std::vector<scene::PigmentMapEntry>>(std::move(pigments));
     return v;
+}
+
+template <class Entry>
+void CheckMapValues(Evaluator& ev, std::vector<Entry>& map, bool average, SourceLoc at,
+                    bool isTexture) {
+    for (Entry& e : map) {
+        if (!std::isnan(e.value)) continue;
+        if (!average)
+            ev.Fail(at, std::string(MapName(isTexture)) + ": an entry starts with its value, " +
+                            "a float: [value " + (isTexture ? "TEXTURE" : "PIGMENT") +
+                            "_BODY] (POV-Ray: \"Expected 'numeric expression'\"); only an " +
+                            "average map may leave it out");
+        e.value = 1.0;
+    }
+}
+
+void CheckMapValues(Evaluator& ev, scene::Pigment& p, SourceLoc at) {
+    CheckMapValues(ev, p.pigmentMap, p.average, at, false);
+}
+
+void CheckMapValues(Evaluator& ev, scene::Texture& t, SourceLoc at) {
+    CheckMapValues(ev, t.textureMap, t.average, at, true);
 }
 
 void LayerTexture(Evaluator& ev, SourceLoc at, scene::Texture& stack, const scene::Texture& top) {

@@ -22,10 +22,10 @@ namespace {
 // clang-format off
 constexpr std::string_view kPatternWords[] = {
     // patterns
-    "agate", "aoi", "average", "boxed", "bozo", "brick", "bumps", "cells", "crackle", "cubic",
+    "agate", "average", "boxed", "bozo", "brick", "bumps", "cells", "crackle", "cubic",
     "cylindrical", "density_file", "dents", "facets", "gradient", "granite", "hexagon", "julia",
     "leopard", "magnet", "mandel", "marble", "onion", "pavement", "planar", "quilted", "radial",
-    "ripples", "slope", "spherical", "spiral1", "spiral2", "spotted", "square", "tiling", "triangular",
+    "ripples", "spherical", "spiral1", "spiral2", "spotted", "square", "tiling", "triangular",
     "waves", "wood", "wrinkles",
     // their modifiers
     "accuracy", "agate_turb", "altitude", "brick_size", "bump_size", "control0", "control1",
@@ -79,6 +79,7 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
     // given makes the block a pattern of pigments (blockPigments, null for a colour).
     std::vector<scene::Color> blockColors;
     std::vector<std::shared_ptr<const scene::Pigment>> blockPigments;
+    SourceLoc mapAt = loc;  ///< where the pigment_map was given
     auto readBlockColors = [&](PatternKind kind) {
         const std::string name = kind == PatternKind::Checker   ? "checker"
                                  : kind == PatternKind::Hexagon ? "hexagon"
@@ -147,6 +148,7 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
             p.pigmentMap.clear();
         } else if (r.PeekValue(ValueKind::PigmentMap)) {
             // One map per pigment, as POV-Ray: a pigment_map replaces a colour map.
+            mapAt = r.Peek().loc;
             checkerAsPattern();
             p.pigmentMap = *std::get<std::shared_ptr<const std::vector<scene::PigmentMapEntry>>>(
                 r.Next().value.ref);
@@ -173,6 +175,7 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
             r.Unexpected();
         }
     }
+    CheckMapValues(*this, p, mapAt);
     Value v;
     v.kind = ValueKind::Pigment;
     v.ref = std::make_shared<const scene::Pigment>(p);
@@ -291,6 +294,7 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
         }
     };
     bool patterned = !t.textureMap.empty();
+    SourceLoc mapAt = loc;  ///< where the texture_map was given
     while (!r.AtEnd()) {
         glm::dmat4 m;
         if (ReadTransform(*this, r, m)) {
@@ -306,6 +310,7 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
             ReadPatternPart(*this, r, t.pattern, readBlockTextures);
         } else if (patterned && ReadPatternPart(*this, r, t.pattern, nullptr)) {
         } else if (r.PeekValue(ValueKind::TextureMap)) {
+            mapAt = r.Peek().loc;
             t.textureMap = *std::get<std::shared_ptr<const std::vector<scene::TextureMapEntry>>>(
                 r.Next().value.ref);
             if (!patterned) {
@@ -338,6 +343,7 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
             r.Unexpected();
         }
     }
+    CheckMapValues(*this, t, mapAt);
     if (patterned && t.textureMap.empty())
         Fail(loc,
              "texture: a pattern of textures needs a texture_map (POV-Ray: \"Patterned "

@@ -9,35 +9,13 @@ namespace nsc::lang {
 
 bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
     static const std::set<std::string> ignored = {
-        "normal",
-        "photons",
-        "media",
-        "radiosity",
-        "fog",
-        "sky_sphere",
-        "rainbow",
-        "bounded_by",
-        "clipped_by",
-        "looks_like",
-        "subsurface",
-        "warp",
-        "mm_per_unit",
-        "normal_map",
-        "slope_map",
-        "density_map",
-        "material_map",
-        "image_map",
-        "bump_map",
-        "image_pattern",
-        "density",
-        "irid",
-        "slope",
-        "tiles",
-        "pigment_pattern",
-        "tiling",
-        "pavement",
-        "function",
-        "projected_through",
+        "normal",       "photons",    "media",      "radiosity",
+        "fog",          "sky_sphere", "rainbow",    "bounded_by",
+        "clipped_by",   "looks_like", "subsurface", "warp",
+        "mm_per_unit",  "normal_map", "slope_map",  "density_map",
+        "material_map", "image_map",  "bump_map",   "image_pattern",
+        "density",      "irid",       "tiles",      "pigment_pattern",
+        "tiling",       "pavement",   "function",   "projected_through",
         "light_group",
     };
     return ignored.count(kw) > 0;
@@ -74,7 +52,8 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "transform"                         ? BlockClass::Transform
         : kw == "global_settings"                   ? BlockClass::GlobalSettings
         : kw == "background"                        ? BlockClass::Background
-        : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection")
+        : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection" ||
+           kw == "slope")
             ? BlockClass::List
         : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
                                                       : BlockClass::Bad;
@@ -195,6 +174,13 @@ Value Evaluator::BuildList(std::vector<Elem>& elems, SourceLoc loc) {
         if (el.isKeyword) {
             const std::string& kw = Name(el.sym);
             if (kw == "metallic" || kw == "fresnel") continue;
+            if (kw == "altitude") {
+                // slope { <dir>, lo, hi altitude <dir>, lo, hi }: the altitude part is not drawn.
+                Unsupported(el.loc, "slope altitude",
+                            "'altitude' in slope { } is not supported by nsc: the slope alone "
+                            "is drawn");
+                break;
+            }
             if (kw == "falloff" || kw == "exponent") {
                 // reflection { min, max falloff F exponent E }: read, not drawn.
                 Unsupported(

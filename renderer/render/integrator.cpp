@@ -24,10 +24,12 @@ double MaxComponent(const Rgb& c) {
 // raw normal) through the interior_texture, if any, as POV-Ray's ComputeShadowColour.
 Rgb ShadowThrough(const shapes::SurfaceHit& h, const glm::dvec3& dir, int noiseGenerator) {
     const shapes::Material& m = *h.material;
-    const bool inside = m.interiorTexture && glm::dot(h.ns, dir) > 0.0;
+    const bool along = glm::dot(h.ns, dir) > 0.0;
+    const bool inside = m.interiorTexture && along;
     texture::TexturePoint at;
     at.world = h.p;
-    at.normal = inside ? -h.ns : h.ns;
+    at.onSurface = true;
+    at.normal = along ? -h.ns : h.ns;  // against the shadow ray, as POV-Ray turns it
     at.rayDirection = dir;
     at.uv = h.uv;
     at.noiseGenerator = noiseGenerator;
@@ -184,6 +186,7 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
 
     texture::TexturePoint at;
     at.world = hit.p;
+    at.onSurface = true;
     at.normal = n;
     at.rayDirection = d;
     at.uv = hit.uv;

@@ -26,7 +26,7 @@ std::vector<WeightedTexture> TextureMapEntries(const scene::Texture& t,
             out.push_back({e.texture.get(), static_cast<float>(e.value) / total});
         return out;
     }
-    const double value = texture::PatternValue(t.pattern, p, at.noiseGenerator);
+    const double value = texture::PatternValueAt(t.pattern, p, at);
     const texture::BlendPick pick = texture::SearchBlendMap(map, value);
     out.push_back({map[pick.cur].texture.get(), pick.curWeight});
     if (pick.prev != pick.cur) out.push_back({map[pick.prev].texture.get(), pick.prevWeight});

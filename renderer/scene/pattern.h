@@ -40,6 +40,12 @@ struct Pattern {
         Waves,
         Wood,
         Wrinkles,
+        /// The angle between the surface normal and the ray (texture::PatternValueAt); 0
+        /// where there is no surface (functions), as POV-Ray.
+        Aoi,
+        /// The surface normal's slope against slopeDirection (texture::PatternValueAt); 0
+        /// where there is no surface.
+        Slope,
     };
     /// How the value is shaped after the pattern computes it (POV-Ray's wave types).
     enum class Wave { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
@@ -50,6 +56,9 @@ struct Pattern {
     int arms = 0;                  ///< spiral1 / spiral2: the number of arms
     glm::dvec3 brickSize{8, 3, 4.5};
     double mortar = 0.5;
+    /// slope { <direction> [, low, high] }: the unit direction, and the slopes mapped to 0 and 1.
+    glm::dvec3 slopeDirection{0, 1, 0};
+    double slopeLow = 0.0, slopeHigh = 1.0;
 
     // Turbulence (POV-Ray's classic turbulence warp, or the patterns that use it inside).
     bool hasTurbulence = false;
@@ -88,6 +97,7 @@ inline constexpr PatternName kPatternNames[] = {
     {Pattern::Kind::Spiral1, "spiral1"},    {Pattern::Kind::Spiral2, "spiral2"},
     {Pattern::Kind::Spotted, "spotted"},    {Pattern::Kind::Waves, "waves"},
     {Pattern::Kind::Wood, "wood"},          {Pattern::Kind::Wrinkles, "wrinkles"},
+    {Pattern::Kind::Aoi, "aoi"},            {Pattern::Kind::Slope, "slope"},
 };
 // clang-format on
 

@@ -4,7 +4,9 @@
 
 #include "renderer/texture/blend_map.h"
 #include "renderer/texture/pattern_value.h"
+#include "renderer/texture/patterns/aoi.h"
 #include "renderer/texture/patterns/checker.h"
+#include "renderer/texture/patterns/slope.h"
 
 namespace nsc::texture {
 
@@ -55,7 +57,7 @@ scene::Color EvaluatePigmentMap(const scene::Pigment& pigment, const glm::dvec3&
         for (double& v : sum) v = F(v / total);
         return {sum[0], sum[1], sum[2], sum[3], sum[4]};
     }
-    const double value = PatternValue(pigment.pattern, p, at.noiseGenerator);
+    const double value = PatternValueAt(pigment.pattern, p, at);
     const BlendPick pick = SearchBlendMap(map, value);
     const scene::Color cur = EvaluatePigment(*map[pick.cur].pigment, sub);
     if (pick.prev == pick.cur) return cur;
@@ -94,6 +96,14 @@ scene::Color MapColor(std::span<const scene::ColorMapEntry> map, double value) {
             mix(t.transmit, c.transmit)};
 }
 
+double PatternValueAt(const scene::Pattern& pattern, const glm::dvec3& p, const TexturePoint& at) {
+    if (pattern.kind == scene::Pattern::Kind::Aoi)
+        return at.onSurface ? ShapedValue(pattern, AoiValue(at.normal, at.rayDirection)) : 0.0;
+    if (pattern.kind == scene::Pattern::Kind::Slope)
+        return at.onSurface ? ShapedValue(pattern, SlopeValue(pattern, at.normal)) : 0.0;
+    return PatternValue(pattern, p, at.noiseGenerator);
+}
+
 scene::Color EvaluatePigment(const scene::Pigment& pigment, const glm::dvec3& worldPoint,
                              int globalNoiseGenerator) {
     TexturePoint at;
@@ -110,7 +120,7 @@ scene::Color EvaluatePigment(const scene::Pigment& pigment, const TexturePoint& 
     if (pigment.kind == scene::Pigment::Kind::Pattern && !pigment.pigmentMap.empty())
         return EvaluatePigmentMap(pigment, p, at);
     if (pigment.kind == scene::Pigment::Kind::Pattern) {
-        const double value = PatternValue(pigment.pattern, p, globalNoiseGenerator);
+        const double value = PatternValueAt(pigment.pattern, p, at);
         return MapColor(pigment.colorMap.empty()
                             ? scene::DefaultColorMap(pigment.pattern.kind)
                             : std::span<const scene::ColorMapEntry>(pigment.colorMap),

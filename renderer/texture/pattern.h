@@ -38,10 +38,16 @@ struct TexturePoint {
     glm::dvec3 rayDirection{0.0, 0.0, 1.0};  ///< the incoming ray's direction, unit
     glm::dvec2 uv{0.0};                      ///< the surface's (u,v): exact on NURBS
     bool hasUv = false;                      ///< false where the shape has no (u,v)
+    /// false at a bare point (eval_pigment, functions): normal and ray are not a surface's
+    bool onSurface = false;
     /// global_settings' noise_generator (1, 2 or 3; POV-Ray's default 2), used by the
     /// patterns that name none.
     int noiseGenerator = 2;
 };
+
+/// The value of `pattern` at pattern-space point p for the surface point `at`: the patterns
+/// that read the normal and the ray (aoi) from `at`, the others PatternValue's.
+double PatternValueAt(const scene::Pattern& pattern, const glm::dvec3& p, const TexturePoint& at);
 
 /// The pigment's colour at `at`. Pure and thread-safe.
 scene::Color EvaluatePigment(const scene::Pigment& pigment, const TexturePoint& at);

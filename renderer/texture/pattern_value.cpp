@@ -97,6 +97,9 @@ double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generato
             return pv::WoodValue(p, pattern);
         case Kind::Wrinkles:
             return pv::WrinklesValue(p, generator);
+        case Kind::Aoi:
+        case Kind::Slope:
+            return 0.0;  // no surface at a bare point (texture::PatternValueAt has one)
     }
     return 0.0;
 }
@@ -136,6 +139,10 @@ glm::dvec3 PatternSpacePoint(const scene::Pattern& pattern, const glm::dvec3& po
         p += d * pattern.turbulence;
     }
     return {Limit(p.x), Limit(p.y), Limit(p.z)};
+}
+
+double ShapedValue(const scene::Pattern& pattern, double raw) {
+    return Shape(pattern, raw);
 }
 
 double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,

@@ -18,6 +18,10 @@ namespace nsc::texture {
 /// POV-Ray hands them its warped point.
 glm::dvec3 PatternSpacePoint(const scene::Pattern& pattern, const glm::dvec3& point);
 
+/// Step 5 alone (frequency, phase, wave) on a raw value: for the patterns whose raw value
+/// needs more than the point (aoi, texture::PatternValueAt).
+double ShapedValue(const scene::Pattern& pattern, double raw);
+
 double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
                     int globalNoiseGenerator);
 

@@ -34,3 +34,8 @@ Show("hexagon_two", pigment { hexagon pigment { Ramp } pigment { Solid } })
 Show("brick", pigment { brick pigment { Solid } pigment { Ramp } scale 0.3 })
 Show("average", pigment { average pigment_map { [1 Ramp] [2 Spots] [0.5 Solid] } })
 Show("average_scaled", pigment { average pigment_map { [1 Ramp] [1 Spots] } scale 0.5 })
+// aoi has no surface here: its value is 0, as POV-Ray's without an intersection.
+Show("aoi", pigment { aoi color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } })
+Show("slope", pigment { slope { y, 0.2, 0.9 } color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } })
+// An average map's entries may leave their value out: weight 1.
+Show("average_unweighted", pigment { average pigment_map { [Ramp] [Spots] [2 Solid] } })
