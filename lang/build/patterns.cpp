@@ -99,6 +99,13 @@ bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
         }
         return true;
     }
+    if (r.PeekValue(ValueKind::PigmentPattern)) {
+        // pigment_pattern { PIGMENT }: a pattern whose value is the pigment's greyscale.
+        p = scene::Pattern{};
+        p.kind = Kind::PigmentPattern;
+        p.pigment = std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
+        return true;
+    }
     if (r.AcceptKeyword("agate_turb")) {
         // POV-Ray keeps agate_turb in single precision.
         p.agateTurbulence = static_cast<float>(r.NextFloat("the agate_turb value"));

@@ -153,6 +153,10 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
             p.pigmentMap = *std::get<std::shared_ptr<const std::vector<scene::PigmentMapEntry>>>(
                 r.Next().value.ref);
             p.colorMap.clear();
+        } else if (r.PeekValue(ValueKind::PigmentPattern)) {
+            // pigment_pattern { P }: the pattern is P's greyscale.
+            ReadPatternPart(*this, r, p.pattern, nullptr);
+            p.kind = scene::Pigment::Kind::Pattern;
         } else if (ReadPatternPart(*this, r, p.pattern, nullptr)) {
             checkerAsPattern();
         } else if (r.PeekNumeric()) {
@@ -299,7 +303,7 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
         glm::dmat4 m;
         if (ReadTransform(*this, r, m)) {
             TransformTexture(t, m);
-        } else if (PeekPatternName(*this, r)) {
+        } else if (PeekPatternName(*this, r) || r.PeekValue(ValueKind::PigmentPattern)) {
             // A pattern of textures: its map is a texture_map or the block's textures.
             if (!patterned) {
                 t.pattern = scene::Pattern{};

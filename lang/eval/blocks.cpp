@@ -8,16 +8,38 @@
 namespace nsc::lang {
 
 bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
+    // clang-format off
     static const std::set<std::string> ignored = {
-        "normal",       "photons",    "media",      "radiosity",
-        "fog",          "sky_sphere", "rainbow",    "bounded_by",
-        "clipped_by",   "looks_like", "subsurface", "warp",
-        "mm_per_unit",  "normal_map", "slope_map",  "density_map",
-        "material_map", "image_map",  "bump_map",   "image_pattern",
-        "density",      "irid",       "tiles",      "pigment_pattern",
-        "tiling",       "pavement",   "function",   "projected_through",
+        "normal",
+        "photons",
+        "media",
+        "radiosity",
+        "fog",
+        "sky_sphere",
+        "rainbow",
+        "bounded_by",
+        "clipped_by",
+        "looks_like",
+        "subsurface",
+        "warp",
+        "mm_per_unit",
+        "normal_map",
+        "slope_map",
+        "density_map",
+        "material_map",
+        "image_map",
+        "bump_map",
+        "image_pattern",
+        "density",
+        "irid",
+        "tiles",
+        "tiling",
+        "pavement",
+        "function",
+        "projected_through",
         "light_group",
     };
+    // clang-format on
     return ignored.count(kw) > 0;
 }
 
@@ -44,6 +66,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "texture_map"                       ? BlockClass::TextureMap
         : kw == "interior_texture"                  ? BlockClass::InteriorTexture
         : kw == "material"                          ? BlockClass::Material
+        : kw == "pigment_pattern"                   ? BlockClass::PigmentPattern
         : kw == kMapEntry                           ? BlockClass::MapEntry
         : kw == "finish"                            ? BlockClass::Finish
         : kw == "texture"                           ? BlockClass::Texture
@@ -113,6 +136,11 @@ Value Evaluator::EvalBlock(const Item& block) {
         }
         case BlockClass::Material:
             return BuildMaterial(elems, block.loc);
+        case BlockClass::PigmentPattern: {
+            Value v = BuildPigment(elems, block.loc);
+            v.kind = ValueKind::PigmentPattern;
+            return v;
+        }
         case BlockClass::MapEntry:
             if (entryOf == BlockClass::PigmentMap || entryOf == BlockClass::TextureMap)
                 return BuildMapEntry(elems, block.loc, entryOf == BlockClass::TextureMap);

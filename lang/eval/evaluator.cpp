@@ -70,6 +70,8 @@ const char* KindName(ValueKind kind) {
             return "an interior_texture";
         case ValueKind::Material:
             return "a material";
+        case ValueKind::PigmentPattern:
+            return "a pigment_pattern";
     }
     return "a value";
 }

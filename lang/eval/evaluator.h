@@ -213,6 +213,7 @@ class Evaluator {
         PigmentMap,       ///< pigment_map: entries are pigment bodies
         TextureMap,       ///< texture_map: entries are texture bodies
         InteriorTexture,  ///< interior_texture: a texture block, for the inside
+        PigmentPattern,   ///< pigment_pattern: a pigment block, as a pattern
         Material,
         MapEntry,  ///< `[0.5 color Red]` in a map: a list of its values
         Finish,

@@ -41,6 +41,7 @@ enum class ValueKind {
     TextureMap,  ///< texture_map { ... }: its entries as given
     InteriorTexture,  ///< interior_texture { ... }: the texture seen from inside
     Material,         ///< material { ... }: a texture, an interior_texture and an interior
+    PigmentPattern,   ///< pigment_pattern { ... }: its pigment, as a pattern's value
 };
 
 const char* KindName(ValueKind kind);

@@ -7,10 +7,14 @@
 // turbulence is its numbers, the wave shape is an enum; the evaluator keeps no state.
 #pragma once
 
+#include <memory>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 namespace nsc::scene {
+
+struct Pigment;  // description.h: pigment_pattern holds one
 
 struct Pattern {
     /// POV-Ray's continuous patterns (and the block patterns' values: checker 0/1, hexagon
@@ -46,6 +50,9 @@ struct Pattern {
         /// The surface normal's slope against slopeDirection (texture::PatternValueAt); 0
         /// where there is no surface.
         Slope,
+        /// pigment_pattern { }: the greyscale of `pigment` at the point
+        /// (texture::PatternValueAt); 0 in functions, which have no pigments.
+        PigmentPattern,
     };
     /// How the value is shaped after the pattern computes it (POV-Ray's wave types).
     enum class Wave { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
@@ -59,6 +66,7 @@ struct Pattern {
     /// slope { <direction> [, low, high] }: the unit direction, and the slopes mapped to 0 and 1.
     glm::dvec3 slopeDirection{0, 1, 0};
     double slopeLow = 0.0, slopeHigh = 1.0;
+    std::shared_ptr<const Pigment> pigment;  ///< pigment_pattern's pigment
 
     // Turbulence (POV-Ray's classic turbulence warp, or the patterns that use it inside).
     bool hasTurbulence = false;

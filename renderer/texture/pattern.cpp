@@ -101,6 +101,15 @@ double PatternValueAt(const scene::Pattern& pattern, const glm::dvec3& p, const 
         return at.onSurface ? ShapedValue(pattern, AoiValue(at.normal, at.rayDirection)) : 0.0;
     if (pattern.kind == scene::Pattern::Kind::Slope)
         return at.onSurface ? ShapedValue(pattern, SlopeValue(pattern, at.normal)) : 0.0;
+    if (pattern.kind == scene::Pattern::Kind::PigmentPattern) {
+        // The pigment at the pattern's warped point, its greyscale (POV-Ray's weights;
+        // filter and transmit not counted, nothing clamped: the frequency wraps it).
+        if (!pattern.pigment) return 0.0;
+        TexturePoint sub = at;
+        sub.world = PatternSpacePoint(pattern, p);
+        const scene::Color c = EvaluatePigment(*pattern.pigment, sub);
+        return ShapedValue(pattern, 0.297 * F(c.r) + 0.589 * F(c.g) + 0.114 * F(c.b));
+    }
     return PatternValue(pattern, p, at.noiseGenerator);
 }
 

@@ -99,6 +99,7 @@ double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generato
             return pv::WrinklesValue(p, generator);
         case Kind::Aoi:
         case Kind::Slope:
+        case Kind::PigmentPattern:
             return 0.0;  // no surface at a bare point (texture::PatternValueAt has one)
     }
     return 0.0;

@@ -39,3 +39,9 @@ Show("aoi", pigment { aoi color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } })
 Show("slope", pigment { slope { y, 0.2, 0.9 } color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } })
 // An average map's entries may leave their value out: weight 1.
 Show("average_unweighted", pigment { average pigment_map { [Ramp] [Spots] [2 Solid] } })
+// pigment_pattern: a pigment's greyscale (filter and transmit not counted, unclamped) as the
+// pattern's value, evaluated after the outer pigment's transforms.
+#declare Bright = pigment { gradient x color_map { [0 rgb 0] [1 rgb <2, 1, 0.5>] } }
+Show("pigment_pattern", pigment { pigment_pattern { Bright } color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } })
+Show("pigment_pattern_ft", pigment { pigment_pattern { rgbft <0.2, 0.4, 0.6, 0.5, 0.3> } })
+Show("pigment_pattern_map", pigment { pigment_pattern { Spots } scale 2 pigment_map { [0 Ramp] [1 Solid] } })
