@@ -140,6 +140,13 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
             n.normalMap = blockNormals;
             hasPattern = true;
             amountAllowed = true;
+        } else if (r.PeekValue(ValueKind::PigmentPattern)) {
+            // Pigments read pigment_pattern; the normal's gradient path does not evaluate it yet.
+            Unsupported(r.Next().loc, "pigment_pattern",
+                        "'pigment_pattern { ... }' is not supported by nsc in a normal and is "
+                        "ignored");
+            skipped = true;
+            amountAllowed = true;
         } else if (r.AcceptKeyword("quilted")) {
             n.kind = NormalKind::Quilted;
             n.control0 = n.control1 = 1.0;

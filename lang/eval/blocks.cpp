@@ -8,14 +8,32 @@
 namespace nsc::lang {
 
 bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
+    // clang-format off
     static const std::set<std::string> ignored = {
-        "photons",     "media",         "radiosity",         "bounded_by",
-        "clipped_by",  "looks_like",    "subsurface",        "warp",
-        "mm_per_unit", "density_map",   "material_map",      "image_map",
-        "bump_map",    "image_pattern", "density",           "irid",
-        "slope",       "tiles",         "pigment_pattern",   "tiling",
-        "pavement",    "function",      "projected_through", "light_group",
+        "photons",
+        "media",
+        "radiosity",
+        "bounded_by",
+        "clipped_by",
+        "looks_like",
+        "subsurface",
+        "warp",
+        "mm_per_unit",
+        "density_map",
+        "material_map",
+        "image_map",
+        "bump_map",
+        "image_pattern",
+        "density",
+        "irid",
+        "tiles",
+        "tiling",
+        "pavement",
+        "function",
+        "projected_through",
+        "light_group",
     };
+    // clang-format on
     return ignored.count(kw) > 0;
 }
 
@@ -42,6 +60,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "texture_map"                       ? BlockClass::TextureMap
         : kw == "interior_texture"                  ? BlockClass::InteriorTexture
         : kw == "material"                          ? BlockClass::Material
+        : kw == "pigment_pattern"                   ? BlockClass::PigmentPattern
         : kw == kMapEntry                           ? BlockClass::MapEntry
         : kw == "finish"                            ? BlockClass::Finish
         : kw == "normal"                            ? BlockClass::Normal
@@ -56,7 +75,8 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "sky_sphere"                        ? BlockClass::SkySphere
         : kw == "fog"                               ? BlockClass::Fog
         : kw == "rainbow"                           ? BlockClass::Rainbow
-        : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection")
+        : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection" ||
+           kw == "slope")
             ? BlockClass::List
         : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
                                                       : BlockClass::Bad;
@@ -133,6 +153,11 @@ Value Evaluator::EvalBlock(const Item& block) {
         }
         case BlockClass::Material:
             return BuildMaterial(elems, block.loc);
+        case BlockClass::PigmentPattern: {
+            Value v = BuildPigment(elems, block.loc);
+            v.kind = ValueKind::PigmentPattern;
+            return v;
+        }
         case BlockClass::MapEntry:
             if (entryOf == BlockClass::PigmentMap || entryOf == BlockClass::TextureMap)
                 return BuildMapEntry(elems, block.loc, entryOf == BlockClass::TextureMap);
@@ -214,6 +239,13 @@ Value Evaluator::BuildList(std::vector<Elem>& elems, SourceLoc loc) {
         if (el.isKeyword) {
             const std::string& kw = Name(el.sym);
             if (kw == "metallic" || kw == "fresnel") continue;
+            if (kw == "altitude") {
+                // slope { <dir>, lo, hi altitude <dir>, lo, hi }: the altitude part is not drawn.
+                Unsupported(el.loc, "slope altitude",
+                            "'altitude' in slope { } is not supported by nsc: the slope alone "
+                            "is drawn");
+                break;
+            }
             if (kw == "falloff" || kw == "exponent") {
                 // reflection { min, max falloff F exponent E }: read, not drawn.
                 Unsupported(

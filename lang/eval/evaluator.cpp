@@ -82,6 +82,8 @@ const char* KindName(ValueKind kind) {
             return "a fog";
         case ValueKind::Rainbow:
             return "a rainbow";
+        case ValueKind::PigmentPattern:
+            return "a pigment_pattern";
     }
     return "a value";
 }

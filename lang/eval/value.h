@@ -47,6 +47,7 @@ enum class ValueKind {
     SkySphere,        ///< sky_sphere { ... } (lang/build/atmosphere.cpp)
     Fog,              ///< fog { ... }
     Rainbow,          ///< rainbow { ... }
+    PigmentPattern,   ///< pigment_pattern { ... }: its pigment, as a pattern's value
 };
 
 const char* KindName(ValueKind kind);

@@ -7,10 +7,14 @@
 // turbulence is its numbers, the wave shape is an enum; the evaluator keeps no state.
 #pragma once
 
+#include <memory>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 namespace nsc::scene {
+
+struct Pigment;  // description.h: pigment_pattern holds one
 
 struct Pattern {
     /// POV-Ray's continuous patterns (and the block patterns' values: checker 0/1, hexagon
@@ -40,6 +44,15 @@ struct Pattern {
         Waves,
         Wood,
         Wrinkles,
+        /// The angle between the surface normal and the ray (texture::PatternValueAt); 0
+        /// where there is no surface (functions), as POV-Ray.
+        Aoi,
+        /// The surface normal's slope against slopeDirection (texture::PatternValueAt); 0
+        /// where there is no surface.
+        Slope,
+        /// pigment_pattern { }: the greyscale of `pigment` at the point
+        /// (texture::PatternValueAt); 0 in functions, which have no pigments.
+        PigmentPattern,
     };
     /// How the value is shaped after the pattern computes it (POV-Ray's wave types).
     enum class Wave { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
@@ -50,6 +63,10 @@ struct Pattern {
     int arms = 0;                  ///< spiral1 / spiral2: the number of arms
     glm::dvec3 brickSize{8, 3, 4.5};
     double mortar = 0.5;
+    /// slope { <direction> [, low, high] }: the unit direction, and the slopes mapped to 0 and 1.
+    glm::dvec3 slopeDirection{0, 1, 0};
+    double slopeLow = 0.0, slopeHigh = 1.0;
+    std::shared_ptr<const Pigment> pigment;  ///< pigment_pattern's pigment
 
     // Turbulence (POV-Ray's classic turbulence warp, or the patterns that use it inside).
     bool hasTurbulence = false;
@@ -88,6 +105,7 @@ inline constexpr PatternName kPatternNames[] = {
     {Pattern::Kind::Spiral1, "spiral1"},    {Pattern::Kind::Spiral2, "spiral2"},
     {Pattern::Kind::Spotted, "spotted"},    {Pattern::Kind::Waves, "waves"},
     {Pattern::Kind::Wood, "wood"},          {Pattern::Kind::Wrinkles, "wrinkles"},
+    {Pattern::Kind::Aoi, "aoi"},            {Pattern::Kind::Slope, "slope"},
 };
 // clang-format on
 
