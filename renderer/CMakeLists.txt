@@ -137,7 +137,10 @@ add_library(nsc_render STATIC
             methods/seedmap/seedmap_method.cpp
             methods/start_root.cpp
             render/camera.cpp
+            render/finish_light.cpp
+            render/finish_reflection.cpp
             render/integrator.cpp
+            render/interior_light.cpp
             render/probe.cpp
             render/render.cpp
             render/resident_memory.cpp

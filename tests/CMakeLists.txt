@@ -59,6 +59,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/nurbs/primitives_test.cpp
     ${NSC_ROOT}/renderer/nurbs/surface_test.cpp
     ${NSC_ROOT}/renderer/nurbs/tessellate_test.cpp
+    ${NSC_ROOT}/renderer/render/finish_test.cpp
     ${NSC_ROOT}/renderer/render/nurbs_render_test.cpp
     ${NSC_ROOT}/renderer/render/povray_parity_test.cpp
     ${NSC_ROOT}/renderer/render/probe_test.cpp

@@ -26,6 +26,15 @@ constexpr std::uint32_t kMaxCsgDepth = 128;
 /// why).
 constexpr double kMaxMagnitude = 1e30;
 
+/// The words reflection { } and irid { } take (`fresnel`, `falloff F`, `thickness T`, ...): a
+/// list keeps each as a string marked by kListModifierMark, which no scene string can begin
+/// with, for the finish to read (lang/build/finish.cpp).
+inline constexpr const char* kListModifierMark = "\x01";
+inline bool IsListModifier(std::string_view kw) {
+    return kw == "metallic" || kw == "fresnel" || kw == "falloff" || kw == "exponent" ||
+           kw == "thickness" || kw == "turbulence";
+}
+
 /// \brief A cursor over an expanded block, with typed reads that report located errors.
 class BlockReader {
   public:

@@ -203,6 +203,8 @@ void Evaluator::BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc) {
             s.noiseGenerator = ReadNoiseGenerator(*this, r, 1, "global_settings");
         } else if (r.AcceptKeyword("ambient_light")) {
             s.ambientLight = r.NextColor("the ambient_light colour");
+        } else if (r.AcceptKeyword("irid_wavelength")) {
+            s.iridWavelength = r.NextColor("the irid_wavelength colour");
         } else if (r.AcceptKeyword("nurbs_method")) {
             s.nurbsMethod = ReadMethod(*this, r, "nurbs_method");
         } else if (r.AcceptKeyword("secondary_method")) {
@@ -213,9 +215,9 @@ void Evaluator::BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc) {
                 r.Next();
             else if (!r.AtEnd())
                 r.Next();
-        } else if (SkipIgnored(*this, r,
-                               {"max_intersections", "number_of_waves", "hf_gray_16",
-                                "irid_wavelength", "mm_per_unit"})) {
+        } else if (SkipIgnored(
+                       *this, r,
+                       {"max_intersections", "number_of_waves", "hf_gray_16", "mm_per_unit"})) {
         } else {
             r.Unexpected();
         }

@@ -1,4 +1,5 @@
-// Textures: pigment, finish, texture and interior blocks, with POV-Ray's defaults.
+// Textures: pigment, colour map and texture blocks, with POV-Ray's defaults (the finish and
+// interior: finish.cpp).
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -194,53 +195,6 @@ Value Evaluator::BuildColorMap(std::vector<Elem>& elems, SourceLoc loc) {
     return v;
 }
 
-Value Evaluator::BuildFinish(std::vector<Elem>& elems, SourceLoc loc) {
-    BlockReader r(*this, elems, loc, "finish");
-    scene::Finish f = defaultTexture_.finish;
-    if (r.PeekValue(ValueKind::Finish))
-        f = *std::get<std::shared_ptr<const scene::Finish>>(r.Next().value.ref);
-    while (!r.AtEnd()) {
-        if (r.AcceptKeyword("ambient")) {
-            f.ambient = r.NextColor("the ambient value");
-        } else if (r.AcceptKeyword("diffuse")) {
-            f.diffuse = r.NextShadingFloat("the diffuse value");
-        } else if (r.AcceptKeyword("brilliance")) {
-            f.brilliance = r.NextShadingFloat("the brilliance value");
-        } else if (r.AcceptKeyword("specular")) {
-            f.specular = r.NextShadingFloat("the specular value");
-        } else if (r.AcceptKeyword("roughness")) {
-            f.roughness = r.NextShadingFloat("the roughness value");
-            if (f.roughness <= 0) Fail(r.Loc(), "finish: roughness must be > 0");
-        } else if (r.AcceptKeyword("phong")) {
-            f.phong = r.NextShadingFloat("the phong value");
-        } else if (r.AcceptKeyword("phong_size")) {
-            f.phongSize = r.NextShadingFloat("the phong_size value");
-        } else if (r.AcceptKeyword("metallic")) {
-            f.metallic = r.PeekNumeric() ? r.NextShadingFloat("the metallic value") : 1.0;
-        } else if (r.AcceptKeyword("reflection")) {
-            SourceLoc at = r.HereLoc();
-            const Value& v = r.NextValue("the reflection value");
-            if (v.kind == ValueKind::Array) {
-                // reflection { [min,] max ... }: nsc uses the maximum (last colour given).
-                const auto& list = v.Arr()->elems;
-                if (list.empty()) Fail(at, "finish: reflection { } needs a value");
-                f.reflection = ToColor(list.size() > 1 ? list[1] : list[0], at);
-            } else {
-                f.reflection = ToColor(v, at);
-            }
-        } else if (SkipIgnored(
-                       *this, r,
-                       {"conserve_energy", "crand", "irid", "albedo", "fresnel", "emission"})) {
-        } else {
-            r.Unexpected();
-        }
-    }
-    Value v;
-    v.kind = ValueKind::Finish;
-    v.ref = std::make_shared<const scene::Finish>(f);
-    return v;
-}
-
 Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
     BlockReader r(*this, elems, loc, "texture");
     scene::Texture t = defaultTexture_;  // POV-Ray starts every texture from the #default one
@@ -273,27 +227,6 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
     Value v;
     v.kind = ValueKind::Texture;
     v.ref = std::make_shared<const scene::Texture>(t);
-    return v;
-}
-
-Value Evaluator::BuildInterior(std::vector<Elem>& elems, SourceLoc loc) {
-    BlockReader r(*this, elems, loc, "interior");
-    scene::Interior in;
-    if (r.PeekValue(ValueKind::Interior))
-        in = *std::get<std::shared_ptr<const scene::Interior>>(r.Next().value.ref);
-    while (!r.AtEnd()) {
-        if (r.AcceptKeyword("ior")) {
-            in.ior = r.NextShadingFloat("the ior value");
-        } else if (SkipIgnored(*this, r,
-                               {"caustics", "dispersion", "fade_distance", "fade_power",
-                                "fade_color", "fade_colour"})) {
-        } else {
-            r.Unexpected();
-        }
-    }
-    Value v;
-    v.kind = ValueKind::Interior;
-    v.ref = std::make_shared<const scene::Interior>(in);
     return v;
 }
 

@@ -34,7 +34,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "bump_map",
         "image_pattern",
         "density",
-        "irid",
         "slope",
         "tiles",
         "pigment_pattern",
@@ -75,7 +74,8 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "transform"                         ? BlockClass::Transform
         : kw == "global_settings"                   ? BlockClass::GlobalSettings
         : kw == "background"                        ? BlockClass::Background
-        : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection")
+        : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection" ||
+           kw == "irid")
             ? BlockClass::List
         : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
                                                       : BlockClass::Bad;
@@ -174,24 +174,16 @@ void Evaluator::MarkUsed(const Expr& e) {
 Value Evaluator::BuildList(std::vector<Elem>& elems, SourceLoc loc) {
     auto arr = std::make_shared<ArrayValue>();
     arr->isList = true;
-    bool skipValue = false;  ///< the value after an ignored keyword
     for (Elem& el : elems) {
         if (el.isKeyword) {
             const std::string& kw = Name(el.sym);
-            if (kw == "metallic" || kw == "fresnel") continue;
-            if (kw == "falloff" || kw == "exponent") {
-                // reflection { min, max falloff F exponent E }: read, not drawn.
-                Unsupported(
-                    el.loc, "reflection " + kw,
-                    "'" + kw + "' in reflection { } is not supported by nsc and is ignored");
-                skipValue = true;
+            // The modifiers of reflection { } and irid { } stay in the list as marked words
+            // for the finish to read (lang/build/finish.cpp).
+            if (IsListModifier(kw)) {
+                arr->elems.push_back(Value::String(kListModifierMark + kw));
                 continue;
             }
             Fail(el.loc, "unexpected keyword '" + kw + "' in a list");
-        }
-        if (skipValue) {
-            skipValue = false;
-            continue;
         }
         arr->elems.push_back(el.value);
     }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace nsc::render {
 
@@ -92,7 +93,7 @@ Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int contin
 
 Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,
                               const glm::dvec3& toLight, double distance, int level,
-                              RayCounters& counters) const {
+                              RayCounters& counters, const shapes::Material* inside) const {
     Rgb color =
         ToRgb(light.color) * SpotAttenuation(light, -toLight) * FadeAttenuation(light, distance);
     if (MaxComponent(color) < kEpsilon) return Rgb(0.0);
@@ -119,7 +120,10 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
         counters.shadow++;
         return occlusion == SceneGeometry::Occlusion::Clear ? color : Rgb(0.0);
     }
-    // Walk to the light through every surface; transparent ones colour the light.
+    // Walk to the light through every surface; transparent ones colour the light. The
+    // interiors the shadow ray is in, toggled at each crossing, say where it fades.
+    std::vector<const shapes::Material*> interiors;
+    if (inside) interiors.push_back(inside);
     for (int crossings = 0; crossings < 256; ++crossings) {
         counters.shadow++;
         shapes::SurfaceHit hit;
@@ -140,7 +144,15 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
         if (!found) return color;
         scene::Color pig = texture::EvaluatePigment(hit.material->texture.pigment, hit.p,
                                                     scene_.settings.noiseGenerator);
-        color *= TransmittedColor(pig);
+        color *= TransmittedColor(pig) *
+                 CausticsFactor(hit.material->interior.caustics, glm::dot(hit.ns, toLight));
+        if (auto in = std::find(interiors.begin(), interiors.end(), hit.material);
+            in != interiors.end()) {
+            color *= ShadowFade(hit.material->interior, hit.t);
+            interiors.erase(in);
+        } else {
+            interiors.push_back(hit.material);
+        }
         if (MaxComponent(color) < kEpsilon) return Rgb(0.0);
         // Continue from just past this surface.
         shadow.origin = OffsetOrigin(hit.p, hit.ng, toLight, hit.errorBound);
@@ -174,40 +186,66 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     Rgb layer = ToRgb(pig);
     double att = Opacity(pig);
 
-    Rgb result = layer * ToRgb(finish.ambient) * ToRgb(scene_.settings.ambientLight) * att;
+    // The ray arrives from outside when it opposes the outward normal; inside, its light has
+    // travelled through the interior.
+    const scene::Interior& interior = material->interior;
+    const bool entering = glm::dot(d, hit.ng) < 0.0;
+    const double cosIncidence = -glm::dot(d, n);
+    const ReflectionAmount reflectivity =
+        Reflectivity(finish, cosIncidence, RelativeIor(interior, entering), layer);
+    const Rgb wavelengths = ToRgb(scene_.settings.iridWavelength);
 
-    if (finish.diffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0) {
-        for (const scene::Light& light : scene_.lights) {
+    Rgb result = layer * ToRgb(finish.ambient) * ToRgb(scene_.settings.ambientLight) * att;
+    result += layer * ToRgb(finish.emission) * att;
+
+    if (finish.diffuse != 0.0 || finish.diffuseBack != 0.0 || finish.specular != 0.0 ||
+        finish.phong != 0.0) {
+        for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
+            const scene::Light& light = scene_.lights[li];
             glm::dvec3 toLight = light.position - p;
             double dist = glm::length(toLight);
             if (!(dist > 0)) continue;
             toLight /= dist;
             double cosNL = glm::dot(n, toLight);
-            if (cosNL < kEpsilon) continue;  // light behind the surface
-            Rgb lightColor = LightArriving(light, hit, toLight, dist, level, counters);
+            // A light behind the surface gives only the backside diffuse, if any.
+            const bool backside = cosNL < kEpsilon;
+            if (backside && finish.diffuseBack == 0.0) continue;
+            Rgb lightColor = LightArriving(light, hit, toLight, dist, level, counters,
+                                           entering ? nullptr : material);
             if (MaxComponent(lightColor) < kEpsilon) continue;
-            result += DiffuseIntensity(cosNL, finish.brilliance) * finish.diffuse * att * layer *
-                      lightColor;
+            Rgb fromLight(0.0);
+            const double k = DiffuseCoefficient(finish, backside);
+            if (k > 0.0) {
+                double intensity = DiffuseIntensity(cosNL, finish.brilliance) * k * att;
+                if (finish.crand > 0.0)
+                    intensity -= CrandValue(p, static_cast<int>(li)) * finish.crand;
+                fromLight += intensity * layer * lightColor;
+            }
             // POV-Ray treats shadowless lights as fill lights: they give no highlights.
-            if (light.shadowless) continue;
-            Rgb highlight = HighlightColor(lightColor, layer, finish.metallic, cosNL);
-            if (finish.phong > 0.0)
-                result += highlight * PhongIntensity(d, n, toLight, finish.phong, finish.phongSize);
-            if (finish.specular > 0.0)
-                result +=
-                    highlight * SpecularIntensity(d, n, toLight, finish.specular, finish.roughness);
+            if (!light.shadowless && !backside) {
+                Rgb highlight = HighlightColor(lightColor, layer, finish.metallic, cosNL);
+                if (finish.phong > 0.0)
+                    fromLight +=
+                        highlight * PhongIntensity(d, n, toLight, finish.phong, finish.phongSize);
+                if (finish.specular > 0.0)
+                    fromLight += highlight * SpecularIntensity(d, n, toLight, finish.specular,
+                                                               finish.roughness);
+            }
+            if (finish.irid > 0.0)
+                fromLight *= IridescenceFactor(finish, wavelengths, toLight, d, n, p,
+                                               scene_.settings.noiseGenerator);
+            result += fromLight;
         }
     }
 
-    // Transmitted light, filtered by the surface.
+    // Transmitted light, filtered by the surface (less what it reflects, for conserve_energy).
     Rgb filter = TransmittedColor(pig);
+    if (finish.conserveEnergy) filter = ConserveEnergy(filter, reflectivity.amount);
     double trans = std::min(1.0, std::abs(Greyscale(filter)));
     bool tir = false;
     if (trans > scene_.settings.adcBailout) {
         double w1 = MaxComponent(filter);
-        // Entering when the ray opposes the outward normal.
-        bool entering = glm::dot(d, hit.ng) < 0.0;
-        double ior = material->interior.ior > 0 ? material->interior.ior : 1.0;
+        double ior = interior.ior > 0 ? interior.ior : 1.0;
         double ratio = entering ? 1.0 / ior : ior;
         Rgb transmitted(0.0);
         if (std::abs(ratio - 1.0) < kEpsilon) {
@@ -223,6 +261,9 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
                 glm::dvec3 r = glm::normalize(d + 2.0 * cosI * n);
                 math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
                 transmitted = Trace(next, level, weight * w1, 0, counters, &hit);
+                if (finish.irid > 0.0)
+                    transmitted *= IridescenceFactor(finish, wavelengths, r, d, n, p,
+                                                     scene_.settings.noiseGenerator);
             } else {
                 counters.refraction++;
                 glm::dvec3 t = glm::normalize(ratio * d + (ratio * cosI - std::sqrt(k)) * n);
@@ -230,12 +271,14 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
                 transmitted = Trace(next, level, weight * w1, 0, counters, &hit);
             }
         }
+        // Light from beyond an exit surface travelled inside: it fades with that distance.
+        if (!entering) transmitted *= InteriorFade(interior, hit.t * glm::length(ray.direction));
         result += tir ? transmitted : transmitted * filter;
     }
 
     // Reflection (skipped after total internal reflection, which already traced it).
-    Rgb reflection = ToRgb(finish.reflection);
-    if (!tir && MaxComponent(reflection) > 0.0) {
+    const Rgb& amount = reflectivity.amount;
+    if (!tir && (amount.x != 0.0 || amount.y != 0.0 || amount.z != 0.0)) {
         counters.reflection++;
         glm::dvec3 r = d - 2.0 * glm::dot(d, n) * n;
         // A shading normal can mirror the ray into the surface; POV-Ray then reflects about
@@ -244,8 +287,11 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
         if (glm::dot(r, ngv) < 0.0) r = d - 2.0 * glm::dot(d, ngv) * ngv;
         r = glm::normalize(r);
         math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
-        result +=
-            reflection * Trace(next, level, weight * MaxComponent(reflection), 0, counters, &hit);
+        Rgb traced = Trace(next, level, weight * reflectivity.weight, 0, counters, &hit);
+        if (finish.irid > 0.0)
+            traced *=
+                IridescenceFactor(finish, wavelengths, r, d, n, p, scene_.settings.noiseGenerator);
+        result += ReflectedLight(amount, traced, finish.reflectionExponent);
     }
     return result;
 }

@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "renderer/math/ray.h"
+#include "renderer/render/finish.h"
 #include "renderer/render/scene_geometry.h"
 #include "renderer/render/shading.h"
 
@@ -52,9 +53,11 @@ class Integrator {
     Rgb Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int level, double weight,
               int continued, RayCounters& counters) const;
     /// Light arriving at the hit point from `light`, after shadows (black when blocked).
+    /// `inside` is the material whose interior the shaded ray travels in at the hit (null for
+    /// none): the shadow ray starts in it, as POV-Ray's copies the viewing ray's interiors.
     Rgb LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,
-                      const glm::dvec3& toLight, double distance, int level,
-                      RayCounters& counters) const;
+                      const glm::dvec3& toLight, double distance, int level, RayCounters& counters,
+                      const shapes::Material* inside = nullptr) const;
 
     const SceneGeometry& geometry_;
     const scene::Description& scene_;

@@ -143,8 +143,19 @@ struct Finish {
     double phongSize = 40.0;
     double specular = 0.0;
     double roughness = 0.05;
-    Color reflection{0, 0, 0};
+    Color reflection{0, 0, 0};  ///< the maximum (facing away) of reflection { min, max }
     double metallic = 0.0;
+    // reflection { [min,] max fresnel falloff exponent metallic }, reflection_exponent
+    Color reflectionMin{0, 0, 0};    ///< reflection facing the viewer
+    bool reflectionFresnel = false;  ///< between min and max by the Fresnel term of the ior
+    double reflectionFalloff = 1.0;
+    double reflectionExponent = 1.0;  ///< POV-Ray's Reflect_Exp: 1 / the exponent given
+    double reflectionMetallic = 0.0;
+    bool conserveEnergy = false;  ///< what is reflected is taken from what is transmitted
+    Color emission{0, 0, 0};
+    double diffuseBack = 0.0;  ///< `diffuse A, B`: light from behind a thin surface
+    double crand = 0.0;
+    double irid = 0.0, iridThickness = 0.0, iridTurbulence = 0.0;  ///< irid { amount ... }
 };
 
 struct Texture {
@@ -154,6 +165,12 @@ struct Texture {
 
 struct Interior {
     double ior = 1.0;
+    /// Light travelling inside fades with distance: fade_distance, fade_power, fade_color.
+    double fadeDistance = 0.0, fadePower = 0.0;
+    Color fadeColor{0, 0, 0};
+    double caustics = 0.0;  ///< POV-Ray's stored value: the scene's caustics times 45
+    double dispersion = 1.0;
+    int dispersionSamples = 7;
 };
 
 // ---- shapes, each in its own object space ----
@@ -357,6 +374,7 @@ struct Settings {
     int noiseGenerator =
         2;  ///< POV-Ray's noise: 1 original, 2 range-corrected, 3 Perlin's improved
     Color ambientLight{1, 1, 1};
+    Color iridWavelength{0.70, 0.52, 0.48};  ///< irid_wavelength: POV-Ray 3.7's default
     Color background{0, 0, 0};
     NurbsMethod nurbsMethod = NurbsMethod::Default;      ///< camera rays
     NurbsMethod secondaryMethod = NurbsMethod::Default;  ///< shadow, reflection, refraction rays
