@@ -65,6 +65,30 @@ Rgb IridescenceFactor(const scene::Finish& finish, const Rgb& wavelengths,
                       const glm::dvec3& toLight, const glm::dvec3& eyeDirection,
                       const glm::dvec3& n, const glm::dvec3& p, int noiseGenerator);
 
+/// The surface a light falls on, for FinishLight.
+struct LitSurface {
+    glm::dvec3 p{0.0};               ///< the point (world)
+    glm::dvec3 n{0.0, 0.0, 1.0};     ///< unit shading normal, facing the viewer
+    glm::dvec3 view{0.0, 0.0, 1.0};  ///< unit viewing direction, towards the surface
+    Rgb pigment{0.0};
+    double opacity = 1.0;  ///< POV-Ray's att: diffuse is scaled by it, highlights are not
+    Rgb iridWavelengths{0.70, 0.52, 0.48};
+    int noiseGenerator = 2;
+};
+
+/// One light as it arrives at the surface, after shadows.
+struct ArrivingLight {
+    Rgb color{0.0};
+    glm::dvec3 toLight{0.0, 0.0, 1.0};  ///< unit
+    int index = 0;                      ///< the light's index (crand's hash)
+    bool fill = false;                  ///< shadowless: a fill light, with no highlights
+};
+
+/// What one light adds through a finish, as POV-Ray's ComputeOneDiffuseLight: the diffuse
+/// (the backside one for a light behind the surface, less crand), the highlights (not from
+/// behind, not from fill lights), all of it times the iridescence.
+Rgb FinishLight(const scene::Finish& finish, const LitSurface& at, const ArrivingLight& light);
+
 // ---- interior (interior_light.cpp) ----
 
 /// The fade of light that travelled `depth` inside an interior, for the rays POV-Ray's lighted

@@ -54,4 +54,30 @@ Rgb IridescenceFactor(const scene::Finish& finish, const Rgb& wavelengths,
     return {channel(wavelengths.x), channel(wavelengths.y), channel(wavelengths.z)};
 }
 
+Rgb FinishLight(const scene::Finish& finish, const LitSurface& at, const ArrivingLight& light) {
+    constexpr double kEpsilon = 1e-10;  // POV-Ray's EPSILON
+    const double cosNL = glm::dot(at.n, light.toLight);
+    const bool backside = cosNL < kEpsilon;
+    Rgb out(0.0);
+    const double k = DiffuseCoefficient(finish, backside);
+    if (k > 0.0) {
+        double intensity = DiffuseIntensity(cosNL, finish.brilliance) * k * at.opacity;
+        if (finish.crand > 0.0) intensity -= CrandValue(at.p, light.index) * finish.crand;
+        out += intensity * at.pigment * light.color;
+    }
+    if (!light.fill && !backside) {
+        const Rgb highlight = HighlightColor(light.color, at.pigment, finish.metallic, cosNL);
+        if (finish.phong > 0.0)
+            out += highlight *
+                   PhongIntensity(at.view, at.n, light.toLight, finish.phong, finish.phongSize);
+        if (finish.specular > 0.0)
+            out += highlight * SpecularIntensity(at.view, at.n, light.toLight, finish.specular,
+                                                 finish.roughness);
+    }
+    if (finish.irid > 0.0)
+        out *= IridescenceFactor(finish, at.iridWavelengths, light.toLight, at.view, at.n, at.p,
+                                 at.noiseGenerator);
+    return out;
+}
+
 }  // namespace nsc::render

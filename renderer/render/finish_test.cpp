@@ -138,3 +138,39 @@ TEST_CASE("Interior fade and caustics", "[render][finish]") {
     CHECK(CausticsFactor(45.0, -1.0) == 2.0);
     CHECK(CausticsFactor(45.0, 0.9) == Approx(1 + std::pow(0.9, 45)));
 }
+
+TEST_CASE("FinishLight: backside diffuse only, fill lights without highlights",
+          "[render][finish]") {
+    scene::Finish f;
+    f.diffuse = 0.5;
+    f.diffuseBack = 0.25;
+    f.phong = 1.0;
+    LitSurface at;
+    at.n = glm::dvec3(0, 0, -1);
+    at.view = glm::dvec3(0, 0, 1);
+    at.pigment = Rgb(1, 0.5, 0.25);
+    ArrivingLight light;
+    light.color = Rgb(1);
+    SECTION("a light in front: diffuse and the phong highlight") {
+        light.toLight = glm::dvec3(0, 0, -1);
+        const Rgb c = FinishLight(f, at, light);
+        CHECK(c.y == Approx(0.5 * 0.5 + 1.0));
+        light.fill = true;
+        CHECK(FinishLight(f, at, light).y == Approx(0.25));
+    }
+    SECTION("a light behind: the backside diffuse alone") {
+        light.toLight = glm::dvec3(0, 0, 1);
+        CHECK(FinishLight(f, at, light).x == Approx(0.25));
+        f.diffuseBack = 0;
+        CHECK(FinishLight(f, at, light).x == 0.0);
+    }
+    SECTION("crand takes up to its value from the diffuse intensity") {
+        light.toLight = glm::dvec3(0, 0, -1);
+        f.phong = 0;
+        f.crand = 0.1;
+        const double c = FinishLight(f, at, light).x;
+        CHECK(c <= 0.5);
+        CHECK(c >= 0.4);
+        CHECK(c == Approx(0.5 - 0.1 * CrandValue(at.p, 0)));
+    }
+}

@@ -195,6 +195,15 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
         Reflectivity(finish, cosIncidence, RelativeIor(interior, entering), layer);
     const Rgb wavelengths = ToRgb(scene_.settings.iridWavelength);
 
+    LitSurface surface;
+    surface.p = p;
+    surface.n = n;
+    surface.view = d;
+    surface.pigment = layer;
+    surface.opacity = att;
+    surface.iridWavelengths = wavelengths;
+    surface.noiseGenerator = scene_.settings.noiseGenerator;
+
     Rgb result = layer * ToRgb(finish.ambient) * ToRgb(scene_.settings.ambientLight) * att;
     result += layer * ToRgb(finish.emission) * att;
 
@@ -213,28 +222,8 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
             Rgb lightColor = LightArriving(light, hit, toLight, dist, level, counters,
                                            entering ? nullptr : material);
             if (MaxComponent(lightColor) < kEpsilon) continue;
-            Rgb fromLight(0.0);
-            const double k = DiffuseCoefficient(finish, backside);
-            if (k > 0.0) {
-                double intensity = DiffuseIntensity(cosNL, finish.brilliance) * k * att;
-                if (finish.crand > 0.0)
-                    intensity -= CrandValue(p, static_cast<int>(li)) * finish.crand;
-                fromLight += intensity * layer * lightColor;
-            }
-            // POV-Ray treats shadowless lights as fill lights: they give no highlights.
-            if (!light.shadowless && !backside) {
-                Rgb highlight = HighlightColor(lightColor, layer, finish.metallic, cosNL);
-                if (finish.phong > 0.0)
-                    fromLight +=
-                        highlight * PhongIntensity(d, n, toLight, finish.phong, finish.phongSize);
-                if (finish.specular > 0.0)
-                    fromLight += highlight * SpecularIntensity(d, n, toLight, finish.specular,
-                                                               finish.roughness);
-            }
-            if (finish.irid > 0.0)
-                fromLight *= IridescenceFactor(finish, wavelengths, toLight, d, n, p,
-                                               scene_.settings.noiseGenerator);
-            result += fromLight;
+            result += FinishLight(finish, surface,
+                                  {lightColor, toLight, static_cast<int>(li), light.shadowless});
         }
     }
 
