@@ -143,6 +143,51 @@ struct Writer {
             KV("phong_size", N(f.phongSize)),  KV("specular", N(f.specular)),
             KV("roughness", N(f.roughness)),   KV("reflection", C(f.reflection)),
             KV("metallic", N(f.metallic))};
+        // The rest only where a scene set them, so dumps of plain finishes stay as they were.
+        const scene::Finish plain;
+        auto colorsDiffer = [](const scene::Color& a, const scene::Color& b) {
+            return a.r != b.r || a.g != b.g || a.b != b.b;
+        };
+        if (colorsDiffer(f.reflectionMin, f.reflection))
+            fin.push_back(KV("reflection_min", C(f.reflectionMin)));
+        if (f.reflectionFresnel) fin.push_back(KV("fresnel", N(1)));
+        if (f.reflectionFalloff != plain.reflectionFalloff)
+            fin.push_back(KV("falloff", N(f.reflectionFalloff)));
+        if (f.reflectionExponent != plain.reflectionExponent)
+            fin.push_back(KV("reflect_exp", N(f.reflectionExponent)));
+        if (f.reflectionMetallic != 0)
+            fin.push_back(KV("reflection_metallic", N(f.reflectionMetallic)));
+        if (f.conserveEnergy) fin.push_back(KV("conserve_energy", N(1)));
+        if (colorsDiffer(f.emission, plain.emission)) fin.push_back(KV("emission", C(f.emission)));
+        if (f.diffuseBack != 0) fin.push_back(KV("diffuse_back", N(f.diffuseBack)));
+        if (f.crand != 0) fin.push_back(KV("crand", N(f.crand)));
+        if (f.irid != 0) {
+            fin.push_back(KV("irid", N(f.irid)));
+            fin.push_back(KV("irid_thickness", N(f.iridThickness)));
+            fin.push_back(KV("irid_turbulence", N(f.iridTurbulence)));
+        }
+        const scene::Interior& in = o.interior;
+        std::vector<std::string> parts;
+        if (in.fadeDistance != 0 || in.fadePower != 0) {
+            parts.push_back(KV("fade_distance", N(in.fadeDistance)));
+            parts.push_back(KV("fade_power", N(in.fadePower)));
+            parts.push_back(KV("fade_color", C(in.fadeColor)));
+        }
+        if (in.caustics != 0) parts.push_back(KV("caustics", N(in.caustics)));
+        if (in.dispersion != 1) {
+            parts.push_back(KV("dispersion", N(in.dispersion)));
+            parts.push_back(KV("dispersion_samples", N(in.dispersionSamples)));
+        }
+        std::string inside;
+        for (std::size_t k = 0; k < parts.size(); ++k)
+            inside += (k ? (json ? ", " : " ") : "") + parts[k];
+        if (!inside.empty()) {
+            if (json)
+                return KV("pigment", Join(pig)) + ", " + KV("finish", Join(fin)) + ", " +
+                       KV("ior", N(o.interior.ior)) + ", " + inside;
+            return "pigment { " + Join(pig) + " } finish { " + Join(fin) + " } ior " +
+                   N(o.interior.ior) + " " + inside;
+        }
         if (json)
             return KV("pigment", Join(pig)) + ", " + KV("finish", Join(fin)) + ", " +
                    KV("ior", N(o.interior.ior));
