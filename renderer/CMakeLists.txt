@@ -137,6 +137,7 @@ add_library(nsc_render STATIC
             methods/seedmap/seedmap_method.cpp
             methods/start_root.cpp
             render/camera.cpp
+            render/dispersion.cpp
             render/finish_light.cpp
             render/finish_reflection.cpp
             render/integrator.cpp

@@ -197,12 +197,7 @@ Value Evaluator::BuildInterior(std::vector<Elem>& elems, SourceLoc loc) {
         if (r.AcceptKeyword("ior")) {
             in.ior = r.NextShadingFloat("the ior value");
         } else if (r.AcceptKeyword("dispersion")) {
-            const SourceLoc at = r.HereLoc();
             in.dispersion = r.NextShadingFloat("the dispersion value");
-            if (in.dispersion != 1.0)
-                Unsupported(at, "dispersion",
-                            "'dispersion' is not drawn by nsc yet: the interior refracts "
-                            "every colour by its ior");
         } else if (r.AcceptKeyword("dispersion_samples")) {
             const SourceLoc at = r.HereLoc();
             const double n = r.NextShadingFloat("the dispersion_samples value");

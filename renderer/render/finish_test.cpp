@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "renderer/render/dispersion.h"
 #include "renderer/render/finish.h"
 
 using namespace nsc;
@@ -173,4 +174,30 @@ TEST_CASE("FinishLight: backside diffuse only, fill lights without highlights",
         CHECK(c >= 0.4);
         CHECK(c == Approx(0.5 - 0.1 * CrandValue(at.p, 0)));
     }
+}
+
+TEST_CASE("Dispersion bands: POV-Ray's wavelengths, iors and hues", "[render][finish]") {
+    const SpectralBand first = BandOf(0, 7), last = BandOf(6, 7);
+    CHECK(first.wavelength == Approx(380 + 350 * 0.5 / 7));
+    CHECK(last.wavelength == Approx(380 + 350 * 6.5 / 7));
+    CHECK(first.bandwidth == Approx(50));
+    // The centre band (555 nm) keeps the ior; violet bends more for dispersion > 1.
+    CHECK(DispersedRatio(1 / 1.5, 1 / 1.1, BandOf(3, 7)) == Approx(1 / 1.5));
+    CHECK(DispersedRatio(1 / 1.5, 1 / 1.1, first) ==
+          Approx(1 / 1.5 * std::pow(1 / 1.1, -(first.wavelength - 555) / 350)));
+    CHECK(DispersedRatio(1 / 1.5, 1 / 1.1, first) < 1 / 1.5);
+    // The hues of a split average to white, for any number of bands, less the curve's thin
+    // tails outside 380-730 nm (POV-Ray's table loses them too).
+    for (int n : {2, 7, 12}) {
+        Rgb sum(0.0);
+        for (int i = 0; i < n; ++i) sum += BandHue(BandOf(i, n));
+        CHECK(sum.x / n == Approx(1.0).margin(0.005));
+        CHECK(sum.y / n == Approx(1.0).margin(0.005));
+        CHECK(sum.z / n == Approx(1.0).margin(0.005));
+    }
+    // Violet is blue with a little red, red is red.
+    const Rgb violet = BandHue(first), red = BandHue(last);
+    CHECK(violet.z > violet.x);
+    CHECK(violet.y == 0.0);
+    CHECK(red.x > red.z);
 }

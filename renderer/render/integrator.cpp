@@ -77,7 +77,8 @@ shapes::RayQuery StartingAt(const shapes::SurfaceHit& from) {
 }  // namespace
 
 Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int continued,
-                      RayCounters& counters, const shapes::SurfaceHit* from, bool* hitOut) const {
+                      RayCounters& counters, const shapes::SurfaceHit* from, bool* hitOut,
+                      const SpectralBand& band) const {
     // POV-Ray: a ray asked for at the maximum trace level is black.
     if (level >= scene_.settings.maxTraceLevel) return Rgb(0.0);
     if (weight < scene_.settings.adcBailout || continued > kMaxContinued) return Rgb(0.0);
@@ -88,7 +89,7 @@ Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int contin
         return ToRgb(scene_.settings.background);
     }
     if (hitOut) *hitOut = true;
-    return Shade(hit, ray, continued > 0 ? level : level + 1, weight, continued, counters);
+    return Shade(hit, ray, continued > 0 ? level : level + 1, weight, continued, counters, band);
 }
 
 Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,
@@ -164,7 +165,7 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
 }
 
 Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int level, double weight,
-                      int continued, RayCounters& counters) const {
+                      int continued, RayCounters& counters, const SpectralBand& band) const {
     const shapes::Material* material = hit.material;
     static const shapes::Material kDefault{};
     if (!material) material = &kDefault;
@@ -236,29 +237,52 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
         double w1 = MaxComponent(filter);
         double ior = interior.ior > 0 ? interior.ior : 1.0;
         double ratio = entering ? 1.0 / ior : ior;
+        // The dispersion ratio, like the ior's: across the surface over before it.
+        const double dispersion = interior.dispersion > 0 ? interior.dispersion : 1.0;
+        const double dispersionRatio = entering ? 1.0 / dispersion : dispersion;
+        const bool dispersed = std::abs(dispersionRatio - 1.0) >= kEpsilon;
+        // One refracted ray of ior ratio `r` for light of `b`; true on total internal
+        // reflection, which traces the mirrored ray instead.
+        auto refract = [&](double r, const SpectralBand& b, Rgb* out) {
+            const double cosI = -glm::dot(d, n);
+            const double k = 1.0 + r * r * (cosI * cosI - 1.0);
+            if (k < 0.0) {
+                counters.reflection++;
+                glm::dvec3 m = glm::normalize(d + 2.0 * cosI * n);
+                math::Ray next{OffsetOrigin(p, hit.ng, m, hit.errorBound), m};
+                *out = Trace(next, level, weight * w1, 0, counters, &hit, nullptr, b);
+                if (finish.irid > 0.0)
+                    *out *= IridescenceFactor(finish, wavelengths, m, d, n, p,
+                                              scene_.settings.noiseGenerator);
+                return true;
+            }
+            counters.refraction++;
+            glm::dvec3 t = glm::normalize(r * d + (r * cosI - std::sqrt(k)) * n);
+            math::Ray next{OffsetOrigin(p, hit.ng, t, hit.errorBound), t};
+            *out = Trace(next, level, weight * w1, 0, counters, &hit, nullptr, b);
+            return false;
+        };
         Rgb transmitted(0.0);
-        if (std::abs(ratio - 1.0) < kEpsilon) {
+        if (std::abs(ratio - 1.0) < kEpsilon && !dispersed) {
             counters.refraction++;
             math::Ray next{OffsetOrigin(p, hit.ng, d, hit.errorBound), d};
-            transmitted = Trace(next, level, weight * w1, continued + 1, counters, &hit);
+            transmitted =
+                Trace(next, level, weight * w1, continued + 1, counters, &hit, nullptr, band);
+        } else if (!dispersed || band.Monochromatic()) {
+            // White light through a plain surface, or one band already split off.
+            tir = refract(dispersed ? DispersedRatio(ratio, dispersionRatio, band) : ratio, band,
+                          &transmitted);
         } else {
-            double cosI = -glm::dot(d, n);
-            double k = 1.0 + ratio * ratio * (cosI * cosI - 1.0);
-            if (k < 0.0) {
-                tir = true;
-                counters.reflection++;
-                glm::dvec3 r = glm::normalize(d + 2.0 * cosI * n);
-                math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
-                transmitted = Trace(next, level, weight * w1, 0, counters, &hit);
-                if (finish.irid > 0.0)
-                    transmitted *= IridescenceFactor(finish, wavelengths, r, d, n, p,
-                                                     scene_.settings.noiseGenerator);
-            } else {
-                counters.refraction++;
-                glm::dvec3 t = glm::normalize(ratio * d + (ratio * cosI - std::sqrt(k)) * n);
-                math::Ray next{OffsetOrigin(p, hit.ng, t, hit.errorBound), t};
-                transmitted = Trace(next, level, weight * w1, 0, counters, &hit);
+            // Split into bands, each refracted by its ior and weighted by its hue; a band's
+            // total reflection counts as transmitted light, as in POV-Ray.
+            const int bands = interior.dispersionSamples;
+            for (int i = 0; i < bands; ++i) {
+                const SpectralBand b = BandOf(i, bands);
+                Rgb c(0.0);
+                refract(DispersedRatio(ratio, dispersionRatio, b), b, &c);
+                transmitted += c * BandHue(b);
             }
+            transmitted /= static_cast<double>(bands);
         }
         // Light from beyond an exit surface travelled inside: it fades with that distance.
         if (!entering) transmitted *= InteriorFade(interior, hit.t * glm::length(ray.direction));
@@ -276,7 +300,8 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
         if (glm::dot(r, ngv) < 0.0) r = d - 2.0 * glm::dot(d, ngv) * ngv;
         r = glm::normalize(r);
         math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
-        Rgb traced = Trace(next, level, weight * reflectivity.weight, 0, counters, &hit);
+        Rgb traced =
+            Trace(next, level, weight * reflectivity.weight, 0, counters, &hit, nullptr, band);
         if (finish.irid > 0.0)
             traced *=
                 IridescenceFactor(finish, wavelengths, r, d, n, p, scene_.settings.noiseGenerator);

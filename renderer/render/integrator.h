@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "renderer/math/ray.h"
+#include "renderer/render/dispersion.h"
 #include "renderer/render/finish.h"
 #include "renderer/render/scene_geometry.h"
 #include "renderer/render/shading.h"
@@ -48,10 +49,12 @@ class Integrator {
 
   private:
     /// `from` is the hit a secondary ray leaves (null for none).
+    /// `band`: the spectral band a dispersed ray carries (white light by default).
     Rgb Trace(const math::Ray& ray, int level, double weight, int continued, RayCounters& counters,
-              const shapes::SurfaceHit* from = nullptr, bool* hitOut = nullptr) const;
+              const shapes::SurfaceHit* from = nullptr, bool* hitOut = nullptr,
+              const SpectralBand& band = {}) const;
     Rgb Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int level, double weight,
-              int continued, RayCounters& counters) const;
+              int continued, RayCounters& counters, const SpectralBand& band = {}) const;
     /// Light arriving at the hit point from `light`, after shadows (black when blocked).
     /// `inside` is the material whose interior the shaded ray travels in at the hit (null for
     /// none): the shadow ray starts in it, as POV-Ray's copies the viewing ray's interiors.
