@@ -16,6 +16,7 @@ add_library(nsc_lang STATIC
             build/text_font.cpp
             build/textures.cpp
             build/texture_maps.cpp
+            build/finish.cpp
             build/transforms.cpp
             diagnostics.cpp
             dump.cpp

@@ -150,7 +150,11 @@ add_library(nsc_render STATIC
             atmosphere/rainbow.cpp
             atmosphere/sky_sphere.cpp
             render/camera.cpp
+            render/dispersion.cpp
+            render/finish_light.cpp
+            render/finish_reflection.cpp
             render/integrator.cpp
+            render/interior_light.cpp
             render/probe.cpp
             render/render.cpp
             render/resident_memory.cpp

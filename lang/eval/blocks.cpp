@@ -25,7 +25,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "bump_map",
         "image_pattern",
         "density",
-        "irid",
         "tiles",
         "tiling",
         "pavement",
@@ -76,7 +75,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "fog"                               ? BlockClass::Fog
         : kw == "rainbow"                           ? BlockClass::Rainbow
         : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection" ||
-           kw == "slope")
+           kw == "slope" || kw == "irid")
             ? BlockClass::List
         : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
                                                       : BlockClass::Bad;
@@ -234,11 +233,9 @@ void Evaluator::MarkUsed(const Expr& e) {
 Value Evaluator::BuildList(std::vector<Elem>& elems, SourceLoc loc) {
     auto arr = std::make_shared<ArrayValue>();
     arr->isList = true;
-    bool skipValue = false;  ///< the value after an ignored keyword
     for (Elem& el : elems) {
         if (el.isKeyword) {
             const std::string& kw = Name(el.sym);
-            if (kw == "metallic" || kw == "fresnel") continue;
             if (kw == "altitude") {
                 // slope { <dir>, lo, hi altitude <dir>, lo, hi }: the altitude part is not drawn.
                 Unsupported(el.loc, "slope altitude",
@@ -246,19 +243,13 @@ Value Evaluator::BuildList(std::vector<Elem>& elems, SourceLoc loc) {
                             "is drawn");
                 break;
             }
-            if (kw == "falloff" || kw == "exponent") {
-                // reflection { min, max falloff F exponent E }: read, not drawn.
-                Unsupported(
-                    el.loc, "reflection " + kw,
-                    "'" + kw + "' in reflection { } is not supported by nsc and is ignored");
-                skipValue = true;
+            // The modifiers of reflection { } and irid { } stay in the list as marked words
+            // for the finish to read (lang/build/finish.cpp).
+            if (IsListModifier(kw)) {
+                arr->elems.push_back(Value::String(kListModifierMark + kw));
                 continue;
             }
             Fail(el.loc, "unexpected keyword '" + kw + "' in a list");
-        }
-        if (skipValue) {
-            skipValue = false;
-            continue;
         }
         arr->elems.push_back(el.value);
     }

@@ -133,7 +133,8 @@ shapes::RayQuery StartingAt(const shapes::SurfaceHit& from) {
 }  // namespace
 
 Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int continued,
-                      RayCounters& counters, const shapes::SurfaceHit* from, bool* hitOut) const {
+                      RayCounters& counters, const shapes::SurfaceHit* from, bool* hitOut,
+                      const SpectralBand& band) const {
     // POV-Ray: a ray asked for at the maximum trace level is black.
     if (level >= scene_.settings.maxTraceLevel) return Rgb(0.0);
     if (weight < scene_.settings.adcBailout || continued > kMaxContinued) return Rgb(0.0);
@@ -148,13 +149,14 @@ Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int contin
         return inside ? sky.rgb : AtmosphereOf(ray, atmosphere::kMissDepth, sky).rgb;
     }
     if (hitOut) *hitOut = true;
-    const Rgb c = Shade(hit, ray, continued > 0 ? level : level + 1, weight, continued, counters);
+    const Rgb c =
+        Shade(hit, ray, continued > 0 ? level : level + 1, weight, continued, counters, band);
     return inside ? c : AtmosphereOf(ray, hit.t, {c, 0.0}).rgb;
 }
 
 Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,
                               const glm::dvec3& toLight, double distance, int level,
-                              RayCounters& counters) const {
+                              RayCounters& counters, const shapes::Material* inside) const {
     Rgb color =
         ToRgb(light.color) * SpotAttenuation(light, -toLight) * FadeAttenuation(light, distance);
     if (MaxComponent(color) < kEpsilon) return Rgb(0.0);
@@ -180,7 +182,10 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
         counters.shadow++;
         return occlusion == SceneGeometry::Occlusion::Clear ? color : Rgb(0.0);
     }
-    // Walk to the light through every surface; transparent ones colour the light.
+    // Walk to the light through every surface; transparent ones colour the light. The
+    // interiors the shadow ray is in, toggled at each crossing, say where it fades.
+    std::vector<const shapes::Material*> interiors;
+    if (inside) interiors.push_back(inside);
     for (int crossings = 0; crossings < 256; ++crossings) {
         counters.shadow++;
         shapes::SurfaceHit hit;
@@ -199,7 +204,15 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
             from = std::max(hit.t + step, std::nextafter(hit.t, math::kInfinity));
         }
         if (!found) return color;
-        color *= ShadowThrough(hit, toLight, scene_.settings.noiseGenerator);
+        color *= ShadowThrough(hit, toLight, scene_.settings.noiseGenerator) *
+                 CausticsFactor(hit.material->interior.caustics, glm::dot(hit.ns, toLight));
+        if (auto in = std::find(interiors.begin(), interiors.end(), hit.material);
+            in != interiors.end()) {
+            color *= ShadowFade(hit.material->interior, hit.t);
+            interiors.erase(in);
+        } else {
+            interiors.push_back(hit.material);
+        }
         if (MaxComponent(color) < kEpsilon) return Rgb(0.0);
         // Continue from just past this surface.
         shadow.origin = OffsetOrigin(hit.p, hit.ng, toLight, hit.errorBound);
@@ -211,7 +224,7 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
 }
 
 Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int level, double weight,
-                      int continued, RayCounters& counters) const {
+                      int continued, RayCounters& counters, const SpectralBand& band) const {
     const shapes::Material* material = hit.material;
     static const shapes::Material kDefault{};
     if (!material) material = &kDefault;
@@ -233,7 +246,8 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     at.rayDirection = d;
     at.uv = hit.uv;
     at.noiseGenerator = scene_.settings.noiseGenerator;
-    const SurfaceContext s{hit, *material, d, n, level, weight, continued, counters};
+    const SurfaceContext s{hit,   *material, d,         n,        glm::length(ray.direction),
+                           level, weight,    continued, counters, band};
     return ShadeTexture(texture, at, s);
 }
 
@@ -261,27 +275,37 @@ Rgb Integrator::LightLayer(const scene::Texture& layer, const scene::Color& pigm
     const Rgb color = ToRgb(pigment);
     const double att = Opacity(pigment);
     Rgb result = color * ToRgb(finish.ambient) * ToRgb(scene_.settings.ambientLight) * att;
-    if (finish.diffuse == 0.0 && finish.specular == 0.0 && finish.phong == 0.0) return result;
+    result += color * ToRgb(finish.emission) * att;
+    if (finish.diffuse == 0.0 && finish.diffuseBack == 0.0 && finish.specular == 0.0 &&
+        finish.phong == 0.0)
+        return result;
     const glm::dvec3& p = s.hit.p;
-    for (const scene::Light& light : scene_.lights) {
+    // The ray arrives from outside when it opposes the outward normal; a shadow ray from an
+    // exit point starts inside the object's interior.
+    const bool entering = glm::dot(s.d, s.hit.ng) < 0.0;
+    LitSurface surface;
+    surface.p = p;
+    surface.n = n;
+    surface.view = s.d;
+    surface.pigment = color;
+    surface.opacity = att;
+    surface.iridWavelengths = ToRgb(scene_.settings.iridWavelength);
+    surface.noiseGenerator = scene_.settings.noiseGenerator;
+    for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
+        const scene::Light& light = scene_.lights[li];
         glm::dvec3 toLight = light.position - p;
         double dist = glm::length(toLight);
         if (!(dist > 0)) continue;
         toLight /= dist;
-        double cosNL = glm::dot(n, toLight);
-        if (cosNL < kEpsilon) continue;  // light behind the surface
-        Rgb lightColor = LightArriving(light, s.hit, toLight, dist, s.level, s.counters);
+        const double cosNL = glm::dot(n, toLight);
+        // A light behind the surface gives only the backside diffuse, if any.
+        const bool backside = cosNL < kEpsilon;
+        if (backside && finish.diffuseBack == 0.0) continue;
+        Rgb lightColor = LightArriving(light, s.hit, toLight, dist, s.level, s.counters,
+                                       entering ? nullptr : &s.material);
         if (MaxComponent(lightColor) < kEpsilon) continue;
-        result +=
-            DiffuseIntensity(cosNL, finish.brilliance) * finish.diffuse * att * color * lightColor;
-        // POV-Ray treats shadowless lights as fill lights: they give no highlights.
-        if (light.shadowless) continue;
-        Rgb highlight = HighlightColor(lightColor, color, finish.metallic, cosNL);
-        if (finish.phong > 0.0)
-            result += highlight * PhongIntensity(s.d, n, toLight, finish.phong, finish.phongSize);
-        if (finish.specular > 0.0)
-            result +=
-                highlight * SpecularIntensity(s.d, n, toLight, finish.specular, finish.roughness);
+        result += FinishLight(finish, surface,
+                              {lightColor, toLight, static_cast<int>(li), light.shadowless});
     }
     return result;
 }
@@ -299,6 +323,7 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
     struct Visited {
         glm::dvec3 n;
         double trans;
+        ReflectionAmount reflectivity;
     };
     Visited few[4];
     std::vector<Visited> many;
@@ -314,50 +339,85 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
     Rgb filter(1.0);
     double trans = 1.0;
     std::size_t layers = 0;
+    const scene::Interior& interior = s.material.interior;
+    const bool entering = glm::dot(d, hit.ng) < 0.0;
     for (; layers < count && trans > scene_.settings.adcBailout; ++layers) {
         const scene::Texture& layer = layerAt(layers);
         const glm::dvec3 n = LayerNormal(layer, at, s.n);
-        visited[layers] = {n, trans};
         const scene::Color pig = texture::EvaluatePigment(layer.pigment, at);
+        const ReflectionAmount reflectivity = Reflectivity(
+            layer.finish, -glm::dot(d, n), RelativeIor(interior, entering), ToRgb(pig));
+        visited[layers] = {n, trans, reflectivity};
         result += filter * LightLayer(layer, pig, n, s);
-        filter *= TransmittedColor(pig);
+        // What the layer lets through, less what it reflects for conserve_energy.
+        Rgb through = TransmittedColor(pig);
+        if (layer.finish.conserveEnergy) through = ConserveEnergy(through, reflectivity.amount);
+        filter *= through;
         trans = std::min(1.0, std::abs(Greyscale(filter)));
     }
     const glm::dvec3 topNormal = visited[0].n;
 
     // Transmitted light, filtered by every layer, refracted at the top layer's normal.
+    const scene::Finish& topFinish = top.finish;
+    const Rgb wavelengths = ToRgb(scene_.settings.iridWavelength);
     bool tir = false;
     if (trans > scene_.settings.adcBailout) {
         double w1 = MaxComponent(filter);
-        // Entering when the ray opposes the outward normal.
-        bool entering = glm::dot(d, hit.ng) < 0.0;
-        double ior = s.material.interior.ior > 0 ? s.material.interior.ior : 1.0;
+        double ior = interior.ior > 0 ? interior.ior : 1.0;
         double ratio = entering ? 1.0 / ior : ior;
-        Rgb transmitted(0.0);
-        if (std::abs(ratio - 1.0) < kEpsilon) {
-            s.counters.refraction++;
-            math::Ray next{OffsetOrigin(p, hit.ng, d, hit.errorBound), d};
-            transmitted = Trace(next, s.level, s.weight * w1, s.continued + 1, s.counters, &hit);
-        } else {
-            const glm::dvec3& n = topNormal;
-            // A tilted normal may face away from the ray: POV-Ray refracts about its reverse.
+        // The dispersion ratio, like the ior's: across the surface over before it.
+        const double dispersion = interior.dispersion > 0 ? interior.dispersion : 1.0;
+        const double dispersionRatio = entering ? 1.0 / dispersion : dispersion;
+        const bool dispersed = std::abs(dispersionRatio - 1.0) >= kEpsilon;
+        const glm::dvec3& n = topNormal;
+        // One refracted ray of ior ratio `r` for light of `b`; true on total internal
+        // reflection, which traces the mirrored ray instead. A tilted normal may face away
+        // from the ray: POV-Ray refracts about its reverse.
+        auto refract = [&](double r, const SpectralBand& b, Rgb* out) {
             double cosI = -glm::dot(d, n);
             const glm::dvec3 towards = cosI < 0.0 ? -n : n;
             cosI = std::abs(cosI);
-            double k = 1.0 + ratio * ratio * (cosI * cosI - 1.0);
+            const double k = 1.0 + r * r * (cosI * cosI - 1.0);
             if (k < 0.0) {
-                tir = true;
                 s.counters.reflection++;
-                glm::dvec3 r = glm::normalize(Mirror(d, n, s.n));
-                math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
-                transmitted = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit);
-            } else {
-                s.counters.refraction++;
-                glm::dvec3 t = glm::normalize(ratio * d + (ratio * cosI - std::sqrt(k)) * towards);
-                math::Ray next{OffsetOrigin(p, hit.ng, t, hit.errorBound), t};
-                transmitted = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit);
+                glm::dvec3 m = glm::normalize(Mirror(d, n, s.n));
+                math::Ray next{OffsetOrigin(p, hit.ng, m, hit.errorBound), m};
+                *out = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit, nullptr, b);
+                if (topFinish.irid > 0.0)
+                    *out *= IridescenceFactor(topFinish, wavelengths, m, d, n, p,
+                                              scene_.settings.noiseGenerator);
+                return true;
             }
+            s.counters.refraction++;
+            glm::dvec3 t = glm::normalize(r * d + (r * cosI - std::sqrt(k)) * towards);
+            math::Ray next{OffsetOrigin(p, hit.ng, t, hit.errorBound), t};
+            *out = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit, nullptr, b);
+            return false;
+        };
+        Rgb transmitted(0.0);
+        if (std::abs(ratio - 1.0) < kEpsilon && !dispersed) {
+            s.counters.refraction++;
+            math::Ray next{OffsetOrigin(p, hit.ng, d, hit.errorBound), d};
+            transmitted = Trace(next, s.level, s.weight * w1, s.continued + 1, s.counters, &hit,
+                                nullptr, s.band);
+        } else if (!dispersed || s.band.Monochromatic()) {
+            // White light through a plain surface, or one band already split off.
+            tir = refract(dispersed ? DispersedRatio(ratio, dispersionRatio, s.band) : ratio,
+                          s.band, &transmitted);
+        } else {
+            // Split into bands, each refracted by its ior and weighted by its hue; a band's
+            // total reflection counts as transmitted light, as in POV-Ray.
+            const int bands = interior.dispersionSamples;
+            for (int i = 0; i < bands; ++i) {
+                const SpectralBand b = BandOf(i, bands);
+                Rgb c(0.0);
+                refract(DispersedRatio(ratio, dispersionRatio, b), b, &c);
+                transmitted += c * BandHue(b);
+            }
+            transmitted /= static_cast<double>(bands);
         }
+        // Light from beyond an exit surface travelled inside: it fades with that distance.
+        if (!entering) transmitted *= InteriorFade(interior, hit.t * s.rayLength);
         result += tir ? transmitted : transmitted * filter;
     }
 
@@ -366,8 +426,10 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
     for (std::size_t i = 0; i < layers; ++i) {
         const glm::dvec3& n = visited[i].n;
         if (tir && n == topNormal) continue;
-        Rgb reflection = ToRgb(layerAt(i).finish.reflection);
-        if (MaxComponent(reflection) <= 0.0) continue;
+        const scene::Finish& finish = layerAt(i).finish;
+        const ReflectionAmount& reflectivity = visited[i].reflectivity;
+        const Rgb& amount = reflectivity.amount;
+        if (amount.x == 0.0 && amount.y == 0.0 && amount.z == 0.0) continue;
         s.counters.reflection++;
         glm::dvec3 r = Mirror(d, n, s.n);
         // A shading normal can mirror the ray into the surface; POV-Ray then reflects about
@@ -376,9 +438,12 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
         if (glm::dot(r, ngv) < 0.0) r = d - 2.0 * glm::dot(d, ngv) * ngv;
         r = glm::normalize(r);
         math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
-        result += reflection * Trace(next, s.level,
-                                     s.weight * visited[i].trans * MaxComponent(reflection), 0,
-                                     s.counters, &hit);
+        Rgb traced = Trace(next, s.level, s.weight * visited[i].trans * reflectivity.weight, 0,
+                           s.counters, &hit, nullptr, s.band);
+        if (finish.irid > 0.0)
+            traced *=
+                IridescenceFactor(finish, wavelengths, r, d, n, p, scene_.settings.noiseGenerator);
+        result += ReflectedLight(amount, traced, finish.reflectionExponent);
     }
     return result;
 }

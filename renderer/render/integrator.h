@@ -16,6 +16,8 @@
 
 #include "renderer/atmosphere/atmosphere.h"
 #include "renderer/math/ray.h"
+#include "renderer/render/dispersion.h"
+#include "renderer/render/finish.h"
 #include "renderer/render/scene_geometry.h"
 #include "renderer/render/shading.h"
 #include "renderer/texture/pattern.h"
@@ -56,19 +58,23 @@ class Integrator {
     struct SurfaceContext {
         const shapes::SurfaceHit& hit;
         const shapes::Material& material;
-        glm::dvec3 d;  ///< the ray's unit direction
-        glm::dvec3 n;  ///< the unperturbed normal, turned to face the viewer
+        glm::dvec3 d;      ///< the ray's unit direction
+        glm::dvec3 n;      ///< the unperturbed normal, turned to face the viewer
+        double rayLength;  ///< |ray.direction|: hit.t times it is the distance travelled
         int level;
         double weight;
         int continued;
         RayCounters& counters;
+        SpectralBand band;  ///< the band a dispersed ray carries (white light by default)
     };
 
     /// `from` is the hit a secondary ray leaves (null for none).
+    /// `band`: the spectral band a dispersed ray carries (white light by default).
     Rgb Trace(const math::Ray& ray, int level, double weight, int continued, RayCounters& counters,
-              const shapes::SurfaceHit* from = nullptr, bool* hitOut = nullptr) const;
+              const shapes::SurfaceHit* from = nullptr, bool* hitOut = nullptr,
+              const SpectralBand& band = {}) const;
     Rgb Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int level, double weight,
-              int continued, RayCounters& counters) const;
+              int continued, RayCounters& counters, const SpectralBand& band = {}) const;
     /// The colour the texture tree `t` gives the hit; `at` is where its pigments are read.
     Rgb ShadeTexture(const scene::Texture& t, const texture::TexturePoint& at,
                      const SurfaceContext& s) const;
@@ -85,9 +91,11 @@ class Integrator {
     glm::dvec3 LayerNormal(const scene::Texture& layer, const texture::TexturePoint& at,
                            const glm::dvec3& rawNormal) const;
     /// Light arriving at the hit point from `light`, after shadows (black when blocked).
+    /// `inside` is the material whose interior the shaded ray travels in at the hit (null for
+    /// none): the shadow ray starts in it, as POV-Ray's copies the viewing ray's interiors.
     Rgb LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,
-                      const glm::dvec3& toLight, double distance, int level,
-                      RayCounters& counters) const;
+                      const glm::dvec3& toLight, double distance, int level, RayCounters& counters,
+                      const shapes::Material* inside = nullptr) const;
 
     /// The colour of a ray that hits nothing: the sky sphere over the background.
     atmosphere::RayColor MissColor(const glm::dvec3& direction) const;

@@ -293,9 +293,11 @@ Pair GlassScene() {
     plane.texture.pigment.kind = scene::Pigment::Kind::Checker;
     plane.texture.pigment.color2 = {0.1, 0.1, 0.1};
     plane.texture.finish.reflection = {0.15, 0.15, 0.15};
+    plane.texture.finish.reflectionMin = plane.texture.finish.reflection;
     Add(p, plane, "plane { <0,1,0>, -1");
     auto mirror = Obj(scene::Sphere{{-1.3, 0, 0}, 1}, {0.8, 0.8, 0.8});
     mirror.texture.finish.reflection = {0.6, 0.6, 0.6};
+    mirror.texture.finish.reflectionMin = mirror.texture.finish.reflection;
     mirror.texture.finish.ambient = {0, 0, 0};
     mirror.texture.finish.diffuse = 0.2;
     mirror.texture.finish.phong = 1;
@@ -589,6 +591,7 @@ void AddFloor(Pair& p, double reflection) {
     plane.texture.pigment.kind = scene::Pigment::Kind::Checker;
     plane.texture.pigment.color2 = {0.25, 0.3, 0.45};
     plane.texture.finish.reflection = {reflection, reflection, reflection};
+    plane.texture.finish.reflectionMin = plane.texture.finish.reflection;
     Add(p, plane, "plane { <0,1,0>, -1");
 }
 
@@ -612,6 +615,7 @@ Pair TeapotReflectScene() {  // a mirror-like teapot on a reflecting floor
     AddFloor(p, 0.2);
     scene::Object proto = TeapotProto({0.7, 0.75, 0.8});
     proto.texture.finish.reflection = {0.5, 0.5, 0.5};
+    proto.texture.finish.reflectionMin = proto.texture.finish.reflection;
     proto.texture.finish.diffuse = 0.4;
     proto.texture.finish.specular = 0.6;
     proto.texture.finish.roughness = 0.02;

@@ -52,6 +52,7 @@ scene::Description TestScene() {
 
     auto mirror = MakeObject(scene::Sphere{{-1.2, 0, 0.5}, 1}, {0.8, 0.2, 0.2});
     mirror.texture.finish.reflection = {0.4, 0.4, 0.4};
+    mirror.texture.finish.reflectionMin = mirror.texture.finish.reflection;
     mirror.texture.finish.phong = 0.8;
     d.objects.push_back(mirror);
 

@@ -55,6 +55,7 @@ scene::Description Scene() {
     ball.shape = ToPatch(nurbs::MakeSphere(0.7, {-0.8, -0.3, 0.5}));
     ball.texture.pigment.color1 = {0.8, 0.3, 0.2};
     ball.texture.finish.reflection = {0.3, 0.3, 0.3};
+    ball.texture.finish.reflectionMin = ball.texture.finish.reflection;
     ball.texture.finish.phong = 0.6;
     d.objects.push_back(ball);
 
@@ -67,6 +68,7 @@ scene::Description Scene() {
     patch.shape = bump;
     patch.texture.pigment.color1 = {0.3, 0.7, 0.4};
     patch.texture.finish.reflection = {0.4, 0.4, 0.4};
+    patch.texture.finish.reflectionMin = patch.texture.finish.reflection;
     d.objects.push_back(patch);
     return d;
 }
