@@ -13,6 +13,7 @@ add_library(nsc_lang STATIC
             build/shape_table.cpp
             build/text_font.cpp
             build/textures.cpp
+            build/image_maps.cpp
             build/transforms.cpp
             diagnostics.cpp
             dump.cpp

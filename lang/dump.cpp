@@ -131,10 +131,18 @@ struct Writer {
                 list += (i ? (json ? ", " : " ") : "") + entries[i];
             pig.push_back(KV("color_map", entries.empty() ? (json ? Q("default") : "default")
                                                           : (json ? "[" + list + "]" : list)));
+        } else if (pg.kind == scene::Pigment::Kind::ImageMap ||
+                   pg.kind == scene::Pigment::Kind::ImagePattern) {
+            const scene::ImageMap& im = pg.image;
+            pig.push_back(KV("file", Q(im.file ? im.file->path : "")));
+            pig.push_back(KV("map_type", N(im.mapType)));
+            pig.push_back(KV("interpolate", N(im.interpolate)));
+            pig.push_back(KV("once", im.once ? "1" : "0"));
         } else {
             pig.push_back(KV("color1", C(pg.color1)));
             if (pg.kind != scene::Pigment::Kind::Solid) pig.push_back(KV("color2", C(pg.color2)));
         }
+        if (pg.uvMapping) pig.push_back(KV("uv_mapping", "1"));
         pig.push_back(KV("pattern_from_world", M(pg.patternFromWorld)));
         const scene::Finish& f = o.texture.finish;
         std::vector<std::string> fin = {

@@ -60,6 +60,11 @@ bool SkipPatternWord(Evaluator& ev, BlockReader& r, ValueKind alsoKind) {
     return true;
 }
 
+bool IsImagePigment(const Value& v) {
+    const auto& p = *std::get<std::shared_ptr<const scene::Pigment>>(v.ref);
+    return p.kind == scene::Pigment::Kind::ImageMap || p.kind == scene::Pigment::Kind::ImagePattern;
+}
+
 }  // namespace
 
 Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
@@ -130,6 +135,15 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
                 r.Next().value.ref);
         } else if (ReadPatternPart(*this, r, p.pattern, nullptr)) {
             checkerAsPattern();
+        } else if (r.PeekValue(ValueKind::Pigment) && IsImagePigment(r.Peek().value)) {
+            // image_map { } / image_pattern { } after a modifier: the pattern is the image, the
+            // modifiers read so far stay.
+            const auto& image =
+                *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
+            p.kind = image.kind;
+            p.image = image.image;
+        } else if (r.AcceptKeyword("uv_mapping")) {
+            p.uvMapping = true;
         } else if (r.PeekNumeric()) {
             p.kind = scene::Pigment::Kind::Solid;
             p.color1 = r.NextColor("the pigment colour");
@@ -246,9 +260,12 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
     scene::Texture t = defaultTexture_;  // POV-Ray starts every texture from the #default one
     if (r.PeekValue(ValueKind::Texture))
         t = *std::get<std::shared_ptr<const scene::Texture>>(r.Next().value.ref);
+    bool uvMapping = false;
     while (!r.AtEnd()) {
         glm::dmat4 m;
-        if (ReadTransform(*this, r, m)) {
+        if (r.AcceptKeyword("uv_mapping")) {
+            uvMapping = true;  // the texture's pigment reads the surface's (u, v)
+        } else if (ReadTransform(*this, r, m)) {
             TransformTexture(t, m);
         } else if (r.PeekValue(ValueKind::Pigment)) {
             t.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
@@ -270,6 +287,7 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
             r.Unexpected();
         }
     }
+    if (uvMapping) t.pigment.uvMapping = true;
     Value v;
     v.kind = ValueKind::Texture;
     v.ref = std::make_shared<const scene::Texture>(t);

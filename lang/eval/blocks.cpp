@@ -30,9 +30,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "slope_map",
         "density_map",
         "material_map",
-        "image_map",
-        "bump_map",
-        "image_pattern",
         "density",
         "irid",
         "slope",
@@ -75,6 +72,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "transform"                         ? BlockClass::Transform
         : kw == "global_settings"                   ? BlockClass::GlobalSettings
         : kw == "background"                        ? BlockClass::Background
+        : kw == "image_map" || kw == "image_pattern" || kw == "bump_map" ? BlockClass::ImageBlock
         : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection")
             ? BlockClass::List
         : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
@@ -138,6 +136,8 @@ Value Evaluator::EvalBlock(const Item& block) {
         case BlockClass::Background:
             BuildBackground(elems, block.loc);
             return Value{};
+        case BlockClass::ImageBlock:
+            return BuildImageBlock(keyword, elems, block.loc);
         case BlockClass::List:
             return BuildList(elems, block.loc);
         case BlockClass::Spline:

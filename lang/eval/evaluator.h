@@ -156,6 +156,9 @@ class Evaluator {
     scene::Pattern BuildPattern(std::vector<Elem>& elems, SourceLoc loc, std::string* unevaluated);
     void BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc);
     void BuildBackground(std::vector<Elem>& elems, SourceLoc loc);
+    /// image_map { }, image_pattern { }, bump_map { } (image_maps.cpp): a pigment of the
+    /// image (bump_map: the image is found and checked, the normal is not drawn).
+    Value BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLoc loc);
     /// #default: the texture, pigment or finish later textures and objects start from.
     void RunDefault(const Item& item);
     // ---- #fopen, #fclose, #read, #write (file_directives.cpp) ----
@@ -212,6 +215,7 @@ class Evaluator {
         Transform,
         GlobalSettings,
         Background,
+        ImageBlock,  ///< image_map, image_pattern, bump_map
         List,
         Object,
         Bad,

@@ -489,6 +489,15 @@ class Parser {
             }
             if (IsPunct("{", 1)) return ParseBlock();
             const WordInfo& w = Word(SymAt());
+            if (inImageBlock_ && (tok.text == "filter" || tok.text == "transmit" ||
+                                  tok.text == "alpha" || tok.text == "all" || tok.text == "srgb")) {
+                // image_map { filter all 0.5 transmit 3, 0.2 gamma srgb }: words of the
+                // image's options, not colour components.
+                Next();
+                auto item = MakeItem(Item::Kind::Keyword, tok.loc);
+                item->sym = PrevSym();
+                return item;
+            }
             if (w.component >= 0 && blockDepth_ > 0) {
                 // `pigment { red 0.7 green 0.7 blue 1 }`: a colour of components alone.
                 auto item = MakeItem(Item::Kind::Expr, tok.loc);
@@ -514,7 +523,7 @@ class Parser {
         item->expr = ParseExpr();
         // `pigment { White filter 0.9 }`, `Orange*0.8 filter 0.6`: as in POV-Ray, component
         // keywords after a value where a colour is read modify it.
-        if (blockDepth_ > 0 && PeekWord() && PeekWord()->component >= 0)
+        if (blockDepth_ > 0 && !inImageBlock_ && PeekWord() && PeekWord()->component >= 0)
             item->expr = ParseColorModifiers(std::move(item->expr), tok.loc);
         return item;
     }
@@ -584,6 +593,13 @@ class Parser {
         const Token open = Next();  // '{'
         {
             BlockDepth inBlock(blockDepth_);
+            struct Restore {
+                bool& flag;
+                bool was;
+                ~Restore() { flag = was; }
+            } restore{inImageBlock_, inImageBlock_};
+            inImageBlock_ =
+                kw.text == "image_map" || kw.text == "image_pattern" || kw.text == "bump_map";
             ParseItemsUntilTerminator(item->body, "}");
         }
         methodWordNext_ = false;
@@ -1723,6 +1739,7 @@ class Parser {
     std::vector<std::pair<SourceLoc, std::string>>* capture_ = nullptr;
     std::vector<WordInfo> words_;  ///< by Sym, filled on first use
     std::vector<Sym> functionParams_;
+    bool inImageBlock_ = false;  ///< directly inside image_map / image_pattern / bump_map
     int blockDepth_ = 0;  ///< nesting of `keyword { ... }` blocks being parsed  ///< names bound
                           ///< inside a function body
     bool inVector_ = false;

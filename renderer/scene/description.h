@@ -5,8 +5,8 @@
 // is already resolved: transforms are composed matrices, camera vectors are final (look_at,
 // angle and sky applied), textures are flattened. Values are in double precision, in POV-Ray's
 // left-handed world (x right, y up, z into the screen). The only things this header may include
-// are the standard library, GLM and scene/pattern.h (GLM alone), so either side can be built
-// and tested without the other.
+// are the standard library, GLM, scene/pattern.h and scene/image_map.h (GLM alone), so either side
+// can be built and tested without the other.
 #pragma once
 
 #include <cstdint>
@@ -23,6 +23,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "renderer/scene/image_map.h"
 #include "renderer/scene/pattern.h"
 
 namespace nsc::scene {
@@ -99,7 +100,9 @@ inline constexpr std::size_t kMaxColorMapEntries = 256;
 struct Pigment {
     /// Solid; checker with its two colours; or a pattern (any of scene::kPatternNames) whose
     /// value picks a colour from the colour map.
-    enum class Kind { Solid, Checker, Pattern };
+    /// ImageMap: the colour of an image (image_map); ImagePattern: an image's grey or alpha
+    /// picking a colour from the colour map (image_pattern).
+    enum class Kind { Solid, Checker, Pattern, ImageMap, ImagePattern };
     Kind kind = Kind::Solid;
     Color color1{};         ///< the solid colour, or the checker's first colour
     Color color2{1, 1, 1};  ///< the checker's second colour
@@ -113,6 +116,10 @@ struct Pigment {
     /// Maps world space to pattern space (the inverse of every transform applied to the
     /// texture, including those of the object that carries it).
     glm::dmat4 patternFromWorld{1.0};
+    /// Kind::ImageMap and Kind::ImagePattern: the image and its mapping.
+    ImageMap image{};
+    /// uv_mapping: the pattern is evaluated at the surface's (u, v, 0), not at the point.
+    bool uvMapping = false;
 };
 
 /// \brief The block patterns by name: the one list the language (pigment { NAME c1 c2 }), dump
@@ -131,7 +138,10 @@ inline constexpr PigmentPatternName kPigmentPatterns[] = {
 inline const char* NameOf(Pigment::Kind kind) {
     for (const PigmentPatternName& p : kPigmentPatterns)
         if (p.kind == kind) return p.name;
-    return kind == Pigment::Kind::Pattern ? "pattern" : "solid";
+    return kind == Pigment::Kind::Pattern        ? "pattern"
+           : kind == Pigment::Kind::ImageMap     ? "image_map"
+           : kind == Pigment::Kind::ImagePattern ? "image_pattern"
+                                                 : "solid";
 }
 
 /// \brief POV-Ray 3.7's finish block; defaults are POV-Ray's.
@@ -365,6 +375,8 @@ struct Description {
     std::vector<Light> lights;
     std::vector<Object> objects;  ///< top level, in source order: the object index is the position
     Settings settings{};
+    /// Every image file the pigments read, once each (loaded before rendering).
+    std::vector<std::shared_ptr<ImageFile>> images;
 };
 
 }  // namespace nsc::scene
