@@ -37,12 +37,14 @@ add_library(nsc_image STATIC
             image/executable_folder.cpp
             image/exr_loader.cpp
             image/image_data.cpp
+            image/image_decode.cpp
             image/image_io.cpp
+            image/image_read.cpp
             image/module_loader.cpp
             image/oiio_loader.cpp
             image/png_writer.cpp)
 target_include_directories(nsc_image PUBLIC ${NSC_ROOT})
-target_link_libraries(nsc_image PUBLIC nsc_warnings PRIVATE ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(nsc_image PUBLIC nsc_warnings nsc_scene PRIVATE ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(nsc_image PRIVATE NSC_MODULE_FROM_BIN="${NSC_MODULE_FROM_BIN}"
                            NSC_BUILD_ID="${NSC_EXR_STAMP}")
 
@@ -117,6 +119,8 @@ add_library(nsc_render STATIC
             shapes/torus.cpp
             shapes/triangle.cpp
             texture/pattern.cpp
+            texture/image_map.cpp
+            texture/uv_mapping.cpp
             texture/patterns/checker.cpp
             accel/bvh.cpp
             nurbs/basis.cpp

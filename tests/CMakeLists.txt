@@ -44,6 +44,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/accuracy/accuracy_test.cpp
     ${NSC_ROOT}/renderer/function/internal_functions_test.cpp
     ${NSC_ROOT}/renderer/image/image_io_test.cpp
+    ${NSC_ROOT}/renderer/image/image_read_test.cpp
     ${NSC_ROOT}/renderer/math/math_test.cpp
     ${NSC_ROOT}/renderer/methods/bezier_clip_test.cpp
     ${NSC_ROOT}/renderer/methods/clip_method_test.cpp
@@ -67,6 +68,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/render/secondary_query_test.cpp
     ${NSC_ROOT}/renderer/shapes/csg_test.cpp
     ${NSC_ROOT}/renderer/shapes/shapes_test.cpp
+    ${NSC_ROOT}/renderer/texture/image_map_test.cpp
     ${NSC_ROOT}/renderer/texture/noise_test.cpp
     ${NSC_ROOT}/renderer/texture/pattern_value_test.cpp
     ${NSC_ROOT}/renderer/validate/validate_test.cpp)

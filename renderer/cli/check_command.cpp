@@ -31,7 +31,7 @@ Loaded LoadFromWords(const Words& given, bool* json) {
     SetFrame(options, plan, plan.firstFrame);
     Loaded l;
     lang::Result r;
-    l.scene = LoadScene(args.Positionals()[0], options, &r);
+    l.scene = LoadScene(args.Positionals()[0], options, &r, /*readImages=*/false);
     if (!l.scene) l.code = r.errors > 0 ? kExitSceneError : kExitIo;
     return l;
 }

@@ -94,6 +94,8 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
     // Nor may an output replace a file the scene included.
     for (const std::string& read : evaluated.filesRead)
         image::ProtectInput(read, "a file the scene read");
+    for (const std::shared_ptr<scene::ImageFile>& read : scene->images)
+        image::ProtectInput(read->path, "an image the scene reads");
     if (int code = CheckFrameFiles(files); code != kExitOk) return code;
     RunTimings timings;
     timings.parse = evaluated.parseSeconds;

@@ -15,6 +15,7 @@
 #include "renderer/cli/exit_codes.h"
 #include "renderer/cli/install_paths.h"
 #include "renderer/cli/memory_limit.h"
+#include "renderer/image/image_read.h"
 #include "renderer/render/resident_memory.h"
 
 namespace nsc::cli {
@@ -243,7 +244,7 @@ void SetFrame(lang::Options& o, const FramePlan& plan, int frame) {
 }
 
 std::optional<scene::Description> LoadScene(const std::string& path, const lang::Options& options,
-                                            lang::Result* out) {
+                                            lang::Result* out, bool readImages) {
     lang::Result r = lang::EvaluateFile(
         path, options, [](const lang::Diagnostic& d) { std::fputs(d.text.c_str(), stderr); });
     // An unreadable scene file is an I/O error (exit 74), not an error in the scene.
@@ -253,6 +254,13 @@ std::optional<scene::Description> LoadScene(const std::string& path, const lang:
     std::fflush(stderr);
     std::optional<scene::Description> scene = std::move(r.scene);
     r.scene.reset();
+    if (scene && readImages) {
+        if (const image::IoStatus s = image::LoadSceneImages(*scene); !s.ok) {
+            std::fprintf(stderr, "%s\n", s.message.c_str());
+            std::fflush(stderr);
+            scene.reset();
+        }
+    }
     if (out) *out = std::move(r);
     return scene;
 }

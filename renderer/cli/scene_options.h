@@ -44,9 +44,11 @@ lang::Options LangOptionsFrom(const Arguments& args, int width, int height);
 /// Sets the clock variables of `options` for `frame`.
 void SetFrame(lang::Options& options, const FramePlan& plan, int frame);
 
-/// Evaluates `path`; diagnostics go to stderr. Empty on errors (exit 65 follows).
+/// Evaluates `path`; diagnostics go to stderr. Empty on errors (exit 65 follows). With
+/// `readImages`, then reads the images the pigments use (image_read.h): a file that cannot be
+/// read is reported and the result is empty with no scene error counted (exit 74 follows).
 std::optional<scene::Description> LoadScene(const std::string& path, const lang::Options& options,
-                                            lang::Result* result = nullptr);
+                                            lang::Result* result = nullptr, bool readImages = true);
 
 /// Parses a method name (seedmap, clip, martin, mesh); throws UsageError otherwise.
 /// Prints a render error: a scene over the memory budget as `file:line:col: error: ...`

@@ -10,7 +10,7 @@
 extern "C" {
 #endif
 
-#define NSC_OIIO_ABI_VERSION 1
+#define NSC_OIIO_ABI_VERSION 2
 
 /// Result of comparing a render with a reference image (OIIO::ImageBufAlgo::compare).
 typedef struct NscCompareResult {
@@ -36,6 +36,26 @@ typedef int (*NscOiioCompareFn)(const unsigned char* rgb, int width, int height,
                                 const char* referencePath, double failThreshold,
                                 double warnThreshold, const char* diffPath, double diffScale,
                                 NscCompareResult* result, char* err, int errLength);
+
+/// What an image file holds, as nsc_oiio_read reports it.
+typedef struct NscImageInfo {
+    int width, height;
+    int channels;      /* as stored: 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA (more: the first 4) */
+    int bitsPerSample; /* 8, 16, 32 ... */
+    int isFloat;       /* half or float samples (EXR, HDR) */
+    int hasAlpha;
+    double fileGamma; /* the decoding gamma the file declares (PNG gAMA): 0 when none */
+    int declaresSrgb; /* the file declares sRGB (PNG sRGB chunk) */
+    char format[32];  /* OpenImageIO's name of the format ("png", "openexr", ...) */
+} NscImageInfo;
+
+/// Reads the image at `path`. With `pixels` null, fills `info` alone; else also writes
+/// width*height*channels floats there (`capacity` floats at most), row 0 at the top, each the
+/// stored value: integers divided by their maximum, floats as they are, alpha unassociated
+/// (not premultiplied). Returns 0 on success, else 1 with the reason (missing, unreadable,
+/// corrupt or truncated file).
+typedef int (*NscOiioReadFn)(const char* path, NscImageInfo* info, float* pixels,
+                             long long capacity, char* err, int errLength);
 
 #ifdef __cplusplus
 }

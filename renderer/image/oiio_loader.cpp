@@ -22,6 +22,7 @@ OiioModule Load() {
     }
     m.write = reinterpret_cast<NscOiioWriteFn>(dlsym(handle, "nsc_oiio_write"));
     m.compare = reinterpret_cast<NscOiioCompareFn>(dlsym(handle, "nsc_oiio_compare"));
+    m.read = reinterpret_cast<NscOiioReadFn>(dlsym(handle, "nsc_oiio_read"));
     if (!m.Loaded()) m.error = "the OpenImageIO module nsc_oiio.so lacks entry points";
     return m;
 }

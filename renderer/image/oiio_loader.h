@@ -11,8 +11,9 @@ namespace nsc::image {
 struct OiioModule {
     NscOiioWriteFn write = nullptr;
     NscOiioCompareFn compare = nullptr;
+    NscOiioReadFn read = nullptr;
     std::string error;  ///< why loading failed
-    bool Loaded() const { return write && compare; }
+    bool Loaded() const { return write && compare && read; }
 };
 
 /// Loads the module once per process: $NSC_OIIO_MODULE if set, else nsc_oiio.so beside the

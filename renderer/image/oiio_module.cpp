@@ -125,4 +125,49 @@ __attribute__((visibility("default"))) int nsc_oiio_compare(
     return 0;
 }
 
+__attribute__((visibility("default"))) int nsc_oiio_read(const char* path, NscImageInfo* info,
+                                                         float* pixels, long long capacity,
+                                                         char* err, int errLength) {
+    using namespace OIIO;
+    // The stored values, untouched: no premultiplication of alpha, no colour conversion; nsc
+    // decodes them as POV-Ray does.
+    ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    config.attribute("oiio:RawColor", 1);
+    auto in = ImageInput::open(path, &config);
+    if (!in) {
+        SetError(err, errLength, OIIO::geterror());
+        return 1;
+    }
+    const ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1) {
+        SetError(err, errLength,
+                 std::string("cannot read image '") + path + "': not a 2-D image with channels");
+        return 1;
+    }
+    *info = NscImageInfo{};
+    info->width = spec.width;
+    info->height = spec.height;
+    info->channels = std::min(spec.nchannels, 4);
+    info->bitsPerSample = static_cast<int>(spec.format.size() * 8);
+    info->isFloat = spec.format.is_floating_point() ? 1 : 0;
+    info->hasAlpha = spec.alpha_channel >= 0 || spec.nchannels == 2 || spec.nchannels == 4 ? 1 : 0;
+    info->fileGamma = spec.get_float_attribute("oiio:Gamma", 0.0f);
+    const std::string space = spec.get_string_attribute("oiio:ColorSpace");
+    info->declaresSrgb = space == "sRGB" ? 1 : 0;
+    std::snprintf(info->format, sizeof info->format, "%s", in->format_name());
+    if (!pixels) return 0;
+    const long long count = static_cast<long long>(spec.width) * spec.height * info->channels;
+    if (count > capacity) {
+        SetError(err, errLength, "too large");
+        return 1;
+    }
+    if (!in->read_image(0, 0, 0, info->channels, TypeDesc::FLOAT, pixels)) {
+        SetError(err, errLength, in->geterror());
+        return 1;
+    }
+    in->close();
+    return 0;
+}
+
 }  // extern "C"

@@ -110,8 +110,12 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
         shadow, tMin, tMax,
         [noiseGenerator](const shapes::SurfaceHit& h) {
             if (!h.material || h.material->noShadow) return false;
-            const Rgb through = TransmittedColor(
-                texture::EvaluatePigment(h.material->texture.pigment, h.p, noiseGenerator));
+            texture::TexturePoint at;
+            at.world = h.p;
+            at.uv = h.uv;  // uv_mapping and image maps read the surface's (u, v) here too
+            at.noiseGenerator = noiseGenerator;
+            const Rgb through =
+                TransmittedColor(texture::EvaluatePigment(h.material->texture.pigment, at));
             return through.x == 0.0 && through.y == 0.0 && through.z == 0.0;
         },
         &start);
@@ -138,8 +142,11 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
             from = std::max(hit.t + step, std::nextafter(hit.t, math::kInfinity));
         }
         if (!found) return color;
-        scene::Color pig = texture::EvaluatePigment(hit.material->texture.pigment, hit.p,
-                                                    scene_.settings.noiseGenerator);
+        texture::TexturePoint through;
+        through.world = hit.p;
+        through.uv = hit.uv;
+        through.noiseGenerator = scene_.settings.noiseGenerator;
+        scene::Color pig = texture::EvaluatePigment(hit.material->texture.pigment, through);
         color *= TransmittedColor(pig);
         if (MaxComponent(color) < kEpsilon) return Rgb(0.0);
         // Continue from just past this surface.

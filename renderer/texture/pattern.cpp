@@ -2,8 +2,10 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "renderer/texture/image_map.h"
 #include "renderer/texture/pattern_value.h"
 #include "renderer/texture/patterns/checker.h"
+#include "renderer/texture/uv_mapping.h"
 
 namespace nsc::texture {
 
@@ -63,10 +65,15 @@ scene::Color EvaluatePigment(const scene::Pigment& pigment, const glm::dvec3& wo
 }
 
 scene::Color EvaluatePigment(const scene::Pigment& pigment, const TexturePoint& at) {
-    const glm::dvec3& worldPoint = at.world;
     const int globalNoiseGenerator = at.noiseGenerator;
     if (pigment.kind == scene::Pigment::Kind::Solid) return pigment.color1;
-    const glm::dvec3 p = glm::dvec3(pigment.patternFromWorld * glm::dvec4(worldPoint, 1.0));
+    const glm::dvec3 p = PatternSpacePoint(pigment, at);
+    if (pigment.kind == scene::Pigment::Kind::ImageMap) return ImageMapColor(pigment.image, p);
+    if (pigment.kind == scene::Pigment::Kind::ImagePattern)
+        return MapColor(pigment.colorMap.empty()
+                            ? std::span<const scene::ColorMapEntry>(scene::kGrayMap)
+                            : std::span<const scene::ColorMapEntry>(pigment.colorMap),
+                        ImagePatternValue(pigment.image, p));
     if (pigment.kind == scene::Pigment::Kind::Pattern) {
         const double value = PatternValue(pigment.pattern, p, globalNoiseGenerator);
         return MapColor(pigment.colorMap.empty()

@@ -1,0 +1,74 @@
+#include "renderer/image/image_decode.h"
+
+#include <cmath>
+#include <string>
+
+namespace nsc::image {
+
+DecodeCurve CurveOf(const scene::ImageFile& file, const NscImageInfo& info) {
+    using Gamma = scene::ImageGamma::Kind;
+    switch (file.gamma.kind) {
+        case Gamma::None:
+            return {};
+        case Gamma::Srgb:
+            return {DecodeCurve::Kind::Srgb, 1.0};
+        case Gamma::Power:
+            return {DecodeCurve::Kind::Power, file.gamma.power};
+        case Gamma::FileDefault:
+            break;
+    }
+    // Float data is linear light whatever the format keyword says.
+    if (info.isFloat || file.format == "exr" || file.format == "hdr") return {};
+    if (file.format == "ppm" || file.format == "pgm") return {};
+    if (file.format == "png" && info.fileGamma > 0.0 && !info.declaresSrgb)
+        return {DecodeCurve::Kind::Power, info.fileGamma};
+    return {DecodeCurve::Kind::Srgb, 1.0};
+}
+
+float Decode(const DecodeCurve& curve, float stored) {
+    switch (curve.kind) {
+        case DecodeCurve::Kind::Identity:
+            return stored;
+        case DecodeCurve::Kind::Power:
+            return stored <= 0.0f ? 0.0f
+                                  : static_cast<float>(std::pow(double(stored), curve.power));
+        case DecodeCurve::Kind::Srgb: {
+            const double v = stored;
+            return static_cast<float>(v <= 0.04045 ? v / 12.92
+                                                   : std::pow((v + 0.055) / 1.055, 2.4));
+        }
+    }
+    return stored;
+}
+
+scene::ImagePixels DecodePixels(const scene::ImageFile& file, const NscImageInfo& info,
+                                const float* stored) {
+    scene::ImagePixels out;
+    out.width = info.width;
+    out.height = info.height;
+    out.hasAlpha = info.hasAlpha != 0;
+    const int channels = info.channels;
+    const bool grey = channels <= 2;
+    const bool hasAlpha = channels == 2 || channels == 4;
+    const DecodeCurve curve = CurveOf(file, info);
+    // POV-Ray keeps an 8-bit grey PNG as 8-bit linear values once decoded.
+    const bool greyStorage = grey && file.format == "png" && info.bitsPerSample == 8 &&
+                             !info.isFloat && curve.kind != DecodeCurve::Kind::Identity;
+    const std::size_t count = static_cast<std::size_t>(info.width) * info.height;
+    out.rgba.resize(count * 4);
+    for (std::size_t i = 0; i < count; ++i) {
+        const float* s = stored + i * channels;
+        float* d = out.rgba.data() + i * 4;
+        if (grey) {
+            float v = Decode(curve, s[0]);
+            if (greyStorage) v = std::floor(v * 255.0f) / 255.0f;
+            d[0] = d[1] = d[2] = v;
+        } else {
+            for (int c = 0; c < 3; ++c) d[c] = Decode(curve, s[c]);
+        }
+        d[3] = hasAlpha ? s[channels - 1] : 1.0f;
+    }
+    return out;
+}
+
+}  // namespace nsc::image
