@@ -9,7 +9,9 @@ do: the target of the texture and shape issues, the same rule as the corpus harn
 (tests/corpus/render_corpus.py, whose PNG reader this uses). A scene sets its size with a
 comment `// size: W H` (160 x 120 when it has none). Each scene is one feature (a pattern, a
 map, a normal, a finish, an atmosphere) so that a failure names what broke. POV-Ray is the
-oracle, run live: without it the test is Skipped (exit 77).
+oracle, run live: without it the test is Skipped (exit 77). The image-map scenes read the
+test images images/make_images.py writes into a temporary folder, which both programs search
+(+L and -I) besides this folder.
 """
 import argparse
 import concurrent.futures
@@ -23,6 +25,8 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "corpus"))
 from render_corpus import read_png, MATCH, TOLERANCE  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "images"))
+import make_images  # noqa: E402
 
 INCLUDE = "/usr/share/povray-3.7/include"
 
@@ -51,13 +55,13 @@ def render(a, scene):
     name = os.path.basename(scene)
     with tempfile.TemporaryDirectory(prefix="nsc-image-parity-") as work:
         pov_png, nsc_png = os.path.join(work, "povray.png"), os.path.join(work, "nsc.png")
-        pov = [a.povray, "+I" + scene, "+O" + pov_png, "+L" + HERE, "+L" + INCLUDE,
+        pov = [a.povray, "+I" + scene, "+O" + pov_png, "+L" + HERE, "+L" + a.images, "+L" + INCLUDE,
                "+W%d" % w, "+H%d" % h, "-A", "+FN8", "-D", "-V", "-GR", "-GS", "+WT1"]
         p = subprocess.run(pov, cwd=work, capture_output=True, timeout=300,
                            stdin=subprocess.DEVNULL, env=dict(os.environ, HOME=work))
         if p.returncode != 0 or not os.path.exists(pov_png):
             return name, None, "povray failed: " + p.stderr.decode(errors="replace")[-300:]
-        nsc = [a.nsc, "render", scene, "-o", nsc_png, "-I", HERE, "-I", INCLUDE,
+        nsc = [a.nsc, "render", scene, "-o", nsc_png, "-I", HERE, "-I", a.images, "-I", INCLUDE,
                "--width", str(w), "--height", str(h), "--spp", "1", "--quiet"]
         p = subprocess.run(nsc, cwd=work, capture_output=True, timeout=300,
                            stdin=subprocess.DEVNULL)
@@ -93,8 +97,12 @@ def main():
         os.makedirs(a.keep, exist_ok=True)
     scenes = sorted(os.path.join(HERE, f) for f in os.listdir(HERE)
                     if f.endswith(".pov") and a.only in f)
+    images = tempfile.TemporaryDirectory(prefix="nsc-image-parity-images-")
+    a.images = images.name
+    make_images.main(a.images)
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         results = list(pool.map(lambda s: render(a, s), scenes))
+    images.cleanup()
     failed = 0
     for name, fraction, why in results:
         ok = fraction is not None and fraction >= MATCH
