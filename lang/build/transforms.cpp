@@ -105,7 +105,12 @@ void TransformTexture(scene::Texture& t, const glm::dmat4& m) {
 
 void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture) {
     node.obj.worldFromObject = m * node.obj.worldFromObject;
-    if (node.textured || node.inheritsTexture || hasTexture) TransformTexture(node.obj.texture, m);
+    // A uv_mapping pigment lies on the surface's (u, v): the object's transforms carry it with
+    // the surface and do not move it in (u, v) (POV-Ray: a sphere of radius 1 scaled by 2 shows
+    // the image as a sphere of radius 2 does).
+    if ((node.textured || node.inheritsTexture || hasTexture) &&
+        !node.obj.texture.pigment.uvMapping)
+        TransformTexture(node.obj.texture, m);
     if (node.isLight) {
         node.light.position = glm::dvec3(m * glm::dvec4(node.light.position, 1.0));
         node.light.pointAt = glm::dvec3(m * glm::dvec4(node.light.pointAt, 1.0));

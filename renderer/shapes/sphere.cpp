@@ -14,6 +14,21 @@ Bounds3 SphereShape::ObjectBounds() const {
     return Bounds3(center_ - glm::dvec3(r), center_ + glm::dvec3(r));
 }
 
+glm::dvec2 SphereShape::SphereUv(const glm::dvec3& fromCentre) {
+    // POV-Ray's Sphere::UVCoord: u the longitude from +x towards +z, v = 0.5 + latitude / pi
+    // (1 at the north pole), in its arccosine form; u = 0 at the poles.
+    const double len = glm::length(fromCentre);
+    if (len == 0.0) return glm::dvec2(0.0);
+    const glm::dvec3 d = fromCentre / len;
+    const double v = 0.5 + std::asin(std::clamp(d.y, -1.0, 1.0)) / M_PI;
+    const double xz = d.x * d.x + d.z * d.z;
+    if (!(xz > 1.0e-10)) return {0.0, v};
+    const double r = std::sqrt(xz);
+    double theta = d.z == 0.0 ? (d.x > 0 ? 0.0 : M_PI) : std::acos(std::clamp(d.x / r, -1.0, 1.0));
+    if (d.z < 0.0) theta = 2 * M_PI - theta;
+    return {theta / (2 * M_PI), v};
+}
+
 int SphereShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const {
     glm::dvec3 oc = ray.origin - center_;
     double a = glm::dot(ray.direction, ray.direction);
@@ -34,10 +49,7 @@ int SphereShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, i
     for (double t : {t0, t1}) {
         if (t > tMin && t < tMax) {
             glm::dvec3 p = ray.At(t) - center_;
-            glm::dvec3 d = p / radius_;
-            double u = std::atan2(d.z, d.x) / (2 * M_PI);
-            double v = std::acos(std::clamp(d.y, -1.0, 1.0)) / M_PI;
-            PushHit(out, n, maxHits, t, p, {u < 0 ? u + 1 : u, v});
+            PushHit(out, n, maxHits, t, p, SphereUv(p));
         }
         if (t0 == t1) break;
     }

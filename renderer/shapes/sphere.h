@@ -16,6 +16,8 @@ class SphereShape : public Shape {
     Bounds3 ObjectBounds() const override;
     int Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const override;
     bool Inside(const glm::dvec3& p) const override;
+    /// POV-Ray's (u, v) of a sphere at a point relative to its centre (uv_mapping).
+    static glm::dvec2 SphereUv(const glm::dvec3& fromCentre);
 
   private:
     glm::dvec3 center_;
