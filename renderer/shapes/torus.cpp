@@ -47,9 +47,11 @@ int TorusShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, in
         double rho = std::sqrt(p.x * p.x + p.z * p.z);
         glm::dvec3 ring = rho > 0 ? glm::dvec3(p.x, 0, p.z) * (R / rho) : glm::dvec3(R, 0, 0);
         glm::dvec3 nrm = p - ring;
-        double u = std::atan2(p.z, p.x) / (2 * M_PI);
-        double v = std::atan2(p.y, rho - R) / (2 * M_PI);
-        PushHit(out, n, maxHits, t, nrm, {u < 0 ? u + 1 : u, v < 0 ? v + 1 : v});
+        // POV-Ray's Torus::CalcUV (uv_mapping): u round the y axis, from -x, clockwise seen
+        // from +y; v round the tube, from the inside.
+        const double u = 1.0 - (std::atan2(p.z, p.x) + M_PI) / (2 * M_PI);
+        const double v = (std::atan2(p.y, rho - R) + M_PI) / (2 * M_PI);
+        PushHit(out, n, maxHits, t, nrm, {u, v});
     }
     return n;
 }
