@@ -9,6 +9,28 @@ std::unique_ptr<Shape> BoxShape::Create(const scene::Box& s) {
     return std::make_unique<BoxShape>(s.corner1, s.corner2);
 }
 
+glm::dvec2 BoxShape::FaceUv(const glm::dvec3& point, int axis, double sign) const {
+    // POV-Ray's Box::UVCoord: the six faces unfolded as a cube environment map, the point
+    // first normalised to the box ([0, 1] on each axis), so no face is mirrored from outside.
+    glm::dvec3 p = point - box_.min;
+    const glm::dvec3 size = box_.max - box_.min;
+    for (int a = 0; a < 3; ++a) p[a] = size[a] != 0.0 ? p[a] / size[a] : 0.0;
+    switch (axis * 2 + (sign > 0 ? 1 : 0)) {
+        case 0:  // min x
+            return {p.z / 4.0, 1.0 / 3.0 + p.y / 3.0};
+        case 1:  // max x
+            return {3.0 / 4.0 - p.z / 4.0, 1.0 / 3.0 + p.y / 3.0};
+        case 2:  // min y
+            return {1.0 / 4.0 + p.x / 4.0, p.z / 3.0};
+        case 3:  // max y
+            return {1.0 / 4.0 + p.x / 4.0, 3.0 / 3.0 - p.z / 3.0};
+        case 4:  // min z
+            return {1.0 - p.x / 4.0, 1.0 / 3.0 + p.y / 3.0};
+        default:  // max z
+            return {1.0 / 4.0 + p.x / 4.0, 1.0 / 3.0 + p.y / 3.0};
+    }
+}
+
 int BoxShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const {
     double tNear = -math::kInfinity, tFar = math::kInfinity;
     int axisNear = -1, axisFar = -1;
@@ -42,12 +64,12 @@ int BoxShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int 
     if (axisNear >= 0 && tNear > tMin && tNear < tMax) {
         glm::dvec3 nrm(0.0);
         nrm[axisNear] = signNear;
-        PushHit(out, n, maxHits, tNear, nrm);
+        PushHit(out, n, maxHits, tNear, nrm, FaceUv(ray.At(tNear), axisNear, signNear));
     }
     if (axisFar >= 0 && tFar > tMin && tFar < tMax && tFar != tNear) {
         glm::dvec3 nrm(0.0);
         nrm[axisFar] = signFar;
-        PushHit(out, n, maxHits, tFar, nrm);
+        PushHit(out, n, maxHits, tFar, nrm, FaceUv(ray.At(tFar), axisFar, signFar));
     }
     return n;
 }

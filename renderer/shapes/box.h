@@ -17,6 +17,8 @@ class BoxShape : public Shape {
     bool Inside(const glm::dvec3& p) const override;
 
   private:
+    /// POV-Ray's (u, v) of the box at a point of the face across `axis` on side `sign`.
+    glm::dvec2 FaceUv(const glm::dvec3& point, int axis, double sign) const;
     Bounds3 box_;
 };
 
