@@ -1,5 +1,6 @@
 #include "renderer/image/image_decode.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -41,6 +42,22 @@ float Decode(const DecodeCurve& curve, float stored) {
     return stored;
 }
 
+namespace {
+
+// OpenImageIO decodes a Radiance RGBE pixel as mantissa * 2^(e - 136); POV-Ray, as Radiance's
+// colr_color, as (mantissa + 0.5) * 2^(e - 136). The exponent is the one that puts the largest
+// mantissa in [128, 256).
+void RadianceRounding(float* rgb) {
+    const float largest = std::max({rgb[0], rgb[1], rgb[2]});
+    if (!(largest > 0.0f)) return;
+    int e = 0;
+    std::frexp(largest, &e);  // largest = f * 2^e, f in [0.5, 1): mantissa f * 256
+    const float step = std::ldexp(1.0f, e - 8);
+    for (int c = 0; c < 3; ++c) rgb[c] += 0.5f * step;
+}
+
+}  // namespace
+
 scene::ImagePixels DecodePixels(const scene::ImageFile& file, const NscImageInfo& info,
                                 const float* stored) {
     scene::ImagePixels out;
@@ -54,6 +71,7 @@ scene::ImagePixels DecodePixels(const scene::ImageFile& file, const NscImageInfo
     // POV-Ray keeps an 8-bit grey PNG as 8-bit linear values once decoded.
     const bool greyStorage = grey && file.format == "png" && info.bitsPerSample == 8 &&
                              !info.isFloat && curve.kind != DecodeCurve::Kind::Identity;
+    const bool rgbe = file.format == "hdr" && channels == 3;
     const std::size_t count = static_cast<std::size_t>(info.width) * info.height;
     out.rgba.resize(count * 4);
     for (std::size_t i = 0; i < count; ++i) {
@@ -65,6 +83,7 @@ scene::ImagePixels DecodePixels(const scene::ImageFile& file, const NscImageInfo
             d[0] = d[1] = d[2] = v;
         } else {
             for (int c = 0; c < 3; ++c) d[c] = Decode(curve, s[c]);
+            if (rgbe) RadianceRounding(d);
         }
         d[3] = hasAlpha ? s[channels - 1] : 1.0f;
     }

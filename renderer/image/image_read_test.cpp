@@ -107,6 +107,22 @@ TEST_CASE("grey, grey-alpha, RGB and RGBA become linear RGBA", "[image]") {
     CHECK(p.rgba[0] == Approx(2 / 255.0f));
 }
 
+TEST_CASE("Radiance HDR: POV-Ray's half-step rounding of RGBE mantissas", "[image]") {
+    // RGBE (128, 64, 0, 129): OpenImageIO gives m * 2^-7, POV-Ray (m + 0.5) * 2^-7.
+    NscImageInfo info{};
+    info.width = info.height = 1;
+    info.channels = 3;
+    info.bitsPerSample = 32;
+    info.isFloat = 1;
+    scene::ImageFile f;
+    f.format = "hdr";
+    const float stored[] = {1.0f, 0.5f, 0.0f};
+    const scene::ImagePixels p = image::DecodePixels(f, info, stored);
+    CHECK(p.rgba[0] == 128.5f / 128);
+    CHECK(p.rgba[1] == 64.5f / 128);
+    CHECK(p.rgba[2] == 0.5f / 128);
+}
+
 TEST_CASE("scene images are read once, before rendering", "[image]") {
     TempDir dir;
     // A 2x1 PNG written by nsc's own writer: linear 0.25 and 1.0, stored as sRGB codes.
