@@ -125,7 +125,7 @@ Value Evaluator::BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLo
             Fail(at, kw + ": " + what + " is not finite");
         return std::pair{at, v};
     };
-    double bumpSize = 0.0;
+    double bumpSize = 0.0;  // read and checked; the normal it scales is not drawn
     bool perIndex = false;
     while (!r.AtEnd()) {
         const SourceLoc at = r.HereLoc();
@@ -179,7 +179,6 @@ Value Evaluator::BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLo
                                   std::string(filter ? "FILTER" : "TRANSMIT") +
                                   " color register value out of range.\")");
                 perIndex = true;
-                (void)at;
             }
         } else if (r.PeekKeyword("gamma") || r.PeekKeyword("premultiplied")) {
             Fail(at, kw + ": '" + Name(r.Peek().sym) +
