@@ -17,6 +17,7 @@ add_library(nsc_lang STATIC
             build/textures.cpp
             build/texture_maps.cpp
             build/finish.cpp
+            build/image_maps.cpp
             build/transforms.cpp
             diagnostics.cpp
             dump.cpp

@@ -46,6 +46,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/accuracy/accuracy_test.cpp
     ${NSC_ROOT}/renderer/function/internal_functions_test.cpp
     ${NSC_ROOT}/renderer/image/image_io_test.cpp
+    ${NSC_ROOT}/renderer/image/image_read_test.cpp
     ${NSC_ROOT}/renderer/math/math_test.cpp
     ${NSC_ROOT}/renderer/methods/bezier_clip_test.cpp
     ${NSC_ROOT}/renderer/methods/clip_method_test.cpp
@@ -71,9 +72,11 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/render/texture_tree_test.cpp
     ${NSC_ROOT}/renderer/shapes/csg_test.cpp
     ${NSC_ROOT}/renderer/shapes/shapes_test.cpp
+    ${NSC_ROOT}/renderer/texture/image_map_test.cpp
     ${NSC_ROOT}/renderer/texture/noise_test.cpp
     ${NSC_ROOT}/renderer/texture/normal_test.cpp
     ${NSC_ROOT}/renderer/texture/pattern_value_test.cpp
+    ${NSC_ROOT}/renderer/texture/uv_mapping_test.cpp
     ${NSC_ROOT}/renderer/validate/validate_test.cpp)
 set(NSC_STDLIB_TESTS ${NSC_ROOT}/stdlib/tests/stdlib_test.cpp)
 set(NSC_CLI_TESTS ${NSC_ROOT}/renderer/cli/povray_options_test.cpp

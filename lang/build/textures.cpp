@@ -61,6 +61,11 @@ bool SkipPatternWord(Evaluator& ev, BlockReader& r, ValueKind alsoKind) {
     return true;
 }
 
+bool IsImagePigment(const Value& v) {
+    const auto& p = *std::get<std::shared_ptr<const scene::Pigment>>(v.ref);
+    return p.kind == scene::Pigment::Kind::ImageMap || p.kind == scene::Pigment::Kind::ImagePattern;
+}
+
 }  // namespace
 
 Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
@@ -160,6 +165,15 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
             p.kind = scene::Pigment::Kind::Pattern;
         } else if (ReadPatternPart(*this, r, p.pattern, nullptr)) {
             checkerAsPattern();
+        } else if (r.PeekValue(ValueKind::Pigment) && IsImagePigment(r.Peek().value)) {
+            // image_map { } / image_pattern { } after a modifier: the pattern is the image, the
+            // modifiers read so far stay.
+            const auto& image =
+                *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
+            p.kind = image.kind;
+            p.image = image.image;
+        } else if (r.AcceptKeyword("uv_mapping")) {
+            p.uvMapping = true;
         } else if (r.PeekNumeric()) {
             p.kind = scene::Pigment::Kind::Solid;
             p.color1 = r.NextColor("the pigment colour");
@@ -253,9 +267,12 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
     };
     bool patterned = !t.textureMap.empty();
     SourceLoc mapAt = loc;  ///< where the texture_map was given
+    bool uvMapping = false;
     while (!r.AtEnd()) {
         glm::dmat4 m;
-        if (ReadTransform(*this, r, m)) {
+        if (r.AcceptKeyword("uv_mapping")) {
+            uvMapping = true;  // the texture's pigment reads the surface's (u, v)
+        } else if (ReadTransform(*this, r, m)) {
             TransformTexture(t, m);
         } else if (PeekPatternName(*this, r) || r.PeekValue(ValueKind::PigmentPattern)) {
             // A pattern of textures: its map is a texture_map or the block's textures.
@@ -310,6 +327,7 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
         Fail(loc,
              "texture: a pattern of textures needs a texture_map (POV-Ray: \"Patterned "
              "texture must have texture_map.\")");
+    if (uvMapping) t.pigment.uvMapping = true;
     Value v;
     v.kind = ValueKind::Texture;
     v.ref = std::make_shared<const scene::Texture>(t);

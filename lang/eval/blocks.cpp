@@ -21,9 +21,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "mm_per_unit",
         "density_map",
         "material_map",
-        "image_map",
-        "bump_map",
-        "image_pattern",
         "density",
         "tiles",
         "tiling",
@@ -74,6 +71,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "sky_sphere"                        ? BlockClass::SkySphere
         : kw == "fog"                               ? BlockClass::Fog
         : kw == "rainbow"                           ? BlockClass::Rainbow
+        : kw == "image_map" || kw == "image_pattern" || kw == "bump_map" ? BlockClass::ImageBlock
         : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection" ||
            kw == "slope" || kw == "irid")
             ? BlockClass::List
@@ -164,12 +162,13 @@ Value Evaluator::EvalBlock(const Item& block) {
         case BlockClass::Finish:
             return BuildFinish(elems, block.loc);
         case BlockClass::Normal: {
-            // A block nsc ignores inside (bump_map { }, pigment_pattern { }: warned) may have
-            // been its pattern.
+            // A block nsc ignores inside (bump_map { }, whose image is read but whose normal is
+            // not drawn: warned) may have been its pattern.
             bool dropped = false;
             for (const ItemPtr& item : block.body)
                 if (item && item->kind == Item::Kind::Block &&
-                    ClassifyBlock(item->sym) == BlockClass::Ignored)
+                    (ClassifyBlock(item->sym) == BlockClass::Ignored ||
+                     Name(item->sym) == "bump_map"))
                     dropped = true;
             return BuildNormal(elems, block.loc, dropped);
         }
@@ -197,6 +196,8 @@ Value Evaluator::EvalBlock(const Item& block) {
             return BuildFog(elems, block.loc);
         case BlockClass::Rainbow:
             return BuildRainbow(elems, block.loc);
+        case BlockClass::ImageBlock:
+            return BuildImageBlock(keyword, elems, block.loc);
         case BlockClass::List:
             return BuildList(elems, block.loc);
         case BlockClass::Spline:

@@ -182,6 +182,9 @@ class Evaluator {
     Value BuildFog(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildRainbow(std::vector<Elem>& elems, SourceLoc loc);
     void AddAtmosphere(const Elem& el);
+    /// image_map { }, image_pattern { }, bump_map { } (image_maps.cpp): a pigment of the
+    /// image (bump_map: the image is found and checked, the normal is not drawn).
+    Value BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLoc loc);
     /// #default: the texture, pigment or finish later textures and objects start from.
     void RunDefault(const Item& item);
     // ---- #fopen, #fclose, #read, #write (file_directives.cpp) ----
@@ -249,6 +252,7 @@ class Evaluator {
         SkySphere,
         Fog,
         Rainbow,
+        ImageBlock,  ///< image_map, image_pattern, bump_map
         List,
         Object,
         Bad,
