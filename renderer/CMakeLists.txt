@@ -76,22 +76,32 @@ add_library(nsc_patterns STATIC
             texture/patterns/bozo.cpp
             texture/patterns/brick.cpp
             texture/patterns/bumps.cpp
+            texture/patterns/cell_random.cpp
+            texture/patterns/cells.cpp
             texture/patterns/checker_value.cpp
+            texture/patterns/crackle.cpp
+            texture/patterns/cubic.cpp
             texture/patterns/cylindrical.cpp
             texture/patterns/dents.cpp
             texture/patterns/gradient.cpp
             texture/patterns/granite.cpp
             texture/patterns/hexagon.cpp
+            texture/patterns/julia.cpp
             texture/patterns/leopard.cpp
+            texture/patterns/magnet.cpp
+            texture/patterns/mandel.cpp
             texture/patterns/marble.cpp
             texture/patterns/noise_patterns.cpp
             texture/patterns/onion.cpp
             texture/patterns/planar.cpp
+            texture/patterns/quilted.cpp
             texture/patterns/radial.cpp
             texture/patterns/ripples.cpp
             texture/patterns/spherical.cpp
             texture/patterns/spiral.cpp
             texture/patterns/spotted.cpp
+            texture/patterns/square.cpp
+            texture/patterns/triangular.cpp
             texture/patterns/wood.cpp
             texture/patterns/wrinkles.cpp)
 target_include_directories(nsc_patterns PUBLIC ${NSC_ROOT})

@@ -35,9 +35,100 @@ const scene::PatternName* PeekPatternName(Evaluator& ev, BlockReader& r) {
 }
 
 bool IsBlockPattern(scene::Pattern::Kind kind) {
-    return kind == scene::Pattern::Kind::Checker || kind == scene::Pattern::Kind::Brick ||
-           kind == scene::Pattern::Kind::Hexagon;
+    using Kind = scene::Pattern::Kind;
+    return kind == Kind::Checker || kind == Kind::Brick || kind == Kind::Hexagon ||
+           kind == Kind::Square || kind == Kind::Triangular || kind == Kind::Cubic;
 }
+
+namespace {
+
+bool IsFractal(scene::Pattern::Kind kind) {
+    using Kind = scene::Pattern::Kind;
+    return kind == Kind::Mandel || kind == Kind::Julia || kind == Kind::Magnet;
+}
+
+int ReadIterations(BlockReader& r) {
+    return static_cast<int>(r.NextFloat("the fractal's max_iteration"));
+}
+
+// magnet N mandel M, magnet N julia <c>, M: POV-Ray's magnet fractals.
+void ReadMagnet(Evaluator& ev, BlockReader& r, scene::Pattern& p) {
+    const SourceLoc at = r.HereLoc();
+    const int type = static_cast<int>(r.NextFloat("the magnet type"));
+    if (r.AcceptKeyword("mandel")) {
+        p.magnetJulia = false;
+    } else if (r.AcceptKeyword("julia")) {
+        p.magnetJulia = true;
+    } else {
+        ev.Fail(r.HereLoc(),
+                "pattern: magnet needs 'mandel' or 'julia' after its type (POV-Ray: \"Invalid "
+                "magnet pattern found. Valid types are 'mandel' and 'julia'.\")");
+    }
+    if (type != 1 && type != 2)
+        ev.Fail(at, "pattern: the magnet type must be 1 or 2, got " + std::to_string(type));
+    p.magnetType = type;
+    if (p.magnetJulia) p.juliaC = r.NextVec2("the magnet julia constant");
+    p.maxIterations = ReadIterations(r);
+}
+
+// The fractal's and crackle's modifiers: exponent, exterior, interior, metric, form, offset,
+// solid, and quilted's control points.
+bool ReadCellAndFractalModifier(Evaluator& ev, BlockReader& r, scene::Pattern& p) {
+    using Kind = scene::Pattern::Kind;
+    const SourceLoc at = r.HereLoc();
+    if (r.AcceptKeyword("exponent")) {
+        if (p.kind != Kind::Mandel && p.kind != Kind::Julia)
+            ev.Fail(at, "pattern: 'exponent' is only for mandel and julia");
+        const int n = static_cast<int>(r.NextFloat("the fractal exponent"));
+        if (n >= 2 && n <= scene::kMaxFractalExponent) {
+            p.fractalExponent = n;
+        } else {
+            ev.Warn(at, "pattern: a fractal exponent must be 2 to " +
+                            std::to_string(scene::kMaxFractalExponent) + ", not " +
+                            std::to_string(n) + "; using 2 (as POV-Ray does)");
+            p.fractalExponent = 2;
+        }
+    } else if (r.AcceptKeyword("exterior")) {
+        if (!IsFractal(p.kind))
+            ev.Fail(at, "pattern: 'exterior' is only for mandel, julia and magnet here");
+        p.exteriorType = static_cast<int>(r.NextFloat("the exterior type"));
+        if (p.exteriorType < 0 || p.exteriorType > 6)
+            ev.Fail(at,
+                    "pattern: the fractal exterior type must be 0 to 6 (POV-Ray: \"Invalid "
+                    "fractal pattern exterior type. Valid types are 0 to 6.\")");
+        p.exteriorFactor = r.NextFloat("the exterior factor");
+    } else if (r.AcceptKeyword("interior")) {
+        if (!IsFractal(p.kind))
+            ev.Fail(at, "pattern: 'interior' is only for mandel, julia and magnet here");
+        p.interiorType = static_cast<int>(r.NextFloat("the interior type"));
+        if (p.interiorType < 0 || p.interiorType > 6)
+            ev.Fail(at,
+                    "pattern: the fractal interior type must be 0 to 6 (POV-Ray: \"Invalid "
+                    "fractal pattern interior type. Valid types are 0 to 6.\")");
+        p.interiorFactor = r.NextFloat("the interior factor");
+    } else if (p.kind == Kind::Crackle && r.AcceptKeyword("metric")) {
+        // A vector for compatibility: POV-Ray reads only its x.
+        p.crackleMetric = r.NextVec3("the crackle metric").x;
+    } else if (p.kind == Kind::Crackle && r.AcceptKeyword("form")) {
+        p.crackleForm = r.NextVec3("the crackle form");
+    } else if (p.kind == Kind::Crackle && r.AcceptKeyword("offset")) {
+        p.crackleOffset = r.NextFloat("the crackle offset");
+    } else if (r.AcceptKeyword("solid")) {
+        if (p.kind != Kind::Crackle) ev.Fail(at, "pattern: 'solid' is only for crackle");
+        p.crackleSolid = true;
+    } else if (r.AcceptKeyword("control0")) {
+        if (p.kind != Kind::Quilted) ev.Fail(at, "pattern: 'control0' is only for quilted");
+        p.control0 = r.NextFloat("control0");
+    } else if (r.AcceptKeyword("control1")) {
+        if (p.kind != Kind::Quilted) ev.Fail(at, "pattern: 'control1' is only for quilted");
+        p.control1 = r.NextFloat("control1");
+    } else {
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
 
 bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
                      const std::function<void(scene::Pattern::Kind)>& readBlockColors) {
@@ -48,7 +139,7 @@ bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
         // POV-Ray's defaults, set by the pattern keyword (a later modifier overrides them):
         // the block patterns are not wrapped by a frequency, and marble, wood and the
         // spirals are triangle waves.
-        p.frequency = IsBlockPattern(p.kind) ? 0.0 : 1.0;
+        p.frequency = IsBlockPattern(p.kind) || p.kind == Kind::Quilted ? 0.0 : 1.0;
         const bool triangle = p.kind == Kind::Marble || p.kind == Kind::Wood ||
                               p.kind == Kind::Spiral1 || p.kind == Kind::Spiral2;
         p.wave = triangle ? Wave::Triangle : Wave::Ramp;
@@ -61,9 +152,22 @@ bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
             case Kind::Spiral2:
                 p.arms = static_cast<int>(r.NextFloat("the number of arms"));
                 break;
+            case Kind::Mandel:
+                p.maxIterations = ReadIterations(r);
+                break;
+            case Kind::Julia:
+                p.juliaC = r.NextVec2("the julia constant");
+                p.maxIterations = ReadIterations(r);
+                break;
+            case Kind::Magnet:
+                ReadMagnet(ev, r, p);
+                break;
             case Kind::Checker:
             case Kind::Hexagon:
             case Kind::Brick:
+            case Kind::Square:
+            case Kind::Triangular:
+            case Kind::Cubic:
                 if (readBlockColors) {
                     readBlockColors(p.kind);
                 } else {
@@ -78,6 +182,7 @@ bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
         }
         return true;
     }
+    if (ReadCellAndFractalModifier(ev, r, p)) return true;
     if (r.AcceptKeyword("agate_turb")) {
         // POV-Ray keeps agate_turb in single precision.
         p.agateTurbulence = static_cast<float>(r.NextFloat("the agate_turb value"));

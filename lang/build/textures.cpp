@@ -78,9 +78,9 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
     // colour or a pigment; the ones not given keep POV-Ray's default colours.
     std::vector<scene::Color> blockColors;
     auto readBlockColors = [&](PatternKind kind) {
-        const std::string name = kind == PatternKind::Checker   ? "checker"
-                                 : kind == PatternKind::Hexagon ? "hexagon"
-                                                                : "brick";
+        std::string name;
+        for (const scene::PatternName& n : scene::kPatternNames)
+            if (n.kind == kind) name = n.name;
         const std::span<const scene::ColorMapEntry> defaults = scene::DefaultColorMap(kind);
         blockColors.clear();
         for (const scene::ColorMapEntry& e : defaults) blockColors.push_back(e.color);

@@ -68,6 +68,15 @@ inline constexpr ColorMapEntry kMarbleMap[] = {
 };
 inline constexpr ColorMapEntry kBrickMap[] = {{0.0, {0.5, 0.5, 0.5}}, {1.0, {0.6, 0.15, 0.15}}};
 inline constexpr ColorMapEntry kHexagonMap[] = {{0.0, {0, 0, 1}}, {1.0, {0, 1, 0}}, {2.0, {1, 0, 0}}};
+// square, cubic and triangular: POV-Ray's colour lists, red, green, blue, yellow, cyan,
+// magenta (square the first four), one per block value.
+inline constexpr ColorMapEntry kSixBlockMap[] = {
+    {0.0, {1, 0, 0}}, {1.0, {0, 1, 0}}, {2.0, {0, 0, 1}},
+    {3.0, {1, 1, 0}}, {4.0, {0, 1, 1}}, {5.0, {1, 0, 1}},
+};
+inline constexpr ColorMapEntry kMandelMap[] = {
+    {0.001, {0, 0, 0}}, {0.001, {0, 1, 1}}, {0.012, {1, 1, 0}}, {0.015, {1, 0, 1}}, {0.1, {0, 1, 1}},
+};
 // clang-format on
 
 inline std::span<const ColorMapEntry> DefaultColorMap(Pattern::Kind kind) {
@@ -88,9 +97,23 @@ inline std::span<const ColorMapEntry> DefaultColorMap(Pattern::Kind kind) {
             return kHexagonMap;
         case Pattern::Kind::Checker:
             return std::span<const ColorMapEntry>(kHexagonMap, 2);  // POV-Ray's Check_Default_Map
+        case Pattern::Kind::Square:
+            return std::span<const ColorMapEntry>(kSixBlockMap, 4);
+        case Pattern::Kind::Cubic:
+        case Pattern::Kind::Triangular:
+            return kSixBlockMap;
+        case Pattern::Kind::Mandel:
+            return kMandelMap;  // POV-Ray's own for exponent 2; the others have the gray ramp
         default:
             return kGrayMap;
     }
+}
+
+/// The default map of the pattern itself: as DefaultColorMap(kind), but a mandel of exponent
+/// 3 or more has the gray ramp (POV-Ray gives its own map to the quadratic mandel only).
+inline std::span<const ColorMapEntry> DefaultColorMap(const Pattern& pattern) {
+    if (pattern.kind == Pattern::Kind::Mandel && pattern.fractalExponent != 2) return kGrayMap;
+    return DefaultColorMap(pattern.kind);
 }
 
 /// POV-Ray's limit on the entries of a map (MAX_BLEND_MAP_ENTRIES).

@@ -8,35 +8,45 @@
 #pragma once
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace nsc::scene {
 
 struct Pattern {
     /// POV-Ray's continuous patterns (and the block patterns' values: checker 0/1, hexagon
-    /// 0/1/2, brick 0/1), by their keyword.
+    /// 0/1/2, brick 0/1, square 0..3, cubic and triangular 0..5), by their keyword.
     enum class Kind {
         Agate,
         Boxed,
         Bozo,
         Brick,
         Bumps,
+        Cells,
         Checker,
+        Crackle,
+        Cubic,
         Cylindrical,
         Dents,
         Gradient,
         Granite,
         Hexagon,
+        Julia,
         Leopard,
+        Magnet,
+        Mandel,
         Marble,
         Onion,
         Planar,
+        Quilted,
         Radial,
         Ripples,
         Spherical,
         Spiral1,
         Spiral2,
         Spotted,
+        Square,
+        Triangular,
         Waves,
         Wood,
         Wrinkles,
@@ -50,6 +60,28 @@ struct Pattern {
     int arms = 0;                  ///< spiral1 / spiral2: the number of arms
     glm::dvec3 brickSize{8, 3, 4.5};
     double mortar = 0.5;
+
+    // crackle: the weights of the distances to the nearest three cell nuclei, the metric's
+    // exponent, the offset added to each distance, and `solid` (the nucleus' noise instead).
+    glm::dvec3 crackleForm{-1, 1, 0};
+    double crackleMetric = 2.0;
+    double crackleOffset = 0.0;
+    bool crackleSolid = false;
+
+    // quilted
+    double control0 = 1.0;
+    double control1 = 1.0;
+
+    // mandel, julia, magnet: POV-Ray's fractals in the x-y plane.
+    int maxIterations = 0;
+    int fractalExponent = 2;   ///< mandel and julia: 2 to kMaxFractalExponent
+    glm::dvec2 juliaC{0, 0};   ///< julia and `magnet N julia`: the constant c
+    int magnetType = 1;        ///< magnet: 1 or 2
+    bool magnetJulia = false;  ///< magnet: `julia` (else `mandel`)
+    int exteriorType = 1;      ///< 0..8, POV-Ray's ExteriorColour
+    double exteriorFactor = 1.0;
+    int interiorType = 0;  ///< 0..6, POV-Ray's InteriorColour
+    double interiorFactor = 1.0;
 
     // Turbulence (POV-Ray's classic turbulence warp, or the patterns that use it inside).
     bool hasTurbulence = false;
@@ -76,19 +108,27 @@ struct PatternName {
 };
 // clang-format off
 inline constexpr PatternName kPatternNames[] = {
-    {Pattern::Kind::Agate, "agate"},        {Pattern::Kind::Boxed, "boxed"},
-    {Pattern::Kind::Bozo, "bozo"},          {Pattern::Kind::Brick, "brick"},
-    {Pattern::Kind::Bumps, "bumps"},        {Pattern::Kind::Checker, "checker"},
-    {Pattern::Kind::Cylindrical, "cylindrical"}, {Pattern::Kind::Dents, "dents"},
-    {Pattern::Kind::Gradient, "gradient"},  {Pattern::Kind::Granite, "granite"},
-    {Pattern::Kind::Hexagon, "hexagon"},    {Pattern::Kind::Leopard, "leopard"},
-    {Pattern::Kind::Marble, "marble"},      {Pattern::Kind::Onion, "onion"},
-    {Pattern::Kind::Planar, "planar"},      {Pattern::Kind::Radial, "radial"},
-    {Pattern::Kind::Ripples, "ripples"},    {Pattern::Kind::Spherical, "spherical"},
-    {Pattern::Kind::Spiral1, "spiral1"},    {Pattern::Kind::Spiral2, "spiral2"},
-    {Pattern::Kind::Spotted, "spotted"},    {Pattern::Kind::Waves, "waves"},
-    {Pattern::Kind::Wood, "wood"},          {Pattern::Kind::Wrinkles, "wrinkles"},
+    {Pattern::Kind::Agate, "agate"}, {Pattern::Kind::Boxed, "boxed"},
+    {Pattern::Kind::Bozo, "bozo"}, {Pattern::Kind::Brick, "brick"},
+    {Pattern::Kind::Bumps, "bumps"}, {Pattern::Kind::Cells, "cells"},
+    {Pattern::Kind::Checker, "checker"}, {Pattern::Kind::Crackle, "crackle"},
+    {Pattern::Kind::Cubic, "cubic"}, {Pattern::Kind::Cylindrical, "cylindrical"},
+    {Pattern::Kind::Dents, "dents"}, {Pattern::Kind::Gradient, "gradient"},
+    {Pattern::Kind::Granite, "granite"}, {Pattern::Kind::Hexagon, "hexagon"},
+    {Pattern::Kind::Julia, "julia"}, {Pattern::Kind::Leopard, "leopard"},
+    {Pattern::Kind::Magnet, "magnet"}, {Pattern::Kind::Mandel, "mandel"},
+    {Pattern::Kind::Marble, "marble"}, {Pattern::Kind::Onion, "onion"},
+    {Pattern::Kind::Planar, "planar"}, {Pattern::Kind::Quilted, "quilted"},
+    {Pattern::Kind::Radial, "radial"}, {Pattern::Kind::Ripples, "ripples"},
+    {Pattern::Kind::Spherical, "spherical"}, {Pattern::Kind::Spiral1, "spiral1"},
+    {Pattern::Kind::Spiral2, "spiral2"}, {Pattern::Kind::Spotted, "spotted"},
+    {Pattern::Kind::Square, "square"}, {Pattern::Kind::Triangular, "triangular"},
+    {Pattern::Kind::Waves, "waves"}, {Pattern::Kind::Wood, "wood"},
+    {Pattern::Kind::Wrinkles, "wrinkles"},
 };
 // clang-format on
+
+/// POV-Ray's largest fractal exponent (kFractalMaxExponent).
+inline constexpr int kMaxFractalExponent = 33;
 
 }  // namespace nsc::scene

@@ -410,4 +410,9 @@ glm::dvec3 VectorTurbulence(const glm::dvec3& p, int octaves, double lambda, dou
     return value;
 }
 
+int LatticeHash3(int a, int b, int c) {
+    return kLatticeHash[(kLatticeHash[(kLatticeHash[a & kLatticeMask] ^ (b & kLatticeMask))] ^
+                         (c & kLatticeMask))];
+}
+
 }  // namespace nsc::texture

@@ -44,4 +44,9 @@ double Turbulence(const glm::dvec3& p, int octaves, double lambda, double omega,
 /// The same sum of VectorNoise layers: POV-Ray's DTurbulence, behind vturbulence().
 glm::dvec3 VectorTurbulence(const glm::dvec3& p, int octaves, double lambda, double omega);
 
+/// POV-Ray's Hash3d(a, b, c): the lattice's permutation of 0..4095 applied to the low 12 bits
+/// of each integer in turn, the number the cell patterns (cells, crackle) pick their random
+/// values by.
+int LatticeHash3(int a, int b, int c);
+
 }  // namespace nsc::texture

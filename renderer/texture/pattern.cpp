@@ -70,7 +70,7 @@ scene::Color EvaluatePigment(const scene::Pigment& pigment, const TexturePoint& 
     if (pigment.kind == scene::Pigment::Kind::Pattern) {
         const double value = PatternValue(pigment.pattern, p, globalNoiseGenerator);
         return MapColor(pigment.colorMap.empty()
-                            ? scene::DefaultColorMap(pigment.pattern.kind)
+                            ? scene::DefaultColorMap(pigment.pattern)
                             : std::span<const scene::ColorMapEntry>(pigment.colorMap),
                         value);
     }

@@ -59,8 +59,14 @@ double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generato
             return pv::BrickValue(p, pattern);
         case Kind::Bumps:
             return pv::BumpsValue(p, generator);
+        case Kind::Cells:
+            return pv::CellsValue(p);
         case Kind::Checker:
             return pv::CheckerValue(p);
+        case Kind::Crackle:
+            return pv::CrackleValue(p, pattern, generator);
+        case Kind::Cubic:
+            return pv::CubicValue(p);
         case Kind::Cylindrical:
             return pv::CylindricalValue(p);
         case Kind::Dents:
@@ -71,14 +77,22 @@ double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generato
             return pv::GraniteValue(p, generator);
         case Kind::Hexagon:
             return pv::HexagonValue(p);
+        case Kind::Julia:
+            return pv::JuliaValue(p, pattern);
         case Kind::Leopard:
             return pv::LeopardValue(p);
+        case Kind::Magnet:
+            return pv::MagnetValue(p, pattern);
+        case Kind::Mandel:
+            return pv::MandelValue(p, pattern);
         case Kind::Marble:
             return pv::MarbleValue(p, pattern, generator);
         case Kind::Onion:
             return pv::OnionValue(p);
         case Kind::Planar:
             return pv::PlanarValue(p);
+        case Kind::Quilted:
+            return pv::QuiltedValue(p, pattern);
         case Kind::Radial:
             return pv::RadialValue(p);
         case Kind::Ripples:
@@ -91,6 +105,10 @@ double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generato
             return pv::Spiral2Value(p, pattern, generator);
         case Kind::Spotted:
             return pv::SpottedValue(p, generator);
+        case Kind::Square:
+            return pv::SquareValue(p);
+        case Kind::Triangular:
+            return pv::TriangularValue(p);
         case Kind::Waves:
             return pv::WavesValue(p, Single(pattern.frequency), Single(pattern.phase));
         case Kind::Wood:

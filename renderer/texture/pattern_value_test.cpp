@@ -454,6 +454,91 @@ const std::vector<Case> kCases = {
          Scale(p, {2, 2, 2});
      },
      {0.16813200208122048, 0.40784206517149624, 0.92631781677675740, 0.89336725048010890}},
+    {"cells",  // cells
+     [](Pattern& p) { p.kind = K::Cells; },
+     {0.10592041374184191, 0.56878285133279860, 0.72568792453967035, 0.95931306038983166}},
+    {"crackle",  // crackle
+     [](Pattern& p) { p.kind = K::Crackle; },
+     {0.19136385485098251, 0.20462024010925850, 0.03262419741491562, 0.59804311952590616}},
+    {"crackle_m1",  // crackle metric 1 form <0.5, 0.2, 0.1> offset 0.2
+     [](Pattern& p) {
+         p.kind = K::Crackle;
+         p.crackleMetric = 1;
+         p.crackleForm = {0.5, 0.2, 0.1};
+         p.crackleOffset = 0.2;
+     },
+     {0.67502169970422987, 0.95099218966905030, 0.99065337893553085, 0.66914064390584826}},
+    {"crackle_m3",  // crackle metric 3 scale 0.7
+     [](Pattern& p) {
+         p.kind = K::Crackle;
+         p.crackleMetric = 3;
+         Scale(p, {0.7, 0.7, 0.7});
+     },
+     {0.15755289846651482, 0.14400883247117907, 0.06187397686576196, 0.21324276397549979}},
+    {"crackle_solid",  // crackle solid
+     [](Pattern& p) {
+         p.kind = K::Crackle;
+         p.crackleSolid = true;
+     },
+     {0.46710175267118842, 0.28160153715625308, 0.48462699603498371, 0.64984417428619279}},
+    {"cubic",  // cubic
+     [](Pattern& p) {
+         p.kind = K::Cubic;
+         p.frequency = 0;
+     },
+     {2.00000000000000000, 3.00000000000000000, 0.00000000000000000, 5.00000000000000000}},
+    {"quilted",  // quilted control0 0.2 control1 0.8
+     [](Pattern& p) {
+         p.kind = K::Quilted;
+         p.frequency = 0;
+         p.control0 = 0.2;
+         p.control1 = 0.8;
+     },
+     {0.06443909266033673, 0.04371346814154359, 0.18920024798855503, 0.18920024798855475}},
+    {"mandel",  // mandel 30 scale 3
+     [](Pattern& p) {
+         p.kind = K::Mandel;
+         p.maxIterations = 30;
+         Scale(p, {3, 3, 3});
+     },
+     {1.00000000000000000, 1.00000000000000000, 0.00000000000000000, 1.00000000000000000}},
+    {"mandel_e5",  // mandel 20 exponent 5 exterior 6, 0.2 scale 4
+     [](Pattern& p) {
+         p.kind = K::Mandel;
+         p.maxIterations = 20;
+         p.fractalExponent = 5;
+         p.exteriorType = 6;
+         p.exteriorFactor = 0.2;
+         Scale(p, {4, 4, 4});
+     },
+     {1.00000000000000000, 1.00000000000000000, 0.43183063172114133, 1.00000000000000000}},
+    {"julia",  // julia <-0.7, 0.27>, 40 interior 1, 2 scale 4
+     [](Pattern& p) {
+         p.kind = K::Julia;
+         p.juliaC = {-0.7, 0.27};
+         p.maxIterations = 40;
+         p.interiorType = 1;
+         p.interiorFactor = 2;
+         Scale(p, {4, 4, 4});
+     },
+     {0.10687594598986444, 0.43614976165105296, 0.00000000000000000, 0.13782028476690744}},
+    {"magnet1m",  // magnet 1 mandel 30 scale 2
+     [](Pattern& p) {
+         p.kind = K::Magnet;
+         p.maxIterations = 30;
+         Scale(p, {2, 2, 2});
+     },
+     {1.00000000000000000, 0.10000000000000001, 0.20000000000000001, 1.00000000000000000}},
+    {"magnet2j",  // magnet 2 julia <1.2, -0.4>, 30 scale 3
+     [](Pattern& p) {
+         p.kind = K::Magnet;
+         p.magnetType = 2;
+         p.magnetJulia = true;
+         p.juliaC = {1.2, -0.4};
+         p.maxIterations = 30;
+         Scale(p, {3, 3, 3});
+     },
+     {1.00000000000000000, 1.00000000000000000, 0.10000000000000001, 1.00000000000000000}},
 };
 
 }  // namespace

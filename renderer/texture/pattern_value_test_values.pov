@@ -200,3 +200,39 @@
 #declare F = function { pattern { spiral1 2 turbulence 0.3 scale 2 } }
 #for (I, 0, 3) #debug concat("spiral1_turb ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
 #undef F
+#declare F = function { pattern { cells } }
+#for (I, 0, 3) #debug concat("cells ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { crackle } }
+#for (I, 0, 3) #debug concat("crackle ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { crackle metric 1 form <0.5, 0.2, 0.1> offset 0.2 } }
+#for (I, 0, 3) #debug concat("crackle_m1 ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { crackle metric 3 scale 0.7 } }
+#for (I, 0, 3) #debug concat("crackle_m3 ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { crackle solid } }
+#for (I, 0, 3) #debug concat("crackle_solid ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { cubic } }
+#for (I, 0, 3) #debug concat("cubic ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { quilted control0 0.2 control1 0.8 } }
+#for (I, 0, 3) #debug concat("quilted ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { mandel 30 scale 3 } }
+#for (I, 0, 3) #debug concat("mandel ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { mandel 20 exponent 5 exterior 6, 0.2 scale 4 } }
+#for (I, 0, 3) #debug concat("mandel_e5 ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { julia <-0.7, 0.27>, 40 interior 1, 2 scale 4 } }
+#for (I, 0, 3) #debug concat("julia ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { magnet 1 mandel 30 scale 2 } }
+#for (I, 0, 3) #debug concat("magnet1m ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { magnet 2 julia <1.2, -0.4>, 30 scale 3 } }
+#for (I, 0, 3) #debug concat("magnet2j ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
