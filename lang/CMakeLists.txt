@@ -14,6 +14,7 @@ add_library(nsc_lang STATIC
             build/text_font.cpp
             build/textures.cpp
             build/transforms.cpp
+            build/warps.cpp
             diagnostics.cpp
             dump.cpp
             eval/blocks.cpp

@@ -103,7 +103,16 @@ add_library(nsc_patterns STATIC
             texture/patterns/square.cpp
             texture/patterns/triangular.cpp
             texture/patterns/wood.cpp
-            texture/patterns/wrinkles.cpp)
+            texture/patterns/wrinkles.cpp
+            texture/warps/black_hole.cpp
+            texture/warps/cubic.cpp
+            texture/warps/cylindrical.cpp
+            texture/warps/planar.cpp
+            texture/warps/repeat.cpp
+            texture/warps/spherical.cpp
+            texture/warps/toroidal.cpp
+            texture/warps/turbulence.cpp
+            texture/warps/warp.cpp)
 target_include_directories(nsc_patterns PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_patterns PUBLIC nsc_scene PRIVATE nsc_noise nsc_warnings)
 target_compile_options(nsc_patterns PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)

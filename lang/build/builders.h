@@ -152,7 +152,8 @@ int ReadNoiseGenerator(Evaluator& ev, BlockReader& r, int lowest, const char* wh
 void TransformTexture(scene::Texture& t, const glm::dmat4& m);
 /// The pattern keyword (scene::kPatternNames) next in `r`, or null.
 const scene::PatternName* PeekPatternName(Evaluator& ev, BlockReader& r);
-/// checker, hexagon and brick: patterns whose value is the index of a block.
+/// checker, hexagon, brick, square, triangular and cubic: patterns whose value is the index
+/// of a block.
 bool IsBlockPattern(scene::Pattern::Kind kind);
 /// Reads a pattern keyword with its own values, or one pattern modifier (turbulence, octaves,
 /// omega, lambda, frequency, phase, the wave types, noise_generator, agate_turb, brick_size,
@@ -161,6 +162,11 @@ bool IsBlockPattern(scene::Pattern::Kind kind);
 /// element is neither.
 bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
                      const std::function<void(scene::Pattern::Kind)>& readBlockColors);
+/// A `warp { }` value next in `r`, added to the pattern as POV-Ray adds it to its warp list
+/// (lang/build/warps.cpp): the transform given since the last warp (`headFromPoint`, the
+/// inverse of those transforms, then reset to the identity) and the warp act before every
+/// warp already there. False when the next element is no warp.
+bool ReadWarp(BlockReader& r, scene::Pattern& p, glm::dmat4& headFromPoint);
 void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture);
 void PropagateTexture(ObjNode& node);
 glm::dmat4 PovRotation(glm::dvec3 degrees);

@@ -232,6 +232,10 @@ scene::Pattern Evaluator::BuildPattern(std::vector<Elem>& elems, SourceLoc loc,
         glm::dmat4 m;
         if (ReadTransform(*this, r, m)) {
             pointFromPattern = m * pointFromPattern;
+        } else if (r.PeekValue(ValueKind::Warp)) {
+            glm::dmat4 head = glm::inverse(pointFromPattern);
+            ReadWarp(r, p, head);
+            pointFromPattern = glm::dmat4(1.0);
         } else if (PeekPatternName(*this, r)) {
             ReadPatternPart(*this, r, p, nullptr);
             named = true;

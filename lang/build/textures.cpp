@@ -124,6 +124,9 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
                         p.colorMap.push_back({static_cast<double>(i), blockColors[i]});
                 }
             }
+        } else if (r.PeekValue(ValueKind::Warp)) {
+            checkerAsPattern();
+            ReadWarp(r, p.pattern, p.patternFromWorld);
         } else if (r.PeekValue(ValueKind::ColorMap)) {
             checkerAsPattern();
             p.colorMap = *std::get<std::shared_ptr<const std::vector<scene::ColorMapEntry>>>(
@@ -265,6 +268,10 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
         } else if (r.PeekValue(ValueKind::Object)) {
             Unsupported(r.Next().loc, "object pattern",
                         "the object pattern is not drawn by nsc yet and is ignored");
+        } else if (r.PeekValue(ValueKind::Warp)) {
+            Unsupported(r.Next().loc, "texture warp",
+                        "a warp of a texture (outside its pigment) is not drawn by nsc yet and "
+                        "is ignored");
         } else if (SkipPatternWord(*this, r, ValueKind::Texture)) {
         } else {
             r.Unexpected();

@@ -23,7 +23,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "interior_texture",
         "material",
         "pigment_map",
-        "warp",
         "mm_per_unit",
         "texture_map",
         "normal_map",
@@ -67,6 +66,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : IsUnsupportedShape(kw)                    ? BlockClass::Unsupported
         : kw == "pigment"                           ? BlockClass::Pigment
         : (kw == "color_map" || kw == "colour_map") ? BlockClass::ColorMap
+        : kw == "warp"                              ? BlockClass::Warp
         : kw == kMapEntry                           ? BlockClass::MapEntry
         : kw == "finish"                            ? BlockClass::Finish
         : kw == "texture"                           ? BlockClass::Texture
@@ -120,6 +120,8 @@ Value Evaluator::EvalBlock(const Item& block) {
             return BuildPigment(elems, block.loc);
         case BlockClass::ColorMap:
             return BuildColorMap(elems, block.loc);
+        case BlockClass::Warp:
+            return BuildWarp(elems, block.loc);
         case BlockClass::MapEntry:
             return BuildList(elems, block.loc);  // [value colour]: its values, in order
         case BlockClass::Finish:

@@ -62,6 +62,8 @@ const char* KindName(ValueKind kind) {
             return "a function";
         case ValueKind::ColorMap:
             return "a color_map";
+        case ValueKind::Warp:
+            return "a warp";
     }
     return "a value";
 }

@@ -145,6 +145,7 @@ class Evaluator {
     Value BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc loc);
     Value BuildPigment(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildColorMap(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildWarp(std::vector<Elem>& elems, SourceLoc loc);  // lang/build/warps.cpp
     Value BuildFinish(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildTexture(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildInterior(std::vector<Elem>& elems, SourceLoc loc);
@@ -204,6 +205,7 @@ class Evaluator {
         Unsupported,
         Pigment,
         ColorMap,  ///< color_map / colour_map
+        Warp,      ///< warp { } in a pattern
         MapEntry,  ///< `[0.5 color Red]` in a map: a list of its values
         Finish,
         Texture,

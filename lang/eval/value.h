@@ -37,6 +37,7 @@ enum class ValueKind {
     Spline,    ///< spline { ... }, called as S(t)
     Function,  ///< function { ... } compiled: a scene::FunctionProgram, called as F(x, y, z)
     ColorMap,  ///< color_map { ... }: its entries as given
+    Warp,      ///< warp { ... } in a pattern: a scene::Warp
 };
 
 const char* KindName(ValueKind kind);
@@ -100,7 +101,8 @@ struct Value {
                  std::shared_ptr<const scene::Interior>, std::shared_ptr<const CameraValue>,
                  std::shared_ptr<const glm::dmat4>, const Item*, std::shared_ptr<SceneFile>,
                  std::shared_ptr<const SplineValue>, std::shared_ptr<const scene::FunctionProgram>,
-                 std::shared_ptr<const std::vector<scene::ColorMapEntry>>>
+                 std::shared_ptr<const std::vector<scene::ColorMapEntry>>,
+                 std::shared_ptr<const scene::Warp>>
         ref;
 
     static Value Float(double f) {

@@ -11,7 +11,59 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <vector>
+
 namespace nsc::scene {
+
+/// \brief One of POV-Ray's warps (`warp { ... }`), or a transform between two of them: what a
+/// pattern does to its point before it computes its value (renderer/texture/warps/).
+struct Warp {
+    enum class Kind {
+        Transform,    ///< the point through `transform` (transforms written between warps)
+        Turbulence,   ///< warp { turbulence V octaves omega lambda }
+        Repeat,       ///< warp { repeat V offset V flip V }
+        BlackHole,    ///< warp { black_hole C, R strength falloff inverse type repeat turbulence }
+        Cylindrical,  ///< warp { cylindrical orientation V dist_exp F }
+        Spherical,    ///< warp { spherical orientation V dist_exp F }
+        Toroidal,     ///< warp { toroidal orientation V dist_exp F major_radius F }
+        Planar,       ///< warp { planar [V, F] }
+        Cubic,        ///< warp { cubic }
+    };
+    Kind kind = Kind::Transform;
+    glm::dmat4 transform{1.0};  ///< Transform: maps the point (the inverse of the transforms)
+
+    // Turbulence
+    glm::dvec3 turbulence{0, 0, 0};
+    int octaves = 6;
+    double omega = 0.5;
+    double lambda = 2.0;
+
+    // Repeat: the axis (0, 1, 2), the width along it, the offset per block, the flip (-1 or
+    // 1 per axis) of the odd blocks.
+    int axis = 0;
+    double width = 0.0;
+    glm::dvec3 offset{0, 0, 0};
+    glm::dvec3 flip{1, 1, 1};
+
+    // BlackHole (POV-Ray's parser has already moved the centre and widened the repeat vector
+    // as its Check_BH_Parameters does).
+    glm::dvec3 center{0, 0, 0};
+    double radius = 1.0;
+    double strength = 1.0;
+    double falloff = 2.0;
+    bool inverse = false;
+    int type = 0;  ///< only type 0 moves points (POV-Ray has no other)
+    bool repeat = false;
+    glm::dvec3 repeatVector{0, 0, 0};
+    bool uncertain = false;
+    glm::dvec3 uncertainty{0, 0, 0};
+
+    // Cylindrical, Spherical, Toroidal, Planar
+    glm::dvec3 orientation{0, 0, 1};  ///< normalised
+    double distExp = 0.0;
+    double majorRadius = 1.0;  ///< Toroidal
+    double planeOffset = 0.0;  ///< Planar: the distance given after the orientation
+};
 
 struct Pattern {
     /// POV-Ray's continuous patterns (and the block patterns' values: checker 0/1, hexagon
@@ -97,8 +149,12 @@ struct Pattern {
 
     /// 0: global_settings' noise_generator; else the pattern's own (1, 2 or 3).
     int noiseGenerator = 0;
-    /// Maps the point asked about to pattern space (the inverse of the pattern's transforms).
+    /// Maps the point asked about to pattern space (the inverse of the pattern's transforms
+    /// after its last warp, the first thing done to the point).
     glm::dmat4 patternFromPoint{1.0};
+    /// The warps and the transforms between them, in the order they act on the point (POV-Ray's
+    /// warp list: the last written acts first); the classic turbulence acts after them all.
+    std::vector<Warp> warps;
 };
 
 /// The patterns by keyword: the one list the language and the evaluator's table read.

@@ -1,7 +1,9 @@
 // The one pattern evaluator: POV-Ray 3.7's steps around each pattern's formula
 // (renderer/texture/patterns/), in POV-Ray's order (docs/patterns.md):
 //   1. the point is taken to pattern space (patternFromPoint, POV-Ray's inverse transform);
-//   2. the turbulence displaces it — p + VectorTurbulence(p) * turbulence — except for marble
+//   2. the warps act on it in the order of the pattern's list (renderer/texture/warps/: the
+//      last one written first, with the transforms written between them), then the classic
+//      turbulence displaces it — p + VectorTurbulence(p) * turbulence — except for marble
 //      and wood, which fold their turbulence into their own formula instead;
 //   3. each coordinate is held to +-1e17 (POV-Ray's COORDINATE_LIMIT);
 //   4. the pattern's raw value;
@@ -21,6 +23,7 @@
 
 #include "renderer/texture/noise.h"
 #include "renderer/texture/patterns/values.h"
+#include "renderer/texture/warps/warps.h"
 
 namespace nsc::texture {
 
@@ -152,6 +155,7 @@ double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
     glm::dvec3 p{m[0][0] * point.x + m[1][0] * point.y + m[2][0] * point.z + m[3][0],
                  m[0][1] * point.x + m[1][1] * point.y + m[2][1] * point.z + m[3][1],
                  m[0][2] * point.x + m[1][2] * point.y + m[2][2] * point.z + m[3][2]};
+    for (const scene::Warp& warp : pattern.warps) p = warps::ApplyWarp(warp, p);
     if (pattern.hasTurbulence && !FoldsTurbulenceIn(pattern.kind)) {
         const glm::dvec3 d = VectorTurbulence(p, pattern.octaves, pattern.lambda, pattern.omega);
         p += d * pattern.turbulence;

@@ -7,6 +7,7 @@
 // triangle wave, checker, brick and hexagon with their default frequency 0.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -39,6 +40,21 @@ void Scale(Pattern& p, const glm::dvec3& s) {
 void Turb(Pattern& p, const glm::dvec3& t) {
     p.hasTurbulence = true;
     p.turbulence = t;
+}
+
+nsc::scene::Warp MakeWarp(nsc::scene::Warp::Kind kind) {
+    nsc::scene::Warp w;
+    w.kind = kind;
+    return w;
+}
+
+nsc::scene::Warp ScaleWarp(const glm::dvec3& s) {
+    nsc::scene::Warp w;
+    w.kind = nsc::scene::Warp::Kind::Transform;
+    w.transform[0][0] = 1.0 / s.x;
+    w.transform[1][1] = 1.0 / s.y;
+    w.transform[2][2] = 1.0 / s.z;
+    return w;
 }
 
 struct Case {
@@ -539,6 +555,64 @@ const std::vector<Case> kCases = {
          Scale(p, {3, 3, 3});
      },
      {1.00000000000000000, 1.00000000000000000, 0.10000000000000001, 1.00000000000000000}},
+    {"warp_repeat",  // gradient x warp { repeat x * 0.7 flip x offset <0, 0.3, 0> }
+     [](Pattern& p) {
+         p.kind = K::Gradient;
+         auto w = MakeWarp(nsc::scene::Warp::Kind::Repeat);
+         w.axis = 0;
+         w.width = 0.7;
+         w.flip = {-1, 1, 1};
+         w.offset = {0, 0.3, 0};
+         p.warps.push_back(w);
+     },
+     {0.29999999999999999, 0.09999995231628400, 0.50000008344650304, 0.49999997615814207}},
+    {"warp_black_hole",  // onion warp { black_hole <0.5, 0, 0>, 3 strength 0.7 falloff 1.5 inverse
+                         // }
+     [](Pattern& p) {
+         p.kind = K::Onion;
+         auto w = MakeWarp(nsc::scene::Warp::Kind::BlackHole);
+         w.center = {0.5, 0, 0};
+         w.radius = 3;
+         w.strength = 0.7;
+         w.falloff = 1.5;
+         w.inverse = true;
+         p.warps.push_back(w);
+     },
+     {0.75132198785242243, 0.03026401490035191, 0.12698947281615602, 0.61873351057681192}},
+    {"warp_cylindrical",  // gradient <1, 0.5, 0> warp { cylindrical orientation <1, 1, 0> dist_exp
+                          // 0.5 }
+     [](Pattern& p) {
+         p.kind = K::Gradient;
+         p.gradient = glm::dvec3(1, 0.5, 0) / std::sqrt(1.25);
+         auto w = MakeWarp(nsc::scene::Warp::Kind::Cylindrical);
+         w.orientation = glm::dvec3(1, 1, 0) / std::sqrt(2.0);
+         w.distExp = 0.5;
+         p.warps.push_back(w);
+     },
+     {0.64858726547790924, 0.55915972823437254, 0.07744101526320257, 0.39736774408960418}},
+    {"warp_toroidal",  // gradient <1, 1, 0> warp { toroidal major_radius 2 dist_exp 1 }
+     [](Pattern& p) {
+         p.kind = K::Gradient;
+         p.gradient = glm::dvec3(1, 1, 0) / std::sqrt(2.0);
+         auto w = MakeWarp(nsc::scene::Warp::Kind::Toroidal);
+         w.majorRadius = 2;
+         w.distExp = 1;
+         p.warps.push_back(w);
+     },
+     {0.50446156268688336, 0.77022346495600291, 0.18278077907732815, 0.24763795361876970}},
+    // gradient x scale 0.5 warp { spherical } scale <1, 2, 1> warp { turbulence 0.3 }
+    // translate 0.2 turbulence 0.1: the last written acts first, the classic turbulence last.
+    {"warp_order",
+     [](Pattern& p) {
+         p.kind = K::Gradient;
+         p.patternFromPoint[3] = glm::dvec4(-0.2, -0.2, -0.2, 1);
+         auto turb = MakeWarp(nsc::scene::Warp::Kind::Turbulence);
+         turb.turbulence = {0.3, 0.3, 0.3};
+         p.warps = {turb, ScaleWarp({1, 2, 1}), MakeWarp(nsc::scene::Warp::Kind::Spherical),
+                    ScaleWarp({0.5, 0.5, 0.5})};
+         Turb(p, {0.1, 0.1, 0.1});
+     },
+     {0.46250244710934374, 0.90588945468864202, 0.88602500886485047, 0.60528725554549778}},
 };
 
 }  // namespace

@@ -236,3 +236,18 @@
 #declare F = function { pattern { magnet 2 julia <1.2, -0.4>, 30 scale 3 } }
 #for (I, 0, 3) #debug concat("magnet2j ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
 #undef F
+#declare F = function { pattern { gradient x warp { repeat x * 0.7 flip x offset <0, 0.3, 0> } } }
+#for (I, 0, 3) #debug concat("warp_repeat ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { onion warp { black_hole <0.5, 0, 0>, 3 strength 0.7 falloff 1.5 inverse } } }
+#for (I, 0, 3) #debug concat("warp_black_hole ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { gradient <1, 0.5, 0> warp { cylindrical orientation <1, 1, 0> dist_exp 0.5 } } }
+#for (I, 0, 3) #debug concat("warp_cylindrical ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { gradient <1, 1, 0> warp { toroidal major_radius 2 dist_exp 1 } } }
+#for (I, 0, 3) #debug concat("warp_toroidal ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
+#declare F = function { pattern { gradient x scale 0.5 warp { spherical } scale <1, 2, 1> warp { turbulence 0.3 } translate 0.2 turbulence 0.1 } }
+#for (I, 0, 3) #debug concat("warp_order ", str(I, 0, 0), " ", str(F(Points[I].x, Points[I].y, Points[I].z), 0, 17), "\n") #end
+#undef F
