@@ -29,9 +29,12 @@ constexpr double kMaxMagnitude = 1e30;
 /// \brief A cursor over an expanded block, with typed reads that report located errors.
 class BlockReader {
   public:
-    BlockReader(Evaluator& ev, std::vector<Elem>& elems, SourceLoc loc, const char* what)
+    /// `keepFunctions`: the block reads function values itself (a pigment's function
+    /// pattern); elsewhere they are warned about and dropped.
+    BlockReader(Evaluator& ev, std::vector<Elem>& elems, SourceLoc loc, const char* what,
+                bool keepFunctions = false)
         : ev_(ev), elems_(elems), loc_(loc), what_(what) {
-        DropFunctionPatterns();
+        if (!keepFunctions) DropFunctionPatterns();
     }
 
     bool AtEnd() const { return i_ >= elems_.size(); }
@@ -120,9 +123,9 @@ class BlockReader {
     SourceLoc Loc() const { return loc_; }
 
   private:
-    // A macro whose body is `function { ... }` gives a function value; spliced into a block
-    // (`pigment { StripedPigment(C) }`, as gamma_showcase.pov writes it) that value is the
-    // block's function pattern, which nsc does not draw yet: warned about like the keyword.
+    // A function value in a block other than a pigment (`normal { function { ... } }`, a
+    // macro's function spliced into one) is a function pattern nsc does not draw there:
+    // warned about like the keyword.
     void DropFunctionPatterns() {
         for (std::size_t i = 0; i < elems_.size();) {
             if (!elems_[i].isKeyword && elems_[i].value.kind == ValueKind::Function) {
@@ -167,6 +170,10 @@ bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
 /// inverse of those transforms, then reset to the identity) and the warp act before every
 /// warp already there. False when the next element is no warp.
 bool ReadWarp(BlockReader& r, scene::Pattern& p, glm::dmat4& headFromPoint);
+/// A function value next in `r` (`function { ... }`, or a macro's function spliced in) made
+/// the pattern: POV-Ray's function pattern of x, y, z (lang/build/patterns.cpp). False when
+/// the next element is no function.
+bool ReadFunctionPattern(Evaluator& ev, BlockReader& r, scene::Pattern& p);
 void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture);
 void PropagateTexture(ObjNode& node);
 glm::dmat4 PovRotation(glm::dvec3 degrees);

@@ -222,6 +222,26 @@ bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
     return true;
 }
 
+bool ReadFunctionPattern(Evaluator& ev, BlockReader& r, scene::Pattern& p) {
+    if (!r.PeekValue(ValueKind::Function)) return false;
+    const Elem& el = r.Next();
+    const auto& program = std::get<std::shared_ptr<const scene::FunctionProgram>>(el.value.ref);
+    if (program->pigment)
+        ev.Fail(el.loc, "pigment: a pigment function (function { pigment { } }) is no pattern");
+    if (program->parameterCount > 3)
+        ev.Fail(el.loc, "pigment: a function pattern is a function of x, y, z; this one takes " +
+                            std::to_string(program->parameterCount) + " parameters");
+    if (!program->unevaluated.empty())
+        ev.Unsupported(el.loc, program->unevaluated + "{function}",
+                       program->unevaluated +
+                           " is not evaluated by nsc yet: the function pattern gives 0 there");
+    p.kind = scene::Pattern::Kind::Function;
+    p.function = program;
+    p.frequency = 1.0;
+    p.wave = Wave::Ramp;
+    return true;
+}
+
 scene::Pattern Evaluator::BuildPattern(std::vector<Elem>& elems, SourceLoc loc,
                                        std::string* unevaluated) {
     BlockReader r(*this, elems, loc, "pattern");

@@ -64,7 +64,7 @@ bool SkipPatternWord(Evaluator& ev, BlockReader& r, ValueKind alsoKind) {
 
 Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
     using PatternKind = scene::Pattern::Kind;
-    BlockReader r(*this, elems, loc, "pigment");
+    BlockReader r(*this, elems, loc, "pigment", /*keepFunctions=*/true);
     scene::Pigment p = defaultTexture_.pigment;
     if (r.PeekValue(ValueKind::Pigment))
         p = *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
@@ -124,6 +124,8 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
                         p.colorMap.push_back({static_cast<double>(i), blockColors[i]});
                 }
             }
+        } else if (ReadFunctionPattern(*this, r, p.pattern)) {
+            p.kind = scene::Pigment::Kind::Pattern;
         } else if (r.PeekValue(ValueKind::Warp)) {
             checkerAsPattern();
             ReadWarp(r, p.pattern, p.patternFromWorld);

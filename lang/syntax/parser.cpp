@@ -561,6 +561,13 @@ class Parser {
     // `height_field { function 300, 300 { ... } }`. Its body is kept unparsed (it is function
     // syntax, where comparisons stand outside parentheses); the sizes before it are items.
     ItemPtr ParseFunctionInBlock() {
+        if (IsPunct("{", 1)) {
+            // `pigment { function { x * y } }`: a function of x, y, z, compiled as a declared
+            // one is (a body that does not parse is an error only where it is used).
+            auto item = MakeItem(Item::Kind::Expr, Peek().loc);
+            item->expr = ParseAnonymousFunction();
+            return item;
+        }
         const Token kw = Next();
         auto item = MakeItem(Item::Kind::Block, kw.loc);
         item->sym = PrevSym();

@@ -97,6 +97,14 @@ double EvaluateMath(MathFunction function, const double* args, int count) {
     return 0;
 }
 
+double RunPatternFunction(const FunctionProgram& program, const glm::dvec3& point,
+                          int noiseGenerator) {
+    const double args[3] = {point.x, point.y, point.z};
+    Context context;
+    context.noiseGenerator = noiseGenerator;
+    return Run(program, args, context);
+}
+
 double Run(const FunctionProgram& program, const double* args, const Context& context) {
     double fixed[kFixedStack];
     std::vector<double> grown;
@@ -197,7 +205,7 @@ double Run(const FunctionProgram& program, const double* args, const Context& co
                 const glm::dvec3 point(stack[top], stack[top + 1], stack[top + 2]);
                 stack[top] =
                     texture::PatternValue(*program.patterns[static_cast<std::size_t>(in.a)], point,
-                                          context.noiseGenerator);
+                                          context.noiseGenerator, &RunPatternFunction);
                 ++top;
                 break;
             }

@@ -7,6 +7,8 @@
 // noise only; it allocates nothing per call when the program's stack fits the fixed buffer.
 #pragma once
 
+#include <glm/vec3.hpp>
+
 #include "renderer/scene/function.h"
 
 namespace nsc::function {
@@ -22,6 +24,12 @@ struct Context {
 
 /// The value of `program` for `args` (program.parameterCount of them).
 double Run(const scene::FunctionProgram& program, const double* args, const Context& context);
+
+/// A function pattern's program at a point: its x, y, z (POV-Ray's function pattern passes
+/// no other arguments), the noise generator as global_settings gives it. The runner pigments
+/// hand to texture::PatternValue.
+double RunPatternFunction(const scene::FunctionProgram& program, const glm::dvec3& point,
+                          int noiseGenerator);
 
 /// The value of a MathFunction for its `count` arguments, as the scene language computes it.
 double EvaluateMath(scene::MathFunction function, const double* args, int count);

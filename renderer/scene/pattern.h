@@ -11,9 +11,12 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <memory>
 #include <vector>
 
 namespace nsc::scene {
+
+struct FunctionProgram;  // function.h
 
 /// \brief One of POV-Ray's warps (`warp { ... }`), or a transform between two of them: what a
 /// pattern does to its point before it computes its value (renderer/texture/warps/).
@@ -80,6 +83,7 @@ struct Pattern {
         Cubic,
         Cylindrical,
         Dents,
+        Function,  ///< `pigment { function { ... } }`: not a keyword of kPatternNames
         Gradient,
         Granite,
         Hexagon,
@@ -119,6 +123,9 @@ struct Pattern {
     double crackleMetric = 2.0;
     double crackleOffset = 0.0;
     bool crackleSolid = false;
+
+    /// Function: the compiled function of x, y, z (renderer/function/vm.h runs it).
+    std::shared_ptr<const FunctionProgram> function;
 
     // quilted
     double control0 = 1.0;

@@ -2,6 +2,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "renderer/function/vm.h"
 #include "renderer/texture/pattern_value.h"
 #include "renderer/texture/patterns/checker.h"
 
@@ -68,7 +69,8 @@ scene::Color EvaluatePigment(const scene::Pigment& pigment, const TexturePoint& 
     if (pigment.kind == scene::Pigment::Kind::Solid) return pigment.color1;
     const glm::dvec3 p = glm::dvec3(pigment.patternFromWorld * glm::dvec4(worldPoint, 1.0));
     if (pigment.kind == scene::Pigment::Kind::Pattern) {
-        const double value = PatternValue(pigment.pattern, p, globalNoiseGenerator);
+        const double value =
+            PatternValue(pigment.pattern, p, globalNoiseGenerator, &function::RunPatternFunction);
         return MapColor(pigment.colorMap.empty()
                             ? scene::DefaultColorMap(pigment.pattern)
                             : std::span<const scene::ColorMapEntry>(pigment.colorMap),

@@ -50,8 +50,16 @@ double Single(double v) {
     return static_cast<double>(static_cast<float>(v));
 }
 
-double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generator) {
+double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generator,
+                FunctionRunner runFunction) {
     switch (pattern.kind) {
+        case Kind::Function: {
+            // POV-Ray wraps a value above 1 (only) into [0, 1); the frequency step lifts a
+            // negative one.
+            if (!runFunction || !pattern.function) return 0.0;
+            const double v = runFunction(*pattern.function, p, generator);
+            return v > 1.0 ? std::fmod(v, 1.0) : v;
+        }
         case Kind::Agate:
             return pv::AgateValue(p, pattern, generator);
         case Kind::Boxed:
@@ -149,6 +157,11 @@ double Shape(const scene::Pattern& pattern, double value) {
 
 double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
                     int globalNoiseGenerator) {
+    return PatternValue(pattern, point, globalNoiseGenerator, nullptr);
+}
+
+double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
+                    int globalNoiseGenerator, FunctionRunner runFunction) {
     const int generator =
         pattern.noiseGenerator != 0 ? pattern.noiseGenerator : globalNoiseGenerator;
     const glm::dmat4& m = pattern.patternFromPoint;
@@ -161,7 +174,7 @@ double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
         p += d * pattern.turbulence;
     }
     p = {Limit(p.x), Limit(p.y), Limit(p.z)};
-    const double raw = RawValue(pattern, p, generator);
+    const double raw = RawValue(pattern, p, generator, runFunction);
     return Shape(pattern, raw);
 }
 

@@ -15,4 +15,14 @@ namespace nsc::texture {
 double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
                     int globalNoiseGenerator);
 
+/// What runs a function pattern's program at a point (renderer/function/vm.h's
+/// RunPatternFunction): the interpreter links this library, not the other way round, so the
+/// callers that can run functions hand it in. Pure: no state.
+using FunctionRunner = double (*)(const scene::FunctionProgram& program, const glm::dvec3& point,
+                                  int noiseGenerator);
+
+/// As above, the function pattern run by `runFunction` (without one it is 0).
+double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
+                    int globalNoiseGenerator, FunctionRunner runFunction);
+
 }  // namespace nsc::texture

@@ -9,9 +9,11 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "renderer/scene/function.h"
 #include "renderer/texture/pattern_value.h"
 
 using nsc::scene::Pattern;
@@ -638,4 +640,19 @@ TEST_CASE("Pattern values use the global noise generator unless the pattern name
     const glm::dvec3 q{0.3, -1.2, 2.5};
     CHECK(PatternValue(global, q, 3) == PatternValue(named, q, 1));
     CHECK(PatternValue(global, q, 1) != PatternValue(global, q, 2));
+}
+
+TEST_CASE("The function pattern wraps values above 1 and lifts negative ones, as POV-Ray",
+          "[pattern_value]") {
+    Pattern p;
+    p.kind = K::Function;
+    p.function = std::make_shared<const nsc::scene::FunctionProgram>();
+    const nsc::texture::FunctionRunner runX = [](const nsc::scene::FunctionProgram&,
+                                                 const glm::dvec3& q, int) { return q.x; };
+    CHECK(PatternValue(p, {0.25, 0, 0}, 2, runX) == Approx(0.25));
+    CHECK(PatternValue(p, {1.0, 0, 0}, 2, runX) == 1.0);  // 1 is not above 1: kept
+    CHECK(PatternValue(p, {2.5, 0, 0}, 2, runX) == Approx(0.5));
+    CHECK(PatternValue(p, {-0.25, 0, 0}, 2, runX) == Approx(0.75));
+    // Without an interpreter (the 3-argument form) a function pattern is 0.
+    CHECK(PatternValue(p, {0.25, 0, 0}, 2) == 0.0);
 }
