@@ -19,6 +19,7 @@ add_library(nsc_lang STATIC
             build/finish.cpp
             build/image_maps.cpp
             build/transforms.cpp
+            build/warps.cpp
             diagnostics.cpp
             dump.cpp
             eval/blocks.cpp

@@ -53,6 +53,8 @@ NormalKind KindOfPattern(PatternKind kind) {
             return NormalKind::Waves;
         case PatternKind::Wrinkles:
             return NormalKind::Wrinkles;
+        case PatternKind::Quilted:
+            return NormalKind::Quilted;
         default:
             return NormalKind::Pattern;
     }
@@ -137,6 +139,7 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
             blockNormals.clear();
             ReadPatternPart(*this, r, n.pattern, readBlockNormals);
             n.kind = KindOfPattern(n.pattern.kind);
+            if (n.kind == NormalKind::Quilted) n.control0 = n.control1 = 1.0;
             n.normalMap = blockNormals;
             hasPattern = true;
             amountAllowed = true;

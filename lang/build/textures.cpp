@@ -70,7 +70,7 @@ bool IsImagePigment(const Value& v) {
 
 Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
     using PatternKind = scene::Pattern::Kind;
-    BlockReader r(*this, elems, loc, "pigment");
+    BlockReader r(*this, elems, loc, "pigment", /*keepFunctions=*/true);
     scene::Pigment p = defaultTexture_.pigment;
     if (r.PeekValue(ValueKind::Pigment))
         p = *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
@@ -87,9 +87,9 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
     std::vector<std::shared_ptr<const scene::Pigment>> blockPigments;
     SourceLoc mapAt = loc;  ///< where the pigment_map was given
     auto readBlockColors = [&](PatternKind kind) {
-        const std::string name = kind == PatternKind::Checker   ? "checker"
-                                 : kind == PatternKind::Hexagon ? "hexagon"
-                                                                : "brick";
+        std::string name;
+        for (const scene::PatternName& n : scene::kPatternNames)
+            if (n.kind == kind) name = n.name;
         const std::span<const scene::ColorMapEntry> defaults = scene::DefaultColorMap(kind);
         blockColors.clear();
         blockPigments.clear();
@@ -147,6 +147,11 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
                         p.colorMap.push_back({static_cast<double>(i), blockColors[i]});
                 }
             }
+        } else if (ReadFunctionPattern(*this, r, p.pattern)) {
+            p.kind = scene::Pigment::Kind::Pattern;
+        } else if (r.PeekValue(ValueKind::Warp)) {
+            checkerAsPattern();
+            ReadWarp(r, p.pattern, p.patternFromWorld);
         } else if (r.PeekValue(ValueKind::ColorMap)) {
             checkerAsPattern();
             p.colorMap = *std::get<std::shared_ptr<const std::vector<scene::ColorMapEntry>>>(
@@ -317,6 +322,10 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
         } else if (r.PeekValue(ValueKind::Object)) {
             Unsupported(r.Next().loc, "object pattern",
                         "the object pattern is not drawn by nsc yet and is ignored");
+        } else if (r.PeekValue(ValueKind::Warp)) {
+            Unsupported(r.Next().loc, "texture warp",
+                        "a warp of a texture (outside its pigment) is not drawn by nsc yet and "
+                        "is ignored");
         } else if (SkipPatternWord(*this, r, ValueKind::Texture)) {
         } else {
             r.Unexpected();

@@ -17,7 +17,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "clipped_by",
         "looks_like",
         "subsurface",
-        "warp",
         "mm_per_unit",
         "density_map",
         "material_map",
@@ -57,6 +56,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "interior_texture"                  ? BlockClass::InteriorTexture
         : kw == "material"                          ? BlockClass::Material
         : kw == "pigment_pattern"                   ? BlockClass::PigmentPattern
+        : kw == "warp"                              ? BlockClass::Warp
         : kw == kMapEntry                           ? BlockClass::MapEntry
         : kw == "finish"                            ? BlockClass::Finish
         : kw == "normal"                            ? BlockClass::Normal
@@ -155,6 +155,8 @@ Value Evaluator::EvalBlock(const Item& block) {
             v.kind = ValueKind::PigmentPattern;
             return v;
         }
+        case BlockClass::Warp:
+            return BuildWarp(elems, block.loc);
         case BlockClass::MapEntry:
             if (entryOf == BlockClass::PigmentMap || entryOf == BlockClass::TextureMap)
                 return BuildMapEntry(elems, block.loc, entryOf == BlockClass::TextureMap);

@@ -84,6 +84,8 @@ const char* KindName(ValueKind kind) {
             return "a rainbow";
         case ValueKind::PigmentPattern:
             return "a pigment_pattern";
+        case ValueKind::Warp:
+            return "a warp";
     }
     return "a value";
 }

@@ -153,6 +153,7 @@ class Evaluator {
     Value BuildMapEntry(std::vector<Elem>& elems, SourceLoc loc, bool isTexture);
     /// material { texture {...} interior_texture {...} interior {...} } (texture_maps.cpp).
     Value BuildMaterial(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildWarp(std::vector<Elem>& elems, SourceLoc loc);  // lang/build/warps.cpp
     Value BuildFinish(std::vector<Elem>& elems, SourceLoc loc);
     /// normal { }, slope_map { }, normal_map { } (normals.cpp). `droppedBlock`: the block held
     /// one nsc ignores (it may have been the pattern).
@@ -238,6 +239,7 @@ class Evaluator {
         InteriorTexture,  ///< interior_texture: a texture block, for the inside
         PigmentPattern,   ///< pigment_pattern: a pigment block, as a pattern
         Material,
+        Warp,      ///< warp { } in a pattern
         MapEntry,  ///< `[0.5 color Red]` in a map: a list of its values
         Finish,
         Normal,

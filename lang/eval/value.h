@@ -48,6 +48,7 @@ enum class ValueKind {
     Fog,              ///< fog { ... }
     Rainbow,          ///< rainbow { ... }
     PigmentPattern,   ///< pigment_pattern { ... }: its pigment, as a pattern's value
+    Warp,             ///< warp { ... } in a pattern: a scene::Warp
 };
 
 const char* KindName(ValueKind kind);
@@ -126,7 +127,7 @@ struct Value {
                  std::shared_ptr<const std::vector<scene::SlopeMapEntry>>,
                  std::shared_ptr<const std::vector<scene::NormalMapEntry>>,
                  std::shared_ptr<const scene::SkySphere>, std::shared_ptr<const scene::Fog>,
-                 std::shared_ptr<const scene::Rainbow>>
+                 std::shared_ptr<const scene::Rainbow>, std::shared_ptr<const scene::Warp>>
         ref;
 
     static Value Float(double f) {

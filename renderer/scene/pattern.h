@@ -10,37 +10,103 @@
 #include <memory>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+
+#include <memory>
+#include <vector>
 
 namespace nsc::scene {
 
 struct Pigment;  // description.h: pigment_pattern holds one
 
+struct FunctionProgram;  // function.h
+
+/// \brief One of POV-Ray's warps (`warp { ... }`), or a transform between two of them: what a
+/// pattern does to its point before it computes its value (renderer/texture/warps/).
+struct Warp {
+    enum class Kind {
+        Transform,    ///< the point through `transform` (transforms written between warps)
+        Turbulence,   ///< warp { turbulence V octaves omega lambda }
+        Repeat,       ///< warp { repeat V offset V flip V }
+        BlackHole,    ///< warp { black_hole C, R strength falloff inverse type repeat turbulence }
+        Cylindrical,  ///< warp { cylindrical orientation V dist_exp F }
+        Spherical,    ///< warp { spherical orientation V dist_exp F }
+        Toroidal,     ///< warp { toroidal orientation V dist_exp F major_radius F }
+        Planar,       ///< warp { planar [V, F] }
+        Cubic,        ///< warp { cubic }
+    };
+    Kind kind = Kind::Transform;
+    glm::dmat4 transform{1.0};  ///< Transform: maps the point (the inverse of the transforms)
+
+    // Turbulence
+    glm::dvec3 turbulence{0, 0, 0};
+    int octaves = 6;
+    double omega = 0.5;
+    double lambda = 2.0;
+
+    // Repeat: the axis (0, 1, 2), the width along it, the offset per block, the flip (-1 or
+    // 1 per axis) of the odd blocks.
+    int axis = 0;
+    double width = 0.0;
+    glm::dvec3 offset{0, 0, 0};
+    glm::dvec3 flip{1, 1, 1};
+
+    // BlackHole (POV-Ray's parser has already moved the centre and widened the repeat vector
+    // as its Check_BH_Parameters does).
+    glm::dvec3 center{0, 0, 0};
+    double radius = 1.0;
+    double strength = 1.0;
+    double falloff = 2.0;
+    bool inverse = false;
+    int type = 0;  ///< only type 0 moves points (POV-Ray has no other)
+    bool repeat = false;
+    glm::dvec3 repeatVector{0, 0, 0};
+    bool uncertain = false;
+    glm::dvec3 uncertainty{0, 0, 0};
+
+    // Cylindrical, Spherical, Toroidal, Planar
+    glm::dvec3 orientation{0, 0, 1};  ///< normalised
+    double distExp = 0.0;
+    double majorRadius = 1.0;  ///< Toroidal
+    double planeOffset = 0.0;  ///< Planar: the distance given after the orientation
+};
+
 struct Pattern {
     /// POV-Ray's continuous patterns (and the block patterns' values: checker 0/1, hexagon
-    /// 0/1/2, brick 0/1), by their keyword.
+    /// 0/1/2, brick 0/1, square 0..3, cubic and triangular 0..5), by their keyword.
     enum class Kind {
         Agate,
         Boxed,
         Bozo,
         Brick,
         Bumps,
+        Cells,
         Checker,
+        Crackle,
+        Cubic,
         Cylindrical,
         Dents,
+        Function,  ///< `pigment { function { ... } }`: not a keyword of kPatternNames
         Gradient,
         Granite,
         Hexagon,
+        Julia,
         Leopard,
+        Magnet,
+        Mandel,
         Marble,
         Onion,
         Planar,
+        Quilted,
         Radial,
         Ripples,
         Spherical,
         Spiral1,
         Spiral2,
         Spotted,
+        Square,
+        Triangular,
         Waves,
         Wood,
         Wrinkles,
@@ -68,6 +134,31 @@ struct Pattern {
     double slopeLow = 0.0, slopeHigh = 1.0;
     std::shared_ptr<const Pigment> pigment;  ///< pigment_pattern's pigment
 
+    // crackle: the weights of the distances to the nearest three cell nuclei, the metric's
+    // exponent, the offset added to each distance, and `solid` (the nucleus' noise instead).
+    glm::dvec3 crackleForm{-1, 1, 0};
+    double crackleMetric = 2.0;
+    double crackleOffset = 0.0;
+    bool crackleSolid = false;
+
+    /// Function: the compiled function of x, y, z (renderer/function/vm.h runs it).
+    std::shared_ptr<const FunctionProgram> function;
+
+    // quilted
+    double control0 = 1.0;
+    double control1 = 1.0;
+
+    // mandel, julia, magnet: POV-Ray's fractals in the x-y plane.
+    int maxIterations = 0;
+    int fractalExponent = 2;   ///< mandel and julia: 2 to kMaxFractalExponent
+    glm::dvec2 juliaC{0, 0};   ///< julia and `magnet N julia`: the constant c
+    int magnetType = 1;        ///< magnet: 1 or 2
+    bool magnetJulia = false;  ///< magnet: `julia` (else `mandel`)
+    int exteriorType = 1;      ///< 0..8, POV-Ray's ExteriorColour
+    double exteriorFactor = 1.0;
+    int interiorType = 0;  ///< 0..6, POV-Ray's InteriorColour
+    double interiorFactor = 1.0;
+
     // Turbulence (POV-Ray's classic turbulence warp, or the patterns that use it inside).
     bool hasTurbulence = false;
     glm::dvec3 turbulence{0, 0, 0};
@@ -82,8 +173,12 @@ struct Pattern {
 
     /// 0: global_settings' noise_generator; else the pattern's own (1, 2 or 3).
     int noiseGenerator = 0;
-    /// Maps the point asked about to pattern space (the inverse of the pattern's transforms).
+    /// Maps the point asked about to pattern space (the inverse of the pattern's transforms
+    /// after its last warp, the first thing done to the point).
     glm::dmat4 patternFromPoint{1.0};
+    /// The warps and the transforms between them, in the order they act on the point (POV-Ray's
+    /// warp list: the last written acts first); the classic turbulence acts after them all.
+    std::vector<Warp> warps;
 };
 
 /// The patterns by keyword: the one list the language and the evaluator's table read.
@@ -93,20 +188,28 @@ struct PatternName {
 };
 // clang-format off
 inline constexpr PatternName kPatternNames[] = {
-    {Pattern::Kind::Agate, "agate"},        {Pattern::Kind::Boxed, "boxed"},
-    {Pattern::Kind::Bozo, "bozo"},          {Pattern::Kind::Brick, "brick"},
-    {Pattern::Kind::Bumps, "bumps"},        {Pattern::Kind::Checker, "checker"},
-    {Pattern::Kind::Cylindrical, "cylindrical"}, {Pattern::Kind::Dents, "dents"},
-    {Pattern::Kind::Gradient, "gradient"},  {Pattern::Kind::Granite, "granite"},
-    {Pattern::Kind::Hexagon, "hexagon"},    {Pattern::Kind::Leopard, "leopard"},
-    {Pattern::Kind::Marble, "marble"},      {Pattern::Kind::Onion, "onion"},
-    {Pattern::Kind::Planar, "planar"},      {Pattern::Kind::Radial, "radial"},
-    {Pattern::Kind::Ripples, "ripples"},    {Pattern::Kind::Spherical, "spherical"},
-    {Pattern::Kind::Spiral1, "spiral1"},    {Pattern::Kind::Spiral2, "spiral2"},
-    {Pattern::Kind::Spotted, "spotted"},    {Pattern::Kind::Waves, "waves"},
-    {Pattern::Kind::Wood, "wood"},          {Pattern::Kind::Wrinkles, "wrinkles"},
-    {Pattern::Kind::Aoi, "aoi"},            {Pattern::Kind::Slope, "slope"},
+    {Pattern::Kind::Agate, "agate"}, {Pattern::Kind::Boxed, "boxed"},
+    {Pattern::Kind::Bozo, "bozo"}, {Pattern::Kind::Brick, "brick"},
+    {Pattern::Kind::Bumps, "bumps"}, {Pattern::Kind::Cells, "cells"},
+    {Pattern::Kind::Checker, "checker"}, {Pattern::Kind::Crackle, "crackle"},
+    {Pattern::Kind::Cubic, "cubic"}, {Pattern::Kind::Cylindrical, "cylindrical"},
+    {Pattern::Kind::Dents, "dents"}, {Pattern::Kind::Gradient, "gradient"},
+    {Pattern::Kind::Granite, "granite"}, {Pattern::Kind::Hexagon, "hexagon"},
+    {Pattern::Kind::Julia, "julia"}, {Pattern::Kind::Leopard, "leopard"},
+    {Pattern::Kind::Magnet, "magnet"}, {Pattern::Kind::Mandel, "mandel"},
+    {Pattern::Kind::Marble, "marble"}, {Pattern::Kind::Onion, "onion"},
+    {Pattern::Kind::Planar, "planar"}, {Pattern::Kind::Quilted, "quilted"},
+    {Pattern::Kind::Radial, "radial"}, {Pattern::Kind::Ripples, "ripples"},
+    {Pattern::Kind::Spherical, "spherical"}, {Pattern::Kind::Spiral1, "spiral1"},
+    {Pattern::Kind::Spiral2, "spiral2"}, {Pattern::Kind::Spotted, "spotted"},
+    {Pattern::Kind::Square, "square"}, {Pattern::Kind::Triangular, "triangular"},
+    {Pattern::Kind::Waves, "waves"}, {Pattern::Kind::Wood, "wood"},
+    {Pattern::Kind::Wrinkles, "wrinkles"},
+    {Pattern::Kind::Aoi, "aoi"}, {Pattern::Kind::Slope, "slope"},
 };
 // clang-format on
+
+/// POV-Ray's largest fractal exponent (kFractalMaxExponent).
+inline constexpr int kMaxFractalExponent = 33;
 
 }  // namespace nsc::scene

@@ -415,4 +415,9 @@ int CellHash(int x, int y, int z) {
                         kLatticeMask];
 }
 
+int LatticeHash3(int a, int b, int c) {
+    return kLatticeHash[(kLatticeHash[(kLatticeHash[a & kLatticeMask] ^ (b & kLatticeMask))] ^
+                         (c & kLatticeMask))];
+}
+
 }  // namespace nsc::texture

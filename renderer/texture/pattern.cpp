@@ -2,6 +2,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "renderer/function/vm.h"
 #include "renderer/texture/blend_map.h"
 #include "renderer/texture/image_map.h"
 #include "renderer/texture/pattern_value.h"
@@ -112,7 +113,7 @@ double PatternValueAt(const scene::Pattern& pattern, const glm::dvec3& p, const 
         const scene::Color c = EvaluatePigment(*pattern.pigment, sub);
         return ShapedValue(pattern, 0.297 * F(c.r) + 0.589 * F(c.g) + 0.114 * F(c.b));
     }
-    return PatternValue(pattern, p, at.noiseGenerator);
+    return PatternValue(pattern, p, at.noiseGenerator, &function::RunPatternFunction);
 }
 
 scene::Color EvaluatePigment(const scene::Pigment& pigment, const glm::dvec3& worldPoint,
@@ -138,7 +139,7 @@ scene::Color EvaluatePigment(const scene::Pigment& pigment, const TexturePoint& 
     if (pigment.kind == scene::Pigment::Kind::Pattern) {
         const double value = PatternValueAt(pigment.pattern, p, at);
         return MapColor(pigment.colorMap.empty()
-                            ? scene::DefaultColorMap(pigment.pattern.kind)
+                            ? scene::DefaultColorMap(pigment.pattern)
                             : std::span<const scene::ColorMapEntry>(pigment.colorMap),
                         value);
     }

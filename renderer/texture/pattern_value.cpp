@@ -1,7 +1,9 @@
 // The one pattern evaluator: POV-Ray 3.7's steps around each pattern's formula
 // (renderer/texture/patterns/), in POV-Ray's order (docs/patterns.md):
 //   1. the point is taken to pattern space (patternFromPoint, POV-Ray's inverse transform);
-//   2. the turbulence displaces it — p + VectorTurbulence(p) * turbulence — except for marble
+//   2. the warps act on it in the order of the pattern's list (renderer/texture/warps/: the
+//      last one written first, with the transforms written between them), then the classic
+//      turbulence displaces it — p + VectorTurbulence(p) * turbulence — except for marble
 //      and wood, which fold their turbulence into their own formula instead;
 //   3. each coordinate is held to +-1e17 (POV-Ray's COORDINATE_LIMIT);
 //   4. the pattern's raw value;
@@ -21,6 +23,7 @@
 
 #include "renderer/texture/noise.h"
 #include "renderer/texture/patterns/values.h"
+#include "renderer/texture/warps/warps.h"
 
 namespace nsc::texture {
 
@@ -47,8 +50,16 @@ double Single(double v) {
     return static_cast<double>(static_cast<float>(v));
 }
 
-double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generator) {
+double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generator,
+                FunctionRunner runFunction) {
     switch (pattern.kind) {
+        case Kind::Function: {
+            // POV-Ray wraps a value above 1 (only) into [0, 1); the frequency step lifts a
+            // negative one.
+            if (!runFunction || !pattern.function) return 0.0;
+            const double v = runFunction(*pattern.function, p, generator);
+            return v > 1.0 ? std::fmod(v, 1.0) : v;
+        }
         case Kind::Agate:
             return pv::AgateValue(p, pattern, generator);
         case Kind::Boxed:
@@ -59,8 +70,14 @@ double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generato
             return pv::BrickValue(p, pattern);
         case Kind::Bumps:
             return pv::BumpsValue(p, generator);
+        case Kind::Cells:
+            return pv::CellsValue(p);
         case Kind::Checker:
             return pv::CheckerValue(p);
+        case Kind::Crackle:
+            return pv::CrackleValue(p, pattern, generator);
+        case Kind::Cubic:
+            return pv::CubicValue(p);
         case Kind::Cylindrical:
             return pv::CylindricalValue(p);
         case Kind::Dents:
@@ -71,14 +88,22 @@ double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generato
             return pv::GraniteValue(p, generator);
         case Kind::Hexagon:
             return pv::HexagonValue(p);
+        case Kind::Julia:
+            return pv::JuliaValue(p, pattern);
         case Kind::Leopard:
             return pv::LeopardValue(p);
+        case Kind::Magnet:
+            return pv::MagnetValue(p, pattern);
+        case Kind::Mandel:
+            return pv::MandelValue(p, pattern);
         case Kind::Marble:
             return pv::MarbleValue(p, pattern, generator);
         case Kind::Onion:
             return pv::OnionValue(p);
         case Kind::Planar:
             return pv::PlanarValue(p);
+        case Kind::Quilted:
+            return pv::QuiltedValue(p, pattern);
         case Kind::Radial:
             return pv::RadialValue(p);
         case Kind::Ripples:
@@ -91,6 +116,10 @@ double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generato
             return pv::Spiral2Value(p, pattern, generator);
         case Kind::Spotted:
             return pv::SpottedValue(p, generator);
+        case Kind::Square:
+            return pv::SquareValue(p);
+        case Kind::Triangular:
+            return pv::TriangularValue(p);
         case Kind::Waves:
             return pv::WavesValue(p, Single(pattern.frequency), Single(pattern.phase));
         case Kind::Wood:
@@ -135,6 +164,7 @@ glm::dvec3 PatternSpacePoint(const scene::Pattern& pattern, const glm::dvec3& po
     glm::dvec3 p{m[0][0] * point.x + m[1][0] * point.y + m[2][0] * point.z + m[3][0],
                  m[0][1] * point.x + m[1][1] * point.y + m[2][1] * point.z + m[3][1],
                  m[0][2] * point.x + m[1][2] * point.y + m[2][2] * point.z + m[3][2]};
+    for (const scene::Warp& warp : pattern.warps) p = warps::ApplyWarp(warp, p);
     if (pattern.hasTurbulence && !FoldsTurbulenceIn(pattern.kind)) {
         const glm::dvec3 d = VectorTurbulence(p, pattern.octaves, pattern.lambda, pattern.omega);
         p += d * pattern.turbulence;
@@ -148,10 +178,15 @@ double ShapedValue(const scene::Pattern& pattern, double raw) {
 
 double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
                     int globalNoiseGenerator) {
+    return PatternValue(pattern, point, globalNoiseGenerator, nullptr);
+}
+
+double PatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
+                    int globalNoiseGenerator, FunctionRunner runFunction) {
     const int generator =
         pattern.noiseGenerator != 0 ? pattern.noiseGenerator : globalNoiseGenerator;
     const glm::dvec3 p = PatternSpacePoint(pattern, point);
-    const double raw = RawValue(pattern, p, generator);
+    const double raw = RawValue(pattern, p, generator, runFunction);
     return Shape(pattern, raw);
 }
 

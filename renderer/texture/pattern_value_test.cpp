@@ -7,10 +7,13 @@
 // triangle wave, checker, brick and hexagon with their default frequency 0.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "renderer/scene/function.h"
 #include "renderer/texture/pattern_value.h"
 
 using nsc::scene::Pattern;
@@ -39,6 +42,21 @@ void Scale(Pattern& p, const glm::dvec3& s) {
 void Turb(Pattern& p, const glm::dvec3& t) {
     p.hasTurbulence = true;
     p.turbulence = t;
+}
+
+nsc::scene::Warp MakeWarp(nsc::scene::Warp::Kind kind) {
+    nsc::scene::Warp w;
+    w.kind = kind;
+    return w;
+}
+
+nsc::scene::Warp ScaleWarp(const glm::dvec3& s) {
+    nsc::scene::Warp w;
+    w.kind = nsc::scene::Warp::Kind::Transform;
+    w.transform[0][0] = 1.0 / s.x;
+    w.transform[1][1] = 1.0 / s.y;
+    w.transform[2][2] = 1.0 / s.z;
+    return w;
 }
 
 struct Case {
@@ -454,6 +472,149 @@ const std::vector<Case> kCases = {
          Scale(p, {2, 2, 2});
      },
      {0.16813200208122048, 0.40784206517149624, 0.92631781677675740, 0.89336725048010890}},
+    {"cells",  // cells
+     [](Pattern& p) { p.kind = K::Cells; },
+     {0.10592041374184191, 0.56878285133279860, 0.72568792453967035, 0.95931306038983166}},
+    {"crackle",  // crackle
+     [](Pattern& p) { p.kind = K::Crackle; },
+     {0.19136385485098251, 0.20462024010925850, 0.03262419741491562, 0.59804311952590616}},
+    {"crackle_m1",  // crackle metric 1 form <0.5, 0.2, 0.1> offset 0.2
+     [](Pattern& p) {
+         p.kind = K::Crackle;
+         p.crackleMetric = 1;
+         p.crackleForm = {0.5, 0.2, 0.1};
+         p.crackleOffset = 0.2;
+     },
+     {0.67502169970422987, 0.95099218966905030, 0.99065337893553085, 0.66914064390584826}},
+    {"crackle_m3",  // crackle metric 3 scale 0.7
+     [](Pattern& p) {
+         p.kind = K::Crackle;
+         p.crackleMetric = 3;
+         Scale(p, {0.7, 0.7, 0.7});
+     },
+     {0.15755289846651482, 0.14400883247117907, 0.06187397686576196, 0.21324276397549979}},
+    {"crackle_solid",  // crackle solid
+     [](Pattern& p) {
+         p.kind = K::Crackle;
+         p.crackleSolid = true;
+     },
+     {0.46710175267118842, 0.28160153715625308, 0.48462699603498371, 0.64984417428619279}},
+    {"cubic",  // cubic
+     [](Pattern& p) {
+         p.kind = K::Cubic;
+         p.frequency = 0;
+     },
+     {2.00000000000000000, 3.00000000000000000, 0.00000000000000000, 5.00000000000000000}},
+    {"quilted",  // quilted control0 0.2 control1 0.8
+     [](Pattern& p) {
+         p.kind = K::Quilted;
+         p.frequency = 0;
+         p.control0 = 0.2;
+         p.control1 = 0.8;
+     },
+     {0.06443909266033673, 0.04371346814154359, 0.18920024798855503, 0.18920024798855475}},
+    {"mandel",  // mandel 30 scale 3
+     [](Pattern& p) {
+         p.kind = K::Mandel;
+         p.maxIterations = 30;
+         Scale(p, {3, 3, 3});
+     },
+     {1.00000000000000000, 1.00000000000000000, 0.00000000000000000, 1.00000000000000000}},
+    {"mandel_e5",  // mandel 20 exponent 5 exterior 6, 0.2 scale 4
+     [](Pattern& p) {
+         p.kind = K::Mandel;
+         p.maxIterations = 20;
+         p.fractalExponent = 5;
+         p.exteriorType = 6;
+         p.exteriorFactor = 0.2;
+         Scale(p, {4, 4, 4});
+     },
+     {1.00000000000000000, 1.00000000000000000, 0.43183063172114133, 1.00000000000000000}},
+    {"julia",  // julia <-0.7, 0.27>, 40 interior 1, 2 scale 4
+     [](Pattern& p) {
+         p.kind = K::Julia;
+         p.juliaC = {-0.7, 0.27};
+         p.maxIterations = 40;
+         p.interiorType = 1;
+         p.interiorFactor = 2;
+         Scale(p, {4, 4, 4});
+     },
+     {0.10687594598986444, 0.43614976165105296, 0.00000000000000000, 0.13782028476690744}},
+    {"magnet1m",  // magnet 1 mandel 30 scale 2
+     [](Pattern& p) {
+         p.kind = K::Magnet;
+         p.maxIterations = 30;
+         Scale(p, {2, 2, 2});
+     },
+     {1.00000000000000000, 0.10000000000000001, 0.20000000000000001, 1.00000000000000000}},
+    {"magnet2j",  // magnet 2 julia <1.2, -0.4>, 30 scale 3
+     [](Pattern& p) {
+         p.kind = K::Magnet;
+         p.magnetType = 2;
+         p.magnetJulia = true;
+         p.juliaC = {1.2, -0.4};
+         p.maxIterations = 30;
+         Scale(p, {3, 3, 3});
+     },
+     {1.00000000000000000, 1.00000000000000000, 0.10000000000000001, 1.00000000000000000}},
+    {"warp_repeat",  // gradient x warp { repeat x * 0.7 flip x offset <0, 0.3, 0> }
+     [](Pattern& p) {
+         p.kind = K::Gradient;
+         auto w = MakeWarp(nsc::scene::Warp::Kind::Repeat);
+         w.axis = 0;
+         w.width = 0.7;
+         w.flip = {-1, 1, 1};
+         w.offset = {0, 0.3, 0};
+         p.warps.push_back(w);
+     },
+     {0.29999999999999999, 0.09999995231628400, 0.50000008344650304, 0.49999997615814207}},
+    {"warp_black_hole",  // onion warp { black_hole <0.5, 0, 0>, 3 strength 0.7 falloff 1.5 inverse
+                         // }
+     [](Pattern& p) {
+         p.kind = K::Onion;
+         auto w = MakeWarp(nsc::scene::Warp::Kind::BlackHole);
+         w.center = {0.5, 0, 0};
+         w.radius = 3;
+         w.strength = 0.7;
+         w.falloff = 1.5;
+         w.inverse = true;
+         p.warps.push_back(w);
+     },
+     {0.75132198785242243, 0.03026401490035191, 0.12698947281615602, 0.61873351057681192}},
+    {"warp_cylindrical",  // gradient <1, 0.5, 0> warp { cylindrical orientation <1, 1, 0> dist_exp
+                          // 0.5 }
+     [](Pattern& p) {
+         p.kind = K::Gradient;
+         p.gradient = glm::dvec3(1, 0.5, 0) / std::sqrt(1.25);
+         auto w = MakeWarp(nsc::scene::Warp::Kind::Cylindrical);
+         w.orientation = glm::dvec3(1, 1, 0) / std::sqrt(2.0);
+         w.distExp = 0.5;
+         p.warps.push_back(w);
+     },
+     {0.64858726547790924, 0.55915972823437254, 0.07744101526320257, 0.39736774408960418}},
+    {"warp_toroidal",  // gradient <1, 1, 0> warp { toroidal major_radius 2 dist_exp 1 }
+     [](Pattern& p) {
+         p.kind = K::Gradient;
+         p.gradient = glm::dvec3(1, 1, 0) / std::sqrt(2.0);
+         auto w = MakeWarp(nsc::scene::Warp::Kind::Toroidal);
+         w.majorRadius = 2;
+         w.distExp = 1;
+         p.warps.push_back(w);
+     },
+     {0.50446156268688336, 0.77022346495600291, 0.18278077907732815, 0.24763795361876970}},
+    // gradient x scale 0.5 warp { spherical } scale <1, 2, 1> warp { turbulence 0.3 }
+    // translate 0.2 turbulence 0.1: the last written acts first, the classic turbulence last.
+    {"warp_order",
+     [](Pattern& p) {
+         p.kind = K::Gradient;
+         p.patternFromPoint[3] = glm::dvec4(-0.2, -0.2, -0.2, 1);
+         auto turb = MakeWarp(nsc::scene::Warp::Kind::Turbulence);
+         turb.turbulence = {0.3, 0.3, 0.3};
+         p.warps = {turb, ScaleWarp({1, 2, 1}), MakeWarp(nsc::scene::Warp::Kind::Spherical),
+                    ScaleWarp({0.5, 0.5, 0.5})};
+         Turb(p, {0.1, 0.1, 0.1});
+     },
+     {0.46250244710934374, 0.90588945468864202, 0.88602500886485047, 0.60528725554549778}},
 };
 
 }  // namespace
@@ -479,4 +640,19 @@ TEST_CASE("Pattern values use the global noise generator unless the pattern name
     const glm::dvec3 q{0.3, -1.2, 2.5};
     CHECK(PatternValue(global, q, 3) == PatternValue(named, q, 1));
     CHECK(PatternValue(global, q, 1) != PatternValue(global, q, 2));
+}
+
+TEST_CASE("The function pattern wraps values above 1 and lifts negative ones, as POV-Ray",
+          "[pattern_value]") {
+    Pattern p;
+    p.kind = K::Function;
+    p.function = std::make_shared<const nsc::scene::FunctionProgram>();
+    const nsc::texture::FunctionRunner runX = [](const nsc::scene::FunctionProgram&,
+                                                 const glm::dvec3& q, int) { return q.x; };
+    CHECK(PatternValue(p, {0.25, 0, 0}, 2, runX) == Approx(0.25));
+    CHECK(PatternValue(p, {1.0, 0, 0}, 2, runX) == 1.0);  // 1 is not above 1: kept
+    CHECK(PatternValue(p, {2.5, 0, 0}, 2, runX) == Approx(0.5));
+    CHECK(PatternValue(p, {-0.25, 0, 0}, 2, runX) == Approx(0.75));
+    // Without an interpreter (the 3-argument form) a function pattern is 0.
+    CHECK(PatternValue(p, {0.25, 0, 0}, 2) == 0.0);
 }

@@ -4,6 +4,7 @@
 // value (POV-Ray's two fudge factors), so the normal leans away from where the value is high.
 #include <span>
 
+#include "renderer/function/vm.h"
 #include "renderer/texture/normals/normals.h"
 #include "renderer/texture/pattern_value.h"
 
@@ -53,10 +54,11 @@ double WarpedPatternValue(const scene::Pattern& pattern, const glm::dvec3& p, in
     // keep their turbulence, which acts inside their formula at the point itself.
     const bool folds =
         pattern.kind == scene::Pattern::Kind::Marble || pattern.kind == scene::Pattern::Kind::Wood;
-    if (!pattern.hasTurbulence || folds) return PatternValue(pattern, p, generator);
+    if (!pattern.hasTurbulence || folds)
+        return PatternValue(pattern, p, generator, &function::RunPatternFunction);
     scene::Pattern unwarped = pattern;
     unwarped.hasTurbulence = false;
-    return PatternValue(unwarped, p, generator);
+    return PatternValue(unwarped, p, generator, &function::RunPatternFunction);
 }
 
 void Generic(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n) {
@@ -68,7 +70,8 @@ void Generic(const scene::Normal& normal, const glm::dvec3& p, int generator, gl
     if (!folds) pattern.hasTurbulence = false;
     for (const glm::dvec3& corner : kPyramid) {
         const glm::dvec3 at = p + delta * corner;
-        const double value = SlopeMapValue(normal.slopeMap, PatternValue(pattern, at, generator));
+        const double value = SlopeMapValue(
+            normal.slopeMap, PatternValue(pattern, at, generator, &function::RunPatternFunction));
         n += (value * amount) * corner;
     }
 }

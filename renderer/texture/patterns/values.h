@@ -32,16 +32,23 @@ double BoxedValue(const glm::dvec3& p);
 double BozoValue(const glm::dvec3& p, int generator);
 double BrickValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double BumpsValue(const glm::dvec3& p, int generator);
+double CellsValue(const glm::dvec3& p);
 double CheckerValue(const glm::dvec3& p);
+double CrackleValue(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
+double CubicValue(const glm::dvec3& p);
 double CylindricalValue(const glm::dvec3& p);
 double DentsValue(const glm::dvec3& p, int generator);
 double GradientValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double GraniteValue(const glm::dvec3& p, int generator);
 double HexagonValue(const glm::dvec3& p);
+double JuliaValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double LeopardValue(const glm::dvec3& p);
+double MagnetValue(const glm::dvec3& p, const scene::Pattern& pattern);
+double MandelValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double MarbleValue(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
 double OnionValue(const glm::dvec3& p);
 double PlanarValue(const glm::dvec3& p);
+double QuiltedValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double RadialValue(const glm::dvec3& p);
 /// POV-Ray's ten wave sources (global_settings' number_of_waves at its default), which the
 /// ripples and waves patterns and normals share: the centre of source i (0 to 9) and its own
@@ -56,6 +63,8 @@ double SphericalValue(const glm::dvec3& p);
 double Spiral1Value(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
 double Spiral2Value(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
 double SpottedValue(const glm::dvec3& p, int generator);
+double SquareValue(const glm::dvec3& p);
+double TriangularValue(const glm::dvec3& p);
 double WoodValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double WrinklesValue(const glm::dvec3& p, int generator);
 
