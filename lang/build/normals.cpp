@@ -93,7 +93,7 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
     // #default's normal { } is read now, not inside a texture read within it.
     const bool forDefault = readingDefault_;
     readingDefault_ = false;
-    BlockReader r(*this, elems, loc, "normal");
+    BlockReader r(*this, elems, loc, "normal", /*keepFunctions=*/true);
     // POV-Ray starts a normal from the #default one, or from a declared one named first.
     scene::Normal n = defaultTexture_.normal   ? *defaultTexture_.normal
                       : defaultNormalTemplate_ ? *defaultNormalTemplate_
@@ -135,6 +135,14 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
             n.amount = Single(r.NextFloat("the bump size"));
         } else if (ReadTransform(*this, r, m)) {
             n.patternFromWorld = n.patternFromWorld * glm::inverse(m);
+        } else if (ReadFunctionPattern(*this, r, n.pattern)) {
+            // `function { F(x, y, z) }`: its value's gradient tilts the normal.
+            n.kind = NormalKind::Pattern;
+            n.normalMap.clear();
+            hasPattern = amountAllowed = true;
+        } else if (r.PeekValue(ValueKind::Warp)) {
+            // A warp acts on the pattern's point, after the transforms given before it.
+            ReadWarp(r, n.pattern, n.patternFromWorld);
         } else if (PeekPatternName(*this, r)) {
             blockNormals.clear();
             ReadPatternPart(*this, r, n.pattern, readBlockNormals);

@@ -139,6 +139,15 @@ class Compiler {
                 EmitIdentifier(e);
                 return;
             case Expr::Kind::Member:
+                if (!e.args.empty() && e.args[0] && e.args[0]->kind == Expr::Kind::Call) {
+                    // A component of a call (a colour function's `F(x, y, z).red`): POV-Ray
+                    // computes it; nsc does not yet, and says so where the program runs
+                    // (FunctionProgram::unevaluated), as for the patterns it lacks.
+                    if (program_.unevaluated.empty())
+                        program_.unevaluated = "a component of a function call ('F(x,y,z).x')";
+                    Constant(0.0);
+                    return;
+                }
                 // POV-Ray 3.7 refuses V.x in a function body too ("Expected 'operand'").
                 ev_.Fail(e.loc,
                          "a function body cannot take a vector's component; declare "

@@ -1,4 +1,5 @@
 #include "renderer/texture/normal.h"
+#include "renderer/texture/blend_map.h"
 
 #include <cmath>
 #include <span>
@@ -90,14 +91,8 @@ glm::dvec3 Perturb(const scene::Normal& normal, const glm::dvec3& point, glm::dv
         // between them (as every map is searched, values in single precision).
         const std::span<const scene::NormalMapEntry> map(normal.normalMap);
         const double value = normals::WarpedPatternValue(normal.pattern, p, generator);
-        const std::size_t last = map.size() - 1;
-        std::size_t prev = 0, cur = 0;
-        if (value >= F(map[last].value)) {
-            prev = cur = last;
-        } else {
-            while (value > F(map[cur].value)) prev = cur++;
-        }
-        if (value == F(map[cur].value)) prev = cur;
+        const BlendPick pick = SearchBlendMap(map, value);
+        const std::size_t prev = pick.prev, cur = pick.cur;
         glm::dvec3 np = frame.Warp(n);
         glm::dvec3 below = np;
         np = Perturb(*map[cur].normal, p, np, globalGenerator);

@@ -78,14 +78,8 @@ BlockPatternFn BlockPatternOf(scene::Pigment::Kind kind) {
 
 scene::Color MapColor(std::span<const scene::ColorMapEntry> map, double value) {
     // Search_Blend_Map: the entry `cur` at or above the value, and `prev` below it.
-    const std::size_t last = map.size() - 1;
-    std::size_t prev = 0, cur = 0;
-    if (value >= F(map[last].value)) {
-        prev = cur = last;
-    } else {
-        while (value > F(map[cur].value)) prev = cur++;
-    }
-    if (value == F(map[cur].value)) prev = cur;
+    const BlendPick pick = SearchBlendMap(map, value);
+    const std::size_t prev = pick.prev, cur = pick.cur;
     const scene::Color& c = map[cur].color;
     if (prev == cur) return {F(c.r), F(c.g), F(c.b), F(c.filter), F(c.transmit)};
     // Compute_Pigment's mix, in POV-Ray's single-precision colour arithmetic.

@@ -5,6 +5,7 @@
 #include <span>
 
 #include "renderer/function/vm.h"
+#include "renderer/texture/blend_map.h"
 #include "renderer/texture/normals/normals.h"
 #include "renderer/texture/pattern_value.h"
 
@@ -27,14 +28,8 @@ double F(double v) {
 // height with its slope to the second's height with its slope.
 double SlopeMapValue(std::span<const scene::SlopeMapEntry> map, double value) {
     if (map.empty()) return value;
-    const std::size_t last = map.size() - 1;
-    std::size_t prev = 0, cur = 0;
-    if (value >= F(map[last].value)) {
-        prev = cur = last;
-    } else {
-        while (value > F(map[cur].value)) prev = cur++;
-    }
-    if (value == F(map[cur].value)) prev = cur;
+    const BlendPick pick = SearchBlendMap(map, value);
+    const std::size_t prev = pick.prev, cur = pick.cur;
     if (prev == cur) return map[cur].height;
     const double t = (value - F(map[prev].value)) / (F(map[cur].value) - F(map[prev].value));
     const scene::SlopeMapEntry& a = map[prev];
