@@ -410,11 +410,6 @@ glm::dvec3 VectorTurbulence(const glm::dvec3& p, int octaves, double lambda, dou
     return value;
 }
 
-int CellHash(int x, int y, int z) {
-    return kLatticeHash[(ColumnHash(x & kLatticeMask, y & kLatticeMask) ^ (z & kLatticeMask)) &
-                        kLatticeMask];
-}
-
 int LatticeHash3(int a, int b, int c) {
     return kLatticeHash[(kLatticeHash[(kLatticeHash[a & kLatticeMask] ^ (b & kLatticeMask))] ^
                          (c & kLatticeMask))];

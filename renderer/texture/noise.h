@@ -41,15 +41,12 @@ glm::dvec3 VectorNoise(const glm::dvec3& p);
 double Turbulence(const glm::dvec3& p, int octaves, double lambda, double omega,
                   NoiseGenerator generator);
 
-/// POV-Ray's Hash3d: the lattice's hash of the cell (x, y, z), each number taken modulo 4096;
-/// 0 to 4095. Crackle-like patterns seed their points with it.
-int CellHash(int x, int y, int z);
 /// The same sum of VectorNoise layers: POV-Ray's DTurbulence, behind vturbulence().
 glm::dvec3 VectorTurbulence(const glm::dvec3& p, int octaves, double lambda, double omega);
 
 /// POV-Ray's Hash3d(a, b, c): the lattice's permutation of 0..4095 applied to the low 12 bits
 /// of each integer in turn, the number the cell patterns (cells, crackle) pick their random
-/// values by.
+/// values by (facets too); 0 to 4095.
 int LatticeHash3(int a, int b, int c);
 
 }  // namespace nsc::texture

@@ -33,7 +33,7 @@ glm::dvec3 PickInCube(const glm::dvec3& v) {
     const glm::dvec3 cell{std::floor(v.x - kEpsilon), std::floor(v.y - kEpsilon),
                           std::floor(v.z - kEpsilon)};
     const std::size_t seed = static_cast<std::size_t>(
-        CellHash(static_cast<int>(cell.x), static_cast<int>(cell.y), static_cast<int>(cell.z)));
+        LatticeHash3(static_cast<int>(cell.x), static_cast<int>(cell.y), static_cast<int>(cell.z)));
     const std::array<double, kRandomCount>& r = PatternRandoms();
     return cell + glm::dvec3(r[seed], r[seed + 1], r[seed + 2]);
 }
