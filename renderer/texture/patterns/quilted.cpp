@@ -3,28 +3,10 @@
 // 1.154700538, POV-Ray's rounded 2/sqrt(3)), and the mean of the scaled point's |coordinates|.
 #include <cmath>
 
+#include "renderer/texture/patterns/quilt.h"
 #include "renderer/texture/patterns/values.h"
 
 namespace nsc::texture::patterns {
-
-namespace {
-
-// POV-Ray's FLOOR: floor for positives, and one below the truncation for negatives (so an
-// exact negative integer -n gives -n - 1).
-double PovFloor(double x) {
-    return x >= 0.0 ? std::floor(x) : (0.0 - std::floor(0.0 - x) - 1.0);
-}
-
-double QuiltCubic(double t, double p1, double p2) {
-    constexpr double kInvSqrt3Quarter = 1.154700538;
-    const double it = 1 - t;
-    const double itSquared = it * it;
-    const double tSquared = t * t;
-    const double tCubed = t * tSquared;
-    return (tCubed + 3.0 * t * itSquared * p1 + 3.0 * tSquared * it * p2) * kInvSqrt3Quarter;
-}
-
-}  // namespace
 
 double QuiltedValue(const glm::dvec3& p, const scene::Pattern& pattern) {
     glm::dvec3 v{p.x - PovFloor(p.x) - 0.5, p.y - PovFloor(p.y) - 0.5, p.z - PovFloor(p.z) - 0.5};
