@@ -29,6 +29,7 @@ import struct
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import zlib
 
@@ -109,13 +110,24 @@ def ini_frame(ini):
 
 
 def run(cmd, cwd, timeout):
+    """(exit code or None on timeout, output, wall seconds, CPU seconds). The CPU time is the
+    child's own (user + system, from wait4), so scenes rendered side by side do not count in
+    each other's figures."""
     t0 = time.time()
-    try:
-        p = subprocess.run(cmd, cwd=cwd, capture_output=True, timeout=timeout,
-                           stdin=subprocess.DEVNULL, env=dict(os.environ, HOME=cwd))
-    except subprocess.TimeoutExpired:
-        return None, "timed out after %d s" % timeout, time.time() - t0
-    return p.returncode, (p.stdout + p.stderr).decode("utf-8", "replace"), time.time() - t0
+    p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         stdin=subprocess.DEVNULL, env=dict(os.environ, HOME=cwd))
+    timer = threading.Timer(timeout, p.kill)
+    timer.start()
+    out = p.stdout.read()
+    _, status, usage = os.wait4(p.pid, 0)
+    timed_out = not timer.is_alive()
+    timer.cancel()
+    p.returncode = os.waitstatus_to_exitcode(status)  # reaped here: Popen must not wait again
+    p.stdout.close()
+    wall, cpu = time.time() - t0, usage.ru_utime + usage.ru_stime
+    if timed_out:
+        return None, "timed out after %d s" % timeout, wall, cpu
+    return p.returncode, out.decode("utf-8", "replace"), wall, cpu
 
 
 def render_one(a, examples, scene, nsc_examples):
@@ -135,7 +147,7 @@ def render_one(a, examples, scene, nsc_examples):
             "+H%d" % a.height, "-A", "+FN8", "-D", "-V", "-GR", "-GS", "+WT1"]
         if frame is not None:  # one frame of an animation
             pov += ["+SF%d" % frame, "+EF%d" % frame]
-        code, text, pov_s = run(pov, folder, a.timeout)
+        code, text, pov_s, pov_cpu = run(pov, folder, a.timeout)
         # POV-Ray numbers an animation's frames: pick the one it wrote.
         written = [f for f in os.listdir(work) if f.startswith("povray") and f.endswith(".png")]
         pov_ok = code == 0 and bool(written)
@@ -147,7 +159,7 @@ def render_one(a, examples, scene, nsc_examples):
             "--height", str(a.height), "--spp", "1", "--threads", "1", "--quiet"]
         if frame is not None:  # one frame of an animation, as POV-Ray's +SF +EF above
             nsc += ["--frame", str(frame)]
-        code, text, nsc_s = run(nsc, work, a.timeout)
+        code, text, nsc_s, nsc_cpu = run(nsc, work, a.timeout)
         # An animation's frame is numbered (nsc01.png), as POV-Ray numbers its own.
         numbered = sorted(f for f in os.listdir(work) if f.startswith("nsc") and f.endswith(".png"))
         if numbered:
@@ -171,7 +183,31 @@ def render_one(a, examples, scene, nsc_examples):
             shutil.copyfile(nsc_png, os.path.join(a.keep, stem + ".nsc.png"))
     return dict(scene=os.path.relpath(scene, examples), pov_ok=pov_ok, pov_why=pov_why,
                 nsc_ok=nsc_ok, why=nsc_why, fraction=fraction, warnings=len(warnings),
-                pov_s=pov_s, nsc_s=nsc_s)
+                pov_s=pov_s, nsc_s=nsc_s, pov_cpu=pov_cpu, nsc_cpu=nsc_cpu)
+
+
+def seconds(s):
+    return "-" if s is None else "%.2f" % s
+
+
+def cost_summary(matched):
+    """The render cost of the scenes both programs draw alike: nsc's CPU time over POV-Ray's,
+    each measured for its own process in the same run (one thread each)."""
+    timed = [r for r in matched if r.get("pov_cpu") and r.get("nsc_cpu") is not None]
+    if not timed:
+        return "CPU time was not measured in this run.\n"
+    ratios = sorted(r["nsc_cpu"] / r["pov_cpu"] for r in timed)
+    textured = sorted(r["nsc_cpu"] / r["pov_cpu"] for r in timed
+                      if r["scene"].startswith("textures" + os.sep))
+    median = lambda xs: (xs[(len(xs) - 1) // 2] + xs[len(xs) // 2]) / 2
+    line = ("**Cost**: over the %d scenes that match, nsc's CPU time is a median %.2f× POV-Ray's "
+            "(each a single-threaded process, user + system time, parsing included; nsc is "
+            "faster on %d of them)" % (len(timed), median(ratios),
+                                       sum(1 for x in ratios if x < 1)))
+    if textured:
+        line += "; over the %d of them in `textures/`, a median %.2f×" % (len(textured),
+                                                                          median(textured))
+    return line + ".\n"
 
 
 def write_report(path, results, a):
@@ -190,6 +226,7 @@ def write_report(path, results, a):
            "rendered %d; nsc %d.\n" % (len(both), len(results), len(matched),
                                         sum(r["pov_ok"] for r in results),
                                         sum(r["nsc_ok"] for r in results)),
+           cost_summary(matched),
            "| folder | scenes | both rendered | mean matching pixels | scenes that match |",
            "|---|---|---|---|---|"]
     for top in sorted(folders):
@@ -199,14 +236,15 @@ def write_report(path, results, a):
         out.append("| `%s` | %d | %d | %s | %d |" % (top, len(rs), len(fs), mean,
                                                    sum(1 for f in fs if f >= MATCH)))
     out += ["\n<details><summary>Per scene: matching pixels, and why nsc differs</summary>\n",
-            "| scene | matching pixels | povray s | nsc s | what nsc does not draw (first) |",
+            "| scene | matching pixels | povray CPU s | nsc CPU s | what nsc does not draw (first) |",
             "|---|---|---|---|---|"]
     for r in sorted(results, key=lambda r: r["scene"]):
         f = ("%.1f %%" % (100 * r["fraction"])) if r["fraction"] is not None else \
             ("povray failed: " + r["pov_why"] if not r["pov_ok"] else "nsc failed")
         why = r["why"].replace("|", "\\|")
-        out.append("| `%s` | %s | %.1f | %.1f | %s |" % (r["scene"], f.replace("|", "\\|"),
-                                                        r["pov_s"], r["nsc_s"], why))
+        out.append("| `%s` | %s | %s | %s | %s |" % (r["scene"], f.replace("|", "\\|"),
+                                                  seconds(r.get("pov_cpu")),
+                                                  seconds(r.get("nsc_cpu")), why))
     out.append("\n</details>\n")
     section = "\n".join(out) + "\n"
     begin, end = "<!-- corpus:render begin -->\n", "<!-- corpus:render end -->\n"
