@@ -96,6 +96,8 @@ Value Evaluator::CallFunction(const Expr& call, const scene::FunctionProgram& pr
     args.reserve(static_cast<std::size_t>(n));
     if (program.pigment) return CallPigmentFunction(call, program);
     for (const ExprPtr& a : call.args) args.push_back(EvalFloat(*a));
+    // The renderer's pigment evaluator registers itself when its scene queries are made.
+    if (program.readsPigments) Queries(call.loc, "a function that reads a pigment function");
     function::Context context;
     context.noiseGenerator = scene_.settings.noiseGenerator;
     return Value::Float(function::Run(program, args.data(), context));

@@ -110,7 +110,8 @@ class Compiler {
     void Push(Op op, int a = 0, int b = 0) {
         program_.code.push_back({op, a, b});
         if (op == Op::Constant || op == Op::Parameter) Grow(1);
-        if (op == Op::Math || op == Op::Internal || op == Op::Call) Grow(1);
+        if (op == Op::Math || op == Op::Internal || op == Op::Call || op == Op::PigmentMember)
+            Grow(1);
     }
     void Grow(int n) {
         height_ += n;
@@ -139,13 +140,9 @@ class Compiler {
                 EmitIdentifier(e);
                 return;
             case Expr::Kind::Member:
-                if (!e.args.empty() && e.args[0] && e.args[0]->kind == Expr::Kind::Call) {
-                    // A component of a call (a colour function's `F(x, y, z).red`): POV-Ray
-                    // computes it; nsc does not yet, and says so where the program runs
-                    // (FunctionProgram::unevaluated), as for the patterns it lacks.
-                    if (program_.unevaluated.empty())
-                        program_.unevaluated = "a component of a function call ('F(x,y,z).x')";
-                    Constant(0.0);
+                if (!e.args.empty() && e.args[0] && e.args[0]->kind == Expr::Kind::Call &&
+                    e.args[0]->builtin == Builtin::None) {
+                    EmitCallMember(e);
                     return;
                 }
                 // POV-Ray 3.7 refuses V.x in a function body too ("Expected 'operand'").
@@ -264,7 +261,10 @@ class Compiler {
         Push(Op::Math, static_cast<int>(row->function), n);
     }
 
-    void EmitCall(const Expr& e) {
+    // The function a call in a body names, checked: declared, a function, not a parameter.
+    // With `vectorValued` (F(...).x), a function nsc keeps as a macro (a transform function,
+    // whose value is a vector) gives null.
+    std::shared_ptr<const FunctionProgram> Callee(const Expr& e, bool vectorValued) {
         const std::string& name = ev_.Name(e.sym);
         if (name == "internal") ev_.Fail(e.loc, "internal(N) must be the whole body of a function");
         if ((name == "sum" || name == "prod") && !ev_.LookupForFunction(e.sym))
@@ -275,16 +275,19 @@ class Compiler {
             ev_.Fail(e.loc, "'" + name + "' is a parameter of this function, not a function");
         const Value* v = ev_.LookupForFunction(e.sym);
         if (!v) ev_.Fail(e.loc, "undefined function '" + name + "'");
+        if (vectorValued && v->kind == ValueKind::Macro) return nullptr;
         if (v->kind != ValueKind::Function)
             ev_.Fail(e.loc, "'" + name + "' is " + KindName(v->kind) +
                                 ", not a function a function body can call");
-        auto callee = std::get<std::shared_ptr<const FunctionProgram>>(v->ref);
-        if (callee->pigment)
-            ev_.Fail(e.loc, "'" + name +
-                                "' is a pigment function, whose value is a colour: a function "
-                                "body (floats only) cannot call it in nsc");
+        return std::get<std::shared_ptr<const FunctionProgram>>(v->ref);
+    }
+
+    // Emits the arguments of a call to `callee` and returns its index among the callees.
+    int EmitArguments(const Expr& e, const std::shared_ptr<const FunctionProgram>& callee) {
+        const std::string& name = ev_.Name(e.sym);
         const int n = static_cast<int>(e.args.size());
         if (program_.unevaluated.empty()) program_.unevaluated = callee->unevaluated;
+        program_.readsPigments = program_.readsPigments || callee->readsPigments;
         if (n != callee->parameterCount)
             ev_.Fail(e.loc, "function '" + name + "' takes " +
                                 std::to_string(callee->parameterCount) + " argument(s), " +
@@ -298,7 +301,64 @@ class Compiler {
         while (index < program_.callees.size() && program_.callees[index] != callee) ++index;
         if (index == program_.callees.size()) program_.callees.push_back(callee);
         program_.depth = std::max(program_.depth, callee->depth + 1);
-        Push(Op::Call, static_cast<int>(index));
+        return static_cast<int>(index);
+    }
+
+    void EmitCall(const Expr& e) {
+        auto callee = Callee(e, false);
+        const std::string& name = ev_.Name(e.sym);
+        if (callee->pigment)
+            ev_.Fail(e.loc, "'" + name +
+                                "' is a pigment function, whose value is a colour: take one of "
+                                "its components ('" +
+                                name + "(x, y, z).red', .gray, ...)");
+        Push(Op::Call, EmitArguments(e, callee));
+    }
+
+    // F(...).m: a component of a function whose value is a colour or a vector.
+    void EmitCallMember(const Expr& e) {
+        const Expr& call = *e.args[0];
+        auto callee = Callee(call, true);
+        if (!callee) {
+            // A transform function's component: POV-Ray computes it; nsc does not yet, and says so
+            // where the program runs (FunctionProgram::unevaluated).
+            if (program_.unevaluated.empty())
+                program_.unevaluated = "a component of a function call ('F(x,y,z).x')";
+            Constant(0.0);
+            return;
+        }
+        if (!callee->pigment)
+            ev_.Fail(e.loc, "'" + ev_.Name(call.sym) +
+                                "' gives a float, which has no components ('." + ev_.Name(e.sym) +
+                                "')");
+        const int member = PigmentMemberOf(ev_.Name(e.sym));
+        if (member < 0)
+            ev_.Fail(e.loc, "'." + ev_.Name(e.sym) +
+                                "' is not a component of a colour: take x, y, z, t, u, v, red, "
+                                "green, blue, filter, transmit, gray or hf");
+        Push(Op::PigmentMember, EmitArguments(call, callee), member);
+        program_.readsPigments = true;
+    }
+
+    static int PigmentMemberOf(const std::string& m) {
+        using Member = FunctionProgram::PigmentMember;
+        static const std::pair<const char*, Member> kMembers[] = {{"x", Member::Red},
+                                                                  {"u", Member::Red},
+                                                                  {"red", Member::Red},
+                                                                  {"y", Member::Green},
+                                                                  {"v", Member::Green},
+                                                                  {"green", Member::Green},
+                                                                  {"z", Member::Blue},
+                                                                  {"blue", Member::Blue},
+                                                                  {"t", Member::Filter},
+                                                                  {"filter", Member::Filter},
+                                                                  {"transmit", Member::Transmit},
+                                                                  {"gray", Member::Gray},
+                                                                  {"grey", Member::Gray},
+                                                                  {"hf", Member::Hf}};
+        for (const auto& [name, member] : kMembers)
+            if (m == name) return static_cast<int>(member);
+        return -1;
     }
 
     Evaluator& ev_;

@@ -1,6 +1,7 @@
 #include "renderer/function/vm.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <vector>
 
@@ -28,7 +29,38 @@ double Select(const double* args, int count) {
 
 constexpr int kFixedStack = 64;
 
+// Set once, before rendering or parsing starts, by the library that can evaluate pigments.
+std::atomic<PigmentColour> registeredPigmentColour{nullptr};
+
+// A member of the pigment function `callee`'s colour at `point`. POV-Ray's colours are single
+// precision, and so are the values its functions read from them.
+double PigmentMemberAt(const FunctionProgram& callee, FunctionProgram::PigmentMember member,
+                       const glm::dvec3& point, int noiseGenerator) {
+    using Member = FunctionProgram::PigmentMember;
+    double c[5] = {0, 0, 0, 0, 0};
+    if (const PigmentColour evaluate = registeredPigmentColour.load(std::memory_order_acquire))
+        evaluate(*callee.pigment, point, noiseGenerator, c);
+    for (double& v : c) v = static_cast<double>(static_cast<float>(v));
+    switch (member) {
+        case Member::Gray:
+            // POV-Ray's luminance weights, as .gray of a colour in the language.
+            return 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2];
+        case Member::Hf:
+            return (c[0] + c[1] * (1.0 / 255.0)) * 0.996093;
+        default:
+            return c[static_cast<int>(member)];
+    }
+}
+
 }  // namespace
+
+void RegisterPigmentColour(PigmentColour evaluate) {
+    registeredPigmentColour.store(evaluate, std::memory_order_release);
+}
+
+bool HasPigmentColour() {
+    return registeredPigmentColour.load(std::memory_order_acquire) != nullptr;
+}
 
 double EvaluateMath(MathFunction function, const double* args, int count) {
     const double a = args[0];
@@ -206,6 +238,15 @@ double Run(const FunctionProgram& program, const double* args, const Context& co
                 stack[top] =
                     texture::PatternValue(*program.patterns[static_cast<std::size_t>(in.a)], point,
                                           context.noiseGenerator, &RunPatternFunction);
+                ++top;
+                break;
+            }
+            case FunctionProgram::Op::PigmentMember: {
+                top -= 3;
+                const glm::dvec3 point(stack[top], stack[top + 1], stack[top + 2]);
+                stack[top] = PigmentMemberAt(*program.callees[static_cast<std::size_t>(in.a)],
+                                             static_cast<FunctionProgram::PigmentMember>(in.b),
+                                             point, context.noiseGenerator);
                 ++top;
                 break;
             }

@@ -22,6 +22,16 @@ struct Context {
     scene::FirstCallMemory* firstCall = nullptr;
 };
 
+/// How a program computes a pigment function's colour (`F(x, y, z).red`): the renderer's
+/// pigment evaluator, which lives above this library and registers itself here (render::
+/// MakeSceneQueries and the integrator do, before any program runs). Writes r, g, b, filter,
+/// transmit; `noiseGenerator` is global_settings' for the patterns that name none.
+using PigmentColour = void (*)(const scene::Pigment& pigment, const glm::dvec3& point,
+                               int noiseGenerator, double rgbft[5]);
+void RegisterPigmentColour(PigmentColour evaluate);
+/// True once a pigment evaluator is registered.
+bool HasPigmentColour();
+
 /// The value of `program` for `args` (program.parameterCount of them).
 double Run(const scene::FunctionProgram& program, const double* args, const Context& context);
 

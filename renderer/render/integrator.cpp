@@ -67,7 +67,9 @@ glm::dvec3 OffsetOrigin(const glm::dvec3& p, const glm::dvec3& ng, const glm::dv
 }
 
 Integrator::Integrator(const SceneGeometry& geometry, const scene::Description& scene)
-    : geometry_(geometry), scene_(scene) {}
+    : geometry_(geometry), scene_(scene) {
+    texture::RegisterPigmentFunctions();
+}
 
 bool Integrator::PrimaryHit(const math::Ray& ray, double x, double y,
                             shapes::SurfaceHit* hit) const {

@@ -71,6 +71,7 @@ class GeometryQueries final : public scene::SceneQueries {
 }  // namespace
 
 std::unique_ptr<scene::SceneQueries> MakeSceneQueries() {
+    texture::RegisterPigmentFunctions();
     return std::make_unique<GeometryQueries>();
 }
 

@@ -60,13 +60,20 @@ struct FunctionProgram {
         NotEqual,
         And,
         Or,
-        Math,         ///< a: MathFunction; pops b arguments (the last on top), pushes the result
-        Internal,     ///< a: internal function number (internal(N)); pops b arguments
-        Call,         ///< a: index into callees; pops that program's parameterCount arguments
-        Pattern,      ///< a: index into patterns; pops z, y, x; pushes the pattern's value
+        Math,      ///< a: MathFunction; pops b arguments (the last on top), pushes the result
+        Internal,  ///< a: internal function number (internal(N)); pops b arguments
+        Call,      ///< a: index into callees; pops that program's parameterCount arguments
+        Pattern,   ///< a: index into patterns; pops z, y, x; pushes the pattern's value
+        /// a: index into callees, a pigment function; b: a PigmentMember. Pops z, y, x; pushes
+        /// that member of the pigment's colour there (`F(x, y, z).red`).
+        PigmentMember,
         JumpIfFalse,  ///< pops; when it is 0 continues at instruction a
         Jump,         ///< continues at instruction a
     };
+    /// What `F(x, y, z).m` takes of a pigment function's colour, as POV-Ray's function compiler
+    /// reads m: x/u/red, y/v/green, z/blue, t/filter, transmit, gray/grey (its luminance
+    /// weights) and hf (MegaPOV's height: (red + green / 255) * 0.996093).
+    enum class PigmentMember : std::int32_t { Red, Green, Blue, Filter, Transmit, Gray, Hf };
     struct Instruction {
         Op op = Op::Constant;
         std::int32_t a = 0;
@@ -83,6 +90,9 @@ struct FunctionProgram {
     /// pigment's colour there (no code). The scene calls it (functions.inc's eval_pigment);
     /// a function body cannot, as its values are floats.
     std::shared_ptr<const Pigment> pigment;
+    /// It, or a function it calls, reads a pigment function's colour (Op::PigmentMember), which
+    /// needs the renderer's pigment evaluator (function::RegisterPigmentColour).
+    bool readsPigments = false;
     int maxStack = 0;  ///< the deepest the operand stack gets while it runs
     int depth = 1;     ///< 1 + the deepest callee's depth: how deeply its calls nest
     /// Not empty: a part nsc does not compute yet (a pattern it lacks), named; the program

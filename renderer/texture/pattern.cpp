@@ -118,6 +118,18 @@ scene::Color EvaluatePigment(const scene::Pigment& pigment, const glm::dvec3& wo
     return EvaluatePigment(pigment, at);
 }
 
+void RegisterPigmentFunctions() {
+    function::RegisterPigmentColour([](const scene::Pigment& pigment, const glm::dvec3& point,
+                                       int noiseGenerator, double rgbft[5]) {
+        const scene::Color c = EvaluatePigment(pigment, point, noiseGenerator);
+        rgbft[0] = c.r;
+        rgbft[1] = c.g;
+        rgbft[2] = c.b;
+        rgbft[3] = c.filter;
+        rgbft[4] = c.transmit;
+    });
+}
+
 scene::Color EvaluatePigment(const scene::Pigment& pigment, const TexturePoint& at) {
     const int globalNoiseGenerator = at.noiseGenerator;
     if (pigment.kind == scene::Pigment::Kind::Solid) return pigment.color1;

@@ -56,4 +56,9 @@ scene::Color EvaluatePigment(const scene::Pigment& pigment, const TexturePoint& 
 scene::Color EvaluatePigment(const scene::Pigment& pigment, const glm::dvec3& worldPoint,
                              int globalNoiseGenerator = 2);
 
+/// Lets compiled functions read pigment functions' colours (`F(x, y, z).red`, function/vm.h):
+/// the interpreter sits below this library, so this library hands it EvaluatePigment. Called
+/// before a scene is parsed (render::MakeSceneQueries) and before it renders (the integrator).
+void RegisterPigmentFunctions();
+
 }  // namespace nsc::texture
