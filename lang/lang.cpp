@@ -35,6 +35,7 @@ Result RunHere(std::string text, const std::string& name, const std::string& pat
     result.evaluateSeconds = std::chrono::duration<double>(t1 - t0).count() - ev.parseSeconds;
     if (result.errors == 0) {
         ev.FinishAtmosphere();
+        ev.FinishGamma();
         result.scene = std::move(ev.Scene());
     }
     for (int i = 0; i < sources.Count(); ++i)

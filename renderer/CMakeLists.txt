@@ -178,6 +178,7 @@ add_library(nsc_render STATIC
             render/finish_reflection.cpp
             render/integrator.cpp
             render/interior_light.cpp
+            render/image_light.cpp
             render/probe.cpp
             render/render.cpp
             render/resident_memory.cpp

@@ -236,4 +236,11 @@ void Evaluator::BuildBackground(std::vector<Elem>& elems, SourceLoc loc) {
     if (!r.AtEnd()) r.Unexpected();
 }
 
+void Evaluator::FinishGamma() {
+    // POV-Ray decides when the scene has been read, by the version in force at its end. A scene
+    // that never gives a #version is nsc's own language, 3.7 (POV-Ray would take it as 3.62).
+    scene::Settings& s = scene_.settings;
+    s.legacyGamma = !s.assumedGammaSet && versionGiven_ && languageVersion_ < 3.7 - 1e-9;
+}
+
 }  // namespace nsc::lang

@@ -54,6 +54,8 @@ class Evaluator {
     scene::Description& Scene() { return scene_; }
     /// What the atmosphere takes from the whole scene once it is read (lang/build/atmosphere.cpp).
     void FinishAtmosphere();
+    /// Once the scene is read: POV-Ray's legacy gamma mode (scene::Settings::legacyGamma).
+    void FinishGamma();
     double parseSeconds = 0;
 
     // ---- used by the builders (objects.cpp) and built-ins (builtins.cpp) ----

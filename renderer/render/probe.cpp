@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "renderer/render/camera.h"
+#include "renderer/render/image_light.h"
 #include "renderer/render/integrator.h"
 #include "renderer/render/render.h"
 #include "renderer/render/scene_geometry.h"
@@ -48,10 +49,7 @@ ProbeResult Probe(const scene::Description& scene, const Options& options, doubl
     // counted by the next method object that happens to get the same address (the next Probe).
     MethodCounters shadingCounters;
     geometry.FlushMethodCounters(shadingCounters);
-    double gamma = scene.settings.assumedGamma;
-    Rgb c = shaded.color;
-    if (gamma > 0 && gamma != 1.0 && std::isfinite(gamma))
-        c = glm::pow(glm::max(c, Rgb(0.0)), Rgb(gamma));
+    const Rgb c = ImageLight(shaded.color, scene.settings);
     result.r = c.x;
     result.g = c.y;
     result.b = c.z;

@@ -27,6 +27,7 @@
 #include "renderer/math/rng.h"
 #include "renderer/parallel/parallel.h"
 #include "renderer/render/camera.h"
+#include "renderer/render/image_light.h"
 #include "renderer/render/integrator.h"
 #include "renderer/render/resident_memory.h"
 #include "renderer/render/sampler.h"
@@ -210,8 +211,6 @@ class TileTracer {
           geometry_(geometry),
           image_(image),
           integrator_(geometry, scene) {
-        const double gamma = scene.settings.assumedGamma;
-        decodeGamma_ = gamma > 0 && gamma != 1.0 && std::isfinite(gamma);
         if (options.wantAovs)
             for (int i = 0; i < kAovCount; ++i) aov_[i] = image.aovs[i].second.data();
     }
@@ -289,11 +288,7 @@ class TileTracer {
             alpha += r.alpha;
         }
         sum /= spp;
-        if (decodeGamma_) {
-            // POV-Ray works in the scene's assumed gamma: a computed value v is light v^gamma
-            // (measured: assumed_gamma 2.2, rgb 0.5 -> 128/255).
-            sum = glm::pow(glm::max(sum, Rgb(0.0)), Rgb(scene_.settings.assumedGamma));
-        }
+        sum = ImageLight(sum, scene_.settings);
         // An image never holds NaN or infinity: such a pixel (colours or finish values large
         // enough to overflow the shading) is black and counted.
         constexpr double kFloatMax = 3.4e38;  // the frame holds floats
@@ -316,7 +311,6 @@ class TileTracer {
     const SceneGeometry& geometry_;
     Image& image_;
     Integrator integrator_;
-    bool decodeGamma_ = false;
     float* aov_[kAovCount] = {};
 };
 

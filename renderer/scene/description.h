@@ -488,6 +488,10 @@ inline std::string NurbsMethodList() {
 struct Settings {
     double assumedGamma = 1.0;
     bool assumedGammaSet = false;
+    /// POV-Ray 3.7's compatibility mode for a scene whose #version is below 3.7 and that sets no
+    /// assumed_gamma: no gamma handling, a computed value goes to the image as it is (0.3 is
+    /// 77/255, not the 149/255 of assumed_gamma 1).
+    bool legacyGamma = false;
     int maxTraceLevel = 5;
     /// A secondary ray whose contribution to the pixel falls below this is not traced
     /// (POV-Ray's adc_bailout; its default 1/255).
