@@ -103,6 +103,9 @@ add_library(nsc_patterns STATIC
             texture/patterns/spiral.cpp
             texture/patterns/spotted.cpp
             texture/patterns/square.cpp
+            texture/patterns/tiling.cpp
+            texture/patterns/tiling_penrose.cpp
+            texture/patterns/pavement.cpp
             texture/patterns/triangular.cpp
             texture/patterns/wood.cpp
             texture/patterns/wrinkles.cpp

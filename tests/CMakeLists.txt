@@ -76,6 +76,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/texture/noise_test.cpp
     ${NSC_ROOT}/renderer/texture/normal_test.cpp
     ${NSC_ROOT}/renderer/texture/pattern_value_test.cpp
+    ${NSC_ROOT}/renderer/texture/patterns/tiling_pavement_test.cpp
     ${NSC_ROOT}/renderer/texture/uv_mapping_test.cpp
     ${NSC_ROOT}/renderer/validate/validate_test.cpp)
 set(NSC_STDLIB_TESTS ${NSC_ROOT}/stdlib/tests/stdlib_test.cpp)

@@ -182,6 +182,8 @@ bool IsBlockPattern(scene::Pattern::Kind kind);
 /// element is neither.
 bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
                      const std::function<void(scene::Pattern::Kind)>& readBlockColors);
+/// The checks POV-Ray makes once a pattern is read (pavement's numbers against its tables).
+void CheckPatternParameters(Evaluator& ev, const scene::Pattern& p, SourceLoc at);
 /// A `warp { }` value next in `r`, added to the pattern as POV-Ray adds it to its warp list
 /// (lang/build/warps.cpp): the transform given since the last warp (`headFromPoint`, the
 /// inverse of those transforms, then reset to the identity) and the warp act before every

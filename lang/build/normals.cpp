@@ -26,8 +26,8 @@ using PatternKind = scene::Pattern::Kind;
 // clang-format off
 constexpr std::string_view kMissingPatterns[] = {
     "aoi", "average", "cells", "crackle", "cubic", "density_file", "function", "julia",
-    "magnet", "mandel", "object", "pavement", "pigment_pattern", "slope", "square", "tiling",
-    "triangular", "uv_mapping",
+    "magnet", "mandel", "object", "pigment_pattern", "slope", "square", "triangular",
+    "uv_mapping",
 };
 // Their modifiers, skipped with their values (warned once each).
 constexpr std::string_view kMissingModifiers[] = {
@@ -246,6 +246,7 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
                     "a normal_map of quilted is not drawn by nsc yet: the map is ignored");
         n.normalMap.clear();
     }
+    CheckPatternParameters(*this, n.pattern, loc);
     // POV-Ray hands no_bump_scale to the first entry of a normal_map only (NormalBlendMap::Post).
     if (n.noBumpScale && !n.normalMap.empty()) {
         auto first = std::make_shared<scene::Normal>(*n.normalMap.front().normal);

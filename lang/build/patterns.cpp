@@ -73,11 +73,50 @@ void ReadMagnet(Evaluator& ev, BlockReader& r, scene::Pattern& p) {
     p.maxIterations = ReadIterations(r);
 }
 
+// POV-Ray keeps the tiling and pavement numbers in an unsigned char: 257 is 1, -1 is 255.
+int ByteOf(double v) {
+    return static_cast<unsigned char>(static_cast<int>(v));
+}
+
+// pavement's modifiers: number_of_sides, number_of_tiles and pattern (only pavement has them,
+// as POV-Ray says), and its own exterior, interior and form.
+bool ReadPavementModifier(Evaluator& ev, BlockReader& r, scene::Pattern& p) {
+    using Kind = scene::Pattern::Kind;
+    const SourceLoc at = r.HereLoc();
+    struct Word {
+        const char* name;
+        int scene::Pattern::*field;
+        bool pavementOnly;
+    };
+    static constexpr Word kWords[] = {
+        {"number_of_sides", &scene::Pattern::pavementSides, true},
+        {"number_of_tiles", &scene::Pattern::pavementTiles, true},
+        {"pattern", &scene::Pattern::pavementNumber, true},
+        {"exterior", &scene::Pattern::pavementExterior, false},
+        {"interior", &scene::Pattern::pavementInterior, false},
+        {"form", &scene::Pattern::pavementForm, false},
+    };
+    for (const Word& w : kWords) {
+        if (!r.PeekKeyword(w.name)) continue;
+        if (p.kind != Kind::Pavement) {
+            if (!w.pavementOnly) return false;  // the fractals' and crackle's
+            ev.Fail(at, std::string("pattern: '") + w.name +
+                            "' is only for pavement (POV-Ray: \"Keyword '" + w.name +
+                            "' can only be used in a pavement statement.\")");
+        }
+        r.Next();
+        p.*w.field = ByteOf(r.NextFloat(std::string("the pavement's ") + w.name));
+        return true;
+    }
+    return false;
+}
+
 // The fractal's and crackle's modifiers: exponent, exterior, interior, metric, form, offset,
 // solid, and quilted's control points.
 bool ReadCellAndFractalModifier(Evaluator& ev, BlockReader& r, scene::Pattern& p) {
     using Kind = scene::Pattern::Kind;
     const SourceLoc at = r.HereLoc();
+    if (ReadPavementModifier(ev, r, p)) return true;
     if (r.AcceptKeyword("exponent")) {
         if (p.kind != Kind::Mandel && p.kind != Kind::Julia)
             ev.Fail(at, "pattern: 'exponent' is only for mandel and julia");
@@ -173,6 +212,21 @@ bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
                 }
                 break;
             }
+            case Kind::Tiling: {
+                const SourceLoc at = r.HereLoc();
+                p.tilingType = ByteOf(r.NextFloat("the tiling number"));
+                if (p.tilingType < 1 || p.tilingType > 27)
+                    ev.Fail(at,
+                            "pattern: the tiling number must be 1 to 27 (POV-Ray: \"Tiling "
+                            "number must be between 1 and 27.\")");
+                break;
+            }
+            case Kind::Pavement:
+                p.pavementSides = 3;
+                p.pavementTiles = 1;
+                p.pavementNumber = 1;
+                p.pavementExterior = p.pavementInterior = p.pavementForm = 0;
+                break;
             case Kind::Mandel:
                 p.maxIterations = ReadIterations(r);
                 break;
@@ -250,6 +304,39 @@ bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
     return true;
 }
 
+void CheckPatternParameters(Evaluator& ev, const scene::Pattern& p, SourceLoc at) {
+    if (p.kind != scene::Pattern::Kind::Pavement) return;
+    // POV-Ray's limits, checked once the pattern is read: the paver tables' sizes.
+    const int sides = p.pavementSides;
+    if (sides != 3 && sides != 4 && sides != 6)
+        ev.Fail(at,
+                "pavement: number_of_sides must be 3, 4 or 6 (POV-Ray: \"number_of_sides "
+                "of pavement must be 3, 4 or 6.\")");
+    const int maxTiles = sides == 6 ? 5 : 6;
+    if (p.pavementTiles < 1 || p.pavementTiles > maxTiles)
+        ev.Fail(at, "pavement: number_of_tiles must be 1 to " + std::to_string(maxTiles) +
+                        " with " + std::to_string(sides) +
+                        " sides (POV-Ray: \"number_of_tiles of pavement must be between 1 "
+                        "and " +
+                        std::to_string(maxTiles) + ".\")");
+    const int* shapes = sides == 3   ? scene::kPavementTriangleShapes
+                        : sides == 4 ? scene::kPavementSquareShapes
+                                     : scene::kPavementHexagonShapes;
+    const int most = shapes[p.pavementTiles - 1];
+    if (p.pavementNumber < 1 || p.pavementNumber > most) {
+        std::string list;
+        for (int i = 0; i < maxTiles; ++i) {
+            if (i) list += ',';
+            list += std::to_string(shapes[i]);
+        }
+        ev.Fail(at, "pavement: pattern must be 1 to " + std::to_string(most) + " for " +
+                        std::to_string(p.pavementTiles) + " tiles of " + std::to_string(sides) +
+                        " sides (POV-Ray: \"pattern value for pavement is out of range. max "
+                        "per tile:(" +
+                        list + ")\")");
+    }
+}
+
 bool ReadFunctionPattern(Evaluator& ev, BlockReader& r, scene::Pattern& p) {
     if (!r.PeekValue(ValueKind::Function)) return false;
     const Elem& el = r.Next();
@@ -300,6 +387,7 @@ scene::Pattern Evaluator::BuildPattern(std::vector<Elem>& elems, SourceLoc loc,
     }
     // Its pattern may have been a block nsc ignores (pigment_pattern { }, warned about).
     if (!named && unevaluated->empty()) *unevaluated = "a pattern { } without a pattern nsc knows";
+    CheckPatternParameters(*this, p, loc);
     p.patternFromPoint = glm::inverse(pointFromPattern);
     return p;
 }

@@ -200,6 +200,7 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
         }
     }
     CheckMapValues(*this, p, mapAt);
+    CheckPatternParameters(*this, p.pattern, loc);
     Value v;
     v.kind = ValueKind::Pigment;
     v.ref = std::make_shared<const scene::Pigment>(p);
@@ -332,6 +333,7 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
         }
     }
     CheckMapValues(*this, t, mapAt);
+    if (patterned) CheckPatternParameters(*this, t.pattern, loc);
     if (patterned && t.textureMap.empty())
         Fail(loc,
              "texture: a pattern of textures needs a texture_map (POV-Ray: \"Patterned "

@@ -22,8 +22,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "material_map",
         "density",
         "tiles",
-        "tiling",
-        "pavement",
         "function",
         "projected_through",
         "light_group",

@@ -106,6 +106,8 @@ struct Pattern {
         Spiral2,
         Spotted,
         Square,
+        Tiling,    ///< POV-Ray 3.7's 27 tilings of the x-z plane (tilingType)
+        Pavement,  ///< polyiamonds, polyominoes and polyhexes paving the x-z plane
         Triangular,
         Waves,
         Wood,
@@ -143,6 +145,18 @@ struct Pattern {
 
     /// Function: the compiled function of x, y, z (renderer/function/vm.h runs it).
     std::shared_ptr<const FunctionProgram> function;
+
+    // tiling: POV-Ray's tiling number, 1 to 27.
+    int tilingType = 1;
+    // pavement: POV-Ray's defaults; the parser checks the pattern number against the tables.
+    int pavementSides = 3;   ///< number_of_sides: 3, 4 or 6 (another is taken as 3)
+    int pavementTiles = 1;   ///< number_of_tiles: the cells of one paver
+    int pavementNumber = 1;  ///< pattern: which paver of that many cells
+    // exterior, interior and form as POV-Ray keeps them (a byte), which it reads modulo 3
+    // (form: modulo 4 for squares, whose form 3 draws no corner).
+    int pavementExterior = 0;  ///< how the outer corners are drawn
+    int pavementInterior = 0;  ///< how the inner corners are drawn
+    int pavementForm = 0;      ///< how the corners of a cell are shaped
 
     // quilted
     double control0 = 1.0;
@@ -203,11 +217,19 @@ inline constexpr PatternName kPatternNames[] = {
     {Pattern::Kind::Spherical, "spherical"}, {Pattern::Kind::Spiral1, "spiral1"},
     {Pattern::Kind::Spiral2, "spiral2"}, {Pattern::Kind::Spotted, "spotted"},
     {Pattern::Kind::Square, "square"}, {Pattern::Kind::Triangular, "triangular"},
+    {Pattern::Kind::Tiling, "tiling"}, {Pattern::Kind::Pavement, "pavement"},
     {Pattern::Kind::Waves, "waves"}, {Pattern::Kind::Wood, "wood"},
     {Pattern::Kind::Wrinkles, "wrinkles"},
     {Pattern::Kind::Aoi, "aoi"}, {Pattern::Kind::Slope, "slope"},
 };
 // clang-format on
+
+/// pavement: how many shapes a paver of number_of_tiles 1, 2, ... cells has, for triangle,
+/// square and hexagon cells (the sizes of POV-Ray's paver tables; its parser refuses a
+/// `pattern` beyond them).
+inline constexpr int kPavementTriangleShapes[6] = {1, 1, 1, 3, 4, 12};
+inline constexpr int kPavementSquareShapes[6] = {1, 1, 2, 5, 12, 35};
+inline constexpr int kPavementHexagonShapes[5] = {1, 1, 3, 7, 22};
 
 /// POV-Ray's largest fractal exponent (kFractalMaxExponent).
 inline constexpr int kMaxFractalExponent = 33;

@@ -120,6 +120,10 @@ double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generato
             return pv::SquareValue(p);
         case Kind::Triangular:
             return pv::TriangularValue(p);
+        case Kind::Tiling:
+            return pv::TilingValue(p, pattern);
+        case Kind::Pavement:
+            return pv::PavementValue(p, pattern);
         case Kind::Waves:
             return pv::WavesValue(p, Single(pattern.frequency), Single(pattern.phase));
         case Kind::Wood:

@@ -65,6 +65,13 @@ double Spiral2Value(const glm::dvec3& p, const scene::Pattern& pattern, int gene
 double SpottedValue(const glm::dvec3& p, int generator);
 double SquareValue(const glm::dvec3& p);
 double TriangularValue(const glm::dvec3& p);
+/// tiling N (tiling.cpp); the Penrose tilings 25 to 27 (tiling_penrose.cpp) on x and z:
+/// PenroseValue is P2 (kites and darts) or, with `rhombs`, P3; PenrosePentagonsValue is P1.
+double TilingValue(const glm::dvec3& p, const scene::Pattern& pattern);
+double PenroseValue(double x, double z, bool rhombs);
+double PenrosePentagonsValue(double x, double z);
+/// pavement (pavement.cpp): cells of pattern.pavementSides sides.
+double PavementValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double WoodValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double WrinklesValue(const glm::dvec3& p, int generator);
 
