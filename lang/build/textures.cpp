@@ -25,9 +25,9 @@ constexpr std::string_view kPatternWords[] = {
     // patterns
     "agate", "average", "boxed", "bozo", "brick", "bumps", "cells", "crackle", "cubic",
     "cylindrical", "density_file", "dents", "facets", "gradient", "granite", "hexagon", "julia",
-    "leopard", "magnet", "mandel", "marble", "onion", "pavement", "planar", "quilted", "radial",
-    "ripples", "spherical", "spiral1", "spiral2", "spotted", "square", "tiling", "triangular",
-    "waves", "wood", "wrinkles",
+    "leopard", "magnet", "mandel", "marble", "onion", "planar", "quilted", "radial", "ripples",
+    "spherical", "spiral1", "spiral2", "spotted", "square", "triangular", "waves", "wood",
+    "wrinkles",
     // their modifiers
     "accuracy", "agate_turb", "altitude", "brick_size", "bump_size", "control0", "control1",
     "coords", "cubic_wave", "df3", "exponent", "exterior", "form", "frequency", "interior",
