@@ -49,7 +49,7 @@ double Squares(double px, double pz) {
     return max(SquareCentre(x), SquareCentre(z));
 }
 
-// 2: hexagons of unit side... in a 3 x sqrt(3) period, folded to one twelfth of a hexagon.
+// 2: hexagons of unit side in a 3 x sqrt(3) period, folded to one twelfth of a hexagon.
 double Hexagons(double px, double pz) {
     double x = px + 0.5;
     x -= 3.0 * floor(x / 3.0);
