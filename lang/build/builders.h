@@ -163,9 +163,12 @@ bool SkipIgnored(Evaluator& ev, BlockReader& r, std::initializer_list<const char
 int ReadNoiseGenerator(Evaluator& ev, BlockReader& r, int lowest, const char* where);
 void TransformTexture(scene::Texture& t, const glm::dmat4& m);
 /// Puts `top` on `stack` as POV-Ray layers `texture {stack} texture {top}` (texture_maps.cpp):
-/// top first, then its layers, then the stack's. A pattern of textures is no layer: one found
-/// among the layers is warned about and kept alone (on top) or dropped (below).
+/// top first, then its layers, then the stack's. A pattern of textures is no layer: on either
+/// side it is POV-Ray's error.
 void LayerTexture(Evaluator& ev, SourceLoc at, scene::Texture& stack, const scene::Texture& top);
+/// `warp { }` in a texture (texture_maps.cpp): on the pattern of textures given in the block,
+/// or (`patternHere` false) POV-Ray's error.
+void ReadTextureWarp(Evaluator& ev, BlockReader& r, scene::Texture& t, bool patternHere);
 /// The entries of the pigment's (texture's) map that left their value out: weight 1 in an
 /// average map, else the error POV-Ray gives, at `at` (texture_maps.cpp).
 void CheckMapValues(Evaluator& ev, scene::Pigment& p, SourceLoc at);

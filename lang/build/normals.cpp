@@ -110,13 +110,23 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
     }
     // The amount may come right after the pattern part (or where it could have been).
     bool amountAllowed = true;
-    // A block pattern's list of normals (`checker normal {...} normal {...}`) is its map.
+    // A block pattern's list of normals (`checker normal {...} normal {...}`) is its map: at
+    // most one normal per block value (checker and brick two, hexagon three, square four,
+    // triangular and cubic six); when some are given, the missing ones are the #default
+    // normal (none: flat), as POV-Ray's Parse_Blend_List fills them.
     std::vector<scene::NormalMapEntry> blockNormals;
-    auto readBlockNormals = [&](PatternKind) {
+    auto readBlockNormals = [&](PatternKind kind) {
         blockNormals.clear();
-        while (r.PeekValue(ValueKind::Normal))
+        const std::size_t count = scene::DefaultColorMap(kind).size();
+        while (blockNormals.size() < count && r.PeekValue(ValueKind::Normal))
             blockNormals.push_back(
                 {static_cast<double>(blockNormals.size()), EntryNormal(r.Next().value)});
+        if (blockNormals.empty()) return;
+        const Value fill = NormalValue(
+            defaultTexture_.normal ? std::make_shared<const scene::Normal>(*defaultTexture_.normal)
+                                   : nullptr);
+        while (blockNormals.size() < count)
+            blockNormals.push_back({static_cast<double>(blockNormals.size()), EntryNormal(fill)});
     };
     // The modifier keyword `word` next, which only `owner` takes: read, or an error there.
     auto accept = [&](const char* word, NormalKind kind, const char* owner) {

@@ -83,6 +83,14 @@ void ReadMaterialValue(Evaluator& ev, BlockReader& r, ObjNode& node, bool isCsg)
         if (mv.interiorTexture) node.obj.interiorTexture = mv.interiorTexture;
         if (mv.interior) node.obj.interior = *mv.interior;
         textureChange = mv.texture || mv.interiorTexture;
+    } else if ((v.kind == ValueKind::Pigment || v.kind == ValueKind::Finish ||
+                v.kind == ValueKind::Normal) &&
+               node.textured && !node.obj.texture.textureMap.empty()) {
+        // A pigment, finish or normal of the object changes its top texture layer.
+        ev.Fail(r.Peek().loc,
+                "a pigment, normal or finish over a pattern of textures (texture_map or a "
+                "block pattern of textures) (POV-Ray: \"Cannot layer over a patterned "
+                "texture.\")");
     } else if (v.kind == ValueKind::Pigment) {
         node.obj.texture.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(v.ref);
     } else if (v.kind == ValueKind::Finish) {

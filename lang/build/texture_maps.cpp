@@ -102,14 +102,31 @@ void CheckMapValues(Evaluator& ev, scene::Texture& t, SourceLoc at) {
     CheckMapValues(ev, t.textureMap, t.average, at, true);
 }
 
+// A warp of a pattern of textures acts on its pattern's point, where its entries are read too
+// (POV-Ray's ComputeOneTextureColour warps the point, then hands it on). Only a texture block
+// that gives the pattern takes one: a plain texture's warp goes in its pigment or normal, and a
+// declared pattern of textures named in the block takes transforms only.
+void ReadTextureWarp(Evaluator& ev, BlockReader& r, scene::Texture& t, bool patternHere) {
+    if (!patternHere)
+        ev.Fail(r.Peek().loc,
+                "texture: a warp belongs to a pattern of textures given in the same block "
+                "(texture_map, a block pattern of textures, average); a plain texture's warp "
+                "goes in its pigment or normal (POV-Ray: \"No matching } in 'texture', warp "
+                "found instead\")");
+    ReadWarp(r, t.pattern, t.patternFromWorld);
+}
+
+// POV-Ray's Link_Textures refuses a pattern of textures on either side of a layer.
 void LayerTexture(Evaluator& ev, SourceLoc at, scene::Texture& stack, const scene::Texture& top) {
-    if (!top.textureMap.empty() || !stack.textureMap.empty()) {
-        ev.Unsupported(at, "layered pattern of textures",
-                       "a texture_map or block pattern of textures cannot be layered (POV-Ray "
-                       "draws it alone): the layers under it are dropped");
-        stack = top;
-        return;
-    }
+    if (!stack.textureMap.empty())
+        ev.Fail(at,
+                "texture: a layer over a pattern of textures (texture_map or a block pattern "
+                "of textures) (POV-Ray: \"Cannot layer over a patterned texture.\")");
+    if (!top.textureMap.empty())
+        ev.Fail(at,
+                "texture: a pattern of textures (texture_map or a block pattern of textures) "
+                "layered over another texture (POV-Ray: \"Cannot layer a patterned texture "
+                "over another.\")");
     scene::Texture below = std::move(stack);
     std::vector<scene::Texture> under = std::move(below.layersBelow);
     below.layersBelow.clear();

@@ -256,10 +256,11 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
     scene::Texture t = defaultTexture_;  // POV-Ray starts every texture from the #default one
     if (r.PeekValue(ValueKind::Texture))
         t = *std::get<std::shared_ptr<const scene::Texture>>(r.Next().value.ref);
-    // `checker texture {A} texture {B}` (hexagon three, brick two): the block's entries; the
-    // ones not given are the #default texture.
+    // `checker texture {A} texture {B}` (checker and brick two, hexagon three, square four,
+    // triangular and cubic six: one per block value): the block's entries; the ones not given
+    // are the #default texture.
     auto readBlockTextures = [&](scene::Pattern::Kind kind) {
-        const std::size_t count = kind == scene::Pattern::Kind::Hexagon ? 3 : 2;
+        const std::size_t count = scene::DefaultColorMap(kind).size();
         t.textureMap.clear();
         for (std::size_t i = 0; i < count; ++i) {
             std::shared_ptr<const scene::Texture> sub;
@@ -271,7 +272,8 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
         }
     };
     bool patterned = !t.textureMap.empty();
-    SourceLoc mapAt = loc;  ///< where the texture_map was given
+    bool patternHere = false;  ///< the pattern of textures is given in this block (not declared)
+    SourceLoc mapAt = loc;     ///< where the texture_map was given
     bool uvMapping = false;
     while (!r.AtEnd()) {
         glm::dmat4 m;
@@ -286,7 +288,7 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
                 t.patternFromWorld = glm::dmat4(1.0);
                 t.layersBelow.clear();
             }
-            patterned = true;
+            patterned = patternHere = true;
             ReadPatternPart(*this, r, t.pattern, readBlockTextures);
         } else if (patterned && ReadPatternPart(*this, r, t.pattern, nullptr)) {
         } else if (r.PeekValue(ValueKind::TextureMap)) {
@@ -298,10 +300,10 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
                 t.patternFromWorld = glm::dmat4(1.0);
                 t.layersBelow.clear();
             }
-            patterned = true;
+            patterned = patternHere = true;
         } else if (r.AcceptKeyword("average")) {
             t.average = true;
-            patterned = true;
+            patterned = patternHere = true;
         } else if (r.PeekValue(ValueKind::Texture)) {
             // A texture after the first is a layer on top (`texture { texture {A} texture {B} }`,
             // as the parser gives a declared layered texture).
@@ -323,9 +325,7 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
             Unsupported(r.Next().loc, "object pattern",
                         "the object pattern is not drawn by nsc yet and is ignored");
         } else if (r.PeekValue(ValueKind::Warp)) {
-            Unsupported(r.Next().loc, "texture warp",
-                        "a warp of a texture (outside its pigment) is not drawn by nsc yet and "
-                        "is ignored");
+            ReadTextureWarp(*this, r, t, patternHere);
         } else if (SkipPatternWord(*this, r, ValueKind::Texture)) {
         } else {
             r.Unexpected();
@@ -358,9 +358,13 @@ void Evaluator::RunDefault(const Item& item) {
         const Elem& el = r.Peek();
         if (el.isKeyword) r.Unexpected();
         const Value& v = el.value;
-        if (v.kind == ValueKind::Texture)
+        if (v.kind == ValueKind::Texture) {
             defaultTexture_ = *std::get<std::shared_ptr<const scene::Texture>>(v.ref);
-        else if (v.kind == ValueKind::Pigment)
+            if (!defaultTexture_.textureMap.empty())
+                Fail(el.loc,
+                     "#default: the default texture cannot be a pattern of textures (POV-Ray: "
+                     "\"Default texture cannot be material map or tiles.\")");
+        } else if (v.kind == ValueKind::Pigment)
             defaultTexture_.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(v.ref);
         else if (v.kind == ValueKind::Finish)
             defaultTexture_.finish = *std::get<std::shared_ptr<const scene::Finish>>(v.ref);
