@@ -26,7 +26,7 @@ using PatternKind = scene::Pattern::Kind;
 // clang-format off
 constexpr std::string_view kMissingPatterns[] = {
     "aoi", "average", "cells", "crackle", "cubic", "density_file", "function", "julia",
-    "magnet", "mandel", "object", "pavement", "pigment_pattern", "slope", "square", "tiling",
+    "magnet", "mandel", "object", "pavement", "slope", "square", "tiling",
     "triangular", "uv_mapping",
 };
 // Their modifiers, skipped with their values (warned once each).
@@ -162,12 +162,11 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
             hasPattern = true;
             amountAllowed = true;
         } else if (r.PeekValue(ValueKind::PigmentPattern)) {
-            // Pigments read pigment_pattern; the normal's gradient path does not evaluate it yet.
-            Unsupported(r.Next().loc, "pigment_pattern",
-                        "'pigment_pattern { ... }' is not supported by nsc in a normal and is "
-                        "ignored");
-            skipped = true;
-            amountAllowed = true;
+            // pigment_pattern { P }: the generic normal of P's greyscale.
+            ReadPatternPart(*this, r, n.pattern, nullptr);
+            n.kind = NormalKind::Pattern;
+            n.normalMap.clear();
+            hasPattern = amountAllowed = true;
         } else if (r.AcceptKeyword("quilted")) {
             n.kind = NormalKind::Quilted;
             n.control0 = n.control1 = 1.0;

@@ -7,8 +7,10 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "renderer/function/vm.h"
 #include "renderer/texture/noise.h"
 #include "renderer/texture/normals/normals.h"
+#include "renderer/texture/pattern_value.h"
 
 namespace nsc::texture {
 
@@ -64,45 +66,67 @@ struct Frame {
     }
 };
 
-// POV-Ray's Warp_EPoint: the transforms, then the turbulence warp (except for marble and
-// wood, which fold their turbulence into their own formula).
+// POV-Ray's Warp_EPoint: the point through the normal's whole warp list, once, at the centre
+// the samples are taken around: the transforms, the warps, then the turbulence warp (except for
+// marble and wood on the generic path, which fold their turbulence into their own formula).
 glm::dvec3 WarpPoint(const scene::Normal& normal, const glm::dvec3& point) {
-    const glm::dvec3 p = glm::dvec3(normal.patternFromWorld * glm::dvec4(point, 1.0));
-    const scene::Pattern& pattern = normal.pattern;
-    const bool folds =
-        pattern.kind == scene::Pattern::Kind::Marble || pattern.kind == scene::Pattern::Kind::Wood;
-    const bool special = normal.kind != Kind::Pattern;
-    if (!pattern.hasTurbulence || (folds && !special)) return p;
-    return p +
-           VectorTurbulence(p, pattern.octaves, pattern.lambda, pattern.omega) * pattern.turbulence;
+    return PatternSpacePoint(normal.pattern,
+                             glm::dvec3(normal.patternFromWorld * glm::dvec4(point, 1.0)));
+}
+
+// The linear map POV-Ray's Warp_Normal takes a normal through: every transform in the warp
+// list (the other warps do not turn normals), in the order they act on the point.
+glm::dmat3 PatternFromParent(const scene::Normal& normal) {
+    glm::dmat3 m =
+        glm::dmat3(normal.pattern.patternFromPoint) * glm::dmat3(normal.patternFromWorld);
+    for (const scene::Warp& warp : normal.pattern.warps)
+        if (warp.kind == scene::Warp::Kind::Transform) m = glm::dmat3(warp.transform) * m;
+    return m;
+}
+
+// The pattern's value at a sample around the warped centre: pigment_pattern reads the surface
+// point (its pigment may be aoi, slope or uv-mapped), the others the point alone.
+double SampleValue(const scene::Pattern& sample, const glm::dvec3& q, const TexturePoint& at,
+                   int generator) {
+    if (sample.kind == scene::Pattern::Kind::PigmentPattern) return PatternValueAt(sample, q, at);
+    return PatternValue(sample, q, generator, &function::RunPatternFunction);
 }
 
 // POV-Ray's Perturb_Normal: `point` and `n` are in the space the normal is asked about (the
-// world, or a normal_map's pattern space for its entries).
+// world, or a normal_map's pattern space for its entries); `at` is the surface point.
 glm::dvec3 Perturb(const scene::Normal& normal, const glm::dvec3& point, glm::dvec3 n,
-                   int globalGenerator) {
+                   const TexturePoint& at) {
     const int generator =
-        normal.pattern.noiseGenerator != 0 ? normal.pattern.noiseGenerator : globalGenerator;
-    const glm::dmat3 patternFromParent(normal.patternFromWorld);
+        normal.pattern.noiseGenerator != 0 ? normal.pattern.noiseGenerator : at.noiseGenerator;
+    const glm::dmat3 patternFromParent = PatternFromParent(normal);
     const Frame frame{patternFromParent, glm::inverse(patternFromParent), !normal.noBumpScale};
     const glm::dvec3 p = WarpPoint(normal, point);
     if (!normal.normalMap.empty()) {
         // normal_map: the entries at and below the pattern's value, blended by where it lies
         // between them (as every map is searched, values in single precision).
         const std::span<const scene::NormalMapEntry> map(normal.normalMap);
-        const double value = normals::WarpedPatternValue(normal.pattern, p, generator);
+        const double value = SampleValue(normals::SamplePattern(normal.pattern), p, at, generator);
         const BlendPick pick = SearchBlendMap(map, value);
         const std::size_t prev = pick.prev, cur = pick.cur;
         glm::dvec3 np = frame.Warp(n);
         glm::dvec3 below = np;
-        np = Perturb(*map[cur].normal, p, np, globalGenerator);
+        np = Perturb(*map[cur].normal, p, np, at);
         if (prev != cur) {
             const double curWeight =
                 (value - F(map[prev].value)) / (F(map[cur].value) - F(map[prev].value));
-            below = Perturb(*map[prev].normal, p, below, globalGenerator);
+            below = Perturb(*map[prev].normal, p, below, at);
             np = (1.0 - curWeight) * below + curWeight * np;
         }
         return Normalized(frame.Unwarp(np));
+    }
+    if (normal.kind == Kind::Pattern &&
+        normal.pattern.kind == scene::Pattern::Kind::PigmentPattern) {
+        const scene::Pattern sample = normals::SamplePattern(normal.pattern);
+        glm::dvec3 np = frame.Warp(n);
+        normals::GenericSampled(
+            normal, p, [&](const glm::dvec3& q) { return SampleValue(sample, q, at, generator); },
+            np);
+        return frame.Unwarp(np);
     }
     const normals::PerturbFn perturb = PerturbOf(normal.kind);
     if (!perturb) return n;
@@ -119,7 +143,7 @@ bool Usable(const glm::dvec3& v) {
 }  // namespace
 
 glm::dvec3 PerturbNormal(const scene::Normal& normal, const TexturePoint& at, glm::dvec3 n) {
-    const glm::dvec3 tilted = Perturb(normal, at.world, n, at.noiseGenerator);
+    const glm::dvec3 tilted = Perturb(normal, at.world, n, at);
     // A tilt that cancels the normal, or a degenerate transform, leaves the surface's own.
     if (!Usable(tilted)) return n;
     const glm::dvec3 unit = Normalized(tilted);

@@ -165,3 +165,43 @@ TEST_CASE("bumps scale with the texture unless no_bump_scale", "[normal]") {
     CHECK(glm::length(c - want) < 1e-7);
     CHECK(glm::length(c - kUp) > 1e-3);
 }
+
+TEST_CASE("a normal's warp moves the centre point only, as POV-Ray's Perturb_Normal", "[normal]") {
+    // The samples around the warped centre are not warped again: a linear value keeps its
+    // exact tilt under a turbulence warp (warping each sample would bend it).
+    Normal n = Make(NK::Pattern, PK::Gradient, 0.6);
+    n.pattern.gradient = {1, 0, 0};
+    n.patternFromWorld = glm::scale(glm::dmat4(1.0), glm::dvec3(0.01));
+    nsc::scene::Warp turbulence;
+    turbulence.kind = nsc::scene::Warp::Kind::Turbulence;
+    turbulence.turbulence = {0.1, 0.1, 0.1};
+    n.pattern.warps.push_back(turbulence);
+    for (const glm::dvec3& p :
+         {glm::dvec3(30, 0, 2), glm::dvec3(45.5, 1, -3), glm::dvec3(60, 0, 0)}) {
+        Normal unwarped = n;
+        unwarped.pattern.warps.clear();
+        const glm::dvec3 got = PerturbNormal(n, At(p), kUp);
+        const glm::dvec3 want = PerturbNormal(unwarped, At(p), kUp);
+        CHECK(got.x == Approx(want.x).epsilon(1e-7));
+        CHECK(got.y == Approx(want.y).epsilon(1e-7));
+        CHECK(got.z == Approx(want.z).margin(1e-7));
+        CHECK(got.x < -0.01);  // and it does tilt
+    }
+}
+
+TEST_CASE("a special normal takes its warps (bumps through a repeat warp)", "[normal]") {
+    Normal n = Make(NK::Bumps, PK::Bumps, 1.0);
+    nsc::scene::Warp repeat;
+    repeat.kind = nsc::scene::Warp::Kind::Repeat;
+    repeat.axis = 0;
+    repeat.width = 1.0;
+    n.pattern.warps.push_back(repeat);
+    // Two points one repeat apart see the same bumps.
+    const glm::dvec3 a = PerturbNormal(n, At({0.3, 0.2, 0.7}), kUp);
+    const glm::dvec3 b = PerturbNormal(n, At({2.3, 0.2, 0.7}), kUp);
+    CHECK(a.x == Approx(b.x).epsilon(1e-12));
+    CHECK(a.z == Approx(b.z).epsilon(1e-12));
+    Normal free = n;
+    free.pattern.warps.clear();
+    CHECK(PerturbNormal(free, At({2.3, 0.2, 0.7}), kUp).x != Approx(b.x).epsilon(1e-6));
+}

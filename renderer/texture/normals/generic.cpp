@@ -2,6 +2,7 @@
 // slope_map, at four points `accuracy` from p on the corners of a regular tetrahedron; each
 // pushes the normal along its corner's direction by -5 * amount * 0.02 / accuracy times the
 // value (POV-Ray's two fudge factors), so the normal leans away from where the value is high.
+#include <functional>
 #include <span>
 
 #include "renderer/function/vm.h"
@@ -44,31 +45,41 @@ double SlopeMapValue(std::span<const scene::SlopeMapEntry> map, double value) {
 
 }  // namespace
 
-double WarpedPatternValue(const scene::Pattern& pattern, const glm::dvec3& p, int generator) {
-    // The point is already warped: PatternValue must not displace it again. Marble and wood
-    // keep their turbulence, which acts inside their formula at the point itself.
+scene::Pattern SamplePattern(const scene::Pattern& pattern) {
+    // POV-Ray's Perturb_Normal warps the centre point alone (Warp_EPoint) and evaluates the
+    // pattern at the samples around it without warping them again. Marble and wood keep their
+    // turbulence, which acts inside their formula at the point itself.
+    scene::Pattern sample = pattern;
+    sample.warps.clear();
+    sample.patternFromPoint = glm::dmat4(1.0);
     const bool folds =
         pattern.kind == scene::Pattern::Kind::Marble || pattern.kind == scene::Pattern::Kind::Wood;
-    if (!pattern.hasTurbulence || folds)
-        return PatternValue(pattern, p, generator, &function::RunPatternFunction);
-    scene::Pattern unwarped = pattern;
-    unwarped.hasTurbulence = false;
-    return PatternValue(unwarped, p, generator, &function::RunPatternFunction);
+    if (!folds) sample.hasTurbulence = false;
+    return sample;
+}
+
+double WarpedPatternValue(const scene::Pattern& pattern, const glm::dvec3& p, int generator) {
+    return PatternValue(SamplePattern(pattern), p, generator, &function::RunPatternFunction);
+}
+
+void GenericSampled(const scene::Normal& normal, const glm::dvec3& p,
+                    const std::function<double(const glm::dvec3&)>& valueAt, glm::dvec3& n) {
+    const double delta = Single(normal.accuracy);
+    const double amount = Single(normal.amount) * -5.0 * (0.02 / delta);
+    for (const glm::dvec3& corner : kPyramid) {
+        const double value = SlopeMapValue(normal.slopeMap, valueAt(p + delta * corner));
+        n += (value * amount) * corner;
+    }
 }
 
 void Generic(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n) {
-    const double delta = Single(normal.accuracy);
-    const double amount = Single(normal.amount) * -5.0 * (0.02 / delta);
-    scene::Pattern pattern = normal.pattern;
-    const bool folds =
-        pattern.kind == scene::Pattern::Kind::Marble || pattern.kind == scene::Pattern::Kind::Wood;
-    if (!folds) pattern.hasTurbulence = false;
-    for (const glm::dvec3& corner : kPyramid) {
-        const glm::dvec3 at = p + delta * corner;
-        const double value = SlopeMapValue(
-            normal.slopeMap, PatternValue(pattern, at, generator, &function::RunPatternFunction));
-        n += (value * amount) * corner;
-    }
+    const scene::Pattern pattern = SamplePattern(normal.pattern);
+    GenericSampled(
+        normal, p,
+        [&](const glm::dvec3& at) {
+            return PatternValue(pattern, at, generator, &function::RunPatternFunction);
+        },
+        n);
 }
 
 }  // namespace nsc::texture::normals

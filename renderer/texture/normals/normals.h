@@ -4,6 +4,8 @@
 // resolved noise generator (1, 2 or 3).
 #pragma once
 
+#include <functional>
+
 #include <glm/vec3.hpp>
 
 #include "renderer/scene/description.h"
@@ -24,8 +26,16 @@ void Facets(const scene::Normal& normal, const glm::dvec3& p, int generator, glm
 /// from p, on the corners of a tetrahedron, pushes the normal away from where it is high.
 void Generic(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
 
-/// The pattern's value at a point already in pattern space and warped (no turbulence again,
-/// except what marble and wood fold into their own formula).
+/// The generic tilt with the pattern's value given by `valueAt` (a point in pattern space,
+/// already warped): how pigment_pattern, whose value needs the surface point, is sampled.
+void GenericSampled(const scene::Normal& normal, const glm::dvec3& p,
+                    const std::function<double(const glm::dvec3&)>& valueAt, glm::dvec3& n);
+
+/// The pattern as a normal samples it around its warped centre: without its warps, its own
+/// transforms and its turbulence (except what marble and wood fold into their own formula).
+scene::Pattern SamplePattern(const scene::Pattern& pattern);
+
+/// The pattern's value at a point already in pattern space and warped (SamplePattern's).
 double WarpedPatternValue(const scene::Pattern& pattern, const glm::dvec3& p, int generator);
 
 /// POV-Ray stores a normal's amount and accuracy in single precision.
