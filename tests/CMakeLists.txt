@@ -75,6 +75,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/texture/image_map_test.cpp
     ${NSC_ROOT}/renderer/texture/noise_test.cpp
     ${NSC_ROOT}/renderer/texture/normal_test.cpp
+    ${NSC_ROOT}/renderer/texture/patterns/slope_test.cpp
     ${NSC_ROOT}/renderer/texture/pattern_value_test.cpp
     ${NSC_ROOT}/renderer/texture/uv_mapping_test.cpp
     ${NSC_ROOT}/renderer/validate/validate_test.cpp)

@@ -26,13 +26,14 @@ constexpr std::uint32_t kMaxCsgDepth = 128;
 /// why).
 constexpr double kMaxMagnitude = 1e30;
 
-/// The words reflection { } and irid { } take (`fresnel`, `falloff F`, `thickness T`, ...): a
-/// list keeps each as a string marked by kListModifierMark, which no scene string can begin
-/// with, for the finish to read (lang/build/finish.cpp).
+/// The words reflection { } and irid { } take (`fresnel`, `falloff F`, `thickness T`, ...) and
+/// slope { }'s `point_at` and `altitude`: a list keeps each as a string marked by
+/// kListModifierMark, which no scene string can begin with, for the finish (lang/build/
+/// finish.cpp) or the slope pattern (patterns.cpp) to read.
 inline constexpr const char* kListModifierMark = "\x01";
 inline bool IsListModifier(std::string_view kw) {
     return kw == "metallic" || kw == "fresnel" || kw == "falloff" || kw == "exponent" ||
-           kw == "thickness" || kw == "turbulence";
+           kw == "thickness" || kw == "turbulence" || kw == "point_at" || kw == "altitude";
 }
 
 /// \brief A cursor over an expanded block, with typed reads that report located errors.

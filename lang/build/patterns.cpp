@@ -130,6 +130,85 @@ bool ReadCellAndFractalModifier(Evaluator& ev, BlockReader& r, scene::Pattern& p
     return true;
 }
 
+// `slope <dir>` or `slope { [point_at] <v> [, low, high] [altitude <dir> [, low, high]] }` (a
+// list block, its words marked), as POV-Ray's ParseSlopePattern reads it: the slope and the
+// altitude weighted by the lengths of their vectors.
+void ReadSlope(Evaluator& ev, BlockReader& r, scene::Pattern& p) {
+    const SourceLoc at = r.HereLoc();
+    const Value& v = r.NextValue("the slope direction");
+    const std::vector<Value> list =
+        v.kind == ValueKind::Array ? v.Arr()->elems : std::vector<Value>{v};
+    const std::string mark = kListModifierMark;
+    auto isWord = [&](std::size_t i, const char* word) {
+        return i < list.size() && list[i].kind == ValueKind::String && list[i].Str() == mark + word;
+    };
+    auto vector = [&](std::size_t i) {
+        if (i >= list.size() || !list[i].IsNumeric())
+            ev.Fail(at,
+                    "slope: needs a direction vector: slope { [point_at] <v> [, low, high] "
+                    "[altitude <dir> [, low, high]] }");
+        return list[i].n == 1 ? glm::dvec3(list[i].num[0]) : list[i].AsVec3();
+    };
+    // `, low, high` after a vector at i: the range, or none (POV-Ray warns of an empty one).
+    auto range = [&](std::size_t& i, double& low, double& width) {
+        double lo = 0.0, hi = 0.0;
+        if (i < list.size() && list[i].IsNumeric() && list[i].n == 1) lo = list[i++].num[0];
+        if (i < list.size() && list[i].IsNumeric() && list[i].n == 1) hi = list[i++].num[0];
+        if (hi != 0.0 && hi == lo) {
+            ev.Warn(at,
+                    "slope: zero gradient range, ignored (POV-Ray: \"Zero gradient range, "
+                    "ignoring.\")");
+            low = width = 0.0;
+        } else {
+            low = lo;
+            width = hi - lo;
+        }
+    };
+    std::size_t i = 0;
+    p.slopePointAt = isWord(i, "point_at");
+    if (p.slopePointAt) ++i;
+    glm::dvec3 slope = vector(i++);
+    double low = 0.0, width = 0.0;
+    range(i, low, width);
+    p.slopeLow = low;
+    p.slopeHigh = low + (width != 0.0 ? width : 1.0);
+    glm::dvec3 altitude(0.0);
+    p.altitudeLow = p.altitudeWidth = 0.0;
+    if (isWord(i, "altitude")) {
+        if (p.slopePointAt)
+            ev.Fail(at,
+                    "slope: 'altitude' cannot go with 'point_at' (POV-Ray: \"Keyword "
+                    "'altitude' cannot be used with 'point_at' in slope pattern.\")");
+        altitude = vector(++i);
+        ++i;
+        range(i, p.altitudeLow, p.altitudeWidth);
+    }
+    if (i < list.size())
+        ev.Fail(at,
+                "slope: expected slope { [point_at] <v> [, low, high] [altitude <dir> [, low, "
+                "high]] }");
+    if (p.slopePointAt) {
+        p.slopeDirection = slope;  // the point looked at, as given
+        p.slopeWeight = 1.0;
+        p.altitudeWeight = 0.0;
+        p.altitudeDirection = glm::dvec3(0.0);
+        return;
+    }
+    double slopeLength = glm::length(slope);
+    const double altitudeLength = glm::length(altitude);
+    // POV-Ray sums the two lengths in single precision.
+    const float total = static_cast<float>(slopeLength + altitudeLength);
+    if (total == 0.0f)
+        ev.Fail(at,
+                "slope: the slope and the altitude vectors are both zero (POV-Ray: \"Zero "
+                "length for both slope and gradient.\")");
+    p.slopeDirection = slopeLength != 0.0 ? slope / slopeLength : slope;
+    p.altitudeDirection = altitudeLength != 0.0 ? altitude / altitudeLength : altitude;
+    slopeLength /= static_cast<double>(total);
+    p.slopeWeight = slopeLength;
+    p.altitudeWeight = 1.0 - slopeLength;
+}
+
 }  // namespace
 
 bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
@@ -154,25 +233,9 @@ bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
             case Kind::Spiral2:
                 p.arms = static_cast<int>(r.NextFloat("the number of arms"));
                 break;
-            case Kind::Slope: {
-                // `slope <dir>` or `slope { <dir> [, low, high] }` (a list block).
-                const SourceLoc at = r.HereLoc();
-                const Value& v = r.NextValue("the slope direction");
-                const std::vector<Value> list =
-                    v.kind == ValueKind::Array ? v.Arr()->elems : std::vector<Value>{v};
-                if (list.empty() || !list[0].IsNumeric())
-                    ev.Fail(at, "slope: needs a direction vector: slope { <dir> [, low, high] }");
-                const glm::dvec3 dir =
-                    list[0].n == 1 ? glm::dvec3(list[0].num[0]) : list[0].AsVec3();
-                if (!(glm::length(dir) > 0.0))
-                    ev.Fail(at, "slope: the direction must not be the zero vector");
-                p.slopeDirection = glm::normalize(dir);
-                if (list.size() >= 3 && list[1].IsNumeric() && list[2].IsNumeric()) {
-                    p.slopeLow = list[1].num[0];
-                    p.slopeHigh = list[2].num[0];
-                }
+            case Kind::Slope:
+                ReadSlope(ev, r, p);
                 break;
-            }
             case Kind::Mandel:
                 p.maxIterations = ReadIterations(r);
                 break;

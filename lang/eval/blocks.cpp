@@ -239,13 +239,6 @@ Value Evaluator::BuildList(std::vector<Elem>& elems, SourceLoc loc) {
     for (Elem& el : elems) {
         if (el.isKeyword) {
             const std::string& kw = Name(el.sym);
-            if (kw == "altitude") {
-                // slope { <dir>, lo, hi altitude <dir>, lo, hi }: the altitude part is not drawn.
-                Unsupported(el.loc, "slope altitude",
-                            "'altitude' in slope { } is not supported by nsc: the slope alone "
-                            "is drawn");
-                break;
-            }
             // The modifiers of reflection { } and irid { } stay in the list as marked words
             // for the finish to read (lang/build/finish.cpp).
             if (IsListModifier(kw)) {

@@ -132,6 +132,14 @@ struct Pattern {
     /// slope { <direction> [, low, high] }: the unit direction, and the slopes mapped to 0 and 1.
     glm::dvec3 slopeDirection{0, 1, 0};
     double slopeLow = 0.0, slopeHigh = 1.0;
+    /// slope { point_at <p> [, low, high] }: slopeDirection is the point, not a direction.
+    bool slopePointAt = false;
+    /// slope { ... altitude <direction> [, low, high] }: the unit direction, the heights mapped
+    /// to 0 and 1 (a width of 0: not mapped), and the weights of the slope and the altitude
+    /// (the lengths of the two vectors given, over their sum; POV-Ray's slopeLen, altitudeLen).
+    glm::dvec3 altitudeDirection{0, 0, 0};
+    double altitudeLow = 0.0, altitudeWidth = 0.0;
+    double slopeWeight = 1.0, altitudeWeight = 0.0;
     std::shared_ptr<const Pigment> pigment;  ///< pigment_pattern's pigment
 
     // crackle: the weights of the distances to the nearest three cell nuclei, the metric's
