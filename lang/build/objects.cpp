@@ -112,6 +112,11 @@ void ReadMaterialValue(Evaluator& ev, BlockReader& r, ObjNode& node, bool isCsg)
     }
 }
 
+void SetHollow(ObjNode& node, bool hollow) {
+    node.obj.hollow = hollow;
+    for (ObjNode& c : node.children) SetHollow(c, hollow);
+}
+
 // A light's own modifier keyword (`spotlight`, `radius`, ...); false if `mod` is none.
 bool ReadLightModifier(Evaluator& ev, BlockReader& r, const std::string& mod, scene::Light& L) {
     auto shading = [&](double& field, const char* what) {
@@ -164,6 +169,14 @@ bool ReadObjectFlag(Evaluator& ev, BlockReader& r, const std::string& mod, ObjNo
         node.obj.noShadow = true;
         return true;
     }
+    if (mod == "hollow") {
+        // hollow [on|off]: fog fills the object (docs/textures.md). A CSG's hollow goes to
+        // its parts, as POV-Ray's Set_CSG_Children_Flag hands it down.
+        r.Next();
+        const bool hollow = r.PeekNumeric() ? r.NextFloat("the hollow flag") != 0.0 : true;
+        SetHollow(node, hollow);
+        return true;
+    }
     if (mod == "uv_vectors") {
         // A triangle's texture coordinates, `uv_vectors UV1, UV2, UV3`: read, not used yet.
         const SourceLoc at = r.Next().loc;
@@ -172,8 +185,8 @@ bool ReadObjectFlag(Evaluator& ev, BlockReader& r, const std::string& mod, ObjNo
         return true;
     }
     return SkipIgnored(ev, r,
-                       {"hollow", "double_illuminate", "no_image", "no_reflection", "no_radiosity",
-                        "sturm", "uv_mapping", "split_union", "cutaway_textures"});
+                       {"double_illuminate", "no_image", "no_reflection", "no_radiosity", "sturm",
+                        "uv_mapping", "split_union", "cutaway_textures"});
 }
 
 // Object modifiers, in order: each transform also moves any texture already given.

@@ -88,9 +88,13 @@ PrimaryResult Integrator::TracePrimary(const math::Ray& ray, double x, double y,
     counters.camera++;
     shapes::SurfaceHit hit;
     bool found = PrimaryHit(ray, x, y, &hit);
+    // A camera inside an object that is not hollow sees no atmosphere (POV-Ray starts the
+    // camera rays inside the objects around the camera).
+    const bool inSolid = atmosphere::HasAtmosphere(scene_) && geometry_.InsideSolid(ray.origin);
     if (!found) {
         const atmosphere::RayColor c =
-            AtmosphereOf(ray, atmosphere::kMissDepth, MissColor(ray.direction));
+            inSolid ? MissColor(ray.direction)
+                    : AtmosphereOf(ray, atmosphere::kMissDepth, MissColor(ray.direction));
         result.color = c.rgb;
         result.alpha = 1.0 - c.transmit;
         return result;
@@ -101,7 +105,7 @@ PrimaryResult Integrator::TracePrimary(const math::Ray& ray, double x, double y,
     // Level 0 is the camera ray; shading happens at level 1, as POV-Ray counts.
     if (scene_.settings.maxTraceLevel <= 0) return result;
     result.color = Shade(hit, ray, 1, 1.0, 0, counters);
-    if (atmosphere::HasAtmosphere(scene_)) {
+    if (atmosphere::HasAtmosphere(scene_) && !inSolid) {
         const atmosphere::RayColor c = AtmosphereOf(ray, hit.t, {result.color, 0.0});
         result.color = c.rgb;
         result.alpha = 1.0 - c.transmit;
@@ -141,8 +145,11 @@ Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int contin
     shapes::SurfaceHit hit;
     const shapes::RayQuery start = from ? StartingAt(*from) : shapes::RayQuery{};
     // A ray that leaves a surface against its outward normal travels inside the object, which
-    // POV-Ray's objects (not hollow by default) keep free of atmosphere.
-    const bool inside = from && glm::dot(ray.direction, from->ng) < 0.0;
+    // POV-Ray's objects keep free of atmosphere unless hollow; so does one inside another
+    // object that is not hollow (InsideSolid).
+    const bool inside = (from && glm::dot(ray.direction, from->ng) < 0.0 &&
+                         !(from->material && from->material->hollow)) ||
+                        (atmosphere::HasAtmosphere(scene_) && geometry_.InsideSolid(ray.origin));
     if (!geometry_.Intersect(ray, 0.0, math::kInfinity, &hit, false, &start)) {
         if (hitOut) *hitOut = false;
         const atmosphere::RayColor sky = MissColor(ray.direction);

@@ -113,6 +113,7 @@ const shapes::Material* SceneGeometry::AddMaterial(const scene::Object& object, 
     m->interiorTexture = object.interiorTexture;
     m->interior = object.interior;
     m->noShadow = noShadow;
+    m->hollow = object.hollow;
     materials_.push_back(std::move(m));
     return materials_.back().get();
 }
@@ -239,7 +240,9 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
     // 2. Primitives, in object order.
     for (const TopItem& item : items) {
         auto p = MakePrimitive(*item.object, item.objectIndex, item.noShadow, true, counters);
-        if (p) primitives_.push_back(std::move(p));
+        if (!p) continue;
+        if (!item.object->hollow) solids_.push_back(p.get());
+        primitives_.push_back(std::move(p));
     }
 
     // 3. The top-level BVH over bounded primitives.
@@ -479,6 +482,15 @@ math::Bounds3 SceneGeometry::WorldBounds() const {
     math::Bounds3 all;
     for (const auto& p : primitives_) all.Extend(p->WorldBounds());
     return all;
+}
+
+bool SceneGeometry::InsideSolid(const glm::dvec3& p) const {
+    for (const shapes::Primitive* prim : solids_) {
+        const math::Bounds3 b = prim->WorldBounds();
+        if (b.Finite() && !b.Contains(p)) continue;
+        if (prim->Inside(p)) return true;
+    }
+    return false;
 }
 
 bool SceneGeometry::Inside(const glm::dvec3& p) const {

@@ -147,6 +147,9 @@ class SceneGeometry {
     math::Bounds3 WorldBounds() const;
     /// True when `p` lies inside some top-level object.
     bool Inside(const glm::dvec3& p) const;
+    /// True when `p` lies inside some top-level object that is not hollow (where POV-Ray
+    /// draws no fog).
+    bool InsideSolid(const glm::dvec3& p) const;
 
   private:
     std::unique_ptr<shapes::Primitive> MakePrimitive(
@@ -157,6 +160,7 @@ class SceneGeometry {
 
     std::vector<std::unique_ptr<shapes::Material>> materials_;
     std::vector<std::unique_ptr<shapes::Primitive>> primitives_;
+    std::vector<const shapes::Primitive*> solids_;  ///< the primitives not hollow
     std::vector<const shapes::Primitive*> bounded_, unbounded_;
     accel::Bvh bvh_;
     // The bounded primitives other than the NURBS the camera method serves, for camera rays.

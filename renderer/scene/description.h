@@ -412,6 +412,9 @@ struct Object {
     std::shared_ptr<const Texture> interiorTexture;
     Interior interior{};
     bool noShadow = false;
+    /// POV-Ray's `hollow`: fog fills the object; a ray inside one that is not hollow sees
+    /// no fog (docs/textures.md).
+    bool hollow = false;
     bool inverse = false;  ///< POV-Ray's `inverse`: inside and outside swap (for CSG)
     SourceRef source{};
 };

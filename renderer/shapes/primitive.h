@@ -31,6 +31,7 @@ struct Material {
     std::shared_ptr<const scene::Texture> interiorTexture;
     scene::Interior interior{};
     bool noShadow = false;
+    bool hollow = false;  ///< fog fills it (scene::Object::hollow)
 };
 
 class Primitive;
