@@ -324,9 +324,11 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
         } else if (r.PeekValue(ValueKind::Object)) {
             Unsupported(r.Next().loc, "object pattern",
                         "the object pattern is not drawn by nsc yet and is ignored");
+            patternHere = true;  // a pattern of textures for POV-Ray: it takes warps
         } else if (r.PeekValue(ValueKind::Warp)) {
             ReadTextureWarp(*this, r, t, patternHere);
         } else if (SkipPatternWord(*this, r, ValueKind::Texture)) {
+            patternHere = true;  // a pattern nsc lacks (or its modifier): warps are POV-Ray's
         } else {
             r.Unexpected();
         }
