@@ -26,13 +26,14 @@ constexpr std::uint32_t kMaxCsgDepth = 128;
 /// why).
 constexpr double kMaxMagnitude = 1e30;
 
-/// The words reflection { } and irid { } take (`fresnel`, `falloff F`, `thickness T`, ...): a
-/// list keeps each as a string marked by kListModifierMark, which no scene string can begin
-/// with, for the finish to read (lang/build/finish.cpp).
+/// The words reflection { } and irid { } take (`fresnel`, `falloff F`, `thickness T`, ...) and
+/// slope { }'s `point_at` and `altitude`: a list keeps each as a string marked by
+/// kListModifierMark, which no scene string can begin with, for the finish (lang/build/
+/// finish.cpp) or the slope pattern (patterns.cpp) to read.
 inline constexpr const char* kListModifierMark = "\x01";
 inline bool IsListModifier(std::string_view kw) {
     return kw == "metallic" || kw == "fresnel" || kw == "falloff" || kw == "exponent" ||
-           kw == "thickness" || kw == "turbulence";
+           kw == "thickness" || kw == "turbulence" || kw == "point_at" || kw == "altitude";
 }
 
 /// \brief A cursor over an expanded block, with typed reads that report located errors.
@@ -163,9 +164,12 @@ bool SkipIgnored(Evaluator& ev, BlockReader& r, std::initializer_list<const char
 int ReadNoiseGenerator(Evaluator& ev, BlockReader& r, int lowest, const char* where);
 void TransformTexture(scene::Texture& t, const glm::dmat4& m);
 /// Puts `top` on `stack` as POV-Ray layers `texture {stack} texture {top}` (texture_maps.cpp):
-/// top first, then its layers, then the stack's. A pattern of textures is no layer: one found
-/// among the layers is warned about and kept alone (on top) or dropped (below).
+/// top first, then its layers, then the stack's. A pattern of textures is no layer: on either
+/// side it is POV-Ray's error.
 void LayerTexture(Evaluator& ev, SourceLoc at, scene::Texture& stack, const scene::Texture& top);
+/// `warp { }` in a texture (texture_maps.cpp): on the pattern of textures given in the block,
+/// or (`patternHere` false) POV-Ray's error.
+void ReadTextureWarp(Evaluator& ev, BlockReader& r, scene::Texture& t, bool patternHere);
 /// The entries of the pigment's (texture's) map that left their value out: weight 1 in an
 /// average map, else the error POV-Ray gives, at `at` (texture_maps.cpp).
 void CheckMapValues(Evaluator& ev, scene::Pigment& p, SourceLoc at);

@@ -26,8 +26,7 @@ using PatternKind = scene::Pattern::Kind;
 // clang-format off
 constexpr std::string_view kMissingPatterns[] = {
     "aoi", "average", "cells", "crackle", "cubic", "density_file", "function", "julia",
-    "magnet", "mandel", "object", "pigment_pattern", "slope", "square", "triangular",
-    "uv_mapping",
+    "magnet", "mandel", "object", "slope", "square", "triangular", "uv_mapping",
 };
 // Their modifiers, skipped with their values (warned once each).
 constexpr std::string_view kMissingModifiers[] = {
@@ -110,13 +109,23 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
     }
     // The amount may come right after the pattern part (or where it could have been).
     bool amountAllowed = true;
-    // A block pattern's list of normals (`checker normal {...} normal {...}`) is its map.
+    // A block pattern's list of normals (`checker normal {...} normal {...}`) is its map: at
+    // most one normal per block value (checker and brick two, hexagon three, square four,
+    // triangular and cubic six); when some are given, the missing ones are the #default
+    // normal (none: flat), as POV-Ray's Parse_Blend_List fills them.
     std::vector<scene::NormalMapEntry> blockNormals;
-    auto readBlockNormals = [&](PatternKind) {
+    auto readBlockNormals = [&](PatternKind kind) {
         blockNormals.clear();
-        while (r.PeekValue(ValueKind::Normal))
+        const std::size_t count = scene::DefaultColorMap(kind).size();
+        while (blockNormals.size() < count && r.PeekValue(ValueKind::Normal))
             blockNormals.push_back(
                 {static_cast<double>(blockNormals.size()), EntryNormal(r.Next().value)});
+        if (blockNormals.empty()) return;
+        const Value fill = NormalValue(
+            defaultTexture_.normal ? std::make_shared<const scene::Normal>(*defaultTexture_.normal)
+                                   : nullptr);
+        while (blockNormals.size() < count)
+            blockNormals.push_back({static_cast<double>(blockNormals.size()), EntryNormal(fill)});
     };
     // The modifier keyword `word` next, which only `owner` takes: read, or an error there.
     auto accept = [&](const char* word, NormalKind kind, const char* owner) {
@@ -152,12 +161,11 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
             hasPattern = true;
             amountAllowed = true;
         } else if (r.PeekValue(ValueKind::PigmentPattern)) {
-            // Pigments read pigment_pattern; the normal's gradient path does not evaluate it yet.
-            Unsupported(r.Next().loc, "pigment_pattern",
-                        "'pigment_pattern { ... }' is not supported by nsc in a normal and is "
-                        "ignored");
-            skipped = true;
-            amountAllowed = true;
+            // pigment_pattern { P }: the generic normal of P's greyscale.
+            ReadPatternPart(*this, r, n.pattern, nullptr);
+            n.kind = NormalKind::Pattern;
+            n.normalMap.clear();
+            hasPattern = amountAllowed = true;
         } else if (r.AcceptKeyword("quilted")) {
             n.kind = NormalKind::Quilted;
             n.control0 = n.control1 = 1.0;
