@@ -121,6 +121,7 @@ target_compile_options(nsc_patterns PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-
 
 # The renderer proper: geometry, NURBS kernel, acceleration, intersection methods, shading.
 add_library(nsc_render STATIC
+            math/polynomial_roots.cpp
             math/roots.cpp
             math/transform.cpp
             shapes/box.cpp

@@ -48,6 +48,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/image/image_io_test.cpp
     ${NSC_ROOT}/renderer/image/image_read_test.cpp
     ${NSC_ROOT}/renderer/math/math_test.cpp
+    ${NSC_ROOT}/renderer/math/polynomial_roots_test.cpp
     ${NSC_ROOT}/renderer/methods/bezier_clip_test.cpp
     ${NSC_ROOT}/renderer/methods/clip_method_test.cpp
     ${NSC_ROOT}/renderer/methods/martin_method_test.cpp
