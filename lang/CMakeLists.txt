@@ -9,6 +9,7 @@ add_library(nsc_lang STATIC
             build/camera.cpp
             build/geometry_limits.cpp
             build/nurbs_builder.cpp
+            build/poly_builder.cpp
             build/objects.cpp
             build/normals.cpp
             build/patterns.cpp

@@ -131,6 +131,7 @@ add_library(nsc_render STATIC
             shapes/mesh.cpp
             shapes/nurbs_primitive.cpp
             shapes/plane.cpp
+            shapes/poly.cpp
             shapes/quadric.cpp
             shapes/shape.cpp
             shapes/shape_factory.cpp

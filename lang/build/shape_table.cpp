@@ -338,6 +338,8 @@ struct BoxOf {
         return b;
     }
     Box operator()(const scene::Csg&) const { return Box{}; }
+    // Unbounded as the quadric: only the transform is checked.
+    Box operator()(const scene::Poly&) const { return Box{}; }
 
     static Box Around(glm::dvec3 a, double ra, glm::dvec3 b, double rb) {
         Box box;
@@ -433,6 +435,12 @@ struct Describe {
         Is(kOps[static_cast<int>(s.op)], {{"children", s.children.size()}});
     }
 
+    void operator()(const scene::Poly& s) const {
+        Is("poly", {{"order", static_cast<std::size_t>(s.order)},
+                    {"coefficients", &s.coefficients},
+                    {"sturm", s.sturm}});
+    }
+
     void Is(std::string_view name, std::initializer_list<ShapeField> list) const {
         keyword = name;
         if (fields) fields->assign(list.begin(), list.end());
@@ -449,13 +457,15 @@ constexpr ShapeKind kShapeKinds[] = {
     {"triangle", BuildTriangle}, {"smooth_triangle", BuildSmoothTriangle},
     {"mesh", BuildMesh},         {"bicubic_patch", BuildBicubic},
     {"nurbs_patch", BuildNurbs}, {"text", BuildText},
+    {"poly", BuildPoly},         {"cubic", BuildCubic},
+    {"quartic", BuildQuartic},
 };
 
 // POV-Ray 3.7's shapes that nsc does not build yet.
 constexpr std::string_view kUnsupportedShapes[] = {
-    "mesh2",          "sor",        "prism",        "blob",  "isosurface", "height_field",
-    "superellipsoid", "polygon",    "disc",         "cubic", "quartic",    "poly",
-    "julia_fractal",  "parametric", "sphere_sweep", "ovus",  "lemon",
+    "mesh2",          "sor",     "prism", "blob",          "isosurface", "height_field",
+    "superellipsoid", "polygon", "disc",  "julia_fractal", "parametric", "sphere_sweep",
+    "ovus",           "lemon",
 };
 
 }  // namespace

@@ -51,8 +51,12 @@ struct ShapeField {
 std::string_view ShapeKeyword(const scene::Shape& shape);
 std::vector<ShapeField> ShapeFields(const scene::Shape& shape);
 
-// Builders with files of their own (nurbs_builder.cpp).
+// Builders with files of their own: nurbs_builder.cpp,
 scene::Shape BuildNurbs(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildBicubic(Evaluator& ev, BlockReader& r, SourceLoc loc);
+// poly_builder.cpp: poly, cubic and quartic.
+scene::Shape BuildPoly(Evaluator& ev, BlockReader& r, SourceLoc loc);
+scene::Shape BuildCubic(Evaluator& ev, BlockReader& r, SourceLoc loc);
+scene::Shape BuildQuartic(Evaluator& ev, BlockReader& r, SourceLoc loc);
 
 }  // namespace nsc::lang

@@ -337,6 +337,15 @@ struct Lathe {
     std::vector<glm::dvec2> points;
     bool sturm = false;  ///< accepted; nsc's root isolation needs no Sturm sequences
 };
+/// POV-Ray's poly (cubic is order 3, quartic order 4): sum of c x^i y^j z^k = 0 over
+/// i + j + k <= order, the (order+1)(order+2)(order+3)/6 coefficients in POV-Ray's term order
+/// (i from order down to 0, then j from order - i down, then k from order - i - j down);
+/// unbounded, inside where the polynomial is below 1e-4.
+struct Poly {
+    int order = 4;
+    std::vector<double> coefficients;
+    bool sturm = false;
+};
 struct Triangle {
     glm::dvec3 p[3];
 };
@@ -399,7 +408,7 @@ struct Csg {
 };
 
 using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Lathe, Triangle,
-                           SmoothTriangle, Mesh, NurbsPatch, Text, Csg>;
+                           SmoothTriangle, Mesh, NurbsPatch, Text, Csg, Poly>;
 
 /// \brief One object: its geometry, where it is, what it looks like.
 struct Object {

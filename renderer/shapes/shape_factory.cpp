@@ -7,6 +7,7 @@
 #include "renderer/shapes/lathe.h"
 #include "renderer/shapes/mesh.h"
 #include "renderer/shapes/plane.h"
+#include "renderer/shapes/poly.h"
 #include "renderer/shapes/quadric.h"
 #include "renderer/shapes/sphere.h"
 #include "renderer/shapes/text.h"
@@ -42,6 +43,7 @@ struct ShapeFactory {
     std::unique_ptr<Shape> operator()(const scene::NurbsPatch&) const { return nullptr; }
     std::unique_ptr<Shape> operator()(const scene::Text& s) const { return TextShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::Csg&) const { return nullptr; }
+    std::unique_ptr<Shape> operator()(const scene::Poly& s) const { return PolyShape::Create(s); }
 };
 
 }  // namespace
