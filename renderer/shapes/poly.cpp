@@ -109,7 +109,9 @@ int PolyShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int
         if (!(t > tMin && t < tMax)) continue;
         glm::dvec3 g = Gradient(o + roots[r] * d);
         // Where the gradient vanishes (a singular point) POV-Ray's normal is +x.
-        if (!(glm::dot(g, g) > 0.0)) g = glm::dvec3(1, 0, 0);
+        // Far out with large coefficients it may overflow: its direction is then lost too.
+        const double g2 = glm::dot(g, g);
+        if (!(g2 > 0.0) || !std::isfinite(g2)) g = glm::dvec3(1, 0, 0);
         PushHit(out, n, maxHits, t, g);
     }
     return n;
