@@ -124,6 +124,7 @@ target_compile_options(nsc_patterns PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-
 
 # The renderer proper: geometry, NURBS kernel, acceleration, intersection methods, shading.
 add_library(nsc_render STATIC
+            math/polynomial_roots.cpp
             math/roots.cpp
             math/transform.cpp
             shapes/box.cpp
@@ -133,6 +134,7 @@ add_library(nsc_render STATIC
             shapes/mesh.cpp
             shapes/nurbs_primitive.cpp
             shapes/plane.cpp
+            shapes/poly.cpp
             shapes/quadric.cpp
             shapes/shape.cpp
             shapes/shape_factory.cpp
