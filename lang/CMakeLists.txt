@@ -17,7 +17,9 @@ add_library(nsc_lang STATIC
             build/textures.cpp
             build/texture_maps.cpp
             build/finish.cpp
+            build/density_file.cpp
             build/image_maps.cpp
+            build/object_pattern.cpp
             build/transforms.cpp
             build/warps.cpp
             diagnostics.cpp

@@ -154,8 +154,9 @@ struct Writer {
         // The normal, when there is one: its kind (or pattern), amount and map sizes.
         std::string normal;
         if (const auto& nm = o.texture.normal) {
-            static constexpr const char* kKinds[] = {"pattern", "bumps",    "dents",   "ripples",
-                                                     "waves",   "wrinkles", "quilted", "facets"};
+            static constexpr const char* kKinds[] = {"pattern", "bumps",  "dents",
+                                                     "ripples", "waves",  "wrinkles",
+                                                     "quilted", "facets", "bump_map"};
             std::string kind = kKinds[static_cast<int>(nm->kind)];
             if (nm->kind == scene::Normal::Kind::Pattern)
                 for (const scene::PatternName& n : scene::kPatternNames)

@@ -84,6 +84,7 @@ add_library(nsc_patterns STATIC
             texture/patterns/crackle.cpp
             texture/patterns/cubic.cpp
             texture/patterns/cylindrical.cpp
+            texture/patterns/density_file.cpp
             texture/patterns/dents.cpp
             texture/patterns/gradient.cpp
             texture/patterns/granite.cpp
@@ -94,6 +95,7 @@ add_library(nsc_patterns STATIC
             texture/patterns/mandel.cpp
             texture/patterns/marble.cpp
             texture/patterns/noise_patterns.cpp
+            texture/patterns/object.cpp
             texture/patterns/onion.cpp
             texture/patterns/planar.cpp
             texture/patterns/quilted.cpp
@@ -138,6 +140,7 @@ add_library(nsc_render STATIC
             shapes/torus.cpp
             shapes/triangle.cpp
             texture/normal.cpp
+            texture/normals/bump_map.cpp
             texture/normals/bumps.cpp
             texture/normals/dents.cpp
             texture/normals/facets.cpp
@@ -148,6 +151,7 @@ add_library(nsc_render STATIC
             texture/normals/wrinkles.cpp
             texture/pattern.cpp
             texture/image_map.cpp
+            texture/material_map.cpp
             texture/uv_mapping.cpp
             texture/patterns/checker.cpp
             accel/bvh.cpp

@@ -191,6 +191,8 @@ bool ReadWarp(BlockReader& r, scene::Pattern& p, glm::dmat4& headFromPoint);
 /// the pattern: POV-Ray's function pattern of x, y, z (lang/build/patterns.cpp). False when
 /// the next element is no function.
 bool ReadFunctionPattern(Evaluator& ev, BlockReader& r, scene::Pattern& p);
+/// `df3 "FILE"` after density_file: the file's voxels (density_file.cpp), or an error there.
+std::shared_ptr<const scene::DensityFile> ReadDensityFile(Evaluator& ev, BlockReader& r);
 void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture);
 void PropagateTexture(ObjNode& node);
 glm::dmat4 PovRotation(glm::dvec3 degrees);

@@ -51,6 +51,7 @@ std::string FormatOfExtension(const std::string& name) {
 Value Evaluator::BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLoc loc) {
     const std::string& kw = Name(keyword);
     const bool isMap = kw == "image_map", isPattern = kw == "image_pattern";
+    const bool isMaterial = kw == "material_map";
     BlockReader r(*this, elems, loc, kw.c_str());
 
     // The file: an optional format keyword, then its name.
@@ -94,8 +95,8 @@ Value Evaluator::BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLo
         Fail(nameAt, message);
     }
 
-    // Decoding: image_map decodes as the file says (POV-Ray's GammaCorrect); image_pattern
-    // and bump_map take the values as they are, unless `gamma` is given.
+    // Decoding: image_map decodes as the file says (POV-Ray's GammaCorrect); image_pattern,
+    // bump_map and material_map take the values as they are, unless `gamma` is given.
     scene::ImageGamma gamma;
     gamma.kind = isMap ? scene::ImageGamma::Kind::FileDefault : scene::ImageGamma::Kind::None;
     int premultiplied = -1;
@@ -125,11 +126,22 @@ Value Evaluator::BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLo
             Fail(at, kw + ": " + what + " is not finite");
         return std::pair{at, v};
     };
-    double bumpSize = 0.0;  // read and checked; the normal it scales is not drawn
+    double bumpSize = 0.0;
+    bool hasBumpSize = false;
     bool perIndex = false;
+    std::vector<scene::TextureMapEntry> materials;  ///< material_map's textures
     while (!r.AtEnd()) {
         const SourceLoc at = r.HereLoc();
-        if (r.AcceptKeyword("once")) {
+        if (isMaterial && r.PeekValue(ValueKind::Texture)) {
+            materials.push_back(
+                {static_cast<double>(materials.size()),
+                 std::get<std::shared_ptr<const scene::Texture>>(r.Next().value.ref)});
+            if (materials.size() > scene::kMaxColorMapEntries)
+                Fail(at, "material_map: more than " + std::to_string(scene::kMaxColorMapEntries) +
+                             " textures");
+        } else if (isMaterial && !materials.empty()) {
+            Fail(at, "material_map: its options come before its textures (as POV-Ray reads it)");
+        } else if (r.AcceptKeyword("once")) {
             map.once = true;
         } else if (r.AcceptKeyword("interpolate")) {
             const SourceLoc vat = r.HereLoc();
@@ -146,14 +158,15 @@ Value Evaluator::BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLo
                 Fail(vat,
                      "image_map: map_type is 0 (planar), 1 (spherical), 2 (cylindrical) "
                      "or 5 (torus) (POV-Ray: \"Invalid map_type value.\")");
-        } else if (r.AcceptKeyword("use_color") || r.AcceptKeyword("use_colour")) {
+        } else if (!isMaterial && (r.AcceptKeyword("use_color") || r.AcceptKeyword("use_colour"))) {
             map.use = scene::ImageMap::Use::Color;
-        } else if (r.AcceptKeyword("use_index")) {
+        } else if (!isMaterial && r.AcceptKeyword("use_index")) {
             map.use = scene::ImageMap::Use::Index;
         } else if (isPattern && r.AcceptKeyword("use_alpha")) {
             map.use = scene::ImageMap::Use::Alpha;
         } else if (!isMap && !isPattern && r.AcceptKeyword("bump_size")) {
             bumpSize = r.NextFloat("the bump_size value");
+            hasBumpSize = true;
         } else if (r.AcceptKeyword("repeat")) {
             const auto [vat, v] = readUv("the repeat vector");
             if (v.x <= 0.0 || v.y <= 0.0)
@@ -218,11 +231,32 @@ Value Evaluator::BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLo
     }
     map.file = file;
 
+    if (isMaterial) {
+        // A pattern of textures the image picks from (renderer/texture/material_map.h).
+        if (materials.empty())
+            Fail(loc, "material_map: no textures (POV-Ray: \"texture expected\")");
+        scene::Texture t;
+        t.textureMap = std::move(materials);
+        t.materialMap = std::make_shared<const scene::ImageMap>(map);
+        Value v;
+        v.kind = ValueKind::Texture;
+        v.ref = std::make_shared<const scene::Texture>(std::move(t));
+        return v;
+    }
     if (!isMap && !isPattern) {
-        (void)bumpSize;
-        Unsupported(loc, "bump_map",
-                    "bump_map: the image is read, but the normal it makes is not drawn by nsc yet");
-        return Value{};
+        // A normal whose pattern is the image; normal { } takes it (BuildNormal), keeping its
+        // own amount unless bump_size was given here. n = 1 marks the block's value (a
+        // declared normal has n = 0), num[0] whether bump_size was given.
+        scene::Normal n;
+        n.kind = scene::Normal::Kind::BumpMap;
+        n.image = map;
+        n.amount = static_cast<double>(static_cast<float>(bumpSize));
+        Value v;
+        v.kind = ValueKind::Normal;
+        v.n = 1;
+        v.num[0] = hasBumpSize ? 1.0 : 0.0;
+        v.ref = std::make_shared<const scene::Normal>(std::move(n));
+        return v;
     }
     scene::Pigment p;
     p.kind = isMap ? scene::Pigment::Kind::ImageMap : scene::Pigment::Kind::ImagePattern;

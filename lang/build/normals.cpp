@@ -25,7 +25,7 @@ using PatternKind = scene::Pattern::Kind;
 // A table, kept dense.
 // clang-format off
 constexpr std::string_view kMissingPatterns[] = {
-    "aoi", "average", "cells", "crackle", "cubic", "density_file", "function", "julia",
+    "aoi", "average", "cells", "crackle", "cubic", "function", "julia",
     "magnet", "mandel", "object", "pavement", "pigment_pattern", "slope", "square", "tiling",
     "triangular", "uv_mapping",
 };
@@ -33,7 +33,7 @@ constexpr std::string_view kMissingPatterns[] = {
 constexpr std::string_view kMissingModifiers[] = {
     "form", "offset", "solid", "repeat", "exponent", "exterior", "interior", "warp",
     "number_of_sides", "number_of_tiles", "pattern", "max_iteration", "precision", "slice",
-    "df3", "interpolate", "use_alpha", "use_color", "use_colour", "use_index",
+    "interpolate", "use_alpha", "use_color", "use_colour", "use_index",
 };
 // clang-format on
 
@@ -80,6 +80,12 @@ std::shared_ptr<const scene::Normal> EntryNormal(const Value& v) {
     return std::make_shared<const scene::Normal>(flat);
 }
 
+// The value of a bump_map { } block (image_maps.cpp marks it), not a declared normal.
+bool IsBumpMapBlock(const Value& v) {
+    return v.kind == ValueKind::Normal && v.n == 1 && NormalPtr(v) &&
+           NormalPtr(v)->kind == NormalKind::BumpMap;
+}
+
 Value NormalValue(std::shared_ptr<const scene::Normal> normal) {
     Value v;
     v.kind = ValueKind::Normal;
@@ -100,7 +106,7 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
                                                : scene::Normal{};
     bool hasPattern = defaultTexture_.normal.has_value();
     bool skipped = droppedBlock;  ///< something nsc does not draw was dropped (and warned)
-    if (r.PeekValue(ValueKind::Normal)) {
+    if (r.PeekValue(ValueKind::Normal) && !IsBumpMapBlock(r.Peek().value)) {
         if (const auto& declared = NormalPtr(r.Next().value)) {
             n = *declared;
             hasPattern = true;
@@ -135,6 +141,15 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
             n.amount = Single(r.NextFloat("the bump size"));
         } else if (ReadTransform(*this, r, m)) {
             n.patternFromWorld = n.patternFromWorld * glm::inverse(m);
+        } else if (r.PeekValue(ValueKind::Normal) && IsBumpMapBlock(r.Peek().value)) {
+            // bump_map { }: the image is the pattern; its bump_size, if given, the amount.
+            const Value& v = r.Next().value;
+            const scene::Normal& bump = *NormalPtr(v);
+            n.kind = NormalKind::BumpMap;
+            n.image = bump.image;
+            if (v.num[0] != 0.0) n.amount = bump.amount;
+            n.normalMap.clear();
+            hasPattern = amountAllowed = true;
         } else if (ReadFunctionPattern(*this, r, n.pattern)) {
             // `function { F(x, y, z) }`: its value's gradient tilts the normal.
             n.kind = NormalKind::Pattern;

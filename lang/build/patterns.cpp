@@ -173,6 +173,10 @@ bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
                 }
                 break;
             }
+            case Kind::DensityFile:
+                p.densityFile = ReadDensityFile(ev, r);
+                p.densityInterpolate = 0;
+                break;
             case Kind::Mandel:
                 p.maxIterations = ReadIterations(r);
                 break;
@@ -208,6 +212,18 @@ bool ReadPatternPart(Evaluator& ev, BlockReader& r, scene::Pattern& p,
         p = scene::Pattern{};
         p.kind = Kind::PigmentPattern;
         p.pigment = std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
+        return true;
+    }
+    if (r.PeekValue(ValueKind::Pigment) && r.Peek().value.n == 2) {
+        // object { O }: the object pattern (object_pattern.cpp), its colours aside.
+        const auto& pigment = *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
+        p = scene::Pattern{};
+        p.kind = Kind::Object;
+        p.object = pigment.pattern.object;
+        return true;
+    }
+    if (p.kind == Kind::DensityFile && r.AcceptKeyword("interpolate")) {
+        p.densityInterpolate = static_cast<int>(r.NextFloat("the density_file interpolate value"));
         return true;
     }
     if (ReadCellAndFractalModifier(ev, r, p)) return true;
@@ -284,7 +300,9 @@ scene::Pattern Evaluator::BuildPattern(std::vector<Elem>& elems, SourceLoc loc,
             glm::dmat4 head = glm::inverse(pointFromPattern);
             ReadWarp(r, p, head);
             pointFromPattern = glm::dmat4(1.0);
-        } else if (PeekPatternName(*this, r)) {
+        } else if (PeekPatternName(*this, r) ||
+                   (r.PeekValue(ValueKind::Pigment) && r.Peek().value.n == 2)) {
+            // A pattern keyword, or object { O } (the object pattern).
             ReadPatternPart(*this, r, p, nullptr);
             named = true;
         } else if (ReadPatternPart(*this, r, p, nullptr)) {

@@ -24,13 +24,13 @@ namespace {
 constexpr std::string_view kPatternWords[] = {
     // patterns
     "agate", "average", "boxed", "bozo", "brick", "bumps", "cells", "crackle", "cubic",
-    "cylindrical", "density_file", "dents", "facets", "gradient", "granite", "hexagon", "julia",
+    "cylindrical", "dents", "facets", "gradient", "granite", "hexagon", "julia",
     "leopard", "magnet", "mandel", "marble", "onion", "pavement", "planar", "quilted", "radial",
     "ripples", "spherical", "spiral1", "spiral2", "spotted", "square", "tiling", "triangular",
     "waves", "wood", "wrinkles",
     // their modifiers
     "accuracy", "agate_turb", "altitude", "brick_size", "bump_size", "control0", "control1",
-    "coords", "cubic_wave", "df3", "exponent", "exterior", "form", "frequency", "interior",
+    "coords", "cubic_wave", "exponent", "exterior", "form", "frequency", "interior",
     "interpolate", "lambda", "magnet", "map_type", "max_iteration", "metric", "mortar",
     "no_bump_scale", "noise_generator", "number_of_sides", "number_of_tiles", "octaves", "offset",
     "omega", "once", "pattern", "phase", "poly_wave", "precision", "quaternion", "quick_color",
@@ -153,6 +153,10 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
             checkerAsPattern();
             ReadWarp(r, p.pattern, p.patternFromWorld);
         } else if (r.PeekValue(ValueKind::ColorMap)) {
+            if (p.kind == scene::Pigment::Kind::Pattern && p.pattern.kind == PatternKind::Object)
+                Fail(r.Peek().loc,
+                     "pigment: the object pattern takes its two colours in its block, not a "
+                     "color_map (POV-Ray: \"Cannot use color_map with this pattern type.\")");
             checkerAsPattern();
             p.colorMap = *std::get<std::shared_ptr<const std::vector<scene::ColorMapEntry>>>(
                 r.Next().value.ref);
@@ -168,6 +172,14 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
             // pigment_pattern { P }: the pattern is P's greyscale.
             ReadPatternPart(*this, r, p.pattern, nullptr);
             p.kind = scene::Pigment::Kind::Pattern;
+        } else if (r.PeekValue(ValueKind::Pigment) && r.Peek().value.n == 2) {
+            // object { O c1, c2 } after a modifier: the object pattern with its list.
+            const auto& op = *std::get<std::shared_ptr<const scene::Pigment>>(r.Next().value.ref);
+            p.kind = scene::Pigment::Kind::Pattern;
+            p.pattern.kind = op.pattern.kind;
+            p.pattern.object = op.pattern.object;
+            p.colorMap = op.colorMap;
+            p.pigmentMap = op.pigmentMap;
         } else if (ReadPatternPart(*this, r, p.pattern, nullptr)) {
             checkerAsPattern();
         } else if (r.PeekValue(ValueKind::Pigment) && IsImagePigment(r.Peek().value)) {
@@ -182,10 +194,6 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
         } else if (r.PeekNumeric()) {
             p.kind = scene::Pigment::Kind::Solid;
             p.color1 = r.NextColor("the pigment colour");
-        } else if (r.PeekValue(ValueKind::Object)) {
-            // The object pattern: `object { OBJECT pigment {...}, pigment {...} }`.
-            Unsupported(r.Next().loc, "object pattern",
-                        "the object pattern is not drawn by nsc yet and is ignored");
         } else if (r.AcceptKeyword("average")) {
             // average pigment_map { [w P] ... }: the entries' weighted mean.
             p.kind = scene::Pigment::Kind::Pattern;

@@ -19,7 +19,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "subsurface",
         "mm_per_unit",
         "density_map",
-        "material_map",
         "density",
         "tiles",
         "tiling",
@@ -71,7 +70,8 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "sky_sphere"                        ? BlockClass::SkySphere
         : kw == "fog"                               ? BlockClass::Fog
         : kw == "rainbow"                           ? BlockClass::Rainbow
-        : kw == "image_map" || kw == "image_pattern" || kw == "bump_map" ? BlockClass::ImageBlock
+        : kw == "image_map" || kw == "image_pattern" || kw == "bump_map" || kw == "material_map"
+            ? BlockClass::ImageBlock
         : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection" ||
            kw == "slope" || kw == "irid")
             ? BlockClass::List
@@ -134,6 +134,11 @@ Value Evaluator::EvalBlock(const Item& block) {
         Expand(block.body, &elems);
     }
     if (normalMapEntry) return BuildNormalMapEntry(elems, block.loc);
+    // object { O c1, c2 } right inside a pigment (or a pattern) is the object pattern.
+    if (c == BlockClass::Object &&
+        (entryOf == BlockClass::Pigment || entryOf == BlockClass::PigmentPattern) &&
+        Name(keyword) == "object")
+        return BuildObjectPattern(elems, block.loc);
     switch (c) {
         case BlockClass::Pigment:
             return BuildPigment(elems, block.loc);
@@ -164,13 +169,11 @@ Value Evaluator::EvalBlock(const Item& block) {
         case BlockClass::Finish:
             return BuildFinish(elems, block.loc);
         case BlockClass::Normal: {
-            // A block nsc ignores inside (bump_map { }, whose image is read but whose normal is
-            // not drawn: warned) may have been its pattern.
+            // A block nsc ignores inside (warned) may have been its pattern.
             bool dropped = false;
             for (const ItemPtr& item : block.body)
                 if (item && item->kind == Item::Kind::Block &&
-                    (ClassifyBlock(item->sym) == BlockClass::Ignored ||
-                     Name(item->sym) == "bump_map"))
+                    ClassifyBlock(item->sym) == BlockClass::Ignored)
                     dropped = true;
             return BuildNormal(elems, block.loc, dropped);
         }

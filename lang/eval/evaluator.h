@@ -183,9 +183,12 @@ class Evaluator {
     Value BuildFog(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildRainbow(std::vector<Elem>& elems, SourceLoc loc);
     void AddAtmosphere(const Elem& el);
-    /// image_map { }, image_pattern { }, bump_map { } (image_maps.cpp): a pigment of the
-    /// image (bump_map: the image is found and checked, the normal is not drawn).
+    /// image_map { }, image_pattern { }, bump_map { }, material_map { } (image_maps.cpp): a
+    /// pigment of the image; bump_map a normal (marked n = 1), material_map a texture.
     Value BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLoc loc);
+    /// object { O c1, c2 } in a pigment or pattern (object_pattern.cpp): a pigment of the object
+    /// pattern, marked n = 2 (ObjectPatternPigment).
+    Value BuildObjectPattern(std::vector<Elem>& elems, SourceLoc loc);
     /// #default: the texture, pigment or finish later textures and objects start from.
     void RunDefault(const Item& item);
     // ---- #fopen, #fclose, #read, #write (file_directives.cpp) ----
@@ -284,7 +287,8 @@ class Evaluator {
     void CheckStack(SourceLoc loc, const char* what, std::size_t depth);
     std::optional<FileAccess> files_;    ///< set by the first RunFile, from the scene's folder
     std::optional<WriteAccess> writes_;  ///< likewise: the folders #fopen may write
-    std::unique_ptr<scene::SceneQueries> queries_;  ///< made at the first trace() and the like
+    /// Made at the first trace() and the like; shared with the object patterns that ask it.
+    std::shared_ptr<scene::SceneQueries> queries_;
     /// Objects already handed to queries_, kept alive so that their address stays theirs.
     std::unordered_map<const ObjNode*,
                        std::pair<std::shared_ptr<const ObjNode>, scene::SceneQueries::Handle>>

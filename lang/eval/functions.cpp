@@ -37,7 +37,16 @@ std::shared_ptr<const scene::FunctionProgram> Evaluator::PatternFunction(const I
                                                                          const std::string& name) {
     using Op = scene::FunctionProgram::Op;
     std::vector<Elem> elems;
-    Expand(block.body, &elems);
+    {
+        // Its blocks are a pattern's (an `object { }` there is the object pattern).
+        struct Restore {
+            BlockClass& of;
+            BlockClass value;
+            ~Restore() { of = value; }
+        } restore{mapEntryOf_, mapEntryOf_};
+        mapEntryOf_ = BlockClass::PigmentPattern;
+        Expand(block.body, &elems);
+    }
     std::string unevaluated;
     scene::Pattern pattern = BuildPattern(elems, block.loc, &unevaluated);
     auto program = std::make_shared<scene::FunctionProgram>();

@@ -5,6 +5,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "renderer/texture/blend_map.h"
+#include "renderer/texture/material_map.h"
 #include "renderer/texture/pattern_value.h"
 
 namespace nsc::render {
@@ -24,6 +25,10 @@ std::vector<WeightedTexture> TextureMapEntries(const scene::Texture& t,
         if (total == 0.0) return out;
         for (const scene::TextureMapEntry& e : map)
             out.push_back({e.texture.get(), static_cast<float>(e.value) / total});
+        return out;
+    }
+    if (t.materialMap) {
+        out.push_back({&texture::MaterialMapEntry(t, p), 1.0});
         return out;
     }
     const double value = texture::PatternValueAt(t.pattern, p, at);

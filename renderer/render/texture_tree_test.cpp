@@ -109,3 +109,39 @@ TEST_CASE("A texture_map gives its entries with the pattern's weights") {
     CHECK(w[1].weight == Approx(0.75));
     CHECK(render::ShadowFilter(t, at).x == Approx(0.75));
 }
+
+TEST_CASE("A material_map picks the texture its image's red names, as POV-Ray walks them") {
+    // A 3 x 1 image of red codes 0, 3, 4 (over 255) and three textures: 3 is not above the
+    // count, so POV-Ray walks to the end of its list (the last); 4 is, so it is 4 mod 3.
+    auto px = std::make_shared<scene::ImagePixels>();
+    px->width = 3;
+    px->height = 1;
+    for (float code : {0.0f, 3.0f, 4.0f}) px->rgba.insert(px->rgba.end(), {code / 255.0f, 0, 0, 1});
+    auto file = std::make_shared<scene::ImageFile>();
+    file->pixels = px;
+    auto map = std::make_shared<scene::ImageMap>();
+    map->file = file;
+    scene::Texture t;
+    t.materialMap = map;
+    std::vector<std::shared_ptr<scene::Texture>> entries;
+    for (int i = 0; i < 3; ++i) {
+        entries.push_back(std::make_shared<scene::Texture>());
+        t.textureMap.push_back({static_cast<double>(i), entries.back()});
+    }
+    auto pick = [&](double x) {
+        texture::TexturePoint at;
+        at.world = {x, 0.5, 0};
+        texture::TexturePoint entryPoint;
+        const std::vector<render::WeightedTexture> w =
+            render::TextureMapEntries(t, at, &entryPoint);
+        REQUIRE(w.size() == 1);
+        CHECK(w[0].weight == 1.0);
+        return w[0].texture;
+    };
+    CHECK(pick(0.1) == entries[0].get());
+    CHECK(pick(0.5) == entries[2].get());  // 3 of 3: the last
+    CHECK(pick(0.9) == entries[1].get());  // 4 mod 3
+    // `once`: off the image, the first.
+    map->once = true;
+    CHECK(pick(1.5) == entries[0].get());
+}

@@ -98,6 +98,7 @@ inline std::span<const ColorMapEntry> DefaultColorMap(Pattern::Kind kind) {
         case Pattern::Kind::Hexagon:
             return kHexagonMap;
         case Pattern::Kind::Checker:
+        case Pattern::Kind::Object:  // 0 outside blue, 1 inside green, as checker's
             return std::span<const ColorMapEntry>(kHexagonMap, 2);  // POV-Ray's Check_Default_Map
         case Pattern::Kind::Square:
             return std::span<const ColorMapEntry>(kSixBlockMap, 4);
@@ -237,7 +238,8 @@ struct NormalMapEntry {
 struct Normal {
     /// Pattern: the generic path through `pattern`'s value; the others are POV-Ray's special
     /// normals (Bumps ... Wrinkles also set `pattern` to their value pattern, for normal_map).
-    enum class Kind { Pattern, Bumps, Dents, Ripples, Waves, Wrinkles, Quilted, Facets };
+    /// BumpMap: `bump_map { }`, the image's grey as heights (`image`).
+    enum class Kind { Pattern, Bumps, Dents, Ripples, Waves, Wrinkles, Quilted, Facets, BumpMap };
     Kind kind = Kind::Pattern;
     /// Its patternFromPoint stays the identity: every transform is in patternFromWorld.
     Pattern pattern{};
@@ -248,6 +250,7 @@ struct Normal {
     double facetsSize = 0.1, facetsCoords = 0.0, facetsMetric = 2.0;
     std::vector<SlopeMapEntry> slopeMap;    ///< empty: the value itself
     std::vector<NormalMapEntry> normalMap;  ///< empty: no normal_map
+    ImageMap image{};                       ///< BumpMap: the image and its mapping
     /// Maps the space the normal is asked about in (world space; for a normal_map entry, its
     /// parent's pattern space) to pattern space.
     glm::dmat4 patternFromWorld{1.0};
@@ -279,6 +282,10 @@ struct Texture {
     glm::dmat4 patternFromWorld{1.0};
     /// With textureMap: `average`, the entries' weighted mean (their values are the weights).
     bool average = false;
+    /// With textureMap: material_map { }, the entry the image picks at the point (its red
+    /// times 255: above the number of entries modulo it, equal to it the last; entry 0 off
+    /// the image; renderer/texture/material_map.h). Null: none.
+    std::shared_ptr<const ImageMap> materialMap;
 };
 
 struct Interior {

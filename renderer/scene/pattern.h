@@ -7,6 +7,8 @@
 // turbulence is its numbers, the wave shape is an enum; the evaluator keeps no state.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 
 #include <glm/mat4x4.hpp>
@@ -21,6 +23,25 @@ namespace nsc::scene {
 struct Pigment;  // description.h: pigment_pattern holds one
 
 struct FunctionProgram;  // function.h
+
+/// \brief The object of the object pattern (`pigment { object { O c1, c2 } }`): what answers
+/// whether a point is inside it. The language hands the object to the renderer through the
+/// scene queries (queries.h) once and keeps the answer here; it is thread-safe once the scene
+/// is read. Without one (a program with no renderer) every point is outside.
+struct PatternObject {
+    std::function<bool(const glm::dvec3&)> inside;
+};
+
+/// \brief A density_file's voxels (POV-Ray's df3): sizes, then the raw values, x fastest,
+/// each of `bytes` (1, 2 or 4) big-endian bytes in the file; the value is raw / (2^(8 bytes) - 1).
+struct DensityFile {
+    int sizeX = 0, sizeY = 0, sizeZ = 0;
+    int bytes = 1;
+    std::vector<std::uint32_t> voxels;
+    std::uint32_t At(int x, int y, int z) const {
+        return voxels[(static_cast<std::size_t>(z) * sizeY + y) * sizeX + x];
+    }
+};
 
 /// \brief One of POV-Ray's warps (`warp { ... }`), or a transform between two of them: what a
 /// pattern does to its point before it computes its value (renderer/texture/warps/).
@@ -119,6 +140,11 @@ struct Pattern {
         /// pigment_pattern { }: the greyscale of `pigment` at the point
         /// (texture::PatternValueAt); 0 in functions, which have no pigments.
         PigmentPattern,
+        /// object { O }: 1 inside the object, 0 outside (`object`).
+        Object,
+        /// density_file df3 "F": the voxels of `densityFile`, interpolated (0 none, 1
+        /// trilinear, 2 tricubic).
+        DensityFile,
     };
     /// How the value is shaped after the pattern computes it (POV-Ray's wave types).
     enum class Wave { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
@@ -140,6 +166,10 @@ struct Pattern {
     double crackleMetric = 2.0;
     double crackleOffset = 0.0;
     bool crackleSolid = false;
+
+    std::shared_ptr<const PatternObject> object;     ///< Object
+    std::shared_ptr<const DensityFile> densityFile;  ///< DensityFile
+    int densityInterpolate = 0;                      ///< DensityFile: 0, 1 or 2
 
     /// Function: the compiled function of x, y, z (renderer/function/vm.h runs it).
     std::shared_ptr<const FunctionProgram> function;
@@ -206,6 +236,7 @@ inline constexpr PatternName kPatternNames[] = {
     {Pattern::Kind::Waves, "waves"}, {Pattern::Kind::Wood, "wood"},
     {Pattern::Kind::Wrinkles, "wrinkles"},
     {Pattern::Kind::Aoi, "aoi"}, {Pattern::Kind::Slope, "slope"},
+    {Pattern::Kind::DensityFile, "density_file"},
 };
 // clang-format on
 

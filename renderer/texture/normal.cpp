@@ -27,6 +27,7 @@ constexpr NormalRow kNormals[] = {
     {Kind::Dents, &normals::Dents},     {Kind::Ripples, &normals::Ripples},
     {Kind::Waves, &normals::Waves},     {Kind::Wrinkles, &normals::Wrinkles},
     {Kind::Quilted, &normals::Quilted}, {Kind::Facets, &normals::Facets},
+    {Kind::BumpMap, &normals::BumpMap},
 };
 
 normals::PerturbFn PerturbOf(Kind kind) {

@@ -165,3 +165,45 @@ TEST_CASE("bumps scale with the texture unless no_bump_scale", "[normal]") {
     CHECK(glm::length(c - want) < 1e-7);
     CHECK(glm::length(c - kUp) > 1e-3);
 }
+
+namespace {
+
+// A 4 x 4 grey ramp: texel x has the grey x / 4 in every row.
+Normal BumpMapOfRamp(double amount) {
+    auto px = std::make_shared<nsc::scene::ImagePixels>();
+    px->width = px->height = 4;
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x)
+            px->rgba.insert(px->rgba.end(), {x / 4.0f, x / 4.0f, x / 4.0f, 1});
+    auto file = std::make_shared<nsc::scene::ImageFile>();
+    file->pixels = px;
+    Normal n;
+    n.kind = NK::BumpMap;
+    n.image.file = file;
+    n.amount = amount;
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE("bump_map: the triangle through three texels' heights tilts the normal downhill",
+          "[normal]") {
+    // Facing -z at texel 1 (grey 0.25): the texels left and right, a row down, have 0 and 0.5,
+    // so with bump_size 2 the heights are 0, 0.5, 1 along x: the triangle's normal is
+    // (-1, 2, 0) unit, in the frame whose y is the surface normal and x is n × y.
+    const glm::dvec3 facing{0, 0, -1};
+    const glm::dvec3 p{1.5 / 4, 0.5, 0};
+    const glm::dvec3 got = PerturbNormal(BumpMapOfRamp(2.0), At(p), facing);
+    const glm::dvec3 want = glm::normalize(glm::dvec3(-1, 0, -2));
+    CHECK(glm::length(got - want) < 1e-6);
+    // Amount 0, or a flat image, leaves the normal.
+    CHECK(glm::length(PerturbNormal(BumpMapOfRamp(0.0), At(p), facing) - facing) < 1e-12);
+    // Off the image (`once`) the normal stays.
+    Normal once = BumpMapOfRamp(2.0);
+    once.image.once = true;
+    CHECK(PerturbNormal(once, At({1.5, 0.5, 0}), facing) == facing);
+    // Before the image is loaded, too.
+    Normal unloaded = BumpMapOfRamp(2.0);
+    unloaded.image.file = std::make_shared<nsc::scene::ImageFile>();
+    CHECK(PerturbNormal(unloaded, At(p), facing) == facing);
+}

@@ -80,6 +80,8 @@ double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generato
             return pv::CubicValue(p);
         case Kind::Cylindrical:
             return pv::CylindricalValue(p);
+        case Kind::DensityFile:
+            return pv::DensityFileValue(p, pattern);
         case Kind::Dents:
             return pv::DentsValue(p, generator);
         case Kind::Gradient:
@@ -98,6 +100,8 @@ double RawValue(const scene::Pattern& pattern, const glm::dvec3& p, int generato
             return pv::MandelValue(p, pattern);
         case Kind::Marble:
             return pv::MarbleValue(p, pattern, generator);
+        case Kind::Object:
+            return pv::ObjectValue(p, pattern);
         case Kind::Onion:
             return pv::OnionValue(p);
         case Kind::Planar:

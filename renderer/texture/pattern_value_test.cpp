@@ -656,3 +656,66 @@ TEST_CASE("The function pattern wraps values above 1 and lifts negative ones, as
     // Without an interpreter (the 3-argument form) a function pattern is 0.
     CHECK(PatternValue(p, {0.25, 0, 0}, 2) == 0.0);
 }
+
+namespace {
+
+// A 2 x 2 x 3 density file of 8-bit voxels, value x + 2y + 4z times 20.
+std::shared_ptr<const nsc::scene::DensityFile> Voxels() {
+    auto d = std::make_shared<nsc::scene::DensityFile>();
+    d->sizeX = 2;
+    d->sizeY = 2;
+    d->sizeZ = 3;
+    d->bytes = 1;
+    for (int z = 0; z < 3; ++z)
+        for (int y = 0; y < 2; ++y)
+            for (int x = 0; x < 2; ++x) d->voxels.push_back(20u * (x + 2 * y + 4 * z));
+    return d;
+}
+
+}  // namespace
+
+TEST_CASE("density_file: the voxel, its trilinear mix, tricubic through the voxels, 0 outside",
+          "[pattern_value]") {
+    Pattern p;
+    p.kind = K::DensityFile;
+    p.densityFile = Voxels();
+    // No interpolation: the voxel the point is in (x, y halves, z thirds).
+    CHECK(PatternValue(p, {0.75, 0.25, 0.5}, 2) == Approx((1 + 4) * 20 / 255.0));
+    CHECK(PatternValue(p, {0.25, 0.75, 0.9}, 2) == Approx((2 + 8) * 20 / 255.0));
+    // Outside the unit cube: 0 (1 itself is outside).
+    CHECK(PatternValue(p, {1.0, 0.5, 0.5}, 2) == 0.0);
+    CHECK(PatternValue(p, {0.5, -0.01, 0.5}, 2) == 0.0);
+    // Trilinear: halfway in x between voxel 0 and 1 of the first row and layer.
+    p.densityInterpolate = 1;
+    CHECK(PatternValue(p, {0.25, 0.0, 0.0}, 2) == Approx(10 / 255.0));
+    // The next voxel after the last wraps to the first: at x = 0.75 the mix of 1 and 0.
+    CHECK(PatternValue(p, {0.75, 0.0, 0.0}, 2) == Approx(10 / 255.0));
+    // Tricubic passes through the voxels at their corners (single precision).
+    p.densityInterpolate = 2;
+    CHECK(PatternValue(p, {0.5, 0.5, 1.0 / 3.0 + 1e-12}, 2) ==
+          Approx((1 + 2 + 4) * 20 / 255.0).epsilon(1e-6));
+    // A 16-bit file divides by 65535.
+    auto wide = std::make_shared<nsc::scene::DensityFile>(*Voxels());
+    wide->bytes = 2;
+    p.densityFile = wide;
+    p.densityInterpolate = 0;
+    CHECK(PatternValue(p, {0.75, 0.25, 0.5}, 2) == Approx(100 / 65535.0));
+    // No file: 0.
+    p.densityFile = nullptr;
+    CHECK(PatternValue(p, {0.5, 0.5, 0.5}, 2) == 0.0);
+}
+
+TEST_CASE("object: 1 where the object answers inside, 0 elsewhere and without an answer",
+          "[pattern_value]") {
+    Pattern p;
+    p.kind = K::Object;
+    CHECK(PatternValue(p, {0, 0, 0}, 2) == 0.0);
+    auto ball = std::make_shared<nsc::scene::PatternObject>();
+    ball->inside = [](const glm::dvec3& q) { return q.x * q.x + q.y * q.y + q.z * q.z < 1.0; };
+    p.object = ball;
+    CHECK(PatternValue(p, {0.2, 0.3, -0.1}, 2) == 1.0);
+    CHECK(PatternValue(p, {1.5, 0, 0}, 2) == 0.0);
+    // The pattern's transform moves the object with it.
+    p.patternFromPoint[3] = glm::dvec4(-2, 0, 0, 1);
+    CHECK(PatternValue(p, {2.5, 0, 0}, 2) == 1.0);
+}

@@ -19,6 +19,8 @@ void Ripples(const scene::Normal& normal, const glm::dvec3& p, int generator, gl
 void Waves(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
 void Wrinkles(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
 void Quilted(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
+/// bump_map: the normal of the triangle through three texels lifted by their grey.
+void BumpMap(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
 void Facets(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
 /// Every other pattern: the pattern's value (through the slope_map) at four points `accuracy`
 /// from p, on the corners of a tetrahedron, pushes the normal away from where it is high.

@@ -37,6 +37,7 @@ double CheckerValue(const glm::dvec3& p);
 double CrackleValue(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
 double CubicValue(const glm::dvec3& p);
 double CylindricalValue(const glm::dvec3& p);
+double DensityFileValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double DentsValue(const glm::dvec3& p, int generator);
 double GradientValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double GraniteValue(const glm::dvec3& p, int generator);
@@ -46,6 +47,8 @@ double LeopardValue(const glm::dvec3& p);
 double MagnetValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double MandelValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double MarbleValue(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
+/// 1 inside the pattern's object, 0 outside (and 0 where nothing answers inside).
+double ObjectValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double OnionValue(const glm::dvec3& p);
 double PlanarValue(const glm::dvec3& p);
 double QuiltedValue(const glm::dvec3& p, const scene::Pattern& pattern);

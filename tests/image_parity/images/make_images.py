@@ -95,6 +95,18 @@ def write_exr(path, w, h, pixels):
     open(path, "wb").write(header + table + bytes(blocks))
 
 
+def write_df3(path, sx, sy, sz, f, nbytes=1):
+    """POV-Ray's density file: three big-endian 16-bit sizes, then the voxels x fastest, each
+    `nbytes` big-endian bytes; f(x, y, z) gives a value in [0, 1]."""
+    top = (1 << (8 * nbytes)) - 1
+    data = bytearray(struct.pack(">HHH", sx, sy, sz))
+    for z in range(sz):
+        for y in range(sy):
+            for x in range(sx):
+                data += int(round(f(x, y, z) * top)).to_bytes(nbytes, "big")
+    open(path, "wb").write(bytes(data))
+
+
 def grid(w, h, f):
     return [[f(x, y) for x in range(w)] for y in range(h)]
 
@@ -124,6 +136,15 @@ def main(out):
     write_exr(p("c4.exr"), 4, 4, grid(4, 4, lin))
     write_png(p("world.png"), 8, 4, grid(8, 4, lambda x, y: (30 * x + 20, 60 * y + 30, 255 - 30 * x)))
     open(p("broken.png"), "wb").write(b"\x89PNG\r\n\x1a\n not really a png")
+    # bump_map: smooth grey hills (a height field of 16 x 16 texels).
+    write_png(p("bump16.png"), 16, 16, grid(16, 16, lambda x, y: (
+        int(128 + 60 * math.sin(x * math.pi / 4) + 60 * math.cos(y * math.pi / 4)),)), channels=1)
+    # material_map: the red code is the texture's number (linear PPM: read as stored).
+    # density_file: smooth waves, not 0 at the edges (so the interpolations' wrap shows).
+    wave = lambda x, y, z: 0.5 + 0.25 * math.sin(x * 0.9 + z) + 0.2 * math.cos(y * 1.3 - z * 0.7)
+    write_df3(p("wave8.df3"), 8, 6, 4, wave)
+    write_df3(p("wave16.df3"), 8, 6, 4, wave, nbytes=2)
+    write_ppm(p("mat4.ppm"), 4, 4, grid(4, 4, lambda x, y: ((x + 2 * y) % 3, 0, 0)))
 
 
 if __name__ == "__main__":
