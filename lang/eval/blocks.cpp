@@ -134,11 +134,13 @@ Value Evaluator::EvalBlock(const Item& block) {
         Expand(block.body, &elems);
     }
     if (normalMapEntry) return BuildNormalMapEntry(elems, block.loc);
-    // object { O c1, c2 } right inside a pigment (or a pattern) is the object pattern.
+    // object { O c1, c2 } right inside a pigment (or a pattern, texture or normal) is the
+    // object pattern.
     if (c == BlockClass::Object &&
-        (entryOf == BlockClass::Pigment || entryOf == BlockClass::PigmentPattern) &&
+        (entryOf == BlockClass::Pigment || entryOf == BlockClass::PigmentPattern ||
+         entryOf == BlockClass::Texture || entryOf == BlockClass::Normal) &&
         Name(keyword) == "object")
-        return BuildObjectPattern(elems, block.loc);
+        return BuildObjectPattern(elems, block.loc, entryOf);
     switch (c) {
         case BlockClass::Pigment:
             return BuildPigment(elems, block.loc);

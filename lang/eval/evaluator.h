@@ -186,9 +186,6 @@ class Evaluator {
     /// image_map { }, image_pattern { }, bump_map { }, material_map { } (image_maps.cpp): a
     /// pigment of the image; bump_map a normal (marked n = 1), material_map a texture.
     Value BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLoc loc);
-    /// object { O c1, c2 } in a pigment or pattern (object_pattern.cpp): a pigment of the object
-    /// pattern, marked n = 2 (ObjectPatternPigment).
-    Value BuildObjectPattern(std::vector<Elem>& elems, SourceLoc loc);
     /// #default: the texture, pigment or finish later textures and objects start from.
     void RunDefault(const Item& item);
     // ---- #fopen, #fclose, #read, #write (file_directives.cpp) ----
@@ -262,6 +259,12 @@ class Evaluator {
         Object,
         Bad,
     };
+    /// object { O c1, c2 } in a pigment, pattern, texture or normal (`in`, object_pattern.cpp):
+    /// a pigment, texture or normal of the object pattern, marked n = 2.
+    Value BuildObjectPattern(std::vector<Elem>& elems, SourceLoc loc, BlockClass in);
+    /// The object pattern's answer to "inside", from the scene queries (object_pattern.cpp).
+    std::shared_ptr<const scene::PatternObject> AnswerInside(
+        SourceLoc objectAt, const std::shared_ptr<const ObjNode>& node);
     /// Which map the `[ ... ]` entries being expanded belong to: their bodies are read as
     /// pigments or textures there, as lists of values elsewhere.
     BlockClass mapEntryOf_{};
