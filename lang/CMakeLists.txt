@@ -18,6 +18,7 @@ add_library(nsc_lang STATIC
             build/texture_maps.cpp
             build/finish.cpp
             build/image_maps.cpp
+            build/transform_inverse.cpp
             build/transforms.cpp
             build/warps.cpp
             diagnostics.cpp

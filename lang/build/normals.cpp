@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "lang/build/builders.h"
+#include "lang/build/transform_inverse.h"
 
 namespace nsc::lang {
 
@@ -134,7 +135,7 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
         if (amountHere && r.PeekNumeric()) {
             n.amount = Single(r.NextFloat("the bump size"));
         } else if (ReadTransform(*this, r, m)) {
-            n.patternFromWorld = n.patternFromWorld * glm::inverse(m);
+            n.patternFromWorld = n.patternFromWorld * PovInverse(m);
         } else if (ReadFunctionPattern(*this, r, n.pattern)) {
             // `function { F(x, y, z) }`: its value's gradient tilts the normal.
             n.kind = NormalKind::Pattern;

@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "lang/build/builders.h"
+#include "lang/build/transform_inverse.h"
 
 namespace nsc::lang {
 
@@ -275,15 +276,15 @@ scene::Pattern Evaluator::BuildPattern(std::vector<Elem>& elems, SourceLoc loc,
     BlockReader r(*this, elems, loc, "pattern");
     scene::Pattern p;
     bool named = false;
-    glm::dmat4 pointFromPattern(1.0);
+    // The transforms since the last warp, composed from each one's inverse as POV-Ray does.
+    glm::dmat4 patternFromPoint(1.0);
     while (!r.AtEnd()) {
         glm::dmat4 m;
         if (ReadTransform(*this, r, m)) {
-            pointFromPattern = m * pointFromPattern;
+            patternFromPoint = patternFromPoint * PovInverse(m);
         } else if (r.PeekValue(ValueKind::Warp)) {
-            glm::dmat4 head = glm::inverse(pointFromPattern);
-            ReadWarp(r, p, head);
-            pointFromPattern = glm::dmat4(1.0);
+            ReadWarp(r, p, patternFromPoint);
+            patternFromPoint = glm::dmat4(1.0);
         } else if (PeekPatternName(*this, r)) {
             ReadPatternPart(*this, r, p, nullptr);
             named = true;
@@ -300,7 +301,7 @@ scene::Pattern Evaluator::BuildPattern(std::vector<Elem>& elems, SourceLoc loc,
     }
     // Its pattern may have been a block nsc ignores (pigment_pattern { }, warned about).
     if (!named && unevaluated->empty()) *unevaluated = "a pattern { } without a pattern nsc knows";
-    p.patternFromPoint = glm::inverse(pointFromPattern);
+    p.patternFromPoint = patternFromPoint;
     return p;
 }
 

@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "lang/build/builders.h"
+#include "lang/build/transform_inverse.h"
 
 namespace nsc::lang {
 
@@ -118,7 +119,7 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
     while (!r.AtEnd()) {
         glm::dmat4 m;
         if (ReadTransform(*this, r, m)) {
-            p.patternFromWorld = p.patternFromWorld * glm::inverse(m);
+            p.patternFromWorld = p.patternFromWorld * PovInverse(m);
         } else if (PeekPatternName(*this, r)) {
             blockColors.clear();
             blockPigments.clear();

@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "lang/build/builders.h"
+#include "lang/build/transform_inverse.h"
 
 namespace nsc::lang {
 
@@ -103,12 +104,12 @@ void TransformTexture(scene::Texture& t, const glm::dmat4& m) {
     // A pattern of textures moves its pattern alone: its entries are evaluated at the
     // pattern-space point. A plain texture moves its pigment and every layer below.
     if (!t.textureMap.empty()) {
-        t.patternFromWorld = t.patternFromWorld * glm::inverse(m);
+        t.patternFromWorld = t.patternFromWorld * PovInverse(m);
         return;
     }
-    t.pigment.patternFromWorld = t.pigment.patternFromWorld * glm::inverse(m);
+    t.pigment.patternFromWorld = t.pigment.patternFromWorld * PovInverse(m);
     for (scene::Texture& layer : t.layersBelow) TransformTexture(layer, m);
-    if (t.normal) t.normal->patternFromWorld = t.normal->patternFromWorld * glm::inverse(m);
+    if (t.normal) t.normal->patternFromWorld = t.normal->patternFromWorld * PovInverse(m);
 }
 
 void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture) {
