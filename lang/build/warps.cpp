@@ -20,9 +20,11 @@ glm::dvec3 NextVector(Evaluator& ev, BlockReader& r, const char* what) {
     return v.n == 1 ? glm::dvec3(v.num[0]) : ev.ToVec3(v, at);
 }
 
+// POV-Ray 3.7.0 normalises by multiplying with the reciprocal of the length (not dividing by
+// it: the last bits differ, and show at far points).
 glm::dvec3 Normalised(const glm::dvec3& v) {
     const double len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-    return len == 0.0 ? v : v / len;
+    return len == 0.0 ? v : v * (1.0 / len);
 }
 
 std::string General(double v) {

@@ -94,10 +94,12 @@ scene::Color MapColor(std::span<const scene::ColorMapEntry> map, double value) {
 }
 
 double PatternValueAt(const scene::Pattern& pattern, const glm::dvec3& p, const TexturePoint& at) {
+    // Off a surface (eval_pigment, a function of a pigment) POV-Ray's aoi and slope are worth
+    // 0, which the frequency step still moves (phase 0.3 gives 0.3).
     if (pattern.kind == scene::Pattern::Kind::Aoi)
-        return at.onSurface ? ShapedValue(pattern, AoiValue(at.normal, at.rayDirection)) : 0.0;
+        return ShapedValue(pattern, at.onSurface ? AoiValue(at.normal, at.rayDirection) : 0.0);
     if (pattern.kind == scene::Pattern::Kind::Slope)
-        return at.onSurface ? ShapedValue(pattern, SlopeValue(pattern, at.normal)) : 0.0;
+        return ShapedValue(pattern, at.onSurface ? SlopeValue(pattern, at.normal) : 0.0);
     if (pattern.kind == scene::Pattern::Kind::PigmentPattern) {
         // The pigment at the pattern's warped point, its greyscale (POV-Ray's weights;
         // filter and transmit not counted, nothing clamped: the frequency wraps it).

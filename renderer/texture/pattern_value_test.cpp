@@ -14,7 +14,9 @@
 #include <vector>
 
 #include "renderer/scene/function.h"
+#include "renderer/texture/pattern.h"
 #include "renderer/texture/pattern_value.h"
+#include "renderer/texture/patterns/values.h"
 
 using nsc::scene::Pattern;
 using nsc::texture::PatternValue;
@@ -655,4 +657,39 @@ TEST_CASE("The function pattern wraps values above 1 and lifts negative ones, as
     CHECK(PatternValue(p, {-0.25, 0, 0}, 2, runX) == Approx(0.75));
     // Without an interpreter (the 3-argument form) a function pattern is 0.
     CHECK(PatternValue(p, {0.25, 0, 0}, 2) == 0.0);
+}
+
+// Far points show the last bits of POV-Ray's arithmetic (tests/parity/159_wood.pov and
+// 165_gradient.pov print these at 12 decimals): cycloidal() reduces its value to the fraction
+// first, and gradient's vector is normalised by the reciprocal of its length.
+TEST_CASE("Far points take POV-Ray's cycloidal and gradient normalisation", "[pattern_value]") {
+    CHECK(nsc::texture::patterns::Cycloidal(100000.5) == std::sin(0.5 * 6.283185307179586));
+    CHECK(nsc::texture::patterns::Cycloidal(-100000.5) == -std::sin(0.5 * 6.283185307179586));
+
+    Pattern gradient;
+    gradient.kind = K::Gradient;
+    gradient.gradient = {3, 0, 4};
+    // povray: 0.440000000010 (dividing by the length instead gives 0.440000000002).
+    CHECK(PatternValue(gradient, {1e5, 0.3, -0.7}, 2) == Approx(0.440000000010).margin(5e-13));
+
+    Pattern wood;
+    wood.kind = K::Wood;
+    wood.wave = W::Triangle;
+    Turb(wood, {0.05, 0.3, 0.5});
+    wood.octaves = 3;
+    // povray: 0.898390745764 (the sine of the whole value gives 0.898390745822).
+    CHECK(PatternValue(wood, {-1e5, 1e5, 2.5}, 2) == Approx(0.898390745764).margin(5e-13));
+}
+
+// Off a surface (eval_pigment) POV-Ray's slope and aoi are 0, and the frequency step still acts.
+TEST_CASE("slope and aoi off a surface are 0 moved by the phase", "[pattern_value]") {
+    nsc::texture::TexturePoint bare;
+    bare.onSurface = false;
+    for (K kind : {K::Slope, K::Aoi}) {
+        Pattern p;
+        p.kind = kind;
+        CHECK(nsc::texture::PatternValueAt(p, {1, 2, 3}, bare) == 0.0);
+        p.phase = 0.3;
+        CHECK(nsc::texture::PatternValueAt(p, {1, 2, 3}, bare) == Approx(0.3).epsilon(1e-6));
+    }
 }

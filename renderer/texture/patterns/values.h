@@ -16,9 +16,14 @@
 
 namespace nsc::texture::patterns {
 
-/// POV-Ray's cycloidal(): the sine of a value taken as a fraction of a full turn.
+/// POV-Ray's cycloidal(): the sine of a value taken as a fraction of a full turn. POV-Ray first
+/// keeps the value's fractional part (of its magnitude, the sign put back on the sine) and
+/// passes it through * 50000 / 50000; the sine of the whole value differs in the last bits,
+/// by 1e-11 at 1e5.
 inline double Cycloidal(double v) {
-    return std::sin(v * 6.283185307179586476925286766559);
+    constexpr double kTwoPi = 6.283185307179586476925286766559;
+    if (v >= 0.0) return std::sin((v - std::floor(v)) * 50000.0 / 50000.0 * kTwoPi);
+    return 0.0 - std::sin((0.0 - (v + std::floor(0.0 - v))) * 50000.0 / 50000.0 * kTwoPi);
 }
 
 /// POV-Ray's Triangle_Wave(): 0 at the integers, 1 halfway between, linear in between.
