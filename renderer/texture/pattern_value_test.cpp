@@ -693,3 +693,15 @@ TEST_CASE("slope and aoi off a surface are 0 moved by the phase", "[pattern_valu
         CHECK(nsc::texture::PatternValueAt(p, {1, 2, 3}, bare) == Approx(0.3).epsilon(1e-6));
     }
 }
+
+// POV-Ray keeps brick's mortar in single precision (tests/parity/166 prints this point): at
+// x = -3e7 + 0.1 the brick's fraction is 0.10000000149, within the mortar 0.1f but not 0.1.
+TEST_CASE("brick's mortar is single precision, as POV-Ray's", "[pattern_value]") {
+    Pattern brick;
+    brick.kind = K::Brick;
+    brick.frequency = 0.0;
+    brick.brickSize = {1, 0.5, 0.7};
+    brick.mortar = 0.1;
+    CHECK(PatternValue(brick, {-3e7, 0.25, 1e7 + 0.5}, 2) == 0.0);  // povray: 0
+    CHECK(PatternValue(brick, {0.5, 0.25, 0.2}, 2) == 1.0);
+}

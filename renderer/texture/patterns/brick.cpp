@@ -17,14 +17,17 @@ double Fraction(double v) {
 
 double BrickValue(const glm::dvec3& p, const scene::Pattern& pattern) {
     constexpr double kEpsilon = 1e-10;
-    const double shift = kEpsilon + pattern.mortar;
+    // POV-Ray keeps the mortar in single precision: 0.1 is 0.10000000149, which decides a
+    // point on the mortar's edge far out (x = -3e7 + 0.1).
+    const double mortar = static_cast<float>(pattern.mortar);
+    const double shift = kEpsilon + mortar;
     const double x = p.x + shift;
     const double y = p.y + shift;
     const double z = p.z + shift;
     const glm::dvec3& size = pattern.brickSize;
-    const double mortarX = pattern.mortar / size.x;
-    const double mortarY = pattern.mortar / size.y;
-    const double mortarZ = pattern.mortar / size.z;
+    const double mortarX = mortar / size.x;
+    const double mortarY = mortar / size.y;
+    const double mortarZ = mortar / size.z;
 
     if (Fraction(y / size.y) <= mortarY) return 0.0;     // between courses
     const double course = Fraction((y / size.y) * 0.5);  // <= 0.5: odd course, else even
