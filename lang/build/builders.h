@@ -154,8 +154,9 @@ class BlockReader {
     const char* what_;
 };
 
-/// Reads translate/rotate/scale/matrix/transform (or a transform value) if next.
-bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m);
+/// Reads translate/rotate/scale/matrix/transform (or a transform value) if next; `inverse`, if
+/// given, receives its inverse as POV-Ray computes it.
+bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m, glm::dmat4* inverse = nullptr);
 /// Skips a keyword POV-Ray accepts and nsc ignores (warning once), with one value after it.
 bool SkipIgnored(Evaluator& ev, BlockReader& r, std::initializer_list<const char*> words);
 /// The number after `noise_generator`, truncated as POV-Ray reads it: 1 to 3, or (a pattern's

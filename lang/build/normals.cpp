@@ -129,13 +129,13 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
         return true;
     };
     while (!r.AtEnd()) {
-        glm::dmat4 m;
+        glm::dmat4 m, inverse;
         const bool amountHere = amountAllowed;
         amountAllowed = false;
         if (amountHere && r.PeekNumeric()) {
             n.amount = Single(r.NextFloat("the bump size"));
-        } else if (ReadTransform(*this, r, m)) {
-            n.patternFromWorld = n.patternFromWorld * PovInverse(m);
+        } else if (ReadTransform(*this, r, m, &inverse)) {
+            n.patternFromWorld = n.patternFromWorld * inverse;
         } else if (ReadFunctionPattern(*this, r, n.pattern)) {
             // `function { F(x, y, z) }`: its value's gradient tilts the normal.
             n.kind = NormalKind::Pattern;

@@ -279,9 +279,9 @@ scene::Pattern Evaluator::BuildPattern(std::vector<Elem>& elems, SourceLoc loc,
     // The transforms since the last warp, composed from each one's inverse as POV-Ray does.
     glm::dmat4 patternFromPoint(1.0);
     while (!r.AtEnd()) {
-        glm::dmat4 m;
-        if (ReadTransform(*this, r, m)) {
-            patternFromPoint = patternFromPoint * PovInverse(m);
+        glm::dmat4 m, inverse;
+        if (ReadTransform(*this, r, m, &inverse)) {
+            patternFromPoint = patternFromPoint * inverse;
         } else if (r.PeekValue(ValueKind::Warp)) {
             ReadWarp(r, p, patternFromPoint);
             patternFromPoint = glm::dmat4(1.0);

@@ -117,9 +117,9 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
         }
     };
     while (!r.AtEnd()) {
-        glm::dmat4 m;
-        if (ReadTransform(*this, r, m)) {
-            p.patternFromWorld = p.patternFromWorld * PovInverse(m);
+        glm::dmat4 m, inverse;
+        if (ReadTransform(*this, r, m, &inverse)) {
+            p.patternFromWorld = p.patternFromWorld * inverse;
         } else if (PeekPatternName(*this, r)) {
             blockColors.clear();
             blockPigments.clear();

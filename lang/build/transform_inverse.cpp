@@ -40,6 +40,8 @@ double Minor(double a0, double a1, double a2, double b0, double b1, double b2, d
     return a0 * b1 * c2 + a1 * b2 * c0 + a2 * b0 * c1 - c0 * b1 * a2 - c1 * b2 * a0 - c2 * b0 * a1;
 }
 
+}  // namespace
+
 // The cofactor inverse. In POV-Ray's row-vector matrices element [i][j] is glm's m[i][j]
 // (column i, row j), so the formulas read m as they stand.
 glm::dmat4 CofactorInverse(const glm::dmat4& m) {
@@ -64,8 +66,6 @@ glm::dmat4 CofactorInverse(const glm::dmat4& m) {
         for (int j = 0; j < 4; ++j) r[i][j] = ((i + j) % 2 ? -d[j][i] : d[j][i]) / det;
     return r;
 }
-
-}  // namespace
 
 glm::dmat4 PovInverse(const glm::dmat4& m) {
     const bool affine = m[0][3] == 0.0 && m[1][3] == 0.0 && m[2][3] == 0.0 && m[3][3] == 1.0;

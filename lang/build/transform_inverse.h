@@ -11,4 +11,7 @@ namespace nsc::lang {
 /// the last bits, which a pattern shows at far points (its value at x = 1e5 moves by 1e-11).
 glm::dmat4 PovInverse(const glm::dmat4& m);
 
+/// POV-Ray's general 4 x 4 inverse (MInvers): the cofactors over the determinant, for any matrix.
+glm::dmat4 CofactorInverse(const glm::dmat4& m);
+
 }  // namespace nsc::lang

@@ -2,10 +2,13 @@
 // point at x = 1e5 lands on the same double as in POV-Ray.
 #include <catch2/catch.hpp>
 
+#include <string>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "lang/build/builders.h"
 #include "lang/build/transform_inverse.h"
+#include "lang/lang.h"
 
 using nsc::lang::PovInverse;
 
@@ -49,4 +52,40 @@ TEST_CASE("PovInverse: another matrix by its cofactors") {
     CHECK(back.x == Approx(0.3));
     CHECK(back.y == Approx(-0.7));
     CHECK(back.z == Approx(2.0));
+}
+
+namespace {
+
+nsc::scene::Description Read(const std::string& text) {
+    std::string errs;
+    nsc::lang::Result r =
+        nsc::lang::EvaluateString(text, "test.nsc", {}, [&](const nsc::lang::Diagnostic& d) {
+            if (d.severity == nsc::lang::Diagnostic::Severity::Error) errs += d.text;
+        });
+    REQUIRE(errs.empty());
+    REQUIRE(r.scene);
+    return *r.scene;
+}
+
+void RequireEqual(const glm::dmat4& a, const glm::dmat4& b) {
+    for (int c = 0; c < 4; ++c)
+        for (int k = 0; k < 4; ++k) CHECK(a[c][k] == b[c][k]);
+}
+
+}  // namespace
+
+TEST_CASE("A declared transform keeps its inverse, composed step by step") {
+    const nsc::scene::Description d = Read(
+        "#declare T = transform { scale 0.37 rotate 20 * y translate <1, 2, 3> }\n"
+        "sky_sphere { pigment { gradient y transform T }\n"
+        "             pigment { gradient y transform { T inverse } } }\n");
+    REQUIRE(d.skySphere);
+    REQUIRE(d.skySphere->pigments.size() == 2);
+    const glm::dmat4 s = glm::scale(glm::dmat4(1.0), glm::dvec3(0.37));
+    const glm::dmat4 r = nsc::lang::PovRotation(glm::dvec3(0, 20, 0));
+    const glm::dmat4 t = glm::translate(glm::dmat4(1.0), glm::dvec3(1, 2, 3));
+    const glm::dmat4 inverse = PovInverse(s) * PovInverse(r) * PovInverse(t);
+    RequireEqual(d.skySphere->pigments[0].patternFromWorld, inverse);
+    // `inverse` inverts the kept matrix and inverse each by cofactors, as POV-Ray's MInvers.
+    RequireEqual(d.skySphere->pigments[1].patternFromWorld, nsc::lang::CofactorInverse(inverse));
 }

@@ -1,6 +1,7 @@
 // Transforms: translate, rotate, scale, matrix and transform blocks, and how they move objects,
 // lights and the pattern space of textures.
 #include <cmath>
+#include <utility>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -28,12 +29,14 @@ bool FiniteBothWays(const glm::dmat4& m) {
 }  // namespace
 
 // Reads translate/rotate/scale/matrix/transform if next; returns false otherwise.
-bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m) {
+bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m, glm::dmat4* inverse) {
     if (r.AtEnd()) return false;
     Elem& el = r.Peek();
     if (!el.isKeyword) {
         if (el.value.kind == ValueKind::Transform) {
-            m = *std::get<std::shared_ptr<const glm::dmat4>>(r.Next().value.ref);
+            const auto& t = *std::get<std::shared_ptr<const TransformValue>>(r.Next().value.ref);
+            m = t.matrix;
+            if (inverse) *inverse = t.inverse;
             return true;
         }
         return false;
@@ -84,7 +87,9 @@ bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m) {
         const Value& v = r.NextValue("a transform");
         if (v.kind != ValueKind::Transform)
             ev.Fail(at, std::string("transform expects a transform, got ") + KindName(v.kind));
-        m = *std::get<std::shared_ptr<const glm::dmat4>>(v.ref);
+        const auto& t = *std::get<std::shared_ptr<const TransformValue>>(v.ref);
+        m = t.matrix;
+        if (inverse) *inverse = t.inverse;
     } else {
         return false;
     }
@@ -97,6 +102,7 @@ bool ReadTransform(Evaluator& ev, BlockReader& r, glm::dmat4& m) {
         ev.Fail(kwAt, std::string(what) + ": this " + kw +
                           " cannot be undone: its matrix or "
                           "its inverse overflows a double");
+    if (inverse && kw != "transform") *inverse = PovInverse(m);
     return true;
 }
 
@@ -134,14 +140,16 @@ void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture) {
 
 Value Evaluator::BuildTransform(std::vector<Elem>& elems, SourceLoc loc) {
     BlockReader r(*this, elems, loc, "transform");
-    glm::dmat4 m(1.0);
+    glm::dmat4 m(1.0), inv(1.0);
+    bool inverted = false;
     while (!r.AtEnd()) {
-        glm::dmat4 t;
+        glm::dmat4 t, tInv;
         const SourceLoc at = r.HereLoc();
-        if (ReadTransform(*this, r, t)) {
+        if (ReadTransform(*this, r, t, &tInv)) {
             m = t * m;
+            inv = inv * tInv;
         } else if (r.AcceptKeyword("inverse")) {
-            m = glm::inverse(m);
+            inverted = true;
         } else {
             r.Unexpected();
         }
@@ -150,9 +158,15 @@ Value Evaluator::BuildTransform(std::vector<Elem>& elems, SourceLoc loc) {
                  "transform: with this step the transform overflows a double (its matrix or "
                  "its inverse is no longer finite)");
     }
+    // `inverse`, wherever it stands, inverts the whole block at its end, as POV-Ray does: each of
+    // the matrix and its kept inverse by cofactors.
+    if (inverted) {
+        m = CofactorInverse(m);
+        inv = CofactorInverse(inv);
+    }
     Value v;
     v.kind = ValueKind::Transform;
-    v.ref = std::make_shared<const glm::dmat4>(m);
+    v.ref = std::make_shared<const TransformValue>(TransformValue{m, inv});
     return v;
 }
 

@@ -329,7 +329,7 @@ Value Evaluator::EvalVectorBuiltin(const Expr& e) {
             if (t.kind != ValueKind::Transform)
                 Fail(e.args[0]->loc, std::string("a transform function needs a transform, got ") +
                                          KindName(t.kind));
-            const glm::dmat4& m = *std::get<std::shared_ptr<const glm::dmat4>>(t.ref);
+            const glm::dmat4& m = std::get<std::shared_ptr<const TransformValue>>(t.ref)->matrix;
             const glm::dvec3 p(call.F(1), call.F(2), call.F(3));
             return Value::Vec3(glm::dvec3(m * glm::dvec4(p, 1.0)));
         }

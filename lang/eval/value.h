@@ -110,6 +110,14 @@ struct CameraValue {
     double angle = -1;
 };
 
+/// \brief A transform value: its matrix and, composed beside it step by step as POV-Ray does,
+/// its inverse (which a pattern's point goes through; inverting the composed matrix differs in
+/// the last bits).
+struct TransformValue {
+    glm::dmat4 matrix{1.0};
+    glm::dmat4 inverse{1.0};
+};
+
 struct Value {
     ValueKind kind = ValueKind::None;
     int n = 0;  ///< components of a Float (1), Vector (2..5) or Color (5)
@@ -118,7 +126,7 @@ struct Value {
                  std::shared_ptr<const ObjNode>, std::shared_ptr<const scene::Pigment>,
                  std::shared_ptr<const scene::Finish>, std::shared_ptr<const scene::Texture>,
                  std::shared_ptr<const scene::Interior>, std::shared_ptr<const CameraValue>,
-                 std::shared_ptr<const glm::dmat4>, const Item*, std::shared_ptr<SceneFile>,
+                 std::shared_ptr<const TransformValue>, const Item*, std::shared_ptr<SceneFile>,
                  std::shared_ptr<const SplineValue>, std::shared_ptr<const scene::FunctionProgram>,
                  std::shared_ptr<const std::vector<scene::ColorMapEntry>>,
                  std::shared_ptr<const std::vector<scene::PigmentMapEntry>>,
