@@ -1,6 +1,7 @@
 // POV-Ray keeps each transform with an inverse built alongside it rather than inverted after:
-// translate negates, scale takes reciprocals, rotate transposes its rotation; the matrix
-// keyword alone is inverted, by the cofactors of its 4 x 4 matrix over its determinant.
+// translate negates, scale takes reciprocals, rotate transposes its rotation; only the matrix
+// keyword (and a transform block's `inverse`) is inverted, by the cofactors of the 4 x 4 matrix
+// over its determinant (POV-Ray's MInvers).
 #include "lang/build/transform_inverse.h"
 
 #include <cmath>
