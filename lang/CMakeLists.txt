@@ -21,6 +21,7 @@ add_library(nsc_lang STATIC
             build/density_file.cpp
             build/image_maps.cpp
             build/object_pattern.cpp
+            build/transform_inverse.cpp
             build/transforms.cpp
             build/warps.cpp
             diagnostics.cpp

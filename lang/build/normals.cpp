@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "lang/build/builders.h"
+#include "lang/build/transform_inverse.h"
 
 namespace nsc::lang {
 
@@ -143,13 +144,13 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
         return true;
     };
     while (!r.AtEnd()) {
-        glm::dmat4 m;
+        glm::dmat4 m, inverse;
         const bool amountHere = amountAllowed;
         amountAllowed = false;
         if (amountHere && r.PeekNumeric()) {
             n.amount = Single(r.NextFloat("the bump size"));
-        } else if (ReadTransform(*this, r, m)) {
-            n.patternFromWorld = n.patternFromWorld * glm::inverse(m);
+        } else if (ReadTransform(*this, r, m, &inverse)) {
+            n.patternFromWorld = n.patternFromWorld * inverse;
         } else if (r.PeekValue(ValueKind::Normal) && IsBumpMapBlock(r.Peek().value)) {
             // bump_map { }: the image is the pattern; its bump_size, if given, the amount.
             const Value& v = r.Next().value;

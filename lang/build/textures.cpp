@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "lang/build/builders.h"
+#include "lang/build/transform_inverse.h"
 
 namespace nsc::lang {
 
@@ -115,9 +116,9 @@ Value Evaluator::BuildPigment(std::vector<Elem>& elems, SourceLoc loc) {
         }
     };
     while (!r.AtEnd()) {
-        glm::dmat4 m;
-        if (ReadTransform(*this, r, m)) {
-            p.patternFromWorld = p.patternFromWorld * glm::inverse(m);
+        glm::dmat4 m, inverse;
+        if (ReadTransform(*this, r, m, &inverse)) {
+            p.patternFromWorld = p.patternFromWorld * inverse;
         } else if (PeekPatternName(*this, r)) {
             blockColors.clear();
             blockPigments.clear();
