@@ -263,8 +263,13 @@ Value Evaluator::BuildColorMap(std::vector<Elem>& elems, SourceLoc loc) {
 Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
     BlockReader r(*this, elems, loc, "texture");
     scene::Texture t = defaultTexture_;  // POV-Ray starts every texture from the #default one
-    if (r.PeekValue(ValueKind::Texture))
+    // The pattern of textures is given in this block (not declared): the object pattern's
+    // `object { O texture {A}, texture {B} }` (a texture value of two entries) is.
+    bool patternHere = false;
+    if (r.PeekValue(ValueKind::Texture)) {
+        patternHere = r.Peek().value.n == 2;
         t = *std::get<std::shared_ptr<const scene::Texture>>(r.Next().value.ref);
+    }
     // `checker texture {A} texture {B}` (checker and brick two, hexagon three, square four,
     // triangular and cubic six: one per block value): the block's entries; the ones not given
     // are the #default texture.
@@ -281,8 +286,7 @@ Value Evaluator::BuildTexture(std::vector<Elem>& elems, SourceLoc loc) {
         }
     };
     bool patterned = !t.textureMap.empty();
-    bool patternHere = false;  ///< the pattern of textures is given in this block (not declared)
-    SourceLoc mapAt = loc;     ///< where the texture_map was given
+    SourceLoc mapAt = loc;  ///< where the texture_map was given
     bool uvMapping = false;
     while (!r.AtEnd()) {
         glm::dmat4 m;

@@ -262,8 +262,8 @@ class Compiler {
     }
 
     // The function a call in a body names, checked: declared, a function, not a parameter.
-    // With `vectorValued` (F(...).x), a function nsc keeps as a macro (a transform function,
-    // whose value is a vector) gives null.
+    // With `vectorValued` (F(...).x), a function whose value is a vector and that nsc does not
+    // compile (a transform function, kept as a macro; a spline function) gives null.
     std::shared_ptr<const FunctionProgram> Callee(const Expr& e, bool vectorValued) {
         const std::string& name = ev_.Name(e.sym);
         if (name == "internal") ev_.Fail(e.loc, "internal(N) must be the whole body of a function");
@@ -275,7 +275,8 @@ class Compiler {
             ev_.Fail(e.loc, "'" + name + "' is a parameter of this function, not a function");
         const Value* v = ev_.LookupForFunction(e.sym);
         if (!v) ev_.Fail(e.loc, "undefined function '" + name + "'");
-        if (vectorValued && v->kind == ValueKind::Macro) return nullptr;
+        if (vectorValued && (v->kind == ValueKind::Macro || v->kind == ValueKind::Spline))
+            return nullptr;
         if (v->kind != ValueKind::Function)
             ev_.Fail(e.loc, "'" + name + "' is " + KindName(v->kind) +
                                 ", not a function a function body can call");
@@ -320,8 +321,8 @@ class Compiler {
         const Expr& call = *e.args[0];
         auto callee = Callee(call, true);
         if (!callee) {
-            // A transform function's component: POV-Ray computes it; nsc does not yet, and says so
-            // where the program runs (FunctionProgram::unevaluated).
+            // A transform or spline function's component: POV-Ray computes it; nsc does not yet,
+            // and says so where the program runs (FunctionProgram::unevaluated).
             if (program_.unevaluated.empty())
                 program_.unevaluated = "a component of a function call ('F(x,y,z).x')";
             Constant(0.0);

@@ -99,10 +99,10 @@ double PatternValueAt(const scene::Pattern& pattern, const glm::dvec3& p, const 
     if (pattern.kind == scene::Pattern::Kind::Aoi)
         return ShapedValue(pattern, at.onSurface ? AoiValue(at.normal, at.rayDirection) : 0.0);
     if (pattern.kind == scene::Pattern::Kind::Slope)
-        return ShapedValue(pattern, at.onSurface ? SlopeValue(pattern, at.normal,
-                                                               PatternSpacePoint(pattern, p),
-                                                               at.world)
-                                                  : 0.0);
+        return ShapedValue(
+            pattern, at.onSurface
+                         ? SlopeValue(pattern, at.normal, PatternSpacePoint(pattern, p), at.world)
+                         : 0.0);
     if (pattern.kind == scene::Pattern::Kind::PigmentPattern) {
         // The pigment at the pattern's warped point, its greyscale (POV-Ray's weights;
         // filter and transmit not counted, nothing clamped: the frequency wraps it).
