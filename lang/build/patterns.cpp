@@ -451,9 +451,9 @@ scene::Pattern Evaluator::BuildPattern(std::vector<Elem>& elems, SourceLoc loc,
         } else if (r.PeekValue(ValueKind::Warp)) {
             ReadWarp(r, p, patternFromPoint);
             patternFromPoint = glm::dmat4(1.0);
-        } else if (PeekPatternName(*this, r) ||
+        } else if (PeekPatternName(*this, r) || r.PeekValue(ValueKind::PigmentPattern) ||
                    (r.PeekValue(ValueKind::Pigment) && r.Peek().value.n == 2)) {
-            // A pattern keyword, or object { O } (the object pattern).
+            // A pattern keyword, pigment_pattern { P }, or object { O } (the object pattern).
             ReadPatternPart(*this, r, p, nullptr);
             named = true;
         } else if (ReadPatternPart(*this, r, p, nullptr)) {

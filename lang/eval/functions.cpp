@@ -59,6 +59,8 @@ std::shared_ptr<const scene::FunctionProgram> Evaluator::PatternFunction(const I
         program->maxStack = 1;
         return program;
     }
+    // pigment_pattern { } reads a pigment, which the renderer's evaluator computes.
+    program->readsPigments = pattern.kind == scene::Pattern::Kind::PigmentPattern;
     program->patterns.push_back(std::make_shared<const scene::Pattern>(pattern));
     for (int i = 0; i < 3; ++i) program->code.push_back({Op::Parameter, i, 0});
     program->code.push_back({Op::Pattern, 0, 0});

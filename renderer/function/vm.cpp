@@ -52,6 +52,20 @@ double PigmentMemberAt(const FunctionProgram& callee, FunctionProgram::PigmentMe
     }
 }
 
+// pigment_pattern { P } as a function's pattern: the greyscale of P at the pattern's warped
+// point (POV-Ray's weights, in single precision, not clamped: the frequency wraps it).
+double PigmentPatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
+                           int noiseGenerator) {
+    double c[5] = {0, 0, 0, 0, 0};
+    const PigmentColour evaluate = registeredPigmentColour.load(std::memory_order_acquire);
+    if (pattern.pigment && evaluate)
+        evaluate(*pattern.pigment, texture::PatternSpacePoint(pattern, point), noiseGenerator, c);
+    auto single = [](double v) { return static_cast<double>(static_cast<float>(v)); };
+    // POV-Ray's greyscale of a colour is itself a single-precision value.
+    return texture::ShapedValue(
+        pattern, single(0.297 * single(c[0]) + 0.589 * single(c[1]) + 0.114 * single(c[2])));
+}
+
 }  // namespace
 
 void RegisterPigmentColour(PigmentColour evaluate) {
@@ -235,9 +249,11 @@ double Run(const FunctionProgram& program, const double* args, const Context& co
             case FunctionProgram::Op::Pattern: {
                 top -= 3;
                 const glm::dvec3 point(stack[top], stack[top + 1], stack[top + 2]);
-                stack[top] =
-                    texture::PatternValue(*program.patterns[static_cast<std::size_t>(in.a)], point,
-                                          context.noiseGenerator, &RunPatternFunction);
+                const scene::Pattern& pattern = *program.patterns[static_cast<std::size_t>(in.a)];
+                stack[top] = pattern.kind == scene::Pattern::Kind::PigmentPattern
+                                 ? PigmentPatternValue(pattern, point, context.noiseGenerator)
+                                 : texture::PatternValue(pattern, point, context.noiseGenerator,
+                                                         &RunPatternFunction);
                 ++top;
                 break;
             }

@@ -110,7 +110,8 @@ double PatternValueAt(const scene::Pattern& pattern, const glm::dvec3& p, const 
         TexturePoint sub = at;
         sub.world = PatternSpacePoint(pattern, p);
         const scene::Color c = EvaluatePigment(*pattern.pigment, sub);
-        return ShapedValue(pattern, 0.297 * F(c.r) + 0.589 * F(c.g) + 0.114 * F(c.b));
+        // POV-Ray's greyscale of a colour is itself a single-precision value.
+        return ShapedValue(pattern, F(0.297 * F(c.r) + 0.589 * F(c.g) + 0.114 * F(c.b)));
     }
     return PatternValue(pattern, p, at.noiseGenerator, &function::RunPatternFunction);
 }
