@@ -81,7 +81,10 @@ void ReadMaterialValue(Evaluator& ev, BlockReader& r, ObjNode& node, bool isCsg)
         const MaterialValue& mv = *std::get<std::shared_ptr<const MaterialValue>>(v.ref);
         if (mv.texture) node.obj.texture = *mv.texture;
         if (mv.interiorTexture) node.obj.interiorTexture = mv.interiorTexture;
-        if (mv.interior) node.obj.interior = *mv.interior;
+        if (mv.interior) {
+            node.obj.interior = *mv.interior;
+            node.hasInterior = true;
+        }
         textureChange = mv.texture || mv.interiorTexture;
     } else if ((v.kind == ValueKind::Pigment || v.kind == ValueKind::Finish ||
                 v.kind == ValueKind::Normal) &&
@@ -100,6 +103,7 @@ void ReadMaterialValue(Evaluator& ev, BlockReader& r, ObjNode& node, bool isCsg)
             node.obj.texture.normal = *n;  // one nsc does not draw (warned) changes nothing
     } else if (v.kind == ValueKind::Interior) {
         node.obj.interior = *std::get<std::shared_ptr<const scene::Interior>>(v.ref);
+        node.hasInterior = true;
         textureChange = false;
     } else {
         r.Unexpected();
@@ -260,17 +264,29 @@ void PropagateTexture(ObjNode& node) {
     }
 }
 
-void FlattenObject(const ObjNode& node, scene::Object& out) {
+namespace {
+
+// `inherited`: the interior of the nearest CSG above that has one (null: none), which a part
+// without its own takes.
+void FlattenObjectTree(const ObjNode& node, const scene::Interior* inherited, scene::Object& out) {
     out = node.obj;
+    if (!node.hasInterior && inherited) out.interior = *inherited;
     if (auto* csg = std::get_if<scene::Csg>(&out.shape)) {
+        const scene::Interior* below = node.hasInterior || inherited ? &out.interior : nullptr;
         csg->children.clear();
         for (const ObjNode& c : node.children) {
             if (c.isLight) continue;
             scene::Object child;
-            FlattenObject(c, child);
+            FlattenObjectTree(c, below, child);
             csg->children.push_back(std::move(child));
         }
     }
+}
+
+}  // namespace
+
+void FlattenObject(const ObjNode& node, scene::Object& out) {
+    FlattenObjectTree(node, nullptr, out);
 }
 
 void CollectLights(const ObjNode& node, std::vector<scene::Light>& out) {

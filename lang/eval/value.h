@@ -88,6 +88,9 @@ struct ObjNode {
     std::vector<ObjNode> children;  ///< CSG children (world-composed transforms)
     bool textured = false;          ///< a texture/pigment/finish was given (not inherited)
     bool inheritsTexture = false;   ///< carries a CSG parent's texture (moves with transforms)
+    /// An interior was given (interior { } or a material's): a CSG's reaches the children
+    /// that have none, as POV-Ray's Post_Process hands them its own.
+    bool hasInterior = false;
     bool isLight = false;
     scene::Light light;       ///< for light_source (position already transformed)
     std::uint32_t depth = 1;  ///< CSG levels, this one included
