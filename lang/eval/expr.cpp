@@ -5,6 +5,7 @@
 #include "lang/eval/evaluator.h"
 #include "lang/syntax/lexer.h"
 #include "lang/syntax/parser.h"
+#include "renderer/scene/description.h"
 
 namespace nsc::lang {
 
@@ -409,7 +410,7 @@ Value Evaluator::EvalMember(const Expr& e) {
             Fail(e.loc, "'." + m + "' needs a colour, got " + KindName(a.kind));
         double c[3];
         Promote(a, 3, c);
-        return Value::Float(0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]);
+        return Value::Float(scene::Greyscale(c[0], c[1], c[2]));
     }
     int idx = MemberIndex(m);
     if (idx < 0) Fail(e.loc, "unknown component '." + m + "'");

@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "renderer/scene/description.h"
 #include "renderer/texture/noise.h"
 
 namespace nsc::atmosphere {
@@ -70,7 +71,7 @@ RayColor ApplyFogs(const std::vector<scene::Fog>& fogs, const glm::dvec3& origin
         added += (1.0 - att) * rgb;
     }
     color.rgb = added + attenuation * color.rgb;
-    color.transmit *= 0.297 * attenuation.x + 0.589 * attenuation.y + 0.114 * attenuation.z;
+    color.transmit *= scene::Greyscale(attenuation.x, attenuation.y, attenuation.z);
     return color;
 }
 

@@ -5,6 +5,7 @@
 
 #include <glm/vec4.hpp>
 
+#include "renderer/scene/description.h"
 #include "renderer/texture/pattern.h"
 
 namespace nsc::atmosphere {
@@ -13,11 +14,6 @@ namespace {
 
 glm::dvec3 Rgb(const scene::Color& c) {
     return {c.r, c.g, c.b};
-}
-
-// POV-Ray's colour greyscale weights (colour.h).
-double Grey(const glm::dvec3& c) {
-    return 0.297 * c.x + 0.589 * c.y + 0.114 * c.z;
 }
 
 }  // namespace
@@ -41,7 +37,7 @@ RayColor LegacySkyColor(const scene::SkySphere& sky, const scene::Color& backgro
     out.rgb *= Rgb(sky.emission);
     const glm::dvec3 through = productRgb * productFilter + glm::dvec3(productTransmit);
     out.rgb += Rgb(background) * through;
-    out.transmit = std::min(1.0, std::fabs(Grey(through)));
+    out.transmit = std::min(1.0, std::fabs(scene::Greyscale(through.x, through.y, through.z)));
     return out;
 }
 
@@ -68,7 +64,7 @@ RayColor SkyColor(const scene::SkySphere* sky, const scene::Color& background,
         }
     }
     out.rgb += Rgb(background) * through;
-    out.transmit = std::min(1.0, std::fabs(Grey(through)));
+    out.transmit = std::min(1.0, std::fabs(scene::Greyscale(through.x, through.y, through.z)));
     return out;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "renderer/function/internal_functions.h"
+#include "renderer/scene/description.h"
 #include "renderer/texture/pattern_value.h"
 
 namespace nsc::function {
@@ -32,19 +33,25 @@ constexpr int kFixedStack = 64;
 // Set once, before rendering or parsing starts, by the library that can evaluate pigments.
 std::atomic<PigmentColour> registeredPigmentColour{nullptr};
 
-// A member of the pigment function `callee`'s colour at `point`. POV-Ray's colours are single
-// precision, and so are the values its functions read from them.
+// `pigment`'s colour at `point` (r, g, b, filter, transmit; 0 without a registered
+// evaluator), in single precision as POV-Ray's colours are.
+void PigmentColourAt(const scene::Pigment& pigment, const glm::dvec3& point, int noiseGenerator,
+                     double c[5]) {
+    for (int i = 0; i < 5; ++i) c[i] = 0.0;
+    if (const PigmentColour evaluate = registeredPigmentColour.load(std::memory_order_acquire))
+        evaluate(pigment, point, noiseGenerator, c);
+    for (int i = 0; i < 5; ++i) c[i] = static_cast<double>(static_cast<float>(c[i]));
+}
+
+// A member of the pigment function `callee`'s colour at `point`.
 double PigmentMemberAt(const FunctionProgram& callee, FunctionProgram::PigmentMember member,
                        const glm::dvec3& point, int noiseGenerator) {
     using Member = FunctionProgram::PigmentMember;
-    double c[5] = {0, 0, 0, 0, 0};
-    if (const PigmentColour evaluate = registeredPigmentColour.load(std::memory_order_acquire))
-        evaluate(*callee.pigment, point, noiseGenerator, c);
-    for (double& v : c) v = static_cast<double>(static_cast<float>(v));
+    double c[5];
+    PigmentColourAt(*callee.pigment, point, noiseGenerator, c);
     switch (member) {
         case Member::Gray:
-            // POV-Ray's luminance weights, as .gray of a colour in the language.
-            return 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2];
+            return scene::Greyscale(c[0], c[1], c[2]);  // as .gray of a colour in the language
         case Member::Hf:
             return (c[0] + c[1] * (1.0 / 255.0)) * 0.996093;
         default:
@@ -53,17 +60,16 @@ double PigmentMemberAt(const FunctionProgram& callee, FunctionProgram::PigmentMe
 }
 
 // pigment_pattern { P } as a function's pattern: the greyscale of P at the pattern's warped
-// point (POV-Ray's weights, in single precision, not clamped: the frequency wraps it).
+// point (single precision, not clamped: the frequency wraps it).
 double PigmentPatternValue(const scene::Pattern& pattern, const glm::dvec3& point,
                            int noiseGenerator) {
-    double c[5] = {0, 0, 0, 0, 0};
-    const PigmentColour evaluate = registeredPigmentColour.load(std::memory_order_acquire);
-    if (pattern.pigment && evaluate)
-        evaluate(*pattern.pigment, texture::PatternSpacePoint(pattern, point), noiseGenerator, c);
-    auto single = [](double v) { return static_cast<double>(static_cast<float>(v)); };
+    if (!pattern.pigment) return texture::ShapedValue(pattern, 0.0);
+    double c[5];
+    PigmentColourAt(*pattern.pigment, texture::PatternSpacePoint(pattern, point), noiseGenerator,
+                    c);
     // POV-Ray's greyscale of a colour is itself a single-precision value.
-    return texture::ShapedValue(
-        pattern, single(0.297 * single(c[0]) + 0.589 * single(c[1]) + 0.114 * single(c[2])));
+    const double grey = scene::Greyscale(c[0], c[1], c[2]);
+    return texture::ShapedValue(pattern, static_cast<double>(static_cast<float>(grey)));
 }
 
 }  // namespace

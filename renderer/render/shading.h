@@ -23,7 +23,7 @@ inline Rgb ToRgb(const scene::Color& c) {
 
 /// POV-Ray's greyscale weights (colour.h): 0.297 R + 0.589 G + 0.114 B.
 inline double Greyscale(const Rgb& c) {
-    return 0.297 * c.x + 0.589 * c.y + 0.114 * c.z;
+    return scene::Greyscale(c.x, c.y, c.z);
 }
 
 /// The light a surface colour lets through: filter * colour + transmit, per channel.

@@ -41,6 +41,17 @@ struct Color {
     double r = 0, g = 0, b = 0, filter = 0, transmit = 0;
 };
 
+/// POV-Ray's greyscale of a colour, its colour.h weights: 0.297 R + 0.589 G + 0.114 B.
+inline double Greyscale(double r, double g, double b) {
+    return 0.297 * r + 0.589 * g + 0.114 * b;
+}
+
+/// The same in single precision, as POV-Ray's float colours compute it (an image's grey).
+inline float GreyscaleSingle(const Color& c) {
+    return 0.297f * static_cast<float>(c.r) + 0.589f * static_cast<float>(c.g) +
+           0.114f * static_cast<float>(c.b);
+}
+
 /// \brief One entry of a color_map: from `value` on, the colour (POV-Ray keeps both in single
 /// precision; the evaluator rounds them as it does).
 struct ColorMapEntry {

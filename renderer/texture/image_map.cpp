@@ -1,4 +1,5 @@
 #include "renderer/texture/image_map.h"
+#include "renderer/scene/description.h"
 
 #include <cmath>
 
@@ -223,9 +224,7 @@ double ImagePatternValue(const scene::ImageMap& map, const glm::dvec3& p) {
     if (map.use == scene::ImageMap::Use::Alpha)
         value = image->hasAlpha ? c.transmit : c.r;
     else
-        value =
-            static_cast<float>(0.297f * static_cast<float>(c.r) + 0.589f * static_cast<float>(c.g) +
-                               0.114f * static_cast<float>(c.b));
+        value = scene::GreyscaleSingle(c);
     return value < 0.0 ? 0.0 : value > 1.0 ? 1.0 : value;
 }
 

@@ -3,6 +3,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "renderer/function/vm.h"
+#include "renderer/scene/description.h"
 #include "renderer/texture/blend_map.h"
 #include "renderer/texture/image_map.h"
 #include "renderer/texture/pattern_value.h"
@@ -111,7 +112,7 @@ double PatternValueAt(const scene::Pattern& pattern, const glm::dvec3& p, const 
         sub.world = PatternSpacePoint(pattern, p);
         const scene::Color c = EvaluatePigment(*pattern.pigment, sub);
         // POV-Ray's greyscale of a colour is itself a single-precision value.
-        return ShapedValue(pattern, F(0.297 * F(c.r) + 0.589 * F(c.g) + 0.114 * F(c.b)));
+        return ShapedValue(pattern, F(scene::Greyscale(F(c.r), F(c.g), F(c.b))));
     }
     return PatternValue(pattern, p, at.noiseGenerator, &function::RunPatternFunction);
 }

@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "renderer/scene/description.h"
 #include "renderer/texture/image_map.h"
 #include "renderer/texture/normals/normals.h"
 
@@ -18,12 +19,6 @@ namespace nsc::texture::normals {
 namespace {
 
 constexpr double kEpsilon = 1e-10;  // POV-Ray's EPSILON
-
-// POV-Ray's greyscale, in single precision as its colour computes it.
-double Grey(const scene::Color& c) {
-    return static_cast<float>(0.297f * static_cast<float>(c.r) + 0.589f * static_cast<float>(c.g) +
-                              0.114f * static_cast<float>(c.b));
-}
 
 double Wrap(double v, double size) {
     if (v < 0.0) return v + size;
@@ -46,11 +41,11 @@ void BumpMap(const scene::Normal& normal, const glm::dvec3& p, int, glm::dvec3& 
     if (!MapToImage(map, image.width, image.height, p, &at)) return;
     const double w = image.width, h = image.height;
     const double amount = normal.amount;
-    const double h1 = amount * Grey(ImageColorAt(map, image, at));
+    const double h1 = amount * scene::GreyscaleSingle(ImageColorAt(map, image, at));
     ImageCoordinates left{Wrap(at.x - 1.0, w), Wrap(at.y + 1.0, h)};
-    const double h2 = amount * Grey(ImageColorAt(map, image, left));
+    const double h2 = amount * scene::GreyscaleSingle(ImageColorAt(map, image, left));
     ImageCoordinates right{Wrap(left.x + 2.0, w), left.y};
-    const double h3 = amount * Grey(ImageColorAt(map, image, right));
+    const double h3 = amount * scene::GreyscaleSingle(ImageColorAt(map, image, right));
 
     // The triangle (0, h1, 0), (-1, h2, 1), (1, h3, 1) and its normal.
     const glm::dvec3 p1{0.0, h1, 0.0}, p2{-1.0, h2, 1.0}, p3{1.0, h3, 1.0};
