@@ -39,7 +39,8 @@ double MaxComponent(const Rgb& c) {
 
 // What a shadow ray along `dir` keeps crossing the surface `h`: seen from inside (along the
 // raw normal) through the interior_texture, if any, as POV-Ray's ComputeShadowColour.
-Rgb ShadowThrough(const shapes::SurfaceHit& h, const glm::dvec3& dir, int noiseGenerator) {
+Rgb ShadowThrough(const shapes::SurfaceHit& h, const glm::dvec3& dir, int noiseGenerator,
+                  bool withCaustics) {
     const shapes::Material& m = *h.material;
     const bool along = glm::dot(h.ns, dir) > 0.0;
     const bool inside = m.interiorTexture && along;
@@ -50,7 +51,9 @@ Rgb ShadowThrough(const shapes::SurfaceHit& h, const glm::dvec3& dir, int noiseG
     at.rayDirection = dir;
     at.uv = h.uv;
     at.noiseGenerator = noiseGenerator;
-    return ShadowFilter(inside ? *m.interiorTexture : m.texture, at);
+    ShadowCaustics caustics;
+    if (withCaustics) caustics = {m.interior.caustics, at.normal};
+    return ShadowFilter(inside ? *m.interiorTexture : m.texture, at, caustics);
 }
 
 }  // namespace
@@ -183,7 +186,8 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
         shadow, tMin, tMax,
         [noiseGenerator, toLight](const shapes::SurfaceHit& h) {
             if (!h.material || h.material->noShadow) return false;
-            const Rgb through = ShadowThrough(h, toLight, noiseGenerator);
+            // Fake caustics only brighten: they cannot make a surface opaque.
+            const Rgb through = ShadowThrough(h, toLight, noiseGenerator, false);
             return through.x == 0.0 && through.y == 0.0 && through.z == 0.0;
         },
         &start);
@@ -213,8 +217,7 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
             from = std::max(hit.t + step, std::nextafter(hit.t, math::kInfinity));
         }
         if (!found) return color;
-        color *= ShadowThrough(hit, toLight, scene_.settings.noiseGenerator) *
-                 CausticsFactor(hit.material->interior.caustics, glm::dot(hit.ns, toLight));
+        color *= ShadowThrough(hit, toLight, scene_.settings.noiseGenerator, true);
         if (auto in = std::find(interiors.begin(), interiors.end(), hit.material);
             in != interiors.end()) {
             color *= ShadowFade(hit.material->interior, hit.t);

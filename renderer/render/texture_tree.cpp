@@ -2,10 +2,13 @@
 
 #include <span>
 
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "renderer/render/finish.h"
 #include "renderer/texture/blend_map.h"
 #include "renderer/texture/material_map.h"
+#include "renderer/texture/normal.h"
 #include "renderer/texture/pattern_value.h"
 
 namespace nsc::render {
@@ -38,17 +41,36 @@ std::vector<WeightedTexture> TextureMapEntries(const scene::Texture& t,
     return out;
 }
 
-Rgb ShadowFilter(const scene::Texture& t, const texture::TexturePoint& at) {
+namespace {
+
+// One layer's share of a shadow ray's light: its pigment's transmitted colour, times the fake
+// caustics its normal makes.
+Rgb LayerShadowFilter(const scene::Texture& layer, const texture::TexturePoint& at,
+                      const ShadowCaustics& caustics) {
+    Rgb filter = TransmittedColor(texture::EvaluatePigment(layer.pigment, at));
+    if (caustics.power != 0.0) {
+        const glm::dvec3 n = layer.normal
+                                 ? texture::PerturbNormal(*layer.normal, at, caustics.normal)
+                                 : caustics.normal;
+        filter *= CausticsFactor(caustics.power, glm::dot(n, at.rayDirection));
+    }
+    return filter;
+}
+
+}  // namespace
+
+Rgb ShadowFilter(const scene::Texture& t, const texture::TexturePoint& at,
+                 const ShadowCaustics& caustics) {
     if (!t.textureMap.empty()) {
         texture::TexturePoint entryPoint;
         Rgb mixed(0.0);
         for (const WeightedTexture& w : TextureMapEntries(t, at, &entryPoint))
-            mixed += w.weight * ShadowFilter(*w.texture, entryPoint);
+            mixed += w.weight * ShadowFilter(*w.texture, entryPoint, caustics);
         return mixed;
     }
-    Rgb filter = TransmittedColor(texture::EvaluatePigment(t.pigment, at));
+    Rgb filter = LayerShadowFilter(t, at, caustics);
     for (const scene::Texture& layer : t.layersBelow)
-        filter *= TransmittedColor(texture::EvaluatePigment(layer.pigment, at));
+        filter *= LayerShadowFilter(layer, at, caustics);
     return filter;
 }
 

@@ -31,8 +31,19 @@ std::vector<WeightedTexture> TextureMapEntries(const scene::Texture& t,
                                                const texture::TexturePoint& at,
                                                texture::TexturePoint* entryPoint);
 
+/// \brief An interior's fake caustics as a shadow ray meets them: each layer of the texture
+/// scales the light it lets through by 1 + |n . d|^power, n the surface's normal turned against
+/// the shadow ray and tilted by that layer's own normal (POV-Ray's ComputeShadowColour and
+/// ComputeShadowTexture), d the shadow ray's direction.
+struct ShadowCaustics {
+    double power = 0.0;  ///< scene::Interior::caustics; 0: none
+    glm::dvec3 normal{0.0, 1.0, 0.0};  ///< unit, against the shadow ray
+};
+
 /// What a shadow ray crossing `t` at `at` keeps of the light: the product of each layer's
-/// filter * colour + transmit; a pattern of textures mixes its entries' by the weights.
-Rgb ShadowFilter(const scene::Texture& t, const texture::TexturePoint& at);
+/// filter * colour + transmit (and fake caustics); a pattern of textures mixes its entries' by
+/// the weights.
+Rgb ShadowFilter(const scene::Texture& t, const texture::TexturePoint& at,
+                 const ShadowCaustics& caustics = {});
 
 }  // namespace nsc::render
