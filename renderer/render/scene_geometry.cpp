@@ -413,6 +413,17 @@ bool SceneGeometry::Intersect(const math::Ray& ray, double tMin, double tMax,
         skipCameraNurbs && (cameraMethod_ != nullptr || cameraPlainMethod_ != nullptr);
     const accel::Bvh& bvh = skip ? nonCameraBvh_ : bvh_;
     const std::vector<const Primitive*>& bounded = skip ? nonCameraBounded_ : bounded_;
+    // Unbounded primitives (planes, quadrics, polys) first: a bounded surface must then be
+    // strictly nearer to replace one, so where a box's face lies on a plane the plane is seen, as
+    // in POV-Ray, which gives ties to its infinite objects. Their hit also shortens the walk.
+    for (const Primitive* p : unbounded_) {
+        shapes::SurfaceHit h;
+        if (p->IntersectQuery(ray, tMin, tMax, query, &h)) {
+            tMax = h.t;
+            *hit = h;
+            found = true;
+        }
+    }
     bvh.Traverse(ray, tMin, tMax, [&](std::uint32_t i, double& tFar) {
         const Primitive* p = bounded[i];
         shapes::SurfaceHit h;
@@ -422,14 +433,6 @@ bool SceneGeometry::Intersect(const math::Ray& ray, double tMin, double tMax,
         found = true;
         return true;
     });
-    for (const Primitive* p : unbounded_) {
-        shapes::SurfaceHit h;
-        if (p->IntersectQuery(ray, tMin, tMax, query, &h)) {
-            tMax = h.t;
-            *hit = h;
-            found = true;
-        }
-    }
     return found;
 }
 

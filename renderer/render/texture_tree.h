@@ -36,7 +36,7 @@ std::vector<WeightedTexture> TextureMapEntries(const scene::Texture& t,
 /// the shadow ray and tilted by that layer's own normal (POV-Ray's ComputeShadowColour and
 /// ComputeShadowTexture), d the shadow ray's direction.
 struct ShadowCaustics {
-    double power = 0.0;  ///< scene::Interior::caustics; 0: none
+    double power = 0.0;                ///< scene::Interior::caustics; 0: none
     glm::dvec3 normal{0.0, 1.0, 0.0};  ///< unit, against the shadow ray
 };
 
