@@ -60,6 +60,13 @@ void ReadCsg(Evaluator& ev, const std::string& kw, BlockReader& r, SourceLoc loc
     node.obj.shape = std::move(csg);
 }
 
+// A pigment, finish or normal given to an object that has no texture of its own starts one from
+// the #default texture in force here, as POV-Ray's parser copies it then (an object declared
+// earlier carries the default of its declaration until it is placed or given a texture).
+void TextureFromDefault(Evaluator& ev, ObjNode& node) {
+    if (!node.textured && !node.inheritsTexture) node.obj.texture = ev.defaultTexture_;
+}
+
 // A texture, pigment, normal, finish or interior value among the modifiers.
 void ReadMaterialValue(Evaluator& ev, BlockReader& r, ObjNode& node, bool isCsg) {
     const Value& v = r.Peek().value;
@@ -95,10 +102,13 @@ void ReadMaterialValue(Evaluator& ev, BlockReader& r, ObjNode& node, bool isCsg)
                 "block pattern of textures) (POV-Ray: \"Cannot layer over a patterned "
                 "texture.\")");
     } else if (v.kind == ValueKind::Pigment) {
+        TextureFromDefault(ev, node);
         node.obj.texture.pigment = *std::get<std::shared_ptr<const scene::Pigment>>(v.ref);
     } else if (v.kind == ValueKind::Finish) {
+        TextureFromDefault(ev, node);
         node.obj.texture.finish = *std::get<std::shared_ptr<const scene::Finish>>(v.ref);
     } else if (v.kind == ValueKind::Normal) {
+        TextureFromDefault(ev, node);
         if (const auto& n = std::get<std::shared_ptr<const scene::Normal>>(v.ref))
             node.obj.texture.normal = *n;  // one nsc does not draw (warned) changes nothing
     } else if (v.kind == ValueKind::Interior) {
@@ -267,17 +277,20 @@ void PropagateTexture(ObjNode& node) {
 namespace {
 
 // `inherited`: the interior of the nearest CSG above that has one (null: none), which a part
-// without its own takes.
-void FlattenObjectTree(const ObjNode& node, const scene::Interior* inherited, scene::Object& out) {
+// without its own takes. `placed`: the #default texture where the object is placed, which every
+// part that was given no texture and inherits none takes (null: keep the one it was built with).
+void FlattenObjectTree(const ObjNode& node, const scene::Interior* inherited,
+                       const scene::Texture* placed, scene::Object& out) {
     out = node.obj;
     if (!node.hasInterior && inherited) out.interior = *inherited;
+    if (placed && !node.textured && !node.inheritsTexture) out.texture = *placed;
     if (auto* csg = std::get_if<scene::Csg>(&out.shape)) {
         const scene::Interior* below = node.hasInterior || inherited ? &out.interior : nullptr;
         csg->children.clear();
         for (const ObjNode& c : node.children) {
             if (c.isLight) continue;
             scene::Object child;
-            FlattenObjectTree(c, below, child);
+            FlattenObjectTree(c, below, placed, child);
             csg->children.push_back(std::move(child));
         }
     }
@@ -286,7 +299,11 @@ void FlattenObjectTree(const ObjNode& node, const scene::Interior* inherited, sc
 }  // namespace
 
 void FlattenObject(const ObjNode& node, scene::Object& out) {
-    FlattenObjectTree(node, nullptr, out);
+    FlattenObjectTree(node, nullptr, nullptr, out);
+}
+
+void PlaceObject(const ObjNode& node, const scene::Texture& defaultTexture, scene::Object& out) {
+    FlattenObjectTree(node, nullptr, &defaultTexture, out);
 }
 
 void CollectLights(const ObjNode& node, std::vector<scene::Light>& out) {

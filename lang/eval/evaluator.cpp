@@ -16,6 +16,7 @@ namespace nsc::lang {
 namespace fs = std::filesystem;
 
 void FlattenObject(const ObjNode& node, scene::Object& out);
+void PlaceObject(const ObjNode& node, const scene::Texture& defaultTexture, scene::Object& out);
 void CollectLights(const ObjNode& node, std::vector<scene::Light>& out);
 constexpr double kEpsilon = 1e-10;  // POV-Ray 3.7's EPSILON for #for and #case
 // Copies of arrays this large ask the memory budget first (smaller ones are covered by the
@@ -273,7 +274,9 @@ void Evaluator::TopLevel(std::vector<Elem>& elems) {
                     StepMemory(el.loc, "with the scene's objects so far");
                     scene::Object obj;
                     CollectLights(node, scene_.lights);
-                    FlattenObject(node, obj);
+                    // POV-Ray gives an object without a texture the #default one in force
+                    // where the object is placed in the scene, not where it was declared.
+                    PlaceObject(node, defaultTexture_, obj);
                     scene_.objects.push_back(std::move(obj));
                 }
                 break;
