@@ -240,7 +240,9 @@ void Evaluator::FinishGamma() {
     // POV-Ray decides when the scene has been read, by the version in force at its end. A scene
     // that never gives a #version is nsc's own language, 3.7 (POV-Ray would take it as 3.62).
     scene::Settings& s = scene_.settings;
-    s.legacyGamma = !s.assumedGammaSet && versionGiven_ && languageVersion_ < 3.7 - 1e-9;
+    const bool before37 = versionGiven_ && languageVersion_ < 3.7 - 1e-9;
+    s.legacyGamma = !s.assumedGammaSet && before37;
+    s.legacyOpacity = before37;
 }
 
 }  // namespace nsc::lang

@@ -285,7 +285,7 @@ Rgb Integrator::LightLayer(const scene::Texture& layer, const scene::Color& pigm
                            const glm::dvec3& n, const SurfaceContext& s) const {
     const scene::Finish& finish = layer.finish;
     const Rgb color = ToRgb(pigment);
-    const double att = Opacity(pigment);
+    const double att = scene_.settings.legacyOpacity ? LegacyOpacity(pigment) : Opacity(pigment);
     Rgb result = color * ToRgb(finish.ambient) * ToRgb(scene_.settings.ambientLight) * att;
     result += color * ToRgb(finish.emission) * att;
     if (finish.diffuse == 0.0 && finish.diffuseBack == 0.0 && finish.specular == 0.0 &&

@@ -15,8 +15,12 @@ Rgb TransmittedColor(const scene::Color& c) {
 
 double Opacity(const scene::Color& c) {
     // POV-Ray 3.7's Colour::opacity() (measured: the 3.6 formula with filter*max(rgb) and
-    // the greyscale variant both render filtered spheres too bright).
+    // the greyscale variant both render filtered spheres of a 3.7 scene too bright).
     return 1.0 - (c.filter + c.transmit);
+}
+
+double LegacyOpacity(const scene::Color& c) {
+    return 1.0 - (c.filter * std::max({c.r, c.g, c.b}) + c.transmit);
 }
 
 double DiffuseIntensity(double cosAngle, double brilliance) {

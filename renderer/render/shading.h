@@ -30,6 +30,9 @@ inline double Greyscale(const Rgb& c) {
 Rgb TransmittedColor(const scene::Color& c);
 /// How much a layer reflects and emits itself: 1 - (filter + transmit), as POV-Ray 3.7.
 double Opacity(const scene::Color& c);
+/// POV-Ray 3.6's opacity, 1 - (filter * max(r, g, b) + transmit), which 3.7 keeps for scenes of
+/// an earlier #version (Settings::legacyOpacity).
+double LegacyOpacity(const scene::Color& c);
 
 /// |cos|^brilliance (POV-Ray takes the absolute cosine).
 double DiffuseIntensity(double cosAngle, double brilliance);

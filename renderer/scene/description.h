@@ -522,6 +522,9 @@ struct Settings {
     /// assumed_gamma: no gamma handling, a computed value goes to the image as it is (0.3 is
     /// 77/255, not the 149/255 of assumed_gamma 1).
     bool legacyGamma = false;
+    /// A scene whose #version is below 3.7: POV-Ray scales a texture layer's own light by 3.6's
+    /// opacity, 1 - (filter * max(r, g, b) + transmit), instead of 1 - (filter + transmit).
+    bool legacyOpacity = false;
     int maxTraceLevel = 5;
     /// A secondary ray whose contribution to the pixel falls below this is not traced
     /// (POV-Ray's adc_bailout; its default 1/255).
