@@ -42,6 +42,7 @@ add_library(nsc_image STATIC
             image/image_read.cpp
             image/module_loader.cpp
             image/oiio_loader.cpp
+            image/png_palette.cpp
             image/png_writer.cpp)
 target_include_directories(nsc_image PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_image PUBLIC nsc_warnings nsc_scene PRIVATE ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})

@@ -47,6 +47,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/function/internal_functions_test.cpp
     ${NSC_ROOT}/renderer/image/image_io_test.cpp
     ${NSC_ROOT}/renderer/image/image_read_test.cpp
+    ${NSC_ROOT}/renderer/image/png_palette_test.cpp
     ${NSC_ROOT}/renderer/math/math_test.cpp
     ${NSC_ROOT}/renderer/math/polynomial_roots_test.cpp
     ${NSC_ROOT}/renderer/methods/bezier_clip_test.cpp

@@ -6,6 +6,7 @@
 
 #include "renderer/image/image_decode.h"
 #include "renderer/image/oiio_loader.h"
+#include "renderer/image/png_palette.h"
 
 namespace nsc::image {
 
@@ -30,8 +31,13 @@ IoStatus LoadOne(const OiioModule& oiio, scene::ImageFile& file) {
     if (oiio.read(file.path.c_str(), &info, stored.data(), static_cast<long long>(stored.size()),
                   err, sizeof err) != 0)
         return fail(err);
-    file.pixels =
-        std::make_shared<const scene::ImagePixels>(DecodePixels(file, info, stored.data()));
+    scene::ImagePixels decoded = DecodePixels(file, info, stored.data());
+    // OpenImageIO expands a palette to colours; POV-Ray also keeps the indices.
+    PaletteIndices palette;
+    if (ReadPngPaletteIndices(file.path, &palette) && palette.width == decoded.width &&
+        palette.height == decoded.height)
+        decoded.paletteIndex = std::move(palette.index);
+    file.pixels = std::make_shared<const scene::ImagePixels>(std::move(decoded));
     return IoStatus::Ok();
 }
 

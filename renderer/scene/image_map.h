@@ -9,6 +9,7 @@
 // read once, and its pixels are read-only while rendering.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +24,9 @@ struct ImagePixels {
     int width = 0, height = 0;
     std::vector<float> rgba;
     bool hasAlpha = false;  ///< the file has an alpha channel (transmit is 1 - alpha)
+    /// A palette image's index of each pixel, row 0 at the top (empty for other images): what
+    /// material_map picks its texture by, as POV-Ray does.
+    std::vector<std::uint8_t> paletteIndex;
     const float* At(int x, int y) const {
         return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4;
     }

@@ -127,6 +127,13 @@ void CubicWeights(double x, double w[4]) {
 
 }  // namespace
 
+std::size_t TexelOffset(const scene::ImageMap& map, const scene::ImagePixels& image,
+                        const ImageCoordinates& at) {
+    return static_cast<std::size_t>(Texel(at.y, image.height, map.once)) *
+               static_cast<std::size_t>(image.width) +
+           static_cast<std::size_t>(Texel(at.x, image.width, map.once));
+}
+
 bool MapToImage(const scene::ImageMap& map, int width, int height, const glm::dvec3& p,
                 ImageCoordinates* at) {
     const double w = width * map.repeat.x, h = height * map.repeat.y;

@@ -25,6 +25,11 @@ struct ImageCoordinates {
 bool MapToImage(const scene::ImageMap& map, int width, int height, const glm::dvec3& p,
                 ImageCoordinates* at);
 
+/// The pixel under image coordinates `at`, without interpolation (wrapped, or held at the
+/// edge with `once`, as the colour lookup does): its offset in the image's pixels, row by row.
+std::size_t TexelOffset(const scene::ImageMap& map, const scene::ImagePixels& image,
+                        const ImageCoordinates& at);
+
 /// The image's colour at image coordinates with the map's interpolation: red, green, blue,
 /// filter and transmit (1 - alpha for an image with alpha, plus `filter all`/`transmit all`),
 /// in POV-Ray's single precision.
