@@ -265,8 +265,7 @@ namespace {
 std::string DumpSceneHere(const scene::Description& scene, bool json) {
     Writer w{json, {}};
     const scene::Camera& c = scene.camera;
-    const char* camKind =
-        c.kind == scene::Camera::Kind::Perspective ? "perspective" : "orthographic";
+    const char* camKind = scene::NameOf(c.kind);
     std::vector<std::string> cam = {
         w.KV("kind", json ? w.Q(camKind) : camKind), w.KV("location", w.V3(c.location)),
         w.KV("direction", w.V3(c.direction)), w.KV("right", w.V3(c.right)), w.KV("up", w.V3(c.up))};

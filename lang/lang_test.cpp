@@ -211,6 +211,73 @@ TEST_CASE("orthographic camera sizes right and up by the look_at distance", "[la
     CheckVec(r.Scene().camera.right, {2, 0, 0});
 }
 
+TEST_CASE("camera types keep their vectors and read their angles", "[lang][camera]") {
+    using K = scene::Camera::Kind;
+    const std::pair<const char*, K> types[] = {
+        {"fisheye", K::Fisheye},      {"ultra_wide_angle", K::UltraWideAngle},
+        {"omnimax", K::Omnimax},      {"panoramic", K::Panoramic},
+        {"cylinder 1", K::Cylinder1}, {"cylinder 2", K::Cylinder2},
+        {"cylinder 3", K::Cylinder3}, {"cylinder 4.9", K::Cylinder4},
+        {"spherical", K::Spherical}};
+    for (const auto& [type, kind] : types) {
+        INFO(type);
+        Run r =
+            Eval(std::string("camera { ") + type + " location <0, 0, -5> angle 200 look_at 0 }");
+        const scene::Camera& c = r.Scene().camera;
+        CHECK(c.kind == kind);
+        CHECK(r.warnings.find("not supported") == std::string::npos);
+        // The angle does not touch the direction of these types.
+        CheckVec(c.direction, {0, 0, 1});
+        if (kind != K::Spherical) CHECK(c.angle == 200);
+    }
+    Run r = Eval("camera { spherical angle 180 }");
+    CHECK(r.Scene().camera.hAngle == 180);
+    CHECK(r.Scene().camera.vAngle == 90);
+    r = Eval("camera { spherical angle 120, 60 }");
+    CHECK(r.Scene().camera.hAngle == 120);
+    CHECK(r.Scene().camera.vAngle == 60);
+    r = Eval("camera { spherical }");
+    CHECK(r.Scene().camera.hAngle == 360);
+    CHECK(r.Scene().camera.vAngle == 180);
+    // A copy keeps the type; a perspective camera still needs an angle below 180.
+    r = Eval("#declare C = camera { fisheye angle 270 }\ncamera { C location <1, 0, 0> }");
+    CHECK(r.Scene().camera.kind == K::Fisheye);
+    CHECK(r.Scene().camera.angle == 270);
+}
+
+TEST_CASE("camera focal blur and normal", "[lang][camera]") {
+    // The focal point's distance from the untransformed location.
+    Run r = Eval(
+        "camera { location <0, 0, -5> look_at 0 aperture 0.5 blur_samples 20 "
+        "focal_point <0, 3, -1> translate x }");
+    const scene::Camera& c = r.Scene().camera;
+    CHECK(c.aperture == 0.5);
+    CHECK(c.blurSamples == 20);
+    CHECK(c.blurSamplesMin == 0);
+    CHECK(c.focalDistance == Approx(5.0));
+    CHECK(c.confidence == Approx(0.9));
+    CHECK(c.variance == Approx(1e-4));
+    // Without focal_point: the direction's length as angle or look_at left it (else 1).
+    r = Eval("camera { direction <0, 0, 3> aperture 1 blur_samples 4, 9 }");
+    CHECK(r.Scene().camera.focalDistance == 1.0);
+    CHECK(r.Scene().camera.blurSamplesMin == 4);
+    CHECK(r.Scene().camera.blurSamples == 9);
+    r = Eval("camera { direction <0, 0, 3> look_at <0, 0, 1> aperture 1 blur_samples 4 }");
+    CHECK(r.Scene().camera.focalDistance == Approx(3.0));
+    r = Eval("camera { right x angle 90 confidence 0.5 variance 0.01 }");
+    CHECK(r.Scene().camera.focalDistance == Approx(0.5));
+    CHECK(r.Scene().camera.confidence == 0.5);
+    CHECK(r.Scene().camera.variance == 0.01);
+    // An illegal confidence keeps the default, with a warning.
+    r = Eval("camera { confidence 1.5 }");
+    CHECK(r.Scene().camera.confidence == Approx(0.9));
+    CHECK(r.warnings.find("illegal confidence") != std::string::npos);
+    r = Eval("camera { normal { bumps 0.5 scale 0.1 } }");
+    REQUIRE(r.Scene().camera.normal);
+    CHECK(r.Scene().camera.normal->kind == scene::Normal::Kind::Bumps);
+    CHECK(r.warnings.find("not supported") == std::string::npos);
+}
+
 TEST_CASE("transforms compose in order and move textures given before them", "[lang]") {
     Run r = Eval(
         "sphere { 0, 1 pigment { checker } scale 2 translate x }\n"

@@ -181,7 +181,16 @@ add_library(nsc_render STATIC
             atmosphere/fog.cpp
             atmosphere/rainbow.cpp
             atmosphere/sky_sphere.cpp
-            render/camera.cpp
+            cameras/camera.cpp
+            cameras/cylinder.cpp
+            cameras/fisheye.cpp
+            cameras/focal_blur.cpp
+            cameras/omnimax.cpp
+            cameras/orthographic.cpp
+            cameras/panoramic.cpp
+            cameras/perspective.cpp
+            cameras/spherical.cpp
+            cameras/ultra_wide_angle.cpp
             render/dispersion.cpp
             render/finish_light.cpp
             render/finish_reflection.cpp

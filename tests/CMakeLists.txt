@@ -44,6 +44,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/accel/bvh_test.cpp
     ${NSC_ROOT}/renderer/atmosphere/atmosphere_test.cpp
     ${NSC_ROOT}/renderer/accuracy/accuracy_test.cpp
+    ${NSC_ROOT}/renderer/cameras/cameras_test.cpp
     ${NSC_ROOT}/renderer/function/internal_functions_test.cpp
     ${NSC_ROOT}/renderer/image/image_io_test.cpp
     ${NSC_ROOT}/renderer/image/image_read_test.cpp

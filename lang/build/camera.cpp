@@ -1,8 +1,9 @@
 // The camera, resolved exactly as POV-Ray 3.7's Parse_Camera does (3.5+ syntax): the type
 // first, then modifiers in any order; afterwards, in this order, `angle` sets the direction's
-// length from right's length, `look_at` turns direction/right/up using `sky` (keeping their
-// lengths and right's handedness), orthographic cameras size right/up, and the transforms
-// apply last. Also global_settings and background.
+// length from right's length (perspective and orthographic; the other kinds keep the angle),
+// `look_at` turns direction/right/up using `sky` (keeping their lengths and right's
+// handedness), orthographic cameras size right/up, focal_point sets the focal distance, and
+// the transforms apply last (not to the camera normal). Also global_settings and background.
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -11,39 +12,59 @@
 
 namespace nsc::lang {
 
+namespace {
+
+using CameraKind = scene::Camera::Kind;
+
+// More focal blur samples than this a pixel are no image anyone waits for; the bound keeps the
+// confidence test's table (one quantile per sample count) small.
+constexpr int kMaxBlurSamples = 4096;
+
+// The camera type keywords (the cylinders take their number after `cylinder`).
+bool PeekCameraType(BlockReader& r) {
+    for (const char* kw : {"perspective", "orthographic", "fisheye", "ultra_wide_angle", "omnimax",
+                           "panoramic", "spherical", "cylinder", "mesh_camera"})
+        if (r.PeekKeyword(kw)) return true;
+    return false;
+}
+
+}  // namespace
+
 Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
     BlockReader r(*this, elems, loc, "camera");
     CameraValue cam;
-    bool otherProjection = false;  ///< a type nsc reads but draws as perspective
     if (r.PeekValue(ValueKind::Camera))
         cam = *std::get<std::shared_ptr<const CameraValue>>(r.Next().value.ref);
     scene::Camera& c = cam.camera;
-    if (r.AcceptKeyword("perspective")) {
-        c.kind = scene::Camera::Kind::Perspective;
-    } else if (r.AcceptKeyword("orthographic")) {
-        c.kind = scene::Camera::Kind::Orthographic;
-    } else if (r.PeekKeyword("fisheye") || r.PeekKeyword("ultra_wide_angle") ||
-               r.PeekKeyword("panoramic") || r.PeekKeyword("omnimax") ||
-               r.PeekKeyword("spherical") || r.PeekKeyword("cylinder") ||
-               r.PeekKeyword("mesh_camera")) {
-        // POV-Ray's other projections: read, and drawn as a perspective camera until the
-        // renderer has them (issue 19), with a warning that says so.
+    if (PeekCameraType(r)) {
         const Elem& kw = r.Next();
         const std::string type = Name(kw.sym);
         if (type == "cylinder") {
             const double n = r.NextFloat("the cylinder camera's type (1 to 4)");
-            if (n < 1 || n > 4 || n != std::floor(n))
+            const int i = static_cast<int>(n);  // POV-Ray truncates
+            if (i < 1 || i > 4)
                 Fail(kw.loc, "camera: cylinder type must be 1, 2, 3 or 4, not " + Num(n));
+            c.kind = i == 1   ? CameraKind::Cylinder1
+                     : i == 2 ? CameraKind::Cylinder2
+                     : i == 3 ? CameraKind::Cylinder3
+                              : CameraKind::Cylinder4;
+        } else if (type == "mesh_camera") {
+            // The mesh camera's rays leave the faces of its meshes: not drawn by nsc yet.
+            Unsupported(kw.loc, "camera mesh_camera",
+                        "camera type 'mesh_camera' is not supported by nsc yet: the scene is "
+                        "drawn with a perspective camera");
+            c.kind = CameraKind::Perspective;
+        } else {
+            for (const scene::CameraKindName& k : scene::kCameraKindNames)
+                if (type == k.name) c.kind = k.kind;
         }
-        Unsupported(kw.loc, "camera " + type,
-                    "camera type '" + type +
-                        "' is not supported by nsc yet: the scene is drawn with a "
-                        "perspective camera");
-        otherProjection = true;
     }
-    bool hadUp = false, hadRight = false, hadAngle = false, hadLookAt = false;
+    const bool projection = c.kind == CameraKind::Perspective || c.kind == CameraKind::Orthographic;
+    bool hadUp = false, hadRight = false, hadAngle = false, hadLookAt = false, hadFocal = false;
     double angle = 0;
-    glm::dvec3 up = c.up, right = c.right, lookAt = cam.lookAt;
+    // POV-Ray's Direction_Length: what the focal distance is when no focal_point is given.
+    double directionLength = 1.0;
+    glm::dvec3 up = c.up, right = c.right, lookAt = cam.lookAt, focalPoint(0);
     glm::dmat4 trans(1.0);
     while (!r.AtEnd()) {
         glm::dmat4 m;
@@ -80,26 +101,91 @@ Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
         }
         if (r.PeekKeyword("angle")) {
             SourceLoc at = r.Next().loc;
-            if (c.kind == scene::Camera::Kind::Orthographic && !r.PeekNumeric()) {
-                angle = 0;
-            } else {
-                angle = r.NextFloat("the camera angle");
-                // The spherical camera's vertical angle (`angle H V`).
-                if (otherProjection && r.PeekNumeric()) r.Next();
+            if (c.kind == CameraKind::Spherical) {
+                // `angle H [, V]`: V defaults to half of H.
+                c.hAngle = r.NextFloat("the spherical camera's horizontal angle");
+                if (c.hAngle < 0) Fail(at, "camera: negative horizontal angle");
+                c.vAngle = r.PeekNumeric() ? r.NextFloat("the vertical angle") : c.hAngle * 0.5;
+                if (c.vAngle < 0) Fail(at, "camera: negative vertical angle");
+                continue;
             }
+            if (c.kind == CameraKind::Orthographic && !r.PeekNumeric())
+                angle = 0;
+            else
+                angle = r.NextFloat("the camera angle");
             if (angle < 0) Fail(at, "camera: negative viewing angle");
             hadAngle = true;
             continue;
         }
-        if (r.PeekKeyword("perspective") || r.PeekKeyword("orthographic"))
-            Fail(r.HereLoc(), "camera: the camera type must come first");
-        if (SkipIgnored(*this, r,
-                        {"aperture", "blur_samples", "focal_point", "confidence", "variance"}))
+        if (PeekCameraType(r)) Fail(r.HereLoc(), "camera: the camera type must come first");
+        if (r.PeekKeyword("blur_samples")) {
+            // `blur_samples [min,] max`.
+            SourceLoc at = r.Next().loc;
+            // POV-Ray keeps the counts as integers (truncated).
+            const double given = r.NextFloat("the number of focal blur samples");
+            if (!(std::fabs(given) < 1e9)) Fail(at, "camera: illegal number of focal blur samples");
+            const int first = static_cast<int>(given);
+            if (first <= 0) Fail(at, "camera: illegal number of focal blur samples");
+            if (r.PeekNumeric()) {
+                const double maxGiven = r.NextFloat("the maximum number of focal blur samples");
+                if (!(std::fabs(maxGiven) < 1e9))
+                    Fail(at, "camera: illegal number of focal blur samples");
+                const int second = static_cast<int>(maxGiven);
+                if (second == 0) {
+                    c.blurSamples = first;
+                    c.blurSamplesMin = 0;
+                } else {
+                    if (first > second)
+                        Fail(at,
+                             "camera: focal blur samples minimum must not be larger than "
+                             "maximum");
+                    c.blurSamplesMin = first;
+                    c.blurSamples = second;
+                }
+            } else {
+                c.blurSamples = first;
+                c.blurSamplesMin = 0;
+            }
+            if (c.blurSamples > kMaxBlurSamples)
+                Fail(at, "camera: at most " + std::to_string(kMaxBlurSamples) +
+                             " focal blur samples, not " + std::to_string(c.blurSamples));
             continue;
+        }
+        if (r.PeekKeyword("confidence")) {
+            SourceLoc at = r.Next().loc;
+            const double k = r.NextFloat("the confidence");
+            if (k > 0 && k < 1)
+                c.confidence = k;
+            else
+                Warn(at, "camera: illegal confidence value " + Num(k) + "; the default is used");
+            continue;
+        }
+        if (r.PeekKeyword("variance")) {
+            SourceLoc at = r.Next().loc;
+            const double k = r.NextFloat("the variance");
+            if (k >= 0 && k <= 1)
+                c.variance = k;
+            else
+                Warn(at, "camera: illegal variance value " + Num(k) + "; the default is used");
+            continue;
+        }
+        if (r.AcceptKeyword("aperture")) {
+            c.aperture = r.NextFloat("the aperture");
+            continue;
+        }
+        if (r.AcceptKeyword("focal_point")) {
+            focalPoint = r.NextVec3("the focal point");
+            hadFocal = true;
+            continue;
+        }
         if (r.PeekValue(ValueKind::Normal)) {
-            // POV-Ray's camera normal tilts the camera's rays; nsc does not yet.
-            Unsupported(r.Next().loc, "camera normal",
-                        "a normal in the camera is not supported by nsc and is ignored");
+            const Elem& e = r.Next();
+            const auto& normal = std::get<std::shared_ptr<const scene::Normal>>(e.value.ref);
+            if (normal)
+                c.normal = normal;
+            else
+                Unsupported(e.loc, "camera normal",
+                            "this camera normal is not supported by nsc and is ignored");
             continue;
         }
         r.Unexpected();
@@ -107,22 +193,24 @@ Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
     c.up = up;
     c.right = right;
     if (hadAngle) {
-        // A fisheye or spherical camera may see 180 degrees and more; its perspective stand-in
-        // cannot, and shows the widest view it can instead.
-        if (otherProjection) angle = std::min(angle, 160.0);
-        if (angle >= 180) Fail(loc, "camera: viewing angle has to be smaller than 180 degrees");
-        if (angle > 0) {
-            double dl = glm::length(c.direction);
-            if (dl == 0) Fail(loc, "camera: zero-length direction vector");
-            c.direction /= dl;
-            double rightLength = glm::length(c.right);
-            double directionLength = rightLength / std::tan(angle * M_PI / 360.0) / 2.0;
-            c.direction *= directionLength;
+        // Only the plane projections turn the angle into direction's length; the other kinds
+        // read it as it is.
+        if (projection) {
+            if (angle >= 180) Fail(loc, "camera: viewing angle has to be smaller than 180 degrees");
+            if (angle > 0) {
+                double dl = glm::length(c.direction);
+                if (dl == 0) Fail(loc, "camera: zero-length direction vector");
+                c.direction /= dl;
+                double rightLength = glm::length(c.right);
+                directionLength = rightLength / std::tan(angle * M_PI / 360.0) / 2.0;
+                c.direction *= directionLength;
+            }
         }
         cam.angle = angle;
+        c.angle = angle;
     }
     if (hadLookAt) {
-        double directionLength = glm::length(c.direction);
+        directionLength = glm::length(c.direction);
         double upLength = glm::length(c.up);
         double rightLength = glm::length(c.right);
         double handedness = glm::dot(glm::cross(c.up, c.direction), c.right);
@@ -146,7 +234,7 @@ Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
         c.up *= upLength;
         cam.lookAt = lookAt;
     }
-    if (c.kind == scene::Camera::Kind::Orthographic && ((!hadUp && !hadRight) || hadAngle)) {
+    if (c.kind == CameraKind::Orthographic && ((!hadUp && !hadRight) || hadAngle)) {
         double k1 = glm::length(cam.lookAt - c.location);
         double k2 = glm::length(c.direction);
         if (k1 > 1e-10 && k2 > 1e-10) {
@@ -154,6 +242,15 @@ Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
             c.up *= k1 / k2;
         }
     }
+    // The focal distance: to the focal point from the untransformed location, else (unless a
+    // copied camera has one) the direction's length as angle or look_at left it.
+    if (hadFocal) {
+        c.focalDistance = glm::length(focalPoint - c.location);
+        cam.focalSet = true;
+    } else if (!cam.focalSet) {
+        c.focalDistance = directionLength;
+    }
+    if (c.focalDistance == 0) c.focalDistance = 1.0;
     // Transforms apply last: points as points, the frame vectors as directions.
     c.location = glm::dvec3(trans * glm::dvec4(c.location, 1.0));
     c.direction = glm::dvec3(trans * glm::dvec4(c.direction, 0.0));
@@ -164,6 +261,9 @@ Value Evaluator::BuildCamera(std::vector<Elem>& elems, SourceLoc loc) {
     for (const glm::dvec3& vec : {c.location, c.direction, c.right, c.up})
         if (!std::isfinite(vec.x) || !std::isfinite(vec.y) || !std::isfinite(vec.z))
             Fail(loc, "camera: the resulting camera vectors are not finite");
+    for (double v : {c.angle, c.hAngle, c.vAngle, c.aperture, c.focalDistance})
+        if (!std::isfinite(v))
+            Fail(loc, "camera: an angle, aperture or focal distance is not finite");
     // Rays start at the location: beyond the geometry's limit their arithmetic overflows.
     for (int i = 0; i < 3; ++i)
         if (!(std::fabs(c.location[i]) <= kMaxMagnitude))

@@ -111,6 +111,7 @@ struct CameraValue {
     glm::dvec3 sky{0, 1, 0};
     glm::dvec3 lookAt{0, 0, 1};
     double angle = -1;
+    bool focalSet = false;  ///< a focal_point gave the focal distance (a copy keeps it)
 };
 
 /// \brief A transform value: its matrix and, composed beside it step by step as POV-Ray does,

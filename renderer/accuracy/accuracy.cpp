@@ -16,9 +16,9 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "renderer/cameras/camera.h"
 #include "renderer/methods/nurbs_method.h"
 #include "renderer/nurbs/surface.h"
-#include "renderer/render/camera.h"
 
 namespace nsc::accuracy {
 

@@ -1,7 +1,7 @@
 // Probe(): one camera ray through the same machinery as Render(), reported field by field.
 #include <cmath>
 
-#include "renderer/render/camera.h"
+#include "renderer/cameras/camera.h"
 #include "renderer/render/image_light.h"
 #include "renderer/render/integrator.h"
 #include "renderer/render/render.h"

@@ -16,6 +16,7 @@
 #include <condition_variable>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -24,9 +25,10 @@
 #include <glm/common.hpp>
 #include <glm/exponential.hpp>
 
+#include "renderer/cameras/camera.h"
+#include "renderer/cameras/focal_blur.h"
 #include "renderer/math/rng.h"
 #include "renderer/parallel/parallel.h"
-#include "renderer/render/camera.h"
 #include "renderer/render/image_light.h"
 #include "renderer/render/integrator.h"
 #include "renderer/render/resident_memory.h"
@@ -210,7 +212,9 @@ class TileTracer {
           plan_(plan),
           geometry_(geometry),
           image_(image),
-          integrator_(geometry, scene) {
+          integrator_(geometry, scene),
+          rays_(scene.camera, plan.width, plan.height) {
+        if (rays_.FocalBlur()) blur_.emplace(scene.camera);
         if (options.wantAovs)
             for (int i = 0; i < kAovCount; ++i) aov_[i] = image.aovs[i].second.data();
     }
@@ -242,9 +246,9 @@ class TileTracer {
     void RecordCentreHit(int x, int y) const {
         const size_t idx = static_cast<size_t>(y) * plan_.width + x;
         const double cx = x + 0.5, cy = y + 0.5;
-        math::Ray ray = GenerateCameraRay(scene_.camera, plan_.width, plan_.height, cx, cy);
+        math::Ray ray;
         shapes::SurfaceHit h;
-        const bool hit = integrator_.PrimaryHit(ray, cx, cy, &h);
+        const bool hit = rays_.Ray(cx, cy, &ray) && integrator_.PrimaryHit(ray, cx, cy, &h);
         if (options_.pixelHits && hit) {
             PixelHit& ph = (*options_.pixelHits)[idx];
             ph.t = h.t;
@@ -272,8 +276,7 @@ class TileTracer {
     // every value the sample loop reads is a local, not a member that the calls inside it could
     // (for all the compiler knows) change; as a call it cost some 30 instructions a pixel.
     [[gnu::always_inline]] void EvaluatePixel(int x, int y, WorkerResult& out) const {
-        const int spp = plan_.spp, width = plan_.width, height = plan_.height;
-        const scene::Camera& camera = scene_.camera;
+        const int spp = plan_.spp, width = plan_.width;
         math::Rng rng(
             math::Rng::Hash(static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y)));
         Rgb sum(0.0);
@@ -282,7 +285,20 @@ class TileTracer {
         for (int s = 0; s < spp; ++s) {
             glm::dvec2 offset = sampler.Offset(s);
             double px = x + offset.x, py = y + offset.y;
-            math::Ray ray = GenerateCameraRay(camera, width, height, px, py);
+            if (blur_) {
+                const glm::dvec4 c = FocalBlurSample(
+                    *blur_, px, py, x, y, s,
+                    [&](double qx, double qy, const glm::dvec2& lens, glm::dvec4* rgba) {
+                        return TraceCameraSample(qx, qy, &lens, rgba, out);
+                    });
+                sum += Rgb(c.x, c.y, c.z);
+                alpha += c.w;
+                continue;
+            }
+            // Where the camera has no ray (outside a fisheye's circle) the sample is
+            // transparent black, as POV-Ray leaves it.
+            math::Ray ray;
+            if (!rays_.Ray(px, py, &ray)) continue;
             PrimaryResult r = integrator_.TracePrimary(ray, px, py, out.rays);
             sum += r.color;
             alpha += r.alpha;
@@ -305,12 +321,24 @@ class TileTracer {
         px4[3] = static_cast<float>(alpha / spp);
     }
 
+    // One focal-blur ray: false where the camera has none.
+    bool TraceCameraSample(double px, double py, const glm::dvec2* lens, glm::dvec4* rgba,
+                           WorkerResult& out) const {
+        math::Ray ray;
+        if (!rays_.Ray(px, py, lens, &ray)) return false;
+        const PrimaryResult r = integrator_.TracePrimary(ray, px, py, out.rays);
+        *rgba = glm::dvec4(r.color, r.alpha);
+        return true;
+    }
+
     const scene::Description& scene_;
     const Options& options_;
     const RenderPlan& plan_;
     const SceneGeometry& geometry_;
     Image& image_;
     Integrator integrator_;
+    CameraRays rays_;
+    std::optional<FocalBlurPattern> blur_;  ///< with focal blur
     float* aov_[kAovCount] = {};
 };
 

@@ -4,7 +4,6 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "renderer/render/camera.h"
 #include "renderer/render/integrator.h"
 #include "renderer/render/render.h"
 #include "renderer/render/sampler.h"
@@ -144,25 +143,6 @@ TEST_CASE("AOVs describe the centre ray's hit; misses have alpha 0", "[render]")
     REQUIRE(img.rgba[centre * 4 + 3] == 1.0f);
     REQUIRE(img.rgba[3] == 0.0f);  // corner misses
     REQUIRE(channel("objectid")[0] == -1.0f);
-}
-
-TEST_CASE("Camera rays follow the description's convention", "[render]") {
-    scene::Camera cam;
-    cam.location = {1, 2, 3};
-    cam.direction = {0, 0, 2};
-    cam.right = {1.5, 0, 0};
-    cam.up = {0, 1, 0};
-    // The centre of the image looks along direction; the top-left corner is up and left.
-    math::Ray c = GenerateCameraRay(cam, 4, 2, 2, 1);
-    REQUIRE(c.origin == cam.location);
-    REQUIRE(c.direction.z == Approx(1));
-    math::Ray tl = GenerateCameraRay(cam, 4, 2, 0, 0);
-    glm::dvec3 expected = glm::normalize(glm::dvec3(-0.75, 0.5, 2));
-    REQUIRE(glm::length(tl.direction - expected) < 1e-12);
-    cam.kind = scene::Camera::Kind::Orthographic;
-    math::Ray o = GenerateCameraRay(cam, 4, 2, 4, 2);  // bottom-right corner
-    REQUIRE(glm::length(o.origin - glm::dvec3(1.75, 1.5, 3)) < 1e-12);
-    REQUIRE(o.direction.z == Approx(1));
 }
 
 TEST_CASE("Shading formulas match POV-Ray's, computed by hand", "[render][shading]") {

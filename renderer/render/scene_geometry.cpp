@@ -8,6 +8,7 @@
 #include <system_error>
 #include <thread>
 
+#include "renderer/cameras/camera.h"
 #include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/nurbs/surface.h"
 #include "renderer/parallel/parallel.h"
@@ -199,7 +200,12 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
     if (memoryBudget_ > 0) CheckMemoryBudget(all, cameraKind, secondaryKind);
     if (!instances_.empty()) {
         secondaryMethod_ = MakeMethod(secondaryKind, false, parameters);
-        if (cameraInstanceCount_ > 0) cameraOwner_ = MakeMethod(cameraKind, true, parameters);
+        // Only a camera whose rays a rasteriser can project (perspective, orthographic,
+        // without camera normal or focal blur) has a camera-ray method: the seed map draws
+        // the NURBS through that projection. Every other camera's rays meet the NURBS through
+        // the secondary method, like any other ray.
+        if (cameraInstanceCount_ > 0 && CameraRaysProjectable(scene.camera))
+            cameraOwner_ = MakeMethod(cameraKind, true, parameters);
         double secondarySeconds = 0, cameraSeconds = 0;
         auto buildSecondary = [&] {
             auto t0 = std::chrono::steady_clock::now();

@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "renderer/render/camera.h"
+#include "renderer/cameras/camera.h"
 #include "renderer/render/render.h"
 #include "renderer/render/scene_geometry.h"
 

@@ -9,9 +9,9 @@
 #include <random>
 #include <string>
 
+#include "renderer/cameras/camera.h"
 #include "renderer/nurbs/primitives.h"
 #include "renderer/nurbs/test_support.h"
-#include "renderer/render/camera.h"
 #include "renderer/render/integrator.h"
 #include "renderer/render/render.h"
 #include "renderer/render/scene_geometry.h"

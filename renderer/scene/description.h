@@ -453,15 +453,62 @@ struct Object {
 /// A ray through normalized image coordinates (sx, sy) in [0,1]^2 (sx right, sy down) leaves
 /// `location` in direction `direction + (sx-0.5)*right + (0.5-sy)*up` (perspective); an
 /// orthographic camera moves the origin by `(sx-0.5)*right + (0.5-sy)*up` instead and keeps
-/// `direction`.
+/// `direction`. The other kinds are POV-Ray's projections of the same vectors
+/// (renderer/cameras/, docs/cameras.md).
 struct Camera {
-    enum class Kind { Perspective, Orthographic };
+    enum class Kind {
+        Perspective,
+        Orthographic,
+        Fisheye,
+        UltraWideAngle,
+        Omnimax,
+        Panoramic,
+        Cylinder1,  ///< `cylinder 1`: vertical axis, fixed viewpoint
+        Cylinder2,  ///< horizontal axis, fixed viewpoint
+        Cylinder3,  ///< vertical axis, the viewpoint moves along up
+        Cylinder4,  ///< horizontal axis, the viewpoint moves along right
+        Spherical,
+    };
     Kind kind = Kind::Perspective;
     glm::dvec3 location{0, 0, 0};
     glm::dvec3 direction{0, 0, 1};
     glm::dvec3 right{1.33, 0, 0};
     glm::dvec3 up{0, 1, 0};
+    /// POV-Ray's viewing angle in degrees, which the fisheye, ultra_wide_angle and cylinder
+    /// kinds read (perspective and orthographic have it in the vectors already).
+    double angle = 90;
+    double hAngle = 360, vAngle = 180;  ///< spherical: horizontal and vertical field of view
+    /// The camera `normal { }`: tilts every ray's direction, evaluated at the ray's image
+    /// position (x0, y0, 0) as POV-Ray does; null: none.
+    std::shared_ptr<const Normal> normal;
+    /// Focal blur: on when aperture > 0 and blurSamples > 0. Up to blurSamples rays a pixel,
+    /// at least blurSamplesMin, fewer once the confidence test says the mean is good enough.
+    double aperture = 0;
+    int blurSamples = 0, blurSamplesMin = 0;
+    double confidence = 0.9, variance = 1.0 / 10000.0;
+    double focalDistance = 1;  ///< from the location to the plane in focus
 };
+
+/// \brief The camera kinds by keyword (the cylinders as `cylinder N`): the one list the
+/// language, dump and the renderer's table read.
+struct CameraKindName {
+    Camera::Kind kind;
+    const char* name;
+};
+inline constexpr CameraKindName kCameraKindNames[] = {
+    {Camera::Kind::Perspective, "perspective"}, {Camera::Kind::Orthographic, "orthographic"},
+    {Camera::Kind::Fisheye, "fisheye"},         {Camera::Kind::UltraWideAngle, "ultra_wide_angle"},
+    {Camera::Kind::Omnimax, "omnimax"},         {Camera::Kind::Panoramic, "panoramic"},
+    {Camera::Kind::Cylinder1, "cylinder 1"},    {Camera::Kind::Cylinder2, "cylinder 2"},
+    {Camera::Kind::Cylinder3, "cylinder 3"},    {Camera::Kind::Cylinder4, "cylinder 4"},
+    {Camera::Kind::Spherical, "spherical"},
+};
+
+inline const char* NameOf(Camera::Kind kind) {
+    for (const CameraKindName& k : kCameraKindNames)
+        if (k.kind == kind) return k.name;
+    return "perspective";
+}
 
 struct Light {
     enum class Kind { Point, Spot };
