@@ -1,12 +1,15 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 #include <set>
+#include <string>
 
 #include <glm/geometric.hpp>
 
 #include "renderer/cameras/camera.h"
 #include "renderer/cameras/focal_blur.h"
+#include "renderer/render/scene_geometry.h"
 
 using namespace nsc;
 using namespace nsc::render;
@@ -248,4 +251,42 @@ TEST_CASE("Focal blur stops when the samples agree, not before the minimum", "[r
         return false;
     };
     REQUIRE(FocalBlurSample(pattern, 10.5, 10.5, 10, 10, 0, none) == glm::dvec4(0.0));
+}
+
+TEST_CASE("Cameras the seed map cannot project send NURBS camera rays to the secondary method",
+          "[render][camera]") {
+    // A bicubic patch in front of the camera.
+    scene::NurbsPatch patch;
+    patch.knotsU = {0, 0, 0, 0, 1, 1, 1, 1};
+    patch.knotsV = patch.knotsU;
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i)
+            patch.points.push_back({-1 + 2.0 * i / 3, -1 + 2.0 * j / 3, 3, 1});
+    scene::Object o;
+    o.shape = patch;
+    scene::Description d;
+    d.objects.push_back(o);
+    const auto noCameraMethod = [&](const scene::Camera& cam) {
+        d.camera = cam;
+        SceneGeometry g;
+        std::map<std::string, std::uint64_t> counters;
+        g.Build(d, scene::NurbsMethod::SeedMap, scene::NurbsMethod::Clip, 40, 30, counters);
+        // The camera ray through the centre still meets the patch, through the BVH.
+        math::Ray ray;
+        REQUIRE(CameraRays(cam, 40, 30).Ray(20, 15, &ray));
+        shapes::SurfaceHit hit;
+        REQUIRE(g.Intersect(ray, 0, math::kInfinity, &hit, /*skipCameraNurbs=*/true));
+        REQUIRE(hit.t == Approx(3).epsilon(0.01));  // the camera normal tilts a little
+        return !g.HasCameraNurbs() && std::string(g.CameraMethodName()) == "none";
+    };
+    scene::Camera fisheye;
+    fisheye.kind = Kind::Fisheye;
+    REQUIRE(noCameraMethod(fisheye));
+    scene::Camera blur;
+    blur.aperture = 0.1;
+    blur.blurSamples = 7;
+    REQUIRE(noCameraMethod(blur));
+    scene::Camera bumpy;
+    bumpy.normal = std::make_shared<const scene::Normal>();
+    REQUIRE(noCameraMethod(bumpy));
 }
