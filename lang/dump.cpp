@@ -269,6 +269,23 @@ std::string DumpSceneHere(const scene::Description& scene, bool json) {
     std::vector<std::string> cam = {
         w.KV("kind", json ? w.Q(camKind) : camKind), w.KV("location", w.V3(c.location)),
         w.KV("direction", w.V3(c.direction)), w.KV("right", w.V3(c.right)), w.KV("up", w.V3(c.up))};
+    // What else makes the rays: the angles the non-planar kinds read, the normal, focal blur.
+    using CameraKind = scene::Camera::Kind;
+    if (c.kind == CameraKind::Spherical) {
+        cam.push_back(w.KV("h_angle", N(c.hAngle)));
+        cam.push_back(w.KV("v_angle", N(c.vAngle)));
+    } else if (c.kind != CameraKind::Perspective && c.kind != CameraKind::Orthographic) {
+        cam.push_back(w.KV("angle", N(c.angle)));
+    }
+    if (c.normal) cam.push_back(w.KV("normal", json ? "true" : "yes"));
+    if (c.aperture != 0 && c.blurSamples > 0) {
+        cam.push_back(w.KV("aperture", N(c.aperture)));
+        const std::string lo = std::to_string(c.blurSamplesMin), hi = std::to_string(c.blurSamples);
+        cam.push_back(w.KV("blur_samples", json ? "[" + lo + ", " + hi + "]" : lo + " " + hi));
+        cam.push_back(w.KV("focal_distance", N(c.focalDistance)));
+        cam.push_back(w.KV("confidence", N(c.confidence)));
+        cam.push_back(w.KV("variance", N(c.variance)));
+    }
     const scene::Settings& s = scene.settings;
     std::vector<std::string> set = {
         w.KV("assumed_gamma", s.assumedGammaSet ? N(s.assumedGamma) : (json ? "null" : "unset")),

@@ -278,6 +278,19 @@ TEST_CASE("camera focal blur and normal", "[lang][camera]") {
     CHECK(r.warnings.find("not supported") == std::string::npos);
 }
 
+TEST_CASE("dump shows the camera's kind, angles, normal and focal blur", "[lang][camera]") {
+    Run r = Eval("camera { cylinder 3 angle 120 normal { bumps 0.2 } }");
+    std::string text = lang::DumpScene(r.Scene(), false);
+    CHECK(text.find("camera kind cylinder 3 ") != std::string::npos);
+    CHECK(text.find(" angle 120") != std::string::npos);
+    CHECK(text.find(" normal yes") != std::string::npos);
+    r = Eval("camera { spherical angle 90 aperture 0.5 blur_samples 3, 12 focal_point <0, 0, 4> }");
+    text = lang::DumpScene(r.Scene(), false);
+    CHECK(text.find(" h_angle 90 v_angle 45") != std::string::npos);
+    CHECK(text.find(" blur_samples 3 12 focal_distance 4") != std::string::npos);
+    CHECK(lang::DumpScene(r.Scene(), true).find("\"blur_samples\": [3, 12]") != std::string::npos);
+}
+
 TEST_CASE("transforms compose in order and move textures given before them", "[lang]") {
     Run r = Eval(
         "sphere { 0, 1 pigment { checker } scale 2 translate x }\n"
