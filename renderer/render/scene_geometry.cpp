@@ -174,7 +174,12 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
     std::vector<std::pair<const scene::Object*, int>> top, nested;
     for (const TopItem& item : items)
         CollectNurbs(*item.object, true, item.objectIndex, top, nested);
-    cameraInstanceCount_ = top.size();
+    // Only a camera whose rays a rasteriser can project (perspective, orthographic, without
+    // camera normal or focal blur) has a camera-ray method: the seed map draws the NURBS
+    // through that projection. For every other camera no instance is the camera method's
+    // (none is built, none counted in the memory budget): its rays meet the NURBS through the
+    // secondary method, like any other ray.
+    cameraInstanceCount_ = CameraRaysProjectable(scene.camera) ? top.size() : 0;
     std::vector<std::pair<const scene::Object*, int>> all = top;
     all.insert(all.end(), nested.begin(), nested.end());
     instances_.resize(all.size());
@@ -200,12 +205,7 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
     if (memoryBudget_ > 0) CheckMemoryBudget(all, cameraKind, secondaryKind);
     if (!instances_.empty()) {
         secondaryMethod_ = MakeMethod(secondaryKind, false, parameters);
-        // Only a camera whose rays a rasteriser can project (perspective, orthographic,
-        // without camera normal or focal blur) has a camera-ray method: the seed map draws
-        // the NURBS through that projection. Every other camera's rays meet the NURBS through
-        // the secondary method, like any other ray.
-        if (cameraInstanceCount_ > 0 && CameraRaysProjectable(scene.camera))
-            cameraOwner_ = MakeMethod(cameraKind, true, parameters);
+        if (cameraInstanceCount_ > 0) cameraOwner_ = MakeMethod(cameraKind, true, parameters);
         double secondarySeconds = 0, cameraSeconds = 0;
         auto buildSecondary = [&] {
             auto t0 = std::chrono::steady_clock::now();
