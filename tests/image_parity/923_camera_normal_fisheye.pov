@@ -1,0 +1,11 @@
+// A camera normal on a fisheye: evaluated at the polar angles of the image position, as POV-Ray.
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { fisheye location <0, 1.5, -1> look_at <0, 1, 2> right x up y angle 180 normal { bumps 0.4 scale 0.3 } }
+light_source { <-4, 6, -5> color rgb 1 }
+plane { y, 0 pigment { checker rgb <0.8, 0.8, 0.8> rgb <0.2, 0.3, 0.4> } }
+sphere { <0, 1, 2>, 1 pigment { rgb <1, 0.3, 0.2> } finish { phong 0.5 } }
+sphere { <-2.5, 0.7, 0.5>, 0.7 pigment { rgb <0.2, 0.8, 0.3> } }
+sphere { <2.5, 0.7, 0.5>, 0.7 pigment { rgb <0.3, 0.4, 1> } }
+box { <-1, 0, -4>, <1, 0.5, -3> pigment { rgb <1, 1, 0.2> } }
+sky_sphere { pigment { gradient y color_map { [0 rgb <0.9, 0.9, 1>] [1 rgb <0.2, 0.3, 0.8>] } } }
