@@ -131,6 +131,7 @@ add_library(nsc_render STATIC
             math/transform.cpp
             shapes/box.cpp
             shapes/cone.cpp
+            shapes/height_field.cpp
             shapes/csg.cpp
             shapes/lathe.cpp
             shapes/mesh.cpp
@@ -141,6 +142,7 @@ add_library(nsc_render STATIC
             shapes/shape.cpp
             shapes/shape_factory.cpp
             shapes/sphere.cpp
+            shapes/superellipsoid.cpp
             shapes/text.cpp
             shapes/torus.cpp
             shapes/triangle.cpp

@@ -204,4 +204,15 @@ void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture);
 void PropagateTexture(ObjNode& node);
 glm::dmat4 PovRotation(glm::dvec3 degrees);
 
+/// POV-Ray's image file keywords (png, tga, ..., pot, sys; image_maps.cpp).
+bool IsImageFormatWord(std::string_view word);
+/// The image file `name` that block `kw` names at `nameAt`, found as POV-Ray finds it (the
+/// format from its extension when `format` is empty) and recorded once per file and decoding
+/// in the scene's images; a missing or refused file is a located error.
+std::shared_ptr<scene::ImageFile> RegisterImageFile(Evaluator& ev, const std::string& kw,
+                                                    const std::string& name, SourceLoc nameAt,
+                                                    std::string format,
+                                                    const scene::ImageGamma& gamma,
+                                                    int premultiplied);
+
 }  // namespace nsc::lang

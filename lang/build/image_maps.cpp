@@ -48,6 +48,60 @@ std::string FormatOfExtension(const std::string& name) {
 
 }  // namespace
 
+bool IsImageFormatWord(std::string_view word) {
+    return IsFormatWord(word);
+}
+
+std::shared_ptr<scene::ImageFile> RegisterImageFile(Evaluator& ev, const std::string& kw,
+                                                    const std::string& name, SourceLoc nameAt,
+                                                    std::string format,
+                                                    const scene::ImageGamma& gamma,
+                                                    int premultiplied) {
+    if (format.empty()) {
+        format = FormatOfExtension(name);
+        if (format.empty())
+            ev.Fail(nameAt, kw + ": cannot tell the image type of '" + name +
+                                "' from its extension: name it (png, jpeg, tga, ppm, pgm, tiff, "
+                                "exr, hdr, gif, iff, bmp) before the file name (POV-Ray: \"Could "
+                                "not determine valid image file type from extension.\")");
+    }
+    const FileRead found = ev.Files().Find(name, ev.FolderOf(nameAt.file), 0);
+    if (found.status != FileRead::Status::Ok && found.status != FileRead::Status::TooLarge) {
+        std::string message = kw + ": " + FileReadMessage(found, "image file", name, ev.Files());
+        if (found.status == FileRead::Status::NotFound) {
+            std::string searched;
+            for (const std::string& d : ev.Files().SearchFolders(ev.FolderOf(nameAt.file)))
+                searched += (searched.empty() ? "" : ", ") + d;
+            message += " (searched " + searched + ")";
+        }
+        ev.Fail(nameAt, message);
+    }
+
+    // One entry per file and decoding, shared by every pigment that reads it. The path is made
+    // absolute: the image is read later, whatever the working folder is then.
+    std::error_code ec;
+    std::string path = std::filesystem::absolute(found.path, ec).lexically_normal().string();
+    if (ec) path = found.path;
+    std::shared_ptr<scene::ImageFile> file;
+    for (const std::shared_ptr<scene::ImageFile>& f : ev.scene_.images)
+        if (f->path == path && f->format == format && f->gamma == gamma &&
+            f->premultiplied == premultiplied)
+            file = f;
+    if (!file) {
+        file = std::make_shared<scene::ImageFile>();
+        file->path = path;
+        file->name = name;
+        file->format = format;
+        file->gamma = gamma;
+        file->premultiplied = premultiplied;
+        file->file = ev.sources_.File(nameAt.file).name;
+        file->line = nameAt.line;
+        file->column = nameAt.column;
+        ev.scene_.images.push_back(file);
+    }
+    return file;
+}
+
 Value Evaluator::BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLoc loc) {
     const std::string& kw = Name(keyword);
     const bool isMap = kw == "image_map", isPattern = kw == "image_pattern";
@@ -63,7 +117,7 @@ Value Evaluator::BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLo
             Fail(at, kw + ": 'pot' files are height fields' alone (POV-Ray: \"File type not "
                           "supported here.\")");
         if (format == "sys") format = "png";
-    } else if (r.PeekNumeric()) {
+    } else if (r.PeekKeyword("function")) {
         // `function W, H { ... }`: an image computed by a function.
         Unsupported(r.Peek().loc, kw + "-function",
                     kw + " { function W, H { } } is not supported by nsc: the block is ignored");
@@ -75,26 +129,6 @@ Value Evaluator::BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLo
         Fail(nameAt,
              kw + ": expected the image file name, a string, got " + KindName(nameValue.kind));
     const std::string name = nameValue.Str();
-    if (format.empty()) {
-        format = FormatOfExtension(name);
-        if (format.empty())
-            Fail(nameAt, kw + ": cannot tell the image type of '" + name +
-                             "' from its extension: name it (png, jpeg, tga, ppm, pgm, tiff, "
-                             "exr, hdr, gif, iff, bmp) before the file name (POV-Ray: \"Could "
-                             "not determine valid image file type from extension.\")");
-    }
-    const FileRead found = Files().Find(name, FolderOf(nameAt.file), 0);
-    if (found.status != FileRead::Status::Ok && found.status != FileRead::Status::TooLarge) {
-        std::string message = kw + ": " + FileReadMessage(found, "image file", name, Files());
-        if (found.status == FileRead::Status::NotFound) {
-            std::string searched;
-            for (const std::string& d : Files().SearchFolders(FolderOf(nameAt.file)))
-                searched += (searched.empty() ? "" : ", ") + d;
-            message += " (searched " + searched + ")";
-        }
-        Fail(nameAt, message);
-    }
-
     // Decoding: image_map decodes as the file says (POV-Ray's GammaCorrect); image_pattern,
     // bump_map and material_map take the values as they are, unless `gamma` is given.
     scene::ImageGamma gamma;
@@ -207,29 +241,7 @@ Value Evaluator::BuildImageBlock(Sym keyword, std::vector<Elem>& elems, SourceLo
                     "images as colours, without their palette; 'filter all' and 'transmit "
                     "all' work)");
 
-    // One entry per file and decoding, shared by every pigment that reads it. The path is made
-    // absolute: the image is read later, whatever the working folder is then.
-    std::error_code ec;
-    std::string path = std::filesystem::absolute(found.path, ec).lexically_normal().string();
-    if (ec) path = found.path;
-    std::shared_ptr<scene::ImageFile> file;
-    for (const std::shared_ptr<scene::ImageFile>& f : scene_.images)
-        if (f->path == path && f->format == format && f->gamma == gamma &&
-            f->premultiplied == premultiplied)
-            file = f;
-    if (!file) {
-        file = std::make_shared<scene::ImageFile>();
-        file->path = path;
-        file->name = name;
-        file->format = format;
-        file->gamma = gamma;
-        file->premultiplied = premultiplied;
-        file->file = sources_.File(nameAt.file).name;
-        file->line = nameAt.line;
-        file->column = nameAt.column;
-        scene_.images.push_back(file);
-    }
-    map.file = file;
+    map.file = RegisterImageFile(*this, kw, name, nameAt, format, gamma, premultiplied);
 
     if (isMaterial) {
         // A pattern of textures the image picks from (renderer/texture/material_map.h).

@@ -283,6 +283,20 @@ scene::Shape BuildLathe(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     return l;
 }
 
+// superellipsoid { <e, n> }: POV-Ray divides by both, so they must not be 0; negative ones
+// turn the shape inside out to nothing sensible, and are refused too.
+scene::Shape BuildSuperellipsoid(Evaluator& ev, BlockReader& r, SourceLoc) {
+    scene::Superellipsoid s;
+    const SourceLoc at = r.HereLoc();
+    const glm::dvec2 en = r.NextVec2("the superellipsoid's <e, n>");
+    if (!(en.x > 0 && en.y > 0 && en.x <= 1e6 && en.y <= 1e6))
+        ev.Fail(at, "superellipsoid: e and n must be positive (and at most 1e6), got <" +
+                        Num(en.x) + ", " + Num(en.y) + ">");
+    s.e = en.x;
+    s.n = en.y;
+    return s;
+}
+
 // ---- object-space boxes (one overload per scene shape) ----
 
 struct Box {
@@ -340,6 +354,12 @@ struct BoxOf {
     Box operator()(const scene::Csg&) const { return Box{}; }
     // Unbounded as the quadric: only the transform is checked.
     Box operator()(const scene::Poly&) const { return Box{}; }
+    Box operator()(const scene::Superellipsoid&) const {
+        return Around(glm::dvec3(-1.0001), 0, glm::dvec3(1.0001), 0);
+    }
+    Box operator()(const scene::HeightField&) const {
+        return Around(glm::dvec3(0.0), 0, glm::dvec3(1.0), 0);
+    }
 
     static Box Around(glm::dvec3 a, double ra, glm::dvec3 b, double rb) {
         Box box;
@@ -441,6 +461,16 @@ struct Describe {
                     {"sturm", s.sturm}});
     }
 
+    void operator()(const scene::Superellipsoid& s) const {
+        Is("superellipsoid", {{"e", s.e}, {"n", s.n}});
+    }
+    void operator()(const scene::HeightField& s) const {
+        Is("height_field", {{"image", s.image != nullptr},
+                            {"size", glm::dvec2(s.width, s.depth)},
+                            {"water_level", s.waterLevel},
+                            {"smooth", s.smooth}});
+    }
+
     void Is(std::string_view name, std::initializer_list<ShapeField> list) const {
         keyword = name;
         if (fields) fields->assign(list.begin(), list.end());
@@ -450,22 +480,31 @@ struct Describe {
 // ---- the table ----
 
 constexpr ShapeKind kShapeKinds[] = {
-    {"sphere", BuildSphere},     {"box", BuildBox},
-    {"plane", BuildPlane},       {"cylinder", BuildCylinder},
-    {"cone", BuildCone},         {"torus", BuildTorus},
-    {"quadric", BuildQuadric},   {"lathe", BuildLathe},
-    {"triangle", BuildTriangle}, {"smooth_triangle", BuildSmoothTriangle},
-    {"mesh", BuildMesh},         {"bicubic_patch", BuildBicubic},
-    {"nurbs_patch", BuildNurbs}, {"text", BuildText},
-    {"poly", BuildPoly},         {"cubic", BuildCubic},
+    {"sphere", BuildSphere},
+    {"box", BuildBox},
+    {"plane", BuildPlane},
+    {"cylinder", BuildCylinder},
+    {"cone", BuildCone},
+    {"torus", BuildTorus},
+    {"quadric", BuildQuadric},
+    {"lathe", BuildLathe},
+    {"triangle", BuildTriangle},
+    {"smooth_triangle", BuildSmoothTriangle},
+    {"mesh", BuildMesh},
+    {"bicubic_patch", BuildBicubic},
+    {"nurbs_patch", BuildNurbs},
+    {"text", BuildText},
+    {"poly", BuildPoly},
+    {"cubic", BuildCubic},
+    {"superellipsoid", BuildSuperellipsoid},
+    {"height_field", BuildHeightField},
     {"quartic", BuildQuartic},
 };
 
 // POV-Ray 3.7's shapes that nsc does not build yet.
 constexpr std::string_view kUnsupportedShapes[] = {
-    "mesh2",          "sor",     "prism", "blob",          "isosurface", "height_field",
-    "superellipsoid", "polygon", "disc",  "julia_fractal", "parametric", "sphere_sweep",
-    "ovus",           "lemon",
+    "mesh2", "sor",           "prism",      "blob",         "isosurface", "polygon",
+    "disc",  "julia_fractal", "parametric", "sphere_sweep", "ovus",       "lemon",
 };
 
 }  // namespace

@@ -58,5 +58,7 @@ scene::Shape BuildBicubic(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildPoly(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildCubic(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildQuartic(Evaluator& ev, BlockReader& r, SourceLoc loc);
+// height_field_builder.cpp.
+scene::Shape BuildHeightField(Evaluator& ev, BlockReader& r, SourceLoc loc);
 
 }  // namespace nsc::lang

@@ -21,7 +21,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "density_map",
         "density",
         "tiles",
-        "function",
         "projected_through",
         "light_group",
     };
@@ -71,7 +70,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "image_map" || kw == "image_pattern" || kw == "bump_map" || kw == "material_map"
             ? BlockClass::ImageBlock
         : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection" ||
-           kw == "slope" || kw == "irid")
+           kw == "slope" || kw == "irid" || kw == "function")
             ? BlockClass::List
         : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
                                                       : BlockClass::Bad;

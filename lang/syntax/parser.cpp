@@ -586,10 +586,16 @@ class Parser {
             size->expr = ParseExpr();
             item->body.push_back(std::move(size));
         }
-        const Token open = Peek();
-        Expect("{", "to open the function body");
-        SkipToClosingBrace();
-        if (!Accept("}")) Fail(open, "'function {' is never closed (missing '}')");
+        // The body, a function of x, y, z as an anonymous one is: the block reads as the list
+        // of the sizes and the function (the height_field builder takes it).
+        if (!IsPunct("{")) Expect("{", "to open the function body");
+        auto body = MakeItem(Item::Kind::Expr, Peek().loc);
+        body->expr = MakeExpr(Expr::Kind::Function, Peek().loc);
+        auto decl = MakeItem(Item::Kind::Declare, Peek().loc);
+        decl->sym = names_.Intern("function");
+        body->expr->extra = std::make_unique<ExprExtra>();
+        body->expr->extra->block = ParseFunction(std::move(decl), /*keywordTaken=*/true);
+        item->body.push_back(std::move(body));
         return item;
     }
 
@@ -1105,8 +1111,8 @@ class Parser {
     // so F(1, 2) evaluates it (default parameters x, y, z, as in POV-Ray). A body that is not
     // a plain expression (pattern functions, internal f_* functions' special syntax) is kept
     // unparsed and is an error only if F is called.
-    ItemPtr ParseFunction(ItemPtr decl) {
-        Next();  // function
+    ItemPtr ParseFunction(ItemPtr decl, bool keywordTaken = false) {
+        if (!keywordTaken) Next();  // function
         if (IsPunct("{") && Peek(1).kind == TokenKind::Identifier && Peek(1).text == "spline" &&
             IsPunct("{", 2)) {
             // `function { spline { ... } }`: a function of one time, the spline itself.

@@ -64,6 +64,9 @@ scene::ImagePixels DecodePixels(const scene::ImageFile& file, const NscImageInfo
     out.width = info.width;
     out.height = info.height;
     out.hasAlpha = info.hasAlpha != 0;
+    out.channels = info.channels;
+    out.bitsPerSample = info.bitsPerSample;
+    out.isFloat = info.isFloat != 0;
     const int channels = info.channels;
     const bool grey = channels <= 2;
     const bool hasAlpha = channels == 2 || channels == 4;

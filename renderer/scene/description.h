@@ -364,6 +364,25 @@ struct Poly {
     std::vector<double> coefficients;
     bool sturm = false;
 };
+/// POV-Ray's superellipsoid { <e, n> }: |x|^(2/e) + |y|^(2/e) raised to e/n, plus |z|^(2/n),
+/// equals 1 (inside where below), within the box [-1, 1]^3. e and n are as the scene gives
+/// them (positive; the evaluator checks).
+struct Superellipsoid {
+    double e = 1, n = 1;
+};
+/// POV-Ray's height_field: a grid of heights over the unit square (x, z in [0, 1], y in
+/// [0, 1)), each cell split into the triangles POV-Ray uses. `width` x `depth` grid points;
+/// heights[x + z * width] in POV-Ray's 16-bit units (the height is h / 65536), z = 0 the
+/// image's bottom row. From `function W, H { }` the language fills them; from an image file
+/// `image` names it and the renderer computes them from its pixels (heights empty until then).
+struct HeightField {
+    int width = 0, depth = 0;
+    std::vector<std::uint16_t> heights;
+    std::shared_ptr<ImageFile> image;
+    double waterLevel = 0;  ///< the part below is cut away (the unit height, 0 to 1)
+    bool smooth = false;    ///< POV-Ray's interpolated vertex normals
+    bool hierarchy = true;  ///< accepted: nsc's grid traversal is the same either way
+};
 struct Triangle {
     glm::dvec3 p[3];
 };
@@ -425,8 +444,9 @@ struct Csg {
     std::vector<Object> children;
 };
 
-using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Lathe, Triangle,
-                           SmoothTriangle, Mesh, NurbsPatch, Text, Csg, Poly>;
+using Shape =
+    std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Lathe, Triangle,
+                 SmoothTriangle, Mesh, NurbsPatch, Text, Csg, Poly, Superellipsoid, HeightField>;
 
 /// \brief One object: its geometry, where it is, what it looks like.
 struct Object {

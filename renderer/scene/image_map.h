@@ -23,6 +23,10 @@ struct ImagePixels {
     int width = 0, height = 0;
     std::vector<float> rgba;
     bool hasAlpha = false;  ///< the file has an alpha channel (transmit is 1 - alpha)
+    /// What the file stored (a height_field reads its values by them, as POV-Ray does): its
+    /// channels (1 grey, 2 grey + alpha, 3 RGB, 4 RGBA), bits per sample, float samples.
+    int channels = 4, bitsPerSample = 8;
+    bool isFloat = false;
     const float* At(int x, int y) const {
         return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4;
     }

@@ -29,6 +29,7 @@ TransformedPrimitive::TransformedPrimitive(std::unique_ptr<Shape> shape,
       objectIndex_(objectIndex),
       inverse_(inverse) {
     worldBounds_ = worldFromObject_(shape_->ObjectBounds());
+    shape_->SetWorldNormalMatrix(glm::transpose(glm::dmat3(worldFromObject_.Inverse())));
 }
 
 Bounds3 TransformedPrimitive::SolidBounds() const {

@@ -8,6 +8,8 @@
 
 #include <memory>
 
+#include <glm/mat3x3.hpp>
+
 #include "renderer/math/transform.h"
 #include "renderer/shapes/primitive.h"
 
@@ -38,6 +40,10 @@ class Shape {
     /// Nearest crossing; the default picks it from Hits.
     virtual bool Nearest(const Ray& ray, double tMin, double tMax, LocalHit* hit) const;
     virtual bool Inside(const glm::dvec3& p) const = 0;
+    /// Told once, before any ray, how the shape's normals reach world space (the inverse
+    /// transpose of its transform's linear part). A shape whose shading normals POV-Ray blends
+    /// in world space (height_field's smooth normals) weighs them by it; others ignore it.
+    virtual void SetWorldNormalMatrix(const glm::dmat3& /*worldFromObjectNormals*/) {}
 };
 
 /// \brief A Shape with its transform, material and the object it belongs to.

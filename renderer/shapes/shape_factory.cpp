@@ -4,12 +4,14 @@
 
 #include "renderer/shapes/box.h"
 #include "renderer/shapes/cone.h"
+#include "renderer/shapes/height_field.h"
 #include "renderer/shapes/lathe.h"
 #include "renderer/shapes/mesh.h"
 #include "renderer/shapes/plane.h"
 #include "renderer/shapes/poly.h"
 #include "renderer/shapes/quadric.h"
 #include "renderer/shapes/sphere.h"
+#include "renderer/shapes/superellipsoid.h"
 #include "renderer/shapes/text.h"
 #include "renderer/shapes/torus.h"
 #include "renderer/shapes/triangle.h"
@@ -44,6 +46,12 @@ struct ShapeFactory {
     std::unique_ptr<Shape> operator()(const scene::Text& s) const { return TextShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::Csg&) const { return nullptr; }
     std::unique_ptr<Shape> operator()(const scene::Poly& s) const { return PolyShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Superellipsoid& s) const {
+        return SuperellipsoidShape::Create(s);
+    }
+    std::unique_ptr<Shape> operator()(const scene::HeightField& s) const {
+        return HeightFieldShape::Create(s);
+    }
 };
 
 }  // namespace

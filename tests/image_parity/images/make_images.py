@@ -145,6 +145,18 @@ def main(out):
     write_df3(p("wave8.df3"), 8, 6, 4, wave)
     write_df3(p("wave16.df3"), 8, 6, 4, wave, nbytes=2)
     write_ppm(p("mat4.ppm"), 4, 4, grid(4, 4, lambda x, y: ((x + 2 * y) % 3, 0, 0)))
+    # height_field: a hill with ridges on 24 x 20 points, as 8-bit grey, 16-bit grey, 8-bit RGB
+    # (red the high byte, green the low one) and PGM.
+    hill = lambda x, y: max(0.0, min(1.0, 0.45 + 0.35 * math.sin(x * 0.45) * math.cos(y * 0.5)
+                                     + 0.15 * math.cos((x + y) * 0.9)))
+    write_png(p("hf_grey8.png"), 24, 20, grid(24, 20, lambda x, y: (int(255 * hill(x, y)),)),
+              channels=1)
+    write_png(p("hf_grey16.png"), 24, 20, grid(24, 20, lambda x, y: (int(65535 * hill(x, y)),)),
+              channels=1, depth=16)
+    write_png(p("hf_rgb8.png"), 24, 20, grid(24, 20, lambda x, y: (
+        int(65535 * hill(x, y)) >> 8, int(65535 * hill(x, y)) & 255, 77)))
+    write_ppm(p("hf_grey.pgm"), 24, 20, grid(24, 20, lambda x, y: (int(255 * hill(x, y)),)),
+              grey=True)
 
 
 if __name__ == "__main__":
