@@ -83,7 +83,7 @@ void ReadFunction(Evaluator& ev, BlockReader& r, scene::HeightField& hf) {
                 const scene::Color c = queries->EvalPigment(pigment, glm::dvec3(px, py, 0));
                 const float r16 = Store16(c.r) / 65535.0f, g16 = Store16(c.g) / 65535.0f,
                             b16 = Store16(c.b) / 65535.0f;
-                hf.heights[row + i] = Store16(0.297f * r16 + 0.589f * g16 + 0.114f * b16);
+                hf.heights[row + i] = Store16(0.297 * r16 + 0.589 * g16 + 0.114 * b16);
             } else {
                 const double args[3] = {px, py, 0.0};
                 hf.heights[row + i] = Store16(function::Run(f, args, context));

@@ -12,6 +12,7 @@ add_executable(nsc
                check_command.cpp
                frame_output.cpp
                golden_cases.cpp
+               image_scene_queries.cpp
                install_paths.cpp
                main.cpp
                memory_limit.cpp

@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "renderer/cli/exit_codes.h"
+#include "renderer/cli/image_scene_queries.h"
 #include "renderer/cli/install_paths.h"
 #include "renderer/cli/memory_limit.h"
 #include "renderer/image/image_read.h"
@@ -181,7 +182,7 @@ lang::Options LangOptionsFrom(const Arguments& args, int width, int height) {
     o.allowRead = args.Values("--allow-read");
     o.allowWrite = args.Values("--allow-write");
     o.strict = args.Has("--strict");
-    o.sceneQueries = [] { return render::MakeSceneQueries(); };
+    o.sceneQueries = [] { return MakeImageLoadingSceneQueries(); };
     if (auto v = args.Value("--max-memory")) {
         auto bytes = ParseByteSize(*v);
         if (!bytes)

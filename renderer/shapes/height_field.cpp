@@ -49,7 +49,13 @@ bool Dda(const Ray& r, double ta, double tb, double side, int x0, int x1, int z0
 
 }  // namespace
 
-std::vector<std::uint16_t> HeightsOfImage(const scene::ImagePixels& image) {
+// POV-Ray 3.7's PNG reader stores 84 of the 256 codes of an 8-bit grey PNG one lower (its
+// decoding path rounds them down; PGM's does not). Measured with povray 3.7.0.10: trace()
+// onto a height field of a 256-code ramp; bit v set when code v is read as v - 1.
+constexpr std::uint64_t kPngGreyLowered[4] = {0x64ad6908a3901468ull, 0x9630e65194610840ull,
+                                              0x4912140120421000ull, 0x41962d88761c91a1ull};
+
+std::vector<std::uint16_t> HeightsOfImage(const scene::ImagePixels& image, bool png) {
     const int w = image.width, h = image.height;
     std::vector<std::uint16_t> out(static_cast<std::size_t>(w) * h);
     const bool grey = image.channels <= 2;
@@ -58,10 +64,16 @@ std::vector<std::uint16_t> HeightsOfImage(const scene::ImagePixels& image) {
         for (int x = 0; x < w; ++x) {
             const float* p = image.At(x, h - 1 - z);
             double v;
-            if (grey)
+            if (grey && png && image.bitsPerSample == 8 && !image.isFloat) {
+                int code = static_cast<int>(std::lround(p[0] * 255.0f));
+                if (code > 0 && code < 256 && ((kPngGreyLowered[code >> 6] >> (code & 63)) & 1))
+                    --code;
+                v = static_cast<double>(static_cast<float>(code) / 255.0f * 65535.0f);
+            } else if (grey) {
                 v = static_cast<double>(p[0] * 65535.0f);
-            else if (deep)
-                v = static_cast<double>((0.297f * p[0] + 0.589f * p[1] + 0.114f * p[2]) * 65535.0f);
+            } else if (deep)
+                // POV-Ray's greyscale: weighed in double, kept as a float, scaled in float.
+                v = static_cast<float>(0.297 * p[0] + 0.589 * p[1] + 0.114 * p[2]) * 65535.0f;
             else
                 v = (p[0] * 256.0 + p[1]) * 255.0;
             out[static_cast<std::size_t>(z) * w + x] =
@@ -75,7 +87,8 @@ std::unique_ptr<Shape> HeightFieldShape::Create(const scene::HeightField& s) {
         if (!s.image->pixels)
             return std::make_unique<HeightFieldShape>(0, 0, std::vector<std::uint16_t>{}, 0, false);
         const scene::ImagePixels& px = *s.image->pixels;
-        return std::make_unique<HeightFieldShape>(px.width, px.height, HeightsOfImage(px),
+        return std::make_unique<HeightFieldShape>(px.width, px.height,
+                                                  HeightsOfImage(px, s.image->format == "png"),
                                                   s.waterLevel, s.smooth);
     }
     return std::make_unique<HeightFieldShape>(s.width, s.depth, s.heights, s.waterLevel, s.smooth);

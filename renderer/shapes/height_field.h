@@ -23,8 +23,9 @@ namespace nsc::shapes {
 
 /// The 16-bit heights POV-Ray computes from an image's pixels (image_height_at): grey images
 /// their value, 8-bit colour images red as the high byte and green as the low one, deeper
-/// colour images their greyscale; z = 0 the image's bottom row.
-std::vector<std::uint16_t> HeightsOfImage(const scene::ImagePixels& image);
+/// colour images their greyscale; z = 0 the image's bottom row. `png`: the image is a PNG
+/// file, whose 8-bit grey codes POV-Ray's reader lowers in part.
+std::vector<std::uint16_t> HeightsOfImage(const scene::ImagePixels& image, bool png = false);
 
 class HeightFieldShape : public Shape {
   public:

@@ -154,6 +154,15 @@ TEST_CASE("HeightField: image heights as POV-Ray reads them", "[shapes][height_f
     CHECK(h[0 + 1 * 2] == 0);
     CHECK(h[1 + 1 * 2] == 65535);
     CHECK(h[0] == static_cast<std::uint16_t>(128 / 255.0f * 65535.0f));
+    // From a PNG, POV-Ray's reader lowers some 8-bit grey codes by one (3 among them, not 4).
+    scene::ImagePixels png = grey;
+    png.bitsPerSample = 8;
+    png.rgba[0] = 3 / 255.0f;
+    png.rgba[4] = 4 / 255.0f;
+    h = HeightsOfImage(png, true);
+    CHECK(h[0 + 1 * 2] == 2 * 257);
+    CHECK(h[1 + 1 * 2] == 4 * 257);
+    CHECK(HeightsOfImage(png, false)[0 + 1 * 2] == 3 * 257);
     scene::ImagePixels rgb = grey;
     rgb.channels = 3;
     rgb.rgba = {1, 0, 0, 1, 0, 1, 0, 1, 10 / 255.0f, 20 / 255.0f, 0, 1, 0, 0, 0, 1};
@@ -162,5 +171,5 @@ TEST_CASE("HeightField: image heights as POV-Ray reads them", "[shapes][height_f
     CHECK(h[0 + 1 * 2] == 65280);
     rgb.bitsPerSample = 16;
     h = HeightsOfImage(rgb);
-    CHECK(h[0 + 1 * 2] == static_cast<std::uint16_t>(0.297f * 65535.0f));
+    CHECK(h[0 + 1 * 2] == static_cast<std::uint16_t>(static_cast<float>(0.297) * 65535.0f));
 }
