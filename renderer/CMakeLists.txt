@@ -132,6 +132,7 @@ add_library(nsc_render STATIC
             math/transform.cpp
             shapes/box.cpp
             shapes/cone.cpp
+            shapes/height_field.cpp
             shapes/csg.cpp
             shapes/lathe.cpp
             shapes/mesh.cpp
@@ -142,6 +143,7 @@ add_library(nsc_render STATIC
             shapes/shape.cpp
             shapes/shape_factory.cpp
             shapes/sphere.cpp
+            shapes/superellipsoid.cpp
             shapes/text.cpp
             shapes/torus.cpp
             shapes/triangle.cpp

@@ -27,6 +27,10 @@ struct ImagePixels {
     /// A palette image's index of each pixel, row 0 at the top (empty for other images): what
     /// material_map picks its texture by, as POV-Ray does.
     std::vector<std::uint8_t> paletteIndex;
+    /// What the file stored (a height_field reads its values by them, as POV-Ray does): its
+    /// channels (1 grey, 2 grey + alpha, 3 RGB, 4 RGBA), bits per sample, float samples.
+    int channels = 4, bitsPerSample = 8;
+    bool isFloat = false;
     const float* At(int x, int y) const {
         return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4;
     }
