@@ -129,9 +129,11 @@ add_library(nsc_render STATIC
             math/polynomial_roots.cpp
             math/roots.cpp
             math/transform.cpp
+            shapes/blob.cpp
             shapes/box.cpp
             shapes/cone.cpp
             shapes/csg.cpp
+            shapes/julia_fractal.cpp
             shapes/lathe.cpp
             shapes/mesh.cpp
             shapes/nurbs_primitive.cpp

@@ -71,7 +71,9 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/render/scene_geometry_test.cpp
     ${NSC_ROOT}/renderer/render/secondary_query_test.cpp
     ${NSC_ROOT}/renderer/render/texture_tree_test.cpp
+    ${NSC_ROOT}/renderer/shapes/blob_test.cpp
     ${NSC_ROOT}/renderer/shapes/csg_test.cpp
+    ${NSC_ROOT}/renderer/shapes/julia_fractal_test.cpp
     ${NSC_ROOT}/renderer/shapes/poly_test.cpp
     ${NSC_ROOT}/renderer/shapes/shapes_test.cpp
     ${NSC_ROOT}/renderer/texture/image_map_test.cpp

@@ -190,7 +190,7 @@ bool ReadObjectFlag(Evaluator& ev, BlockReader& r, const std::string& mod, ObjNo
     }
     return SkipIgnored(ev, r,
                        {"double_illuminate", "no_image", "no_reflection", "no_radiosity", "sturm",
-                        "uv_mapping", "split_union", "cutaway_textures"});
+                        "uv_mapping", "split_union", "cutaway_textures", "hierarchy"});
 }
 
 // Object modifiers, in order: each transform also moves any texture already given.

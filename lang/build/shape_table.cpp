@@ -340,6 +340,25 @@ struct BoxOf {
     Box operator()(const scene::Csg&) const { return Box{}; }
     // Unbounded as the quadric: only the transform is checked.
     Box operator()(const scene::Poly&) const { return Box{}; }
+    // The components' spheres of influence (a cylinder's from end to end), in the blob's space.
+    Box operator()(const scene::Blob& s) const {
+        Box b;
+        for (const scene::Blob::Component& c : s.components) {
+            const double r = std::fabs(c.radius);
+            const bool cylinder = c.kind == scene::Blob::Component::Kind::Cylinder;
+            for (int corner = 0; corner < 16; ++corner) {
+                const glm::dvec3 end = cylinder && (corner & 8) ? c.apex : c.center;
+                const glm::dvec3 q = end + glm::dvec3((corner & 1) ? r : -r, (corner & 2) ? r : -r,
+                                                      (corner & 4) ? r : -r);
+                b.Add(glm::dvec3(c.blobFromComponent * glm::dvec4(q, 1.0)));
+            }
+        }
+        return b;
+    }
+    // POV-Ray's bounding sphere: radius 2 at most (quaternion), 4 (hypercomplex).
+    Box operator()(const scene::JuliaFractal& s) const {
+        return Around(glm::dvec3(0), s.algebra == scene::JuliaFractal::Algebra::Quaternion ? 2 : 4);
+    }
 
     static Box Around(glm::dvec3 a, double ra, glm::dvec3 b, double rb) {
         Box box;
@@ -441,6 +460,28 @@ struct Describe {
                     {"sturm", s.sturm}});
     }
 
+    void operator()(const scene::Blob& s) const {
+        std::size_t cylinders = 0;
+        for (const scene::Blob::Component& c : s.components)
+            if (c.kind == scene::Blob::Component::Kind::Cylinder) ++cylinders;
+        Is("blob", {{"threshold", s.threshold},
+                    {"components", s.components.size()},
+                    {"cylinders", cylinders},
+                    {"sturm", s.sturm}});
+    }
+    void operator()(const scene::JuliaFractal& s) const {
+        Is("julia_fractal",
+           {{"parameter", glm::dvec3(s.c)},
+            {"parameter_t", s.c.w},
+            {"hypercomplex", s.algebra == scene::JuliaFractal::Algebra::Hypercomplex},
+            {"function", static_cast<std::size_t>(s.function)},
+            {"max_iteration", static_cast<std::size_t>(s.maxIteration)},
+            {"precision", s.precision},
+            {"slice", glm::dvec3(s.slice)},
+            {"slice_t", s.slice.w},
+            {"distance", s.distance}});
+    }
+
     void Is(std::string_view name, std::initializer_list<ShapeField> list) const {
         keyword = name;
         if (fields) fields->assign(list.begin(), list.end());
@@ -450,22 +491,31 @@ struct Describe {
 // ---- the table ----
 
 constexpr ShapeKind kShapeKinds[] = {
-    {"sphere", BuildSphere},     {"box", BuildBox},
-    {"plane", BuildPlane},       {"cylinder", BuildCylinder},
-    {"cone", BuildCone},         {"torus", BuildTorus},
-    {"quadric", BuildQuadric},   {"lathe", BuildLathe},
-    {"triangle", BuildTriangle}, {"smooth_triangle", BuildSmoothTriangle},
-    {"mesh", BuildMesh},         {"bicubic_patch", BuildBicubic},
-    {"nurbs_patch", BuildNurbs}, {"text", BuildText},
-    {"poly", BuildPoly},         {"cubic", BuildCubic},
+    {"sphere", BuildSphere},
+    {"box", BuildBox},
+    {"plane", BuildPlane},
+    {"cylinder", BuildCylinder},
+    {"cone", BuildCone},
+    {"torus", BuildTorus},
+    {"quadric", BuildQuadric},
+    {"lathe", BuildLathe},
+    {"triangle", BuildTriangle},
+    {"smooth_triangle", BuildSmoothTriangle},
+    {"mesh", BuildMesh},
+    {"bicubic_patch", BuildBicubic},
+    {"nurbs_patch", BuildNurbs},
+    {"text", BuildText},
+    {"poly", BuildPoly},
+    {"cubic", BuildCubic},
     {"quartic", BuildQuartic},
+    {"blob", BuildBlob},
+    {"julia_fractal", BuildJuliaFractal},
 };
 
 // POV-Ray 3.7's shapes that nsc does not build yet.
 constexpr std::string_view kUnsupportedShapes[] = {
-    "mesh2",          "sor",     "prism", "blob",          "isosurface", "height_field",
-    "superellipsoid", "polygon", "disc",  "julia_fractal", "parametric", "sphere_sweep",
-    "ovus",           "lemon",
+    "mesh2",   "sor",  "prism",      "isosurface",   "height_field", "superellipsoid",
+    "polygon", "disc", "parametric", "sphere_sweep", "ovus",         "lemon",
 };
 
 }  // namespace

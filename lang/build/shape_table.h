@@ -58,5 +58,11 @@ scene::Shape BuildBicubic(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildPoly(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildCubic(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildQuartic(Evaluator& ev, BlockReader& r, SourceLoc loc);
+// blob_builder.cpp: blob, and its sphere and cylinder components (a component block is read
+// as a blob of one component, marked by a first string kBlobComponentMark + its keyword).
+inline constexpr const char* kBlobComponentMark = "\x02blob component ";
+scene::Shape BuildBlob(Evaluator& ev, BlockReader& r, SourceLoc loc);
+// julia_builder.cpp: julia_fractal.
+scene::Shape BuildJuliaFractal(Evaluator& ev, BlockReader& r, SourceLoc loc);
 
 }  // namespace nsc::lang

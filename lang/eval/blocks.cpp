@@ -115,10 +115,20 @@ Value Evaluator::EvalBlock(const Item& block) {
     // its direct children know it by normalMapEntries_.
     const bool normalMapEntry = c == BlockClass::MapEntry && normalMapEntries_;
     const BlockClass entryOf = mapEntryOf_;
+    // sphere { } and cylinder { } right inside a blob are its components (blob_builder.cpp).
+    const bool blobComponent = blobBody_ && c == BlockClass::Object &&
+                               (Name(keyword) == "sphere" || Name(keyword) == "cylinder");
     {
         mapEntryOf_ = c;
         const bool outer = normalMapEntries_;
         normalMapEntries_ = c == BlockClass::NormalMap;
+        const bool outerBlob = blobBody_;
+        blobBody_ = c == BlockClass::Object && Name(keyword) == "blob";
+        struct RestoreBlob {
+            bool& flag;
+            bool value;
+            ~RestoreBlob() { flag = value; }
+        } restoreBlob{blobBody_, outerBlob};
         struct Restore {
             bool& flag;
             bool value;
@@ -132,6 +142,13 @@ Value Evaluator::EvalBlock(const Item& block) {
         Expand(block.body, &elems);
     }
     if (normalMapEntry) return BuildNormalMapEntry(elems, block.loc);
+    if (blobComponent) {
+        Elem mark;
+        mark.value = Value::String(kBlobComponentMark + Name(keyword));
+        mark.loc = block.loc;
+        elems.insert(elems.begin(), std::move(mark));
+        return BuildObject(names_.Intern("blob"), elems, block.loc);
+    }
     // object { O c1, c2 } right inside a pigment (or a pattern, texture or normal) is the
     // object pattern.
     if (c == BlockClass::Object &&

@@ -165,7 +165,8 @@ class Evaluator {
     /// `[value normal body]` of a normal_map: a list of the value and the normal.
     Value BuildNormalMapEntry(std::vector<Elem>& elems, SourceLoc loc);
     bool normalMapEntries_ = false;  ///< expanding a normal_map's body
-    bool readingDefault_ = false;    ///< expanding #default's body
+    bool blobBody_ = false;        ///< expanding a blob's body (its sphere and cylinder components)
+    bool readingDefault_ = false;  ///< expanding #default's body
     /// `#default { normal { bump_size 2 } }`: a normal without a pattern, which later normals
     /// start from (POV-Ray keeps it as the default texture's normal, unfinished).
     std::optional<scene::Normal> defaultNormalTemplate_;

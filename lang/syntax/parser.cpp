@@ -504,15 +504,38 @@ class Parser {
                 item->expr = ParseColorModifiers(nullptr, tok.loc);
                 return item;
             }
-            if (w.itemKeyword && w.colorKind < 0) {
+            // julia_fractal { sqr }, { exp }, { sin }: a built-in function's name without its
+            // arguments is the word of a block, as in POV-Ray.
+            const bool bareBuiltin = (w.builtin ? w.builtin->minArgs >= 0 : tok.text == "sqr") &&
+                                     blockDepth_ > 0 && !IsPunct("(", 1);
+            if ((w.itemKeyword && w.colorKind < 0) || bareBuiltin) {
                 Next();
                 auto item = MakeItem(Item::Kind::Keyword, tok.loc);
                 item->sym = PrevSym();
                 methodWordNext_ = tok.text == "nurbs_method" || tok.text == "secondary_method";
+                pairArgsNext_ = tok.text == "pwr" && IsPunct("(");
                 return item;
             }
         }
         methodWordNext_ = false;
+        if (pairArgsNext_ && tok.kind == TokenKind::Punct && tok.text == "(") {
+            // julia_fractal's pwr(X, Y): the pair is read as the vector <X, Y>.
+            pairArgsNext_ = false;
+            Next();
+            auto e = MakeExpr(Expr::Kind::Vector, tok.loc);
+            const bool saved = inVector_;
+            inVector_ = false;
+            e->args.push_back(ParseExpr());
+            Expect(",", "between pwr's two numbers");
+            e->args.push_back(ParseExpr());
+            inVector_ = saved;
+            Expect(")", "to close pwr's '('");
+            SetDepth(*e);
+            auto item = MakeItem(Item::Kind::Expr, tok.loc);
+            item->expr = std::move(e);
+            return item;
+        }
+        pairArgsNext_ = false;
         if (tok.kind == TokenKind::Punct && tok.text == "[" && blockDepth_ > 0)
             return ParseMapEntry();
         if (tok.kind == TokenKind::Punct && tok.text == "{")
@@ -1752,6 +1775,7 @@ class Parser {
     int parenDepth_ = 0;
     bool relationalOk_ = false;
     bool methodWordNext_ = false;
+    bool pairArgsNext_ = false;  ///< after `pwr`: its `(X, Y)` follows
     StackGuard ownStack_;
     const StackGuard* stack_;
     MemoryBudget* memory_;

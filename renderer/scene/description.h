@@ -364,6 +364,58 @@ struct Poly {
     std::vector<double> coefficients;
     bool sturm = false;
 };
+/// POV-Ray's blob: the surface where the summed density of its components equals `threshold`,
+/// inside where the density is above it. A component of strength s and radius r adds
+/// s (1 - d^2 / r^2)^2 at a distance d < r from its centre (sphere) or from its axis segment
+/// (cylinder, with hemispherical ends); its own transform places it in the blob's space.
+struct Blob {
+    struct Component {
+        enum class Kind { Sphere, Cylinder };
+        Kind kind = Kind::Sphere;
+        glm::dvec3 center{0};      ///< sphere: the centre; cylinder: the base point
+        glm::dvec3 apex{0, 1, 0};  ///< cylinder: the other end
+        double radius = 1, strength = 1;
+        glm::dmat4 blobFromComponent{1.0};  ///< the component's own transforms
+    };
+    double threshold = 1;
+    std::vector<Component> components;
+    bool sturm = false;
+};
+/// POV-Ray's julia_fractal: the 3-D slice of a 4-D Julia set of z -> f(z) + c, in the
+/// quaternion or the hypercomplex algebra. The slice is the hyperplane slice . x = distance
+/// (slice a unit 4-vector); a point is in the set when `maxIteration` steps stay bounded.
+struct JuliaFractal {
+    enum class Algebra { Quaternion, Hypercomplex };
+    /// POV-Ray's functions; quaternions take sqr and cube only.
+    enum class Function {
+        Sqr,
+        Cube,
+        Exp,
+        Reciprocal,
+        Sin,
+        Asin,
+        Sinh,
+        Asinh,
+        Cos,
+        Acos,
+        Cosh,
+        Acosh,
+        Tan,
+        Atan,
+        Tanh,
+        Atanh,
+        Ln,
+        Pwr
+    };
+    glm::dvec4 c{0};
+    Algebra algebra = Algebra::Quaternion;
+    Function function = Function::Sqr;
+    glm::dvec2 exponent{0};  ///< pwr's complex exponent
+    int maxIteration = 20;
+    double precision = 20;
+    glm::dvec4 slice{0, 0, 0, 1};
+    double distance = 0;
+};
 struct Triangle {
     glm::dvec3 p[3];
 };
@@ -426,7 +478,7 @@ struct Csg {
 };
 
 using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Lathe, Triangle,
-                           SmoothTriangle, Mesh, NurbsPatch, Text, Csg, Poly>;
+                           SmoothTriangle, Mesh, NurbsPatch, Text, Csg, Poly, Blob, JuliaFractal>;
 
 /// \brief One object: its geometry, where it is, what it looks like.
 struct Object {

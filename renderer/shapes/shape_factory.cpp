@@ -2,8 +2,10 @@
 
 #include <variant>
 
+#include "renderer/shapes/blob.h"
 #include "renderer/shapes/box.h"
 #include "renderer/shapes/cone.h"
+#include "renderer/shapes/julia_fractal.h"
 #include "renderer/shapes/lathe.h"
 #include "renderer/shapes/mesh.h"
 #include "renderer/shapes/plane.h"
@@ -44,6 +46,10 @@ struct ShapeFactory {
     std::unique_ptr<Shape> operator()(const scene::Text& s) const { return TextShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::Csg&) const { return nullptr; }
     std::unique_ptr<Shape> operator()(const scene::Poly& s) const { return PolyShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Blob& s) const { return BlobShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::JuliaFractal& s) const {
+        return JuliaFractalShape::Create(s);
+    }
 };
 
 }  // namespace
