@@ -32,6 +32,9 @@ constexpr struct {
 constexpr double kEpsilon = 1e-10;
 // The deepest iteration nsc runs (renderer/shapes/julia_fractal.h).
 constexpr double kMaxIteration = 10000;
+// The finest precision: inside the set the march steps 1/precision, so a ray through it takes
+// up to 8 * precision steps of max_iteration iterations each.
+constexpr double kMaxPrecision = 1e5;
 
 glm::dvec4 ReadVec4(Evaluator& ev, BlockReader& r, const char* field) {
     const SourceLoc at = r.HereLoc();
@@ -70,6 +73,9 @@ scene::Shape BuildJuliaFractal(Evaluator& ev, BlockReader& r, SourceLoc loc) {
             j.maxIteration = std::floor(n) <= 0 ? 1 : static_cast<int>(std::floor(n));
         } else if (r.AcceptKeyword("precision")) {
             const double p = r.NextFloat("the precision");
+            if (p > kMaxPrecision)
+                ev.Fail(at, "julia_fractal: precision " + Num(p) + " is above nsc's limit " +
+                                Num(kMaxPrecision) + " (the march steps 1/precision)");
             j.precision = p < 1.0 ? 1.0 : p;
         } else if (r.AcceptKeyword("slice")) {
             glm::dvec4 s = ReadVec4(ev, r, "the slice normal");
