@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/matrix.hpp>
 
 namespace nsc::shapes {
 
@@ -86,9 +86,7 @@ std::unique_ptr<Shape> BlobShape::Create(const scene::Blob& s) {
 }
 
 BlobShape::BlobShape(const scene::Blob& s)
-    : componentCount_(s.components.size()),
-      threshold_(s.threshold),
-      method_(s.sturm ? math::RootMethod::Sturm : math::RootMethod::Auto) {
+    : threshold_(s.threshold), method_(s.sturm ? math::RootMethod::Sturm : math::RootMethod::Auto) {
     using Comp = scene::Blob::Component;
     auto place = [](Element& e, const glm::dmat4& blobFromElement) {
         e.transformed = blobFromElement != glm::dmat4(1.0);
@@ -98,7 +96,6 @@ BlobShape::BlobShape(const scene::Blob& s)
     for (std::size_t i = 0; i < s.components.size(); ++i) {
         const Comp& c = s.components[i];
         Element e;
-        e.component = static_cast<int>(i);
         e.rad2 = c.radius * c.radius;
         if (!(e.rad2 > kEpsilon) || !std::isfinite(e.rad2)) continue;  // no influence
         e.c0 = c.strength / (e.rad2 * e.rad2);
@@ -213,12 +210,6 @@ glm::dvec3 BlobShape::Normal(const glm::dvec3& p) const {
     }
     if (n == glm::dvec3(0.0)) return glm::dvec3(1, 0, 0);
     return n;
-}
-
-void BlobShape::ComponentWeights(const glm::dvec3& p, std::vector<double>& weights) const {
-    weights.assign(componentCount_, 0.0);
-    for (const Element& e : elements_)
-        weights[static_cast<std::size_t>(e.component)] += std::fabs(ElementField(e, p));
 }
 
 bool BlobShape::Influence(const Element& e, const glm::dvec3& P, const glm::dvec3& D,

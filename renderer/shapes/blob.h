@@ -36,16 +36,11 @@ class BlobShape : public Shape {
     double Density(const glm::dvec3& p) const;
     /// POV-Ray's normal: the sum of the elements' outward gradients (+x where it vanishes).
     glm::dvec3 Normal(const glm::dvec3& p) const;
-    /// |density| of each scene component at p (weights[i] for components[i]): POV-Ray mixes
-    /// the components' textures by these.
-    void ComponentWeights(const glm::dvec3& p, std::vector<double>& weights) const;
-    std::size_t ComponentCount() const { return componentCount_; }
 
   private:
     enum class Kind { Sphere, BaseHemisphere, ApexHemisphere, CylinderBody };
     struct Element {
         Kind kind = Kind::Sphere;
-        int component = 0;
         bool transformed = false;         ///< false: element space is the blob's
         glm::dmat4 elementFromBlob{1.0};  ///< with `transformed`
         glm::dmat3 normalToBlob{1.0};     ///< transpose of elementFromBlob's linear part
@@ -70,7 +65,6 @@ class BlobShape : public Shape {
     void Crossings(const Ray& ray, double tMin, double tMax, Emit emit) const;
 
     std::vector<Element> elements_;
-    std::size_t componentCount_ = 0;
     double threshold_ = 1;
     math::RootMethod method_ = math::RootMethod::Auto;
     Bounds3 bounds_;
