@@ -2,9 +2,11 @@
 
 #include <variant>
 
+#include "renderer/shapes/blob.h"
 #include "renderer/shapes/box.h"
 #include "renderer/shapes/cone.h"
 #include "renderer/shapes/height_field.h"
+#include "renderer/shapes/julia_fractal.h"
 #include "renderer/shapes/lathe.h"
 #include "renderer/shapes/mesh.h"
 #include "renderer/shapes/plane.h"
@@ -51,6 +53,10 @@ struct ShapeFactory {
     }
     std::unique_ptr<Shape> operator()(const scene::HeightField& s) const {
         return HeightFieldShape::Create(s);
+    }
+    std::unique_ptr<Shape> operator()(const scene::Blob& s) const { return BlobShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::JuliaFractal& s) const {
+        return JuliaFractalShape::Create(s);
     }
 };
 
