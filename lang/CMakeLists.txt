@@ -8,6 +8,7 @@ add_library(nsc_lang STATIC
             build/builders.cpp
             build/camera.cpp
             build/geometry_limits.cpp
+            build/lights.cpp
             build/nurbs_builder.cpp
             build/poly_builder.cpp
             build/objects.cpp

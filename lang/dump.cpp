@@ -288,16 +288,33 @@ std::string DumpSceneHere(const scene::Description& scene, bool json) {
         w.out << "camera " << w.Join(cam) << "\nsettings " << w.Join(set) << "\n";
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const scene::Light& L = scene.lights[i];
-        const char* kind = L.kind == scene::Light::Kind::Point ? "point" : "spotlight";
+        const char* kind = L.kind == scene::Light::Kind::Point  ? "point"
+                           : L.kind == scene::Light::Kind::Spot ? "spotlight"
+                                                                : "cylinder";
         std::vector<std::string> p = {
             w.KV("index", std::to_string(i)), w.KV("kind", json ? w.Q(kind) : kind),
             w.KV("position", w.V3(L.position)), w.KV("color", w.C(L.color))};
-        if (L.kind == scene::Light::Kind::Spot) {
+        if (L.kind != scene::Light::Kind::Point || L.parallel) {
             p.push_back(w.KV("point_at", w.V3(L.pointAt)));
             p.push_back(w.KV("radius", N(L.radius)));
             p.push_back(w.KV("falloff", N(L.falloff)));
             p.push_back(w.KV("tightness", N(L.tightness)));
         }
+        if (L.parallel) p.push_back(w.KV("parallel", "true"));
+        if (L.area) {
+            const scene::AreaLight& a = *L.area;
+            p.push_back(
+                w.KV("area_light",
+                     w.Join({w.KV("axis1", w.V3(a.axis1)), w.KV("axis2", w.V3(a.axis2)),
+                             w.KV("size1", std::to_string(a.size1)),
+                             w.KV("size2", std::to_string(a.size2)),
+                             w.KV("adaptive", std::to_string(a.adaptive)),
+                             w.KV("jitter", a.jitter ? "true" : "false"),
+                             w.KV("circular", a.circular ? "true" : "false"),
+                             w.KV("orient", a.orient ? "true" : "false"),
+                             w.KV("area_illumination", a.fullIllumination ? "true" : "false")})));
+        }
+        if (L.projectedThrough) p.push_back(w.KV("projected_through", "true"));
         p.push_back(w.KV("shadowless", L.shadowless ? "true" : "false"));
         p.push_back(w.KV("fade_distance", N(L.fadeDistance)));
         p.push_back(w.KV("fade_power", N(L.fadePower)));

@@ -181,12 +181,19 @@ add_library(nsc_render STATIC
             atmosphere/fog.cpp
             atmosphere/rainbow.cpp
             atmosphere/sky_sphere.cpp
+            lights/area.cpp
+            lights/cylinder.cpp
+            lights/lights.cpp
+            lights/parallel.cpp
+            lights/point.cpp
+            lights/spotlight.cpp
             render/camera.cpp
             render/dispersion.cpp
             render/finish_light.cpp
             render/finish_reflection.cpp
             render/integrator.cpp
             render/interior_light.cpp
+            render/light_sampling.cpp
             render/image_light.cpp
             render/probe.cpp
             render/render.cpp

@@ -39,7 +39,8 @@ set_tests_properties(suite.skips PROPERTIES LABELS suite ENVIRONMENT "${NSC_E2E_
 # Unit tests live beside the code they test (foo_test.cpp next to foo.cpp), one executable per
 # library so each can be built and run alone; one ctest per test file (cmake/CatchTests.cmake).
 set(NSC_LANG_TESTS ${NSC_ROOT}/lang/lang_test.cpp ${NSC_ROOT}/lang/io/scene_file_test.cpp
-    ${NSC_ROOT}/lang/build/atmosphere_test.cpp ${NSC_ROOT}/lang/build/transform_inverse_test.cpp)
+    ${NSC_ROOT}/lang/build/atmosphere_test.cpp ${NSC_ROOT}/lang/build/lights_test.cpp
+    ${NSC_ROOT}/lang/build/transform_inverse_test.cpp)
 set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/accel/bvh_test.cpp
     ${NSC_ROOT}/renderer/atmosphere/atmosphere_test.cpp
@@ -52,6 +53,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/methods/bezier_clip_test.cpp
     ${NSC_ROOT}/renderer/methods/clip_method_test.cpp
     ${NSC_ROOT}/renderer/methods/martin_method_test.cpp
+    ${NSC_ROOT}/renderer/lights/lights_test.cpp
     ${NSC_ROOT}/renderer/methods/mesh_method_test.cpp
     ${NSC_ROOT}/renderer/methods/piece_set_test.cpp
     ${NSC_ROOT}/renderer/methods/seedmap/seed_map_checks_test.cpp

@@ -7,6 +7,7 @@
 
 #include "lang/build/builders.h"
 #include "lang/build/geometry_limits.h"
+#include "lang/build/lights.h"
 #include "lang/build/shape_table.h"
 
 namespace nsc::lang {
@@ -121,46 +122,6 @@ void SetHollow(ObjNode& node, bool hollow) {
     for (ObjNode& c : node.children) SetHollow(c, hollow);
 }
 
-// A light's own modifier keyword (`spotlight`, `radius`, ...); false if `mod` is none.
-bool ReadLightModifier(Evaluator& ev, BlockReader& r, const std::string& mod, scene::Light& L) {
-    auto shading = [&](double& field, const char* what) {
-        r.Next();
-        field = r.NextShadingFloat(what);
-        return true;
-    };
-    if (mod == "spotlight") {
-        r.Next();
-        L.kind = scene::Light::Kind::Spot;
-        return true;
-    }
-    if (mod == "point_at") {
-        r.Next();
-        L.pointAt = ReadCheckedPoint(ev, r, "the point_at vector", "light_source: ", "point_at");
-        return true;
-    }
-    if (mod == "radius") return shading(L.radius, "the spotlight radius");
-    if (mod == "falloff") return shading(L.falloff, "the spotlight falloff");
-    if (mod == "tightness") return shading(L.tightness, "the spotlight tightness");
-    if (mod == "shadowless") {
-        r.Next();
-        L.shadowless = true;
-        return true;
-    }
-    if (mod == "fade_distance") return shading(L.fadeDistance, "the fade_distance");
-    if (mod == "fade_power") return shading(L.fadePower, "the fade_power");
-    if (mod == "area_light") {
-        SourceLoc at = r.Peek().loc;
-        r.Next();
-        ev.Unsupported(at, "area_light",
-                       "'area_light' is not supported by nsc: the light is a point light");
-        for (int i = 0; i < 4 && r.PeekNumeric(); ++i) r.Next();
-        return true;
-    }
-    return SkipIgnored(ev, r,
-                       {"parallel", "jitter", "adaptive", "circular", "orient", "media_interaction",
-                        "media_attenuation"});
-}
-
 // An object's own modifier keyword (`inverse`, `no_shadow`, ...); false if `mod` is none.
 bool ReadObjectFlag(Evaluator& ev, BlockReader& r, const std::string& mod, ObjNode& node) {
     if (mod == "inverse") {
@@ -214,8 +175,7 @@ void ReadModifiers(Evaluator& ev, const std::string& kw, BlockReader& r, ObjNode
             continue;
         }
         const std::string& mod = ev.Name(el.sym);
-        if (node.isLight ? ReadLightModifier(ev, r, mod, node.light)
-                         : ReadObjectFlag(ev, r, mod, node))
+        if (node.isLight ? ReadLightModifier(ev, r, mod, node) : ReadObjectFlag(ev, r, mod, node))
             continue;
         r.Unexpected();
     }
@@ -247,6 +207,7 @@ Value Evaluator::BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc lo
     } else
         ReadCsg(*this, kw, r, loc, *node);
     ReadModifiers(*this, kw, r, *node);
+    if (node->isLight) CheckLight(*this, loc, node->light);
     Value v;
     v.kind = ValueKind::Object;
     v.ref = std::shared_ptr<const ObjNode>(std::move(node));
@@ -289,9 +250,9 @@ void FlattenObject(const ObjNode& node, scene::Object& out) {
     FlattenObjectTree(node, nullptr, out);
 }
 
-void CollectLights(const ObjNode& node, std::vector<scene::Light>& out) {
+void CollectLights(const ObjNode& node, scene::Description& out) {
     for (const ObjNode& c : node.children) {
-        if (c.isLight) out.push_back(c.light);
+        if (c.isLight) EmitLight(c, out);
         CollectLights(c, out);
     }
 }

@@ -134,6 +134,11 @@ void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture) {
     if (node.isLight) {
         node.light.position = glm::dvec3(m * glm::dvec4(node.light.position, 1.0));
         node.light.pointAt = glm::dvec3(m * glm::dvec4(node.light.pointAt, 1.0));
+        if (node.light.area) {
+            // The grid's axes are directions: they turn and scale, they do not move.
+            node.light.area->axis1 = glm::dvec3(m * glm::dvec4(node.light.area->axis1, 0.0));
+            node.light.area->axis2 = glm::dvec3(m * glm::dvec4(node.light.area->axis2, 0.0));
+        }
     }
     for (ObjNode& c : node.children) ApplyTransform(c, m, false);
 }

@@ -15,19 +15,26 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "radiosity",
         "bounded_by",
         "clipped_by",
-        "looks_like",
         "subsurface",
         "mm_per_unit",
         "density_map",
         "density",
         "tiles",
         "function",
-        "projected_through",
         "light_group",
     };
     // clang-format on
     return ignored.count(kw) > 0;
 }
+
+namespace {
+
+// A light's looks_like and projected_through: an object the light keeps (lang/build/lights.cpp).
+bool IsLightPart(const std::string& kw) {
+    return kw == "looks_like" || kw == "projected_through";
+}
+
+}  // namespace
 
 Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
     // Blocks are classified by keyword once per name: the evaluator dispatches on the class
@@ -45,6 +52,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
     c = IsIgnoredBlock(kw)                          ? BlockClass::Ignored
         : kw == "mesh_camera"                       ? BlockClass::KeywordOnly
         : kw == "spline"                            ? BlockClass::Spline
+        : IsLightPart(kw)                           ? BlockClass::LightPart
         : IsUnsupportedShape(kw)                    ? BlockClass::Unsupported
         : kw == "pigment"                           ? BlockClass::Pigment
         : (kw == "color_map" || kw == "colour_map") ? BlockClass::ColorMap
@@ -207,6 +215,9 @@ Value Evaluator::EvalBlock(const Item& block) {
             return BuildList(elems, block.loc);
         case BlockClass::Spline:
             return BuildSpline(elems, block.loc);
+        case BlockClass::LightPart:
+            // `looks_like { OBJECT modifiers }` reads as `object { OBJECT modifiers }`.
+            return BuildObject(names_.Intern("object"), elems, block.loc);
         default:
             return BuildObject(keyword, elems, block.loc);
     }

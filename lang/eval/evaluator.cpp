@@ -16,7 +16,8 @@ namespace nsc::lang {
 namespace fs = std::filesystem;
 
 void FlattenObject(const ObjNode& node, scene::Object& out);
-void CollectLights(const ObjNode& node, std::vector<scene::Light>& out);
+void CollectLights(const ObjNode& node, scene::Description& out);
+void EmitLight(const ObjNode& node, scene::Description& scene);  // build/lights.cpp
 constexpr double kEpsilon = 1e-10;  // POV-Ray 3.7's EPSILON for #for and #case
 // Copies of arrays this large ask the memory budget first (smaller ones are covered by the
 // budget's periodic checks).
@@ -268,11 +269,11 @@ void Evaluator::TopLevel(std::vector<Elem>& elems) {
             case ValueKind::Object: {
                 const ObjNode& node = v.Obj();
                 if (node.isLight) {
-                    scene_.lights.push_back(node.light);
+                    EmitLight(node, scene_);
                 } else {
                     StepMemory(el.loc, "with the scene's objects so far");
                     scene::Object obj;
-                    CollectLights(node, scene_.lights);
+                    CollectLights(node, scene_);
                     FlattenObject(node, obj);
                     scene_.objects.push_back(std::move(obj));
                 }
@@ -331,7 +332,8 @@ Evaluator::Flow Evaluator::ExpandItem(const Item& item, std::vector<Elem>* out) 
             // `points { ... }` look the same to the builder. A keyword-only block is its keyword
             // alone: `camera { mesh_camera { ... } }` names the camera type (its mesh is not
             // used while the type is not drawn).
-            if (c == BlockClass::List || c == BlockClass::KeywordOnly) {
+            if (c == BlockClass::List || c == BlockClass::KeywordOnly ||
+                c == BlockClass::LightPart) {
                 Elem key;
                 key.isKeyword = true;
                 key.sym = item.sym;

@@ -258,6 +258,7 @@ class Evaluator {
         Rainbow,
         ImageBlock,  ///< image_map, image_pattern, bump_map
         List,
+        LightPart,  ///< looks_like, projected_through: read as its keyword, then its object
         Object,
         Bad,
     };

@@ -92,7 +92,11 @@ struct ObjNode {
     /// that have none, as POV-Ray's Post_Process hands them its own.
     bool hasInterior = false;
     bool isLight = false;
-    scene::Light light;       ///< for light_source (position already transformed)
+    scene::Light light;  ///< for light_source (position already transformed)
+    /// What this node is to the light it is a child of: its looks_like or projected_through
+    /// object (lang/build/lights.cpp), moved with the light.
+    enum class LightPart : std::uint8_t { None, LooksLike, ProjectedThrough };
+    LightPart lightPart = LightPart::None;
     std::uint32_t depth = 1;  ///< CSG levels, this one included
     std::size_t parts = 1;    ///< objects in the tree, this one included
 };

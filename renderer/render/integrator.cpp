@@ -1,5 +1,6 @@
 #include "renderer/render/integrator.h"
 #include "renderer/atmosphere/atmosphere.h"
+#include "renderer/render/light_sampling.h"
 #include "renderer/texture/normal.h"
 #include "renderer/texture/pattern.h"
 
@@ -69,6 +70,7 @@ glm::dvec3 OffsetOrigin(const glm::dvec3& p, const glm::dvec3& ng, const glm::dv
 Integrator::Integrator(const SceneGeometry& geometry, const scene::Description& scene)
     : geometry_(geometry), scene_(scene) {
     texture::RegisterPigmentFunctions();
+    projected_ = BuildProjectedThrough(scene);
 }
 
 bool Integrator::PrimaryHit(const math::Ray& ray, double x, double y,
@@ -163,17 +165,46 @@ Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int contin
     return inside ? c : AtmosphereOf(ray, hit.t, {c, 0.0}).rgb;
 }
 
-Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,
-                              const glm::dvec3& toLight, double distance, int level,
-                              RayCounters& counters, const shapes::Material* inside) const {
-    Rgb color =
-        ToRgb(light.color) * SpotAttenuation(light, -toLight) * FadeAttenuation(light, distance);
+Rgb Integrator::LightArriving(const scene::Light& light, std::size_t index,
+                              const shapes::SurfaceHit& at, const lights::LightRay& ray, Rgb color,
+                              int level, RayCounters& counters,
+                              const shapes::Material* inside) const {
     if (MaxComponent(color) < kEpsilon) return Rgb(0.0);
-    if (light.shadowless) return color;
+    // A shadowless light casts no shadows, but projected_through still limits it.
+    if (light.shadowless && !light.projectedThrough) return color;
     if (level > scene_.settings.maxTraceLevel) return Rgb(0.0);
+    auto shadow = [&](const lights::LightRay& r, const Rgb& c) {
+        return ShadowRay(light, index, at, r, c, counters, inside);
+    };
+    if (light.area)
+        return lights::AreaShadow(light, at.p, color, lights::JitterSeed(at.p, index), shadow);
+    return shadow(ray, color);
+}
+
+Rgb Integrator::ShadowRay(const scene::Light& light, std::size_t index,
+                          const shapes::SurfaceHit& at, const lights::LightRay& ray, Rgb color,
+                          RayCounters& counters, const shapes::Material* inside) const {
+    const glm::dvec3 toLight = ray.direction;
     math::Ray shadow{OffsetOrigin(at.p, at.ng, toLight, at.errorBound), toLight};
+    // How far the ray still runs to the light from `origin` (a parallel light's plane: the
+    // depth is measured along the ray, not to a point).
+    auto remaining = [&](const glm::dvec3& origin) {
+        return ray.depth - glm::dot(origin - at.p, toLight);
+    };
+    // A point beyond a parallel light's plane is lit with nothing to block it (POV-Ray).
+    if (!(ray.depth > 0.0)) return color;
     shapes::RayQuery start = StartingAt(at);
-    double tMax = glm::length(light.position - shadow.origin);
+    double tMax = remaining(shadow.origin);
+    double limit = 0.0;  // the last part of the way, where shadows are not looked for
+    if (index < projected_.size() && projected_[index]) {
+        // projected_through: only light that crossed the object arrives, and only what lies
+        // between the point and the object casts shadows.
+        shapes::SurfaceHit through;
+        if (!projected_[index]->Intersect(shadow, 0.0, tMax, &through)) return Rgb(0.0);
+        if (light.shadowless) return color;
+        limit = tMax - through.t;
+        tMax = through.t;
+    }
     double tMin = 0.0;
     // Any-hit first: one opaque surface anywhere on the segment leaves no light (the walk
     // below would end on it with colour * 0), and an empty segment lets it all through. Only
@@ -226,7 +257,7 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
         // Continue from just past this surface.
         shadow.origin = OffsetOrigin(hit.p, hit.ng, toLight, hit.errorBound);
         start = StartingAt(hit);
-        tMax = glm::length(light.position - shadow.origin);
+        tMax = remaining(shadow.origin) - limit;
         tMin = 0.0;
     }
     return color;
@@ -302,19 +333,23 @@ Rgb Integrator::LightLayer(const scene::Texture& layer, const scene::Color& pigm
     surface.noiseGenerator = scene_.settings.noiseGenerator;
     for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
         const scene::Light& light = scene_.lights[li];
-        glm::dvec3 toLight = light.position - p;
-        double dist = glm::length(toLight);
-        if (!(dist > 0)) continue;
-        toLight /= dist;
-        const double cosNL = glm::dot(n, toLight);
+        const lights::LightRay ray = lights::RayToLight(light, p);
+        if (ray.depth == 0.0) continue;  // the point is the light itself
+        // area_illumination: each sample of the grid lights the surface from its own place.
+        const bool perSample = light.area && light.area->fullIllumination;
         // A light behind the surface gives only the backside diffuse, if any.
-        const bool backside = cosNL < kEpsilon;
-        if (backside && finish.diffuseBack == 0.0) continue;
-        Rgb lightColor = LightArriving(light, s.hit, toLight, dist, s.level, s.counters,
-                                       entering ? nullptr : &s.material);
+        const bool backside = glm::dot(n, ray.direction) < kEpsilon;
+        if (!perSample && backside && finish.diffuseBack == 0.0) continue;
+        const double attenuation = perSample ? 1.0 : lights::Attenuation(light, ray, p);
+        Rgb lightColor = LightArriving(light, li, s.hit, ray, ToRgb(light.color) * attenuation,
+                                       s.level, s.counters, entering ? nullptr : &s.material);
         if (MaxComponent(lightColor) < kEpsilon) continue;
+        if (perSample) {
+            result += SampledLight(finish, surface, light, li, lightColor);
+            continue;
+        }
         result += FinishLight(finish, surface,
-                              {lightColor, toLight, static_cast<int>(li), light.shadowless});
+                              {lightColor, ray.direction, static_cast<int>(li), light.shadowless});
     }
     return result;
 }

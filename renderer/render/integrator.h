@@ -13,8 +13,11 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "renderer/atmosphere/atmosphere.h"
+#include "renderer/lights/lights.h"
 #include "renderer/math/ray.h"
 #include "renderer/render/dispersion.h"
 #include "renderer/render/finish.h"
@@ -90,12 +93,19 @@ class Integrator {
     /// raw normal).
     glm::dvec3 LayerNormal(const scene::Texture& layer, const texture::TexturePoint& at,
                            const glm::dvec3& rawNormal) const;
-    /// Light arriving at the hit point from `light`, after shadows (black when blocked).
-    /// `inside` is the material whose interior the shaded ray travels in at the hit (null for
-    /// none): the shadow ray starts in it, as POV-Ray's copies the viewing ray's interiors.
-    Rgb LightArriving(const scene::Light& light, const shapes::SurfaceHit& at,
-                      const glm::dvec3& toLight, double distance, int level, RayCounters& counters,
+    /// What arrives at the hit point of `color` (the light's attenuated colour) from light
+    /// `index` along `ray`, after shadows (black when blocked); an area light's grid of shadow
+    /// rays averaged (renderer/lights/). `inside` is the material whose interior the shaded
+    /// ray travels in at the hit (null for none): the shadow ray starts in it, as POV-Ray's
+    /// copies the viewing ray's interiors.
+    Rgb LightArriving(const scene::Light& light, std::size_t index, const shapes::SurfaceHit& at,
+                      const lights::LightRay& ray, Rgb color, int level, RayCounters& counters,
                       const shapes::Material* inside = nullptr) const;
+    /// One shadow ray toward the light along `ray`: what it lets through of `color`
+    /// (projected_through first, then every surface on the way).
+    Rgb ShadowRay(const scene::Light& light, std::size_t index, const shapes::SurfaceHit& at,
+                  const lights::LightRay& ray, Rgb color, RayCounters& counters,
+                  const shapes::Material* inside) const;
 
     /// The colour of a ray that hits nothing: the sky sphere over the background.
     atmosphere::RayColor MissColor(const glm::dvec3& direction) const;
@@ -106,6 +116,8 @@ class Integrator {
 
     const SceneGeometry& geometry_;
     const scene::Description& scene_;
+    /// Per light, its projected_through object's geometry (null: none).
+    std::vector<std::unique_ptr<SceneGeometry>> projected_;
 };
 
 }  // namespace nsc::render

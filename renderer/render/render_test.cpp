@@ -185,32 +185,6 @@ TEST_CASE("Shading formulas match POV-Ray's, computed by hand", "[render][shadin
     REQUIRE(tinted.x == Approx(1 + (1 - f) * (0.2 - 1)));
     REQUIRE(HighlightColor(Rgb(1), Rgb(0.2), 0.0, 1.0) == Rgb(1));
 
-    scene::Light light;
-    light.fadeDistance = 2;
-    light.fadePower = 2;
-    REQUIRE(FadeAttenuation(light, 2) == Approx(1.0));
-    REQUIRE(FadeAttenuation(light, 4) == Approx(2.0 / 5.0));
-    light.fadePower = 0;
-    REQUIRE(FadeAttenuation(light, 4) == 1.0);
-
-    scene::Light spot;
-    spot.kind = scene::Light::Kind::Spot;
-    spot.position = {0, 0, 0};
-    spot.pointAt = {0, 0, 1};
-    spot.radius = 10;
-    spot.falloff = 30;
-    auto dirAt = [](double deg) {
-        return glm::dvec3(std::sin(deg * M_PI / 180), 0, std::cos(deg * M_PI / 180));
-    };
-    REQUIRE(SpotAttenuation(spot, dirAt(5)) == 1.0);
-    REQUIRE(SpotAttenuation(spot, dirAt(40)) == 0.0);
-    double c20 = std::cos(20 * M_PI / 180), c10 = std::cos(10 * M_PI / 180),
-           c30 = std::cos(30 * M_PI / 180);
-    double pos = (c20 - c30) / (c10 - c30);
-    REQUIRE(SpotAttenuation(spot, dirAt(20)) == Approx((3 - 2 * pos) * pos * pos));
-    spot.tightness = 10;
-    REQUIRE(SpotAttenuation(spot, dirAt(5)) == Approx(std::pow(std::cos(5 * M_PI / 180), 10)));
-
     scene::Color c{0.5, 0.2, 1.0, 0.5, 0.25};
     Rgb t = TransmittedColor(c);
     REQUIRE(t.x == Approx(0.5 * 0.5 + 0.25));

@@ -53,36 +53,4 @@ Rgb HighlightColor(const Rgb& light, const Rgb& surface, double metallic, double
     return light * (Rgb(1.0) + (metallic * (1.0 - f)) * (surface - Rgb(1.0)));
 }
 
-double SpotAttenuation(const scene::Light& light, const glm::dvec3& lightToPoint) {
-    if (light.kind != scene::Light::Kind::Spot) return 1.0;
-    glm::dvec3 axis = light.pointAt - light.position;
-    double len = glm::length(axis);
-    if (!(len > 0)) return 0.0;
-    double cosTheta = glm::dot(lightToPoint, axis / len);
-    if (cosTheta <= 0.0) return 0.0;
-    double a = light.tightness != 0 ? std::pow(cosTheta, light.tightness) : 1.0;
-    double cosRadius = std::cos(light.radius * M_PI / 180.0);
-    double cosFalloff = std::cos(light.falloff * M_PI / 180.0);
-    if (cosRadius > 0.0) {
-        // Full light inside `radius`, none outside `falloff`, a cubic ramp between.
-        double spline;
-        if (cosTheta < cosFalloff)
-            spline = 0.0;
-        else if (cosTheta >= cosRadius)
-            spline = 1.0;
-        else {
-            double pos = (cosTheta - cosFalloff) / (cosRadius - cosFalloff);
-            spline = (3 - 2 * pos) * pos * pos;
-        }
-        a *= spline;
-    }
-    return a;
-}
-
-double FadeAttenuation(const scene::Light& light, double distance) {
-    if (light.fadePower > 0.0 && std::abs(light.fadeDistance) > 1e-10)
-        return 2.0 / (1.0 + std::pow(distance / light.fadeDistance, light.fadePower));
-    return 1.0;
-}
-
 }  // namespace nsc::render

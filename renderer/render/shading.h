@@ -1,10 +1,9 @@
-// POV-Ray 3.7's finish and light formulas, one function each, so tests can check them alone.
+// POV-Ray 3.7's finish formulas, one function each, so tests can check them alone.
 //
 // Design note. These mirror POV-Ray's own lighting code for the supported subset: diffuse with
 // brilliance, phong (reflected view direction against the light), specular (half vector with
-// exponent 1/roughness), the metallic tint of highlights (POV-Ray's empirical Fresnel curve),
-// spotlight cone (tightness power times a cubic spline between falloff and radius), distance
-// fade 2/(1 + (d/fade_distance)^fade_power). Pigments are renderer/texture's.
+// exponent 1/roughness), the metallic tint of highlights (POV-Ray's empirical Fresnel curve).
+// The lights' cones and fade are renderer/lights'; pigments are renderer/texture's.
 // Shadowless lights are fill lights: diffuse only, no highlights (handled by the integrator).
 // Colours are linear RGB in glm::dvec3.
 #pragma once
@@ -42,10 +41,5 @@ double SpecularIntensity(const glm::dvec3& viewDir, const glm::dvec3& n, const g
                          double specular, double roughness);
 /// Highlight colour: the light tinted toward the surface colour by `metallic`.
 Rgb HighlightColor(const Rgb& light, const Rgb& surface, double metallic, double cosNL);
-
-/// Spotlight cone factor for a point seen from the light along `lightToPoint` (unit).
-double SpotAttenuation(const scene::Light& light, const glm::dvec3& lightToPoint);
-/// Distance fade; 1 when fading is off.
-double FadeAttenuation(const scene::Light& light, double distance);
 
 }  // namespace nsc::render

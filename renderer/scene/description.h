@@ -463,15 +463,38 @@ struct Camera {
     glm::dvec3 up{0, 1, 0};
 };
 
+/// \brief POV-Ray's `area_light <axis1>, <axis2>, size1, size2` and its modifiers: a grid of
+/// size1 x size2 lights spread over the two axes, centred on the light's position
+/// (renderer/lights/area.cpp, docs/lights.md).
+struct AreaLight {
+    glm::dvec3 axis1{0, 0, 1}, axis2{0, 1, 0};
+    int size1 = 1, size2 = 1;
+    int adaptive = 100;  ///< subdivision levels always taken; POV-Ray's default samples all
+    bool jitter = false;
+    bool circular = false;
+    bool orient = false;            ///< the grid turned to face each lit point
+    bool fullIllumination = false;  ///< area_illumination: diffuse and highlights per lightlet
+};
+
+/// \brief A light source (renderer/lights/, docs/lights.md).
 struct Light {
-    enum class Kind { Point, Spot };
+    enum class Kind { Point, Spot, Cylinder };
     Kind kind = Kind::Point;
     glm::dvec3 position{0};
     Color color{1, 1, 1};
     glm::dvec3 pointAt{0, 0, 1};
-    double radius = 30, falloff = 45, tightness = 0;  ///< spotlight cone, degrees
+    /// The cone of a spotlight in degrees (defaults 30, 45, 0); of a cylinder light, distances
+    /// from its axis (defaults 0.75, 1, 0).
+    double radius = 30, falloff = 45, tightness = 0;
+    bool parallel = false;  ///< rays parallel to pointAt - position (a cylinder light is)
     bool shadowless = false;
     double fadeDistance = 0, fadePower = 0;  ///< 0: no fading
+    std::optional<AreaLight> area;
+    /// projected_through { }: the light reaches only the points that see it through this
+    /// object (in world space, moved with the light).
+    std::shared_ptr<const Object> projectedThrough;
+    /// media_interaction, media_attenuation: read and kept; nsc has no media yet.
+    bool mediaInteraction = true, mediaAttenuation = false;
     SourceRef source{};
 };
 
