@@ -120,6 +120,33 @@ TEST_CASE("Render is bit-identical for 1 and 2 threads (and with spp)", "[render
     REQUIRE(c.rgba != a.rgba);
 }
 
+TEST_CASE("Jittered area lights are bit-identical for 1 and 2 threads", "[render][determinism]") {
+    scene::Description d = TestScene();
+    scene::Light area;
+    area.position = {2, 7, -3};
+    scene::AreaLight grid;
+    grid.axis1 = {2, 0, 0};
+    grid.axis2 = {0, 0, 2};
+    grid.size1 = grid.size2 = 5;
+    grid.adaptive = 1;
+    grid.jitter = true;
+    grid.circular = true;
+    grid.orient = true;
+    area.area = grid;
+    d.lights.push_back(area);
+    Options o;
+    o.width = 64;
+    o.height = 48;
+    o.threads = 1;
+    const Image a = Render(d, o);
+    o.threads = 2;
+    const Image b = Render(d, o);
+    REQUIRE(a.rgba == b.rgba);
+    // The jitter changes the image (the grid points moved).
+    d.lights.back().area->jitter = false;
+    REQUIRE(Render(d, o).rgba != a.rgba);
+}
+
 TEST_CASE("AOVs describe the centre ray's hit; misses have alpha 0", "[render]") {
     scene::Description d;
     d.camera.right = {1, 0, 0};
