@@ -6,6 +6,9 @@
 #include <glm/mat3x3.hpp>
 
 #include <cctype>
+#include <cmath>
+
+#include <glm/matrix.hpp>
 
 #include "lang/build/geometry_limits.h"
 
@@ -43,13 +46,12 @@ void ReadLightPart(Evaluator& ev, BlockReader& r, const std::string& mod, ObjNod
     ObjNode child = r.Next().value.Obj();
     child.lightPart = part;
     if (part == ObjNode::LightPart::LooksLike) {
-        // Drawn where the light is (moved there before its own modifiers, which the block
-        // has already applied: POV-Ray's order differs only for transforms that do not
-        // commute with the move, and those are read inside the block before it), casting
-        // no shadow.
+        // Drawn where the light is, casting no shadow: moved there beneath the block's own
+        // modifiers (M T M^-1 after them is M after T), as POV-Ray moves it before them.
         glm::dmat4 to(1.0);
         to[3] = glm::dvec4(node.light.position, 1.0);
-        ApplyTransform(child, to, false);
+        const glm::dmat4& m = child.partModifiers;
+        ApplyTransform(child, m * to * glm::inverse(m), false);
         child.obj.noShadow = true;
     }
     node.children.push_back(std::move(child));
@@ -187,6 +189,20 @@ bool ReadLightModifier(Evaluator& ev, BlockReader& r, const std::string& mod, Ob
         return true;
     }
     return false;
+}
+
+Value Evaluator::BuildLightPart(std::vector<Elem>& elems, SourceLoc loc) {
+    // POV-Ray moves a looks_like object to the light before the block's own modifiers: the
+    // transform they compose is kept, for the move to be put beneath them.
+    const bool first = !elems.empty() && !elems[0].isKeyword &&
+                       elems[0].value.kind == ValueKind::Object && !elems[0].value.Obj().isLight;
+    const glm::dmat4 before = first ? elems[0].value.Obj().obj.worldFromObject : glm::dmat4(1.0);
+    Value v = BuildObject(names_.Intern("object"), elems, loc);
+    auto node = std::make_shared<ObjNode>(v.Obj());
+    if (std::abs(glm::determinant(before)) > 0)
+        node->partModifiers = node->obj.worldFromObject * glm::inverse(before);
+    v.ref = std::shared_ptr<const ObjNode>(std::move(node));
+    return v;
 }
 
 void CheckLight(Evaluator& ev, SourceLoc loc, const scene::Light& light) {

@@ -96,6 +96,10 @@ TEST_CASE("light_source: looks_like is drawn at the light, casting no shadow", "
     // Moved to the light's position, then with the light.
     REQUIRE(o.worldFromObject[3].x == Approx(1));
     REQUIRE(o.worldFromObject[3].y == Approx(2));
+    // The block's own modifiers come after the move to the light, as in POV-Ray.
+    d = Read("light_source { <0, 2, 0> rgb 1 looks_like { sphere { 0, 0.5 } scale 2 } }\n");
+    REQUIRE(d.objects[0].worldFromObject[3].y == Approx(4));
+    REQUIRE(d.objects[0].worldFromObject[1].y == Approx(2));
     std::string errors;
     Read("light_source { 0 rgb 1 looks_like { sphere { 0, 1 } } looks_like { sphere { 0, 1 } } }",
          &errors);

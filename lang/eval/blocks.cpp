@@ -216,8 +216,9 @@ Value Evaluator::EvalBlock(const Item& block) {
         case BlockClass::Spline:
             return BuildSpline(elems, block.loc);
         case BlockClass::LightPart:
-            // `looks_like { OBJECT modifiers }` reads as `object { OBJECT modifiers }`.
-            return BuildObject(names_.Intern("object"), elems, block.loc);
+            // `looks_like { OBJECT modifiers }` reads as `object { OBJECT modifiers }`, with
+            // what the modifiers moved kept apart (lang/build/lights.cpp).
+            return BuildLightPart(elems, block.loc);
         default:
             return BuildObject(keyword, elems, block.loc);
     }

@@ -265,6 +265,7 @@ class Evaluator {
     /// object { O c1, c2 } in a pigment, pattern, texture or normal (`in`, object_pattern.cpp):
     /// a pigment, texture or normal of the object pattern, marked n = 2.
     Value BuildObjectPattern(std::vector<Elem>& elems, SourceLoc loc, BlockClass in);
+    Value BuildLightPart(std::vector<Elem>& elems, SourceLoc loc);  ///< build/lights.cpp
     /// The object pattern's answer to "inside", from the scene queries (object_pattern.cpp).
     std::shared_ptr<const scene::PatternObject> AnswerInside(
         SourceLoc objectAt, const std::shared_ptr<const ObjNode>& node);

@@ -97,6 +97,8 @@ struct ObjNode {
     /// object (lang/build/lights.cpp), moved with the light.
     enum class LightPart : std::uint8_t { None, LooksLike, ProjectedThrough };
     LightPart lightPart = LightPart::None;
+    /// A light part's own modifiers, the transform they composed (lang/build/lights.cpp).
+    glm::dmat4 partModifiers{1.0};
     std::uint32_t depth = 1;  ///< CSG levels, this one included
     std::size_t parts = 1;    ///< objects in the tree, this one included
 };
