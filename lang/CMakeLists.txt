@@ -9,6 +9,7 @@ add_library(nsc_lang STATIC
             build/camera.cpp
             build/geometry_limits.cpp
             build/height_field_builder.cpp
+            build/lights.cpp
             build/nurbs_builder.cpp
             build/poly_builder.cpp
             build/blob_builder.cpp

@@ -196,11 +196,18 @@ add_library(nsc_render STATIC
             cameras/perspective.cpp
             cameras/spherical.cpp
             cameras/ultra_wide_angle.cpp
+            lights/area.cpp
+            lights/cylinder.cpp
+            lights/lights.cpp
+            lights/parallel.cpp
+            lights/point.cpp
+            lights/spotlight.cpp
             render/dispersion.cpp
             render/finish_light.cpp
             render/finish_reflection.cpp
             render/integrator.cpp
             render/interior_light.cpp
+            render/light_sampling.cpp
             render/image_light.cpp
             render/probe.cpp
             render/render.cpp

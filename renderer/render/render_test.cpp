@@ -119,6 +119,33 @@ TEST_CASE("Render is bit-identical for 1 and 2 threads (and with spp)", "[render
     REQUIRE(c.rgba != a.rgba);
 }
 
+TEST_CASE("Jittered area lights are bit-identical for 1 and 2 threads", "[render][determinism]") {
+    scene::Description d = TestScene();
+    scene::Light area;
+    area.position = {2, 7, -3};
+    scene::AreaLight grid;
+    grid.axis1 = {2, 0, 0};
+    grid.axis2 = {0, 0, 2};
+    grid.size1 = grid.size2 = 5;
+    grid.adaptive = 1;
+    grid.jitter = true;
+    grid.circular = true;
+    grid.orient = true;
+    area.area = grid;
+    d.lights.push_back(area);
+    Options o;
+    o.width = 64;
+    o.height = 48;
+    o.threads = 1;
+    const Image a = Render(d, o);
+    o.threads = 2;
+    const Image b = Render(d, o);
+    REQUIRE(a.rgba == b.rgba);
+    // The jitter changes the image (the grid points moved).
+    d.lights.back().area->jitter = false;
+    REQUIRE(Render(d, o).rgba != a.rgba);
+}
+
 TEST_CASE("AOVs describe the centre ray's hit; misses have alpha 0", "[render]") {
     scene::Description d;
     d.camera.right = {1, 0, 0};
@@ -164,32 +191,6 @@ TEST_CASE("Shading formulas match POV-Ray's, computed by hand", "[render][shadin
     double f = 0.014567225 / (1.12 * 1.12) - 0.011612903;
     REQUIRE(tinted.x == Approx(1 + (1 - f) * (0.2 - 1)));
     REQUIRE(HighlightColor(Rgb(1), Rgb(0.2), 0.0, 1.0) == Rgb(1));
-
-    scene::Light light;
-    light.fadeDistance = 2;
-    light.fadePower = 2;
-    REQUIRE(FadeAttenuation(light, 2) == Approx(1.0));
-    REQUIRE(FadeAttenuation(light, 4) == Approx(2.0 / 5.0));
-    light.fadePower = 0;
-    REQUIRE(FadeAttenuation(light, 4) == 1.0);
-
-    scene::Light spot;
-    spot.kind = scene::Light::Kind::Spot;
-    spot.position = {0, 0, 0};
-    spot.pointAt = {0, 0, 1};
-    spot.radius = 10;
-    spot.falloff = 30;
-    auto dirAt = [](double deg) {
-        return glm::dvec3(std::sin(deg * M_PI / 180), 0, std::cos(deg * M_PI / 180));
-    };
-    REQUIRE(SpotAttenuation(spot, dirAt(5)) == 1.0);
-    REQUIRE(SpotAttenuation(spot, dirAt(40)) == 0.0);
-    double c20 = std::cos(20 * M_PI / 180), c10 = std::cos(10 * M_PI / 180),
-           c30 = std::cos(30 * M_PI / 180);
-    double pos = (c20 - c30) / (c10 - c30);
-    REQUIRE(SpotAttenuation(spot, dirAt(20)) == Approx((3 - 2 * pos) * pos * pos));
-    spot.tightness = 10;
-    REQUIRE(SpotAttenuation(spot, dirAt(5)) == Approx(std::pow(std::cos(5 * M_PI / 180), 10)));
 
     scene::Color c{0.5, 0.2, 1.0, 0.5, 0.25};
     Rgb t = TransmittedColor(c);
