@@ -10,6 +10,9 @@ add_library(nsc_lang STATIC
             build/geometry_limits.cpp
             build/nurbs_builder.cpp
             build/poly_builder.cpp
+            build/prism_builder.cpp
+            build/sor_builder.cpp
+            build/flat_shapes_builder.cpp
             build/objects.cpp
             build/normals.cpp
             build/patterns.cpp

@@ -131,15 +131,20 @@ add_library(nsc_render STATIC
             math/transform.cpp
             shapes/box.cpp
             shapes/cone.cpp
+            shapes/disc.cpp
             shapes/csg.cpp
             shapes/lathe.cpp
             shapes/mesh.cpp
             shapes/nurbs_primitive.cpp
             shapes/plane.cpp
+            shapes/profile_spline.cpp
             shapes/poly.cpp
+            shapes/polygon.cpp
+            shapes/prism.cpp
             shapes/quadric.cpp
             shapes/shape.cpp
             shapes/shape_factory.cpp
+            shapes/sor.cpp
             shapes/sphere.cpp
             shapes/text.cpp
             shapes/torus.cpp

@@ -72,8 +72,11 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/render/secondary_query_test.cpp
     ${NSC_ROOT}/renderer/render/texture_tree_test.cpp
     ${NSC_ROOT}/renderer/shapes/csg_test.cpp
+    ${NSC_ROOT}/renderer/shapes/flat_shapes_test.cpp
     ${NSC_ROOT}/renderer/shapes/poly_test.cpp
+    ${NSC_ROOT}/renderer/shapes/prism_test.cpp
     ${NSC_ROOT}/renderer/shapes/shapes_test.cpp
+    ${NSC_ROOT}/renderer/shapes/sor_test.cpp
     ${NSC_ROOT}/renderer/texture/image_map_test.cpp
     ${NSC_ROOT}/renderer/texture/noise_test.cpp
     ${NSC_ROOT}/renderer/texture/normal_test.cpp

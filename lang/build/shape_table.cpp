@@ -256,30 +256,21 @@ scene::Shape BuildLathe(Evaluator& ev, BlockReader& r, SourceLoc loc) {
                 more = true;
             }
     }
-    SourceLoc at = r.HereLoc();
-    const double count = r.NextFloat("the number of lathe points");
-    if (!(std::fabs(count) <= 1e6)) ev.Fail(at, "lathe: the number of points is too large");
-    const int n = static_cast<int>(count);  // POV-Ray truncates it
+    SourceLoc at;
+    const int n = ReadPointCount(ev, r, "lathe", at);
     if (l.spline == Spline::Bezier ? (n < 4 || n % 4 != 0) : n < fewest)
         ev.Fail(at, l.spline == Spline::Bezier
                         ? "lathe: a bezier_spline needs four points per segment, got " +
                               std::to_string(n)
                         : std::string("lathe: a ") + name + " needs at least " + fewestText +
                               " points, got " + std::to_string(n));
-    for (int i = 0; i < n; ++i) {
-        at = r.HereLoc();
-        if (r.AtEnd() || !r.PeekNumeric())
-            ev.Fail(r.AtEnd() ? loc : at,
-                    "lathe: expected " + std::to_string(n) + " points, got " + std::to_string(i));
-        const glm::dvec2 p = r.NextVec2("lathe point " + std::to_string(i + 1));
-        CheckPoint(ev, at, "lathe: ", "point", glm::dvec3(p, 0.0), static_cast<std::size_t>(i + 1));
+    l.points = ReadPoints2(ev, r, loc, "lathe", n, [&](int i, glm::dvec2 p, SourceLoc pointAt) {
         // POV-Ray 3.7 rejects a negative radius except at the two ends.
         if (i > 0 && i < n - 1 && p.x < 0)
-            ev.Fail(at, "lathe: point " + std::to_string(i + 1) + " has a negative radius " +
-                            Num(p.x) + " (only the first and last point may)");
-        l.points.push_back(p);
-    }
-    l.sturm = r.AcceptKeyword("sturm");
+            ev.Fail(pointAt, "lathe: point " + std::to_string(i + 1) + " has a negative radius " +
+                                 Num(p.x) + " (only the first and last point may)");
+    });
+    ReadOpenSturm(r, nullptr, &l.sturm);
     return l;
 }
 
@@ -340,6 +331,30 @@ struct BoxOf {
     Box operator()(const scene::Csg&) const { return Box{}; }
     // Unbounded as the quadric: only the transform is checked.
     Box operator()(const scene::Poly&) const { return Box{}; }
+    Box operator()(const scene::Prism& s) const {
+        // The points' rectangle swept over the heights (for the conic sweep scaled by them).
+        Box b;
+        for (const glm::dvec2& p : s.points)
+            for (const double h : {s.height1, s.height2}) {
+                const double scale = s.sweep == scene::Prism::Sweep::Conic ? h : 1.0;
+                b.Add(glm::dvec3(p.x * scale, h, p.y * scale));
+            }
+        return b;
+    }
+    Box operator()(const scene::Disc& s) const { return Around(s.center, s.radius); }
+    Box operator()(const scene::Polygon& s) const {
+        Box b;
+        for (const glm::dvec2& p : s.points) b.Add(s.origin + p.x * s.axisU + p.y * s.axisV);
+        return b;
+    }
+    Box operator()(const scene::Sor& s) const {
+        Box b;
+        for (const glm::dvec2& p : s.points) {
+            b.Add(glm::dvec3(p.x, p.y, p.x));
+            b.Add(glm::dvec3(-p.x, p.y, -p.x));
+        }
+        return b;
+    }
 
     static Box Around(glm::dvec3 a, double ra, glm::dvec3 b, double rb) {
         Box box;
@@ -441,6 +456,32 @@ struct Describe {
                     {"sturm", s.sturm}});
     }
 
+    void operator()(const scene::Prism& s) const {
+        Is("prism", {{"points", s.points.size()},
+                     {"segments", s.segments.size()},
+                     {"spline_degree",
+                      static_cast<std::size_t>(s.spline == scene::SplineKind::Linear      ? 1
+                                               : s.spline == scene::SplineKind::Quadratic ? 2
+                                                                                          : 3)},
+                     {"bezier", s.spline == scene::SplineKind::Bezier},
+                     {"conic", s.sweep == scene::Prism::Sweep::Conic},
+                     {"heights", glm::dvec2(s.height1, s.height2)},
+                     {"open", s.open},
+                     {"sturm", s.sturm}});
+    }
+    void operator()(const scene::Disc& s) const {
+        Is("disc", {{"center", s.center},
+                    {"normal", s.normal},
+                    {"radius", s.radius},
+                    {"hole_radius", s.holeRadius}});
+    }
+    void operator()(const scene::Polygon& s) const {
+        Is("polygon", {{"points", s.points.size()}, {"normal", glm::cross(s.axisU, s.axisV)}});
+    }
+    void operator()(const scene::Sor& s) const {
+        Is("sor", {{"points", s.points.size()}, {"open", s.open}, {"sturm", s.sturm}});
+    }
+
     void Is(std::string_view name, std::initializer_list<ShapeField> list) const {
         keyword = name;
         if (fields) fields->assign(list.begin(), list.end());
@@ -458,17 +499,52 @@ constexpr ShapeKind kShapeKinds[] = {
     {"mesh", BuildMesh},         {"bicubic_patch", BuildBicubic},
     {"nurbs_patch", BuildNurbs}, {"text", BuildText},
     {"poly", BuildPoly},         {"cubic", BuildCubic},
-    {"quartic", BuildQuartic},
+    {"quartic", BuildQuartic},   {"prism", BuildPrism},
+    {"sor", BuildSor},           {"disc", BuildDisc},
+    {"polygon", BuildPolygon},
 };
 
 // POV-Ray 3.7's shapes that nsc does not build yet.
 constexpr std::string_view kUnsupportedShapes[] = {
-    "mesh2",          "sor",     "prism", "blob",          "isosurface", "height_field",
-    "superellipsoid", "polygon", "disc",  "julia_fractal", "parametric", "sphere_sweep",
-    "ovus",           "lemon",
+    "mesh2",         "blob",       "isosurface",   "height_field", "superellipsoid",
+    "julia_fractal", "parametric", "sphere_sweep", "ovus",         "lemon",
 };
 
 }  // namespace
+
+int ReadPointCount(Evaluator& ev, BlockReader& r, std::string_view shape, SourceLoc& at) {
+    at = r.HereLoc();
+    const double count = r.NextFloat("the number of " + std::string(shape) + " points");
+    if (!(std::fabs(count) <= 1e6))
+        ev.Fail(at, std::string(shape) + ": the number of points is too large");
+    return static_cast<int>(count);  // POV-Ray truncates it
+}
+
+std::vector<glm::dvec2> ReadPoints2(Evaluator& ev, BlockReader& r, SourceLoc loc,
+                                    std::string_view shape, int n,
+                                    const std::function<void(int, glm::dvec2, SourceLoc)>& check) {
+    const std::string prefix = std::string(shape) + ": ";
+    std::vector<glm::dvec2> points;
+    for (int i = 0; i < n; ++i) {
+        const SourceLoc at = r.HereLoc();
+        if (r.AtEnd() || !r.PeekNumeric())
+            ev.Fail(r.AtEnd() ? loc : at,
+                    prefix + "expected " + std::to_string(n) + " points, got " + std::to_string(i));
+        const glm::dvec2 p = r.NextVec2(std::string(shape) + " point " + std::to_string(i + 1));
+        CheckPoint(ev, at, prefix, "point", glm::dvec3(p, 0.0), static_cast<std::size_t>(i + 1));
+        if (check) check(i, p, at);
+        points.push_back(p);
+    }
+    return points;
+}
+
+void ReadOpenSturm(BlockReader& r, bool* open, bool* sturm) {
+    for (bool more = true; more;) {
+        more = false;
+        if (open && r.AcceptKeyword("open")) *open = more = true;
+        if (r.AcceptKeyword("sturm")) *sturm = more = true;
+    }
+}
 
 std::span<const ShapeKind> ShapeKinds() {
     return kShapeKinds;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <string_view>
 #include <variant>
@@ -51,6 +52,17 @@ struct ShapeField {
 std::string_view ShapeKeyword(const scene::Shape& shape);
 std::vector<ShapeField> ShapeFields(const scene::Shape& shape);
 
+// What the builders of lathe, prism, sor and polygon share (shape_table.cpp).
+/// The number of points: a float POV-Ray truncates; `at` becomes where it was written.
+int ReadPointCount(Evaluator& ev, BlockReader& r, std::string_view shape, SourceLoc& at);
+/// Reads `n` 2-D points of `shape` (a located error when fewer follow), each within the
+/// limits; `check(i, p, at)` may reject one.
+std::vector<glm::dvec2> ReadPoints2(
+    Evaluator& ev, BlockReader& r, SourceLoc loc, std::string_view shape, int n,
+    const std::function<void(int, glm::dvec2, SourceLoc)>& check = nullptr);
+/// Reads the trailing `open` and `sturm` in any order; `open` may be null (a lathe has none).
+void ReadOpenSturm(BlockReader& r, bool* open, bool* sturm);
+
 // Builders with files of their own: nurbs_builder.cpp,
 scene::Shape BuildNurbs(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildBicubic(Evaluator& ev, BlockReader& r, SourceLoc loc);
@@ -58,5 +70,10 @@ scene::Shape BuildBicubic(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildPoly(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildCubic(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildQuartic(Evaluator& ev, BlockReader& r, SourceLoc loc);
+// prism_builder.cpp, sor_builder.cpp, flat_shapes_builder.cpp (disc and polygon).
+scene::Shape BuildPrism(Evaluator& ev, BlockReader& r, SourceLoc loc);
+scene::Shape BuildSor(Evaluator& ev, BlockReader& r, SourceLoc loc);
+scene::Shape BuildDisc(Evaluator& ev, BlockReader& r, SourceLoc loc);
+scene::Shape BuildPolygon(Evaluator& ev, BlockReader& r, SourceLoc loc);
 
 }  // namespace nsc::lang

@@ -344,16 +344,56 @@ struct Quadric {
     glm::dvec3 square{1}, mixed{0}, linear{0};
     double constant = 1;
 };
+/// The 2-D spline types of POV-Ray's lathe and prism (renderer/shapes/profile_spline.h).
+enum class SplineKind { Linear, Quadratic, Cubic, Bezier };
 /// POV-Ray's lathe: a 2-D spline in the (r, y) plane (points[i].x the radius, .y the
 /// height) turned about the y axis. Linear splines interpolate every point; quadratic ones
 /// use points[0] only for the first slope, cubic (Catmull-Rom) ones points[0] and the last
 /// point for the end slopes; Bezier splines take four points a segment (ends and two
 /// control points). The evaluator checks the counts.
 struct Lathe {
-    enum class Spline { Linear, Quadratic, Cubic, Bezier };
+    using Spline = SplineKind;
     Spline spline = Spline::Linear;
     std::vector<glm::dvec2> points;
     bool sturm = false;  ///< accepted; nsc's root isolation needs no Sturm sequences
+};
+/// POV-Ray's prism: a closed 2-D spline in the x-z plane (points[i].x is x, .y is z) swept along
+/// y from height1 to height2 (height1 <= height2), straight up (linear sweep) or scaled by the
+/// height about the y axis (conic sweep: the curve at height h is h times the points). One
+/// prism may hold several sub-polygons; `segments` is where each spline piece's points start
+/// in `points` (the evaluator applies POV-Ray's closing rules). Inside is the even-odd rule in
+/// the cross-section; `open` drops the two caps.
+struct Prism {
+    enum class Sweep { Linear, Conic };
+    SplineKind spline = SplineKind::Linear;
+    Sweep sweep = Sweep::Linear;
+    double height1 = 0, height2 = 1;
+    std::vector<glm::dvec2> points;
+    std::vector<std::uint32_t> segments;  ///< first point of each piece; empty: draws nothing
+    bool open = false;
+    bool sturm = false;  ///< accepted; the pieces' roots are isolated exactly
+};
+/// POV-Ray's disc: the ring hole <= |p - center| <= radius in the plane through `center`
+/// perpendicular to the unit `normal`; inside is the half-space behind the normal.
+struct Disc {
+    glm::dvec3 center{0}, normal{0, 0, 1};
+    double radius = 1, holeRadius = 0;
+};
+/// POV-Ray's polygon: flat sub-polygons in the plane through `origin` spanned by the unit axes
+/// `axisU`, `axisV` (normal = axisU x axisV); `points` are in those axes, each sub-polygon
+/// closed by repeating its first point. Inside is the even-odd rule over all of them; the
+/// polygon holds no volume (Inside is false everywhere, as POV-Ray's). Empty: draws nothing.
+struct Polygon {
+    glm::dvec3 origin{0}, axisU{1, 0, 0}, axisV{0, 1, 0};
+    std::vector<glm::dvec2> points;
+};
+/// POV-Ray's surface of revolution: r^2 as a piecewise cubic of the height, each piece through
+/// points[i+1] and points[i+2] (x the radius, y the height) with slopes from their neighbours,
+/// turned about the y axis; caps at the lowest and highest height unless `open`.
+struct Sor {
+    std::vector<glm::dvec2> points;  ///< at least 4, heights increasing from the second on
+    bool open = false;
+    bool sturm = false;  ///< accepted; the cubic's roots are isolated exactly
 };
 /// POV-Ray's poly (cubic is order 3, quartic order 4): sum of c x^i y^j z^k = 0 over
 /// i + j + k <= order, the (order+1)(order+2)(order+3)/6 coefficients in POV-Ray's term order
@@ -425,8 +465,9 @@ struct Csg {
     std::vector<Object> children;
 };
 
-using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Lathe, Triangle,
-                           SmoothTriangle, Mesh, NurbsPatch, Text, Csg, Poly>;
+using Shape =
+    std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Lathe, Triangle,
+                 SmoothTriangle, Mesh, NurbsPatch, Text, Csg, Poly, Prism, Disc, Polygon, Sor>;
 
 /// \brief One object: its geometry, where it is, what it looks like.
 struct Object {

@@ -13,18 +13,13 @@
 #include <memory>
 #include <vector>
 
+#include "renderer/shapes/profile_spline.h"
 #include "renderer/shapes/shape.h"
 
 namespace nsc::shapes {
 
-/// One piece of the profile: r(u) = a.x u^3 + b.x u^2 + c.x u + d.x, y(u) likewise, with its
-/// bounding annulus (the extremes of r and y on [0, 1]; for Bezier pieces its control hull).
-struct LatheSegment {
-    glm::dvec2 a{0}, b{0}, c{0}, d{0};
-    double rMin = 0, rMax = 0, yMin = 0, yMax = 0;
-    glm::dvec2 At(double u) const { return ((a * u + b) * u + c) * u + d; }
-    glm::dvec2 Slope(double u) const { return (3.0 * a * u + 2.0 * b) * u + c; }
-};
+/// One piece of the profile (x the radius r, y the height), with its bounding annulus.
+using LatheSegment = SplineSegment;
 
 /// The segments of a lathe's spline (empty when it has too few points).
 std::vector<LatheSegment> LatheSegments(const scene::Lathe& s);

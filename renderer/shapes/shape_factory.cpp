@@ -4,11 +4,15 @@
 
 #include "renderer/shapes/box.h"
 #include "renderer/shapes/cone.h"
+#include "renderer/shapes/disc.h"
 #include "renderer/shapes/lathe.h"
 #include "renderer/shapes/mesh.h"
 #include "renderer/shapes/plane.h"
 #include "renderer/shapes/poly.h"
+#include "renderer/shapes/polygon.h"
+#include "renderer/shapes/prism.h"
 #include "renderer/shapes/quadric.h"
+#include "renderer/shapes/sor.h"
 #include "renderer/shapes/sphere.h"
 #include "renderer/shapes/text.h"
 #include "renderer/shapes/torus.h"
@@ -44,6 +48,12 @@ struct ShapeFactory {
     std::unique_ptr<Shape> operator()(const scene::Text& s) const { return TextShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::Csg&) const { return nullptr; }
     std::unique_ptr<Shape> operator()(const scene::Poly& s) const { return PolyShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Prism& s) const { return PrismShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Disc& s) const { return DiscShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Polygon& s) const {
+        return PolygonShape::Create(s);
+    }
+    std::unique_ptr<Shape> operator()(const scene::Sor& s) const { return SorShape::Create(s); }
 };
 
 }  // namespace
