@@ -14,6 +14,9 @@ add_library(nsc_lang STATIC
             build/poly_builder.cpp
             build/blob_builder.cpp
             build/julia_builder.cpp
+            build/prism_builder.cpp
+            build/sor_builder.cpp
+            build/flat_shapes_builder.cpp
             build/objects.cpp
             build/normals.cpp
             build/patterns.cpp

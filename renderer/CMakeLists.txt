@@ -134,16 +134,21 @@ add_library(nsc_render STATIC
             shapes/box.cpp
             shapes/cone.cpp
             shapes/height_field.cpp
+            shapes/disc.cpp
             shapes/csg.cpp
             shapes/julia_fractal.cpp
             shapes/lathe.cpp
             shapes/mesh.cpp
             shapes/nurbs_primitive.cpp
             shapes/plane.cpp
+            shapes/profile_spline.cpp
             shapes/poly.cpp
+            shapes/polygon.cpp
+            shapes/prism.cpp
             shapes/quadric.cpp
             shapes/shape.cpp
             shapes/shape_factory.cpp
+            shapes/sor.cpp
             shapes/sphere.cpp
             shapes/superellipsoid.cpp
             shapes/text.cpp

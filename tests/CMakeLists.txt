@@ -79,9 +79,12 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/shapes/csg_test.cpp
     ${NSC_ROOT}/renderer/shapes/height_field_test.cpp
     ${NSC_ROOT}/renderer/shapes/julia_fractal_test.cpp
+    ${NSC_ROOT}/renderer/shapes/flat_shapes_test.cpp
     ${NSC_ROOT}/renderer/shapes/poly_test.cpp
+    ${NSC_ROOT}/renderer/shapes/prism_test.cpp
     ${NSC_ROOT}/renderer/shapes/shapes_test.cpp
     ${NSC_ROOT}/renderer/shapes/superellipsoid_test.cpp
+    ${NSC_ROOT}/renderer/shapes/sor_test.cpp
     ${NSC_ROOT}/renderer/texture/image_map_test.cpp
     ${NSC_ROOT}/renderer/texture/noise_test.cpp
     ${NSC_ROOT}/renderer/texture/normal_test.cpp

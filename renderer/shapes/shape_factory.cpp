@@ -7,11 +7,15 @@
 #include "renderer/shapes/cone.h"
 #include "renderer/shapes/height_field.h"
 #include "renderer/shapes/julia_fractal.h"
+#include "renderer/shapes/disc.h"
 #include "renderer/shapes/lathe.h"
 #include "renderer/shapes/mesh.h"
 #include "renderer/shapes/plane.h"
 #include "renderer/shapes/poly.h"
+#include "renderer/shapes/polygon.h"
+#include "renderer/shapes/prism.h"
 #include "renderer/shapes/quadric.h"
+#include "renderer/shapes/sor.h"
 #include "renderer/shapes/sphere.h"
 #include "renderer/shapes/superellipsoid.h"
 #include "renderer/shapes/text.h"
@@ -58,6 +62,12 @@ struct ShapeFactory {
     std::unique_ptr<Shape> operator()(const scene::JuliaFractal& s) const {
         return JuliaFractalShape::Create(s);
     }
+    std::unique_ptr<Shape> operator()(const scene::Prism& s) const { return PrismShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Disc& s) const { return DiscShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Polygon& s) const {
+        return PolygonShape::Create(s);
+    }
+    std::unique_ptr<Shape> operator()(const scene::Sor& s) const { return SorShape::Create(s); }
 };
 
 }  // namespace
