@@ -11,6 +11,7 @@ add_library(nsc_lang STATIC
             build/nurbs_builder.cpp
             build/poly_builder.cpp
             build/objects.cpp
+            build/object_modifiers.cpp
             build/normals.cpp
             build/patterns.cpp
             build/shape_table.cpp

@@ -234,6 +234,23 @@ struct Writer {
                 << ", " << Material(o) << ", " << KV("no_shadow", o.noShadow ? "true" : "false")
                 << ", " << KV("inverse", o.inverse ? "true" : "false") << ", "
                 << KV("source", Q(src));
+            // The draw modifiers only where given, so plain objects dump as they did.
+            if (o.noImage) out << ", " << KV("no_image", "true");
+            if (o.noReflection) out << ", " << KV("no_reflection", "true");
+            if (o.doubleIlluminate) out << ", " << KV("double_illuminate", "true");
+            if (o.boundedByDropped) out << ", " << KV("bounded_by_dropped", "true");
+            auto list = [&](const char* name, const std::vector<scene::Object>& objects,
+                            const char* tag) {
+                if (objects.empty()) return;
+                out << ", \"" << name << "\": [";
+                for (std::size_t i = 0; i < objects.size(); ++i) {
+                    if (i) out << ", ";
+                    Object(objects[i], index + "." + tag + std::to_string(i), depth + 1);
+                }
+                out << "]";
+            };
+            list("clipped_by", o.clippedBy, "clip");
+            list("bounded_by", o.boundedBy, "bound");
             if (auto* g = std::get_if<scene::Csg>(&o.shape)) {
                 out << ", \"children\": [";
                 for (std::size_t i = 0; i < g->children.size(); ++i) {
@@ -249,10 +266,18 @@ struct Writer {
         out << pad << "object " << index << " " << kind << " " << params << "\n";
         out << pad << "  transform " << M(o.worldFromObject) << "\n";
         out << pad << "  " << Material(o) << "\n";
-        if (o.noShadow || o.inverse)
+        if (o.noShadow || o.inverse || o.noImage || o.noReflection || o.doubleIlluminate ||
+            o.boundedByDropped)
             out << pad << "  flags" << (o.noShadow ? " no_shadow" : "")
-                << (o.inverse ? " inverse" : "") << "\n";
+                << (o.inverse ? " inverse" : "") << (o.noImage ? " no_image" : "")
+                << (o.noReflection ? " no_reflection" : "")
+                << (o.doubleIlluminate ? " double_illuminate" : "")
+                << (o.boundedByDropped ? " bounded_by_dropped" : "") << "\n";
         out << pad << "  source " << src << "\n";
+        for (std::size_t i = 0; i < o.clippedBy.size(); ++i)
+            Object(o.clippedBy[i], index + ".clip" + std::to_string(i), depth + 1);
+        for (std::size_t i = 0; i < o.boundedBy.size(); ++i)
+            Object(o.boundedBy[i], index + ".bound" + std::to_string(i), depth + 1);
         if (auto* g = std::get_if<scene::Csg>(&o.shape))
             for (std::size_t i = 0; i < g->children.size(); ++i)
                 Object(g->children[i], index + "." + std::to_string(i), depth + 1);

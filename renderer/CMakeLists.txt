@@ -132,6 +132,7 @@ add_library(nsc_render STATIC
             shapes/box.cpp
             shapes/cone.cpp
             shapes/csg.cpp
+            shapes/modified_primitive.cpp
             shapes/lathe.cpp
             shapes/mesh.cpp
             shapes/nurbs_primitive.cpp

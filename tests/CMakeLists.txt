@@ -72,6 +72,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/render/secondary_query_test.cpp
     ${NSC_ROOT}/renderer/render/texture_tree_test.cpp
     ${NSC_ROOT}/renderer/shapes/csg_test.cpp
+    ${NSC_ROOT}/renderer/shapes/modified_primitive_test.cpp
     ${NSC_ROOT}/renderer/shapes/poly_test.cpp
     ${NSC_ROOT}/renderer/shapes/shapes_test.cpp
     ${NSC_ROOT}/renderer/texture/image_map_test.cpp

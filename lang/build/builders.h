@@ -202,6 +202,15 @@ bool ReadFunctionPattern(Evaluator& ev, BlockReader& r, scene::Pattern& p);
 std::shared_ptr<const scene::DensityFile> ReadDensityFile(Evaluator& ev, BlockReader& r);
 void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture);
 void PropagateTexture(ObjNode& node);
+// Object modifiers that change what is drawn (object_modifiers.cpp).
+/// A clipped_by { } or bounded_by { } value among an object's modifiers.
+void ApplyClipBound(Evaluator& ev, const Elem& el, ObjNode& node);
+/// no_image, no_reflection, double_illuminate; false if `mod` is none of them.
+bool ReadDrawFlag(Evaluator& ev, BlockReader& r, const std::string& mod, ObjNode& node);
+/// An object's transform reaching its clipping and bounding objects.
+void TransformModifierObjects(scene::Object& o, const glm::dmat4& m);
+/// What POV-Ray's parser does with a top-level object's bounds (Link_To_Frame).
+void LinkToFrame(scene::Object& o);
 glm::dmat4 PovRotation(glm::dvec3 degrees);
 
 }  // namespace nsc::lang

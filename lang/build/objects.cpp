@@ -189,8 +189,7 @@ bool ReadObjectFlag(Evaluator& ev, BlockReader& r, const std::string& mod, ObjNo
         return true;
     }
     return SkipIgnored(ev, r,
-                       {"double_illuminate", "no_image", "no_reflection", "no_radiosity", "sturm",
-                        "uv_mapping", "split_union", "cutaway_textures"});
+                       {"no_radiosity", "sturm", "uv_mapping", "split_union", "cutaway_textures"});
 }
 
 // Object modifiers, in order: each transform also moves any texture already given.
@@ -209,13 +208,17 @@ void ReadModifiers(Evaluator& ev, const std::string& kw, BlockReader& r, ObjNode
                         namedTransform ? ev.Name(transformSym) : kTransformValue);
             continue;
         }
+        if (!el.isKeyword && el.value.kind == ValueKind::ClipBound) {
+            ApplyClipBound(ev, r.Next(), node);
+            continue;
+        }
         if (!el.isKeyword) {
             ReadMaterialValue(ev, r, node, isCsg);
             continue;
         }
         const std::string& mod = ev.Name(el.sym);
         if (node.isLight ? ReadLightModifier(ev, r, mod, node.light)
-                         : ReadObjectFlag(ev, r, mod, node))
+                         : ReadDrawFlag(ev, r, mod, node) || ReadObjectFlag(ev, r, mod, node))
             continue;
         r.Unexpected();
     }
@@ -268,16 +271,23 @@ namespace {
 
 // `inherited`: the interior of the nearest CSG above that has one (null: none), which a part
 // without its own takes.
-void FlattenObjectTree(const ObjNode& node, const scene::Interior* inherited, scene::Object& out) {
+// `parent`: the CSG above (null: none), whose no_image and no_reflection its parts take, as
+// POV-Ray's Post_Process hands them down.
+void FlattenObjectTree(const ObjNode& node, const scene::Interior* inherited,
+                       const scene::Object* parent, scene::Object& out) {
     out = node.obj;
     if (!node.hasInterior && inherited) out.interior = *inherited;
+    if (parent) {
+        out.noImage = out.noImage || parent->noImage;
+        out.noReflection = out.noReflection || parent->noReflection;
+    }
     if (auto* csg = std::get_if<scene::Csg>(&out.shape)) {
         const scene::Interior* below = node.hasInterior || inherited ? &out.interior : nullptr;
         csg->children.clear();
         for (const ObjNode& c : node.children) {
             if (c.isLight) continue;
             scene::Object child;
-            FlattenObjectTree(c, below, child);
+            FlattenObjectTree(c, below, &out, child);
             csg->children.push_back(std::move(child));
         }
     }
@@ -286,7 +296,7 @@ void FlattenObjectTree(const ObjNode& node, const scene::Interior* inherited, sc
 }  // namespace
 
 void FlattenObject(const ObjNode& node, scene::Object& out) {
-    FlattenObjectTree(node, nullptr, out);
+    FlattenObjectTree(node, nullptr, nullptr, out);
 }
 
 void CollectLights(const ObjNode& node, std::vector<scene::Light>& out) {

@@ -136,6 +136,7 @@ void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture) {
         node.light.pointAt = glm::dvec3(m * glm::dvec4(node.light.pointAt, 1.0));
     }
     for (ObjNode& c : node.children) ApplyTransform(c, m, false);
+    TransformModifierObjects(node.obj, m);
 }
 
 Value Evaluator::BuildTransform(std::vector<Elem>& elems, SourceLoc loc) {

@@ -13,8 +13,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "photons",
         "media",
         "radiosity",
-        "bounded_by",
-        "clipped_by",
         "looks_like",
         "subsurface",
         "mm_per_unit",
@@ -54,6 +52,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "material"                          ? BlockClass::Material
         : kw == "pigment_pattern"                   ? BlockClass::PigmentPattern
         : kw == "warp"                              ? BlockClass::Warp
+        : kw == "clipped_by" || kw == "bounded_by"  ? BlockClass::ClipBound
         : kw == kMapEntry                           ? BlockClass::MapEntry
         : kw == "finish"                            ? BlockClass::Finish
         : kw == "normal"                            ? BlockClass::Normal
@@ -162,6 +161,8 @@ Value Evaluator::EvalBlock(const Item& block) {
         }
         case BlockClass::Warp:
             return BuildWarp(elems, block.loc);
+        case BlockClass::ClipBound:
+            return BuildClipBound(keyword, elems, block.loc);
         case BlockClass::MapEntry:
             if (entryOf == BlockClass::PigmentMap || entryOf == BlockClass::TextureMap)
                 return BuildMapEntry(elems, block.loc, entryOf == BlockClass::TextureMap);

@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 
 void FlattenObject(const ObjNode& node, scene::Object& out);
 void CollectLights(const ObjNode& node, std::vector<scene::Light>& out);
-constexpr double kEpsilon = 1e-10;  // POV-Ray 3.7's EPSILON for #for and #case
+void LinkToFrame(scene::Object& o);  // build/object_modifiers.cpp
+constexpr double kEpsilon = 1e-10;   // POV-Ray 3.7's EPSILON for #for and #case
 // Copies of arrays this large ask the memory budget first (smaller ones are covered by the
 // budget's periodic checks).
 constexpr std::size_t kLargeCopyElements = 1 << 16;
@@ -86,6 +87,8 @@ const char* KindName(ValueKind kind) {
             return "a pigment_pattern";
         case ValueKind::Warp:
             return "a warp";
+        case ValueKind::ClipBound:
+            return "a clipped_by or bounded_by";
     }
     return "a value";
 }
@@ -274,6 +277,7 @@ void Evaluator::TopLevel(std::vector<Elem>& elems) {
                     scene::Object obj;
                     CollectLights(node, scene_.lights);
                     FlattenObject(node, obj);
+                    LinkToFrame(obj);
                     scene_.objects.push_back(std::move(obj));
                 }
                 break;

@@ -155,6 +155,7 @@ class Evaluator {
     Value BuildMapEntry(std::vector<Elem>& elems, SourceLoc loc, bool isTexture);
     /// material { texture {...} interior_texture {...} interior {...} } (texture_maps.cpp).
     Value BuildMaterial(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildClipBound(Sym keyword, std::vector<Elem>& elems, SourceLoc loc);
     Value BuildWarp(std::vector<Elem>& elems, SourceLoc loc);  // lang/build/warps.cpp
     Value BuildFinish(std::vector<Elem>& elems, SourceLoc loc);
     /// normal { }, slope_map { }, normal_map { } (normals.cpp). `droppedBlock`: the block held
@@ -241,8 +242,9 @@ class Evaluator {
         InteriorTexture,  ///< interior_texture: a texture block, for the inside
         PigmentPattern,   ///< pigment_pattern: a pigment block, as a pattern
         Material,
-        Warp,      ///< warp { } in a pattern
-        MapEntry,  ///< `[0.5 color Red]` in a map: a list of its values
+        Warp,       ///< warp { } in a pattern
+        ClipBound,  ///< clipped_by { }, bounded_by { }
+        MapEntry,   ///< `[0.5 color Red]` in a map: a list of its values
         Finish,
         Normal,
         SlopeMap,

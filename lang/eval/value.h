@@ -49,6 +49,9 @@ enum class ValueKind {
     Rainbow,          ///< rainbow { ... }
     PigmentPattern,   ///< pigment_pattern { ... }: its pigment, as a pattern's value
     Warp,             ///< warp { ... } in a pattern: a scene::Warp
+    /// clipped_by { } (n 0) or bounded_by { } (n 1): the objects as a CSG node's children;
+    /// num[0] 1 for `clipped_by { bounded_by }` (the other list, shared)
+    ClipBound,
 };
 
 const char* KindName(ValueKind kind);
@@ -92,9 +95,10 @@ struct ObjNode {
     /// that have none, as POV-Ray's Post_Process hands them its own.
     bool hasInterior = false;
     bool isLight = false;
-    scene::Light light;       ///< for light_source (position already transformed)
-    std::uint32_t depth = 1;  ///< CSG levels, this one included
-    std::size_t parts = 1;    ///< objects in the tree, this one included
+    scene::Light light;        ///< for light_source (position already transformed)
+    std::uint32_t depth = 1;   ///< CSG levels, this one included
+    std::size_t parts = 1;     ///< objects in the tree, this one included
+    bool clipsLinked = false;  ///< clipped_by { bounded_by } or the reverse was given
 };
 
 /// \brief A material: what of a texture, an interior_texture and an interior it gives (null:

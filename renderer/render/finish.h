@@ -74,6 +74,7 @@ struct LitSurface {
     double opacity = 1.0;  ///< POV-Ray's att: diffuse is scaled by it, highlights are not
     Rgb iridWavelengths{0.70, 0.52, 0.48};
     int noiseGenerator = 2;
+    bool doubleIlluminate = false;  ///< no backside: a light behind lights it as from the front
 };
 
 /// One light as it arrives at the surface, after shadows.

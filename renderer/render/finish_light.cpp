@@ -57,7 +57,8 @@ Rgb IridescenceFactor(const scene::Finish& finish, const Rgb& wavelengths,
 Rgb FinishLight(const scene::Finish& finish, const LitSurface& at, const ArrivingLight& light) {
     constexpr double kEpsilon = 1e-10;  // POV-Ray's EPSILON
     const double cosNL = glm::dot(at.n, light.toLight);
-    const bool backside = cosNL < kEpsilon;
+    // POV-Ray's double_illuminate skips the backside test: the front diffuse, of |cos|.
+    const bool backside = cosNL < kEpsilon && !at.doubleIlluminate;
     Rgb out(0.0);
     const double k = DiffuseCoefficient(finish, backside);
     if (k > 0.0) {

@@ -140,12 +140,13 @@ shapes::RayQuery StartingAt(const shapes::SurfaceHit& from) {
 
 Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int continued,
                       RayCounters& counters, const shapes::SurfaceHit* from, bool* hitOut,
-                      const SpectralBand& band) const {
+                      const SpectralBand& band, shapes::RayKind kind) const {
     // POV-Ray: a ray asked for at the maximum trace level is black.
     if (level >= scene_.settings.maxTraceLevel) return Rgb(0.0);
     if (weight < scene_.settings.adcBailout || continued > kMaxContinued) return Rgb(0.0);
     shapes::SurfaceHit hit;
-    const shapes::RayQuery start = from ? StartingAt(*from) : shapes::RayQuery{};
+    shapes::RayQuery start = from ? StartingAt(*from) : shapes::RayQuery{};
+    start.kind = kind;
     // A ray that leaves a surface against its outward normal travels inside the object, which
     // POV-Ray's objects keep free of atmosphere unless hollow; so does one inside another
     // object that is not hollow (InsideSolid).
@@ -159,7 +160,7 @@ Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int contin
     }
     if (hitOut) *hitOut = true;
     const Rgb c =
-        Shade(hit, ray, continued > 0 ? level : level + 1, weight, continued, counters, band);
+        Shade(hit, ray, continued > 0 ? level : level + 1, weight, continued, counters, band, kind);
     return inside ? c : AtmosphereOf(ray, hit.t, {c, 0.0}).rgb;
 }
 
@@ -173,6 +174,7 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
     if (level > scene_.settings.maxTraceLevel) return Rgb(0.0);
     math::Ray shadow{OffsetOrigin(at.p, at.ng, toLight, at.errorBound), toLight};
     shapes::RayQuery start = StartingAt(at);
+    start.kind = shapes::RayKind::Other;
     double tMax = glm::length(light.position - shadow.origin);
     double tMin = 0.0;
     // Any-hit first: one opaque surface anywhere on the segment leaves no light (the walk
@@ -226,6 +228,7 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
         // Continue from just past this surface.
         shadow.origin = OffsetOrigin(hit.p, hit.ng, toLight, hit.errorBound);
         start = StartingAt(hit);
+        start.kind = shapes::RayKind::Other;
         tMax = glm::length(light.position - shadow.origin);
         tMin = 0.0;
     }
@@ -233,7 +236,8 @@ Rgb Integrator::LightArriving(const scene::Light& light, const shapes::SurfaceHi
 }
 
 Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int level, double weight,
-                      int continued, RayCounters& counters, const SpectralBand& band) const {
+                      int continued, RayCounters& counters, const SpectralBand& band,
+                      shapes::RayKind kind) const {
     const shapes::Material* material = hit.material;
     static const shapes::Material kDefault{};
     if (!material) material = &kDefault;
@@ -256,7 +260,8 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     at.uv = hit.uv;
     at.noiseGenerator = scene_.settings.noiseGenerator;
     const SurfaceContext s{hit,   *material, d,         n,        glm::length(ray.direction),
-                           level, weight,    continued, counters, band};
+                           level, weight,    continued, counters, band,
+                           kind};
     return ShadeTexture(texture, at, s);
 }
 
@@ -300,6 +305,7 @@ Rgb Integrator::LightLayer(const scene::Texture& layer, const scene::Color& pigm
     surface.opacity = att;
     surface.iridWavelengths = ToRgb(scene_.settings.iridWavelength);
     surface.noiseGenerator = scene_.settings.noiseGenerator;
+    surface.doubleIlluminate = s.material.doubleIlluminate;
     for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
         const scene::Light& light = scene_.lights[li];
         glm::dvec3 toLight = light.position - p;
@@ -307,8 +313,9 @@ Rgb Integrator::LightLayer(const scene::Texture& layer, const scene::Color& pigm
         if (!(dist > 0)) continue;
         toLight /= dist;
         const double cosNL = glm::dot(n, toLight);
-        // A light behind the surface gives only the backside diffuse, if any.
-        const bool backside = cosNL < kEpsilon;
+        // A light behind the surface gives only the backside diffuse, if any; a double
+        // illuminated surface is lit from both sides alike.
+        const bool backside = cosNL < kEpsilon && !s.material.doubleIlluminate;
         if (backside && finish.diffuseBack == 0.0) continue;
         Rgb lightColor = LightArriving(light, s.hit, toLight, dist, s.level, s.counters,
                                        entering ? nullptr : &s.material);
@@ -391,7 +398,8 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
                 s.counters.reflection++;
                 glm::dvec3 m = glm::normalize(Mirror(d, n, s.n));
                 math::Ray next{OffsetOrigin(p, hit.ng, m, hit.errorBound), m};
-                *out = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit, nullptr, b);
+                *out = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit, nullptr, b,
+                             shapes::RayKind::Reflected);
                 if (topFinish.irid > 0.0)
                     *out *= IridescenceFactor(topFinish, wavelengths, m, d, n, p,
                                               scene_.settings.noiseGenerator);
@@ -400,7 +408,7 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
             s.counters.refraction++;
             glm::dvec3 t = glm::normalize(r * d + (r * cosI - std::sqrt(k)) * towards);
             math::Ray next{OffsetOrigin(p, hit.ng, t, hit.errorBound), t};
-            *out = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit, nullptr, b);
+            *out = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit, nullptr, b, s.kind);
             return false;
         };
         Rgb transmitted(0.0);
@@ -408,7 +416,7 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
             s.counters.refraction++;
             math::Ray next{OffsetOrigin(p, hit.ng, d, hit.errorBound), d};
             transmitted = Trace(next, s.level, s.weight * w1, s.continued + 1, s.counters, &hit,
-                                nullptr, s.band);
+                                nullptr, s.band, s.kind);
         } else if (!dispersed || s.band.Monochromatic()) {
             // White light through a plain surface, or one band already split off.
             tir = refract(dispersed ? DispersedRatio(ratio, dispersionRatio, s.band) : ratio,
@@ -448,7 +456,7 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
         r = glm::normalize(r);
         math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
         Rgb traced = Trace(next, s.level, s.weight * visited[i].trans * reflectivity.weight, 0,
-                           s.counters, &hit, nullptr, s.band);
+                           s.counters, &hit, nullptr, s.band, shapes::RayKind::Reflected);
         if (finish.irid > 0.0)
             traced *=
                 IridescenceFactor(finish, wavelengths, r, d, n, p, scene_.settings.noiseGenerator);

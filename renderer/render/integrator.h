@@ -66,15 +66,19 @@ class Integrator {
         int continued;
         RayCounters& counters;
         SpectralBand band;  ///< the band a dispersed ray carries (white light by default)
+        /// What the shaded ray is (no_image, no_reflection): the rays it spawns inherit it.
+        shapes::RayKind kind = shapes::RayKind::Image;
     };
 
     /// `from` is the hit a secondary ray leaves (null for none).
-    /// `band`: the spectral band a dispersed ray carries (white light by default).
+    /// `band`: the spectral band a dispersed ray carries (white light by default); `kind`:
+    /// what the ray is, for the objects some rays do not see.
     Rgb Trace(const math::Ray& ray, int level, double weight, int continued, RayCounters& counters,
               const shapes::SurfaceHit* from = nullptr, bool* hitOut = nullptr,
-              const SpectralBand& band = {}) const;
+              const SpectralBand& band = {}, shapes::RayKind kind = shapes::RayKind::Image) const;
     Rgb Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int level, double weight,
-              int continued, RayCounters& counters, const SpectralBand& band = {}) const;
+              int continued, RayCounters& counters, const SpectralBand& band = {},
+              shapes::RayKind kind = shapes::RayKind::Image) const;
     /// The colour the texture tree `t` gives the hit; `at` is where its pigments are read.
     Rgb ShadeTexture(const scene::Texture& t, const texture::TexturePoint& at,
                      const SurfaceContext& s) const;

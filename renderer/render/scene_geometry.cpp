@@ -13,6 +13,7 @@
 #include "renderer/parallel/parallel.h"
 #include "renderer/render/resident_memory.h"
 #include "renderer/shapes/csg.h"
+#include "renderer/shapes/modified_primitive.h"
 #include "renderer/shapes/shape_factory.h"
 
 namespace nsc::render {
@@ -21,14 +22,23 @@ namespace {
 
 using shapes::Primitive;
 
+// Whether the object has modifiers the primitive wrapper applies (ModifiedPrimitive).
+bool HasModifiers(const scene::Object& o) {
+    return !o.clippedBy.empty() || (!o.boundedBy.empty() && !o.boundedByDropped) || o.noImage ||
+           o.noReflection;
+}
+
 void CollectNurbs(const scene::Object& o, bool topLevel, int objectIndex,
                   std::vector<std::pair<const scene::Object*, int>>& top,
                   std::vector<std::pair<const scene::Object*, int>>& nested) {
+    // A patch the modifiers change is served through its wrapper, not by the camera method.
     if (std::holds_alternative<scene::NurbsPatch>(o.shape)) {
-        (topLevel ? top : nested).push_back({&o, objectIndex});
+        (topLevel && !HasModifiers(o) ? top : nested).push_back({&o, objectIndex});
     } else if (const auto* csg = std::get_if<scene::Csg>(&o.shape)) {
         for (const auto& c : csg->children) CollectNurbs(c, false, objectIndex, top, nested);
     }
+    for (const auto& c : o.clippedBy) CollectNurbs(c, false, objectIndex, top, nested);
+    for (const auto& c : o.boundedBy) CollectNurbs(c, false, objectIndex, top, nested);
 }
 
 /// \brief An object the renderer treats as top level, with what it inherits from its groups.
@@ -44,7 +54,9 @@ struct TopItem {
 // its NURBS patches served by the camera method (the seed map) like any top-level patch.
 void Flatten(const scene::Object& o, int objectIndex, bool noShadow, std::vector<TopItem>& out) {
     const auto* csg = std::get_if<scene::Csg>(&o.shape);
-    if (csg && csg->op == scene::Csg::Op::Union && !o.inverse) {
+    // POV-Ray splits no clipped union, nor a bounded one (Link_To_Frame).
+    if (csg && csg->op == scene::Csg::Op::Union && !o.inverse && o.clippedBy.empty() &&
+        o.boundedBy.empty()) {
         for (const auto& c : csg->children) Flatten(c, objectIndex, noShadow || o.noShadow, out);
         return;
     }
@@ -114,11 +126,39 @@ const shapes::Material* SceneGeometry::AddMaterial(const scene::Object& object, 
     m->interior = object.interior;
     m->noShadow = noShadow;
     m->hollow = object.hollow;
+    m->doubleIlluminate = object.doubleIlluminate;
     materials_.push_back(std::move(m));
     return materials_.back().get();
 }
 
 std::unique_ptr<Primitive> SceneGeometry::MakePrimitive(
+    const scene::Object& object, int objectIndex, bool parentNoShadow, bool topLevel,
+    std::map<std::string, std::uint64_t>& counters) {
+    std::unique_ptr<Primitive> p =
+        MakeShapePrimitive(object, objectIndex, parentNoShadow, topLevel, counters);
+    if (!p || !HasModifiers(object)) return p;
+    shapes::ModifiedPrimitive::Modifiers m;
+    m.noImage = object.noImage;
+    m.noReflection = object.noReflection;
+    // Bounds POV-Ray dropped as unnecessary change nothing (measured: a sphere bounded by a
+    // smaller box is drawn whole).
+    static const std::vector<scene::Object> kNone;
+    for (const auto* list :
+         {&object.clippedBy, object.boundedByDropped ? &kNone : &object.boundedBy}) {
+        for (const scene::Object& o : *list) {
+            auto part = MakePrimitive(o, objectIndex, false, false, counters);
+            if (!part) {
+                // Without one of its clips or bounds the object would be drawn otherwise.
+                counters["render.skipped_objects"]++;
+                return nullptr;
+            }
+            (list == &object.clippedBy ? m.clips : m.bounds).push_back(std::move(part));
+        }
+    }
+    return std::make_unique<shapes::ModifiedPrimitive>(std::move(p), std::move(m));
+}
+
+std::unique_ptr<Primitive> SceneGeometry::MakeShapePrimitive(
     const scene::Object& object, int objectIndex, bool parentNoShadow, bool topLevel,
     std::map<std::string, std::uint64_t>& counters) {
     bool noShadow = parentNoShadow || object.noShadow;

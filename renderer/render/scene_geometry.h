@@ -155,6 +155,10 @@ class SceneGeometry {
     std::unique_ptr<shapes::Primitive> MakePrimitive(
         const scene::Object& object, int objectIndex, bool parentNoShadow, bool topLevel,
         std::map<std::string, std::uint64_t>& counters);
+    /// The object's own primitive, before its modifiers (clipped_by, ...) wrap it.
+    std::unique_ptr<shapes::Primitive> MakeShapePrimitive(
+        const scene::Object& object, int objectIndex, bool parentNoShadow, bool topLevel,
+        std::map<std::string, std::uint64_t>& counters);
     const shapes::Material* AddMaterial(const scene::Object& object, bool noShadow);
     void ComputeCameraRect(const scene::Camera& camera, int width, int height);
 

@@ -36,7 +36,11 @@ class GeometryQueries final : public scene::SceneQueries {
         // A ray that starts on the surface leaves it: crossings closer than this are its own.
         const double tMin = 1e-6 * std::max(1.0, math::MaxAbs(origin));
         shapes::SurfaceHit hit;
-        if (!objects_[object]->Intersect(ray, tMin, math::kInfinity, &hit)) return answer;
+        // POV-Ray's trace() meets the object whatever its no_image or no_reflection.
+        shapes::RayQuery query;
+        query.kind = shapes::RayKind::Other;
+        if (!objects_[object]->Intersect(ray, tMin, math::kInfinity, &hit, false, &query))
+            return answer;
         answer.hit = true;
         answer.point = hit.p;
         answer.normal = hit.ng;  // out of the solid, as POV-Ray's trace() gives it

@@ -443,6 +443,21 @@ struct Object {
     /// no fog (docs/textures.md).
     bool hollow = false;
     bool inverse = false;  ///< POV-Ray's `inverse`: inside and outside swap (for CSG)
+    /// POV-Ray's object modifiers that change what is drawn (docs/shapes.md, "Object
+    /// modifiers"). clipped_by: the surface is kept, and the object is inside, only where a
+    /// point is inside every one of these (world space: the object's later transforms
+    /// included).
+    std::vector<Object> clippedBy;
+    /// bounded_by: a ray that misses one of these and does not start inside it misses the
+    /// object (world space, as clippedBy).
+    std::vector<Object> boundedBy;
+    /// POV-Ray dropped this top-level object's bounded_by as unnecessary (Link_To_Frame, for
+    /// shapes other than CSG, poly, text and quadric): boundedBy then changes nothing.
+    bool boundedByDropped = false;
+    bool noImage = false;       ///< no_image: camera rays and their refractions pass through
+    bool noReflection = false;  ///< no_reflection: reflected rays pass through
+    /// double_illuminate: lit from both sides (a light behind the surface lights it too).
+    bool doubleIlluminate = false;
     SourceRef source{};
 };
 

@@ -31,8 +31,9 @@ CsgPrimitive::CsgPrimitive(Op op, std::vector<std::unique_ptr<Primitive>> childr
 }
 
 bool CsgPrimitive::ChildInside(size_t i, const glm::dvec3& p) const {
-    bool in = children_[i]->Inside(p);
-    return (op_ == Op::Difference && i > 0) ? !in : in;
+    // A subtracted part is inverted as POV-Ray inverts it (its clips kept).
+    return (op_ == Op::Difference && i > 0) ? children_[i]->InsideComplement(p)
+                                            : children_[i]->Inside(p);
 }
 
 bool CsgPrimitive::Keep(size_t child, const glm::dvec3& p) const {
@@ -95,6 +96,30 @@ bool CsgPrimitive::Intersect(const Ray& ray, double tMin, double tMax, SurfaceHi
 }
 
 bool CsgPrimitive::Inside(const glm::dvec3& p) const {
+    return InsideAs(p, false);
+}
+
+bool CsgPrimitive::InsideComplement(const glm::dvec3& p) const {
+    return InsideAs(p, true);
+}
+
+bool CsgPrimitive::InsideAs(const glm::dvec3& p, bool complement) const {
+    // Turned inside out (inverse, or subtracted), POV-Ray inverts each part and swaps union
+    // and intersection; with no clips below that is the plain complement.
+    if (complement != inverse_) {
+        if (op_ == Op::Union || op_ == Op::Merge) {
+            for (size_t i = 0; i < children_.size(); ++i)
+                if (!children_[i]->InsideComplement(p)) return false;
+            return true;
+        }
+        if (children_.empty()) return true;
+        for (size_t i = 0; i < children_.size(); ++i) {
+            const bool out = (op_ == Op::Difference && i > 0) ? children_[i]->Inside(p)
+                                                              : children_[i]->InsideComplement(p);
+            if (out) return true;
+        }
+        return false;
+    }
     bool in;
     if (op_ == Op::Union || op_ == Op::Merge) {
         in = false;
@@ -103,7 +128,7 @@ bool CsgPrimitive::Inside(const glm::dvec3& p) const {
         in = !children_.empty();
         for (size_t i = 0; i < children_.size() && in; ++i) in = ChildInside(i, p);
     }
-    return in != inverse_;
+    return in;
 }
 
 }  // namespace nsc::shapes

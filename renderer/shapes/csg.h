@@ -29,10 +29,12 @@ class CsgPrimitive : public Primitive {
     void IntersectAll(const Ray& ray, double tMin, double tMax,
                       std::vector<SurfaceHit>& hits) const override;
     bool Inside(const glm::dvec3& worldPoint) const override;
+    bool InsideComplement(const glm::dvec3& worldPoint) const override;
     size_t ChildCount() const { return children_.size(); }
 
   private:
     bool ChildInside(size_t i, const glm::dvec3& p) const;  // with complement for difference
+    bool InsideAs(const glm::dvec3& p, bool complement) const;
     bool Keep(size_t child, const glm::dvec3& p) const;
 
     Op op_;

@@ -31,7 +31,8 @@ struct Material {
     std::shared_ptr<const scene::Texture> interiorTexture;
     scene::Interior interior{};
     bool noShadow = false;
-    bool hollow = false;  ///< fog fills it (scene::Object::hollow)
+    bool hollow = false;            ///< fog fills it (scene::Object::hollow)
+    bool doubleIlluminate = false;  ///< lit from both sides (scene::Object::doubleIlluminate)
 };
 
 class Primitive;
@@ -54,6 +55,11 @@ struct SurfaceHit {
     double errorBound = 0.0;
 };
 
+/// What a ray is, for the objects some rays do not see (POV-Ray's ray flags): image rays are
+/// camera rays and the refractions after them (no_image hides objects from them), reflected
+/// rays every ray after a reflection (no_reflection), and Other the rest (shadow rays).
+enum class RayKind : std::uint8_t { Image, Reflected, Other };
+
 /// \brief What a secondary ray knows and asks beyond its segment.
 struct RayQuery {
     /// The leaf primitive the ray leaves and its surface parameters there (null: none). A
@@ -63,6 +69,7 @@ struct RayQuery {
     glm::dvec2 startUv{0.0};
     /// Any crossing in (tMin, tMax) is an answer (shadow rays), not only the nearest.
     bool anyHit = false;
+    RayKind kind = RayKind::Image;
 };
 
 class Primitive {
@@ -88,6 +95,12 @@ class Primitive {
                               std::vector<SurfaceHit>& hits) const = 0;
     /// Whether a world point is inside the solid (false for surfaces without inside).
     virtual bool Inside(const glm::dvec3& worldPoint) const = 0;
+    /// Inside the object turned inside out as POV-Ray inverts it (a difference's subtracted
+    /// parts): each shape inverted, its clips not, so a clipped object's complement lies
+    /// within its clips. Without clips, the points not Inside.
+    virtual bool InsideComplement(const glm::dvec3& worldPoint) const {
+        return !Inside(worldPoint);
+    }
     /// True for NURBS primitives (the camera method may serve them outside the BVH).
     virtual bool IsNurbs() const { return false; }
 };
