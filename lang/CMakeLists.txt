@@ -18,6 +18,7 @@ add_library(nsc_lang STATIC
             build/sor_builder.cpp
             build/flat_shapes_builder.cpp
             build/objects.cpp
+            build/object_modifiers.cpp
             build/normals.cpp
             build/patterns.cpp
             build/shape_table.cpp

@@ -137,6 +137,7 @@ add_library(nsc_render STATIC
             shapes/disc.cpp
             shapes/csg.cpp
             shapes/julia_fractal.cpp
+            shapes/modified_primitive.cpp
             shapes/lathe.cpp
             shapes/mesh.cpp
             shapes/nurbs_primitive.cpp

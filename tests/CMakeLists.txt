@@ -80,6 +80,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/shapes/height_field_test.cpp
     ${NSC_ROOT}/renderer/shapes/julia_fractal_test.cpp
     ${NSC_ROOT}/renderer/shapes/flat_shapes_test.cpp
+    ${NSC_ROOT}/renderer/shapes/modified_primitive_test.cpp
     ${NSC_ROOT}/renderer/shapes/poly_test.cpp
     ${NSC_ROOT}/renderer/shapes/prism_test.cpp
     ${NSC_ROOT}/renderer/shapes/shapes_test.cpp

@@ -141,6 +141,7 @@ void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture) {
         }
     }
     for (ObjNode& c : node.children) ApplyTransform(c, m, false);
+    TransformModifierObjects(node.obj, m);
 }
 
 Value Evaluator::BuildTransform(std::vector<Elem>& elems, SourceLoc loc) {

@@ -19,6 +19,7 @@ void FlattenObject(const ObjNode& node, scene::Object& out);
 void PlaceObject(const ObjNode& node, const scene::Texture& defaultTexture, scene::Object& out);
 void CollectLights(const ObjNode& node, scene::Description& out);
 void EmitLight(const ObjNode& node, scene::Description& scene);  // build/lights.cpp
+void LinkToFrame(scene::Object& o);                               // build/object_modifiers.cpp
 constexpr double kEpsilon = 1e-10;  // POV-Ray 3.7's EPSILON for #for and #case
 // Copies of arrays this large ask the memory budget first (smaller ones are covered by the
 // budget's periodic checks).
@@ -88,6 +89,8 @@ const char* KindName(ValueKind kind) {
             return "a pigment_pattern";
         case ValueKind::Warp:
             return "a warp";
+        case ValueKind::ClipBound:
+            return "a clipped_by or bounded_by";
     }
     return "a value";
 }
@@ -278,6 +281,7 @@ void Evaluator::TopLevel(std::vector<Elem>& elems) {
                     // POV-Ray gives an object without a texture the #default one in force
                     // where the object is placed in the scene, not where it was declared.
                     PlaceObject(node, defaultTexture_, obj);
+                    LinkToFrame(obj);
                     scene_.objects.push_back(std::move(obj));
                 }
                 break;

@@ -145,12 +145,13 @@ shapes::RayQuery StartingAt(const shapes::SurfaceHit& from) {
 
 Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int continued,
                       RayCounters& counters, const shapes::SurfaceHit* from, bool* hitOut,
-                      const SpectralBand& band) const {
+                      const SpectralBand& band, shapes::RayKind kind) const {
     // POV-Ray: a ray asked for at the maximum trace level is black.
     if (level >= scene_.settings.maxTraceLevel) return Rgb(0.0);
     if (weight < scene_.settings.adcBailout || continued > kMaxContinued) return Rgb(0.0);
     shapes::SurfaceHit hit;
-    const shapes::RayQuery start = from ? StartingAt(*from) : shapes::RayQuery{};
+    shapes::RayQuery start = from ? StartingAt(*from) : shapes::RayQuery{};
+    start.kind = kind;
     // A ray that leaves a surface against its outward normal travels inside the object, which
     // POV-Ray's objects keep free of atmosphere unless hollow; so does one inside another
     // object that is not hollow (InsideSolid).
@@ -164,7 +165,7 @@ Rgb Integrator::Trace(const math::Ray& ray, int level, double weight, int contin
     }
     if (hitOut) *hitOut = true;
     const Rgb c =
-        Shade(hit, ray, continued > 0 ? level : level + 1, weight, continued, counters, band);
+        Shade(hit, ray, continued > 0 ? level : level + 1, weight, continued, counters, band, kind);
     return inside ? c : AtmosphereOf(ray, hit.t, {c, 0.0}).rgb;
 }
 
@@ -197,6 +198,7 @@ Rgb Integrator::ShadowRay(const scene::Light& light, std::size_t index,
     // A point beyond a parallel light's plane is lit with nothing to block it (POV-Ray).
     if (!(ray.depth > 0.0)) return color;
     shapes::RayQuery start = StartingAt(at);
+    start.kind = shapes::RayKind::Other;
     double tMax = remaining(shadow.origin);
     double limit = 0.0;  // the last part of the way, where shadows are not looked for
     if (index < projected_.size() && projected_[index]) {
@@ -260,6 +262,7 @@ Rgb Integrator::ShadowRay(const scene::Light& light, std::size_t index,
         // Continue from just past this surface.
         shadow.origin = OffsetOrigin(hit.p, hit.ng, toLight, hit.errorBound);
         start = StartingAt(hit);
+        start.kind = shapes::RayKind::Other;
         tMax = remaining(shadow.origin) - limit;
         tMin = 0.0;
     }
@@ -267,7 +270,8 @@ Rgb Integrator::ShadowRay(const scene::Light& light, std::size_t index,
 }
 
 Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int level, double weight,
-                      int continued, RayCounters& counters, const SpectralBand& band) const {
+                      int continued, RayCounters& counters, const SpectralBand& band,
+                      shapes::RayKind kind) const {
     const shapes::Material* material = hit.material;
     static const shapes::Material kDefault{};
     if (!material) material = &kDefault;
@@ -290,7 +294,8 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     at.uv = hit.uv;
     at.noiseGenerator = scene_.settings.noiseGenerator;
     const SurfaceContext s{hit,   *material, d,         n,        glm::length(ray.direction),
-                           level, weight,    continued, counters, band};
+                           level, weight,    continued, counters, band,
+                           kind};
     return ShadeTexture(texture, at, s);
 }
 
@@ -334,14 +339,17 @@ Rgb Integrator::LightLayer(const scene::Texture& layer, const scene::Color& pigm
     surface.opacity = att;
     surface.iridWavelengths = ToRgb(scene_.settings.iridWavelength);
     surface.noiseGenerator = scene_.settings.noiseGenerator;
+    surface.doubleIlluminate = s.material.doubleIlluminate;
     for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
         const scene::Light& light = scene_.lights[li];
         const lights::LightRay ray = lights::RayToLight(light, p);
         if (ray.depth == 0.0) continue;  // the point is the light itself
         // area_illumination: each sample of the grid lights the surface from its own place.
         const bool perSample = light.area && light.area->fullIllumination;
-        // A light behind the surface gives only the backside diffuse, if any.
-        const bool backside = glm::dot(n, ray.direction) < kEpsilon;
+        // A light behind the surface gives only the backside diffuse, if any; a double
+        // illuminated surface is lit from both sides alike.
+        const bool backside =
+            glm::dot(n, ray.direction) < kEpsilon && !s.material.doubleIlluminate;
         if (!perSample && backside && finish.diffuseBack == 0.0) continue;
         const double attenuation = perSample ? 1.0 : lights::Attenuation(light, ray, p);
         Rgb lightColor = LightArriving(light, li, s.hit, ray, ToRgb(light.color) * attenuation,
@@ -429,7 +437,8 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
                 s.counters.reflection++;
                 glm::dvec3 m = glm::normalize(Mirror(d, n, s.n));
                 math::Ray next{OffsetOrigin(p, hit.ng, m, hit.errorBound), m};
-                *out = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit, nullptr, b);
+                *out = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit, nullptr, b,
+                             shapes::RayKind::Reflected);
                 if (topFinish.irid > 0.0)
                     *out *= IridescenceFactor(topFinish, wavelengths, m, d, n, p,
                                               scene_.settings.noiseGenerator);
@@ -438,7 +447,7 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
             s.counters.refraction++;
             glm::dvec3 t = glm::normalize(r * d + (r * cosI - std::sqrt(k)) * towards);
             math::Ray next{OffsetOrigin(p, hit.ng, t, hit.errorBound), t};
-            *out = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit, nullptr, b);
+            *out = Trace(next, s.level, s.weight * w1, 0, s.counters, &hit, nullptr, b, s.kind);
             return false;
         };
         Rgb transmitted(0.0);
@@ -446,7 +455,7 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
             s.counters.refraction++;
             math::Ray next{OffsetOrigin(p, hit.ng, d, hit.errorBound), d};
             transmitted = Trace(next, s.level, s.weight * w1, s.continued + 1, s.counters, &hit,
-                                nullptr, s.band);
+                                nullptr, s.band, s.kind);
         } else if (!dispersed || s.band.Monochromatic()) {
             // White light through a plain surface, or one band already split off.
             tir = refract(dispersed ? DispersedRatio(ratio, dispersionRatio, s.band) : ratio,
@@ -486,7 +495,7 @@ Rgb Integrator::ShadeLayers(const scene::Texture& top, const texture::TexturePoi
         r = glm::normalize(r);
         math::Ray next{OffsetOrigin(p, hit.ng, r, hit.errorBound), r};
         Rgb traced = Trace(next, s.level, s.weight * visited[i].trans * reflectivity.weight, 0,
-                           s.counters, &hit, nullptr, s.band);
+                           s.counters, &hit, nullptr, s.band, shapes::RayKind::Reflected);
         if (finish.irid > 0.0)
             traced *=
                 IridescenceFactor(finish, wavelengths, r, d, n, p, scene_.settings.noiseGenerator);
