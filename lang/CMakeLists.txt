@@ -10,6 +10,8 @@ add_library(nsc_lang STATIC
             build/geometry_limits.cpp
             build/nurbs_builder.cpp
             build/poly_builder.cpp
+            build/isosurface_builder.cpp
+            build/parametric_builder.cpp
             build/objects.cpp
             build/normals.cpp
             build/patterns.cpp

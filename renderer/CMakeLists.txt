@@ -137,6 +137,9 @@ add_library(nsc_render STATIC
             shapes/nurbs_primitive.cpp
             shapes/plane.cpp
             shapes/poly.cpp
+            shapes/contained_by.cpp
+            shapes/isosurface.cpp
+            shapes/parametric.cpp
             shapes/quadric.cpp
             shapes/shape.cpp
             shapes/shape_factory.cpp

@@ -73,6 +73,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/render/texture_tree_test.cpp
     ${NSC_ROOT}/renderer/shapes/csg_test.cpp
     ${NSC_ROOT}/renderer/shapes/poly_test.cpp
+    ${NSC_ROOT}/renderer/shapes/isosurface_test.cpp
     ${NSC_ROOT}/renderer/shapes/shapes_test.cpp
     ${NSC_ROOT}/renderer/texture/image_map_test.cpp
     ${NSC_ROOT}/renderer/texture/noise_test.cpp

@@ -225,7 +225,9 @@ void ReadModifiers(Evaluator& ev, const std::string& kw, BlockReader& r, ObjNode
 
 Value Evaluator::BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc loc) {
     const std::string& kw = Name(keyword);
-    BlockReader r(*this, elems, loc, kw == "light_source" ? "light_source" : "object");
+    const ShapeKind* shapeKind = FindShapeKind(kw);
+    BlockReader r(*this, elems, loc, kw == "light_source" ? "light_source" : "object",
+                  shapeKind && ShapeReadsFunctions(kw));
     auto node = std::make_shared<ObjNode>();
     node->obj.texture = defaultTexture_;  // the #default texture, until the object gives its own
     node->obj.source =
@@ -237,7 +239,7 @@ Value Evaluator::BuildObject(Sym keyword, std::vector<Elem>& elems, SourceLoc lo
         CopyObject(*this, r, loc, *node);
     else if (kw == "light_source")
         ReadLightSource(*this, r, *node);
-    else if (const ShapeKind* shape = FindShapeKind(kw)) {
+    else if (const ShapeKind* shape = shapeKind) {
         node->obj.shape = shape->build(*this, r, loc);
         // POV-Ray turns every text object by <0.001, 0.001, 0.001> degrees before its
         // modifiers ("to fix cracks in text that lies along an axis"): its bounding box, and so

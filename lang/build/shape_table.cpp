@@ -340,6 +340,12 @@ struct BoxOf {
     Box operator()(const scene::Csg&) const { return Box{}; }
     // Unbounded as the quadric: only the transform is checked.
     Box operator()(const scene::Poly&) const { return Box{}; }
+    Box operator()(const scene::Isosurface& s) const { return Of(s.container); }
+    Box operator()(const scene::Parametric& s) const { return Of(s.container); }
+    static Box Of(const scene::ContainedBy& c) {
+        if (c.kind == scene::ContainedBy::Kind::Sphere) return Around(c.center, c.radius);
+        return Around(c.corner1, 0, c.corner2, 0);
+    }
 
     static Box Around(glm::dvec3 a, double ra, glm::dvec3 b, double rb) {
         Box box;
@@ -441,6 +447,35 @@ struct Describe {
                     {"sturm", s.sturm}});
     }
 
+    void operator()(const scene::Isosurface& s) const {
+        const scene::ContainedBy& c = s.container;
+        Is("isosurface", {{"sphere", c.kind == scene::ContainedBy::Kind::Sphere},
+                          {"corner1", c.corner1},
+                          {"corner2", c.corner2},
+                          {"center", c.center},
+                          {"radius", c.radius},
+                          {"threshold", s.threshold},
+                          {"accuracy", s.accuracy},
+                          {"max_gradient", s.maxGradient},
+                          {"evaluate", s.evaluate},
+                          {"open", s.open},
+                          {"max_trace", static_cast<std::size_t>(s.maxTrace)}});
+    }
+
+    void operator()(const scene::Parametric& s) const {
+        const scene::ContainedBy& c = s.container;
+        Is("parametric", {{"uv_min", s.uvMin},
+                          {"uv_max", s.uvMax},
+                          {"sphere", c.kind == scene::ContainedBy::Kind::Sphere},
+                          {"corner1", c.corner1},
+                          {"corner2", c.corner2},
+                          {"center", c.center},
+                          {"radius", c.radius},
+                          {"accuracy", s.accuracy},
+                          {"max_gradient", s.maxGradient},
+                          {"precompute", static_cast<std::size_t>(s.precomputeDepth)}});
+    }
+
     void Is(std::string_view name, std::initializer_list<ShapeField> list) const {
         keyword = name;
         if (fields) fields->assign(list.begin(), list.end());
@@ -450,22 +485,31 @@ struct Describe {
 // ---- the table ----
 
 constexpr ShapeKind kShapeKinds[] = {
-    {"sphere", BuildSphere},     {"box", BuildBox},
-    {"plane", BuildPlane},       {"cylinder", BuildCylinder},
-    {"cone", BuildCone},         {"torus", BuildTorus},
-    {"quadric", BuildQuadric},   {"lathe", BuildLathe},
-    {"triangle", BuildTriangle}, {"smooth_triangle", BuildSmoothTriangle},
-    {"mesh", BuildMesh},         {"bicubic_patch", BuildBicubic},
-    {"nurbs_patch", BuildNurbs}, {"text", BuildText},
-    {"poly", BuildPoly},         {"cubic", BuildCubic},
+    {"sphere", BuildSphere},
+    {"box", BuildBox},
+    {"plane", BuildPlane},
+    {"cylinder", BuildCylinder},
+    {"cone", BuildCone},
+    {"torus", BuildTorus},
+    {"quadric", BuildQuadric},
+    {"lathe", BuildLathe},
+    {"triangle", BuildTriangle},
+    {"smooth_triangle", BuildSmoothTriangle},
+    {"mesh", BuildMesh},
+    {"bicubic_patch", BuildBicubic},
+    {"nurbs_patch", BuildNurbs},
+    {"text", BuildText},
+    {"poly", BuildPoly},
+    {"cubic", BuildCubic},
     {"quartic", BuildQuartic},
+    {"isosurface", BuildIsosurface},
+    {"parametric", BuildParametric},
 };
 
 // POV-Ray 3.7's shapes that nsc does not build yet.
 constexpr std::string_view kUnsupportedShapes[] = {
-    "mesh2",          "sor",     "prism", "blob",          "isosurface", "height_field",
-    "superellipsoid", "polygon", "disc",  "julia_fractal", "parametric", "sphere_sweep",
-    "ovus",           "lemon",
+    "mesh2",   "sor",  "prism",         "blob",         "height_field", "superellipsoid",
+    "polygon", "disc", "julia_fractal", "sphere_sweep", "ovus",         "lemon",
 };
 
 }  // namespace
@@ -478,6 +522,10 @@ const ShapeKind* FindShapeKind(std::string_view keyword) {
     for (const ShapeKind& k : kShapeKinds)
         if (k.keyword == keyword) return &k;
     return nullptr;
+}
+
+bool ShapeReadsFunctions(std::string_view keyword) {
+    return keyword == "isosurface" || keyword == "parametric";
 }
 
 bool IsUnsupportedShape(std::string_view keyword) {

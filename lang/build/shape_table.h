@@ -31,6 +31,9 @@ struct ShapeKind {
 std::span<const ShapeKind> ShapeKinds();
 /// The shape called `keyword`, or null.
 const ShapeKind* FindShapeKind(std::string_view keyword);
+/// True for the shapes whose parameters include `function { }` values (isosurface,
+/// parametric), which the other objects drop with a warning.
+bool ShapeReadsFunctions(std::string_view keyword);
 /// POV-Ray's shapes nsc does not build yet: each is read as an empty object (with a warning),
 /// so that a scene that only declares them (shapes.inc) still runs.
 bool IsUnsupportedShape(std::string_view keyword);
@@ -58,5 +61,10 @@ scene::Shape BuildBicubic(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildPoly(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildCubic(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildQuartic(Evaluator& ev, BlockReader& r, SourceLoc loc);
+// isosurface_builder.cpp: isosurface, and the contained_by { } parametric shares.
+scene::Shape BuildIsosurface(Evaluator& ev, BlockReader& r, SourceLoc loc);
+void ReadContainedBy(Evaluator& ev, BlockReader& r, const char* what, scene::ContainedBy& c);
+// parametric_builder.cpp
+scene::Shape BuildParametric(Evaluator& ev, BlockReader& r, SourceLoc loc);
 
 }  // namespace nsc::lang

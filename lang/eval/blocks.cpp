@@ -71,7 +71,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "image_map" || kw == "image_pattern" || kw == "bump_map" || kw == "material_map"
             ? BlockClass::ImageBlock
         : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection" ||
-           kw == "slope" || kw == "irid")
+           kw == "slope" || kw == "irid" || kw == "contained_by")
             ? BlockClass::List
         : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
                                                       : BlockClass::Bad;

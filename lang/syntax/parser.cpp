@@ -1138,6 +1138,7 @@ class Parser {
             Accept(";");
             return item;
         }
+        const bool explicitParams = IsPunct("(");
         if (Accept("(")) {
             if (!IsPunct(")")) {
                 do {
@@ -1157,6 +1158,10 @@ class Parser {
         capture_ = &captured;
         std::vector<Sym> savedParams = functionParams_;
         for (Sym p : item->extra->params) functionParams_.push_back(p);
+        // With the default parameters, u and v name x and y (as POV-Ray's function syntax
+        // has them: a parametric's functions are written in u and v).
+        const bool savedUv = uvAreXY_;
+        uvAreXY_ = !explicitParams;
         bool savedRel = relationalOk_;
         relationalOk_ = true;
         try {
@@ -1173,6 +1178,7 @@ class Parser {
         }
         relationalOk_ = savedRel;
         functionParams_ = std::move(savedParams);
+        uvAreXY_ = savedUv;
         capture_ = savedCapture;
         if (!captured.empty()) {
             item->body.clear();
@@ -1617,6 +1623,11 @@ class Parser {
     ExprPtr ParseIdentifierPrimary() {
         const Token tok = Next();
         Sym s = PrevSym();
+        if (uvAreXY_ && (tok.text == "u" || tok.text == "v")) {
+            auto e = MakeExpr(Expr::Kind::Ident, tok.loc);
+            e->sym = names_.Intern(tok.text == "u" ? "x" : "y");
+            return e;
+        }
         for (Sym p : functionParams_) {
             if (p == s) {  // a function parameter shadows x, y, z and the like
                 auto e = MakeExpr(Expr::Kind::Ident, tok.loc);
@@ -1744,6 +1755,7 @@ class Parser {
     std::vector<std::pair<SourceLoc, std::string>>* capture_ = nullptr;
     std::vector<WordInfo> words_;  ///< by Sym, filled on first use
     std::vector<Sym> functionParams_;
+    bool uvAreXY_ = false;       ///< in a body with the default parameters x, y, z
     bool inImageBlock_ = false;  ///< directly inside image_map / image_pattern / bump_map
     int blockDepth_ = 0;  ///< nesting of `keyword { ... }` blocks being parsed  ///< names bound
                           ///< inside a function body

@@ -438,6 +438,7 @@ void FillStats(const RenderPlan& plan, const Options& options, const SceneGeomet
     for (const auto& [k, v] : geometry.BuildTimings()) stats.timings[k] = v;
     if (options.wantAovs || options.pixelHits) stats.timings["render.pixel_hits_cpu"] = hitSeconds;
     stats.warnings = geometry.Warnings();
+    for (std::string& w : geometry.AfterRenderWarnings()) stats.warnings.push_back(std::move(w));
     if (nonFinite > 0) {
         stats.counters["render.nonfinite_pixels"] = nonFinite;
         stats.warnings.push_back(std::to_string(nonFinite) +

@@ -158,6 +158,8 @@ std::unique_ptr<Primitive> SceneGeometry::MakePrimitive(
     }
     std::unique_ptr<shapes::Shape> shape = shapes::CreateShape(object.shape);
     if (!shape) return nullptr;
+    if (std::holds_alternative<scene::Isosurface>(object.shape))
+        reportingShapes_.push_back(shape.get());
     return std::make_unique<shapes::TransformedPrimitive>(std::move(shape), xf, material,
                                                           objectIndex, object.inverse);
 }
@@ -482,6 +484,15 @@ math::Bounds3 SceneGeometry::WorldBounds() const {
     math::Bounds3 all;
     for (const auto& p : primitives_) all.Extend(p->WorldBounds());
     return all;
+}
+
+std::vector<std::string> SceneGeometry::AfterRenderWarnings() const {
+    std::vector<std::string> out;
+    for (const shapes::Shape* s : reportingShapes_)
+        if (std::string w = s->AfterRenderWarning();
+            !w.empty() && std::find(out.begin(), out.end(), w) == out.end())
+            out.push_back(std::move(w));
+    return out;
 }
 
 bool SceneGeometry::InsideSolid(const glm::dvec3& p) const {

@@ -24,6 +24,7 @@
 #include "renderer/render/render.h"
 #include "renderer/shapes/nurbs_primitive.h"
 #include "renderer/shapes/primitive.h"
+#include "renderer/shapes/shape.h"
 
 namespace nsc::nurbs {
 class Surface;
@@ -143,6 +144,8 @@ class SceneGeometry {
     const std::map<std::string, double>& BuildTimings() const { return timings_; }
     /// Messages for the user from building (e.g. no seed map: camera rays fall back to clip).
     const std::vector<std::string>& Warnings() const { return warnings_; }
+    /// Messages the shapes have for the user once the render is done (each said once).
+    std::vector<std::string> AfterRenderWarnings() const;
     /// The union of the top-level objects' world boxes (infinite where one is unbounded).
     math::Bounds3 WorldBounds() const;
     /// True when `p` lies inside some top-level object.
@@ -193,6 +196,7 @@ class SceneGeometry {
     std::map<const scene::Object*, size_t> instanceOf_;
     std::map<std::string, double> timings_;
     std::vector<std::string> warnings_;
+    std::vector<const shapes::Shape*> reportingShapes_;  ///< those with AfterRenderWarning
 };
 
 }  // namespace nsc::render

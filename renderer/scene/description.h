@@ -416,6 +416,56 @@ struct Text {
     double thickness = 1;
 };
 
+/// The box or sphere an isosurface or a parametric is cut to (`contained_by { }`); a box by
+/// default, <-1, -1, -1> to <1, 1, 1>.
+struct ContainedBy {
+    enum class Kind { Box, Sphere };
+    Kind kind = Kind::Box;
+    glm::dvec3 corner1{-1}, corner2{1};  ///< the box's, each coordinate ordered
+    glm::dvec3 center{0};                ///< the sphere's
+    double radius = 1;
+};
+
+/// \brief POV-Ray's isosurface: the surface where `function` (of x, y, z) equals `threshold`,
+/// inside where it is below, cut to its container.
+///
+/// The renderer finds the surface along a ray as POV-Ray does (renderer/shapes/isosurface.cpp):
+/// the function changes by at most `maxGradient` per unit, so an interval whose ends' values
+/// cannot reach the threshold between them holds no root; the others are halved down to
+/// `accuracy`. Unless `open`, the container's surface is drawn where the function is inside it.
+struct Isosurface {
+    std::shared_ptr<const FunctionProgram> function;  ///< x, y, z to the value
+    ContainedBy container;
+    double threshold = 0;
+    double accuracy = 0.001;
+    double maxGradient = 1.1;
+    /// `evaluate P0, P1, P2`: the gradient bound adapts along each ray (POV-Ray's eval_param).
+    bool evaluate = false;
+    glm::dvec3 evaluateParams{0};
+    bool open = false;
+    int maxTrace = 1;        ///< crossings found per ray (all_intersections: POV-Ray's 10)
+    int noiseGenerator = 2;  ///< global_settings' noise_generator, for the internal functions
+    std::string functionAt;  ///< "file:line:col" of the function, for the max_gradient message
+};
+
+/// \brief POV-Ray's parametric: the surface (x(u, v), y(u, v), z(u, v)) for u, v in
+/// [uvMin, uvMax], within its container; a surface without inside.
+///
+/// The functions take u and v as their first two parameters (x and y). The renderer bounds
+/// each function over a (u, v) rectangle from its corners and `maxGradient` and splits the
+/// rectangles the ray may meet down to `accuracy`, as POV-Ray does; `precompute` keeps the
+/// bounds of the first `precomputeDepth` levels of that split for the functions it names.
+struct Parametric {
+    std::shared_ptr<const FunctionProgram> functions[3];
+    glm::dvec2 uvMin{0}, uvMax{1};
+    ContainedBy container;
+    double accuracy = 0.001;
+    double maxGradient = 1;
+    int precomputeDepth = 0;                     ///< 0: none; else 1 to 20
+    bool precompute[3] = {false, false, false};  ///< for x, y, z
+    int noiseGenerator = 2;
+};
+
 struct Object;
 
 /// CSG keeps its children; each child carries its own transform (relative to the world).
@@ -425,8 +475,9 @@ struct Csg {
     std::vector<Object> children;
 };
 
-using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Lathe, Triangle,
-                           SmoothTriangle, Mesh, NurbsPatch, Text, Csg, Poly>;
+using Shape =
+    std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Lathe, Triangle,
+                 SmoothTriangle, Mesh, NurbsPatch, Text, Csg, Poly, Isosurface, Parametric>;
 
 /// \brief One object: its geometry, where it is, what it looks like.
 struct Object {

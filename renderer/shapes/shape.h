@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "renderer/math/transform.h"
 #include "renderer/shapes/primitive.h"
@@ -38,6 +39,9 @@ class Shape {
     /// Nearest crossing; the default picks it from Hits.
     virtual bool Nearest(const Ray& ray, double tMin, double tMax, LocalHit* hit) const;
     virtual bool Inside(const glm::dvec3& p) const = 0;
+    /// What the shape learnt while rendering that the user should know (an isosurface's
+    /// gradient against its max_gradient); empty for most.
+    virtual std::string AfterRenderWarning() const { return {}; }
 };
 
 /// \brief A Shape with its transform, material and the object it belongs to.

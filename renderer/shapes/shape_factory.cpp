@@ -4,8 +4,10 @@
 
 #include "renderer/shapes/box.h"
 #include "renderer/shapes/cone.h"
+#include "renderer/shapes/isosurface.h"
 #include "renderer/shapes/lathe.h"
 #include "renderer/shapes/mesh.h"
+#include "renderer/shapes/parametric.h"
 #include "renderer/shapes/plane.h"
 #include "renderer/shapes/poly.h"
 #include "renderer/shapes/quadric.h"
@@ -44,6 +46,12 @@ struct ShapeFactory {
     std::unique_ptr<Shape> operator()(const scene::Text& s) const { return TextShape::Create(s); }
     std::unique_ptr<Shape> operator()(const scene::Csg&) const { return nullptr; }
     std::unique_ptr<Shape> operator()(const scene::Poly& s) const { return PolyShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Isosurface& s) const {
+        return IsosurfaceShape::Create(s);
+    }
+    std::unique_ptr<Shape> operator()(const scene::Parametric& s) const {
+        return ParametricShape::Create(s);
+    }
 };
 
 }  // namespace
