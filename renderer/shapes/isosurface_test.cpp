@@ -62,7 +62,8 @@ int AllHits(const Shape& shape, const Ray& ray, LocalHit* hits) {
 }
 
 TEST_CASE("Isosurface: a sphere function's crossings, normals and inside", "[shapes]") {
-    const IsosurfaceShape iso(SphereIso(0.8, 2.0));
+    // |grad f| = 2 |p| reaches 2 sqrt(3) at the box's corners: 4 bounds it everywhere.
+    const IsosurfaceShape iso(SphereIso(0.8, 4.0));
     // Rays from far points towards points of the sphere: the first crossing is there, to the
     // search's accuracy (the right end of a span shorter than 0.001).
     for (int k = 0; k < 200; ++k) {
