@@ -158,7 +158,9 @@ std::unique_ptr<Primitive> SceneGeometry::MakePrimitive(
     }
     std::unique_ptr<shapes::Shape> shape = shapes::CreateShape(object.shape);
     if (!shape) return nullptr;
-    if (std::holds_alternative<scene::Isosurface>(object.shape))
+    // POV-Ray asks only the scene's top-level objects for their messages after the render
+    // (an isosurface in a difference says nothing).
+    if (topLevel && std::holds_alternative<scene::Isosurface>(object.shape))
         reportingShapes_.push_back(shape.get());
     return std::make_unique<shapes::TransformedPrimitive>(std::move(shape), xf, material,
                                                           objectIndex, object.inverse);
