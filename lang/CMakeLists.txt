@@ -17,6 +17,8 @@ add_library(nsc_lang STATIC
             build/prism_builder.cpp
             build/sor_builder.cpp
             build/flat_shapes_builder.cpp
+            build/isosurface_builder.cpp
+            build/parametric_builder.cpp
             build/objects.cpp
             build/object_modifiers.cpp
             build/normals.cpp

@@ -146,6 +146,9 @@ add_library(nsc_render STATIC
             shapes/poly.cpp
             shapes/polygon.cpp
             shapes/prism.cpp
+            shapes/contained_by.cpp
+            shapes/isosurface.cpp
+            shapes/parametric.cpp
             shapes/quadric.cpp
             shapes/shape.cpp
             shapes/shape_factory.cpp

@@ -83,6 +83,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/shapes/modified_primitive_test.cpp
     ${NSC_ROOT}/renderer/shapes/poly_test.cpp
     ${NSC_ROOT}/renderer/shapes/prism_test.cpp
+    ${NSC_ROOT}/renderer/shapes/isosurface_test.cpp
     ${NSC_ROOT}/renderer/shapes/shapes_test.cpp
     ${NSC_ROOT}/renderer/shapes/superellipsoid_test.cpp
     ${NSC_ROOT}/renderer/shapes/sor_test.cpp

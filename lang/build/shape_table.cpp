@@ -394,6 +394,12 @@ struct BoxOf {
         }
         return b;
     }
+    Box operator()(const scene::Isosurface& s) const { return Of(s.container); }
+    Box operator()(const scene::Parametric& s) const { return Of(s.container); }
+    static Box Of(const scene::ContainedBy& c) {
+        if (c.kind == scene::ContainedBy::Kind::Sphere) return Around(c.center, c.radius);
+        return Around(c.corner1, 0, c.corner2, 0);
+    }
 
     static Box Around(glm::dvec3 a, double ra, glm::dvec3 b, double rb) {
         Box box;
@@ -550,6 +556,34 @@ struct Describe {
     void operator()(const scene::Sor& s) const {
         Is("sor", {{"points", s.points.size()}, {"open", s.open}, {"sturm", s.sturm}});
     }
+    void operator()(const scene::Isosurface& s) const {
+        const scene::ContainedBy& c = s.container;
+        Is("isosurface", {{"sphere", c.kind == scene::ContainedBy::Kind::Sphere},
+                          {"corner1", c.corner1},
+                          {"corner2", c.corner2},
+                          {"center", c.center},
+                          {"radius", c.radius},
+                          {"threshold", s.threshold},
+                          {"accuracy", s.accuracy},
+                          {"max_gradient", s.maxGradient},
+                          {"evaluate", s.evaluate},
+                          {"open", s.open},
+                          {"max_trace", static_cast<std::size_t>(s.maxTrace)}});
+    }
+
+    void operator()(const scene::Parametric& s) const {
+        const scene::ContainedBy& c = s.container;
+        Is("parametric", {{"uv_min", s.uvMin},
+                          {"uv_max", s.uvMax},
+                          {"sphere", c.kind == scene::ContainedBy::Kind::Sphere},
+                          {"corner1", c.corner1},
+                          {"corner2", c.corner2},
+                          {"center", c.center},
+                          {"radius", c.radius},
+                          {"accuracy", s.accuracy},
+                          {"max_gradient", s.maxGradient},
+                          {"precompute", static_cast<std::size_t>(s.precomputeDepth)}});
+    }
 
     void Is(std::string_view name, std::initializer_list<ShapeField> list) const {
         keyword = name;
@@ -585,11 +619,13 @@ constexpr ShapeKind kShapeKinds[] = {
     {"sor", BuildSor},
     {"disc", BuildDisc},
     {"polygon", BuildPolygon},
+    {"isosurface", BuildIsosurface},
+    {"parametric", BuildParametric},
 };
 
 // POV-Ray 3.7's shapes that nsc does not build yet.
 constexpr std::string_view kUnsupportedShapes[] = {
-    "mesh2", "isosurface", "parametric", "sphere_sweep", "ovus", "lemon",
+    "mesh2", "sphere_sweep", "ovus", "lemon",
 };
 
 }  // namespace
@@ -636,6 +672,10 @@ const ShapeKind* FindShapeKind(std::string_view keyword) {
     for (const ShapeKind& k : kShapeKinds)
         if (k.keyword == keyword) return &k;
     return nullptr;
+}
+
+bool ShapeReadsFunctions(std::string_view keyword) {
+    return keyword == "isosurface" || keyword == "parametric";
 }
 
 bool IsUnsupportedShape(std::string_view keyword) {

@@ -32,6 +32,9 @@ struct ShapeKind {
 std::span<const ShapeKind> ShapeKinds();
 /// The shape called `keyword`, or null.
 const ShapeKind* FindShapeKind(std::string_view keyword);
+/// True for the shapes whose parameters include `function { }` values (isosurface,
+/// parametric), which the other objects drop with a warning.
+bool ShapeReadsFunctions(std::string_view keyword);
 /// POV-Ray's shapes nsc does not build yet: each is read as an empty object (with a warning),
 /// so that a scene that only declares them (shapes.inc) still runs.
 bool IsUnsupportedShape(std::string_view keyword);
@@ -83,5 +86,10 @@ scene::Shape BuildPrism(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildSor(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildDisc(Evaluator& ev, BlockReader& r, SourceLoc loc);
 scene::Shape BuildPolygon(Evaluator& ev, BlockReader& r, SourceLoc loc);
+// isosurface_builder.cpp: isosurface, and the contained_by { } parametric shares.
+scene::Shape BuildIsosurface(Evaluator& ev, BlockReader& r, SourceLoc loc);
+void ReadContainedBy(Evaluator& ev, BlockReader& r, const char* what, scene::ContainedBy& c);
+// parametric_builder.cpp
+scene::Shape BuildParametric(Evaluator& ev, BlockReader& r, SourceLoc loc);
 
 }  // namespace nsc::lang

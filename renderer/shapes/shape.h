@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include <glm/mat3x3.hpp>
 
@@ -44,6 +45,9 @@ class Shape {
     /// transpose of its transform's linear part). A shape whose shading normals POV-Ray blends
     /// in world space (height_field's smooth normals) weighs them by it; others ignore it.
     virtual void SetWorldNormalMatrix(const glm::dmat3& /*worldFromObjectNormals*/) {}
+    /// What the shape learnt while rendering that the user should know (an isosurface's
+    /// gradient against its max_gradient); empty for most.
+    virtual std::string AfterRenderWarning() const { return {}; }
 };
 
 /// \brief A Shape with its transform, material and the object it belongs to.

@@ -8,8 +8,10 @@
 #include "renderer/shapes/height_field.h"
 #include "renderer/shapes/julia_fractal.h"
 #include "renderer/shapes/disc.h"
+#include "renderer/shapes/isosurface.h"
 #include "renderer/shapes/lathe.h"
 #include "renderer/shapes/mesh.h"
+#include "renderer/shapes/parametric.h"
 #include "renderer/shapes/plane.h"
 #include "renderer/shapes/poly.h"
 #include "renderer/shapes/polygon.h"
@@ -68,6 +70,12 @@ struct ShapeFactory {
         return PolygonShape::Create(s);
     }
     std::unique_ptr<Shape> operator()(const scene::Sor& s) const { return SorShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Isosurface& s) const {
+        return IsosurfaceShape::Create(s);
+    }
+    std::unique_ptr<Shape> operator()(const scene::Parametric& s) const {
+        return ParametricShape::Create(s);
+    }
 };
 
 }  // namespace
