@@ -213,7 +213,9 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
             n.facetsSize = r.NextFloat("the facets size");
         } else if (accept("coords", NormalKind::Facets, "facets")) {
             n.facetsCoords = r.NextFloat("the facets coords");
-        } else if (accept("metric", NormalKind::Facets, "facets")) {
+        } else if (n.pattern.kind != scene::Pattern::Kind::Crackle &&
+                   accept("metric", NormalKind::Facets, "facets")) {
+            // (crackle's own metric is read with its pattern, below)
             n.facetsMetric = r.NextVec3("the facets metric").x;  // POV-Ray uses only x
         } else if (r.PeekValue(ValueKind::SlopeMap)) {
             if (n.kind == NormalKind::Facets)

@@ -159,9 +159,9 @@ bool ReadObjectFlag(Evaluator& ev, BlockReader& r, const std::string& mod, ObjNo
         for (int i = 0; i < 3 && r.PeekNumeric(); ++i) r.Next();
         return true;
     }
-    return SkipIgnored(ev, r,
-                       {"no_radiosity", "sturm", "uv_mapping", "split_union", "cutaway_textures",
-                        "hierarchy"});
+    return SkipIgnored(
+        ev, r,
+        {"no_radiosity", "sturm", "uv_mapping", "split_union", "cutaway_textures", "hierarchy"});
 }
 
 // Object modifiers, in order: each transform also moves any texture already given.

@@ -625,7 +625,10 @@ constexpr ShapeKind kShapeKinds[] = {
 
 // POV-Ray 3.7's shapes that nsc does not build yet.
 constexpr std::string_view kUnsupportedShapes[] = {
-    "mesh2", "sphere_sweep", "ovus", "lemon",
+    "mesh2",
+    "sphere_sweep",
+    "ovus",
+    "lemon",
 };
 
 }  // namespace

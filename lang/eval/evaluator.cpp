@@ -19,7 +19,7 @@ void FlattenObject(const ObjNode& node, scene::Object& out);
 void PlaceObject(const ObjNode& node, const scene::Texture& defaultTexture, scene::Object& out);
 void CollectLights(const ObjNode& node, scene::Description& out);
 void EmitLight(const ObjNode& node, scene::Description& scene);  // build/lights.cpp
-void LinkToFrame(scene::Object& o);                               // build/object_modifiers.cpp
+void LinkToFrame(scene::Object& o);                              // build/object_modifiers.cpp
 constexpr double kEpsilon = 1e-10;  // POV-Ray 3.7's EPSILON for #for and #case
 // Copies of arrays this large ask the memory budget first (smaller ones are covered by the
 // budget's periodic checks).

@@ -102,8 +102,8 @@ struct ObjNode {
     LightPart lightPart = LightPart::None;
     /// A light part's own modifiers, the transform they composed (lang/build/lights.cpp).
     glm::dmat4 partModifiers{1.0};
-    std::uint32_t depth = 1;  ///< CSG levels, this one included
-    std::size_t parts = 1;    ///< objects in the tree, this one included
+    std::uint32_t depth = 1;   ///< CSG levels, this one included
+    std::size_t parts = 1;     ///< objects in the tree, this one included
     bool clipsLinked = false;  ///< clipped_by { bounded_by } or the reverse was given
 };
 

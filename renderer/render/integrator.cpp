@@ -348,8 +348,7 @@ Rgb Integrator::LightLayer(const scene::Texture& layer, const scene::Color& pigm
         const bool perSample = light.area && light.area->fullIllumination;
         // A light behind the surface gives only the backside diffuse, if any; a double
         // illuminated surface is lit from both sides alike.
-        const bool backside =
-            glm::dot(n, ray.direction) < kEpsilon && !s.material.doubleIlluminate;
+        const bool backside = glm::dot(n, ray.direction) < kEpsilon && !s.material.doubleIlluminate;
         if (!perSample && backside && finish.diffuseBack == 0.0) continue;
         const double attenuation = perSample ? 1.0 : lights::Attenuation(light, ray, p);
         Rgb lightColor = LightArriving(light, li, s.hit, ray, ToRgb(light.color) * attenuation,

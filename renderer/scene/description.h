@@ -586,7 +586,10 @@ struct Csg {
     std::vector<Object> children;
 };
 
-using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Lathe, Triangle, SmoothTriangle, Mesh, NurbsPatch, Text, Csg, Poly, Superellipsoid, HeightField, Blob, JuliaFractal, Prism, Disc, Polygon, Sor, Isosurface, Parametric>;
+using Shape =
+    std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Lathe, Triangle,
+                 SmoothTriangle, Mesh, NurbsPatch, Text, Csg, Poly, Superellipsoid, HeightField,
+                 Blob, JuliaFractal, Prism, Disc, Polygon, Sor, Isosurface, Parametric>;
 
 /// \brief One object: its geometry, where it is, what it looks like.
 struct Object {
