@@ -175,6 +175,25 @@ Bounds3 JuliaFractalShape::ObjectBounds() const {
     return Bounds3(glm::dvec3(-r), glm::dvec3(r));
 }
 
+glm::dvec4 JuliaFractalShape::Step(glm::dvec4 q, const Complex& exponent) const {
+    if (f_.algebra == Algebra::Quaternion) {
+        const double d = q.y * q.y + q.z * q.z + q.w * q.w, x2 = q.x * q.x;
+        if (f_.function == Function::Cube) {
+            const double k = 3.0 * x2 - d;
+            q = glm::dvec4(q.x * (x2 - 3.0 * d), q.y * k, q.z * k, q.w * k);
+        } else {
+            q = glm::dvec4(x2 - d, 2.0 * q.x * q.y, 2.0 * q.x * q.z, 2.0 * q.x * q.w);
+        }
+    } else if (f_.function == Function::Reciprocal) {
+        q = HReciprocal(q);
+    } else if (IsHypercomplexFunction(f_.function)) {
+        q = HFunction(f_.function, q, exponent);
+    } else {
+        q = HSquare(q);  // sqr, and cube: POV-Ray iterates z^2 for both
+    }
+    return q + f_.c;
+}
+
 bool JuliaFractalShape::Iterate(const glm::dvec3& p, Orbit& orbit) const {
     glm::dvec4 q(
         p, (f_.distance - f_.slice.x * p.x - f_.slice.y * p.y - f_.slice.z * p.z) / f_.slice.w);
@@ -182,22 +201,7 @@ bool JuliaFractalShape::Iterate(const glm::dvec3& p, Orbit& orbit) const {
     const Complex exponent(f_.exponent.x, f_.exponent.y);
     for (int i = 1; i <= f_.maxIteration; ++i) {
         if (glm::dot(q, q) > exitValue_) return false;
-        if (f_.algebra == Algebra::Quaternion) {
-            const double d = q.y * q.y + q.z * q.z + q.w * q.w, x2 = q.x * q.x;
-            if (f_.function == Function::Cube) {
-                const double k = 3.0 * x2 - d;
-                q = glm::dvec4(q.x * (x2 - 3.0 * d), q.y * k, q.z * k, q.w * k);
-            } else {
-                q = glm::dvec4(x2 - d, 2.0 * q.x * q.y, 2.0 * q.x * q.z, 2.0 * q.x * q.w);
-            }
-        } else if (f_.function == Function::Reciprocal) {
-            q = HReciprocal(q);
-        } else if (IsHypercomplexFunction(f_.function)) {
-            q = HFunction(f_.function, q, exponent);
-        } else {
-            q = HSquare(q);  // sqr, and cube: POV-Ray iterates z^2 for both
-        }
-        q += f_.c;
+        q = Step(q, exponent);
         orbit.q[i] = q;
     }
     return true;
@@ -231,22 +235,7 @@ bool JuliaFractalShape::IterateWithDistance(const glm::dvec3& p, const glm::dvec
             }
             return false;
         }
-        if (f_.algebra == Algebra::Quaternion) {
-            const double d = q.y * q.y + q.z * q.z + q.w * q.w, x2 = q.x * q.x;
-            if (f_.function == Function::Cube) {
-                const double k = 3.0 * x2 - d;
-                q = glm::dvec4(q.x * (x2 - 3.0 * d), q.y * k, q.z * k, q.w * k);
-            } else {
-                q = glm::dvec4(x2 - d, 2.0 * q.x * q.y, 2.0 * q.x * q.z, 2.0 * q.x * q.w);
-            }
-        } else if (f_.function == Function::Reciprocal) {
-            q = HReciprocal(q);
-        } else if (IsHypercomplexFunction(f_.function)) {
-            q = HFunction(f_.function, q, exponent);
-        } else {
-            q = HSquare(q);
-        }
-        q += f_.c;
+        q = Step(q, exponent);
         orbit.q[i] = q;
     }
     *dist = step_;

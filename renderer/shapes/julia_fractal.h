@@ -10,6 +10,7 @@
 // surface is found.
 #pragma once
 
+#include <complex>
 #include <memory>
 
 #include <glm/vec4.hpp>
@@ -37,6 +38,8 @@ class JuliaFractalShape : public Shape {
     int March(const Ray& ray, double tMin, double tMax, LocalHit* out, int maxHits) const;
     /// Iterates from p; true when it stays bounded. With `direction`, *dist receives the
     /// lower bound of the distance to the set along it (the marching step).
+    /// One step of the orbit: z -> f(z) + c in the fractal's algebra.
+    glm::dvec4 Step(glm::dvec4 q, const std::complex<double>& exponent) const;
     bool Iterate(const glm::dvec3& p, Orbit& orbit) const;
     bool IterateWithDistance(const glm::dvec3& p, const glm::dvec3& direction, Orbit& orbit,
                              double* dist) const;
