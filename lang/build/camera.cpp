@@ -307,6 +307,22 @@ void Evaluator::BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc) {
             s.adcBailout = r.NextFloat("the adc_bailout value");
         } else if (r.AcceptKeyword("noise_generator")) {
             s.noiseGenerator = ReadNoiseGenerator(*this, r, 1, "global_settings");
+        } else if (r.AcceptKeyword("number_of_waves")) {
+            const SourceLoc at = r.HereLoc();
+            const double n = r.NextFloat("the number_of_waves value");
+            if (!(n >= 1)) {
+                Warn(at,
+                     "global_settings: number_of_waves must be greater than 0; changed to 1 "
+                     "(as POV-Ray)");
+                s.numberOfWaves = 1;
+            } else if (n > 4096) {
+                Warn(at,
+                     "global_settings: number_of_waves above 4096 is taken as 4096 (nsc's "
+                     "limit on wave sources)");
+                s.numberOfWaves = 4096;
+            } else {
+                s.numberOfWaves = static_cast<int>(n);
+            }
         } else if (r.AcceptKeyword("ambient_light")) {
             s.ambientLight = r.NextColor("the ambient_light colour");
         } else if (r.AcceptKeyword("irid_wavelength")) {
@@ -321,9 +337,7 @@ void Evaluator::BuildGlobalSettings(std::vector<Elem>& elems, SourceLoc loc) {
                 r.Next();
             else if (!r.AtEnd())
                 r.Next();
-        } else if (SkipIgnored(
-                       *this, r,
-                       {"max_intersections", "number_of_waves", "hf_gray_16", "mm_per_unit"})) {
+        } else if (SkipIgnored(*this, r, {"max_intersections", "hf_gray_16", "mm_per_unit"})) {
         } else {
             r.Unexpected();
         }

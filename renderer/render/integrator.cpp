@@ -40,8 +40,8 @@ double MaxComponent(const Rgb& c) {
 
 // What a shadow ray along `dir` keeps crossing the surface `h`: seen from inside (along the
 // raw normal) through the interior_texture, if any, as POV-Ray's ComputeShadowColour.
-Rgb ShadowThrough(const shapes::SurfaceHit& h, const glm::dvec3& dir, int noiseGenerator,
-                  bool withCaustics) {
+Rgb ShadowThrough(const shapes::SurfaceHit& h, const glm::dvec3& dir,
+                  const scene::Settings& settings, bool withCaustics) {
     const shapes::Material& m = *h.material;
     const bool along = glm::dot(h.ns, dir) > 0.0;
     const bool inside = m.interiorTexture && along;
@@ -51,7 +51,8 @@ Rgb ShadowThrough(const shapes::SurfaceHit& h, const glm::dvec3& dir, int noiseG
     at.normal = along ? -h.ns : h.ns;  // against the shadow ray, as POV-Ray turns it
     at.rayDirection = dir;
     at.uv = h.uv;
-    at.noiseGenerator = noiseGenerator;
+    at.noiseGenerator = settings.noiseGenerator;
+    at.waveCount = settings.numberOfWaves;
     ShadowCaustics caustics;
     if (withCaustics) caustics = {m.interior.caustics, at.normal};
     return ShadowFilter(inside ? *m.interiorTexture : m.texture, at, caustics);
@@ -214,13 +215,13 @@ Rgb Integrator::ShadowRay(const scene::Light& light, std::size_t index,
     // Any-hit first: one opaque surface anywhere on the segment leaves no light (the walk
     // below would end on it with colour * 0), and an empty segment lets it all through. Only
     // segments with no_shadow or filtering surfaces and no opaque one need the ordered walk.
-    const int noiseGenerator = scene_.settings.noiseGenerator;
+    const scene::Settings& settings = scene_.settings;
     const auto occlusion = geometry_.Occluded(
         shadow, tMin, tMax,
-        [noiseGenerator, toLight](const shapes::SurfaceHit& h) {
+        [&settings, toLight](const shapes::SurfaceHit& h) {
             if (!h.material || h.material->noShadow) return false;
             // Fake caustics only brighten: they cannot make a surface opaque.
-            const Rgb through = ShadowThrough(h, toLight, noiseGenerator, false);
+            const Rgb through = ShadowThrough(h, toLight, settings, false);
             return through.x == 0.0 && through.y == 0.0 && through.z == 0.0;
         },
         &start);
@@ -250,7 +251,7 @@ Rgb Integrator::ShadowRay(const scene::Light& light, std::size_t index,
             from = std::max(hit.t + step, std::nextafter(hit.t, math::kInfinity));
         }
         if (!found) return color;
-        color *= ShadowThrough(hit, toLight, scene_.settings.noiseGenerator, true);
+        color *= ShadowThrough(hit, toLight, scene_.settings, true);
         if (auto in = std::find(interiors.begin(), interiors.end(), hit.material);
             in != interiors.end()) {
             color *= ShadowFade(hit.material->interior, hit.t);
@@ -293,6 +294,7 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     at.rayDirection = d;
     at.uv = hit.uv;
     at.noiseGenerator = scene_.settings.noiseGenerator;
+    at.waveCount = scene_.settings.numberOfWaves;
     const SurfaceContext s{hit,   *material, d,         n,        glm::length(ray.direction),
                            level, weight,    continued, counters, band,
                            kind};

@@ -779,6 +779,9 @@ struct Settings {
     double adcBailout = 1.0 / 255.0;
     int noiseGenerator =
         2;  ///< POV-Ray's noise: 1 original, 2 range-corrected, 3 Perlin's improved
+    /// number_of_waves: the wave sources ripples and waves sum while rendering (1 to 4096;
+    /// functions and patterns evaluated while the scene is read keep 10, as in POV-Ray).
+    int numberOfWaves = 10;
     Color ambientLight{1, 1, 1};
     Color iridWavelength{0.70, 0.52, 0.48};  ///< irid_wavelength: POV-Ray 3.7's default
     Color background{0, 0, 0};

@@ -132,7 +132,7 @@ glm::dvec3 Perturb(const scene::Normal& normal, const glm::dvec3& point, glm::dv
     const normals::PerturbFn perturb = PerturbOf(normal.kind);
     if (!perturb) return n;
     glm::dvec3 np = frame.Warp(n);
-    perturb(normal, p, generator, np);
+    perturb(normal, p, normals::NormalNoise{generator, at.waveCount}, np);
     return frame.Unwarp(np);
 }
 

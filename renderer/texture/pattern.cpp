@@ -10,6 +10,7 @@
 #include "renderer/texture/patterns/aoi.h"
 #include "renderer/texture/patterns/checker.h"
 #include "renderer/texture/patterns/slope.h"
+#include "renderer/texture/patterns/values.h"
 #include "renderer/texture/uv_mapping.h"
 
 namespace nsc::texture {
@@ -113,6 +114,17 @@ double PatternValueAt(const scene::Pattern& pattern, const glm::dvec3& p, const 
         const scene::Color c = EvaluatePigment(*pattern.pigment, sub);
         // POV-Ray's greyscale of a colour is itself a single-precision value.
         return ShapedValue(pattern, F(scene::Greyscale(F(c.r), F(c.g), F(c.b))));
+    }
+    if (at.waveCount != patterns::kDefaultWaveCount &&
+        (pattern.kind == scene::Pattern::Kind::Ripples ||
+         pattern.kind == scene::Pattern::Kind::Waves)) {
+        // The render's number_of_waves: the same steps as PatternValue's, the sum over more or
+        // fewer sources.
+        const glm::dvec3 q = PatternSpacePoint(pattern, p);
+        const double frequency = F(pattern.frequency), phase = F(pattern.phase);
+        return ShapedValue(pattern, pattern.kind == scene::Pattern::Kind::Ripples
+                                        ? patterns::RipplesValue(q, frequency, phase, at.waveCount)
+                                        : patterns::WavesValue(q, frequency, phase, at.waveCount));
     }
     return PatternValue(pattern, p, at.noiseGenerator, &function::RunPatternFunction);
 }

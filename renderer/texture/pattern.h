@@ -43,6 +43,9 @@ struct TexturePoint {
     /// global_settings' noise_generator (1, 2 or 3; POV-Ray's default 2), used by the
     /// patterns that name none.
     int noiseGenerator = 2;
+    /// global_settings' number_of_waves, the wave sources of ripples and waves: the scene's
+    /// while rendering, POV-Ray's default 10 while the scene is read (as POV-Ray sets them up).
+    int waveCount = 10;
 };
 
 /// The value of `pattern` at pattern-space point p for the surface point `at`: the patterns

@@ -57,8 +57,14 @@ def render(a, scene):
         pov_png, nsc_png = os.path.join(work, "povray.png"), os.path.join(work, "nsc.png")
         pov = [a.povray, "+I" + scene, "+O" + pov_png, "+L" + HERE, "+L" + a.images, "+L" + INCLUDE,
                "+W%d" % w, "+H%d" % h, "-A", "+FN8", "-D", "-V", "-GR", "-GS", "+WT1"]
-        p = subprocess.run(pov, cwd=work, capture_output=True, timeout=300,
-                           stdin=subprocess.DEVNULL, env=dict(os.environ, HOME=work))
+        # POV-Ray gives up when its render thread is slow to start on a loaded machine ("Timed
+        # out waiting for worker thread startup"): that is the oracle failing to run, not an
+        # answer, so it is asked again (twice at most).
+        for attempt in range(3):
+            p = subprocess.run(pov, cwd=work, capture_output=True, timeout=300,
+                               stdin=subprocess.DEVNULL, env=dict(os.environ, HOME=work))
+            if b"waiting for worker thread startup" not in p.stderr:
+                break
         if p.returncode != 0 or not os.path.exists(pov_png):
             return name, None, "povray failed: " + p.stderr.decode(errors="replace")[-300:]
         nsc = [a.nsc, "render", scene, "-o", nsc_png, "-I", HERE, "-I", a.images, "-I", INCLUDE,

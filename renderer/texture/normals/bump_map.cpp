@@ -33,7 +33,7 @@ glm::dvec3 Unit(const glm::dvec3& v) {
 
 }  // namespace
 
-void BumpMap(const scene::Normal& normal, const glm::dvec3& p, int, glm::dvec3& n) {
+void BumpMap(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise&, glm::dvec3& n) {
     const scene::ImageMap& map = normal.image;
     if (!map.file || !map.file->pixels) return;
     const scene::ImagePixels& image = *map.file->pixels;

@@ -4,7 +4,7 @@
 
 namespace nsc::texture::normals {
 
-void Bumps(const scene::Normal& normal, const glm::dvec3& p, int, glm::dvec3& n) {
+void Bumps(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise&, glm::dvec3& n) {
     n += Single(normal.amount) * VectorNoise(p);
 }
 

@@ -6,10 +6,11 @@
 
 namespace nsc::texture::normals {
 
-void Dents(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n) {
-    double noise = Noise(p, NoiseGeneratorFromNumber(generator));
-    noise = noise * noise * noise * Single(normal.amount);
-    n += noise * VectorNoise(p);
+void Dents(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise& noise,
+           glm::dvec3& n) {
+    double value = Noise(p, NoiseGeneratorFromNumber(noise.generator));
+    value = value * value * value * Single(normal.amount);
+    n += value * VectorNoise(p);
 }
 
 }  // namespace nsc::texture::normals

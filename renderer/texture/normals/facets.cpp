@@ -47,7 +47,7 @@ double Distance(const glm::dvec3& d, double metric) {
 
 }  // namespace
 
-void Facets(const scene::Normal& normal, const glm::dvec3& p, int, glm::dvec3& n) {
+void Facets(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise&, glm::dvec3& n) {
     const double length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
     if (length > 0.0) n /= length;
     const double scale = normal.facetsSize < 1e-6 ? 1e6 : 1.0 / normal.facetsSize;

@@ -72,12 +72,13 @@ void GenericSampled(const scene::Normal& normal, const glm::dvec3& p,
     }
 }
 
-void Generic(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n) {
+void Generic(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise& noise,
+             glm::dvec3& n) {
     const scene::Pattern pattern = SamplePattern(normal.pattern);
     GenericSampled(
         normal, p,
         [&](const glm::dvec3& at) {
-            return PatternValue(pattern, at, generator, &function::RunPatternFunction);
+            return PatternValue(pattern, at, noise.generator, &function::RunPatternFunction);
         },
         n);
 }

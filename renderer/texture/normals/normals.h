@@ -1,7 +1,7 @@
 // POV-Ray 3.7's normal perturbations, one file each; normal.cpp's table picks one by the
 // normal's kind. Each adds its tilt to `n`, the normal in pattern space, at the pattern-space
-// point `p` (already transformed and displaced by the turbulence warp); `generator` is the
-// resolved noise generator (1, 2 or 3).
+// point `p` (already transformed and displaced by the turbulence warp); `noise` holds the
+// resolved noise generator and the number of wave sources.
 #pragma once
 
 #include <functional>
@@ -12,21 +12,38 @@
 
 namespace nsc::texture::normals {
 
-using PerturbFn = void (*)(const scene::Normal& normal, const glm::dvec3& p, int generator,
-                           glm::dvec3& n);
+/// \brief What a perturbation reads besides the normal and the point: the resolved noise
+/// generator (1, 2 or 3) and global_settings' number_of_waves (the sources ripples and waves
+/// sum).
+struct NormalNoise {
+    int generator = 2;
+    int waveCount = 10;
+};
 
-void Bumps(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
-void Dents(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
-void Ripples(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
-void Waves(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
-void Wrinkles(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
-void Quilted(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
+using PerturbFn = void (*)(const scene::Normal& normal, const glm::dvec3& p,
+                           const NormalNoise& noise, glm::dvec3& n);
+
+void Bumps(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise& noise,
+           glm::dvec3& n);
+void Dents(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise& noise,
+           glm::dvec3& n);
+void Ripples(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise& noise,
+             glm::dvec3& n);
+void Waves(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise& noise,
+           glm::dvec3& n);
+void Wrinkles(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise& noise,
+              glm::dvec3& n);
+void Quilted(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise& noise,
+             glm::dvec3& n);
 /// bump_map: the normal of the triangle through three texels lifted by their grey.
-void BumpMap(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
-void Facets(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
+void BumpMap(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise& noise,
+             glm::dvec3& n);
+void Facets(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise& noise,
+            glm::dvec3& n);
 /// Every other pattern: the pattern's value (through the slope_map) at four points `accuracy`
 /// from p, on the corners of a tetrahedron, pushes the normal away from where it is high.
-void Generic(const scene::Normal& normal, const glm::dvec3& p, int generator, glm::dvec3& n);
+void Generic(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise& noise,
+             glm::dvec3& n);
 
 /// The generic tilt with the pattern's value given by `valueAt` (a point in pattern space,
 /// already warped): how pigment_pattern, whose value needs the surface point, is sampled.

@@ -11,7 +11,7 @@ namespace nsc::texture::normals {
 using patterns::PovFloor;
 using patterns::QuiltCubic;
 
-void Quilted(const scene::Normal& normal, const glm::dvec3& p, int, glm::dvec3& n) {
+void Quilted(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise&, glm::dvec3& n) {
     glm::dvec3 v{p.x - PovFloor(p.x) - 0.5, p.y - PovFloor(p.y) - 0.5, p.z - PovFloor(p.z) - 0.5};
     const double t =
         QuiltCubic(std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z), normal.control0, normal.control1);

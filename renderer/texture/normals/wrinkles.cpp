@@ -7,7 +7,7 @@
 
 namespace nsc::texture::normals {
 
-void Wrinkles(const scene::Normal& normal, const glm::dvec3& p, int, glm::dvec3& n) {
+void Wrinkles(const scene::Normal& normal, const glm::dvec3& p, const NormalNoise&, glm::dvec3& n) {
     glm::dvec3 sum(0.0);
     double scale = 1.0;
     for (int i = 0; i < 10; ++i, scale *= 2.0) {

@@ -58,15 +58,24 @@ double OnionValue(const glm::dvec3& p);
 double PlanarValue(const glm::dvec3& p);
 double QuiltedValue(const glm::dvec3& p, const scene::Pattern& pattern);
 double RadialValue(const glm::dvec3& p);
-/// POV-Ray's ten wave sources (global_settings' number_of_waves at its default), which the
-/// ripples and waves patterns and normals share: the centre of source i (0 to 9) and its own
-/// frequency (waves only).
-inline constexpr int kWaveCount = 10;
+/// POV-Ray's wave sources, which the ripples and waves patterns and normals share:
+/// global_settings' number_of_waves of them (10 by default, and always 10 while the scene is
+/// read, as POV-Ray sets them up for the render only). Source i has its centre and its own
+/// frequency (waves only); the first n are the same whatever n is.
+inline constexpr int kDefaultWaveCount = 10;
+inline constexpr int kMaxWaveCount = 4096;  ///< nsc's limit (the language warns above it)
+/// `count` held to [1, kMaxWaveCount].
+inline int WaveCount(int count) {
+    return count < 1 ? 1 : count > kMaxWaveCount ? kMaxWaveCount : count;
+}
 const glm::dvec3& WaveSource(int i);
 double WaveFrequency(int i);
-/// ripples and waves take the (single-precision) frequency and phase, which they use inside.
-double RipplesValue(const glm::dvec3& p, double frequency, double phase);
-double WavesValue(const glm::dvec3& p, double frequency, double phase);
+/// ripples and waves take the (single-precision) frequency and phase, which they use inside,
+/// and the number of wave sources.
+double RipplesValue(const glm::dvec3& p, double frequency, double phase,
+                    int waveCount = kDefaultWaveCount);
+double WavesValue(const glm::dvec3& p, double frequency, double phase,
+                  int waveCount = kDefaultWaveCount);
 double SphericalValue(const glm::dvec3& p);
 double Spiral1Value(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
 double Spiral2Value(const glm::dvec3& p, const scene::Pattern& pattern, int generator);
