@@ -109,9 +109,9 @@ void PrismShape::Crossings(const Ray& ray, double tMin, double tMax, Visit&& vis
             f[i] = conic_ ? coef[i].x * k1 + coef[i].y * k2 : coef[i].x * d.z - coef[i].y * d.x;
         f[0] += conic_ ? k3 : -(p.x * d.z - p.z * d.x);
         double roots[3];
-        const int n =
+        const int rootCount =
             math::SolvePolynomial(std::span<const double>(f, degree_ + 1), 0.0, 1.0, roots);
-        for (int i = 0; i < n; ++i) {
+        for (int i = 0; i < rootCount; ++i) {
             const double u = roots[i];
             const glm::dvec2 at = g.At(u), slope = g.Slope(u);
             double k;

@@ -150,7 +150,6 @@ void RegisterPigmentFunctions() {
 }
 
 scene::Color EvaluatePigment(const scene::Pigment& pigment, const TexturePoint& at) {
-    const int globalNoiseGenerator = at.noiseGenerator;
     if (pigment.kind == scene::Pigment::Kind::Solid) return pigment.color1;
     const glm::dvec3 p = PatternSpacePoint(pigment, at);
     if (pigment.kind == scene::Pigment::Kind::ImageMap) return ImageMapColor(pigment.image, p);
