@@ -26,6 +26,8 @@ add_library(nsc_lang STATIC
             build/shape_table.cpp
             build/text_font.cpp
             build/textures.cpp
+            build/tiles_texture.cpp
+            build/texture_channel_base.cpp
             build/texture_maps.cpp
             build/finish.cpp
             build/density_file.cpp

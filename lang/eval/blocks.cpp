@@ -17,7 +17,6 @@ bool Evaluator::IsIgnoredBlock(const std::string& kw) const {
         "mm_per_unit",
         "density_map",
         "density",
-        "tiles",
         "light_group",
     };
     // clang-format on
@@ -55,6 +54,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : (kw == "color_map" || kw == "colour_map") ? BlockClass::ColorMap
         : kw == "pigment_map"                       ? BlockClass::PigmentMap
         : kw == "texture_map"                       ? BlockClass::TextureMap
+        : kw == "tiles"                             ? BlockClass::Tiles
         : kw == "interior_texture"                  ? BlockClass::InteriorTexture
         : kw == "material"                          ? BlockClass::Material
         : kw == "pigment_pattern"                   ? BlockClass::PigmentPattern
@@ -145,8 +145,18 @@ Value Evaluator::EvalBlock(const Item& block) {
                 of = ofValue;
             }
         } restore{normalMapEntries_, outer, mapEntryOf_, entryOf};
+        const std::vector<Elem>* outerTexture = textureElems_;
+        textureElems_ = c == BlockClass::Texture ? &elems : nullptr;
+        struct RestoreTexture {
+            const std::vector<Elem>*& elems;
+            const std::vector<Elem>* value;
+            ~RestoreTexture() { elems = value; }
+        } restoreTexture{textureElems_, outerTexture};
         Expand(block.body, &elems);
     }
+    if (textureElems_ && entryOf == BlockClass::Texture &&
+        (c == BlockClass::Pigment || c == BlockClass::Finish || c == BlockClass::Normal))
+        StartFromTextureChannel(c, *textureElems_, elems, block.loc);
     if (normalMapEntry) return BuildNormalMapEntry(elems, block.loc);
     if (blobComponent) {
         Elem mark;
@@ -171,6 +181,8 @@ Value Evaluator::EvalBlock(const Item& block) {
             return BuildBlendMap(elems, block.loc, false);
         case BlockClass::TextureMap:
             return BuildBlendMap(elems, block.loc, true);
+        case BlockClass::Tiles:
+            return BuildTiles(elems, block.loc);
         case BlockClass::InteriorTexture: {
             Value v = BuildTexture(elems, block.loc);
             v.kind = ValueKind::InteriorTexture;

@@ -172,6 +172,7 @@ class Evaluator {
     /// start from (POV-Ray keeps it as the default texture's normal, unfinished).
     std::optional<scene::Normal> defaultNormalTemplate_;
     Value BuildTexture(std::vector<Elem>& elems, SourceLoc loc);
+    Value BuildTiles(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildInterior(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildCamera(std::vector<Elem>& elems, SourceLoc loc);
     Value BuildTransform(std::vector<Elem>& elems, SourceLoc loc);
@@ -240,6 +241,7 @@ class Evaluator {
         ColorMap,         ///< color_map / colour_map
         PigmentMap,       ///< pigment_map: entries are pigment bodies
         TextureMap,       ///< texture_map: entries are texture bodies
+        Tiles,            ///< tiles { T... tile2 T... }: a checker of two textures
         InteriorTexture,  ///< interior_texture: a texture block, for the inside
         PigmentPattern,   ///< pigment_pattern: a pigment block, as a pattern
         Material,
@@ -275,6 +277,11 @@ class Evaluator {
     /// Which map the `[ ... ]` entries being expanded belong to: their bodies are read as
     /// pigments or textures there, as lists of values elsewhere.
     BlockClass mapEntryOf_{};
+    /// The elements of the texture block being expanded, read so far: a pigment, normal or
+    /// finish block right inside it starts from the texture's own (texture_channel_base.cpp).
+    const std::vector<Elem>* textureElems_ = nullptr;
+    void StartFromTextureChannel(BlockClass c, const std::vector<Elem>& textureElems,
+                                 std::vector<Elem>& elems, SourceLoc at);
     BlockClass ClassifyBlock(Sym keyword);
     std::vector<BlockClass> blockClass_;  ///< by keyword Sym; Unknown until first classified
 
