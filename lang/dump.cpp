@@ -154,15 +154,17 @@ struct Writer {
         // The normal, when there is one: its kind (or pattern), amount and map sizes.
         std::string normal;
         if (const auto& nm = o.texture.normal) {
-            static constexpr const char* kKinds[] = {"pattern", "bumps",  "dents",
-                                                     "ripples", "waves",  "wrinkles",
-                                                     "quilted", "facets", "bump_map"};
-            std::string kind = kKinds[static_cast<int>(nm->kind)];
+            static constexpr const char* kKinds[] = {"pattern",  "bumps",    "dents",   "ripples",
+                                                     "waves",    "wrinkles", "quilted", "facets",
+                                                     "bump_map", "average"};
+            static_assert(std::size(kKinds) ==
+                          static_cast<std::size_t>(scene::Normal::Kind::Average) + 1);
+            std::string kindName = kKinds[static_cast<int>(nm->kind)];
             if (nm->kind == scene::Normal::Kind::Pattern)
                 for (const scene::PatternName& n : scene::kPatternNames)
-                    if (n.kind == nm->pattern.kind) kind = n.name;
+                    if (n.kind == nm->pattern.kind) kindName = n.name;
             const std::vector<std::string> fields = {
-                KV("kind", json ? Q(kind) : kind),
+                KV("kind", json ? Q(kindName) : kindName),
                 KV("amount", N(nm->amount)),
                 KV("accuracy", N(nm->accuracy)),
                 KV("no_bump_scale", nm->noBumpScale ? "true" : "false"),

@@ -22,12 +22,11 @@ namespace {
 using NormalKind = scene::Normal::Kind;
 using PatternKind = scene::Pattern::Kind;
 
-// POV-Ray's patterns nsc does not compute yet; a normal of one is warned about and dropped.
-// A table, kept dense.
+// What a normal cannot be drawn from yet (every named pattern is read before this list is
+// looked at); a normal of one is warned about and dropped. A table, kept dense.
 // clang-format off
 constexpr std::string_view kMissingPatterns[] = {
-    "aoi", "average", "cells", "crackle", "cubic", "function", "julia", "magnet", "mandel",
-    "object", "slope", "square", "triangular", "uv_mapping",
+    "object", "uv_mapping",
 };
 // Their modifiers, skipped with their values (warned once each).
 constexpr std::string_view kMissingModifiers[] = {
@@ -182,6 +181,11 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
             n.kind = NormalKind::Pattern;
             n.normalMap.clear();
             hasPattern = amountAllowed = true;
+        } else if (r.AcceptKeyword("average")) {
+            // Its normal_map's entries, weighted by their values (POV-Ray's ComputeAverage).
+            n.kind = NormalKind::Average;
+            n.normalMap.clear();
+            hasPattern = true;
         } else if (r.AcceptKeyword("quilted")) {
             n.kind = NormalKind::Quilted;
             n.control0 = n.control1 = 1.0;
@@ -267,6 +271,8 @@ Value Evaluator::BuildNormal(std::vector<Elem>& elems, SourceLoc loc, bool dropp
         }
         Fail(loc, "normal: no pattern given (POV-Ray: \"No normal type given.\")");
     }
+    if (n.kind == NormalKind::Average && n.normalMap.empty())
+        Fail(loc, "normal: average needs a normal_map (POV-Ray: \"Average must have map.\")");
     if ((n.kind == NormalKind::Quilted || n.kind == NormalKind::Facets) && !n.normalMap.empty()) {
         Unsupported(loc, "normal_map of quilted",
                     "a normal_map of quilted is not drawn by nsc yet: the map is ignored");

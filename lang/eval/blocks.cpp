@@ -145,18 +145,20 @@ Value Evaluator::EvalBlock(const Item& block) {
                 of = ofValue;
             }
         } restore{normalMapEntries_, outer, mapEntryOf_, entryOf};
-        const std::vector<Elem>* outerTexture = textureElems_;
-        textureElems_ = c == BlockClass::Texture ? &elems : nullptr;
-        struct RestoreTexture {
-            const std::vector<Elem>*& elems;
-            const std::vector<Elem>* value;
-            ~RestoreTexture() { elems = value; }
-        } restoreTexture{textureElems_, outerTexture};
+        const ChannelParent outerParent = channelParent_;
+        channelParent_ = {};
+        if (c == BlockClass::Texture || c == BlockClass::Object)
+            channelParent_ = {&elems, c == BlockClass::Texture, Name(keyword) == "object"};
+        struct RestoreParent {
+            ChannelParent& parent;
+            ChannelParent value;
+            ~RestoreParent() { parent = value; }
+        } restoreParent{channelParent_, outerParent};
         Expand(block.body, &elems);
     }
-    if (textureElems_ && entryOf == BlockClass::Texture &&
+    if (channelParent_.elems && (entryOf == BlockClass::Texture || entryOf == BlockClass::Object) &&
         (c == BlockClass::Pigment || c == BlockClass::Finish || c == BlockClass::Normal))
-        StartFromTextureChannel(c, *textureElems_, elems, block.loc);
+        StartFromTextureChannel(c, channelParent_, elems, block.loc);
     if (normalMapEntry) return BuildNormalMapEntry(elems, block.loc);
     if (blobComponent) {
         Elem mark;

@@ -277,10 +277,16 @@ class Evaluator {
     /// Which map the `[ ... ]` entries being expanded belong to: their bodies are read as
     /// pigments or textures there, as lists of values elsewhere.
     BlockClass mapEntryOf_{};
-    /// The elements of the texture block being expanded, read so far: a pigment, normal or
-    /// finish block right inside it starts from the texture's own (texture_channel_base.cpp).
-    const std::vector<Elem>* textureElems_ = nullptr;
-    void StartFromTextureChannel(BlockClass c, const std::vector<Elem>& textureElems,
+    /// The texture or object block being expanded and its elements read so far: a pigment,
+    /// normal or finish block right inside it starts from the texture's (or the object's
+    /// texture's) own (texture_channel_base.cpp).
+    struct ChannelParent {
+        const std::vector<Elem>* elems = nullptr;
+        bool isTexture = false;     ///< a texture block (else an object)
+        bool copiesObject = false;  ///< `object { O ... }`: its first element is the copied object
+    };
+    ChannelParent channelParent_;
+    void StartFromTextureChannel(BlockClass c, const ChannelParent& parent,
                                  std::vector<Elem>& elems, SourceLoc at);
     BlockClass ClassifyBlock(Sym keyword);
     std::vector<BlockClass> blockClass_;  ///< by keyword Sym; Unknown until first classified

@@ -249,8 +249,20 @@ struct NormalMapEntry {
 struct Normal {
     /// Pattern: the generic path through `pattern`'s value; the others are POV-Ray's special
     /// normals (Bumps ... Wrinkles also set `pattern` to their value pattern, for normal_map).
-    /// BumpMap: `bump_map { }`, the image's grey as heights (`image`).
-    enum class Kind { Pattern, Bumps, Dents, Ripples, Waves, Wrinkles, Quilted, Facets, BumpMap };
+    /// BumpMap: `bump_map { }`, the image's grey as heights (`image`). Average: `average
+    /// normal_map { [W N] ... }`, the entries' normals weighted by W (no pattern of its own).
+    enum class Kind {
+        Pattern,
+        Bumps,
+        Dents,
+        Ripples,
+        Waves,
+        Wrinkles,
+        Quilted,
+        Facets,
+        BumpMap,
+        Average
+    };
     Kind kind = Kind::Pattern;
     /// Its patternFromPoint stays the identity: every transform is in patternFromWorld.
     Pattern pattern{};

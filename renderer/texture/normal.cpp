@@ -102,6 +102,19 @@ glm::dvec3 Perturb(const scene::Normal& normal, const glm::dvec3& point, glm::dv
     const glm::dmat3 patternFromParent = PatternFromParent(normal);
     const Frame frame{patternFromParent, glm::inverse(patternFromParent), !normal.noBumpScale};
     const glm::dvec3 p = WarpPoint(normal, point);
+    if (normal.kind == Kind::Average) {
+        // average: each entry tilts the same warped normal; their weighted mean, the weights
+        // and their sum in single precision as POV-Ray's ComputeAverage keeps them.
+        const glm::dvec3 warped = frame.Warp(n);
+        glm::dvec3 sum(0.0);
+        float total = 0.0f;
+        for (const scene::NormalMapEntry& entry : normal.normalMap) {
+            const float weight = static_cast<float>(entry.value);
+            sum += static_cast<double>(weight) * Perturb(*entry.normal, p, warped, at);
+            total += weight;
+        }
+        return frame.Unwarp(sum / static_cast<double>(total));
+    }
     if (!normal.normalMap.empty()) {
         // normal_map: the entries at and below the pattern's value, blended by where it lies
         // between them (as every map is searched, values in single precision).
