@@ -222,6 +222,7 @@ add_library(nsc_render STATIC
             render/render.cpp
             render/resident_memory.cpp
             render/sampler.cpp
+            render/antialias.cpp
             render/scene_geometry.cpp
             render/scene_queries.cpp
             render/shading.cpp

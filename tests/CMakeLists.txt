@@ -72,6 +72,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/render/povray_parity_test.cpp
     ${NSC_ROOT}/renderer/render/probe_test.cpp
     ${NSC_ROOT}/renderer/render/render_test.cpp
+    ${NSC_ROOT}/renderer/render/antialias_test.cpp
     ${NSC_ROOT}/renderer/render/scene_geometry_test.cpp
     ${NSC_ROOT}/renderer/render/secondary_query_test.cpp
     ${NSC_ROOT}/renderer/render/texture_tree_test.cpp
@@ -97,6 +98,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/validate/validate_test.cpp)
 set(NSC_STDLIB_TESTS ${NSC_ROOT}/stdlib/tests/stdlib_test.cpp)
 set(NSC_CLI_TESTS ${NSC_ROOT}/renderer/cli/povray_options_test.cpp
+    ${NSC_ROOT}/renderer/cli/antialias_options_test.cpp
     ${NSC_ROOT}/renderer/cli/povray_examples_test.cpp)
 
 add_executable(nsc_lang_tests ${NSC_LANG_TESTS})

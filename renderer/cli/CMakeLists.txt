@@ -1,6 +1,6 @@
 # The command-line words alone (nsc's own and POV-Ray's), without lang or the renderer, so the
 # unit tests link them by themselves.
-add_library(nsc_cli_options STATIC arguments.cpp povray_options.cpp)
+add_library(nsc_cli_options STATIC antialias_options.cpp arguments.cpp povray_options.cpp)
 target_include_directories(nsc_cli_options PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_cli_options PRIVATE nsc_warnings)
 

@@ -19,7 +19,8 @@ const char* const kExamples = "/usr/share/doc/povray/examples";
 CommandOptions Render() {
     return {"render",
             {"--include-path", "--define", "--width", "--height", "--frames", "--frame", "--clock",
-             "--output", "--threads", "--spp"},
+             "--output", "--threads", "--spp", "--aa", "--aa-method", "--aa-depth", "--jitter",
+             "--aa-gamma"},
             {"--quiet", "--help", "--strict"},
             {{"-I", "--include-path"}, {"-D", "--define"}, {"-o", "--output"}}};
 }
@@ -69,15 +70,14 @@ TEST_CASE("allpatterns.ini: what it asks for and what nsc notes", "[povray_examp
                         "200",
                         "--height",
                         "200",
-                        "--spp",
-                        "9",
+                        "--aa",
+                        "0.3",
+                        "--aa-depth",
+                        "3",
                         "--frames",
                         "1:32",
                         "--clock",
                         "0:1"};
     CHECK(t.words == want);
-    REQUIRE(t.notes.size() == 1);
-    CHECK(t.notes[0] == "INI key 'Antialias_Threshold' (" + ini +
-                            ":3) is ignored: nsc supersamples every pixel, not only those that "
-                            "differ from their neighbours");
+    CHECK(t.notes.empty());
 }

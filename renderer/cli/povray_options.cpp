@@ -111,49 +111,51 @@ constexpr PovrayKey kKeys[] = {
      .nsc = "`--quiet` when Off",
      .doc = "Off: no progress line and no 'wrote' line"},
 
-    // Antialiasing: nsc's --spp N*N is a jittered N x N grid in every pixel.
+    // Antialiasing: nsc's --aa, POV-Ray's adaptive methods 1 and 2 (renderer/render/antialias.h).
     {.ini = "Antialias",
      .flags = "A",
      .value = V::kBool,
      .use = U::kRule,
-     .nsc = "`--spp` N×N",
-     .doc = "On: N×N jittered samples in every pixel, N = Antialias_Depth"},
+     .nsc = "`--aa` THRESHOLD",
+     .doc = "On: supersamples the pixels that differ from a neighbour (docs/antialiasing.md)"},
     {.ini = "Antialias_Depth",
      .params = "R",
      .value = V::kInt,
      .use = U::kRule,
-     .nsc = "`--spp` N×N",
-     .doc = "the N of Antialias, 1 to 9 (default 3)"},
+     .nsc = "`--aa-depth`",
+     .doc = "method 1: a depth×depth grid; method 2: depth - 1 subdivisions (1 to 9, default 3)"},
     {.ini = "Antialias_Threshold",
      .params = "A",
      .signSets = "Antialias",
      .value = V::kFloat,
-     .quiet = Q::kAntialiasOff,
-     .doc = "nsc supersamples every pixel, not only those that differ from their neighbours"},
+     .use = U::kRule,
+     .nsc = "`--aa`",
+     .doc = "the colour difference that triggers supersampling (0 to 1, default 0.3)"},
     {.ini = "Antialias_Gamma",
      .params = "AG",
      .value = V::kFloat,
-     .quiet = Q::kAntialiasOff,
-     .doc = "nsc averages its samples in linear light"},
+     .use = U::kRule,
+     .nsc = "`--aa-gamma`",
+     .doc = "the gamma colours are encoded with before they are compared (default 2.5)"},
     {.ini = "Sampling_Method",
      .params = "AM",
      .value = V::kInt,
-     .same = "1",
-     .quiet = Q::kAntialiasOff,
-     .doc = "nsc samples a jittered N×N grid in every pixel; it has no recursive method 2"},
+     .use = U::kRule,
+     .nsc = "`--aa-method`",
+     .doc = "1: adaptive, non-recursive; 2: recursive, corners shared (default 1)"},
     {.ini = "Jitter",
      .flags = "J",
      .value = V::kBool,
-     .same = "on",
-     .quiet = Q::kAntialiasOff,
-     .doc = "nsc always jitters its samples within their grid cells"},
+     .use = U::kRule,
+     .nsc = "`--jitter 0` when Off",
+     .doc = "On (the default): the supersamples are jittered, deterministically"},
     {.ini = "Jitter_Amount",
      .params = "J",
      .signSets = "Jitter",
      .value = V::kFloat,
-     .same = "1",
-     .quiet = Q::kAntialiasOff,
-     .doc = "nsc jitters its samples over their whole grid cell"},
+     .use = U::kRule,
+     .nsc = "`--jitter`",
+     .doc = "the jitter in units of the sample spacing (0 to 1, default 1)"},
 
     // Animation: nsc's --frames, --frame and --clock.
     {.ini = "Initial_Frame",
@@ -1135,15 +1137,39 @@ void MapOptions(const Settings& s, Emitter& emit, Facts& facts) {
     if (const Setting* h = s.Last("Height")) facts.height = *ParseWhole(h->value);
 }
 
+// POV-Ray clips the threshold and the jitter to [0, 1]; nsc's options take only that range.
+std::string Clipped01(const std::string& value) {
+    const double v = *ParseNumber(value);
+    return v < 0 ? "0" : v > 1 ? "1" : value;
+}
+
 void MapAntialias(const Settings& s, Emitter& emit) {
     const Setting* aa = s.Last("Antialias");
     if (!aa || aa->value != "on") return;  // nsc's default is POV-Ray's -A: one sample
-    const Setting* depth = s.Last("Antialias_Depth");
-    const long long n = depth ? *ParseWhole(depth->value) : 3;
-    if (n < 1 || n > 9)
-        throw UsageError{Describe(*depth->key, depth->origin) + " must be between 1 and 9, not " +
-                         depth->value};
-    emit.Option({aa, depth}, "--spp", std::to_string(n * n));
+    const Setting* threshold = s.Last("Antialias_Threshold");
+    emit.Option({aa, threshold}, "--aa", threshold ? Clipped01(threshold->value) : "0.3");
+    if (const Setting* method = s.Last("Sampling_Method")) {
+        const long long m = *ParseWhole(method->value);
+        if (m != 1 && m != 2)
+            throw UsageError{Describe(*method->key, method->origin) +
+                             " must be 1 or 2 (POV-Ray 3.7's methods), not " + method->value};
+        emit.Option({method}, "--aa-method", std::to_string(m));
+    }
+    if (const Setting* depth = s.Last("Antialias_Depth")) {
+        const long long n = *ParseWhole(depth->value);
+        if (n < 1 || n > 9)
+            throw UsageError{Describe(*depth->key, depth->origin) +
+                             " must be between 1 and 9, not " + depth->value};
+        emit.Option({depth}, "--aa-depth", std::to_string(n));
+    }
+    const Setting* jitter = s.Last("Jitter");
+    const Setting* amount = s.Last("Jitter_Amount");
+    if (jitter && jitter->value != "on")
+        emit.Option({jitter}, "--jitter", "0");
+    else if (amount)
+        emit.Option({amount}, "--jitter", Clipped01(amount->value));
+    if (const Setting* gamma = s.Last("Antialias_Gamma"))
+        emit.Option({gamma}, "--aa-gamma", gamma->value);
 }
 
 // Subset_Start_Frame/Subset_End_Frame: a frame number, or below 1 a fraction of the frame

@@ -23,7 +23,8 @@ namespace {
 CommandOptions Render() {
     return {"render",
             {"--include-path", "--define", "--width", "--height", "--frames", "--frame", "--clock",
-             "--output", "--threads", "--spp", "--stats"},
+             "--output", "--threads", "--spp", "--stats", "--aa", "--aa-method", "--aa-depth",
+             "--jitter", "--aa-gamma"},
             {"--quiet", "--help", "--strict"},
             {{"-I", "--include-path"},
              {"-D", "--define"},
@@ -105,28 +106,35 @@ TEST_CASE("Switches match case-insensitively, the longest spelling first", "[pov
     CHECK(ValueOf(t.words, "--width") == "10");
 }
 
-TEST_CASE("Antialias maps onto --spp depth x depth", "[povray_options]") {
-    CHECK(ValueOf(Povray({"s.pov", "+A"}).words, "--spp") == "9");
-    CHECK(ValueOf(Povray({"s.pov", "+A", "+R4"}).words, "--spp") == "16");
-    CHECK(ValueOf(Povray({"s.pov", "Antialias=on", "Antialias_Depth=2"}).words, "--spp") == "4");
-    CHECK_FALSE(HasWord(Povray({"s.pov", "+A", "-A"}).words, "--spp"));
-    // +A0.3 turns antialiasing on and sets the threshold, which nsc does not use: one note.
-    const Translation t = Povray({"s.pov", "+A0.3"});
-    CHECK(ValueOf(t.words, "--spp") == "9");
-    REQUIRE(t.notes.size() == 1);
-    CHECK_THAT(t.notes[0], Contains("INI key 'Antialias_Threshold' (+A0.3, command line)"));
-    CHECK_THAT(t.notes[0], Contains("is ignored: "));
-    // Without antialiasing POV-Ray does not use the threshold either: no note.
+TEST_CASE("Antialias maps onto --aa and its options", "[povray_options]") {
+    CHECK(ValueOf(Povray({"s.pov", "+A"}).words, "--aa") == "0.3");
+    CHECK_FALSE(HasWord(Povray({"s.pov", "+A"}).words, "--spp"));
+    const Translation t = Povray({"s.pov", "+A0.1", "+AM2", "+R4", "+J0.5", "+AG2.2"});
+    CHECK(t.notes.empty());
+    CHECK(ValueOf(t.words, "--aa") == "0.1");
+    CHECK(ValueOf(t.words, "--aa-method") == "2");
+    CHECK(ValueOf(t.words, "--aa-depth") == "4");
+    CHECK(ValueOf(t.words, "--jitter") == "0.5");
+    CHECK(ValueOf(t.words, "--aa-gamma") == "2.2");
+    CHECK(ValueOf(Povray({"s.pov", "Antialias=on", "Antialias_Depth=2"}).words, "--aa-depth") ==
+          "2");
+    CHECK(ValueOf(Povray({"s.pov", "+A", "-J"}).words, "--jitter") == "0");
+    // POV-Ray clips the threshold to [0, 1].
+    CHECK(ValueOf(Povray({"s.pov", "+A1.5"}).words, "--aa") == "1");
+    CHECK_FALSE(HasWord(Povray({"s.pov", "+A", "-A"}).words, "--aa"));
+    // Without antialiasing POV-Ray does not use the threshold either: no note, no option.
     CHECK(Povray({"s.pov", "-A0.3"}).notes.empty());
+    CHECK_FALSE(HasWord(Povray({"s.pov", "-A0.3", "+AM2"}).words, "--aa-method"));
     CHECK_THROWS_AS(Povray({"s.pov", "+A", "+R12"}), UsageError);
+    CHECK_THROWS_AS(Povray({"s.pov", "+A", "+AM3"}), UsageError);
 }
 
 TEST_CASE("Boolean values", "[povray_options]") {
     for (const char* on : {"on", "On", "TRUE", "yes", "1"})
-        CHECK(ValueOf(Povray({"s.pov", std::string("Antialias=") + on}).words, "--spp") == "9");
+        CHECK(ValueOf(Povray({"s.pov", std::string("Antialias=") + on}).words, "--aa") == "0.3");
     for (const char* off : {"off", "false", "No", "0"})
         CHECK_FALSE(
-            HasWord(Povray({"s.pov", "+A", std::string("Antialias=") + off}).words, "--spp"));
+            HasWord(Povray({"s.pov", "+A", std::string("Antialias=") + off}).words, "--aa"));
     CHECK_THROWS_AS(Povray({"s.pov", "Antialias=maybe"}), UsageError);
     CHECK_THROWS_AS(Povray({"s.pov", "Width=wide"}), UsageError);
     CHECK_THROWS_AS(Povray({"s.pov", "Initial_Clock=x"}), UsageError);
@@ -285,7 +293,7 @@ TEST_CASE("nsc's own command line keeps its options and takes INI files", "[povr
     CHECK(ValueOf(t.words, "-W") == "30");
     CHECK(HasWord(t.words, "-DX=1"));
     CHECK_FALSE(HasWord(t.words, "--width"));
-    CHECK_FALSE(HasWord(t.words, "--spp"));
+    CHECK_FALSE(HasWord(t.words, "--aa"));
     CHECK(ValueOf(t.words, "--output") == "s.exr");  // named after the command line's scene
     const CommandOptions r = Render();
     Arguments args(t.words, r.valued, r.flags, r.aliases);
@@ -301,7 +309,7 @@ TEST_CASE("nsc's own command line keeps its options and takes INI files", "[povr
     const Translation c = TranslatePovray({ini}, Check(), CommandLine::kNsc);
     CHECK(HasWord(c.words, (dir.path / "other.pov").string()));
     CHECK(ValueOf(c.words, "--width") == "640");
-    CHECK_THAT(Joined(c.notes), Contains("nsc check does not take --spp"));
+    CHECK_THAT(Joined(c.notes), Contains("nsc check does not take --aa"));
     CHECK_THAT(Joined(c.notes), Contains("nsc check does not take --output"));
 }
 

@@ -5,6 +5,7 @@
 #include <iterator>
 #include <thread>
 
+#include "renderer/cli/antialias_options.h"
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
 #include "renderer/cli/frame_output.h"
@@ -154,6 +155,7 @@ CommandOptions RenderOptions() {
         "render", SceneValuedOptions(), {"--quiet", "--help", "--strict"}, SceneAliases()};
     o.valued.insert(o.valued.end(), {"--output", "--threads", "--spp", "--stats", "--aov",
                                      "--nurbs-method", "--secondary-method"});
+    for (std::string& name : AntialiasOptionNames()) o.valued.push_back(std::move(name));
     return o;
 }
 
@@ -170,6 +172,7 @@ void ReadRequest(const Arguments& args, RenderRequest& req, lang::Options& langO
     req.options.height = args.Int("--height", 1, 16384).value_or(600);
     req.options.threads = args.Int("--threads", 1, 1024).value_or(0);
     req.options.samplesPerPixel = args.Int("--spp", 1, 4096).value_or(1);
+    req.options.antialias = ReadAntialias(args);
     if (auto m = args.Value("--nurbs-method"))
         req.options.cameraMethod = ParseMethod("--nurbs-method", *m);
     if (auto m = args.Value("--secondary-method"))

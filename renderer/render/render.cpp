@@ -29,6 +29,7 @@
 #include "renderer/cameras/focal_blur.h"
 #include "renderer/math/rng.h"
 #include "renderer/parallel/parallel.h"
+#include "renderer/render/antialias.h"
 #include "renderer/render/image_light.h"
 #include "renderer/render/integrator.h"
 #include "renderer/render/resident_memory.h"
@@ -61,6 +62,7 @@ struct RenderPlan {
     int tilesX = 0, tilesY = 0, tileCount = 0;
     int threads = 1;
     int spp = 1;
+    bool antialias = false;  ///< POV-Ray's adaptive anti-aliasing instead of spp
 };
 
 RenderPlan MakePlan(const scene::Description& scene, const Options& options) {
@@ -77,7 +79,8 @@ RenderPlan MakePlan(const scene::Description& scene, const Options& options) {
     // More threads than four per core only add stacks and contention (with --threads 1024,
     // glibc ran out of room for their thread-local data and aborted); the image is the same.
     plan.threads = std::max(1, std::min({threads, 4 * cores, std::max(1, plan.tileCount)}));
-    plan.spp = std::max(1, options.samplesPerPixel);
+    plan.antialias = options.antialias.Enabled();
+    plan.spp = plan.antialias ? 1 : std::max(1, options.samplesPerPixel);
     return plan;
 }
 
@@ -122,7 +125,9 @@ void BuildGeometryAndFrame(const scene::Description& scene, const Options& optio
             if (plan.width > 0 && plan.height > 0)
                 geometry.Build(scene, plan.cameraKind, plan.secondaryKind, plan.width, plan.height,
                                buildCounters, options.methodParameters,
-                               /*deferCameraMap=*/plan.threads > 1);
+                               // Anti-aliasing traces beyond each pixel (its neighbours'
+                               // first samples): no pixel is known to be free of the map.
+                               /*deferCameraMap=*/plan.threads > 1 && !plan.antialias);
         });
 }
 
@@ -199,6 +204,7 @@ struct alignas(64) WorkerResult {
     MethodCounters methods;
     double pixelHitSeconds = 0;  ///< thread CPU time of the pixel-centre hit pass (AOVs, pixelHits)
     std::uint64_t nonFinitePixels = 0;
+    AaCounters antialias;
     std::exception_ptr error;
 };
 
@@ -229,6 +235,10 @@ class TileTracer {
                 for (int x = r.x0; x < r.x1; ++x)
                     if (Mine(job, x, y)) RecordCentreHit(x, y);
             out.pixelHitSeconds += ThreadCpuSeconds() - hitStart;
+        }
+        if (plan_.antialias) {
+            TraceAntialiased(r, out);
+            return;
         }
         for (int y = r.y0; y < r.y1; ++y)
             for (int x = r.x0; x < r.x1; ++x)
@@ -276,7 +286,7 @@ class TileTracer {
     // every value the sample loop reads is a local, not a member that the calls inside it could
     // (for all the compiler knows) change; as a call it cost some 30 instructions a pixel.
     [[gnu::always_inline]] void EvaluatePixel(int x, int y, WorkerResult& out) const {
-        const int spp = plan_.spp, width = plan_.width;
+        const int spp = plan_.spp;
         math::Rng rng(
             math::Rng::Hash(static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y)));
         Rgb sum(0.0);
@@ -303,7 +313,43 @@ class TileTracer {
             sum += r.color;
             alpha += r.alpha;
         }
-        sum /= spp;
+        StorePixel(x, y, sum / double(spp), alpha / spp, out);
+    }
+
+    // A tile with anti-aliasing (the camera map is built before any tile: every job is whole).
+    void TraceAntialiased(const TileRect& r, WorkerResult& out) const {
+        const AaSampleFn sample = [&](double px, double py, int stream) {
+            return CameraSample(px, py, stream, out);
+        };
+        AntialiasedTile tile(options_.antialias, plan_.width, plan_.height, r.x0, r.y0, r.x1, r.y1,
+                             sample, out.antialias);
+        for (int y = r.y0; y < r.y1; ++y)
+            for (int x = r.x0; x < r.x1; ++x) {
+                const AaSample s = tile.Pixel(x, y);
+                StorePixel(x, y, s.color, s.alpha, out);
+            }
+    }
+
+    // One anti-aliasing sample at image position (px, py); with focal blur, the blur's samples
+    // for that position, seeded by its pixel and `stream`.
+    AaSample CameraSample(double px, double py, int stream, WorkerResult& out) const {
+        if (blur_) {
+            const glm::dvec4 c = FocalBlurSample(
+                *blur_, px, py, int(std::floor(px)), int(std::floor(py)), stream,
+                [&](double qx, double qy, const glm::dvec2& lens, glm::dvec4* rgba) {
+                    return TraceCameraSample(qx, qy, &lens, rgba, out);
+                });
+            return {Rgb(c.x, c.y, c.z), c.w};
+        }
+        math::Ray ray;
+        if (!rays_.Ray(px, py, &ray)) return {};
+        const PrimaryResult r = integrator_.TracePrimary(ray, px, py, out.rays);
+        return {r.color, r.alpha};
+    }
+
+    // The pixel's mean colour and alpha, through the image light settings, into the frame.
+    [[gnu::always_inline]] void StorePixel(int x, int y, Rgb sum, double alpha,
+                                           WorkerResult& out) const {
         sum = ImageLight(sum, scene_.settings);
         // An image never holds NaN or infinity: such a pixel (colours or finish values large
         // enough to overflow the shading) is black and counted.
@@ -314,11 +360,11 @@ class TileTracer {
             alpha = 0;
             ++out.nonFinitePixels;
         }
-        float* px4 = &image_.rgba[(static_cast<size_t>(y) * width + x) * 4];
+        float* px4 = &image_.rgba[(static_cast<size_t>(y) * plan_.width + x) * 4];
         px4[0] = static_cast<float>(sum.x);
         px4[1] = static_cast<float>(sum.y);
         px4[2] = static_cast<float>(sum.z);
-        px4[3] = static_cast<float>(alpha / spp);
+        px4[3] = static_cast<float>(alpha);
     }
 
     // One focal-blur ray: false where the camera has none.
@@ -451,6 +497,10 @@ void FillStats(const RenderPlan& plan, const Options& options, const SceneGeomet
         stats.refractionRays += r.rays.refraction;
         for (const auto& [k, v] : r.methods) stats.counters[k] += v;
         nonFinite += r.nonFinitePixels;
+        if (plan.antialias) {
+            stats.counters["aa.supersampled_pixels"] += r.antialias.supersampledPixels;
+            stats.counters["aa.samples"] += r.antialias.samples;
+        }
         hitSeconds += r.pixelHitSeconds;
     }
     for (const auto& [k, v] : buildCounters) stats.counters[k] += v;

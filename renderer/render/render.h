@@ -18,6 +18,7 @@
 
 #include "renderer/methods/newton_trace.h"
 #include "renderer/methods/nurbs_method.h"
+#include "renderer/render/antialias.h"
 #include "renderer/scene/description.h"
 
 namespace nsc::render {
@@ -39,6 +40,9 @@ struct Options {
     int width = 800, height = 600;
     int threads = 0;          ///< 0: all hardware threads
     int samplesPerPixel = 1;  ///< stratified, deterministic
+    /// POV-Ray's adaptive anti-aliasing (renderer/render/antialias.h); when enabled it takes
+    /// the place of samplesPerPixel.
+    AntialiasOptions antialias;
     /// Override the scene's settings when not Default.
     scene::NurbsMethod cameraMethod = scene::NurbsMethod::Default;
     scene::NurbsMethod secondaryMethod = scene::NurbsMethod::Default;
