@@ -24,6 +24,7 @@ const std::vector<Command>& AllCommands() {
     static const std::vector<Command> commands = {
         {"render",
          "render SCENE -o OUT [--width N] [--height N] [--threads N] [--spp N] [--quiet]\n"
+         "              [--aa THRESHOLD [--aa-method 1|2] [--aa-depth N] [--jitter S]]\n"
          "              [--stats FILE.json] [--aov FILE.exr] [--nurbs-method M]\n"
          "              [--secondary-method M] [-I DIR] [-D NAME=VALUE]\n"
          "              [--frames FIRST:LAST] [--frame N[:M]] [--clock START:END]",

@@ -169,7 +169,7 @@ check "povray output beside the scene" expect_code 0 "$nsc" "+I$tmp/pov/scenes/s
 check "povray default output" test -f "$tmp/pov/scenes/simple.exr"
 check "povray ignored key" expect_code 0 "$nsc" "+I$here/simple.nsc" "+O$tmp/pov/p.png" +W8 +H8 +P +A0.3
 check "povray ignored key: one note" grep -q "^nsc: note: INI key 'Pause_When_Done' (+P, command line) is ignored: " "$tmp/err"
-check "povray threshold note" grep -q "^nsc: note: INI key 'Antialias_Threshold' (+A0.3, command line) is ignored" "$tmp/err"
+check "povray threshold used: no note" bash -c "! grep -q 'Antialias_Threshold' '$tmp/err'"
 check "povray unknown switch" expect_code 2 "$nsc" "+I$here/simple.nsc" "+O$tmp/pov/u.png" +Zap
 check "povray unknown switch named" grep -q "unknown POV-Ray switch '+Zap'" "$tmp/err"
 check "povray usage shown" grep -q "^usage: nsc +ISCENE" "$tmp/err"

@@ -11,5 +11,15 @@ for scene in "$root"/examples/*.nsc; do
     "$nsc" render "$scene" -o "$tmp/$name-2.exr" --threads 2 --width 96 --height 72 --spp 2 --quiet || { echo "FAIL: $name with 2 threads"; failures=$((failures+1)); continue; }
     if cmp -s "$tmp/$name-1.exr" "$tmp/$name-2.exr"; then passes=$((passes+1)); else echo "FAIL: $name differs between 1 and 2 threads"; failures=$((failures+1)); fi
 done
+# Anti-aliasing traces beyond each tile and jitters by position: the same for 1 and 2 threads,
+# through the seed map (the examples' NURBS) too.
+for scene in "$root"/examples/teapot.nsc "$root"/examples/duck.nsc; do
+    name=$(basename "$scene" .nsc)
+    for m in 1 2; do
+        "$nsc" render "$scene" -o "$tmp/$name-aa$m-1.exr" --threads 1 --width 96 --height 72 --aa 0.3 --aa-method $m --quiet || { echo "FAIL: $name --aa-method $m with 1 thread"; failures=$((failures+1)); continue; }
+        "$nsc" render "$scene" -o "$tmp/$name-aa$m-2.exr" --threads 2 --width 96 --height 72 --aa 0.3 --aa-method $m --quiet || { echo "FAIL: $name --aa-method $m with 2 threads"; failures=$((failures+1)); continue; }
+        if cmp -s "$tmp/$name-aa$m-1.exr" "$tmp/$name-aa$m-2.exr"; then passes=$((passes+1)); else echo "FAIL: $name --aa-method $m differs between 1 and 2 threads"; failures=$((failures+1)); fi
+    done
+done
 echo "$passes passed, $failures failed"
 [[ $failures -eq 0 && $passes -gt 0 ]]

@@ -4,7 +4,7 @@
 
   render_corpus.py --nsc NSC [--povray povray] [--examples DIR] [--include DIR]
                    [--width 160 --height 120] [--jobs N] [--timeout S] [--report FILE]
-                   [--only SUBSTRING] [--keep DIR]
+                   [--only SUBSTRING] [--keep DIR] [--antialias [LIST]]
 
 Both programs see the scene as a user would run it from its folder: its `.ini` of the same
 name when there is one (for the frame settings; POV-Ray reads it, nsc gets its first frame
@@ -14,6 +14,12 @@ within 4/255. A scene matches when 99 % of its pixels do. The report (between th
 both programs rendered, their mean fraction of matching pixels and the scenes that match,
 and per scene the figures and, for a scene nsc does not draw, why (its first error, or the
 first of its warnings about what it ignores).
+
+With --antialias, only the scenes listed in LIST (tests/corpus/antialias_scenes.txt by
+default; one path below the examples a line) are rendered, both programs with POV-Ray's
+anti-aliasing switches `+A0.3` (method 1, depth 3, jitter on), and the report goes between the
+<!-- corpus:antialias begin/end --> markers. POV-Ray's jitter is not nsc's, so beside the
+fraction of matching pixels the report gives the mean channel difference.
 
 This takes tens of minutes (POV-Ray's radiosity and media scenes are slow), so it is a make
 target (`make corpus-render`), not part of `make test`. Exit 77 without povray or the examples.
@@ -37,6 +43,8 @@ DEFAULT_EXAMPLES = "/usr/share/doc/povray/examples"
 DEFAULT_INCLUDE = "/usr/share/povray-3.7/include"
 TOLERANCE = 4  # of 255, per channel
 MATCH = 0.99   # of the pixels, for a scene to match
+ANTIALIAS = ["+A0.3"]  # POV-Ray's switches for the anti-aliasing scenes, given to both
+ANTIALIAS_LIST = os.path.join(os.path.dirname(os.path.abspath(__file__)), "antialias_scenes.txt")
 
 
 def read_png(path):
@@ -97,6 +105,62 @@ def matching_fraction(a, b):
     return good / float(wa * ha)
 
 
+def mean_difference(a, b, block=1):
+    """The mean absolute channel difference of the images' block x block means, in 1/255 (255
+    for images of different sizes). With blocks of 4 the noise of two jitters averages out
+    where a pixel-by-pixel figure keeps it."""
+    (wa, ha, ra), (wb, hb, rb) = a, b
+    if (wa, ha) != (wb, hb):
+        return 255.0
+    total = count = 0
+    for y0 in range(0, ha - block + 1, block):
+        for x0 in range(0, wa - block + 1, block):
+            sa = sb = None
+            for y in range(y0, y0 + block):
+                for p, q in zip(ra[y][x0:x0 + block], rb[y][x0:x0 + block]):
+                    sa = list(p) if sa is None else [u + v for u, v in zip(sa, p)]
+                    sb = list(q) if sb is None else [u + v for u, v in zip(sb, q)]
+            total += sum(abs(u - v) for u, v in zip(sa, sb)) / float(block * block)
+            count += len(sa)
+    return total / float(max(1, count))
+
+
+def write_antialias_report(path, results, a):
+    both = [r for r in results if r["fraction"] is not None]
+    out = ["## POV-Ray's example scenes with anti-aliasing\n",
+           "`tests/corpus/render_corpus.py --antialias` renders the scenes of "
+           "tests/corpus/antialias_scenes.txt at %dx%d with `%s` in both programs (method 1, "
+           "depth 3, jitter on: docs/antialiasing.md). POV-Ray's jitter is not nsc's, so the "
+           "pixels of supersampled edges differ by noise: the mean channel difference says how "
+           "much, and that of the images' 4x4 block means (where the noise averages out) "
+           "whether the two agree on average. **%d of %d scenes within 2/255 on the block "
+           "means; %d of them also match %d %% of their pixels within %d/255.**\n"
+           % (a.width, a.height, " ".join(a.extra), sum(r["block_mean"] <= 2 for r in both),
+              len(results), sum(r["block_mean"] <= 2 and r["fraction"] >= MATCH for r in both),
+              MATCH * 100, TOLERANCE),
+           "| scene | matching pixels | mean difference | of 4x4 means | povray CPU s | "
+           "nsc CPU s |",
+           "|---|---|---|---|---|---|"]
+    for r in sorted(results, key=lambda r: r["scene"]):
+        if r["fraction"] is None:
+            out.append("| `%s` | %s | - | - | - | - |" % (r["scene"], "povray failed" if not
+                                                     r["pov_ok"] else "nsc failed: " + r["why"]))
+            continue
+        out.append("| `%s` | %.1f %% | %.2f/255 | %.2f/255 | %s | %s |"
+                   % (r["scene"], 100 * r["fraction"], r["mean"], r["block_mean"],
+                      seconds(r.get("pov_cpu")), seconds(r.get("nsc_cpu"))))
+    section = "\n".join(out) + "\n"
+    begin, end = "<!-- corpus:antialias begin -->\n", "<!-- corpus:antialias end -->\n"
+    text = open(path).read() if os.path.exists(path) else ""
+    if begin in text and end in text:
+        text = text[:text.index(begin) + len(begin)] + section + text[text.index(end):]
+    else:
+        text = text + "\n" + begin + section + end
+    with open(path, "w") as f:
+        f.write(text)
+    print("wrote %s" % path)
+
+
 def ini_frame(ini):
     """The first frame an INI file asks for (Initial_Frame / +KFI / Subset_Start_Frame)."""
     first = None
@@ -144,7 +208,7 @@ def render_one(a, examples, scene, nsc_examples):
         pov_png, nsc_png = os.path.join(work, "povray.png"), os.path.join(work, "nsc.png")
         pov = [a.povray] + ([ini] if os.path.exists(ini) else []) + [
             "+I" + scene, "+O" + pov_png, "+L" + folder, "+L" + a.include, "+W%d" % a.width,
-            "+H%d" % a.height, "-A", "+FN8", "-D", "-V", "-GR", "-GS", "+WT1"]
+            "+H%d" % a.height, "-A", "+FN8", "-D", "-V", "-GR", "-GS", "+WT1"] + a.extra
         if frame is not None:  # one frame of an animation
             pov += ["+SF%d" % frame, "+EF%d" % frame]
         code, text, pov_s, pov_cpu = run(pov, folder, a.timeout)
@@ -156,7 +220,8 @@ def render_one(a, examples, scene, nsc_examples):
             pov_png = os.path.join(work, sorted(written)[0])
         nsc = [a.nsc, "render", nsc_scene] + ([nsc_ini] if os.path.exists(nsc_ini) else []) + [
             "-o", nsc_png, "-I", nsc_folder, "-I", a.include, "--width", str(a.width),
-            "--height", str(a.height), "--spp", "1", "--threads", "1", "--quiet"]
+            "--height", str(a.height), "--threads", "1", "--quiet"]
+        nsc += a.extra if a.extra else ["--spp", "1"]
         if frame is not None:  # one frame of an animation, as POV-Ray's +SF +EF above
             nsc += ["--frame", str(frame)]
         code, text, nsc_s, nsc_cpu = run(nsc, work, a.timeout)
@@ -171,10 +236,12 @@ def render_one(a, examples, scene, nsc_examples):
                    (text.strip().splitlines() or [""])[-1] if not nsc_ok else
                    warnings[0] if warnings else "")
         nsc_why = re.sub(r"^.*?: (error|warning): ", "", nsc_why)[:110]
-        fraction = None
+        fraction = mean = block_mean = None
         if pov_ok and nsc_ok:
             try:
                 fraction = matching_fraction(read_png(pov_png), read_png(nsc_png))
+                mean = mean_difference(read_png(pov_png), read_png(nsc_png))
+                block_mean = mean_difference(read_png(pov_png), read_png(nsc_png), 4)
             except (ValueError, KeyError, zlib.error) as e:
                 nsc_why = "image not compared: %s" % e
         if a.keep and pov_ok and nsc_ok:
@@ -182,7 +249,8 @@ def render_one(a, examples, scene, nsc_examples):
             shutil.copyfile(pov_png, os.path.join(a.keep, stem + ".povray.png"))
             shutil.copyfile(nsc_png, os.path.join(a.keep, stem + ".nsc.png"))
     return dict(scene=os.path.relpath(scene, examples), pov_ok=pov_ok, pov_why=pov_why,
-                nsc_ok=nsc_ok, why=nsc_why, fraction=fraction, warnings=len(warnings),
+                nsc_ok=nsc_ok, why=nsc_why, fraction=fraction, mean=mean,
+                block_mean=block_mean, warnings=len(warnings),
                 pov_s=pov_s, nsc_s=nsc_s, pov_cpu=pov_cpu, nsc_cpu=nsc_cpu)
 
 
@@ -274,10 +342,21 @@ def main():
     ap.add_argument("--results", help="JSON of every scene's figures: written after a run, "
                     "or with --report-only read to rewrite the report without rendering")
     ap.add_argument("--report-only", action="store_true")
+    ap.add_argument("--antialias", nargs="?", const=ANTIALIAS_LIST, metavar="LIST",
+                    help="render only LIST's scenes, with %s" % " ".join(ANTIALIAS))
+    ap.add_argument("--switches", default=" ".join(ANTIALIAS),
+                    help="with --antialias, the switches both programs get instead of %s (for "
+                    "example '+A0.3 -J', without jitter, which can match pixel for pixel)"
+                    % " ".join(ANTIALIAS))
     a = ap.parse_args()
+    a.extra = a.switches.split() if a.antialias else []
+    listed = None
+    if a.antialias:
+        listed = set(l.split("#")[0].strip() for l in open(a.antialias)) - {""}
+    report = write_antialias_report if a.antialias else write_report
     if a.report_only:
         results = json.load(open(a.results))
-        write_report(a.report, results, a)
+        report(a.report, results, a)
         return 0
     if not a.povray or not os.path.isdir(a.examples):
         print("SKIPPED: POV-Ray 3.7 or its examples are not installed (Debian: povray, "
@@ -293,12 +372,16 @@ def main():
         shutil.copytree(a.examples, examples, symlinks=True)
         shutil.copytree(a.examples, nsc_examples, symlinks=True)
         scenes = sorted(os.path.join(d, f) for d, _, files in os.walk(examples)
-                        for f in files if f.endswith(".pov") and a.only in os.path.join(d, f))
+                        for f in files if f.endswith(".pov") and a.only in os.path.join(d, f)
+                        and (listed is None or
+                             os.path.relpath(os.path.join(d, f), examples) in listed))
         with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
             results = list(pool.map(lambda s: render_one(a, examples, s, nsc_examples), scenes))
     for r in results:
         f = "%.1f%%" % (100 * r["fraction"]) if r["fraction"] is not None else "-"
-        print("%-60s %7s %s" % (r["scene"], f, r["why"][:60]))
+        m = (" mean %.2f/255, of 4x4 means %.2f/255" % (r["mean"], r["block_mean"])
+             if a.antialias and r.get("mean") is not None else "")
+        print("%-60s %7s%s %s" % (r["scene"], f, m, r["why"][:60]))
     both = [r for r in results if r["fraction"] is not None]
     print("corpus: %d of %d scenes rendered by both, %d match"
           % (len(both), len(results), sum(r["fraction"] >= MATCH for r in both)))
@@ -306,7 +389,7 @@ def main():
         with open(a.results, "w") as f:
             json.dump(results, f, indent=1)
     if a.report:
-        write_report(a.report, results, a)
+        report(a.report, results, a)
     return 0
 
 
