@@ -13,12 +13,18 @@ namespace {
 // Salts that keep method 1's and method 2's jitter apart from each other and from --spp's.
 constexpr std::uint64_t kJitterSaltM1 = 0xA11A5ED1ULL, kJitterSaltM2 = 0xA11A5ED2ULL;
 
-// POV-Ray encodes colours with the anti-aliasing gamma before it compares them, so a
-// difference in the shadows weighs as much as one in the highlights. Negative channels
-// (a negative light) count as black.
-double Encode(double v, double gamma) {
-    if (gamma <= 0 || gamma == 1) return v;
-    return v > 0 ? std::pow(v, 1.0 / gamma) : 0.0;
+// POV-Ray decodes colours from the working gamma and encodes them with the anti-aliasing gamma
+// before it compares them, so a difference in the shadows weighs as much as one in the
+// highlights. Negative channels (a negative light) count as black.
+double Encode(double v, double exponent) {
+    if (exponent == 1) return v;
+    return v > 0 ? std::pow(v, exponent) : 0.0;
+}
+
+// The exponent of Encode for the options.
+double EncodingExponent(const AntialiasOptions& o) {
+    const double working = o.workingGamma > 0 && std::isfinite(o.workingGamma) ? o.workingGamma : 1;
+    return o.gamma > 0 ? working / o.gamma : working;
 }
 
 // The jitter of the sample at unjittered image position (x, y): each coordinate in
@@ -87,7 +93,7 @@ class AaLattice {
     AaSample Square(double x, double y, double d, int i, int j, int step, int level) {
         const AaSample &a = At(i, j), &b = At(i + step, j), &c = At(i, j + step),
                        &e = At(i + step, j + step);
-        const double t = o_.threshold, g = o_.gamma;
+        const double t = o_.threshold, g = EncodingExponent(o_);
         const bool differ =
             level > 0 && (AaColourDistance(a, b, g) >= t || AaColourDistance(a, c, g) >= t ||
                           AaColourDistance(a, e, g) >= t || AaColourDistance(b, c, g) >= t ||
@@ -120,10 +126,10 @@ class AaLattice {
     AaCounters& counters_;
 };
 
-double AaColourDistance(const AaSample& a, const AaSample& b, double gamma) {
-    return std::abs(Encode(a.color.x, gamma) - Encode(b.color.x, gamma)) +
-           std::abs(Encode(a.color.y, gamma) - Encode(b.color.y, gamma)) +
-           std::abs(Encode(a.color.z, gamma) - Encode(b.color.z, gamma)) +
+double AaColourDistance(const AaSample& a, const AaSample& b, double exponent) {
+    return std::abs(Encode(a.color.x, exponent) - Encode(b.color.x, exponent)) +
+           std::abs(Encode(a.color.y, exponent) - Encode(b.color.y, exponent)) +
+           std::abs(Encode(a.color.z, exponent) - Encode(b.color.z, exponent)) +
            std::abs(a.alpha - b.alpha);  // transmittance is 1 - alpha
 }
 
@@ -138,36 +144,25 @@ AntialiasedTile::AntialiasedTile(const AntialiasOptions& options, int width, int
       x1_(x1),
       y1_(y1),
       stride_(x1 - x0 + 2),
-      first_(std::size_t(x1 - x0 + 2) * std::size_t(y1 - y0 + 2)),
       sample_(sample),
       counters_(counters) {
     auto at = [&](int x, int y) -> AaSample& {
         return first_[std::size_t(y - (y0_ - 1)) * stride_ + (x - (x0_ - 1))];
     };
     if (options.method == 2) {
+        first_.resize(std::size_t(x1 - x0 + 2) * std::size_t(y1 - y0 + 2));
         // The corners of every pixel: (x, y) is pixel (x, y)'s upper-left corner.
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x) at(x, y) = sample(x, y, 0);
         counters.samples += std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1);
         return;
     }
-    // The centres of the rectangle and of the neighbours the decisions compare with: left and
-    // above always (POV-Ray traces the row above the image and the column left of it), right
-    // and below only inside the image.
-    std::uint64_t traced = 0;
-    auto centre = [&](int x, int y) {
-        at(x, y) = sample(x + 0.5, y + 0.5, 0);
-        ++traced;
-    };
-    for (int x = x0; x < x1; ++x) centre(x, y0 - 1);
-    for (int y = y0; y < y1; ++y) {
-        centre(x0 - 1, y);
-        for (int x = x0; x < x1; ++x) centre(x, y);
-        if (x1 < width) centre(x1, y);
-    }
-    if (y1 < height)
-        for (int x = x0; x < x1; ++x) centre(x, y1);
-    counters.samples += traced;
+    // Method 1: every POV-Ray block the rectangle meets, walked as POV-Ray walks it.
+    pixels_.assign(std::size_t(x1 - x0) * std::size_t(y1 - y0), AaSample{});
+    const int k = kBlockSize;
+    for (int by = y0 / k * k; by < y1; by += k)
+        for (int bx = x0 / k * k; bx < x1; bx += k)
+            Method1Block(bx, by, std::min(width, bx + k), std::min(height, by + k));
 }
 
 AntialiasedTile::~AntialiasedTile() = default;
@@ -177,23 +172,17 @@ const AaSample& AntialiasedTile::First(int x, int y) const {
 }
 
 AaSample AntialiasedTile::Pixel(int x, int y) {
-    return options_.method == 2 ? Method2(x, y) : Method1(x, y);
+    if (options_.method == 2) return Method2(x, y);
+    return pixels_[std::size_t(y - y0_) * (x1_ - x0_) + (x - x0_)];
 }
 
-AaSample AntialiasedTile::Method1(int x, int y) {
-    const AaSample& c = First(x, y);
-    const double t = options_.threshold, g = options_.gamma;
-    const bool differ = AaColourDistance(c, First(x - 1, y), g) >= t ||
-                        AaColourDistance(c, First(x, y - 1), g) >= t ||
-                        (x + 1 < width_ && AaColourDistance(c, First(x + 1, y), g) >= t) ||
-                        (y + 1 < height_ && AaColourDistance(c, First(x, y + 1), g) >= t);
-    if (!differ) return c;
+// A pixel's supersampled colour: its first sample `first` and a depth x depth grid of cells over
+// the pixel, one sample in each, jittered within its cell (N² + 1 samples, as in POV-Ray).
+AaSample AntialiasedTile::Supersample(int x, int y, const AaSample& first) {
     ++counters_.supersampledPixels;
-    // A depth x depth grid of cells over the pixel, one sample in each, jittered within its
-    // cell; the centre sample counts too, as in POV-Ray.
     const int n = std::max(1, options_.depth);
     const double step = 1.0 / n, jitterScale = options_.jitter / n;
-    AaSample sum = c;
+    AaSample sum = first;
     int stream = 1;
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
@@ -209,6 +198,41 @@ AaSample AntialiasedTile::Method1(int x, int y) {
     counters_.samples += std::uint64_t(n) * n;
     const double count = double(n) * n + 1;
     return {sum.color / count, sum.alpha / count};
+}
+
+// POV-Ray's walk of one render block [bx0, bx1) x [by0, by1), in raster order. The row above
+// and the column left of the block are traced (first samples only) and count as done. Each
+// pixel's first sample is compared with the colours its left and upper neighbours have by then
+// (supersampled, where they were): where one differs, that neighbour (unless done) and the
+// pixel are supersampled. Every input is a function of image coordinates and the block grid
+// is fixed to the image, so the outcome does not depend on nsc's tiles or threads.
+void AntialiasedTile::Method1Block(int bx0, int by0, int bx1, int by1) {
+    const int stride = bx1 - bx0 + 1;
+    std::vector<AaSample> colour(std::size_t(stride) * (by1 - by0 + 1));
+    std::vector<std::uint8_t> done(colour.size(), 0);
+    auto at = [&](int x, int y) { return std::size_t(y - (by0 - 1)) * stride + (x - (bx0 - 1)); };
+    auto first = [&](int x, int y) {
+        ++counters_.samples;
+        return sample_(x + 0.5, y + 0.5, 0);
+    };
+    for (int x = bx0; x < bx1; ++x)
+        colour[at(x, by0 - 1)] = first(x, by0 - 1), done[at(x, by0 - 1)] = 1;
+    const double t = options_.threshold, g = EncodingExponent(options_);
+    for (int y = by0; y < by1; ++y) {
+        colour[at(bx0 - 1, y)] = first(bx0 - 1, y), done[at(bx0 - 1, y)] = 1;
+        for (int x = bx0; x < bx1; ++x) {
+            const std::size_t p = at(x, y), l = at(x - 1, y), u = at(x, y - 1);
+            colour[p] = first(x, y);
+            const bool left = AaColourDistance(colour[l], colour[p], g) >= t;
+            const bool up = AaColourDistance(colour[u], colour[p], g) >= t;
+            if (left && !done[l]) colour[l] = Supersample(x - 1, y, colour[l]), done[l] = 1;
+            if (up && !done[u]) colour[u] = Supersample(x, y - 1, colour[u]), done[u] = 1;
+            if (left || up) colour[p] = Supersample(x, y, colour[p]), done[p] = 1;
+        }
+    }
+    for (int y = std::max(by0, y0_); y < std::min(by1, y1_); ++y)
+        for (int x = std::max(bx0, x0_); x < std::min(bx1, x1_); ++x)
+            pixels_[std::size_t(y - y0_) * (x1_ - x0_) + (x - x0_)] = colour[at(x, y)];
 }
 
 AaSample AntialiasedTile::Method2(int x, int y) {

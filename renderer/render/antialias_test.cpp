@@ -45,10 +45,10 @@ TEST_CASE("Anti-aliasing colour distance: gamma-encoded RGB plus transmittance",
     a.color = Rgb(1, 0, 0);
     b.color = Rgb(0, 0.25, 0);
     b.alpha = 1;
-    // 1 + 0.25^(1/2.5) + 0 + |0 - 1|
-    REQUIRE(AaColourDistance(a, b, 2.5) == Approx(2.0 + std::pow(0.25, 0.4)));
+    // 1 + 0.25^(1/2.5) + 0 + |0 - 1|: exponent 1/2.5, assumed_gamma 1 and Antialias_Gamma 2.5
+    REQUIRE(AaColourDistance(a, b, 1 / 2.5) == Approx(2.0 + std::pow(0.25, 0.4)));
     REQUIRE(AaColourDistance(a, b, 1.0) == Approx(2.25));
-    REQUIRE(AaColourDistance(a, a, 2.5) == 0.0);
+    REQUIRE(AaColourDistance(a, a, 1 / 2.5) == 0.0);
 }
 
 TEST_CASE("Method 1 supersamples the pixels at an edge, not the flat ones", "[render][antialias]") {
@@ -58,8 +58,10 @@ TEST_CASE("Method 1 supersamples the pixels at an edge, not the flat ones", "[re
     o.jitter = 0;
     AaCounters counters;
     const auto image = RenderTiles(o, 10, 4, 16, 16, EdgeAt(5.3), &counters);
-    // Pixel 5's centre (5.5) is black, pixel 4's (4.5) white: both are supersampled.
-    REQUIRE(counters.supersampledPixels == 2 * 4);
+    // Pixel 5's centre (5.5) is black, pixel 4's (4.5) white: both are supersampled. Pixel 6
+    // is too: as in POV-Ray, its first sample (black) is compared with pixel 5's colour by
+    // then, supersampled to 0.3. Pixel 7 meets pixel 6's, black again.
+    REQUIRE(counters.supersampledPixels == 3 * 4);
     for (int y = 0; y < 4; ++y) {
         for (int x = 0; x < 10; ++x) {
             const double v = image[std::size_t(y) * 10 + x].color.x;
@@ -78,6 +80,26 @@ TEST_CASE("Method 1 supersamples the pixels at an edge, not the flat ones", "[re
     REQUIRE(flat.supersampledPixels == 0);
     // 40 centres, the row above (10) and the column left (4).
     REQUIRE(flat.samples == 40 + 10 + 4);
+}
+
+TEST_CASE("Method 1 decides per 32-pixel block, as POV-Ray does", "[render][antialias]") {
+    AntialiasOptions o;
+    o.method = 1;
+    o.jitter = 0;
+    // An edge at x = 32.3, just inside POV-Ray's second block: pixel 32 (centre black) differs
+    // from its left neighbour (white, traced again as the second block's ring) and is
+    // supersampled to 0.3, and so pixel 33 is too; pixel 31 is not, since a block never
+    // supersamples another block's pixels.
+    AaCounters counters;
+    const auto image = RenderTiles(o, 40, 1, 40, 1, EdgeAt(32.3), &counters);
+    REQUIRE(counters.supersampledPixels == 2);
+    REQUIRE(image[31].color.x == 1.0);
+    REQUIRE(image[32].color.x == Approx(0.3));
+    REQUIRE(image[33].color.x == 0.0);
+    // The same edge inside a block (21.3): pixels 20, 21 and 22.
+    AaCounters inside;
+    RenderTiles(o, 40, 1, 40, 1, EdgeAt(21.3), &inside);
+    REQUIRE(inside.supersampledPixels == 3);
 }
 
 TEST_CASE("Method 1: below the threshold nothing is supersampled", "[render][antialias]") {

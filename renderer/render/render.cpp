@@ -59,6 +59,7 @@ double ThreadCpuSeconds() {
 struct RenderPlan {
     int width = 0, height = 0;
     scene::NurbsMethod cameraKind{}, secondaryKind{};
+    int tileSize = kTileSize;
     int tilesX = 0, tilesY = 0, tileCount = 0;
     int threads = 1;
     int spp = 1;
@@ -71,8 +72,10 @@ RenderPlan MakePlan(const scene::Description& scene, const Options& options) {
     plan.height = std::max(0, options.height);
     plan.cameraKind = ChooseMethod(options.cameraMethod, scene.settings.nurbsMethod);
     plan.secondaryKind = ChooseMethod(options.secondaryMethod, scene.settings.secondaryMethod);
-    plan.tilesX = (plan.width + kTileSize - 1) / kTileSize;
-    plan.tilesY = (plan.height + kTileSize - 1) / kTileSize;
+    // Anti-aliasing's method 1 decides per POV-Ray block: a tile per block walks each once.
+    if (options.antialias.method == 1) plan.tileSize = AntialiasedTile::kBlockSize;
+    plan.tilesX = (plan.width + plan.tileSize - 1) / plan.tileSize;
+    plan.tilesY = (plan.height + plan.tileSize - 1) / plan.tileSize;
     plan.tileCount = plan.tilesX * plan.tilesY;
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const int threads = options.threads > 0 ? options.threads : cores;
@@ -159,8 +162,9 @@ struct TileRect {
 };
 
 TileRect RectOf(const RenderPlan& plan, int tile) {
-    const int x0 = (tile % plan.tilesX) * kTileSize, y0 = (tile / plan.tilesX) * kTileSize;
-    return {x0, y0, std::min(plan.width, x0 + kTileSize), std::min(plan.height, y0 + kTileSize)};
+    const int x0 = (tile % plan.tilesX) * plan.tileSize, y0 = (tile / plan.tilesX) * plan.tileSize;
+    return {x0, y0, std::min(plan.width, x0 + plan.tileSize),
+            std::min(plan.height, y0 + plan.tileSize)};
 }
 
 // The tiles outside every camera NURBS' screen coverage first (they need no seed map), then
@@ -221,6 +225,10 @@ class TileTracer {
           integrator_(geometry, scene),
           rays_(scene.camera, plan.width, plan.height) {
         if (rays_.FocalBlur()) blur_.emplace(scene.camera);
+        // POV-Ray compares colours decoded from the scene's working gamma.
+        antialias_ = options.antialias;
+        const scene::Settings& set = scene.settings;
+        antialias_.workingGamma = set.legacyGamma ? 1.0 : set.assumedGamma;
         if (options.wantAovs)
             for (int i = 0; i < kAovCount; ++i) aov_[i] = image.aovs[i].second.data();
     }
@@ -321,8 +329,8 @@ class TileTracer {
         const AaSampleFn sample = [&](double px, double py, int stream) {
             return CameraSample(px, py, stream, out);
         };
-        AntialiasedTile tile(options_.antialias, plan_.width, plan_.height, r.x0, r.y0, r.x1, r.y1,
-                             sample, out.antialias);
+        AntialiasedTile tile(antialias_, plan_.width, plan_.height, r.x0, r.y0, r.x1, r.y1, sample,
+                             out.antialias);
         for (int y = r.y0; y < r.y1; ++y)
             for (int x = r.x0; x < r.x1; ++x) {
                 const AaSample s = tile.Pixel(x, y);
@@ -385,6 +393,7 @@ class TileTracer {
     Integrator integrator_;
     CameraRays rays_;
     std::optional<FocalBlurPattern> blur_;  ///< with focal blur
+    AntialiasOptions antialias_;            ///< the options', in the scene's working gamma
     float* aov_[kAovCount] = {};
 };
 
