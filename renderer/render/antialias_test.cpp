@@ -152,7 +152,7 @@ TEST_CASE("Anti-aliased pixels are the same for any split into tiles", "[render]
     // A diagonal edge with jitter, so supersampled pixels and jittered samples both count.
     const AaSampleFn fn = [](double x, double y, int) {
         AaSample s;
-        s.color = Rgb(x + 0.6 * y < 9.1 ? 0.9 : 0.1, std::fmod(x * 0.37, 1.0), 0.2);
+        s.color = Rgb(x + 0.6 * y < 29.1 ? 0.9 : 0.1, std::fmod(x * 0.37, 1.0), 0.2);
         s.alpha = 1;
         return s;
     };
@@ -160,9 +160,10 @@ TEST_CASE("Anti-aliased pixels are the same for any split into tiles", "[render]
         AntialiasOptions o;
         o.method = method;
         o.jitter = 1;
-        const auto whole = RenderTiles(o, 17, 11, 17, 11, fn);
-        for (auto [tw, th] : {std::pair{1, 1}, {4, 3}, {16, 16}, {5, 11}}) {
-            const auto tiled = RenderTiles(o, 17, 11, tw, th, fn);
+        // 70 x 40: three blocks of method 1 across, two down; tiles that cut them.
+        const auto whole = RenderTiles(o, 70, 40, 70, 40, fn);
+        for (auto [tw, th] : {std::pair{1, 1}, {4, 3}, {16, 16}, {32, 32}, {7, 40}}) {
+            const auto tiled = RenderTiles(o, 70, 40, tw, th, fn);
             for (std::size_t i = 0; i < whole.size(); ++i) {
                 REQUIRE(tiled[i].color == whole[i].color);
                 REQUIRE(tiled[i].alpha == whole[i].alpha);
