@@ -142,7 +142,7 @@ constexpr PovrayKey kKeys[] = {
      .value = V::kInt,
      .use = U::kRule,
      .nsc = "`--aa-method`",
-     .doc = "1: adaptive, non-recursive; 2: recursive, corners shared (default 1)"},
+     .doc = "1: adaptive, non-recursive; 2: recursive, corners shared; 0: one sample (default 1)"},
     {.ini = "Jitter",
      .flags = "J",
      .value = V::kBool,
@@ -1146,13 +1146,16 @@ std::string Clipped01(const std::string& value) {
 void MapAntialias(const Settings& s, Emitter& emit) {
     const Setting* aa = s.Last("Antialias");
     if (!aa || aa->value != "on") return;  // nsc's default is POV-Ray's -A: one sample
+    const Setting* method = s.Last("Sampling_Method");
+    // POV-Ray's method 0 traces one sample a pixel, as without Antialias.
+    if (method && ParseWhole(method->value) == 0) return;
     const Setting* threshold = s.Last("Antialias_Threshold");
     emit.Option({aa, threshold}, "--aa", threshold ? Clipped01(threshold->value) : "0.3");
-    if (const Setting* method = s.Last("Sampling_Method")) {
+    if (method) {
         const long long m = *ParseWhole(method->value);
         if (m != 1 && m != 2)
             throw UsageError{Describe(*method->key, method->origin) +
-                             " must be 1 or 2 (POV-Ray 3.7's methods), not " + method->value};
+                             " must be 0, 1 or 2 (POV-Ray 3.7's methods), not " + method->value};
         emit.Option({method}, "--aa-method", std::to_string(m));
     }
     if (const Setting* depth = s.Last("Antialias_Depth")) {

@@ -127,6 +127,8 @@ TEST_CASE("Antialias maps onto --aa and its options", "[povray_options]") {
     CHECK_FALSE(HasWord(Povray({"s.pov", "-A0.3", "+AM2"}).words, "--aa-method"));
     CHECK_THROWS_AS(Povray({"s.pov", "+A", "+R12"}), UsageError);
     CHECK_THROWS_AS(Povray({"s.pov", "+A", "+AM3"}), UsageError);
+    // Method 0 is one sample a pixel, as without antialiasing.
+    CHECK_FALSE(HasWord(Povray({"s.pov", "+A", "+AM0"}).words, "--aa"));
 }
 
 TEST_CASE("Boolean values", "[povray_options]") {
