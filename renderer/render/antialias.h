@@ -19,7 +19,8 @@
 // are traced (jittered) and its four quarters are examined in turn, down to depth - 1 levels; a
 // square's colour is the mean of its quarters, an undivided square's the mean of its corners.
 // Colours are compared as POV-Ray does: the sum of the absolute differences of red, green, blue
-// (gamma-encoded with the anti-aliasing gamma) and transmittance.
+// (decoded from the scene's working gamma, encoded with the anti-aliasing gamma) and
+// transmittance.
 #pragma once
 
 #include <cstdint>
@@ -34,7 +35,7 @@ namespace nsc::render {
 /// \brief The anti-aliasing the user asked for (`--aa`, POV-Ray's +A).
 struct AntialiasOptions {
     int method = 0;          ///< 0: off (one sample per pixel, or --spp); 1 or 2
-    double threshold = 0.3;  ///< colour distance that triggers supersampling, 0 to 3
+    double threshold = 0.3;  ///< colour distance that triggers supersampling, 0 to 1
     int depth = 3;           ///< method 1: depth x depth grid; method 2: subdivision levels + 1
     double jitter = 1.0;     ///< 0 to 1, in units of the grid spacing; 0: no jitter
     double gamma = 2.5;      ///< the gamma colours are encoded with before they are compared
