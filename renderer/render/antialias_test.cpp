@@ -210,3 +210,22 @@ TEST_CASE("Render with anti-aliasing is bit-identical for 1 and 2 threads",
         REQUIRE(plain.rgba != a.rgba);
     }
 }
+
+TEST_CASE("Anti-aliasing compares colours decoded from the working gamma", "[render][antialias]") {
+    // 0.8 against 0.95: encoded as v^(1/2.5) they differ by 3 x 0.065 < 0.3; decoded from
+    // assumed_gamma 2.2 first, v^(2.2/2.5), by 3 x 0.134 > 0.3.
+    const AaSampleFn fn = [](double x, double, int) {
+        AaSample s;
+        s.color = Rgb(x < 5.3 ? 0.8 : 0.95);
+        s.alpha = 1;
+        return s;
+    };
+    AntialiasOptions o;
+    o.method = 1;
+    AaCounters linear, gamma22;
+    RenderTiles(o, 10, 1, 16, 16, fn, &linear);
+    REQUIRE(linear.supersampledPixels == 0);
+    o.workingGamma = 2.2;
+    RenderTiles(o, 10, 1, 16, 16, fn, &gamma22);
+    REQUIRE(gamma22.supersampledPixels >= 2);
+}
