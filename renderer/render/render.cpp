@@ -29,6 +29,7 @@
 #include "renderer/cameras/focal_blur.h"
 #include "renderer/math/rng.h"
 #include "renderer/parallel/parallel.h"
+#include "renderer/render/antialias.h"
 #include "renderer/render/image_light.h"
 #include "renderer/render/integrator.h"
 #include "renderer/render/resident_memory.h"
@@ -58,9 +59,11 @@ double ThreadCpuSeconds() {
 struct RenderPlan {
     int width = 0, height = 0;
     scene::NurbsMethod cameraKind{}, secondaryKind{};
+    int tileSize = kTileSize;
     int tilesX = 0, tilesY = 0, tileCount = 0;
     int threads = 1;
     int spp = 1;
+    bool antialias = false;  ///< POV-Ray's adaptive anti-aliasing instead of spp
 };
 
 RenderPlan MakePlan(const scene::Description& scene, const Options& options) {
@@ -69,15 +72,18 @@ RenderPlan MakePlan(const scene::Description& scene, const Options& options) {
     plan.height = std::max(0, options.height);
     plan.cameraKind = ChooseMethod(options.cameraMethod, scene.settings.nurbsMethod);
     plan.secondaryKind = ChooseMethod(options.secondaryMethod, scene.settings.secondaryMethod);
-    plan.tilesX = (plan.width + kTileSize - 1) / kTileSize;
-    plan.tilesY = (plan.height + kTileSize - 1) / kTileSize;
+    // Anti-aliasing's method 1 decides per POV-Ray block: a tile per block walks each once.
+    if (options.antialias.method == 1) plan.tileSize = AntialiasedTile::kBlockSize;
+    plan.tilesX = (plan.width + plan.tileSize - 1) / plan.tileSize;
+    plan.tilesY = (plan.height + plan.tileSize - 1) / plan.tileSize;
     plan.tileCount = plan.tilesX * plan.tilesY;
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const int threads = options.threads > 0 ? options.threads : cores;
     // More threads than four per core only add stacks and contention (with --threads 1024,
     // glibc ran out of room for their thread-local data and aborted); the image is the same.
     plan.threads = std::max(1, std::min({threads, 4 * cores, std::max(1, plan.tileCount)}));
-    plan.spp = std::max(1, options.samplesPerPixel);
+    plan.antialias = options.antialias.Enabled();
+    plan.spp = plan.antialias ? 1 : std::max(1, options.samplesPerPixel);
     return plan;
 }
 
@@ -122,7 +128,9 @@ void BuildGeometryAndFrame(const scene::Description& scene, const Options& optio
             if (plan.width > 0 && plan.height > 0)
                 geometry.Build(scene, plan.cameraKind, plan.secondaryKind, plan.width, plan.height,
                                buildCounters, options.methodParameters,
-                               /*deferCameraMap=*/plan.threads > 1);
+                               // Anti-aliasing traces beyond each pixel (its neighbours'
+                               // first samples): no pixel is known to be free of the map.
+                               /*deferCameraMap=*/plan.threads > 1 && !plan.antialias);
         });
 }
 
@@ -154,8 +162,9 @@ struct TileRect {
 };
 
 TileRect RectOf(const RenderPlan& plan, int tile) {
-    const int x0 = (tile % plan.tilesX) * kTileSize, y0 = (tile / plan.tilesX) * kTileSize;
-    return {x0, y0, std::min(plan.width, x0 + kTileSize), std::min(plan.height, y0 + kTileSize)};
+    const int x0 = (tile % plan.tilesX) * plan.tileSize, y0 = (tile / plan.tilesX) * plan.tileSize;
+    return {x0, y0, std::min(plan.width, x0 + plan.tileSize),
+            std::min(plan.height, y0 + plan.tileSize)};
 }
 
 // The tiles outside every camera NURBS' screen coverage first (they need no seed map), then
@@ -199,6 +208,7 @@ struct alignas(64) WorkerResult {
     MethodCounters methods;
     double pixelHitSeconds = 0;  ///< thread CPU time of the pixel-centre hit pass (AOVs, pixelHits)
     std::uint64_t nonFinitePixels = 0;
+    AaCounters antialias;
     std::exception_ptr error;
 };
 
@@ -215,6 +225,10 @@ class TileTracer {
           integrator_(geometry, scene),
           rays_(scene.camera, plan.width, plan.height) {
         if (rays_.FocalBlur()) blur_.emplace(scene.camera);
+        // POV-Ray compares colours decoded from the scene's working gamma.
+        antialias_ = options.antialias;
+        const scene::Settings& set = scene.settings;
+        antialias_.workingGamma = set.legacyGamma ? 1.0 : set.assumedGamma;
         if (options.wantAovs)
             for (int i = 0; i < kAovCount; ++i) aov_[i] = image.aovs[i].second.data();
     }
@@ -229,6 +243,10 @@ class TileTracer {
                 for (int x = r.x0; x < r.x1; ++x)
                     if (Mine(job, x, y)) RecordCentreHit(x, y);
             out.pixelHitSeconds += ThreadCpuSeconds() - hitStart;
+        }
+        if (plan_.antialias) {
+            TraceAntialiased(r, out);
+            return;
         }
         for (int y = r.y0; y < r.y1; ++y)
             for (int x = r.x0; x < r.x1; ++x)
@@ -276,7 +294,7 @@ class TileTracer {
     // every value the sample loop reads is a local, not a member that the calls inside it could
     // (for all the compiler knows) change; as a call it cost some 30 instructions a pixel.
     [[gnu::always_inline]] void EvaluatePixel(int x, int y, WorkerResult& out) const {
-        const int spp = plan_.spp, width = plan_.width;
+        const int spp = plan_.spp;
         math::Rng rng(
             math::Rng::Hash(static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y)));
         Rgb sum(0.0);
@@ -303,7 +321,43 @@ class TileTracer {
             sum += r.color;
             alpha += r.alpha;
         }
-        sum /= spp;
+        StorePixel(x, y, sum / double(spp), alpha / spp, out);
+    }
+
+    // A tile with anti-aliasing (the camera map is built before any tile: every job is whole).
+    void TraceAntialiased(const TileRect& r, WorkerResult& out) const {
+        const AaSampleFn sample = [&](double px, double py, int stream) {
+            return CameraSample(px, py, stream, out);
+        };
+        AntialiasedTile tile(antialias_, plan_.width, plan_.height, r.x0, r.y0, r.x1, r.y1, sample,
+                             out.antialias);
+        for (int y = r.y0; y < r.y1; ++y)
+            for (int x = r.x0; x < r.x1; ++x) {
+                const AaSample s = tile.Pixel(x, y);
+                StorePixel(x, y, s.color, s.alpha, out);
+            }
+    }
+
+    // One anti-aliasing sample at image position (px, py); with focal blur, the blur's samples
+    // for that position, seeded by its pixel and `stream`.
+    AaSample CameraSample(double px, double py, int stream, WorkerResult& out) const {
+        if (blur_) {
+            const glm::dvec4 c = FocalBlurSample(
+                *blur_, px, py, int(std::floor(px)), int(std::floor(py)), stream,
+                [&](double qx, double qy, const glm::dvec2& lens, glm::dvec4* rgba) {
+                    return TraceCameraSample(qx, qy, &lens, rgba, out);
+                });
+            return {Rgb(c.x, c.y, c.z), c.w};
+        }
+        math::Ray ray;
+        if (!rays_.Ray(px, py, &ray)) return {};
+        const PrimaryResult r = integrator_.TracePrimary(ray, px, py, out.rays);
+        return {r.color, r.alpha};
+    }
+
+    // The pixel's mean colour and alpha, through the image light settings, into the frame.
+    [[gnu::always_inline]] void StorePixel(int x, int y, Rgb sum, double alpha,
+                                           WorkerResult& out) const {
         sum = ImageLight(sum, scene_.settings);
         // An image never holds NaN or infinity: such a pixel (colours or finish values large
         // enough to overflow the shading) is black and counted.
@@ -314,11 +368,11 @@ class TileTracer {
             alpha = 0;
             ++out.nonFinitePixels;
         }
-        float* px4 = &image_.rgba[(static_cast<size_t>(y) * width + x) * 4];
+        float* px4 = &image_.rgba[(static_cast<size_t>(y) * plan_.width + x) * 4];
         px4[0] = static_cast<float>(sum.x);
         px4[1] = static_cast<float>(sum.y);
         px4[2] = static_cast<float>(sum.z);
-        px4[3] = static_cast<float>(alpha / spp);
+        px4[3] = static_cast<float>(alpha);
     }
 
     // One focal-blur ray: false where the camera has none.
@@ -339,6 +393,7 @@ class TileTracer {
     Integrator integrator_;
     CameraRays rays_;
     std::optional<FocalBlurPattern> blur_;  ///< with focal blur
+    AntialiasOptions antialias_;            ///< the options', in the scene's working gamma
     float* aov_[kAovCount] = {};
 };
 
@@ -451,6 +506,10 @@ void FillStats(const RenderPlan& plan, const Options& options, const SceneGeomet
         stats.refractionRays += r.rays.refraction;
         for (const auto& [k, v] : r.methods) stats.counters[k] += v;
         nonFinite += r.nonFinitePixels;
+        if (plan.antialias) {
+            stats.counters["aa.supersampled_pixels"] += r.antialias.supersampledPixels;
+            stats.counters["aa.samples"] += r.antialias.samples;
+        }
         hitSeconds += r.pixelHitSeconds;
     }
     for (const auto& [k, v] : buildCounters) stats.counters[k] += v;
