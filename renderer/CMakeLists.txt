@@ -259,3 +259,5 @@ target_compile_definitions(nsc_osd_loader PRIVATE NSC_BUILD_ID="${NSC_OSD_STAMP}
 add_library(nsc_accuracy STATIC accuracy/accuracy.cpp)
 target_include_directories(nsc_accuracy PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_accuracy PUBLIC nsc_render PRIVATE nsc_warnings)
+# Farming a render out (renderer/farm/): tiles, their sidecars, merging.
+add_subdirectory(farm)

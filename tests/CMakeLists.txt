@@ -46,6 +46,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/atmosphere/atmosphere_test.cpp
     ${NSC_ROOT}/renderer/accuracy/accuracy_test.cpp
     ${NSC_ROOT}/renderer/cameras/cameras_test.cpp
+    ${NSC_ROOT}/renderer/farm/farm_test.cpp
     ${NSC_ROOT}/renderer/function/internal_functions_test.cpp
     ${NSC_ROOT}/renderer/image/image_io_test.cpp
     ${NSC_ROOT}/renderer/image/image_read_test.cpp
@@ -107,7 +108,7 @@ nsc_add_catch_tests(nsc_lang_tests unit.lang SOURCES ${NSC_LANG_TESTS} LABELS un
 add_executable(nsc_render_tests ${NSC_RENDER_TESTS})
 # libpng: the POV-Ray parity test reads POV-Ray's PNGs (nsc writes its own with zlib, which
 # the image test uses to check the files' structure).
-target_link_libraries(nsc_render_tests PRIVATE nsc_render nsc_patterns nsc_image nsc_validate nsc_accuracy
+target_link_libraries(nsc_render_tests PRIVATE nsc_render nsc_patterns nsc_image nsc_validate nsc_accuracy nsc_farm
                       PNG::PNG ZLIB::ZLIB OpenMP::OpenMP_CXX Catch2::Catch2WithMain)
 add_dependencies(nsc_render_tests nsc_oiio)
 target_compile_definitions(nsc_render_tests PRIVATE NSC_SOURCE_DIR="${NSC_ROOT}"
@@ -138,6 +139,6 @@ add_test(NAME stdlib.povray_check
 set_tests_properties(stdlib.povray_check PROPERTIES LABELS "stdlib;povray" SKIP_RETURN_CODE 77)
 
 # Each tests/<area>/CMakeLists.txt registers its own scene-driven tests.
-foreach(area bench cli corpus fuzz golden hostile image_parity install lang parity stability style)
+foreach(area bench cli corpus farm fuzz golden hostile image_parity install lang parity stability style)
   add_subdirectory(${area})
 endforeach()

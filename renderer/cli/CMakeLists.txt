@@ -10,6 +10,8 @@ add_executable(nsc
                bench_command.cpp
                bench_stability.cpp
                check_command.cpp
+               farm_part.cpp
+               merge_command.cpp
                frame_output.cpp
                golden_cases.cpp
                image_scene_queries.cpp
@@ -22,7 +24,7 @@ add_executable(nsc
                scene_options.cpp
                test_command.cpp
                validate_command.cpp)
-target_link_libraries(nsc PRIVATE nsc_cli_options nsc_lang nsc_render nsc_osd_loader nsc_accuracy nsc_image
+target_link_libraries(nsc PRIVATE nsc_cli_options nsc_lang nsc_render nsc_osd_loader nsc_accuracy nsc_image nsc_farm
                       nsc_warnings)
 target_compile_definitions(nsc PRIVATE NSC_VERSION="${PROJECT_VERSION}"
                            NSC_STDLIB_FROM_BIN="${NSC_STDLIB_FROM_BIN}"

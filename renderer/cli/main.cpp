@@ -19,6 +19,7 @@
 namespace nsc::cli {
 
 int RunBench(const Words& args);  // bench_command.cpp
+int RunMerge(const Words& args);  // merge_command.cpp
 
 const std::vector<Command>& AllCommands() {
     static const std::vector<Command> commands = {
@@ -26,8 +27,11 @@ const std::vector<Command>& AllCommands() {
          "render SCENE -o OUT [--width N] [--height N] [--threads N] [--spp N] [--quiet]\n"
          "              [--stats FILE.json] [--aov FILE.exr] [--nurbs-method M]\n"
          "              [--secondary-method M] [-I DIR] [-D NAME=VALUE]\n"
-         "              [--frames FIRST:LAST] [--frame N[:M]] [--clock START:END]",
+         "              [--frames FIRST:LAST] [--frame N[:M]] [--clock START:END]\n"
+         "              [--region X0,Y0,X1,Y1 | --tile I/N]",
          "render a scene to an image (.png, .exr, or any format OpenImageIO writes)", RunRender},
+        {"merge", "merge PARTS... -o OUT [--aov OUT.exr] [--threads N] [--quiet]",
+         "assemble the parts of nsc render --tile / --region into the whole image", RunMerge},
         {"check", "check SCENE [-I DIR] [-D NAME=VALUE]",
          "parse and evaluate a scene; report errors (exit 65) or nothing (exit 0)", RunCheck},
         {"dump", "dump SCENE [--json] [-I DIR] [-D NAME=VALUE]",

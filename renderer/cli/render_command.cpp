@@ -7,6 +7,7 @@
 
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
+#include "renderer/cli/farm_part.h"
 #include "renderer/cli/frame_output.h"
 #include "renderer/cli/povray_options.h"
 #include "renderer/cli/progress.h"
@@ -28,6 +29,7 @@ struct RenderRequest {
     render::Options options;
     FramePlan frames;
     bool quiet = false;
+    std::optional<PartPlan> part;  ///< --region, --tile
 };
 
 // The files one frame writes; as POV-Ray, an animation (--frames) numbers every one.
@@ -103,6 +105,10 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
 
     render::Options options = req.options;
     options.wantAovs = !aov.empty();
+    if (req.part) {
+        const farm::Region& r = req.part->region;
+        options.region = render::ImageRegion{r.x0, r.y0, r.x1, r.y1};
+    }
     options.maxMemoryBytes = langOptions.limits.maxMemoryBytes;
     Progress progress(Progress::WantedOnStderr(req.quiet), "rendering");
     options.progress = [&progress](double f) { progress.Update(f); };
@@ -119,6 +125,7 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
         std::fprintf(stderr, "nsc: warning: %s\n", w.c_str());
     timings.build = stats.buildSeconds;
     timings.render = stats.renderSeconds;
+    if (req.part) frameImage = CropFrame(frameImage, req.part->region);
 
     // The image's encoding uses the render's threads (the file is the same for any number).
     const int threads = options.threads > 0
@@ -131,6 +138,17 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
     }
     if (!aov.empty()) {
         if (auto s = image::WriteImage(aov, AovView(frameImage)); !s.ok) {
+            std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
+            return kExitIo;
+        }
+    }
+    if (req.part) {
+        const farm::Json partOptions =
+            PartOptions(*req.part, options, !aov.empty(), req.frames.animated, frame,
+                        req.frames.ClockOf(frame));
+        if (auto s = WritePartSidecar(*req.part, req.scene, evaluated.filesRead, output, aov,
+                                      options.width, options.height, partOptions);
+            !s.ok) {
             std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
             return kExitIo;
         }
@@ -154,6 +172,7 @@ CommandOptions RenderOptions() {
         "render", SceneValuedOptions(), {"--quiet", "--help", "--strict"}, SceneAliases()};
     o.valued.insert(o.valued.end(), {"--output", "--threads", "--spp", "--stats", "--aov",
                                      "--nurbs-method", "--secondary-method"});
+    for (const std::string& part : PartValuedOptions()) o.valued.push_back(part);
     return o;
 }
 
@@ -206,6 +225,7 @@ int RenderWith(const Words& given, CommandLine line) {
             return kExitOk;
         }
         ReadRequest(args, req, langOptions);
+        req.part = PartPlanFrom(args, words, req.scene, req.options.width, req.options.height);
     } catch (const UsageError& e) {
         return UsageFailure(usage, e.message);
     } catch (const IniReadError& e) {

@@ -1,4 +1,4 @@
-// WriteExr: loads nsc_exr.so (exr_writer.h) on the first .exr write.
+// WriteExr and ReadExr: load nsc_exr.so (exr_writer.h) on the first .exr write or read.
 #include <dlfcn.h>
 
 #include <cstring>
@@ -32,12 +32,23 @@ ExrModule Load() {
     return m;
 }
 
+const ExrModule& Module() {
+    static const ExrModule module = Load();
+    return module;
+}
+
 }  // namespace
 
 IoStatus WriteExr(const std::string& path, const ImageView& view) {
-    static const ExrModule module = Load();
+    const ExrModule& module = Module();
     if (!module.api) return IoStatus::Error("cannot write '" + path + "': " + module.error);
     return module.api->write(path, view);
+}
+
+IoStatus ReadExr(const std::string& path, ExrPlanes* out) {
+    const ExrModule& module = Module();
+    if (!module.api) return IoStatus::Error("cannot read '" + path + "': " + module.error);
+    return module.api->read(path, out);
 }
 
 }  // namespace nsc::image

@@ -4,6 +4,7 @@
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
+#include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 
 #include <exception>
@@ -33,10 +34,40 @@ IoStatus WriteExrFile(const std::string& path, const ImageView& view) {
     return IoStatus::Ok();
 }
 
+IoStatus ReadExrFile(const std::string& path, ExrPlanes* out) {
+    try {
+        Imf::InputFile file(path.c_str());
+        const Imath::Box2i window = file.header().dataWindow();
+        const int width = window.max.x - window.min.x + 1;
+        const int height = window.max.y - window.min.y + 1;
+        out->width = width;
+        out->height = height;
+        out->channels.clear();
+        const Imf::ChannelList& list = file.header().channels();
+        for (Imf::ChannelList::ConstIterator c = list.begin(); c != list.end(); ++c)
+            out->channels.emplace_back(c.name(),
+                                       std::vector<float>(static_cast<size_t>(width) * height));
+        // The slices are addressed by the data window's coordinates.
+        Imf::FrameBuffer frame;
+        const std::ptrdiff_t origin =
+            std::ptrdiff_t(window.min.x) + std::ptrdiff_t(window.min.y) * width;
+        for (auto& [name, values] : out->channels)
+            frame.insert(name,
+                         Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(values.data() - origin),
+                                    sizeof(float), sizeof(float) * size_t(width)));
+        file.setFrameBuffer(frame);
+        file.readPixels(window.min.y, window.max.y);
+    } catch (const std::exception& e) {
+        return IoStatus::Error("cannot read '" + path + "': " + e.what());
+    }
+    return IoStatus::Ok();
+}
+
 }  // namespace
 }  // namespace nsc::image
 
 extern "C" __attribute__((visibility("default"))) const nsc::image::ExrModuleApi* nsc_exr_module() {
-    static const nsc::image::ExrModuleApi api{NSC_BUILD_ID, &nsc::image::WriteExrFile};
+    static const nsc::image::ExrModuleApi api{NSC_BUILD_ID, &nsc::image::WriteExrFile,
+                                              &nsc::image::ReadExrFile};
     return &api;
 }

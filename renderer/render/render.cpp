@@ -61,6 +61,7 @@ struct RenderPlan {
     int tilesX = 0, tilesY = 0, tileCount = 0;
     int threads = 1;
     int spp = 1;
+    ImageRegion region;  ///< the pixels traced: the whole frame unless Options::region
 };
 
 RenderPlan MakePlan(const scene::Description& scene, const Options& options) {
@@ -72,6 +73,13 @@ RenderPlan MakePlan(const scene::Description& scene, const Options& options) {
     plan.tilesX = (plan.width + kTileSize - 1) / kTileSize;
     plan.tilesY = (plan.height + kTileSize - 1) / kTileSize;
     plan.tileCount = plan.tilesX * plan.tilesY;
+    plan.region = {0, 0, plan.width, plan.height};
+    if (options.region) {
+        plan.region.x0 = std::clamp(options.region->x0, 0, plan.width);
+        plan.region.y0 = std::clamp(options.region->y0, 0, plan.height);
+        plan.region.x1 = std::clamp(options.region->x1, plan.region.x0, plan.width);
+        plan.region.y1 = std::clamp(options.region->y1, plan.region.y0, plan.height);
+    }
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const int threads = options.threads > 0 ? options.threads : cores;
     // More threads than four per core only add stacks and contention (with --threads 1024,
@@ -153,9 +161,12 @@ struct TileRect {
     int x0, y0, x1, y1;
 };
 
+// The tile's pixels within the plan's region (empty for a tile outside it).
 TileRect RectOf(const RenderPlan& plan, int tile) {
     const int x0 = (tile % plan.tilesX) * kTileSize, y0 = (tile / plan.tilesX) * kTileSize;
-    return {x0, y0, std::min(plan.width, x0 + kTileSize), std::min(plan.height, y0 + kTileSize)};
+    const ImageRegion& g = plan.region;
+    const int cx0 = std::clamp(x0, g.x0, g.x1), cy0 = std::clamp(y0, g.y0, g.y1);
+    return {cx0, cy0, std::clamp(x0 + kTileSize, cx0, g.x1), std::clamp(y0 + kTileSize, cy0, g.y1)};
 }
 
 // The tiles outside every camera NURBS' screen coverage first (they need no seed map), then
@@ -169,6 +180,7 @@ JobOrder OrderJobs(const RenderPlan& plan, const SceneGeometry& geometry, bool d
     std::vector<int> inside;
     for (int t = 0; t < plan.tileCount; ++t) {
         const TileRect r = RectOf(plan, t);
+        if (r.x0 == r.x1 || r.y0 == r.y1) continue;  // outside the region
         // With its far edges: a jittered sample offset may round up to 1 (PixelOutsideCameraNurbs).
         if (geometry.RegionOutsideCameraNurbs(r.x0, r.y0, r.x1 + 0.5, r.y1 + 0.5))
             order.jobs.push_back({t, Job::Part::Whole});
@@ -495,7 +507,7 @@ Image Render(const scene::Description& scene, const Options& options, Stats* sta
     std::vector<WorkerResult> results(static_cast<size_t>(plan.threads));
     const double overlappedBuild =
         RunWorkers(plan, options, geometry, tracer, queue, deferred, results);
-    if (options.progress && plan.tileCount == 0) options.progress(1.0);
+    if (options.progress && order.jobs.empty()) options.progress(1.0);
     if (stats)
         FillStats(plan, options, geometry, order, results, buildCounters, deferred, buildSeconds,
                   overlappedBuild, Seconds(renderStart), *stats);

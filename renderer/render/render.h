@@ -10,6 +10,7 @@
 #include <functional>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,11 @@ struct PixelHit {
 
 struct MethodParameters;  // renderer/methods/nurbs_method.h
 
+/// \brief A rectangle of pixels, end exclusive: x0 <= x < x1, y0 <= y < y1.
+struct ImageRegion {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
 struct Options {
     int width = 800, height = 600;
     int threads = 0;          ///< 0: all hardware threads
@@ -43,6 +49,10 @@ struct Options {
     scene::NurbsMethod cameraMethod = scene::NurbsMethod::Default;
     scene::NurbsMethod secondaryMethod = scene::NurbsMethod::Default;
     bool wantAovs = false;  ///< fill Image::aovs
+    /// When set, only these pixels of the width x height frame are traced (a farm's tile); the
+    /// others stay zero. The camera and every sample are the whole frame's, so the traced pixels
+    /// equal the whole render's bit for bit.
+    std::optional<ImageRegion> region;
     /// When set, filled with width*height PixelHits (row 0 at the top) for pixel centres.
     std::vector<PixelHit>* pixelHits = nullptr;
     /// When set, the accuracy / density parameters of the methods (`nsc bench` sweeps);

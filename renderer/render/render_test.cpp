@@ -119,6 +119,30 @@ TEST_CASE("Render is bit-identical for 1 and 2 threads (and with spp)", "[render
     REQUIRE(c.rgba != a.rgba);
 }
 
+TEST_CASE("A region traces only its pixels, each equal to the whole render's", "[render][region]") {
+    scene::Description d = TestScene();
+    Options o;
+    o.width = 61;  // tiles of 16 do not divide it, nor the region's edges
+    o.height = 45;
+    o.samplesPerPixel = 4;
+    o.wantAovs = true;
+    o.threads = 2;
+    const Image whole = Render(d, o);
+    o.region = ImageRegion{7, 5, 40, 31};
+    Stats s;
+    const Image part = Render(d, o, &s);
+    REQUIRE(s.cameraRays == 4u * 33u * 26u);
+    for (int y = 0; y < o.height; ++y)
+        for (int x = 0; x < o.width; ++x) {
+            const bool inside = x >= 7 && x < 40 && y >= 5 && y < 31;
+            const size_t i = static_cast<size_t>(y) * o.width + x;
+            for (int c = 0; c < 4; ++c)
+                REQUIRE(part.rgba[i * 4 + c] == (inside ? whole.rgba[i * 4 + c] : 0.0f));
+            for (size_t a = 0; a < whole.aovs.size(); ++a)
+                if (inside) REQUIRE(part.aovs[a].second[i] == whole.aovs[a].second[i]);
+        }
+}
+
 TEST_CASE("Jittered area lights are bit-identical for 1 and 2 threads", "[render][determinism]") {
     scene::Description d = TestScene();
     scene::Light area;

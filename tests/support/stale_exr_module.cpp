@@ -11,6 +11,6 @@ nsc::image::IoStatus NeverCalled(const std::string&, const nsc::image::ImageView
 }  // namespace
 
 extern "C" __attribute__((visibility("default"))) const nsc::image::ExrModuleApi* nsc_exr_module() {
-    static const nsc::image::ExrModuleApi api{"another build", &NeverCalled};
+    static const nsc::image::ExrModuleApi api{"another build", &NeverCalled, nullptr};
     return &api;
 }

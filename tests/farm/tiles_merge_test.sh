@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# nsc render --tile I/N then nsc merge equals the whole render: the merged PNG byte for byte, the
+# merged EXR (colour and AOVs) bit for bit, for every example scene with --spp 4 and AOVs; and
+# merge refuses parts of another scene, other options or a missing tile, naming it.
+set -u
+nsc=$1; root=$(cd "$2" && pwd)
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+failures=0; passes=0
+fail() { echo "FAIL: $*"; failures=$((failures+1)); }
+size=(--width 53 --height 37 --spp 4 --threads 2 --quiet)   # tiles of 16 divide neither side
+for scene in "$root"/examples/*.nsc; do
+    name=$(basename "$scene" .nsc); d="$tmp/$name"; mkdir -p "$d"
+    "$nsc" render "$scene" -o "$d/whole.png" --aov "$d/whole.aov.exr" "${size[@]}" || { fail "$name: whole render"; continue; }
+    "$nsc" render "$scene" -o "$d/whole.exr" "${size[@]}" || { fail "$name: whole EXR render"; continue; }
+    ok=1
+    for i in 1 2; do
+        "$nsc" render "$scene" -o "$d/t$i.exr" --aov "$d/t$i.aov.exr" --tile $i/2 "${size[@]}" || { ok=0; fail "$name: tile $i/2"; }
+    done
+    [[ $ok == 1 ]] || continue
+    "$nsc" merge "$d"/t1.exr "$d"/t2.exr -o "$d/m.exr" --aov "$d/m.aov.exr" --quiet || { fail "$name: merge to EXR"; continue; }
+    "$nsc" merge "$d"/t1.exr "$d"/t2.exr -o "$d/m.png" --quiet || { fail "$name: merge to PNG"; continue; }
+    cmp -s "$d/m.png" "$d/whole.png" || fail "$name: merged PNG differs from the whole render's"
+    cmp -s "$d/m.exr" "$d/whole.exr" || fail "$name: merged EXR differs from the whole render's"
+    cmp -s "$d/m.aov.exr" "$d/whole.aov.exr" || fail "$name: merged AOVs differ from the whole render's"
+    passes=$((passes+1))
+done
+
+# PNG parts (8-bit codes copied), a split of 4 and a --region among them.
+scene=$root/examples/teapot.nsc; d=$tmp/png; mkdir -p "$d"
+"$nsc" render "$scene" -o "$d/whole.png" "${size[@]}"
+for i in 1 2 3; do "$nsc" render "$scene" -o "$d/t$i.png" --tile $i/4 "${size[@]}" || fail "png tile $i/4"; done
+"$nsc" merge "$d"/t1.png "$d"/t2.png "$d"/t3.png -o "$d/m.png" 2>"$d/err"
+rc=$?
+[[ $rc == 65 ]] && grep -q "missing tiles: 4/4 (26,18,53,37)" "$d/err" || fail "a missing tile is not named (exit $rc: $(cat "$d/err"))"
+"$nsc" render "$scene" -o "$d/r4.png" --region 26,18,53,37 "${size[@]}" || fail "region render"
+"$nsc" merge "$d"/t1.png "$d"/t2.png "$d"/t3.png "$d"/r4.png.json -o "$d/m.png" --quiet || fail "merge of PNG parts"
+cmp -s "$d/m.png" "$d/whole.png" && passes=$((passes+1)) || fail "merged PNG parts differ from the whole render"
+
+# Refusals: other options, another scene, overlapping parts.
+"$nsc" render "$scene" -o "$d/o4.png" --tile 4/4 "${size[@]}" --spp 2
+"$nsc" merge "$d"/t1.png "$d"/t2.png "$d"/t3.png "$d"/o4.png -o "$d/x.png" 2>"$d/err"
+[[ $? == 65 ]] && grep -q "rendered with other options" "$d/err" || fail "parts of other options merged: $(cat "$d/err")"
+"$nsc" render "$root/examples/duck.nsc" -o "$d/s4.png" --tile 4/4 "${size[@]}"
+"$nsc" merge "$d"/t1.png "$d"/t2.png "$d"/t3.png "$d"/s4.png -o "$d/x.png" 2>"$d/err"
+[[ $? == 65 ]] && grep -q "a part of the scene" "$d/err" || fail "parts of another scene merged: $(cat "$d/err")"
+cp "$scene" "$d/edited.nsc"; echo "// an edit" >> "$d/edited.nsc"
+"$nsc" render "$d/edited.nsc" -o "$d/e1.png" --tile 1/4 "${size[@]}"
+sed -i "s|$d/edited.nsc|$scene|" "$d/e1.png.json"   # the same path, other text
+"$nsc" merge "$d"/e1.png "$d"/t2.png "$d"/t3.png "$d"/r4.png -o "$d/x.png" 2>"$d/err"
+[[ $? == 65 ]] && grep -q "other scene text" "$d/err" || fail "parts of other scene text merged: $(cat "$d/err")"
+"$nsc" merge "$d"/t1.png "$d"/t2.png "$d"/t3.png "$d"/r4.png "$d"/r4.png -o "$d/x.png" 2>"$d/err"
+[[ $? == 65 ]] || fail "a part named twice was merged"
+[[ ! -e "$d/x.png" ]] || fail "a refused merge wrote its output"
+
+echo "$passes passed, $failures failed"
+[[ $failures -eq 0 && $passes -gt 0 ]]
