@@ -4,7 +4,8 @@
 #   cmake/install-deps.sh --test   also what the test suite and benchmarks need (POV-Ray for parity
 #                                  and tests/bench/targets.sh, gnuplot, Google Benchmark, time,
 #                                  dpkg-dev and file for the package test, man-db for the man page,
-#                                  clang-format for the style check)
+#                                  clang-format for the style check, slurm-wlm and munge for the
+#                                  one-node cluster of tests/farm/slurm_test.sh)
 #   cmake/install-deps.sh --fuzz   also clang and its libFuzzer runtime (tests/fuzz/run_fuzz.sh)
 #   cmake/install-deps.sh --package  also what `cpack -G DEB` needs (dpkg-shlibdeps, file)
 set -euo pipefail
@@ -14,7 +15,7 @@ packages=(cmake g++ ninja-build pkg-config make
           libopenimageio-dev libfreetype-dev catch2 python3)
 case "${1:-}" in
   --test) packages+=(povray povray-includes povray-examples gnuplot-nox libbenchmark-dev time
-                   dpkg-dev file man-db clang-format) ;;
+                   dpkg-dev file man-db clang-format slurm-wlm munge) ;;
   --fuzz) packages+=(clang libclang-rt-14-dev) ;;
   --package) packages+=(dpkg-dev file) ;;
 esac

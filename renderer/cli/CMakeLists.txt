@@ -10,6 +10,7 @@ add_executable(nsc
                bench_command.cpp
                bench_stability.cpp
                check_command.cpp
+               farm_command.cpp
                farm_part.cpp
                merge_command.cpp
                frame_output.cpp

@@ -20,6 +20,7 @@ namespace nsc::cli {
 
 int RunBench(const Words& args);  // bench_command.cpp
 int RunMerge(const Words& args);  // merge_command.cpp
+int RunFarm(const Words& args);   // farm_command.cpp
 
 const std::vector<Command>& AllCommands() {
     static const std::vector<Command> commands = {
@@ -32,6 +33,10 @@ const std::vector<Command>& AllCommands() {
          "render a scene to an image (.png, .exr, or any format OpenImageIO writes)", RunRender},
         {"merge", "merge PARTS... -o OUT [--aov OUT.exr] [--threads N] [--quiet]",
          "assemble the parts of nsc render --tile / --region into the whole image", RunMerge},
+        {"farm",
+         "farm SCENE -o OUT --engine slurm|local [--frames A:B] [--tiles N] [--chunk K]\n"
+         "              [--sbatch ARGS] [--wait] [--resume] [--aov OUT.exr] [RENDER OPTIONS]",
+         "render as a Slurm job array of frame-tiles (or locally), then merge", RunFarm},
         {"check", "check SCENE [-I DIR] [-D NAME=VALUE]",
          "parse and evaluate a scene; report errors (exit 65) or nothing (exit 0)", RunCheck},
         {"dump", "dump SCENE [--json] [-I DIR] [-D NAME=VALUE]",
