@@ -1,6 +1,12 @@
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
 #include "renderer/farm/json.h"
+#include "renderer/farm/part.h"
 #include "renderer/farm/tile_split.h"
 
 using namespace nsc::farm;
@@ -65,4 +71,49 @@ TEST_CASE("JSON: what Dump writes, ParseJson reads back the same", "[farm]") {
         REQUIRE(error.rfind("line ", 0) == 0);
     }
     REQUIRE(!ParseJson(std::string(200, '['), &error));  // deep nesting is an error, not a crash
+}
+
+TEST_CASE("Parts: the digest follows the text, not the path; a sidecar reads back", "[farm]") {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("nsc_farm_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    auto write = [&](const char* name, const char* text) {
+        std::ofstream(dir / name) << text;
+        return (dir / name).string();
+    };
+    const std::string a = write("a.pov", "sphere { 0, 1 }\n"),
+                      b = write("b.inc", "#declare X = 1;");
+    const std::string a2 = write("a2.pov", "sphere { 0, 1 }\n");
+    const std::string moved1 = write("m1.pov", "sphere { 0, 1 }\n#"),
+                      moved2 = write("m2.inc", "declare X = 1;");
+    std::string error;
+    const std::string d = DigestOfFiles({a, b}, &error);
+    REQUIRE(d.rfind("fnv1a64:", 0) == 0);
+    REQUIRE(DigestOfFiles({a2, b}, &error) == d);           // the same text elsewhere
+    REQUIRE(DigestOfFiles({moved1, moved2}, &error) != d);  // text moved between the files
+    REQUIRE(DigestOfFiles({b, a}, &error) != d);
+    REQUIRE(DigestOfFiles({(dir / "none").string()}, &error).empty());
+    REQUIRE(error.find("cannot read") != std::string::npos);
+
+    PartInfo p;
+    p.scene = a;
+    p.digest = d;
+    p.width = 20;
+    p.height = 10;
+    p.region = {10, 0, 20, 5};
+    p.tileIndex = 2;
+    p.tileCount = 4;
+    p.image = "t2.png";
+    p.options = Json::Object().Set("spp", Json::Number(4));
+    const std::string sidecar = write("t2.png.json", ToJson(p).Dump().c_str());
+    const std::optional<PartInfo> back = ReadPart(sidecar, &error);
+    REQUIRE(back);
+    REQUIRE(back->region == p.region);
+    REQUIRE(back->tileIndex == 2);
+    REQUIRE(back->options.Dump() == p.options.Dump());
+    p.region = {10, 0, 21, 5};  // beyond the image
+    REQUIRE(!ReadPart(write("bad.json", ToJson(p).Dump().c_str()), &error));
+    REQUIRE(error.find("no part of its image") != std::string::npos);
+    REQUIRE(!ReadPart(write("junk.json", "{\"nsc_part\": 1}"), &error));
+    std::filesystem::remove_all(dir);
 }
