@@ -166,6 +166,13 @@ std::string Capture(const std::string& command, int* status) {
     return out;
 }
 
+// Slurm's client commands must be on the PATH for --engine slurm.
+bool HaveSbatch() {
+    int status = 0;
+    Capture("command -v sbatch >/dev/null 2>&1", &status);
+    return status == 0;
+}
+
 std::string Trimmed(std::string s) {
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ' || s.back() == '\r')) s.pop_back();
     return s;
@@ -308,12 +315,27 @@ std::string JobState(const std::string& id) {
 }
 
 int WaitForSlurm(const std::string& work, const FarmJob& job, const Submission& s) {
+    constexpr int kSqueueRetries = 120;  // a minute of half-second polls
+    int squeueFailures = 0;
     std::string last;
     for (;;) {
         int status = 0;
         const std::string ids = s.arrayJob.empty() ? s.mergeJob : s.arrayJob + "," + s.mergeJob;
-        const std::string queue =
-            Capture("squeue -h -r -j " + ids + " -o '%i %t' 2>/dev/null", &status);
+        std::string queue = Capture("squeue -h -r -j " + ids + " -o '%i %t' 2>&1", &status);
+        // Jobs purged from the controller's memory are unknown ids: no longer queued. Any other
+        // failure (the controller restarting) is waited out for a while.
+        if (status != 0 && queue.find("Invalid job id") != std::string::npos) {
+            queue.clear();
+        } else if (status != 0) {
+            if (++squeueFailures > kSqueueRetries) {
+                std::fprintf(stderr, "nsc: error: squeue keeps failing: %s\n",
+                             Trimmed(queue).c_str());
+                return kExitIo;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(500));
+            continue;
+        }
+        squeueFailures = 0;
         int running = 0, pending = 0;
         bool mergeQueued = false, arrayQueued = false;
         std::istringstream lines(queue);
@@ -352,6 +374,12 @@ int WaitForSlurm(const std::string& work, const FarmJob& job, const Submission& 
 
 int SubmitSlurm(const std::string& work, const FarmJob& job, const std::vector<int>& tasks,
                 const std::string& sbatchArgs, bool wait) {
+    if (!HaveSbatch()) {
+        std::fprintf(stderr,
+                     "nsc: error: --engine slurm needs Slurm's sbatch, squeue and scontrol "
+                     "on the PATH (or use --engine local)\n");
+        return kExitIo;
+    }
     Submission s;
     s.tasks = tasks;
     int status = 0;

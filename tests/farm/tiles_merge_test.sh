@@ -8,22 +8,26 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 failures=0; passes=0
 fail() { echo "FAIL: $*"; failures=$((failures+1)); }
 size=(--width 53 --height 37 --spp 4 --threads 2 --quiet)   # tiles of 16 divide neither side
+# Per scene one whole render (PNG, and the AOV file, which holds the colour floats too) and two
+# EXR tiles with AOVs; one merge writes the PNG and the AOV file.
 for scene in "$root"/examples/*.nsc; do
     name=$(basename "$scene" .nsc); d="$tmp/$name"; mkdir -p "$d"
     "$nsc" render "$scene" -o "$d/whole.png" --aov "$d/whole.aov.exr" "${size[@]}" || { fail "$name: whole render"; continue; }
-    "$nsc" render "$scene" -o "$d/whole.exr" "${size[@]}" || { fail "$name: whole EXR render"; continue; }
     ok=1
     for i in 1 2; do
         "$nsc" render "$scene" -o "$d/t$i.exr" --aov "$d/t$i.aov.exr" --tile $i/2 "${size[@]}" || { ok=0; fail "$name: tile $i/2"; }
     done
     [[ $ok == 1 ]] || continue
-    "$nsc" merge "$d"/t1.exr "$d"/t2.exr -o "$d/m.exr" --aov "$d/m.aov.exr" --quiet || { fail "$name: merge to EXR"; continue; }
-    "$nsc" merge "$d"/t1.exr "$d"/t2.exr -o "$d/m.png" --quiet || { fail "$name: merge to PNG"; continue; }
+    "$nsc" merge "$d"/t1.exr "$d"/t2.exr -o "$d/m.png" --aov "$d/m.aov.exr" --quiet || { fail "$name: merge"; continue; }
     cmp -s "$d/m.png" "$d/whole.png" || fail "$name: merged PNG differs from the whole render's"
-    cmp -s "$d/m.exr" "$d/whole.exr" || fail "$name: merged EXR differs from the whole render's"
     cmp -s "$d/m.aov.exr" "$d/whole.aov.exr" || fail "$name: merged AOVs differ from the whole render's"
     passes=$((passes+1))
 done
+# A colour EXR alone.
+d=$tmp/teapot
+"$nsc" render "$root/examples/teapot.nsc" -o "$d/whole.exr" "${size[@]}" || fail "teapot: whole EXR"
+"$nsc" merge "$d"/t1.exr "$d"/t2.exr -o "$d/m.exr" --quiet || fail "teapot: merge to EXR"
+cmp -s "$d/m.exr" "$d/whole.exr" && passes=$((passes+1)) || fail "teapot: merged EXR differs from the whole render's"
 
 # PNG parts (8-bit codes copied), a split of 4 and a --region among them.
 scene=$root/examples/teapot.nsc; d=$tmp/png; mkdir -p "$d"
