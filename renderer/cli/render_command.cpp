@@ -132,12 +132,22 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
                             ? options.threads
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     const auto writeStart = Clock::now();
-    if (auto s = image::WriteImage(output, ColourView(frameImage), threads); !s.ok) {
+    // A part's EXR files say where it lies (the data window); the sidecar says it for any format.
+    auto placed = [&](image::ImageView view) {
+        if (req.part) {
+            view.originX = req.part->region.x0;
+            view.originY = req.part->region.y0;
+            view.fullWidth = options.width;
+            view.fullHeight = options.height;
+        }
+        return view;
+    };
+    if (auto s = image::WriteImage(output, placed(ColourView(frameImage)), threads); !s.ok) {
         std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
         return kExitIo;
     }
     if (!aov.empty()) {
-        if (auto s = image::WriteImage(aov, AovView(frameImage)); !s.ok) {
+        if (auto s = image::WriteImage(aov, placed(AovView(frameImage))); !s.ok) {
             std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
             return kExitIo;
         }

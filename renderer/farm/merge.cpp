@@ -129,6 +129,13 @@ MergeOutcome AssembleFloat(const std::vector<LoadedPart>& parts, bool aov,
                         path + ": " + std::to_string(planes.width) + "x" +
                             std::to_string(planes.height) + " pixels, its sidecar says " +
                             std::to_string(r.Width()) + "x" + std::to_string(r.Height()));
+        // A part written with its data window must lie where its sidecar says.
+        if ((planes.originX != 0 || planes.originY != 0) &&
+            (planes.originX != r.x0 || planes.originY != r.y0))
+            return Fail(Status::PartsDisagree,
+                        path + ": its data window begins at " + std::to_string(planes.originX) +
+                            "," + std::to_string(planes.originY) + ", its sidecar says " +
+                            std::to_string(r.x0) + "," + std::to_string(r.y0));
         if (whole->channels.empty())
             for (const auto& [name, values] : planes.channels)
                 whole->channels.emplace_back(name,

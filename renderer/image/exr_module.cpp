@@ -15,15 +15,26 @@ namespace {
 IoStatus WriteExrFile(const std::string& path, const ImageView& view) {
     try {
         Imf::Header header(view.width, view.height);
+        const bool part = view.fullWidth > 0 && view.fullHeight > 0;
+        if (part) {
+            header.displayWindow() =
+                Imath::Box2i({0, 0}, {view.fullWidth - 1, view.fullHeight - 1});
+            header.dataWindow() =
+                Imath::Box2i({view.originX, view.originY},
+                             {view.originX + view.width - 1, view.originY + view.height - 1});
+        }
         header.compression() = Imf::ZIP_COMPRESSION;
         Imf::FrameBuffer frame;
         for (const Channel& c : view.channels) {
             const size_t xStride = sizeof(float) * static_cast<size_t>(c.stride);
             const size_t yStride = xStride * static_cast<size_t>(view.width);
             header.channels().insert(c.name, Imf::Channel(Imf::FLOAT));
-            frame.insert(c.name,
-                         Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(c.data)),
-                                    xStride, yStride));
+            // OpenEXR addresses a slice by the data window's coordinates.
+            char* base = reinterpret_cast<char*>(const_cast<float*>(c.data));
+            if (part)
+                base -= std::ptrdiff_t(view.originX) * std::ptrdiff_t(xStride) +
+                        std::ptrdiff_t(view.originY) * std::ptrdiff_t(yStride);
+            frame.insert(c.name, Imf::Slice(Imf::FLOAT, base, xStride, yStride));
         }
         Imf::OutputFile file(path.c_str(), header);
         file.setFrameBuffer(frame);
@@ -42,6 +53,8 @@ IoStatus ReadExrFile(const std::string& path, ExrPlanes* out) {
         const int height = window.max.y - window.min.y + 1;
         out->width = width;
         out->height = height;
+        out->originX = window.min.x;
+        out->originY = window.min.y;
         out->channels.clear();
         const Imf::ChannelList& list = file.header().channels();
         for (Imf::ChannelList::ConstIterator c = list.begin(); c != list.end(); ++c)

@@ -22,6 +22,7 @@ IoStatus WriteExr(const std::string& path, const ImageView& view);
 /// name in the file's (alphabetical) order, as floats.
 struct ExrPlanes {
     int width = 0, height = 0;
+    int originX = 0, originY = 0;  ///< the data window's top left
     std::vector<std::pair<std::string, std::vector<float>>> channels;
 };
 

@@ -24,6 +24,10 @@ struct Channel {
 struct ImageView {
     int width = 0, height = 0;
     std::vector<Channel> channels;
+    /// A part of a larger image (a farm's tile): where its top-left pixel lies in the whole
+    /// fullWidth x fullHeight image. EXR records it as the data window inside the display
+    /// window; 0 x 0: the view is the whole image.
+    int originX = 0, originY = 0, fullWidth = 0, fullHeight = 0;
     const Channel* Find(const std::string& name) const {
         for (const Channel& c : channels)
             if (c.name == name) return &c;

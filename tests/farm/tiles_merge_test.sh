@@ -28,6 +28,16 @@ d=$tmp/teapot
 "$nsc" render "$root/examples/teapot.nsc" -o "$d/whole.exr" "${size[@]}" || fail "teapot: whole EXR"
 "$nsc" merge "$d"/t1.exr "$d"/t2.exr -o "$d/m.exr" --quiet || fail "teapot: merge to EXR"
 cmp -s "$d/m.exr" "$d/whole.exr" && passes=$((passes+1)) || fail "teapot: merged EXR differs from the whole render's"
+# An EXR part records where it lies: its data window inside the whole image's display window.
+windows=$(python3 - "$d/t2.exr" <<'PY'
+import struct, sys
+d = open(sys.argv[1], 'rb').read()
+for name in (b'dataWindow', b'displayWindow'):
+    at = d.find(name + b'\x00box2i\x00') + len(name) + 11
+    print(*struct.unpack('<4i', d[at:at + 16]), end=' ')
+PY
+)
+[[ $windows == "26 0 52 36 0 0 52 36 " ]] || fail "tile 2/2's EXR windows are '$windows'"
 
 # PNG parts (8-bit codes copied), a split of 4 and a --region among them.
 scene=$root/examples/teapot.nsc; d=$tmp/png; mkdir -p "$d"
