@@ -11,7 +11,9 @@ add_executable(nsc
                bench_stability.cpp
                check_command.cpp
                farm_command.cpp
+               farm_job.cpp
                farm_part.cpp
+               farm_slurm.cpp
                merge_command.cpp
                frame_output.cpp
                golden_cases.cpp
