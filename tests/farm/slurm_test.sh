@@ -17,21 +17,26 @@ fi
 
 tmp=$(mktemp -d /tmp/nsc-slurm.XXXXXX)
 pids=()
+# Running and not a zombie (an exited child of this shell stays one until waited for).
+alive() { local state; state=$(ps -o stat= -p "$1" 2>/dev/null) && [[ $state != Z* ]]; }
 cleanup() {
     local code=$?
     trap - EXIT INT TERM
-    [[ -f "$tmp/slurm.conf" ]] && SLURM_CONF=$tmp/slurm.conf timeout 5 scancel --user=root 2>/dev/null
-    for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null; done
-    for pid in "${pids[@]}"; do
-        for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-        kill -9 "$pid" 2>/dev/null
-    done
-    if [[ -f "$tmp/munge/munged.pid" ]]; then
-        local m; m=$(cat "$tmp/munge/munged.pid")
-        kill "$m" 2>/dev/null
-        for _ in $(seq 50); do kill -0 "$m" 2>/dev/null || break; sleep 0.1; done
-        kill -9 "$m" 2>/dev/null
+    if [[ -f "$tmp/slurm.conf" ]] && alive "${pids[1]:-0}"; then
+        # Jobs ended first, so no slurmstepd (which slurmd leaves to itself) outlives the cluster.
+        export SLURM_CONF=$tmp/slurm.conf
+        timeout 5 scancel --user=root 2>/dev/null
+        for _ in $(seq 50); do [[ -z $(timeout 2 squeue -h 2>/dev/null) ]] && break; sleep 0.1; done
     fi
+    # The Slurm daemons first, munged (started first) last: they authenticate through it.
+    local order=()
+    for ((i = ${#pids[@]} - 1; i >= 0; i--)); do order+=("${pids[i]}"); done
+    for pid in "${order[@]}"; do
+        kill "$pid" 2>/dev/null
+        for _ in $(seq 50); do alive "$pid" || break; sleep 0.1; done
+        alive "$pid" && kill -9 "$pid" 2>/dev/null
+        wait "$pid" 2>/dev/null
+    done
     rm -rf "$tmp"
     exit $code
 }
@@ -45,9 +50,12 @@ chmod 700 "$tmp/munge"
 dd if=/dev/urandom of="$tmp/munge/munge.key" bs=1024 count=1 status=none
 chmod 400 "$tmp/munge/munge.key"
 socket=$tmp/munge/munge.socket
-munged --force --socket="$socket" --key-file="$tmp/munge/munge.key" \
+# In the foreground (a job of this shell), so its pid is known and it dies with no orphan.
+munged --foreground --force --socket="$socket" --key-file="$tmp/munge/munge.key" \
     --pid-file="$tmp/munge/munged.pid" --log-file="$tmp/log/munged.log" \
-    --seed-file="$tmp/munge/munged.seed" || fail "munged did not start"
+    --seed-file="$tmp/munge/munged.seed" >"$tmp/log/munged.out" 2>&1 & pids+=($!)
+for _ in $(seq 50); do [[ -S $socket ]] && break; sleep 0.1; done
+[[ -S $socket ]] || fail "munged did not start"
 
 # Free ports for slurmctld and slurmd.
 read -r ctld_port slurmd_port < <(python3 -c '
