@@ -229,6 +229,16 @@ MergeOutcome MergeParts(const MergeRequest& request) {
         parts.push_back(std::move(p));
     }
     if (MergeOutcome o = CheckParts(parts, !request.aov.empty()); o.status != Status::Ok) return o;
+    // The whole image may not replace a part it is made of.
+    for (const LoadedPart& p : parts) {
+        image::ProtectInput(p.sidecar, "a part's sidecar");
+        image::ProtectInput((std::filesystem::path(p.folder) / p.info.image).string(), "a part");
+        if (!p.info.aov.empty())
+            image::ProtectInput((std::filesystem::path(p.folder) / p.info.aov).string(), "a part");
+    }
+    if (!request.aov.empty())
+        if (image::IoStatus s = image::CheckOutputPath(request.aov); !s.ok)
+            return Fail(Status::Io, s.message);
     if (image::IoStatus s = image::CheckOutputPath(request.output); !s.ok)
         return Fail(Status::Io, s.message);
     bool allPng = true;

@@ -65,6 +65,9 @@ sed -i "s|$d/edited.nsc|$scene|" "$d/e1.png.json"   # the same path, other text
 "$nsc" merge "$d"/t1.png "$d"/t2.png "$d"/t3.png "$d"/r4.png "$d"/r4.png -o "$d/x.png" 2>"$d/err"
 [[ $? == 65 ]] || fail "a part named twice was merged"
 [[ ! -e "$d/x.png" ]] || fail "a refused merge wrote its output"
+cp "$d/t1.png" "$d/t1.before"
+"$nsc" merge "$d"/t1.png "$d"/t2.png "$d"/t3.png "$d"/r4.png -o "$d/t1.png" 2>"$d/err"
+[[ $? == 74 ]] && grep -q "it is a part" "$d/err" && cmp -s "$d/t1.png" "$d/t1.before" || fail "a merge replaced one of its parts: $(cat "$d/err")"
 
 echo "$passes passed, $failures failed"
 [[ $failures -eq 0 && $passes -gt 0 ]]
