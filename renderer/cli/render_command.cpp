@@ -8,6 +8,7 @@
 #include "renderer/cli/antialias_options.h"
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
+#include "renderer/cli/farm_part.h"
 #include "renderer/cli/frame_output.h"
 #include "renderer/cli/povray_options.h"
 #include "renderer/cli/progress.h"
@@ -29,6 +30,7 @@ struct RenderRequest {
     render::Options options;
     FramePlan frames;
     bool quiet = false;
+    std::optional<PartPlan> part;  ///< --region, --tile
 };
 
 // The files one frame writes; as POV-Ray, an animation (--frames) numbers every one.
@@ -104,6 +106,10 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
 
     render::Options options = req.options;
     options.wantAovs = !aov.empty();
+    if (req.part) {
+        const farm::Region& r = req.part->region;
+        options.region = render::ImageRegion{r.x0, r.y0, r.x1, r.y1};
+    }
     options.maxMemoryBytes = langOptions.limits.maxMemoryBytes;
     Progress progress(Progress::WantedOnStderr(req.quiet), "rendering");
     options.progress = [&progress](double f) { progress.Update(f); };
@@ -120,18 +126,40 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
         std::fprintf(stderr, "nsc: warning: %s\n", w.c_str());
     timings.build = stats.buildSeconds;
     timings.render = stats.renderSeconds;
+    if (req.part) frameImage = CropFrame(frameImage, req.part->region);
 
     // The image's encoding uses the render's threads (the file is the same for any number).
     const int threads = options.threads > 0
                             ? options.threads
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     const auto writeStart = Clock::now();
-    if (auto s = image::WriteImage(output, ColourView(frameImage), threads); !s.ok) {
+    // A part's EXR files say where it lies (the data window); the sidecar says it for any format.
+    auto placed = [&](image::ImageView view) {
+        if (req.part) {
+            view.originX = req.part->region.x0;
+            view.originY = req.part->region.y0;
+            view.fullWidth = options.width;
+            view.fullHeight = options.height;
+        }
+        return view;
+    };
+    if (auto s = image::WriteImage(output, placed(ColourView(frameImage)), threads); !s.ok) {
         std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
         return kExitIo;
     }
     if (!aov.empty()) {
-        if (auto s = image::WriteImage(aov, AovView(frameImage)); !s.ok) {
+        if (auto s = image::WriteImage(aov, placed(AovView(frameImage))); !s.ok) {
+            std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
+            return kExitIo;
+        }
+    }
+    if (req.part) {
+        const farm::Json partOptions =
+            PartOptions(*req.part, options, !aov.empty(), req.frames.animated, frame,
+                        req.frames.ClockOf(frame));
+        if (auto s = WritePartSidecar(*req.part, req.scene, evaluated.filesRead, output, aov,
+                                      options.width, options.height, partOptions);
+            !s.ok) {
             std::fprintf(stderr, "nsc: error: %s\n", s.message.c_str());
             return kExitIo;
         }
@@ -156,6 +184,7 @@ CommandOptions RenderOptions() {
     o.valued.insert(o.valued.end(), {"--output", "--threads", "--spp", "--stats", "--aov",
                                      "--nurbs-method", "--secondary-method"});
     for (std::string& name : AntialiasOptionNames()) o.valued.push_back(std::move(name));
+    for (const std::string& part : PartValuedOptions()) o.valued.push_back(part);
     return o;
 }
 
@@ -209,6 +238,7 @@ int RenderWith(const Words& given, CommandLine line) {
             return kExitOk;
         }
         ReadRequest(args, req, langOptions);
+        req.part = PartPlanFrom(args, words, req.scene, req.options.width, req.options.height);
     } catch (const UsageError& e) {
         return UsageFailure(usage, e.message);
     } catch (const IniReadError& e) {
