@@ -17,6 +17,10 @@ add_library(nsc_lang STATIC
             build/prism_builder.cpp
             build/sor_builder.cpp
             build/flat_shapes_builder.cpp
+            build/ovus_builder.cpp
+            build/lemon_builder.cpp
+            build/sphere_sweep_builder.cpp
+            build/mesh2_builder.cpp
             build/isosurface_builder.cpp
             build/parametric_builder.cpp
             build/objects.cpp

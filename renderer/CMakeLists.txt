@@ -141,6 +141,9 @@ add_library(nsc_render STATIC
             shapes/lathe.cpp
             shapes/mesh.cpp
             shapes/nurbs_primitive.cpp
+            shapes/ovus.cpp
+            shapes/lemon.cpp
+            shapes/spindle.cpp
             shapes/plane.cpp
             shapes/profile_spline.cpp
             shapes/poly.cpp
@@ -154,6 +157,7 @@ add_library(nsc_render STATIC
             shapes/shape_factory.cpp
             shapes/sor.cpp
             shapes/sphere.cpp
+            shapes/sphere_sweep.cpp
             shapes/superellipsoid.cpp
             shapes/text.cpp
             shapes/torus.cpp

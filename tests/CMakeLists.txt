@@ -87,6 +87,8 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/shapes/shapes_test.cpp
     ${NSC_ROOT}/renderer/shapes/superellipsoid_test.cpp
     ${NSC_ROOT}/renderer/shapes/sor_test.cpp
+    ${NSC_ROOT}/renderer/shapes/ovus_lemon_test.cpp
+    ${NSC_ROOT}/renderer/shapes/sphere_sweep_test.cpp
     ${NSC_ROOT}/renderer/texture/image_map_test.cpp
     ${NSC_ROOT}/renderer/texture/noise_test.cpp
     ${NSC_ROOT}/renderer/texture/normal_test.cpp

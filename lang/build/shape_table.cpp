@@ -2,6 +2,7 @@
 #include "lang/build/shape_table.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -97,6 +98,7 @@ scene::Shape BuildMesh(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     scene::Mesh m;
     bool smooth = false;
     std::vector<glm::dvec3> normals;
+    std::vector<std::int32_t> faceTextures;  // the triangles' own textures (-1: none)
     while (r.PeekValue(ValueKind::Object)) {
         SourceLoc at = r.HereLoc();
         const ObjNode& tri = r.Next().value.Obj();
@@ -130,6 +132,7 @@ scene::Shape BuildMesh(Evaluator& ev, BlockReader& r, SourceLoc loc) {
                 }
             }
             smooth = smooth || innerSmooth;
+            faceTextures.resize(m.indices.size() / 3, -1);
             --ev.objectCount_;
             continue;
         }
@@ -153,11 +156,26 @@ scene::Shape BuildMesh(Evaluator& ev, BlockReader& r, SourceLoc loc) {
             m.vertices.push_back(p[i]);
             normals.push_back(n[i]);
         }
+        // A triangle's own texture (POV-Ray's per-triangle textures), in the mesh's space.
+        faceTextures.push_back(-1);
+        if (tri.textured) {
+            faceTextures.back() = static_cast<std::int32_t>(m.textures.size());
+            m.textures.push_back(tri.obj.texture);
+        }
         --ev.objectCount_;
     }
     if (m.vertices.empty()) ev.Fail(loc, "mesh: needs at least one triangle");
     if (smooth) m.normals = std::move(normals);
-    SkipIgnored(ev, r, {"inside_vector", "hierarchy"});
+    if (!m.textures.empty()) m.faceTextures = std::move(faceTextures);
+    if (r.AcceptKeyword("inside_vector")) {
+        const SourceLoc at = r.HereLoc();
+        m.insideVector =
+            ReadCheckedPoint(ev, r, "the inside_vector", "mesh: ", "the inside_vector");
+        if (!(glm::length(m.insideVector) > 0))
+            ev.Fail(at, "mesh: the inside_vector must not be zero");
+        m.hasInsideVector = true;
+    }
+    SkipIgnored(ev, r, {"hierarchy"});
     return m;  // moved: C++20 moves a returned local into the variant
 }
 scene::Shape BuildQuadric(Evaluator& ev, BlockReader& r, SourceLoc) {
@@ -394,6 +412,24 @@ struct BoxOf {
         }
         return b;
     }
+    Box operator()(const scene::Ovus& s) const {
+        const double w = std::max(s.bottomRadius, s.topRadius);
+        return Around(glm::dvec3(-w, -s.bottomRadius, -w), 0,
+                      glm::dvec3(w, s.bottomRadius + s.topRadius, w), 0);
+    }
+    Box operator()(const scene::Lemon& s) const {
+        const double m = std::max({s.baseRadius, s.apexRadius, s.innerRadius});
+        return Around(s.base, m, s.apex, m);
+    }
+    Box operator()(const scene::SphereSweep& s) const {
+        // The spheres' box; b_spline and cubic_spline centres stay near their control points
+        // (within the radii's largest, twice, for the cubic's overshoot).
+        double r = 0;
+        for (const glm::dvec4& p : s.spheres) r = std::max(r, std::fabs(p.w));
+        Box b;
+        for (const glm::dvec4& p : s.spheres) b.Add(glm::dvec3(p), 2 * r);
+        return b;
+    }
     Box operator()(const scene::Isosurface& s) const { return Of(s.container); }
     Box operator()(const scene::Parametric& s) const { return Of(s.container); }
     static Box Of(const scene::ContainedBy& c) {
@@ -585,6 +621,26 @@ struct Describe {
                           {"precompute", static_cast<std::size_t>(s.precomputeDepth)}});
     }
 
+    void operator()(const scene::Ovus& s) const {
+        Is("ovus", {{"bottom_radius", s.bottomRadius}, {"top_radius", s.topRadius}});
+    }
+    void operator()(const scene::Lemon& s) const {
+        Is("lemon", {{"base", s.base},
+                     {"base_radius", s.baseRadius},
+                     {"apex", s.apex},
+                     {"apex_radius", s.apexRadius},
+                     {"inner_radius", s.innerRadius},
+                     {"open", s.open}});
+    }
+
+    void operator()(const scene::SphereSweep& s) const {
+        using Spline = scene::SphereSweep::Spline;
+        Is("sphere_sweep", {{"b_spline", s.spline == Spline::BSpline},
+                            {"cubic_spline", s.spline == Spline::Cubic},
+                            {"spheres", s.spheres.size()},
+                            {"tolerance", s.tolerance}});
+    }
+
     void Is(std::string_view name, std::initializer_list<ShapeField> list) const {
         keyword = name;
         if (fields) fields->assign(list.begin(), list.end());
@@ -621,15 +677,14 @@ constexpr ShapeKind kShapeKinds[] = {
     {"polygon", BuildPolygon},
     {"isosurface", BuildIsosurface},
     {"parametric", BuildParametric},
+    {"ovus", BuildOvus},
+    {"lemon", BuildLemon},
+    {"sphere_sweep", BuildSphereSweep},
+    {"mesh2", BuildMesh2},
 };
 
 // POV-Ray 3.7's shapes that nsc does not build yet.
-constexpr std::string_view kUnsupportedShapes[] = {
-    "mesh2",
-    "sphere_sweep",
-    "ovus",
-    "lemon",
-};
+constexpr std::array<std::string_view, 0> kUnsupportedShapes{};
 
 }  // namespace
 

@@ -91,5 +91,11 @@ scene::Shape BuildIsosurface(Evaluator& ev, BlockReader& r, SourceLoc loc);
 void ReadContainedBy(Evaluator& ev, BlockReader& r, const char* what, scene::ContainedBy& c);
 // parametric_builder.cpp
 scene::Shape BuildParametric(Evaluator& ev, BlockReader& r, SourceLoc loc);
+// ovus_builder.cpp, lemon_builder.cpp
+scene::Shape BuildOvus(Evaluator& ev, BlockReader& r, SourceLoc loc);
+scene::Shape BuildLemon(Evaluator& ev, BlockReader& r, SourceLoc loc);
+// sphere_sweep_builder.cpp, mesh2_builder.cpp
+scene::Shape BuildSphereSweep(Evaluator& ev, BlockReader& r, SourceLoc loc);
+scene::Shape BuildMesh2(Evaluator& ev, BlockReader& r, SourceLoc loc);
 
 }  // namespace nsc::lang

@@ -131,6 +131,9 @@ void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture) {
             node.obj.interiorTexture = std::make_shared<const scene::Texture>(std::move(inside));
         }
     }
+    if (auto* mesh = std::get_if<scene::Mesh>(&node.obj.shape))
+        for (scene::Texture& t : mesh->textures)
+            if (!t.pigment.uvMapping) TransformTexture(t, m);
     if (node.isLight) {
         node.light.position = glm::dvec3(m * glm::dvec4(node.light.position, 1.0));
         node.light.pointAt = glm::dvec3(m * glm::dvec4(node.light.pointAt, 1.0));

@@ -31,6 +31,13 @@ bool IsLightPart(const std::string& kw) {
     return kw == "looks_like" || kw == "projected_through";
 }
 
+// mesh2's blocks: lists of values (lang/build/mesh2_builder.cpp).
+bool IsMesh2List(const std::string& kw) {
+    return kw == "vertex_vectors" || kw == "normal_vectors" || kw == "uv_vectors" ||
+           kw == "texture_list" || kw == "face_indices" || kw == "normal_indices" ||
+           kw == "uv_indices";
+}
+
 }  // namespace
 
 Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
@@ -77,7 +84,8 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "image_map" || kw == "image_pattern" || kw == "bump_map" || kw == "material_map"
             ? BlockClass::ImageBlock
         : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection" ||
-           kw == "slope" || kw == "irid" || kw == "function" || kw == "contained_by")
+           kw == "slope" || kw == "irid" || kw == "function" || kw == "contained_by" ||
+           IsMesh2List(kw))
             ? BlockClass::List
         : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
                                                       : BlockClass::Bad;

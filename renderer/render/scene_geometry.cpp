@@ -203,8 +203,23 @@ std::unique_ptr<Primitive> SceneGeometry::MakeShapePrimitive(
     // (an isosurface in a difference says nothing).
     if (topLevel && std::holds_alternative<scene::Isosurface>(object.shape))
         reportingShapes_.push_back(shape.get());
-    return std::make_unique<shapes::TransformedPrimitive>(std::move(shape), xf, material,
-                                                          objectIndex, object.inverse);
+    auto primitive = std::make_unique<shapes::TransformedPrimitive>(std::move(shape), xf, material,
+                                                                    objectIndex, object.inverse);
+    // A mesh's faces with textures of their own: the object's material with that texture.
+    if (const auto* mesh = std::get_if<scene::Mesh>(&object.shape);
+        mesh && !mesh->textures.empty()) {
+        std::vector<const shapes::Material*> parts;
+        for (const scene::Texture& t : mesh->textures) {
+            scene::Object part;
+            part.texture = t;
+            part.interior = object.interior;
+            part.hollow = object.hollow;
+            part.doubleIlluminate = object.doubleIlluminate;
+            parts.push_back(AddMaterial(part, noShadow));
+        }
+        primitive->SetPartMaterials(std::move(parts));
+    }
+    return primitive;
 }
 
 void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod cameraKind,

@@ -486,6 +486,26 @@ struct Mesh {
     std::vector<glm::dvec3> vertices;
     std::vector<glm::dvec3> normals;     ///< empty, or one per vertex (smooth triangles)
     std::vector<std::uint32_t> indices;  ///< three per triangle
+    /// uv_vectors: empty, or one (u, v) per vertex, the surface's (u, v) uv_mapping reads.
+    std::vector<glm::dvec2> uvs;
+    /// The textures of single triangles (a mesh's triangles' own, mesh2's texture_list), in
+    /// the mesh's object space; faceTextures: empty, or one per triangle, an index into
+    /// textures or -1 for the object's texture.
+    std::vector<Texture> textures;
+    std::vector<std::int32_t> faceTextures;
+    /// inside_vector: the mesh is a solid; a point is inside when a ray from it along this
+    /// direction crosses the mesh an odd number of times.
+    bool hasInsideVector = false;
+    glm::dvec3 insideVector{0, 0, 1};
+};
+
+/// \brief POV-Ray's sphere_sweep: a sphere moved along a spline of centres, its radius a
+/// spline too; the surface is the envelope of the spheres (renderer/shapes/sphere_sweep.h).
+struct SphereSweep {
+    enum class Spline { Linear, BSpline, Cubic };
+    Spline spline = Spline::Linear;
+    std::vector<glm::dvec4> spheres;  ///< centre and radius (w), as given
+    double tolerance = 1e-6;          ///< POV-Ray's depth tolerance for self-intersection
 };
 
 /// \brief A tensor-product NURBS surface, validated by the evaluator.
@@ -577,6 +597,21 @@ struct Parametric {
     int noiseGenerator = 2;
 };
 
+/// \brief POV-Ray's ovus: the bottom sphere (centred at the origin) and the top sphere
+/// (centred at (0, bottomRadius, 0)) joined by a spindle tangent to both (renderer/shapes/ovus.h).
+struct Ovus {
+    double bottomRadius = 1, topRadius = 0.5;  ///< both > 0
+};
+
+/// \brief POV-Ray's lemon: the spindle of a torus from `base` to `apex` through the rims of the
+/// discs of radii baseRadius and apexRadius there (capped unless `open`); innerRadius is the
+/// spindle circle's radius (renderer/shapes/lemon.h).
+struct Lemon {
+    glm::dvec3 base{0}, apex{0, 1, 0};
+    double baseRadius = 0, apexRadius = 0, innerRadius = 0.5;
+    bool open = false;
+};
+
 struct Object;
 
 /// CSG keeps its children; each child carries its own transform (relative to the world).
@@ -586,10 +621,10 @@ struct Csg {
     std::vector<Object> children;
 };
 
-using Shape =
-    std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Lathe, Triangle,
-                 SmoothTriangle, Mesh, NurbsPatch, Text, Csg, Poly, Superellipsoid, HeightField,
-                 Blob, JuliaFractal, Prism, Disc, Polygon, Sor, Isosurface, Parametric>;
+using Shape = std::variant<Sphere, Box, Plane, Cylinder, Cone, Torus, Quadric, Lathe, Triangle,
+                           SmoothTriangle, Mesh, NurbsPatch, Text, Csg, Poly, Superellipsoid,
+                           HeightField, Blob, JuliaFractal, Prism, Disc, Polygon, Sor, Isosurface,
+                           Parametric, Ovus, Lemon, SphereSweep>;
 
 /// \brief One object: its geometry, where it is, what it looks like.
 struct Object {

@@ -7,13 +7,17 @@
 namespace nsc::shapes {
 
 std::unique_ptr<Shape> MeshShape::Create(const scene::Mesh& s) {
-    return std::make_unique<MeshShape>(s.vertices, s.normals, s.indices);
+    auto mesh = std::make_unique<MeshShape>(s.vertices, s.normals, s.indices, s.uvs);
+    if (s.hasInsideVector) mesh->SetInsideVector(s.insideVector);
+    if (!s.faceTextures.empty()) mesh->SetFaceTextures(s.faceTextures);
+    return mesh;
 }
 
 MeshShape::MeshShape(std::vector<glm::dvec3> vertices, std::vector<glm::dvec3> normals,
-                     const std::vector<std::uint32_t>& indices)
-    : vertices_(std::move(vertices)), normals_(std::move(normals)) {
+                     const std::vector<std::uint32_t>& indices, std::vector<glm::dvec2> uvs)
+    : vertices_(std::move(vertices)), normals_(std::move(normals)), uvs_(std::move(uvs)) {
     if (normals_.size() != vertices_.size()) normals_.clear();
+    if (uvs_.size() != vertices_.size()) uvs_.clear();
     std::vector<Bounds3> bounds;
     for (size_t i = 0; i + 2 < indices.size(); i += 3) {
         std::uint32_t a = indices[i], b = indices[i + 1], c = indices[i + 2];
@@ -21,6 +25,7 @@ MeshShape::MeshShape(std::vector<glm::dvec3> vertices, std::vector<glm::dvec3> n
         glm::dvec3 ng = glm::cross(vertices_[b] - vertices_[a], vertices_[c] - vertices_[a]);
         if (!(glm::dot(ng, ng) > 0)) continue;
         tris_.insert(tris_.end(), {a, b, c});
+        kept_.push_back(static_cast<std::uint32_t>(i / 3));
         Bounds3 bb;
         bb.Extend(vertices_[a]);
         bb.Extend(vertices_[b]);
@@ -40,7 +45,12 @@ LocalHit MeshShape::MakeHit(std::uint32_t tri, double t, double b1, double b2) c
         glm::dvec3 n[3] = {normals_[idx[0]], normals_[idx[1]], normals_[idx[2]]};
         ns = SmoothShadingNormal(glm::normalize(ng), n, b1, b2);
     }
-    return LocalHit{t, ng, ns, {b1, b2}};
+    // The (u, v) of uv_vectors, blended as the point is; else the barycentrics.
+    const glm::dvec2 uv =
+        uvs_.empty() ? glm::dvec2(b1, b2)
+                     : (1 - b1 - b2) * uvs_[idx[0]] + b1 * uvs_[idx[1]] + b2 * uvs_[idx[2]];
+    const int part = faceTexture_.empty() ? -1 : faceTexture_[tri];
+    return LocalHit{t, ng, ns, uv, part};
 }
 
 bool MeshShape::Nearest(const Ray& ray, double tMin, double tMax, LocalHit* hit) const {
@@ -75,6 +85,28 @@ int MeshShape::Hits(const Ray& ray, double tMin, double tMax, LocalHit* out, int
         return false;
     });
     return n;
+}
+
+void MeshShape::SetFaceTextures(const std::vector<std::int32_t>& faceTextures) {
+    faceTexture_.clear();
+    for (const std::uint32_t given : kept_)
+        faceTexture_.push_back(given < faceTextures.size() ? faceTextures[given] : -1);
+}
+
+bool MeshShape::Inside(const glm::dvec3& p) const {
+    if (!solid_) return false;
+    const Ray ray{p, insideVector_};
+    int crossings = 0;
+    double far = math::kInfinity;
+    bvh_.Traverse(ray, 0.0, far, [&](std::uint32_t tri, double&) {
+        const std::uint32_t* idx = &tris_[3 * tri];
+        double t, b1, b2;
+        if (IntersectTriangle(ray, vertices_[idx[0]], vertices_[idx[1]], vertices_[idx[2]], 0.0,
+                              math::kInfinity, &t, &b1, &b2))
+            ++crossings;
+        return false;
+    });
+    return crossings % 2 == 1;
 }
 
 }  // namespace nsc::shapes

@@ -57,7 +57,9 @@ SurfaceHit TransformedPrimitive::ToWorld(const Ray& worldRay, const LocalHit& lo
     }
     h.uv = local.uv;
     h.objectIndex = objectIndex_;
-    h.material = material_;
+    h.material = local.part >= 0 && static_cast<std::size_t>(local.part) < partMaterials_.size()
+                     ? partMaterials_[local.part]
+                     : material_;
     h.primitive = this;
     return h;
 }

@@ -22,6 +22,9 @@ struct LocalHit {
     glm::dvec3 n{0, 0, 1};
     glm::dvec3 ns{0, 0, 0};  ///< shading normal, or zero to use n
     glm::dvec2 uv{0};
+    /// The shape's own texture at the hit (a mesh face's), an index into the primitive's part
+    /// materials; -1: the object's.
+    int part = -1;
 };
 
 /// Appends a crossing to a Hits() output when there is room (the shapes' common step).
@@ -64,6 +67,8 @@ class TransformedPrimitive : public Primitive {
     bool Inside(const glm::dvec3& worldPoint) const override;
     const Shape& GetShape() const { return *shape_; }
     const math::Transform& WorldFromObject() const { return worldFromObject_; }
+    /// The materials of the shape's own textures (LocalHit::part), owned by the scene.
+    void SetPartMaterials(std::vector<const Material*> parts) { partMaterials_ = std::move(parts); }
 
   private:
     SurfaceHit ToWorld(const Ray& worldRay, const LocalHit& local) const;
@@ -72,6 +77,7 @@ class TransformedPrimitive : public Primitive {
     math::Transform worldFromObject_;
     Bounds3 worldBounds_;
     const Material* material_;
+    std::vector<const Material*> partMaterials_;
     int objectIndex_;
     bool inverse_;
 };

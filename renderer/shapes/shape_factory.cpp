@@ -10,7 +10,9 @@
 #include "renderer/shapes/isosurface.h"
 #include "renderer/shapes/julia_fractal.h"
 #include "renderer/shapes/lathe.h"
+#include "renderer/shapes/lemon.h"
 #include "renderer/shapes/mesh.h"
+#include "renderer/shapes/ovus.h"
 #include "renderer/shapes/parametric.h"
 #include "renderer/shapes/plane.h"
 #include "renderer/shapes/poly.h"
@@ -19,6 +21,7 @@
 #include "renderer/shapes/quadric.h"
 #include "renderer/shapes/sor.h"
 #include "renderer/shapes/sphere.h"
+#include "renderer/shapes/sphere_sweep.h"
 #include "renderer/shapes/superellipsoid.h"
 #include "renderer/shapes/text.h"
 #include "renderer/shapes/torus.h"
@@ -75,6 +78,11 @@ struct ShapeFactory {
     }
     std::unique_ptr<Shape> operator()(const scene::Parametric& s) const {
         return ParametricShape::Create(s);
+    }
+    std::unique_ptr<Shape> operator()(const scene::Ovus& s) const { return OvusShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::Lemon& s) const { return LemonShape::Create(s); }
+    std::unique_ptr<Shape> operator()(const scene::SphereSweep& s) const {
+        return SphereSweepShape::Create(s);
     }
 };
 
