@@ -144,7 +144,9 @@ scene::Shape BuildMesh(Evaluator& ev, BlockReader& r, SourceLoc loc) {
         } else if (auto* s = std::get_if<scene::SmoothTriangle>(&tri.obj.shape)) {
             for (int i = 0; i < 3; ++i) {
                 p[i] = s->p[i];
-                n[i] = s->n[i];
+                // POV-Ray's mesh blends its normals made unit (parity scene 967).
+                const double l = glm::length(s->n[i]);
+                n[i] = l > 0 ? s->n[i] / l : s->n[i];
             }
             smooth = true;
         } else {

@@ -45,9 +45,10 @@ LocalHit MeshShape::MakeHit(std::uint32_t tri, double t, double b1, double b2) c
         glm::dvec3 n[3] = {normals_[idx[0]], normals_[idx[1]], normals_[idx[2]]};
         ns = SmoothShadingNormal(glm::normalize(ng), n, b1, b2);
     }
-    // The (u, v) of uv_vectors, blended as the point is; else the barycentrics.
+    // The (u, v) of uv_vectors, blended as the point is; without them POV-Ray's is (0, 0)
+    // (parity scene 967).
     const glm::dvec2 uv =
-        uvs_.empty() ? glm::dvec2(b1, b2)
+        uvs_.empty() ? glm::dvec2(0.0)
                      : (1 - b1 - b2) * uvs_[idx[0]] + b1 * uvs_[idx[1]] + b2 * uvs_[idx[2]];
     const int part = faceTexture_.empty() ? -1 : faceTexture_[tri];
     return LocalHit{t, ng, ns, uv, part};
