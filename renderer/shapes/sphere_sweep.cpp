@@ -92,6 +92,7 @@ bool SphereSweepShape::Interval(const Piece& p, const glm::dvec3& o, const glm::
     };
     // A sphere's crossings on its side of the cone's tangent circle (all of it, alone).
     auto sphere = [&](const glm::dvec3& c, double r, int side) {
+        if (!(r > 0)) return;  // a point: no surface of its own
         const glm::dvec3 q = o - c;
         double s[2];
         const int k =

@@ -104,3 +104,16 @@ TEST_CASE("Mesh: inside_vector, uv_vectors and face textures", "[shapes][mesh]")
     REQUIRE(solid.Nearest(side, 0, 1e30, &hit));
     CHECK(hit.part == 0);  // the face (0, 1, 3) in the plane y = 0
 }
+
+TEST_CASE("SphereSweep: spheres of radius zero", "[shapes][sphere_sweep]") {
+    // A cone from a point: the tip is the sweep's end; normals stay finite.
+    const SphereSweepShape s({glm::dvec4(0, 0, 0, 0), glm::dvec4(2, 0, 0, 0.5)});
+    LocalHit hits[Shape::kMaxHits];
+    const Ray along{glm::dvec3(-5, 0, 0), glm::dvec3(1, 0, 0)};
+    const int n = s.Hits(along, 0, 1e30, hits, Shape::kMaxHits);
+    for (int k = 0; k < n; ++k) CHECK(std::isfinite(glm::length(hits[k].n)));
+    const Ray across{glm::dvec3(1, 5, 0), glm::dvec3(0, -1, 0)};
+    REQUIRE(s.Hits(across, 0, 1e30, hits, Shape::kMaxHits) == 2);
+    CHECK(s.Inside({1, 0, 0}));
+    CHECK_FALSE(s.Inside({-0.01, 0, 0}));
+}
