@@ -11,6 +11,7 @@ add_library(nsc_lang STATIC
             build/height_field_builder.cpp
             build/lights.cpp
             build/nurbs_builder.cpp
+            build/trim_builder.cpp
             build/poly_builder.cpp
             build/blob_builder.cpp
             build/julia_builder.cpp

@@ -179,6 +179,7 @@ add_library(nsc_render STATIC
             nurbs/primitives.cpp
             nurbs/surface.cpp
             nurbs/tessellate.cpp
+            nurbs/trim.cpp
             methods/bezier_clip.cpp
             methods/clip_method.cpp
             methods/martin_method.cpp

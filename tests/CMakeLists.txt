@@ -62,11 +62,13 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/methods/seedmap/seed_rasterizer_test.cpp
     ${NSC_ROOT}/renderer/methods/seedmap/seedmap_method_test.cpp
     ${NSC_ROOT}/renderer/methods/start_root_test.cpp
+    ${NSC_ROOT}/renderer/methods/trim_methods_test.cpp
     ${NSC_ROOT}/renderer/nurbs/basis_test.cpp
     ${NSC_ROOT}/renderer/nurbs/bezier_test.cpp
     ${NSC_ROOT}/renderer/nurbs/primitives_test.cpp
     ${NSC_ROOT}/renderer/nurbs/surface_test.cpp
     ${NSC_ROOT}/renderer/nurbs/tessellate_test.cpp
+    ${NSC_ROOT}/renderer/nurbs/trim_test.cpp
     ${NSC_ROOT}/renderer/render/finish_test.cpp
     ${NSC_ROOT}/renderer/render/nurbs_render_test.cpp
     ${NSC_ROOT}/renderer/render/povray_parity_test.cpp

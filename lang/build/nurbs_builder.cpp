@@ -7,6 +7,7 @@
 
 #include "lang/build/geometry_limits.h"
 #include "lang/build/shape_table.h"
+#include "lang/build/trim_builder.h"
 
 namespace nsc::lang {
 
@@ -158,7 +159,14 @@ scene::Shape BuildNurbs(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     std::vector<double> uk, vk;
     Value pointsValue;
     SourceLoc pointsLoc = loc;
-    while (!r.AtEnd() && r.Peek().isKeyword) {
+    Value trimValue;
+    while (!r.AtEnd() && (r.Peek().isKeyword || IsTrimmedBy(r.Peek().value))) {
+        if (!r.Peek().isKeyword) {
+            if (trimValue.kind != ValueKind::None)
+                ev.Fail(r.HereLoc(), "nurbs_patch: 'trimmed_by { ... }' given twice");
+            trimValue = r.Next().value;
+            continue;
+        }
         const std::string& kw = ev.Name(r.Peek().sym);
         if (kw == "order") {
             r.Next();
@@ -229,6 +237,7 @@ scene::Shape BuildNurbs(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     p.points.reserve(want);
     for (std::size_t i = 0; i < pts.size(); ++i)
         p.points.push_back(PointOf(ev, pts[i], pointsLoc, i));
+    if (trimValue.kind != ValueKind::None) ReadTrimLoops(ev, trimValue, p);
     return p;
 }
 

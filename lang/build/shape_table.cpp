@@ -483,6 +483,11 @@ struct Describe {
                            {"u_range", s.uRange},
                            {"v_range", s.vRange},
                            {"points", &s.points}});
+        if (s.trimLoops.empty() || !fields) return;
+        std::size_t curves = 0;
+        for (const scene::NurbsPatch::TrimLoop& l : s.trimLoops) curves += l.curves.size();
+        fields->push_back({"trim_loops", s.trimLoops.size()});
+        fields->push_back({"trim_curves", curves});
     }
     void operator()(const scene::Text& s) const {
         std::size_t segments = 0;

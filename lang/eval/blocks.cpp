@@ -4,6 +4,7 @@
 
 #include "lang/build/builders.h"
 #include "lang/build/shape_table.h"
+#include "lang/build/trim_builder.h"
 
 namespace nsc::lang {
 
@@ -49,6 +50,7 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "mesh_camera"                       ? BlockClass::KeywordOnly
         : kw == "spline"                            ? BlockClass::Spline
         : IsLightPart(kw)                           ? BlockClass::LightPart
+        : IsTrimBlock(kw)                           ? BlockClass::TrimPart
         : IsUnsupportedShape(kw)                    ? BlockClass::Unsupported
         : kw == "pigment"                           ? BlockClass::Pigment
         : (kw == "color_map" || kw == "colour_map") ? BlockClass::ColorMap
@@ -77,7 +79,8 @@ Evaluator::BlockClass Evaluator::ClassifyBlock(Sym keyword) {
         : kw == "image_map" || kw == "image_pattern" || kw == "bump_map" || kw == "material_map"
             ? BlockClass::ImageBlock
         : (kw == "u_knots" || kw == "v_knots" || kw == "points" || kw == "reflection" ||
-           kw == "slope" || kw == "irid" || kw == "function" || kw == "contained_by")
+           kw == "slope" || kw == "irid" || kw == "function" || kw == "contained_by" ||
+           kw == "knots")
             ? BlockClass::List
         : FindShapeKind(kw) || otherObjects.count(kw) ? BlockClass::Object
                                                       : BlockClass::Bad;
@@ -244,6 +247,8 @@ Value Evaluator::EvalBlock(const Item& block) {
             return BuildList(elems, block.loc);
         case BlockClass::Spline:
             return BuildSpline(elems, block.loc);
+        case BlockClass::TrimPart:
+            return BuildTrimBlock(*this, Name(keyword), elems, block.loc);
         case BlockClass::LightPart:
             // `looks_like { OBJECT modifiers }` reads as `object { OBJECT modifiers }`, with
             // what the modifiers moved kept apart (lang/build/lights.cpp).

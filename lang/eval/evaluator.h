@@ -264,6 +264,7 @@ class Evaluator {
         ImageBlock,  ///< image_map, image_pattern, bump_map
         List,
         LightPart,  ///< looks_like, projected_through: read as its keyword, then its object
+        TrimPart,   ///< a nurbs_patch's trimmed_by, loop, nurbs_curve (build/trim_builder.cpp)
         Object,
         Bad,
     };

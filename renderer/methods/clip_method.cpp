@@ -80,13 +80,15 @@ bool ClipMethod::Walk(const NurbsInstance& instance, const WorldRay& ray, double
     ToObjectSpace(instance, ray, &o, &d);
     if (!(glm::dot(d, d) > 0)) return false;
     const RayPlanes planes(o, d);
+    const nurbs::Trim* const trim = instance.surface->TrimRegion();
     const int startPiece = startUv ? set->FindPiece(startUv->x, startUv->y) : -1;
     glm::dvec2 net[nurbs::kMaxOrder * nurbs::kMaxOrder];
     set->Traverse(o, d, tMin, tMax, [&](int k) {
         const nurbs::BezierPatch& piece = set->Piece(k);
         ProjectNet(planes, piece.points.data(), int(piece.points.size()), net);
         ClipQuery query;
-        query.stopAtFirst = anyHit;
+        // A trimmed surface's first root may lie in a hole: any-hit needs them all then.
+        query.stopAtFirst = anyHit && !trim;
         query.tMin = tMin, query.tMax = *tMax;
         if (k == startPiece &&
             ProveStartRoot(piece, net, planes, (startUv->x - piece.u0) / (piece.u1 - piece.u0),
@@ -102,8 +104,10 @@ bool ClipMethod::Walk(const NurbsInstance& instance, const WorldRay& ray, double
         } slots;
         ClipRoot* const roots = slots.r;
         const int n = ClipPieceRoots(piece, net, planes, options_, roots, 32, stats, &query);
-        for (int i = 0; i < n; ++i)
+        for (int i = 0; i < n; ++i) {
+            if (trim && !trim->Inside(roots[i].u, roots[i].v)) continue;  // in a hole: no hit
             if (!onRoot(roots[i])) return false;
+        }
         return true;
     });
     return true;

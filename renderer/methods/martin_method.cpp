@@ -171,9 +171,13 @@ bool MartinMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray,
                     const glm::dvec4 h = EvaluatePieceHomogeneous(*piece, u, v);
                     const double t = h.w > 0 ? planes.ParameterOf(glm::dvec3(h) / h.w) : -HUGE_VAL;
                     if (tr)
-                        stop(t > tMin && t < best ? TraceEnd::Converged : TraceEnd::OutOfRange, u,
-                             v, e.g / wMin, t);
-                    if (t > tMin && t < best) {
+                        stop(t > tMin && t < best && instance.surface->InTrim(u, v)
+                                 ? TraceEnd::Converged
+                                 : TraceEnd::OutOfRange,
+                             u, v, e.g / wMin, t);
+                    // A root in a hole of a trimmed surface is none: the traversal goes on to
+                    // the other leaves (farther roots of this surface).
+                    if (t > tMin && t < best && instance.surface->InTrim(u, v)) {
                         ++c.v[kConverged];
                         best = t;
                         hit->t = t;

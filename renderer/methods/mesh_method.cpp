@@ -102,12 +102,15 @@ bool MeshMethod::Intersect(const NurbsInstance& instance, const WorldRay& ray, d
             if (b2 < 0 || b1 + b2 > 1) return false;
             const double t = glm::dot(e2, qv) * inv;
             if (!(t > tMin && t < tFar)) return false;
-            tFar = t;
             const glm::dvec2& ua = m->tess.uv[I[3 * k]];
             const glm::dvec2& ub = m->tess.uv[I[3 * k + 1]];
             const glm::dvec2& uc = m->tess.uv[I[3 * k + 2]];
+            const glm::dvec2 uv = (1 - b1 - b2) * ua + b1 * ub + b2 * uc;
+            // The interpolated (u, v) in a hole of a trimmed surface: no hit, search on.
+            if (!instance.surface->InTrim(uv.x, uv.y)) return false;
+            tFar = t;
             hit->t = t;
-            hit->uv = (1 - b1 - b2) * ua + b1 * ub + b2 * uc;
+            hit->uv = uv;
             hit->iterations = 0;
             hit->method = IdOf(scene::NurbsMethod::Mesh);
             found = true;

@@ -185,6 +185,7 @@ Surface::Surface(const scene::NurbsPatch& patch) {
     if (!e.empty()) throw std::invalid_argument(e);
     Init(patch.orderU, patch.orderV, patch.countU, patch.countV, patch.knotsU, patch.knotsV,
          patch.points, patch.uRange, patch.vRange);
+    if (!patch.trimLoops.empty()) trim_ = std::make_shared<const Trim>(patch.trimLoops);
 }
 
 Surface::Surface(int orderU, int orderV, int countU, int countV, std::vector<double> knotsU,

@@ -14,6 +14,7 @@
 // inside the render range.
 #pragma once
 
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@
 #include "renderer/nurbs/basis.h"
 #include "renderer/nurbs/bezier.h"
 #include "renderer/nurbs/bounds.h"
+#include "renderer/nurbs/trim.h"
 #include "renderer/scene/description.h"
 
 namespace nsc::nurbs {
@@ -97,6 +99,14 @@ class Surface {
     std::vector<double> BreaksU() const;
     std::vector<double> BreaksV() const;
 
+    // ---- trimming ----
+    /// The trim loops of the patch it was made from (trim.h); null for an untrimmed surface.
+    /// Knot operations keep it (they keep the parameters); FromBezier and the raw constructor
+    /// give none.
+    const Trim* TrimRegion() const { return trim_.get(); }
+    /// True when (u, v) is rendered: inside the trimmed region, or the surface has no trim.
+    bool InTrim(double u, double v) const { return !trim_ || trim_->Inside(u, v); }
+
     // ---- evaluation (allocation-free) ----
     int FindSpanU(double u) const;
     int FindSpanV(double v) const;
@@ -141,6 +151,7 @@ class Surface {
     std::vector<glm::dvec4> cw_;
     glm::dvec2 uRange_{0, 1}, vRange_{0, 1};
     bool rational_ = false;
+    std::shared_ptr<const Trim> trim_;
     double hullDiagonal_ = 1;  ///< length of the hull box diagonal: the scale of the surface
 };
 

@@ -503,6 +503,19 @@ struct NurbsPatch {
     std::vector<double> knotsU, knotsV;
     std::vector<glm::dvec4> points;
     glm::dvec2 uRange{0, 1}, vRange{0, 1};
+    /// A 2-D NURBS curve in the patch's (u, v): points (u, v, w), Euclidean with weight w > 0;
+    /// count + order knots. The evaluator orients each loop's curves head to tail.
+    struct TrimCurve {
+        int order = 2;
+        std::vector<double> knots;
+        std::vector<glm::dvec3> points;
+    };
+    struct TrimLoop {
+        std::vector<TrimCurve> curves;  ///< closed: each ends where the next starts
+    };
+    /// `trimmed_by`: (u, v) is rendered when a ray from it crosses the loops an odd number of
+    /// times (even-odd; orientation does not matter). Empty: the whole range.
+    std::vector<TrimLoop> trimLoops;
 };
 
 /// \brief POV-Ray's `text`: glyph outlines of a TrueType font, laid out by the language (in

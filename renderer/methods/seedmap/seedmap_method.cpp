@@ -556,6 +556,10 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
                 ev.count = iterations;
             }
             if (!(t > tMin && t < tMax)) break;
+            if (!d.instance.surface->InTrim(u, v)) {
+                if (detail) detail->trimmed = true;
+                break;
+            }
             hit->t = t;
             hit->uv = {u, v};
             hit->iterations = iterations;
@@ -761,6 +765,7 @@ struct SeedMapMethod::CameraRay {
     bool failed[9] = {};
     bool verify[9] = {};   // converged, accepted, but clip must confirm there is no nearer root
     bool suspect[9] = {};  // Newton converged, but to a root DepthSuspect rejected
+    bool trimmed = false;  // a seed's Newton converged into a hole of a trimmed surface
 
     // Clip on instance k in front of `limit`: every answer that does not come from Newton.
     bool ClipNearer(int k, double limit) {
@@ -814,6 +819,7 @@ struct SeedMapMethod::CameraRay {
             return true;
         }
         if (tr && ok) tr->Add(TraceKind::Rejected).t = h.t;
+        trimmed = trimmed || nd.trimmed;
         if (nd.leftDomain) edges[nEdges++] = {int(id0) - 1, nd.edgeUv, double(p[2])};
         return false;
     }
@@ -879,8 +885,24 @@ struct SeedMapMethod::CameraRay {
                     tr->Add(TraceKind::Rejected).t = h.t;
                 failed[j] = true;
                 suspect[j] = converged;
+                trimmed = trimmed || nd.trimmed;
                 if (nd.leftDomain) edges[nEdges++] = {int(cand[j].id) - 1, nd.edgeUv, double(p[2])};
             }
+        }
+    }
+
+    // Through a hole of a trimmed surface: clip on every instance the ray meets in front of the
+    // answer so far (the farther root of the holed surface, the surfaces behind it).
+    void ClipEverything() {
+        const glm::dvec3 invD(1.0 / ray.direction.x, 1.0 / ray.direction.y, 1.0 / ray.direction.z);
+        for (int k = 0; k < int(m.instances_.size()); ++k) {
+            const InstanceData& d = m.instances_[k];
+            const double limit = found ? std::min(best.t, tMax) : tMax;
+            if (!d.pieces ||
+                PieceSet::BoxEntry(d.worldBounds, ray.origin, invD, tMin, limit) == HUGE_VAL)
+                continue;
+            ++c.fallbacks;
+            if (ClipNearer(k, limit)) ++c.fallbackHits;
         }
     }
 
@@ -976,6 +998,10 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
     }
     q.GatherCandidates();
     q.RunCandidates();
+    if (q.trimmed && options_.fallback) {
+        q.ClipEverything();  // exact on every instance: nothing left to fall back or verify
+        return q.Finish(instanceIndex, hit);
+    }
     if (options_.fallback) q.FallBack();
     q.CheckBorders();
     q.Verify();

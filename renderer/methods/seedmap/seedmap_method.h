@@ -18,7 +18,9 @@
 // - instances the map cannot be trusted on (smaller than a few pixels, or tessellated farther
 //   than a few pixels from the surface) are asked by clip in every pixel of their screen box;
 // - a pixel left without a hit after a seed's Newton ran off its instance's edge asks clip
-//   about the instances whose boxes hold that edge point (the next patch of the object).
+//   about the instances whose boxes hold that edge point (the next patch of the object);
+// - a root in a hole of a trimmed surface is no hit: the map draws the whole patch, so what
+//   lies behind the hole is not in it, and clip answers the ray on every instance it meets.
 // Acceptance: |F| = |G|/W below min(footprintFraction × pixel footprint at the seed's depth,
 // relativeTolerance × the NURBS bounding-box diagonal), (u, v) in the render range, t in range.
 // Secondary rays (Intersect) have no seed: they go to clip directly. Without OpenGL (or for an
@@ -132,6 +134,9 @@ class SeedMapMethod final : public CameraNurbsMethod {
         bool flipped = false;     ///< the root faces the ray the other way than the seed did
         double cosine = 1;        ///< |cos| between the ray and the normal at the root, if wanted
         bool leftDomain = false;  ///< gave up leaving the instance's domain, at edgeUv
+        /// converged to a root in a hole of a trimmed surface (no hit: the ray may go on to a
+        /// farther root of it or to a surface behind, which the map does not show here)
+        bool trimmed = false;
         glm::dvec2 edgeUv{0};
     };
     bool NewtonFromSeed(int k, const WorldRay& ray, double u0, double v0, double seedDepth,
