@@ -63,3 +63,31 @@ TEST_CASE("trimmed surfaces: martin and mesh honour the trim", "[methods][trim]"
     CHECK(mesh.Intersect(front, solid, 1e-9, HUGE_VAL, &h, c));
     CHECK(martin.Intersect(front, solid, 1e-9, HUGE_VAL, &h, c));
 }
+
+TEST_CASE("trimmed surfaces: no ray passes between two faces that share a trim edge",
+          "[methods][trim]") {
+    TrimScene t;
+    BuildSeams(&t);
+    const Image im = ReferenceImage(t, LookAt({0.3, 0.2, -6}, {0.4, 0, 0.5}), 120, 90);
+    ClipMethod clip;
+    clip.Build(t.scene.instances);
+    CHECK(Leaks(im, ByInstance(t, clip)) == 0);
+    CHECK(Leaks(im, ByInstance(t, clip, true)) == 0);
+    // Rays exactly at points of the seam (the circle's start, its extremes in u and v, a
+    // point between): the even-odd rule's half-open spans give each to one of the two faces.
+    const double c = 0.3 * std::sqrt(0.5);
+    for (glm::dvec2 uv :
+         {glm::dvec2(0.75, 0.5), glm::dvec2(0.15, 0.5), glm::dvec2(0.45, 0.8),
+          glm::dvec2(0.45, 0.2), glm::dvec2(0.45 + c, 0.5 + c), glm::dvec2(0.45 - c, 0.5 - c)}) {
+        const WorldRay ray{{2 * uv.x - 1, 2 * uv.y - 1, -5}, {0, 0, 1}};
+        INFO("seam point " << uv.x << ", " << uv.y);
+        int owners = 0;
+        MethodCounters counters;
+        for (int k = 0; k < 2; ++k) {
+            NurbsHit h;
+            owners += clip.Intersect(t.scene.instances[std::size_t(k)], ray, 1e-9, HUGE_VAL, &h,
+                                     counters);
+        }
+        CHECK(owners >= 1);
+    }
+}

@@ -93,6 +93,57 @@ inline void Build(TrimScene* t) {
     t->scene.Place(2, Translate({0, 0, 3}));
 }
 
+// Two faces of one solid meeting at a trim edge: a plate cut along a circle into a disk and a
+// plate with a hole, and a sphere cut along a rectangle in (u, v) into a window and the rest,
+// in front of a wall. No ray may pass between two faces.
+inline void BuildSeams(TrimScene* t) {
+    scene::NurbsPatch plate;
+    plate.orderU = plate.orderV = 2;
+    plate.countU = plate.countV = 2;
+    plate.knotsU = plate.knotsV = {0, 0, 1, 1};
+    plate.points = {{-1, -1, 0, 1}, {1, -1, 0, 1}, {-1, 1, 0, 1}, {1, 1, 0, 1}};
+    auto inDisk = [](double u, double v) {
+        return (u - 0.45) * (u - 0.45) + (v - 0.5) * (v - 0.5) < 0.3 * 0.3;
+    };
+    for (int face = 0; face < 2; ++face) {
+        scene::NurbsPatch p = plate;
+        t->whole.push_back(nurbs::Surface(p));
+        if (face == 0)
+            p.trimLoops = {Circle(0.45, 0.5, 0.3)};
+        else
+            p.trimLoops = {Rect(0, 0, 1, 1), Circle(0.45, 0.5, 0.3)};
+        t->scene.Add(nurbs::Surface(p));
+        t->inside.push_back(
+            [inDisk, face](double u, double v) { return inDisk(u, v) == (face == 0); });
+    }
+    const nurbs::Surface sphere = nurbs::MakeSphere(0.7);
+    const glm::dvec2 ur = sphere.URange(), vr = sphere.VRange();
+    auto U = [&](double f) { return ur.x + f * (ur.y - ur.x); };
+    auto V = [&](double f) { return vr.x + f * (vr.y - vr.x); };
+    auto inWindow = [ur, vr](double u, double v) {
+        const double fu = (u - ur.x) / (ur.y - ur.x), fv = (v - vr.x) / (vr.y - vr.x);
+        return fu > 0.55 && fu < 0.95 && fv > 0.2 && fv < 0.8;
+    };
+    for (int face = 0; face < 2; ++face) {
+        scene::NurbsPatch p = PatchOf(sphere);
+        t->whole.push_back(sphere);
+        if (face == 0)
+            p.trimLoops = {Rect(U(0.55), V(0.2), U(0.95), V(0.8))};
+        else
+            p.trimLoops = {Rect(U(0), V(0), U(1), V(1)), Rect(U(0.55), V(0.2), U(0.95), V(0.8))};
+        t->scene.Add(nurbs::Surface(p));
+        t->inside.push_back(
+            [inWindow, face](double u, double v) { return inWindow(u, v) == (face == 0); });
+    }
+    plate.points = {{-4, -4, 0, 1}, {4, -4, 0, 1}, {-4, 4, 0, 1}, {4, 4, 0, 1}};
+    t->whole.push_back(nurbs::Surface(plate));
+    t->scene.Add(nurbs::Surface(plate));
+    t->inside.push_back([](double, double) { return true; });
+    for (int k = 0; k < 2; ++k) t->scene.Place(k, glm::dmat4(1.0));
+    for (int k = 2; k < 4; ++k) t->scene.Place(k, Translate({1.6, 0.1, 0.6}));
+    t->scene.Place(4, Translate({0, 0, 3}));
+}
+
 struct Expected {
     bool hit = false;
     int instance = -1;
@@ -176,6 +227,24 @@ Tally Compare(const Image& im, Answer&& answer, double depthTolerance = 1e-6) {
             if (e.skipped) ++out.throughHoles;
         }
     return out;
+}
+
+// Pixels whose answer lies behind the reference's nearest root (or is a miss where it hits):
+// rays through a seam between faces. Near trim edges too: that is where seams leak.
+template <typename Answer>
+int Leaks(const Image& im, Answer&& answer) {
+    int leaks = 0;
+    for (int y = 0; y < im.H; ++y)
+        for (int x = 0; x < im.W; ++x) {
+            const Expected& e = im.expected[std::size_t(x + y * im.W)];
+            if (!e.hit) continue;
+            int instance = -1;
+            NurbsHit h;
+            const bool hit =
+                answer(x + 0.5, y + 0.5, im.rays[std::size_t(x + y * im.W)], &instance, &h);
+            if (!hit || h.t > e.t + 1e-6 * (1 + e.t)) ++leaks;
+        }
+    return leaks;
 }
 
 // Nearest hit of a per-instance method over the scene.

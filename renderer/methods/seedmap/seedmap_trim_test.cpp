@@ -27,3 +27,20 @@ TEST_CASE("trimmed surfaces: the seed map sees through holes exactly", "[methods
     INFO("seedmap compared " << s.compared << " wrong " << s.wrong);
     CHECK(s.wrong == 0);
 }
+
+TEST_CASE("trimmed surfaces: the seed map lets no ray through a seam between faces",
+          "[methods][seedmap][trim]") {
+    TrimScene t;
+    BuildSeams(&t);
+    const scene::Camera cam = LookAt({0.3, 0.2, -6}, {0.4, 0, 0.5});
+    const int W = 120, H = 90;
+    const Image im = ReferenceImage(t, cam, W, H);
+    SeedMapMethod seed;
+    seed.Build(t.scene.instances);
+    seed.BuildForCamera(cam, W, H);
+    REQUIRE(seed.BuildStats().haveMap);
+    CHECK(Leaks(im, [&](double x, double y, const WorldRay& ray, int* k, NurbsHit* h) {
+              MethodCounters counters;
+              return seed.IntersectCamera(x, y, ray, 1e-9, HUGE_VAL, k, h, counters);
+          }) == 0);
+}
