@@ -120,6 +120,21 @@ bool MonotoneV(const glm::dvec3* p, int degree) {
     return up || down;
 }
 
+// Whether the curve of a piece may pass through the box: its control box does, at every
+// halving down to a 1/1024 part (conservative: a part may only come near the box).
+bool MeetsBox(const glm::dvec3* p, int degree, glm::dvec2 lo, glm::dvec2 hi, int depth) {
+    glm::dvec2 a(HUGE_VAL), b(-HUGE_VAL);
+    for (int i = 0; i <= degree; ++i) {
+        const glm::dvec2 q = Project(p[i]);
+        a = glm::min(a, q), b = glm::max(b, q);
+    }
+    if (b.x < lo.x || a.x > hi.x || b.y < lo.y || a.y > hi.y) return false;
+    if (depth >= 10) return true;
+    glm::dvec3 l[kMaxOrder], h[kMaxOrder];
+    Split(p, degree, 0.5, l, h);
+    return MeetsBox(l, degree, lo, hi, depth + 1) || MeetsBox(h, degree, lo, hi, depth + 1);
+}
+
 }  // namespace
 
 Trim::Trim(const std::vector<scene::NurbsPatch::TrimLoop>& loops) {
@@ -167,7 +182,10 @@ Trim::Trim(const std::vector<scene::NurbsPatch::TrimLoop>& loops) {
 }
 
 void Trim::AddSegment(glm::dvec2 a, glm::dvec2 b) {
-    if (a.y == b.y) return;  // a horizontal ray never crosses a horizontal segment once
+    if (a.y == b.y) {  // a horizontal ray never crosses a horizontal segment once
+        flat_.push_back({std::min(a.x, b.x), a.y, std::max(a.x, b.x), a.y});
+        return;
+    }
     Piece piece;
     piece.degree = 1;
     piece.first = int(points_.size());
@@ -209,7 +227,15 @@ void Trim::AddBezier(const glm::dvec3* p, int degree, int depth) {
         return;
     }
     const glm::dvec2 a = Project(p[0]), b = Project(p[degree]);
-    if (a.y == b.y) return;  // flat in v (monotone): never crossed once
+    if (a.y == b.y) {  // flat in v (monotone): never crossed once
+        glm::dvec4 f(HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
+        for (int i = 0; i <= degree; ++i) {
+            const glm::dvec2 q = Project(p[i]);
+            f = {std::min(f.x, q.x), std::min(f.y, q.y), std::max(f.z, q.x), std::max(f.w, q.y)};
+        }
+        flat_.push_back(f);
+        return;
+    }
     Piece piece;
     piece.degree = degree;
     piece.first = int(points_.size());
@@ -263,6 +289,23 @@ int Trim::Crossings(double u, double v) const {
         if (u < p.uLo || PieceCrosses(p, u, v)) ++crossings;
     }
     return crossings;
+}
+
+bool Trim::BoxOutside(glm::dvec2 lo, glm::dvec2 hi) const {
+    if (pieces_.empty() || hi.x < lo_.x || lo.x > hi_.x || hi.y < lo_.y || lo.y > hi_.y)
+        return true;
+    const int b0 = std::clamp(int((lo.y - lo_.y) * bandScale_), 0, bands_ - 1);
+    const int b1 = std::clamp(int((hi.y - lo_.y) * bandScale_), 0, bands_ - 1);
+    for (int b = b0; b <= b1; ++b)
+        for (int i = bandStart_[b]; i < bandStart_[b + 1]; ++i) {
+            const Piece& p = pieces_[std::size_t(bandPieces_[std::size_t(i)])];
+            if (!(p.uHi < lo.x || p.uLo > hi.x || p.vHi < lo.y || p.vLo > hi.y) &&
+                MeetsBox(&points_[std::size_t(p.first)], p.degree, lo, hi, 0))
+                return false;
+        }
+    for (const glm::dvec4& f : flat_)
+        if (!(f.z < lo.x || f.x > hi.x || f.w < lo.y || f.y > hi.y)) return false;
+    return !Inside(0.5 * (lo.x + hi.x), 0.5 * (lo.y + hi.y));
 }
 
 bool Trim::Inside(double u, double v) const {

@@ -16,6 +16,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "renderer/scene/description.h"
 
@@ -37,6 +38,10 @@ class Trim {
     /// Crossings of the ray from (u, v) towards +u with the loops.
     int Crossings(double u, double v) const;
 
+    /// True when the box [lo, hi] lies wholly outside the region: no piece's control box meets
+    /// it (so no loop passes through it) and its centre is outside.
+    bool BoxOutside(glm::dvec2 lo, glm::dvec2 hi) const;
+
     /// The box of all loops (no point outside it is inside the region).
     glm::dvec2 Lo() const { return lo_; }
     glm::dvec2 Hi() const { return hi_; }
@@ -56,6 +61,9 @@ class Trim {
 
     std::vector<Piece> pieces_;
     std::vector<glm::dvec3> points_;
+    /// Boxes (u0, v0, u1, v1) of the loops' parts flat in v: never crossed, but BoxOutside
+    /// must see them.
+    std::vector<glm::dvec4> flat_;
     glm::dvec2 lo_{0}, hi_{0};
     // Bands of equal height over [lo_.y, hi_.y]: band b lists pieces bandStart_[b] ..
     // bandStart_[b + 1] - 1 of bandPieces_.

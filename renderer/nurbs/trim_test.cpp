@@ -190,3 +190,32 @@ TEST_CASE("nurbs.trim: a surface from a trimmed patch carries its region", "[nur
     CHECK_FALSE(s.InTrim(0.1, 0.1));
     CHECK_FALSE(s.InsertKnotU(0.3).InTrim(0.1, 0.1));  // same parameters, same region
 }
+
+TEST_CASE("nurbs.trim: a box said to be outside holds no point of the region", "[nurbs][trim]") {
+    std::vector<TrimLoop> loops(3);
+    loops[0].curves.push_back(Polyline({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}}));
+    loops[1].curves.push_back(Circle({0.3, 0.4}, 0.2));
+    loops[2].curves.push_back(
+        Polyline({{0.6, 0.6}, {0.9, 0.6}, {0.9, 0.9}, {0.6, 0.9}, {0.6, 0.6}}));
+    const nurbs::Trim trim(loops);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> uni(-0.1, 1.1), size(0.001, 0.2);
+    int outside = 0;
+    for (int i = 0; i < 3000; ++i) {
+        const glm::dvec2 lo(uni(rng), uni(rng)), hi = lo + glm::dvec2(size(rng), size(rng));
+        if (!trim.BoxOutside(lo, hi)) continue;
+        ++outside;
+        for (int y = 0; y <= 8; ++y)
+            for (int x = 0; x <= 8; ++x) {
+                const glm::dvec2 q = lo + (hi - lo) * glm::dvec2(x / 8.0, y / 8.0);
+                INFO("box " << lo.x << ", " << lo.y << " to " << hi.x << ", " << hi.y);
+                REQUIRE_FALSE(trim.Inside(q.x, q.y));
+            }
+    }
+    CHECK(outside > 200);
+    // A box across the square hole's top edge (horizontal: crossed by no ray) is not outside.
+    CHECK_FALSE(trim.BoxOutside({0.7, 0.85}, {0.8, 0.95}));
+    CHECK(trim.BoxOutside({0.7, 0.7}, {0.8, 0.8}));
+    CHECK(trim.BoxOutside({0.25, 0.35}, {0.35, 0.45}));
+    CHECK_FALSE(trim.BoxOutside({0.05, 0.05}, {0.1, 0.1}));
+}

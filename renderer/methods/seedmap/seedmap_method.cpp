@@ -13,6 +13,9 @@
 namespace nsc::render {
 namespace {
 
+// Segments per knot span at least of a trimmed patch's seed tessellation (see AddToSeedMesh).
+constexpr int kTrimmedPerSpan = 32;
+
 double Since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -257,7 +260,14 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
     const double pixWorld = ortho ? pixelAngle_ : pixelAngle_ * depth;
     const double scale = std::max(MaxScale(d.instance.worldFromObject), 1e-300);
     const double tolObject = options_.seedTolerancePixels * pixWorld / scale;
-    const nurbs::Resolution res = nurbs::ChooseResolution(surface, tolObject, options_.maxPerSpan);
+    nurbs::Resolution res = nurbs::ChooseResolution(surface, tolObject, options_.maxPerSpan);
+    if (d.instance.surface->TrimRegion()) {
+        // Triangles wholly in a hole are left out of the map (below): a flat patch's two
+        // triangles would leave none, so a trimmed patch gets a grid fine enough to follow
+        // its loops.
+        res.perSpanU = std::max(res.perSpanU, std::min(kTrimmedPerSpan, options_.maxPerSpan));
+        res.perSpanV = std::max(res.perSpanV, std::min(kTrimmedPerSpan, options_.maxPerSpan));
+    }
     const nurbs::Tessellation tess = nurbs::Tessellate(surface, res, std::size_t(1) << 20);
     bool perTriangle = false;  // thin tube: its clip checks go where its triangles are
     if (vis.boxed) {
@@ -317,7 +327,19 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
                   ClampedPixel(hi.x + grow, width), ClampedPixel(hi.y + grow, height)}});
         }
     }
-    for (std::uint32_t idx : tess.indices) mesh.indices.push_back(base + idx);
+    const nurbs::Trim* trim = d.instance.surface->TrimRegion();
+    for (std::size_t t = 0; t + 2 < tess.indices.size(); t += 3) {
+        if (trim) {
+            // A triangle wholly in a hole is not drawn: the pixels there get the seeds of what
+            // lies behind. Its (u, v) box is widened by its own size, so a triangle next to a
+            // trim edge (where a seed's (u, v) may lie across it) is kept.
+            const glm::dvec2 a = tess.uv[tess.indices[t]], b = tess.uv[tess.indices[t + 1]],
+                             c = tess.uv[tess.indices[t + 2]];
+            const glm::dvec2 lo = glm::min(a, glm::min(b, c)), hi = glm::max(a, glm::max(b, c));
+            if (trim->BoxOutside(lo - (hi - lo), hi + (hi - lo))) continue;
+        }
+        for (int j = 0; j < 3; ++j) mesh.indices.push_back(base + tess.indices[t + j]);
+    }
 }
 
 bool SeedMapMethod::EnsureRasterizer(std::string* error) {

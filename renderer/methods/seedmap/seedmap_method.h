@@ -19,8 +19,9 @@
 //   than a few pixels from the surface) are asked by clip in every pixel of their screen box;
 // - a pixel left without a hit after a seed's Newton ran off its instance's edge asks clip
 //   about the instances whose boxes hold that edge point (the next patch of the object);
-// - a root in a hole of a trimmed surface is no hit: the map draws the whole patch, so what
-//   lies behind the hole is not in it, and clip answers the ray on every instance it meets.
+// - a root in a hole of a trimmed surface is no hit: the map leaves out triangles wholly in
+//   holes, but one across a trim edge can still seed a root in a hole, and what lies behind is
+//   then not in the map: clip answers the ray on every instance it meets.
 // Acceptance: |F| = |G|/W below min(footprintFraction × pixel footprint at the seed's depth,
 // relativeTolerance × the NURBS bounding-box diagonal), (u, v) in the render range, t in range.
 // Secondary rays (Intersect) have no seed: they go to clip directly. Without OpenGL (or for an
