@@ -59,7 +59,12 @@ TEST_CASE("trimmed surfaces: martin and mesh honour the trim", "[methods][trim]"
     CHECK_FALSE(mesh.Intersect(front, through, 1e-9, HUGE_VAL, &h, c));
     CHECK_FALSE(martin.Intersect(front, through, 1e-9, HUGE_VAL, &h, c));
     CHECK_FALSE(clip.Intersect(front, through, 1e-9, HUGE_VAL, &h, c));
+    // Shadow rays (any hit): the first root of a piece may be the one in the hole.
+    CHECK_FALSE(clip.IntersectSecondary(front, through, 1e-9, HUGE_VAL, nullptr, true, &h, c));
+    const NurbsInstance& wall = t.scene.instances[2];
+    CHECK(clip.IntersectSecondary(wall, through, 1e-9, HUGE_VAL, nullptr, true, &h, c));
     const WorldRay solid{{-0.8, 0.8, -5}, {0, 0, 1}};
+    CHECK(clip.IntersectSecondary(front, solid, 1e-9, HUGE_VAL, nullptr, true, &h, c));
     CHECK(mesh.Intersect(front, solid, 1e-9, HUGE_VAL, &h, c));
     CHECK(martin.Intersect(front, solid, 1e-9, HUGE_VAL, &h, c));
 }
