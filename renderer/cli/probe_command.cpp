@@ -31,6 +31,8 @@ const char* KindName(render::TraceKind k) {
             return "end";
         case K::Rejected:
             return "rejected";
+        case K::Trimmed:
+            return "trimmed";
         case K::Fallback:
             return "fallback";
         case K::SilhouetteMiss:
@@ -116,6 +118,12 @@ void PrintTrace(const render::NewtonTrace& trace) {
             case K::Rejected:
                 std::printf("  rejected       root at t %.17g lies deeper than the seed (a fold)\n",
                             e.t);
+                break;
+            case K::Trimmed:
+                std::printf(
+                    "  trimmed        root at u v %.17g %.17g, t %.17g lies in a hole of the "
+                    "trim: no hit\n",
+                    e.u, e.v, e.t);
                 break;
             case K::Fallback:
                 std::printf("  fallback       clip on object %d\n", e.object);

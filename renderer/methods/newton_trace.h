@@ -37,6 +37,8 @@ enum class TraceKind : std::uint8_t {
     End,
     /// seedmap: a converged root rejected as deeper than the seed (another root behind a fold).
     Rejected,
+    /// seedmap: a converged root at (u, v), t in a hole of its trimmed surface: no hit.
+    Trimmed,
     /// seedmap: clip called on `object` because Newton could not answer.
     Fallback,
     /// seedmap: the pixel has no seed of its own and its neighbours' seeds failed: reported as

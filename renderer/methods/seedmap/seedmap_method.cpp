@@ -579,6 +579,10 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
             }
             if (!(t > tMin && t < tMax)) break;
             if (!d.instance.surface->InTrim(u, v)) {
+                if (tr) {
+                    TraceEvent& ev = tr->Add(TraceKind::Trimmed);
+                    ev.u = u, ev.v = v, ev.t = t;
+                }
                 if (detail) detail->trimmed = true;
                 break;
             }
