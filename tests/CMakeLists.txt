@@ -40,7 +40,7 @@ set_tests_properties(suite.skips PROPERTIES LABELS suite ENVIRONMENT "${NSC_E2E_
 # library so each can be built and run alone; one ctest per test file (cmake/CatchTests.cmake).
 set(NSC_LANG_TESTS ${NSC_ROOT}/lang/lang_test.cpp ${NSC_ROOT}/lang/io/scene_file_test.cpp
     ${NSC_ROOT}/lang/build/atmosphere_test.cpp ${NSC_ROOT}/lang/build/lights_test.cpp
-    ${NSC_ROOT}/lang/build/transform_inverse_test.cpp)
+    ${NSC_ROOT}/lang/build/transform_inverse_test.cpp ${NSC_ROOT}/lang/build/trim_builder_test.cpp)
 set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/accel/bvh_test.cpp
     ${NSC_ROOT}/renderer/atmosphere/atmosphere_test.cpp
@@ -62,12 +62,15 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/methods/seedmap/seed_map_checks_test.cpp
     ${NSC_ROOT}/renderer/methods/seedmap/seed_rasterizer_test.cpp
     ${NSC_ROOT}/renderer/methods/seedmap/seedmap_method_test.cpp
+    ${NSC_ROOT}/renderer/methods/seedmap/seedmap_trim_test.cpp
     ${NSC_ROOT}/renderer/methods/start_root_test.cpp
+    ${NSC_ROOT}/renderer/methods/trim_methods_test.cpp
     ${NSC_ROOT}/renderer/nurbs/basis_test.cpp
     ${NSC_ROOT}/renderer/nurbs/bezier_test.cpp
     ${NSC_ROOT}/renderer/nurbs/primitives_test.cpp
     ${NSC_ROOT}/renderer/nurbs/surface_test.cpp
     ${NSC_ROOT}/renderer/nurbs/tessellate_test.cpp
+    ${NSC_ROOT}/renderer/nurbs/trim_test.cpp
     ${NSC_ROOT}/renderer/render/finish_test.cpp
     ${NSC_ROOT}/renderer/render/nurbs_render_test.cpp
     ${NSC_ROOT}/renderer/render/povray_parity_test.cpp

@@ -13,6 +13,9 @@
 namespace nsc::render {
 namespace {
 
+// Segments per knot span at least of a trimmed patch's seed tessellation (see AddToSeedMesh).
+constexpr int kTrimmedPerSpan = 32;
+
 double Since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -257,7 +260,14 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
     const double pixWorld = ortho ? pixelAngle_ : pixelAngle_ * depth;
     const double scale = std::max(MaxScale(d.instance.worldFromObject), 1e-300);
     const double tolObject = options_.seedTolerancePixels * pixWorld / scale;
-    const nurbs::Resolution res = nurbs::ChooseResolution(surface, tolObject, options_.maxPerSpan);
+    nurbs::Resolution res = nurbs::ChooseResolution(surface, tolObject, options_.maxPerSpan);
+    if (d.instance.surface->TrimRegion()) {
+        // Triangles wholly in a hole are left out of the map (below): a flat patch's two
+        // triangles would leave none, so a trimmed patch gets a grid fine enough to follow
+        // its loops.
+        res.perSpanU = std::max(res.perSpanU, std::min(kTrimmedPerSpan, options_.maxPerSpan));
+        res.perSpanV = std::max(res.perSpanV, std::min(kTrimmedPerSpan, options_.maxPerSpan));
+    }
     const nurbs::Tessellation tess = nurbs::Tessellate(surface, res, std::size_t(1) << 20);
     bool perTriangle = false;  // thin tube: its clip checks go where its triangles are
     if (vis.boxed) {
@@ -317,7 +327,19 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
                   ClampedPixel(hi.x + grow, width), ClampedPixel(hi.y + grow, height)}});
         }
     }
-    for (std::uint32_t idx : tess.indices) mesh.indices.push_back(base + idx);
+    const nurbs::Trim* trim = d.instance.surface->TrimRegion();
+    for (std::size_t t = 0; t + 2 < tess.indices.size(); t += 3) {
+        if (trim) {
+            // A triangle wholly in a hole is not drawn: the pixels there get the seeds of what
+            // lies behind. Its (u, v) box is widened by its own size, so a triangle next to a
+            // trim edge (where a seed's (u, v) may lie across it) is kept.
+            const glm::dvec2 a = tess.uv[tess.indices[t]], b = tess.uv[tess.indices[t + 1]],
+                             c = tess.uv[tess.indices[t + 2]];
+            const glm::dvec2 lo = glm::min(a, glm::min(b, c)), hi = glm::max(a, glm::max(b, c));
+            if (trim->BoxOutside(lo - (hi - lo), hi + (hi - lo))) continue;
+        }
+        for (int j = 0; j < 3; ++j) mesh.indices.push_back(base + tess.indices[t + j]);
+    }
 }
 
 bool SeedMapMethod::EnsureRasterizer(std::string* error) {
@@ -556,6 +578,14 @@ bool SeedMapMethod::NewtonFromSeed(int k, const WorldRay& ray, double u0, double
                 ev.count = iterations;
             }
             if (!(t > tMin && t < tMax)) break;
+            if (!d.instance.surface->InTrim(u, v)) {
+                if (tr) {
+                    TraceEvent& ev = tr->Add(TraceKind::Trimmed);
+                    ev.u = u, ev.v = v, ev.t = t;
+                }
+                if (detail) detail->trimmed = true;
+                break;
+            }
             hit->t = t;
             hit->uv = {u, v};
             hit->iterations = iterations;
@@ -761,6 +791,7 @@ struct SeedMapMethod::CameraRay {
     bool failed[9] = {};
     bool verify[9] = {};   // converged, accepted, but clip must confirm there is no nearer root
     bool suspect[9] = {};  // Newton converged, but to a root DepthSuspect rejected
+    bool trimmed = false;  // a seed's Newton converged into a hole of a trimmed surface
 
     // Clip on instance k in front of `limit`: every answer that does not come from Newton.
     bool ClipNearer(int k, double limit) {
@@ -814,6 +845,7 @@ struct SeedMapMethod::CameraRay {
             return true;
         }
         if (tr && ok) tr->Add(TraceKind::Rejected).t = h.t;
+        trimmed = trimmed || nd.trimmed;
         if (nd.leftDomain) edges[nEdges++] = {int(id0) - 1, nd.edgeUv, double(p[2])};
         return false;
     }
@@ -879,8 +911,24 @@ struct SeedMapMethod::CameraRay {
                     tr->Add(TraceKind::Rejected).t = h.t;
                 failed[j] = true;
                 suspect[j] = converged;
+                trimmed = trimmed || nd.trimmed;
                 if (nd.leftDomain) edges[nEdges++] = {int(cand[j].id) - 1, nd.edgeUv, double(p[2])};
             }
+        }
+    }
+
+    // Through a hole of a trimmed surface: clip on every instance the ray meets in front of the
+    // answer so far (the farther root of the holed surface, the surfaces behind it).
+    void ClipEverything() {
+        const glm::dvec3 invD(1.0 / ray.direction.x, 1.0 / ray.direction.y, 1.0 / ray.direction.z);
+        for (int k = 0; k < int(m.instances_.size()); ++k) {
+            const InstanceData& d = m.instances_[k];
+            const double limit = found ? std::min(best.t, tMax) : tMax;
+            if (!d.pieces ||
+                PieceSet::BoxEntry(d.worldBounds, ray.origin, invD, tMin, limit) == HUGE_VAL)
+                continue;
+            ++c.fallbacks;
+            if (ClipNearer(k, limit)) ++c.fallbackHits;
         }
     }
 
@@ -976,6 +1024,10 @@ bool SeedMapMethod::IntersectCamera(double x, double y, const WorldRay& ray, dou
     }
     q.GatherCandidates();
     q.RunCandidates();
+    if (q.trimmed && options_.fallback) {
+        q.ClipEverything();  // exact on every instance: nothing left to fall back or verify
+        return q.Finish(instanceIndex, hit);
+    }
     if (options_.fallback) q.FallBack();
     q.CheckBorders();
     q.Verify();
