@@ -12,6 +12,8 @@ pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 # not exist, and fails generation (docs/dependencies.md).
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(OpenSubdiv REQUIRED)
+# OpenCASCADE: optional; without it nsc is built without `nsc import` (its module nsc_cad.so).
+find_package(OCCT)
 if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
   find_package(Catch2 2 CONFIG REQUIRED)
 endif()

@@ -3,12 +3,16 @@
 #   P/bin/nsc                       the executable
 #   P/lib/nsc/nsc_oiio.so           the OpenImageIO module (loaded on demand)
 #   P/lib/nsc/nsc_osd.so            the OpenSubdiv module (loaded by nsc validate)
+#   P/lib/nsc/nsc_cad.so            the OpenCASCADE module (loaded by nsc import)
 #   P/lib/nsc/nsc_exr.so            the OpenEXR module (loaded on the first .exr write)
 #   P/share/nsc/stdlib/*.inc        the model library, found by nsc beside itself (no -I)
 #   P/share/man/man1/nsc.1.gz       the manual page
 #   P/share/doc/nsc/                README, docs/, example scenes
 install(TARGETS nsc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS nsc_oiio nsc_osd nsc_exr LIBRARY DESTINATION ${NSC_INSTALL_MODULEDIR})
+if(TARGET nsc_cad)
+  install(TARGETS nsc_cad LIBRARY DESTINATION ${NSC_INSTALL_MODULEDIR})
+endif()
 install(DIRECTORY ${NSC_ROOT}/stdlib/ DESTINATION ${NSC_INSTALL_STDLIBDIR}
         FILES_MATCHING PATTERN "*.inc" PATTERN "tests" EXCLUDE PATTERN "tools" EXCLUDE)
 

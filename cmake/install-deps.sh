@@ -11,7 +11,9 @@ set -euo pipefail
 
 packages=(cmake g++ ninja-build pkg-config make
           libglm-dev libosmesa6-dev libosd-dev zlib1g-dev libpng-dev libopenexr-dev
-          libopenimageio-dev libfreetype-dev catch2 python3)
+          libopenimageio-dev libfreetype-dev catch2 python3
+          libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev
+          libocct-ocaf-dev libocct-foundation-dev)
 case "${1:-}" in
   --test) packages+=(povray povray-includes povray-examples gnuplot-nox libbenchmark-dev time
                    dpkg-dev file man-db clang-format) ;;

@@ -259,3 +259,6 @@ target_compile_definitions(nsc_osd_loader PRIVATE NSC_BUILD_ID="${NSC_OSD_STAMP}
 add_library(nsc_accuracy STATIC accuracy/accuracy.cpp)
 target_include_directories(nsc_accuracy PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_accuracy PUBLIC nsc_render PRIVATE nsc_warnings)
+
+# CAD import (cad/): the OpenCASCADE module nsc_cad.so and its loader.
+add_subdirectory(cad)

@@ -12,6 +12,7 @@ add_executable(nsc
                check_command.cpp
                frame_output.cpp
                golden_cases.cpp
+               import_command.cpp
                image_scene_queries.cpp
                install_paths.cpp
                main.cpp
@@ -22,10 +23,13 @@ add_executable(nsc
                scene_options.cpp
                test_command.cpp
                validate_command.cpp)
-target_link_libraries(nsc PRIVATE nsc_cli_options nsc_lang nsc_render nsc_osd_loader nsc_accuracy nsc_image
+target_link_libraries(nsc PRIVATE nsc_cli_options nsc_lang nsc_render nsc_osd_loader nsc_cad_loader nsc_accuracy nsc_image
                       nsc_warnings)
 target_compile_definitions(nsc PRIVATE NSC_VERSION="${PROJECT_VERSION}"
                            NSC_STDLIB_FROM_BIN="${NSC_STDLIB_FROM_BIN}"
                            NSC_SOURCE_STDLIB_DIR="${NSC_SOURCE_STDLIB_DIR}")
 set_target_properties(nsc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_dependencies(nsc nsc_oiio nsc_osd nsc_exr)
+if(TARGET nsc_cad)
+  add_dependencies(nsc nsc_cad)
+endif()

@@ -14,6 +14,7 @@ int RunDump(const Words& args);
 int RunTest(const Words& args);
 int RunValidate(const Words& args);
 int RunProbe(const Words& args);
+int RunImport(const Words& args);  // import_command.cpp
 /// POV-Ray's command line (`nsc +Iscene.pov +Oout.png +W800 file.ini`), rendered as by render.
 int RunPovray(const Words& args);
 

@@ -52,6 +52,9 @@ const std::vector<Command>& AllCommands() {
          "       nsc bench --stability [ARGS...]",
          "speed against accuracy: each method across its parameter sweep, against a reference",
          RunBench},
+        {"import",
+         "import MODEL.step|.stp|.iges|.igs -o MODEL.inc [--scale S] [--name N] [--no-color]",
+         "a STEP or IGES model as trimmed nurbs_patch objects (through OpenCASCADE)", RunImport},
     };
     return commands;
 }

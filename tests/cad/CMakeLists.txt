@@ -1,0 +1,21 @@
+# nsc import (renderer/cad/) judged by OpenCASCADE itself: cad_check compares an import with the
+# file's faces (tests/cad/cad_check.cpp); cad_oracle answers inside/outside and ray-cast
+# questions for later comparison with nsc's trim test and AOV depth (tests/cad/cad_oracle.cpp).
+if(NOT TARGET nsc_cad)
+  return()
+endif()
+add_library(nsc_cad_test_support STATIC inc_reader.cpp occt_faces.cpp trim_eval.cpp)
+target_include_directories(nsc_cad_test_support PUBLIC ${NSC_ROOT})
+target_link_libraries(nsc_cad_test_support PUBLIC OCCT::OCCT PRIVATE nsc_warnings)
+
+add_executable(cad_check cad_check.cpp)
+target_link_libraries(cad_check PRIVATE nsc_cad_test_support nsc_render nsc_warnings)
+
+set(NSC_CAD_DATA ${NSC_ROOT}/tests/data/cad)
+foreach(model NIST_MBE_PMI_11.stp NIST_MBE_PMI_1.stp hammer.iges)
+  string(REGEX REPLACE "\\.[a-z]+$" "" stem ${model})
+  add_test(NAME cad.import.${stem}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/import_test.sh $<TARGET_FILE:nsc>
+                   $<TARGET_FILE:cad_check> ${NSC_CAD_DATA}/${model})
+  set_tests_properties(cad.import.${stem} PROPERTIES LABELS cad ENVIRONMENT "${NSC_E2E_ENV}")
+endforeach()
