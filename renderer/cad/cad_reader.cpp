@@ -145,7 +145,10 @@ class Builder {
             FaceConversion fc;
             try {
                 if (!converted) throw Standard_Failure("the shape's conversion to NURBS failed");
-                fc = ConvertFace(TopoDS::Face(nurbs.ModifiedShape(face)));
+                // ModifiedShape answers FORWARD: the face keeps its orientation in the part.
+                TopoDS_Face modified = TopoDS::Face(nurbs.ModifiedShape(face));
+                modified.Orientation(face.Orientation());
+                fc = ConvertFace(modified);
             } catch (const Standard_Failure& f) {
                 fc.error = std::string("OpenCASCADE failed: ") + f.GetMessageString();
             }
@@ -210,7 +213,7 @@ Model ReadModel(const std::string& path, const std::string& baseName, bool color
             if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
                 throw ReadError{"'" + path + "' is not a readable IGES file"};
             Handle(IGESData_IGESModel) iges = reader.IGESModel();
-            if (!iges.IsNull())
+            if (!iges.IsNull() && !iges->GlobalSection().UnitName().IsNull())
                 model.fileUnit = Lower(iges->GlobalSection().UnitName()->ToCString());
             if (!reader.Transfer(doc))
                 throw ReadError{"'" + path + "': OpenCASCADE transferred no shape from it"};

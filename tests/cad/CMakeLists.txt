@@ -19,3 +19,21 @@ foreach(model NIST_MBE_PMI_11.stp NIST_MBE_PMI_1.stp hammer.iges)
                    $<TARGET_FILE:cad_check> ${NSC_CAD_DATA}/${model})
   set_tests_properties(cad.import.${stem} PROPERTIES LABELS cad ENVIRONMENT "${NSC_E2E_ENV}")
 endforeach()
+
+# A STEP assembly written by OpenCASCADE at test time: placements, names, colours.
+find_library(NSC_OCCT_TKPRIM TKPrim)
+find_library(NSC_OCCT_TKBO TKBO)
+if(NSC_OCCT_TKPRIM AND NSC_OCCT_TKBO)
+  add_executable(cad_make_assembly make_assembly.cpp)
+  target_link_libraries(cad_make_assembly PRIVATE OCCT::OCCT ${NSC_OCCT_TKPRIM} ${NSC_OCCT_TKBO}
+                        nsc_warnings)
+  add_test(NAME cad.assembly
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/assembly_test.sh $<TARGET_FILE:nsc>
+                   $<TARGET_FILE:cad_make_assembly> $<TARGET_FILE:cad_check>)
+  set_tests_properties(cad.assembly PROPERTIES LABELS cad ENVIRONMENT "${NSC_E2E_ENV}")
+endif()
+
+# The command line: malformed and missing files, usage, the module kept out of other commands.
+add_test(NAME cad.cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:nsc> ${NSC_CAD_DATA})
+set_tests_properties(cad.cli PROPERTIES LABELS cad ENVIRONMENT "${NSC_E2E_ENV}")

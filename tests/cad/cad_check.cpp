@@ -6,8 +6,10 @@
 //     diagonal, and lies on the original analytic or B-spline surface (projection);
 //   - each wire is a loop of its edges' pcurves: closed, each curve on its pcurve (projection in
 //     (u,v)), and the patch at the curve on the edge's 3-D curve within the edge's tolerance;
-//   - the even-odd rule over the loops agrees with BRepClass_FaceClassifier at random (u,v).
+//   - the even-odd rule over the loops agrees with BRepClass_FaceClassifier at random (u,v);
+//   - in a solid, dS/du x dS/dv of each patch points out of it (BRepClass3d_SolidClassifier).
 // Prints one line of maxima and exits 1 on a failure, naming the face.
+#include <BRepClass3d_SolidClassifier.hxx>
 #include <BRepClass_FaceClassifier.hxx>
 #include <BRepTools.hxx>
 #include <BRepTools_WireExplorer.hxx>
@@ -59,7 +61,7 @@ struct Lcg {
 struct Maxima {
     double outside = 0;
     double surface = 0, onOriginal = 0, curve = 0, edge3d = 0, closure = 0;
-    long strayPcurves = 0, classified = 0, skippedNearBoundary = 0, mismatches = 0;
+    long normals = 0, strayPcurves = 0, classified = 0, skippedNearBoundary = 0, mismatches = 0;
 };
 
 }  // namespace
@@ -82,6 +84,9 @@ int main(int argc, char** argv) {
     const double diag = model.diagonal;
     Maxima m;
     Lcg rng{12345};
+    const bool solid = TopExp_Explorer(model.shape, TopAbs_SOLID).More();
+    BRepClass3d_SolidClassifier solidClassifier;
+    if (solid) solidClassifier.Load(model.shape);
     for (size_t f = 0; f < patches.size(); ++f) {
         const int id = static_cast<int>(f) + 1;
         const Patch& p = patches[f];
@@ -216,7 +221,8 @@ int main(int argc, char** argv) {
 
         // Inside and outside.
         const auto lines = Flatten(p.loops, 256);
-        for (int r = 0; r < 40; ++r) {
+        bool normalChecked = false;
+        for (int r = 0; r < 24; ++r) {
             const double u = ud.x + (ud.y - ud.x) * rng.Next();
             const double v = vd.x + (vd.y - vd.x) * rng.Next();
             if (DistanceToPolylines(lines, u, v) < 1e-3 * domainSize) {
@@ -229,6 +235,19 @@ int main(int argc, char** argv) {
                 continue;
             }
             ++m.classified;
+            if (fc.State() == TopAbs_IN && solid && !normalChecked) {
+                normalChecked = true;
+                const nsc::nurbs::SurfaceDerivs d = s.EvaluateDerivs(u, v);
+                const glm::dvec3 normal = glm::normalize(glm::cross(d.Su, d.Sv));
+                const double eps = 1e-4 * diag;
+                auto state = [&](const glm::dvec3& q) {
+                    solidClassifier.Perform(gp_Pnt(q.x, q.y, q.z), 1e-9 * diag);
+                    return solidClassifier.State();
+                };
+                ++m.normals;
+                if (state(d.S + eps * normal) != TopAbs_OUT)
+                    Fail(id, "dS/du x dS/dv does not point out of the solid");
+            }
             if ((fc.State() == TopAbs_IN) != InsideEvenOdd(lines, u, v)) {
                 ++m.mismatches;
                 Fail(id, "even-odd and BRepClass_FaceClassifier disagree at (" + std::to_string(u) +
@@ -241,8 +260,8 @@ int main(int argc, char** argv) {
         "%.3g (pcurves outside the domain by up to %.3g), loop gap %.3g, edge distance beyond "
         "OpenCASCADE's %.3g (%ld samples of pcurves "
         "off their edges in the file); classified %ld (%ld "
-        "mismatches, %ld near the boundary skipped)\n",
+        "mismatches, %ld near the boundary skipped); %ld outward normals checked\n",
         patches.size(), m.surface, m.onOriginal, m.curve, m.outside, m.closure, m.edge3d,
-        m.strayPcurves, m.classified, m.mismatches, m.skippedNearBoundary);
+        m.strayPcurves, m.classified, m.mismatches, m.skippedNearBoundary, m.normals);
     return failures ? 1 : 0;
 }

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# assembly_test.sh NSC MAKE_ASSEMBLY CAD_CHECK: STEP files written by OpenCASCADE at test time.
+# The assembly: one #declare per distinct part (named from the file), the assembly a union of
+# placed instances (the moved and the turned box), the red colour as a texture, the top-level
+# object named by --name. The plate: REVERSED faces mirrored, judged by cad_check.
+set -euo pipefail
+nsc=$1 make=$2 check=$3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+"$make" "$tmp/fixture.stp" "$tmp/plate.stp"
+
+"$nsc" import "$tmp/fixture.stp" -o "$tmp/fixture.inc" --name Fixture 2>"$tmp/err" ||
+  { cat "$tmp/err"; fail "import of the assembly"; }
+grep -q "2 part(s), 3 placed, 9 face(s): 9 written" "$tmp/err" || { cat "$tmp/err"; fail "summary"; }
+inc=$(cat "$tmp/fixture.inc")
+[ "$(grep -c '^#declare' <<<"$inc")" -eq 4 ] || fail "expected 4 declarations (2 parts, the assembly, the top)"
+grep -q '^#declare Fixture_Block = union {' <<<"$inc" || fail "part Block not declared"
+grep -q '^#declare Fixture_Pin = union {' <<<"$inc" || fail "part Pin not declared"
+grep -q '^#declare Fixture = union {' <<<"$inc" || fail "top-level object not named by --name"
+grep -q '^  object { Fixture_Block }$' <<<"$inc" || fail "the box in place"
+grep -q '^  object { Fixture_Block matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 100, 0, 0> }$' <<<"$inc" ||
+  fail "the moved box's placement"
+# A quarter turn about z: x goes to y, y to -x (POV-Ray's matrix takes the rows of the map's
+# transpose); the 1e-16 residues of cos(pi/2) are written as they are.
+grep -qE '^  object \{ Fixture_Pin matrix <[-0-9.e]+, 1, 0, -1, [-0-9.e]+, 0, 0, 0, 1, 0, 0, 0> \}$' \
+  <<<"$inc" || fail "the turned pin's placement"
+grep -q 'texture { pigment { rgb <1, 0, 0> } }' <<<"$inc" || fail "the pin's red colour"
+
+"$nsc" import "$tmp/fixture.stp" -o "$tmp/plain.inc" --no-color 2>/dev/null || fail "--no-color"
+! grep -q pigment "$tmp/plain.inc" || fail "--no-color still writes textures"
+"$nsc" import "$tmp/fixture.stp" -o "$tmp/scaled.inc" --scale 0.1 2>/dev/null || fail "--scale"
+grep -q "millimetre times 0.10000000000000001 (--scale)" "$tmp/scaled.inc" || fail "--scale header"
+grep -q 'matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 10, 0, 0>' "$tmp/scaled.inc" || fail "--scale placement"
+
+"$nsc" import "$tmp/plate.stp" -o "$tmp/plate.inc" 2>"$tmp/err" || fail "import of the plate"
+[ "$(grep -c 'reversed (u mirrored)' "$tmp/plate.inc")" -ge 1 ] || fail "no REVERSED face in the plate"
+"$check" "$tmp/plate.stp" "$tmp/plate.inc"
+echo "assembly, placements, colours, --scale, --no-color and reversed faces as expected"

@@ -1,0 +1,74 @@
+// make_assembly ASSEMBLY.stp PLATE.stp: writes two small STEP files through OpenCASCADE, for the
+// import's tests. ASSEMBLY: assemblies, placements, names and colours (a box part placed twice,
+// once moved, once turned, and a red cylinder part, under one assembly). PLATE: one solid, a
+// block with a round hole through it, whose faces include REVERSED ones (the hole's cylinder,
+// the planes whose normals point against the solid's outside).
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Quantity_Color.hxx>
+#include <STEPCAFControl_Writer.hxx>
+#include <STEPControl_Writer.hxx>
+#include <TDF_Label.hxx>
+#include <TDataStd_Name.hxx>
+#include <TDocStd_Document.hxx>
+#include <TopoDS_Compound.hxx>
+#include <XCAFApp_Application.hxx>
+#include <XCAFDoc_ColorTool.hxx>
+#include <XCAFDoc_DocumentTool.hxx>
+#include <XCAFDoc_ShapeTool.hxx>
+#include <gp_Ax1.hxx>
+#include <gp_Trsf.hxx>
+
+#include <cmath>
+#include <cstdio>
+
+int main(int argc, char** argv) {
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: make_assembly ASSEMBLY.stp PLATE.stp\n");
+        return 2;
+    }
+    Message::DefaultMessenger()->ChangePrinters().Clear();
+    Handle(TDocStd_Document) doc;
+    XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
+    Handle(XCAFDoc_ShapeTool) shapes = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
+    Handle(XCAFDoc_ColorTool) colors = XCAFDoc_DocumentTool::ColorTool(doc->Main());
+
+    const TDF_Label box = shapes->AddShape(BRepPrimAPI_MakeBox(10, 20, 30).Shape(), false);
+    TDataStd_Name::Set(box, "Block");
+    const TDF_Label cylinder = shapes->AddShape(BRepPrimAPI_MakeCylinder(5, 40).Shape(), false);
+    TDataStd_Name::Set(cylinder, "Pin");
+    colors->SetColor(cylinder, Quantity_Color(1, 0, 0, Quantity_TOC_RGB), XCAFDoc_ColorSurf);
+
+    const TDF_Label assembly = shapes->NewShape();
+    TDataStd_Name::Set(assembly, "Fixture");
+    gp_Trsf moved, turned;
+    moved.SetTranslation(gp_Vec(100, 0, 0));
+    turned.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), M_PI / 2);
+    shapes->AddComponent(assembly, box, TopLoc_Location());
+    shapes->AddComponent(assembly, box, TopLoc_Location(moved));
+    shapes->AddComponent(assembly, cylinder, TopLoc_Location(turned));
+    shapes->UpdateAssemblies();
+
+    STEPCAFControl_Writer writer;
+    writer.SetColorMode(true);
+    writer.SetNameMode(true);
+    if (!writer.Transfer(doc, STEPControl_AsIs) || writer.Write(argv[1]) != IFSelect_RetDone) {
+        std::fprintf(stderr, "make_assembly: cannot write %s\n", argv[1]);
+        return 1;
+    }
+
+    const TopoDS_Shape block = BRepPrimAPI_MakeBox(gp_Pnt(-20, -15, 0), 40, 30, 10).Shape();
+    const TopoDS_Shape hole =
+        BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(5, 0, -1), gp_Dir(0, 0, 1)), 6, 12).Shape();
+    BRepAlgoAPI_Cut plate(block, hole);
+    STEPControl_Writer plain;
+    if (!plate.IsDone() || plain.Transfer(plate.Shape(), STEPControl_AsIs) != IFSelect_RetDone ||
+        plain.Write(argv[2]) != IFSelect_RetDone) {
+        std::fprintf(stderr, "make_assembly: cannot write %s\n", argv[2]);
+        return 1;
+    }
+    return 0;
+}
