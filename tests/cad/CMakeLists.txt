@@ -37,3 +37,12 @@ endif()
 add_test(NAME cad.cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:nsc> ${NSC_CAD_DATA})
 set_tests_properties(cad.cli PROPERTIES LABELS cad ENVIRONMENT "${NSC_E2E_ENV}")
+
+# The oracle for nsc's own trim test and AOV depth (to be compared once the language reads
+# trimmed patches): here it runs on the smallest part, answering both questions.
+add_executable(cad_oracle cad_oracle.cpp)
+target_link_libraries(cad_oracle PRIVATE nsc_cad_test_support nsc_warnings)
+add_test(NAME cad.oracle
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oracle_test.sh $<TARGET_FILE:nsc>
+                 $<TARGET_FILE:cad_oracle> ${NSC_CAD_DATA}/NIST_MBE_PMI_11.stp)
+set_tests_properties(cad.oracle PROPERTIES LABELS cad ENVIRONMENT "${NSC_E2E_ENV}")
