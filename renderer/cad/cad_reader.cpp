@@ -145,9 +145,16 @@ class Builder {
             FaceConversion fc;
             try {
                 if (!converted) throw Standard_Failure("the shape's conversion to NURBS failed");
-                // ModifiedShape answers FORWARD: the face keeps its orientation in the part.
-                TopoDS_Face modified = TopoDS::Face(nurbs.ModifiedShape(face));
-                modified.Orientation(face.Orientation());
+                // B-spline and Bezier faces are taken as they are: the conversion would only
+                // re-project their pcurves, which it sometimes does badly (a 0.08 gap on a
+                // face of NIST_MBE_PMI_2). The others need its pcurves, re-parameterised for
+                // their new rational surfaces.
+                TopoDS_Face modified = face;
+                if (kind != "B-spline" && kind != "Bezier") {
+                    // ModifiedShape answers FORWARD: the face keeps its orientation in the part.
+                    modified = TopoDS::Face(nurbs.ModifiedShape(face));
+                    modified.Orientation(face.Orientation());
+                }
                 fc = ConvertFace(modified);
             } catch (const Standard_Failure& f) {
                 fc.error = std::string("OpenCASCADE failed: ") + f.GetMessageString();

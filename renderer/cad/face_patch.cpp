@@ -182,12 +182,14 @@ FaceConversion ConvertFace(const TopoDS_Face& nurbs) {
         std::vector<Box> boxes;
         for (const TopoDS_Wire& wire : wires) {
             TrimLoop loop;
-            Box box;
+            std::vector<Box> curveBoxes;
             int edges = 0, explored = 0;
             for (TopExp_Explorer e(wire, TopAbs_EDGE); e.More(); e.Next()) ++edges;
             for (BRepTools_WireExplorer e(wire, face); e.More(); e.Next()) {
                 ++explored;
-                std::optional<TrimCurve> c = EdgeCurve(e.Current(), face, &box, &out.error);
+                curveBoxes.emplace_back();
+                std::optional<TrimCurve> c =
+                    EdgeCurve(e.Current(), face, &curveBoxes.back(), &out.error);
                 if (!c) return out;
                 loop.curves.push_back(std::move(*c));
             }
@@ -198,6 +200,27 @@ FaceConversion ConvertFace(const TopoDS_Face& nurbs) {
             if (explored != edges)
                 out.warnings.push_back("a wire's edges do not chain: " + std::to_string(explored) +
                                        " of " + std::to_string(edges) + " edges in the loop");
+            // On a periodic surface each edge's pcurve may lie whole periods from the one
+            // before it: each is moved to start where the previous one ends.
+            for (int d = 0; d < 2; ++d) {
+                const bool isPeriodic = d == 0 ? bs->IsUPeriodic() : bs->IsVPeriodic();
+                if (!isPeriodic) continue;
+                const double period = d == 0 ? bs->UPeriod() : bs->VPeriod();
+                for (size_t c = 1; c < loop.curves.size(); ++c) {
+                    const double delta =
+                        loop.curves[c].points.front()[d] - loop.curves[c - 1].points.back()[d];
+                    const double shift = -period * std::round(delta / period);
+                    if (shift == 0) continue;
+                    for (auto& q : loop.curves[c].points) q[d] += shift;
+                    curveBoxes[c].lo[d] += shift;
+                    curveBoxes[c].hi[d] += shift;
+                }
+            }
+            Box box;
+            for (const Box& b : curveBoxes) {
+                box.Add(b.lo[0], b.lo[1]);
+                box.Add(b.hi[0], b.hi[1]);
+            }
             loops.push_back(std::move(loop));
             boxes.push_back(box);
         }

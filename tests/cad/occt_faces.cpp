@@ -1,5 +1,6 @@
 #include "tests/cad/occt_faces.h"
 
+#include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_NurbsConvert.hxx>
 #include <Bnd_Box.hxx>
@@ -33,7 +34,10 @@ OcctFaces LoadFaces(const std::string& path) {
     BRepBuilderAPI_NurbsConvert conv(out.shape, true);
     for (TopExp_Explorer e(out.shape, TopAbs_FACE); e.More(); e.Next()) {
         out.faces.push_back(TopoDS::Face(e.Current()));
-        out.nurbs.push_back(TopoDS::Face(conv.ModifiedShape(e.Current())));
+        const TopoDS_Face face = TopoDS::Face(e.Current());
+        const GeomAbs_SurfaceType type = BRepAdaptor_Surface(face, false).GetType();
+        const bool spline = type == GeomAbs_BSplineSurface || type == GeomAbs_BezierSurface;
+        out.nurbs.push_back(spline ? face : TopoDS::Face(conv.ModifiedShape(face)));
     }
     Bnd_Box box;
     BRepBndLib::Add(out.shape, box);

@@ -13,8 +13,10 @@ namespace nsc::cad::test {
 struct OcctFaces {
     TopoDS_Shape shape;
     std::vector<TopoDS_Face> faces;  ///< as read (with their orientation)
-    std::vector<TopoDS_Face> nurbs;  ///< the same after BRepBuilderAPI_NurbsConvert
-    double diagonal = 0;             ///< of the shape's bounding box
+    /// The same as NURBS: B-spline and Bezier faces as they are, the others after
+    /// BRepBuilderAPI_NurbsConvert (FORWARD, as its ModifiedShape answers)
+    std::vector<TopoDS_Face> nurbs;
+    double diagonal = 0;  ///< of the shape's bounding box
 };
 
 /// Throws std::runtime_error when the file cannot be read.
