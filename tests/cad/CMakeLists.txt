@@ -1,6 +1,13 @@
 # nsc import (renderer/cad/) judged by OpenCASCADE itself: cad_check compares an import with the
 # file's faces (tests/cad/cad_check.cpp); cad_oracle answers inside/outside and ray-cast
 # questions for later comparison with nsc's trim test and AOV depth (tests/cad/cad_oracle.cpp).
+# The writer's unit test (and the tests' reader of its output), without OpenCASCADE.
+set(NSC_CAD_TESTS ${NSC_ROOT}/renderer/cad/inc_writer_test.cpp)
+add_executable(nsc_cad_tests ${NSC_CAD_TESTS} inc_reader.cpp)
+target_link_libraries(nsc_cad_tests PRIVATE nsc_cad_writer nsc_warnings Catch2::Catch2WithMain)
+nsc_add_catch_tests(nsc_cad_tests unit.cad SOURCES ${NSC_CAD_TESTS} LABELS unit
+                    ENVIRONMENT "${NSC_TEST_ENV}")
+
 if(NOT TARGET nsc_cad)
   return()
 endif()
