@@ -27,6 +27,11 @@ grep -qE '^  object \{ Fixture_Pin matrix <[-0-9.e]+, 1, 0, -1, [-0-9.e]+, 0, 0,
   <<<"$inc" || fail "the turned pin's placement"
 grep -q 'texture { pigment { rgb <1, 0, 0> } }' <<<"$inc" || fail "the pin's red colour"
 
+# The language reads the rest (until it reads trims, without them): unions, placements, colours.
+python3 "$(dirname "$0")/strip_trims.py" "$tmp/fixture.inc" "$tmp/untrimmed.inc"
+printf '#version 3.7;\n#include "untrimmed.inc"\nobject { Fixture }\n' >"$tmp/scene.pov"
+"$nsc" check "$tmp/scene.pov" || fail "nsc check of the assembly without its trims"
+
 "$nsc" import "$tmp/fixture.stp" -o "$tmp/plain.inc" --no-color 2>/dev/null || fail "--no-color"
 ! grep -q pigment "$tmp/plain.inc" || fail "--no-color still writes textures"
 "$nsc" import "$tmp/fixture.stp" -o "$tmp/scaled.inc" --scale 0.1 2>/dev/null || fail "--scale"
