@@ -61,6 +61,7 @@ struct Instance {
     int part = -1;
     int assembly = -1;
     Placement placement = kIdentity;
+    std::optional<Rgb> color;  ///< the colour the file gives this placement (a component's)
 };
 
 struct Assembly {

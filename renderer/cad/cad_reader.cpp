@@ -114,6 +114,7 @@ class Builder {
             if (!shapes_->GetReferredShape(components(i), referred)) continue;
             Instance child = Visit(referred);
             child.placement = ToPlacement(shapes_->GetLocation(components(i)));
+            child.color = ColorOf(components(i));
             a.children.push_back(child);
         }
         a.name = Identifier(base_, a.label.empty() ? "assembly" : a.label, &taken_);

@@ -82,7 +82,8 @@ std::string InstanceLine(const Model& model, const Instance& i, double scale) {
     const std::string& name =
         i.part >= 0 ? model.parts[i.part].name : model.assemblies[i.assembly].name;
     return "  object { " + name +
-           (IsIdentity(i.placement) ? "" : " " + Matrix(i.placement, scale)) + " }\n";
+           (IsIdentity(i.placement) ? "" : " " + Matrix(i.placement, scale)) +
+           (i.color ? " " + Color(*i.color) : "") + " }\n";
 }
 
 }  // namespace

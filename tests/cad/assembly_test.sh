@@ -19,8 +19,8 @@ grep -q '^#declare Fixture_Block = union {' <<<"$inc" || fail "part Block not de
 grep -q '^#declare Fixture_Pin = union {' <<<"$inc" || fail "part Pin not declared"
 grep -q '^#declare Fixture = union {' <<<"$inc" || fail "top-level object not named by --name"
 grep -q '^  object { Fixture_Block }$' <<<"$inc" || fail "the box in place"
-grep -q '^  object { Fixture_Block matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 100, 0, 0> }$' <<<"$inc" ||
-  fail "the moved box's placement"
+grep -q '^  object { Fixture_Block matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 100, 0, 0> texture { pigment { rgb <0, 0, 1> } } }$' <<<"$inc" ||
+  fail "the moved box's placement and its blue"
 # A quarter turn about z: x goes to y, y to -x (POV-Ray's matrix takes the rows of the map's
 # transpose); the 1e-16 residues of cos(pi/2) are written as they are.
 grep -qE '^  object \{ Fixture_Pin matrix <[-0-9.e]+, 1, 0, -1, [-0-9.e]+, 0, 0, 0, 1, 0, 0, 0> \}$' \

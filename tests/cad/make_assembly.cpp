@@ -1,8 +1,8 @@
 // make_assembly ASSEMBLY.stp PLATE.stp: writes two small STEP files through OpenCASCADE, for the
 // import's tests. ASSEMBLY: assemblies, placements, names and colours (a box part placed twice,
-// once moved, once turned, and a red cylinder part, under one assembly). PLATE: one solid, a
-// block with a round hole through it, whose faces include REVERSED ones (the hole's cylinder,
-// the planes whose normals point against the solid's outside).
+// once moved (that placement blue), once turned, and a red cylinder part, under one assembly).
+// PLATE: one solid, a block with a round hole through it, whose faces include REVERSED ones (the
+// hole's cylinder, the planes whose normals point against the solid's outside).
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
@@ -15,6 +15,7 @@
 #include <TDataStd_Name.hxx>
 #include <TDocStd_Document.hxx>
 #include <TopoDS_Compound.hxx>
+#include <TopoDS_Iterator.hxx>
 #include <XCAFApp_Application.hxx>
 #include <XCAFDoc_ColorTool.hxx>
 #include <XCAFDoc_DocumentTool.hxx>
@@ -48,9 +49,17 @@ int main(int argc, char** argv) {
     moved.SetTranslation(gp_Vec(100, 0, 0));
     turned.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), M_PI / 2);
     shapes->AddComponent(assembly, box, TopLoc_Location());
-    shapes->AddComponent(assembly, box, TopLoc_Location(moved));
+    const TDF_Label movedBox = shapes->AddComponent(assembly, box, TopLoc_Location(moved));
+    const Quantity_Color blue(0, 0, 1, Quantity_TOC_RGB);
+    colors->SetColor(movedBox, blue, XCAFDoc_ColorSurf);
     shapes->AddComponent(assembly, cylinder, TopLoc_Location(turned));
     shapes->UpdateAssemblies();
+    {
+        TopoDS_Shape top = shapes->GetShape(assembly);
+        TopoDS_Iterator it(top);
+        it.Next();  // the second component: the moved box
+        colors->SetInstanceColor(it.Value(), XCAFDoc_ColorSurf, blue);
+    }
 
     STEPCAFControl_Writer writer;
     writer.SetColorMode(true);
