@@ -234,10 +234,16 @@ FaceConversion ConvertFace(const TopoDS_Face& nurbs) {
         double window[2][2] = {{a0, a1}, {b0, b1}};
         const bool periodic[2] = {bs->IsUPeriodic() == Standard_True,
                                   bs->IsVPeriodic() == Standard_True};
+        bool cut = false;
         for (int d = 0; d < 2; ++d) {
             if (!periodic[d] || loops.empty()) continue;
             const double period = d == 0 ? bs->UPeriod() : bs->VPeriod();
-            const double start = boxes[0].lo[d], tol = 1e-9 * period;
+            const double base = window[d][0], tol = 1e-9 * period;
+            // A start a rounding error from a whole period of the surface's own start is that
+            // start: no cut, and no window a rounding error short of the period.
+            double start = boxes[0].lo[d];
+            const double whole = base + period * std::round((start - base) / period);
+            if (std::abs(start - whole) < tol) start = whole;
             double hi = boxes[0].hi[d];
             for (size_t k = 1; k < loops.size(); ++k) {
                 const double shift = -period * std::floor((boxes[k].lo[d] - start + tol) / period);
@@ -245,14 +251,15 @@ FaceConversion ConvertFace(const TopoDS_Face& nurbs) {
                     for (auto& q : c.points) q[d] += shift;
                 boxes[k].lo[d] += shift;
                 boxes[k].hi[d] += shift;
-                hi = std::max(hi, boxes[k].hi[d] + shift);
+                hi = std::max(hi, boxes[k].hi[d]);
             }
+            if (hi - start > period - tol || hi - start < tol) hi = start + period;
+            if (start == base && hi == base + period) continue;  // the surface's own period
             window[d][0] = start;
-            window[d][1] = std::min(hi, start + period);
-            if (window[d][1] - window[d][0] < 1e-9 * period) window[d][1] = start + period;
+            window[d][1] = hi;
+            cut = true;
         }
-        if (periodic[0] || periodic[1])
-            bs->Segment(window[0][0], window[0][1], window[1][0], window[1][1]);
+        if (cut) bs->Segment(window[0][0], window[0][1], window[1][0], window[1][1]);
         if (bs->IsUPeriodic()) bs->SetUNotPeriodic();
         if (bs->IsVPeriodic()) bs->SetVNotPeriodic();
         // Clamped knot vectors (end multiplicity = order): the surface on its domain is the

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # assembly_test.sh NSC MAKE_ASSEMBLY CAD_CHECK: STEP files written by OpenCASCADE at test time.
 # The assembly: one #declare per distinct part (named from the file), the assembly a union of
-# placed instances (the moved and the turned box), the red colour as a texture, the top-level
-# object named by --name. The plate: REVERSED faces mirrored, judged by cad_check.
+# placed instances (the moved and the turned box), the colours as textures, the top-level
+# object named by --name. The plate: REVERSED faces mirrored, judged by cad_check, in STEP and
+# in IGES.
 set -euo pipefail
 nsc=$1 make=$2 check=$3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-"$make" "$tmp/fixture.stp" "$tmp/plate.stp"
+"$make" "$tmp/fixture.stp" "$tmp/plate.stp" "$tmp/plate.igs"
 
 "$nsc" import "$tmp/fixture.stp" -o "$tmp/fixture.inc" --name Fixture 2>"$tmp/err" ||
   { cat "$tmp/err"; fail "import of the assembly"; }
@@ -41,4 +42,11 @@ grep -q 'matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 10, 0, 0>' "$tmp/scaled.inc" || fail
 "$nsc" import "$tmp/plate.stp" -o "$tmp/plate.inc" 2>"$tmp/err" || fail "import of the plate"
 [ "$(grep -c 'reversed (u mirrored)' "$tmp/plate.inc")" -ge 1 ] || fail "no REVERSED face in the plate"
 "$check" "$tmp/plate.stp" "$tmp/plate.inc"
+
+# The same plate in IGES trimmed surfaces: the hole is a surface of revolution whose loop runs
+# along its seam from 2pi to a rounding error below 0.
+"$nsc" import "$tmp/plate.igs" -o "$tmp/plate_iges.inc" 2>"$tmp/err" ||
+  { cat "$tmp/err"; fail "import of the IGES plate"; }
+! grep -q warning "$tmp/err" || { cat "$tmp/err"; fail "warnings on the IGES plate"; }
+"$check" "$tmp/plate.igs" "$tmp/plate_iges.inc"
 echo "assembly, placements, colours, --scale, --no-color and reversed faces as expected"

@@ -179,6 +179,24 @@ int main(int argc, char** argv) {
                 }
                 outside /= domainSize;
                 m.outside = std::max(m.outside, outside);
+                // Where the file's pcurves leave their surface's domain (never, in a periodic
+                // direction), the trims may leave the patch's by as much, and no more.
+                double u0o, u1o, v0o, v1o, theirs = 0;
+                conv->Bounds(u0o, u1o, v0o, v1o);
+                for (int t = 0; t <= 32; ++t) {
+                    const gp_Pnt2d q = pc->Value(first + (last - first) * t / 32);
+                    if (!uPeriod) theirs = std::max({theirs, u0o - q.X(), q.X() - u1o});
+                    if (!vPeriod) theirs = std::max({theirs, v0o - q.Y(), q.Y() - v1o});
+                }
+                double mine = 0;
+                for (int t = 0; t <= 32; ++t) {
+                    const auto q = EvaluateCurve(curve, t0 + (t1 - t0) * t / 32);
+                    mine = std::max({mine, ud.x - q[0], q[0] - ud.y, vd.x - q[1], q[1] - vd.y});
+                }
+                if (mine > theirs + 1e-9 * domainSize)
+                    Fail(id, "a trim curve leaves the patch's domain by " +
+                                 std::to_string(mine / domainSize) + " (the file's pcurve: " +
+                                 std::to_string(theirs / domainSize) + ")");
                 for (int t = 1; t < 6; ++t) {
                     const auto uv = EvaluateCurve(curve, t0 + (t1 - t0) * t / 6);
                     double best = INFINITY, bestParam = first;

@@ -1,11 +1,13 @@
-// make_assembly ASSEMBLY.stp PLATE.stp: writes two small STEP files through OpenCASCADE, for the
-// import's tests. ASSEMBLY: assemblies, placements, names and colours (a box part placed twice,
+// make_assembly ASSEMBLY.stp PLATE.stp PLATE.igs: writes small CAD files through OpenCASCADE, for
+// the import's tests. ASSEMBLY: assemblies, placements, names and colours (a box part placed twice,
 // once moved (that placement blue), once turned, and a red cylinder part, under one assembly).
 // PLATE: one solid, a block with a round hole through it, whose faces include REVERSED ones (the
 // hole's cylinder, the planes whose normals point against the solid's outside).
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <IGESCAFControl_Writer.hxx>
+#include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Quantity_Color.hxx>
@@ -27,8 +29,8 @@
 #include <cstdio>
 
 int main(int argc, char** argv) {
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: make_assembly ASSEMBLY.stp PLATE.stp\n");
+    if (argc != 4) {
+        std::fprintf(stderr, "usage: make_assembly ASSEMBLY.stp PLATE.stp PLATE.igs\n");
         return 2;
     }
     Message::DefaultMessenger()->ChangePrinters().Clear();
@@ -77,6 +79,17 @@ int main(int argc, char** argv) {
     if (!plate.IsDone() || plain.Transfer(plate.Shape(), STEPControl_AsIs) != IFSelect_RetDone ||
         plain.Write(argv[2]) != IFSelect_RetDone) {
         std::fprintf(stderr, "make_assembly: cannot write %s\n", argv[2]);
+        return 1;
+    }
+
+    Handle(TDocStd_Document) igesDoc;
+    XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", igesDoc);
+    XCAFDoc_DocumentTool::ShapeTool(igesDoc->Main())->AddShape(plate.Shape(), false);
+    // Faces mode: trimmed surfaces (entity 144), as most IGES files hold them.
+    Interface_Static::SetIVal("write.iges.brep.mode", 0);
+    IGESCAFControl_Writer iges;
+    if (!iges.Transfer(igesDoc) || !iges.Write(argv[3])) {
+        std::fprintf(stderr, "make_assembly: cannot write %s\n", argv[3]);
         return 1;
     }
     return 0;
