@@ -131,13 +131,6 @@ class Builder {
         part.name = Identifier(base_, part.label, &taken_);
         part.color = ColorOf(label);
         const TopoDS_Shape shape = shapes_->GetShape(label);
-        BRepBuilderAPI_NurbsConvert nurbs;
-        bool converted = false;
-        try {
-            nurbs.Perform(shape, /*Copy=*/true);
-            converted = nurbs.IsDone();
-        } catch (const Standard_Failure&) {
-        }
         for (TopExp_Explorer e(shape, TopAbs_FACE); e.More(); e.Next()) {
             const TopoDS_Face face = TopoDS::Face(e.Current());
             const int index = ++part.faceCount;
@@ -145,13 +138,15 @@ class Builder {
             const std::string kind = SurfaceKind(face);
             FaceConversion fc;
             try {
-                if (!converted) throw Standard_Failure("the shape's conversion to NURBS failed");
                 // B-spline and Bezier faces are taken as they are: the conversion would only
                 // re-project their pcurves, which it sometimes does badly (a 0.08 gap on a
                 // face of NIST_MBE_PMI_2). The others need its pcurves, re-parameterised for
-                // their new rational surfaces.
+                // their new rational surfaces; each is converted alone (the whole part's
+                // conversion took 4 s of NIST_MBE_PMI_2's 7, mostly on B-spline faces).
                 TopoDS_Face modified = face;
                 if (kind != "B-spline" && kind != "Bezier") {
+                    BRepBuilderAPI_NurbsConvert nurbs(face, /*Copy=*/true);
+                    if (!nurbs.IsDone()) throw Standard_Failure("the conversion to NURBS failed");
                     // ModifiedShape answers FORWARD: the face keeps its orientation in the part.
                     modified = TopoDS::Face(nurbs.ModifiedShape(face));
                     modified.Orientation(face.Orientation());

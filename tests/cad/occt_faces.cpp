@@ -31,13 +31,17 @@ OcctFaces LoadFaces(const std::string& path) {
         r.TransferRoots();
         out.shape = r.OneShape();
     }
-    BRepBuilderAPI_NurbsConvert conv(out.shape, true);
     for (TopExp_Explorer e(out.shape, TopAbs_FACE); e.More(); e.Next()) {
         out.faces.push_back(TopoDS::Face(e.Current()));
         const TopoDS_Face face = TopoDS::Face(e.Current());
         const GeomAbs_SurfaceType type = BRepAdaptor_Surface(face, false).GetType();
         const bool spline = type == GeomAbs_BSplineSurface || type == GeomAbs_BezierSurface;
-        out.nurbs.push_back(spline ? face : TopoDS::Face(conv.ModifiedShape(face)));
+        if (spline) {
+            out.nurbs.push_back(face);
+        } else {
+            BRepBuilderAPI_NurbsConvert conv(face, true);
+            out.nurbs.push_back(TopoDS::Face(conv.ModifiedShape(face)));
+        }
     }
     Bnd_Box box;
     BRepBndLib::Add(out.shape, box);
