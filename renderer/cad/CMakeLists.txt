@@ -10,7 +10,7 @@ target_include_directories(nsc_cad_writer PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_cad_writer PRIVATE nsc_warnings)
 
 if(OCCT_FOUND)
-  add_library(nsc_cad MODULE cad_module.cpp cad_reader.cpp face_patch.cpp)
+  add_library(nsc_cad MODULE cad_module.cpp cad_reader.cpp extend_domain.cpp face_patch.cpp)
   target_include_directories(nsc_cad PRIVATE ${NSC_ROOT})
   target_link_libraries(nsc_cad PRIVATE nsc_cad_writer nsc_warnings OCCT::OCCT)
   set_target_properties(nsc_cad PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

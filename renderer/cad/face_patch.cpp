@@ -4,6 +4,7 @@
 #include <BRepTools.hxx>
 #include <BRepTools_WireExplorer.hxx>
 #include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
 #include <Geom2dConvert.hxx>
 #include <Geom2d_BSplineCurve.hxx>
 #include <Geom2d_TrimmedCurve.hxx>
@@ -18,6 +19,8 @@
 
 #include <algorithm>
 #include <cmath>
+
+#include "renderer/cad/extend_domain.h"
 
 namespace nsc::cad {
 namespace {
@@ -120,6 +123,40 @@ void CloseLoop(TrimLoop& loop, double domainSize, std::vector<std::string>* warn
     if (worst > 1e-4 * domainSize)
         warnings->push_back("a trim loop had a gap of " + std::to_string(worst) +
                             " in (u,v) (closed at the midpoint)");
+}
+
+// Pcurves that run a little outside their surface's domain (OpenCASCADE extrapolates the end
+// spans there): the surface's domain is extended to them by continuing its end spans, so the
+// face reaches its edges. Kept only when the surface is unchanged on its own domain.
+void ExtendToLoops(Handle(Geom_BSplineSurface) & bs, const std::vector<Box>& boxes,
+                   std::vector<std::string>* warnings) {
+    double a0, a1, b0, b1;
+    bs->Bounds(a0, a1, b0, b1);
+    Box all;
+    for (const Box& b : boxes) {
+        all.Add(b.lo[0], b.lo[1]);
+        all.Add(b.hi[0], b.hi[1]);
+    }
+    const double size = std::max(a1 - a0, b1 - b0);
+    const double need = std::max({a0 - all.lo[0], all.hi[0] - a1, b0 - all.lo[1], all.hi[1] - b1});
+    if (boxes.empty() || need <= 1e-9 * size || need > 0.1 * size) return;
+    Handle(Geom_BSplineSurface) e =
+        ExtendDomain(bs, std::min(a0, all.lo[0]), std::max(a1, all.hi[0]), std::min(b0, all.lo[1]),
+                     std::max(b1, all.hi[1]));
+    if (e.IsNull()) return;
+    Bnd_Box box;
+    for (int i = 1; i <= bs->NbUPoles(); ++i)
+        for (int j = 1; j <= bs->NbVPoles(); ++j) box.Add(bs->Pole(i, j));
+    const double diag = std::sqrt(box.SquareExtent());
+    for (int i = 0; i <= 8; ++i)
+        for (int j = 0; j <= 8; ++j) {
+            const double u = a0 + (a1 - a0) * i / 8, v = b0 + (b1 - b0) * j / 8;
+            if (bs->Value(u, v).Distance(e->Value(u, v)) > 1e-12 * diag) return;
+        }
+    bs = e;
+    warnings->push_back("its trim loops leave the surface's (u,v) domain by " +
+                        std::to_string(need / size) +
+                        " of its size: the surface is extended to them by its end spans");
 }
 
 }  // namespace
@@ -271,6 +308,8 @@ FaceConversion ConvertFace(const TopoDS_Face& nurbs) {
                 bs->VMultiplicity(1) <= bs->VDegree() || bs->VMultiplicity(nv) <= bs->VDegree())
                 bs->Segment(a0, a1, b0, b1);
         }
+
+        ExtendToLoops(bs, boxes, &out.warnings);
 
         Patch p;
         p.orderU = bs->UDegree() + 1;

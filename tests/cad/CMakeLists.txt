@@ -15,6 +15,14 @@ add_library(nsc_cad_test_support STATIC inc_reader.cpp occt_faces.cpp trim_eval.
 target_include_directories(nsc_cad_test_support PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_cad_test_support PUBLIC OCCT::OCCT PRIVATE nsc_warnings)
 
+# Unit tests of the module's code that needs OpenCASCADE.
+set(NSC_CAD_OCCT_TESTS ${NSC_ROOT}/renderer/cad/extend_domain_test.cpp)
+add_executable(nsc_cad_occt_tests ${NSC_CAD_OCCT_TESTS} ${NSC_ROOT}/renderer/cad/extend_domain.cpp)
+target_include_directories(nsc_cad_occt_tests PRIVATE ${NSC_ROOT})
+target_link_libraries(nsc_cad_occt_tests PRIVATE OCCT::OCCT nsc_warnings Catch2::Catch2WithMain)
+nsc_add_catch_tests(nsc_cad_occt_tests unit.cad SOURCES ${NSC_CAD_OCCT_TESTS} LABELS unit
+                    ENVIRONMENT "${NSC_TEST_ENV}")
+
 add_executable(cad_check cad_check.cpp)
 target_link_libraries(cad_check PRIVATE nsc_cad_test_support nsc_render nsc_warnings)
 

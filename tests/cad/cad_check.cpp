@@ -121,6 +121,15 @@ int main(int argc, char** argv) {
                 const double e = glm::length(mine - glm::dvec3(q.X(), q.Y(), q.Z())) / diag;
                 m.surface = std::max(m.surface, e);
                 if (e > 1e-9) Fail(id, "surface differs by " + std::to_string(e) + " of the size");
+                // On the original surface where it is defined: a patch extended to pcurves
+                // beyond its surface's domain is judged there by the comparison above alone
+                // (OpenCASCADE evaluates a B-spline beyond its domain by its end spans).
+                double cu0, cu1, cv0, cv1;
+                conv->Bounds(cu0, cu1, cv0, cv1);
+                const double su = 1e-12 * (cu1 - cu0), sv = 1e-12 * (cv1 - cv0);
+                if (!conv->IsUPeriodic() && (toOcct(u) < cu0 - su || toOcct(u) > cu1 + su))
+                    continue;
+                if (!conv->IsVPeriodic() && (v < cv0 - sv || v > cv1 + sv)) continue;
                 GeomAPI_ProjectPointOnSurf proj(gp_Pnt(mine.x, mine.y, mine.z), orig);
                 if (proj.NbPoints() > 0) {
                     const double d = proj.LowerDistance() / diag;
