@@ -3,13 +3,13 @@
 # The assembly: one #declare per distinct part (named from the file), the assembly a union of
 # placed instances (the moved and the turned box), the colours as textures, the top-level
 # object named by --name. The plate: REVERSED faces mirrored, judged by cad_check, in STEP and
-# in IGES.
+# in IGES. The shapes: a sphere, a torus, a cone, a surface of revolution and one of extrusion.
 set -euo pipefail
 nsc=$1 make=$2 check=$3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-"$make" "$tmp/fixture.stp" "$tmp/plate.stp" "$tmp/plate.igs"
+"$make" "$tmp/fixture.stp" "$tmp/plate.stp" "$tmp/plate.igs" "$tmp/shapes.stp"
 
 "$nsc" import "$tmp/fixture.stp" -o "$tmp/fixture.inc" --name Fixture 2>"$tmp/err" ||
   { cat "$tmp/err"; fail "import of the assembly"; }
@@ -49,4 +49,11 @@ grep -q 'matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 10, 0, 0>' "$tmp/scaled.inc" || fail
   { cat "$tmp/err"; fail "import of the IGES plate"; }
 ! grep -q warning "$tmp/err" || { cat "$tmp/err"; fail "warnings on the IGES plate"; }
 "$check" "$tmp/plate.igs" "$tmp/plate_iges.inc"
-echo "assembly, placements, colours, --scale, --no-color and reversed faces as expected"
+# Every analytic kind, converted exactly (cad_check: on the original surfaces, normals outward).
+"$nsc" import "$tmp/shapes.stp" -o "$tmp/shapes.inc" 2>"$tmp/err" ||
+  { cat "$tmp/err"; fail "import of the analytic shapes"; }
+for kind in sphere torus cone revolution extrusion plane; do
+  grep -q "// face [0-9]*: $kind" "$tmp/shapes.inc" || fail "no $kind face among the shapes"
+done
+"$check" "$tmp/shapes.stp" "$tmp/shapes.inc"
+echo "assembly, placements, colours, --scale, --no-color, reversed faces, analytic kinds as expected"

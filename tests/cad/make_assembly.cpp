@@ -4,8 +4,19 @@
 // PLATE: one solid, a block with a round hole through it, whose faces include REVERSED ones (the
 // hole's cylinder, the planes whose normals point against the solid's outside).
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakePrism.hxx>
+#include <BRepPrimAPI_MakeRevol.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
+#include <BRep_Builder.hxx>
+#include <GC_MakeArcOfEllipse.hxx>
+#include <Geom_TrimmedCurve.hxx>
 #include <IGESCAFControl_Writer.hxx>
 #include <Interface_Static.hxx>
 #include <Message.hxx>
@@ -23,14 +34,15 @@
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 #include <gp_Ax1.hxx>
+#include <gp_Elips.hxx>
 #include <gp_Trsf.hxx>
 
 #include <cmath>
 #include <cstdio>
 
 int main(int argc, char** argv) {
-    if (argc != 4) {
-        std::fprintf(stderr, "usage: make_assembly ASSEMBLY.stp PLATE.stp PLATE.igs\n");
+    if (argc != 5) {
+        std::fprintf(stderr, "usage: make_assembly ASSEMBLY.stp PLATE.stp PLATE.igs SHAPES.stp\n");
         return 2;
     }
     Message::DefaultMessenger()->ChangePrinters().Clear();
@@ -90,6 +102,37 @@ int main(int argc, char** argv) {
     IGESCAFControl_Writer iges;
     if (!iges.Transfer(igesDoc) || !iges.Write(argv[3])) {
         std::fprintf(stderr, "make_assembly: cannot write %s\n", argv[3]);
+        return 1;
+    }
+
+    TopoDS_Compound shapesOut;
+    BRep_Builder builder;
+    builder.MakeCompound(shapesOut);
+    builder.Add(shapesOut, BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 0), 5).Shape());
+    builder.Add(shapesOut,
+                BRepPrimAPI_MakeTorus(gp_Ax2(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 1)), 6, 2).Shape());
+    builder.Add(shapesOut,
+                BRepPrimAPI_MakeCone(gp_Ax2(gp_Pnt(0, 20, 0), gp_Dir(0, 0, 1)), 4, 0, 7).Shape());
+    // An ellipse arc and its chord, turned half a turn about z: a surface of revolution.
+    const gp_Elips arc(gp_Ax2(gp_Pnt(-20, 0, 0), gp_Dir(0, 1, 0)), 4, 2);
+    Handle(Geom_TrimmedCurve) half = GC_MakeArcOfEllipse(arc, 0, M_PI, true).Value();
+    BRepBuilderAPI_MakeWire profile(BRepBuilderAPI_MakeEdge(half).Edge(),
+                                    BRepBuilderAPI_MakeEdge(half->EndPoint(), half->StartPoint()));
+    const TopoDS_Face section = BRepBuilderAPI_MakeFace(profile.Wire(), true).Face();
+    builder.Add(
+        shapesOut,
+        BRepPrimAPI_MakeRevol(section, gp_Ax1(gp_Pnt(-20, 0, 0), gp_Dir(0, 0, 1)), M_PI).Shape());
+    // A whole ellipse swept along z: a surface of extrusion.
+    const gp_Elips ring(gp_Ax2(gp_Pnt(0, -20, 0), gp_Dir(0, 0, 1)), 5, 3);
+    const TopoDS_Wire outline =
+        BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(ring).Edge()).Wire();
+    builder.Add(shapesOut, BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(outline, true).Face(),
+                                                 gp_Vec(0, 0, 6))
+                               .Shape());
+    STEPControl_Writer solids;
+    if (solids.Transfer(shapesOut, STEPControl_AsIs) != IFSelect_RetDone ||
+        solids.Write(argv[4]) != IFSelect_RetDone) {
+        std::fprintf(stderr, "make_assembly: cannot write %s\n", argv[4]);
         return 1;
     }
     return 0;
