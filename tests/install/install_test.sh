@@ -17,6 +17,13 @@ done
 for m in nsc_oiio.so nsc_osd.so nsc_exr.so; do
   [ -n "$(find "$tmp/prefix/lib" -name $m | head -n 1)" ] || fail "$m not installed under lib/"
 done
+# The CAD module, when this build has OpenCASCADE: installed, and found by an installed nsc.
+if [ -e "$build/nsc_cad.so" ]; then
+  [ -n "$(find "$tmp/prefix/lib" -name nsc_cad.so | head -n 1)" ] || fail "nsc_cad.so not installed under lib/"
+  (cd "$tmp" && env -u NSC_CAD_MODULE "$tmp/prefix/bin/nsc" import \
+     "$src/tests/data/cad/NIST_MBE_PMI_11.stp" -o "$tmp/part.inc" 2>/dev/null) ||
+    fail "nsc import through the installed CAD module"
+fi
 [ ! -e "$tmp/prefix/share/nsc/stdlib/tests" ] || fail "stdlib/tests installed"
 [ ! -e "$tmp/prefix/share/nsc/stdlib/tools" ] || fail "stdlib/tools installed"
 
