@@ -26,7 +26,8 @@ grep -q '^  object { Fixture_Block matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 100, 0, 0>
 # transpose); the 1e-16 residues of cos(pi/2) are written as they are.
 grep -qE '^  object \{ Fixture_Pin matrix <[-0-9.e]+, 1, 0, -1, [-0-9.e]+, 0, 0, 0, 1, 0, 0, 0> \}$' \
   <<<"$inc" || fail "the turned pin's placement"
-grep -q 'texture { pigment { rgb <1, 0, 0> } }' <<<"$inc" || fail "the pin's red colour"
+grep -q '^  texture { pigment { rgb <1, 0, 0> } }$' <<<"$inc" || fail "the pin's red colour"
+grep -q '^    texture { pigment { rgb <0, 1, 0> } }$' <<<"$inc" || fail "the pin's green side face"
 
 # The language reads the rest (until it reads trims, without them): unions, placements, colours.
 python3 "$(dirname "$0")/strip_trims.py" "$tmp/fixture.inc" "$tmp/untrimmed.inc"

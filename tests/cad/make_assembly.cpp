@@ -1,8 +1,13 @@
-// make_assembly ASSEMBLY.stp PLATE.stp PLATE.igs: writes small CAD files through OpenCASCADE, for
-// the import's tests. ASSEMBLY: assemblies, placements, names and colours (a box part placed twice,
-// once moved (that placement blue), once turned, and a red cylinder part, under one assembly).
-// PLATE: one solid, a block with a round hole through it, whose faces include REVERSED ones (the
-// hole's cylinder, the planes whose normals point against the solid's outside).
+// make_assembly ASSEMBLY.stp PLATE.stp PLATE.igs SHAPES.stp: writes small CAD files through
+// OpenCASCADE, for the import's tests. ASSEMBLY: assemblies, placements, names and colours (a
+// box part placed twice, once moved (that placement blue), once turned, and a red cylinder part
+// whose side face is green, under one assembly). PLATE: one solid, a block with a round hole
+// through it, whose faces include REVERSED ones (the hole's cylinder, the planes whose normals
+// point against the solid's outside); PLATE.igs: the same plate in IGES, as trimmed surfaces
+// (its hole a surface of revolution on IGES's periodic seam); SHAPES: a compound of solids with
+// every analytic kind the import converts: a sphere (poles as degenerate edges), a torus
+// (periodic both ways), a cone (an apex), a surface of revolution (an ellipse arc turned) and
+// one of extrusion (an ellipse swept).
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
@@ -27,6 +32,7 @@
 #include <TDF_Label.hxx>
 #include <TDataStd_Name.hxx>
 #include <TDocStd_Document.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Iterator.hxx>
 #include <XCAFApp_Application.hxx>
@@ -56,6 +62,10 @@ int main(int argc, char** argv) {
     const TDF_Label cylinder = shapes->AddShape(BRepPrimAPI_MakeCylinder(5, 40).Shape(), false);
     TDataStd_Name::Set(cylinder, "Pin");
     colors->SetColor(cylinder, Quantity_Color(1, 0, 0, Quantity_TOC_RGB), XCAFDoc_ColorSurf);
+    // The pin's first face (its side) has a colour of its own.
+    const TopoDS_Shape side = TopExp_Explorer(shapes->GetShape(cylinder), TopAbs_FACE).Current();
+    const TDF_Label sideLabel = shapes->AddSubShape(cylinder, side);
+    colors->SetColor(sideLabel, Quantity_Color(0, 1, 0, Quantity_TOC_RGB), XCAFDoc_ColorSurf);
 
     const TDF_Label assembly = shapes->NewShape();
     TDataStd_Name::Set(assembly, "Fixture");
