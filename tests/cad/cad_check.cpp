@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
         const TopoDS_Face of = TopoDS::Face(model.faces[f].Oriented(TopAbs_FORWARD));
         Handle(Geom_Surface) conv = BRep_Tool::Surface(nf);
         Handle(Geom_Surface) orig = BRep_Tool::Surface(of);
+        const bool spline = model.nurbs[f].TShape() == model.faces[f].TShape();
         const glm::dvec2 ud = s.UDomain(), vd = s.VDomain();
         const double mirror = ud.x + ud.y;
         const double domainSize = std::max(ud.y - ud.x, vd.y - vd.x);
@@ -124,6 +125,8 @@ int main(int argc, char** argv) {
                 // On the original surface where it is defined: a patch extended to pcurves
                 // beyond its surface's domain is judged there by the comparison above alone
                 // (OpenCASCADE evaluates a B-spline beyond its domain by its end spans).
+                // (A B-spline or Bezier face is its own original: the comparison above is it.)
+                if (spline) continue;
                 double cu0, cu1, cv0, cv1;
                 conv->Bounds(cu0, cu1, cv0, cv1);
                 const double su = 1e-12 * (cu1 - cu0), sv = 1e-12 * (cv1 - cv0);
