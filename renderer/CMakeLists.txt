@@ -267,3 +267,6 @@ target_include_directories(nsc_accuracy PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_accuracy PUBLIC nsc_render PRIVATE nsc_warnings)
 # Farming a render out (renderer/farm/): tiles, their sidecars, merging.
 add_subdirectory(farm)
+
+# CAD import (cad/): the OpenCASCADE module nsc_cad.so and its loader.
+add_subdirectory(cad)
