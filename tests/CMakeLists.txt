@@ -146,5 +146,6 @@ add_test(NAME stdlib.povray_check
 set_tests_properties(stdlib.povray_check PROPERTIES LABELS "stdlib;povray" SKIP_RETURN_CODE 77)
 
 # Each tests/<area>/CMakeLists.txt registers its own scene-driven tests.
-foreach(area bench cad cli corpus farm fuzz golden hostile image_parity install lang parity stability style)  add_subdirectory(${area})
+foreach(area bench cad cli corpus farm fuzz golden hostile image_parity install lang parity stability style)
+    add_subdirectory(${area})
 endforeach()
