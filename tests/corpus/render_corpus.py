@@ -221,7 +221,9 @@ def render_one(a, examples, scene, nsc_examples):
         nsc = [a.nsc, "render", nsc_scene] + ([nsc_ini] if os.path.exists(nsc_ini) else []) + [
             "-o", nsc_png, "-I", nsc_folder, "-I", a.include, "--width", str(a.width),
             "--height", str(a.height), "--threads", "1", "--quiet"]
-        nsc += a.extra if a.extra else ["--spp", "1"]
+        # Without --antialias both programs get -A, which also turns off a scene INI's
+        # Antialias=On (nsc refuses --spp beside the anti-aliasing an INI asks for).
+        nsc += a.extra if a.extra else ["-A"]
         if frame is not None:  # one frame of an animation, as POV-Ray's +SF +EF above
             nsc += ["--frame", str(frame)]
         code, text, nsc_s, nsc_cpu = run(nsc, work, a.timeout)
