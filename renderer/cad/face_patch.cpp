@@ -128,18 +128,26 @@ void CloseLoop(TrimLoop& loop, double domainSize, std::vector<std::string>* warn
 // Pcurves that run a little outside their surface's domain (OpenCASCADE extrapolates the end
 // spans there): the surface's domain is extended to them by continuing its end spans, so the
 // face reaches its edges. Kept only when the surface is unchanged on its own domain.
+// `boxes` hold the loops' control points too (the language wants those in the domain);
+// `curves` the curves alone, whose leaving the domain is worth a warning.
 void ExtendToLoops(Handle(Geom_BSplineSurface) & bs, const std::vector<Box>& boxes,
-                   std::vector<std::string>* warnings) {
+                   const std::vector<Box>& curves, std::vector<std::string>* warnings) {
     double a0, a1, b0, b1;
     bs->Bounds(a0, a1, b0, b1);
-    Box all;
-    for (const Box& b : boxes) {
-        all.Add(b.lo[0], b.lo[1]);
-        all.Add(b.hi[0], b.hi[1]);
-    }
+    auto beyond = [&](const std::vector<Box>& bx, Box* all) {
+        for (const Box& b : bx) {
+            all->Add(b.lo[0], b.lo[1]);
+            all->Add(b.hi[0], b.hi[1]);
+        }
+        return std::max({a0 - all->lo[0], all->hi[0] - a1, b0 - all->lo[1], all->hi[1] - b1});
+    };
+    Box all, curveAll;
     const double size = std::max(a1 - a0, b1 - b0);
-    const double need = std::max({a0 - all.lo[0], all.hi[0] - a1, b0 - all.lo[1], all.hi[1] - b1});
-    if (boxes.empty() || need <= 1e-9 * size || need > 0.1 * size) return;
+    const double need = beyond(boxes, &all), curveNeed = beyond(curves, &curveAll);
+    // A bilinear surface (a plane) continues as itself however far; a curved one is
+    // extrapolated only a little, since its end spans' polynomials diverge from the face.
+    const bool bilinear = bs->UDegree() == 1 && bs->VDegree() == 1;
+    if (boxes.empty() || need <= 1e-9 * size || (need > 0.1 * size && !bilinear)) return;
     Handle(Geom_BSplineSurface) e =
         ExtendDomain(bs, std::min(a0, all.lo[0]), std::max(a1, all.hi[0]), std::min(b0, all.lo[1]),
                      std::max(b1, all.hi[1]));
@@ -154,8 +162,9 @@ void ExtendToLoops(Handle(Geom_BSplineSurface) & bs, const std::vector<Box>& box
             if (bs->Value(u, v).Distance(e->Value(u, v)) > 1e-12 * diag) return;
         }
     bs = e;
+    if (curveNeed <= 1e-9 * size) return;
     warnings->push_back("its trim loops leave the surface's (u,v) domain by " +
-                        std::to_string(need / size) +
+                        std::to_string(curveNeed / size) +
                         " of its size: the surface is extended to them by its end spans");
 }
 
@@ -309,7 +318,14 @@ FaceConversion ConvertFace(const TopoDS_Face& nurbs) {
                 bs->Segment(a0, a1, b0, b1);
         }
 
-        ExtendToLoops(bs, boxes, &out.warnings);
+        // The language checks the trim curves' control points against the patch's domain (a
+        // curve lies in their hull): a curve inside the domain may have points just outside it,
+        // so the extension covers them too.
+        const std::vector<Box> curveBoxes = boxes;
+        for (size_t k = 0; k < loops.size(); ++k)
+            for (const TrimCurve& c : loops[k].curves)
+                for (const auto& q : c.points) boxes[k].Add(q[0], q[1]);
+        ExtendToLoops(bs, boxes, curveBoxes, &out.warnings);
 
         Patch p;
         p.orderU = bs->UDegree() + 1;

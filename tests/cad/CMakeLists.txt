@@ -31,7 +31,8 @@ foreach(model NIST_MBE_PMI_11.stp NIST_MBE_PMI_1.stp hammer.iges)
   string(REGEX REPLACE "\\.[a-z]+$" "" stem ${model})
   add_test(NAME cad.import.${stem}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/import_test.sh $<TARGET_FILE:nsc>
-                   $<TARGET_FILE:cad_check> ${NSC_CAD_DATA}/${model})
+                   $<TARGET_FILE:cad_check> $<TARGET_FILE:cad_compare>
+                   ${NSC_CAD_DATA}/${model})
   set_tests_properties(cad.import.${stem} PROPERTIES LABELS cad ENVIRONMENT "${NSC_E2E_ENV}")
 endforeach()
 
@@ -57,6 +58,10 @@ set_tests_properties(cad.cli PROPERTIES LABELS cad ENVIRONMENT "${NSC_E2E_ENV}")
 # trimmed patches): here it runs on the smallest part, answering both questions.
 add_executable(cad_oracle cad_oracle.cpp)
 target_link_libraries(cad_oracle PRIVATE nsc_cad_test_support nsc_warnings)
+# nsc's trim test and AOV depth against the oracle (tests/cad/cad_compare.cpp).
+add_executable(cad_compare cad_compare.cpp)
+target_link_libraries(cad_compare PRIVATE nsc_cad_test_support nsc_render nsc_image nsc_warnings)
+add_dependencies(cad_compare nsc_exr)
 add_test(NAME cad.oracle
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oracle_test.sh $<TARGET_FILE:nsc>
                  $<TARGET_FILE:cad_oracle> ${NSC_CAD_DATA}/NIST_MBE_PMI_11.stp)

@@ -29,10 +29,12 @@ grep -qE '^  object \{ Fixture_Pin matrix <[-0-9.e]+, 1, 0, -1, [-0-9.e]+, 0, 0,
 grep -q '^  texture { pigment { rgb <1, 0, 0> } }$' <<<"$inc" || fail "the pin's red colour"
 grep -q '^    texture { pigment { rgb <0, 1, 0> } }$' <<<"$inc" || fail "the pin's green side face"
 
-# The language reads the rest (until it reads trims, without them): unions, placements, colours.
-python3 "$(dirname "$0")/strip_trims.py" "$tmp/fixture.inc" "$tmp/untrimmed.inc"
-printf '#version 3.7;\n#include "untrimmed.inc"\nobject { Fixture }\n' >"$tmp/scene.pov"
-"$nsc" check "$tmp/scene.pov" || fail "nsc check of the assembly without its trims"
+# The language reads all of it: trims, unions, placements, colours.
+nsc_check() {  # INC NAME
+    printf '#version 3.7;\n#include "%s"\nobject { %s }\n' "$(basename "$1")" "$2" >"$tmp/scene.pov"
+    "$nsc" check "$tmp/scene.pov" || fail "nsc check of $(basename "$1")"
+}
+nsc_check "$tmp/fixture.inc" Fixture
 
 "$nsc" import "$tmp/fixture.stp" -o "$tmp/plain.inc" --no-color 2>/dev/null || fail "--no-color"
 ! grep -q pigment "$tmp/plain.inc" || fail "--no-color still writes textures"
@@ -43,6 +45,7 @@ grep -q 'matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 10, 0, 0>' "$tmp/scaled.inc" || fail
 "$nsc" import "$tmp/plate.stp" -o "$tmp/plate.inc" 2>"$tmp/err" || fail "import of the plate"
 [ "$(grep -c 'reversed (u mirrored)' "$tmp/plate.inc")" -ge 1 ] || fail "no REVERSED face in the plate"
 "$check" "$tmp/plate.stp" "$tmp/plate.inc"
+nsc_check "$tmp/plate.inc" plate
 
 # The same plate in IGES trimmed surfaces: the hole is a surface of revolution whose loop runs
 # along its seam from 2pi to a rounding error below 0.
@@ -50,6 +53,7 @@ grep -q 'matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 10, 0, 0>' "$tmp/scaled.inc" || fail
   { cat "$tmp/err"; fail "import of the IGES plate"; }
 ! grep -q warning "$tmp/err" || { cat "$tmp/err"; fail "warnings on the IGES plate"; }
 "$check" "$tmp/plate.igs" "$tmp/plate_iges.inc"
+nsc_check "$tmp/plate_iges.inc" plate
 # Every analytic kind, converted exactly (cad_check: on the original surfaces, normals outward).
 "$nsc" import "$tmp/shapes.stp" -o "$tmp/shapes.inc" 2>"$tmp/err" ||
   { cat "$tmp/err"; fail "import of the analytic shapes"; }
@@ -57,4 +61,5 @@ for kind in sphere torus cone revolution extrusion plane; do
   grep -q "// face [0-9]*: $kind" "$tmp/shapes.inc" || fail "no $kind face among the shapes"
 done
 "$check" "$tmp/shapes.stp" "$tmp/shapes.inc"
+nsc_check "$tmp/shapes.inc" shapes
 echo "assembly, placements, colours, --scale, --no-color, reversed faces, analytic kinds as expected"
