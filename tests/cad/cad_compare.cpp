@@ -5,12 +5,13 @@
 //     renderer's own, built from the loops the .inc holds) against BRepClass_FaceClassifier on
 //     the file's face. A disagreement within kBoundaryBand of the domain's larger side from a
 //     trim curve is counted as "at the boundary"; any other is a mismatch (exit 1).
-//   cad_compare depth ORACLE.pfm AOV.exr DIAGONAL [MAX_EDGE_FRACTION]
+//   cad_compare depth MODEL ORACLE.pfm AOV.exr [MAX_EDGE_FRACTION]
 //     `cad_oracle depth` against the Z channel of `nsc render --aov` (same camera, same size):
-//     hit/miss and depth within 1e-6 of DIAGONAL. A pixel that disagrees is excused when it lies
-//     within a pixel of a silhouette or a trim edge (its 3x3 neighbourhood, in either image,
-//     holds a miss and a hit, or two faces by nsc's objectid); excused pixels may be at most
-//     MAX_EDGE_FRACTION of all (default 0.001). Exit 1 on any other disagreement.
+//     hit/miss and depth within 1e-6 of the model's diagonal. A pixel that disagrees is excused
+//     when it lies within a pixel of a silhouette or a trim edge (its 3x3 neighbourhood, in either
+//     image, holds a miss and a hit, or two faces by nsc's objectid); excused pixels may be at most
+//     MAX_EDGE_FRACTION of all (default 0.001). A miss inside the oracle's silhouette (every
+//     neighbour hit) is a seam leak. Exit 1 on any other disagreement or any leak.
 #include <BRepClass_FaceClassifier.hxx>
 #include <TopoDS.hxx>
 #include <gp_Pnt2d.hxx>
@@ -149,23 +150,24 @@ const std::vector<float>* Channel(const nsc::image::ExrPlanes& p, const char* na
 
 int Depth(int argc, char** argv) {
     if (argc < 5) return 2;
+    const double diagonal = LoadFaces(argv[2]).diagonal;
     int w = 0, h = 0;
     std::vector<float> oracle;
-    if (!ReadPfm(argv[2], &w, &h, &oracle)) {
-        std::fprintf(stderr, "cad_compare: cannot read %s\n", argv[2]);
+    if (!ReadPfm(argv[3], &w, &h, &oracle)) {
+        std::fprintf(stderr, "cad_compare: cannot read %s\n", argv[3]);
         return 1;
     }
     nsc::image::ExrPlanes exr;
-    const nsc::image::IoStatus st = nsc::image::ReadExr(argv[3], &exr);
+    const nsc::image::IoStatus st = nsc::image::ReadExr(argv[4], &exr);
     const std::vector<float>* z = Channel(exr, "Z");
     const std::vector<float>* alpha = Channel(exr, "A");
     const std::vector<float>* id = Channel(exr, "objectid");
     if (!st.ok || !z || !alpha || !id || exr.width != w || exr.height != h) {
-        std::fprintf(stderr, "cad_compare: %s: not a %dx%d AOV with A, Z, objectid\n", argv[3], w,
+        if (!st.ok) std::fprintf(stderr, "cad_compare: %s\n", st.message.c_str());
+        std::fprintf(stderr, "cad_compare: %s: not a %dx%d AOV with A, Z, objectid\n", argv[4], w,
                      h);
         return 1;
     }
-    const double diagonal = std::atof(argv[4]);
     const double maxEdge = argc > 5 ? std::atof(argv[5]) : 1e-3;
     auto at = [&](const std::vector<float>& c, int x, int y) {
         return c[static_cast<std::size_t>(y) * w + x];
@@ -188,12 +190,23 @@ int Depth(int argc, char** argv) {
             }
         return (anyHit && anyMiss) || twoIds;
     };
-    long hits = 0, agree = 0, excused = 0, bad = 0;
+    // A seam leak: nsc misses where OpenCASCADE hits and every neighbour is hit too (inside the
+    // silhouette, so the ray went through the solid, between two faces).
+    auto inside = [&](int x, int y) {
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int xx = x + dx, yy = y + dy;
+                if (xx < 0 || yy < 0 || xx >= w || yy >= h || !occtHit(xx, yy)) return false;
+            }
+        return true;
+    };
+    long hits = 0, agree = 0, excused = 0, bad = 0, leaks = 0;
     double worst = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const bool a = nscHit(x, y), b = occtHit(x, y);
             hits += b;
+            leaks += !a && inside(x, y);
             double err = 0;
             if (a && b) err = std::abs(double(at(*z, x, y)) - double(at(oracle, x, y))) / diagonal;
             if (a == b && err <= 1e-6) {
@@ -211,11 +224,13 @@ int Depth(int argc, char** argv) {
                         b ? at(oracle, x, y) : 0.0);
         }
     const double fraction = static_cast<double>(excused) / (static_cast<double>(w) * h);
+    // Z is stored as a 32-bit float: depths that agree far below its rounding step are equal.
     std::printf(
         "depth: %dx%d, %ld hits (OpenCASCADE), %ld agree (worst depth error %.3g of the "
-        "diagonal), %ld differ at silhouettes or trim edges (%.3f %%), %ld elsewhere\n",
-        w, h, hits, agree, worst, excused, 100 * fraction, bad);
-    return bad == 0 && fraction <= maxEdge ? 0 : 1;
+        "diagonal), %ld differ at silhouettes or trim edges (%.3f %%), %ld elsewhere, "
+        "%ld seam leaks\n",
+        w, h, hits, agree, worst, excused, 100 * fraction, bad, leaks);
+    return bad == 0 && leaks == 0 && fraction <= maxEdge ? 0 : 1;
 }
 
 }  // namespace
@@ -232,6 +247,6 @@ int main(int argc, char** argv) {
     if (rc == 2)
         std::fprintf(stderr,
                      "usage: cad_compare classify MODEL INC N [SEED]\n"
-                     "       cad_compare depth ORACLE.pfm AOV.exr DIAGONAL [MAX_FRACTION]\n");
+                     "       cad_compare depth MODEL ORACLE.pfm AOV.exr [MAX_FRACTION]\n");
     return rc;
 }
