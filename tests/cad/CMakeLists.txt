@@ -67,17 +67,19 @@ add_test(NAME cad.oracle
                  $<TARGET_FILE:cad_oracle> ${NSC_CAD_DATA}/NIST_MBE_PMI_11.stp)
 set_tests_properties(cad.oracle PROPERTIES LABELS cad ENVIRONMENT "${NSC_E2E_ENV}")
 
-# Camera rays through the imported NIST parts at 96x96: nsc's AOV depth (seedmap and clip)
+# Camera rays through the imported NIST parts and the hammer at 96x96: nsc's AOV depth (seedmap and clip)
 # against cad_oracle depth (tests/cad/depth_test.sh; docs/cad.md, "The oracle's measurements").
-foreach(view "NIST_MBE_PMI_11 30,40,-50 0,0,0 45" "NIST_MBE_PMI_1 500,600,-700 0,0,60 50")
+foreach(view "NIST_MBE_PMI_11.stp 30,40,-50 0,0,0 45" "NIST_MBE_PMI_1.stp 500,600,-700 0,0,60 50"
+        "hammer.iges 40000,19000,6000 -4000,19000,6000 30")
   separate_arguments(view)
-  list(GET view 0 stem)
+  list(GET view 0 model)
+  string(REGEX REPLACE "\\.[a-z]+$" "" stem ${model})
   list(GET view 1 location)
   list(GET view 2 look_at)
   list(GET view 3 angle)
   add_test(NAME cad.depth.${stem}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/depth_test.sh $<TARGET_FILE:nsc>
-                   $<TARGET_FILE:cad_oracle> $<TARGET_FILE:cad_compare> ${NSC_CAD_DATA}/${stem}.stp
+                   $<TARGET_FILE:cad_oracle> $<TARGET_FILE:cad_compare> ${NSC_CAD_DATA}/${model}
                    96 ${location} ${look_at} ${angle})
   set_tests_properties(cad.depth.${stem} PROPERTIES LABELS cad ENVIRONMENT "${NSC_E2E_ENV}")
 endforeach()
