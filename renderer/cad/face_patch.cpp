@@ -326,6 +326,21 @@ FaceConversion ConvertFace(const TopoDS_Face& nurbs) {
             for (const TrimCurve& c : loops[k].curves)
                 for (const auto& q : c.points) boxes[k].Add(q[0], q[1]);
         ExtendToLoops(bs, boxes, curveBoxes, &out.warnings);
+        {
+            // What the extension could not cover, the language refuses (1e-5 of the larger
+            // side, docs/language.md): said here, where the face is known.
+            bs->Bounds(a0, a1, b0, b1);
+            double worst = 0;
+            for (const Box& b : boxes)
+                worst = std::max({worst, a0 - b.lo[0], b.hi[0] - a1, b0 - b.lo[1], b.hi[1] - b1});
+            const double size = std::max(a1 - a0, b1 - b0);
+            if (worst > 1e-5 * size)
+                out.warnings.push_back(
+                    "trim control points lie outside the patch's (u,v) domain by " +
+                    std::to_string(worst / size) +
+                    " of its size, beyond what the language accepts (1e-5): nsc check will "
+                    "refuse this patch");
+        }
 
         Patch p;
         p.orderU = bs->UDegree() + 1;
