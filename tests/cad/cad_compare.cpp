@@ -12,7 +12,9 @@
 //     image, holds a miss and a hit, or two faces by nsc's objectid); excused pixels may be at most
 //     MAX_EDGE_FRACTION of all (default 0.001). A miss inside the oracle's silhouette (every
 //     neighbour hit) is a seam leak. Exit 1 on any other disagreement or any leak.
+#include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepClass_FaceClassifier.hxx>
+#include <BRepExtrema_DistShapeShape.hxx>
 #include <TopoDS.hxx>
 #include <gp_Pnt2d.hxx>
 
@@ -162,6 +164,11 @@ int Depth(int argc, char** argv) {
     const std::vector<float>* z = Channel(exr, "Z");
     const std::vector<float>* alpha = Channel(exr, "A");
     const std::vector<float>* id = Channel(exr, "objectid");
+    const std::vector<float>* uc = Channel(exr, "u");
+    const std::vector<float>* vc = Channel(exr, "v");
+    const std::vector<float>* px = Channel(exr, "P.X");
+    const std::vector<float>* py = Channel(exr, "P.Y");
+    const std::vector<float>* pz = Channel(exr, "P.Z");
     if (!st.ok || !z || !alpha || !id || exr.width != w || exr.height != h) {
         if (!st.ok) std::fprintf(stderr, "cad_compare: %s\n", st.message.c_str());
         std::fprintf(stderr, "cad_compare: %s: not a %dx%d AOV with A, Z, objectid\n", argv[4], w,
@@ -219,9 +226,15 @@ int Depth(int argc, char** argv) {
                 continue;
             }
             ++bad;
-            std::printf("pixel (%d, %d): nsc %s %.9g, OpenCASCADE %s %.9g\n", x, y,
-                        a ? "hit" : "miss", a ? at(*z, x, y) : 0.0, b ? "hit" : "miss",
-                        b ? at(oracle, x, y) : 0.0);
+            std::printf(
+                "pixel (%d, %d): nsc %s %.9g (objectid %g, u %.9g, v %.9g), OpenCASCADE "
+                "%s %.9g\n",
+                x, y, a ? "hit" : "miss", a ? at(*z, x, y) : 0.0, at(*id, x, y),
+                uc ? at(*uc, x, y) : 0.0, vc ? at(*vc, x, y) : 0.0, b ? "hit" : "miss",
+                b ? at(oracle, x, y) : 0.0);
+            if (a && px && py && pz)
+                std::printf("  nsc's hit point %.9g %.9g %.9g\n", at(*px, x, y), at(*py, x, y),
+                            at(*pz, x, y));
         }
     const double fraction = static_cast<double>(excused) / (static_cast<double>(w) * h);
     // Z is stored as a 32-bit float: depths that agree far below its rounding step are equal.
@@ -235,11 +248,30 @@ int Depth(int argc, char** argv) {
 
 }  // namespace
 
+// The distance from a point to the model and the face (1-based) nearest it: whether a hit
+// that only one side reports lies on the part.
+int Near(int argc, char** argv) {
+    if (argc < 6) return 2;
+    const OcctFaces model = LoadFaces(argv[2]);
+    const gp_Pnt p(std::atof(argv[3]), std::atof(argv[4]), std::atof(argv[5]));
+    const TopoDS_Shape v = BRepBuilderAPI_MakeVertex(p).Shape();
+    double best = 1e300;
+    std::size_t face = 0;
+    for (std::size_t f = 0; f < model.faces.size(); ++f) {
+        BRepExtrema_DistShapeShape d(v, model.faces[f]);
+        if (d.IsDone() && d.Value() < best) best = d.Value(), face = f + 1;
+    }
+    std::printf("near: %.9g from face %zu (%.3g of the diagonal)\n", best, face,
+                best / model.diagonal);
+    return 0;
+}
+
 int main(int argc, char** argv) {
     int rc = 2;
     try {
         if (argc > 1 && std::strcmp(argv[1], "classify") == 0) rc = Classify(argc, argv);
         if (argc > 1 && std::strcmp(argv[1], "depth") == 0) rc = Depth(argc, argv);
+        if (argc > 1 && std::strcmp(argv[1], "near") == 0) rc = Near(argc, argv);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "cad_compare: %s\n", e.what());
         return 1;
