@@ -1,6 +1,7 @@
 # nsc import (renderer/cad/) judged by OpenCASCADE itself: cad_check compares an import with the
 # file's faces (tests/cad/cad_check.cpp); cad_oracle answers inside/outside and ray-cast
-# questions for later comparison with nsc's trim test and AOV depth (tests/cad/cad_oracle.cpp).
+# questions (tests/cad/cad_oracle.cpp), and cad_compare holds nsc's trim test and AOV depth
+# against OpenCASCADE's answers (tests/cad/cad_compare.cpp).
 # The writer's unit test (and the tests' reader of its output), without OpenCASCADE.
 set(NSC_CAD_TESTS ${NSC_ROOT}/renderer/cad/inc_writer_test.cpp)
 add_executable(nsc_cad_tests ${NSC_CAD_TESTS} inc_reader.cpp)
@@ -54,8 +55,8 @@ add_test(NAME cad.cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:nsc> ${NSC_CAD_DATA})
 set_tests_properties(cad.cli PROPERTIES LABELS cad ENVIRONMENT "${NSC_E2E_ENV}")
 
-# The oracle for nsc's own trim test and AOV depth (to be compared once the language reads
-# trimmed patches): here it runs on the smallest part, answering both questions.
+# The oracle for nsc's own trim test and AOV depth: here its own test, on the smallest part,
+# answering both questions.
 add_executable(cad_oracle cad_oracle.cpp)
 target_link_libraries(cad_oracle PRIVATE nsc_cad_test_support nsc_warnings)
 # nsc's trim test and AOV depth against the oracle (tests/cad/cad_compare.cpp).

@@ -1,6 +1,6 @@
 // Reads back the nurbs_patch objects of an .inc written by `nsc import`, for the tests that
-// compare them with OpenCASCADE's faces (until the language itself reads trimmed patches, this
-// is the tests' own small reader of exactly that output).
+// compare them with OpenCASCADE's faces: the tests' own small reader of exactly that output,
+// independent of the language's.
 #pragma once
 
 #include <string>
