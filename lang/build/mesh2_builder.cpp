@@ -176,7 +176,8 @@ scene::Shape BuildMesh2(Evaluator& ev, BlockReader& r, SourceLoc loc) {
     if (!normals.empty())
         cornerIndices(normalIndexList, normals.size(), "normal_indices", normalIdx);
     if (!uvs.empty()) cornerIndices(uvIndexList, uvs.size(), "uv_indices", uvIdx);
-    bool interpolated = false;
+    bool mixed = false;  // a face with three texture indices that differ
+    std::vector<std::int32_t> cornerTextures;
     for (std::size_t f = 0; f < faces.size(); ++f) {
         for (int k = 0; k < 3; ++k) {
             m.indices.push_back(static_cast<std::uint32_t>(m.vertices.size()));
@@ -187,13 +188,12 @@ scene::Shape BuildMesh2(Evaluator& ev, BlockReader& r, SourceLoc loc) {
         const Face& face = faces[f];
         if (face.textures == 3 &&
             (face.texture[0] != face.texture[1] || face.texture[0] != face.texture[2]))
-            interpolated = true;
+            mixed = true;
         if (!m.textures.empty()) m.faceTextures.push_back(face.texture[0]);
+        for (int k = 0; k < 3; ++k)
+            cornerTextures.push_back(face.textures == 3 ? face.texture[k] : face.texture[0]);
     }
-    if (interpolated)
-        ev.Unsupported(faceList.at, "mesh2 vertex textures",
-                       "mesh2: a face's three texture indices (textures interpolated across it) "
-                       "are not supported by nsc: the face takes its first corner's texture");
+    if (mixed) m.cornerTextures = std::move(cornerTextures);
     return m;
 }
 

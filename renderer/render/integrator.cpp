@@ -55,6 +55,14 @@ Rgb ShadowThrough(const shapes::SurfaceHit& h, const glm::dvec3& dir,
     at.waveCount = settings.numberOfWaves;
     ShadowCaustics caustics;
     if (withCaustics) caustics = {m.interior.caustics, at.normal};
+    if (!inside && h.cornerMaterial[0]) {
+        // A face mixing its corners' textures filters by their mix, as it shades.
+        Rgb mixed(0.0);
+        for (int k = 0; k < 3; ++k)
+            mixed += static_cast<double>(h.cornerWeight[k]) *
+                     ShadowFilter(h.cornerMaterial[k]->texture, at, caustics);
+        return mixed;
+    }
     return ShadowFilter(inside ? *m.interiorTexture : m.texture, at, caustics);
 }
 
@@ -298,6 +306,14 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     const SurfaceContext s{hit,   *material, d,         n,        glm::length(ray.direction),
                            level, weight,    continued, counters, band,
                            kind};
+    if (!(inside && material->interiorTexture) && hit.cornerMaterial[0]) {
+        // A face mixing its corners' textures: each shaded whole, then weighted.
+        Rgb mixed(0.0);
+        for (int k = 0; k < 3; ++k)
+            mixed += static_cast<double>(hit.cornerWeight[k]) *
+                     ShadeTexture(hit.cornerMaterial[k]->texture, at, s);
+        return mixed;
+    }
     return ShadeTexture(texture, at, s);
 }
 

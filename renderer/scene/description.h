@@ -505,6 +505,10 @@ struct Mesh {
     /// textures or -1 for the object's texture.
     std::vector<Texture> textures;
     std::vector<std::int32_t> faceTextures;
+    /// Empty, or three per triangle: the textures (indices into textures) of its corners,
+    /// which POV-Ray mixes whole across the face by the point's barycentric weights (mesh2's
+    /// three texture indices); a face of one texture repeats it.
+    std::vector<std::int32_t> cornerTextures;
     /// inside_vector: the mesh is a solid; a point is inside when a ray from it along this
     /// direction crosses the mesh an odd number of times.
     bool hasInsideVector = false;

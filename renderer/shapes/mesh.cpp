@@ -10,6 +10,7 @@ std::unique_ptr<Shape> MeshShape::Create(const scene::Mesh& s) {
     auto mesh = std::make_unique<MeshShape>(s.vertices, s.normals, s.indices, s.uvs);
     if (s.hasInsideVector) mesh->SetInsideVector(s.insideVector);
     if (!s.faceTextures.empty()) mesh->SetFaceTextures(s.faceTextures);
+    if (!s.cornerTextures.empty()) mesh->SetCornerTextures(s.cornerTextures);
     return mesh;
 }
 
@@ -51,7 +52,15 @@ LocalHit MeshShape::MakeHit(std::uint32_t tri, double t, double b1, double b2) c
         uvs_.empty() ? glm::dvec2(0.0)
                      : (1 - b1 - b2) * uvs_[idx[0]] + b1 * uvs_[idx[1]] + b2 * uvs_[idx[2]];
     const int part = faceTexture_.empty() ? -1 : faceTexture_[tri];
-    return LocalHit{t, ng, ns, uv, part};
+    LocalHit hit{t, ng, ns, uv, part};
+    if (!cornerTexture_.empty() && cornerTexture_[3 * tri] >= 0) {
+        // POV-Ray's weight of a corner is 1 minus how far the point lies from it towards the
+        // opposite edge: the barycentric weight.
+        for (int k = 0; k < 3; ++k) hit.cornerPart[k] = cornerTexture_[3 * tri + k];
+        hit.cornerWeight = glm::vec3(static_cast<float>(1 - b1 - b2), static_cast<float>(b1),
+                                     static_cast<float>(b2));
+    }
+    return hit;
 }
 
 bool MeshShape::Nearest(const Ray& ray, double tMin, double tMax, LocalHit* hit) const {
@@ -92,6 +101,25 @@ void MeshShape::SetFaceTextures(const std::vector<std::int32_t>& faceTextures) {
     faceTexture_.clear();
     for (const std::uint32_t given : kept_)
         faceTexture_.push_back(given < faceTextures.size() ? faceTextures[given] : -1);
+}
+
+void MeshShape::SetCornerTextures(const std::vector<std::int32_t>& cornerTextures) {
+    cornerTexture_.clear();
+    bool mixed = false;
+    for (const std::uint32_t given : kept_) {
+        std::int32_t c[3] = {-1, -1, -1};
+        if (3 * given + 2 < cornerTextures.size()) {
+            const std::int32_t* in = &cornerTextures[3 * given];
+            if (in[0] != in[1] || in[0] != in[2]) {
+                c[0] = in[0];
+                c[1] = in[1];
+                c[2] = in[2];
+                mixed = true;
+            }
+        }
+        cornerTexture_.insert(cornerTexture_.end(), c, c + 3);
+    }
+    if (!mixed) cornerTexture_.clear();
 }
 
 bool MeshShape::Inside(const glm::dvec3& p) const {

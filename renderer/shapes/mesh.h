@@ -23,6 +23,9 @@ class MeshShape : public Shape {
     /// Makes the mesh a solid: Inside counts the crossings along `direction`.
     /// The texture of each triangle given (an index into the object's part materials, -1 none).
     void SetFaceTextures(const std::vector<std::int32_t>& faceTextures);
+    /// The textures of each given triangle's corners, three per triangle (parts as above);
+    /// a triangle whose corners differ mixes them by the hit's barycentric weights.
+    void SetCornerTextures(const std::vector<std::int32_t>& cornerTextures);
     void SetInsideVector(const glm::dvec3& direction) {
         insideVector_ = direction;
         solid_ = true;
@@ -41,6 +44,8 @@ class MeshShape : public Shape {
     bool solid_ = false;
     std::vector<std::uint32_t> kept_;        ///< the given triangle each kept one is
     std::vector<std::int32_t> faceTexture_;  ///< per kept triangle; empty: none
+    /// Three per kept triangle, or empty; a triangle of one texture has -1s (not mixed).
+    std::vector<std::int32_t> cornerTexture_;
     std::vector<std::uint32_t> tris_;  // three vertex indices per kept triangle, flattened / 3
     accel::Bvh bvh_;
 };

@@ -46,6 +46,10 @@ struct SurfaceHit {
     glm::dvec2 uv{0.0};
     int objectIndex = -1;  ///< top-level object index
     const Material* material = nullptr;
+    /// A face mixing its corners' textures (null: none): whole textures, each shaded and then
+    /// weighted (POV-Ray's mesh Determine_Textures); `material` is the first corner's.
+    const Material* cornerMaterial[3] = {nullptr, nullptr, nullptr};
+    glm::vec3 cornerWeight{0.0f};
     const Primitive* primitive = nullptr;  ///< the leaf primitive hit (not the CSG around it)
     int iterations = 0;
     render::MethodId method = render::MethodId::None;

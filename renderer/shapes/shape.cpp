@@ -60,6 +60,16 @@ SurfaceHit TransformedPrimitive::ToWorld(const Ray& worldRay, const LocalHit& lo
     h.material = local.part >= 0 && static_cast<std::size_t>(local.part) < partMaterials_.size()
                      ? partMaterials_[local.part]
                      : material_;
+    if (local.cornerPart[0] >= 0) {
+        for (int k = 0; k < 3; ++k) {
+            const int part = local.cornerPart[k];
+            h.cornerMaterial[k] =
+                part >= 0 && static_cast<std::size_t>(part) < partMaterials_.size()
+                    ? partMaterials_[part]
+                    : material_;
+        }
+        h.cornerWeight = local.cornerWeight;
+    }
     h.primitive = this;
     return h;
 }

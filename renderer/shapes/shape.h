@@ -25,6 +25,10 @@ struct LocalHit {
     /// The shape's own texture at the hit (a mesh face's), an index into the primitive's part
     /// materials; -1: the object's.
     int part = -1;
+    /// A face whose corners have textures of their own: their parts (-1: none) and the
+    /// point's weights of the corners, by which the textures are mixed.
+    int cornerPart[3] = {-1, -1, -1};
+    glm::vec3 cornerWeight{0.0f};
 };
 
 /// Appends a crossing to a Hits() output when there is room (the shapes' common step).

@@ -1,6 +1,6 @@
 // sphere_sweep: the linear hull's cone and spheres, the union's boundary (a ray from inside,
 // a piece inside another), the splines' pieces on POV-Ray's curves; mesh: inside_vector,
-// uv_vectors and the faces' own textures.
+// uv_vectors, the faces' own textures and their corners' textures.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -116,4 +116,30 @@ TEST_CASE("SphereSweep: spheres of radius zero", "[shapes][sphere_sweep]") {
     REQUIRE(s.Hits(across, 0, 1e30, hits, Shape::kMaxHits) == 2);
     CHECK(s.Inside({1, 0, 0}));
     CHECK_FALSE(s.Inside({-0.01, 0, 0}));
+}
+
+TEST_CASE("Mesh: a face's corner textures and their weights", "[shapes][mesh]") {
+    // Two faces: (0, 1, 2) with corners of textures 0, 1, 2; (1, 3, 2) of texture 1 alone.
+    const std::vector<glm::dvec3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+    MeshShape mesh(v, {}, {0, 1, 2, 1, 3, 2});
+    mesh.SetFaceTextures({0, 1});
+    mesh.SetCornerTextures({0, 1, 2, 1, 1, 1});
+    LocalHit hit;
+    REQUIRE(mesh.Nearest(Ray{glm::dvec3(0.2, 0.3, -5), glm::dvec3(0, 0, 1)}, 0, 1e30, &hit));
+    CHECK(hit.part == 0);
+    CHECK(hit.cornerPart[0] == 0);
+    CHECK(hit.cornerPart[1] == 1);
+    CHECK(hit.cornerPart[2] == 2);
+    // (0.2, 0.3) = 0.5 v0 + 0.2 v1 + 0.3 v2: POV-Ray's weights are the barycentrics.
+    CHECK(hit.cornerWeight.x == Approx(0.5));
+    CHECK(hit.cornerWeight.y == Approx(0.2));
+    CHECK(hit.cornerWeight.z == Approx(0.3));
+    REQUIRE(mesh.Nearest(Ray{glm::dvec3(0.8, 0.7, -5), glm::dvec3(0, 0, 1)}, 0, 1e30, &hit));
+    CHECK(hit.part == 1);
+    CHECK(hit.cornerPart[0] == -1);  // one texture: not mixed
+    // No face mixing: nothing reported.
+    MeshShape plain(v, {}, {0, 1, 2, 1, 3, 2});
+    plain.SetCornerTextures({0, 0, 0, 1, 1, 1});
+    REQUIRE(plain.Nearest(Ray{glm::dvec3(0.2, 0.3, -5), glm::dvec3(0, 0, 1)}, 0, 1e30, &hit));
+    CHECK(hit.cornerPart[0] == -1);
 }
