@@ -136,24 +136,28 @@ scene::Shape BuildMesh(Evaluator& ev, BlockReader& r, SourceLoc loc) {
             --ev.objectCount_;
             continue;
         }
+        // A triangle's own transforms (which nsc allows inside a mesh) move its corners and
+        // turn its normals as they would the lone triangle's.
+        const glm::dmat4& worldFromTri = tri.obj.worldFromObject;
         if (auto* t = std::get_if<scene::Triangle>(&tri.obj.shape)) {
-            for (int i = 0; i < 3; ++i) p[i] = t->p[i];
+            for (int i = 0; i < 3; ++i) p[i] = glm::dvec3(worldFromTri * glm::dvec4(t->p[i], 1.0));
             glm::dvec3 fn = glm::cross(p[1] - p[0], p[2] - p[0]);
             double l = glm::length(fn);
             for (int i = 0; i < 3; ++i) n[i] = l > 0 ? fn / l : glm::dvec3(0, 1, 0);
         } else if (auto* s = std::get_if<scene::SmoothTriangle>(&tri.obj.shape)) {
+            const glm::dmat3 normalFrom = glm::transpose(glm::inverse(glm::dmat3(worldFromTri)));
             for (int i = 0; i < 3; ++i) {
-                p[i] = s->p[i];
+                p[i] = glm::dvec3(worldFromTri * glm::dvec4(s->p[i], 1.0));
                 // POV-Ray's mesh blends its normals made unit (parity scene 967).
-                const double l = glm::length(s->n[i]);
-                n[i] = l > 0 ? s->n[i] / l : s->n[i];
+                const glm::dvec3 turned = normalFrom * s->n[i];
+                const double l = glm::length(turned);
+                n[i] = l > 0 && std::isfinite(l) ? turned / l : glm::dvec3(0.0);
             }
             smooth = true;
         } else {
             ev.Fail(at, "mesh: only triangle and smooth_triangle are allowed inside a mesh");
         }
         for (int i = 0; i < 3; ++i) {
-            p[i] = glm::dvec3(tri.obj.worldFromObject * glm::dvec4(p[i], 1.0));
             m.indices.push_back(static_cast<std::uint32_t>(m.vertices.size()));
             m.vertices.push_back(p[i]);
             normals.push_back(n[i]);
