@@ -41,6 +41,7 @@ set_tests_properties(suite.skips PROPERTIES LABELS suite ENVIRONMENT "${NSC_E2E_
 set(NSC_LANG_TESTS ${NSC_ROOT}/lang/lang_test.cpp ${NSC_ROOT}/lang/io/scene_file_test.cpp
     ${NSC_ROOT}/lang/build/atmosphere_test.cpp ${NSC_ROOT}/lang/build/lights_test.cpp
     ${NSC_ROOT}/lang/build/mesh_builder_test.cpp
+    ${NSC_ROOT}/lang/build/uv_mapping_test.cpp
     ${NSC_ROOT}/lang/build/transform_inverse_test.cpp ${NSC_ROOT}/lang/build/trim_builder_test.cpp)
 set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/accel/bvh_test.cpp

@@ -132,6 +132,13 @@ void SetHollow(ObjNode& node, bool hollow) {
     for (ObjNode& c : node.children) SetHollow(c, hollow);
 }
 
+// A CSG's uv_mapping reaches every part, those with textures of their own too (POV-Ray maps
+// a textured sphere in a uv_mapping union by its (u, v)).
+void SetUvMapping(ObjNode& node) {
+    node.obj.uvMapping = true;
+    for (ObjNode& c : node.children) SetUvMapping(c);
+}
+
 // An object's own modifier keyword (`inverse`, `no_shadow`, ...); false if `mod` is none.
 bool ReadObjectFlag(Evaluator& ev, BlockReader& r, const std::string& mod, ObjNode& node) {
     if (mod == "inverse") {
@@ -159,9 +166,15 @@ bool ReadObjectFlag(Evaluator& ev, BlockReader& r, const std::string& mod, ObjNo
         for (int i = 0; i < 3 && r.PeekNumeric(); ++i) r.Next();
         return true;
     }
-    return SkipIgnored(
-        ev, r,
-        {"no_radiosity", "sturm", "uv_mapping", "split_union", "cutaway_textures", "hierarchy"});
+    if (mod == "uv_mapping") {
+        const SourceLoc at = r.Next().loc;
+        // POV-Ray's rule: a texture given before would already have moved with the object.
+        if (node.textured) ev.Fail(at, "uv_mapping must be specified before texture");
+        SetUvMapping(node);
+        return true;
+    }
+    return SkipIgnored(ev, r,
+                       {"no_radiosity", "sturm", "split_union", "cutaway_textures", "hierarchy"});
 }
 
 // Object modifiers, in order: each transform also moves any texture already given.

@@ -124,7 +124,8 @@ void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture) {
     // the surface and do not move it in (u, v) (POV-Ray: a sphere of radius 1 scaled by 2 shows
     // the image as a sphere of radius 2 does).
     if (node.textured || node.inheritsTexture || hasTexture) {
-        if (!node.obj.texture.pigment.uvMapping) TransformTexture(node.obj.texture, m);
+        if (!node.obj.texture.pigment.uvMapping && !node.obj.uvMapping)
+            TransformTexture(node.obj.texture, m);
         if (node.obj.interiorTexture) {
             scene::Texture inside = *node.obj.interiorTexture;
             TransformTexture(inside, m);
@@ -133,7 +134,7 @@ void ApplyTransform(ObjNode& node, const glm::dmat4& m, bool hasTexture) {
     }
     if (auto* mesh = std::get_if<scene::Mesh>(&node.obj.shape))
         for (scene::Texture& t : mesh->textures)
-            if (!t.pigment.uvMapping) TransformTexture(t, m);
+            if (!t.pigment.uvMapping && !node.obj.uvMapping) TransformTexture(t, m);
     if (node.isLight) {
         node.light.position = glm::dvec3(m * glm::dvec4(node.light.position, 1.0));
         node.light.pointAt = glm::dvec3(m * glm::dvec4(node.light.pointAt, 1.0));

@@ -51,6 +51,7 @@ Rgb ShadowThrough(const shapes::SurfaceHit& h, const glm::dvec3& dir,
     at.normal = along ? -h.ns : h.ns;  // against the shadow ray, as POV-Ray turns it
     at.rayDirection = dir;
     at.uv = h.uv;
+    if (m.uvMapping) at.world = glm::dvec3(h.uv, 0.0);  // the object's uv_mapping
     at.noiseGenerator = settings.noiseGenerator;
     at.waveCount = settings.numberOfWaves;
     ShadowCaustics caustics;
@@ -301,6 +302,8 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     at.normal = n;
     at.rayDirection = d;
     at.uv = hit.uv;
+    // The object's uv_mapping: every texture of it lies on the surface's (u, v) plane.
+    if (material->uvMapping) at.world = glm::dvec3(hit.uv, 0.0);
     at.noiseGenerator = scene_.settings.noiseGenerator;
     at.waveCount = scene_.settings.numberOfWaves;
     const SurfaceContext s{hit,   *material, d,         n,        glm::length(ray.direction),

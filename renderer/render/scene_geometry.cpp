@@ -128,6 +128,7 @@ const shapes::Material* SceneGeometry::AddMaterial(const scene::Object& object, 
     m->noShadow = noShadow;
     m->hollow = object.hollow;
     m->doubleIlluminate = object.doubleIlluminate;
+    m->uvMapping = object.uvMapping;
     materials_.push_back(std::move(m));
     return materials_.back().get();
 }
@@ -215,6 +216,7 @@ std::unique_ptr<Primitive> SceneGeometry::MakeShapePrimitive(
             part.interior = object.interior;
             part.hollow = object.hollow;
             part.doubleIlluminate = object.doubleIlluminate;
+            part.uvMapping = object.uvMapping;
             parts.push_back(AddMaterial(part, noShadow));
         }
         primitive->SetPartMaterials(std::move(parts));

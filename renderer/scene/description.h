@@ -685,6 +685,9 @@ struct Object {
     bool noReflection = false;  ///< no_reflection: reflected rays pass through
     /// double_illuminate: lit from both sides (a light behind the surface lights it too).
     bool doubleIlluminate = false;
+    /// uv_mapping (the object's): its textures are evaluated at the surface's (u, v, 0), not
+    /// at the point, and its later transforms do not move them (POV-Ray's UV_FLAG).
+    bool uvMapping = false;
     SourceRef source{};
 };
 

@@ -33,6 +33,7 @@ struct Material {
     bool noShadow = false;
     bool hollow = false;            ///< fog fills it (scene::Object::hollow)
     bool doubleIlluminate = false;  ///< lit from both sides (scene::Object::doubleIlluminate)
+    bool uvMapping = false;  ///< textures read the surface's (u, v, 0) (scene::Object::uvMapping)
 };
 
 class Primitive;
