@@ -51,10 +51,19 @@ Rgb ShadowThrough(const shapes::SurfaceHit& h, const glm::dvec3& dir,
     at.normal = along ? -h.ns : h.ns;  // against the shadow ray, as POV-Ray turns it
     at.rayDirection = dir;
     at.uv = h.uv;
+    if (m.uvMapping) at.world = glm::dvec3(h.uv, 0.0);  // the object's uv_mapping
     at.noiseGenerator = settings.noiseGenerator;
     at.waveCount = settings.numberOfWaves;
     ShadowCaustics caustics;
     if (withCaustics) caustics = {m.interior.caustics, at.normal};
+    if (!inside && h.cornerMaterial[0]) {
+        // A face mixing its corners' textures filters by their mix, as it shades.
+        Rgb mixed(0.0);
+        for (int k = 0; k < 3; ++k)
+            mixed += static_cast<double>(h.cornerWeight[k]) *
+                     ShadowFilter(h.cornerMaterial[k]->texture, at, caustics);
+        return mixed;
+    }
     return ShadowFilter(inside ? *m.interiorTexture : m.texture, at, caustics);
 }
 
@@ -293,11 +302,21 @@ Rgb Integrator::Shade(const shapes::SurfaceHit& hit, const math::Ray& ray, int l
     at.normal = n;
     at.rayDirection = d;
     at.uv = hit.uv;
+    // The object's uv_mapping: every texture of it lies on the surface's (u, v) plane.
+    if (material->uvMapping) at.world = glm::dvec3(hit.uv, 0.0);
     at.noiseGenerator = scene_.settings.noiseGenerator;
     at.waveCount = scene_.settings.numberOfWaves;
     const SurfaceContext s{hit,   *material, d,         n,        glm::length(ray.direction),
                            level, weight,    continued, counters, band,
                            kind};
+    if (!(inside && material->interiorTexture) && hit.cornerMaterial[0]) {
+        // A face mixing its corners' textures: each shaded whole, then weighted.
+        Rgb mixed(0.0);
+        for (int k = 0; k < 3; ++k)
+            mixed += static_cast<double>(hit.cornerWeight[k]) *
+                     ShadeTexture(hit.cornerMaterial[k]->texture, at, s);
+        return mixed;
+    }
     return ShadeTexture(texture, at, s);
 }
 

@@ -505,6 +505,10 @@ struct Mesh {
     /// textures or -1 for the object's texture.
     std::vector<Texture> textures;
     std::vector<std::int32_t> faceTextures;
+    /// Empty, or three per triangle: the textures (indices into textures) of its corners,
+    /// which POV-Ray mixes whole across the face by the point's barycentric weights (mesh2's
+    /// three texture indices); a face of one texture repeats it.
+    std::vector<std::int32_t> cornerTextures;
     /// inside_vector: the mesh is a solid; a point is inside when a ray from it along this
     /// direction crosses the mesh an odd number of times.
     bool hasInsideVector = false;
@@ -681,6 +685,9 @@ struct Object {
     bool noReflection = false;  ///< no_reflection: reflected rays pass through
     /// double_illuminate: lit from both sides (a light behind the surface lights it too).
     bool doubleIlluminate = false;
+    /// uv_mapping (the object's): its textures are evaluated at the surface's (u, v, 0), not
+    /// at the point, and its later transforms do not move them (POV-Ray's UV_FLAG).
+    bool uvMapping = false;
     SourceRef source{};
 };
 
