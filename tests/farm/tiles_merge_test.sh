@@ -23,6 +23,29 @@ for scene in "$root"/examples/*.nsc; do
     cmp -s "$d/m.aov.exr" "$d/whole.aov.exr" || fail "$name: merged AOVs differ from the whole render's"
     passes=$((passes+1))
 done
+# Anti-aliasing: a tile's pixels equal the whole render's although its edges cut POV-Ray's 32 x 32
+# blocks (method 1 walks every block a tile meets) and method 2 shares corner samples across
+# them. 75 x 50 in 2 x 2 tiles: the cuts at x 37 and y 25 lie inside blocks. EXR, so the floats
+# are compared bit for bit.
+aa_size=(--width 75 --height 50 --threads 2 --quiet)
+aa_configs=("--aa 0.3 --aa-method 1 --jitter 0" "--aa 0.3 --aa-method 1 --jitter 1"
+            "--aa 0.3 --aa-method 2 --aa-depth 3 --jitter 0" "--aa 0.3 --aa-method 2 --aa-depth 3 --jitter 1")
+for name in teapot stdlib_shapes; do
+    scene=$root/examples/$name.nsc
+    for c in "${!aa_configs[@]}"; do
+        read -r -a aa <<<"${aa_configs[$c]}"
+        d=$tmp/aa-$name-$c; mkdir -p "$d"
+        "$nsc" render "$scene" -o "$d/whole.exr" "${aa_size[@]}" "${aa[@]}" || { fail "$name ${aa[*]}: whole render"; continue; }
+        ok=1
+        for i in 1 2 3 4; do
+            "$nsc" render "$scene" -o "$d/t$i.exr" --tile $i/4 "${aa_size[@]}" "${aa[@]}" || { ok=0; fail "$name ${aa[*]}: tile $i/4"; }
+        done
+        [[ $ok == 1 ]] || continue
+        "$nsc" merge "$d"/t[1-4].exr -o "$d/m.exr" --quiet || { fail "$name ${aa[*]}: merge"; continue; }
+        cmp -s "$d/m.exr" "$d/whole.exr" && passes=$((passes+1)) || fail "$name ${aa[*]}: merged tiles differ from the whole render"
+    done
+done
+
 # A colour EXR alone.
 d=$tmp/teapot
 "$nsc" render "$root/examples/teapot.nsc" -o "$d/whole.exr" "${size[@]}" || fail "teapot: whole EXR"
