@@ -91,27 +91,6 @@ farm::Json PartOptions(const PartPlan& plan, const render::Options& options, boo
     return j;
 }
 
-render::Image CropFrame(const render::Image& frame, const farm::Region& r) {
-    render::Image part;
-    part.width = r.Width();
-    part.height = r.Height();
-    part.rgba.reserve(size_t(part.width) * part.height * 4);
-    for (int y = r.y0; y < r.y1; ++y) {
-        const auto row = frame.rgba.begin() + (std::ptrdiff_t(y) * frame.width + r.x0) * 4;
-        part.rgba.insert(part.rgba.end(), row, row + std::ptrdiff_t(part.width) * 4);
-    }
-    for (const auto& [name, values] : frame.aovs) {
-        std::vector<float> cropped;
-        cropped.reserve(size_t(part.width) * part.height);
-        for (int y = r.y0; y < r.y1; ++y) {
-            const auto row = values.begin() + std::ptrdiff_t(y) * frame.width + r.x0;
-            cropped.insert(cropped.end(), row, row + part.width);
-        }
-        part.aovs.emplace_back(name, std::move(cropped));
-    }
-    return part;
-}
-
 image::IoStatus WritePartSidecar(const PartPlan& plan, const std::string& scene,
                                  const std::vector<std::string>& filesRead,
                                  const std::string& output, const std::string& aov, int width,

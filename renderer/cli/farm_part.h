@@ -35,9 +35,6 @@ std::optional<PartPlan> PartPlanFrom(const Arguments& args, const Words& words,
 farm::Json PartOptions(const PartPlan& plan, const render::Options& options, bool aov,
                        bool animated, int frame, double clock);
 
-/// The region's pixels of a whole-size frame, as a frame of their own.
-render::Image CropFrame(const render::Image& frame, const farm::Region& region);
-
 /// Writes IMAGE.json beside `output`: the scene (made absolute), the digest of `filesRead`.
 image::IoStatus WritePartSidecar(const PartPlan& plan, const std::string& scene,
                                  const std::vector<std::string>& filesRead,

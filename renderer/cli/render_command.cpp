@@ -126,7 +126,6 @@ int RenderFrame(const RenderRequest& req, lang::Options langOptions, int frame) 
         std::fprintf(stderr, "nsc: warning: %s\n", w.c_str());
     timings.build = stats.buildSeconds;
     timings.render = stats.renderSeconds;
-    if (req.part) frameImage = CropFrame(frameImage, req.part->region);
 
     // The image's encoding uses the render's threads (the file is the same for any number).
     const int threads = options.threads > 0

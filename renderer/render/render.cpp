@@ -100,7 +100,8 @@ RenderPlan MakePlan(const scene::Description& scene, const Options& options) {
 // is the command line's: the error has no place in the scene.
 void CheckFrameMemory(const RenderPlan& plan, const Options& options) {
     if (options.maxMemoryBytes <= 0) return;
-    const double pixels = double(plan.width) * double(plan.height);
+    const double pixels =
+        double(plan.region.x1 - plan.region.x0) * (plan.region.y1 - plan.region.y0);
     const double bytesPerPixel =
         4 * sizeof(float) + 4 + (options.wantAovs ? 12 * sizeof(float) : 0);
     const double need = pixels * bytesPerPixel;
@@ -112,25 +113,29 @@ void CheckFrameMemory(const RenderPlan& plan, const Options& options) {
         return;
     RenderError e;
     e.overBudget = true;
-    e.message = "an image of " + std::to_string(plan.width) + " x " + std::to_string(plan.height) +
-                " needs about " + FormatMiB(need) + " with " + FormatMiB(resident) +
+    e.message = "an image of " + std::to_string(plan.region.x1 - plan.region.x0) + " x " +
+                std::to_string(plan.region.y1 - plan.region.y0) + " needs about " +
+                FormatMiB(need) + " with " + FormatMiB(resident) +
                 " in use: over the memory budget of " + FormatMiB(double(options.maxMemoryBytes)) +
                 " (--max-memory)";
     throw e;
 }
 
 /// Builds the geometry (deferring the camera map when other threads can trace meanwhile) and
-/// allocates the frame. The frame's memory (4 MB at 512x512) is zero-filled page by page as
-/// it is first touched: with a second thread that happens beside the build, not before it.
+/// allocates the frame: the region's pixels only, so a farm's tile needs the memory of its
+/// part. The frame's memory (4 MB at 512x512) is zero-filled page by page as it is first
+/// touched: with a second thread that happens beside the build, not before it.
 void BuildGeometryAndFrame(const scene::Description& scene, const Options& options,
                            const RenderPlan& plan, SceneGeometry& geometry, Image& image,
                            std::map<std::string, std::uint64_t>& buildCounters) {
     CheckFrameMemory(plan, options);
-    image.width = plan.width;
-    image.height = plan.height;
+    image.width = plan.region.x1 - plan.region.x0;
+    image.height = plan.region.y1 - plan.region.y0;
+    image.originX = plan.region.x0;
+    image.originY = plan.region.y0;
     parallel::RunBeside(
         plan.threads > 1,
-        [&] { image.rgba.assign(static_cast<size_t>(plan.width) * plan.height * 4, 0.0f); },
+        [&] { image.rgba.assign(static_cast<size_t>(image.width) * image.height * 4, 0.0f); },
         [&] {
             geometry.SetMemoryBudget(options.maxMemoryBytes);
             if (plan.width > 0 && plan.height > 0)
@@ -142,13 +147,15 @@ void BuildGeometryAndFrame(const scene::Description& scene, const Options& optio
         });
 }
 
-/// The pixel-hit and AOV outputs, zeroed, as the options ask for them.
+/// The pixel-hit (the whole frame's) and AOV (the image's) outputs, zeroed, as the options ask
+/// for them.
 void AllocateInspectionOutputs(const Options& options, const RenderPlan& plan, Image& image) {
-    const size_t pixels = static_cast<size_t>(plan.width) * plan.height;
-    if (options.pixelHits) options.pixelHits->assign(pixels, PixelHit{});
+    if (options.pixelHits)
+        options.pixelHits->assign(static_cast<size_t>(plan.width) * plan.height, PixelHit{});
     if (options.wantAovs)
         for (const char* name : kAovNames)
-            image.aovs.emplace_back(name, std::vector<float>(pixels, 0.0f));
+            image.aovs.emplace_back(
+                name, std::vector<float>(static_cast<size_t>(image.width) * image.height, 0.0f));
 }
 
 /// One unit of tracing: a tile, or one part of it while the camera map is being built.
@@ -275,6 +282,7 @@ class TileTracer {
     // The AOVs and pixel hits: what the ray through the pixel centre hits.
     void RecordCentreHit(int x, int y) const {
         const size_t idx = static_cast<size_t>(y) * plan_.width + x;
+        const size_t own = ImageIndex(x, y);
         const double cx = x + 0.5, cy = y + 0.5;
         math::Ray ray;
         shapes::SurfaceHit h;
@@ -291,15 +299,21 @@ class TileTracer {
         }
         if (!options_.wantAovs) return;
         if (!hit) {
-            for (int i = 0; i < kAovCount; ++i) aov_[i][idx] = 0.0f;
-            aov_[static_cast<int>(Aov::ObjectId)][idx] = -1.0f;  // a miss
+            for (int i = 0; i < kAovCount; ++i) aov_[i][own] = 0.0f;
+            aov_[static_cast<int>(Aov::ObjectId)][own] = -1.0f;  // a miss
             return;
         }
         const float v[kAovCount] = {
             float(h.t),    float(h.p.x),  float(h.p.y),        float(h.p.z),
             float(h.ns.x), float(h.ns.y), float(h.ns.z),       float(h.objectIndex),
             float(h.uv.x), float(h.uv.y), float(h.iterations), float(static_cast<int>(h.method))};
-        for (int i = 0; i < kAovCount; ++i) aov_[i][idx] = v[i];
+        for (int i = 0; i < kAovCount; ++i) aov_[i][own] = v[i];
+    }
+
+    // Frame pixel (x, y)'s slot in the image, which holds the plan's region only.
+    size_t ImageIndex(int x, int y) const {
+        return static_cast<size_t>(y - plan_.region.y0) * (plan_.region.x1 - plan_.region.x0) +
+               static_cast<size_t>(x - plan_.region.x0);
     }
 
     // The pixel's samples, averaged, into the frame. Hot: it is inlined into Trace's loop, and
@@ -380,7 +394,7 @@ class TileTracer {
             alpha = 0;
             ++out.nonFinitePixels;
         }
-        float* px4 = &image_.rgba[(static_cast<size_t>(y) * plan_.width + x) * 4];
+        float* px4 = &image_.rgba[ImageIndex(x, y) * 4];
         px4[0] = static_cast<float>(sum.x);
         px4[1] = static_cast<float>(sum.y);
         px4[2] = static_cast<float>(sum.z);

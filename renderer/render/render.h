@@ -53,11 +53,12 @@ struct Options {
     scene::NurbsMethod cameraMethod = scene::NurbsMethod::Default;
     scene::NurbsMethod secondaryMethod = scene::NurbsMethod::Default;
     bool wantAovs = false;  ///< fill Image::aovs
-    /// When set, only these pixels of the width x height frame are traced (a farm's tile); the
-    /// others stay zero. The camera and every sample are the whole frame's, so the traced pixels
-    /// equal the whole render's bit for bit.
+    /// When set, only these pixels of the width x height frame are traced (a farm's tile), and
+    /// the Image holds only them (its memory follows the part, not the frame). The camera and
+    /// every sample are the whole frame's, so the pixels equal the whole render's bit for bit.
     std::optional<ImageRegion> region;
-    /// When set, filled with width*height PixelHits (row 0 at the top) for pixel centres.
+    /// When set, filled with width*height PixelHits (row 0 at the top) for pixel centres: the
+    /// whole frame's, also with a region (those outside it stay empty).
     std::vector<PixelHit>* pixelHits = nullptr;
     /// When set, the accuracy / density parameters of the methods (`nsc bench` sweeps);
     /// otherwise each method's defaults.
@@ -78,9 +79,12 @@ inline constexpr const char* kAovNames[] = {
     "Z", "P.X", "P.Y", "P.Z", "N.X", "N.Y", "N.Z", "objectid", "u", "v", "iterations", "method"};
 static_assert(std::size(kAovNames) == static_cast<std::size_t>(Aov::Count));
 
-/// \brief A rendered frame: linear RGBA, row 0 at the top; optional named float channels.
+/// \brief A rendered frame, or the part of it Options::region asked for: linear RGBA, row 0
+/// at the top; optional named float channels.
 struct Image {
     int width = 0, height = 0;
+    /// Where pixel (0, 0) lies in the frame: the region's upper-left corner, else (0, 0).
+    int originX = 0, originY = 0;
     std::vector<float> rgba;  ///< width*height*4
     /// AOV channels (name, values), width*height each, in Aov order.
     std::vector<std::pair<std::string, std::vector<float>>> aovs;

@@ -119,7 +119,10 @@ TEST_CASE("Render is bit-identical for 1 and 2 threads (and with spp)", "[render
     REQUIRE(c.rgba != a.rgba);
 }
 
-TEST_CASE("A region traces only its pixels, each equal to the whole render's", "[render][region]") {
+TEST_CASE(
+    "A region traces only its pixels, each equal to the whole render's, into an image of "
+    "its size",
+    "[render][region]") {
     scene::Description d = TestScene();
     Options o;
     o.width = 61;  // tiles of 16 do not divide it, nor the region's edges
@@ -132,15 +135,45 @@ TEST_CASE("A region traces only its pixels, each equal to the whole render's", "
     Stats s;
     const Image part = Render(d, o, &s);
     REQUIRE(s.cameraRays == 4u * 33u * 26u);
-    for (int y = 0; y < o.height; ++y)
-        for (int x = 0; x < o.width; ++x) {
-            const bool inside = x >= 7 && x < 40 && y >= 5 && y < 31;
+    REQUIRE(part.width == 33);
+    REQUIRE(part.height == 26);
+    REQUIRE(part.originX == 7);
+    REQUIRE(part.originY == 5);
+    REQUIRE(part.rgba.size() == 33u * 26u * 4u);
+    REQUIRE(part.aovs.size() == whole.aovs.size());
+    for (int y = 5; y < 31; ++y)
+        for (int x = 7; x < 40; ++x) {
             const size_t i = static_cast<size_t>(y) * o.width + x;
-            for (int c = 0; c < 4; ++c)
-                REQUIRE(part.rgba[i * 4 + c] == (inside ? whole.rgba[i * 4 + c] : 0.0f));
-            for (size_t a = 0; a < whole.aovs.size(); ++a)
-                if (inside) REQUIRE(part.aovs[a].second[i] == whole.aovs[a].second[i]);
+            const size_t p = static_cast<size_t>(y - 5) * 33 + (x - 7);
+            for (int c = 0; c < 4; ++c) REQUIRE(part.rgba[p * 4 + c] == whole.rgba[i * 4 + c]);
+            for (size_t a = 0; a < whole.aovs.size(); ++a) {
+                REQUIRE(part.aovs[a].second.size() == 33u * 26u);
+                REQUIRE(part.aovs[a].second[p] == whole.aovs[a].second[i]);
+            }
         }
+}
+
+TEST_CASE("A region with anti-aliasing equals the whole render's pixels", "[render][region]") {
+    scene::Description d = TestScene();
+    Options o;
+    o.width = 70;  // the region cuts POV-Ray's 32 x 32 blocks on every side
+    o.height = 50;
+    o.threads = 2;
+    for (int method : {1, 2}) {
+        o.antialias.method = method;
+        o.antialias.threshold = 0.1;
+        o.region.reset();
+        const Image whole = Render(d, o);
+        o.region = ImageRegion{20, 10, 45, 40};
+        const Image part = Render(d, o);
+        REQUIRE(part.width == 25);
+        REQUIRE(part.height == 30);
+        for (int y = 10; y < 40; ++y)
+            for (int x = 20; x < 45; ++x)
+                for (int c = 0; c < 4; ++c)
+                    REQUIRE(part.rgba[(static_cast<size_t>(y - 10) * 25 + (x - 20)) * 4 + c] ==
+                            whole.rgba[(static_cast<size_t>(y) * 70 + x) * 4 + c]);
+    }
 }
 
 TEST_CASE("Jittered area lights are bit-identical for 1 and 2 threads", "[render][determinism]") {
