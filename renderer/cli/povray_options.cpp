@@ -34,7 +34,13 @@ constexpr const char* kNoShell = "nsc runs no shell commands: run them around ns
 constexpr const char* kNoPreview = "nsc has no preview window; it writes the image file";
 constexpr const char* kObsolete = "POV-Ray 3.7 does not use it either";
 constexpr const char* kNoRadiosity = "nsc reads radiosity {} but renders without radiosity";
-constexpr const char* kRows = "nsc renders every row and column: crop the image afterwards";
+// Start_Row, End_Row, Start_Column, End_Column: a part of the image (MapRegion).
+constexpr const char* kPartStart =
+    "the part's first row or column: below 1 a fraction of the size, else a pixel number from 1; "
+    "nsc writes the part alone with a sidecar for `nsc merge` (docs/farm.md)";
+constexpr const char* kPartEnd =
+    "the part's last row or column: up to 1 a fraction of the size, else a pixel number from 1; "
+    "nsc writes the part alone with a sidecar for `nsc merge` (docs/farm.md)";
 constexpr const char* kFields = "nsc renders whole frames, not interlaced fields";
 
 // Designated initializers keep each row readable; a field left out has its default.
@@ -256,20 +262,30 @@ constexpr PovrayKey kKeys[] = {
      .doc = "nsc reads no keys; Ctrl-C stops it at any time and leaves no partial file"},
 
     // Part of the image.
-    {.ini = "Start_Row", .params = "SR", .value = V::kFloat, .same = "0|1", .doc = kRows},
+    {.ini = "Start_Row",
+     .params = "SR",
+     .value = V::kFloat,
+     .use = U::kRule,
+     .nsc = "`--region` (its Y0)",
+     .doc = kPartStart},
     {.ini = "End_Row",
      .params = "ER",
      .value = V::kFloat,
-     .same = "1",
-     .quiet = Q::kWholeHeight,
-     .doc = kRows},
-    {.ini = "Start_Column", .params = "SC", .value = V::kFloat, .same = "0|1", .doc = kRows},
+     .use = U::kRule,
+     .nsc = "`--region` (its Y1), 1: the last row",
+     .doc = kPartEnd},
+    {.ini = "Start_Column",
+     .params = "SC",
+     .value = V::kFloat,
+     .use = U::kRule,
+     .nsc = "`--region` (its X0)",
+     .doc = kPartStart},
     {.ini = "End_Column",
      .params = "EC",
      .value = V::kFloat,
-     .same = "1",
-     .quiet = Q::kWholeWidth,
-     .doc = kRows},
+     .use = U::kRule,
+     .nsc = "`--region` (its X1), 1: the last column",
+     .doc = kPartEnd},
 
     // The image file's format.
     {.ini = "Output_Alpha",
@@ -1175,6 +1191,52 @@ void MapAntialias(const Settings& s, Emitter& emit) {
         emit.Option({gamma}, "--aa-gamma", gamma->value);
 }
 
+// Start_Row/Start_Column as POV-Ray 3.7 reads them: below 1 a fraction of the size, else a
+// pixel number counted from 1. The answer is the first pixel, counted from 0.
+long long PartStart(double v, long long size) {
+    if (v >= 0 && v < 1) return static_cast<long long>(double(size) * v);
+    return static_cast<long long>(std::clamp(v, -9e18, 9e18)) - 1;
+}
+
+// End_Row/End_Column: up to 1 a fraction (1: the last pixel), else a pixel number counted from
+// 1; both inclusive. The answer is the pixel after the last, counted from 0.
+long long PartEnd(double v, long long size) {
+    if (v >= 0 && v <= 1) return static_cast<long long>(double(size) * v);
+    return static_cast<long long>(std::clamp(v - 1, -9e18, 9e18)) + 1;
+}
+
+// Start_Row, End_Row, Start_Column, End_Column: the part of the image POV-Ray renders, as
+// nsc's --region (end exclusive), clipped to the image; nothing when it is the whole image.
+void MapRegion(const Settings& s, Emitter& emit, const UserWords& user, const Facts& facts) {
+    const Setting* top = s.Last("Start_Row");
+    const Setting* bottom = s.Last("End_Row");
+    const Setting* left = s.Last("Start_Column");
+    const Setting* right = s.Last("End_Column");
+    if (!top && !bottom && !left && !right) return;
+    const long long w = facts.width, h = facts.height;
+    auto edge = [](const Setting* k, long long size, bool start) {
+        if (!k) return start ? 0 : size;
+        const double v = *ParseNumber(k->value);
+        return std::clamp(start ? PartStart(v, size) : PartEnd(v, size), 0LL, size);
+    };
+    const long long x0 = edge(left, w, true), x1 = edge(right, w, false);
+    const long long y0 = edge(top, h, true), y1 = edge(bottom, h, false);
+    const Setting* any = top ? top : bottom ? bottom : left ? left : right;
+    if (x0 >= x1 || y0 >= y1)
+        throw UsageError{"Start_Row, End_Row, Start_Column and End_Column (" + any->origin +
+                         ") leave no pixel of the " + std::to_string(w) + " x " +
+                         std::to_string(h) + " image to render"};
+    if (x0 == 0 && y0 == 0 && x1 == w && y1 == h) return;  // the whole image, as without them
+    if (user.given.count("--tile")) {
+        for (const Setting* k : {top, bottom, left, right})
+            if (k) emit.notes().Add(k, "the command line's --tile chooses the part");
+        return;
+    }
+    emit.Option({top, bottom, left, right}, "--region",
+                std::to_string(x0) + "," + std::to_string(y0) + "," + std::to_string(x1) + "," +
+                    std::to_string(y1));
+}
+
 // Subset_Start_Frame/Subset_End_Frame: a frame number, or below 1 a fraction of the frame
 // count (POV-Ray 3.7: 0.5 of frames 1..10 is frame 5, 0.25 of 5..14 frame 2, then clamped).
 long long SubsetFrame(const Setting& s, long long first, long long last) {
@@ -1240,8 +1302,7 @@ bool SameValue(const std::string& a, const std::string& b) {
     return x && y ? *x == *y : IEquals(a, b);
 }
 
-bool Quiet(PovrayQuiet q, const Settings& s, const Setting& own, const Facts& facts) {
-    const auto reaches = [&own](long long size) { return *ParseNumber(own.value) >= size; };
+bool Quiet(PovrayQuiet q, const Settings& s, const Facts& facts) {
     switch (q) {
         case Q::kNever:
             return false;
@@ -1257,10 +1318,6 @@ bool Quiet(PovrayQuiet q, const Settings& s, const Setting& own, const Facts& fa
             return !s.IsOn("Radiosity_From_File") && !s.IsOn("Radiosity_To_File");
         case Q::kExrOutput:
             return Lower(fs::path(facts.output).extension().string()) == ".exr";
-        case Q::kWholeHeight:
-            return reaches(facts.height);
-        case Q::kWholeWidth:
-            return reaches(facts.width);
     }
     return false;
 }
@@ -1274,7 +1331,7 @@ void NoteIgnored(const Settings& s, Notes& notes, const Facts& facts) {
         if (std::any_of(same.begin(), same.end(),
                         [&](const std::string& v) { return SameValue(v, given->value); }))
             continue;
-        if (!Quiet(k.quiet, s, *given, facts)) notes.Add(given, k.doc);
+        if (!Quiet(k.quiet, s, facts)) notes.Add(given, k.doc);
     }
 }
 
@@ -1327,10 +1384,6 @@ std::string QuietText(PovrayQuiet q) {
             return "Radiosity_From_File and Radiosity_To_File are Off";
         case Q::kExrOutput:
             return "the image is .exr";
-        case Q::kWholeHeight:
-            return "at least Height";
-        case Q::kWholeWidth:
-            return "at least Width";
     }
     return "";
 }
@@ -1371,6 +1424,7 @@ Translation TranslatePovray(const Words& args, const CommandOptions& target, Com
         if (auto o = user.given.find(option); o != user.given.end())
             if (auto n = ParseWhole(o->second)) *size = *n;
     MapAntialias(settings, emit);
+    MapRegion(settings, emit, user, facts);
     MapFrames(settings, emit, user);
     MapVerbose(settings, emit);
     NoteIgnored(settings, notes, facts);

@@ -39,8 +39,6 @@ enum class PovrayQuiet {
     kDitherOff,        ///< Dither_Method without Dither=On
     kNoRadiosityFile,  ///< Radiosity_File_Name without Radiosity_From_File or _To_File
     kExrOutput,        ///< Output_Alpha: nsc's .exr has an alpha channel
-    kWholeHeight,      ///< End_Row at or past the last row
-    kWholeWidth,       ///< End_Column at or past the last column
 };
 
 /// \brief One INI key of POV-Ray 3.7 and what nsc does with it (a row of the table).

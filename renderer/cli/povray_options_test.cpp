@@ -24,7 +24,7 @@ CommandOptions Render() {
     return {"render",
             {"--include-path", "--define", "--width", "--height", "--frames", "--frame", "--clock",
              "--output", "--threads", "--spp", "--stats", "--aa", "--aa-method", "--aa-depth",
-             "--jitter", "--aa-gamma"},
+             "--jitter", "--aa-gamma", "--region", "--tile"},
             {"--quiet", "--help", "--strict"},
             {{"-I", "--include-path"},
              {"-D", "--define"},
@@ -215,6 +215,51 @@ TEST_CASE("Frames, subsets and clocks", "[povray_options]") {
     CHECK(ValueOf(still.words, "--frame") == "0");
     CHECK(ValueOf(still.words, "--clock") == "0.5:0.5");
     CHECK_FALSE(HasWord(Povray({"s.pov", "+K0.5", "+KFF3"}).words, "--frame"));
+}
+
+// Checked against povray +W8 +H8 writing a white background: +SR3 +ER5 +SC0.25 +EC0.75 renders
+// rows 2..4 and columns 2..5 (from 0), +SC0.3 +EC0.6 columns 2..3, +SC2 +EC2 column 1.
+TEST_CASE("Start_Row, End_Row, Start_Column, End_Column become --region", "[povray_options]") {
+    auto region = [](const Words& words) { return ValueOf(Povray(words).words, "--region"); };
+    CHECK(region({"s.pov", "+W8", "+H8", "+SR3", "+ER5", "+SC0.25", "+EC0.75"}) == "2,2,6,5");
+    CHECK(region({"s.pov", "+W8", "+H8", "+SC0.3", "+EC0.6"}) == "2,0,4,8");
+    CHECK(region({"s.pov", "+W8", "+H8", "+SC2", "+EC2"}) == "1,0,2,8");
+    // Without Width and Height, nsc's size (800 x 600); the last value given wins.
+    CHECK(region({"s.pov", "+SR0.5", "+ER1"}) == "0,300,800,600");
+    CHECK(region({"s.pov", "Start_Row=0.2", "Start_Row=0.5"}) == "0,300,800,600");
+    CHECK(region({"s.pov", "+W100", "+H80", "Start_Column=11", "End_Column=50", "End_Row=40"}) ==
+          "10,0,50,40");
+    // Past the image it is clipped; the whole image is no region at all, and no note.
+    CHECK(region({"s.pov", "+W100", "+H80", "+SR41", "+EC1000"}) == "0,40,100,80");
+    for (const Words& whole :
+         {Words{"s.pov", "+SR0", "+SC1", "+ER1", "+EC1"},
+          Words{"s.pov", "+W100", "+H80", "+ER80", "+EC100"}, Words{"s.pov", "+W100", "+ER5000"}}) {
+        const Translation t = Povray(whole);
+        CHECK_FALSE(HasWord(t.words, "--region"));
+        CHECK(t.notes.empty());
+    }
+    // nsc's own --width counts, as POV-Ray's +W would.
+    CHECK(ValueOf(TranslatePovray({"s.pov", "+SC0.5", "--width", "40"}, Render(), CommandLine::kNsc)
+                      .words,
+                  "--region") == "20,0,40,600");
+    // Nothing left to render is an error that names the keys.
+    try {
+        Povray({"s.pov", "+W8", "+H8", "+SR6", "+ER3"});
+        FAIL("no error");
+    } catch (const UsageError& e) {
+        CHECK_THAT(e.message, Contains("leave no pixel of the 8 x 8 image"));
+        CHECK_THAT(e.message, Contains("+SR6, command line"));
+    }
+    // nsc's --tile chooses the part instead; a note says so.
+    const Translation tile =
+        TranslatePovray({"s.pov", "+SR0.5", "--tile", "1/4"}, Render(), CommandLine::kNsc);
+    CHECK_FALSE(HasWord(tile.words, "--region"));
+    CHECK_THAT(Joined(tile.notes), Contains("the command line's --tile chooses the part"));
+    // The words are ones nsc render's parser takes.
+    const Translation t = Povray({"s.pov", "+SR0.5"});
+    const CommandOptions r = Render();
+    Arguments args(t.words, r.valued, r.flags, r.aliases);
+    CHECK(*args.Value("--region") == "0,300,800,600");
 }
 
 TEST_CASE("Library paths and declarations accumulate", "[povray_options]") {

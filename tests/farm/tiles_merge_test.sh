@@ -72,6 +72,11 @@ rc=$?
 "$nsc" render "$scene" -o "$d/r4.png" --region 26,18,53,37 "${size[@]}" || fail "region render"
 "$nsc" merge "$d"/t1.png "$d"/t2.png "$d"/t3.png "$d"/r4.png.json -o "$d/m.png" --quiet || fail "merge of PNG parts"
 cmp -s "$d/m.png" "$d/whole.png" && passes=$((passes+1)) || fail "merged PNG parts differ from the whole render"
+# POV-Ray's +SR +SC (fractions: row floor(0.5 * 37) = 18, column 26 on) are the same region.
+"$nsc" render "$scene" -o "$d/p4.png" "${size[@]}" +SR0.5 +SC0.5 || fail "render with +SR +SC"
+cmp -s "$d/p4.png" "$d/r4.png" || fail "+SR0.5 +SC0.5 differs from --region 26,18,53,37"
+"$nsc" merge "$d"/t1.png "$d"/t2.png "$d"/t3.png "$d"/p4.png -o "$d/mp.png" --quiet || fail "merge with a +SR +SC part"
+cmp -s "$d/mp.png" "$d/whole.png" && passes=$((passes+1)) || fail "merged +SR +SC part differs from the whole render"
 
 # Refusals: other options, another scene, overlapping parts.
 "$nsc" render "$scene" -o "$d/o4.png" --tile 4/4 "${size[@]}" --spp 2
