@@ -23,6 +23,29 @@ for scene in "$root"/examples/*.nsc; do
     cmp -s "$d/m.aov.exr" "$d/whole.aov.exr" || fail "$name: merged AOVs differ from the whole render's"
     passes=$((passes+1))
 done
+# Anti-aliasing: a tile's pixels equal the whole render's although its edges cut POV-Ray's 32 x 32
+# blocks (method 1 walks every block a tile meets) and method 2 shares corner samples across
+# them. 75 x 50 in 2 x 2 tiles: the cuts at x 37 and y 25 lie inside blocks. EXR, so the floats
+# are compared bit for bit.
+aa_size=(--width 75 --height 50 --threads 2 --quiet)
+aa_configs=("--aa 0.3 --aa-method 1 --jitter 0" "--aa 0.3 --aa-method 1 --jitter 1"
+            "--aa 0.3 --aa-method 2 --aa-depth 3 --jitter 0" "--aa 0.3 --aa-method 2 --aa-depth 3 --jitter 1")
+for name in teapot stdlib_shapes; do
+    scene=$root/examples/$name.nsc
+    for c in "${!aa_configs[@]}"; do
+        read -r -a aa <<<"${aa_configs[$c]}"
+        d=$tmp/aa-$name-$c; mkdir -p "$d"
+        "$nsc" render "$scene" -o "$d/whole.exr" "${aa_size[@]}" "${aa[@]}" || { fail "$name ${aa[*]}: whole render"; continue; }
+        ok=1
+        for i in 1 2 3 4; do
+            "$nsc" render "$scene" -o "$d/t$i.exr" --tile $i/4 "${aa_size[@]}" "${aa[@]}" || { ok=0; fail "$name ${aa[*]}: tile $i/4"; }
+        done
+        [[ $ok == 1 ]] || continue
+        "$nsc" merge "$d"/t[1-4].exr -o "$d/m.exr" --quiet || { fail "$name ${aa[*]}: merge"; continue; }
+        cmp -s "$d/m.exr" "$d/whole.exr" && passes=$((passes+1)) || fail "$name ${aa[*]}: merged tiles differ from the whole render"
+    done
+done
+
 # A colour EXR alone.
 d=$tmp/teapot
 "$nsc" render "$root/examples/teapot.nsc" -o "$d/whole.exr" "${size[@]}" || fail "teapot: whole EXR"
@@ -49,6 +72,11 @@ rc=$?
 "$nsc" render "$scene" -o "$d/r4.png" --region 26,18,53,37 "${size[@]}" || fail "region render"
 "$nsc" merge "$d"/t1.png "$d"/t2.png "$d"/t3.png "$d"/r4.png.json -o "$d/m.png" --quiet || fail "merge of PNG parts"
 cmp -s "$d/m.png" "$d/whole.png" && passes=$((passes+1)) || fail "merged PNG parts differ from the whole render"
+# POV-Ray's +SR +SC (fractions: row floor(0.5 * 37) = 18, column 26 on) are the same region.
+"$nsc" render "$scene" -o "$d/p4.png" "${size[@]}" +SR0.5 +SC0.5 || fail "render with +SR +SC"
+cmp -s "$d/p4.png" "$d/r4.png" || fail "+SR0.5 +SC0.5 differs from --region 26,18,53,37"
+"$nsc" merge "$d"/t1.png "$d"/t2.png "$d"/t3.png "$d"/p4.png -o "$d/mp.png" --quiet || fail "merge with a +SR +SC part"
+cmp -s "$d/mp.png" "$d/whole.png" && passes=$((passes+1)) || fail "merged +SR +SC part differs from the whole render"
 
 # Refusals: other options, another scene, overlapping parts.
 "$nsc" render "$scene" -o "$d/o4.png" --tile 4/4 "${size[@]}" --spp 2
