@@ -149,8 +149,13 @@ def write_antialias_report(path, results, a):
         out.append("| `%s` | %.1f %% | %.2f/255 | %.2f/255 | %s | %s |"
                    % (r["scene"], 100 * r["fraction"], r["mean"], r["block_mean"],
                       seconds(r.get("pov_cpu")), seconds(r.get("nsc_cpu"))))
-    section = "\n".join(out) + "\n"
-    begin, end = "<!-- corpus:antialias begin -->\n", "<!-- corpus:antialias end -->\n"
+    write_section(path, "antialias", "\n".join(out) + "\n")
+
+
+def write_section(path, name, section):
+    """Puts `section` between the report's <!-- corpus:NAME begin/end --> marks (appended with
+    them when the file has none)."""
+    begin, end = "<!-- corpus:%s begin -->\n" % name, "<!-- corpus:%s end -->\n" % name
     text = open(path).read() if os.path.exists(path) else ""
     if begin in text and end in text:
         text = text[:text.index(begin) + len(begin)] + section + text[text.index(end):]
@@ -316,16 +321,7 @@ def write_report(path, results, a):
                                                   seconds(r.get("pov_cpu")),
                                                   seconds(r.get("nsc_cpu")), why))
     out.append("\n</details>\n")
-    section = "\n".join(out) + "\n"
-    begin, end = "<!-- corpus:render begin -->\n", "<!-- corpus:render end -->\n"
-    text = open(path).read() if os.path.exists(path) else ""
-    if begin in text and end in text:
-        text = text[:text.index(begin) + len(begin)] + section + text[text.index(end):]
-    else:
-        text = text + "\n" + begin + section + end
-    with open(path, "w") as f:
-        f.write(text)
-    print("wrote %s" % path)
+    write_section(path, "render", "\n".join(out) + "\n")
 
 
 def main():
