@@ -7,19 +7,14 @@
 #include "renderer/math/rng.h"
 #include "renderer/shapes/lemon.h"
 #include "renderer/shapes/ovus.h"
+#include "renderer/shapes/shape_test_support.h"
 
 using namespace nsc;
 using namespace nsc::shapes;
 
 namespace {
 
-glm::dvec3 RandomUnit(math::Rng& rng) {
-    for (;;) {
-        glm::dvec3 v(rng.Uniform() * 2 - 1, rng.Uniform() * 2 - 1, rng.Uniform() * 2 - 1);
-        const double l = glm::length(v);
-        if (l > 1e-3 && l <= 1) return v / l;
-    }
-}
+using testing::RandomUnit;
 
 // Every crossing of random rays through the shape's box lies where Inside changes, with the
 // normal pointing from inside to outside; the crossings alternate in and out.

@@ -8,6 +8,7 @@
 
 #include "renderer/math/rng.h"
 #include "renderer/shapes/poly.h"
+#include "renderer/shapes/shape_test_support.h"
 #include "renderer/shapes/torus.h"
 
 using namespace nsc;
@@ -15,6 +16,8 @@ using namespace nsc::shapes;
 using math::Rng;
 
 namespace {
+
+using testing::RandomUnit;
 
 using Powers = std::tuple<int, int, int>;
 
@@ -56,14 +59,6 @@ std::vector<double> SortedTs(const Shape& s, const math::Ray& ray, double tMin =
     for (int i = 0; i < n; ++i) ts.push_back(hits[i].t);
     std::sort(ts.begin(), ts.end());
     return ts;
-}
-
-glm::dvec3 RandomUnit(Rng& rng) {
-    for (;;) {
-        glm::dvec3 v(rng.Uniform() * 2 - 1, rng.Uniform() * 2 - 1, rng.Uniform() * 2 - 1);
-        const double l = glm::length(v);
-        if (l > 1e-3 && l <= 1) return v / l;
-    }
 }
 
 }  // namespace

@@ -1,12 +1,23 @@
 // Helpers the shape tests and the POV-Ray parity scenes share.
 #pragma once
 
+#include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
+#include "renderer/math/rng.h"
 #include "renderer/scene/description.h"
 
 namespace nsc::shapes::testing {
+
+/// A uniformly random unit direction: a point of the unit ball (rejection sampling), scaled.
+inline glm::dvec3 RandomUnit(math::Rng& rng) {
+    for (;;) {
+        glm::dvec3 v(rng.Uniform() * 2 - 1, rng.Uniform() * 2 - 1, rng.Uniform() * 2 - 1);
+        const double l = glm::length(v);
+        if (l > 1e-3 && l <= 1) return v / l;
+    }
+}
 
 /// The quadric f(p) = g(R^T (p - t)) of the axis-aligned g(x) = x^T diag(d) x + k, written in
 /// POV-Ray's ten coefficients: a rotated, moved quadric has mixed and linear terms.

@@ -25,17 +25,11 @@ using math::Rng;
 
 namespace {
 
+using testing::RandomUnit;
+
 struct SurfaceSample {
     glm::dvec3 p, n;  // object space, n unit outward
 };
-
-glm::dvec3 RandomUnit(Rng& rng) {
-    for (;;) {
-        glm::dvec3 v(rng.Uniform() * 2 - 1, rng.Uniform() * 2 - 1, rng.Uniform() * 2 - 1);
-        double l = glm::length(v);
-        if (l > 1e-3 && l <= 1) return v / l;
-    }
-}
 
 glm::dmat4 RandomTransform(Rng& rng) {
     glm::dvec3 t(rng.Uniform() * 10 - 5, rng.Uniform() * 10 - 5, rng.Uniform() * 10 - 5);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "renderer/math/rng.h"
+#include "renderer/shapes/shape_test_support.h"
 #include "renderer/shapes/superellipsoid.h"
 
 using namespace nsc;
@@ -12,13 +13,7 @@ using namespace nsc::shapes;
 
 namespace {
 
-glm::dvec3 RandomUnit(math::Rng& rng) {
-    for (;;) {
-        glm::dvec3 v(rng.Uniform() * 2 - 1, rng.Uniform() * 2 - 1, rng.Uniform() * 2 - 1);
-        const double l = glm::length(v);
-        if (l > 1e-3 && l <= 1) return v / l;
-    }
-}
+using testing::RandomUnit;
 
 // A point of the surface in direction u: the value is homogeneous of degree one, so the
 // point is u / (value(u) + 1).
