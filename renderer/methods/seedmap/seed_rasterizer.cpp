@@ -41,6 +41,11 @@ void main() {
 }
 )";
 
+// A band's framebuffer: RGBA32F parameters, R32UI ids, 32-bit float depth.
+constexpr std::size_t kBytesPerPixel = 16 + 4 + 4;
+// About 4 MB of framebuffer: whole maps up to about 400x400 in one band, a 1080p map in 14.
+constexpr std::size_t kBandBytes = std::size_t(4) << 20;
+
 double Since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -254,6 +259,7 @@ bool SeedRasterizer::Render(const SeedMesh& mesh, int width, int height, PixelRe
     out->width = width;
     out->height = height;
     out->rect = rect;
+    bands_ = 0;
     if (w == 0 || h == 0) {  // nothing held: no GL work
         out->ids.clear();
         out->params.clear();
@@ -270,27 +276,24 @@ bool SeedRasterizer::Render(const SeedMesh& mesh, int width, int height, PixelRe
     // render; it is not this image's, and GetError below must only see this one's.
     for (int i = 0; i < 16 && g.GetError() != GL_NO_ERROR; ++i) {
     }
-    // A framebuffer at least the rectangle's size (one kept from an earlier, larger map is
-    // used in its lower-left corner: the scissor keeps the clear and the draw there).
-    if (!im.ResizeFramebuffer(std::max(w, im.fbWidth), std::max(h, im.fbHeight), error)) {
+    // The rectangle is drawn in bands of whole rows through one framebuffer of a band's size,
+    // reused: llvmpipe's buffers cost 24 bytes per pixel, and on first touch each page costs a
+    // fault (about 2.5 ms per MB here: 50 MB and 0.12 s of CPU for a whole 1080p map), while a
+    // band's pages stay resident from one band to the next. A framebuffer kept from an earlier,
+    // larger map is used in its lower-left corner: the scissor keeps the clear and the draw there.
+    const std::size_t bandBytes = bandBytes_ ? bandBytes_ : kBandBytes;
+    const int bandRows =
+        int(std::clamp<std::size_t>(bandBytes / (std::size_t(w) * kBytesPerPixel), 1, h));
+    bands_ = (h + bandRows - 1) / bandRows;
+    if (!im.ResizeFramebuffer(std::max(w, im.fbWidth), std::max(bandRows, im.fbHeight), error)) {
         im.Release();
         return false;
     }
     g.BindFramebuffer(GL_FRAMEBUFFER, im.fbo);
-    // Image row y (top-down) is GL row height-1-y of the whole image; the rectangle's bottom row
-    // y1-1 goes to framebuffer row 0, so the whole image's viewport starts y1-height below it.
-    g.Viewport(-rect.x0, rect.y1 - height, width, height);
     g.Enable(GL_SCISSOR_TEST);
-    g.Scissor(0, 0, w, h);
     g.Enable(GL_DEPTH_TEST);
     g.DepthFunc(GL_LESS);
     g.Disable(GL_CULL_FACE);  // two-sided: the camera may see either side of a surface
-    const float zeroF[4] = {0, 0, 0, 0};
-    const GLuint zeroU[4] = {0, 0, 0, 0};
-    const float one = 1.0f;
-    g.ClearBufferfv(GL_COLOR, 0, zeroF);
-    g.ClearBufferuiv(GL_COLOR, 1, zeroU);
-    g.ClearBufferfv(GL_DEPTH, 0, &one);
     if (!mesh.indices.empty()) {
         g.UseProgram(im.program);
         g.BindVertexArray(im.vao);
@@ -301,17 +304,33 @@ bool SeedRasterizer::Render(const SeedMesh& mesh, int width, int height, PixelRe
         g.BufferData(GL_ELEMENT_ARRAY_BUFFER,
                      GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(),
                      GL_STREAM_DRAW);
-        g.DrawElements(GL_TRIANGLES, GLsizei(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
     }
     out->ids.resize(size_t(w) * h);
     out->params.resize(size_t(w) * h * 4);
     g.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    // Read straight into the map and turn it top-down in place afterwards: bottom-up copies
-    // cost 5 MB of zero-filled, page-faulted memory at 512x512 (about 3 % of a teapot render).
-    g.ReadBuffer(GL_COLOR_ATTACHMENT0);
-    g.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, out->params.data());
-    g.ReadBuffer(GL_COLOR_ATTACHMENT1);
-    g.ReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, out->ids.data());
+    const float zeroF[4] = {0, 0, 0, 0};
+    const GLuint zeroU[4] = {0, 0, 0, 0};
+    const float one = 1.0f;
+    // GL row r of the rectangle (row 0 its bottom, image row y1 - 1) is framebuffer row r - r0
+    // in the band from r0, so the whole image's viewport starts y1 - height - r0 below it.
+    for (int r0 = 0; r0 < h; r0 += bandRows) {
+        const int rows = std::min(bandRows, h - r0);
+        g.Viewport(-rect.x0, rect.y1 - height - r0, width, height);
+        g.Scissor(0, 0, w, rows);
+        g.ClearBufferfv(GL_COLOR, 0, zeroF);
+        g.ClearBufferuiv(GL_COLOR, 1, zeroU);
+        g.ClearBufferfv(GL_DEPTH, 0, &one);
+        if (!mesh.indices.empty())
+            g.DrawElements(GL_TRIANGLES, GLsizei(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
+        // Read straight into the map (bottom-up, turned top-down in place below): bottom-up
+        // copies would cost 5 MB of zero-filled, page-faulted memory at 512x512.
+        g.ReadBuffer(GL_COLOR_ATTACHMENT0);
+        g.ReadPixels(0, 0, w, rows, GL_RGBA, GL_FLOAT,
+                     out->params.data() + std::size_t(r0) * w * 4);
+        g.ReadBuffer(GL_COLOR_ATTACHMENT1);
+        g.ReadPixels(0, 0, w, rows, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                     out->ids.data() + std::size_t(r0) * w);
+    }
     g.Disable(GL_SCISSOR_TEST);
     GLenum err = g.GetError();
     g.BindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -86,6 +86,11 @@ class SeedRasterizer {
     double CreateSeconds() const { return createSeconds_; }
     double RenderSeconds() const { return renderSeconds_; }
     int MaxSize() const { return maxSize_; }
+    /// Framebuffer bytes a band may use (0: the default, about 4 MB); the map is drawn in
+    /// bands of whole rows that fit. For tests: a band of a few rows exercises the seams.
+    void SetBandBytes(std::size_t bytes) { bandBytes_ = bytes; }
+    /// Bands the last Render drew.
+    int BandsLastRender() const { return bands_; }
 
   private:
     SeedRasterizer() = default;
@@ -94,6 +99,8 @@ class SeedRasterizer {
     std::unique_ptr<Impl> impl_;
     double createSeconds_ = 0, renderSeconds_ = 0;
     int maxSize_ = 0;
+    std::size_t bandBytes_ = 0;
+    int bands_ = 0;
 };
 
 }  // namespace nsc::render

@@ -210,3 +210,51 @@ TEST_CASE("a rectangle of the seed map holds what the whole map shows there",
     CHECK(none.ids.empty());
     CHECK_FALSE(none.Holds(0, 0));
 }
+
+TEST_CASE("a seed map drawn in bands of rows holds what one band shows", "[methods][seedmap]") {
+    std::string error;
+    auto r = SeedRasterizer::Create(&error);
+    INFO(error);
+    REQUIRE(r);
+    const CameraProjection proj(PerspectiveCamera());
+    // Two overlapping quads at different depths: seams must keep the nearer one and the ids.
+    SeedMesh mesh = Quad(proj, 0.5, 20.0, 3);
+    SeedMesh back = Quad(proj, 0.5, 20.0, 9);
+    const std::uint32_t base = std::uint32_t(mesh.vertices.size());
+    for (SeedVertex v : back.vertices) {
+        v.clip[0] += 0.2f * v.clip[3], v.params[2] += 0.5f, v.clip[2] += 0.01f * v.clip[3];
+        mesh.vertices.push_back(v);
+    }
+    for (std::uint32_t i : back.indices) mesh.indices.push_back(base + i);
+    const int W = 150, H = 113;
+    const PixelRect rect{7, 5, 140, 110};
+    r->SetBandBytes(std::size_t(1) << 30);
+    SeedMap whole;
+    REQUIRE(r->Render(mesh, W, H, rect, &whole, &error));
+    CHECK(r->BandsLastRender() == 1);
+    for (int rows : {1, 7, 64}) {
+        r->SetBandBytes(std::size_t(rect.Width()) * 24 * rows);
+        SeedMap banded;
+        REQUIRE(r->Render(mesh, W, H, rect, &banded, &error));
+        INFO("rows per band " << rows);
+        CHECK(r->BandsLastRender() == (rect.Height() + rows - 1) / rows);
+        REQUIRE(banded.ids.size() == whole.ids.size());
+        int drawn = 0, differ = 0, ids[10] = {};
+        double worst = 0;
+        for (int y = rect.y0; y < rect.y1; ++y)
+            for (int x = rect.x0; x < rect.x1; ++x) {
+                if (banded.Id(x, y) != whole.Id(x, y)) ++differ;
+                if (whole.Id(x, y) == 0 || whole.Id(x, y) != banded.Id(x, y)) continue;
+                ++drawn, ++ids[whole.Id(x, y)];
+                for (int c = 0; c < 3; ++c)
+                    worst = std::max(
+                        worst, double(std::abs(banded.Params(x, y)[c] - whole.Params(x, y)[c])) /
+                                   std::max(1.0, double(std::abs(whole.Params(x, y)[c]))));
+            }
+        CHECK(ids[3] > 500);
+        CHECK(ids[9] > 100);
+        // Window coordinates round by the viewport's offset: an edge pixel may change hands.
+        CHECK(differ <= drawn / 1000);
+        CHECK(worst < 1e-5);
+    }
+}

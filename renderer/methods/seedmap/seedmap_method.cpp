@@ -456,14 +456,16 @@ void SeedMapMethod::ClassifyPixels() {
     const std::size_t n = std::size_t(W) * H;
     uniform_.assign(n, 0);
     if (n == 0) return;
-    std::vector<std::uint8_t> rowSame(n);
-    std::vector<float> rowLo(n), rowHi(n);
+    // The row pass's results for the three rows a pixel looks at, in a ring of three row
+    // buffers (a whole-map copy would cost 9 bytes per pixel at the seed map's peak).
+    std::vector<std::uint8_t> rowSame(std::size_t(W) * 3);
+    std::vector<float> rowLo(std::size_t(W) * 3), rowHi(std::size_t(W) * 3);
     const std::uint32_t* ids = map_.ids.data();
     const float* params = map_.params.data();
-    for (int y = 0; y < H; ++y)
+    auto rowPass = [&](int y) {
+        const std::size_t slot = std::size_t(y % 3) * W;
         for (int x = 0; x < W; ++x) {
-            const std::size_t i = std::size_t(y) * W + x;
-            const std::uint32_t id0 = ids[i];
+            const std::uint32_t id0 = ids[std::size_t(y) * W + x];
             float lo = HUGE_VALF, hi = -HUGE_VALF;
             bool same = true;
             for (int qx = std::max(x - 1, 0); qx <= std::min(x + 1, W - 1); ++qx) {
@@ -473,19 +475,23 @@ void SeedMapMethod::ClassifyPixels() {
                 if (d < lo) lo = d;
                 if (d > hi) hi = d;
             }
-            rowSame[i] = same ? 1 : 0, rowLo[i] = lo, rowHi[i] = hi;
+            rowSame[slot + x] = same ? 1 : 0, rowLo[slot + x] = lo, rowHi[slot + x] = hi;
         }
-    for (int y = 0; y < H; ++y)
+    };
+    rowPass(0);
+    for (int y = 0; y < H; ++y) {
+        if (y + 1 < H) rowPass(y + 1);
+        const std::size_t own = std::size_t(y % 3) * W;
         for (int x = 0; x < W; ++x) {
             const std::size_t i = std::size_t(y) * W + x;
             const std::uint32_t id0 = ids[i];
-            bool same = rowSame[i] != 0;
-            float lo = rowLo[i], hi = rowHi[i];
+            bool same = rowSame[own + x] != 0;
+            float lo = rowLo[own + x], hi = rowHi[own + x];
             for (int qy : {y - 1, y + 1}) {
                 if (!same) break;
                 if (qy < 0 || qy >= H) continue;
-                const std::size_t j = std::size_t(qy) * W + x;
-                same = rowSame[j] != 0 && ids[j] == id0;
+                const std::size_t j = std::size_t(qy % 3) * W + x;
+                same = rowSame[j] != 0 && ids[std::size_t(qy) * W + x] == id0;
                 if (rowLo[j] < lo) lo = rowLo[j];
                 if (rowHi[j] > hi) hi = rowHi[j];
             }
@@ -495,6 +501,7 @@ void SeedMapMethod::ClassifyPixels() {
             }
             uniform_[i] = same ? 1 : 0;
         }
+    }
 }
 
 void SeedMapMethod::ReportTimings(std::map<std::string, double>& timings) const {
