@@ -228,6 +228,7 @@ add_library(nsc_render STATIC
             render/resident_memory.cpp
             render/sampler.cpp
             render/antialias.cpp
+            render/camera_method_choice.cpp
             render/scene_geometry.cpp
             render/scene_queries.cpp
             render/shading.cpp

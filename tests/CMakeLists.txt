@@ -79,6 +79,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/render/probe_test.cpp
     ${NSC_ROOT}/renderer/render/render_test.cpp
     ${NSC_ROOT}/renderer/render/antialias_test.cpp
+    ${NSC_ROOT}/renderer/render/camera_method_choice_test.cpp
     ${NSC_ROOT}/renderer/render/scene_geometry_test.cpp
     ${NSC_ROOT}/renderer/render/secondary_query_test.cpp
     ${NSC_ROOT}/renderer/render/texture_tree_test.cpp

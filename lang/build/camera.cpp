@@ -284,8 +284,7 @@ scene::NurbsMethod ReadMethod(Evaluator& ev, BlockReader& r, const char* field) 
         ev.Fail(at,
                 std::string("global_settings: ") + field + " expects " + scene::NurbsMethodList());
     std::string m = ev.Name(r.Next().sym);
-    if (scene::NurbsMethod kind = scene::NurbsMethodNamed(m); kind != scene::NurbsMethod::Default)
-        return kind;
+    if (scene::IsNurbsMethodName(m)) return scene::NurbsMethodNamed(m);
     ev.Fail(at, std::string("global_settings: unknown ") + field + " '" + m + "' (expected " +
                     scene::NurbsMethodList() + ")");
 }

@@ -46,9 +46,10 @@ const std::vector<MethodChoice>& AllMethods() {
     static const std::vector<MethodChoice> methods = [] {
         std::vector<MethodChoice> all;
         for (const scene::NurbsMethodName& m : scene::kNurbsMethodNames)
-            all.push_back(
-                {m.name, m.kind,
-                 m.kind == scene::NurbsMethod::SeedMap ? scene::NurbsMethod::Default : m.kind});
+            if (m.kind != scene::NurbsMethod::Default)  // auto is a choice between these
+                all.push_back(
+                    {m.name, m.kind,
+                     m.kind == scene::NurbsMethod::SeedMap ? scene::NurbsMethod::Default : m.kind});
         return all;
     }();
     return methods;

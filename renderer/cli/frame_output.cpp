@@ -64,6 +64,7 @@ image::IoStatus WriteStatsJson(const std::string& path, const std::string& scene
     j << "  \"width\": " << options.width << ",\n  \"height\": " << options.height << ",\n";
     j << "  \"samples_per_pixel\": " << options.samplesPerPixel << ",\n";
     j << "  \"threads\": " << threadsUsed << ",\n";
+    j << "  \"camera_method\": " << JsonString(stats.cameraMethod) << ",\n";
     j << "  \"seconds\": {\"parse\": " << t.parse << ", \"evaluate\": " << t.evaluate
       << ", \"build\": " << t.build << ", \"render\": " << t.render << ", \"write\": " << t.write
       << ", \"total\": " << t.total << "},\n";

@@ -177,6 +177,8 @@ std::string Vec(const glm::dvec3& v) {
 void PrintJson(const render::ProbeResult& p, int px, int py, const render::Options& options) {
     std::printf("{\n  \"pixel\": [%d, %d],\n  \"width\": %d,\n  \"height\": %d,\n", px, py,
                 options.width, options.height);
+    // Names and numbers only (CameraMethodChoice::Explain): nothing to escape.
+    std::printf("  \"camera_method\": \"%s\",\n", p.cameraMethod.c_str());
     std::printf("  \"hit\": %s,\n", p.hit ? "true" : "false");
     if (p.hit) {
         std::printf("  \"object\": %d,\n  \"Z\": %s,\n  \"P\": %s,\n", p.objectIndex,
@@ -264,6 +266,7 @@ int RunProbe(const Words& words) {
     }
     std::printf("pixel          %d,%d of %dx%d (ray through its centre)\n", px, py, options.width,
                 options.height);
+    if (!p.cameraMethod.empty()) std::printf("camera method  %s\n", p.cameraMethod.c_str());
     if (!p.hit) {
         std::printf("hit            no (background)\n");
     } else {

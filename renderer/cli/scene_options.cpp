@@ -281,9 +281,7 @@ int ReportRenderError(const render::RenderError& e) {
 }
 
 scene::NurbsMethod ParseMethod(const std::string& option, const std::string& name) {
-    if (scene::NurbsMethod kind = scene::NurbsMethodNamed(name);
-        kind != scene::NurbsMethod::Default)
-        return kind;
+    if (scene::IsNurbsMethodName(name)) return scene::NurbsMethodNamed(name);
     throw UsageError{"option " + option + " takes " + scene::NurbsMethodList() + ", not '" + name +
                      "'"};
 }

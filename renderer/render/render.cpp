@@ -138,6 +138,7 @@ void BuildGeometryAndFrame(const scene::Description& scene, const Options& optio
         [&] { image.rgba.assign(static_cast<size_t>(image.width) * image.height * 4, 0.0f); },
         [&] {
             geometry.SetMemoryBudget(options.maxMemoryBytes);
+            geometry.SetCameraSamplesPerPixel(plan.spp);
             if (plan.width > 0 && plan.height > 0)
                 geometry.Build(scene, plan.cameraKind, plan.secondaryKind, plan.width, plan.height,
                                buildCounters, options.methodParameters,
@@ -550,6 +551,7 @@ void FillStats(const RenderPlan& plan, const Options& options, const SceneGeomet
         static_cast<std::uint64_t>(order.freeTiles);
     for (const auto& [k, v] : geometry.BuildTimings()) stats.timings[k] = v;
     if (options.wantAovs || options.pixelHits) stats.timings["render.pixel_hits_cpu"] = hitSeconds;
+    stats.cameraMethod = geometry.CameraMethodDescription();
     stats.warnings = geometry.Warnings();
     for (std::string& w : geometry.AfterRenderWarnings()) stats.warnings.push_back(std::move(w));
     if (nonFinite > 0) {

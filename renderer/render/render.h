@@ -105,6 +105,9 @@ struct Stats {
     std::map<std::string, double> timings;          ///< further named phases, seconds
     std::map<std::string, std::uint64_t> counters;  ///< e.g. "seedmap.fallbacks"
     std::vector<std::string> warnings;              ///< for the user, e.g. a missing seed map
+    /// The camera-ray NURBS method, and for `auto` why ("clip (auto: ...)"); empty without
+    /// camera-ray NURBS.
+    std::string cameraMethod;
 };
 
 /// Thrown for conditions the scene description allows but the renderer cannot serve
@@ -129,6 +132,7 @@ struct ProbeResult {
     glm::dvec2 uv{0};
     int iterations = 0;
     MethodId method = MethodId::None;
+    std::string cameraMethod;               ///< as Stats::cameraMethod
     double r = 0, g = 0, b = 0, alpha = 0;  ///< linear colour of the pixel sample
     std::map<std::string, std::uint64_t> counters;
     /// What the NURBS methods did for the camera ray, in order: seeds, Newton iterations,

@@ -263,6 +263,14 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
         inst.worldFromObject = xf.Matrix();
         inst.objectFromWorld = xf.Inverse();
     }
+    if (cameraKind == scene::NurbsMethod::Default && cameraInstanceCount_ > 0) {
+        autoChoice_ = ChooseCameraMethod(
+            scene.camera, std::span<const NurbsInstance>(instances_.data(), cameraInstanceCount_),
+            width, height, cameraSamplesPerPixel_);
+        cameraKind = autoChoice_.kind;
+        counters["auto.covered_pixels"] = std::uint64_t(autoChoice_.coveredPixels);
+        counters["auto.chose_seedmap"] = cameraKind == scene::NurbsMethod::SeedMap ? 1 : 0;
+    }
     if (memoryBudget_ > 0) CheckMemoryBudget(all, cameraKind, secondaryKind);
     if (!instances_.empty()) {
         secondaryMethod_ = MakeMethod(secondaryKind, false, parameters);
@@ -349,6 +357,11 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
             if (nurbsPrimitives_[i]) nb[i] = nurbsPrimitives_[i]->WorldBounds();
         cameraNurbsBvh_.Build(nb, 2);
     }
+}
+
+std::string SceneGeometry::CameraMethodDescription() const {
+    if (const CameraMethodChoice* c = AutoChoice()) return c->Explain();
+    return cameraOwner_ ? cameraOwner_->Name() : "";
 }
 
 void SceneGeometry::BuildCameraMap() {

@@ -21,6 +21,7 @@
 
 #include "renderer/accel/bvh.h"
 #include "renderer/methods/nurbs_method.h"
+#include "renderer/render/camera_method_choice.h"
 #include "renderer/render/render.h"
 #include "renderer/shapes/nurbs_primitive.h"
 #include "renderer/shapes/primitive.h"
@@ -47,6 +48,16 @@ class SceneGeometry {
     /// Resident memory Build may bring the process to (0: none); past it Build throws a
     /// RenderError with overBudget set, naming the largest NURBS object, before it builds.
     void SetMemoryBudget(std::int64_t bytes) { memoryBudget_ = bytes; }
+    /// Camera samples per pixel the renderer will take: what `auto` weighs the seed map's
+    /// per-sample saving by (1 unless set).
+    void SetCameraSamplesPerPixel(double samples) { cameraSamplesPerPixel_ = samples; }
+    /// What `auto` (a Default camera method) predicted and chose; null when it chose nothing
+    /// (an explicit method, or no camera-ray NURBS).
+    /// The camera-ray method's name, with `auto`'s reasons; empty without camera-ray NURBS.
+    std::string CameraMethodDescription() const;
+    const CameraMethodChoice* AutoChoice() const {
+        return autoChoice_.kind == scene::NurbsMethod::Default ? nullptr : &autoChoice_;
+    }
 
     /// Builds primitives, NURBS methods and the BVH. Invalid pieces (singular transforms,
     /// invalid NURBS) are skipped and counted in `counters` ("render.skipped_*"). `parameters`
@@ -198,6 +209,8 @@ class SceneGeometry {
     /// alone decides).
     std::vector<std::uint8_t> cameraCover_;
     std::map<const scene::Object*, size_t> instanceOf_;
+    double cameraSamplesPerPixel_ = 1;
+    CameraMethodChoice autoChoice_{scene::NurbsMethod::Default};
     std::map<std::string, double> timings_;
     std::vector<std::string> warnings_;
     std::vector<const shapes::Shape*> reportingShapes_;  ///< those with AfterRenderWarning

@@ -805,20 +805,29 @@ inline constexpr NurbsMethodName kNurbsMethodNames[] = {
     {NurbsMethod::Clip, "clip"},
     {NurbsMethod::Martin, "martin"},
     {NurbsMethod::Mesh, "mesh"},
+    // Default: for camera rays the cheaper of seedmap and clip by a cost model
+    // (renderer/render/camera_method_choice.h), for secondary rays clip.
+    {NurbsMethod::Default, "auto"},
 };
 
-/// "seedmap", ...; "default" for Default.
+/// "seedmap", ...; "auto" for Default.
 inline const char* NameOf(NurbsMethod kind) {
     for (const NurbsMethodName& m : kNurbsMethodNames)
         if (m.kind == kind) return m.name;
     return "default";
 }
 
-/// The method called `name`; Default when there is none.
+/// The method called `name`; Default when there is none (and for "auto").
 inline NurbsMethod NurbsMethodNamed(std::string_view name) {
     for (const NurbsMethodName& m : kNurbsMethodNames)
         if (name == m.name) return m.kind;
     return NurbsMethod::Default;
+}
+/// Whether `name` is one of kNurbsMethodNames.
+inline bool IsNurbsMethodName(std::string_view name) {
+    for (const NurbsMethodName& m : kNurbsMethodNames)
+        if (name == m.name) return true;
+    return false;
 }
 
 /// "seedmap, clip, martin or mesh", for messages.

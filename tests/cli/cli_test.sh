@@ -40,6 +40,9 @@ for key in '"width": 64' '"height": 48' '"threads"' '"parse"' '"evaluate"' '"bui
     check "stats has $key" grep -q "$key" "$tmp/s.json"
 done
 check "no temporaries left" bash -c "! ls -a '$tmp' | grep -q nsc-tmp"
+check "auto is a method name" expect_code 0 "$nsc" render "$root/examples/teapot.nsc" -o "$tmp/auto.png" \
+      --width 64 --height 48 --quiet --nurbs-method auto --stats "$tmp/auto.json"
+check "stats state auto's choice" grep -Eq '"camera_method": "clip \(auto: [0-9]+ k covered pixels' "$tmp/auto.json"
 check "check ok" expect_code 0 "$nsc" check "$here/simple.nsc"
 
 # A scene with an error: exit 65, file:line:col, and an existing output left alone.
@@ -82,20 +85,27 @@ check "probe sky" expect_code 0 "$nsc" probe "$here/simple.nsc" --pixel 0,0 --wi
 check "probe sky misses" grep -q "^hit  *no" "$tmp/out"
 check "probe sphere" expect_code 0 "$nsc" probe "$here/simple.nsc" --pixel 32,20 --width 64 --height 48
 check "probe sphere hits object 1" grep -q "^hit  *object 1" "$tmp/out"
-check "probe teapot" expect_code 0 "$nsc" probe "$root/examples/teapot.nsc" --pixel 256,256 --width 512 --height 512
+# auto (the default) states its choice: clip for the teapot at 512x512, the seed map at 1920x1080.
+check "probe auto small" expect_code 0 "$nsc" probe "$root/examples/teapot.nsc" --pixel 256,256 --width 512 --height 512
+check "probe auto chose clip" grep -Eq "^camera method  clip \(auto: [0-9]+ k covered pixels x 1 samples: seedmap [0-9.]+ s, clip [0-9.]+ s\)" "$tmp/out"
+check "probe auto clip answered" grep -Eq "^method  *clip" "$tmp/out"
+check "probe auto large" expect_code 0 "$nsc" probe "$root/examples/teapot.nsc" --pixel 960,540 --width 1920 --height 1080
+check "probe auto chose seedmap" grep -Eq "^camera method  seedmap \(auto: " "$tmp/out"
+check "probe teapot" expect_code 0 "$nsc" probe "$root/examples/teapot.nsc" --pixel 256,256 --width 512 --height 512 --nurbs-method seedmap
 check "probe teapot by seedmap" grep -Eq "^method  *seedmap" "$tmp/out"
+check "probe states explicit method" grep -Eq "^camera method  seedmap$" "$tmp/out"
 check "probe teapot uv" grep -Eq "^u v  *[0-9.e-]+ [0-9.e-]+" "$tmp/out"
 # The Newton trace: the pixel's own seed, numbered Newton steps, how the start ended; --json
 # carries the same events, and its iterations equal the hit's.
 check "probe trace seed" grep -Eq "^  seed  +pixel 256,256 \(own\): object 1" "$tmp/out"
 check "probe trace iteration" grep -Eq "^  iteration 1 +u v .* det .* step " "$tmp/out"
 check "probe trace converged" grep -Eq "^  converged +u v .* t [0-9.e-]+" "$tmp/out"
-check "probe json" expect_code 0 "$nsc" probe "$root/examples/teapot.nsc" --pixel 256,256 --width 512 --height 512 --json
+check "probe json" expect_code 0 "$nsc" probe "$root/examples/teapot.nsc" --pixel 256,256 --width 512 --height 512 --json --nurbs-method seedmap
 check "probe json trace" python3 -c '
 import json, sys
 p = json.load(open(sys.argv[1]))
 ev = p["trace"]
-assert p["hit"] and p["method"] == "seedmap", p
+assert p["hit"] and p["method"] == "seedmap" and p["camera_method"] == "seedmap", p
 assert ev[0]["event"] == "seed" and ev[0]["pixel"] == [256, 256] and not ev[0]["neighbour"]
 ends = [e for e in ev if e["event"] == "end" and e["end"] == "converged"]
 assert ends and ends[-1]["uv"] == p["uv"] and ends[-1]["t"] == p["Z"], ends

@@ -30,7 +30,7 @@ camera { location <0, 0, -4> look_at 0 }
 light_source { <0, 4, -4> color rgb 1 }
 nurbs_patch { order <2, 2> size <2, 2> points { <-1, -1, 0>, <1, -1, 0>, <-1, 1, 0>, <1, 1, 0> } pigment { color rgb 1 } }
 SCENE
-err=$(LD_LIBRARY_PATH=$fake "$nsc" render "$scene" -o "$tmp/p.png" --width 16 --height 12 --quiet 2>&1); code=$?
+err=$(LD_LIBRARY_PATH=$fake "$nsc" render "$scene" -o "$tmp/p.png" --width 16 --height 12 --quiet --nurbs-method seedmap 2>&1); code=$?
 check "nsc without OpenGL renders" [ $code -eq 0 ]
 check "nsc without OpenGL warns" grep -q "no OpenGL seed map" <<<"$err"
 [ $failures -eq 0 ] && echo "skip mechanism: ok"
