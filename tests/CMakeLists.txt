@@ -47,6 +47,8 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/accel/bvh_test.cpp
     ${NSC_ROOT}/renderer/atmosphere/atmosphere_test.cpp
     ${NSC_ROOT}/renderer/accuracy/accuracy_test.cpp
+    ${NSC_ROOT}/renderer/accuracy/random_patches_test.cpp
+    ${NSC_ROOT}/renderer/accuracy/subdivision_reference_test.cpp
     ${NSC_ROOT}/renderer/cameras/cameras_test.cpp
     ${NSC_ROOT}/renderer/farm/farm_test.cpp
     ${NSC_ROOT}/renderer/function/internal_functions_test.cpp

@@ -9,6 +9,7 @@ add_executable(nsc
                bench_charts.cpp
                bench_command.cpp
                bench_stability.cpp
+               stability_random.cpp
                check_command.cpp
                farm_command.cpp
                farm_job.cpp

@@ -8,6 +8,8 @@
 // there the camera rays are not the point. `--check FILE` turns the table into a test: the
 // complete seedmap path must have no failure at all, every other method at most the rate
 // recorded for it, so a regression of any method shows (tests/stability/CMakeLists.txt).
+// `--random N` adds the generated random rational cases, judged instead against the subdivision
+// reference that no method computes (stability_random.h).
 #include "renderer/cli/bench_stability.h"
 
 #include <algorithm>
@@ -25,6 +27,7 @@
 #include "renderer/cli/commands.h"
 #include "renderer/cli/exit_codes.h"
 #include "renderer/cli/scene_options.h"
+#include "renderer/cli/stability_random.h"
 #include "renderer/image/atomic_file.h"
 #include "renderer/image/image_data.h"
 #include "renderer/image/image_io.h"
@@ -282,7 +285,8 @@ bool WriteCsv(const std::string& path, const std::vector<Row>& rows, int width, 
     return f.Commit().ok;
 }
 
-bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows, int width, int height) {
+bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows, int width, int height,
+                   const std::string& randomSection) {
     image::TextOutput f(path);
     std::vector<std::string> cases;
     for (const Row& r : rows)
@@ -316,6 +320,7 @@ bool WriteMarkdown(const std::string& path, const std::vector<Row>& rows, int wi
         f << "| " << r.caseName << " | " << r.method << " | " << r.accuracy.referenceNurbs << " | "
           << r.accuracy.holes << " | " << r.accuracy.wrongRoots << " | " << r.accuracy.falseHits
           << " | " << Percent(r.accuracy.FailureRate()) << " | " << r.imagePixels << " |\n";
+    if (!randomSection.empty()) f << '\n' << randomSection;
     return f.Commit().ok;
 }
 
@@ -361,7 +366,8 @@ int Check(const std::vector<Row>& rows,
 }
 
 constexpr const char* kUsage =
-    "bench --stability DIR|SCENE... [-o OUTDIR] [--check RECORDED.csv] [--methods LIST] "
+    "bench --stability DIR|SCENE... [--random N] [-o OUTDIR] [--check RECORDED.csv] "
+    "[--methods LIST] "
     "[--width N] [--height N] [--threads N] [--images] [--list N] [-I DIR] [-D NAME=VALUE]";
 
 int Usage(const std::string& message) {
@@ -377,11 +383,13 @@ int RunBenchStability(const std::vector<std::string>& words) {
     std::string outDir, checkPath;
     bool images = false;
     int listLimit = 0, threads = 0;
+    int randomCases = 0;  // generated random rational cases (stability_random.h)
     int width = 128, height = 128;
     std::optional<lang::Options> langOptions;
     try {
         std::vector<std::string> valued = SceneValuedOptions();
-        valued.insert(valued.end(), {"--output", "--methods", "--check", "--list", "--threads"});
+        valued.insert(valued.end(),
+                      {"--output", "--methods", "--check", "--list", "--threads", "--random"});
         Arguments args(words, valued, {"--stability", "--help", "--images"}, SceneAliases());
         if (args.Has("--help")) {
             std::printf("usage: nsc %s\n", kUsage);
@@ -395,10 +403,12 @@ int RunBenchStability(const std::vector<std::string>& words) {
         listLimit = args.Int("--list", 0, 1000000).value_or(0);
         threads = args.Int("--threads", 0, 1024).value_or(0);
         if (images && outDir.empty()) throw UsageError{"--images needs -o OUTDIR"};
-        if (args.Positionals().empty())
-            throw UsageError{"no stability cases given (a folder or scenes)"};
+        randomCases = args.Int("--random", 0, 1000).value_or(0);
+        if (args.Positionals().empty() && randomCases == 0)
+            throw UsageError{"no stability cases given (a folder or scenes, or --random N)"};
         files = CaseFiles(args.Positionals());
-        if (files.empty()) throw UsageError{"no .nsc scenes in " + args.Positionals()[0]};
+        if (files.empty() && !args.Positionals().empty())
+            throw UsageError{"no .nsc scenes in " + args.Positionals()[0]};
         if (auto list = args.Value("--methods")) {
             std::stringstream ss(*list);
             std::string name;
@@ -488,17 +498,45 @@ int RunBenchStability(const std::vector<std::string>& words) {
         }
     }
 
-    PrintTable(rows, stdout);
+    std::vector<RandomRow> randomRows;
+    if (randomCases > 0) {
+        std::vector<RandomMethod> randomMethods;
+        for (const MethodChoice& m : methods)
+            randomMethods.push_back({m.name, m.camera, m.secondary});
+        try {
+            randomRows = RunRandomCases(randomCases, randomMethods, width, height, threads);
+        } catch (const render::RenderError& e) {
+            std::fprintf(stderr, "nsc: error: random cases: %s\n", e.message.c_str());
+            return kExitInternal;
+        }
+    }
+
+    if (!rows.empty()) PrintTable(rows, stdout);
+    if (!randomRows.empty()) PrintRandomTable(randomRows, stdout);
     if (!outDir.empty()) {
         const std::string csv = (fs::path(outDir) / "stability.csv").string();
         const std::string md = (fs::path(outDir) / "stability.md").string();
-        if (!WriteCsv(csv, rows, width, height) || !WriteMarkdown(md, rows, width, height)) {
+        if (!WriteCsv(csv, rows, width, height) ||
+            !WriteMarkdown(md, rows, width, height,
+                           randomRows.empty() ? "" : RandomMarkdown(randomRows, width, height)) ||
+            (!randomRows.empty() && !WriteRandomCsv((fs::path(outDir) / "random.csv").string(),
+                                                    randomRows, width, height))) {
             std::fprintf(stderr, "nsc: error: cannot write %s or %s\n", csv.c_str(), md.c_str());
             return kExitIo;
         }
         std::printf("nsc: wrote %s and %s\n", csv.c_str(), md.c_str());
     }
-    return recorded ? Check(rows, *recorded) : kExitOk;
+    if (!recorded) return kExitOk;
+    const int status = rows.empty() ? kExitOk : Check(rows, *recorded);
+    if (randomRows.empty()) return status;
+    const int randomFailures =
+        CheckRandomRows(randomRows, [&](const std::string& c, const std::string& m) {
+            auto it = recorded->find({c, m});
+            return it == recorded->end() ? std::nullopt : std::optional<double>(it->second.allowed);
+        });
+    if (randomFailures == 0)
+        std::printf("random cases check: all %zu rows pass\n", randomRows.size());
+    return status == kExitOk && randomFailures == 0 ? kExitOk : kExitTestFailed;
 }
 
 }  // namespace nsc::cli

@@ -39,3 +39,13 @@ add_test(NAME stability.teapot_256x256
                  --check ${CMAKE_CURRENT_SOURCE_DIR}/recorded_rates.csv)
 set_tests_properties(stability.teapot_256x256 PROPERTIES LABELS "stability" SKIP_RETURN_CODE 77
                      ENVIRONMENT "${NSC_E2E_ENV}")
+
+# Generated random rational cases (issue 22; renderer/accuracy/random_patches.h): seeds 1-4 at
+# 96 x 96 against the subdivision reference, which no method computes. seedmap and clip must
+# equal it on every ray; every martin hit must be a root of its ray; martin's and mesh's rates
+# are held to the recorded ones (docs/stability.md, "Random rational cases").
+add_test(NAME stability.random_rational
+         COMMAND ${NSC_REQUIRE} gl -- $<TARGET_FILE:nsc> bench --stability --random 4 --width 96
+                 --height 96 --check ${CMAKE_CURRENT_SOURCE_DIR}/recorded_rates.csv)
+set_tests_properties(stability.random_rational PROPERTIES LABELS "stability" SKIP_RETURN_CODE 77
+                     ENVIRONMENT "${NSC_E2E_ENV}")

@@ -49,5 +49,22 @@ if ! cmp -s "$tmp/t1/stability.csv" "$tmp/t2/stability.csv" || [ ! -s "$tmp/t1/s
   echo "counts differ between 1 and 2 threads:"; diff "$tmp/t1/stability.csv" "$tmp/t2/stability.csv"; fail=1
 fi
 
+# 7. The random rational cases: a tightened martin row fails, and their figures do not depend
+# on the thread count either (reference and methods alike).
+printf 'case,method,rate,allowed\nrandom_rational_1,martin,0,0\n' > "$tmp/tight_random.csv"
+out=$("$nsc" bench --stability --random 1 --methods martin --width 48 --height 48 \
+      --check "$tmp/tight_random.csv" 2>/dev/null)
+rc=$?
+if [ $rc -ne 1 ] || ! grep -q '^FAIL random_rational_1 martin: rate' <<<"$out"; then
+  echo "tightened random rate not detected (exit $rc):"; echo "$out"; fail=1
+fi
+"$nsc" bench --stability --random 1 --methods clip,martin --width 32 --height 32 --threads 1 \
+    -o "$tmp/r1" >/dev/null 2>&1
+"$nsc" bench --stability --random 1 --methods clip,martin --width 32 --height 32 --threads 2 \
+    -o "$tmp/r2" >/dev/null 2>&1
+if ! cmp -s "$tmp/r1/random.csv" "$tmp/r2/random.csv" || [ ! -s "$tmp/r1/random.csv" ]; then
+  echo "random-case figures differ between 1 and 2 threads:"; diff "$tmp/r1/random.csv" "$tmp/r2/random.csv"; fail=1
+fi
+
 [ $fail -eq 0 ] && echo "stability check: detects regressions"
 exit $fail

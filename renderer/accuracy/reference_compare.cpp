@@ -1,0 +1,94 @@
+// Ray-by-ray comparison with the subdivision reference (see reference_compare.h).
+#include "renderer/accuracy/reference_compare.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace nsc::accuracy {
+
+namespace {
+
+double Percentile(std::vector<double>& values, double q) {
+    if (values.empty()) return 0;
+    const size_t k = static_cast<size_t>(std::floor(q * double(values.size() - 1)));
+    std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
+    return values[k];
+}
+
+}  // namespace
+
+double ReferenceComparison::FailureRate() const {
+    return double(holes + farther + off + falseHits) / double(std::max(1L, referenceHits));
+}
+
+ReferenceComparison CompareToReference(const SubdivisionReference& reference,
+                                       const std::vector<ReferenceRay>& rays,
+                                       const std::vector<render::PixelHit>& hits,
+                                       const ReferenceCompareOptions& options) {
+    ReferenceComparison c;
+    const double diagonal = std::max(reference.Diagonal(), 1e-300);
+    c.diagonal = reference.Diagonal();
+    const double tol = options.rootTolerance * diagonal;
+    std::vector<double> pointErrors, uvErrors;
+    const size_t n = std::min(rays.size(), hits.size());
+    for (size_t i = 0; i < n; ++i) {
+        const ReferenceRay& ray = rays[i];
+        const render::PixelHit& hit = hits[i];
+        ++c.rays;
+        if (ray.unresolved) {
+            ++c.unresolved;
+            continue;
+        }
+        if (ray.roots.size() >= 3) ++c.multiRoot;
+        // Only NURBS answers count: the random cases hold nothing else.
+        const bool testHit = hit.objectIndex >= 0 && hit.method != render::MethodId::None;
+        const bool refHit = !ray.roots.empty();
+        if (refHit) ++c.referenceHits;
+        if (testHit) ++c.testHits;
+        if (!refHit) {
+            if (testHit) ++c.falseHits;
+            continue;
+        }
+        if (!testHit) {
+            ++c.holes;
+            continue;
+        }
+        const ReferenceRoot& r = ray.roots.front();
+        const double distance = glm::length(hit.point - r.point);
+        if (hit.objectIndex == r.objectIndex && distance <= tol) {
+            ++c.agree;
+            c.tErrorMax = std::max(c.tErrorMax, std::abs(hit.t - r.t) / diagonal);
+            pointErrors.push_back(distance / diagonal);
+            if (auto p = reference.PointAt(hit.objectIndex, hit.uv, hit.point))
+                uvErrors.push_back(glm::length(*p - r.point) / diagonal);
+            continue;
+        }
+        double nearest = INFINITY;
+        bool another = false;
+        for (const ReferenceRoot& k : ray.roots) {
+            const double dk = glm::length(hit.point - k.point);
+            nearest = std::min(nearest, dk);
+            another = another || (k.objectIndex == hit.objectIndex && dk <= tol);
+        }
+        if (another) {
+            ++c.farther;
+            c.fartherMax = std::max(c.fartherMax, (hit.t - r.t) / diagonal);
+        } else {
+            ++c.off;
+            c.offMax = std::max(c.offMax, nearest / diagonal);
+        }
+    }
+    if (!pointErrors.empty()) {
+        c.pointErrorMax = *std::max_element(pointErrors.begin(), pointErrors.end());
+        c.pointErrorP99 = Percentile(pointErrors, 0.99);
+    }
+    if (!uvErrors.empty()) {
+        c.uvErrorMax = *std::max_element(uvErrors.begin(), uvErrors.end());
+        c.uvErrorP99 = Percentile(uvErrors, 0.99);
+    }
+    return c;
+}
+
+}  // namespace nsc::accuracy
