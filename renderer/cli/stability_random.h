@@ -26,9 +26,10 @@ struct RandomRow {
 };
 
 /// Hit points of the exact methods (clip, seedmap) must lie within this × the diagonal of the
-/// reference's: clip's parameter tolerance is followed by a Newton polish, seedmap accepts at
-/// 1e-9 of the diagonal, the reference at 1e-12 of the surface's.
-inline constexpr double kExactPointTolerance = 1e-8;
+/// reference's: clip's parameter tolerance is followed by a Newton polish, seedmap accepts a
+/// residual of 1e-9 of the diagonal, which becomes a larger point error where the ray grazes the
+/// surface (6.4e-9 seen at 128 x 128), the reference at 1e-12 of the surface's.
+inline constexpr double kExactPointTolerance = 1e-7;
 
 /// Renders the cases of seeds 1..count with each method and compares them with the reference.
 /// Progress lines go to stderr. Throws render::RenderError as render::Render does.

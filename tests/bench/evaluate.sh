@@ -4,7 +4,8 @@
 #   2. seedmap against martin at 512x512 (5 runs), the paper's Table 2 and 3;
 #   3. scaling: a grid of 1 to 10,000 patches (256x256), and the teapot at 256^2 to 2048^2, each
 #      point its own nsc process per method, so its peak memory is that method's alone;
-#   4. the stability table (nsc bench --stability tests/stability);
+#   4. the stability table (nsc bench --stability tests/stability --random 4: the cases and four
+#      generated random rational ones against the subdivision reference);
 #   5. tests/bench/make_report.py: charts and the page from tests/bench/evaluation.md.in.
 #
 #   evaluate.sh BUILD_DIR [OUT_DIR]      (OUT_DIR: BUILD_DIR/evaluation; wiped first)
@@ -61,7 +62,7 @@ for s in $SIZES; do
 done
 
 step "4. stability"
-"$NSC" bench --stability "$ROOT/tests/stability" -o "$OUT/stability" >"$OUT/stability/stdout.txt" 2>&1 ||
+"$NSC" bench --stability "$ROOT/tests/stability" --random 4 -o "$OUT/stability" >"$OUT/stability/stdout.txt" 2>&1 ||
     echo "evaluate.sh: the stability suite did not run (see $OUT/stability/stdout.txt)" >&2
 
 step "5. report"
