@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <sstream>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -144,6 +146,66 @@ scene::Description RandomRationalCase(std::uint64_t seed, const RandomCaseOption
     light.position = {-3, 5, -6};
     d.lights.push_back(light);
     return d;
+}
+
+namespace {
+
+std::string Num(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+std::string Vec(const glm::dvec3& v) {
+    return "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">";
+}
+
+}  // namespace
+
+std::string RandomCaseScene(const scene::Description& scene, const std::string& title) {
+    std::ostringstream f;
+    f << "// " << title
+      << ": a generated random rational stability case (renderer/accuracy/random_patches.h).\n"
+         "// Written by nsc bench --stability --random; the suite renders it from the generator,\n"
+         "// not from this file. Square images: the camera's right vector assumes width = height.\n"
+         "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n\n";
+    const scene::Camera& c = scene.camera;
+    f << "camera {\n  perspective\n  location " << Vec(c.location) << "\n  direction "
+      << Vec(c.direction) << "\n  right " << Vec(c.right) << "\n  up " << Vec(c.up) << "\n}\n";
+    for (const scene::Light& l : scene.lights)
+        f << "light_source { " << Vec(l.position) << " color rgb <" << Num(l.color.r) << ", "
+          << Num(l.color.g) << ", " << Num(l.color.b) << "> }\n";
+    for (const scene::Object& o : scene.objects) {
+        const auto* p = std::get_if<scene::NurbsPatch>(&o.shape);
+        if (!p) continue;
+        f << "\nnurbs_patch {\n  order <" << p->orderU << ", " << p->orderV << ">\n  size <"
+          << p->countU << ", " << p->countV << ">\n";
+        auto knots = [&](const char* name, const std::vector<double>& k) {
+            f << "  " << name << " {";
+            for (size_t i = 0; i < k.size(); ++i) f << (i ? ", " : " ") << Num(k[i]);
+            f << " }\n";
+        };
+        knots("u_knots", p->knotsU);
+        knots("v_knots", p->knotsV);
+        f << "  points {\n";
+        for (const glm::dvec4& q : p->points)
+            f << "    <" << Num(q.x) << ", " << Num(q.y) << ", " << Num(q.z) << ", " << Num(q.w)
+              << ">\n";
+        f << "  }\n  pigment { color rgb <" << Num(o.texture.pigment.color1.r) << ", "
+          << Num(o.texture.pigment.color1.g) << ", " << Num(o.texture.pigment.color1.b) << "> }\n";
+        const glm::dmat4& m = o.worldFromObject;
+        if (m != glm::dmat4(1.0)) {
+            // POV-Ray's matrix: the 3 x 3 part row by row as it multiplies a row vector, then
+            // the translation.
+            f << "  matrix <";
+            for (int col = 0; col < 4; ++col)
+                for (int row = 0; row < 3; ++row)
+                    f << ((col || row) ? ", " : "") << Num(m[col][row]);
+            f << ">\n";
+        }
+        f << "}\n";
+    }
+    return f.str();
 }
 
 }  // namespace nsc::accuracy

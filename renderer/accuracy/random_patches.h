@@ -46,4 +46,9 @@ std::string RandomCaseName(std::uint64_t seed);
 /// The case of `seed`: surfaces as top-level objects 0, 1, ... (one NURBS surface each).
 scene::Description RandomRationalCase(std::uint64_t seed, const RandomCaseOptions& options = {});
 
+/// The case as a scene file (nsc's SDL, 17 significant digits, so it loads as the same
+/// numbers): to render, probe or inspect a case (`nsc bench --stability --random N -o DIR`
+/// writes DIR/<name>.nsc). Lights as point lights, pigments as solid colours.
+std::string RandomCaseScene(const scene::Description& scene, const std::string& title);
+
 }  // namespace nsc::accuracy

@@ -19,6 +19,26 @@ double Percentile(std::vector<double>& values, double q) {
 
 }  // namespace
 
+const char* NameOf(RayClass c) {
+    switch (c) {
+        case RayClass::Unresolved:
+            return "unresolved";
+        case RayClass::Neither:
+            return "neither";
+        case RayClass::Agree:
+            return "agree";
+        case RayClass::Hole:
+            return "hole";
+        case RayClass::Farther:
+            return "farther root";
+        case RayClass::Off:
+            return "off the surface";
+        case RayClass::FalseHit:
+            return "false hit";
+    }
+    return "?";
+}
+
 double ReferenceComparison::FailureRate() const {
     return double(holes + farther + off + falseHits) / double(std::max(1L, referenceHits));
 }
@@ -26,19 +46,25 @@ double ReferenceComparison::FailureRate() const {
 ReferenceComparison CompareToReference(const SubdivisionReference& reference,
                                        const std::vector<ReferenceRay>& rays,
                                        const std::vector<render::PixelHit>& hits,
-                                       const ReferenceCompareOptions& options) {
+                                       const ReferenceCompareOptions& options,
+                                       std::vector<RayClass>* classes) {
     ReferenceComparison c;
     const double diagonal = std::max(reference.Diagonal(), 1e-300);
     c.diagonal = reference.Diagonal();
     const double tol = options.rootTolerance * diagonal;
     std::vector<double> pointErrors, uvErrors;
     const size_t n = std::min(rays.size(), hits.size());
+    if (classes) classes->assign(n, RayClass::Neither);
+    auto mark = [&](size_t i, RayClass k) {
+        if (classes) (*classes)[i] = k;
+    };
     for (size_t i = 0; i < n; ++i) {
         const ReferenceRay& ray = rays[i];
         const render::PixelHit& hit = hits[i];
         ++c.rays;
         if (ray.unresolved) {
             ++c.unresolved;
+            mark(i, RayClass::Unresolved);
             continue;
         }
         if (ray.roots.size() >= 3) ++c.multiRoot;
@@ -48,17 +74,19 @@ ReferenceComparison CompareToReference(const SubdivisionReference& reference,
         if (refHit) ++c.referenceHits;
         if (testHit) ++c.testHits;
         if (!refHit) {
-            if (testHit) ++c.falseHits;
+            if (testHit) ++c.falseHits, mark(i, RayClass::FalseHit);
             continue;
         }
         if (!testHit) {
             ++c.holes;
+            mark(i, RayClass::Hole);
             continue;
         }
         const ReferenceRoot& r = ray.roots.front();
         const double distance = glm::length(hit.point - r.point);
         if (hit.objectIndex == r.objectIndex && distance <= tol) {
             ++c.agree;
+            mark(i, RayClass::Agree);
             c.tErrorMax = std::max(c.tErrorMax, std::abs(hit.t - r.t) / diagonal);
             pointErrors.push_back(distance / diagonal);
             if (auto p = reference.PointAt(hit.objectIndex, hit.uv, hit.point))
@@ -74,9 +102,11 @@ ReferenceComparison CompareToReference(const SubdivisionReference& reference,
         }
         if (another) {
             ++c.farther;
+            mark(i, RayClass::Farther);
             c.fartherMax = std::max(c.fartherMax, (hit.t - r.t) / diagonal);
         } else {
             ++c.off;
+            mark(i, RayClass::Off);
             c.offMax = std::max(c.offMax, nearest / diagonal);
         }
     }

@@ -39,6 +39,10 @@ struct ReferenceComparison {
     double FailureRate() const;
 };
 
+/// How one ray was judged (CompareToReference's per-ray output).
+enum class RayClass : signed char { Unresolved, Neither, Agree, Hole, Farther, Off, FalseHit };
+const char* NameOf(RayClass c);
+
 struct ReferenceCompareOptions {
     double rootTolerance = 1e-4;  ///< of the diagonal, as accuracy::CompareOptions
 };
@@ -49,6 +53,7 @@ struct ReferenceCompareOptions {
 ReferenceComparison CompareToReference(const SubdivisionReference& reference,
                                        const std::vector<ReferenceRay>& rays,
                                        const std::vector<render::PixelHit>& hits,
-                                       const ReferenceCompareOptions& options = {});
+                                       const ReferenceCompareOptions& options = {},
+                                       std::vector<RayClass>* classes = nullptr);
 
 }  // namespace nsc::accuracy

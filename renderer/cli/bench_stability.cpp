@@ -504,7 +504,12 @@ int RunBenchStability(const std::vector<std::string>& words) {
         for (const MethodChoice& m : methods)
             randomMethods.push_back({m.name, m.camera, m.secondary});
         try {
-            randomRows = RunRandomCases(randomCases, randomMethods, width, height, threads);
+            if (!RunRandomCases(randomCases, randomMethods, width, height, threads, outDir,
+                                listLimit, &randomRows)) {
+                std::fprintf(stderr, "nsc: error: cannot write the random cases to %s\n",
+                             outDir.c_str());
+                return kExitIo;
+            }
         } catch (const render::RenderError& e) {
             std::fprintf(stderr, "nsc: error: random cases: %s\n", e.message.c_str());
             return kExitInternal;

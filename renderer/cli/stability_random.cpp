@@ -1,6 +1,7 @@
 // `nsc bench --stability --random N` (see stability_random.h).
 #include "renderer/cli/stability_random.h"
 
+#include <filesystem>
 #include <sstream>
 
 #include "renderer/accuracy/accuracy.h"
@@ -20,12 +21,18 @@ std::string Format(const char* format, double value) {
 
 }  // namespace
 
-std::vector<RandomRow> RunRandomCases(int count, const std::vector<RandomMethod>& methods,
-                                      int width, int height, int threads) {
-    std::vector<RandomRow> rows;
+bool RunRandomCases(int count, const std::vector<RandomMethod>& methods, int width, int height,
+                    int threads, const std::string& outDir, int listLimit,
+                    std::vector<RandomRow>* out) {
+    std::vector<RandomRow>& rows = *out;
     for (int seed = 1; seed <= count; ++seed) {
         const scene::Description scene = accuracy::RandomRationalCase(std::uint64_t(seed));
         const std::string name = accuracy::RandomCaseName(std::uint64_t(seed));
+        if (!outDir.empty()) {
+            image::TextOutput f((std::filesystem::path(outDir) / (name + ".nsc")).string());
+            f << accuracy::RandomCaseScene(scene, name);
+            if (!f.Commit().ok) return false;
+        }
         const accuracy::SubdivisionReference reference(scene);
         const std::vector<accuracy::ReferenceRay> rays =
             accuracy::TraceCameraRays(reference, scene.camera, width, height, threads);
@@ -37,16 +44,31 @@ std::vector<RandomRow> RunRandomCases(int count, const std::vector<RandomMethod>
             const accuracy::Capture test = accuracy::RenderWithHits(scene, o);
             RandomRow row;
             row.caseName = name, row.method = m.name;
-            row.comparison = accuracy::CompareToReference(reference, rays, test.hits);
+            std::vector<accuracy::RayClass> classes;
+            row.comparison = accuracy::CompareToReference(reference, rays, test.hits, {}, &classes);
             if (auto it = test.stats.counters.find("seedmap.nomap");
                 it != test.stats.counters.end())
                 row.noMapRays = long(it->second);
             std::fprintf(stderr, "  %-22s %-8s %.3f %%\n", name.c_str(), m.name.c_str(),
                          100.0 * row.comparison.FailureRate());
+            int listed = 0;
+            for (size_t i = 0; i < classes.size() && listed < listLimit; ++i) {
+                const accuracy::RayClass k = classes[i];
+                if (k == accuracy::RayClass::Agree || k == accuracy::RayClass::Neither) continue;
+                const accuracy::ReferenceRay& ray = rays[i];
+                std::printf(
+                    "  %s %s pixel %zu,%zu: %s (reference: %zu roots, nearest t %.9g; "
+                    "test object %d t %.9g)\n",
+                    name.c_str(), m.name.c_str(), i % size_t(width), i / size_t(width),
+                    accuracy::NameOf(k), ray.roots.size(),
+                    ray.roots.empty() ? 0.0 : ray.roots.front().t, test.hits[i].objectIndex,
+                    test.hits[i].t);
+                ++listed;
+            }
             rows.push_back(row);
         }
     }
-    return rows;
+    return true;
 }
 
 void PrintRandomTable(const std::vector<RandomRow>& rows, std::FILE* out) {

@@ -32,9 +32,12 @@ struct RandomRow {
 inline constexpr double kExactPointTolerance = 1e-7;
 
 /// Renders the cases of seeds 1..count with each method and compares them with the reference.
-/// Progress lines go to stderr. Throws render::RenderError as render::Render does.
-std::vector<RandomRow> RunRandomCases(int count, const std::vector<RandomMethod>& methods,
-                                      int width, int height, int threads);
+/// Progress lines go to stderr. With `outDir`, each case is also written as OUTDIR/<name>.nsc
+/// (false when that fails); `listLimit` > 0 prints that many failed rays per row as
+/// "x,y class". Throws render::RenderError as render::Render does.
+bool RunRandomCases(int count, const std::vector<RandomMethod>& methods, int width, int height,
+                    int threads, const std::string& outDir, int listLimit,
+                    std::vector<RandomRow>* rows);
 
 void PrintRandomTable(const std::vector<RandomRow>& rows, std::FILE* out);
 /// The section the stability page appends (tests/bench/make_report.py puts it in

@@ -66,5 +66,16 @@ if ! cmp -s "$tmp/r1/random.csv" "$tmp/r2/random.csv" || [ ! -s "$tmp/r1/random.
   echo "random-case figures differ between 1 and 2 threads:"; diff "$tmp/r1/random.csv" "$tmp/r2/random.csv"; fail=1
 fi
 
+# 8. A random case written as a scene (-o) loads as the same case: the clip-based reference of
+# the ordinary suite sees exactly as many NURBS pixels as the subdivision reference has hits.
+"$nsc" bench --stability --random 1 --methods clip --width 48 --height 48 -o "$tmp/w" >/dev/null 2>&1
+"$nsc" bench --stability "$tmp/w/random_rational_1.nsc" --methods clip --width 48 --height 48 \
+    -o "$tmp/w2" >/dev/null 2>&1
+generated=$(awk -F, '$2 == "clip" { print $8 }' "$tmp/w/random.csv" 2>/dev/null)
+loaded=$(awk -F, '$2 == "clip" { print $6 }' "$tmp/w2/stability.csv" 2>/dev/null)
+if [ -z "$generated" ] || [ "$generated" != "$loaded" ]; then
+  echo "written random case differs: $generated reference hits, $loaded NURBS pixels loaded"; fail=1
+fi
+
 [ $fail -eq 0 ] && echo "stability check: detects regressions"
 exit $fail
