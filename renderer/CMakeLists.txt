@@ -263,7 +263,8 @@ target_compile_definitions(nsc_osd_loader PRIVATE NSC_BUILD_ID="${NSC_OSD_STAMP}
 # reference, and the comparison `nsc bench` and the stability suite report. Built on the public
 # render interface plus the NURBS kernel; only the tools and tests that measure link it.
 add_library(nsc_accuracy STATIC accuracy/accuracy.cpp accuracy/random_patches.cpp
-            accuracy/subdivision_reference.cpp accuracy/reference_compare.cpp)
+            accuracy/subdivision_reference.cpp accuracy/reference_compare.cpp
+            accuracy/shadow_compare.cpp)
 target_include_directories(nsc_accuracy PUBLIC ${NSC_ROOT})
 target_link_libraries(nsc_accuracy PUBLIC nsc_render PRIVATE nsc_warnings)
 # Farming a render out (renderer/farm/): tiles, their sidecars, merging.

@@ -211,7 +211,8 @@ struct LocalRoot {
 
 /// All roots of one piece with t > tMin; false when the budget ran out.
 bool PieceRoots(const Piece& piece, const V3& n1, LD c1, const V3& n2, LD c2, const V3& d,
-                LD dOrigin, LD dd, LD tMin, LD accept, long* boxes, std::vector<LocalRoot>* roots) {
+                LD dOrigin, LD dd, LD tMin, LD tLimit, LD accept, long* boxes,
+                std::vector<LocalRoot>* roots) {
     const int count = piece.Count();
     std::vector<LD> original(size_t(count) * kComponents);
     LD scale = 0;
@@ -248,11 +249,14 @@ bool PieceRoots(const Piece& piece, const V3& n1, LD c1, const V3& n2, LD c2, co
             reject = mn > margin || mx < -margin;
         }
         if (reject) continue;
-        double tMax = -INFINITY;
-        for (int k = 0; k < count; ++k)
-            tMax = std::max(
-                tMax, box.net[size_t(k) * kComponents + 2] / box.net[size_t(k) * kComponents + 3]);
+        double tMax = -INFINITY, tLow = INFINITY;
+        for (int k = 0; k < count; ++k) {
+            const double tk =
+                box.net[size_t(k) * kComponents + 2] / box.net[size_t(k) * kComponents + 3];
+            tMax = std::max(tMax, tk), tLow = std::min(tLow, tk);
+        }
         if (!(tMax > double(tMin) - double(margin))) continue;
+        if (!(tLow < double(tLimit) + double(margin))) continue;
         const double ws = box.s1 - box.s0, wt = box.t1 - box.t0;
         const double width = std::max(ws, wt);
         if (width <= kNewtonWidth) {
@@ -372,7 +376,7 @@ int SubdivisionReference::PieceCount() const {
 }
 
 ReferenceRay SubdivisionReference::Trace(const glm::dvec3& origin, const glm::dvec3& direction,
-                                         double tMin) const {
+                                         double tMin, double tMax) const {
     ReferenceRay out;
     std::vector<LocalRoot> local;
     for (const PlacedPatch& placed : data_->patches) {
@@ -388,8 +392,8 @@ ReferenceRay SubdivisionReference::Trace(const glm::dvec3& origin, const glm::dv
         const LD accept = 1e-12L * placed.hullDiagonal;
         for (const Piece& piece : placed.pieces) {
             local.clear();
-            if (!PieceRoots(piece, n1, Dot(n1, o), n2, Dot(n2, o), d, Dot(d, o), dd, tMin, accept,
-                            &out.boxes, &local)) {
+            if (!PieceRoots(piece, n1, Dot(n1, o), n2, Dot(n2, o), d, Dot(d, o), dd, tMin, tMax,
+                            accept, &out.boxes, &local)) {
                 out.unresolved = true;
                 return out;
             }
@@ -416,7 +420,7 @@ ReferenceRay SubdivisionReference::Trace(const glm::dvec3& origin, const glm::dv
                     }
                 p = {p.x / w, p.y / w, p.z / w};
                 const LD t = (Dot(d, p) - Dot(d, o)) / dd;
-                if (!(t > LD(tMin))) continue;
+                if (!(t > LD(tMin)) || !(t < LD(tMax))) continue;
                 root.t = double(t);
                 root.point = ToDouble(Apply(placed.worldFromObject, ToDouble(p), 1));
                 root.bySubdivisionOnly = r.subdivisionOnly;

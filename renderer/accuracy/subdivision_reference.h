@@ -25,6 +25,7 @@
 // a budget of boxes is reported `unresolved` and excluded from comparisons.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -63,8 +64,9 @@ class SubdivisionReference {
     SubdivisionReference(const SubdivisionReference&) = delete;
     SubdivisionReference& operator=(const SubdivisionReference&) = delete;
 
-    /// Every root of the ray origin + t·direction with t > tMin.
-    ReferenceRay Trace(const glm::dvec3& origin, const glm::dvec3& direction, double tMin) const;
+    /// Every root of the ray origin + t·direction with tMin < t < tMax.
+    ReferenceRay Trace(const glm::dvec3& origin, const glm::dvec3& direction, double tMin,
+                       double tMax = INFINITY) const;
 
     /// World point of an object's surface at (u, v) by DeBoorPoint; nullopt when the object has
     /// no surface. For objects of several surfaces, the one whose point is nearest `near`.

@@ -6,6 +6,7 @@
 
 #include "renderer/accuracy/random_patches.h"
 #include "renderer/accuracy/reference_compare.h"
+#include "renderer/accuracy/shadow_compare.h"
 #include "renderer/accuracy/subdivision_reference.h"
 #include "renderer/methods/nurbs_method.h"
 #include "renderer/nurbs/surface.h"
@@ -174,4 +175,52 @@ TEST_CASE("CompareToReference tells farther roots from hits off the surface",
     CHECK(c.falseHits == 1);
     CHECK(c.fartherMax > 0);
     CHECK(c.uvErrorMax < 1e-12);
+}
+
+TEST_CASE("shadow rays: the reference's answers, and clip agreeing with them",
+          "[accuracy][reference]") {
+    // A bilinear plate at z = 2 and a small one at z = 1.5 off to the side, between the plate's
+    // right half and a light at (4, 0, 0.5): part of the plate is in shadow.
+    auto plate = [](double x0, double x1, double y0, double y1, double z) {
+        scene::NurbsPatch p;
+        p.orderU = p.orderV = 2, p.countU = p.countV = 2;
+        p.knotsU = p.knotsV = {0, 0, 1, 1};
+        p.points = {{x0, y0, z, 1}, {x1, y0, z, 1}, {x0, y1, z, 1}, {x1, y1, z, 1}};
+        return p;
+    };
+    scene::Description d;
+    for (const scene::NurbsPatch& p : {plate(-1, 1, -1, 1, 2), plate(1.5, 2.5, -0.5, 0.5, 1.5)}) {
+        scene::Object o;
+        o.shape = p;
+        d.objects.push_back(o);
+    }
+    d.camera.location = {0, 0, -3};
+    d.camera.direction = {0, 0, 2};
+    d.camera.right = {1, 0, 0};
+    scene::Light light;
+    light.position = {4, 0, 0.5};
+    d.lights.push_back(light);
+    const SubdivisionReference ref(d);
+    const std::vector<ReferenceRay> rays = TraceCameraRays(ref, d.camera, 16, 16, 1);
+    const std::vector<signed char> shadows = ReferenceShadows(d, ref, rays, 2);
+    REQUIRE(shadows.size() == rays.size());
+    long lit = 0, dark = 0;
+    for (size_t i = 0; i < rays.size(); ++i) {
+        if (shadows[i] < 0) continue;
+        // Independently: the segment from the hit to the light crosses z = 1.5 inside plate 2.
+        const glm::dvec3 p = rays[i].roots.front().point;
+        const double f = (p.z - 1.5) / (p.z - 0.5);
+        const glm::dvec3 q = p + f * (light.position - p);
+        const bool expected = rays[i].roots.front().objectIndex == 0 && q.x > 1.5 && q.x < 2.5 &&
+                              q.y > -0.5 && q.y < 0.5;
+        CHECK(bool(shadows[i]) == expected);
+        (shadows[i] ? dark : lit) += 1;
+    }
+    CHECK(dark > 5);
+    CHECK(lit > 5);
+    const ShadowComparison c = CompareShadowRays(d, ref, rays, shadows, scene::NurbsMethod::Clip);
+    CHECK(c.rays == dark + lit);
+    CHECK(c.occluded == dark);
+    CHECK(c.leaks == 0);
+    CHECK(c.falseShadows == 0);
 }

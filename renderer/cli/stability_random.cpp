@@ -36,6 +36,8 @@ bool RunRandomCases(int count, const std::vector<RandomMethod>& methods, int wid
         const accuracy::SubdivisionReference reference(scene);
         const std::vector<accuracy::ReferenceRay> rays =
             accuracy::TraceCameraRays(reference, scene.camera, width, height, threads);
+        const std::vector<signed char> shadows =
+            accuracy::ReferenceShadows(scene, reference, rays, threads);
         for (const RandomMethod& m : methods) {
             render::Options o;
             o.width = width, o.height = height, o.threads = threads;
@@ -44,13 +46,15 @@ bool RunRandomCases(int count, const std::vector<RandomMethod>& methods, int wid
             const accuracy::Capture test = accuracy::RenderWithHits(scene, o);
             RandomRow row;
             row.caseName = name, row.method = m.name;
+            row.shadows = accuracy::CompareShadowRays(scene, reference, rays, shadows, m.secondary);
             std::vector<accuracy::RayClass> classes;
             row.comparison = accuracy::CompareToReference(reference, rays, test.hits, {}, &classes);
             if (auto it = test.stats.counters.find("seedmap.nomap");
                 it != test.stats.counters.end())
                 row.noMapRays = long(it->second);
-            std::fprintf(stderr, "  %-22s %-8s %.3f %%\n", name.c_str(), m.name.c_str(),
-                         100.0 * row.comparison.FailureRate());
+            std::fprintf(stderr, "  %-22s %-8s %.3f %%, shadow rays: %ld leaks, %ld false of %ld\n",
+                         name.c_str(), m.name.c_str(), 100.0 * row.comparison.FailureRate(),
+                         row.shadows.leaks, row.shadows.falseShadows, row.shadows.rays);
             int listed = 0;
             for (size_t i = 0; i < classes.size() && listed < listLimit; ++i) {
                 const accuracy::RayClass k = classes[i];
@@ -74,17 +78,19 @@ bool RunRandomCases(int count, const std::vector<RandomMethod>& methods, int wid
 void PrintRandomTable(const std::vector<RandomRow>& rows, std::FILE* out) {
     std::fprintf(out,
                  "random rational cases against the subdivision reference (errors / diagonal)\n"
-                 "%-22s %-8s %6s %6s %6s %6s %6s %6s %6s %10s %9s %9s %9s %9s %9s\n",
+                 "%-22s %-8s %6s %6s %6s %6s %6s %6s %6s %10s %9s %9s %9s %9s %9s %6s %6s %6s\n",
                  "case", "method", "rays", "3roots", "ref", "holes", "farthr", "off", "false",
-                 "rate", "t_max", "pt_p99", "uv_p99", "uv_max", "far_max");
+                 "rate", "t_max", "pt_p99", "uv_p99", "uv_max", "far_max", "shadow", "leaks",
+                 "fshad");
     for (const RandomRow& r : rows) {
         const accuracy::ReferenceComparison& c = r.comparison;
         std::fprintf(out,
                      "%-22s %-8s %6ld %6ld %6ld %6ld %6ld %6ld %6ld %10.6f %9.2e %9.2e %9.2e "
-                     "%9.2e %9.2e\n",
+                     "%9.2e %9.2e %6ld %6ld %6ld\n",
                      r.caseName.c_str(), r.method.c_str(), c.rays - c.unresolved, c.multiRoot,
                      c.referenceHits, c.holes, c.farther, c.off, c.falseHits, c.FailureRate(),
-                     c.tErrorMax, c.pointErrorP99, c.uvErrorP99, c.uvErrorMax, c.fartherMax);
+                     c.tErrorMax, c.pointErrorP99, c.uvErrorP99, c.uvErrorMax, c.fartherMax,
+                     r.shadows.rays, r.shadows.leaks, r.shadows.falseShadows);
     }
 }
 
@@ -96,10 +102,14 @@ std::string RandomMarkdown(const std::vector<RandomRow>& rows, int width, int he
          "than the nearest; *off*: a hit that is no root; errors are over agreeing rays, / the "
          "diagonal: |t − t_ref| (t max), hit-point distance (point p99), distance of the "
          "surface points at the method's and the reference's (u, v) (uv p99, uv max); far max: "
-         "the largest t − t_ref of a farther root.\n\n"
+         "the largest t − t_ref of a farther root. Shadow rays: from each reference hit to the "
+         "light, judged by the row's secondary method (seedmap's is clip); a leak is lit where "
+         "the reference is occluded, a false shadow the reverse.\n\n"
          "| case | method | rays with ≥ 3 roots | reference hits | holes | farther | off | "
-         "false | rate | t max | point p99 | uv p99 | uv max | far max |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "false | rate | t max | point p99 | uv p99 | uv max | far max | shadow rays | leaks | "
+         "false "
+         "shadows |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const RandomRow& r : rows) {
         const accuracy::ReferenceComparison& c = r.comparison;
         f << "| " << r.caseName << " | " << r.method << " | " << c.multiRoot << " | "
@@ -107,7 +117,8 @@ std::string RandomMarkdown(const std::vector<RandomRow>& rows, int width, int he
           << c.falseHits << " | " << Format("%.3f %%", 100.0 * c.FailureRate()) << " | "
           << Format("%.1e", c.tErrorMax) << " | " << Format("%.1e", c.pointErrorP99) << " | "
           << Format("%.1e", c.uvErrorP99) << " | " << Format("%.1e", c.uvErrorMax) << " | "
-          << Format("%.1e", c.fartherMax) << " |\n";
+          << Format("%.1e", c.fartherMax) << " | " << r.shadows.rays << " | " << r.shadows.leaks
+          << " | " << r.shadows.falseShadows << " |\n";
     }
     return f.str();
 }
@@ -117,7 +128,8 @@ bool WriteRandomCsv(const std::string& path, const std::vector<RandomRow>& rows,
     image::TextOutput f(path);
     f << "case,method,width,height,rays,unresolved,multi_root,reference_hits,test_hits,agree,"
          "holes,farther,off,false_hits,rate,t_error_max,point_error_p99,point_error_max,"
-         "uv_error_p99,uv_error_max,farther_max,off_max\n";
+         "uv_error_p99,uv_error_max,farther_max,off_max,shadow_rays,shadow_occluded,shadow_leaks,"
+         "shadow_false,shadow_rate\n";
     for (const RandomRow& r : rows) {
         const accuracy::ReferenceComparison& c = r.comparison;
         f << r.caseName << ',' << r.method << ',' << width << ',' << height << ',' << c.rays << ','
@@ -127,7 +139,8 @@ bool WriteRandomCsv(const std::string& path, const std::vector<RandomRow>& rows,
         for (double v : {c.FailureRate(), c.tErrorMax, c.pointErrorP99, c.pointErrorMax,
                          c.uvErrorP99, c.uvErrorMax, c.fartherMax, c.offMax})
             f << ',' << Format("%.9g", v);
-        f << '\n';
+        f << ',' << r.shadows.rays << ',' << r.shadows.occluded << ',' << r.shadows.leaks << ','
+          << r.shadows.falseShadows << ',' << Format("%.9g", r.shadows.FailureRate()) << '\n';
     }
     return f.Commit().ok;
 }
@@ -150,6 +163,13 @@ int CheckRandomRows(const std::vector<RandomRow>& rows,
                 std::printf(
                     "FAIL %s seedmap: no seed map was built; %ld camera rays went to clip\n", name,
                     r.noMapRays);
+                ++failures;
+            }
+            if (r.shadows.leaks + r.shadows.falseShadows > 0) {
+                std::printf(
+                    "FAIL %s %s: %ld shadow leaks, %ld false shadows of %ld shadow rays "
+                    "(must be 0)\n",
+                    name, method, r.shadows.leaks, r.shadows.falseShadows, r.shadows.rays);
                 ++failures;
             }
             if (c.holes + c.farther + c.off + c.falseHits > 0 ||
@@ -178,6 +198,17 @@ int CheckRandomRows(const std::vector<RandomRow>& rows,
         } else if (c.FailureRate() > *limit + 1e-9) {
             std::printf("FAIL %s %s: rate %.6f above the %.6f allowed\n", name, method,
                         c.FailureRate(), *limit);
+            ++failures;
+        }
+        const std::string shadowCase = r.caseName + ":shadow";
+        const std::optional<double> shadowLimit = allowed(shadowCase, r.method);
+        if (!shadowLimit) {
+            std::printf("FAIL %s %s: no recorded rate (add the row to the recorded file)\n",
+                        shadowCase.c_str(), method);
+            ++failures;
+        } else if (r.shadows.FailureRate() > *shadowLimit + 1e-9) {
+            std::printf("FAIL %s %s: rate %.6f above the %.6f allowed\n", shadowCase.c_str(),
+                        method, r.shadows.FailureRate(), *shadowLimit);
             ++failures;
         }
     }

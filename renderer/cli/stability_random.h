@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "renderer/accuracy/reference_compare.h"
+#include "renderer/accuracy/shadow_compare.h"
 #include "renderer/scene/description.h"
 
 namespace nsc::cli {
@@ -22,6 +23,7 @@ struct RandomMethod {
 struct RandomRow {
     std::string caseName, method;
     accuracy::ReferenceComparison comparison;
+    accuracy::ShadowComparison shadows;  ///< the row's secondary method's shadow rays
     long noMapRays = 0;  ///< camera rays seedmap sent to clip for want of a seed map
 };
 
@@ -49,7 +51,9 @@ bool WriteRandomCsv(const std::string& path, const std::vector<RandomRow>& rows,
 /// What each method must guarantee on these cases (printed as FAIL lines; the count returned):
 /// seedmap and clip equal the reference on every ray within kExactPointTolerance; every hit of
 /// martin is a root of its ray (Newton converged, perhaps to a farther sheet) and none is a false
-/// hit; martin and mesh fail no more often than `allowed` (the recorded rate) gives.
+/// hit; martin and mesh fail no more often than `allowed` (the recorded rate) gives. Shadow rays:
+/// seedmap's and clip's (both clip) agree with the reference on every ray; martin's and mesh's
+/// (leaks + false shadows) / shadow rays are held to the recorded row "<case>:shadow".
 int CheckRandomRows(const std::vector<RandomRow>& rows,
                     const std::function<std::optional<double>(const std::string& caseName,
                                                               const std::string& method)>& allowed);
