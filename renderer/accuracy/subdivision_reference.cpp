@@ -355,15 +355,14 @@ void Collect(const scene::Object& object, int objectIndex, std::vector<PlacedPat
 
 }  // namespace
 
-SubdivisionReference::SubdivisionReference(const scene::Description& scene) : data_(new Data) {
+SubdivisionReference::SubdivisionReference(const scene::Description& scene)
+    : data_(std::make_unique<Data>()) {
     for (size_t i = 0; i < scene.objects.size(); ++i)
         Collect(scene.objects[i], int(i), data_->patches);
     diagonal_ = NurbsDiagonal(scene);
 }
 
-SubdivisionReference::~SubdivisionReference() {
-    delete data_;
-}
+SubdivisionReference::~SubdivisionReference() = default;
 
 int SubdivisionReference::SurfaceCount() const {
     return int(data_->patches.size());

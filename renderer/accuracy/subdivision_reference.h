@@ -26,6 +26,7 @@
 #pragma once
 
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -80,7 +81,7 @@ class SubdivisionReference {
     struct Data;
 
   private:
-    Data* data_;
+    std::unique_ptr<Data> data_;
     double diagonal_ = 0;
 };
 
