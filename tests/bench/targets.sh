@@ -12,10 +12,14 @@
 #       (POV-Ray's own teapot.inc, bicubic_patch type 1, u_steps 5), with peak memory: <= 0.5;
 #   (c) camera-ray throughput on NURBS hits, per core (seedmap, one thread): >= 3 M hits/s;
 #   (d) thread scaling on examples/teapot.nsc, whole process and build + trace phase: 2 threads
-#       >= 1.8x one thread.
+#       >= 1.8x one thread;
+#   (e) issue 22's whole-process rows: teapot_minimal at 512x512 and 1920x1080 (E_SIZES), one
+#       thread, each camera method (seedmap, martin, clip, auto = the default) and POV-Ray, CPU
+#       and peak RSS; ratios seedmap/martin, seedmap/clip, auto/POV-Ray in each run.
 # Every figure is the median and the minimum (best) of RUNS runs (default 5), the configurations
 # interleaved run by run so that a change in machine load hits all of them alike.
-# Environment: RUNS=N, SIZE=N (default 512), KEEP=1 keeps the work folder.
+# Environment: RUNS=N, SIZE=N (default 512), E_SIZES="512x512 1920x1080", KEEP=1 keeps the work
+# folder.
 # Needs: BUILD_DIR/nsc and BUILD_DIR/tests/bench/nsc_methods_bench (Release build), povray 3.7,
 # POV-Ray's teapot example (Debian povray-examples: cmake/install-deps.sh --test), /usr/bin/time,
 # python3 (standard library only).
@@ -30,6 +34,7 @@ ROOT=$(cd "$HERE/../.." && pwd)
 OUT=${2:-$ROOT/docs/performance.md}
 RUNS=${RUNS:-5}
 SIZE=${SIZE:-512}
+E_SIZES=${E_SIZES:-512x512 1920x1080}
 [[ $RUNS =~ ^[1-9][0-9]*$ ]] || die "RUNS must be a positive integer (got '$RUNS')"
 [[ $SIZE =~ ^[1-9][0-9]*$ ]] || die "SIZE must be a positive integer (got '$SIZE')"
 
@@ -151,6 +156,20 @@ for run in $(seq 1 "$RUNS"); do
         record_cmd d "${cmd[*]}"
         timed "d threads=$t" "$run" "$WORK/log.d" "${cmd[@]}"
         append_stats "$WORK/teapot.t$t.json"
+    done
+    # (e): each camera method as a whole process, one thread, against each other and POV-Ray.
+    for wh in $E_SIZES; do
+        ew=${wh%x*} eh=${wh#*x}
+        for meth in seedmap martin clip auto; do  # not m, u, s or e: timed() reads those
+            cmd=("$NSC" render "$WORK/teapot_minimal.pov" -o "$WORK/e.$meth.$wh.png" --width "$ew" --height "$eh"
+                 --threads 1 --quiet --nurbs-method "$meth" --stats "$WORK/e.$meth.json" -I "$POV_TEAPOT_DIR" -I "$POV_INCLUDE")
+            record_cmd e "${cmd[*]}"
+            timed "e size=$wh tool=$meth" "$run" "$WORK/log.e" "${cmd[@]}"
+            append_stats "$WORK/e.$meth.json"
+        done
+        cmd=(povray -D "+W$ew" "+H$eh" -A +WT1 "+Oe.pov.$wh.png" "+L$POV_TEAPOT_DIR" "+L$POV_INCLUDE" teapot_minimal.pov)
+        record_cmd e "(cd WORK && ${cmd[*]})"
+        (cd "$WORK" && timed "e size=$wh tool=povray" "$run" "$WORK/log.pov" "${cmd[@]}")
     done
 done
 # The kernels' micro-benchmarks (issue 7), once, when the build has them (Google Benchmark).
@@ -313,6 +332,44 @@ print(f"| whole process | {med(w1)/med(w2):.2f} | {min(w1)/min(w2):.2f} | {mark(
 print(f"| build + trace | {med(r1)/med(r2):.2f} | {min(r1)/min(r2):.2f} | {mark(med(r1)/med(r2) >= 1.8)} |")
 print()
 
+# (e) issue 22's whole-process rows
+esizes = []
+for f, _, d in rows:
+    if f == "e" and d["size"] not in esizes: esizes.append(d["size"])
+if esizes:
+    print("### (e) the camera methods as whole processes (issue 22)\n")
+    print("`teapot_minimal` (above), `--threads 1`, one process per method and run: CPU is user+sys "
+          "of the whole process, peak memory its maximum resident set (`/usr/bin/time`); `auto` is "
+          "nsc's default (docs/methods.md, \"Choosing the camera method\"). Ratios are taken within "
+          "each run, then the median and the best (lowest) over the runs. Targets: seedmap ≤ 1.0 × "
+          "martin and clip at 512², ≤ 0.6 × martin at 1080p; the default ≤ 0.5 × POV-Ray.\n")
+    print("| size | seedmap CPU s | martin CPU s | clip CPU s | auto CPU s | POV-Ray CPU s | peak MB seedmap / martin / clip / auto / POV-Ray |")
+    print("|---|---|---|---|---|---|---|")
+    for sz in esizes:
+        cells = [mm(vals("e", "cpu", size=sz, tool=t)) for t in ("seedmap", "martin", "clip", "auto", "povray")]
+        mem = " / ".join(f"{med([x / 1024 for x in vals('e', 'rss_kb', size=sz, tool=t)]):.0f}"
+                         for t in ("seedmap", "martin", "clip", "auto", "povray"))
+        print(f"| {sz} | " + " | ".join(cells) + f" | {mem} |")
+    print("\n| size | seedmap / martin | seedmap / clip | auto / POV-Ray | seedmap / martin, peak RSS |")
+    print("|---|---|---|---|---|")
+    def run_ratios(sz, a, b, key="cpu"):
+        out = []
+        for r in range(1, RUNS + 1):
+            x = [float(d[key]) for rr, d in sel("e", size=sz, tool=a) if rr == r]
+            y = [float(d[key]) for rr, d in sel("e", size=sz, tool=b) if rr == r]
+            if x and y: out.append(x[0] / y[0])
+        return out
+    for sz in esizes:
+        print(f"| {sz} | {mm(run_ratios(sz, 'seedmap', 'martin'))} | {mm(run_ratios(sz, 'seedmap', 'clip'))} | "
+              f"{mm(run_ratios(sz, 'auto', 'povray'))} | {mm(run_ratios(sz, 'seedmap', 'martin', 'rss_kb'))} |")
+    print("\nThe seed map's phases in these runs (`--stats`, wall seconds, median / min):\n")
+    print("| size | GL load | GL context | raster | tessellate | build | render |\n|---|---|---|---|---|---|---|")
+    for sz in esizes:
+        w = dict(size=sz, tool="seedmap")
+        print(f"| {sz} | " + " | ".join(mm(vals("e", k, **w)) for k in
+                                         ("gl_load", "gl_context", "raster", "tessellate", "build", "render")) + " |")
+    print()
+
 if os.path.exists(os.path.join(E["WORK"], "micro.txt")):
     print("### Kernel micro-benchmarks (`nsc_micro_bench`, one run)\n")
     print("```sh\n" + open(os.path.join(E["WORK"], "micro.cmd")).read().rstrip("\n") + "\n```\n")
@@ -324,9 +381,9 @@ else:
 print("### The commands\n")
 print(f"Each ran {RUNS} times, the configurations interleaved run by run; `$WORK` is the script's "
       "temporary folder (under /tmp, where POV-Ray's default I/O security lets it write).\n")
-names = {"a": "(a), (c)", "b": "(b)", "d": "(d)"}
+names = {"a": "(a), (c)", "b": "(b)", "d": "(d)", "e": "(e)"}
 work = E["WORK"]
-for fig in ("a", "b", "d"):
+for fig in ("a", "b", "d", "e"):
     print(f"{names[fig]}:\n\n```sh")
     for line in open(E["CMDS"]):
         f, cmd = line.rstrip("\n").split("\t", 1)
