@@ -68,8 +68,10 @@ struct SeedMapOptions {
     bool fallbackWithoutOwnSeed = false;
     /// A converged root deeper than its seed by more than this many pixel footprints may be a
     /// farther fold or the far side of a thin object (the nearer sheet can lie within any fixed
-    /// depth fraction): clip on that instance, limited to nearer roots, confirms it.
-    double verifyDepthPixels = 0.5;
+    /// depth fraction): clip on that instance, limited to nearer roots, confirms it. Any depth
+    /// at all: at half a footprint a low-resolution map's seed on a lip lay between a fold's
+    /// two roots, and Newton took the farther (docs/stability.md).
+    double verifyDepthPixels = 0.0;
     /// Instances whose projected box is smaller than this in both directions can fall between
     /// the rasteriser's samples, and closed ones (tubes, spheres) thinner than this have their
     /// near and far sides within a seed's error: pixels inside the box also ask clip about them.
