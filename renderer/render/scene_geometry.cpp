@@ -10,6 +10,7 @@
 
 #include "renderer/cameras/camera.h"
 #include "renderer/methods/seedmap/camera_projection.h"
+#include "renderer/methods/seedmap/seed_rasterizer.h"
 #include "renderer/nurbs/surface.h"
 #include "renderer/parallel/parallel.h"
 #include "renderer/render/resident_memory.h"
@@ -118,7 +119,10 @@ void SceneGeometry::CheckMemoryBudget(
 }
 
 SceneGeometry::SceneGeometry() = default;
-SceneGeometry::~SceneGeometry() = default;
+SceneGeometry::~SceneGeometry() {
+    // A build that threw before its map leaves the start-up running: not past this object.
+    if (glStartup_) SeedRasterizer::WaitForStartup();
+}
 
 const shapes::Material* SceneGeometry::AddMaterial(const scene::Object& object, bool noShadow) {
     auto m = std::make_unique<shapes::Material>();
@@ -272,6 +276,10 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
         counters["auto.chose_seedmap"] = cameraKind == scene::NurbsMethod::SeedMap ? 1 : 0;
     }
     if (memoryBudget_ > 0) CheckMemoryBudget(all, cameraKind, secondaryKind);
+    // A seed map will be drawn: its OpenGL start-up runs beside the rest of the build.
+    glStartup_ = cameraKind == scene::NurbsMethod::SeedMap && cameraInstanceCount_ > 0 &&
+                 width > 0 && height > 0;
+    if (glStartup_) SeedRasterizer::BeginStartup();
     if (!instances_.empty()) {
         secondaryMethod_ = MakeMethod(secondaryKind, false, parameters);
         if (cameraInstanceCount_ > 0) cameraOwner_ = MakeMethod(cameraKind, true, parameters);
@@ -373,6 +381,8 @@ void SceneGeometry::BuildCameraMap() {
     timings_["build.camera_method"] +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cm->ReportTimings(timings_);  // seedmap: gl_load, gl_context, raster, ...
+    // The map took the start-up's pooled context: the context's cost is the start-up's.
+    if (glStartup_) timings_["seedmap.gl_context"] = SeedRasterizer::StartupCreateSeconds();
     if (std::string w = cm->Warning(); !w.empty()) warnings_.push_back(w);
 }
 

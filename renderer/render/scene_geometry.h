@@ -210,6 +210,7 @@ class SceneGeometry {
     std::vector<std::uint8_t> cameraCover_;
     std::map<const scene::Object*, size_t> instanceOf_;
     double cameraSamplesPerPixel_ = 1;
+    bool glStartup_ = false;  ///< Build began the seed map's OpenGL start-up
     CameraMethodChoice autoChoice_{scene::NurbsMethod::Default};
     std::map<std::string, double> timings_;
     std::vector<std::string> warnings_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <future>
 #include <mutex>
 #include <vector>
 
@@ -127,7 +128,60 @@ struct SeedRasterizer::Pool {
     }
 };
 
+namespace {
+// The start-up BeginStartup runs: its future (waited for by Create) and what it measured.
+struct Startup {
+    std::mutex mutex;
+    std::future<void> running;
+    double createSeconds = 0;
+    static Startup& Get() {
+        static Startup* s = new Startup;  // never destroyed, as the pool
+        return *s;
+    }
+};
+}  // namespace
+
+void SeedRasterizer::BeginStartup() {
+    Startup& s = Startup::Get();
+    std::lock_guard<std::mutex> lock(s.mutex);
+    if (s.running.valid()) return;
+    {
+        Pool& pool = Pool::Get();
+        std::lock_guard<std::mutex> poolLock(pool.mutex);
+        if (!pool.free.empty()) return;
+    }
+    s.running = std::async(std::launch::async, [&s] {
+        // Destroyed at once: the context goes to the pool, where Create takes it. A failure is
+        // reported by that Create (gl::Load keeps its error; a failed context is retried).
+        std::string ignored;
+        auto r = CreateNow(&ignored);
+        std::lock_guard<std::mutex> done(s.mutex);
+        s.createSeconds = r ? r->CreateSeconds() : 0;
+    });
+}
+
+double SeedRasterizer::StartupCreateSeconds() {
+    Startup& s = Startup::Get();
+    std::lock_guard<std::mutex> lock(s.mutex);
+    return s.createSeconds;
+}
+
+void SeedRasterizer::WaitForStartup() {
+    std::future<void> running;
+    {
+        Startup& s = Startup::Get();
+        std::lock_guard<std::mutex> lock(s.mutex);
+        running = std::move(s.running);
+    }
+    if (running.valid()) running.wait();
+}
+
 std::unique_ptr<SeedRasterizer> SeedRasterizer::Create(std::string* error) {
+    WaitForStartup();  // its context is then pooled, for CreateNow to take
+    return CreateNow(error);
+}
+
+std::unique_ptr<SeedRasterizer> SeedRasterizer::CreateNow(std::string* error) {
     std::string local;
     if (!error) error = &local;
     const gl::Api* api = gl::Load(error);  // timed separately (gl::LoadSeconds)

@@ -63,8 +63,18 @@ struct SeedMap {
 
 class SeedRasterizer {
   public:
-    /// Creates the context and shaders; null (and *error) when OSMesa is unavailable.
+    /// Creates the context and shaders; null (and *error) when OSMesa is unavailable. Waits
+    /// for a start-up begun by BeginStartup and takes its context.
     static std::unique_ptr<SeedRasterizer> Create(std::string* error);
+    /// Begins the OpenGL start-up (library load, context, program) on its own thread, for the
+    /// next Create to take from the pool: a renderer that knows it will draw a seed map calls
+    /// this first, and the rest of its build (secondary method, primitives, BVH, tessellation)
+    /// overlaps the start-up. A no-op while one is under way or a context is pooled.
+    static void BeginStartup();
+    /// Wall seconds of the last completed start-up's Create (context and program).
+    static double StartupCreateSeconds();
+    /// Waits for a start-up under way (its context stays pooled): before the process may exit.
+    static void WaitForStartup();
     ~SeedRasterizer();
     SeedRasterizer(const SeedRasterizer&) = delete;
     SeedRasterizer& operator=(const SeedRasterizer&) = delete;
@@ -94,6 +104,8 @@ class SeedRasterizer {
 
   private:
     SeedRasterizer() = default;
+    /// Create without waiting for a start-up (the start-up's own thread calls this).
+    static std::unique_ptr<SeedRasterizer> CreateNow(std::string* error);
     struct Impl;
     struct Pool;  // contexts of destroyed rasterisers, for the next Create
     std::unique_ptr<Impl> impl_;
