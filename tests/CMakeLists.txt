@@ -64,6 +64,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/methods/seedmap/seed_map_checks_test.cpp
     ${NSC_ROOT}/renderer/methods/seedmap/seed_rasterizer_test.cpp
     ${NSC_ROOT}/renderer/methods/seedmap/seedmap_method_test.cpp
+    ${NSC_ROOT}/renderer/methods/seedmap/seedmap_scaling_test.cpp
     ${NSC_ROOT}/renderer/methods/seedmap/seedmap_trim_test.cpp
     ${NSC_ROOT}/renderer/methods/start_root_test.cpp
     ${NSC_ROOT}/renderer/methods/trim_methods_test.cpp

@@ -25,6 +25,8 @@ struct BenchRow {
     bool isDefault = false;                ///< every parameter at the method's default
     int width = 0, height = 0, threads = 0, runs = 0;
     long nurbsInstances = 0;
+    /// Pixels whose camera hit is a NURBS surface (the first run).
+    long nurbsPixels = 0;
     Spread total;        ///< wall seconds of Render(): build + render (without the hit pass)
     Spread build;        ///< primitives, BVH, both methods' preprocessing
     Spread cameraBuild;  ///< the camera method's preprocessing (seed map, BVH over pieces, mesh)

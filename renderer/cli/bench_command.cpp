@@ -324,6 +324,8 @@ BenchRow Measure(const std::string& sceneName, const scene::Description& scene, 
             row.nurbsInstances = long(st.counters.count("render.nurbs_instances")
                                           ? st.counters.at("render.nurbs_instances")
                                           : 0);
+            for (const render::PixelHit& h : capture.hits)
+                if (h.objectIndex >= 0 && h.method != render::MethodId::None) ++row.nurbsPixels;
             for (const auto& [k, v] : st.counters)
                 if (k.rfind("render.", 0) != 0) row.counters[k] = double(v);
             if (reference) {
@@ -391,6 +393,7 @@ std::vector<std::pair<std::string, std::string>> Fields(const BenchRow& r, const
         {"threads", std::to_string(r.threads)},
         {"runs", std::to_string(r.runs)},
         {"nurbs_instances", std::to_string(r.nurbsInstances)},
+        {"nurbs_px", std::to_string(r.nurbsPixels)},
         {"total_s_median", Num(r.total.median)},
         {"total_s_min", Num(r.total.min)},
         {"total_s_max", Num(r.total.max)},

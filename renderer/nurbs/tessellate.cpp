@@ -40,7 +40,45 @@ double MeasureDeviation(const Surface& surface, Resolution r);
 
 Tessellation Tessellate(const Surface& surface, Resolution resolution, std::size_t maxVertices) {
     Tessellation t;
-    if (!surface.Valid()) return t;
+    Tessellate(surface, resolution, TessellateOptions{}, &t, maxVertices);
+    return t;
+}
+
+namespace {
+
+// Per grid parameter of one direction, its span and the basis functions there, as
+// Surface::EvaluateHomogeneousDerivs's first-order path computes them (the parameter clamped to
+// the domain, BasisFunsDers1): a point summed from them in that path's order has the same bits.
+struct GridBasis {
+    int degree = 0;
+    std::vector<int> span;
+    std::vector<double> N;  ///< (degree + 1) per parameter
+
+    void Compute(const std::vector<double>& knots, int count, int p, glm::dvec2 domain,
+                 const std::vector<double>& at) {
+        degree = p;
+        span.resize(at.size());
+        N.resize(at.size() * std::size_t(p + 1));
+        double dN[kMaxOrder];
+        for (std::size_t k = 0; k < at.size(); ++k) {
+            const double u = at[k] > domain.x ? (at[k] < domain.y ? at[k] : domain.y) : domain.x;
+            span[k] = FindSpan(count - 1, p, knots.data(), u);
+            BasisFunsDers1(span[k], u, p, knots.data(), &N[k * std::size_t(p + 1)], dN);
+        }
+    }
+};
+
+}  // namespace
+
+void Tessellate(const Surface& surface, Resolution resolution, const TessellateOptions& options,
+                Tessellation* out, std::size_t maxVertices) {
+    Tessellation& t = *out;
+    t.verticesU = t.verticesV = 0;
+    t.uv.clear();
+    t.points.clear();
+    t.normals.clear();
+    t.indices.clear();
+    if (!surface.Valid()) return;
     const std::vector<double> bu = ClipBreaks(surface.BreaksU(), surface.URange());
     const std::vector<double> bv = ClipBreaks(surface.BreaksV(), surface.VRange());
     const double spansU = double(bu.size() - 1), spansV = double(bv.size() - 1);
@@ -57,25 +95,61 @@ Tessellation Tessellate(const Surface& surface, Resolution resolution, std::size
     t.verticesU = int(us.size());
     t.verticesV = int(vs.size());
     const std::size_t n = us.size() * vs.size();
+    // The cells kept (cell (i, j) lies in span (i / ru, j / rv)) and the vertices they use.
+    std::vector<std::uint8_t> keepCell, used;
+    if (options.keepSpan) {
+        keepCell.assign(std::size_t(t.verticesU - 1) * (t.verticesV - 1), 0);
+        used.assign(n, 0);
+        for (int j = 0; j + 1 < t.verticesV; ++j)
+            for (int i = 0; i + 1 < t.verticesU; ++i) {
+                if (!options.keepSpan(i / ru, j / rv)) continue;
+                keepCell[i + std::size_t(j) * (t.verticesU - 1)] = 1;
+                const std::size_t a = i + std::size_t(j) * t.verticesU;
+                used[a] = used[a + 1] = used[a + t.verticesU] = used[a + t.verticesU + 1] = 1;
+            }
+    }
     t.uv.resize(n);
-    t.points.resize(n);
-    t.normals.resize(n);
+    t.points.assign(n, glm::dvec3(0));
+    if (options.normals) t.normals.assign(n, glm::dvec3(0));
+    GridBasis gu, gv;
+    if (!options.normals) {
+        gu.Compute(surface.KnotsU(), surface.CountU(), surface.DegreeU(), surface.UDomain(), us);
+        gv.Compute(surface.KnotsV(), surface.CountV(), surface.DegreeV(), surface.VDomain(), vs);
+    }
+    const std::vector<glm::dvec4>& cw = surface.HomogeneousPoints();
+    const int p = surface.DegreeU(), q = surface.DegreeV();
     for (int j = 0; j < t.verticesV; ++j)
         for (int i = 0; i < t.verticesU; ++i) {
             const std::size_t k = i + std::size_t(j) * t.verticesU;
-            const SurfaceDerivs d = surface.EvaluateDerivs(us[i], vs[j], 1);
             t.uv[k] = {us[i], vs[j]};
-            t.points[k] = d.S;
-            t.normals[k] = surface.NormalFromDerivs(d, us[i], vs[j]);
+            if (!used.empty() && !used[k]) continue;
+            if (options.normals) {
+                const SurfaceDerivs d = surface.EvaluateDerivs(us[i], vs[j], 1);
+                t.points[k] = d.S;
+                t.normals[k] = surface.NormalFromDerivs(d, us[i], vs[j]);
+                continue;
+            }
+            const double* Nu = &gu.N[std::size_t(i) * (p + 1)];
+            const double* Nv = &gv.N[std::size_t(j) * (q + 1)];
+            const int su = gu.span[i], sv = gv.span[j];
+            glm::dvec4 s(0);
+            for (int l = 0; l <= q; ++l) {
+                const glm::dvec4* row =
+                    &cw[std::size_t(su - p) + std::size_t(sv - q + l) * surface.CountU()];
+                glm::dvec4 t0(0);
+                for (int c = 0; c <= p; ++c) t0 += Nu[c] * row[c];
+                s += Nv[l] * t0;
+            }
+            t.points[k] = glm::dvec3(s) * (1.0 / s.w);
         }
     t.indices.reserve(std::size_t(t.verticesU - 1) * (t.verticesV - 1) * 6);
     for (int j = 0; j + 1 < t.verticesV; ++j)
         for (int i = 0; i + 1 < t.verticesU; ++i) {
+            if (!keepCell.empty() && !keepCell[i + std::size_t(j) * (t.verticesU - 1)]) continue;
             const std::uint32_t a = std::uint32_t(i + j * t.verticesU), b = a + 1,
                                 c = a + std::uint32_t(t.verticesU), d = c + 1;
             t.indices.insert(t.indices.end(), {a, b, d, a, d, c});
         }
-    return t;
 }
 
 namespace {

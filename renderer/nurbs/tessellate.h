@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -26,6 +27,18 @@ struct Tessellation {
     std::vector<std::uint32_t> indices;  ///< three per triangle, two triangles per grid cell
 };
 
+/// \brief What one Tessellate call computes; the defaults are those of Tessellate() above.
+struct TessellateOptions {
+    /// false: `normals` stays empty (the seed map draws positions only). Points are the same
+    /// bits either way.
+    bool normals = true;
+    /// When set, only the cells of the knot spans (iu, iv) of the render range it accepts are
+    /// triangulated, and only the vertices of those cells evaluated: the others keep their
+    /// (u, v) and a zero point, and no index refers to them. The grid (its size, its vertex
+    /// numbering, the triangles kept) is the full one's, so what is drawn does not change.
+    std::function<bool(int iu, int iv)> keepSpan;
+};
+
 /// \brief Segments per knot span in u and v.
 struct Resolution {
     int perSpanU = 1, perSpanV = 1;
@@ -36,6 +49,11 @@ struct Resolution {
 /// Triangles wind so (b-a)x(c-a) points along Su x Sv.
 Tessellation Tessellate(const Surface& surface, Resolution resolution,
                         std::size_t maxVertices = 1u << 22);
+
+/// \brief The same grid into *out, reusing its storage (a caller tessellating many small
+/// surfaces allocates once), computing what `options` asks.
+void Tessellate(const Surface& surface, Resolution resolution, const TessellateOptions& options,
+                Tessellation* out, std::size_t maxVertices = 1u << 22);
 
 /// \brief Segments per span so the piecewise-bilinear grid is within `tolerance` (world units of
 /// object space) of the surface, by the bound |S - lerp| <= (du²·Muu + 2du·dv·Muv + dv²·Mvv)/8

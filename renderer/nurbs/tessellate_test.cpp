@@ -112,3 +112,60 @@ TEST_CASE("nurbs.tessellate: vertex budget and render range are honoured", "[nur
     const Resolution r = ChooseResolution(s, std::nan(""), 16);
     REQUIRE(r.perSpanU == 16);
 }
+
+TEST_CASE("nurbs.tessellate: positions only, into reused storage, are the same bits", "[nurbs]") {
+    // The seed map draws positions only; its points must be the ones the full path gives, bit
+    // for bit, or its images would change.
+    std::mt19937_64 rng(7);
+    const std::vector<Surface> surfaces = {MakeTorus(2.0, 0.5), MakeSphere(1.5),
+                                           testing::RandomSurface(rng, 4, 3, 9, 7, true, 0.2, 5.0),
+                                           testing::RandomSurface(rng, 6, 6, 8, 8, false, 1, 1)};
+    Tessellation reused;
+    for (const Surface& s : surfaces) {
+        const Tessellation full = Tessellate(s, {5, 3});
+        TessellateOptions positions;
+        positions.normals = false;
+        Tessellate(s, {5, 3}, positions, &reused);
+        REQUIRE(reused.verticesU == full.verticesU);
+        REQUIRE(reused.verticesV == full.verticesV);
+        CHECK(reused.normals.empty());
+        CHECK(reused.indices == full.indices);
+        REQUIRE(reused.points.size() == full.points.size());
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < full.points.size(); ++i)
+            if (reused.points[i] != full.points[i] || reused.uv[i] != full.uv[i]) ++differ;
+        CHECK(differ == 0);
+    }
+}
+
+TEST_CASE("nurbs.tessellate: spans left out are neither evaluated nor triangulated", "[nurbs]") {
+    std::mt19937_64 rng(11);
+    const Surface s = testing::RandomSurface(rng, 4, 4, 7, 6, true, 1, 1);  // 4 x 3 spans
+    const Tessellation full = Tessellate(s, {2, 2});
+    TessellateOptions some;
+    some.normals = false;
+    int asked = 0;
+    some.keepSpan = [&](int iu, int iv) {
+        ++asked;
+        return iu == 1 && iv == 2;  // one span of twelve
+    };
+    Tessellation t;
+    Tessellate(s, {2, 2}, some, &t);
+    CHECK(asked == (full.verticesU - 1) * (full.verticesV - 1));  // once per cell
+    REQUIRE(t.verticesU == full.verticesU);
+    REQUIRE(t.verticesV == full.verticesV);
+    // 2 x 2 cells of two triangles, each the full grid's triangle.
+    REQUIRE(t.indices.size() == 2 * 2 * 6);
+    for (std::uint32_t i : t.indices) {
+        const glm::dvec2 uv = t.uv[i];
+        CHECK(t.points[i] == full.points[i]);
+        CHECK(uv.x >= s.BreaksU()[1]);
+        CHECK(uv.x <= s.BreaksU()[2]);
+        CHECK(uv.y >= s.BreaksV()[2]);
+    }
+    // Every vertex no kept cell uses stays unevaluated.
+    std::vector<char> used(t.points.size(), 0);
+    for (std::uint32_t i : t.indices) used[i] = 1;
+    for (std::size_t i = 0; i < t.points.size(); ++i)
+        if (!used[i]) CHECK(t.points[i] == glm::dvec3(0));
+}

@@ -154,16 +154,25 @@ def scaling(pattern, key, label, name):
     data = {}
     for r in rows:
         x = int(r["nurbs_instances"]) if key == "patches" else int(r["width"]) * int(r["height"])
+        # Pixels whose camera hit is a NURBS surface: what the seed map's work should follow.
+        px = int(r.get("nurbs_px") or 0)
         data.setdefault(r["method"], []).append((x, float(r["total_s_median"]),
                                                  float(r["camera_cost_s"]), float(r["peak_rss_mb"]),
-                                                 float(r["camera_build_s_median"])))
+                                                 float(r["camera_build_s_median"]), px))
     if not data:
         return "(no data)", None
     xs = sorted({p[0] for v in data.values() for p in v})
     methods = [m for m in ["seedmap", "martin", "clip", "mesh"] if m in data]
     body = []
+    pixels = {}  # x -> covered pixels (the first method's: every exact method covers the same)
+    for m in methods:
+        for p in data[m]:
+            pixels.setdefault(p[0], p[5])
+    with_pixels = any(pixels.values())
     for x in xs:
         cells = [("%d" % x) if key == "patches" else "%d²" % round(math.sqrt(x))]
+        if with_pixels:
+            cells.append("%d" % pixels.get(x, 0))
         for m in methods:
             p = next((q for q in data[m] if q[0] == x), None)
             cells.append("%s / %s / %s" % (g(p[1]), g(p[2]), g(p[3], 4)) if p else "—")
@@ -171,24 +180,34 @@ def scaling(pattern, key, label, name):
     for m in methods:
         with open(os.path.join(charts, "%s_%s.dat" % (name, m)), "w") as f:
             for p in sorted(data[m]):
-                f.write("%d %g %g %g %g\n" % p)
+                f.write("%d %g %g %g %g %d\n" % p)
     png = os.path.join(images, name + ".png")
     gp = os.path.join(charts, name + ".gp")
     with open(gp, "w") as f:
         f.write("set terminal pngcairo size 900,800 font 'sans,10'\nset output '%s'\ncd '%s'\n" % (png, charts))
-        f.write("set multiplot layout 2,1 title \"%s\\n%s, %s cores, %s\"\n" % (
-            label, machine.get("cpu", "?"), machine.get("nproc", "?"), sweep.get("date", "?")))
+        f.write("set multiplot layout %d,1 title \"%s\\n%s, %s cores, %s\"\n" % (
+            3 if with_pixels else 2, label, machine.get("cpu", "?"), machine.get("nproc", "?"),
+            sweep.get("date", "?")))
         f.write("set logscale xy\nset grid\nset key left top\nset xlabel '%s'\n" % (
             "NURBS patches" if key == "patches" else "pixels"))
         f.write("set ylabel 'seconds'\nplot " + ", \\\n     ".join(
             "'%s_%s.dat' using 1:2 with linespoints lc %d pt %d title '%s total', "
             "'%s_%s.dat' using 1:3 with linespoints lc %d pt %d dt 2 title '%s camera cost'" % (
                 name, m, i + 1, i + 1, m, name, m, i + 1, i + 1, m) for i, m in enumerate(methods)) + "\n")
+        if with_pixels:
+            # The same costs against the pixels the NURBS surfaces cover: work that follows the
+            # pixels grows along this axis, not along the patch count's.
+            f.write("set xlabel 'pixels covered by NURBS surfaces'\nplot " + ", \\\n     ".join(
+                "'%s_%s.dat' using 6:2 with linespoints lc %d pt %d title '%s total', "
+                "'%s_%s.dat' using 6:3 with linespoints lc %d pt %d dt 2 title '%s camera cost'" % (
+                    name, m, i + 1, i + 1, m, name, m, i + 1, i + 1, m) for i, m in enumerate(methods)) + "\n")
+            f.write("set xlabel '%s'\n" % ("NURBS patches" if key == "patches" else "pixels"))
         f.write("set ylabel 'peak resident memory, MB'\nunset logscale y\nset logscale x\nplot " + ", \\\n     ".join(
             "'%s_%s.dat' using 1:4 with linespoints lc %d pt %d title '%s'" % (name, m, i + 1, i + 1, m)
             for i, m in enumerate(methods)) + "\nunset multiplot\n")
     ok = shutil.which("gnuplot") and subprocess.call(["gnuplot", gp]) == 0
-    header = ["patches" if key == "patches" else "image"] + [m + ": total s / camera s / peak MB" for m in methods]
+    header = (["patches" if key == "patches" else "image"] + (["covered px"] if with_pixels else []) +
+              [m + ": total s / camera s / peak MB" for m in methods])
     return table(header, body), (png if ok else None)
 
 

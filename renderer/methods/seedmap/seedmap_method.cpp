@@ -118,6 +118,16 @@ void SeedMapMethod::Build(std::span<const NurbsInstance> instances) {
         instances_.push_back(d);
     }
     sceneDiagonal_ = all.Empty() ? 1.0 : std::max(glm::length(all.Diagonal()), 1e-300);
+    for (InstanceData& d : instances_) {
+        if (d.worldBounds.Empty()) continue;  // stays empty: no ray enters it
+        // Far above the rounding of a surface point mapped to the world (about 1e-16 of its
+        // coordinates), far below any distance a ray's answer depends on.
+        const glm::dvec3 grow =
+            glm::dvec3(1e-9 * sceneDiagonal_) +
+            1e-12 * glm::max(glm::abs(d.worldBounds.lo), glm::abs(d.worldBounds.hi));
+        d.hitBounds.Extend(d.worldBounds.lo - grow);
+        d.hitBounds.Extend(d.worldBounds.hi + grow);
+    }
     BuildTouching();
 }
 
@@ -250,9 +260,34 @@ int ClampedPixel(double v, int size) {
 
 }  // namespace
 
+bool SeedMapMethod::SpanInView(int k, int iu, int iv, int width, int height) const {
+    const PieceSet& set = *instances_[k].pieces;
+    if (iu >= set.PiecesU() || iv >= set.PiecesV()) return true;
+    const nurbs::BezierPatch& piece = set.Piece(iu + iv * set.PiecesU());
+    nurbs::Bounds3 box;
+    for (const glm::dvec4& c : piece.points) box.Extend(glm::dvec3(c) / c.w);
+    // The tests are linear in camera coordinates, so a box whose corners all pass one holds
+    // only points that pass it: the piece's surface and its triangles (inside its control hull)
+    // project wholly off the image, or lie behind the camera.
+    const bool ortho = projection_.Orthographic();
+    const double s = 0.5 + 4.0 / std::min(width, height);  // FindVisible's margin
+    bool behind = !ortho, right = true, left = true, below = true, above = true;
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 p((c & 1) ? box.hi.x : box.lo.x, (c & 2) ? box.hi.y : box.lo.y,
+                           (c & 4) ? box.hi.z : box.lo.z);
+        const glm::dvec3 q = projection_.ToCamera(
+            glm::dvec3(instances_[k].instance.worldFromObject * glm::dvec4(p, 1.0)));
+        const double z = ortho ? 1.0 : q.z;
+        behind = behind && q.z <= 0;
+        right = right && q.x > s * z, left = left && q.x < -s * z;
+        above = above && q.y > s * z, below = below && q.y < -s * z;
+    }
+    return !(behind || right || left || above || below);
+}
+
 void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar, int width,
-                                  int height, SeedMesh& mesh,
-                                  std::vector<CheckedBox>& checked) const {
+                                  int height, SeedMesh& mesh, std::vector<CheckedBox>& checked,
+                                  nurbs::Tessellation& tess, std::vector<std::uint32_t>& remap) {
     const bool ortho = projection_.Orthographic();
     const InstanceData& d = instances_[vis.k];
     const nurbs::Surface& surface = d.pieces->Surface();
@@ -260,7 +295,16 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
     const double pixWorld = ortho ? pixelAngle_ : pixelAngle_ * depth;
     const double scale = std::max(MaxScale(d.instance.worldFromObject), 1e-300);
     const double tolObject = options_.seedTolerancePixels * pixWorld / scale;
-    nurbs::Resolution res = nurbs::ChooseResolution(surface, tolObject, options_.maxPerSpan);
+    // A box under coarsePixels both ways is one clip answers for in every pixel (below): one
+    // cell per span, and no need to measure the surface for a finer grid. Not for trimmed
+    // patches, whose grid must follow their loops.
+    const bool coarse = vis.boxed && !d.instance.surface->TrimRegion() &&
+                        vis.x1 - vis.x0 < std::min(options_.coarsePixels, options_.tinyPixels) &&
+                        vis.y1 - vis.y0 < std::min(options_.coarsePixels, options_.tinyPixels);
+    nurbs::Resolution res = coarse
+                                ? nurbs::Resolution{1, 1}
+                                : nurbs::ChooseResolution(surface, tolObject, options_.maxPerSpan);
+    if (coarse) ++buildStats_.coarseInstances;
     if (d.instance.surface->TrimRegion()) {
         // Triangles wholly in a hole are left out of the map (below): a flat patch's two
         // triangles would leave none, so a trimmed patch gets a grid fine enough to follow
@@ -268,13 +312,27 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
         res.perSpanU = std::max(res.perSpanU, std::min(kTrimmedPerSpan, options_.maxPerSpan));
         res.perSpanV = std::max(res.perSpanV, std::min(kTrimmedPerSpan, options_.maxPerSpan));
     }
-    const nurbs::Tessellation tess = nurbs::Tessellate(surface, res, std::size_t(1) << 20);
+    const bool capped = res.perSpanU >= options_.maxPerSpan || res.perSpanV >= options_.maxPerSpan;
+    nurbs::TessellateOptions topt;
+    topt.normals = false;  // the map draws positions
+    // An instance reaching off the image or behind the camera: its spans that cannot reach the
+    // image are neither evaluated nor drawn. Not when the checks below (boxed instances only)
+    // measure the whole grid: a closed surface's loops, a capped grid's deviation.
+    const bool partial =
+        !vis.boxed || vis.x0 < 0 || vis.y0 < 0 || vis.x1 > width || vis.y1 > height;
+    const bool measured = vis.boxed && (capped || d.pieces->ClosedU() || d.pieces->ClosedV());
+    std::size_t culled = 0;
+    if (options_.cullSpans && partial && !measured)
+        topt.keepSpan = [&](int iu, int iv) {
+            const bool in = SpanInView(vis.k, iu, iv, width, height);
+            culled += in ? 0 : 1;
+            return in;
+        };
+    nurbs::Tessellate(surface, res, topt, &tess, std::size_t(1) << 20);
     bool perTriangle = false;  // thin tube: its clip checks go where its triangles are
     if (vis.boxed) {
         // Tiny on screen, or tessellated too coarsely to be trusted (ChooseResolution meets
         // its tolerance unless a direction hit the cap; only then is the grid measured).
-        const bool capped =
-            res.perSpanU >= options_.maxPerSpan || res.perSpanV >= options_.maxPerSpan;
         const double wPx = vis.x1 - vis.x0, hPx = vis.y1 - vis.y0;
         bool check = wPx < options_.tinyPixels && hPx < options_.tinyPixels;
         bool thin = false;
@@ -297,25 +355,15 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
                  {ClampedPixel(vis.x0, width) - 1, ClampedPixel(vis.y0, height) - 1,
                   ClampedPixel(vis.x1, width) + 1, ClampedPixel(vis.y1, height) + 1}});
     }
-    const std::uint32_t base = std::uint32_t(mesh.vertices.size());
-    std::vector<glm::dvec2> image;  // vertex positions in pixels, for perTriangle only
-    if (perTriangle) image.reserve(tess.points.size());
-    for (std::size_t i = 0; i < tess.points.size(); ++i) {
-        const glm::dvec3 w =
-            glm::dvec3(d.instance.worldFromObject * glm::dvec4(tess.points[i], 1.0));
-        const glm::dvec3 q = projection_.ToCamera(w);
-        const glm::dvec4 c = projection_.ClipOf(q, zNear, zFar);
-        SeedVertex v;
-        v.clip[0] = float(c.x), v.clip[1] = float(c.y), v.clip[2] = float(c.z),
-        v.clip[3] = float(c.w);
-        v.params[0] = float(tess.uv[i].x), v.params[1] = float(tess.uv[i].y);
-        v.params[2] = float(q.z), v.params[3] = 1.0f;
-        v.id = std::uint32_t(vis.k) + 1;
-        mesh.vertices.push_back(v);
-        if (perTriangle) image.push_back(projection_.ImageOf(q, width, height));
-    }
     if (perTriangle) {
-        // Each triangle's pixel box, widened by the seeds' error.
+        // Each triangle's pixel box (those in holes too), widened by the seeds' error. A closed
+        // surface's spans are never left out, so every vertex has its point.
+        std::vector<glm::dvec2> image(tess.points.size());
+        for (std::size_t i = 0; i < tess.points.size(); ++i)
+            image[i] = projection_.ImageOf(
+                projection_.ToCamera(
+                    glm::dvec3(d.instance.worldFromObject * glm::dvec4(tess.points[i], 1.0))),
+                width, height);
         const double grow = options_.seedTolerancePixels + 1.0;
         for (std::size_t t = 0; t + 2 < tess.indices.size(); t += 3) {
             const glm::dvec2 a = image[tess.indices[t]], b = image[tess.indices[t + 1]],
@@ -327,7 +375,12 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
                   ClampedPixel(hi.x + grow, width), ClampedPixel(hi.y + grow, height)}});
         }
     }
+    // The vertices the triangles use, numbered in grid order (all of them unless spans were
+    // left out or, below, a trimmed patch's triangles in holes).
     const nurbs::Trim* trim = d.instance.surface->TrimRegion();
+    const std::uint32_t kUnused = ~std::uint32_t(0);
+    remap.assign(tess.points.size(), kUnused);
+    std::size_t kept = 0;  // index values kept in tess.indices, front to back
     for (std::size_t t = 0; t + 2 < tess.indices.size(); t += 3) {
         if (trim) {
             // A triangle wholly in a hole is not drawn: the pixels there get the seeds of what
@@ -338,8 +391,31 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
             const glm::dvec2 lo = glm::min(a, glm::min(b, c)), hi = glm::max(a, glm::max(b, c));
             if (trim->BoxOutside(lo - (hi - lo), hi + (hi - lo))) continue;
         }
-        for (int j = 0; j < 3; ++j) mesh.indices.push_back(base + tess.indices[t + j]);
+        for (int j = 0; j < 3; ++j) {
+            remap[tess.indices[t + j]] = 0;
+            tess.indices[kept++] = tess.indices[t + j];
+        }
     }
+    tess.indices.resize(kept);
+    buildStats_.culledSpans += culled;
+    const std::uint32_t base = std::uint32_t(mesh.vertices.size());
+    std::uint32_t next = base;
+    for (std::size_t i = 0; i < tess.points.size(); ++i) {
+        if (remap[i] == kUnused) continue;
+        const glm::dvec3 w =
+            glm::dvec3(d.instance.worldFromObject * glm::dvec4(tess.points[i], 1.0));
+        const glm::dvec3 q = projection_.ToCamera(w);
+        const glm::dvec4 c = projection_.ClipOf(q, zNear, zFar);
+        SeedVertex v;
+        v.clip[0] = float(c.x), v.clip[1] = float(c.y), v.clip[2] = float(c.z),
+        v.clip[3] = float(c.w);
+        v.params[0] = float(tess.uv[i].x), v.params[1] = float(tess.uv[i].y);
+        v.params[2] = float(q.z), v.params[3] = 1.0f;
+        v.id = std::uint32_t(vis.k) + 1;
+        remap[i] = next++;
+        mesh.vertices.push_back(v);
+    }
+    for (const std::uint32_t i : tess.indices) mesh.indices.push_back(remap[i]);
 }
 
 bool SeedMapMethod::EnsureRasterizer(std::string* error) {
@@ -414,8 +490,10 @@ void SeedMapMethod::BuildForCamera(const scene::Camera& camera, int width, int h
     const auto tTess = std::chrono::steady_clock::now();
     SeedMesh mesh;
     std::vector<CheckedBox> checked;
+    nurbs::Tessellation tess;
+    std::vector<std::uint32_t> remap;
     for (const Visible& vis : visible)
-        AddToSeedMesh(vis, zNear, zFar, width, height, mesh, checked);
+        AddToSeedMesh(vis, zNear, zFar, width, height, mesh, checked, tess, remap);
     buildStats_.tessellateSeconds = Since(tTess);
     buildStats_.vertices = mesh.vertices.size();
     buildStats_.triangles = mesh.indices.size() / 3;
@@ -792,9 +870,20 @@ struct SeedMapMethod::CameraRay {
     bool verify[9] = {};   // converged, accepted, but clip must confirm there is no nearer root
     bool suspect[9] = {};  // Newton converged, but to a root DepthSuspect rejected
     bool trimmed = false;  // a seed's Newton converged into a hole of a trimmed surface
+    glm::dvec3 invD{0};    // 1 / ray.direction, once a clip call needs it
+    bool haveInvD = false;
 
     // Clip on instance k in front of `limit`: every answer that does not come from Newton.
+    // A ray that misses the instance's world box (widened for rounding) in [tMin, limit] cannot
+    // meet its surface: most checks of a tiny instance come from pixels of its box's margin.
     bool ClipNearer(int k, double limit) {
+        if (!haveInvD) {
+            invD = 1.0 / ray.direction;
+            haveInvD = true;
+        }
+        if (PieceSet::BoxEntry(m.instances_[k].hitBounds, ray.origin, invD, tMin, limit) ==
+            HUGE_VAL)
+            return false;
         NurbsHit h;
         if (!m.clip_.Intersect(m.instances_[k].instance, ray, tMin, limit, &h, counters))
             return false;

@@ -81,6 +81,15 @@ struct SeedMapOptions {
     /// per-span cap reached, uneven rational parametrisations) give seeds that cannot be
     /// trusted, not even as to which surface is nearest: pixels inside their box ask clip too.
     double untrustedPixels = 2.0;
+    /// Instances whose projected box is smaller than this in both directions (at most
+    /// tinyPixels: clip answers in every pixel of such a box) are drawn with one grid cell per
+    /// knot span, the fewest triangles: their seeds only start Newton, so a finer grid there
+    /// costs vertices (the raster's cost) and buys nothing (docs/methods.md, "What the seed map
+    /// draws").
+    double coarsePixels = 4.0;
+    /// Leave out the knot spans that cannot reach the image (SpanInView); false for tests
+    /// comparing with the whole surface's map.
+    bool cullSpans = true;
     ClipOptions clip{};
     /// Count into per-thread integer fields, added to the map only in FlushCounters().
     bool batchCounters = false;
@@ -94,6 +103,8 @@ struct SeedMapBuildStats {
     std::size_t checkedInstances = 0;  ///< tiny or untrusted instances clip also answers for
     std::size_t heldPixels =
         0;  ///< pixels the map holds (the rectangle the visible boxes project to)
+    std::size_t coarseInstances = 0;  ///< drawn with one cell per span (coarsePixels)
+    std::size_t culledSpans = 0;      ///< knot spans of visible instances left out: out of view
     bool haveMap = false;
 };
 
@@ -150,6 +161,7 @@ class SeedMapMethod final : public CameraNurbsMethod {
         NurbsInstance instance;
         const PieceSet* pieces = nullptr;
         nurbs::Bounds3 worldBounds;
+        nurbs::Bounds3 hitBounds;  ///< worldBounds widened for rounding: the clip calls' cull
     };
     bool ClipAll(const WorldRay& ray, double tMin, double tMax, int* instanceIndex, NurbsHit* hit,
                  MethodCounters& counters) const;
@@ -178,8 +190,14 @@ class SeedMapMethod final : public CameraNurbsMethod {
     using CheckedBox = std::pair<int, std::array<int, 4>>;
     std::vector<Visible> FindVisible(int width, int height) const;
     void DepthRange(const std::vector<Visible>& visible, double* zNear, double* zFar) const;
+    /// tess: scratch storage, reused from one instance to the next.
     void AddToSeedMesh(const Visible& vis, double zNear, double zFar, int width, int height,
-                       SeedMesh& mesh, std::vector<CheckedBox>& checked) const;
+                       SeedMesh& mesh, std::vector<CheckedBox>& checked, nurbs::Tessellation& tess,
+                       std::vector<std::uint32_t>& remap);
+    /// Whether the knot span (iu, iv) of instance k can reach the image: false when its piece's
+    /// control box lies wholly behind the camera or beyond one side of the view (with FindVisible's
+    /// margin), where every triangle of it would be clipped away.
+    bool SpanInView(int k, int iu, int iv, int width, int height) const;
     bool EnsureRasterizer(std::string* error);
     static PixelRect MapRect(const std::vector<Visible>& visible, int width, int height);
     void FinishMap(const std::vector<CheckedBox>& checked, int width, int height);
