@@ -2,7 +2,7 @@
 # Regenerates docs/evaluation.md and docs/images/eval/*.png from scratch (`make evaluation`):
 #   1. nsc bench on the four examples, every method across its parameter sweep (256x256, 3 runs);
 #   2. seedmap against martin at 512x512 (5 runs), the paper's Table 2 and 3;
-#   3. scaling: a grid of 1 to 10,000 patches (256x256), and the teapot at 256^2 to 2048^2, each
+#   3. scaling: a grid of 1 to 100,000 patches (256x256), and the teapot at 256^2 to 2048^2, each
 #      point its own nsc process per method, so its peak memory is that method's alone;
 #   4. the stability table (nsc bench --stability tests/stability);
 #   5. tests/bench/make_report.py: charts and the page from tests/bench/evaluation.md.in.
@@ -20,7 +20,7 @@ RUNS=${NSC_EVAL_RUNS:-3}
 SIZE=${NSC_EVAL_SIZE:-256}
 PAPER_RUNS=${NSC_EVAL_PAPER_RUNS:-5}
 PAPER_SIZE=512
-PATCHES="1 10 100 1000 10000"
+PATCHES="1 10 100 1000 10000 100000"
 SIZES="256 512 1024 2048"
 if [ "${NSC_EVAL_FAST:-0}" = 1 ]; then
     RUNS=1 SIZE=64 PAPER_RUNS=1 PAPER_SIZE=128 PATCHES="1 100" SIZES="64 128"

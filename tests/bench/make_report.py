@@ -196,12 +196,13 @@ def scaling(pattern, key, label, name):
                 name, m, i + 1, i + 1, m, name, m, i + 1, i + 1, m) for i, m in enumerate(methods)) + "\n")
         if with_pixels:
             # The same costs against the pixels the NURBS surfaces cover: work that follows the
-            # pixels grows along this axis, not along the patch count's.
-            f.write("set xlabel 'pixels covered by NURBS surfaces'\nplot " + ", \\\n     ".join(
-                "'%s_%s.dat' using 6:2 with linespoints lc %d pt %d title '%s total', "
-                "'%s_%s.dat' using 6:3 with linespoints lc %d pt %d dt 2 title '%s camera cost'" % (
+            # pixels grows along this axis, not along the patch count's. Points, not lines: the
+            # pixel count need not grow with the patch count.
+            f.write("set key right top\nset xlabel 'pixels covered by NURBS surfaces'\nplot " + ", \\\n     ".join(
+                "'%s_%s.dat' using 6:2 with points lc %d pt %d title '%s total', "
+                "'%s_%s.dat' using 6:3 with points lc %d pt %d title '%s camera cost'" % (
                     name, m, i + 1, i + 1, m, name, m, i + 1, i + 1, m) for i, m in enumerate(methods)) + "\n")
-            f.write("set xlabel '%s'\n" % ("NURBS patches" if key == "patches" else "pixels"))
+            f.write("set key left top\nset xlabel '%s'\n" % ("NURBS patches" if key == "patches" else "pixels"))
         f.write("set ylabel 'peak resident memory, MB'\nunset logscale y\nset logscale x\nplot " + ", \\\n     ".join(
             "'%s_%s.dat' using 1:4 with linespoints lc %d pt %d title '%s'" % (name, m, i + 1, i + 1, m)
             for i, m in enumerate(methods)) + "\nunset multiplot\n")
