@@ -107,15 +107,17 @@ SeedMapMethod::~SeedMapMethod() {
 
 void SeedMapMethod::Build(std::span<const NurbsInstance> instances) {
     clip_.Build(instances);
+    // Filled in place: a 376-byte record copied per instance, and again per reallocation, was
+    // most of this loop's time at 100,000 patches.
     instances_.clear();
+    instances_.reserve(instances.size());
     nurbs::Bounds3 all;
     for (const NurbsInstance& inst : instances) {
-        InstanceData d;
+        InstanceData& d = instances_.emplace_back();
         d.instance = inst;
         d.pieces = inst.surface ? clip_.Pieces(inst.surface) : nullptr;
         if (d.pieces) d.worldBounds = TransformBox(d.pieces->Bounds(), inst.worldFromObject);
         all.Extend(d.worldBounds);
-        instances_.push_back(d);
     }
     sceneDiagonal_ = all.Empty() ? 1.0 : std::max(glm::length(all.Diagonal()), 1e-300);
     for (InstanceData& d : instances_) {
