@@ -324,12 +324,20 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
         !vis.boxed || vis.x0 < 0 || vis.y0 < 0 || vis.x1 > width || vis.y1 > height;
     const bool measured = vis.boxed && (capped || d.pieces->ClosedU() || d.pieces->ClosedV());
     std::size_t culled = 0;
-    if (options_.cullSpans && partial && !measured)
-        topt.keepSpan = [&](int iu, int iv) {
-            const bool in = SpanInView(vis.k, iu, iv, width, height);
-            culled += in ? 0 : 1;
-            return in;
+    std::vector<std::int8_t> spanIn;  // per span: -1 not asked yet, else SpanInView's answer
+    if (options_.cullSpans && partial && !measured) {
+        const int nu = d.pieces->PiecesU();
+        spanIn.assign(std::size_t(nu) * d.pieces->PiecesV(), -1);
+        topt.keepSpan = [&](int iu, int iv) {  // asked once per grid cell
+            if (iu >= nu || std::size_t(iu + iv * nu) >= spanIn.size()) return true;
+            std::int8_t& in = spanIn[std::size_t(iu + iv * nu)];
+            if (in < 0) {
+                in = SpanInView(vis.k, iu, iv, width, height) ? 1 : 0;
+                culled += in ? 0 : 1;
+            }
+            return in != 0;
         };
+    }
     nurbs::Tessellate(surface, res, topt, &tess, std::size_t(1) << 20);
     bool perTriangle = false;  // thin tube: its clip checks go where its triangles are
     if (vis.boxed) {

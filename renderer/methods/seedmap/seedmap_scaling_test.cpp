@@ -157,6 +157,7 @@ TEST_CASE("seedmap: spans of a surface that leave the view are not tessellated, 
     CHECK(full.BuildStats().culledSpans == 0);
     // Behind the camera are half the spans, and most of the rest are beside the view.
     CHECK(culled.BuildStats().culledSpans > 24 * 24 / 2);
+    CHECK(culled.BuildStats().culledSpans < 24 * 24);  // counted per span, not per grid cell
     CHECK(culled.BuildStats().triangles * 3 < full.BuildStats().triangles);
     CHECK(culled.BuildStats().vertices * 3 < full.BuildStats().vertices);
     const SeedMap &a = culled.Map(), &b = full.Map();
