@@ -194,6 +194,7 @@ add_library(nsc_render STATIC
             methods/seedmap/gl_api.cpp
             methods/seedmap/seed_map_checks.cpp
             methods/seedmap/seed_rasterizer.cpp
+            methods/seedmap/light_seed_map.cpp
             methods/seedmap/seedmap_method.cpp
             methods/start_root.cpp
             atmosphere/atmosphere.cpp

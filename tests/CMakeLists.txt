@@ -61,6 +61,7 @@ set(NSC_RENDER_TESTS
     ${NSC_ROOT}/renderer/lights/lights_test.cpp
     ${NSC_ROOT}/renderer/methods/mesh_method_test.cpp
     ${NSC_ROOT}/renderer/methods/piece_set_test.cpp
+    ${NSC_ROOT}/renderer/methods/seedmap/light_seed_map_test.cpp
     ${NSC_ROOT}/renderer/methods/seedmap/seed_map_checks_test.cpp
     ${NSC_ROOT}/renderer/methods/seedmap/seed_rasterizer_test.cpp
     ${NSC_ROOT}/renderer/methods/seedmap/seedmap_method_test.cpp
@@ -148,6 +149,6 @@ add_test(NAME stdlib.povray_check
 set_tests_properties(stdlib.povray_check PROPERTIES LABELS "stdlib;povray" SKIP_RETURN_CODE 77)
 
 # Each tests/<area>/CMakeLists.txt registers its own scene-driven tests.
-foreach(area bench cad cli corpus farm fuzz golden hostile image_parity install lang parity stability style)
+foreach(area bench cad cli corpus farm fuzz golden hostile image_parity install lang lightmap parity stability style)
     add_subdirectory(${area})
 endforeach()

@@ -225,15 +225,20 @@ Rgb Integrator::ShadowRay(const scene::Light& light, std::size_t index,
     // below would end on it with colour * 0), and an empty segment lets it all through. Only
     // segments with no_shadow or filtering surfaces and no opaque one need the ordered walk.
     const scene::Settings& settings = scene_.settings;
-    const auto occlusion = geometry_.Occluded(
-        shadow, tMin, tMax,
-        [&settings, toLight](const shapes::SurfaceHit& h) {
-            if (!h.material || h.material->noShadow) return false;
-            // Fake caustics only brighten: they cannot make a surface opaque.
-            const Rgb through = ShadowThrough(h, toLight, settings, false);
-            return through.x == 0.0 && through.y == 0.0 && through.z == 0.0;
-        },
-        &start);
+    auto opaque = [&settings, toLight](const shapes::SurfaceHit& h) {
+        if (!h.material || h.material->noShadow) return false;
+        // Fake caustics only brighten: they cannot make a surface opaque.
+        const Rgb through = ShadowThrough(h, toLight, settings, false);
+        return through.x == 0.0 && through.y == 0.0 && through.z == 0.0;
+    };
+    // A point light's seed map may find an opaque NURBS occluder first (any-hit: the answer
+    // Occluded gives then too); whatever it cannot prove, Occluded answers.
+    if (!light.area && limit == 0.0 &&
+        geometry_.LightMapBlocked(index, shadow, tMin, tMax, opaque, &start)) {
+        counters.shadow++;
+        return Rgb(0.0);
+    }
+    const auto occlusion = geometry_.Occluded(shadow, tMin, tMax, opaque, &start);
     if (occlusion != SceneGeometry::Occlusion::Undecided) {
         counters.shadow++;
         return occlusion == SceneGeometry::Occlusion::Clear ? color : Rgb(0.0);

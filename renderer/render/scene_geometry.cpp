@@ -10,6 +10,7 @@
 
 #include "renderer/cameras/camera.h"
 #include "renderer/methods/seedmap/camera_projection.h"
+#include "renderer/methods/seedmap/seedmap_method.h"
 #include "renderer/nurbs/surface.h"
 #include "renderer/parallel/parallel.h"
 #include "renderer/render/resident_memory.h"
@@ -241,6 +242,7 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
     // (none is built, none counted in the memory budget): its rays meet the NURBS through the
     // secondary method, like any other ray.
     cameraInstanceCount_ = CameraRaysProjectable(scene.camera) ? top.size() : 0;
+    topInstanceCount_ = top.size();
     std::vector<std::pair<const scene::Object*, int>> all = top;
     all.insert(all.end(), nested.begin(), nested.end());
     instances_.resize(all.size());
@@ -342,6 +344,7 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
         nonCameraBvh_.Build(rest, 2);
     }
     if (cameraMethod_) ComputeCameraRect(scene.camera, width, height);
+    if (secondaryKind == scene::NurbsMethod::SeedMap) BuildLightMaps(scene, width, height);
     if (pendingCamera_ && !deferCameraMap) BuildCameraMap();
     if (cameraPlainMethod_) {
         std::vector<math::Bounds3> nb(cameraInstanceCount_);
@@ -361,6 +364,83 @@ void SceneGeometry::BuildCameraMap() {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cm->ReportTimings(timings_);  // seedmap: gl_load, gl_context, raster, ...
     if (std::string w = cm->Warning(); !w.empty()) warnings_.push_back(w);
+}
+
+void SceneGeometry::BuildLightMaps(const scene::Description& scene, int width, int height) {
+    const auto* newton = dynamic_cast<const SeedMapMethod*>(secondaryMethod_.get());
+    if (!newton || topInstanceCount_ == 0) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::span<const NurbsInstance> top(instances_.data(), topInstanceCount_);
+    glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+    for (size_t i = 0; i < topInstanceCount_; ++i)
+        if (nurbsPrimitives_[i]) {
+            const math::Bounds3 b = nurbsPrimitives_[i]->WorldBounds();
+            if (!b.Empty()) lo = glm::min(lo, b.min), hi = glm::max(hi, b.max);
+        }
+    lightMaps_.resize(scene.lights.size());
+    // One rasteriser for every light; destroyed, its context is the camera map's next.
+    std::unique_ptr<SeedRasterizer> rasterizer;
+    std::string error;
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+        const scene::Light& light = scene.lights[i];
+        // A point light or spotlight casting shadows from one point: area lights' samples,
+        // parallel lights and projected_through keep clip.
+        if ((light.kind != scene::Light::Kind::Point && light.kind != scene::Light::Kind::Spot) ||
+            light.parallel || light.area || light.shadowless || light.projectedThrough)
+            continue;
+        if (!rasterizer) {
+            rasterizer = SeedRasterizer::Create(&error);
+            timings_["lightmap.gl_context"] += rasterizer ? rasterizer->CreateSeconds() : 0.0;
+            if (!rasterizer) {
+                warnings_.push_back("lightmap: no OpenGL seed map (" +
+                                    (error.empty() ? std::string("unavailable") : error) +
+                                    "); shadow rays use clip");
+                break;
+            }
+        }
+        LightSeedMapOptions options;
+        options.batchCounters = true;
+        options.size =
+            LightSeedMap::ChooseSize(scene.camera, width, height, light.position, lo, hi);
+        // Beyond the cone no shadow ray is cast (POV-Ray's spline is 0 past falloff); a face
+        // the map leaves out only sends its rays to clip.
+        double spotCos = -2;
+        if (light.kind == scene::Light::Kind::Spot) {
+            const double half = std::min(90.0, std::max(light.radius, light.falloff));
+            spotCos = std::cos(half * M_PI / 180.0);
+        }
+        auto map = std::make_unique<LightSeedMap>(*newton, top, options);
+        if (!map->Build(light.position, light.pointAt - light.position, spotCos, *rasterizer,
+                        &error)) {
+            warnings_.push_back("lightmap: " + error + "; shadow rays use clip");
+            continue;
+        }
+        timings_["lightmap.tessellate"] += map->TessellateSeconds();
+        timings_["lightmap.raster"] += map->RasterSeconds();
+        lightMaps_[i] = std::move(map);
+    }
+    timings_["lightmap.build"] +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool SceneGeometry::LightMapOccluder(std::size_t light, const math::Ray& ray, double tMin,
+                                     double tMax, const shapes::RayQuery* start, int* instance,
+                                     NurbsHit* hit) const {
+    int startInstance = -1;
+    if (start && start->start && start->start->IsNurbs())
+        startInstance =
+            static_cast<const shapes::NurbsPrimitive*>(start->start)->Instance().instanceIndex;
+    const LightAnswer answer =
+        lightMaps_[light]->Query(WorldRay{ray.origin, ray.direction}, tMin, tMax, startInstance,
+                                 instance, hit, shapes::ThreadCounters());
+    return answer == LightAnswer::Blocked && *instance >= 0 &&
+           std::size_t(*instance) < topInstanceCount_ && nurbsPrimitives_[std::size_t(*instance)];
+}
+
+void SceneGeometry::CountLightMapNotOpaque() const {
+    MethodCounters& c = shapes::ThreadCounters();
+    ++c["lightmap.not_opaque"];
+    ++c["lightmap.fallbacks"];
 }
 
 void SceneGeometry::ComputeCameraRect(const scene::Camera& camera, int width, int height) {
@@ -539,6 +619,8 @@ bool SceneGeometry::IntersectCameraNurbs(double x, double y, const math::Ray& ra
 void SceneGeometry::FlushMethodCounters(MethodCounters& counters) const {
     if (secondaryMethod_) secondaryMethod_->FlushCounters(counters);
     if (cameraOwner_) cameraOwner_->FlushCounters(counters);
+    for (const auto& map : lightMaps_)
+        if (map) map->FlushCounters(counters);
 }
 
 const char* SceneGeometry::SecondaryMethodName() const {

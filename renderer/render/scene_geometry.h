@@ -21,6 +21,7 @@
 
 #include "renderer/accel/bvh.h"
 #include "renderer/methods/nurbs_method.h"
+#include "renderer/methods/seedmap/light_seed_map.h"
 #include "renderer/render/render.h"
 #include "renderer/shapes/nurbs_primitive.h"
 #include "renderer/shapes/primitive.h"
@@ -123,6 +124,26 @@ class SceneGeometry {
         return any ? Occlusion::Undecided : Occlusion::Clear;
     }
 
+    /// Shadow-ray seed maps (methods/seedmap/light_seed_map.h), for `--secondary-method
+    /// seedmap`: true when light `light`'s map finds a NURBS occluder on the shadow ray's
+    /// segment that `blocks` (the caller's opaque test, as for Occluded). False means nothing:
+    /// the caller asks Occluded, which is exact. `start` names the hit the ray leaves.
+    template <typename Blocks>
+    bool LightMapBlocked(std::size_t light, const math::Ray& ray, double tMin, double tMax,
+                         Blocks&& blocks, const shapes::RayQuery* start) const {
+        if (light >= lightMaps_.size() || !lightMaps_[light]) return false;
+        int k = -1;
+        NurbsHit nh;
+        if (!LightMapOccluder(light, ray, tMin, tMax, start, &k, &nh)) return false;
+        if (blocks(nurbsPrimitives_[std::size_t(k)]->MakeHit(ray, nh))) return true;
+        CountLightMapNotOpaque();
+        return false;
+    }
+    /// Whether light `light` has a shadow-ray seed map.
+    bool HasLightMap(std::size_t light) const {
+        return light < lightMaps_.size() && lightMaps_[light] != nullptr;
+    }
+
     /// Whether camera rays ask IntersectCameraNurbs for top-level NURBS (a camera method, or
     /// a different plain method chosen for camera rays).
     bool HasCameraNurbs() const {
@@ -164,6 +185,10 @@ class SceneGeometry {
         std::map<std::string, std::uint64_t>& counters);
     const shapes::Material* AddMaterial(const scene::Object& object, bool noShadow);
     void ComputeCameraRect(const scene::Camera& camera, int width, int height);
+    void BuildLightMaps(const scene::Description& scene, int width, int height);
+    bool LightMapOccluder(std::size_t light, const math::Ray& ray, double tMin, double tMax,
+                          const shapes::RayQuery* start, int* instance, NurbsHit* hit) const;
+    void CountLightMapNotOpaque() const;
 
     std::vector<std::unique_ptr<shapes::Material>> materials_;
     std::vector<std::unique_ptr<shapes::Primitive>> primitives_;
@@ -198,6 +223,9 @@ class SceneGeometry {
     /// alone decides).
     std::vector<std::uint8_t> cameraCover_;
     std::map<const scene::Object*, size_t> instanceOf_;
+    /// Top-level NURBS instances without modifiers (the first of instances_): the light maps'.
+    size_t topInstanceCount_ = 0;
+    std::vector<std::unique_ptr<LightSeedMap>> lightMaps_;  ///< by light index; null: none
     std::map<std::string, double> timings_;
     std::vector<std::string> warnings_;
     std::vector<const shapes::Shape*> reportingShapes_;  ///< those with AfterRenderWarning

@@ -1,0 +1,146 @@
+// Shadow-ray seed maps: the camera seed map carried to a point light or spotlight.
+//
+// Design note. A shadow ray from a shading point toward the light is the reverse of a ray from
+// the light through a map pixel, so the light's view of the NURBS instances, rasterised once
+// with the camera map's SeedRasterizer (its pooled OSMesa context and shaders), gives each
+// shadow ray an instance and a (u, v) to start Newton–Cramer from. The view is a cube of six
+// perspective faces around the light, each widened by kFaceMarginPixels on every side so that
+// a pixel's 3x3 ring never leaves its face; only the faces whose pyramid meets an instance's
+// world box are drawn (for a spotlight, also only those its cone meets).
+//
+// What the map answers, and why it equals clip's answer (docs/methods.md, "Shadow-ray seed
+// maps"):
+// - Blocked: Newton from a ring seed converged (|F| below the method's 1e-9 × the scene
+//   diagonal, (u, v) in the render range and outside trim holes) to a root whose t lies inside
+//   the segment by kSegmentMargin × the scene diagonal at either end, met at |cos| >= minCosine
+//   (a transversal root, which clip's subdivision cannot miss), on an instance other than the
+//   one the ray leaves. Any root blocks an any-hit query; the caller still asks the material.
+// - clear proved: the ray's direction from the light lies outside the projected world box of
+//   every instance (or in a face no box meets). A segment from the light lies along one
+//   direction, a box holds its surface, so no instance can lie on it. These are rays the BVH
+//   rejects by box anyway: proving them saves nothing but is counted.
+// - everything else goes to clip (counted as a fallback): a ring without a converged root does
+//   not prove a clear segment, since the rasteriser is not conservative (a patch seen edge-on
+//   can fall between pixel centres) and a tessellation's chordal error has no proved bound.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "renderer/methods/nurbs_method.h"
+#include "renderer/methods/seedmap/camera_projection.h"
+#include "renderer/methods/seedmap/seed_rasterizer.h"
+
+namespace nsc::render {
+
+class SeedMapMethod;
+
+struct LightSeedMapOptions {
+    /// Face size in pixels (square); 0: LightSeedMap::ChooseSize's.
+    int size = 0;
+    double seedTolerancePixels = 1.0;  ///< chordal error of the tessellation, in map pixels
+    int maxPerSpan = 48;               ///< tessellation cap, segments per knot span
+    /// Roots met more grazing than this (|cos| between ray and normal) go to clip: near a
+    /// tangency clip's subdivision may report no root where Newton converged to one.
+    double minCosine = 0.05;
+    /// Count into per-thread fields, added to the map only in FlushCounters (counter_batch.h).
+    bool batchCounters = false;
+};
+
+/// \brief Where a shadow ray's direction falls in the cube: face, pixel, continuous position.
+struct CubeLookup {
+    int face = -1;
+    int px = 0, py = 0;
+    double x = 0, y = 0;
+};
+
+/// \brief What the map says about one shadow ray.
+enum class LightAnswer {
+    Blocked,      ///< an occluder found and verified (instance, hit filled in)
+    ClearProved,  ///< no instance can lie on the segment
+    Unknown       ///< ask clip
+};
+
+class LightSeedMap {
+  public:
+    /// One face of the cube: looking along `axis` from the light, image right and up.
+    struct Face {
+        glm::dvec3 axis, right, up;
+    };
+    static const std::array<Face, 6>& Faces();
+    /// The face a direction from the light falls on: its dominant axis (ties: x, then y).
+    static int FaceOf(const glm::dvec3& direction);
+    static constexpr int kFaceMarginPixels = 2;
+
+    /// The face size for an image of width x height seen through `camera`, instances in
+    /// `bounds`, lit from `light`: one map pixel per kCameraPixelsPerMapPixel camera pixels'
+    /// footprint at the instances (a seed that near converges in a few steps; a finer map only
+    /// costs raster time and memory), between 32 and the image's larger side.
+    static int ChooseSize(const scene::Camera& camera, int width, int height,
+                          const glm::dvec3& light, const glm::dvec3& boundsLo,
+                          const glm::dvec3& boundsHi);
+    static constexpr double kCameraPixelsPerMapPixel = 2.0;
+
+    /// `newton` serves the Newton solve and its instance k is instances[k] (its Build ran on
+    /// them, or on a list beginning with them).
+    LightSeedMap(const SeedMapMethod& newton, std::span<const NurbsInstance> instances,
+                 LightSeedMapOptions options = {});
+    ~LightSeedMap();
+    LightSeedMap(const LightSeedMap&) = delete;
+    LightSeedMap& operator=(const LightSeedMap&) = delete;
+
+    /// Draws the faces around `position` that the instances (and, when spotCos > -1, the cone
+    /// along spotAxis with cos(half-angle) spotCos) need. False (and *error) on a GL failure:
+    /// the map then answers Unknown to every ray.
+    bool Build(const glm::dvec3& position, const glm::dvec3& spotAxis, double spotCos,
+               SeedRasterizer& rasterizer, std::string* error);
+
+    /// The cube position of world point p seen from the light (face -1: p is the light).
+    CubeLookup Lookup(const glm::dvec3& p) const;
+
+    /// The answer for the shadow ray from ray.origin toward the light, over (tMin, tMax), which
+    /// leaves instance startInstance (-1: none). On Blocked, *instance and *hit name the
+    /// occluder (hit->t in the ray's parameter).
+    LightAnswer Query(const WorldRay& ray, double tMin, double tMax, int startInstance,
+                      int* instance, NurbsHit* hit, MethodCounters& counters) const;
+
+    /// Adds the calling thread's batched counters (lightmap.*) to `counters`.
+    void FlushCounters(MethodCounters& counters) const;
+
+    int Size() const { return size_; }
+    int FacesDrawn() const;
+    double TessellateSeconds() const { return tessellateSeconds_; }
+    double RasterSeconds() const { return rasterSeconds_; }
+    std::size_t Triangles() const { return triangles_; }
+    const SeedMap& FaceMap(int face) const { return faces_[std::size_t(face)].map; }
+
+  private:
+    enum class FaceState { Empty, Skipped, Drawn };
+    struct FaceData {
+        FaceState state = FaceState::Empty;
+        CameraProjection projection;
+        SeedMap map;
+        PixelRect cover;                    ///< the held rectangle of `covered`
+        std::vector<std::uint8_t> covered;  ///< 1 where some instance's projected box lies
+    };
+    bool Covered(const FaceData& f, int px, int py) const;
+
+    const SeedMapMethod& newton_;
+    std::vector<NurbsInstance> instances_;
+    std::vector<glm::dvec3> boxLo_, boxHi_;  ///< world boxes (empty box: lo > hi)
+    LightSeedMapOptions options_;
+    glm::dvec3 position_{0};
+    double diagonal_ = 1;
+    int size_ = 0;
+    std::array<FaceData, 6> faces_;
+    double tessellateSeconds_ = 0, rasterSeconds_ = 0;
+    std::size_t triangles_ = 0;
+    std::uint64_t counterKey_;
+};
+
+}  // namespace nsc::render
