@@ -232,13 +232,15 @@ Rgb Integrator::ShadowRay(const scene::Light& light, std::size_t index,
         return through.x == 0.0 && through.y == 0.0 && through.z == 0.0;
     };
     // A point light's seed map may find an opaque NURBS occluder first (any-hit: the answer
-    // Occluded gives then too); whatever it cannot prove, Occluded answers.
-    if (!light.area && limit == 0.0 &&
-        geometry_.LightMapBlocked(index, shadow, tMin, tMax, opaque, &start)) {
+    // Occluded gives then too), or say which NURBS alone can lie on the segment.
+    SceneGeometry::LightMapVerdict verdict;
+    if (!light.area && limit == 0.0 && geometry_.HasLightMap(index))
+        verdict = geometry_.AskLightMap(index, shadow, tMin, tMax, opaque, &start);
+    if (verdict.blocked) {
         counters.shadow++;
         return Rgb(0.0);
     }
-    const auto occlusion = geometry_.Occluded(shadow, tMin, tMax, opaque, &start);
+    const auto occlusion = geometry_.Occluded(shadow, tMin, tMax, opaque, &start, &verdict);
     if (occlusion != SceneGeometry::Occlusion::Undecided) {
         counters.shadow++;
         return occlusion == SceneGeometry::Occlusion::Clear ? color : Rgb(0.0);

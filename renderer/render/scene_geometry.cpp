@@ -423,18 +423,28 @@ void SceneGeometry::BuildLightMaps(const scene::Description& scene, int width, i
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-bool SceneGeometry::LightMapOccluder(std::size_t light, const math::Ray& ray, double tMin,
-                                     double tMax, const shapes::RayQuery* start, int* instance,
-                                     NurbsHit* hit) const {
+LightAnswer SceneGeometry::QueryLightMap(std::size_t light, const math::Ray& ray, double tMin,
+                                         double tMax, const shapes::RayQuery* start, int* instance,
+                                         NurbsHit* hit, LightKeep* keep) const {
     int startInstance = -1;
     if (start && start->start && start->start->IsNurbs())
         startInstance =
             static_cast<const shapes::NurbsPrimitive*>(start->start)->Instance().instanceIndex;
     const LightAnswer answer =
         lightMaps_[light]->Query(WorldRay{ray.origin, ray.direction}, tMin, tMax, startInstance,
-                                 instance, hit, shapes::ThreadCounters());
-    return answer == LightAnswer::Blocked && *instance >= 0 &&
-           std::size_t(*instance) < topInstanceCount_ && nurbsPrimitives_[std::size_t(*instance)];
+                                 instance, hit, keep, shapes::ThreadCounters());
+    // The map's instance k is instances_[k]: its list is the top-level ones.
+    if (answer == LightAnswer::Blocked &&
+        !(*instance >= 0 && std::size_t(*instance) < topInstanceCount_ &&
+          nurbsPrimitives_[std::size_t(*instance)]))
+        return LightAnswer::Unknown;
+    return answer;
+}
+
+bool SceneGeometry::LightMapExcludes(const LightMapVerdict& v,
+                                     const shapes::Primitive* nurbs) const {
+    const int k = static_cast<const shapes::NurbsPrimitive*>(nurbs)->Instance().instanceIndex;
+    return k >= 0 && std::size_t(k) < topInstanceCount_ && !v.keep.Holds(k);
 }
 
 void SceneGeometry::CountLightMapNotOpaque() const {

@@ -93,6 +93,13 @@ class SceneGeometry {
     bool Intersect(const math::Ray& ray, double tMin, double tMax, shapes::SurfaceHit* hit,
                    bool skipCameraNurbs = false, const shapes::RayQuery* start = nullptr) const;
 
+    /// What a light's shadow-ray seed map (methods/seedmap/light_seed_map.h) said about a
+    /// shadow ray: blocked by an opaque NURBS occluder, or (narrowed) which top-level NURBS
+    /// instances alone can lie on the segment, for Occluded to ask; neither: ask everything.
+    struct LightMapVerdict {
+        bool blocked = false, narrowed = false;
+        LightKeep keep;
+    };
     /// What an any-hit query along a shadow ray found.
     enum class Occlusion { Clear, Blocked, Undecided };
     /// Any-hit query for shadow rays: Blocked as soon as a surface in (tMin, tMax) satisfies
@@ -101,15 +108,18 @@ class SceneGeometry {
     /// were met (no_shadow, filtering: the caller walks the segment with Intersect). Each
     /// primitive reports a hit of its own (any one: query.anyHit); the traversal stops at the
     /// first blocking one. `start` names the hit the ray leaves, as for Intersect.
+    /// With `only` narrowed, the top-level NURBS instances outside its list are not asked.
     template <typename Blocks>
     Occlusion Occluded(const math::Ray& ray, double tMin, double tMax, Blocks&& blocks,
-                       const shapes::RayQuery* start = nullptr) const {
+                       const shapes::RayQuery* start = nullptr,
+                       const LightMapVerdict* only = nullptr) const {
         bool any = false;
         double far = tMax;
         shapes::RayQuery query;
         if (start) query = *start;
         query.anyHit = true;
         auto test = [&](const shapes::Primitive* p) {
+            if (only && only->narrowed && p->IsNurbs() && LightMapExcludes(*only, p)) return false;
             shapes::SurfaceHit h;
             if (!p->IntersectQuery(ray, tMin, tMax, query, &h)) return false;
             any = true;
@@ -124,20 +134,27 @@ class SceneGeometry {
         return any ? Occlusion::Undecided : Occlusion::Clear;
     }
 
-    /// Shadow-ray seed maps (methods/seedmap/light_seed_map.h), for `--secondary-method
-    /// seedmap`: true when light `light`'s map finds a NURBS occluder on the shadow ray's
-    /// segment that `blocks` (the caller's opaque test, as for Occluded). False means nothing:
-    /// the caller asks Occluded, which is exact. `start` names the hit the ray leaves.
+    /// For `--secondary-method seedmap`: asks light `light`'s map about the shadow ray over
+    /// (tMin, tMax) leaving `start`; `blocks` is the caller's opaque test, as for Occluded.
     template <typename Blocks>
-    bool LightMapBlocked(std::size_t light, const math::Ray& ray, double tMin, double tMax,
-                         Blocks&& blocks, const shapes::RayQuery* start) const {
-        if (light >= lightMaps_.size() || !lightMaps_[light]) return false;
+    LightMapVerdict AskLightMap(std::size_t light, const math::Ray& ray, double tMin, double tMax,
+                                Blocks&& blocks, const shapes::RayQuery* start) const {
+        LightMapVerdict v;
+        if (light >= lightMaps_.size() || !lightMaps_[light]) return v;
         int k = -1;
         NurbsHit nh;
-        if (!LightMapOccluder(light, ray, tMin, tMax, start, &k, &nh)) return false;
-        if (blocks(nurbsPrimitives_[std::size_t(k)]->MakeHit(ray, nh))) return true;
-        CountLightMapNotOpaque();
-        return false;
+        switch (QueryLightMap(light, ray, tMin, tMax, start, &k, &nh, &v.keep)) {
+            case LightAnswer::Blocked:
+                v.blocked = blocks(nurbsPrimitives_[std::size_t(k)]->MakeHit(ray, nh));
+                if (!v.blocked) CountLightMapNotOpaque();
+                break;
+            case LightAnswer::Narrowed:
+                v.narrowed = true;
+                break;
+            case LightAnswer::Unknown:
+                break;
+        }
+        return v;
     }
     /// Whether light `light` has a shadow-ray seed map.
     bool HasLightMap(std::size_t light) const {
@@ -186,8 +203,10 @@ class SceneGeometry {
     const shapes::Material* AddMaterial(const scene::Object& object, bool noShadow);
     void ComputeCameraRect(const scene::Camera& camera, int width, int height);
     void BuildLightMaps(const scene::Description& scene, int width, int height);
-    bool LightMapOccluder(std::size_t light, const math::Ray& ray, double tMin, double tMax,
-                          const shapes::RayQuery* start, int* instance, NurbsHit* hit) const;
+    LightAnswer QueryLightMap(std::size_t light, const math::Ray& ray, double tMin, double tMax,
+                              const shapes::RayQuery* start, int* instance, NurbsHit* hit,
+                              LightKeep* keep) const;
+    bool LightMapExcludes(const LightMapVerdict& v, const shapes::Primitive* nurbs) const;
     void CountLightMapNotOpaque() const;
 
     std::vector<std::unique_ptr<shapes::Material>> materials_;

@@ -69,9 +69,11 @@ def main():
         rays, hits = c.get("lightmap.rays", 0), c.get("lightmap.hits", 0)
         same = pngs["seedmap"] == pngs["clip"]
         answered += hits
-        print("%-34s %s  lightmap rays %8d hits %8d clear_proved %8d fallbacks %8d" %
+        print("%-40s %s  lightmap rays %7d hits %6d clear_proved %7d fallbacks %7d"
+              " (narrowed %7d, start_only %6d)" %
               (name, "same" if same else "DIFFERENT", rays, hits,
-               c.get("lightmap.clear_proved", 0), c.get("lightmap.fallbacks", 0)))
+               c.get("lightmap.clear_proved", 0), c.get("lightmap.fallbacks", 0),
+               c.get("lightmap.narrowed", 0), c.get("lightmap.start_only", 0)))
         failures += not same
     if failures:
         print("%d scene(s) differ (images kept in %s)" % (failures, work))

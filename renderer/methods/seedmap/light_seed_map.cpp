@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 #include <glm/geometric.hpp>
 
@@ -43,10 +44,25 @@ double FaceSpan(int size) {
     return double(size) / double(inner);
 }
 
-enum CountIndex { kRays, kHits, kFallbacks, kClearProved, kSeeds, kIterations, kCountN };
-const std::string kCountNames[kCountN] = {"lightmap.rays",      "lightmap.hits",
-                                          "lightmap.fallbacks", "lightmap.clear_proved",
-                                          "lightmap.seeds",     "lightmap.iterations"};
+enum CountIndex {
+    kRays,
+    kHits,
+    kFallbacks,
+    kClearProved,
+    kStartOnly,
+    kNarrowed,
+    kSeeds,
+    kIterations,
+    kCountN
+};
+const std::string kCountNames[kCountN] = {
+    "lightmap.rays",       "lightmap.hits",     "lightmap.fallbacks", "lightmap.clear_proved",
+    "lightmap.start_only", "lightmap.narrowed", "lightmap.seeds",     "lightmap.iterations"};
+
+// The sub-pieces whose boxes mark the coverage are cut to about this many face pixels at the
+// instance's nearest point: finer is tighter at silhouettes, but costs build time.
+constexpr double kCoverPixels = 3.0;
+constexpr int kMaxSplit = 8;  // at most 64 sub-pieces per Bézier piece
 
 // Keys for the batched counters (counter_batch.h) that no method object has: theirs count up
 // from 1, these down from the top.
@@ -178,6 +194,7 @@ bool LightSeedMap::Build(const glm::dvec3& position, const glm::dvec3& spotAxis,
     // pixel at the face centre is the widest in angle: 2 span / n).
     const double pixelAngle = 2.0 * span / n;
     std::vector<nurbs::Tessellation> tess(static_cast<std::size_t>(count));
+    std::vector<std::unique_ptr<PieceSet>> subPieces(static_cast<std::size_t>(count));
     std::vector<bool> tessellated(std::size_t(count), false);
 
     for (int f = 0; f < 6; ++f) {
@@ -235,11 +252,21 @@ bool LightSeedMap::Build(const glm::dvec3& position, const glm::dvec3& spotAxis,
         if (whole) rect = {0, 0, n, n};
         if (rect.x1 <= rect.x0 || rect.y1 <= rect.y0) continue;  // all boxes off this face
         fd.cover = rect;
-        fd.covered.assign(std::size_t(rect.Width()) * std::size_t(rect.Height()), 0);
-        for (const std::array<int, 4>& b : boxes)
-            for (int y = b[1]; y < b[3]; ++y)
-                for (int x = b[0]; x < b[2]; ++x)
-                    fd.covered[std::size_t(y - rect.y0) * rect.Width() + (x - rect.x0)] = 1;
+        fd.covered.assign(std::size_t(rect.Width()) * std::size_t(rect.Height()), {0u, 0u});
+        for (int k : need[std::size_t(f)]) {
+            std::unique_ptr<PieceSet>& sub = subPieces[std::size_t(k)];
+            if (!sub) {
+                // Sub-pieces of about kCoverPixels on the face at the instance's nearest point.
+                const PieceSet& set = *newton_.Clip().Pieces(instances_[std::size_t(k)].surface);
+                const double pieces = std::max(set.PiecesU(), set.PiecesV());
+                const double dist = std::max(nearest[std::size_t(k)], 1e-6 * diagonal_);
+                const double pixels =
+                    glm::length(boxHi_[k] - boxLo_[k]) / pieces / (dist * pixelAngle);
+                const int split = std::clamp(int(std::ceil(pixels / kCoverPixels)), 1, kMaxSplit);
+                sub = std::make_unique<PieceSet>(set.Surface(), split);
+            }
+            MarkCoverage(fd, k, *sub, n);
+        }
         if (!(zMax > 0)) continue;
         const double zNear = std::max(zMin * 0.99, zMax * 1e-5), zFar = zMax * 1.01;
 
@@ -301,6 +328,52 @@ bool LightSeedMap::Build(const glm::dvec3& position, const glm::dvec3& spotAxis,
     return true;
 }
 
+void LightSeedMap::MarkCoverage(FaceData& fd, int k, const PieceSet& sub, int n) const {
+    const NurbsInstance& inst = instances_[std::size_t(k)];
+    const PixelRect& r = fd.cover;
+    const std::uint32_t id = std::uint32_t(k) + 1;
+    auto mark = [&](int x0, int y0, int x1, int y1) {
+        x0 = std::max(x0, r.x0), y0 = std::max(y0, r.y0);
+        x1 = std::min(x1, r.x1), y1 = std::min(y1, r.y1);
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) {
+                std::array<std::uint32_t, 2>& c =
+                    fd.covered[std::size_t(y - r.y0) * r.Width() + (x - r.x0)];
+                if (c[0] == 0 || c[0] == id)
+                    c[0] = id;
+                else if (c[1] == 0 || c[1] == id)
+                    c[1] = id;
+                else
+                    c[1] = kMany;
+            }
+    };
+    auto px = [n](double v) { return int(std::floor(std::clamp(v, -8.0, n + 8.0))); };
+    for (int i = 0; i < sub.PieceCount(); ++i) {
+        const nurbs::Bounds3 b = sub.Piece(i).HullBounds();
+        // The convex hull holds the piece only for positive weights; otherwise the whole face.
+        bool front = !b.Empty() && sub.MinWeight(i) > 0;
+        double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+        for (int c = 0; c < 8 && front; ++c) {
+            const glm::dvec3 w =
+                glm::dvec3(inst.worldFromObject * glm::dvec4(Corner(b.lo, b.hi, c), 1.0));
+            const glm::dvec3 q = fd.projection.ToCamera(w);
+            if (!(q.z > 1e-9 * diagonal_)) {
+                front = false;  // reaches behind the face plane: its projection is unbounded
+                break;
+            }
+            const glm::dvec2 p = fd.projection.ImageOf(q, n, n);
+            x0 = std::min(x0, p.x), y0 = std::min(y0, p.y);
+            x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+        }
+        if (!front) {
+            mark(r.x0, r.y0, r.x1, r.y1);
+            continue;
+        }
+        // A pixel of margin: rounding, and the shadow ray's origin lying off the surface.
+        mark(px(x0) - 1, px(y0) - 1, px(x1) + 2, px(y1) + 2);
+    }
+}
+
 CubeLookup LightSeedMap::Lookup(const glm::dvec3& p) const {
     CubeLookup out;
     const glm::dvec3 d = p - position_;
@@ -319,19 +392,22 @@ CubeLookup LightSeedMap::Lookup(const glm::dvec3& p) const {
     return out;
 }
 
-bool LightSeedMap::Covered(const FaceData& f, int px, int py) const {
-    if (px < f.cover.x0 || py < f.cover.y0 || px >= f.cover.x1 || py >= f.cover.y1) return false;
-    return f.covered[std::size_t(py - f.cover.y0) * f.cover.Width() + (px - f.cover.x0)] != 0;
-}
-
 LightAnswer LightSeedMap::Query(const WorldRay& ray, double tMin, double tMax, int startInstance,
-                                int* instance, NurbsHit* hit, MethodCounters& counters) const {
+                                int* instance, NurbsHit* hit, LightKeep* keep,
+                                MethodCounters& counters) const {
     Tally<kCountN> tally;
     tally.v[kRays] = 1;
+    *keep = LightKeep{};
     auto finish = [&](LightAnswer a) {
-        tally.v[a == LightAnswer::Blocked       ? kHits
-                : a == LightAnswer::ClearProved ? kClearProved
-                                                : kFallbacks] = 1;
+        if (a == LightAnswer::Blocked)
+            tally.v[kHits] = 1;
+        else if (a == LightAnswer::Narrowed && keep->count == 0)
+            tally.v[kClearProved] = 1;
+        else
+            tally.v[kFallbacks] = 1;
+        if (a == LightAnswer::Narrowed && keep->count > 0)
+            tally.v[keep->count == 1 && keep->index[0] == startInstance ? kStartOnly : kNarrowed] =
+                1;
         TallyBatch<kCountN>::Record(counterKey_, options_.batchCounters, tally, kCountNames,
                                     counters);
         return a;
@@ -339,10 +415,28 @@ LightAnswer LightSeedMap::Query(const WorldRay& ray, double tMin, double tMax, i
     const CubeLookup at = Lookup(ray.origin);
     if (at.face < 0) return finish(LightAnswer::Unknown);
     const FaceData& fd = faces_[std::size_t(at.face)];
-    if (fd.state == FaceState::Empty ||
-        (fd.state == FaceState::Drawn && !Covered(fd, at.px, at.py)))
-        return finish(LightAnswer::ClearProved);
+    if (fd.state == FaceState::Empty) return finish(LightAnswer::Narrowed);
     if (fd.state != FaceState::Drawn) return finish(LightAnswer::Unknown);
+
+    // The instances whose sub-piece boxes project to this pixel: the only ones the segment can
+    // meet, and the one it leaves (which may shadow itself).
+    const PixelRect& cr = fd.cover;
+    std::array<std::uint32_t, 2> cover{0u, 0u};
+    if (at.px >= cr.x0 && at.py >= cr.y0 && at.px < cr.x1 && at.py < cr.y1)
+        cover = fd.covered[std::size_t(at.py - cr.y0) * cr.Width() + (at.px - cr.x0)];
+    const bool many = cover[1] == kMany;
+    bool others = false;  // a covering instance other than the start
+    if (!many) {
+        for (std::uint32_t id : cover)
+            if (id != 0) {
+                keep->index[keep->count++] = int(id) - 1;
+                others = others || int(id) - 1 != startInstance;
+            }
+        if (startInstance >= 0 && startInstance < int(instances_.size()) &&
+            !keep->Holds(startInstance))
+            keep->index[keep->count++] = startInstance;
+        if (!others) return finish(LightAnswer::Narrowed);
+    }
 
     // The ring's distinct instances, each seeded from its pixel nearest the ray's position.
     struct Candidate {
@@ -372,7 +466,7 @@ LightAnswer LightSeedMap::Query(const WorldRay& ray, double tMin, double tMax, i
 
     const double margin = kSegmentMargin * diagonal_;
     const double lo = tMin + margin, hi = tMax - margin;
-    if (!(lo < hi)) return finish(LightAnswer::Unknown);
+    if (!(lo < hi)) return finish(many ? LightAnswer::Unknown : LightAnswer::Narrowed);
     SeedMapMethod::Counts counts;
     LightAnswer answer = LightAnswer::Unknown;
     for (int j = 0; j < nc && answer == LightAnswer::Unknown; ++j) {
@@ -393,7 +487,12 @@ LightAnswer LightSeedMap::Query(const WorldRay& ray, double tMin, double tMax, i
         answer = LightAnswer::Blocked;
     }
     tally.v[kSeeds] = counts.seeds, tally.v[kIterations] = counts.iterations;
-    return finish(answer);
+    if (answer == LightAnswer::Blocked) return finish(answer);
+    if (many) {
+        *keep = LightKeep{};
+        return finish(LightAnswer::Unknown);
+    }
+    return finish(LightAnswer::Narrowed);
 }
 
 void LightSeedMap::FlushCounters(MethodCounters& counters) const {

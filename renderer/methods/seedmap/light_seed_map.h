@@ -15,13 +15,15 @@
 //   the segment by kSegmentMargin × the scene diagonal at either end, met at |cos| >= minCosine
 //   (a transversal root, which clip's subdivision cannot miss), on an instance other than the
 //   one the ray leaves. Any root blocks an any-hit query; the caller still asks the material.
-// - clear proved: the ray's direction from the light lies outside the projected world box of
-//   every instance (or in a face no box meets). A segment from the light lies along one
-//   direction, a box holds its surface, so no instance can lie on it. These are rays the BVH
-//   rejects by box anyway: proving them saves nothing but is counted.
-// - everything else goes to clip (counted as a fallback): a ring without a converged root does
-//   not prove a clear segment, since the rasteriser is not conservative (a patch seen edge-on
-//   can fall between pixel centres) and a tessellation's chordal error has no proved bound.
+// - narrowed: which instances can lie on the segment at all. Each instance is cut into Bézier
+//   sub-pieces (de Casteljau, exact) whose control-point boxes hold the surface (positive
+//   weights: the convex hull property); each box's projection onto the face, its corners'
+//   pixel rectangle widened by a pixel, is marked with the instance's id (two ids per pixel;
+//   a third makes the pixel "many"). A segment to the light lies along one direction, so it can
+//   meet only the instances marked at its pixel: the caller asks clip about those alone (the
+//   one the ray leaves included: it may shadow itself), and none at all when none is marked
+//   (clear proved). Unlike the raster, this coverage is conservative by construction.
+// - everything else goes to clip on every instance (a pixel of "many").
 #pragma once
 
 #include <array>
@@ -33,6 +35,7 @@
 #include <glm/vec3.hpp>
 
 #include "renderer/methods/nurbs_method.h"
+#include "renderer/methods/piece_set.h"
 #include "renderer/methods/seedmap/camera_projection.h"
 #include "renderer/methods/seedmap/seed_rasterizer.h"
 
@@ -61,9 +64,21 @@ struct CubeLookup {
 
 /// \brief What the map says about one shadow ray.
 enum class LightAnswer {
-    Blocked,      ///< an occluder found and verified (instance, hit filled in)
-    ClearProved,  ///< no instance can lie on the segment
-    Unknown       ///< ask clip
+    Blocked,   ///< an occluder found and verified (instance, hit filled in)
+    Narrowed,  ///< only the instances of the LightKeep list can lie on the segment
+    Unknown    ///< any instance may: ask clip about all
+};
+
+/// \brief The instances (indices into the map's list) a Narrowed shadow ray can meet; empty:
+/// clear proved.
+struct LightKeep {
+    int index[3] = {-1, -1, -1};
+    int count = 0;
+    bool Holds(int k) const {
+        for (int i = 0; i < count; ++i)
+            if (index[i] == k) return true;
+        return false;
+    }
 };
 
 class LightSeedMap {
@@ -105,9 +120,10 @@ class LightSeedMap {
 
     /// The answer for the shadow ray from ray.origin toward the light, over (tMin, tMax), which
     /// leaves instance startInstance (-1: none). On Blocked, *instance and *hit name the
-    /// occluder (hit->t in the ray's parameter).
+    /// occluder (hit->t in the ray's parameter); on Narrowed, *keep the instances to ask.
     LightAnswer Query(const WorldRay& ray, double tMin, double tMax, int startInstance,
-                      int* instance, NurbsHit* hit, MethodCounters& counters) const;
+                      int* instance, NurbsHit* hit, LightKeep* keep,
+                      MethodCounters& counters) const;
 
     /// Adds the calling thread's batched counters (lightmap.*) to `counters`.
     void FlushCounters(MethodCounters& counters) const;
@@ -125,10 +141,13 @@ class LightSeedMap {
         FaceState state = FaceState::Empty;
         CameraProjection projection;
         SeedMap map;
-        PixelRect cover;                    ///< the held rectangle of `covered`
-        std::vector<std::uint8_t> covered;  ///< 1 where some instance's projected box lies
+        PixelRect cover;  ///< the held rectangle of `covered`
+        /// Per pixel of `cover`, two instance ids + 1 whose sub-piece boxes project there (0:
+        /// none; second kMany: three or more).
+        std::vector<std::array<std::uint32_t, 2>> covered;
     };
-    bool Covered(const FaceData& f, int px, int py) const;
+    static constexpr std::uint32_t kMany = 0xffffffffu;
+    void MarkCoverage(FaceData& fd, int k, const PieceSet& sub, int n) const;
 
     const SeedMapMethod& newton_;
     std::vector<NurbsInstance> instances_;

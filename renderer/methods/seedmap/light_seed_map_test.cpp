@@ -44,7 +44,7 @@ Patches RandomPatches(std::mt19937_64& rng, int count, glm::dvec3 lo, glm::dvec3
 }
 
 struct Tally {
-    int blocked = 0, clearProved = 0, unknown = 0, occludedRef = 0, mismatches = 0;
+    int blocked = 0, clearProved = 0, narrowed = 0, unknown = 0, occludedRef = 0, mismatches = 0;
 };
 
 // The shadow ray from `from` to the light, asked of the map and of clip (any-hit over every
@@ -56,19 +56,24 @@ void Compare(const LightSeedMap& map, const SeedMapMethod& method, const Patches
     const double tMax = glm::length(toLight);
     if (!(tMax > 0)) return;
     const WorldRay ray{from, toLight / tMax};
-    bool occluded = false;
-    for (const NurbsInstance& in : patches.instances) {
-        NurbsHit h;
-        const bool start = in.instanceIndex == startInstance;
-        if (method.Clip().IntersectSecondary(in, ray, 0.0, tMax, start ? &startUv : nullptr, true,
-                                             &h, counters)) {
-            occluded = true;
-            break;
+    // Clip any-hit over the instances `only` holds (null: all).
+    auto clipOccluded = [&](const LightKeep* only) {
+        for (const NurbsInstance& in : patches.instances) {
+            if (only && !only->Holds(in.instanceIndex)) continue;
+            NurbsHit h;
+            const bool start = in.instanceIndex == startInstance;
+            if (method.Clip().IntersectSecondary(in, ray, 0.0, tMax, start ? &startUv : nullptr,
+                                                 true, &h, counters))
+                return true;
         }
-    }
+        return false;
+    };
+    const bool occluded = clipOccluded(nullptr);
     int instance = -1;
     NurbsHit hit;
-    const LightAnswer a = map.Query(ray, 0.0, tMax, startInstance, &instance, &hit, counters);
+    LightKeep keep;
+    const LightAnswer a =
+        map.Query(ray, 0.0, tMax, startInstance, &instance, &hit, &keep, counters);
     tally->occludedRef += occluded;
     switch (a) {
         case LightAnswer::Blocked:
@@ -76,9 +81,14 @@ void Compare(const LightSeedMap& map, const SeedMapMethod& method, const Patches
             tally->mismatches += !occluded;
             CHECK((hit.t > 0 && hit.t < tMax));
             break;
-        case LightAnswer::ClearProved:
-            ++tally->clearProved;
-            tally->mismatches += occluded;
+        case LightAnswer::Narrowed:
+            if (keep.count == 0) {
+                ++tally->clearProved;
+                tally->mismatches += occluded;
+            } else {
+                ++tally->narrowed;
+                tally->mismatches += clipOccluded(&keep) != occluded;
+            }
             break;
         case LightAnswer::Unknown:
             ++tally->unknown;
@@ -191,7 +201,9 @@ TEST_CASE("light seed map: shadow answers equal clip's below random patches",
     CHECK(counters["lightmap.rays"] == 11000);
     CHECK(counters["lightmap.hits"] == std::uint64_t(tally.blocked));
     CHECK(counters["lightmap.clear_proved"] == std::uint64_t(tally.clearProved));
-    CHECK(counters["lightmap.fallbacks"] == std::uint64_t(tally.unknown));
+    CHECK(counters["lightmap.fallbacks"] == std::uint64_t(tally.unknown + tally.narrowed));
+    // Narrowed rays leaving a patch mostly keep only that patch.
+    CHECK(counters["lightmap.start_only"] > 1000);
 }
 
 TEST_CASE("light seed map: a light inside the patches' bounding box",
@@ -222,8 +234,9 @@ TEST_CASE("light seed map: a light inside the patches' bounding box",
         const glm::dvec3 d = glm::normalize(glm::dvec3(g(rng), g(rng), g(rng)));
         Compare(map, method, patches, light + 6.0 * d, light, -1, {}, &tally, counters);
     }
-    INFO("blocked " << tally.blocked << " clear proved " << tally.clearProved << " unknown "
-                    << tally.unknown << " occluded (clip) " << tally.occludedRef);
+    INFO("blocked " << tally.blocked << " clear proved " << tally.clearProved << " narrowed "
+                    << tally.narrowed << " unknown " << tally.unknown << " occluded (clip) "
+                    << tally.occludedRef);
     CHECK(tally.mismatches == 0);
     CHECK(tally.occludedRef > 1000);
     CHECK(tally.blocked > tally.occludedRef * 7 / 10);
@@ -250,8 +263,9 @@ TEST_CASE("light seed map: a spotlight draws only the faces its cone meets",
     std::uniform_real_distribution<double> u(-3.0, 3.0);
     for (int i = 0; i < 6000; ++i)
         Compare(map, method, patches, {u(rng), -5.0, u(rng)}, light, -1, {}, &tally, counters);
-    INFO("blocked " << tally.blocked << " clear proved " << tally.clearProved << " unknown "
-                    << tally.unknown << " occluded (clip) " << tally.occludedRef);
+    INFO("blocked " << tally.blocked << " clear proved " << tally.clearProved << " narrowed "
+                    << tally.narrowed << " unknown " << tally.unknown << " occluded (clip) "
+                    << tally.occludedRef);
     CHECK(tally.mismatches == 0);
     CHECK(tally.occludedRef > 1000);
     CHECK(tally.blocked > tally.occludedRef * 8 / 10);
