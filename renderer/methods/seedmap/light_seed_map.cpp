@@ -252,7 +252,8 @@ bool LightSeedMap::Build(const glm::dvec3& position, const glm::dvec3& spotAxis,
         if (whole) rect = {0, 0, n, n};
         if (rect.x1 <= rect.x0 || rect.y1 <= rect.y0) continue;  // all boxes off this face
         fd.cover = rect;
-        fd.covered.assign(std::size_t(rect.Width()) * std::size_t(rect.Height()), {0u, 0u});
+        fd.covered.assign(std::size_t(rect.Width()) * std::size_t(rect.Height()),
+                          FaceData::Cover{});
         for (int k : need[std::size_t(f)]) {
             std::unique_ptr<PieceSet>& sub = subPieces[std::size_t(k)];
             if (!sub) {
@@ -332,19 +333,26 @@ void LightSeedMap::MarkCoverage(FaceData& fd, int k, const PieceSet& sub, int n)
     const NurbsInstance& inst = instances_[std::size_t(k)];
     const PixelRect& r = fd.cover;
     const std::uint32_t id = std::uint32_t(k) + 1;
-    auto mark = [&](int x0, int y0, int x1, int y1) {
+    auto mark = [&](int x0, int y0, int x1, int y1, double depth) {
         x0 = std::max(x0, r.x0), y0 = std::max(y0, r.y0);
         x1 = std::min(x1, r.x1), y1 = std::min(y1, r.y1);
+        // Rounded down: the stored depth must not exceed the box's.
+        float d = float(depth);
+        if (double(d) > depth) d = std::nextafter(d, -HUGE_VALF);
         for (int y = y0; y < y1; ++y)
             for (int x = x0; x < x1; ++x) {
-                std::array<std::uint32_t, 2>& c =
-                    fd.covered[std::size_t(y - r.y0) * r.Width() + (x - r.x0)];
-                if (c[0] == 0 || c[0] == id)
-                    c[0] = id;
-                else if (c[1] == 0 || c[1] == id)
-                    c[1] = id;
-                else
-                    c[1] = kMany;
+                FaceData::Cover& c = fd.covered[std::size_t(y - r.y0) * r.Width() + (x - r.x0)];
+                int slot = -1;
+                if (c.id[0] == 0 || c.id[0] == id)
+                    slot = 0;
+                else if (c.id[1] == 0 || c.id[1] == id)
+                    slot = 1;
+                if (slot < 0) {
+                    c.id[1] = kMany;
+                    continue;
+                }
+                c.id[slot] = id;
+                c.depth[slot] = std::min(c.depth[slot], d);
             }
     };
     auto px = [n](double v) { return int(std::floor(std::clamp(v, -8.0, n + 8.0))); };
@@ -352,7 +360,7 @@ void LightSeedMap::MarkCoverage(FaceData& fd, int k, const PieceSet& sub, int n)
         const nurbs::Bounds3 b = sub.Piece(i).HullBounds();
         // The convex hull holds the piece only for positive weights; otherwise the whole face.
         bool front = !b.Empty() && sub.MinWeight(i) > 0;
-        double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+        double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL, z0 = HUGE_VAL;
         for (int c = 0; c < 8 && front; ++c) {
             const glm::dvec3 w =
                 glm::dvec3(inst.worldFromObject * glm::dvec4(Corner(b.lo, b.hi, c), 1.0));
@@ -364,13 +372,14 @@ void LightSeedMap::MarkCoverage(FaceData& fd, int k, const PieceSet& sub, int n)
             const glm::dvec2 p = fd.projection.ImageOf(q, n, n);
             x0 = std::min(x0, p.x), y0 = std::min(y0, p.y);
             x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+            z0 = std::min(z0, q.z);  // depth is linear: a box's least is at a corner
         }
         if (!front) {
-            mark(r.x0, r.y0, r.x1, r.y1);
+            mark(r.x0, r.y0, r.x1, r.y1, -HUGE_VAL);
             continue;
         }
         // A pixel of margin: rounding, and the shadow ray's origin lying off the surface.
-        mark(px(x0) - 1, px(y0) - 1, px(x1) + 2, px(y1) + 2);
+        mark(px(x0) - 1, px(y0) - 1, px(x1) + 2, px(y1) + 2, z0);
     }
 }
 
@@ -386,7 +395,7 @@ CubeLookup LightSeedMap::Lookup(const glm::dvec3& p) const {
         return out;
     }
     const glm::dvec2 xy = proj.ImageOf(q, size_, size_);
-    out.x = xy.x, out.y = xy.y;
+    out.x = xy.x, out.y = xy.y, out.depth = q.z;
     out.px = int(std::clamp(xy.x, 0.0, size_ - 1.0));
     out.py = int(std::clamp(xy.y, 0.0, size_ - 1.0));
     return out;
@@ -421,17 +430,21 @@ LightAnswer LightSeedMap::Query(const WorldRay& ray, double tMin, double tMax, i
     // The instances whose sub-piece boxes project to this pixel: the only ones the segment can
     // meet, and the one it leaves (which may shadow itself).
     const PixelRect& cr = fd.cover;
-    std::array<std::uint32_t, 2> cover{0u, 0u};
+    FaceData::Cover cover;
     if (at.px >= cr.x0 && at.py >= cr.y0 && at.px < cr.x1 && at.py < cr.y1)
         cover = fd.covered[std::size_t(at.py - cr.y0) * cr.Width() + (at.px - cr.x0)];
-    const bool many = cover[1] == kMany;
+    const bool many = cover.id[1] == kMany;
     bool others = false;  // a covering instance other than the start
     if (!many) {
-        for (std::uint32_t id : cover)
-            if (id != 0) {
-                keep->index[keep->count++] = int(id) - 1;
-                others = others || int(id) - 1 != startInstance;
-            }
+        // The segment's depth runs from the origin's down to 0 at the light (the margin: the
+        // ray's direction is the shading point's, its origin offset from it).
+        const double beyond = at.depth + kSegmentMargin * diagonal_;
+        for (int i = 0; i < 2; ++i) {
+            const std::uint32_t id = cover.id[i];
+            if (id == 0 || double(cover.depth[i]) > beyond) continue;
+            keep->index[keep->count++] = int(id) - 1;
+            others = others || int(id) - 1 != startInstance;
+        }
         if (startInstance >= 0 && startInstance < int(instances_.size()) &&
             !keep->Holds(startInstance))
             keep->index[keep->count++] = startInstance;

@@ -22,11 +22,15 @@
 //   a third makes the pixel "many"). A segment to the light lies along one direction, so it can
 //   meet only the instances marked at its pixel: the caller asks clip about those alone (the
 //   one the ray leaves included: it may shadow itself), and none at all when none is marked
-//   (clear proved). Unlike the raster, this coverage is conservative by construction.
+//   (clear proved). Unlike the raster, this coverage is conservative by construction. Each id
+//   also keeps its boxes' least depth along the face axis at the pixel: depth grows along a
+//   ray from the light, so an instance whose boxes there all lie deeper than the ray's origin
+//   (the far side of the object it leaves) cannot lie on the segment either.
 // - everything else goes to clip on every instance (a pixel of "many").
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -60,6 +64,7 @@ struct CubeLookup {
     int face = -1;
     int px = 0, py = 0;
     double x = 0, y = 0;
+    double depth = 0;  ///< along the face's axis from the light
 };
 
 /// \brief What the map says about one shadow ray.
@@ -143,8 +148,12 @@ class LightSeedMap {
         SeedMap map;
         PixelRect cover;  ///< the held rectangle of `covered`
         /// Per pixel of `cover`, two instance ids + 1 whose sub-piece boxes project there (0:
-        /// none; second kMany: three or more).
-        std::vector<std::array<std::uint32_t, 2>> covered;
+        /// none; second kMany: three or more), and the least depth of those boxes there.
+        struct Cover {
+            std::uint32_t id[2] = {0u, 0u};
+            float depth[2] = {HUGE_VALF, HUGE_VALF};
+        };
+        std::vector<Cover> covered;
     };
     static constexpr std::uint32_t kMany = 0xffffffffu;
     void MarkCoverage(FaceData& fd, int k, const PieceSet& sub, int n) const;
