@@ -29,13 +29,24 @@ def cases(root):
         if name.endswith(".nsc"):
             out.append(("stability/" + name, os.path.join(stab, name),
                         ["--width", "160", "--height", "120"]))
+    # POV-Ray scenes on its teapot.inc, when POV-Ray's examples and includes are installed.
+    teapot, include = "/usr/share/doc/povray/examples/advanced/teapot", "/usr/share/povray-3.7/include"
+    here = os.path.dirname(os.path.abspath(__file__))
+    for name in sorted(os.listdir(here)):
+        if name.endswith(".pov"):
+            if os.path.isdir(teapot) and os.path.isdir(include):
+                out.append(("lightmap/" + name, os.path.join(here, name),
+                            ["--width", "320", "--height", "240", "-I", teapot, "-I", include]))
+            else:
+                print("%s: skipped (POV-Ray's teapot example or includes not installed)" % name)
     return out
 
 
 def render(nsc, root, scene, options, method, out_png, stats):
+    # nsc's stdlib for its own scenes only: it has a teapot.inc of its own.
+    includes = [] if scene.endswith(".pov") else ["-I", os.path.join(root, "stdlib")]
     cmd = [nsc, "render", scene, "-o", out_png, "--quiet", "--secondary-method", method,
-           "--stats", stats, "-I", os.path.join(root, "stdlib"), "-I",
-           os.path.dirname(scene)] + options
+           "--stats", stats] + includes + ["-I", os.path.dirname(scene)] + options
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         raise RuntimeError("failed: %s\n%s" % (" ".join(cmd), r.stderr[-2000:]))
@@ -56,7 +67,7 @@ def main():
     for name, scene, options in cases(a.root):
         if a.only and a.only not in name:
             continue
-        tag = name.replace("/", "_").replace(".nsc", "")
+        tag = name.replace("/", "_").replace(".nsc", "").replace(".pov", "")
         pngs, counters = {}, {}
         for method in ("seedmap", "clip"):
             png = os.path.join(work, "%s.%s.png" % (tag, method))
