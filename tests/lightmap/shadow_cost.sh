@@ -73,7 +73,7 @@ PY
             total=$(sed -n 's/.*Collected : \([0-9]*\).*/\1/p' "$WORK/cg.$cfg.log")
             incl=$(callgrind_annotate --inclusive=yes "$WORK/cg.$cfg" 2>/dev/null |
                    tr -d ',' | awk '/Integrator::ShadowRay\(/ {s=$1} /SceneGeometry::BuildLightMaps/ {b=$1}
-                                     END {printf "%d %d", s, b}')
+                                     END {printf "%s %s", (s == "" ? 0 : s), (b == "" ? 0 : b)}')
             echo "callgrind $cfg: process $total Ir, ShadowRay inclusive ${incl% *} Ir, BuildLightMaps ${incl#* } Ir"
         done
     fi

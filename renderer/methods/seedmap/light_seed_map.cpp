@@ -64,6 +64,15 @@ const std::string kCountNames[kCountN] = {
 constexpr double kCoverPixels = 3.0;
 constexpr int kMaxSplit = 8;  // at most 64 sub-pieces per Bézier piece
 
+// A segment's end lies off the light by rounding (its direction is the shading point's, its
+// origin offset from it): near the light its points can lie in any direction from it. Boxes
+// nearer the light than this × the scene diagonal mark the whole face; a ray whose end is so
+// far off that its last part might leave its pixel's cone before that distance is not narrowed.
+constexpr double kNearLight = 1e-2;
+// Least angle of a face pixel, as a fraction of 2 span / size (the corners' pixels: cos² of
+// the angle to the axis, 1 / (1 + 2 span²) with span about 1).
+constexpr double kCornerPixelAngle = 0.3;
+
 // Keys for the batched counters (counter_batch.h) that no method object has: theirs count up
 // from 1, these down from the top.
 std::uint64_t NextKey() {
@@ -361,9 +370,11 @@ void LightSeedMap::MarkCoverage(FaceData& fd, int k, const PieceSet& sub, int n)
         // The convex hull holds the piece only for positive weights; otherwise the whole face.
         bool front = !b.Empty() && sub.MinWeight(i) > 0;
         double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL, z0 = HUGE_VAL;
+        glm::dvec3 wLo(HUGE_VAL), wHi(-HUGE_VAL);
         for (int c = 0; c < 8 && front; ++c) {
             const glm::dvec3 w =
                 glm::dvec3(inst.worldFromObject * glm::dvec4(Corner(b.lo, b.hi, c), 1.0));
+            wLo = glm::min(wLo, w), wHi = glm::max(wHi, w);
             const glm::dvec3 q = fd.projection.ToCamera(w);
             if (!(q.z > 1e-9 * diagonal_)) {
                 front = false;  // reaches behind the face plane: its projection is unbounded
@@ -374,6 +385,9 @@ void LightSeedMap::MarkCoverage(FaceData& fd, int k, const PieceSet& sub, int n)
             x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
             z0 = std::min(z0, q.z);  // depth is linear: a box's least is at a corner
         }
+        if (front &&
+            glm::length(glm::clamp(position_, wLo, wHi) - position_) < kNearLight * diagonal_)
+            front = false;
         if (!front) {
             mark(r.x0, r.y0, r.x1, r.y1, -HUGE_VAL);
             continue;
@@ -433,12 +447,16 @@ LightAnswer LightSeedMap::Query(const WorldRay& ray, double tMin, double tMax, i
     FaceData::Cover cover;
     if (at.px >= cr.x0 && at.py >= cr.y0 && at.px < cr.x1 && at.py < cr.y1)
         cover = fd.covered[std::size_t(at.py - cr.y0) * cr.Width() + (at.px - cr.x0)];
-    const bool many = cover.id[1] == kMany;
+    // How far the segment's end lies off the light, and whether its last part can then leave
+    // the pixel's widened cone farther from the light than kNearLight (see there).
+    const double endOff = glm::length(ray.origin + tMax * ray.direction - position_);
+    const double pixelAngle = kCornerPixelAngle * 2.0 * FaceSpan(size_) / size_;
+    const bool many = cover.id[1] == kMany || !(endOff < pixelAngle * kNearLight * diagonal_);
     bool others = false;  // a covering instance other than the start
     if (!many) {
         // The segment's depth runs from the origin's down to 0 at the light (the margin: the
         // ray's direction is the shading point's, its origin offset from it).
-        const double beyond = at.depth + kSegmentMargin * diagonal_;
+        const double beyond = at.depth + kSegmentMargin * diagonal_ + endOff;
         for (int i = 0; i < 2; ++i) {
             const std::uint32_t id = cover.id[i];
             if (id == 0 || double(cover.depth[i]) > beyond) continue;

@@ -25,7 +25,9 @@
 //   (clear proved). Unlike the raster, this coverage is conservative by construction. Each id
 //   also keeps its boxes' least depth along the face axis at the pixel: depth grows along a
 //   ray from the light, so an instance whose boxes there all lie deeper than the ray's origin
-//   (the far side of the object it leaves) cannot lie on the segment either.
+//   (the far side of the object it leaves) cannot lie on the segment either. The segment's end
+//   misses the light by its origin's offset, so near the light it may point anywhere: boxes
+//   near the light mark the whole face, and a ray whose end is too far off is not narrowed.
 // - everything else goes to clip on every instance (a pixel of "many").
 #pragma once
 
