@@ -22,6 +22,7 @@
 #include "renderer/accel/bvh.h"
 #include "renderer/methods/nurbs_method.h"
 #include "renderer/render/camera_method_choice.h"
+#include "renderer/methods/seedmap/light_seed_map.h"
 #include "renderer/render/render.h"
 #include "renderer/shapes/nurbs_primitive.h"
 #include "renderer/shapes/primitive.h"
@@ -103,6 +104,13 @@ class SceneGeometry {
     bool Intersect(const math::Ray& ray, double tMin, double tMax, shapes::SurfaceHit* hit,
                    bool skipCameraNurbs = false, const shapes::RayQuery* start = nullptr) const;
 
+    /// What a light's shadow-ray seed map (methods/seedmap/light_seed_map.h) said about a
+    /// shadow ray: blocked by an opaque NURBS occluder, or (narrowed) which top-level NURBS
+    /// instances alone can lie on the segment, for Occluded to ask; neither: ask everything.
+    struct LightMapVerdict {
+        bool blocked = false, narrowed = false;
+        LightKeep keep;
+    };
     /// What an any-hit query along a shadow ray found.
     enum class Occlusion { Clear, Blocked, Undecided };
     /// Any-hit query for shadow rays: Blocked as soon as a surface in (tMin, tMax) satisfies
@@ -111,15 +119,18 @@ class SceneGeometry {
     /// were met (no_shadow, filtering: the caller walks the segment with Intersect). Each
     /// primitive reports a hit of its own (any one: query.anyHit); the traversal stops at the
     /// first blocking one. `start` names the hit the ray leaves, as for Intersect.
+    /// With `only` narrowed, the top-level NURBS instances outside its list are not asked.
     template <typename Blocks>
     Occlusion Occluded(const math::Ray& ray, double tMin, double tMax, Blocks&& blocks,
-                       const shapes::RayQuery* start = nullptr) const {
+                       const shapes::RayQuery* start = nullptr,
+                       const LightMapVerdict* only = nullptr) const {
         bool any = false;
         double far = tMax;
         shapes::RayQuery query;
         if (start) query = *start;
         query.anyHit = true;
         auto test = [&](const shapes::Primitive* p) {
+            if (only && only->narrowed && p->IsNurbs() && LightMapExcludes(*only, p)) return false;
             shapes::SurfaceHit h;
             if (!p->IntersectQuery(ray, tMin, tMax, query, &h)) return false;
             any = true;
@@ -132,6 +143,33 @@ class SceneGeometry {
         for (const shapes::Primitive* p : unbounded_)
             if (test(p)) return Occlusion::Blocked;
         return any ? Occlusion::Undecided : Occlusion::Clear;
+    }
+
+    /// For `--secondary-method seedmap`: asks light `light`'s map about the shadow ray over
+    /// (tMin, tMax) leaving `start`; `blocks` is the caller's opaque test, as for Occluded.
+    template <typename Blocks>
+    LightMapVerdict AskLightMap(std::size_t light, const math::Ray& ray, double tMin, double tMax,
+                                Blocks&& blocks, const shapes::RayQuery* start) const {
+        LightMapVerdict v;
+        if (light >= lightMaps_.size() || !lightMaps_[light]) return v;
+        int k = -1;
+        NurbsHit nh;
+        switch (QueryLightMap(light, ray, tMin, tMax, start, &k, &nh, &v.keep)) {
+            case LightAnswer::Blocked:
+                v.blocked = blocks(nurbsPrimitives_[std::size_t(k)]->MakeHit(ray, nh));
+                if (!v.blocked) CountLightMapNotOpaque();
+                break;
+            case LightAnswer::Narrowed:
+                v.narrowed = true;
+                break;
+            case LightAnswer::Unknown:
+                break;
+        }
+        return v;
+    }
+    /// Whether light `light` has a shadow-ray seed map.
+    bool HasLightMap(std::size_t light) const {
+        return light < lightMaps_.size() && lightMaps_[light] != nullptr;
     }
 
     /// Whether camera rays ask IntersectCameraNurbs for top-level NURBS (a camera method, or
@@ -175,6 +213,12 @@ class SceneGeometry {
         std::map<std::string, std::uint64_t>& counters);
     const shapes::Material* AddMaterial(const scene::Object& object, bool noShadow);
     void ComputeCameraRect(const scene::Camera& camera, int width, int height);
+    void BuildLightMaps(const scene::Description& scene, int width, int height);
+    LightAnswer QueryLightMap(std::size_t light, const math::Ray& ray, double tMin, double tMax,
+                              const shapes::RayQuery* start, int* instance, NurbsHit* hit,
+                              LightKeep* keep) const;
+    bool LightMapExcludes(const LightMapVerdict& v, const shapes::Primitive* nurbs) const;
+    void CountLightMapNotOpaque() const;
 
     std::vector<std::unique_ptr<shapes::Material>> materials_;
     std::vector<std::unique_ptr<shapes::Primitive>> primitives_;
@@ -212,6 +256,9 @@ class SceneGeometry {
     double cameraSamplesPerPixel_ = 1;
     bool glStartup_ = false;  ///< Build began the seed map's OpenGL start-up
     CameraMethodChoice autoChoice_{scene::NurbsMethod::Default};
+    /// Top-level NURBS instances without modifiers (the first of instances_): the light maps'.
+    size_t topInstanceCount_ = 0;
+    std::vector<std::unique_ptr<LightSeedMap>> lightMaps_;  ///< by light index; null: none
     std::map<std::string, double> timings_;
     std::vector<std::string> warnings_;
     std::vector<const shapes::Shape*> reportingShapes_;  ///< those with AfterRenderWarning
