@@ -21,8 +21,8 @@
 
 #include "renderer/accel/bvh.h"
 #include "renderer/methods/nurbs_method.h"
-#include "renderer/render/camera_method_choice.h"
 #include "renderer/methods/seedmap/light_seed_map.h"
+#include "renderer/render/camera_method_choice.h"
 #include "renderer/render/render.h"
 #include "renderer/shapes/nurbs_primitive.h"
 #include "renderer/shapes/primitive.h"
