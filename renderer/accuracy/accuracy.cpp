@@ -6,6 +6,7 @@
 // (a union of patches shares one object index), and runs Newton on the full ray–surface system
 // S(u, v) = o + t·d in object space, where t is the same as in the world for an affine map.
 #include "renderer/accuracy/accuracy.h"
+#include "renderer/accuracy/percentile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -94,13 +95,6 @@ bool Polish(const nurbs::Surface& s, const glm::dvec3& o, const glm::dvec3& d, d
     *uv = {u, v};
     *t = tt;
     return true;
-}
-
-double Percentile(std::vector<double>& values, double q) {
-    if (values.empty()) return 0;
-    const size_t k = static_cast<size_t>(std::floor(q * double(values.size() - 1)));
-    std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
-    return values[k];
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 // Ray-by-ray comparison with the subdivision reference (see reference_compare.h).
+
 #include "renderer/accuracy/reference_compare.h"
+
+#include "renderer/accuracy/percentile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,17 +10,6 @@
 #include <glm/geometric.hpp>
 
 namespace nsc::accuracy {
-
-namespace {
-
-double Percentile(std::vector<double>& values, double q) {
-    if (values.empty()) return 0;
-    const size_t k = static_cast<size_t>(std::floor(q * double(values.size() - 1)));
-    std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
-    return values[k];
-}
-
-}  // namespace
 
 const char* NameOf(RayClass c) {
     switch (c) {
