@@ -35,9 +35,9 @@ struct CameraMethodChoice {
 /// in a pixel the patches' screen boxes cover (the boxes' union overestimates the patches'
 /// own pixels, by about 1.6x on the teapot; the constants are fitted to that estimate).
 struct CameraMethodCosts {
-    double seedmapFixed = 0.13;         ///< OpenGL load and context, shader variants, the map
+    double seedmapFixed = 0.21;         ///< OpenGL load and context, shader variants, the map
     double seedmapPerMapPixel = 0.0;    ///< per covered pixel of the map (folded into the next)
-    double seedmapPerSample = 0.55e-6;  ///< Newton from a seed, its checks and fallbacks
+    double seedmapPerSample = 0.36e-6;  ///< Newton from a seed, its checks and fallbacks
     double clipPerSample = 1.0e-6;      ///< Bézier clipping of the patches the ray meets
 };
 
