@@ -328,7 +328,8 @@ void SeedMapMethod::AddToSeedMesh(const Visible& vis, double zNear, double zFar,
     if (options_.cullSpans && partial && !measured) {
         const int nu = d.pieces->PiecesU();
         spanIn.assign(std::size_t(nu) * d.pieces->PiecesV(), -1);
-        topt.keepSpan = [&](int iu, int iv) {  // asked once per grid cell
+        // nu by value: the lambda runs in Tessellate, after this block has ended.
+        topt.keepSpan = [&, nu](int iu, int iv) {  // asked once per grid cell
             if (iu >= nu || std::size_t(iu + iv * nu) >= spanIn.size()) return true;
             std::int8_t& in = spanIn[std::size_t(iu + iv * nu)];
             if (in < 0) {
