@@ -87,8 +87,7 @@ CameraMethodChoice ChooseCameraMethod(const scene::Camera& camera,
     c.samplesPerPixel = std::max(1.0, samplesPerPixel);
     c.coveredPixels = width > 0 && height > 0 ? CoveredPixels(camera, top, width, height) : 0;
     const double samples = c.coveredPixels * c.samplesPerPixel;
-    c.seedmapSeconds = costs.seedmapFixed + costs.seedmapPerMapPixel * c.coveredPixels +
-                       costs.seedmapPerSample * samples;
+    c.seedmapSeconds = costs.seedmapFixed + costs.seedmapPerSample * samples;
     c.clipSeconds = costs.clipPerSample * samples;
     c.kind =
         c.seedmapSeconds < c.clipSeconds ? scene::NurbsMethod::SeedMap : scene::NurbsMethod::Clip;

@@ -36,7 +36,6 @@ struct CameraMethodChoice {
 /// own pixels, by about 1.6x on the teapot; the constants are fitted to that estimate).
 struct CameraMethodCosts {
     double seedmapFixed = 0.21;         ///< OpenGL load and context, shader variants, the map
-    double seedmapPerMapPixel = 0.0;    ///< per covered pixel of the map (folded into the next)
     double seedmapPerSample = 0.36e-6;  ///< Newton from a seed, its checks and fallbacks
     double clipPerSample = 1.0e-6;      ///< Bézier clipping of the patches the ray meets
 };

@@ -17,8 +17,7 @@ ProbeResult Probe(const scene::Description& scene, const Options& options, doubl
         ChooseMethod(options.secondaryMethod, scene.settings.secondaryMethod);
     std::map<std::string, std::uint64_t> buildCounters;
     SceneGeometry geometry;
-    geometry.SetCameraSamplesPerPixel(
-        options.antialias.Enabled() ? 1 : std::max(1, options.samplesPerPixel));  // as Render
+    geometry.SetCameraSamplesPerPixel(options.StratifiedSamples());
     geometry.Build(scene, cameraKind, secondaryKind, width, height, buildCounters);
     result.cameraMethod = geometry.CameraMethodDescription();
     Integrator integrator(geometry, scene);

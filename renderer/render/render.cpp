@@ -91,7 +91,7 @@ RenderPlan MakePlan(const scene::Description& scene, const Options& options) {
     // glibc ran out of room for their thread-local data and aborted); the image is the same.
     plan.threads = std::max(1, std::min({threads, 4 * cores, std::max(1, plan.tileCount)}));
     plan.antialias = options.antialias.Enabled();
-    plan.spp = plan.antialias ? 1 : std::max(1, options.samplesPerPixel);
+    plan.spp = options.StratifiedSamples();
     return plan;
 }
 

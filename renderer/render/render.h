@@ -6,6 +6,7 @@
 // pixels are independent and every per-pixel random choice is seeded by the pixel.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <iterator>
@@ -49,6 +50,9 @@ struct Options {
     /// POV-Ray's adaptive anti-aliasing (renderer/render/antialias.h); when enabled it takes
     /// the place of samplesPerPixel.
     AntialiasOptions antialias;
+    /// Stratified samples per pixel the renderer takes: samplesPerPixel, or 1 (the first pass)
+    /// under anti-aliasing.
+    int StratifiedSamples() const { return antialias.Enabled() ? 1 : std::max(1, samplesPerPixel); }
     /// Override the scene's settings when not Default.
     scene::NurbsMethod cameraMethod = scene::NurbsMethod::Default;
     scene::NurbsMethod secondaryMethod = scene::NurbsMethod::Default;

@@ -273,15 +273,15 @@ void SceneGeometry::Build(const scene::Description& scene, scene::NurbsMethod ca
         autoChoice_ = ChooseCameraMethod(
             scene.camera, std::span<const NurbsInstance>(instances_.data(), cameraInstanceCount_),
             width, height, cameraSamplesPerPixel_);
-        cameraKind = autoChoice_.kind;
-        counters["auto.covered_pixels"] = std::uint64_t(autoChoice_.coveredPixels);
+        cameraKind = autoChoice_->kind;
+        counters["auto.covered_pixels"] = std::uint64_t(autoChoice_->coveredPixels);
         counters["auto.chose_seedmap"] = cameraKind == scene::NurbsMethod::SeedMap ? 1 : 0;
     }
     if (memoryBudget_ > 0) CheckMemoryBudget(all, cameraKind, secondaryKind);
-    // A seed map will be drawn: its OpenGL start-up runs beside the rest of the build.
+    // A seed map will be drawn: its OpenGL start-up runs beside the rest of the build (none
+    // is begun when a pooled context waits, e.g. an animation's later frames).
     glStartup_ = cameraKind == scene::NurbsMethod::SeedMap && cameraInstanceCount_ > 0 &&
-                 width > 0 && height > 0;
-    if (glStartup_) SeedRasterizer::BeginStartup();
+                 width > 0 && height > 0 && SeedRasterizer::BeginStartup();
     if (!instances_.empty()) {
         secondaryMethod_ = MakeMethod(secondaryKind, false, parameters);
         if (cameraInstanceCount_ > 0) cameraOwner_ = MakeMethod(cameraKind, true, parameters);

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,13 +53,11 @@ class SceneGeometry {
     /// Camera samples per pixel the renderer will take: what `auto` weighs the seed map's
     /// per-sample saving by (1 unless set).
     void SetCameraSamplesPerPixel(double samples) { cameraSamplesPerPixel_ = samples; }
-    /// What `auto` (a Default camera method) predicted and chose; null when it chose nothing
-    /// (an explicit method, or no camera-ray NURBS).
     /// The camera-ray method's name, with `auto`'s reasons; empty without camera-ray NURBS.
     std::string CameraMethodDescription() const;
-    const CameraMethodChoice* AutoChoice() const {
-        return autoChoice_.kind == scene::NurbsMethod::Default ? nullptr : &autoChoice_;
-    }
+    /// What `auto` (a Default camera method) predicted and chose; null when it chose nothing
+    /// (an explicit method, or no camera-ray NURBS).
+    const CameraMethodChoice* AutoChoice() const { return autoChoice_ ? &*autoChoice_ : nullptr; }
 
     /// Builds primitives, NURBS methods and the BVH. Invalid pieces (singular transforms,
     /// invalid NURBS) are skipped and counted in `counters` ("render.skipped_*"). `parameters`
@@ -254,8 +253,8 @@ class SceneGeometry {
     std::vector<std::uint8_t> cameraCover_;
     std::map<const scene::Object*, size_t> instanceOf_;
     double cameraSamplesPerPixel_ = 1;
-    bool glStartup_ = false;  ///< Build began the seed map's OpenGL start-up
-    CameraMethodChoice autoChoice_{scene::NurbsMethod::Default};
+    bool glStartup_ = false;  ///< this Build began the seed map's OpenGL start-up
+    std::optional<CameraMethodChoice> autoChoice_;
     /// Top-level NURBS instances without modifiers (the first of instances_): the light maps'.
     size_t topInstanceCount_ = 0;
     std::vector<std::unique_ptr<LightSeedMap>> lightMaps_;  ///< by light index; null: none

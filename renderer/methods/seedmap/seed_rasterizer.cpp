@@ -141,14 +141,14 @@ struct Startup {
 };
 }  // namespace
 
-void SeedRasterizer::BeginStartup() {
+bool SeedRasterizer::BeginStartup() {
     Startup& s = Startup::Get();
     std::lock_guard<std::mutex> lock(s.mutex);
-    if (s.running.valid()) return;
+    if (s.running.valid()) return false;
     {
         Pool& pool = Pool::Get();
         std::lock_guard<std::mutex> poolLock(pool.mutex);
-        if (!pool.free.empty()) return;
+        if (!pool.free.empty()) return false;
     }
     s.running = std::async(std::launch::async, [&s] {
         // Destroyed at once: the context goes to the pool, where Create takes it. A failure is
@@ -158,6 +158,7 @@ void SeedRasterizer::BeginStartup() {
         std::lock_guard<std::mutex> done(s.mutex);
         s.createSeconds = r ? r->CreateSeconds() : 0;
     });
+    return true;
 }
 
 double SeedRasterizer::StartupCreateSeconds() {

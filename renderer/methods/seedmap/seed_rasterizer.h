@@ -69,8 +69,8 @@ class SeedRasterizer {
     /// Begins the OpenGL start-up (library load, context, program) on its own thread, for the
     /// next Create to take from the pool: a renderer that knows it will draw a seed map calls
     /// this first, and the rest of its build (secondary method, primitives, BVH, tessellation)
-    /// overlaps the start-up. A no-op while one is under way or a context is pooled.
-    static void BeginStartup();
+    /// overlaps the start-up. A no-op (false) while one is under way or a context is pooled.
+    static bool BeginStartup();
     /// Wall seconds of the last completed start-up's Create (context and program).
     static double StartupCreateSeconds();
     /// Waits for a start-up under way (its context stays pooled): before the process may exit.
