@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "renderer/methods/method_test_support.h"
 #include "renderer/methods/seedmap/light_seed_map.h"
 #include "renderer/methods/seedmap/seedmap_method.h"
 #include "renderer/nurbs/primitives.h"
@@ -21,14 +22,11 @@ struct Patches {
     void Add(nurbs::Surface s) { surfaces.push_back(std::move(s)); }
     // Call after every Add: instances point into `surfaces`.
     void Place(int surface, glm::dvec3 at, double scale) {
-        NurbsInstance in;
-        in.surface = &surfaces[std::size_t(surface)];
-        in.worldFromObject = glm::dmat4(scale);
-        in.worldFromObject[3] = glm::dvec4(at, 1.0);
-        in.objectFromWorld = glm::inverse(in.worldFromObject);
-        in.instanceIndex = int(instances.size());
-        in.objectIndex = int(instances.size());
-        instances.push_back(in);
+        glm::dmat4 worldFromObject(scale);
+        worldFromObject[3] = glm::dvec4(at, 1.0);
+        instances.push_back(testing::Instance(surfaces[std::size_t(surface)], int(instances.size()),
+                                              worldFromObject));
+        instances.back().objectIndex = instances.back().instanceIndex;
     }
 };
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "renderer/methods/method_test_support.h"
 #include "renderer/methods/seedmap/seedmap_method.h"
 #include "renderer/nurbs/primitives.h"
 
@@ -18,12 +19,8 @@ struct Scene {
     std::vector<nurbs::Surface> surfaces;
     std::vector<NurbsInstance> instances;
     void Place(const nurbs::Surface* s, const glm::dmat4& worldFromObject) {
-        NurbsInstance in;
-        in.surface = s;
-        in.worldFromObject = worldFromObject;
-        in.objectFromWorld = glm::inverse(worldFromObject);
-        in.instanceIndex = in.objectIndex = int(instances.size());
-        instances.push_back(in);
+        instances.push_back(testing::Instance(*s, int(instances.size()), worldFromObject));
+        instances.back().objectIndex = instances.back().instanceIndex;
     }
 };
 
